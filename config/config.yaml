@@ -1,0 +1,22 @@
+# Root of the Hydra config tree. Pick options with overrides, e.g.
+#   snakemake -j2 all --config 'overrides=["experiment=smoke", "propagation.potts=5.0"]'
+defaults:
+  - _self_
+  - dataset: synthetic
+  - classes@classes.propagation: paper1
+  - classes@classes.mapping: nyu12
+  - poses: gt
+  - superpixels: default
+  - propagation: default
+  - segnet: cpu
+  - segmentation: default
+  - mapping: default
+  - report: default
+  - experiment: paper
+
+results: results
+
+# Keyframe split (paper 1, Table I): ceil(ratio * KF-all) keyframes propagate, the rest evaluate.
+split:
+  ratio: 0.75
+  seed: 0

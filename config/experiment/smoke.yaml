@@ -1,0 +1,13 @@
+# @package _global_
+# A tiny run for tests and a quick look: two short sequences at 160x120, one mapping scene.
+experiment:
+  name: smoke
+  propagation_sequences:
+    - {name: hotel-umd, role: train, frames: 8, keyframes: 4, seed: 1}
+    - {name: dorm, role: test, frames: 8, keyframes: 4, seed: 5}
+  mapping_sequences:
+    - {name: scene1, role: train, frames: 6, keyframes: 2, seed: 101}
+dataset:
+  render:
+    width: 160
+    height: 120

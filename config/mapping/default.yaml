@@ -1,0 +1,1 @@
+voxel_size: 0.05

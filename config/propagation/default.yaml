@@ -1,0 +1,2 @@
+method: projection
+potts: 2.5

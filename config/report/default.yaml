@@ -1,0 +1,1 @@
+figure_frames: 4

@@ -1,0 +1,63 @@
+"""Compose the Hydra config tree under config/ and validate it against the schema."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Sequence
+
+from hydra import compose, initialize_config_dir
+from hydra.errors import HydraException
+from omegaconf import OmegaConf
+from omegaconf.errors import OmegaConfBaseException
+
+from labelprop.config.schema import Config
+
+
+class ConfigError(ValueError):
+    """The composed configuration is invalid; the message names the key."""
+
+
+def default_config_dir() -> Path:
+    """config/ of the project checkout this package was installed from."""
+    return Path(__file__).resolve().parents[3] / "config"
+
+
+def compose_config(overrides: Sequence[str] = (), config_dir: str | Path | None = None) -> dict:
+    """Return the validated configuration as a plain, resolved dict."""
+    config_dir = Path(config_dir or default_config_dir()).resolve()
+    try:
+        with initialize_config_dir(config_dir=str(config_dir), version_base="1.3", job_name="labelprop"):
+            composed = compose(config_name="config", overrides=list(overrides))
+        merged = OmegaConf.merge(OmegaConf.structured(Config), composed)
+        config = OmegaConf.to_container(merged, resolve=True, throw_on_missing=True)
+    except (HydraException, OmegaConfBaseException) as exc:
+        raise ConfigError(f"invalid configuration (config dir {config_dir}, overrides {list(overrides)}):\n{exc}") from exc
+    check_config(config)
+    return config
+
+
+def check_config(config: dict) -> None:
+    """Checks the schema cannot express: unique names, sane ranges, known class sets."""
+    experiment = config["experiment"]
+    names = [s["name"] for s in experiment["propagation_sequences"] + experiment["mapping_sequences"]]
+    duplicates = sorted({n for n in names if names.count(n) > 1})
+    if duplicates:
+        raise ConfigError(f"experiment.{experiment['name']}: sequence names must be unique, repeated: {duplicates}")
+    for spec in experiment["propagation_sequences"]:
+        if spec["role"] not in ("train", "test"):
+            raise ConfigError(f"experiment sequence {spec['name']}: role must be train or test, found {spec['role']!r}")
+    if not 0.0 < config["split"]["ratio"] < 1.0:
+        raise ConfigError(f"split.ratio must lie strictly between 0 and 1, found {config['split']['ratio']}")
+    for which, class_set in config["classes"].items():
+        if len(class_set["classes"]) < 2:
+            raise ConfigError(f"classes.{which} ({class_set['name']}) needs unknown plus at least one class")
+    if config["dataset"]["name"] == "synthetic":
+        from labelprop.datasets.synthetic import SyntheticSettings
+
+        try:
+            SyntheticSettings.from_dict(config["dataset"]["render"])
+        except ValueError as exc:
+            raise ConfigError(f"dataset.render: {exc}") from exc
+        for spec in experiment["propagation_sequences"] + experiment["mapping_sequences"]:
+            if not spec["frames"] or not spec["keyframes"] or spec["keyframes"] > spec["frames"]:
+                raise ConfigError(f"synthetic sequence {spec['name']}: needs frames and 1 <= keyframes <= frames")

@@ -1,0 +1,29 @@
+"""Schema of the `experiment` group: which sequences, in which role, and the keyframe split."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import List, Optional
+
+
+@dataclass
+class SequenceSpec:
+    name: str = "???"
+    role: str = "train"  # train | test: paper 1's SegNet split (sequences 1-4 train, 5-8 test)
+    frames: Optional[int] = None  # synthetic: frames to render (real data: all, or a limit)
+    keyframes: Optional[int] = None  # synthetic: annotated keyframes (KF-all of Table I)
+    seed: int = 0  # synthetic: the scene and trajectory seed
+    paper_name: Optional[str] = None  # the paper's sequence this one stands for, for the tables
+
+
+@dataclass
+class SplitConfig:
+    ratio: float = 0.75  # fraction of keyframes used to propagate; the rest evaluate (paper 1: 75 %)
+    seed: int = 0
+
+
+@dataclass
+class ExperimentConfig:
+    name: str = "???"
+    propagation_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 1
+    mapping_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 2

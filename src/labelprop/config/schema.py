@@ -1,0 +1,32 @@
+"""The root schema: every key a composed config may have. Unknown keys fail at once."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from labelprop.config.classes import ClassesConfig
+from labelprop.config.dataset import DatasetConfig
+from labelprop.config.experiment import ExperimentConfig, SplitConfig
+from labelprop.config.mapping import MappingConfig
+from labelprop.config.poses import PosesConfig
+from labelprop.config.propagation import PropagationConfig
+from labelprop.config.report import ReportConfig
+from labelprop.config.segmentation import SegmentationConfig
+from labelprop.config.segnet import SegnetConfig
+from labelprop.config.superpixels import SuperpixelsConfig
+
+
+@dataclass
+class Config:
+    results: str = "results"  # every artifact goes under this folder
+    dataset: DatasetConfig = field(default_factory=DatasetConfig)
+    classes: ClassesConfig = field(default_factory=ClassesConfig)
+    experiment: ExperimentConfig = field(default_factory=ExperimentConfig)
+    split: SplitConfig = field(default_factory=SplitConfig)
+    poses: PosesConfig = field(default_factory=PosesConfig)
+    superpixels: SuperpixelsConfig = field(default_factory=SuperpixelsConfig)
+    propagation: PropagationConfig = field(default_factory=PropagationConfig)
+    segnet: SegnetConfig = field(default_factory=SegnetConfig)
+    segmentation: SegmentationConfig = field(default_factory=SegmentationConfig)
+    mapping: MappingConfig = field(default_factory=MappingConfig)
+    report: ReportConfig = field(default_factory=ReportConfig)

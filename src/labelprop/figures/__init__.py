@@ -1,0 +1,1 @@
+"""Figures for people: matplotlib, written atomically as PNG."""

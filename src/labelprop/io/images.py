@@ -1,0 +1,120 @@
+"""Image formats of the frame store: 8-bit RGB colour, 16-bit depth, indexed label maps.
+
+Readers check what they get (readable, dtype, channels, size) and raise InputError naming
+the file, so a corrupt or mismatched frame stops a stage with one clear message.
+Writers are atomic.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Sequence
+
+import cv2
+import numpy as np
+from PIL import Image
+
+from labelprop.errors import InputError
+from labelprop.io.atomic import atomic_path
+
+
+def _check_size(path: Path, array: np.ndarray, size: tuple[int, int] | None) -> None:
+    if size is not None and array.shape[:2] != (size[1], size[0]):
+        raise InputError(
+            path, f"image is {array.shape[1]}x{array.shape[0]}, expected {size[0]}x{size[1]} (width x height)"
+        )
+
+
+def _imread(path: Path, flags: int) -> np.ndarray:
+    if not path.is_file():
+        raise InputError(path, "file is missing")
+    data = np.fromfile(path, dtype=np.uint8)
+    image = cv2.imdecode(data, flags) if data.size else None
+    if image is None:
+        raise InputError(path, "cannot be decoded as an image (corrupt or truncated file?)")
+    return image
+
+
+def read_color(path: str | Path, size: tuple[int, int] | None = None) -> np.ndarray:
+    """Read an 8-bit colour image as (H, W, 3) RGB; `size` is (width, height) to enforce."""
+    path = Path(path)
+    image = _imread(path, cv2.IMREAD_UNCHANGED)
+    if image.dtype != np.uint8:
+        raise InputError(path, f"colour image must be 8-bit, found {image.dtype}")
+    if image.ndim == 2:
+        image = np.repeat(image[:, :, None], 3, axis=2)
+    elif image.shape[2] == 4:
+        image = cv2.cvtColor(image, cv2.COLOR_BGRA2RGB)
+    else:
+        image = cv2.cvtColor(image, cv2.COLOR_BGR2RGB)
+    _check_size(path, image, size)
+    return image
+
+
+def write_color(path: str | Path, rgb: np.ndarray, jpeg_quality: int = 95) -> None:
+    path = Path(path)
+    if rgb.dtype != np.uint8 or rgb.ndim != 3 or rgb.shape[2] != 3:
+        raise ValueError(f"colour must be (H, W, 3) uint8, got {rgb.shape} {rgb.dtype}")
+    params = [cv2.IMWRITE_JPEG_QUALITY, jpeg_quality] if path.suffix.lower() in (".jpg", ".jpeg") else []
+    ok, encoded = cv2.imencode(path.suffix, cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), params)
+    if not ok:
+        raise ValueError(f"cannot encode {path}")
+    with atomic_path(path) as tmp:
+        encoded.tofile(tmp)
+
+
+def read_uint16(path: str | Path, size: tuple[int, int] | None = None) -> np.ndarray:
+    """Read a single-channel 16-bit PNG (depth in millimetres, instance ids)."""
+    path = Path(path)
+    image = _imread(path, cv2.IMREAD_UNCHANGED)
+    if image.dtype != np.uint16 or image.ndim != 2:
+        raise InputError(path, f"expected a single-channel 16-bit PNG, found {image.dtype} with shape {image.shape}")
+    _check_size(path, image, size)
+    return image
+
+
+def write_uint16(path: str | Path, image: np.ndarray) -> None:
+    if image.dtype != np.uint16 or image.ndim != 2:
+        raise ValueError(f"expected (H, W) uint16, got {image.shape} {image.dtype}")
+    ok, encoded = cv2.imencode(".png", image)
+    if not ok:
+        raise ValueError(f"cannot encode {path}")
+    with atomic_path(path) as tmp:
+        encoded.tofile(tmp)
+
+
+read_depth_mm = read_uint16
+write_depth_mm = write_uint16
+
+
+def read_label(path: str | Path, size: tuple[int, int] | None = None, n_classes: int | None = None) -> np.ndarray:
+    """Read a label map (indexed or greyscale 8-bit PNG) as (H, W) uint8 class ids."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(path, "file is missing")
+    try:
+        with Image.open(path) as image:
+            if image.mode not in ("P", "L"):
+                raise InputError(path, f"label map must be an indexed or 8-bit greyscale PNG, found mode {image.mode}")
+            labels = np.array(image)
+    except InputError:
+        raise
+    except Exception as exc:  # PIL raises many types for corrupt files
+        raise InputError(path, f"cannot be decoded as a PNG label map ({exc})") from exc
+    _check_size(path, labels, size)
+    if n_classes is not None and labels.size and int(labels.max()) >= n_classes:
+        raise InputError(path, f"label id {int(labels.max())} is outside the class set (0..{n_classes - 1})")
+    return labels.astype(np.uint8, copy=False)
+
+
+def write_label(path: str | Path, labels: np.ndarray, palette: Sequence[Sequence[int]] | None = None) -> None:
+    """Write class ids as an indexed PNG whose palette shows the class colours in any viewer."""
+    if labels.dtype != np.uint8 or labels.ndim != 2:
+        raise ValueError(f"labels must be (H, W) uint8, got {labels.shape} {labels.dtype}")
+    image = Image.fromarray(labels, mode="P")
+    flat = [0] * 768
+    for index, colour in enumerate(palette or []):
+        flat[3 * index : 3 * index + 3] = [int(c) for c in colour]
+    image.putpalette(flat)
+    with atomic_path(path) as tmp:
+        image.save(tmp, format="PNG")

@@ -1,0 +1,56 @@
+# Path helpers only: every artifact's location, derived from the composed config CFG.
+
+RESULTS = CFG["results"]
+DATASET = CFG["dataset"]["name"]
+EXPERIMENT = CFG["experiment"]
+PROP_SPECS = {s["name"]: s for s in EXPERIMENT["propagation_sequences"]}
+MAP_SPECS = {s["name"]: s for s in EXPERIMENT["mapping_sequences"]}
+SPECS = {**PROP_SPECS, **MAP_SPECS}
+PROP_SEQUENCES = list(PROP_SPECS)
+MAP_SEQUENCES = list(MAP_SPECS)
+SEQUENCES = list(SPECS)
+SPLIT_RATIO = f"{CFG['split']['ratio']:g}"
+
+ALL_TARGETS = []  # each stage file appends the artifacts `all` must build
+
+wildcard_constraints:
+    sequence="[^/]+",
+    dataset="[^/]+",
+
+
+def stage_params(name):
+    """A stage's config as a plain dict: the params rerun trigger sees every edit."""
+    return CFG[name]
+
+
+def class_set_for(sequence):
+    """Paper 1 sequences use the propagation class set, paper 2 scenes the mapping one."""
+    return CFG["classes"]["propagation" if sequence in PROP_SPECS else "mapping"]
+
+
+def store_dir(sequence):
+    return f"{RESULTS}/data/{DATASET}/{sequence}"
+
+
+def seq_dir(sequence):
+    return f"{RESULTS}/{DATASET}/{sequence}"
+
+
+def split_file(sequence):
+    return f"{seq_dir(sequence)}/split/{SPLIT_RATIO}.json"
+
+
+def poses_file(sequence, method=None):
+    return f"{seq_dir(sequence)}/poses/{method or CFG['poses']['method']}.txt"
+
+
+def log_file(stage, name):
+    return f"{RESULTS}/logs/{stage}/{name}.log"
+
+
+def bench_file(stage, name):
+    return f"{RESULTS}/benchmarks/{stage}/{name}.tsv"
+
+
+def table_files(stem):
+    return [f"{RESULTS}/tables/{stem}.csv", f"{RESULTS}/tables/{stem}.md"]

@@ -1,0 +1,37 @@
+# data: render (synthetic) or ingest (real) each sequence into the frame store; split keyframes.
+
+
+rule ingest:
+    output:
+        directory(f"{RESULTS}/data/{DATASET}/{{sequence}}"),
+    params:
+        dataset=stage_params("dataset"),
+        spec=lambda w: SPECS[w.sequence],
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("ingest", "{sequence}"),
+    benchmark:
+        bench_file("ingest", "{sequence}")
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    script:
+        "../scripts/ingest.py"
+
+
+rule split:
+    input:
+        store=lambda w: store_dir(w.sequence),
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/split/{{ratio}}.json",
+    params:
+        split=stage_params("split"),
+    log:
+        log_file("split", "{sequence}-{ratio}"),
+    benchmark:
+        bench_file("split", "{sequence}-{ratio}")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/split.py"

@@ -1,0 +1,1 @@
+# superpixels stage rules
