@@ -1,0 +1,222 @@
+"""Frame store and file formats: round trips and every validation error."""
+
+import json
+
+import numpy as np
+import pytest
+
+from labelprop.errors import InputError
+from labelprop.io import (
+    FrameStore,
+    FrameStoreWriter,
+    SequenceMeta,
+    read_color,
+    read_label,
+    read_tum_poses,
+    read_uint16,
+    write_color,
+    write_label,
+    write_tum_poses,
+    write_uint16,
+)
+from labelprop.io.atomic import atomic_directory
+
+W, H = 16, 12
+
+
+def make_meta(**changes):
+    meta = dict(name="seq", dataset="test", width=W, height=H, fx=20.0, fy=20.0, cx=7.5, cy=5.5,
+                class_set="paper1", keyframes=["000000", "000002"])
+    meta.update(changes)
+    return SequenceMeta(**meta)
+
+
+def random_frame(rng):
+    color = rng.integers(0, 256, size=(H, W, 3), dtype=np.uint8)
+    depth = rng.integers(0, 5000, size=(H, W), dtype=np.uint16)
+    labels = rng.integers(0, 11, size=(H, W), dtype=np.uint8)
+    return color, depth, labels
+
+
+def pose_at(i):
+    pose = np.eye(4)
+    angle = 0.1 * i
+    pose[:3, :3] = [[np.cos(angle), -np.sin(angle), 0], [np.sin(angle), np.cos(angle), 0], [0, 0, 1]]
+    pose[:3, 3] = [0.1 * i, 0.0, 1.0]
+    return pose
+
+
+def write_store(path, n=3, **meta_changes):
+    rng = np.random.default_rng(0)
+    frames = [random_frame(rng) for _ in range(n)]
+    with FrameStoreWriter(path, make_meta(**meta_changes), palette=[(i, i, i) for i in range(11)]) as writer:
+        for i, (color, depth, labels) in enumerate(frames):
+            fid = f"{i:06d}"
+            writer.add_frame(fid, 0.5 * i, color, depth, gt=labels, instances=depth,
+                             label=labels if fid in writer.meta.keyframes else None, pose=pose_at(i))
+    return frames
+
+
+def test_frame_store_round_trip(tmp_path):
+    frames = write_store(tmp_path / "seq")
+    store = FrameStore(tmp_path / "seq")
+    store.validate()
+    assert store.frame_ids == ["000000", "000001", "000002"]
+    assert store.meta.has_gt and store.meta.has_instances and store.meta.has_poses
+    for i, (color, depth, labels) in enumerate(frames):
+        fid = f"{i:06d}"
+        np.testing.assert_array_equal(store.color(fid), color)
+        np.testing.assert_array_equal(store.depth_mm(fid), depth)
+        np.testing.assert_allclose(store.depth_m(fid), depth / 1000.0, rtol=1e-6)
+        np.testing.assert_array_equal(store.gt(fid), labels)
+        np.testing.assert_allclose(store.poses_gt()[fid], pose_at(i), atol=1e-8)
+    np.testing.assert_array_equal(store.label("000002"), frames[2][2])
+    assert store.timestamp("000001") == 0.5
+
+
+def test_failed_write_leaves_nothing_behind(tmp_path):
+    with pytest.raises(RuntimeError):
+        with FrameStoreWriter(tmp_path / "seq", make_meta(), None) as writer:
+            color, depth, labels = random_frame(np.random.default_rng(1))
+            writer.add_frame("000000", 0.0, color, depth)
+            raise RuntimeError("crash mid-sequence")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_keyframe_without_label_map_is_refused(tmp_path):
+    with pytest.raises(InputError, match="no label map"):
+        with FrameStoreWriter(tmp_path / "seq", make_meta(keyframes=["000000"]), None) as writer:
+            color, depth, _ = random_frame(np.random.default_rng(1))
+            writer.add_frame("000000", 0.0, color, depth)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_size_mismatch_is_refused_when_writing(tmp_path):
+    with pytest.raises(InputError, match="frame 000000: depth is 8x12"):
+        with FrameStoreWriter(tmp_path / "seq", make_meta(keyframes=[]), None) as writer:
+            color, depth, _ = random_frame(np.random.default_rng(1))
+            writer.add_frame("000000", 0.0, color, depth[:, :8])
+
+
+def test_missing_depth_frame_names_the_file(tmp_path):
+    write_store(tmp_path / "seq")
+    (tmp_path / "seq" / "depth" / "000001.png").unlink()
+    with pytest.raises(InputError, match=r"depth/000001\.png: file is missing"):
+        FrameStore(tmp_path / "seq").validate()
+
+
+def test_corrupt_png_names_the_file(tmp_path):
+    write_store(tmp_path / "seq")
+    path = tmp_path / "seq" / "color" / "000001.png"
+    path.write_bytes(path.read_bytes()[:40])
+    with pytest.raises(InputError, match=r"color/000001\.png: cannot be decoded"):
+        FrameStore(tmp_path / "seq").validate()
+
+
+def test_colour_depth_size_mismatch_names_the_file(tmp_path):
+    write_store(tmp_path / "seq")
+    write_uint16(tmp_path / "seq" / "depth" / "000002.png", np.zeros((H, W + 2), np.uint16))
+    with pytest.raises(InputError, match=r"depth/000002\.png: image is 18x12, expected 16x12"):
+        FrameStore(tmp_path / "seq").validate()
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        ({"fx": -1.0}, "focal lengths must be positive"),
+        ({"cx": 100.0}, "principal point"),
+        ({"keyframes": ["999999"]}, "not frames of the sequence"),
+        ({"frame_ids": ["a", "a"], "timestamps": [0.0, 1.0]}, "not unique"),
+        ({"timestamps": [0.0, 0.0, 1.0]}, "increase strictly"),
+        ({"frame_ids": ["a/b"], "timestamps": [0.0]}, "frame ids must be"),
+        ({"bogus": 1}, "unknown keys"),
+    ],
+)
+def test_bad_sequence_json_is_refused(tmp_path, change, message):
+    write_store(tmp_path / "seq")
+    path = tmp_path / "seq" / "sequence.json"
+    data = json.loads(path.read_text())
+    data.update(change)
+    if "frame_ids" in change and "keyframes" not in change:
+        data["keyframes"] = []
+    path.write_text(json.dumps(data))
+    with pytest.raises(InputError, match=message):
+        FrameStore(tmp_path / "seq")
+
+
+def test_not_a_frame_store(tmp_path):
+    with pytest.raises(InputError, match="sequence.json is missing"):
+        FrameStore(tmp_path)
+
+
+def test_pose_file_with_nan_names_the_line(tmp_path):
+    path = tmp_path / "poses.txt"
+    path.write_text("0.0 0 0 0 0 0 0 1\n1.0 nan 0 0 0 0 0 1\n")
+    with pytest.raises(InputError, match="line 2: pose contains NaN"):
+        read_tum_poses(path)
+
+
+def test_non_rigid_pose_is_refused(tmp_path):
+    path = tmp_path / "poses.txt"
+    path.write_text("0.0 0 0 0 0 0 0 2\n")
+    with pytest.raises(InputError, match="quaternion norm"):
+        read_tum_poses(path)
+    scaled = np.eye(4)
+    scaled[:3, :3] *= 2
+    with pytest.raises(InputError, match="not a rigid transform"):
+        write_tum_poses(tmp_path / "out.txt", [0.0], [scaled])
+    assert not (tmp_path / "out.txt").exists()
+
+
+def test_pose_store_with_wrong_count(tmp_path):
+    write_store(tmp_path / "seq")
+    path = tmp_path / "seq" / "poses_gt.txt"
+    path.write_text("\n".join(path.read_text().splitlines()[:-1]) + "\n")
+    with pytest.raises(InputError, match="2 poses for 3 frames"):
+        FrameStore(tmp_path / "seq").poses_gt()
+
+
+def test_tum_round_trip(tmp_path):
+    poses = [pose_at(i) for i in range(5)]
+    write_tum_poses(tmp_path / "p.txt", np.arange(5) * 0.1, poses)
+    stamps, read = read_tum_poses(tmp_path / "p.txt")
+    np.testing.assert_allclose(stamps, np.arange(5) * 0.1)
+    np.testing.assert_allclose(read, np.stack(poses), atol=1e-8)
+
+
+def test_image_round_trips(tmp_path):
+    rng = np.random.default_rng(3)
+    color, depth, labels = random_frame(rng)
+    write_color(tmp_path / "c.png", color)
+    np.testing.assert_array_equal(read_color(tmp_path / "c.png"), color)
+    write_uint16(tmp_path / "d.png", depth)
+    np.testing.assert_array_equal(read_uint16(tmp_path / "d.png"), depth)
+    write_label(tmp_path / "l.png", labels, [(255, 0, 0)] * 11)
+    np.testing.assert_array_equal(read_label(tmp_path / "l.png"), labels)
+    with pytest.raises(InputError, match="outside the class set"):
+        read_label(tmp_path / "l.png", n_classes=3)
+    write_color(tmp_path / "c.jpg", color)
+    assert read_color(tmp_path / "c.jpg").shape == color.shape
+
+
+def test_wrong_image_kinds_are_named(tmp_path):
+    rng = np.random.default_rng(4)
+    color, depth, _ = random_frame(rng)
+    write_color(tmp_path / "c.png", color)
+    with pytest.raises(InputError, match="single-channel 16-bit"):
+        read_uint16(tmp_path / "c.png")
+    write_uint16(tmp_path / "d.png", depth)
+    with pytest.raises(InputError, match="colour image must be 8-bit"):
+        read_color(tmp_path / "d.png")
+    with pytest.raises(InputError, match="label map must be"):
+        read_label(tmp_path / "d.png")
+
+
+def test_atomic_directory_replaces_whole(tmp_path):
+    target = tmp_path / "out"
+    target.mkdir()
+    (target / "old.txt").write_text("old")
+    with atomic_directory(target) as tmp:
+        (tmp / "new.txt").write_text("new")
+        assert (target / "old.txt").exists()
+    assert sorted(p.name for p in target.iterdir()) == ["new.txt"]
