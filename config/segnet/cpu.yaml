@@ -1,1 +1,29 @@
+# CPU default: a narrow 4-stage SegNet at 160x120 so the five Table III models train in a few
+# minutes each on 2 cores. Same loss, class balancing and learning rate as paper 1; Adam
+# instead of SGD so a few hundred iterations converge (paper: 40k / 50k SGD iterations).
 name: cpu
+widths: [16, 32, 64, 128]
+convs: [2, 2, 2, 2]
+width: 160
+height: 120
+iterations_small: 400
+iterations_large: 500
+batch_size: 4
+optimizer: adam
+lr: 0.001
+momentum: 0.9
+weight_decay: 0.0005
+hflip: true
+class_balancing: median_frequency
+seed: 0
+device: auto
+num_threads: 2
+checkpoint_every: 50
+cache_images: true
+eval_batch_size: 8
+prop_small_seed: 0
+prop_large_every: 5
+trainsets: [gt, prop-small, prop-large, gt+prop-small, gt+prop-large]
+figure_frames: 3
+train_mem_mb: 3000
+train_runtime_min: 30

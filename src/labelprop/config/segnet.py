@@ -1,10 +1,39 @@
-"""Schema of the `segnet` config group."""
+"""Schema of the `segnet` config group: paper 1's SegNet experiment (Sec. IV-B, Table III)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import List
 
 
 @dataclass
 class SegnetConfig:
     name: str = "cpu"
+    # network: encoder stage widths and 3x3 convolutions per stage (VGG16: 64..512 / 2,2,3,3,3)
+    widths: List[int] = field(default_factory=lambda: [16, 32, 64, 128])
+    convs: List[int] = field(default_factory=lambda: [2, 2, 2, 2])
+    width: int = 160  # training / inference resolution (frames are resized; predictions upsampled back)
+    height: int = 120
+    # optimisation: iterations as in paper 1 (40k for GT, Prop-small, GT+Prop-small; 50k for the Prop-large sets)
+    iterations_small: int = 400  # GT, Prop-small, GT+Prop-small
+    iterations_large: int = 500  # Prop-large, GT+Prop-large
+    batch_size: int = 4
+    optimizer: str = "adam"  # sgd (SegNet's Caffe solver) | adam
+    lr: float = 0.001  # paper 1: 0.001
+    momentum: float = 0.9  # sgd only
+    weight_decay: float = 0.0005
+    hflip: bool = True  # random horizontal mirroring (seeded per iteration)
+    class_balancing: str = "median_frequency"  # median_frequency (paper 1, SegNet) | none
+    seed: int = 0  # initial weights and batch order
+    device: str = "auto"  # auto (GPU if present) | cpu | cuda | cuda:N
+    num_threads: int = 2  # torch CPU threads (also the rule's threads)
+    checkpoint_every: int = 50  # iterations between checkpoints (resume after interruption)
+    cache_images: bool = True  # keep resized training images in memory
+    eval_batch_size: int = 8
+    # training sets (rule splits)
+    prop_small_seed: int = 0  # which frame of each propagation interval goes into Prop-small
+    prop_large_every: int = 5  # Prop-large: every n-th frame (paper 1: 5)
+    trainsets: List[str] = field(default_factory=lambda: ["gt", "prop-small", "prop-large", "gt+prop-small", "gt+prop-large"])
+    figure_frames: int = 3  # test keyframes shown in the Fig. 6 style figure
+    train_mem_mb: int = 3000  # SLURM resources of a training job
+    train_runtime_min: int = 30

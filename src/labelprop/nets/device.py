@@ -1,0 +1,43 @@
+"""Device choice and determinism: GPU when asked or available, bit-reproducible on CPU."""
+
+from __future__ import annotations
+
+import contextlib
+import random
+
+import numpy as np
+import torch
+
+
+def select_device(name: str = "auto") -> torch.device:
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    if name.startswith("cuda") and not torch.cuda.is_available():
+        raise ValueError(f"segnet.device={name} but no CUDA GPU is available; use device=auto or cpu")
+    return torch.device(name)
+
+
+@contextlib.contextmanager
+def deterministic(seed: int, num_threads: int, device: torch.device):
+    """Fixed seeds and deterministic kernels within the block; torch's global thread count and
+    determinism flag are restored afterwards, so callers in the same process are unaffected."""
+    threads, flag = torch.get_num_threads(), torch.are_deterministic_algorithms_enabled()
+    warn = torch.is_deterministic_algorithms_warn_only_enabled()
+    try:
+        make_deterministic(seed, num_threads, device)
+        yield
+    finally:
+        torch.set_num_threads(threads)
+        torch.use_deterministic_algorithms(flag, warn_only=warn)
+
+
+def make_deterministic(seed: int, num_threads: int, device: torch.device) -> None:
+    """Fixed seeds and deterministic kernels (CUDA only warns where an op has none)."""
+    random.seed(seed)
+    np.random.seed(seed % 2**32)
+    torch.manual_seed(seed)
+    if num_threads > 0:
+        torch.set_num_threads(num_threads)
+    torch.use_deterministic_algorithms(True, warn_only=device.type == "cuda")
+    if device.type == "cuda":
+        torch.backends.cudnn.benchmark = False

@@ -1,0 +1,100 @@
+"""SegNet (Badrinarayanan et al., PAMI 2017): a VGG-style encoder whose max-pooling indices
+are handed to a mirrored decoder, which unpools with them (sparse upsampling) and densifies
+with convolutions. Keeping indices instead of feature maps is what makes SegNet cheap and
+keeps object boundaries sharp.
+
+`widths` / `convs` set the stage widths and convolutions per stage: VGG16 is
+(64, 128, 256, 512, 512) / (2, 2, 3, 3, 3); a narrower, shallower variant trains on a CPU.
+"""
+
+from __future__ import annotations
+
+from typing import Sequence
+
+import torch
+from torch import nn
+
+VGG16_WIDTHS = (64, 128, 256, 512, 512)
+VGG16_CONVS = (2, 2, 3, 3, 3)
+
+
+def conv_bn_relu(c_in: int, c_out: int) -> nn.Sequential:
+    return nn.Sequential(nn.Conv2d(c_in, c_out, 3, padding=1, bias=False), nn.BatchNorm2d(c_out), nn.ReLU(inplace=True))
+
+
+class EncoderStage(nn.Module):
+    """Convolutions, then 2x2 max pooling that also returns where each maximum was."""
+
+    def __init__(self, c_in: int, c_out: int, n_convs: int):
+        super().__init__()
+        self.convs = nn.Sequential(*[conv_bn_relu(c_in if i == 0 else c_out, c_out) for i in range(n_convs)])
+        self.pool = nn.MaxPool2d(2, stride=2, return_indices=True)
+
+    def forward(self, x: torch.Tensor):
+        x = self.convs(x)
+        size = x.shape[-2:]
+        pooled, indices = self.pool(x)
+        return pooled, indices, size
+
+
+def max_unpool2x2(x: torch.Tensor, indices: torch.Tensor, size) -> torch.Tensor:
+    """Place each value back at its 2x2-window maximum's position (zeros elsewhere).
+
+    Same result as nn.MaxUnpool2d(2, 2), written with masks and a reshape instead of a
+    scatter: 2x2 / stride-2 windows never overlap, so this is exact, and it has a
+    deterministic backward (PyTorch flags max_unpool2d as nondeterministic)."""
+    height, width = int(size[0]), int(size[1])
+    n, c, h, w = x.shape
+    row, col = indices // width, indices % width
+    local = (row % 2) * 2 + (col % 2)  # which cell of its window held the maximum
+    cells = torch.stack([x * (local == k) for k in range(4)], dim=2)  # (n, c, 4, h, w)
+    out = cells.view(n, c, 2, 2, h, w).permute(0, 1, 4, 2, 5, 3).reshape(n, c, 2 * h, 2 * w)
+    if (2 * h, 2 * w) != (height, width):  # odd sizes: the dropped last row/column is zero
+        out = nn.functional.pad(out, (0, width - 2 * w, 0, height - 2 * h))
+    return out
+
+
+class DecoderStage(nn.Module):
+    """Unpool with the encoder's indices (to the encoder's pre-pool size), then convolutions."""
+
+    def __init__(self, c_in: int, c_out: int, n_convs: int):
+        super().__init__()
+        layers = [conv_bn_relu(c_in, c_in) for _ in range(n_convs - 1)] + [conv_bn_relu(c_in, c_out)]
+        self.convs = nn.Sequential(*layers)
+
+    def forward(self, x: torch.Tensor, indices: torch.Tensor, size) -> torch.Tensor:
+        return self.convs(max_unpool2x2(x, indices, size))
+
+
+class SegNet(nn.Module):
+    def __init__(self, n_classes: int, widths: Sequence[int] = VGG16_WIDTHS, convs: Sequence[int] = VGG16_CONVS, in_channels: int = 3):
+        super().__init__()
+        if len(widths) != len(convs) or not widths:
+            raise ValueError(f"widths {list(widths)} and convs {list(convs)} must be non-empty and of equal length")
+        if min(convs) < 1 or min(widths) < 1:
+            raise ValueError("every stage needs at least one convolution and one channel")
+        self.n_classes = n_classes
+        ins = [in_channels, *widths[:-1]]
+        self.encoder = nn.ModuleList(EncoderStage(i, o, n) for i, o, n in zip(ins, widths, convs))
+        # decoder stage k mirrors encoder stage k: from widths[k] back to the width before it
+        outs = [widths[0], *widths[:-1]]
+        self.decoder = nn.ModuleList(DecoderStage(w, o, n) for w, o, n in zip(widths, outs, convs))
+        self.classifier = nn.Conv2d(widths[0], n_classes, 3, padding=1)
+
+    @property
+    def downsampling(self) -> int:
+        return 2 ** len(self.encoder)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        """(N, 3, H, W) images -> (N, n_classes, H, W) logits; any H, W of at least 2**stages."""
+        skips = []
+        for stage in self.encoder:
+            x, indices, size = stage(x)
+            skips.append((indices, size))
+        for stage, (indices, size) in zip(reversed(self.decoder), reversed(skips)):
+            x = stage(x, indices, size)
+        return self.classifier(x)
+
+
+def build_segnet(n_classes: int, widths: Sequence[int], convs: Sequence[int]) -> SegNet:
+    return SegNet(n_classes, tuple(widths), tuple(convs))

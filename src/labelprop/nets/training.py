@@ -1,0 +1,134 @@
+"""SegNet training: weighted cross-entropy (class 0 ignored), iteration-based as in paper 1,
+checkpointed so an interrupted run resumes to the same final weights.
+
+Determinism: the batch of iteration i (sample indices and flips) is drawn from a generator
+seeded by (seed, i), so it does not depend on what ran before; the model, optimiser state and
+iteration count are all in the checkpoint. A checkpoint is only resumed when its key (a hash
+of the settings, samples and class weights) matches, so a changed config starts afresh.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+from torch import nn
+from tqdm import tqdm
+
+from labelprop.io.atomic import atomic_path
+from labelprop.nets.data import LabelledImages
+from labelprop.nets.device import deterministic, select_device
+from labelprop.nets.segnet import SegNet, build_segnet
+
+log = logging.getLogger("labelprop")
+CHECKPOINT = "checkpoint.pt"
+
+
+@dataclass
+class TrainResult:
+    model: SegNet
+    losses: list = field(default_factory=list)  # (iteration, loss) every iteration
+    resumed_from: int = 0
+
+
+def make_optimizer(model: nn.Module, settings: dict) -> torch.optim.Optimizer:
+    if settings["optimizer"] == "sgd":
+        return torch.optim.SGD(model.parameters(), lr=settings["lr"], momentum=settings["momentum"], weight_decay=settings["weight_decay"])
+    if settings["optimizer"] == "adam":
+        return torch.optim.Adam(model.parameters(), lr=settings["lr"], weight_decay=settings["weight_decay"])
+    raise ValueError(f"segnet.optimizer must be sgd or adam, found {settings['optimizer']!r}")
+
+
+def weighted_loss(logits: torch.Tensor, target: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
+    """Class-weighted cross-entropy over labelled pixels (a batch with none gives 0)."""
+    if not bool((target != 0).any()):
+        return logits.sum() * 0.0
+    return nn.functional.cross_entropy(logits, target, weight=weights, ignore_index=0)
+
+
+def batch_plan(seed: int, iteration: int, n_samples: int, batch_size: int, hflip: bool):
+    rng = np.random.default_rng([seed, iteration])
+    indices = rng.choice(n_samples, size=batch_size, replace=n_samples < batch_size)
+    flips = rng.random(batch_size) < 0.5 if hflip else np.zeros(batch_size, dtype=bool)
+    return indices, flips
+
+
+def run_key(settings: dict, data: LabelledImages, weights: np.ndarray, iterations: int) -> str:
+    blob = json.dumps({"settings": settings, "samples": [s.to_dict() for s in data.samples], "weights": [round(float(w), 9) for w in weights], "iterations": iterations}, sort_keys=True)
+    return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+def _save_checkpoint(path: Path, key: str, iteration: int, model, optimizer, losses) -> None:
+    with atomic_path(path) as tmp:
+        torch.save({"key": key, "iteration": iteration, "model": model.state_dict(), "optimizer": optimizer.state_dict(), "losses": losses}, tmp)
+
+
+def train_segnet(
+    data: LabelledImages,
+    weights: np.ndarray,
+    settings: dict,
+    iterations: int,
+    checkpoint_dir: str | Path | None = None,
+    progress: bool = True,
+    stop_after: int | None = None,
+) -> TrainResult:
+    """Train for `iterations`; `stop_after` ends early (as an interruption would, for tests)."""
+    device = select_device(settings["device"])
+    with deterministic(settings["seed"], settings["num_threads"], device):
+        return _train(data, weights, settings, iterations, device, checkpoint_dir, progress, stop_after)
+
+
+def _train(data, weights, settings, iterations, device, checkpoint_dir, progress, stop_after) -> TrainResult:
+    model = build_segnet(data.n_classes, settings["widths"], settings["convs"]).to(device)
+    optimizer = make_optimizer(model, settings)
+    class_weights = torch.as_tensor(weights, dtype=torch.float32, device=device)
+    key = run_key(settings, data, weights, iterations)
+    start, losses = 0, []
+    checkpoint = Path(checkpoint_dir) / CHECKPOINT if checkpoint_dir else None
+    if checkpoint is not None and checkpoint.is_file():
+        state = torch.load(checkpoint, map_location=device, weights_only=False)
+        if state.get("key") == key:
+            model.load_state_dict(state["model"])
+            optimizer.load_state_dict(state["optimizer"])
+            start, losses = state["iteration"], list(state["losses"])
+            log.info("resuming from %s at iteration %d", checkpoint, start)
+        else:
+            log.info("ignoring %s: written for other settings or data", checkpoint)
+    model.train()
+    end = iterations if stop_after is None else min(iterations, stop_after)
+    bar = tqdm(range(start, end), initial=start, total=iterations, desc="segnet", disable=not progress, mininterval=2.0)
+    for iteration in bar:
+        indices, flips = batch_plan(settings["seed"], iteration, len(data), settings["batch_size"], settings["hflip"])
+        images, targets = data.batch(indices, flips)
+        images, targets = images.to(device), targets.to(device)
+        optimizer.zero_grad(set_to_none=True)
+        loss = weighted_loss(model(images), targets, class_weights)
+        loss.backward()
+        optimizer.step()
+        losses.append((iteration + 1, float(loss.detach())))
+        bar.set_postfix(loss=f"{losses[-1][1]:.3f}")
+        done = iteration + 1
+        if checkpoint is not None and (done % settings["checkpoint_every"] == 0 or done == end):
+            _save_checkpoint(checkpoint, key, done, model, optimizer, losses)
+    bar.close()
+    return TrainResult(model.eval(), losses, start)
+
+
+def save_model(path: str | Path, model: SegNet, settings: dict, weights: np.ndarray, size: tuple[int, int]) -> None:
+    """Weights plus what is needed to rebuild the network and read images for it."""
+    meta = {"n_classes": model.n_classes, "widths": list(settings["widths"]), "convs": list(settings["convs"]), "size": list(size), "class_weights": [float(w) for w in weights]}
+    with atomic_path(path) as tmp:
+        torch.save({"meta": meta, "model": {k: v.cpu() for k, v in model.state_dict().items()}}, tmp)
+
+
+def load_model(path: str | Path, device: torch.device | str = "cpu") -> tuple[SegNet, dict]:
+    state = torch.load(path, map_location=device, weights_only=False)
+    meta = state["meta"]
+    model = build_segnet(meta["n_classes"], meta["widths"], meta["convs"]).to(device)
+    model.load_state_dict(state["model"])
+    return model.eval(), meta
