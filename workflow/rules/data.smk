@@ -2,6 +2,8 @@
 
 
 rule ingest:
+    input:
+        lambda w: source_input(w.sequence),  # download.smk: a missing public sequence is fetched first
     output:
         directory(f"{RESULTS}/data/{DATASET}/{{sequence}}"),
     params:

@@ -3,13 +3,29 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Dict, Optional
+from typing import Any, Dict, List, Optional
 
 
 @dataclass
 class DatasetConfig:
     name: str = "synthetic"  # synthetic | sun3d | nyu | tum | sevenscenes
-    root: Optional[str] = None  # folder holding the real dataset (unused for synthetic)
+    root: Optional[str] = None  # folder holding the real dataset: sequence <name> is <root>/<name> (unused for synthetic)
     seed: int = 0  # combined with each sequence's seed: same seeds, same bytes
     render: Dict[str, Any] = field(default_factory=dict)  # SyntheticSettings fields (synthetic only)
     annotation_boundary_px: int = 0  # synthetic keyframes: leave this many pixels unlabelled at class borders
+    # --- real datasets (readers in labelprop.datasets.<name>) ---
+    frame_start: int = 0  # first source frame to ingest (after colour/depth pairing)
+    frame_stop: Optional[int] = None  # stop before this source frame (null: to the end)
+    frame_stride: int = 1  # take every n-th frame (annotated frames in range are always kept)
+    association_tolerance: float = 0.02  # seconds: colour/depth (and pose) pairs further apart are unpaired
+    max_unpaired: float = 0.05  # fraction of primary frames allowed without a partner before it is an error
+    unknown_names: str = "warn"  # warn | error: annotation object names missing from the class set
+    polygon_margin_px: float = 2.0  # polygon vertices this far outside the image are clipped; further is an error
+    color_format: Optional[str] = None  # png | jpg for the store's colour (null: jpg for JPEG sources, else png)
+    frame_rate: float = 30.0  # Hz, timestamps of datasets without them (7-Scenes)
+    intrinsics: Optional[List[float]] = None  # [fx, fy, cx, cy] overriding the dataset's own (or default) calibration
+    depth_scale: Optional[float] = None  # TUM: depth counts per metre (null: 5000)
+    nyu_labeled_mat: Optional[str] = None  # NYU: nyu_depth_v2_labeled.mat whose frames become the raw scenes' keyframes
+    nyu_register_depth: bool = True  # NYU raw: map depth into the undistorted colour camera (toolbox calibration)
+    download_url: Optional[str] = None  # download rule: base URL of the public sequences (SUN3D, NYU)
+    download_timeout_s: float = 20.0  # download rule: seconds before an unreachable server is an error

@@ -2,9 +2,47 @@
 
 from __future__ import annotations
 
+import importlib
 from pathlib import Path
 
 from labelprop.classes import ClassSet
+from labelprop.errors import InputError
+
+# dataset.name -> reader module (each has plan(source, name, classes, options) -> Plan)
+READERS = {
+    "sun3d": "labelprop.datasets.sun3d",
+    "nyu": "labelprop.datasets.nyu",
+    "tum": "labelprop.datasets.tum",
+    "sevenscenes": "labelprop.datasets.sevenscenes",
+}
+
+
+def reader(name: str):
+    if name not in READERS:
+        raise ValueError(f"dataset.name={name!r} is not a known dataset (synthetic, {', '.join(READERS)})")
+    return importlib.import_module(READERS[name])
+
+
+def convert(dataset_name: str, source: str | Path, out_dir: str | Path, name: str, classes: ClassSet,
+            options, progress: bool = True) -> None:
+    """Read one real sequence folder (or NYU .mat) and write it as a frame store."""
+    from labelprop.datasets.real import write_plan
+
+    plan = reader(dataset_name).plan(Path(source), name, classes, options)
+    write_plan(plan, out_dir, classes.palette, progress=progress, desc=f"ingest {dataset_name} {name}")
+
+
+def source_of(dataset: dict, spec: dict) -> Path:
+    """Where sequence `spec` of a real dataset lives: <dataset.root>/<name> (or, for a name
+    'place__scan', SUN3D's mirror layout <dataset.root>/place/scan)."""
+    if not dataset.get("root"):
+        raise InputError(None, f"dataset.root is not set: point it at the {dataset['name']} folder, e.g. dataset.root=/data/{dataset['name']}")
+    source = Path(dataset["root"]) / spec["name"]
+    if not source.exists() and "__" in spec["name"]:
+        nested = Path(dataset["root"]) / spec["name"].replace("__", "/")
+        if nested.exists():
+            return nested
+    return source
 
 
 def ingest_sequence(dataset: dict, spec: dict, class_set: dict, out_dir: str | Path, progress: bool = True) -> None:
@@ -15,5 +53,8 @@ def ingest_sequence(dataset: dict, spec: dict, class_set: dict, out_dir: str | P
         from labelprop.datasets.generate import write_synthetic_sequence
 
         write_synthetic_sequence(out_dir, spec, dataset, classes, progress=progress)
-    else:
-        raise ValueError(f"dataset.name={name!r} is not a known dataset (synthetic)")
+        return
+    from labelprop.datasets.real import ReadOptions
+
+    reader(name)  # unknown names fail before anything is read
+    convert(name, source_of(dataset, spec), out_dir, spec["name"], classes, ReadOptions.from_config(dataset, spec), progress)

@@ -1,0 +1,125 @@
+"""What every real-dataset reader shares: reading options, frame selection, and the writer.
+
+A reader turns a source folder into a `Plan`: the sequence metadata and one `SourceFrame` per
+frame, whose `load()` decodes that frame only when it is written. `write_plan` then streams
+the frames into the frame store (atomically, with a progress bar), so memory stays one frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable, Optional, Sequence
+
+import numpy as np
+from tqdm import tqdm
+
+from labelprop.errors import InputError
+from labelprop.io import FrameStoreWriter, SequenceMeta
+
+
+@dataclass
+class ReadOptions:
+    """The reader knobs of the dataset config (see labelprop.config.dataset for each)."""
+
+    frame_start: int = 0
+    frame_stop: Optional[int] = None
+    frame_stride: int = 1
+    frame_limit: Optional[int] = None
+    association_tolerance: float = 0.02
+    max_unpaired: float = 0.05
+    unknown_names: str = "warn"
+    polygon_margin_px: float = 2.0
+    color_format: Optional[str] = None
+    frame_rate: float = 30.0
+    intrinsics: Optional[Sequence[float]] = None
+    depth_scale: Optional[float] = None
+    nyu_labeled_mat: Optional[str] = None
+    nyu_register_depth: bool = True
+
+    @classmethod
+    def from_config(cls, dataset: dict, spec: dict | None = None) -> "ReadOptions":
+        known = set(cls.__dataclass_fields__)
+        values = {k: v for k, v in dataset.items() if k in known}
+        if spec is not None and spec.get("frames"):
+            values["frame_limit"] = int(spec["frames"])
+        return cls(**values)
+
+    def __post_init__(self):
+        if self.frame_start < 0 or self.frame_stride < 1:
+            raise ValueError(f"frame range needs frame_start >= 0 and frame_stride >= 1, found {self.frame_start}, {self.frame_stride}")
+        if self.frame_limit is not None and self.frame_limit < 1:
+            raise ValueError(f"frame limit must be positive, found {self.frame_limit}")
+        if self.color_format not in (None, "png", "jpg"):
+            raise ValueError(f"color_format must be png, jpg or null (as the source), found {self.color_format!r}")
+
+
+def select_frames(n: int, options: ReadOptions, keep: Sequence[int] = ()) -> list[int]:
+    """Indices of the frames to ingest: start:stop:stride, plus the annotated frames `keep`
+    inside that range (annotations are too rare to stride over), cut to the frame limit."""
+    stop = n if options.frame_stop is None else min(n, options.frame_stop)
+    picked = set(range(options.frame_start, stop, options.frame_stride))
+    picked |= {k for k in keep if options.frame_start <= k < stop}
+    chosen = sorted(picked)
+    if options.frame_limit is not None:
+        chosen = chosen[: options.frame_limit]
+    return chosen
+
+
+@dataclass
+class LoadedFrame:
+    color: np.ndarray  # (H, W, 3) uint8 RGB
+    depth_mm: np.ndarray  # (H, W) uint16 millimetres, 0 = missing
+    label: Optional[np.ndarray] = None  # keyframe annotation, (H, W) uint8
+    gt: Optional[np.ndarray] = None  # dense ground truth, (H, W) uint8
+
+
+@dataclass
+class SourceFrame:
+    frame_id: str
+    timestamp: float
+    load: Callable[[], LoadedFrame]
+    pose: Optional[np.ndarray] = None  # 4x4 camera-to-world
+    keyframe: bool = False
+
+
+@dataclass
+class Plan:
+    meta: SequenceMeta
+    frames: list[SourceFrame] = field(default_factory=list)
+
+
+def depth_to_mm(metres: np.ndarray, valid: np.ndarray | None = None) -> np.ndarray:
+    """Float metres -> uint16 millimetres (rounded); invalid, non-finite or out-of-range -> 0."""
+    metres = np.asarray(metres, dtype=np.float64)
+    good = np.isfinite(metres) & (metres > 0) & (metres * 1000.0 < 65535.5)
+    if valid is not None:
+        good &= valid
+    mm = np.zeros(metres.shape, dtype=np.uint16)
+    mm[good] = np.round(metres[good] * 1000.0).astype(np.uint16)
+    return mm
+
+
+def write_plan(plan: Plan, out_dir: str | Path, palette=None, progress: bool = True, desc: str = "ingest") -> None:
+    """Write a planned sequence as a frame store; nothing is left behind when a frame fails."""
+    if not plan.frames:
+        raise InputError(None, f"sequence {plan.meta.name}: the frame range selects no frames (empty sequence)")
+    meta = plan.meta
+    meta.keyframes = [f.frame_id for f in plan.frames if f.keyframe]
+    with_pose = [f.pose is not None for f in plan.frames]
+    if any(with_pose) and not all(with_pose):
+        raise InputError(None, f"sequence {meta.name}: {with_pose.count(False)} frames have no pose while others do")
+    with FrameStoreWriter(Path(out_dir), meta, palette) as writer:
+        for frame in tqdm(plan.frames, desc=desc, unit="frame", disable=not progress):
+            loaded = frame.load()
+            writer.add_frame(
+                frame.frame_id, frame.timestamp, loaded.color, loaded.depth_mm,
+                label=loaded.label if frame.keyframe else None, gt=loaded.gt, pose=frame.pose,
+            )
+
+
+def color_format_for(source_suffix: str, options: ReadOptions) -> str:
+    """Store JPEG sources as JPEG (no PNG blow-up of lossy data), everything else as PNG."""
+    if options.color_format:
+        return options.color_format
+    return "jpg" if source_suffix.lower() in (".jpg", ".jpeg") else "png"
