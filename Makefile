@@ -28,10 +28,10 @@ $(STAMP): environment.lock pyproject.toml | system-deps
 	touch $(STAMP)
 
 reproduce: setup
-	$(BIN)/snakemake -j$(JOBS) all
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all
 
 smoke: setup
-	$(BIN)/snakemake -j$(JOBS) all --config 'overrides=["experiment=smoke"]'
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=smoke"]'
 
 test: setup
 	$(BIN)/python -m pytest -n $(JOBS) -q

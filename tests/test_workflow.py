@@ -1,0 +1,66 @@
+"""Smoke run of the whole workflow on the tiny experiment, in a temporary directory."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile")]
+
+
+def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [*SNAKEMAKE, "--directory", str(workdir), "-j2", *args],
+        capture_output=True, text=True, timeout=1200,
+    )
+
+
+@pytest.fixture(scope="module")
+def smoke_run(tmp_path_factory):
+    workdir = tmp_path_factory.mktemp("workflow")
+    result = snakemake(workdir, "all", "--config", 'overrides=["experiment=smoke"]')
+    assert result.returncode == 0, result.stderr[-4000:]
+    return workdir
+
+
+@pytest.mark.workflow
+def test_smoke_run_writes_table1(smoke_run):
+    table = pd.read_csv(smoke_run / "results" / "tables" / "propagation_table1.csv")
+    rows = table.set_index("sequence")
+    assert list(rows.index) == ["hotel-umd", "dorm", "total"]
+    assert rows.loc["hotel-umd", "frames"] == 8
+    assert (rows.loc["hotel-umd", "kf_all"], rows.loc["hotel-umd", "kf_prop"], rows.loc["hotel-umd", "kf_eval"]) == (4, 3, 1)
+    assert rows.loc["hotel-umd", "paper_kf_all"] == 82
+    assert rows.loc["total", "frames"] == 16
+    markdown = (smoke_run / "results" / "tables" / "propagation_table1.md").read_text()
+    assert "hotel-umd" in markdown and "paper_kf_prop" in markdown
+    assert (smoke_run / "results" / "figures" / "frames" / "dorm.png").stat().st_size > 1000
+
+
+@pytest.mark.workflow
+def test_second_run_has_nothing_to_do(smoke_run):
+    result = snakemake(smoke_run, "all", "--config", 'overrides=["experiment=smoke"]', "--dry-run")
+    assert result.returncode == 0, result.stderr[-4000:]
+    assert "Nothing to be done" in result.stdout + result.stderr
+
+
+@pytest.mark.workflow
+def test_changed_seed_reruns_only_what_depends_on_it(smoke_run):
+    result = snakemake(smoke_run, "all", "--config", 'overrides=["experiment=smoke","split.seed=7"]', "--dry-run")
+    assert result.returncode == 0, result.stderr[-4000:]
+    out = result.stdout
+    assert "split" in out and "table1" in out
+    assert "ingest" not in out.split("Job stats:")[1].split("Reasons:")[0] if "Job stats:" in out else True
+
+
+@pytest.mark.workflow
+def test_unknown_config_key_fails_before_any_job(tmp_path):
+    result = snakemake(tmp_path, "all", "--config", 'overrides=["experiment=smoke","dataset.sed=3"]')
+    assert result.returncode != 0
+    assert "dataset.sed" in result.stderr + result.stdout
+    assert not (tmp_path / "results").exists()
