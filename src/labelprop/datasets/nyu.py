@@ -28,7 +28,7 @@ import numpy as np
 from labelprop.classes import ClassSet
 from labelprop.datasets.associate import associate
 from labelprop.datasets.labelme_polygons import class_ids
-from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, color_format_for, depth_to_mm, select_frames
+from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, camera_at, color_format_for, depth_to_mm, select_frames
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, project, zbuffer
 from labelprop.io import SequenceMeta, read_color
@@ -75,6 +75,10 @@ def read_raw_depth(path: Path) -> np.ndarray:
 def _camera_matrix(k) -> np.ndarray:
     fx, fy, cx, cy = k
     return np.array([[fx, 0, cx - 1.0], [0, fy, cy - 1.0], [0, 0, 1.0]])  # 1-based -> 0-based
+
+
+def _zero_based(k) -> tuple[float, float, float, float]:
+    return k[0], k[1], k[2] - 1.0, k[3] - 1.0
 
 
 def color_intrinsics(width: int = 640, height: int = 480) -> Intrinsics:
@@ -199,8 +203,8 @@ def plan_labeled(path: Path, name: str, classes: ClassSet, options: ReadOptions)
     indices = [indices[k] for k in select_frames(len(indices), options)]
     mapping = class_ids(mat.label_names(indices), classes, options.unknown_names, path)
     height, width = mat.image(indices[0]).shape[:2]
-    intr = color_intrinsics(width, height)
-    meta = SequenceMeta(name=name, dataset="nyu", width=width, height=height, fx=intr.fx, fy=intr.fy, cx=intr.cx, cy=intr.cy,
+    fx, fy, cx, cy = camera_at(_zero_based(K_RGB), width, height)
+    meta = SequenceMeta(name=name, dataset="nyu", width=width, height=height, fx=fx, fy=fy, cx=cx, cy=cy,
                         class_set=classes.name, color_format=options.color_format or "png",
                         extra={"source": str(path), "labeled_indices": indices})
     frames = []
@@ -237,11 +241,9 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         mapping = class_ids(labeled.label_names(used), classes, options.unknown_names, labeled.path)
     first = read_color(streams["r"][chosen[0][1]][1])
     height, width = first.shape[:2]
-    if options.nyu_register_depth:
-        intr = color_intrinsics(width, height)
-        fx, fy, cx, cy = intr.fx, intr.fy, intr.cx, intr.cy
-    else:
-        fx, fy, cx, cy = K_DEPTH[0], K_DEPTH[1], K_DEPTH[2] - 1.0, K_DEPTH[3] - 1.0
+    if options.nyu_register_depth and (width, height) != (640, 480):
+        raise InputError(streams["r"][chosen[0][1]][1], f"depth registration needs the Kinect's 640x480 frames, found {width}x{height} (set dataset.nyu_register_depth=false)")
+    fx, fy, cx, cy = camera_at(_zero_based(K_RGB if options.nyu_register_depth else K_DEPTH), width, height)
     meta = SequenceMeta(name=name, dataset="nyu", width=width, height=height, fx=fx, fy=fy, cx=cx, cy=cy,
                         class_set=classes.name, color_format=options.color_format or "png",
                         extra={"source": str(source), "registered": bool(options.nyu_register_depth)})

@@ -15,6 +15,7 @@ import numpy as np
 from tqdm import tqdm
 
 from labelprop.errors import InputError
+from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStoreWriter, SequenceMeta
 
 
@@ -116,6 +117,15 @@ def write_plan(plan: Plan, out_dir: str | Path, palette=None, progress: bool = T
                 frame.frame_id, frame.timestamp, loaded.color, loaded.depth_mm,
                 label=loaded.label if frame.keyframe else None, gt=loaded.gt, pose=frame.pose,
             )
+
+
+def camera_at(calibration, width: int, height: int, native=(640, 480)) -> tuple[float, float, float, float]:
+    """A sensor's (fx, fy, cx, cy), calibrated at `native` size, for images of width x height
+    (a sequence stored downscaled keeps a consistent camera)."""
+    if (width, height) == tuple(native):
+        return tuple(float(v) for v in calibration)
+    scaled = Intrinsics(native[0], native[1], *calibration).scaled(width, height)
+    return scaled.fx, scaled.fy, scaled.cx, scaled.cy
 
 
 def color_format_for(source_suffix: str, options: ReadOptions) -> str:

@@ -15,7 +15,7 @@ import numpy as np
 
 from labelprop.classes import ClassSet
 from labelprop.datasets.camera_files import nearest_rigid, read_intrinsic_matrix, read_numbers
-from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, color_format_for, select_frames
+from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, camera_at, color_format_for, select_frames
 from labelprop.errors import InputError
 from labelprop.io import SequenceMeta, read_color, read_uint16
 
@@ -57,6 +57,8 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         fx, fy, cx, cy = DEFAULT_INTRINSICS
     first = read_color(colors[0][1])
     height, width = first.shape[:2]
+    if options.intrinsics is None and not intrinsics_file.is_file():
+        fx, fy, cx, cy = camera_at(DEFAULT_INTRINSICS, width, height)  # the default is for 640x480
     size = (width, height)
     meta = SequenceMeta(
         name=name, dataset="sevenscenes", width=width, height=height, fx=fx, fy=fy, cx=cx, cy=cy,

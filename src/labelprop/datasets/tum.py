@@ -17,7 +17,7 @@ import numpy as np
 
 from labelprop.classes import ClassSet
 from labelprop.datasets.associate import associate, nearest
-from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, color_format_for, depth_to_mm, select_frames
+from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, camera_at, color_format_for, depth_to_mm, select_frames
 from labelprop.errors import InputError
 from labelprop.io import SequenceMeta, read_color, read_uint16
 from labelprop.io.poses import read_tum_poses
@@ -93,9 +93,12 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
                 gt_path, int((~keep).sum()), keep.size, options.association_tolerance)
         poses = {pairs[k][0]: gt_poses[index[k]] for k in np.flatnonzero(keep)}
         pairs = [p for k, p in enumerate(pairs) if keep[k]]
-    fx, fy, cx, cy = options.intrinsics if options.intrinsics is not None else intrinsics_for(name + " " + source.name)
     first = read_color(source / rgb_names[pairs[0][0]])
     height, width = first.shape[:2]
+    if options.intrinsics is not None:
+        fx, fy, cx, cy = options.intrinsics
+    else:
+        fx, fy, cx, cy = camera_at(intrinsics_for(name + " " + source.name), width, height)
     counts = float(options.depth_scale or COUNTS_PER_METRE)
     meta = SequenceMeta(
         name=name, dataset="tum", width=width, height=height, fx=float(fx), fy=float(fy), cx=float(cx), cy=float(cy),
