@@ -1,0 +1,58 @@
+"""Ingest speed and peak memory at 640x480 on real 7-Scenes frames (one core).
+
+    .venv/bin/python benchmarks/bench_ingest.py [--frames 100]   -> benchmarks/out/ingest.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import tempfile
+import time
+import tracemalloc
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+import cv2  # noqa: E402
+
+from labelprop.classes import ClassSet  # noqa: E402
+from labelprop.datasets.ingest import convert  # noqa: E402
+from labelprop.datasets.real import ReadOptions  # noqa: E402
+
+REDKITCHEN = Path(__file__).resolve().parents[2] / "shared" / "data" / "7scenes-redkitchen" / "data"
+CLASSES = {"name": "bench", "classes": [{"name": "unknown", "color": [0, 0, 0]}, {"name": "wall", "color": [9, 9, 9]}]}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--frames", type=int, default=100)
+    parser.add_argument("--source", type=Path, default=REDKITCHEN)
+    args = parser.parse_args()
+    cv2.setNumThreads(1)
+    results = {}
+    for color_format in ("jpg", "png"):
+        with tempfile.TemporaryDirectory() as tmp:
+            options = ReadOptions(frame_limit=args.frames, color_format=color_format)
+            tracemalloc.start()
+            start = time.perf_counter()
+            convert("sevenscenes", args.source, Path(tmp) / "store", "redkitchen", ClassSet.from_dict(CLASSES), options, progress=False)
+            elapsed = time.perf_counter() - start
+            _, peak = tracemalloc.get_traced_memory()
+            tracemalloc.stop()
+            size = sum(p.stat().st_size for p in (Path(tmp) / "store").rglob("*") if p.is_file())
+        results[f"sevenscenes_{color_format}"] = {
+            "frames": args.frames, "width": 640, "height": 480,
+            "seconds_per_frame": round(elapsed / args.frames, 4),
+            "peak_python_heap_mb": round(peak / 2**20, 1),
+            "store_mb_per_frame": round(size / args.frames / 2**20, 3),
+        }
+    results["max_rss_mb"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
+    out = Path(__file__).parent / "out" / "ingest.json"
+    out.write_text(json.dumps(results, indent=1) + "\n")
+    print(json.dumps(results, indent=1))
+
+
+if __name__ == "__main__":
+    main()
