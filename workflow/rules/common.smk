@@ -54,3 +54,16 @@ def bench_file(stage, name):
 
 def table_files(stem):
     return [f"{RESULTS}/tables/{stem}.csv", f"{RESULTS}/tables/{stem}.md"]
+
+
+def superpixels_dir(sequence, method=None):
+    return f"{seq_dir(sequence)}/superpixels/{method or CFG['superpixels']['method']}"
+
+
+def propagated_dir(sequence, method, variant):
+    return f"{seq_dir(sequence)}/propagated/{method}/{variant}"
+
+
+def segments_file(sequence, method=None):
+    """Segment-id maps of a sequence (labelprop.segmentation.store format)."""
+    return f"{seq_dir(sequence)}/segments/{method or CFG['segmentation']['method']}.npz"

@@ -22,3 +22,61 @@ rule table1:
 
 
 ALL_TARGETS += table_files("propagation_table1")
+
+
+def table2_inputs(runs):
+    return [propagated_dir(s, m, v) for m, v in runs for s in PROP_SEQUENCES]
+
+
+def table2_params(runs):
+    return [{"method": m, "variant": v, "sequence": s} for m, v in runs for s in PROP_SEQUENCES]
+
+
+rule table2:
+    input:
+        stores=[store_dir(s) for s in PROP_SEQUENCES],
+        splits=[split_file(s) for s in PROP_SEQUENCES],
+        runs=lambda w: table2_inputs(TABLE2_RUNS.items()),
+    output:
+        table_files("propagation_table2"),
+    params:
+        runs=lambda w: table2_params(TABLE2_RUNS.items()),
+        sequences=PROP_SEQUENCES,
+        classes=CFG["classes"]["propagation"],
+        title="Table II: label propagation accuracy (%) per sequence (paper 1)",
+    log:
+        log_file("evaluation", "table2"),
+    benchmark:
+        bench_file("evaluation", "table2")
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/table2.py"
+
+
+# Not in `all`: snakemake -j2 propagation_sweep  (superpixel methods x occlusion modes x potts)
+rule propagation_sweep:
+    input:
+        stores=[store_dir(s) for s in PROP_SEQUENCES],
+        splits=[split_file(s) for s in PROP_SEQUENCES],
+        runs=table2_inputs([("projection", v) for v in sweep_projection_variants()]),
+    output:
+        table_files("propagation_sweep"),
+    params:
+        runs=table2_params([("projection", v) for v in sweep_projection_variants()]),
+        sequences=PROP_SEQUENCES,
+        classes=CFG["classes"]["propagation"],
+        title="Projection propagation sweep: superpixels x occlusion handling x Potts weight (%)",
+    log:
+        log_file("evaluation", "propagation_sweep"),
+    benchmark:
+        bench_file("evaluation", "propagation_sweep")
+    resources:
+        mem_mb=1000,
+        runtime=20,
+    script:
+        "../scripts/table2.py"
+
+
+ALL_TARGETS += table_files("propagation_table2")

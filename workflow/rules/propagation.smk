@@ -1,1 +1,74 @@
-# propagation stage rules
+# propagation: labels of every non-propagation frame, per sequence, under
+# propagated/<method>/<variant>/ (variant = swept values, labelprop.propagation.variant).
+
+from labelprop.propagation.variant import parse_variant, projection_variant
+
+
+def default_projection_variant():
+    p = stage_params("propagation")
+    return projection_variant(CFG["poses"]["method"], CFG["superpixels"]["method"], p["potts"], p["occlusion"])
+
+
+# Runs that Table II compares: method -> variant. Other propagation methods add their entry.
+TABLE2_RUNS = {"projection": default_projection_variant()}
+
+
+def sweep_projection_variants():
+    sweep = stage_params("propagation")["sweep"]
+    return [projection_variant(CFG["poses"]["method"], sp, potts, occ)
+            for sp in sweep["superpixels"] for occ in sweep["occlusion"] for potts in sweep["potts"]]
+
+
+def projection_params(w):
+    swept = parse_variant(w.variant)
+    return {**stage_params("propagation"), "potts": swept["potts"], "occlusion": swept["occlusion"]}
+
+
+rule propagate_projection:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        split=lambda w: split_file(w.sequence),
+        poses=lambda w: poses_file(w.sequence, parse_variant(w.variant)["poses"]),
+        superpixels=lambda w: superpixels_dir(w.sequence, parse_variant(w.variant)["superpixels"]),
+    output:
+        directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/projection/{{variant}}"),
+    params:
+        propagation=projection_params,
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("propagation", "{sequence}-projection-{variant}"),
+    benchmark:
+        bench_file("propagation", "{sequence}-projection-{variant}")
+    resources:
+        mem_mb=3000,
+        runtime=60,
+    script:
+        "../scripts/propagate_projection.py"
+
+
+ALL_TARGETS += [propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES]
+
+
+rule figure_propagation:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        split=lambda w: split_file(w.sequence),
+        runs=lambda w: [propagated_dir(w.sequence, m, v) for m, v in TABLE2_RUNS.items()],
+    output:
+        f"{RESULTS}/figures/propagation/{{sequence}}.png",
+    params:
+        methods=lambda w: list(TABLE2_RUNS),
+        classes=lambda w: class_set_for(w.sequence),
+        frames=lambda w: stage_params("report")["figure_frames"],
+    log:
+        log_file("report", "propagation-{sequence}"),
+    benchmark:
+        bench_file("report", "propagation-{sequence}")
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/figure_propagation.py"
+
+
+ALL_TARGETS += [f"{RESULTS}/figures/propagation/{s}.png" for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]

@@ -1,1 +1,21 @@
-# superpixels stage rules
+# superpixels: one .npz of uint16 id maps per sequence and method (labelprop.superpixels.store).
+
+
+rule superpixels:
+    input:
+        store=lambda w: store_dir(w.sequence),
+    output:
+        directory(f"{RESULTS}/{DATASET}/{{sequence}}/superpixels/{{method}}"),
+    wildcard_constraints:
+        method="slic|felzenszwalb|planes",
+    params:
+        superpixels=lambda w: {**stage_params("superpixels"), "method": w.method},
+    log:
+        log_file("superpixels", "{sequence}-{method}"),
+    benchmark:
+        bench_file("superpixels", "{sequence}-{method}")
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    script:
+        "../scripts/superpixels.py"

@@ -1,0 +1,26 @@
+"""Label propagation from annotated keyframes (paper 1, III-B).
+
+Shared parts any method reuses: `keyframes` (which keyframes feed a frame), `votes`
+(superpixel scores F from per-pixel votes), `decode` (Potts CRF -> labels + confidence),
+`outputs` (the propagated-label folder format), `variant` (output path names).
+Methods: `projection` (3D back-projection through camera poses; `run.propagate_projection`).
+"""
+
+from labelprop.propagation.decode import decode_labels
+from labelprop.propagation.keyframes import propagation_sources
+from labelprop.propagation.outputs import PropagatedLabels, PropagationWriter
+from labelprop.propagation.run import propagate_projection
+from labelprop.propagation.variant import parse_variant, projection_variant
+from labelprop.propagation.votes import average_scores, superpixel_fractions
+
+__all__ = [
+    "PropagatedLabels",
+    "PropagationWriter",
+    "average_scores",
+    "decode_labels",
+    "parse_variant",
+    "projection_variant",
+    "propagate_projection",
+    "propagation_sources",
+    "superpixel_fractions",
+]

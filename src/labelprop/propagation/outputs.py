@@ -1,0 +1,73 @@
+"""Propagated-label output format, written and read the same way by every propagation method.
+
+    <dir>/labels/<id>.png      indexed PNG of class ids with the class palette (opens in any viewer / LabelMe tools)
+    <dir>/confidence/<id>.png  uint8, round(255 * F(chosen label)); 0 = no evidence
+    <dir>/manifest.json        method, variant, params, frames -> source keyframes and evidence coverage
+
+The folder is written under a temporary name and renamed when every frame is done.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+from PIL import Image
+
+from labelprop.errors import InputError
+from labelprop.io.atomic import atomic_directory
+from labelprop.io.images import read_label, write_label
+
+
+class PropagationWriter:
+    """with PropagationWriter(out_dir, info, palette) as out: out.add(frame_id, labels, confidence, details)"""
+
+    def __init__(self, out_dir: str | Path, info: dict, palette):
+        self.out_dir = Path(out_dir)
+        self.info = dict(info)
+        self.palette = palette
+        self.frames: dict[str, dict] = {}
+
+    def __enter__(self) -> "PropagationWriter":
+        self._context = atomic_directory(self.out_dir)
+        self._tmp = self._context.__enter__()
+        (self._tmp / "labels").mkdir()
+        (self._tmp / "confidence").mkdir()
+        return self
+
+    def add(self, frame_id: str, labels: np.ndarray, confidence: np.ndarray, details: dict) -> None:
+        write_label(self._tmp / "labels" / f"{frame_id}.png", labels, self.palette)
+        conf = np.clip(np.round(confidence * 255.0), 0, 255).astype(np.uint8)
+        Image.fromarray(conf, mode="L").save(self._tmp / "confidence" / f"{frame_id}.png")
+        self.frames[frame_id] = details
+
+    def __exit__(self, exc_type, exc, tb):
+        if exc_type is None:
+            manifest = {**self.info, "frames": self.frames}
+            (self._tmp / "manifest.json").write_text(json.dumps(manifest, indent=1) + "\n")
+        return self._context.__exit__(exc_type, exc, tb)
+
+
+class PropagatedLabels:
+    """Read a propagation output folder: .frames, .labels(frame_id), .confidence(frame_id)."""
+
+    def __init__(self, directory: str | Path, size: tuple[int, int] | None = None):
+        self.root = Path(directory)
+        path = self.root / "manifest.json"
+        if not path.is_file():
+            raise InputError(path, "manifest is missing: this is not a finished propagation output; rerun the propagation stage")
+        self.manifest = json.loads(path.read_text())
+        self.size = size
+
+    @property
+    def frames(self) -> list[str]:
+        return list(self.manifest["frames"])
+
+    def labels(self, frame_id: str) -> np.ndarray:
+        if frame_id not in self.manifest["frames"]:
+            raise InputError(self.root, f"frame {frame_id} was not propagated (it is a propagation keyframe or missing)")
+        return read_label(self.root / "labels" / f"{frame_id}.png", self.size)
+
+    def confidence(self, frame_id: str) -> np.ndarray:
+        return read_label(self.root / "confidence" / f"{frame_id}.png", self.size).astype(np.float32) / 255.0

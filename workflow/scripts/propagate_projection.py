@@ -1,0 +1,24 @@
+"""Rule propagate_projection: paper 1's projection propagation of one sequence, one variant."""
+
+import json
+
+import cv2
+
+from labelprop.classes import ClassSet
+from labelprop.io import FrameStore
+from labelprop.logs import log_to
+from labelprop.propagation import propagate_projection
+from labelprop.propagation.poses import poses_by_frame
+from labelprop.superpixels import read_superpixels
+
+cv2.setNumThreads(1)
+with log_to(snakemake.log[0]):
+    store = FrameStore(snakemake.input.store)
+    split = json.loads(open(snakemake.input.split).read())
+    classes = ClassSet.from_dict(snakemake.params.classes)
+    propagate_projection(
+        store, split["propagate"], poses_by_frame(snakemake.input.poses, store),
+        read_superpixels(snakemake.input.superpixels, store.size), snakemake.params.propagation,
+        classes.palette, snakemake.output[0], poses_path=snakemake.input.poses,
+        info={"method": "projection", "variant": snakemake.wildcards.variant, "classes": classes.name},
+    )

@@ -1,0 +1,28 @@
+"""Rules table2 / propagation_sweep: paper 1's Table II from propagated labels, both protocols."""
+
+import json
+
+from labelprop.classes import ClassSet
+from labelprop.evaluation.table2 import evaluate_run, propagation_table
+from labelprop.io import FrameStore
+from labelprop.logs import log_to
+from labelprop.propagation import PropagatedLabels
+from labelprop.tables import write_table
+
+NOTES = """protocol keyframes = the paper's (evaluation keyframes against their annotations); dense = every
+propagated frame against the dense ground truth (synthetic data). Class 0 (unknown) is ignored in the
+ground truth; means average over the classes present. paper_* = paper 1's Table II mean row (SUN3D).
+Variant: poses_<trajectory>-sp_<superpixels>-potts<b>-occ_<depth|zbuffer|none>."""
+
+with log_to(snakemake.log[0]):
+    classes = ClassSet.from_dict(snakemake.params.classes)
+    stores = {s: FrameStore(p) for s, p in zip(snakemake.params.sequences, snakemake.input.stores)}
+    splits = {s: json.loads(open(p).read()) for s, p in zip(snakemake.params.sequences, snakemake.input.splits)}
+    records = []
+    for run, path in zip(snakemake.params.runs, snakemake.input.runs):
+        store = stores[run["sequence"]]
+        confusions = evaluate_run(store, PropagatedLabels(path, store.size), splits[run["sequence"]]["evaluate"], len(classes))
+        for protocol, confusion in confusions.items():
+            records.append({**run, "protocol": protocol, "confusion": confusion})
+    table = propagation_table(records, classes.names)
+    write_table(table, snakemake.output[0], snakemake.output[1], title=snakemake.params.title, notes=NOTES)
