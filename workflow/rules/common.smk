@@ -67,3 +67,8 @@ def propagated_dir(sequence, method, variant):
 def segments_file(sequence, method=None):
     """Segment-id maps of a sequence (labelprop.segmentation.store format)."""
     return f"{seq_dir(sequence)}/segments/{method or CFG['segmentation']['method']}.npz"
+
+
+def segments_file(sequence, method=None):
+    """Segment-id maps of a sequence (labelprop.segmentation.store format)."""
+    return f"{seq_dir(sequence)}/segments/{method or CFG['segmentation']['method']}.npz"

@@ -1,0 +1,110 @@
+"""Space-time segmentation metrics of Xu & Corso's supervoxel benchmark (paper 2, section 5.2).
+
+Volumes are (N, H, W) label arrays: a segment (or ground-truth segment) is every voxel with
+one id over the whole video for the 3D metrics, and every pixel with one id in one frame for
+the 2D metrics (computed per frame, then averaged over frames).
+
+  undersegmentation error  UE(g) = (sum of Vol(s) over s meeting g - Vol(g)) / Vol(g)   (eq. 8)
+  segmentation accuracy    ACCU(g) = sum of Vol(s ∩ g) over s with most of their volume in g, / Vol(g)   (eq. 9)
+  boundary recall          fraction of ground-truth boundary voxels within `tolerance` pixels
+                           of a segment boundary; 2D: within-frame boundaries, 3D: within-frame
+                           and between-frame boundaries
+  explained variation      sum_i (mu_seg(i) - mu)^2 / sum_i (x_i - mu)^2 over voxel colours (eq. 10)
+UE and ACCU are averaged over ground-truth segments of at least `min_gt_size` voxels (2D: in
+the frame, 3D: over the video): a sliver of a few pixels touching one large segment would
+otherwise dominate the mean UE. Smaller ground-truth segments still occupy their voxels.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from labelprop.segmentation.graph_segments import relabel_compact
+
+
+def contingency(gt: np.ndarray, seg: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, int]:
+    """Non-empty cells of the overlap table: (g index, s index, voxel count, n_g, n_s)."""
+    g, _ = relabel_compact(gt)
+    s, _ = relabel_compact(seg)
+    n_g, n_s = int(g.max()) + 1, int(s.max()) + 1
+    keys, counts = np.unique(g.reshape(-1).astype(np.int64) * n_s + s.reshape(-1), return_counts=True)
+    return keys // n_s, keys % n_s, counts, n_g, n_s
+
+
+def _ue_accuracy(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0) -> tuple[float, float]:
+    g, s, counts, n_g, n_s = contingency(gt, seg)
+    vol_g = np.bincount(g, weights=counts, minlength=n_g)
+    vol_s = np.bincount(s, weights=counts, minlength=n_s)
+    ue = (np.bincount(g, weights=vol_s[s], minlength=n_g) - vol_g) / vol_g
+    inside = 2 * counts > vol_s[s]  # most of s lies in g
+    accuracy = np.bincount(g[inside], weights=counts[inside], minlength=n_g) / vol_g
+    counted = vol_g >= min_gt_size
+    if not counted.any():
+        return float("nan"), float("nan")
+    return float(ue[counted].mean()), float(accuracy[counted].mean())
+
+
+def undersegmentation_accuracy_3d(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0) -> tuple[float, float]:
+    """(3D UE, 3D accuracy) over space-time volumes."""
+    return _ue_accuracy(gt, seg, min_gt_size)
+
+
+def undersegmentation_accuracy_2d(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0) -> tuple[float, float]:
+    """(2D UE, 2D accuracy): each frame on its own, averaged over frames."""
+    values = np.array([_ue_accuracy(g, s, min_gt_size) for g, s in zip(gt, seg)])
+    return float(np.nanmean(values[:, 0])), float(np.nanmean(values[:, 1]))
+
+
+def boundaries(volume: np.ndarray, temporal: bool) -> np.ndarray:
+    """Voxels whose label differs from the next voxel along x or y (and t when `temporal`)."""
+    edge = np.zeros(volume.shape, dtype=bool)
+    edge[:, :, :-1] |= volume[:, :, :-1] != volume[:, :, 1:]
+    edge[:, :-1, :] |= volume[:, :-1, :] != volume[:, 1:, :]
+    if temporal:
+        edge[:-1] |= volume[:-1] != volume[1:]
+    return edge
+
+
+def boundary_recall(gt: np.ndarray, seg: np.ndarray, temporal: bool, tolerance: int = 1) -> float:
+    """Fraction of ground-truth boundary voxels with a segment boundary within `tolerance`
+    pixels in the same frame (1.0 when the ground truth has no boundary)."""
+    truth = boundaries(gt, temporal)
+    if not truth.any():
+        return 1.0
+    found = boundaries(seg, temporal)
+    if tolerance > 0:
+        found = ndimage.binary_dilation(found, structure=np.ones((1, 2 * tolerance + 1, 2 * tolerance + 1), dtype=bool))
+    return float((truth & found).sum() / truth.sum())
+
+
+def explained_variation(seg: np.ndarray, values: np.ndarray) -> float:
+    """R^2 of replacing each voxel's value (e.g. RGB, (N, H, W, C)) by its supervoxel's mean."""
+    s, _ = relabel_compact(seg)
+    flat_s = s.reshape(-1)
+    x = values.reshape(flat_s.size, -1).astype(np.float64)
+    n = np.bincount(flat_s).astype(np.float64)
+    mu = x.mean(axis=0)
+    explained = total = 0.0
+    for c in range(x.shape[1]):
+        means = np.bincount(flat_s, weights=x[:, c]) / n
+        explained += float((n * (means - mu[c]) ** 2).sum())
+        total += float(((x[:, c] - mu[c]) ** 2).sum())
+    return explained / total if total > 0 else 1.0
+
+
+METRICS = ["ue_2d", "ue_3d", "accuracy_2d", "accuracy_3d", "boundary_2d", "boundary_3d", "explained_variation"]
+
+
+def evaluate(gt: np.ndarray, seg: np.ndarray, color: np.ndarray, tolerance: int = 1, min_gt_size: int = 0) -> dict[str, float]:
+    """Every Table 1 metric of segmentation `seg` against ground-truth segments `gt` (N, H, W)."""
+    if gt.shape != seg.shape or color.shape[:3] != gt.shape:
+        raise ValueError(f"shapes differ: gt {gt.shape}, segments {seg.shape}, colour {color.shape}")
+    ue_2d, acc_2d = undersegmentation_accuracy_2d(gt, seg, min_gt_size)
+    ue_3d, acc_3d = undersegmentation_accuracy_3d(gt, seg, min_gt_size)
+    return {
+        "ue_2d": ue_2d, "ue_3d": ue_3d, "accuracy_2d": acc_2d, "accuracy_3d": acc_3d,
+        "boundary_2d": boundary_recall(gt, seg, temporal=False, tolerance=tolerance),
+        "boundary_3d": boundary_recall(gt, seg, temporal=True, tolerance=tolerance),
+        "explained_variation": explained_variation(seg, color),
+    }

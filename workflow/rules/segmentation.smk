@@ -1,0 +1,102 @@
+# segmentation: temporally consistent segments (paper 2, section 3) against StreamGBH, Table 1.
+
+
+rule segmentation_consistent:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        poses=lambda w: poses_file(w.sequence),
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/segments/consistent.npz",
+    params:
+        segmentation=stage_params("segmentation"),
+    log:
+        log_file("segmentation", "{sequence}-consistent"),
+    benchmark:
+        bench_file("segmentation", "{sequence}-consistent")
+    resources:
+        mem_mb=3000,
+        runtime=30,
+    script:
+        "../scripts/segmentation_consistent.py"
+
+
+rule segmentation_streamgbh:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        consistent=lambda w: segments_file(w.sequence, "consistent"),
+    output:
+        segments=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh.npz",
+        summary=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh.json",
+    params:
+        segmentation=stage_params("segmentation"),
+    log:
+        log_file("segmentation", "{sequence}-streamgbh"),
+    benchmark:
+        bench_file("segmentation", "{sequence}-streamgbh")
+    resources:
+        mem_mb=4000,
+        runtime=30,
+    script:
+        "../scripts/segmentation_streamgbh.py"
+
+
+rule segmentation_metrics:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        consistent=lambda w: segments_file(w.sequence, "consistent"),
+        streamgbh=lambda w: segments_file(w.sequence, "streamgbh"),
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/segments/metrics.json",
+    params:
+        segmentation=stage_params("segmentation"),
+    log:
+        log_file("segmentation", "{sequence}-metrics"),
+    benchmark:
+        bench_file("segmentation", "{sequence}-metrics")
+    resources:
+        mem_mb=4000,
+        runtime=15,
+    script:
+        "../scripts/segmentation_metrics.py"
+
+
+rule mapping_table1:
+    input:
+        metrics=[f"{seq_dir(s)}/segments/metrics.json" for s in MAP_SEQUENCES],
+    output:
+        table_files("mapping_table1"),
+    params:
+        specs=[MAP_SPECS[s] for s in MAP_SEQUENCES],
+    log:
+        log_file("segmentation", "mapping_table1"),
+    benchmark:
+        bench_file("segmentation", "mapping_table1")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/segmentation_table1.py"
+
+
+rule segmentation_figure:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        consistent=lambda w: segments_file(w.sequence, "consistent"),
+        streamgbh=lambda w: segments_file(w.sequence, "streamgbh"),
+    output:
+        f"{RESULTS}/figures/segmentation/{{sequence}}.png",
+    params:
+        segmentation=stage_params("segmentation"),
+    log:
+        log_file("segmentation", "figure-{sequence}"),
+    benchmark:
+        bench_file("segmentation", "figure-{sequence}")
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "../scripts/segmentation_figure.py"
+
+
+ALL_TARGETS += table_files("mapping_table1")
+ALL_TARGETS += [f"{RESULTS}/figures/segmentation/{s}.png" for s in MAP_SEQUENCES]

@@ -1,0 +1,11 @@
+"""Rule segmentation_figure: paper 2's Fig. 3 for one sequence."""
+
+from labelprop.figures.segmentation import segmentation_figure
+from labelprop.io import FrameStore
+from labelprop.logs import log_to
+from labelprop.segmentation import read_segments
+
+with log_to(snakemake.log[0]):
+    store = FrameStore(snakemake.input.store)
+    methods = {"StreamGBH": read_segments(snakemake.input.streamgbh), "ours (consistent)": read_segments(snakemake.input.consistent)}
+    segmentation_figure(store, methods, snakemake.params.segmentation["figure_frames"], snakemake.output[0])

@@ -1,0 +1,19 @@
+"""Rule mapping_table1: paper 2's Table 1 (StreamGBH against the consistent segmentation)."""
+
+import json
+
+from labelprop.evaluation.mapping_table1 import table1
+from labelprop.logs import log_to
+from labelprop.tables import write_table
+
+with log_to(snakemake.log[0]):
+    rows = []
+    for spec, path in zip(snakemake.params.specs, snakemake.input.metrics):
+        for method, scores in json.loads(open(path).read()).items():
+            rows.append({"scene": spec["name"], "paper_scene": spec.get("paper_name") or spec["name"], "method": method, **scores})
+    write_table(
+        table1(rows), snakemake.output[0], snakemake.output[1],
+        title="Table 1: StreamGBH against the temporally consistent segmentation (paper 2)",
+        notes="UE = undersegmentation error (lower is better), accuracy, boundary recall, explained variation "
+        "(higher is better), against object instances as ground-truth segments. paper_*: paper 2's NYU v2 scenes.",
+    )
