@@ -19,7 +19,7 @@ def make_store(root, name, n_frames, keyframes):
             writer.add_frame(f, float(i), np.zeros((6, 8, 3), np.uint8), np.zeros((6, 8), np.uint16), label=label)
     prop = root / "prop" / name
     for f in ids:
-        write_label(prop / f"{f}.png", np.full((6, 8), 2, np.uint8))
+        write_label(prop / "labels" / f"{f}.png", np.full((6, 8), 2, np.uint8))
     return FrameStore(root / name), prop
 
 
@@ -59,7 +59,7 @@ def test_training_set_sizes_and_membership(tmp_path):
 
 def test_missing_propagated_label_names_the_file(tmp_path):
     a, prop_a = make_store(tmp_path, "a", 11, [0, 10])
-    (prop_a / "000005.png").unlink()
+    (prop_a / "labels" / "000005.png").unlink()
     with pytest.raises(InputError, match="000005.png"):
         build_training_sets([TrainingSequence(a, ["000000", "000010"], prop_a)], seed=0, every=5)
     with pytest.raises(InputError, match="not an annotated keyframe"):

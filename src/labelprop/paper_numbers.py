@@ -49,18 +49,3 @@ PAPER2_TABLE1 = {
     ("scene4", "streamgbh"): (3.3975, 10.6291, 0.8161, 0.7657, 0.2047, 0.8493, 0.7875),
     ("scene4", "consistent"): (1.6685, 4.6865, 0.8627, 0.7706, 0.3149, 0.954, 0.8326),
 }
-
-# Paper 2, Table 1: StreamGBH against the temporally consistent segmentation, per NYU scene.
-# metric -> value, metrics in the table's column order: 2D/3D undersegmentation error, 2D/3D
-# segmentation accuracy, 2D/3D boundary recall, explained variation.
-PAPER2_TABLE1_METRICS = ("ue_2d", "ue_3d", "accuracy_2d", "accuracy_3d", "boundary_2d", "boundary_3d", "explained_variation")
-PAPER2_TABLE1 = {
-    ("scene1", "streamgbh"): (12.5185, 15.695, 0.4214, 0.3942, 0.0993, 0.5365, 0.2823),
-    ("scene1", "consistent"): (4.3192, 7.339, 0.8292, 0.7793, 0.2, 0.9043, 0.7835),
-    ("scene2", "streamgbh"): (4.5693, 6.7917, 0.652, 0.5955, 0.1705, 0.8163, 0.7166),
-    ("scene2", "consistent"): (2.1626, 2.41, 0.8332, 0.8109, 0.2531, 0.9411, 0.8581),
-    ("scene3", "streamgbh"): (7.8218, 17.068, 0.5722, 0.3454, 0.1427, 0.5873, 0.4433),
-    ("scene3", "consistent"): (1.6341, 3.7838, 0.8862, 0.7072, 0.2653, 0.9606, 0.7647),
-    ("scene4", "streamgbh"): (3.3975, 10.6291, 0.8161, 0.7657, 0.2047, 0.8493, 0.7875),
-    ("scene4", "consistent"): (1.6685, 4.6865, 0.8627, 0.7706, 0.3149, 0.954, 0.8326),
-}

@@ -1,1 +1,147 @@
-# segnet stage rules
+# segnet: paper 1's SegNet experiment (Sec. IV-B, Table III): five training sets over the
+# training sequences, one model each, scored on every annotated keyframe of the test sequences.
+
+import re as _re
+
+SEGNET = stage_params("segnet")
+SEGNET_TRAIN = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "train"]
+SEGNET_TEST = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
+TRAINSET_NAMES = list(SEGNET["trainsets"])
+# what training depends on: editing the figure, evaluation or set-construction keys retrains nothing
+SEGNET_TRAINING = {k: v for k, v in SEGNET.items() if k not in ("figure_frames", "eval_batch_size", "prop_small_seed", "prop_large_every", "trainsets", "train_mem_mb", "train_runtime_min")}
+
+
+def segnet_propagated_dir(sequence):
+    """The projection-propagation output (the default variant, as Table II uses) whose labels
+    the Prop training sets read; path helpers of common.smk / propagation.smk."""
+    return propagated_dir(sequence, "projection", default_projection_variant())
+
+
+def segnet_dir(trainset):
+    return f"{RESULTS}/segnet/{trainset}"
+
+
+SEGNET_TRAINSETS_FILE = f"{RESULTS}/segnet/trainsets.json"
+SEGNET_FIGURE = f"{RESULTS}/figures/segnet_fig6.png"
+
+
+wildcard_constraints:
+    trainset="|".join(_re.escape(t) for t in TRAINSET_NAMES) or "none",
+
+
+rule splits:
+    input:
+        stores=[store_dir(s) for s in SEGNET_TRAIN],
+        splits=[split_file(s) for s in SEGNET_TRAIN],
+        propagated=[segnet_propagated_dir(s) for s in SEGNET_TRAIN],
+    output:
+        SEGNET_TRAINSETS_FILE,
+    params:
+        segnet=SEGNET,
+    log:
+        log_file("segnet", "splits"),
+    benchmark:
+        bench_file("segnet", "splits")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/segnet_splits.py"
+
+
+rule segnet_train:
+    input:
+        trainsets=SEGNET_TRAINSETS_FILE,
+    output:
+        model=f"{RESULTS}/segnet/{{trainset}}/model.pt",
+        losses=f"{RESULTS}/segnet/{{trainset}}/losses.csv",
+    params:
+        segnet=SEGNET_TRAINING,
+        classes=CFG["classes"]["propagation"],
+        # not an output: Snakemake would delete it before a rerun, and resuming needs it
+        checkpoints=lambda w: f"{RESULTS}/segnet/checkpoints/{w.trainset}",
+    threads: SEGNET["num_threads"]
+    log:
+        log_file("segnet", "train-{trainset}"),
+    benchmark:
+        bench_file("segnet", "train-{trainset}")
+    resources:
+        gpu=1,
+        mem_mb=SEGNET["train_mem_mb"],
+        runtime=SEGNET["train_runtime_min"],
+    script:
+        "../scripts/segnet_train.py"
+
+
+rule segnet_evaluate:
+    input:
+        model=f"{RESULTS}/segnet/{{trainset}}/model.pt",
+        stores=[store_dir(s) for s in SEGNET_TEST],
+    output:
+        predictions=directory(f"{RESULTS}/segnet/{{trainset}}/predictions"),
+        scores=f"{RESULTS}/segnet/{{trainset}}/scores.json",
+    params:
+        segnet=SEGNET,
+        classes=CFG["classes"]["propagation"],
+    threads: SEGNET["num_threads"]
+    log:
+        log_file("segnet", "evaluate-{trainset}"),
+    benchmark:
+        bench_file("segnet", "evaluate-{trainset}")
+    resources:
+        gpu=1,
+        mem_mb=2000,
+        runtime=30,
+    script:
+        "../scripts/segnet_evaluate.py"
+
+
+rule table3:
+    input:
+        trainsets=SEGNET_TRAINSETS_FILE,
+        scores=[f"{RESULTS}/segnet/{t}/scores.json" for t in TRAINSET_NAMES],
+    output:
+        table_files("propagation_table3"),
+    params:
+        segnet=SEGNET,
+        trainsets=TRAINSET_NAMES,
+        test_sequences=SEGNET_TEST,
+    log:
+        log_file("segnet", "table3"),
+    benchmark:
+        bench_file("segnet", "table3")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/segnet_table3.py"
+
+
+rule figure_segnet:
+    input:
+        stores=[store_dir(s) for s in SEGNET_TEST],
+        predictions=[f"{RESULTS}/segnet/{t}/predictions" for t in ("gt", "gt+prop-small", "gt+prop-large") if t in TRAINSET_NAMES],
+    output:
+        SEGNET_FIGURE,
+    params:
+        segnet=SEGNET,
+        classes=CFG["classes"]["propagation"],
+        models=[t for t in ("gt", "gt+prop-small", "gt+prop-large") if t in TRAINSET_NAMES],
+    log:
+        log_file("segnet", "figure"),
+    benchmark:
+        bench_file("segnet", "figure")
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/segnet_figure.py"
+
+
+def _propagation_rule_defined():
+    """Table III needs projection-propagated labels; until a rule writes them, `all` skips it."""
+    return any("/propagated/projection/" in str(f) for r in workflow.rules if r.name != "splits" for f in r.output)
+
+
+if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES and _propagation_rule_defined():
+    ALL_TARGETS += table_files("propagation_table3") + [SEGNET_FIGURE]

@@ -37,7 +37,7 @@ TRAINSETS = {
 class TrainingSequence:
     store: FrameStore
     propagate: list[str]  # propagation keyframes of the split
-    propagated_dir: Path  # <frame_id>.png propagated label maps of this sequence
+    propagated_dir: Path  # a propagation output folder: labels/<frame_id>.png (labelprop.propagation.outputs)
 
 
 def propagation_intervals(frame_ids: list[str], keyframes: list[str]) -> list[list[str]]:
@@ -49,7 +49,7 @@ def propagation_intervals(frame_ids: list[str], keyframes: list[str]) -> list[li
 
 
 def _propagated(seq: TrainingSequence, frame_id: str) -> Sample:
-    path = Path(seq.propagated_dir) / f"{frame_id}.png"
+    path = Path(seq.propagated_dir) / "labels" / f"{frame_id}.png"
     if not path.is_file():
         raise InputError(path, f"propagated label of frame {frame_id} of {seq.store.name} is missing; run the propagation stage for this sequence")
     return Sample(str(seq.store.color_path(frame_id)), str(path), seq.store.name, frame_id, "prop")

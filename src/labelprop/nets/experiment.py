@@ -1,0 +1,71 @@
+"""Paper 1's SegNet experiment, one step at a time: train a model on one training set, then
+predict every annotated keyframe of the test sequences. Rules and notebooks call these."""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from labelprop.classes import ClassSet
+from labelprop.io.atomic import atomic_directory
+from labelprop.io.framestore import FrameStore
+from labelprop.io.images import write_label
+from labelprop.nets.class_weights import class_pixel_counts, median_frequency_weights
+from labelprop.nets.data import LabelledImages, Sample
+from labelprop.nets.device import select_device
+from labelprop.nets.predict import predict_labels
+from labelprop.nets.training import TrainResult, load_model, save_model, train_segnet
+from labelprop.nets.trainsets import TRAINSETS
+
+log = logging.getLogger("labelprop")
+LARGE_SETS = ("prop-large", "gt+prop-large")  # paper 1 trains these longer (50k vs 40k iterations)
+
+
+def iterations_for(trainset: str, settings: dict) -> int:
+    if trainset not in TRAINSETS:
+        raise ValueError(f"unknown training set {trainset!r}; choose from {list(TRAINSETS)}")
+    return settings["iterations_large"] if trainset in LARGE_SETS else settings["iterations_small"]
+
+
+def class_weights(data: LabelledImages, balancing: str) -> np.ndarray:
+    """Median-frequency weights of this training set (class 0 weight 0), or uniform."""
+    pixels, image_pixels = class_pixel_counts(data.labels(), data.n_classes)
+    if balancing == "median_frequency":
+        return median_frequency_weights(pixels, image_pixels)
+    if balancing == "none":
+        return (pixels > 0).astype(np.float64)
+    raise ValueError(f"segnet.class_balancing must be median_frequency or none, found {balancing!r}")
+
+
+def train_on(samples: list[Sample], trainset: str, n_classes: int, settings: dict, model_path, checkpoint_dir=None, progress=True) -> TrainResult:
+    """Train on one training set and save the model (with its class weights) to `model_path`."""
+    if not samples:
+        raise ValueError(f"training set {trainset} is empty: check the training sequences and their propagated labels")
+    size = (settings["width"], settings["height"])
+    data = LabelledImages(samples, size, n_classes, cache=settings["cache_images"])
+    weights = class_weights(data, settings["class_balancing"])
+    log.info("%s: %d images, class weights %s", trainset, len(data), np.round(weights, 3).tolist())
+    result = train_segnet(data, weights, settings, iterations_for(trainset, settings), checkpoint_dir, progress)
+    save_model(model_path, result.model, settings, weights, size)
+    return result
+
+
+def predict_test_keyframes(model_path, stores: list[FrameStore], out_dir, classes: ClassSet, settings: dict, progress=True) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Predict every annotated keyframe of the test stores, write them as indexed PNGs under
+    out_dir/<sequence>/<frame_id>.png, and return (annotation, prediction) pairs."""
+    device = select_device(settings["device"])
+    model, meta = load_model(model_path, device)
+    pairs = []
+    with atomic_directory(out_dir) as tmp:
+        for store in stores:
+            frames = store.keyframes
+            for start in tqdm(range(0, len(frames), settings["eval_batch_size"]), desc=f"predict {store.name}", disable=not progress):
+                chunk = frames[start : start + settings["eval_batch_size"]]
+                predicted = predict_labels(model, [store.color(f) for f in chunk], tuple(meta["size"]), device, len(chunk))
+                for frame_id, labels in zip(chunk, predicted):
+                    write_label(Path(tmp) / store.name / f"{frame_id}.png", labels, classes.palette)
+                    pairs.append((store.label(frame_id), labels))
+    return pairs

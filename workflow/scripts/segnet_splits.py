@@ -1,0 +1,20 @@
+"""Rule splits: paper 1's five SegNet training sets over the training sequences, as file lists."""
+
+import json
+
+from labelprop.io import FrameStore, atomic_write_text
+from labelprop.logs import log_to
+from labelprop.nets.trainsets import TrainingSequence, build_training_sets, trainsets_to_json
+
+with log_to(snakemake.log[0]) as log:
+    params = snakemake.params.segnet
+    sequences = [
+        TrainingSequence(FrameStore(store), json.loads(open(split).read())["propagate"], prop)
+        for store, split, prop in zip(snakemake.input.stores, snakemake.input.splits, snakemake.input.propagated)
+    ]
+    sets = build_training_sets(sequences, params["prop_small_seed"], params["prop_large_every"])
+    sets = {name: sets[name] for name in params["trainsets"]}
+    for name, samples in sets.items():
+        log.info("%s: %d images", name, len(samples))
+    settings = {"prop_small_seed": params["prop_small_seed"], "prop_large_every": params["prop_large_every"], "sequences": [s.store.name for s in sequences]}
+    atomic_write_text(snakemake.output[0], json.dumps(trainsets_to_json(sets, settings), indent=1) + "\n")

@@ -1,0 +1,21 @@
+"""Rule segnet_train: train SegNet on one training set (resumes from its checkpoint)."""
+
+import json
+
+import pandas as pd
+
+from labelprop.io import atomic_write_text
+from labelprop.logs import log_to
+from labelprop.nets.experiment import train_on
+from labelprop.nets.trainsets import trainset_from_json
+
+with log_to(snakemake.log[0]) as log:
+    trainset = snakemake.wildcards.trainset
+    manifest = json.loads(open(snakemake.input.trainsets).read())
+    samples = trainset_from_json(manifest, trainset, snakemake.input.trainsets)
+    settings = dict(snakemake.params.segnet, num_threads=snakemake.threads)
+    n_classes = len(snakemake.params.classes["classes"])
+    result = train_on(samples, trainset, n_classes, settings, snakemake.output.model, snakemake.params.checkpoints)
+    losses = pd.DataFrame(result.losses, columns=["iteration", "loss"])
+    atomic_write_text(snakemake.output.losses, losses.to_csv(index=False, float_format="%.6g"))
+    log.info("%s: loss %.4f -> %.4f over %d iterations", trainset, losses.loss.iloc[0], losses.loss.iloc[-1], len(losses))
