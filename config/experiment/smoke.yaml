@@ -11,3 +11,8 @@ dataset:
   render:
     width: 160
     height: 120
+# SegNet (Table III) in seconds: a few iterations; every 2nd frame so Prop-large is not empty.
+segnet:
+  iterations_small: 20
+  iterations_large: 25
+  prop_large_every: 2
