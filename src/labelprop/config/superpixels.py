@@ -31,7 +31,7 @@ class PlanesConfig:
     max_planes: int = 8  # planes extracted per frame at most
     min_plane_fraction: float = 0.03  # a plane (and each of its connected regions) covers at least this fraction of the image
     merge_color: float = 12.0  # adjacent superpixels on the same plane merge when their mean CIE-Lab colours differ less
-    max_depth_jump_m: float = 0.1  # neighbouring depths differing more than this give no normal (depth edge)
+    max_depth_jump: float = 0.03  # depth edge (no normal) where neighbours differ by more than this x z^2 x stride, metres
 
 
 @dataclass

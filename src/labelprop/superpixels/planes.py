@@ -22,7 +22,9 @@ from labelprop.superpixels.image import felzenszwalb_segments, relabel, slic_seg
 def depth_normals(points: np.ndarray, max_jump: float) -> tuple[np.ndarray, np.ndarray]:
     """Unit normals (H, W, 3) of an organised cloud by central differences, facing the camera.
 
-    Returns (normals, valid); pixels next to missing depth or a depth jump are invalid.
+    Returns (normals, valid); pixels next to missing depth or a depth jump are invalid. A jump
+    is a central difference above max_jump * z^2 (a plane seen at a grazing angle changes depth
+    by ~z^2 per pixel step, so the threshold grows with z^2 to keep floors).
     """
     z = points[..., 2]
     dx = np.zeros_like(points)
@@ -32,8 +34,9 @@ def depth_normals(points: np.ndarray, max_jump: float) -> tuple[np.ndarray, np.n
     normals = np.cross(dx, dy)
     norm = np.linalg.norm(normals, axis=-1)
     valid = (z > 0) & (norm > 1e-12)
-    valid[:, 1:-1] &= (z[:, 2:] > 0) & (z[:, :-2] > 0) & (np.abs(dx[:, 1:-1, 2]) < max_jump)
-    valid[1:-1] &= (z[2:] > 0) & (z[:-2] > 0) & (np.abs(dy[1:-1, ..., 2]) < max_jump)
+    limit = max_jump * z * z
+    valid[:, 1:-1] &= (z[:, 2:] > 0) & (z[:, :-2] > 0) & (np.abs(dx[:, 1:-1, 2]) < limit[:, 1:-1])
+    valid[1:-1] &= (z[2:] > 0) & (z[:-2] > 0) & (np.abs(dy[1:-1, ..., 2]) < limit[1:-1])
     valid[0] = valid[-1] = False
     valid[:, 0] = valid[:, -1] = False
     normals = normals / np.maximum(norm, 1e-12)[..., None]
@@ -75,6 +78,15 @@ def manhattan_axes(normals: np.ndarray, angle_deg: float, rng: np.random.Generat
     return np.stack([first, second, np.cross(first, second)])
 
 
+def refit_plane(points: np.ndarray, plane: np.ndarray) -> np.ndarray:
+    """Least-squares plane (unit normal, same orientation) through RANSAC's inliers."""
+    centre = points.mean(axis=0)
+    normal = np.linalg.svd(points - centre, full_matrices=False)[2][-1]
+    if normal @ plane[:3] < 0:
+        normal = -normal
+    return np.append(normal, -normal @ centre)
+
+
 def ransac_planes(points: np.ndarray, normals: np.ndarray, axes: np.ndarray, params: dict, seed: int) -> list[np.ndarray]:
     """Manhattan-aligned planes (a, b, c, d), unit normal, found one at a time by Open3D RANSAC."""
     cos_tol = np.cos(np.radians(params["angle_deg"]))
@@ -95,7 +107,7 @@ def ransac_planes(points: np.ndarray, normals: np.ndarray, axes: np.ndarray, par
         agree = np.abs(normals[remaining[inliers]] @ plane[:3]) > cos_tol
         aligned = np.max(np.abs(axes @ plane[:3])) > cos_tol
         if aligned and agree.sum() >= min_points:
-            planes.append(plane)
+            planes.append(refit_plane(points[remaining[inliers[agree]]], plane))
             remaining = np.delete(remaining, inliers[agree])
         else:  # a slanted or non-planar cluster: drop its points and look further
             remaining = np.delete(remaining, inliers)
@@ -134,7 +146,7 @@ def find_plane_regions(depth_m: np.ndarray, intr: Intrinsics, params: dict, seed
     points = backproject(depth_m, intr)
     small = cv2.blur(points[::stride, ::stride], (3, 3)) if stride > 1 else points
     small[depth_m[::stride, ::stride] <= 0] = 0
-    normals, valid = depth_normals(small, params["max_depth_jump_m"] * stride)
+    normals, valid = depth_normals(small, params["max_depth_jump"] * stride)
     rng = np.random.default_rng(seed)
     axes = manhattan_axes(normals[valid], params["angle_deg"], rng)
     planes = ransac_planes(small[valid], normals[valid], axes, params, seed)

@@ -1,0 +1,162 @@
+"""Projection propagation: unary on a known case, z-buffer occlusion, decoding, bad input, end to end."""
+
+import json
+import shutil
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from labelprop.classes import ClassSet
+from labelprop.config import compose_config
+from labelprop.errors import InputError
+from labelprop.evaluation.table2 import evaluate_run, propagation_table
+from labelprop.geometry import Intrinsics
+from labelprop.io import FrameStore
+from labelprop.propagation import PropagatedLabels, decode_labels, parse_variant, projection_variant, propagate_projection, propagation_sources
+from labelprop.propagation.projection import LabelledCloud, keyframe_cloud, keyframe_fractions, project_votes
+from labelprop.split import split_keyframes
+from labelprop.superpixels import read_superpixels
+from labelprop.superpixels.run import segment_sequence
+
+INTR = Intrinsics(8, 6, 4.0, 4.0, 3.5, 2.5)
+PARAMS = {"occlusion": "depth", "depth_tolerance_m": 0.05, "depth_tolerance_rel": 0.03, "accept_missing_depth": True,
+          "potts": 2.5, "no_evidence": "crf", "max_cycles": 2, "band_px": 1}
+
+
+def pose_x(x):
+    pose = np.eye(4)
+    pose[0, 3] = x
+    return pose
+
+
+def halves():
+    labels = np.ones((6, 8), np.uint8)
+    labels[:, 4:] = 2
+    return labels
+
+
+def test_unary_known_answer_one_pixel_shift_and_two_keyframe_average():
+    depth = np.full((6, 8), 2.0, np.float32)
+    segments = (np.arange(8)[None, :] >= 4).repeat(6, 0).astype(np.int32)
+    cloud = keyframe_cloud("kf", depth, halves(), np.eye(4), INTR)
+    # camera moved by z / fx = 0.5 m to the right: the wall shifts one pixel to the left
+    shifted = keyframe_fractions(cloud, pose_x(0.5), depth, segments, INTR, PARAMS, 3)
+    np.testing.assert_allclose(shifted, [[0, 0.75, 0.25], [0, 0, 0.75]])
+    same = keyframe_fractions(cloud, np.eye(4), depth, segments, INTR, PARAMS, 3)
+    np.testing.assert_allclose(same, [[0, 1, 0], [0, 0, 1]])
+    labels, confidence = decode_labels((shifted + same) / 2, segments, PARAMS)
+    np.testing.assert_array_equal(labels, halves())
+    np.testing.assert_allclose(confidence[:, :4], 0.875)
+    np.testing.assert_allclose(confidence[:, 4:], 0.875)
+
+
+def test_unlabelled_keyframe_pixels_do_not_vote():
+    labels = halves()
+    labels[:, :2] = 0
+    cloud = keyframe_cloud("kf", np.full((6, 8), 2.0, np.float32), labels, np.eye(4), INTR)
+    segments = np.zeros((6, 8), np.int32)
+    f = keyframe_fractions(cloud, np.eye(4), np.full((6, 8), 2.0, np.float32), segments, INTR, PARAMS, 3)
+    np.testing.assert_allclose(f, [[0, 2 / 8, 4 / 8]])
+
+
+def occlusion_cloud():
+    # two points on the principal ray of a camera at the origin: a near object (class 2) hides the wall (class 1)
+    return LabelledCloud("kf", np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 2.0]], np.float32), np.array([2, 1], np.uint8))
+
+
+def test_zbuffer_keeps_the_nearest_point_and_the_paper_mode_keeps_both():
+    depth = np.full((6, 8), 1.0, np.float32)
+    centre = 3 * 8 + 4  # x = y = 0 lands on (cx, cy) = (3.5, 2.5), i.e. pixel (u=4, v=3)
+    pixels, labels, multiple = project_votes(occlusion_cloud(), np.eye(4), depth, INTR, {**PARAMS, "occlusion": "zbuffer"})
+    assert not multiple and pixels.tolist() == [centre] and labels.tolist() == [2]
+    pixels, labels, multiple = project_votes(occlusion_cloud(), np.eye(4), depth, INTR, {**PARAMS, "occlusion": "none"})
+    assert multiple and sorted(labels.tolist()) == [1, 2] and set(pixels.tolist()) == {centre}
+    segments = np.zeros((6, 8), np.int32)
+    f = keyframe_fractions(occlusion_cloud(), np.eye(4), depth, segments, INTR, {**PARAMS, "occlusion": "none"}, 3)
+    np.testing.assert_allclose(f, [[0, 1 / 48, 1 / 48]])
+
+
+def test_depth_test_drops_a_nearest_point_that_frame_depth_contradicts():
+    depth = np.full((6, 8), 2.0, np.float32)  # frame k measures the wall: the near object has gone
+    pixels, labels, _ = project_votes(occlusion_cloud(), np.eye(4), depth, INTR, PARAMS)
+    assert len(pixels) == 0
+    pixels, labels, _ = project_votes(occlusion_cloud(), np.eye(4), np.full((6, 8), 1.02, np.float32), INTR, PARAMS)
+    assert labels.tolist() == [2]
+
+
+def test_no_evidence_unknown_or_crf_choice():
+    segments = np.zeros((6, 8), np.int32)
+    segments[:, 6:] = 1
+    scores = np.array([[0, 0.9, 0], [0, 0, 0]])
+    for mode, expected in (("unknown", 0), ("crf", 1)):
+        labels, confidence = decode_labels(scores, segments, {**PARAMS, "no_evidence": mode, "band_px": 0})
+        assert np.all(labels[:, :6] == 1) and np.all(labels[:, 6:] == expected)
+        assert np.all(confidence[:, 6:] == 0)
+    labels, confidence = decode_labels(np.zeros((2, 3)), segments, PARAMS)
+    assert labels.max() == 0 and confidence.max() == 0
+
+
+def test_sources_nearest_keyframes_and_ends():
+    frames = [f"{i:03d}" for i in range(8)]
+    sources = propagation_sources(frames, ["002", "005"])
+    assert sources["000"] == ["002"] and sources["003"] == ["002", "005"] and sources["007"] == ["005"]
+    assert "002" not in sources and len(sources) == 6
+    with pytest.raises(InputError, match="no propagation keyframe: frame 000"):
+        propagation_sources(frames, [])
+
+
+def test_variant_round_trip():
+    name = projection_variant("gt", "planes", 2.5, "depth")
+    assert name == "poses_gt-sp_planes-potts2.5-occ_depth"
+    assert parse_variant(name) == {"poses": "gt", "superpixels": "planes", "potts": 2.5, "occlusion": "depth"}
+    with pytest.raises(ValueError):
+        parse_variant("potts2.5")
+
+
+@pytest.fixture(scope="module")
+def propagated(synthetic_store, tmp_path_factory):
+    config = compose_config(["experiment=smoke"])
+    root = tmp_path_factory.mktemp("prop")
+    segment_sequence(synthetic_store, config["superpixels"], root / "sp", progress=False)
+    split = split_keyframes(synthetic_store.keyframes, 0.75, 0, synthetic_store.name)
+    classes = ClassSet.from_dict(config["classes"]["propagation"])
+    propagate_projection(synthetic_store, split["propagate"], synthetic_store.poses_gt(), read_superpixels(root / "sp", synthetic_store.size),
+                         config["propagation"], classes.palette, root / "out", progress=False)
+    return root, split, classes, config
+
+
+def test_end_to_end_on_a_synthetic_store(synthetic_store, propagated):
+    root, split, classes, _ = propagated
+    out = PropagatedLabels(root / "out", synthetic_store.size)
+    expected = [f for f in synthetic_store.frame_ids if f not in split["propagate"]]
+    assert out.frames == expected and set(split["evaluate"]) <= set(out.frames)
+    with Image.open(root / "out" / "labels" / f"{expected[0]}.png") as image:
+        assert image.mode == "P" and image.getpalette()[3:6] == list(classes.colors[1])
+    confusions = evaluate_run(synthetic_store, out, split["evaluate"], len(classes))
+    table = propagation_table([{"sequence": synthetic_store.name, "method": "projection", "variant": "v", "protocol": p, "confusion": c} for p, c in confusions.items()], classes.names)
+    dense = table[(table.protocol == "dense") & (table.sequence == "mean")].iloc[0]
+    assert dense["global"] > 75 and dense["paper_global"] == 96.1
+    assert 0 < dense["mean_iou"] <= dense["average_per_class"] + 1e-9
+    manifest = json.loads((root / "out" / "manifest.json").read_text())
+    assert all(0 < d["evidence"] <= 1 for d in manifest["frames"].values())
+
+
+def test_bad_input_label_size_and_missing_pose(synthetic_store, propagated, tmp_path):
+    root, split, classes, config = propagated
+    sp = read_superpixels(root / "sp", synthetic_store.size)
+    poses = dict(synthetic_store.poses_gt())
+    keyframe = split["propagate"][1]
+    del poses[keyframe]
+    with pytest.raises(InputError, match=f"no pose for keyframe {keyframe}"):
+        propagate_projection(synthetic_store, split["propagate"], poses, sp, config["propagation"], classes.palette, tmp_path / "a", progress=False)
+    assert not (tmp_path / "a").exists()
+    copy = tmp_path / "store"
+    shutil.copytree(synthetic_store.root, copy)
+    label = copy / "labels" / f"{split['propagate'][0]}.png"
+    Image.fromarray(np.zeros((10, 10), np.uint8), mode="L").save(label)
+    with pytest.raises(InputError, match=split["propagate"][0]):
+        propagate_projection(FrameStore(copy), split["propagate"], synthetic_store.poses_gt(), sp, config["propagation"], classes.palette, tmp_path / "b", progress=False)
+    assert not (tmp_path / "b").exists()
+    with pytest.raises(InputError, match="no propagation keyframe"):
+        propagate_projection(synthetic_store, [], synthetic_store.poses_gt(), sp, config["propagation"], classes.palette, tmp_path / "c", progress=False)
