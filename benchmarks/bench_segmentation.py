@@ -1,0 +1,91 @@
+"""Benchmark of the segmentation stage at 640x480 on one core: time per frame and peak memory of
+the consistent segmentation (paper 2, section 3) and of the StreamGBH baseline, plus their
+Table 1 metrics on the same frames.
+
+    .venv/bin/python benchmarks/bench_segmentation.py [--frames N] [--store PATH]
+
+Without --store, renders a synthetic NYU-class scene (scene1 of the default experiment).
+Writes benchmarks/out/segmentation.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import tempfile
+import time
+import tracemalloc
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import cv2  # noqa: E402
+import yaml  # noqa: E402
+from omegaconf import OmegaConf  # noqa: E402
+
+from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
+from labelprop.evaluation.mapping_table1 import score_sequence  # noqa: E402
+from labelprop.io import FrameStore  # noqa: E402
+from labelprop.segmentation import segment_sequence  # noqa: E402
+from labelprop.segmentation.streamgbh import streamgbh_sequence  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def render_store(out: Path, frames: int) -> FrameStore:
+    from labelprop.classes import ClassSet
+    from labelprop.datasets.generate import write_synthetic_sequence
+
+    classes = ClassSet.from_dict(yaml.safe_load(open(ROOT / "config/classes/nyu12.yaml")))
+    dataset = {"seed": 0, "render": {"width": 640, "height": 480}, "annotation_boundary_px": 0}
+    write_synthetic_sequence(out, {"name": "scene1", "seed": 101, "frames": frames, "keyframes": 2}, dataset, classes, progress=False)
+    return FrameStore(out)
+
+
+def timed(function):
+    """(result, (wall seconds, CPU seconds), peak traced MiB) of function(); CPU time is the
+    figure to quote on a shared machine, where wall time also counts other processes."""
+    tracemalloc.start()
+    start, cpu = time.perf_counter(), time.process_time()
+    result = function()
+    seconds = (time.perf_counter() - start, time.process_time() - cpu)
+    peak = tracemalloc.get_traced_memory()[1] / 2**20
+    tracemalloc.stop()
+    return result, seconds, peak
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--frames", type=int, default=20)
+    parser.add_argument("--store", type=Path, default=None)
+    args = parser.parse_args()
+    cv2.setNumThreads(1)
+    params = OmegaConf.to_container(OmegaConf.structured(SegmentationConfig()))
+    with tempfile.TemporaryDirectory() as tmp:
+        store = FrameStore(args.store) if args.store else render_store(Path(tmp) / "scene1", args.frames)
+        n = len(store.frame_ids)
+        for f in store.frame_ids:  # warm the file cache so both methods read frames alike
+            store.color(f), store.depth_mm(f)
+        ours, t_ours, m_ours = timed(lambda: segment_sequence(store, store.poses_gt(), params, progress=False))
+        (baseline, summary), t_base, m_base = timed(
+            lambda: streamgbh_sequence(store, params["streamgbh"], ours.mean_segments_per_frame(), progress=False))
+        report = {
+            "resolution": f"{store.meta.width}x{store.meta.height}",
+            "frames": n,
+            "threads": 1,
+            "consistent": {"seconds_per_frame": t_ours[0] / n, "cpu_seconds_per_frame": t_ours[1] / n, "peak_traced_mib": m_ours, "segments_per_frame": ours.mean_segments_per_frame(),
+                           "metrics": score_sequence(store, ours, params["metrics"])},
+            "streamgbh": {"seconds_per_frame": t_base[0] / n, "cpu_seconds_per_frame": t_base[1] / n, "peak_traced_mib": m_base, "segments_per_frame": baseline.mean_segments_per_frame(),
+                          "level": summary["level"], "metrics": score_sequence(store, baseline, params["metrics"])},
+            "peak_rss_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+        }
+    out = ROOT / "benchmarks" / "out" / "segmentation.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(report, indent=1) + "\n")
+    print(json.dumps(report, indent=1))
+
+
+if __name__ == "__main__":
+    main()
