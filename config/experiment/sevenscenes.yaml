@@ -5,5 +5,5 @@
 experiment:
   name: sevenscenes
   propagation_sequences:
-    - {name: redkitchen, role: train, frames: 30}
+    - {name: redkitchen, role: train, frames: 30, labelled: false}
   mapping_sequences: []

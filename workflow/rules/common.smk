@@ -3,9 +3,12 @@
 RESULTS = CFG["results"]
 DATASET = CFG["dataset"]["name"]
 EXPERIMENT = CFG["experiment"]
-PROP_SPECS = {s["name"]: s for s in EXPERIMENT["propagation_sequences"]}
+ALL_PROP_SPECS = {s["name"]: s for s in EXPERIMENT["propagation_sequences"]}
+# Propagation, its tables and SegNet need annotated keyframes; unlabelled sequences (7-Scenes,
+# TUM) still get ingest, poses, superpixels and figures.
+PROP_SPECS = {n: s for n, s in ALL_PROP_SPECS.items() if s["labelled"]}
 MAP_SPECS = {s["name"]: s for s in EXPERIMENT["mapping_sequences"]}
-SPECS = {**PROP_SPECS, **MAP_SPECS}
+SPECS = {**ALL_PROP_SPECS, **MAP_SPECS}
 PROP_SEQUENCES = list(PROP_SPECS)
 MAP_SEQUENCES = list(MAP_SPECS)
 SEQUENCES = list(SPECS)
@@ -25,7 +28,7 @@ def stage_params(name):
 
 def class_set_for(sequence):
     """Paper 1 sequences use the propagation class set, paper 2 scenes the mapping one."""
-    return CFG["classes"]["propagation" if sequence in PROP_SPECS else "mapping"]
+    return CFG["classes"]["propagation" if sequence in ALL_PROP_SPECS else "mapping"]
 
 
 def store_dir(sequence):
@@ -62,11 +65,6 @@ def superpixels_dir(sequence, method=None):
 
 def propagated_dir(sequence, method, variant):
     return f"{seq_dir(sequence)}/propagated/{method}/{variant}"
-
-
-def segments_file(sequence, method=None):
-    """Segment-id maps of a sequence (labelprop.segmentation.store format)."""
-    return f"{seq_dir(sequence)}/segments/{method or CFG['segmentation']['method']}.npz"
 
 
 def segments_file(sequence, method=None):

@@ -13,6 +13,7 @@ class SequenceSpec:
     frames: Optional[int] = None  # synthetic: frames to render (real data: all, or a limit)
     keyframes: Optional[int] = None  # synthetic: annotated keyframes (KF-all of Table I)
     seed: int = 0  # synthetic: the scene and trajectory seed
+    labelled: bool = True  # false: no annotated keyframes (7-Scenes, TUM): no propagation, SegNet or tables
     paper_name: Optional[str] = None  # the paper's sequence this one stands for, for the tables
 
 
