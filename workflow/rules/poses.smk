@@ -1,4 +1,18 @@
-# poses: camera-to-world trajectory per sequence, under poses/<method>.txt.
+# poses: camera-to-world trajectory per sequence, under poses/<method>.txt; poses_file(seq) in
+# common.smk picks the one later stages read (poses.method: gt | odometry | rgbd_odometry).
+# tables/poses.* compares poses.table_methods against ground truth on every experiment sequence.
+
+POSE_ESTIMATORS = "odometry|rgbd_odometry"
+POSES_TABLE_METHODS = list(CFG["poses"]["table_methods"])
+
+
+def poses_estimation_params():
+    """The estimation knobs only: choosing which trajectory later stages read re-runs nothing here."""
+    return {k: v for k, v in stage_params("poses").items() if k not in ("method", "table", "table_methods")}
+
+
+def trajectory_figure(sequence):
+    return f"{RESULTS}/figures/trajectories/{sequence}.png"
 
 
 rule poses_gt:
@@ -15,3 +29,69 @@ rule poses_gt:
         runtime=5,
     script:
         "../scripts/poses_gt.py"
+
+
+rule poses_estimate:
+    input:
+        store=lambda w: store_dir(w.sequence),
+    output:
+        poses=f"{RESULTS}/{DATASET}/{{sequence}}/poses/{{method}}.txt",
+        status=f"{RESULTS}/{DATASET}/{{sequence}}/poses/{{method}}.json",
+    wildcard_constraints:
+        method=POSE_ESTIMATORS,
+    params:
+        poses=poses_estimation_params(),
+    log:
+        log_file("poses", "{sequence}-{method}"),
+    benchmark:
+        bench_file("poses", "{sequence}-{method}")
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=30,
+    script:
+        "../scripts/poses_estimate.py"
+
+
+rule poses_error:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        poses=[f"{RESULTS}/{DATASET}/{{sequence}}/poses/{m}.txt" for m in POSES_TABLE_METHODS],
+        status=[f"{RESULTS}/{DATASET}/{{sequence}}/poses/{m}.json" for m in POSES_TABLE_METHODS],
+    output:
+        error=f"{RESULTS}/{DATASET}/{{sequence}}/poses/error.json",
+        figure=trajectory_figure("{sequence}"),
+    params:
+        methods=POSES_TABLE_METHODS,
+        delta=CFG["poses"]["rpe_delta_frames"],
+    log:
+        log_file("poses", "{sequence}-error"),
+    benchmark:
+        bench_file("poses", "{sequence}-error")
+    resources:
+        mem_mb=800,
+        runtime=5,
+    script:
+        "../scripts/poses_error.py"
+
+
+rule poses_table:
+    input:
+        [f"{seq_dir(s)}/poses/error.json" for s in SEQUENCES],
+    output:
+        table_files("poses"),
+    params:
+        sequences=SEQUENCES,
+    log:
+        log_file("poses", "table"),
+    benchmark:
+        bench_file("poses", "table")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/poses_table.py"
+
+
+if CFG["poses"]["table"] and POSES_TABLE_METHODS:
+    ALL_TARGETS += table_files("poses") + [trajectory_figure(s) for s in SEQUENCES]

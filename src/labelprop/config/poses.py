@@ -1,10 +1,65 @@
-"""Schema of the `poses` config group."""
+"""Schema of the `poses` config group: which trajectory later stages use, and how it is estimated."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import List
+
+
+@dataclass
+class FeaturesConfig:
+    """Paper 2, section 3.1: Shi-Tomasi corners tracked by pyramidal Lucas-Kanade plus keypoint matches."""
+
+    max_corners: int = 400  # Shi-Tomasi corners detected on each reference frame
+    corner_quality: float = 0.01  # goodFeaturesToTrack qualityLevel (fraction of the best corner score)
+    corner_min_distance: int = 10  # minimum pixel spacing between corners
+    lk_window: int = 21  # Lucas-Kanade window side in pixels
+    lk_levels: int = 3  # pyramid levels above the full image
+    lk_max_error_px: float = 1.0  # forward-backward tracking error above which a track is dropped
+    descriptor: str = "sift"  # sift | orb | none (SURF, the paper's choice, is not free)
+    max_keypoints: int = 600  # keypoints kept per frame
+    descriptor_scale: float = 0.5  # detect keypoints on the image scaled by this (SIFT's first octave upsamples x2)
+    ratio: float = 0.8  # Lowe's ratio test on the two nearest neighbours of the KD-tree (FLANN) search
+    flann_checks: int = 32  # leaves visited per FLANN query (speed/accuracy of the approximate search)
+
+
+@dataclass
+class RansacConfig:
+    iterations: int = 300  # rigid-transform hypotheses, each from 3 random 3D correspondences
+    threshold_m: float = 0.02  # 3D distance under which a correspondence is an inlier, metres
+    min_inliers: int = 25  # fewer inliers than this -> ICP fallback
+    min_inlier_ratio: float = 0.2  # ... or a smaller fraction of the correspondences than this
+    refine_rounds: int = 3  # Kabsch re-fits on the inlier set, re-selecting inliers each round
+    seed: int = 0  # random generator seed: runs are reproducible
+
+
+@dataclass
+class IcpConfig:
+    method: str = "point_to_plane"  # point_to_plane | colored (Open3D registration)
+    voxel_m: float = 0.02  # voxel size the clouds are downsampled to before ICP
+    max_distance_m: float = 0.05  # correspondence search radius
+    iterations: int = 30
+    min_fitness: float = 0.3  # fraction of source points with a correspondence; below -> tracking lost
+    refine: bool = False  # also polish every RANSAC result with ICP (off = the paper: ICP only as fallback)
 
 
 @dataclass
 class PosesConfig:
-    method: str = "gt"  # gt: the frame store's ground truth
+    method: str = "gt"  # trajectory later stages read: gt (frame store) | odometry (paper 2) | rgbd_odometry (Open3D)
+    anchor: str = "gt_first"  # gt_first: estimated trajectories start at the first ground-truth pose where it exists, else identity | identity
+    min_depth_m: float = 0.3  # depth outside [min, max] is treated as missing
+    max_depth_m: float = 4.0
+    min_valid_depth: float = 0.1  # frames with a smaller fraction of valid depth pixels are flagged, motion guessed
+    identical_threshold: float = 0.05  # mean absolute grey-level difference under which a frame repeats the last
+    max_translation_m: float = 0.3  # per-frame motions beyond these are implausible at sensor rate -> tracking lost
+    max_rotation_deg: float = 30.0
+    keyframe_min_inliers: int = 80  # keep matching against the last keyframe while it yields this many inliers (1e9 = pure frame-to-frame)
+    keyframe_max_gap: int = 30  # ... and for at most this many frames
+    features: FeaturesConfig = field(default_factory=FeaturesConfig)
+    ransac: RansacConfig = field(default_factory=RansacConfig)
+    icp: IcpConfig = field(default_factory=IcpConfig)
+    rgbd_max_depth_diff_m: float = 0.07  # Open3D RGB-D odometry: depth difference for a valid correspondence
+    rgbd_scale: float = 0.5  # Open3D RGB-D odometry runs on images scaled by this (full 640x480 costs ~0.4 s a frame)
+    table_methods: List[str] = field(default_factory=lambda: ["odometry", "rgbd_odometry"])  # compared with gt in tables/poses.*
+    table: bool = True  # build tables/poses.* and the trajectory figures in `all` (covers every experiment sequence)
+    rpe_delta_frames: int = 1  # relative pose error between frames this far apart

@@ -1,0 +1,7 @@
+# Later stages use the visual odometry of paper 2, section 3.1 (Shi-Tomasi + Lucas-Kanade,
+# SIFT + FLANN, RANSAC + SVD, ICP fallback). Every knob is in src/labelprop/config/poses.py.
+defaults:
+  - estimation
+  - _self_
+
+method: odometry

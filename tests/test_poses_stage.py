@@ -1,0 +1,99 @@
+"""The poses stage on frame stores: both methods, output files, error table, plot, real 7-Scenes frames."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+
+from labelprop.config.poses import PosesConfig
+from labelprop.errors import InputError
+from labelprop.figures.trajectory import plot_trajectories
+from labelprop.io import read_tum_poses, write_tum_poses
+from labelprop.poses import estimate_frames, estimate_store, trajectory_error, write_result
+from labelprop.poses.report import poses_table, sequence_errors, write_errors
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def default_cfg() -> dict:
+    return OmegaConf.to_container(OmegaConf.structured(PosesConfig))
+
+
+@pytest.fixture(scope="module")
+def estimated(synthetic_store, tmp_path_factory):
+    out = tmp_path_factory.mktemp("poses")
+    files = {}
+    for method in ("odometry", "rgbd_odometry"):
+        result = estimate_store(synthetic_store, method, default_cfg())
+        files[method] = (out / f"{method}.txt", out / f"{method}.json")
+        write_result(result, *files[method])
+    return out, files
+
+
+def test_both_methods_track_the_synthetic_store(synthetic_store, estimated):
+    _, files = estimated
+    gt = synthetic_store.poses_gt()
+    gt = np.stack([gt[f] for f in synthetic_store.frame_ids])
+    for method, (poses_path, status_path) in files.items():
+        stamps, poses = read_tum_poses(poses_path)
+        np.testing.assert_allclose(stamps, synthetic_store.meta.timestamps, atol=1e-6)
+        np.testing.assert_allclose(poses[0], gt[0], atol=1e-6)  # anchored at the first gt pose
+        status = json.loads(status_path.read_text())
+        assert status["anchor"] == "gt_first" and len(status["frames_status"]) == len(gt)
+        assert status["counts"].get("tracking_lost", 0) == 0, status
+        err = trajectory_error(stamps, poses, gt)
+        # 160x120, 10 frames: a few millimetres; an identity trajectory would be off by the path itself
+        assert err["ate_rmse_m"] < 0.1 * err["path_length_m"], (method, err["ate_rmse_m"], err["path_length_m"])
+
+
+def test_identity_anchor_without_ground_truth(synthetic_store):
+    config = {**default_cfg(), "anchor": "identity"}
+    frames = [(f, synthetic_store.color(f), synthetic_store.depth_m(f)) for f in synthetic_store.frame_ids[:3]]
+    poses, _ = estimate_frames(frames, synthetic_store.intrinsics, "odometry", config)
+    np.testing.assert_allclose(poses[0], np.eye(4))
+    with pytest.raises(ValueError, match="anchor"):
+        estimate_store(synthetic_store, "odometry", {**default_cfg(), "anchor": "origin"})
+
+
+def test_error_json_table_and_plot(synthetic_store, estimated, tmp_path):
+    _, files = estimated
+    errors, trajectories = sequence_errors(
+        synthetic_store, {m: p for m, (p, _) in files.items()}, {m: s for m, (_, s) in files.items()}
+    )
+    assert set(trajectories) == {"gt", "odometry", "rgbd_odometry"}
+    write_errors(errors, tmp_path / "error.json")
+    plot_trajectories(synthetic_store.name, trajectories, errors, tmp_path / "trajectory.png")
+    assert (tmp_path / "trajectory.png").stat().st_size > 1000
+    frame = poses_table([synthetic_store.name], [tmp_path / "error.json"], tmp_path / "poses.csv", tmp_path / "poses.md")
+    assert list(frame["method"]) == ["odometry", "rgbd_odometry", "odometry", "rgbd_odometry"]
+    assert frame["ate_rmse_m"].notna().all()
+    assert "ATE" in (tmp_path / "poses.md").read_text()
+
+
+def test_pose_file_of_wrong_length_is_an_input_error(synthetic_store, estimated, tmp_path):
+    _, files = estimated
+    stamps, poses = read_tum_poses(files["odometry"][0])
+    write_tum_poses(tmp_path / "short.txt", stamps[:-2], poses[:-2])
+    with pytest.raises(InputError, match="re-run the poses stage"):
+        sequence_errors(synthetic_store, {"odometry": tmp_path / "short.txt"}, {"odometry": files["odometry"][1]})
+
+
+def test_short_run_on_real_7scenes_frames(shared_data):
+    root = shared_data / "7scenes-redkitchen" / "data"
+    if not root.is_dir():
+        pytest.skip(f"7-Scenes sample not found at {root}")
+    spec = importlib.util.spec_from_file_location("bench_poses", REPO / "benchmarks" / "bench_poses.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    intr, ids, stamps, gt, frames = bench.load_sevenscenes(root, limit=30)
+    poses, statuses = estimate_frames(frames(), intr, "odometry", default_cfg(), gt[0])
+    assert all(s.status in ("anchor", "tracked") or s.flag == "identical_frame" for s in statuses)
+    err = trajectory_error(stamps, poses, gt)
+    # 30 frames, about 0.2 m of hand-held motion: a few millimetres against KinectFusion
+    assert err["ate_rmse_m"] < 0.01, err["ate_rmse_m"]
+    assert err["rpe_rot_rmse_deg"] < 0.5
