@@ -1,0 +1,91 @@
+"""Speed and memory of the synthetic RGB-D renderer on one core.
+
+    python benchmarks/bench_synthetic.py [--frames N] [--width W --height H] [--seed S]
+
+Prints scene build time, frames/s, ms/frame and peak memory, and writes them to
+benchmarks/out/synthetic.json.
+"""
+
+from __future__ import annotations
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_var] = "1"  # before numpy and Open3D load: measure one core
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import platform  # noqa: E402
+import resource  # noqa: E402
+import time  # noqa: E402
+import tracemalloc  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence  # noqa: E402
+
+OUT = Path(__file__).resolve().parent / "out" / "synthetic.json"
+
+
+def peak_rss_mib() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # Linux reports KiB
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--frames", type=int, default=60)
+    parser.add_argument("--width", type=int, default=640)
+    parser.add_argument("--height", type=int, default=480)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args()
+    settings = SyntheticSettings(width=args.width, height=args.height, threads=1)
+
+    start = time.perf_counter()
+    scene = build_scene(args.seed, settings)
+    build_s = time.perf_counter() - start
+
+    frame_ms, cpu_ms = [], []
+    frames = render_sequence(scene, args.frames, args.seed, settings)
+    start, cpu_start = time.perf_counter(), time.process_time()
+    for _ in frames:
+        now, cpu_now = time.perf_counter(), time.process_time()
+        frame_ms.append((now - start) * 1000)
+        cpu_ms.append((cpu_now - cpu_start) * 1000)
+        start, cpu_start = now, cpu_now
+    rss_after_render = peak_rss_mib()
+
+    tracemalloc.start()
+    for _ in render_sequence(scene, 3, args.seed, settings):
+        pass
+    _, traced_peak = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+
+    result = {
+        "width": args.width, "height": args.height, "frames": args.frames, "seed": args.seed,
+        "triangles": int(len(scene.triangles)), "instances": len(scene.instance_classes),
+        "build_s": round(build_s, 3),
+        "frames_per_s": round(1000 * len(frame_ms) / sum(frame_ms), 2),
+        "ms_per_frame_median": round(float(np.median(frame_ms)), 2),
+        "ms_per_frame_min": round(min(frame_ms), 2),
+        "ms_per_frame_max": round(max(frame_ms), 2),
+        "cpu_ms_per_frame_median": round(float(np.median(cpu_ms)), 2),
+        "load_average_1min": round(os.getloadavg()[0], 2),
+        "peak_rss_mib": round(rss_after_render, 1),
+        "peak_traced_mib_per_frame": round(traced_peak / 2**20, 1),
+        "cpu": platform.processor() or platform.machine(),
+    }
+    print(
+        f"synthetic {args.width}x{args.height}, {result['triangles']} triangles: build {build_s:.2f} s; "
+        f"{result['frames_per_s']} frames/s, {result['ms_per_frame_median']} ms/frame median "
+        f"(min {result['ms_per_frame_min']}, max {result['ms_per_frame_max']}) over {args.frames} frames, "
+        f"{result['cpu_ms_per_frame_median']} ms CPU/frame; "
+        f"peak RSS {result['peak_rss_mib']} MiB, numpy peak {result['peak_traced_mib_per_frame']} MiB; "
+        f"load average {result['load_average_1min']}"
+    )
+    OUT.parent.mkdir(parents=True, exist_ok=True)
+    OUT.write_text(json.dumps(result, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()

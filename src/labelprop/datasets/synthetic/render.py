@@ -1,0 +1,157 @@
+"""Rendering RGB-D frames along a trajectory: one ray cast a frame, then vectorised shading.
+
+Colour is albedo from the scene's texture tiles, lit by one point light (Lambertian, with an
+ambient term, no cast shadows), times a slowly drifting camera gain, plus Gaussian sensor
+noise. Depth is the z-depth of the ray hit passed through the Kinect model. Frames are
+generated one at a time, so memory does not grow with the sequence length.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+
+from labelprop.datasets.synthetic.kinect import measure_depth
+from labelprop.datasets.synthetic.noise import Gaussian
+from labelprop.datasets.synthetic.scene import SyntheticScene
+from labelprop.datasets.synthetic.settings import SyntheticSettings
+from labelprop.datasets.synthetic.textures import TEXTURE_SIZE
+from labelprop.datasets.synthetic.trajectory import HandheldTrajectory, SmoothSignal
+
+AMBIENT = 0.35
+"""Light reaching every surface regardless of orientation (indirect light)."""
+DIFFUSE = 1.0
+"""Strength of the point light on a surface facing it, up to LIGHT_FALLOFF_M away."""
+LIGHT_FALLOFF_M = 3.5
+"""Beyond this distance the light weakens as 1 / distance^2."""
+EXPOSURE_HZ = (0.02, 0.08)
+"""Frequencies of the auto-exposure gain drift."""
+
+
+@dataclass
+class SyntheticFrame:
+    """One rendered frame. pose is camera-to-world (OpenCV axes: x right, y down, z forward)."""
+
+    index: int
+    timestamp: float
+    color: np.ndarray
+    """(H, W, 3) uint8 RGB."""
+    depth_mm: np.ndarray
+    """(H, W) uint16 z-depth in millimetres, 0 = no measurement."""
+    instances: np.ndarray
+    """(H, W) uint16 instance id (>= 1) of the surface seen by each pixel."""
+    pose: np.ndarray
+    """(4, 4) float64 ground-truth camera-to-world pose."""
+
+
+def pixel_rays(settings: SyntheticSettings) -> np.ndarray:
+    """(3, H*W) float32 camera-frame ray directions, row-major over pixels, with unit z, so a
+    hit distance along a ray equals the z-depth of the hit."""
+    fx, fy, cx, cy = settings.intrinsics()
+    u, v = np.meshgrid(np.arange(settings.width), np.arange(settings.height))
+    rays = np.stack([(u - cx) / fx, (v - cy) / fy, np.ones(u.shape)]).reshape(3, -1)
+    return rays.astype(np.float32)
+
+
+def render_sequence(
+    scene: SyntheticScene, n_frames: int, seed: int, settings: SyntheticSettings
+) -> Iterator[SyntheticFrame]:
+    """Frames 0..n_frames-1 sampled every settings.frame_step seconds along a hand-held
+    trajectory drawn from `seed`; same inputs, same bytes."""
+    trajectory_seed, exposure_seed = np.random.SeedSequence([seed, 1]).spawn(2)
+    trajectory = HandheldTrajectory(
+        scene.camera_zone, scene.focus, np.random.Generator(np.random.PCG64(trajectory_seed))
+    )
+    exposure = SmoothSignal.random(np.random.Generator(np.random.PCG64(exposure_seed)), EXPOSURE_HZ)
+    renderer = FrameRenderer(scene, settings)
+    for index in range(n_frames):
+        t = index * settings.frame_step
+        pose = trajectory.pose(t)
+        gain = 1.0 + settings.exposure_drift * exposure(t)
+        noise_rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, 2, index])))
+        color, depth_mm, instances = renderer.render(pose, gain, noise_rng)
+        yield SyntheticFrame(index, t, color, depth_mm, instances, pose)
+
+
+class FrameRenderer:
+    """Renders frames of one scene at one resolution, reusing per-pixel buffers.
+
+    Per-pixel quantities are flat (H*W,) float32 arrays, one per vector component: the
+    cheapest layout for numpy arithmetic.
+    """
+
+    def __init__(self, scene: SyntheticScene, settings: SyntheticSettings) -> None:
+        self.scene = scene
+        self.settings = settings
+        self.shape = (settings.height, settings.width)
+        self.camera_rays = pixel_rays(settings)
+        self.camera_rays_rows = np.ascontiguousarray(self.camera_rays.T)
+        self.inverse_ray_length = 1.0 / np.sqrt((self.camera_rays**2).sum(0))
+        self.rays = np.empty((self.camera_rays.shape[1], 6), dtype=np.float32)
+        # rows: normal x, y, z; texel u = row 3..5 . p + row 6; texel v = row 7..9 . p + row 10
+        self.triangle_table = np.ascontiguousarray(np.concatenate(
+            [scene.triangle_normals.T, scene.triangle_uv.reshape(-1, 8).T], axis=0
+        ), dtype=np.float32)
+        rgba = np.concatenate([scene.textures, np.zeros(scene.textures.shape[:3] + (1,), np.uint8)], axis=-1)
+        self.packed_textures = rgba.reshape(-1, 4).view(np.uint32).ravel()
+        # the 0.5 makes the final truncation to uint8 round to nearest
+        self.color_noise = Gaussian(mean=0.5, std=settings.color_noise)
+
+    def render(self, pose: np.ndarray, gain: float, rng: np.random.Generator):
+        """(colour, depth_mm, instances) seen from camera-to-world `pose`."""
+        origin, directions, z, triangle = self.cast(pose)
+        table = np.take(self.triangle_table, triangle, axis=1)
+        normal, texel_map = table[:3], table[3:]
+        points = directions * z
+        points += origin[:, None]
+        normal_dot_ray = (normal * directions).sum(0)
+        shade = lambert(points, normal, normal_dot_ray, self.scene.layout.light)
+        shade *= np.float32(gain)
+        color = self.albedo(triangle, texel_map, points) * shade[:, None]
+        color += self.color_noise.sample(rng, color.size).reshape(color.shape)
+        np.clip(color, 0, 255.5, out=color)
+        cos_incidence = np.abs(normal_dot_ray) * self.inverse_ray_length
+        depth_mm = measure_depth(z.reshape(self.shape), cos_incidence.reshape(self.shape), rng, self.settings)
+        instances = np.take(self.scene.triangle_instance, triangle).reshape(self.shape)
+        return color.astype(np.uint8).reshape(self.shape + (3,)), depth_mm, instances
+
+    def cast(self, pose: np.ndarray):
+        """Camera centre (3,), world ray directions (3, N), z-depth (N,) and hit triangle
+        (N,) of every pixel."""
+        origin = pose[:3, 3].astype(np.float32)
+        rotation = pose[:3, :3].astype(np.float32)
+        self.rays[:, :3] = origin
+        np.matmul(self.camera_rays_rows, rotation.T, out=self.rays[:, 3:])
+        hit = self.scene.cast_rays(self.rays)
+        z = hit["t_hit"]
+        if not np.isfinite(z).all():
+            raise RuntimeError("a camera ray left the room: the camera is outside it or the room has a hole")
+        return origin, rotation @ self.camera_rays, z, hit["primitive_ids"].astype(np.intp)
+
+    def albedo(self, triangle: np.ndarray, texel_map: np.ndarray, points: np.ndarray) -> np.ndarray:
+        """(N, 3) uint8 view of the texture colour at the hit points."""
+        px, py, pz = points
+        u = texel_map[0] * px + texel_map[1] * py + texel_map[2] * pz + texel_map[3]
+        v = texel_map[4] * px + texel_map[5] * py + texel_map[6] * pz + texel_map[7]
+        # texel coordinates are >= 0 on a face (up to rounding), so truncation is floor
+        iu = u.astype(np.int32) & (TEXTURE_SIZE - 1)
+        iv = v.astype(np.int32) & (TEXTURE_SIZE - 1)
+        tile = np.take(self.scene.triangle_texture, triangle)
+        texel = np.take(self.packed_textures, (tile * TEXTURE_SIZE + iv) * TEXTURE_SIZE + iu)
+        return texel.view(np.uint8).reshape(-1, 4)[:, :3]
+
+
+def lambert(points: np.ndarray, normal: np.ndarray, normal_dot_ray: np.ndarray, light) -> np.ndarray:
+    """Diffuse shading in [AMBIENT, AMBIENT + DIFFUSE] with the normal turned to the camera.
+    points, normal: (3, N); normal_dot_ray: (N,)."""
+    to_light = np.asarray(light, dtype=np.float32)[:, None] - points
+    squared_distance = (to_light * to_light).sum(0)
+    facing = (normal * to_light).sum(0)
+    facing *= -np.sign(normal_dot_ray)
+    facing /= np.sqrt(squared_distance)
+    np.clip(facing, 0.0, None, out=facing)
+    reach = np.float32(2 * LIGHT_FALLOFF_M**2) / (np.float32(LIGHT_FALLOFF_M**2) + squared_distance)
+    facing *= np.minimum(reach, 1.0)
+    return AMBIENT + DIFFUSE * facing

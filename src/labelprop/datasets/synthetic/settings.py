@@ -1,0 +1,96 @@
+"""Renderer settings: one flat dataclass so a config file can mirror it field for field."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+REFERENCE_WIDTH = 640
+REFERENCE_HEIGHT = 480
+
+
+@dataclass
+class SyntheticSettings:
+    """How synthetic RGB-D frames are rendered (the room itself depends only on the seed).
+
+    Intrinsics are given for a 640x480 image and scaled with the resolution, so changing
+    `width`/`height` keeps the field of view: see `intrinsics()`.
+    """
+
+    width: int = 640
+    """Image width in pixels."""
+    height: int = 480
+    """Image height in pixels."""
+    fx: float = 525.0
+    """Focal length along x in pixels, at 640x480."""
+    fy: float = 525.0
+    """Focal length along y in pixels, at 640x480."""
+    cx: float = 319.5
+    """Principal point x in pixels (pixel centres at integers), at 640x480."""
+    cy: float = 239.5
+    """Principal point y in pixels, at 640x480."""
+    frame_step: float = 1.0 / 15.0
+    """Seconds of camera trajectory time between two rendered frames; frame i has timestamp
+    i * frame_step. The default gives 1-3 cm and about 0.5-2 degrees of motion a frame."""
+    fps: float = 30.0
+    """Frame rate of the simulated camera. Rendering does not use it: frame_step * fps is how
+    many camera frames lie between two rendered frames (2 by default: a subsampled video)."""
+    depth_min: float = 0.4
+    """Nearest measurable z-depth in metres; closer surfaces read 0."""
+    depth_max: float = 4.5
+    """Farthest measurable z-depth in metres; farther surfaces read 0."""
+    grazing_deg: float = 75.0
+    """Surfaces seen at a larger angle between viewing ray and normal read 0."""
+    depth_noise: bool = True
+    """Add Kinect-like axial noise, std 0.0012 + 0.0019 (z - 0.4)^2 m (Nguyen et al. 2012)."""
+    edge_dropout: float = 0.5
+    """Probability that a pixel just behind a depth discontinuity reads 0 (Kinect shadow)."""
+    color_noise: float = 2.0
+    """Standard deviation of per-pixel, per-channel colour noise in intensity levels."""
+    exposure_drift: float = 0.15
+    """Largest relative change of the slowly drifting camera gain (0 = fixed exposure)."""
+    threads: int = 1
+    """Open3D ray-casting threads (0 = all cores). Results do not depend on it."""
+
+    def __post_init__(self) -> None:
+        checks = {
+            "width and height must be positive": self.width > 0 and self.height > 0,
+            "fx and fy must be positive": self.fx > 0 and self.fy > 0,
+            "frame_step must be positive": self.frame_step > 0,
+            "fps must be positive": self.fps > 0,
+            "need 0 < depth_min < depth_max": 0 < self.depth_min < self.depth_max,
+            "depth_max must be below 65.535 m (uint16 millimetres)": self.depth_max < 65.535,
+            "grazing_deg must lie in (0, 90]": 0 < self.grazing_deg <= 90,
+            "edge_dropout must lie in [0, 1]": 0 <= self.edge_dropout <= 1,
+            "color_noise must be >= 0": self.color_noise >= 0,
+            "exposure_drift must lie in [0, 1)": 0 <= self.exposure_drift < 1,
+            "threads must be >= 0": self.threads >= 0,
+        }
+        for message, ok in checks.items():
+            if not ok:
+                raise ValueError(f"synthetic settings: {message}")
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "SyntheticSettings":
+        """Settings from a plain dict; keys not given keep their defaults."""
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(d) - known)
+        if unknown:
+            raise ValueError(
+                f"unknown synthetic setting(s) {', '.join(map(repr, unknown))}; "
+                f"known settings: {', '.join(sorted(known))}"
+            )
+        return cls(**d)
+
+    def intrinsics(self) -> tuple[float, float, float, float]:
+        """(fx, fy, cx, cy) for this resolution: the 640x480 values scaled by width/640 and
+        height/480, keeping the image centre fixed under the pixel-centre convention."""
+        sx = self.width / REFERENCE_WIDTH
+        sy = self.height / REFERENCE_HEIGHT
+        return (self.fx * sx, self.fy * sy, (self.cx + 0.5) * sx - 0.5, (self.cy + 0.5) * sy - 0.5)
+
+    @property
+    def grazing_cos(self) -> float:
+        """Cosine of `grazing_deg`: smaller |cos(ray, normal)| gives no depth."""
+        return math.cos(math.radians(self.grazing_deg))
