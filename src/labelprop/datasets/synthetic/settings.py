@@ -32,10 +32,7 @@ class SyntheticSettings:
     """Principal point y in pixels, at 640x480."""
     frame_step: float = 1.0 / 15.0
     """Seconds of camera trajectory time between two rendered frames; frame i has timestamp
-    i * frame_step. The default gives 1-3 cm and about 0.5-2 degrees of motion a frame."""
-    fps: float = 30.0
-    """Frame rate of the simulated camera. Rendering does not use it: frame_step * fps is how
-    many camera frames lie between two rendered frames (2 by default: a subsampled video)."""
+    i * frame_step. The default (1/15 s, every 2nd frame of a 30 Hz camera) gives 1-3 cm and about 0.5-2 degrees of motion a frame."""
     depth_min: float = 0.4
     """Nearest measurable z-depth in metres; closer surfaces read 0."""
     depth_max: float = 4.5
@@ -58,7 +55,6 @@ class SyntheticSettings:
             "width and height must be positive": self.width > 0 and self.height > 0,
             "fx and fy must be positive": self.fx > 0 and self.fy > 0,
             "frame_step must be positive": self.frame_step > 0,
-            "fps must be positive": self.fps > 0,
             "need 0 < depth_min < depth_max": 0 < self.depth_min < self.depth_max,
             "depth_max must be below 65.535 m (uint16 millimetres)": self.depth_max < 65.535,
             "grazing_deg must lie in (0, 90]": 0 < self.grazing_deg <= 90,
