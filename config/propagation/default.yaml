@@ -5,3 +5,9 @@ potts: 2.5
 occlusion: depth
 no_evidence: crf
 max_cycles: 2
+# Optical-flow baseline (paper 1, IV-A): flow k -> k-1, eq. 4 unary, the same CRF as above.
+optical_flow:
+  flow: dis
+  dis_preset: medium
+  hsv_bins: [8, 4, 4]
+  combine: sum

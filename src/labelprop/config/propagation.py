@@ -16,6 +16,29 @@ class SweepConfig:
 
 
 @dataclass
+class FarnebackConfig:
+    """cv2.calcOpticalFlowFarneback parameters (flow: farneback)."""
+
+    pyr_scale: float = 0.5  # image scale between pyramid levels
+    levels: int = 5  # pyramid levels
+    winsize: int = 21  # averaging window, pixels
+    iterations: int = 3  # iterations per level
+    poly_n: int = 7  # neighbourhood of the polynomial expansion
+    poly_sigma: float = 1.5  # Gaussian sigma of the polynomial expansion
+
+
+@dataclass
+class OpticalFlowConfig:
+    """Optical-flow baseline (paper 1, IV-A, eq. 4); the CRF keys above are shared with projection."""
+
+    flow: str = "dis"  # dense flow k -> k-1: dis (OpenCV DIS) | farneback (paper 1: LDOF; TV-L1 needs opencv-contrib)
+    dis_preset: str = "medium"  # DIS preset: ultrafast | fast | medium
+    farneback: FarnebackConfig = field(default_factory=FarnebackConfig)
+    hsv_bins: List[int] = field(default_factory=lambda: [8, 4, 4])  # joint HSV histogram bins (hue, saturation, value) for phi = 1 - chi2
+    combine: str = "sum"  # candidates of one class: sum their scores G | max: keep the best one
+
+
+@dataclass
 class PropagationConfig:
     method: str = "projection"  # propagation method of the default run (projection: paper 1, III-B)
     potts: float = 2.5  # Potts weight b of the pairwise term (paper 1: 2.5)
@@ -27,3 +50,4 @@ class PropagationConfig:
     max_cycles: int = 2  # alpha-expansion passes over the labels (each stops early once nothing moves)
     band_px: int = 3  # a pixel may take a label only within this many pixels of a superpixel with evidence for it
     sweep: SweepConfig = field(default_factory=SweepConfig)
+    optical_flow: OpticalFlowConfig = field(default_factory=OpticalFlowConfig)  # the optical-flow baseline (Table II's OF rows)

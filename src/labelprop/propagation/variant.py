@@ -24,3 +24,20 @@ def parse_variant(variant: str) -> dict:
     values = match.groupdict()
     values["potts"] = float(values["potts"])
     return values
+
+
+FLOW_PATTERN = re.compile(r"^flow_(?P<flow>[a-z]+)-sp_(?P<superpixels>[A-Za-z0-9_]+)-potts(?P<potts>[0-9.]+)$")
+
+
+def optical_flow_variant(flow: str, superpixels: str, potts: float) -> str:
+    """Optical-flow baseline runs: flow_<dis|farneback>-sp_<superpixels>-potts<b>."""
+    return f"flow_{flow}-sp_{superpixels}-potts{potts:g}"
+
+
+def parse_optical_flow_variant(variant: str) -> dict:
+    match = FLOW_PATTERN.match(variant)
+    if not match:
+        raise ValueError(f"variant {variant!r} does not read flow_<method>-sp_<m>-potts<b>")
+    values = match.groupdict()
+    values["potts"] = float(values["potts"])
+    return values

@@ -1,0 +1,64 @@
+"""Optical-flow propagation of a whole sequence (paper 1's baseline), written as propagated labels."""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import numpy as np
+from tqdm import tqdm
+
+from labelprop.io import FrameStore
+from labelprop.propagation.decode import decode_labels
+from labelprop.propagation.flow import check_flow_params, dense_flow, to_gray
+from labelprop.propagation.histograms import superpixel_histograms
+from labelprop.propagation.optical_flow import COMBINE, flow_order, transfer_scores
+from labelprop.propagation.outputs import PropagationWriter
+from labelprop.propagation.run import keyframe_label
+
+log = logging.getLogger("labelprop")
+
+
+def propagate_optical_flow(store: FrameStore, propagate: list[str], superpixels, params: dict, palette, out_dir,
+                           info: dict | None = None, progress: bool = True) -> dict:
+    """Propagate the `propagate` keyframes' labels frame by frame along the flow into every other frame.
+
+    superpixels: frame id -> (H, W) ids (SuperpixelMaps); params: the propagation config (its
+    potts / band_px / max_cycles / no_evidence drive the same CRF as projection, its
+    optical_flow block the flow and unary). Returns the manifest's per-frame details.
+    """
+    flow_params = params["optical_flow"]
+    check_flow_params(flow_params)
+    if flow_params["combine"] not in COMBINE:
+        raise ValueError(f"propagation.optical_flow.combine must be one of {COMBINE}, found {flow_params['combine']!r}")
+    order = flow_order(store.frame_ids, propagate, where=store.root / "sequence.json")
+    n_classes = len(palette)
+    bins = flow_params["hsv_bins"]
+    cache: dict[str, tuple] = {}  # frame id -> (grey, segments, histograms, labels); the last two steps only
+
+    def frame_state(frame_id: str, labels: np.ndarray | None) -> tuple:
+        color, segments = store.color(frame_id), superpixels[frame_id]
+        return to_gray(color), segments, superpixel_histograms(color, segments, bins), labels
+
+    info = {**(info or {}), "sequence": store.name, "propagation_keyframes": list(propagate), "params": params}
+    with PropagationWriter(out_dir, info, palette) as writer:
+        for frame_id, previous, keyframe in tqdm(order, desc=f"optical flow {store.name}", disable=not progress):
+            start = time.perf_counter()
+            if previous not in cache:  # a keyframe starts a chain
+                cache.clear()
+                cache[previous] = frame_state(previous, keyframe_label(store, previous, n_classes))
+            gray_prev, seg_prev, hist_prev, labels_prev = cache[previous]
+            gray, segments, hist, _ = frame_state(frame_id, None)
+            flow = dense_flow(gray, gray_prev, flow_params)
+            scores = transfer_scores(flow, segments, seg_prev, labels_prev, hist, hist_prev, n_classes, flow_params["combine"])
+            labels, confidence = decode_labels(scores, segments, params)
+            cache = {previous: cache[previous], frame_id: (gray, segments, hist, labels)}
+            writer.add(frame_id, labels, confidence, {
+                "keyframes": [keyframe],
+                "previous": previous,
+                "evidence": round(float(np.mean(confidence > 0)), 4),
+                "seconds": round(time.perf_counter() - start, 4),
+            })
+    seconds = [d["seconds"] for d in writer.frames.values()]
+    log.info("%s: %d frames propagated by optical flow, %.3f s per frame", store.name, len(seconds), float(np.mean(seconds)) if seconds else 0.0)
+    return writer.frames
