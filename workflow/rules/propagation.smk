@@ -1,7 +1,7 @@
 # propagation: labels of every non-propagation frame, per sequence, under
 # propagated/<method>/<variant>/ (variant = swept values, labelprop.propagation.variant).
 
-from labelprop.propagation.variant import parse_variant, projection_variant
+from labelprop.propagation.variant import optical_flow_variant, parse_optical_flow_variant, parse_variant, projection_variant
 
 
 def default_projection_variant():
@@ -21,7 +21,8 @@ def sweep_projection_variants():
 
 def projection_params(w):
     swept = parse_variant(w.variant)
-    return {**stage_params("propagation"), "potts": swept["potts"], "occlusion": swept["occlusion"]}
+    shared = {k: v for k, v in stage_params("propagation").items() if k != "optical_flow"}  # OF knobs do not rerun projection
+    return {**shared, "potts": swept["potts"], "occlusion": swept["occlusion"]}
 
 
 rule propagate_projection:
@@ -49,6 +50,46 @@ rule propagate_projection:
 ALL_TARGETS += [propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES]
 
 
+# Optical-flow baseline (paper 1, IV-A): labels pass frame to frame along the flow k -> k-1.
+def default_optical_flow_variant():
+    p = stage_params("propagation")
+    return optical_flow_variant(p["optical_flow"]["flow"], CFG["superpixels"]["method"], p["potts"])
+
+
+TABLE2_RUNS["optical_flow"] = default_optical_flow_variant()
+
+
+def optical_flow_params(w):
+    swept = parse_optical_flow_variant(w.variant)
+    p = stage_params("propagation")
+    shared = {k: v for k, v in p.items() if k != "sweep"}  # the sweep is projection's
+    return {**shared, "potts": swept["potts"], "optical_flow": {**p["optical_flow"], "flow": swept["flow"]}}
+
+
+rule propagate_optical_flow:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        split=lambda w: split_file(w.sequence),
+        superpixels=lambda w: superpixels_dir(w.sequence, parse_optical_flow_variant(w.variant)["superpixels"]),
+    output:
+        directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/optical_flow/{{variant}}"),
+    params:
+        propagation=optical_flow_params,
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("propagation", "{sequence}-optical_flow-{variant}"),
+    benchmark:
+        bench_file("propagation", "{sequence}-optical_flow-{variant}")
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    script:
+        "../scripts/propagate_optical_flow.py"
+
+
+ALL_TARGETS += [propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES]
+
+
 rule figure_propagation:
     input:
         store=lambda w: store_dir(w.sequence),
@@ -72,3 +113,29 @@ rule figure_propagation:
 
 
 ALL_TARGETS += [f"{RESULTS}/figures/propagation/{s}.png" for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
+
+
+# Paper 1, Fig. 5: the event (an instance leaves the view and returns) is chosen over all sequences.
+rule figure_fig5:
+    input:
+        stores=[store_dir(s) for s in PROP_SEQUENCES],
+        splits=[split_file(s) for s in PROP_SEQUENCES],
+        flow=[propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES],
+        projection=[propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES],
+    output:
+        f"{RESULTS}/figures/propagation_fig5.png",
+    params:
+        sequences=PROP_SEQUENCES,
+        classes=CFG["classes"]["propagation"],
+    log:
+        log_file("report", "propagation_fig5"),
+    benchmark:
+        bench_file("report", "propagation_fig5")
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/figure_fig5.py"
+
+
+ALL_TARGETS += [f"{RESULTS}/figures/propagation_fig5.png"] if PROP_SEQUENCES else []

@@ -12,7 +12,8 @@ from labelprop.tables import write_table
 NOTES = """protocol keyframes = the paper's (evaluation keyframes against their annotations); dense = every
 propagated frame against the dense ground truth (synthetic data). Class 0 (unknown) is ignored in the
 ground truth; means average over the classes present. paper_* = paper 1's Table II mean row (SUN3D).
-Variant: poses_<trajectory>-sp_<superpixels>-potts<b>-occ_<depth|zbuffer|none>."""
+Variant: poses_<trajectory>-sp_<superpixels>-potts<b>-occ_<depth|zbuffer|none>; optical_flow (paper 1's OF
+baseline): flow_<dis|farneback>-sp_<superpixels>-potts<b>."""
 
 with log_to(snakemake.log[0]):
     classes = ClassSet.from_dict(snakemake.params.classes)

@@ -1,0 +1,21 @@
+"""Rule figure_fig5: paper 1's Fig. 5, an object leaving the view and coming back, RGB / OF / ours."""
+
+import json
+import logging
+
+from labelprop.classes import ClassSet
+from labelprop.figures.fig5 import fig5_strip, pick_event
+from labelprop.io import FrameStore
+from labelprop.logs import log_to
+from labelprop.propagation import PropagatedLabels
+
+with log_to(snakemake.log[0]):
+    sequences = snakemake.params.sequences
+    stores = {s: FrameStore(p) for s, p in zip(sequences, snakemake.input.stores)}
+    splits = {s: json.loads(open(p).read()) for s, p in zip(sequences, snakemake.input.splits)}
+    event = pick_event(stores, splits)
+    store = stores[event.sequence]
+    at = sequences.index(event.sequence)
+    runs = {"OF": PropagatedLabels(snakemake.input.flow[at], store.size), "Ours": PropagatedLabels(snakemake.input.projection[at], store.size)}
+    accuracy = fig5_strip(store, ClassSet.from_dict(snakemake.params.classes), event, runs, snakemake.output[0])
+    logging.getLogger("labelprop").info("Fig. 5: %s instance %d frames %s; instance-pixel accuracy %s", event.sequence, event.instance, event.frames, accuracy)
