@@ -49,3 +49,20 @@ PAPER2_TABLE1 = {
     ("scene4", "streamgbh"): (3.3975, 10.6291, 0.8161, 0.7657, 0.2047, 0.8493, 0.7875),
     ("scene4", "consistent"): (1.6685, 4.6865, 0.8627, 0.7706, 0.3149, 0.954, 0.8326),
 }
+
+# Paper 2, Table 2: SVM labelling of the NYU v2 test images, class precision TP / (TP + FP + FN)
+# in %, then the average per-pixel and per-class values.
+PAPER2_TABLE2 = {
+    "wall": 73.69, "floor": 81.98, "cabinet": 44.34, "bed": 49.74, "chair": 46.81, "table": 31.78,
+    "window": 35.15, "bookshelf": 30.57, "picture": 37.91, "blinds": 37.91, "ceiling": 53.08, "tv": 22.13,
+}
+PAPER2_TABLE2_AVERAGES = {"per_pixel": 73.45, "per_class": 45.42}
+
+# Paper 2, Table 3: semantic map accuracy in %, scene -> (majority vote baseline, dense CRF ours).
+PAPER2_TABLE3 = {
+    "scene1": (88.61, 91.73),
+    "scene2": (84.50, 86.93),
+    "scene3": (86.32, 88.82),
+    "scene4": (78.03, 82.92),
+}
+PAPER2_TABLE3_AVERAGE = (84.36, 87.60)

@@ -1,1 +1,143 @@
-# mapping stage rules
+# mapping: segment features and probabilistic SVMs, semantic transfer, voxel maps labelled by
+# majority vote (baseline) and the dense CRF (ours); paper 2's Tables 2-3 and Fig. 4.
+
+
+def semantics_dir(sequence):
+    return f"{seq_dir(sequence)}/semantics"
+
+
+def map_dir(sequence):
+    return f"{seq_dir(sequence)}/maps"
+
+
+rule mapping_features:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        poses=lambda w: poses_file(w.sequence),
+        segments=lambda w: segments_file(w.sequence),
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/semantics/features.npz",
+    params:
+        mapping=lambda w: {"features": stage_params("mapping")["features"]},
+        felzenszwalb=stage_params("segmentation")["felzenszwalb"],
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("mapping", "{sequence}-features"),
+    benchmark:
+        bench_file("mapping", "{sequence}-features")
+    resources:
+        mem_mb=3000,
+        runtime=30,
+    script:
+        "../scripts/mapping_features.py"
+
+
+rule mapping_classifier:
+    input:
+        features=[f"{semantics_dir(s)}/features.npz" for s in MAP_SEQUENCES],
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/semantics/classifier.pkl",
+    params:
+        scenes=MAP_SEQUENCES,
+        classifier=stage_params("mapping")["classifier"],
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("mapping", "{sequence}-classifier"),
+    benchmark:
+        bench_file("mapping", "{sequence}-classifier")
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    script:
+        "../scripts/mapping_classifier.py"
+
+
+rule mapping_map:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        poses=lambda w: poses_file(w.sequence),
+        segments=lambda w: segments_file(w.sequence),
+        features=lambda w: f"{semantics_dir(w.sequence)}/features.npz",
+        classifier=lambda w: f"{semantics_dir(w.sequence)}/classifier.pkl",
+    output:
+        arrays=f"{RESULTS}/{DATASET}/{{sequence}}/maps/map.npz",
+        metrics=f"{RESULTS}/{DATASET}/{{sequence}}/maps/metrics.json",
+        ply=f"{RESULTS}/maps/{{sequence}}.ply",
+        baseline_ply=f"{RESULTS}/maps/{{sequence}}-baseline.ply",
+    params:
+        mapping=stage_params("mapping"),
+        n_scenes=len(MAP_SEQUENCES),
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("mapping", "{sequence}-map"),
+    benchmark:
+        bench_file("mapping", "{sequence}-map")
+    resources:
+        mem_mb=4000,
+        runtime=30,
+    script:
+        "../scripts/mapping_map.py"
+
+
+rule mapping_table2:
+    input:
+        metrics=[f"{map_dir(s)}/metrics.json" for s in MAP_SEQUENCES],
+    output:
+        table_files("mapping_table2"),
+    params:
+        scenes=MAP_SEQUENCES,
+        classes=CFG["classes"]["mapping"],
+        classifier=stage_params("mapping")["classifier"],
+    log:
+        log_file("mapping", "table2"),
+    benchmark:
+        bench_file("mapping", "table2")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/mapping_table2.py"
+
+
+rule mapping_table3:
+    input:
+        metrics=[f"{map_dir(s)}/metrics.json" for s in MAP_SEQUENCES],
+    output:
+        table_files("mapping_table3"),
+    params:
+        specs=[MAP_SPECS[s] for s in MAP_SEQUENCES],
+    log:
+        log_file("mapping", "table3"),
+    benchmark:
+        bench_file("mapping", "table3")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/mapping_table3.py"
+
+
+rule mapping_figure:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        poses=lambda w: poses_file(w.sequence),
+        arrays=lambda w: f"{map_dir(w.sequence)}/map.npz",
+    output:
+        f"{RESULTS}/figures/mapping/{{sequence}}.png",
+    params:
+        mapping=stage_params("mapping"),
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("mapping", "figure-{sequence}"),
+    benchmark:
+        bench_file("mapping", "figure-{sequence}")
+    resources:
+        mem_mb=2000,
+        runtime=5,
+    script:
+        "../scripts/mapping_figure.py"
+
+
+ALL_TARGETS += table_files("mapping_table2") + table_files("mapping_table3")
+ALL_TARGETS += [f"{RESULTS}/maps/{s}.ply" for s in MAP_SEQUENCES]
+ALL_TARGETS += [f"{RESULTS}/figures/mapping/{s}.png" for s in MAP_SEQUENCES]

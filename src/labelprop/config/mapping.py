@@ -1,10 +1,72 @@
-"""Schema of the `mapping` config group."""
+"""Schema of the `mapping` config group: segment features, probabilistic SVM, semantic transfer,
+voxel fusion and the dense CRF of paper 2 (sections 3.4, 4 and 5.3)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Optional
+
+
+@dataclass
+class MappingFeaturesConfig:
+    """Per-segment geometry and appearance features (labelprop.semantics.features)."""
+
+    min_depth_m: float = 0.1  # depth outside [min, max] counts as missing
+    max_depth_m: float = 10.0
+    normal_step: int = 3  # pixel baseline of the central differences that give surface normals
+    floor_height: Optional[float] = 0.0  # world z of the floor (world z is up; synthetic scenes: 0); null = estimate per sequence
+    floor_percentile: float = 1.0  # the estimate: this percentile of the sequence's world z
+
+
+@dataclass
+class MappingClassifierConfig:
+    """Probabilistic SVM over the 12 NYU classes (scikit-learn SVC, Platt probabilities)."""
+
+    protocol: str = "leave_one_scene_out"  # leave_one_scene_out: a scene's SVM trains on the other mapping scenes' dense gt | keyframes: on every scene's annotated keyframes
+    train_frame_stride: int = 2  # leave_one_scene_out trains on every n-th frame of the other scenes
+    max_train_segments: int = 4000  # random subsample (seeded) of the training segments
+    kernel: str = "rbf"
+    C: float = 10.0
+    gamma: str = "scale"
+    class_weight: Optional[str] = None  # null or balanced
+    calibration_folds: int = 3  # cross-validation folds of the sigmoid (Platt) probability calibration
+    seed: int = 0
+
+
+@dataclass
+class MappingTransferConfig:
+    c: float = 0.5  # equation 2: y(t+1) += c * y(t) for segments whose id comes from frame t
+
+
+@dataclass
+class MappingCrfConfig:
+    """Fully connected CRF over voxels (equations 5-7), pydensecrf2 mean field."""
+
+    iterations: int = 5  # mean-field iterations
+    appearance_weight: float = 5.0  # w1
+    appearance_theta_m: float = 0.2  # theta_alpha, metres
+    appearance_theta_color: float = 20.0  # theta_beta, RGB units 0..255
+    smoothness_weight: float = 3.0  # w2
+    smoothness_theta_m: float = 0.08  # theta_gamma, metres
+    probability_floor: float = 1e-4  # probabilities are clipped here before the log of equation 4
+
+
+@dataclass
+class MappingFigureConfig:
+    """Rendered views of the maps (Fig. 4): voxels splatted into a virtual pinhole camera."""
+
+    width: int = 480
+    height: int = 360
+    back_off_m: float = 1.0  # the virtual camera sits this far behind the middle frame's camera
+    raise_m: float = 0.5  # and this far above it, looking at the same point
 
 
 @dataclass
 class MappingConfig:
-    voxel_size: float = 0.05
+    voxel_size: float = 0.05  # edge of the map's voxels, metres
+    pixel_stride: int = 2  # every n-th pixel along rows and columns of every frame is fused
+    features: MappingFeaturesConfig = field(default_factory=MappingFeaturesConfig)
+    classifier: MappingClassifierConfig = field(default_factory=MappingClassifierConfig)
+    transfer: MappingTransferConfig = field(default_factory=MappingTransferConfig)
+    crf: MappingCrfConfig = field(default_factory=MappingCrfConfig)
+    figure: MappingFigureConfig = field(default_factory=MappingFigureConfig)

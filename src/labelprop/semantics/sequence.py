@@ -1,0 +1,120 @@
+"""Segment features of a whole sequence, for two segmentations: the consistent one (ours) and
+an independent per-frame Felzenszwalb segmentation (the baseline, and the classifier's
+training and Table 2 test segments, as single images are in NYU's labelled set).
+
+On disk one .npz per sequence: per segmentation `<name>_frame`, `<name>_id`, `<name>_features`,
+`<name>_gt` (majority ground-truth class, -1 without dense ground truth), `<name>_key` (majority
+keyframe annotation, -1 off keyframes), plus `independent_labels` (N, H, W) and `floor_height`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from labelprop.errors import InputError
+from labelprop.io.atomic import atomic_path
+from labelprop.segmentation.graph_segments import segment_frame
+from labelprop.segmentation.store import SegmentedSequence
+from labelprop.semantics.features import N_FEATURES, estimate_floor_height, segment_features, segment_majority, world_points
+
+SEGMENTATIONS = ("independent", "consistent")
+
+
+@dataclass
+class SegmentTable:
+    """One row per (frame, segment) of a segmented sequence."""
+
+    frame: np.ndarray  # (M,) frame index
+    segment_id: np.ndarray  # (M,) id in that frame's segment map (sorted within a frame)
+    features: np.ndarray  # (M, N_FEATURES) float32
+    gt: np.ndarray  # (M,) majority ground-truth class, -1 where the store has no dense gt
+    key: np.ndarray  # (M,) majority keyframe annotation, -1 off keyframes
+
+    def rows_of(self, frame: int) -> np.ndarray:
+        return np.flatnonzero(self.frame == frame)
+
+
+@dataclass
+class SequenceFeatures:
+    tables: dict[str, SegmentTable]
+    independent_labels: np.ndarray  # (N, H, W) uint32 per-frame segment ids of the baseline
+    floor_height: float
+
+
+def sequence_floor_height(store, poses, params: dict) -> float:
+    """World floor height of a sequence from a subsample of every frame's points."""
+    heights = []
+    for frame_id in store.frame_ids[:: max(1, len(store.frame_ids) // 10)]:
+        _, world, valid = world_points(store.depth_m(frame_id), store.intrinsics, poses[frame_id], params["min_depth_m"], params["max_depth_m"])
+        heights.append(world[..., 2][valid][::16])
+    return estimate_floor_height(np.concatenate(heights), params["floor_percentile"])
+
+
+def sequence_features(store, poses: dict, consistent: SegmentedSequence, features_params: dict, felzenszwalb: dict,
+                      n_classes: int, progress: bool = True) -> SequenceFeatures:
+    if consistent.frame_ids != store.frame_ids:
+        raise InputError(store.root, "the consistent segmentation covers other frames than the store: re-run segmentation_consistent")
+    p = features_params
+    floor = sequence_floor_height(store, poses, p) if p["floor_height"] is None else float(p["floor_height"])
+    rows = {name: [] for name in SEGMENTATIONS}
+    independent = []
+    keyframes = set(store.keyframes)
+    for index, frame_id in enumerate(tqdm(store.frame_ids, desc=f"features {store.name}", disable=not progress)):
+        color, depth = store.color(frame_id), store.depth_m(frame_id)
+        own = (segment_frame(color, felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]) + 1).astype(np.uint32)
+        independent.append(own)
+        gt = store.gt(frame_id) if store.meta.has_gt else None
+        key = store.label(frame_id) if frame_id in keyframes else None
+        for name, segments in (("independent", own), ("consistent", consistent.labels[index])):
+            ids, feats = segment_features(color, depth, segments, store.intrinsics, poses[frame_id], floor,
+                                          p["min_depth_m"], p["max_depth_m"], p["normal_step"])
+            gt_major = segment_majority(segments, gt, ids, n_classes)[0] if gt is not None else np.full(len(ids), -1)
+            key_major = _annotated_majority(segments, key, ids, n_classes) if key is not None else np.full(len(ids), -1)
+            rows[name].append((np.full(len(ids), index), ids, feats, gt_major, key_major))
+    tables = {}
+    for name, parts in rows.items():
+        frame, ids, feats, gt, key = (np.concatenate(column) for column in zip(*parts))
+        tables[name] = SegmentTable(frame.astype(np.int64), ids.astype(np.int64), feats.astype(np.float32), gt.astype(np.int64), key.astype(np.int64))
+    return SequenceFeatures(tables, np.stack(independent), floor)
+
+
+def _annotated_majority(segments, labels, ids, n_classes) -> np.ndarray:
+    """Majority annotated class of each segment, ignoring unlabelled pixels (-1 if none)."""
+    index = np.searchsorted(ids, segments.reshape(-1))
+    flat = labels.reshape(-1).astype(np.int64)
+    known = flat > 0
+    counts = np.bincount(index[known] * n_classes + flat[known], minlength=len(ids) * n_classes).reshape(len(ids), n_classes)
+    return np.where(counts.sum(axis=1) > 0, counts.argmax(axis=1), -1)
+
+
+def write_features(path: str | Path, data: SequenceFeatures) -> None:
+    arrays = {"independent_labels": data.independent_labels, "floor_height": np.array(data.floor_height)}
+    for name, table in data.tables.items():
+        arrays.update({f"{name}_frame": table.frame, f"{name}_id": table.segment_id, f"{name}_features": table.features,
+                       f"{name}_gt": table.gt, f"{name}_key": table.key})
+    with atomic_path(path) as tmp:
+        with open(tmp, "wb") as stream:
+            np.savez_compressed(stream, **arrays)
+
+
+def read_features(path: str | Path) -> SequenceFeatures:
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(path, "segment feature file is missing: run the mapping_features rule first")
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            tables = {
+                name: SegmentTable(data[f"{name}_frame"], data[f"{name}_id"], data[f"{name}_features"], data[f"{name}_gt"], data[f"{name}_key"])
+                for name in SEGMENTATIONS
+            }
+            result = SequenceFeatures(tables, data["independent_labels"], float(data["floor_height"]))
+    except (OSError, ValueError, KeyError) as exc:
+        raise InputError(path, f"unreadable segment feature file ({exc}); delete it and re-run mapping_features") from exc
+    for name, table in result.tables.items():
+        if table.features.ndim != 2 or table.features.shape[1] != N_FEATURES:
+            raise InputError(path, f"{name} features have shape {table.features.shape}, expected (*, {N_FEATURES}): re-run mapping_features")
+    return result

@@ -1,0 +1,22 @@
+"""Rule mapping_table2: paper 2's Table 2 (segment classifier per-class precision)."""
+
+import json
+
+import numpy as np
+
+from labelprop.evaluation.mapping_table2 import table2
+from labelprop.logs import log_to
+from labelprop.tables import write_table
+
+with log_to(snakemake.log[0]):
+    metrics = [json.loads(open(path).read()) for path in snakemake.input.metrics]
+    confusions = {scene: np.asarray(m["confusion"]) for scene, m in zip(snakemake.params.scenes, metrics)}
+    names = [c["name"] for c in snakemake.params.classes["classes"]]
+    protocols = sorted({m["protocol"] for m in metrics})
+    write_table(
+        table2(names, confusions), snakemake.output[0], snakemake.output[1],
+        title="Table 2: segment classifier, class precision TP / (TP + FP + FN) in % (paper 2)",
+        notes=f"Probabilistic SVM on independent per-frame segments, protocol {', '.join(protocols)}; ours = all scenes' "
+        "test pixels pooled, ours_<scene> per scene; per-pixel = pixel accuracy, per-class = mean over classes present "
+        "(NaN: class in neither ground truth nor prediction). paper: NYU v2, 795 train / 654 test images.",
+    )

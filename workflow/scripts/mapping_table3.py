@@ -1,0 +1,21 @@
+"""Rule mapping_table3: paper 2's Table 3 (semantic map accuracy, majority vote vs dense CRF)."""
+
+import json
+
+from labelprop.evaluation.mapping_table3 import table3
+from labelprop.logs import log_to
+from labelprop.tables import write_table
+
+with log_to(snakemake.log[0]):
+    rows = []
+    for spec, path in zip(snakemake.params.specs, snakemake.input.metrics):
+        m = json.loads(open(path).read())
+        rows.append({"scene": spec["name"], "paper_scene": spec.get("paper_name") or spec["name"], **m})
+    write_table(
+        table3(rows), snakemake.output[0], snakemake.output[1],
+        title="Table 3: semantic mapping accuracy in % (paper 2)",
+        notes="Accuracy of the voxel labels against each voxel's ground truth (majority ground-truth class of the "
+        "pixels fused into it; unknown voxels left out). baseline: independent segments + SVM, majority vote; "
+        "ours: consistent segments + semantic transfer, dense CRF. crf_seconds: mean-field time per map. "
+        "paper_*: paper 2's NYU v2 scenes.",
+    )
