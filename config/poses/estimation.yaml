@@ -8,7 +8,7 @@ min_valid_depth: 0.1
 identical_threshold: 0.05
 max_translation_m: 0.3
 max_rotation_deg: 30.0
-keyframe_min_inliers: 80
+keyframe_min_inliers: 150
 keyframe_max_gap: 30
 features:
   max_corners: 400

@@ -53,7 +53,7 @@ class PosesConfig:
     identical_threshold: float = 0.05  # mean absolute grey-level difference under which a frame repeats the last
     max_translation_m: float = 0.3  # per-frame motions beyond these are implausible at sensor rate -> tracking lost
     max_rotation_deg: float = 30.0
-    keyframe_min_inliers: int = 80  # keep matching against the last keyframe while it yields this many inliers (1e9 = pure frame-to-frame)
+    keyframe_min_inliers: int = 150  # keep matching against the last keyframe while it yields this many inliers (1e9 = pure frame-to-frame)
     keyframe_max_gap: int = 30  # ... and for at most this many frames
     features: FeaturesConfig = field(default_factory=FeaturesConfig)
     ransac: RansacConfig = field(default_factory=RansacConfig)
