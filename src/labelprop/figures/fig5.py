@@ -40,8 +40,9 @@ def find_reappearance(store: FrameStore, propagate: list[str], min_fraction: flo
     An absence is a run of frames where the instance has no pixel (or, failing any, less than
     `dip` of its peak area), framed by frames a (before) and b (after) where it covers at least
     `min_fraction` of the image. b is the first such propagated frame, and the event ranks first when the
-    keyframe that starts b's flow chain does not see the instance: then optical flow has nothing
-    to carry back, while projection uses the nearest keyframes on both sides.
+    keyframe that starts b's flow chain does not see the instance's class at all (then no flow
+    chain can bring that label back, while projection uses the nearest keyframes on both sides),
+    next when that keyframe does not see the instance itself.
     """
     frames = store.frame_ids
     keys = sorted(frames.index(k) for k in propagate)
@@ -60,7 +61,9 @@ def find_reappearance(store: FrameStore, propagate: list[str], min_fraction: flo
                 a, b = int(before[-1]), int(after[0])
                 chain = [k for k in keys if k <= b]
                 source = chain[-1] if chain else keys[0]
-                score = (bool(area[source] < min_area), full, g1 - g0 + 1, int(area[b]))
+                cls = np.bincount(store.gt(frames[b])[store.instances(frames[b]) == instance]).argmax() if store.meta.has_gt else -1
+                class_unseen = cls > 0 and not np.any(store.label(frames[source]) == cls)
+                score = (class_unseen, bool(area[source] < min_area), full, g1 - g0 + 1, int(area[b]))
                 if best is None or score > best.score:
                     stop = next((k for k in keys if k > b), len(frames))
                     shown = [a, (g0 + g1) // 2, b, (b + stop - 1 + 1) // 2]
