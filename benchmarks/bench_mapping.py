@@ -1,0 +1,113 @@
+"""Benchmark of the mapping stage on one core: dense CRF time per map and per million voxels
+(paper 2 quotes 0.2-0.7 s per map), voxel fusion and segment features per 640x480 frame, and
+peak memory.
+
+    .venv/bin/python benchmarks/bench_mapping.py [--voxels 100000 300000 1000000] [--frames 10]
+
+Voxel clouds are 5 cm voxel centres on the six faces of a room scaled to hold them, with
+noisy per-region unaries over 12 classes; frames are synthetic depth planes seen from random
+poses, segmented into a grid of ~100 segments. Writes benchmarks/out/mapping.json.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import time
+import tracemalloc
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+
+from labelprop.config.mapping import MappingConfig  # noqa: E402
+from labelprop.geometry import Intrinsics  # noqa: E402
+from labelprop.mapping.dense_crf import dense_crf  # noqa: E402
+from labelprop.mapping.fusion import fuse_frames  # noqa: E402
+from labelprop.semantics.features import segment_features  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+INTR = Intrinsics(640, 480, 525.0, 525.0, 319.5, 239.5)
+
+
+def room_cloud(n: int, rng: np.random.Generator, labels: int = 12):
+    """n voxel centres (5 cm grid) on the walls, floor and ceiling of a room large enough to hold
+    them; label = a 1 m patch id, colour per label plus noise."""
+    area = n * 0.05**2
+    scale = np.sqrt(area / (2 * (5 * 4 + 5 * 2.7 + 4 * 2.7)))
+    size = np.array([5.0, 4.0, 2.7]) * scale
+    face = rng.integers(0, 6, n)
+    points = rng.uniform(0, 1, (n, 3)) * size
+    axis, side = face // 2, face % 2
+    points[np.arange(n), axis] = side * size[axis]
+    points = (np.floor(points / 0.05) + 0.5) * 0.05
+    truth = (np.floor(points[:, 0]) + 3 * np.floor(points[:, 1]) + 7 * np.floor(points[:, 2])).astype(int) % labels
+    palette = rng.uniform(0, 255, (labels, 3))
+    colors = np.clip(palette[truth] + rng.normal(0, 5, (n, 3)), 0, 255)
+    logits = rng.normal(0, 1.0, (n, labels))
+    logits[np.arange(n), truth] += 1.5
+    prob = np.exp(logits) / np.exp(logits).sum(axis=1, keepdims=True)
+    return -np.log(prob), points, colors, truth
+
+
+def bench_crf(n: int, params: dict, rng) -> dict:
+    unary, points, colors, truth = room_cloud(n, rng)
+    start = time.perf_counter()
+    labels, _ = dense_crf(unary, points, colors, params)
+    seconds = time.perf_counter() - start
+    return {"voxels": n, "seconds": seconds, "seconds_per_million": seconds / n * 1e6,
+            "unary_accuracy": float(np.mean(unary.argmin(axis=1) == truth)), "crf_accuracy": float(np.mean(labels == truth))}
+
+
+def frames(count: int, rng):
+    for _ in range(count):
+        depth = (2.0 + 0.5 * np.sin(np.linspace(0, 3, 640))[None, :] + np.linspace(0, 1, 480)[:, None]).astype(np.float32)
+        color = rng.integers(0, 255, (480, 640, 3), dtype=np.uint8)
+        angle = rng.uniform(0, np.pi)
+        pose = np.eye(4)
+        pose[:3, :3] = cv2.Rodrigues(np.array([0.0, angle, 0.0]))[0]
+        pose[:3, 3] = rng.uniform(-1, 1, 3)
+        yield color, depth, pose
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--voxels", type=int, nargs="+", default=[100_000, 300_000, 1_000_000])
+    parser.add_argument("--frames", type=int, default=10)
+    args = parser.parse_args()
+    cv2.setNumThreads(1)
+    config = MappingConfig()
+    crf_params = vars(config.crf)
+    rng = np.random.default_rng(0)
+    crf = [bench_crf(n, crf_params, rng) for n in args.voxels]
+
+    tracemalloc.start()
+    data = list(frames(args.frames, rng))
+    start = time.perf_counter()
+    fused = fuse_frames(data, INTR, config.voxel_size, config.pixel_stride)
+    fusion = (time.perf_counter() - start) / args.frames
+    segments = (np.arange(480)[:, None] // 48) * 10 + np.arange(640)[None, :] // 64  # 10 x 10 grid
+    start = time.perf_counter()
+    for color, depth, pose in data:
+        segment_features(color, depth, segments, INTR, pose)
+    features = (time.perf_counter() - start) / args.frames
+    peak = tracemalloc.get_traced_memory()[1] / 2**20
+    tracemalloc.stop()
+    report = {
+        "resolution": "640x480", "threads": 1, "crf_iterations": config.crf.iterations, "dense_crf": crf,
+        "fusion_seconds_per_frame": fusion, "fusion_pixel_stride": config.pixel_stride, "fused_voxels": fused.n_voxels,
+        "features_seconds_per_frame": features, "features_segments_per_frame": 100,
+        "peak_traced_mib": peak, "peak_rss_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+    }
+    out = ROOT / "benchmarks" / "out" / "mapping.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(report, indent=1) + "\n")
+    print(json.dumps(report, indent=1))
+
+
+if __name__ == "__main__":
+    main()
