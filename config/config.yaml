@@ -20,3 +20,10 @@ results: results
 split:
   ratio: 0.75
   seed: 0
+
+# Parameter sweeps (labelprop.config.experiment.SweepsConfig); experiment=sweep_potts / sweep_keyframes set them.
+experiment:
+  sweeps:
+    potts: []
+    keyframe_ratio: []
+    methods: []

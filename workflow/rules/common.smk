@@ -39,8 +39,15 @@ def seq_dir(sequence):
     return f"{RESULTS}/{DATASET}/{sequence}"
 
 
-def split_file(sequence):
-    return f"{seq_dir(sequence)}/split/{SPLIT_RATIO}.json"
+def split_file(sequence, ratio=None):
+    return f"{seq_dir(sequence)}/split/{SPLIT_RATIO if ratio is None else format(ratio, 'g')}.json"
+
+
+def variant_split_file(sequence, variant):
+    """The keyframe split a propagation variant uses: its -kf<ratio> suffix, else split.ratio's."""
+    from labelprop.propagation.variant import split_keyframe_ratio
+
+    return split_file(sequence, split_keyframe_ratio(variant)[1])
 
 
 def poses_file(sequence, method=None):

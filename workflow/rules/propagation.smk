@@ -28,7 +28,7 @@ def projection_params(w):
 rule propagate_projection:
     input:
         store=lambda w: store_dir(w.sequence),
-        split=lambda w: split_file(w.sequence),
+        split=lambda w: variant_split_file(w.sequence, w.variant),  # -kf<ratio> variants: that split
         poses=lambda w: poses_file(w.sequence, parse_variant(w.variant)["poses"]),
         superpixels=lambda w: superpixels_dir(w.sequence, parse_variant(w.variant)["superpixels"]),
     output:
@@ -69,7 +69,7 @@ def optical_flow_params(w):
 rule propagate_optical_flow:
     input:
         store=lambda w: store_dir(w.sequence),
-        split=lambda w: split_file(w.sequence),
+        split=lambda w: variant_split_file(w.sequence, w.variant),
         superpixels=lambda w: superpixels_dir(w.sequence, parse_optical_flow_variant(w.variant)["superpixels"]),
     output:
         directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/optical_flow/{{variant}}"),

@@ -24,7 +24,17 @@ class SplitConfig:
 
 
 @dataclass
+class SweepsConfig:
+    """Parameter sweeps in `all` (tables/sweep_<parameter>.*, figures/sweeps/<parameter>.png); empty = none."""
+
+    potts: List[float] = field(default_factory=list)  # Potts weights b: one propagation run per value and method (experiment=sweep_potts)
+    keyframe_ratio: List[float] = field(default_factory=list)  # split ratios (fraction of keyframes that propagate; experiment=sweep_keyframes)
+    methods: List[str] = field(default_factory=list)  # propagation methods swept (empty: every Table II method)
+
+
+@dataclass
 class ExperimentConfig:
     name: str = "???"
     propagation_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 1
     mapping_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 2
+    sweeps: SweepsConfig = field(default_factory=SweepsConfig)  # parameter sweeps of paper 1's propagation

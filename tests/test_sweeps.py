@@ -1,0 +1,122 @@
+"""Sweeps: variant rewriting, run expansion, summary table, plot, and the dry-run job list
+(changing one swept value re-runs only that value's runs and the sweep's table and plot)."""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from labelprop.evaluation.table2 import propagation_table
+from labelprop.figures.sweep import sweep_figure
+from labelprop.propagation.variant import (optical_flow_variant, parse_optical_flow_variant, parse_variant, projection_variant,
+                                           split_keyframe_ratio, with_keyframe_ratio, with_potts)
+from labelprop.sweeps import sweep_runs, sweep_summary
+
+REPO = Path(__file__).resolve().parents[1]
+RUNS = {"projection": projection_variant("gt", "planes", 2.5, "depth"), "optical_flow": optical_flow_variant("dis", "planes", 2.5)}
+
+
+def test_variant_rewrites_keep_the_schemes_parseable():
+    name = with_keyframe_ratio(with_potts(RUNS["projection"], 10), 0.25)
+    assert name == "poses_gt-sp_planes-potts10-occ_depth-kf0.25"
+    assert parse_variant(name) == {"poses": "gt", "superpixels": "planes", "potts": 10.0, "occlusion": "depth"}
+    assert split_keyframe_ratio(name) == ("poses_gt-sp_planes-potts10-occ_depth", 0.25)
+    flow = with_potts(with_keyframe_ratio(RUNS["optical_flow"], 0.5), 0)
+    assert flow == "flow_dis-sp_planes-potts0-kf0.5"
+    assert parse_optical_flow_variant(flow)["potts"] == 0.0
+    assert split_keyframe_ratio(RUNS["projection"]) == (RUNS["projection"], None)
+    assert with_keyframe_ratio(name, None) == "poses_gt-sp_planes-potts10-occ_depth"
+    with pytest.raises(ValueError):
+        with_keyframe_ratio(name, 1.0)
+    with pytest.raises(ValueError):
+        with_potts("flow_dis-sp_planes", 1.0)
+
+
+def test_sweep_runs_cover_every_method_and_reuse_the_default_split():
+    points = sweep_runs(RUNS, "potts", [0, 0.5, 1, 2.5, 5, 10])
+    assert len(points) == 12 and {p["method"] for p in points} == set(RUNS)
+    assert [p["variant"] for p in points if p["value"] == 2.5] == list(RUNS.values())
+    ratios = sweep_runs(RUNS, "keyframe_ratio", [0.25, 0.75], ["projection"], default_ratio=0.75)
+    assert [p["variant"] for p in ratios] == [RUNS["projection"] + "-kf0.25", RUNS["projection"]]
+    with pytest.raises(ValueError, match="segnet"):
+        sweep_runs(RUNS, "potts", [1], ["segnet"])
+    with pytest.raises(ValueError, match="repeat"):
+        sweep_runs(RUNS, "potts", [1, 1])
+    with pytest.raises(ValueError, match="unknown sweep parameter"):
+        sweep_runs(RUNS, "seed", [1])
+
+
+def test_summary_averages_sequences_per_value(tmp_path):
+    names = ("unknown", "wall", "floor")
+    records, values = [], {}
+    for potts, right in ((0.0, 90), (5.0, 60)):
+        variant = with_potts(RUNS["projection"], potts)
+        values[("projection", variant)] = potts
+        for sequence, extra in (("a", 0), ("b", 10)):
+            confusion = np.zeros((3, 3), dtype=np.int64)
+            confusion[1, 1], confusion[1, 2] = right + extra, 100 - right - extra
+            confusion[2, 2] = 100
+            records.append({"sequence": sequence, "method": "projection", "variant": variant, "protocol": "keyframes", "confusion": confusion})
+    summary = sweep_summary(propagation_table(records, names), values, "potts")
+    assert list(summary["potts"]) == [0.0, 5.0]
+    # global accuracy per sequence: (right + extra + 100) / 200, then the mean of the two
+    assert summary["global"].tolist() == pytest.approx([100 * (190 + 200) / 400, 100 * (160 + 170) / 400])
+    sweep_figure(summary, "potts", "Potts weight b", tmp_path / "sweep.png", log_x=True)
+    assert (tmp_path / "sweep.png").stat().st_size > 5000
+
+
+# --- the workflow: which jobs a changed sweep value triggers (dry runs only) -----------------
+
+SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile")]
+TARGET = "results/figures/sweeps/potts.png"
+
+
+def dry_run(workdir: Path, potts: str, ratios: str = "[]", *flags: str) -> str:
+    overrides = f'overrides=["experiment=smoke","experiment.sweeps.potts={potts}","experiment.sweeps.keyframe_ratio={ratios}"]'
+    result = subprocess.run([*SNAKEMAKE, "--directory", str(workdir), *(flags or ["-n"]), TARGET, "--config", overrides],
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    return result.stdout + result.stderr
+
+
+def planned_outputs(workdir: Path, potts: str) -> list[str]:
+    """Output paths of the dry run's jobs, upstream first."""
+    overrides = f'overrides=["experiment=smoke","experiment.sweeps.potts={potts}"]'
+    result = subprocess.run([*SNAKEMAKE, "--directory", str(workdir), "-n", TARGET, "--config", overrides],
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr[-3000:]
+    outputs = [o for line in re.findall(r"^\s+output: (.+)$", result.stdout, re.M) for o in line.split(", ")]
+    stages = ["/data/", "/poses/", "/superpixels/", "/split/", "/propagated/", "/tables/", "/figures/"]
+    return sorted(set(outputs), key=lambda o: next(i for i, stage in enumerate(stages) if stage in o))
+
+
+def job_counts(text: str) -> dict[str, int]:
+    stats = text.split("Job stats:")[1].split("total")[0]
+    return {m.group(1): int(m.group(2)) for m in re.finditer(r"^(\w+)\s+(\d+)$", stats, re.M)}
+
+
+@pytest.mark.workflow
+def test_changing_one_potts_value_reruns_only_its_runs(tmp_path):
+    # stand-in outputs for every job of the sweep [0, 2.5], each newer than its inputs, so the
+    # dry runs below see a finished sweep without computing one
+    for age, output in enumerate(planned_outputs(tmp_path, "[0,2.5]")):
+        path = tmp_path / output
+        if "propagated" in output or "/data/" in output or "superpixels" in output:
+            path.mkdir(parents=True, exist_ok=True)
+        else:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            path.write_text("stand-in")
+        os.utime(path, (1_000_000 + age, 1_000_000 + age))
+    dry_run(tmp_path, "[0,2.5]", "[]", "--touch", "-j1")  # records Snakemake's metadata (params, code) for the stand-ins
+    assert "Nothing to be done" in dry_run(tmp_path, "[0,2.5]")
+    counts = job_counts(dry_run(tmp_path, "[0,5]"))  # 2.5 -> 5: one new run per method and sequence
+    assert counts == {"propagate_projection": 2, "propagate_optical_flow": 2, "sweep_table": 1, "sweep_figure": 1}
+    # another parameter's list does not touch the Potts sweep
+    assert "Nothing to be done" in dry_run(tmp_path, "[0,2.5]", ratios="[0.25]")

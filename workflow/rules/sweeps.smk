@@ -1,0 +1,66 @@
+# sweeps: experiment.sweeps.<parameter> lists expand into one propagation variant per value and
+# Table II method (labelprop.sweeps), each cached under propagated/<method>/<variant>/ and
+# evaluated on its own keyframe split; tables/sweep_<parameter>.* and figures/sweeps/<parameter>.png.
+
+from labelprop.sweeps import PARAMETERS, sweep_runs
+
+SWEEPS = EXPERIMENT["sweeps"]
+SWEPT = [p for p in PARAMETERS if SWEEPS.get(p)]
+
+wildcard_constraints:
+    parameter="|".join(PARAMETERS),
+
+
+def sweep_points(parameter):
+    return sweep_runs(TABLE2_RUNS, parameter, SWEEPS[parameter], SWEEPS["methods"], CFG["split"]["ratio"])
+
+
+def sweep_jobs(parameter):
+    """One evaluation job per (point, sequence): {method, variant, value, sequence}."""
+    return [{**point, "sequence": s} for point in sweep_points(parameter) for s in PROP_SEQUENCES]
+
+
+rule sweep_table:
+    input:
+        stores=[store_dir(s) for s in PROP_SEQUENCES],
+        runs=lambda w: [propagated_dir(j["sequence"], j["method"], j["variant"]) for j in sweep_jobs(w.parameter)],
+        splits=lambda w: [variant_split_file(j["sequence"], j["variant"]) for j in sweep_jobs(w.parameter)],
+    output:
+        csv=f"{RESULTS}/tables/sweep_{{parameter}}.csv",
+        md=f"{RESULTS}/tables/sweep_{{parameter}}.md",
+    params:
+        runs=lambda w: sweep_jobs(w.parameter),
+        sequences=PROP_SEQUENCES,
+        classes=CFG["classes"]["propagation"],
+        label=lambda w: PARAMETERS[w.parameter],
+    log:
+        log_file("sweeps", "table-{parameter}"),
+    benchmark:
+        bench_file("sweeps", "table-{parameter}")
+    resources:
+        mem_mb=1000,
+        runtime=20,
+    script:
+        "../scripts/sweep_table.py"
+
+
+rule sweep_figure:
+    input:
+        f"{RESULTS}/tables/sweep_{{parameter}}.csv",
+    output:
+        report(f"{RESULTS}/figures/sweeps/{{parameter}}.png", caption="../report/sweep_figure.rst",
+               category="Paper 1: label propagation", subcategory="Parameter sweeps"),
+    params:
+        label=lambda w: PARAMETERS[w.parameter],
+    log:
+        log_file("sweeps", "figure-{parameter}"),
+    benchmark:
+        bench_file("sweeps", "figure-{parameter}")
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/sweep_figure.py"
+
+
+ALL_TARGETS += [f for p in SWEPT for f in [f"{RESULTS}/tables/sweep_{p}.csv", f"{RESULTS}/figures/sweeps/{p}.png"]]

@@ -1,0 +1,30 @@
+"""Rule sweep_table: evaluate every sweep point on its own keyframe split, summarise per value."""
+
+import json
+
+from labelprop.classes import ClassSet
+from labelprop.evaluation.table2 import evaluate_run, propagation_table
+from labelprop.io import FrameStore
+from labelprop.logs import log_to
+from labelprop.propagation import PropagatedLabels
+from labelprop.sweeps import sweep_summary
+from labelprop.tables import write_table
+
+parameter = snakemake.wildcards.parameter
+with log_to(snakemake.log[0]) as log:
+    classes = ClassSet.from_dict(snakemake.params.classes)
+    stores = {s: FrameStore(p) for s, p in zip(snakemake.params.sequences, snakemake.input.stores)}
+    records, values = [], {}
+    for run, path, split_path in zip(snakemake.params.runs, snakemake.input.runs, snakemake.input.splits):
+        store = stores[run["sequence"]]
+        split = json.loads(open(split_path).read())
+        confusions = evaluate_run(store, PropagatedLabels(path, store.size), split["evaluate"], len(classes))
+        values[(run["method"], run["variant"])] = run["value"]
+        for protocol, confusion in confusions.items():
+            records.append({**run, "protocol": protocol, "confusion": confusion})
+        log.info("%s %s %s = %g evaluated", run["sequence"], run["method"], parameter, run["value"])
+    summary = sweep_summary(propagation_table(records, classes.names), values, parameter)
+    notes = (f"Mean over the sequences {', '.join(snakemake.params.sequences)} of each run's scores (%), against "
+             f"{snakemake.params.label}. protocol keyframes: evaluation keyframes of the run's own split; dense: every "
+             "propagated frame against the dense ground truth (synthetic data). Variants name every swept value.")
+    write_table(summary, snakemake.output.csv, snakemake.output.md, title=f"Propagation sweep over the {snakemake.params.label}", notes=notes)
