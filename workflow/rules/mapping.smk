@@ -123,7 +123,8 @@ rule mapping_figure:
         poses=lambda w: poses_file(w.sequence),
         arrays=lambda w: f"{map_dir(w.sequence)}/map.npz",
     output:
-        f"{RESULTS}/figures/mapping/{{sequence}}.png",
+        report(f"{RESULTS}/figures/mapping/{{sequence}}.png", caption="../report/figure_mapping.rst",
+               category="Paper 2: semantic mapping", subcategory="Semantic maps (Tables 2, 3)"),
     params:
         mapping=stage_params("mapping"),
         classes=lambda w: class_set_for(w.sequence),

@@ -60,7 +60,8 @@ rule poses_error:
         status=[f"{RESULTS}/{DATASET}/{{sequence}}/poses/{m}.json" for m in POSES_TABLE_METHODS],
     output:
         error=f"{RESULTS}/{DATASET}/{{sequence}}/poses/error.json",
-        figure=trajectory_figure("{sequence}"),
+        figure=report(trajectory_figure("{sequence}"), caption="../report/figure_trajectory.rst",
+                      category="Both papers: camera poses", subcategory="Trajectory error"),
     params:
         methods=POSES_TABLE_METHODS,
         delta=CFG["poses"]["rpe_delta_frames"],

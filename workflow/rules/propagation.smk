@@ -96,7 +96,8 @@ rule figure_propagation:
         split=lambda w: split_file(w.sequence),
         runs=lambda w: [propagated_dir(w.sequence, m, v) for m, v in TABLE2_RUNS.items()],
     output:
-        f"{RESULTS}/figures/propagation/{{sequence}}.png",
+        report(f"{RESULTS}/figures/propagation/{{sequence}}.png", caption="../report/figure_propagation.rst",
+               category="Paper 1: label propagation", subcategory="Propagation accuracy (Table II)"),
     params:
         methods=lambda w: list(TABLE2_RUNS),
         classes=lambda w: class_set_for(w.sequence),
@@ -123,7 +124,8 @@ rule figure_fig5:
         flow=[propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES],
         projection=[propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES],
     output:
-        f"{RESULTS}/figures/propagation_fig5.png",
+        report(f"{RESULTS}/figures/propagation_fig5.png", caption="../report/figure_fig5.rst",
+               category="Paper 1: label propagation", subcategory="Propagation accuracy (Table II)"),
     params:
         sequences=PROP_SEQUENCES,
         classes=CFG["classes"]["propagation"],

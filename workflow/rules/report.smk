@@ -1,11 +1,26 @@
-# report: figures a person looks at, and (later) the HTML report.
+# report: figures a person looks at, HTML pages of every result table, and the captions that
+# `snakemake --report results/report.html` gathers (workflow/report/).
+
+import re as _re
+
+import yaml as _yaml
+
+report: "../report/workflow.rst"
+
+REPORT_TABLES = _yaml.safe_load(open(Path(workflow.basedir) / "workflow" / "report" / "tables.yaml"))
+OTHER_TABLE = {"category": "Other tables", "subcategory": "Tables", "rule": "see the log", "groups": "see the log", "description": "A result table."}
+
+
+def table_entry(stem):
+    return REPORT_TABLES.get(stem, {**OTHER_TABLE, "description": f"Result table {stem}."})
 
 
 rule figure_frames:
     input:
         store=lambda w: store_dir(w.sequence),
     output:
-        f"{RESULTS}/figures/frames/{{sequence}}.png",
+        report(f"{RESULTS}/figures/frames/{{sequence}}.png", caption="../report/figure_frames.rst",
+               category="Data", subcategory="Frames"),
     params:
         report=stage_params("report"),
         classes=lambda w: class_set_for(w.sequence),
@@ -21,3 +36,30 @@ rule figure_frames:
 
 
 ALL_TARGETS += [f"{RESULTS}/figures/frames/{s}.png" for s in SEQUENCES]
+
+
+rule report_table:
+    input:
+        csv=f"{RESULTS}/tables/{{stem}}.csv",
+        md=f"{RESULTS}/tables/{{stem}}.md",
+    output:
+        report(f"{RESULTS}/report/tables/{{stem}}.html", caption="../report/table.rst",
+               category=lambda w: table_entry(w.stem)["category"], subcategory=lambda w: table_entry(w.stem)["subcategory"]),
+    params:
+        description=lambda w: table_entry(w.stem)["description"],
+        rule=lambda w: table_entry(w.stem)["rule"],
+        groups=lambda w: table_entry(w.stem)["groups"],
+    log:
+        log_file("report", "table-{stem}"),
+    benchmark:
+        bench_file("report", "table-{stem}")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/report_table.py"
+
+
+# every table `all` builds also gets its HTML page (the report shows HTML, not CSV)
+_TABLE = _re.compile(_re.escape(f"{RESULTS}/tables/") + r"([^/]+)\.csv$")
+ALL_TARGETS += [f"{RESULTS}/report/tables/{m.group(1)}.html" for m in map(_TABLE.match, list(ALL_TARGETS)) if m]

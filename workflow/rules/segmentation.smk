@@ -84,7 +84,8 @@ rule segmentation_figure:
         consistent=lambda w: segments_file(w.sequence, "consistent"),
         streamgbh=lambda w: segments_file(w.sequence, "streamgbh"),
     output:
-        f"{RESULTS}/figures/segmentation/{{sequence}}.png",
+        report(f"{RESULTS}/figures/segmentation/{{sequence}}.png", caption="../report/figure_segmentation.rst",
+               category="Paper 2: semantic mapping", subcategory="Segmentation (Table 1)"),
     params:
         segmentation=stage_params("segmentation"),
     log:

@@ -122,7 +122,7 @@ rule figure_segnet:
         stores=[store_dir(s) for s in SEGNET_TEST],
         predictions=[f"{RESULTS}/segnet/{t}/predictions" for t in ("gt", "gt+prop-small", "gt+prop-large") if t in TRAINSET_NAMES],
     output:
-        SEGNET_FIGURE,
+        report(SEGNET_FIGURE, caption="../report/figure_segnet.rst", category="Paper 1: label propagation", subcategory="SegNet (Table III)"),
     params:
         segnet=SEGNET,
         classes=CFG["classes"]["propagation"],

@@ -1,0 +1,62 @@
+# Report entry of each result table (tables/<stem>.csv): category, subcategory, what it shows,
+# the rule that writes it and the config groups it depends on.
+propagation_table1:
+  category: "Paper 1: label propagation"
+  subcategory: "Data (Table I)"
+  rule: table1
+  groups: experiment, split
+  description: "Table I: frames and annotated keyframes per sequence (KF-all), split into propagation (KF-prop) and evaluation keyframes (KF-eval), beside paper 1's counts."
+propagation_table2:
+  category: "Paper 1: label propagation"
+  subcategory: "Propagation accuracy (Table II)"
+  rule: table2
+  groups: propagation, superpixels, poses, split
+  description: "Table II: global, class-average and per-class accuracy and IoU of the propagated labels per sequence and method (projection, optical flow), on the evaluation keyframes and, for synthetic data, on every frame's dense ground truth; paper 1's mean row beside ours."
+propagation_table3:
+  category: "Paper 1: label propagation"
+  subcategory: "SegNet (Table III)"
+  rule: table3
+  groups: segnet, propagation
+  description: "Table III: SegNet trained on ground-truth keyframes, propagated labels and their combinations, evaluated on the test sequences' keyframes, beside paper 1's numbers."
+propagation_sweep:
+  category: "Paper 1: label propagation"
+  subcategory: "Parameter sweeps"
+  rule: propagation_sweep
+  groups: propagation.sweep
+  description: "Projection propagation over superpixel methods x occlusion handling x Potts weight (the propagation_sweep target)."
+sweep_potts:
+  category: "Paper 1: label propagation"
+  subcategory: "Parameter sweeps"
+  rule: sweep_table
+  groups: experiment.sweeps.potts, propagation
+  description: "Sequence-mean global accuracy, class-average accuracy and mean IoU against the Potts weight b, per propagation method and evaluation protocol."
+sweep_keyframe_ratio:
+  category: "Paper 1: label propagation"
+  subcategory: "Parameter sweeps"
+  rule: sweep_table
+  groups: experiment.sweeps.keyframe_ratio, split, propagation
+  description: "Sequence-mean global accuracy, class-average accuracy and mean IoU against the keyframe ratio (fraction of annotated keyframes that propagate; each run is evaluated on its own held-out keyframes)."
+poses:
+  category: "Both papers: camera poses"
+  subcategory: "Trajectory error"
+  rule: poses_table
+  groups: poses
+  description: "Absolute trajectory error and relative pose error (evo) of each pose estimator against the ground-truth trajectory, per sequence."
+mapping_table1:
+  category: "Paper 2: semantic mapping"
+  subcategory: "Segmentation (Table 1)"
+  rule: mapping_table1
+  groups: segmentation
+  description: "Table 1: supervoxel metrics (undersegmentation error, boundary recall, segmentation accuracy, explained variation, temporal length) of the temporally consistent segmentation and the StreamGBH baseline."
+mapping_table2:
+  category: "Paper 2: semantic mapping"
+  subcategory: "Semantic maps (Tables 2, 3)"
+  rule: mapping_table2
+  groups: mapping, segmentation
+  description: "Table 2: per-class accuracy of the semantic maps, beside paper 2's numbers."
+mapping_table3:
+  category: "Paper 2: semantic mapping"
+  subcategory: "Semantic maps (Tables 2, 3)"
+  rule: mapping_table3
+  groups: mapping, segmentation
+  description: "Table 3: accuracy of the semantic transfer variants, beside paper 2's numbers."
