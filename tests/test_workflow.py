@@ -49,13 +49,20 @@ def test_second_run_has_nothing_to_do(smoke_run):
     assert "Nothing to be done" in result.stdout + result.stderr
 
 
+def planned_jobs(dry_run_output: str) -> dict[str, int]:
+    """Rule name -> job count from the 'Job stats' table of a dry run."""
+    table = dry_run_output.split("Job stats:")[1].split("total")[0]
+    rows = (line.split() for line in table.splitlines())
+    return {row[0]: int(row[1]) for row in rows if len(row) == 2 and row[1].isdigit()}
+
+
 @pytest.mark.workflow
-def test_changed_seed_reruns_only_what_depends_on_it(smoke_run):
+def test_changed_split_seed_reruns_only_what_depends_on_it(smoke_run):
     result = snakemake(smoke_run, "all", "--config", 'overrides=["experiment=smoke","split.seed=7"]', "--dry-run")
     assert result.returncode == 0, result.stderr[-4000:]
-    out = result.stdout
-    assert "split" in out and "table1" in out
-    assert "ingest" not in out.split("Job stats:")[1].split("Reasons:")[0] if "Job stats:" in out else True
+    jobs = planned_jobs(result.stdout)
+    assert jobs["split"] == 2 and "table1" in jobs
+    assert "ingest" not in jobs and "superpixels" not in jobs and "poses_gt" not in jobs
 
 
 @pytest.mark.workflow
