@@ -20,7 +20,7 @@ class SequenceSpec:
 @dataclass
 class SplitConfig:
     ratio: float = 0.75  # fraction of keyframes used to propagate; the rest evaluate (paper 1: 75 %)
-    seed: int = 0
+    seed: int = 0  # with the sequence name, seeds which interior keyframes evaluate
 
 
 @dataclass
@@ -34,7 +34,7 @@ class SweepsConfig:
 
 @dataclass
 class ExperimentConfig:
-    name: str = "???"
+    name: str = "???"  # the experiment's name, shown in tables and the report
     propagation_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 1
     mapping_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 2
     sweeps: SweepsConfig = field(default_factory=SweepsConfig)  # parameter sweeps of paper 1's propagation

@@ -38,7 +38,7 @@ class IcpConfig:
     method: str = "point_to_plane"  # point_to_plane | colored (Open3D registration)
     voxel_m: float = 0.02  # voxel size the clouds are downsampled to before ICP
     max_distance_m: float = 0.05  # correspondence search radius
-    iterations: int = 30
+    iterations: int = 30  # ICP iterations at most
     min_fitness: float = 0.3  # fraction of source points with a correspondence; below -> tracking lost
     refine: bool = False  # also polish every RANSAC result with ICP (off = the paper: ICP only as fallback)
 
@@ -48,11 +48,11 @@ class PosesConfig:
     method: str = "gt"  # trajectory later stages read: gt (frame store) | odometry (paper 2) | rgbd_odometry (Open3D)
     anchor: str = "gt_first"  # gt_first: estimated trajectories start at the first ground-truth pose where it exists, else identity | identity
     min_depth_m: float = 0.3  # depth outside [min, max] is treated as missing
-    max_depth_m: float = 4.0
+    max_depth_m: float = 4.0  # (upper bound of the trusted depth range)
     min_valid_depth: float = 0.1  # frames with a smaller fraction of valid depth pixels are flagged, motion guessed
     identical_threshold: float = 0.05  # mean absolute grey-level difference under which a frame repeats the last
     max_translation_m: float = 0.3  # per-frame motions beyond these are implausible at sensor rate -> tracking lost
-    max_rotation_deg: float = 30.0
+    max_rotation_deg: float = 30.0  # (rotation bound of a plausible per-frame motion)
     keyframe_min_inliers: int = 150  # keep matching against the last keyframe while it yields this many inliers (1e9 = pure frame-to-frame)
     keyframe_max_gap: int = 30  # ... and for at most this many frames
     features: FeaturesConfig = field(default_factory=FeaturesConfig)

@@ -8,20 +8,20 @@ from typing import List
 
 @dataclass
 class SegnetConfig:
-    name: str = "cpu"
+    name: str = "cpu"  # the option's name (cpu | paper), shown in Table III
     # network: encoder stage widths and 3x3 convolutions per stage (VGG16: 64..512 / 2,2,3,3,3)
     widths: List[int] = field(default_factory=lambda: [16, 32, 64, 128])
-    convs: List[int] = field(default_factory=lambda: [2, 2, 2, 2])
+    convs: List[int] = field(default_factory=lambda: [2, 2, 2, 2])  # 3x3 convolutions per encoder stage
     width: int = 160  # training / inference resolution (frames are resized; predictions upsampled back)
-    height: int = 120
+    height: int = 120  # (training / inference height)
     # optimisation: iterations as in paper 1 (40k for GT, Prop-small, GT+Prop-small; 50k for the Prop-large sets)
     iterations_small: int = 400  # GT, Prop-small, GT+Prop-small
     iterations_large: int = 500  # Prop-large, GT+Prop-large
-    batch_size: int = 4
+    batch_size: int = 4  # images per iteration
     optimizer: str = "adam"  # sgd (SegNet's Caffe solver) | adam
     lr: float = 0.001  # paper 1: 0.001
     momentum: float = 0.9  # sgd only
-    weight_decay: float = 0.0005
+    weight_decay: float = 0.0005  # L2 penalty on the weights
     hflip: bool = True  # random horizontal mirroring (seeded per iteration)
     class_balancing: str = "median_frequency"  # median_frequency (paper 1, SegNet) | none
     seed: int = 0  # initial weights and batch order
@@ -29,11 +29,11 @@ class SegnetConfig:
     num_threads: int = 2  # torch CPU threads (also the rule's threads)
     checkpoint_every: int = 50  # iterations between checkpoints (resume after interruption)
     cache_images: bool = True  # keep resized training images in memory
-    eval_batch_size: int = 8
+    eval_batch_size: int = 8  # images per forward pass when predicting test keyframes
     # training sets (rule splits)
     prop_small_seed: int = 0  # which frame of each propagation interval goes into Prop-small
     prop_large_every: int = 5  # Prop-large: every n-th frame (paper 1: 5)
-    trainsets: List[str] = field(default_factory=lambda: ["gt", "prop-small", "prop-large", "gt+prop-small", "gt+prop-large"])
+    trainsets: List[str] = field(default_factory=lambda: ["gt", "prop-small", "prop-large", "gt+prop-small", "gt+prop-large"])  # which of the five models to train
     figure_frames: int = 3  # test keyframes shown in the Fig. 6 style figure
     train_mem_mb: int = 3000  # SLURM resources of a training job
-    train_runtime_min: int = 30
+    train_runtime_min: int = 30  # (minutes)
