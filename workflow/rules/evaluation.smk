@@ -21,7 +21,7 @@ rule table1:
         "../scripts/table1.py"
 
 
-ALL_TARGETS += table_files("propagation_table1")
+ALL_TARGETS += table_files("propagation_table1") if PROP_SEQUENCES else []
 
 
 def table2_inputs(runs):
@@ -79,4 +79,4 @@ rule propagation_sweep:
         "../scripts/table2.py"
 
 
-ALL_TARGETS += table_files("propagation_table2")
+ALL_TARGETS += table_files("propagation_table2") if PROP_SEQUENCES else []

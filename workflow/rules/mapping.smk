@@ -139,6 +139,6 @@ rule mapping_figure:
         "../scripts/mapping_figure.py"
 
 
-ALL_TARGETS += table_files("mapping_table2") + table_files("mapping_table3")
+ALL_TARGETS += table_files("mapping_table2") + table_files("mapping_table3") if MAP_SEQUENCES else []
 ALL_TARGETS += [f"{RESULTS}/maps/{s}.ply" for s in MAP_SEQUENCES]
 ALL_TARGETS += [f"{RESULTS}/figures/mapping/{s}.png" for s in MAP_SEQUENCES]

@@ -99,5 +99,5 @@ rule segmentation_figure:
         "../scripts/segmentation_figure.py"
 
 
-ALL_TARGETS += table_files("mapping_table1")
+ALL_TARGETS += table_files("mapping_table1") if MAP_SEQUENCES else []
 ALL_TARGETS += [f"{RESULTS}/figures/segmentation/{s}.png" for s in MAP_SEQUENCES]

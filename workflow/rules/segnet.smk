@@ -138,10 +138,5 @@ rule figure_segnet:
         "../scripts/segnet_figure.py"
 
 
-def _propagation_rule_defined():
-    """Table III needs projection-propagated labels; until a rule writes them, `all` skips it."""
-    return any("/propagated/projection/" in str(f) for r in workflow.rules if r.name != "splits" for f in r.output)
-
-
-if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES and _propagation_rule_defined():
+if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES:
     ALL_TARGETS += table_files("propagation_table3") + [SEGNET_FIGURE]
