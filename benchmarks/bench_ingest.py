@@ -6,9 +6,7 @@
 from __future__ import annotations
 
 import argparse
-import json
 import os
-import resource
 import tempfile
 import time
 import tracemalloc
@@ -20,6 +18,7 @@ import cv2  # noqa: E402
 from labelprop.classes import ClassSet  # noqa: E402
 from labelprop.datasets.ingest import convert  # noqa: E402
 from labelprop.datasets.real import ReadOptions  # noqa: E402
+from benchlib import peak_rss_mib, write_report  # noqa: E402
 
 REDKITCHEN = Path(__file__).resolve().parents[2] / "shared" / "data" / "7scenes-redkitchen" / "data"
 CLASSES = {"name": "bench", "classes": [{"name": "unknown", "color": [0, 0, 0]}, {"name": "wall", "color": [9, 9, 9]}]}
@@ -48,10 +47,8 @@ def main() -> None:
             "peak_python_heap_mb": round(peak / 2**20, 1),
             "store_mb_per_frame": round(size / args.frames / 2**20, 3),
         }
-    results["max_rss_mb"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
-    out = Path(__file__).parent / "out" / "ingest.json"
-    out.write_text(json.dumps(results, indent=1) + "\n")
-    print(json.dumps(results, indent=1))
+    results["max_rss_mb"] = peak_rss_mib()
+    write_report("ingest", results)
 
 
 if __name__ == "__main__":

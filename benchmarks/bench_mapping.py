@@ -12,9 +12,7 @@ poses, segmented into a grid of ~100 segments. Writes benchmarks/out/mapping.jso
 from __future__ import annotations
 
 import argparse
-import json
 import os
-import resource
 import time
 import tracemalloc
 from pathlib import Path
@@ -29,6 +27,8 @@ from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.mapping.dense_crf import dense_crf  # noqa: E402
 from labelprop.mapping.fusion import fuse_frames  # noqa: E402
 from labelprop.semantics.features import segment_features  # noqa: E402
+
+from benchlib import peak_rss_mib, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 INTR = Intrinsics(640, 480, 525.0, 525.0, 319.5, 239.5)
@@ -101,12 +101,9 @@ def main() -> None:
         "resolution": "640x480", "threads": 1, "crf_iterations": config.crf.iterations, "dense_crf": crf,
         "fusion_seconds_per_frame": fusion, "fusion_pixel_stride": config.pixel_stride, "fused_voxels": fused.n_voxels,
         "features_seconds_per_frame": features, "features_segments_per_frame": 100,
-        "peak_traced_mib": peak, "peak_rss_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+        "peak_traced_mib": peak, "peak_rss_mib": peak_rss_mib(),
     }
-    out = ROOT / "benchmarks" / "out" / "mapping.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(report, indent=1) + "\n")
-    print(json.dumps(report, indent=1))
+    write_report("mapping", report)
 
 
 if __name__ == "__main__":

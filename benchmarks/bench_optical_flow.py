@@ -5,9 +5,7 @@ Renders a short synthetic sequence, computes its superpixels, then times each st
 frame-to-frame chain from the first keyframe. Writes benchmarks/out/optical_flow.json.
 """
 
-import json
 import os
-import resource
 import sys
 import tempfile
 import time
@@ -26,6 +24,8 @@ from labelprop.propagation.flow import dense_flow, to_gray  # noqa: E402
 from labelprop.propagation.histograms import superpixel_histograms  # noqa: E402
 from labelprop.propagation.optical_flow import transfer_scores  # noqa: E402
 from labelprop.superpixels import compute_superpixels  # noqa: E402
+
+from benchlib import peak_rss_mib, write_report  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 8
@@ -73,11 +73,8 @@ def main():
         step(frames, 1, start_labels, params, n_classes, None)
         results["peak_python_mib_per_frame"] = round(tracemalloc.get_traced_memory()[1] / 2**20, 1)
         tracemalloc.stop()
-        results["max_rss_mib"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
-        out = Path(__file__).parent / "out" / "optical_flow.json"
-        out.parent.mkdir(exist_ok=True)
-        out.write_text(json.dumps(results, indent=1) + "\n")
-        print(json.dumps(results, indent=1))
+        results["max_rss_mib"] = peak_rss_mib()
+        write_report("optical_flow", results)
 
 
 if __name__ == "__main__":

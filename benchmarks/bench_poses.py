@@ -12,7 +12,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import resource
 import sys
 import time
 from pathlib import Path
@@ -28,6 +27,7 @@ from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.poses.chain import anchor_trajectory, chain_trajectory, make_frame  # noqa: E402
 from labelprop.poses.stage import make_estimator  # noqa: E402
 from labelprop.poses.trajectory import trajectory_error  # noqa: E402
+from benchlib import peak_rss_mib  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SEVEN_SCENES = ROOT.parent / "shared" / "data" / "7scenes-redkitchen" / "data"
@@ -166,7 +166,7 @@ def main() -> None:
         "stage": "poses",
         "resolution": "640x480",
         "threads": 1,
-        "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
+        "peak_rss_mb": peak_rss_mib(),
         "overrides": args.set,
         "results": rows,
         "notes": notes,

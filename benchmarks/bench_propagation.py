@@ -4,9 +4,7 @@ Renders a short synthetic sequence, computes its superpixels, then times the per
 propagation (keyframe clouds cached as in the stage). Writes benchmarks/out/propagation.json.
 """
 
-import json
 import os
-import resource
 import sys
 import tempfile
 import time
@@ -25,6 +23,8 @@ from labelprop.propagation.keyframes import propagation_sources  # noqa: E402
 from labelprop.propagation.projection import keyframe_cloud, keyframe_fractions  # noqa: E402
 from labelprop.propagation.votes import average_scores  # noqa: E402
 from labelprop.superpixels import compute_superpixels  # noqa: E402
+
+from benchlib import peak_rss_mib, write_report  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 10
@@ -71,12 +71,9 @@ def main():
             "projection_paper_mode_seconds_per_frame": round(float(np.mean(timings["projection_paper_mode"])), 4),
             "keyframe_cloud_seconds_once_per_keyframe": round(time.process_time() - cloud_start, 4),
             "peak_python_mib_per_frame": round(peak, 1),
-            "max_rss_mib": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
+            "max_rss_mib": peak_rss_mib(),
         }
-        out = Path(__file__).parent / "out" / "propagation.json"
-        out.parent.mkdir(exist_ok=True)
-        out.write_text(json.dumps(results, indent=1) + "\n")
-        print(json.dumps(results, indent=1))
+        write_report("propagation", results)
 
 
 if __name__ == "__main__":

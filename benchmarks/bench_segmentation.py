@@ -11,9 +11,7 @@ Writes benchmarks/out/segmentation.json.
 from __future__ import annotations
 
 import argparse
-import json
 import os
-import resource
 import tempfile
 import time
 import tracemalloc
@@ -30,6 +28,8 @@ from labelprop.evaluation.mapping_table1 import score_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
 from labelprop.segmentation import segment_sequence  # noqa: E402
 from labelprop.segmentation.streamgbh import streamgbh_sequence  # noqa: E402
+
+from benchlib import peak_rss_mib, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -79,12 +79,9 @@ def main() -> None:
                            "metrics": score_sequence(store, ours, params["metrics"])},
             "streamgbh": {"seconds_per_frame": t_base[0] / n, "cpu_seconds_per_frame": t_base[1] / n, "peak_traced_mib": m_base, "segments_per_frame": baseline.mean_segments_per_frame(),
                           "level": summary["level"], "metrics": score_sequence(store, baseline, params["metrics"])},
-            "peak_rss_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+            "peak_rss_mib": peak_rss_mib(),
         }
-    out = ROOT / "benchmarks" / "out" / "segmentation.json"
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(report, indent=1) + "\n")
-    print(json.dumps(report, indent=1))
+    write_report("segmentation", report)
 
 
 if __name__ == "__main__":

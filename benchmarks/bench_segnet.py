@@ -16,14 +16,13 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from benchlib import peak_rss_mib  # noqa: E402
 
 OUT = Path(__file__).resolve().parent / "out" / "segnet.json"
 
 
 def measure(variant: str, threads: int, iterations: int, batch: int | None) -> dict:
     os.environ["OMP_NUM_THREADS"] = str(threads)
-    import resource
-
     import torch
 
     from labelprop.config import compose_config
@@ -58,7 +57,7 @@ def measure(variant: str, threads: int, iterations: int, batch: int | None) -> d
         "variant": variant, "device": device.type, "threads": threads, "resolution": f"{width}x{height}", "batch": batch,
         "parameters": sum(p.numel() for p in model.parameters()), "iterations_timed": len(times),
         "seconds_per_iteration": round(per_iteration, 4), "seconds_per_image": round(per_iteration / batch, 4),
-        "peak_rss_mb": round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1),
+        "peak_rss_mb": peak_rss_mib(),
         "iterations_small": settings["iterations_small"], "iterations_large": settings["iterations_large"],
         "estimated_training_minutes_5_models": round(per_iteration * (3 * settings["iterations_small"] + 2 * settings["iterations_large"]) / 60, 1),
     }

@@ -4,9 +4,7 @@ Renders a short synthetic sequence (the default experiment's renderer) and write
 benchmarks/out/superpixels.json.
 """
 
-import json
 import os
-import resource
 import sys
 import tempfile
 import time
@@ -22,6 +20,7 @@ from labelprop.config import compose_config  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
 from labelprop.superpixels import METHODS, compute_superpixels  # noqa: E402
+from benchlib import peak_rss_mib, write_report  # noqa: E402
 
 cv2.setNumThreads(1)
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
@@ -52,11 +51,8 @@ def main():
             tracemalloc.stop()
             results["methods"][method] = {"seconds_per_frame": round(seconds, 4), "peak_python_mib": round(peak, 1), "superpixels_per_frame": float(np.mean(counts))}
             print(f"{method:13s} {seconds:.3f} s/frame  {np.mean(counts):.0f} superpixels  peak {peak:.0f} MiB (numpy allocations)")
-        results["max_rss_mib"] = round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
-        out = Path(__file__).parent / "out" / "superpixels.json"
-        out.parent.mkdir(exist_ok=True)
-        out.write_text(json.dumps(results, indent=1) + "\n")
-        print(f"max RSS {results['max_rss_mib']} MiB -> {out}")
+        results["max_rss_mib"] = peak_rss_mib()
+        write_report("superpixels", results)
 
 
 if __name__ == "__main__":

@@ -16,7 +16,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import argparse  # noqa: E402
 import json  # noqa: E402
 import platform  # noqa: E402
-import resource  # noqa: E402
+from benchlib import peak_rss_mib  # noqa: E402
 import time  # noqa: E402
 import tracemalloc  # noqa: E402
 from pathlib import Path  # noqa: E402
@@ -26,10 +26,6 @@ import numpy as np  # noqa: E402
 from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence  # noqa: E402
 
 OUT = Path(__file__).resolve().parent / "out" / "synthetic.json"
-
-
-def peak_rss_mib() -> float:
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # Linux reports KiB
 
 
 def main() -> None:

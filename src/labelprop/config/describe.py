@@ -1,6 +1,6 @@
 """Every config key as one Markdown table, from the schema dataclasses and their comments.
 
-    python -m labelprop.config.describe            # prints the table (docs/sections/config.md embeds it)
+    python -m labelprop.config.describe            # prints the table (the README embeds it)
 
 Defaults are the composed default configuration's (config/ YAML over the dataclass defaults);
 descriptions are the `# comment` after each field in src/labelprop/config/<group>.py.

@@ -23,7 +23,7 @@ FEATURE_GROUPS = (
     ("normal_up_histogram", 5), ("log_area_m2", 1), ("lab_mean", 3), ("lab_std", 3),
     ("lab_histogram", 15), ("gradient", 2), ("orientation_histogram", 6), ("laplacian", 1),
 )
-"""(name, width) of every feature group, in column order (docs/sections/mapping.md explains each)."""
+"""(name, width) of every feature group, in column order (the README's mapping section explains each)."""
 
 N_FEATURES = sum(width for _, width in FEATURE_GROUPS)
 HIST_BINS = 5  # bins of the normal and colour-channel histograms
