@@ -3,8 +3,14 @@
 #   snakemake -j2 all --config 'overrides=["experiment=smoke"]'    Hydra overrides
 # The Hydra config is composed once here, validated, and handed to rules as plain dicts.
 
+import os
 import sys
 from pathlib import Path
+
+# Jobs run side by side, one core each unless a rule declares more threads: keep numerical
+# libraries (OpenMP, BLAS, torch) from starting a thread per core in every job.
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_var, "1")
 
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 

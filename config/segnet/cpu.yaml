@@ -17,7 +17,7 @@ hflip: true
 class_balancing: median_frequency
 seed: 0
 device: auto
-num_threads: 2
+num_threads: 1
 checkpoint_every: 50
 cache_images: true
 eval_batch_size: 8

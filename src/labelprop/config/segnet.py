@@ -26,7 +26,7 @@ class SegnetConfig:
     class_balancing: str = "median_frequency"  # median_frequency (paper 1, SegNet) | none
     seed: int = 0  # initial weights and batch order
     device: str = "auto"  # auto (GPU if present) | cpu | cuda | cuda:N
-    num_threads: int = 2  # torch CPU threads (also the rule's threads)
+    num_threads: int = 1  # torch CPU threads (also the rule's threads); parallel jobs each get one core
     checkpoint_every: int = 50  # iterations between checkpoints (resume after interruption)
     cache_images: bool = True  # keep resized training images in memory
     eval_batch_size: int = 8  # images per forward pass when predicting test keyframes
