@@ -23,10 +23,13 @@ import numpy as np  # noqa: E402
 import open3d as o3d  # noqa: E402
 
 from labelprop.config.poses import PosesConfig  # noqa: E402
+from labelprop.datasets.sevenscenes import read_depth, read_pose  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
+from labelprop.io import read_color  # noqa: E402
 from labelprop.poses.chain import anchor_trajectory, chain_trajectory, make_frame  # noqa: E402
 from labelprop.poses.stage import make_estimator  # noqa: E402
 from labelprop.poses.trajectory import trajectory_error  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 from benchlib import peak_rss_mib  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -40,19 +43,18 @@ def default_cfg() -> dict:
 
 
 def load_sevenscenes(root: Path = SEVEN_SCENES, limit: int | None = None):
-    """(intrinsics, frame ids, timestamps, gt poses, frame iterator) of a 7-Scenes folder (30 Hz)."""
+    """(intrinsics, frame ids, timestamps, gt poses, frame iterator) of a 7-Scenes folder (30 Hz),
+    read with the dataset reader's file functions but without writing a frame store."""
     k = np.loadtxt(root / "camera-intrinsics.txt")
     ids = sorted(p.name[: -len(".color.jpg")] for p in root.glob("frame-*.color.jpg"))[:limit]
-    poses = np.stack([np.loadtxt(root / f"{i}.pose.txt") for i in ids])
-    first = cv2.imread(str(root / f"{ids[0]}.color.jpg"))
+    poses = np.stack([read_pose(root / f"{i}.pose.txt") for i in ids])
+    first = read_color(root / f"{ids[0]}.color.jpg")
     intr = Intrinsics(first.shape[1], first.shape[0], k[0, 0], k[1, 1], k[0, 2], k[1, 2])
 
     def frames():
         for i in ids:
-            color = cv2.cvtColor(cv2.imread(str(root / f"{i}.color.jpg")), cv2.COLOR_BGR2RGB)
-            depth = cv2.imread(str(root / f"{i}.depth.png"), cv2.IMREAD_UNCHANGED).astype(np.float32)
-            depth[depth >= 65535] = 0
-            yield i, color, depth / 1000.0
+            depth = read_depth(root / f"{i}.depth.png").astype(np.float32)
+            yield i, read_color(root / f"{i}.color.jpg"), depth / 1000.0
 
     return intr, ids, np.arange(len(ids)) / 30.0, poses, frames
 
