@@ -1,6 +1,7 @@
 # Root of the Hydra config tree. Pick options with overrides, e.g.
 #   snakemake -j2 all --config 'overrides=["experiment=smoke", "propagation.potts=5.0"]'
 defaults:
+  - labelprop_schema
   - _self_
   - dataset: synthetic
   - classes@classes.propagation: paper1

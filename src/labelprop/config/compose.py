@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import Sequence
 
 from hydra import compose, initialize_config_dir
+from hydra.core.config_store import ConfigStore
 from hydra.errors import HydraException
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
@@ -22,13 +23,25 @@ def default_config_dir() -> Path:
     return Path(__file__).resolve().parents[3] / "config"
 
 
+SCHEMA_NAME = "labelprop_schema"  # config.yaml's defaults list starts from it
+
+
+def register_schema() -> None:
+    """Make the structured schema the base of the defaults list, so every key it defines exists
+    in the composed config (an override can set any of them) and every file is checked against it."""
+    ConfigStore.instance().store(name=SCHEMA_NAME, node=Config)
+
+
 def compose_config(overrides: Sequence[str] = (), config_dir: str | Path | None = None) -> dict:
     """Return the validated configuration as a plain, resolved dict."""
     config_dir = Path(config_dir or default_config_dir()).resolve()
+    register_schema()
     try:
         with initialize_config_dir(config_dir=str(config_dir), version_base="1.3", job_name="labelprop"):
             composed = compose(config_name="config", overrides=list(overrides))
-        merged = OmegaConf.merge(OmegaConf.structured(Config), composed)
+        # re-check as plain data: a `+key` override may add a key the schema does not have
+        plain = OmegaConf.create(OmegaConf.to_container(composed, resolve=False))
+        merged = OmegaConf.merge(OmegaConf.structured(Config), plain)
         config = OmegaConf.to_container(merged, resolve=True, throw_on_missing=True)
     except (HydraException, OmegaConfBaseException) as exc:
         raise ConfigError(f"invalid configuration (config dir {config_dir}, overrides {list(overrides)}):\n{exc}") from exc
