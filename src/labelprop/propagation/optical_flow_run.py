@@ -53,12 +53,6 @@ def propagate_optical_flow(store: FrameStore, propagate: list[str], superpixels,
             scores = transfer_scores(flow, segments, seg_prev, labels_prev, hist, hist_prev, n_classes, flow_params["combine"])
             labels, confidence = decode_labels(scores, segments, params)
             cache = {previous: cache[previous], frame_id: (gray, segments, hist, labels)}
-            writer.add(frame_id, labels, confidence, {
-                "keyframes": [keyframe],
-                "previous": previous,
-                "evidence": round(float(np.mean(confidence > 0)), 4),
-                "seconds": round(time.perf_counter() - start, 4),
-            })
-    seconds = [d["seconds"] for d in writer.frames.values()]
-    log.info("%s: %d frames propagated by optical flow, %.3f s per frame", store.name, len(seconds), float(np.mean(seconds)) if seconds else 0.0)
+            writer.add(frame_id, labels, confidence, {"keyframes": [keyframe], "previous": previous}, started=start)
+    log.info("%s: %d frames propagated by optical flow, %.3f s per frame", store.name, len(writer.frames), writer.mean_seconds())
     return writer.frames

@@ -10,6 +10,7 @@ The folder is written under a temporary name and renamed when every frame is don
 from __future__ import annotations
 
 import json
+import time
 from pathlib import Path
 
 import numpy as np
@@ -36,11 +37,20 @@ class PropagationWriter:
         (self._tmp / "confidence").mkdir()
         return self
 
-    def add(self, frame_id: str, labels: np.ndarray, confidence: np.ndarray, details: dict) -> None:
+    def add(self, frame_id: str, labels: np.ndarray, confidence: np.ndarray, details: dict, started: float | None = None) -> None:
+        """Write one frame; `details` go to the manifest, with the evidence coverage and, given
+        the frame's `started` perf_counter, its seconds."""
         write_label(self._tmp / "labels" / f"{frame_id}.png", labels, self.palette)
         conf = np.clip(np.round(confidence * 255.0), 0, 255).astype(np.uint8)
         Image.fromarray(conf, mode="L").save(self._tmp / "confidence" / f"{frame_id}.png")
+        details = {**details, "evidence": round(float(np.mean(confidence > 0)), 4)}
+        if started is not None:
+            details["seconds"] = round(time.perf_counter() - started, 4)
         self.frames[frame_id] = details
+
+    def mean_seconds(self) -> float:
+        seconds = [d["seconds"] for d in self.frames.values() if "seconds" in d]
+        return float(np.mean(seconds)) if seconds else 0.0
 
     def __exit__(self, exc_type, exc, tb):
         if exc_type is None:

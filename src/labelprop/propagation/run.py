@@ -66,11 +66,6 @@ def propagate_projection(
             depth = store.depth_m(frame_id)
             scores = average_scores([keyframe_fractions(clouds[kf], poses[frame_id], depth, segments, intr, params, n_classes) for kf in keyframes])
             labels, confidence = decode_labels(scores, segments, params)
-            writer.add(frame_id, labels, confidence, {
-                "keyframes": keyframes,
-                "evidence": round(float(np.mean(confidence > 0)), 4),
-                "seconds": round(time.perf_counter() - start, 4),
-            })
-    seconds = [d["seconds"] for d in writer.frames.values()]
-    log.info("%s: %d frames propagated, %.3f s per frame", store.name, len(seconds), float(np.mean(seconds)) if seconds else 0.0)
+            writer.add(frame_id, labels, confidence, {"keyframes": keyframes}, started=start)
+    log.info("%s: %d frames propagated, %.3f s per frame", store.name, len(writer.frames), writer.mean_seconds())
     return writer.frames
