@@ -21,7 +21,8 @@ def sweep_projection_variants():
 
 def projection_params(w):
     swept = parse_variant(w.variant)
-    shared = {k: v for k, v in stage_params("propagation").items() if k != "optical_flow"}  # OF knobs do not rerun projection
+    # neither the OF knobs nor the sweep lists (which only name other variants) rerun projection
+    shared = {k: v for k, v in stage_params("propagation").items() if k not in ("optical_flow", "sweep")}
     return {**shared, "potts": swept["potts"], "occlusion": swept["occlusion"]}
 
 
@@ -59,10 +60,14 @@ def default_optical_flow_variant():
 TABLE2_RUNS["optical_flow"] = default_optical_flow_variant()
 
 
+# The CRF settings optical flow shares with projection (labelprop.propagation.decode).
+OPTICAL_FLOW_SHARED_KEYS = ("no_evidence", "band_px", "max_cycles")
+
+
 def optical_flow_params(w):
     swept = parse_optical_flow_variant(w.variant)
     p = stage_params("propagation")
-    shared = {k: v for k, v in p.items() if k != "sweep"}  # the sweep is projection's
+    shared = {k: p[k] for k in OPTICAL_FLOW_SHARED_KEYS}  # projection-only knobs do not rerun OF
     return {**shared, "potts": swept["potts"], "optical_flow": {**p["optical_flow"], "flow": swept["flow"]}}
 
 
