@@ -9,10 +9,15 @@ last keyframes always propagate (unless there are too few keyframes for that).
 
 from __future__ import annotations
 
+import json
 import math
 import zlib
+from pathlib import Path
 
 import numpy as np
+
+from labelprop.errors import InputError
+from labelprop.io.atomic import atomic_write_text
 
 
 def propagation_count(n_keyframes: int, ratio: float) -> int:
@@ -34,3 +39,20 @@ def split_keyframes(keyframes: list[str], ratio: float, seed: int, sequence: str
         "propagate": [k for i, k in enumerate(keyframes) if i not in chosen],
         "evaluate": [k for i, k in enumerate(keyframes) if i in chosen],
     }
+
+
+def write_split(path, split: dict) -> None:
+    atomic_write_text(path, json.dumps(split, indent=1) + "\n")
+
+
+def read_split(path) -> dict:
+    """A split file written by `write_split`; InputError naming the file when it is not one."""
+    path = Path(path)
+    try:
+        split = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise InputError(path, f"cannot read the keyframe split ({exc}); rerun the split rule") from exc
+    missing = [k for k in ("propagate", "evaluate") if k not in split]
+    if missing:
+        raise InputError(path, f"keyframe split lacks {missing}; rerun the split rule")
+    return split

@@ -1,6 +1,5 @@
 """Rule figure_fig5: paper 1's Fig. 5, an object leaving the view and coming back, RGB / OF / ours."""
 
-import json
 import logging
 
 from labelprop.classes import ClassSet
@@ -8,11 +7,12 @@ from labelprop.figures.fig5 import fig5_strip, pick_event
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
+from labelprop.split import read_split
 
 with log_to(snakemake.log[0]):
     sequences = snakemake.params.sequences
     stores = {s: FrameStore(p) for s, p in zip(sequences, snakemake.input.stores)}
-    splits = {s: json.loads(open(p).read()) for s, p in zip(sequences, snakemake.input.splits)}
+    splits = {s: read_split(p) for s, p in zip(sequences, snakemake.input.splits)}
     event = pick_event(stores, splits)
     store = stores[event.sequence]
     at = sequences.index(event.sequence)

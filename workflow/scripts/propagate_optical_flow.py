@@ -1,6 +1,5 @@
 """Rule propagate_optical_flow: paper 1's optical-flow baseline on one sequence, one variant."""
 
-import json
 
 import cv2
 
@@ -9,11 +8,12 @@ from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation import propagate_optical_flow
 from labelprop.superpixels import read_superpixels
+from labelprop.split import read_split
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)
-    split = json.loads(open(snakemake.input.split).read())
+    split = read_split(snakemake.input.split)
     classes = ClassSet.from_dict(snakemake.params.classes)
     propagate_optical_flow(
         store, split["propagate"], read_superpixels(snakemake.input.superpixels, store.size), snakemake.params.propagation,

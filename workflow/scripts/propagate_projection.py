@@ -1,6 +1,5 @@
 """Rule propagate_projection: paper 1's projection propagation of one sequence, one variant."""
 
-import json
 
 import cv2
 
@@ -10,11 +9,12 @@ from labelprop.logs import log_to
 from labelprop.propagation import propagate_projection
 from labelprop.propagation.poses import poses_by_frame
 from labelprop.superpixels import read_superpixels
+from labelprop.split import read_split
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)
-    split = json.loads(open(snakemake.input.split).read())
+    split = read_split(snakemake.input.split)
     classes = ClassSet.from_dict(snakemake.params.classes)
     propagate_projection(
         store, split["propagate"], poses_by_frame(snakemake.input.poses, store),

@@ -5,11 +5,12 @@ import json
 from labelprop.io import FrameStore, atomic_write_text
 from labelprop.logs import log_to
 from labelprop.nets.trainsets import TrainingSequence, build_training_sets, trainsets_to_json
+from labelprop.split import read_split
 
 with log_to(snakemake.log[0]) as log:
     params = snakemake.params.segnet
     sequences = [
-        TrainingSequence(FrameStore(store), json.loads(open(split).read())["propagate"], prop)
+        TrainingSequence(FrameStore(store), read_split(split)["propagate"], prop)
         for store, split, prop in zip(snakemake.input.stores, snakemake.input.splits, snakemake.input.propagated)
     ]
     sets = build_training_sets(sequences, params["prop_small_seed"], params["prop_large_every"])

@@ -1,14 +1,12 @@
 """Rule split: choose propagation and evaluation keyframes of one sequence."""
 
-import json
-
-from labelprop.io import FrameStore, atomic_write_text
+from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.split import split_keyframes
+from labelprop.split import split_keyframes, write_split
 
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
     ratio = float(snakemake.wildcards.ratio)
     split = split_keyframes(store.keyframes, ratio, snakemake.params.split["seed"], store.name)
     log.info("%s: %d propagate, %d evaluate", store.name, len(split["propagate"]), len(split["evaluate"]))
-    atomic_write_text(snakemake.output[0], json.dumps(split, indent=1) + "\n")
+    write_split(snakemake.output[0], split)

@@ -1,6 +1,5 @@
 """Rule sweep_table: evaluate every sweep point on its own keyframe split, summarise per value."""
 
-import json
 
 from labelprop.classes import ClassSet
 from labelprop.evaluation.table2 import evaluate_run, propagation_table
@@ -9,6 +8,7 @@ from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
 from labelprop.sweeps import sweep_summary
 from labelprop.tables import write_table
+from labelprop.split import read_split
 
 parameter = snakemake.wildcards.parameter
 with log_to(snakemake.log[0]) as log:
@@ -17,7 +17,7 @@ with log_to(snakemake.log[0]) as log:
     records, values = [], {}
     for run, path, split_path in zip(snakemake.params.runs, snakemake.input.runs, snakemake.input.splits):
         store = stores[run["sequence"]]
-        split = json.loads(open(split_path).read())
+        split = read_split(split_path)
         confusions = evaluate_run(store, PropagatedLabels(path, store.size), split["evaluate"], len(classes))
         values[(run["method"], run["variant"])] = run["value"]
         for protocol, confusion in confusions.items():

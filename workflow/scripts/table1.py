@@ -1,11 +1,11 @@
 """Rule table1: paper 1's Table I (frames and keyframe split per sequence)."""
 
-import json
 
 from labelprop.evaluation.table1 import keyframe_table
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.tables import write_table
+from labelprop.split import read_split
 
 with log_to(snakemake.log[0]):
     rows = []
@@ -16,7 +16,7 @@ with log_to(snakemake.log[0]):
             "paper_name": spec["paper_name"] or spec["name"],
             "role": spec["role"],
             "frames": len(store.frame_ids),
-            "split": json.loads(open(split_path).read()),
+            "split": read_split(split_path),
         })
     table = keyframe_table(rows)
     ratio = snakemake.params.split["ratio"]

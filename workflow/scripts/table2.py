@@ -1,6 +1,5 @@
 """Rules table2 / propagation_sweep: paper 1's Table II from propagated labels, both protocols."""
 
-import json
 
 from labelprop.classes import ClassSet
 from labelprop.evaluation.table2 import evaluate_run, propagation_table
@@ -8,6 +7,7 @@ from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
 from labelprop.tables import write_table
+from labelprop.split import read_split
 
 NOTES = """protocol keyframes = the paper's (evaluation keyframes against their annotations); dense = every
 propagated frame against the dense ground truth (synthetic data). Class 0 (unknown) is ignored in the
@@ -18,7 +18,7 @@ baseline): flow_<dis|farneback>-sp_<superpixels>-potts<b>."""
 with log_to(snakemake.log[0]):
     classes = ClassSet.from_dict(snakemake.params.classes)
     stores = {s: FrameStore(p) for s, p in zip(snakemake.params.sequences, snakemake.input.stores)}
-    splits = {s: json.loads(open(p).read()) for s, p in zip(snakemake.params.sequences, snakemake.input.splits)}
+    splits = {s: read_split(p) for s, p in zip(snakemake.params.sequences, snakemake.input.splits)}
     records = []
     for run, path in zip(snakemake.params.runs, snakemake.input.runs):
         store = stores[run["sequence"]]
