@@ -15,6 +15,7 @@ from labelprop.datasets.real import ReadOptions
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
 from labelprop.io.poses import pose_to_tum
+from nyu_files import write_labeled_mat
 
 W, H, N = 32, 24, 4
 CLASSES = {"name": "tiny", "classes": [
@@ -281,26 +282,6 @@ def test_nyu_register_depth_moves_into_colour_camera():
     assert np.all(np.abs(centre[centre > 0] - 2.0) < 0.01) and (centre > 0).mean() > 0.7
     # colour focal length is ~11 % shorter: the depth footprint shrinks inside the colour image
     assert registered[:, :20].max() == 0 or (registered[:, :20] > 0).mean() < 0.5
-
-
-def write_labeled_mat(path, colors, depth_m, labels, names, scenes, raw_files):
-    import h5py
-
-    with h5py.File(path, "w") as f:
-        refs = f.create_group("#refs#")
-
-        def cell(key, strings):
-            data = f.create_dataset(key, (1, len(strings)), dtype=h5py.ref_dtype)
-            for k, s in enumerate(strings):
-                refs.create_dataset(f"{key}{k}", data=np.array([ord(c) for c in s], dtype=np.uint16)[:, None])
-                data[0, k] = refs[f"{key}{k}"].ref
-
-        f["images"] = colors.transpose(0, 3, 2, 1)
-        f["depths"] = depth_m.transpose(0, 2, 1).astype(np.float32)
-        f["labels"] = labels.transpose(0, 2, 1).astype(np.uint16)
-        cell("names", names)
-        cell("scenes", scenes)
-        cell("rawDepthFilenames", raw_files)
 
 
 def test_nyu_labeled_mat(tmp_path, caplog):

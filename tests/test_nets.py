@@ -10,7 +10,7 @@ from labelprop.nets.segnet import DecoderStage, EncoderStage, max_unpool2x2
 from labelprop.nets.training import load_model, save_model, weighted_loss
 
 TINY = {
-    "widths": [4, 8], "convs": [1, 1], "batch_size": 2, "optimizer": "adam", "lr": 0.01, "momentum": 0.9,
+    "widths": [4, 8], "convs": [1, 1], "batch_size": 2, "optimizer": "adam", "lr": 0.01, "lr_schedule": "constant", "lr_power": 0.9, "momentum": 0.9,
     "weight_decay": 0.0, "hflip": True, "seed": 0, "device": "cpu", "num_threads": 1, "checkpoint_every": 3,
 }
 
@@ -108,11 +108,12 @@ def test_one_step_is_deterministic(tiny_images):
 
 def test_resume_after_interruption_gives_the_same_weights(tiny_images, tmp_path):
     weights = np.array([0.0, 1.0, 1.5])
-    straight = train_segnet(tiny_images, weights, TINY, iterations=6, progress=False)
+    decaying = dict(TINY, lr_schedule="poly")  # the step size depends on the iteration: resuming must keep it
+    straight = train_segnet(tiny_images, weights, decaying, iterations=6, progress=False)
     ckpt = tmp_path / "ckpt"
-    first = train_segnet(tiny_images, weights, TINY, iterations=6, checkpoint_dir=ckpt, progress=False, stop_after=3)
+    first = train_segnet(tiny_images, weights, decaying, iterations=6, checkpoint_dir=ckpt, progress=False, stop_after=3)
     assert len(first.losses) == 3 and (ckpt / "checkpoint.pt").is_file()
-    resumed = train_segnet(tiny_images, weights, TINY, iterations=6, checkpoint_dir=ckpt, progress=False)
+    resumed = train_segnet(tiny_images, weights, decaying, iterations=6, checkpoint_dir=ckpt, progress=False)
     assert resumed.resumed_from == 3
     assert resumed.losses == straight.losses
     for p, q in zip(straight.model.state_dict().values(), resumed.model.state_dict().values()):
@@ -137,3 +138,16 @@ def test_bad_label_file_names_the_file(tmp_path):
     data = LabelledImages([Sample(str(tmp_path / "c.png"), str(tmp_path / "l.png"), "s", "0", "gt")], (8, 8), 3)
     with pytest.raises(ValueError, match="l.png"):
         data.arrays(0)
+
+
+def test_learning_rate_schedules_known_values():
+    from labelprop.nets.training import learning_rate
+
+    settings = {"lr": 0.01, "lr_power": 0.9}
+    assert learning_rate({**settings, "lr_schedule": "constant"}, 70, 100) == 0.01
+    assert learning_rate({**settings, "lr_schedule": "poly"}, 0, 100) == pytest.approx(0.01)
+    assert learning_rate({**settings, "lr_schedule": "poly"}, 50, 100) == pytest.approx(0.01 * 0.5**0.9)
+    assert learning_rate({**settings, "lr_schedule": "cosine"}, 50, 100) == pytest.approx(0.005)
+    assert learning_rate({**settings, "lr_schedule": "cosine"}, 100, 100) == pytest.approx(0.0, abs=1e-12)
+    with pytest.raises(ValueError, match="lr_schedule"):
+        learning_rate({**settings, "lr_schedule": "step"}, 1, 100)

@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -71,3 +74,31 @@ def test_unknown_config_key_fails_before_any_job(tmp_path):
     assert result.returncode != 0
     assert "dataset.sed" in result.stderr + result.stdout
     assert not (tmp_path / "results").exists()
+
+
+@pytest.mark.workflow
+def test_nyu_protocol_trains_one_classifier_for_every_scene(smoke_run, tmp_path):
+    """Paper 2's protocol on a labelled set in NYU's formats: Table 2's headline column is its
+    held-out test images and the scene maps are relabelled by the NYU-trained SVM."""
+    from nyu_files import write_room_set
+
+    workdir = tmp_path / "workflow"  # a copy: the other tests expect the smoke run unchanged
+    shutil.copytree(smoke_run, workdir, symlinks=True)
+    mat, splits = write_room_set(tmp_path, 6)
+    overrides = ('overrides=["experiment=smoke","mapping.classifier.protocol=nyu_labelled",'
+                 f'"mapping.classifier.nyu_labelled_mat={mat}","mapping.classifier.nyu_splits_mat={splits}",'
+                 '"mapping.classifier.calibration_folds=2"]')
+    planned = snakemake(workdir, "mapping_table2", "--config", overrides, "--dry-run")
+    assert planned.returncode == 0, planned.stderr[-4000:]
+    jobs = planned_jobs(planned.stdout)
+    assert jobs["mapping_nyu_features"] == 1 and jobs["mapping_nyu_classifier"] == 1 and jobs["mapping_map"] == 1
+    assert "mapping_classifier" not in jobs and "mapping_features" not in jobs
+    result = snakemake(workdir, "mapping_table2", "--config", overrides)
+    assert result.returncode == 0, result.stderr[-4000:]
+    metrics = json.loads((workdir / "results" / "nyu_labelled" / "test_metrics.json").read_text())
+    assert (metrics["train_images"], metrics["test_images"]) == (4, 2)
+    table = pd.read_csv(workdir / "results" / "tables" / "mapping_table2.csv").set_index("class")
+    confusion = np.asarray(metrics["confusion"])
+    assert table.loc["per-pixel", "ours"] == pytest.approx(100 * np.trace(confusion[1:, 1:]) / confusion[1:].sum(), abs=0.05)  # the csv rounds to 0.1
+    assert "ours_scene1" in table.columns
+    assert "2 test images" in (workdir / "results" / "tables" / "mapping_table2.md").read_text()

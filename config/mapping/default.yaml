@@ -9,7 +9,11 @@ features:
   floor_height: 0.0
   floor_percentile: 1.0
 classifier:
+  # nyu_labelled (paper 2's protocol) needs the real labelled set: set the two paths below
   protocol: leave_one_scene_out
+  nyu_labelled_mat: null
+  nyu_splits_mat: null
+  nyu_image_stride: 1
   train_frame_stride: 2
   max_train_segments: 4000
   kernel: rbf

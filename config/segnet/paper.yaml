@@ -10,6 +10,8 @@ iterations_large: 50000
 batch_size: 4
 optimizer: sgd
 lr: 0.001
+lr_schedule: constant
+lr_power: 0.9
 momentum: 0.9
 weight_decay: 0.0005
 hflip: true

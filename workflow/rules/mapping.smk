@@ -10,6 +10,18 @@ def map_dir(sequence):
     return f"{seq_dir(sequence)}/maps"
 
 
+MAPPING_CLASSIFIER = stage_params("mapping")["classifier"]
+# paper 2's protocol: one SVM from NYU v2's labelled training images labels every scene
+NYU_PROTOCOL = MAPPING_CLASSIFIER["protocol"] == "nyu_labelled"
+NYU_DIR = f"{RESULTS}/nyu_labelled"
+
+
+def scene_classifier(sequence):
+    if NYU_PROTOCOL:
+        return f"{NYU_DIR}/classifier.pkl"
+    return f"{semantics_dir(sequence)}/classifier.pkl"
+
+
 rule mapping_features:
     input:
         store=lambda w: store_dir(w.sequence),
@@ -52,13 +64,55 @@ rule mapping_classifier:
         "../scripts/mapping_classifier.py"
 
 
+rule mapping_nyu_features:
+    input:
+        mat=MAPPING_CLASSIFIER["nyu_labelled_mat"] or [],
+        splits=MAPPING_CLASSIFIER["nyu_splits_mat"] or [],
+    output:
+        f"{NYU_DIR}/features.npz",
+    params:
+        features=stage_params("mapping")["features"],
+        felzenszwalb=stage_params("segmentation")["felzenszwalb"],
+        image_stride=MAPPING_CLASSIFIER["nyu_image_stride"],
+        classes=CFG["classes"]["mapping"],
+    log:
+        log_file("mapping", "nyu-features"),
+    benchmark:
+        bench_file("mapping", "nyu-features")
+    resources:
+        mem_mb=4000,
+        runtime=120,
+    script:
+        "../scripts/mapping_nyu_features.py"
+
+
+rule mapping_nyu_classifier:
+    input:
+        features=f"{NYU_DIR}/features.npz",
+    output:
+        classifier=f"{NYU_DIR}/classifier.pkl",
+        metrics=f"{NYU_DIR}/test_metrics.json",
+    params:
+        classifier=MAPPING_CLASSIFIER,
+        classes=CFG["classes"]["mapping"],
+    log:
+        log_file("mapping", "nyu-classifier"),
+    benchmark:
+        bench_file("mapping", "nyu-classifier")
+    resources:
+        mem_mb=4000,
+        runtime=30,
+    script:
+        "../scripts/mapping_nyu_classifier.py"
+
+
 rule mapping_map:
     input:
         store=lambda w: store_dir(w.sequence),
         poses=lambda w: poses_file(w.sequence),
         segments=lambda w: segments_file(w.sequence),
         features=lambda w: f"{semantics_dir(w.sequence)}/features.npz",
-        classifier=lambda w: f"{semantics_dir(w.sequence)}/classifier.pkl",
+        classifier=lambda w: scene_classifier(w.sequence),
     output:
         arrays=f"{RESULTS}/{DATASET}/{{sequence}}/maps/map.npz",
         metrics=f"{RESULTS}/{DATASET}/{{sequence}}/maps/metrics.json",
@@ -82,6 +136,7 @@ rule mapping_map:
 rule mapping_table2:
     input:
         metrics=[f"{map_dir(s)}/metrics.json" for s in MAP_SEQUENCES],
+        nyu_test=[f"{NYU_DIR}/test_metrics.json"] if NYU_PROTOCOL else [],
     output:
         table_files("mapping_table2"),
     params:

@@ -61,6 +61,12 @@ def check_config(config: dict) -> None:
             raise ConfigError(f"experiment sequence {spec['name']}: role must be train or test, found {spec['role']!r}")
     if not 0.0 < config["split"]["ratio"] < 1.0:
         raise ConfigError(f"split.ratio must lie strictly between 0 and 1, found {config['split']['ratio']}")
+    classifier = config["mapping"]["classifier"]
+    if classifier["protocol"] == "nyu_labelled":
+        unset = [key for key in ("nyu_labelled_mat", "nyu_splits_mat") if not classifier[key]]
+        if unset:
+            raise ConfigError(f"mapping.classifier.protocol=nyu_labelled needs mapping.classifier.{' and '.join(unset)} "
+                              "(paths of nyu_depth_v2_labeled.mat and splits.mat)")
     for which, class_set in config["classes"].items():
         if len(class_set["classes"]) < 2:
             raise ConfigError(f"classes.{which} ({class_set['name']}) needs unknown plus at least one class")

@@ -22,7 +22,10 @@ class MappingFeaturesConfig:
 class MappingClassifierConfig:
     """Probabilistic SVM over the 12 NYU classes (scikit-learn SVC, Platt probabilities)."""
 
-    protocol: str = "leave_one_scene_out"  # leave_one_scene_out: a scene's SVM trains on the other mapping scenes' dense gt | keyframes: on every scene's annotated keyframes
+    protocol: str = "leave_one_scene_out"  # leave_one_scene_out: a scene's SVM trains on the other mapping scenes' dense gt | keyframes: on every scene's annotated keyframes | nyu_labelled: on NYU v2's 795 training images, Table 2 on its 654 test images
+    nyu_labelled_mat: Optional[str] = None  # nyu_labelled: path of nyu_depth_v2_labeled.mat
+    nyu_splits_mat: Optional[str] = None  # nyu_labelled: path of NYU's splits.mat (trainNdxs / testNdxs)
+    nyu_image_stride: int = 1  # nyu_labelled: every n-th training and test image (1 = the full 795 / 654)
     train_frame_stride: int = 2  # leave_one_scene_out trains on every n-th frame of the other scenes
     max_train_segments: int = 4000  # random subsample (seeded) of the training segments
     kernel: str = "rbf"

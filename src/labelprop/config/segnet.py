@@ -20,6 +20,8 @@ class SegnetConfig:
     batch_size: int = 4  # images per iteration
     optimizer: str = "adam"  # sgd (SegNet's Caffe solver) | adam
     lr: float = 0.001  # paper 1: 0.001
+    lr_schedule: str = "constant"  # constant (paper 1) | poly | cosine: decay to 0 over the run
+    lr_power: float = 0.9  # exponent of the poly schedule
     momentum: float = 0.9  # sgd only
     weight_decay: float = 0.0005  # L2 penalty on the weights
     hflip: bool = True  # random horizontal mirroring (seeded per iteration)

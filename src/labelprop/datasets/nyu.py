@@ -82,8 +82,8 @@ def _zero_based(k) -> tuple[float, float, float, float]:
 
 
 def color_intrinsics(width: int = 640, height: int = 480) -> Intrinsics:
-    fx, fy, cx, cy = K_RGB
-    return Intrinsics(width, height, fx, fy, cx - 1.0, cy - 1.0)
+    """The colour camera (0-based principal point) for images of width x height."""
+    return Intrinsics(width, height, *camera_at(_zero_based(K_RGB), width, height))
 
 
 def register_depth(metres: np.ndarray) -> np.ndarray:

@@ -25,10 +25,12 @@ def pixel_accuracy(confusion: np.ndarray) -> float:
     return float(np.trace(c[1:, 1:]) / total) if total else float("nan")
 
 
-def table2(class_names: list[str], confusions: dict[str, np.ndarray]) -> pd.DataFrame:
-    """class_names: the class set's names (0 = unknown first); confusions: scene -> (C, C).
-    Rows: every class, then per-pixel and per-class; columns: ours over all scenes, each scene, paper."""
-    pooled = sum(confusions.values())
+def table2(class_names: list[str], confusions: dict[str, np.ndarray], headline: np.ndarray | None = None) -> pd.DataFrame:
+    """class_names: the class set's names (0 = unknown first); confusions: scene -> (C, C);
+    headline: the confusion of the `ours` column (NYU's test images under the nyu_labelled
+    protocol), by default all scenes pooled. Rows: every class, then per-pixel and per-class;
+    columns: ours, each scene, paper."""
+    pooled = sum(confusions.values()) if headline is None else np.asarray(headline)
     columns = {"ours": pooled, **{f"ours_{scene}": c for scene, c in confusions.items()}}
     records = [{"class": name} for name in class_names[1:]] + [{"class": "per-pixel"}, {"class": "per-class"}]
     for column, conf in columns.items():

@@ -35,6 +35,16 @@ def atomic_write_text(path: str | Path, text: str) -> None:
         tmp.write_text(text)
 
 
+def atomic_savez(path: str | Path, **arrays) -> None:
+    """np.savez_compressed to exactly `path` (through a stream: numpy would append .npz to
+    the temporary name)."""
+    import numpy as np
+
+    with atomic_path(path) as tmp:
+        with open(tmp, "wb") as stream:
+            np.savez_compressed(stream, **arrays)
+
+
 @contextlib.contextmanager
 def atomic_directory(path: str | Path) -> Iterator[Path]:
     """Yield a temporary folder; it replaces `path` (whole) when the block succeeds."""

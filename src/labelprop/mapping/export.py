@@ -9,7 +9,7 @@ import numpy as np
 import open3d as o3d
 
 from labelprop.errors import InputError
-from labelprop.io.atomic import atomic_path
+from labelprop.io.atomic import atomic_path, atomic_savez
 
 MAP_ARRAYS = ("centroid", "color", "count", "truth", "baseline", "ours")
 
@@ -36,9 +36,7 @@ def read_labelled_ply(path: str | Path, colors: np.ndarray) -> tuple[np.ndarray,
 
 
 def write_map_arrays(path: str | Path, arrays: dict[str, np.ndarray]) -> None:
-    with atomic_path(path) as tmp:
-        with open(tmp, "wb") as stream:
-            np.savez_compressed(stream, **{k: arrays[k] for k in MAP_ARRAYS})
+    atomic_savez(path, **{k: arrays[k] for k in MAP_ARRAYS})
 
 
 def read_map_arrays(path: str | Path) -> dict[str, np.ndarray]:

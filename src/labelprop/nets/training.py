@@ -44,6 +44,24 @@ def make_optimizer(model: nn.Module, settings: dict) -> torch.optim.Optimizer:
     raise ValueError(f"segnet.optimizer must be sgd or adam, found {settings['optimizer']!r}")
 
 
+LR_SCHEDULES = ("constant", "poly", "cosine")
+
+
+def learning_rate(settings: dict, iteration: int, iterations: int) -> float:
+    """Step size of `iteration` (0-based) of `iterations`: constant (paper 1's solver), poly
+    (base * (1 - t)^power, as DeepLab) or cosine, t the fraction of training done. A function
+    of the iteration alone, so a resumed run takes the same steps."""
+    base, schedule = settings["lr"], settings["lr_schedule"]
+    done = iteration / max(1, iterations)
+    if schedule == "constant":
+        return base
+    if schedule == "poly":
+        return base * (1.0 - done) ** settings["lr_power"]
+    if schedule == "cosine":
+        return base * 0.5 * (1.0 + np.cos(np.pi * done))
+    raise ValueError(f"segnet.lr_schedule must be one of {LR_SCHEDULES}, found {schedule!r}")
+
+
 def weighted_loss(logits: torch.Tensor, target: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
     """Class-weighted cross-entropy over labelled pixels (a batch with none gives 0)."""
     if not bool((target != 0).any()):
@@ -106,6 +124,8 @@ def _train(data, weights, settings, iterations, device, checkpoint_dir, progress
         indices, flips = batch_plan(settings["seed"], iteration, len(data), settings["batch_size"], settings["hflip"])
         images, targets = data.batch(indices, flips)
         images, targets = images.to(device), targets.to(device)
+        for group in optimizer.param_groups:
+            group["lr"] = learning_rate(settings, iteration, iterations)
         optimizer.zero_grad(set_to_none=True)
         loss = weighted_loss(model(images), targets, class_weights)
         loss.backward()

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from labelprop.errors import InputError
-from labelprop.io.atomic import atomic_path
+from labelprop.io.atomic import atomic_savez
 from labelprop.segmentation.matching import MATCHED, NEW
 
 
@@ -56,12 +56,8 @@ def origin_from_labels(labels: np.ndarray) -> np.ndarray:
 
 
 def write_segments(path: str | Path, sequence: SegmentedSequence) -> None:
-    with atomic_path(path) as tmp:
-        with open(tmp, "wb") as stream:
-            np.savez_compressed(
-                stream, method=np.array(sequence.method), frame_ids=np.array(sequence.frame_ids),
-                labels=sequence.labels.astype(np.uint32), origin=sequence.origin.astype(np.uint32),
-            )
+    atomic_savez(path, method=np.array(sequence.method), frame_ids=np.array(sequence.frame_ids),
+                 labels=sequence.labels.astype(np.uint32), origin=sequence.origin.astype(np.uint32))
 
 
 def read_segments(path: str | Path) -> SegmentedSequence:

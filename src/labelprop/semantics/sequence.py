@@ -16,7 +16,7 @@ import numpy as np
 from tqdm import tqdm
 
 from labelprop.errors import InputError
-from labelprop.io.atomic import atomic_path
+from labelprop.io.atomic import atomic_savez
 from labelprop.segmentation.graph_segments import segment_frame
 from labelprop.segmentation.store import SegmentedSequence
 from labelprop.semantics.features import N_FEATURES, estimate_floor_height, segment_features, segment_majority, world_points
@@ -96,9 +96,7 @@ def write_features(path: str | Path, data: SequenceFeatures) -> None:
     for name, table in data.tables.items():
         arrays.update({f"{name}_frame": table.frame, f"{name}_id": table.segment_id, f"{name}_features": table.features,
                        f"{name}_gt": table.gt, f"{name}_key": table.key})
-    with atomic_path(path) as tmp:
-        with open(tmp, "wb") as stream:
-            np.savez_compressed(stream, **arrays)
+    atomic_savez(path, **arrays)
 
 
 def read_features(path: str | Path) -> SequenceFeatures:

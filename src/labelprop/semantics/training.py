@@ -8,6 +8,10 @@ training images. With a single scene this falls back to `keyframes`.
 
 keyframes: trains on the annotated keyframes of every mapping scene (the held-out scene's own
 included) and tests on the frames that are not keyframes.
+
+nyu_labelled (paper 2's protocol, needs the real labelled set): one SVM trains on NYU Depth v2's
+795 training images (labelprop.semantics.nyu_labelled), Table 2 scores it on the 654 test
+images, and it labels every frame of every mapping scene, none of which it has seen.
 """
 
 from __future__ import annotations
@@ -17,7 +21,7 @@ import numpy as np
 from labelprop.errors import InputError
 from labelprop.semantics.sequence import SequenceFeatures
 
-PROTOCOLS = ("leave_one_scene_out", "keyframes")
+PROTOCOLS = ("leave_one_scene_out", "keyframes", "nyu_labelled")
 
 
 def effective_protocol(protocol: str, n_scenes: int) -> str:
@@ -47,7 +51,7 @@ def training_set(scenes: dict[str, SequenceFeatures], held_out: str, protocol: s
 
 def test_frames(n_frames: int, keyframes: list[int], protocol: str, n_scenes: int) -> list[int]:
     """Frame indices of a scene on which Table 2 scores its classifier."""
-    if effective_protocol(protocol, n_scenes) == "leave_one_scene_out":
+    if effective_protocol(protocol, n_scenes) in ("leave_one_scene_out", "nyu_labelled"):
         return list(range(n_frames))
     keys = set(keyframes)
     return [k for k in range(n_frames) if k not in keys]
