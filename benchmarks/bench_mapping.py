@@ -1,6 +1,6 @@
 """Benchmark of the mapping stage on one core: dense CRF time per map and per million voxels
-(paper 2 quotes 0.2-0.7 s per map), voxel fusion and segment features per 640x480 frame, and
-peak memory.
+(paper 2 quotes 0.2-0.7 s per map), voxel fusion and segment features per 640x480 frame, the
+whole treatment of one NYU labelled image (Felzenszwalb, gravity, features), and peak memory.
 
     .venv/bin/python benchmarks/bench_mapping.py [--voxels 100000 300000 1000000] [--frames 10]
 
@@ -26,7 +26,9 @@ from labelprop.config.mapping import MappingConfig  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.mapping.dense_crf import dense_crf  # noqa: E402
 from labelprop.mapping.fusion import fuse_frames  # noqa: E402
+from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
 from labelprop.semantics.features import segment_features  # noqa: E402
+from labelprop.semantics.nyu_labelled import image_segments  # noqa: E402
 
 from benchlib import peak_rss_mib, write_report  # noqa: E402
 
@@ -95,12 +97,18 @@ def main() -> None:
     for color, depth, pose in data:
         segment_features(color, depth, segments, INTR, pose)
     features = (time.perf_counter() - start) / args.frames
+    felzenszwalb = vars(SegmentationConfig().felzenszwalb)
+    start = time.perf_counter()
+    for color, depth, _ in data:
+        image_segments(color, depth, np.zeros(depth.shape, np.uint8), INTR, 13, felzenszwalb, vars(config.features))
+    labelled_image = (time.perf_counter() - start) / args.frames
     peak = tracemalloc.get_traced_memory()[1] / 2**20
     tracemalloc.stop()
     report = {
         "resolution": "640x480", "threads": 1, "crf_iterations": config.crf.iterations, "dense_crf": crf,
         "fusion_seconds_per_frame": fusion, "fusion_pixel_stride": config.pixel_stride, "fused_voxels": fused.n_voxels,
         "features_seconds_per_frame": features, "features_segments_per_frame": 100,
+        "nyu_labelled_image_seconds": labelled_image,
         "peak_traced_mib": peak, "peak_rss_mib": peak_rss_mib(),
     }
     write_report("mapping", report)

@@ -59,7 +59,9 @@ def measure(variant: str, threads: int, iterations: int, batch: int | None) -> d
         "seconds_per_iteration": round(per_iteration, 4), "seconds_per_image": round(per_iteration / batch, 4),
         "peak_rss_mb": peak_rss_mib(),
         "iterations_small": settings["iterations_small"], "iterations_large": settings["iterations_large"],
-        "estimated_training_minutes_5_models": round(per_iteration * (3 * settings["iterations_small"] + 2 * settings["iterations_large"]) / 60, 1),
+        "seeds": len(settings["seeds"]),
+        "estimated_training_minutes_all_models": round(
+            per_iteration * len(settings["seeds"]) * (3 * settings["iterations_small"] + 2 * settings["iterations_large"]) / 60, 1),
     }
 
 

@@ -109,6 +109,7 @@ def test_held_out_confusion_counts_every_test_pixel_once(room_set):
         segments = segment_frame(mat.image(image), felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"])
         painted = predicted[data.test_image == image][np.searchsorted(np.unique(segments), segments)]
         np.add.at(expected, (mat.class_labels(image, mapping), painted), 1)
+    expected[0] = 0  # unknown ground truth is not scored
     np.testing.assert_array_equal(confusion, expected)
     assert pixel_accuracy(confusion) > 0.9  # floor, wall and picture are easy to tell apart
 

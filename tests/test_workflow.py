@@ -46,6 +46,19 @@ def test_smoke_run_writes_table1(smoke_run):
 
 
 @pytest.mark.workflow
+def test_smoke_run_writes_table3_over_two_seeds(smoke_run):
+    tables = smoke_run / "results" / "tables"
+    table = pd.read_csv(tables / "propagation_table3.csv").set_index("train_set")
+    runs = pd.read_csv(tables / "propagation_table3_runs.csv")
+    assert list(table.index) == ["GT", "Prop-small", "Prop-large", "GT+Prop-small", "GT+Prop-large"]
+    assert (table.seeds == 2).all() and len(runs) == 10 and sorted(set(runs.seed)) == [0, 1]
+    gt = runs[runs.train_set == "GT"]["global"]
+    assert table.loc["GT", "global"] == pytest.approx(gt.mean(), abs=0.02)
+    assert table.loc["GT", "global_std"] == pytest.approx(gt.std(ddof=1), abs=0.02)
+    assert "wins on global accuracy for" in (tables / "propagation_table3.md").read_text()
+
+
+@pytest.mark.workflow
 def test_second_run_has_nothing_to_do(smoke_run):
     result = snakemake(smoke_run, "all", "--config", 'overrides=["experiment=smoke"]', "--dry-run")
     assert result.returncode == 0, result.stderr[-4000:]
@@ -66,6 +79,16 @@ def test_changed_split_seed_reruns_only_what_depends_on_it(smoke_run):
     jobs = planned_jobs(result.stdout)
     assert jobs["split"] == 2 and "table1" in jobs
     assert "ingest" not in jobs and "superpixels" not in jobs and "poses_gt" not in jobs
+
+
+@pytest.mark.workflow
+def test_an_added_seed_trains_only_its_own_models(smoke_run):
+    result = snakemake(smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.seeds=[0,1,2]"]', "--dry-run")
+    assert result.returncode == 0, result.stderr[-4000:]
+    jobs = planned_jobs(result.stdout)
+    assert jobs["segnet_train"] == 5 and jobs["segnet_evaluate"] == 5 and jobs["table3"] == 1
+    assert "splits" not in jobs and "figure_segnet" not in jobs
+    assert "results/segnet/gt/seed2/model.pt" in result.stdout and "seed0/model.pt" not in result.stdout
 
 
 @pytest.mark.workflow

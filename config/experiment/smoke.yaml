@@ -16,3 +16,4 @@ segnet:
   iterations_small: 20
   iterations_large: 25
   prop_large_every: 2
+  seeds: [0, 1]

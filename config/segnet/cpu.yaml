@@ -1,23 +1,25 @@
-# CPU default: a narrow 4-stage SegNet at 160x120 so the five Table III models train in a few
-# minutes each on 2 cores. Same loss, class balancing and learning rate as paper 1; Adam
-# instead of SGD so a few hundred iterations converge (paper: 40k / 50k SGD iterations).
+# CPU default: a narrow 4-stage SegNet at 160x120 so the five Table III models, three seeds
+# each, train in about 11 minutes on 2 cores. Same loss, class balancing and learning rate as
+# paper 1; Adam instead of SGD and a step decaying to 0 so a few hundred iterations converge
+# (paper: 40k / 50k SGD iterations); one short run from scratch lands within several points of
+# another seed's, hence the mean of three.
 name: cpu
 widths: [16, 32, 64, 128]
 convs: [2, 2, 2, 2]
 width: 160
 height: 120
-iterations_small: 400
-iterations_large: 500
+iterations_small: 300
+iterations_large: 375
 batch_size: 4
 optimizer: adam
 lr: 0.001
-lr_schedule: constant
+lr_schedule: poly
 lr_power: 0.9
 momentum: 0.9
 weight_decay: 0.0005
 hflip: true
 class_balancing: median_frequency
-seed: 0
+seeds: [0, 1, 2]
 device: auto
 num_threads: 1
 checkpoint_every: 50

@@ -16,7 +16,7 @@ momentum: 0.9
 weight_decay: 0.0005
 hflip: true
 class_balancing: median_frequency
-seed: 0
+seeds: [0]
 device: auto
 num_threads: 2
 checkpoint_every: 1000

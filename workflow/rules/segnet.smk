@@ -7,8 +7,12 @@ SEGNET = stage_params("segnet")
 SEGNET_TRAIN = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "train"]
 SEGNET_TEST = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
 TRAINSET_NAMES = list(SEGNET["trainsets"])
-# what training depends on: editing the figure, evaluation or set-construction keys retrains nothing
-SEGNET_TRAINING = {k: v for k, v in SEGNET.items() if k not in ("figure_frames", "eval_batch_size", "prop_small_seed", "prop_large_every", "trainsets", "train_mem_mb", "train_runtime_min")}
+SEGNET_SEEDS = list(dict.fromkeys(int(s) for s in SEGNET["seeds"]))
+# what training depends on: editing the figure, evaluation or set-construction keys, or adding
+# a seed, retrains nothing already trained (each job gets its own seed)
+SEGNET_TRAINING = {k: v for k, v in SEGNET.items() if k not in ("figure_frames", "eval_batch_size", "prop_small_seed", "prop_large_every", "trainsets", "seeds", "train_mem_mb", "train_runtime_min")}
+SEGNET_SETS = {k: SEGNET[k] for k in ("prop_small_seed", "prop_large_every")}  # what rule splits reads (it writes all five sets)
+SEGNET_EVALUATION = {k: SEGNET[k] for k in ("device", "eval_batch_size", "num_threads")}  # and segnet_evaluate
 
 
 def segnet_propagated_dir(sequence):
@@ -17,8 +21,9 @@ def segnet_propagated_dir(sequence):
     return propagated_dir(sequence, "projection", default_projection_variant())
 
 
-def segnet_dir(trainset):
-    return f"{RESULTS}/segnet/{trainset}"
+def segnet_run_dir(trainset, seed):
+    """One trained model: a training set and a seed."""
+    return f"{RESULTS}/segnet/{trainset}/seed{seed}"
 
 
 SEGNET_TRAINSETS_FILE = f"{RESULTS}/segnet/trainsets.json"
@@ -27,6 +32,7 @@ SEGNET_FIGURE = f"{RESULTS}/figures/segnet_fig6.png"
 
 wildcard_constraints:
     trainset="|".join(_re.escape(t) for t in TRAINSET_NAMES) or "none",
+    seed=r"\d+",
 
 
 rule splits:
@@ -37,7 +43,7 @@ rule splits:
     output:
         SEGNET_TRAINSETS_FILE,
     params:
-        segnet=SEGNET,
+        segnet=SEGNET_SETS,
     log:
         log_file("segnet", "splits"),
     benchmark:
@@ -53,18 +59,18 @@ rule segnet_train:
     input:
         trainsets=SEGNET_TRAINSETS_FILE,
     output:
-        model=f"{RESULTS}/segnet/{{trainset}}/model.pt",
-        losses=f"{RESULTS}/segnet/{{trainset}}/losses.csv",
+        model=segnet_run_dir("{trainset}", "{seed}") + "/model.pt",
+        losses=segnet_run_dir("{trainset}", "{seed}") + "/losses.csv",
     params:
         segnet=SEGNET_TRAINING,
         classes=CFG["classes"]["propagation"],
         # not an output: Snakemake would delete it before a rerun, and resuming needs it
-        checkpoints=lambda w: f"{RESULTS}/segnet/checkpoints/{w.trainset}",
+        checkpoints=lambda w: f"{RESULTS}/segnet/checkpoints/{w.trainset}-seed{w.seed}",
     threads: SEGNET["num_threads"]
     log:
-        log_file("segnet", "train-{trainset}"),
+        log_file("segnet", "train-{trainset}-seed{seed}"),
     benchmark:
-        bench_file("segnet", "train-{trainset}")
+        bench_file("segnet", "train-{trainset}-seed{seed}")
     resources:
         gpu=1,
         mem_mb=SEGNET["train_mem_mb"],
@@ -75,19 +81,19 @@ rule segnet_train:
 
 rule segnet_evaluate:
     input:
-        model=f"{RESULTS}/segnet/{{trainset}}/model.pt",
+        model=segnet_run_dir("{trainset}", "{seed}") + "/model.pt",
         stores=[store_dir(s) for s in SEGNET_TEST],
     output:
-        predictions=directory(f"{RESULTS}/segnet/{{trainset}}/predictions"),
-        scores=f"{RESULTS}/segnet/{{trainset}}/scores.json",
+        predictions=directory(segnet_run_dir("{trainset}", "{seed}") + "/predictions"),
+        scores=segnet_run_dir("{trainset}", "{seed}") + "/scores.json",
     params:
-        segnet=SEGNET,
+        segnet=SEGNET_EVALUATION,
         classes=CFG["classes"]["propagation"],
     threads: SEGNET["num_threads"]
     log:
-        log_file("segnet", "evaluate-{trainset}"),
+        log_file("segnet", "evaluate-{trainset}-seed{seed}"),
     benchmark:
-        bench_file("segnet", "evaluate-{trainset}")
+        bench_file("segnet", "evaluate-{trainset}-seed{seed}")
     resources:
         gpu=1,
         mem_mb=2000,
@@ -99,12 +105,13 @@ rule segnet_evaluate:
 rule table3:
     input:
         trainsets=SEGNET_TRAINSETS_FILE,
-        scores=[f"{RESULTS}/segnet/{t}/scores.json" for t in TRAINSET_NAMES],
+        scores=[f"{segnet_run_dir(t, s)}/scores.json" for t in TRAINSET_NAMES for s in SEGNET_SEEDS],
     output:
-        table_files("propagation_table3"),
+        *table_files("propagation_table3"),
+        runs=f"{RESULTS}/tables/propagation_table3_runs.csv",
     params:
         segnet=SEGNET,
-        trainsets=TRAINSET_NAMES,
+        runs=[(t, s) for t in TRAINSET_NAMES for s in SEGNET_SEEDS],
         test_sequences=SEGNET_TEST,
     log:
         log_file("segnet", "table3"),
@@ -120,11 +127,12 @@ rule table3:
 rule figure_segnet:
     input:
         stores=[store_dir(s) for s in SEGNET_TEST],
-        predictions=[f"{RESULTS}/segnet/{t}/predictions" for t in ("gt", "gt+prop-small", "gt+prop-large") if t in TRAINSET_NAMES],
+        # the first seed's models
+        predictions=[f"{segnet_run_dir(t, SEGNET_SEEDS[0])}/predictions" for t in ("gt", "gt+prop-small", "gt+prop-large") if t in TRAINSET_NAMES],
     output:
         report(SEGNET_FIGURE, caption="../report/figure_segnet.rst", category="Paper 1: label propagation", subcategory="SegNet (Table III)"),
     params:
-        segnet=SEGNET,
+        figure_frames=SEGNET["figure_frames"],
         classes=CFG["classes"]["propagation"],
         models=[t for t in ("gt", "gt+prop-small", "gt+prop-large") if t in TRAINSET_NAMES],
     log:
@@ -138,5 +146,5 @@ rule figure_segnet:
         "../scripts/segnet_figure.py"
 
 
-if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES:
+if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES and SEGNET_SEEDS:
     ALL_TARGETS += table_files("propagation_table3") + [SEGNET_FIGURE]

@@ -9,4 +9,4 @@ with log_to(snakemake.log[0]):
     classes = ClassSet.from_dict(snakemake.params.classes)
     stores = [FrameStore(s) for s in snakemake.input.stores]
     predictions = dict(zip(snakemake.params.models, snakemake.input.predictions))
-    segnet_figure(stores, predictions, classes, snakemake.params.segnet["figure_frames"], snakemake.output[0])
+    segnet_figure(stores, predictions, classes, snakemake.params.figure_frames, snakemake.output[0])

@@ -14,7 +14,6 @@ with log_to(snakemake.log[0]) as log:
         for store, split, prop in zip(snakemake.input.stores, snakemake.input.splits, snakemake.input.propagated)
     ]
     sets = build_training_sets(sequences, params["prop_small_seed"], params["prop_large_every"])
-    sets = {name: sets[name] for name in params["trainsets"]}
     for name, samples in sets.items():
         log.info("%s: %d images", name, len(samples))
     settings = {"prop_small_seed": params["prop_small_seed"], "prop_large_every": params["prop_large_every"], "sequences": [s.store.name for s in sequences]}

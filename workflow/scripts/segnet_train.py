@@ -1,4 +1,4 @@
-"""Rule segnet_train: train SegNet on one training set (resumes from its checkpoint)."""
+"""Rule segnet_train: train SegNet on one training set with one seed (resumes from its checkpoint)."""
 
 import json
 
@@ -13,9 +13,9 @@ with log_to(snakemake.log[0]) as log:
     trainset = snakemake.wildcards.trainset
     manifest = json.loads(open(snakemake.input.trainsets).read())
     samples = trainset_from_json(manifest, trainset, snakemake.input.trainsets)
-    settings = dict(snakemake.params.segnet, num_threads=snakemake.threads)
+    settings = dict(snakemake.params.segnet, num_threads=snakemake.threads, seed=int(snakemake.wildcards.seed))
     n_classes = len(snakemake.params.classes["classes"])
     result = train_on(samples, trainset, n_classes, settings, snakemake.output.model, snakemake.params.checkpoints)
     losses = pd.DataFrame(result.losses, columns=["iteration", "loss"])
     atomic_write_text(snakemake.output.losses, losses.to_csv(index=False, float_format="%.6g"))
-    log.info("%s: loss %.4f -> %.4f over %d iterations", trainset, losses.loss.iloc[0], losses.loss.iloc[-1], len(losses))
+    log.info("%s seed %s: loss %.4f -> %.4f over %d iterations", trainset, snakemake.wildcards.seed, losses.loss.iloc[0], losses.loss.iloc[-1], len(losses))

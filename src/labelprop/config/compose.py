@@ -61,6 +61,8 @@ def check_config(config: dict) -> None:
             raise ConfigError(f"experiment sequence {spec['name']}: role must be train or test, found {spec['role']!r}")
     if not 0.0 < config["split"]["ratio"] < 1.0:
         raise ConfigError(f"split.ratio must lie strictly between 0 and 1, found {config['split']['ratio']}")
+    if config["segnet"]["trainsets"] and not config["segnet"]["seeds"]:
+        raise ConfigError("segnet.seeds is empty: Table III needs at least one seed per training set")
     classifier = config["mapping"]["classifier"]
     if classifier["protocol"] == "nyu_labelled":
         unset = [key for key in ("nyu_labelled_mat", "nyu_splits_mat") if not classifier[key]]

@@ -15,18 +15,18 @@ class SegnetConfig:
     width: int = 160  # training / inference resolution (frames are resized; predictions upsampled back)
     height: int = 120  # (training / inference height)
     # optimisation: iterations as in paper 1 (40k for GT, Prop-small, GT+Prop-small; 50k for the Prop-large sets)
-    iterations_small: int = 400  # GT, Prop-small, GT+Prop-small
-    iterations_large: int = 500  # Prop-large, GT+Prop-large
+    iterations_small: int = 300  # GT, Prop-small, GT+Prop-small
+    iterations_large: int = 375  # Prop-large, GT+Prop-large
     batch_size: int = 4  # images per iteration
     optimizer: str = "adam"  # sgd (SegNet's Caffe solver) | adam
     lr: float = 0.001  # paper 1: 0.001
-    lr_schedule: str = "constant"  # constant (paper 1) | poly | cosine: decay to 0 over the run
+    lr_schedule: str = "poly"  # constant (paper 1) | poly | cosine: decay to 0 over the run
     lr_power: float = 0.9  # exponent of the poly schedule
     momentum: float = 0.9  # sgd only
     weight_decay: float = 0.0005  # L2 penalty on the weights
     hflip: bool = True  # random horizontal mirroring (seeded per iteration)
     class_balancing: str = "median_frequency"  # median_frequency (paper 1, SegNet) | none
-    seed: int = 0  # initial weights and batch order
+    seeds: List[int] = field(default_factory=lambda: [0, 1, 2])  # one model per seed (initial weights, batch order) and training set; Table III gives their mean and spread
     device: str = "auto"  # auto (GPU if present) | cpu | cuda | cuda:N
     num_threads: int = 1  # torch CPU threads (also the rule's threads); parallel jobs each get one core
     checkpoint_every: int = 50  # iterations between checkpoints (resume after interruption)

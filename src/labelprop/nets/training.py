@@ -131,7 +131,7 @@ def _train(data, weights, settings, iterations, device, checkpoint_dir, progress
         loss.backward()
         optimizer.step()
         losses.append((iteration + 1, float(loss.detach())))
-        bar.set_postfix(loss=f"{losses[-1][1]:.3f}")
+        bar.set_postfix(loss=f"{losses[-1][1]:.3f}", refresh=False)
         done = iteration + 1
         if checkpoint is not None and (done % settings["checkpoint_every"] == 0 or done == end):
             _save_checkpoint(checkpoint, key, done, model, optimizer, losses)

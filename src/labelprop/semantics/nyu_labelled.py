@@ -116,12 +116,15 @@ def labelled_set_features(mat_path, splits_path, classes: ClassSet, felzenszwalb
 
 
 def held_out_confusion(classifier, data: LabelledSetFeatures) -> np.ndarray:
-    """(C, C) pixel confusion (rows ground truth, columns prediction) on the test images."""
+    """(C, C) pixel confusion (rows ground truth, columns prediction) on the test images;
+    pixels of unknown ground truth are left out, as in the scenes' confusion."""
     n_classes = data.test_counts.shape[1]
     predicted = classifier.predict_proba(data.test_features).argmax(axis=1) + 1
     onehot = np.zeros((len(predicted), n_classes), dtype=np.int64)
     onehot[np.arange(len(predicted)), predicted] = 1
-    return data.test_counts.T @ onehot
+    confusion = data.test_counts.T @ onehot
+    confusion[0] = 0
+    return confusion
 
 
 def write_labelled_set(path: str | Path, data: LabelledSetFeatures) -> None:
