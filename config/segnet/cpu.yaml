@@ -1,13 +1,13 @@
-# CPU default: a narrow 4-stage SegNet at 160x120 so the five Table III models, three seeds
-# each, train in about 11 minutes on 2 cores. Same loss, class balancing and learning rate as
+# CPU default: a narrow 4-stage SegNet at 128x96 so the five Table III models, three seeds
+# each, train in about 7 minutes on 2 cores. Same loss, class balancing and learning rate as
 # paper 1; Adam instead of SGD and a step decaying to 0 so a few hundred iterations converge
 # (paper: 40k / 50k SGD iterations); one short run from scratch lands within several points of
 # another seed's, hence the mean of three.
 name: cpu
 widths: [16, 32, 64, 128]
 convs: [2, 2, 2, 2]
-width: 160
-height: 120
+width: 128
+height: 96
 iterations_small: 300
 iterations_large: 375
 batch_size: 4

@@ -12,8 +12,8 @@ class SegnetConfig:
     # network: encoder stage widths and 3x3 convolutions per stage (VGG16: 64..512 / 2,2,3,3,3)
     widths: List[int] = field(default_factory=lambda: [16, 32, 64, 128])
     convs: List[int] = field(default_factory=lambda: [2, 2, 2, 2])  # 3x3 convolutions per encoder stage
-    width: int = 160  # training / inference resolution (frames are resized; predictions upsampled back)
-    height: int = 120  # (training / inference height)
+    width: int = 128  # training / inference resolution (frames are resized; predictions upsampled back)
+    height: int = 96  # (training / inference height)
     # optimisation: iterations as in paper 1 (40k for GT, Prop-small, GT+Prop-small; 50k for the Prop-large sets)
     iterations_small: int = 300  # GT, Prop-small, GT+Prop-small
     iterations_large: int = 375  # Prop-large, GT+Prop-large
