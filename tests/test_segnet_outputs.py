@@ -30,7 +30,8 @@ def test_table3_puts_the_paper_beside_ours_and_computes_the_gain():
     assert len(long) == 9 and long.loc[8, "global"] == pytest.approx(74.0) and long.loc[8, "seed"] == 2
     gain = gain_over_gt(table, long)
     assert gain["global"] == pytest.approx(6.0) and gain["iou"] == pytest.approx(2.0)
-    assert gain["paired_global"] == pytest.approx([10.0, -4.0, 12.0]) and gain["wins"] == 2
+    assert gain["paired_global"] == pytest.approx([10.0, -4.0, 12.0]) and gain["wins_global"] == 2
+    assert gain["paired_iou"] == pytest.approx([2.0, 2.0, 2.0]) and gain["wins_iou"] == 3 and gain["wins_per_class"] == 0
     assert gain["paper_global"] == pytest.approx(5.7) and gain["paper_iou"] == pytest.approx(5.3)
     single = segnet_table([dict(rows[0], runs=rows[0]["runs"][:1])])
     assert single.loc[0, "seeds"] == 1 and np.isnan(single.loc[0, "global_std"])

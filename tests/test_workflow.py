@@ -55,7 +55,7 @@ def test_smoke_run_writes_table3_over_two_seeds(smoke_run):
     gt = runs[runs.train_set == "GT"]["global"]
     assert table.loc["GT", "global"] == pytest.approx(gt.mean(), abs=0.02)
     assert table.loc["GT", "global_std"] == pytest.approx(gt.std(ddof=1), abs=0.02)
-    assert "wins on global accuracy for" in (tables / "propagation_table3.md").read_text()
+    assert "Seeds GT+Prop-large wins, same seed against same seed: global" in (tables / "propagation_table3.md").read_text()
 
 
 @pytest.mark.workflow

@@ -35,11 +35,13 @@ with log_to(snakemake.log[0]):
     ]
     if {"GT", "GT+Prop-large"} <= set(table.train_set):
         gain = gain_over_gt(table, runs)
+        seed_by_seed = "; ".join(
+            f"{label} {gain[f'wins_{m}']} of {len(gain[f'paired_{m}'])} ({', '.join(f'{v:+.1f}' for v in gain[f'paired_{m}'])})"
+            for m, label in (("global", "global"), ("per_class", "per-class"), ("iou", "IoU")))
         notes.append(
             f"GT+Prop-large - GT: global {gain['global']:+.1f}, per-class {gain['per_class']:+.1f}, IoU {gain['iou']:+.1f} points "
-            f"(paper: {gain['paper_global']:+.1f}, {gain['paper_per_class']:+.1f}, {gain['paper_iou']:+.1f}); "
-            f"GT+Prop-large wins on global accuracy for {gain['wins']} of {len(gain['paired_global'])} seeds "
-            f"(seed by seed: {', '.join(f'{v:+.1f}' for v in gain['paired_global'])})."
+            f"(paper: {gain['paper_global']:+.1f}, {gain['paper_per_class']:+.1f}, {gain['paper_iou']:+.1f}). "
+            f"Seeds GT+Prop-large wins, same seed against same seed: {seed_by_seed}."
         )
     write_table(table, snakemake.output[0], snakemake.output[1], title="Table III: SegNet trained on propagated labels (paper 1)", notes="\n\n".join(notes))
     atomic_write_text(snakemake.output.runs, runs.to_csv(index=False, float_format="%.2f"))

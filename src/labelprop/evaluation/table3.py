@@ -53,16 +53,17 @@ def runs_table(rows: list[dict]) -> pd.DataFrame:
 
 
 def gain_over_gt(table: pd.DataFrame, runs: pd.DataFrame | None = None, name: str = "GT+Prop-large") -> dict:
-    """Points gained by `name` over GT (means over seeds), the paper's, and with `runs` the
-    seed-by-seed global gains and how many seeds `name` wins."""
+    """Points gained by `name` over GT (means over seeds), the paper's, and with `runs` for
+    every metric the seed-by-seed gains (`paired_<metric>`) and how many seeds `name` wins
+    (`wins_<metric>`)."""
     ours = table.set_index("train_set")
     out = {}
     for metric in METRICS:
         out[metric] = float(ours.loc[name, metric] - ours.loc["GT", metric])
         out[f"paper_{metric}"] = float(ours.loc[name, f"paper_{metric}"] - ours.loc["GT", f"paper_{metric}"])
-    if runs is not None:
-        by_seed = runs.pivot(index="seed", columns="train_set", values="global")
-        paired = (by_seed[name] - by_seed["GT"]).dropna()
-        out["paired_global"] = [float(v) for v in paired]
-        out["wins"] = int((paired > 0).sum())
+        if runs is not None:
+            by_seed = runs.pivot(index="seed", columns="train_set", values=metric)
+            paired = (by_seed[name] - by_seed["GT"]).dropna()
+            out[f"paired_{metric}"] = [float(v) for v in paired]
+            out[f"wins_{metric}"] = int((paired > 0).sum())
     return out
