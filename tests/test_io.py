@@ -220,3 +220,25 @@ def test_atomic_directory_replaces_whole(tmp_path):
         (tmp / "new.txt").write_text("new")
         assert (target / "old.txt").exists()
     assert sorted(p.name for p in target.iterdir()) == ["new.txt"]
+
+
+def test_open_artifact_turns_every_failure_into_one_error_naming_the_rule(tmp_path):
+    from labelprop.io.artifacts import open_artifact
+    from labelprop.io.atomic import atomic_savez
+
+    atomic_savez(tmp_path / "a.npz", x=np.arange(3))
+    with open_artifact(tmp_path / "a.npz", "test file", "make_a") as data:
+        assert data["x"].tolist() == [0, 1, 2]
+    with pytest.raises(InputError, match="test file is missing: run the make_a rule first"):
+        with open_artifact(tmp_path / "b.npz", "test file", "make_a"):
+            pass
+    with pytest.raises(InputError, match=r"a.npz.*unreadable test file .*re-run the make_a rule"):
+        with open_artifact(tmp_path / "a.npz", "test file", "make_a") as data:
+            data["y"]  # an array the file lacks
+    (tmp_path / "c.npz").write_bytes(b"PK\x03\x04 truncated")
+    with pytest.raises(InputError, match="unreadable test file"):
+        with open_artifact(tmp_path / "c.npz", "test file", "make_a"):
+            pass
+    with pytest.raises(InputError, match="own message"):
+        with open_artifact(tmp_path / "a.npz", "test file", "make_a"):
+            raise InputError(tmp_path / "a.npz", "own message")

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from labelprop.errors import InputError
+from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
 from labelprop.segmentation.matching import MATCHED, NEW
 
@@ -61,19 +62,11 @@ def write_segments(path: str | Path, sequence: SegmentedSequence) -> None:
 
 
 def read_segments(path: str | Path) -> SegmentedSequence:
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(path, "segmentation file is missing: run the segmentation rule for this sequence first")
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            missing = {"method", "frame_ids", "labels", "origin"} - set(data.files)
-            if missing:
-                raise InputError(path, f"not a segmentation file: arrays {sorted(missing)} are missing (re-run the segmentation rule)")
-            sequence = SegmentedSequence(str(data["method"]), [str(f) for f in data["frame_ids"]], data["labels"], data["origin"])
-    except (OSError, ValueError) as exc:
-        if isinstance(exc, InputError):
-            raise
-        raise InputError(path, f"unreadable segmentation file ({exc}); delete it and re-run the segmentation rule") from exc
+    with open_artifact(path, "segmentation file", "segmentation") as data:
+        missing = {"method", "frame_ids", "labels", "origin"} - set(data.files)
+        if missing:
+            raise InputError(path, f"not a segmentation file: arrays {sorted(missing)} are missing (re-run the segmentation rule)")
+        sequence = SegmentedSequence(str(data["method"]), [str(f) for f in data["frame_ids"]], data["labels"], data["origin"])
     if sequence.labels.ndim != 3 or len(sequence.labels) != len(sequence.frame_ids):
         raise InputError(path, f"labels of shape {sequence.labels.shape} do not match {len(sequence.frame_ids)} frame ids")
     if sequence.origin.ndim != 2 or sequence.origin.shape[1] != 3:

@@ -21,6 +21,7 @@ from labelprop.classes import ClassSet
 from labelprop.datasets.labelme_polygons import class_ids
 from labelprop.datasets.nyu import LabeledMat, color_intrinsics
 from labelprop.errors import InputError
+from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
 from labelprop.segmentation.graph_segments import segment_frame
 from labelprop.semantics.features import N_FEATURES, estimate_floor_height, pixel_normals, segment_features, world_points
@@ -132,14 +133,8 @@ def write_labelled_set(path: str | Path, data: LabelledSetFeatures) -> None:
 
 
 def read_labelled_set(path: str | Path) -> LabelledSetFeatures:
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(path, "NYU labelled-set feature file is missing: run the mapping_nyu_features rule first")
-    try:
-        with np.load(path, allow_pickle=False) as arrays:
-            data = LabelledSetFeatures(**{key: arrays[key] for key in LabelledSetFeatures.__dataclass_fields__})
-    except (OSError, ValueError, KeyError, TypeError) as exc:
-        raise InputError(path, f"unreadable NYU feature file ({exc}); delete it and re-run mapping_nyu_features") from exc
+    with open_artifact(path, "NYU labelled-set feature file", "mapping_nyu_features") as arrays:
+        data = LabelledSetFeatures(**{key: arrays[key] for key in LabelledSetFeatures.__dataclass_fields__})
     for name in ("train_features", "test_features"):
         if getattr(data, name).ndim != 2 or getattr(data, name).shape[1] != N_FEATURES:
             raise InputError(path, f"{name} has shape {getattr(data, name).shape}, expected (*, {N_FEATURES}): re-run mapping_nyu_features")

@@ -16,6 +16,7 @@ import numpy as np
 from tqdm import tqdm
 
 from labelprop.errors import InputError
+from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
 from labelprop.segmentation.graph_segments import segment_frame
 from labelprop.segmentation.store import SegmentedSequence
@@ -100,18 +101,12 @@ def write_features(path: str | Path, data: SequenceFeatures) -> None:
 
 
 def read_features(path: str | Path) -> SequenceFeatures:
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(path, "segment feature file is missing: run the mapping_features rule first")
-    try:
-        with np.load(path, allow_pickle=False) as data:
-            tables = {
-                name: SegmentTable(data[f"{name}_frame"], data[f"{name}_id"], data[f"{name}_features"], data[f"{name}_gt"], data[f"{name}_key"])
-                for name in SEGMENTATIONS
-            }
-            result = SequenceFeatures(tables, data["independent_labels"], float(data["floor_height"]))
-    except (OSError, ValueError, KeyError) as exc:
-        raise InputError(path, f"unreadable segment feature file ({exc}); delete it and re-run mapping_features") from exc
+    with open_artifact(path, "segment feature file", "mapping_features") as data:
+        tables = {
+            name: SegmentTable(data[f"{name}_frame"], data[f"{name}_id"], data[f"{name}_features"], data[f"{name}_gt"], data[f"{name}_key"])
+            for name in SEGMENTATIONS
+        }
+        result = SequenceFeatures(tables, data["independent_labels"], float(data["floor_height"]))
     for name, table in result.tables.items():
         if table.features.ndim != 2 or table.features.shape[1] != N_FEATURES:
             raise InputError(path, f"{name} features have shape {table.features.shape}, expected (*, {N_FEATURES}): re-run mapping_features")

@@ -1,0 +1,29 @@
+"""Reading the pipeline's own .npz artifacts with one clear error that names the file and the
+rule that remakes it, whether the file is missing, truncated or lacks an array."""
+
+from __future__ import annotations
+
+import contextlib
+import zipfile
+from pathlib import Path
+from typing import Iterator
+
+import numpy as np
+
+from labelprop.errors import InputError
+
+
+@contextlib.contextmanager
+def open_artifact(path: str | Path, what: str, rule: str) -> Iterator[np.lib.npyio.NpzFile]:
+    """np.load(path) for the block; errors inside it (a missing array, a bad shape) come out as
+    InputError too, so a reader only states what it expects."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(path, f"{what} is missing: run the {rule} rule first")
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            yield data
+    except InputError:
+        raise
+    except (OSError, ValueError, KeyError, TypeError, zipfile.BadZipFile) as exc:
+        raise InputError(path, f"unreadable {what} ({exc}); delete it and re-run the {rule} rule") from exc
