@@ -23,10 +23,10 @@ import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
 from labelprop.config.mapping import MappingConfig  # noqa: E402
+from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.mapping.dense_crf import dense_crf  # noqa: E402
 from labelprop.mapping.fusion import fuse_frames  # noqa: E402
-from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
 from labelprop.semantics.features import segment_features  # noqa: E402
 from labelprop.semantics.nyu_labelled import image_segments  # noqa: E402
 

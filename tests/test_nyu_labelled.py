@@ -102,13 +102,13 @@ def test_held_out_confusion_counts_every_test_pixel_once(room_set):
     from labelprop.datasets.nyu import LabeledMat
 
     mat = LabeledMat(folder / "nyu_depth_v2_labeled.mat")
-    mapping = class_ids(mat.names, classes)
+    table = mat.class_table(class_ids(mat.names, classes))
     predicted = classifier.predict_proba(data.test_features).argmax(axis=1) + 1
     expected = np.zeros_like(confusion)
     for image in (6, 7, 8):
         segments = segment_frame(mat.image(image), felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"])
         painted = predicted[data.test_image == image][np.searchsorted(np.unique(segments), segments)]
-        np.add.at(expected, (mat.class_labels(image, mapping), painted), 1)
+        np.add.at(expected, (mat.class_labels(image, table), painted), 1)
     expected[0] = 0  # unknown ground truth is not scored
     np.testing.assert_array_equal(confusion, expected)
     assert pixel_accuracy(confusion) > 0.9  # floor, wall and picture are easy to tell apart

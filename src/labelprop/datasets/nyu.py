@@ -178,15 +178,26 @@ class LabeledMat:
             raise InputError(self.path, f"label ids {sorted(bad)[:5]} exceed the {len(self.names)} names")
         return {self.names[k - 1] for k in used}
 
-    def class_labels(self, i: int, mapping: dict[str, int]) -> np.ndarray:
+    @property
+    def image_size(self) -> tuple[int, int]:
+        """(height, width) of every labelled image."""
+        _, _, width, height = self.h5["images"].shape  # stored (N, 3, W, H)
+        return int(height), int(width)
+
+    def class_table(self, mapping: dict[str, int]) -> np.ndarray:
+        """Lookup from the file's 1-based object ids to class ids (object name -> id `mapping`,
+        0 for names it lacks), built once for all the frames read with it."""
         table = np.zeros(len(self.names) + 1, dtype=np.uint8)
         for k, name in enumerate(self.names, start=1):
             table[k] = mapping.get(name, 0)
+        return table
+
+    def class_labels(self, i: int, table: np.ndarray) -> np.ndarray:
         return table[self.raw_labels(i)]
 
 
-def _load_labeled(mat: LabeledMat, i: int, mapping) -> LoadedFrame:
-    labels = mat.class_labels(i, mapping)
+def _load_labeled(mat: LabeledMat, i: int, table: np.ndarray) -> LoadedFrame:
+    labels = mat.class_labels(i, table)
     return LoadedFrame(mat.image(i), depth_to_mm(mat.depth_m(i)), labels, labels)
 
 
@@ -201,8 +212,8 @@ def plan_labeled(path: Path, name: str, classes: ClassSet, options: ReadOptions)
     if not indices:
         raise InputError(path, f"no labelled frames of scene {name!r}; scenes include {sorted(set(mat.scenes))[:5]}")
     indices = [indices[k] for k in select_frames(len(indices), options)]
-    mapping = class_ids(mat.label_names(indices), classes, options.unknown_names, path)
-    height, width = mat.image(indices[0]).shape[:2]
+    table = mat.class_table(class_ids(mat.label_names(indices), classes, options.unknown_names, path))
+    height, width = mat.image_size
     fx, fy, cx, cy = camera_at(_zero_based(K_RGB), width, height)
     meta = SequenceMeta(name=name, dataset="nyu", width=width, height=height, fx=fx, fy=fy, cx=cx, cy=cy,
                         class_set=classes.name, color_format=options.color_format or "png",
@@ -210,7 +221,7 @@ def plan_labeled(path: Path, name: str, classes: ClassSet, options: ReadOptions)
     frames = []
     for i in indices:
         stamp = _stamp_of(mat.raw_depth_files[i], float(i)) if mat.raw_depth_files else float(i)
-        frames.append(SourceFrame(f"{i + 1:06d}", stamp, partial(_load_labeled, mat, i, mapping), keyframe=True))
+        frames.append(SourceFrame(f"{i + 1:06d}", stamp, partial(_load_labeled, mat, i, table), keyframe=True))
     return Plan(meta, frames)
 
 
@@ -227,7 +238,7 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     color_stamps = np.array([t for t, _ in streams["r"]])
     pairs = associate(depth_stamps, color_stamps, options.association_tolerance, max_unpaired=options.max_unpaired,
                       where=source, names=("depth (d-*.pgm)", "colour (r-*.ppm)"))
-    labeled, label_index, mapping = None, {}, {}
+    labeled, label_index, table = None, {}, None
     if options.nyu_labeled_mat:
         labeled = LabeledMat(options.nyu_labeled_mat)
         if labeled.raw_depth_files is None:
@@ -238,7 +249,7 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     chosen = [pairs[k] for k in select_frames(len(pairs), options, keep=keep)]
     used = [label_index[streams["d"][i][1].name] for i, _ in chosen if streams["d"][i][1].name in label_index]
     if labeled is not None:
-        mapping = class_ids(labeled.label_names(used), classes, options.unknown_names, labeled.path)
+        table = labeled.class_table(class_ids(labeled.label_names(used), classes, options.unknown_names, labeled.path))
     first = read_color(streams["r"][chosen[0][1]][1])
     height, width = first.shape[:2]
     if options.nyu_register_depth and (width, height) != (640, 480):
@@ -251,7 +262,7 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     for i, j in chosen:
         depth_path = streams["d"][i][1]
         k = label_index.get(depth_path.name)
-        label_of = None if k is None else partial(labeled.class_labels, k, mapping)
+        label_of = None if k is None else partial(labeled.class_labels, k, table)
         frames.append(SourceFrame(
             frame_id=f"{depth_stamps[i]:.6f}", timestamp=float(depth_stamps[i]),
             load=partial(_load_raw, depth_path, streams["r"][j][1], options.nyu_register_depth, label_of),

@@ -19,7 +19,7 @@ def predict_labels(model: SegNet, frames: list[np.ndarray], size: tuple[int, int
     out = []
     for start in range(0, len(frames), batch_size):
         chunk = frames[start : start + batch_size]
-        images = torch.stack([to_tensor(resize_color(f, tuple(size))) for f in chunk]).to(device, memory_format=torch.channels_last)
+        images = torch.stack([to_tensor(resize_color(f, tuple(size))) for f in chunk]).to(device)
         logits = model(images)
         for frame, logit in zip(chunk, logits):
             full = F.interpolate(logit[None], size=frame.shape[:2], mode="bilinear", align_corners=False)[0]

@@ -102,8 +102,7 @@ def train_segnet(
 
 
 def _train(data, weights, settings, iterations, device, checkpoint_dir, progress, stop_after) -> TrainResult:
-    # channels-last tensors make oneDNN's CPU convolutions about 15 % faster at these sizes
-    model = build_segnet(data.n_classes, settings["widths"], settings["convs"]).to(device, memory_format=torch.channels_last)
+    model = build_segnet(data.n_classes, settings["widths"], settings["convs"]).to(device)
     optimizer = make_optimizer(model, settings)
     class_weights = torch.as_tensor(weights, dtype=torch.float32, device=device)
     key = run_key(settings, data, weights, iterations)
@@ -124,7 +123,7 @@ def _train(data, weights, settings, iterations, device, checkpoint_dir, progress
     for iteration in bar:
         indices, flips = batch_plan(settings["seed"], iteration, len(data), settings["batch_size"], settings["hflip"])
         images, targets = data.batch(indices, flips)
-        images, targets = images.to(device, memory_format=torch.channels_last), targets.to(device)
+        images, targets = images.to(device), targets.to(device)
         for group in optimizer.param_groups:
             group["lr"] = learning_rate(settings, iteration, iterations)
         optimizer.zero_grad(set_to_none=True)
@@ -150,6 +149,6 @@ def save_model(path: str | Path, model: SegNet, settings: dict, weights: np.ndar
 def load_model(path: str | Path, device: torch.device | str = "cpu") -> tuple[SegNet, dict]:
     state = torch.load(path, map_location=device, weights_only=False)
     meta = state["meta"]
-    model = build_segnet(meta["n_classes"], meta["widths"], meta["convs"]).to(device, memory_format=torch.channels_last)
+    model = build_segnet(meta["n_classes"], meta["widths"], meta["convs"]).to(device)
     model.load_state_dict(state["model"])
     return model.eval(), meta

@@ -72,11 +72,13 @@ def world_points(depth_m: np.ndarray, intr: Intrinsics, pose: np.ndarray, min_de
 def segment_features(
     color: np.ndarray, depth_m: np.ndarray, segments: np.ndarray, intr: Intrinsics, pose: np.ndarray,
     floor_height: float = 0.0, min_depth: float = 0.1, max_depth: float = 10.0, normal_step: int = 3,
+    camera_normals: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Features of every segment of a frame.
 
     color (H, W, 3) uint8 RGB, depth_m (H, W) metres (0 = missing), segments (H, W) integer ids,
-    pose camera-to-world 4x4 with world z up. Returns (segment ids (S,), features (S, N_FEATURES)
+    pose camera-to-world 4x4 with world z up; camera_normals: `pixel_normals` of this frame if the
+    caller already has them (they are computed otherwise). Returns (segment ids (S,), features (S, N_FEATURES)
     float32), ids sorted ascending.
     """
     height, width = segments.shape
@@ -139,7 +141,9 @@ def segment_features(
     columns.append(np.where(enough[:, None], np.stack([eigval[:, 0] / largest, eigval[:, 1] / largest], axis=1), 0.0))
     columns.append(np.where(enough, np.abs(eigvec[:, 2, 0]), 0.0)[:, None])  # z of the smallest-variance axis
 
-    normals = pixel_normals(camera, valid, normal_step) @ np.asarray(pose, dtype=np.float32)[:3, :3].T  # world frame
+    if camera_normals is None:
+        camera_normals = pixel_normals(camera, valid, normal_step)
+    normals = camera_normals @ np.asarray(pose, dtype=np.float32)[:3, :3].T  # world frame
     has_normal = np.any(normals != 0, axis=-1)
     n_normal = np.bincount(index, weights=has_normal.reshape(-1).astype(np.float64), minlength=n)
     mean_normal = np.stack([total(normals[..., a], has_normal) for a in range(3)], axis=1) / np.maximum(n_normal, 1)[:, None]
@@ -176,9 +180,15 @@ def segment_features(
     return ids, features
 
 
+def segment_class_counts(segments: np.ndarray, labels: np.ndarray, ids: np.ndarray, n_classes: int) -> np.ndarray:
+    """(S, n_classes) pixels of each class in each segment, rows in the order of the sorted `ids`."""
+    index = np.searchsorted(ids, segments.reshape(-1))
+    flat = index * n_classes + labels.reshape(-1).astype(np.int64)
+    return np.bincount(flat, minlength=len(ids) * n_classes).reshape(len(ids), n_classes)
+
+
 def segment_majority(segments: np.ndarray, labels: np.ndarray, ids: np.ndarray, n_classes: int) -> tuple[np.ndarray, np.ndarray]:
     """(majority class (S,), fraction of the segment's pixels with it) for the sorted `ids`."""
-    index = np.searchsorted(ids, segments.reshape(-1))
-    counts = np.bincount(index * n_classes + labels.reshape(-1).astype(np.int64), minlength=len(ids) * n_classes).reshape(len(ids), n_classes)
+    counts = segment_class_counts(segments, labels, ids, n_classes)
     majority = counts.argmax(axis=1)
     return majority, counts.max(axis=1) / np.maximum(counts.sum(axis=1), 1)

@@ -24,7 +24,9 @@ from labelprop.errors import InputError
 from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
 from labelprop.segmentation.graph_segments import segment_frame
-from labelprop.semantics.features import N_FEATURES, estimate_floor_height, pixel_normals, segment_features, world_points
+from labelprop.semantics.features import (
+    N_FEATURES, estimate_floor_height, pixel_normals, segment_class_counts, segment_features, world_points,
+)
 from labelprop.semantics.gravity import gravity_aligned_pose, gravity_up
 
 SPLIT_KEYS = ("trainNdxs", "testNdxs")
@@ -86,11 +88,9 @@ def image_segments(color, depth_m, labels, intr, n_classes: int, felzenszwalb: d
     pose = gravity_aligned_pose(gravity_up(normals[valid][::4]))
     heights = (camera[valid].astype(np.float64) @ pose[:3, :3].T)[:, 2]
     floor = estimate_floor_height(heights, params["floor_percentile"])
-    ids, features = segment_features(color, depth_m, segments, intr, pose, floor,
-                                     params["min_depth_m"], params["max_depth_m"], params["normal_step"])
-    index = np.searchsorted(ids, segments.reshape(-1))
-    counts = np.bincount(index * n_classes + labels.reshape(-1).astype(np.int64), minlength=len(ids) * n_classes)
-    return features, counts.reshape(len(ids), n_classes)
+    ids, features = segment_features(color, depth_m, segments, intr, pose, floor, params["min_depth_m"],
+                                     params["max_depth_m"], params["normal_step"], camera_normals=normals)
+    return features, segment_class_counts(segments, labels, ids, n_classes)
 
 
 def labelled_set_features(mat_path, splits_path, classes: ClassSet, felzenszwalb: dict, params: dict,
@@ -98,15 +98,15 @@ def labelled_set_features(mat_path, splits_path, classes: ClassSet, felzenszwalb
     """Segment every `image_stride`-th training and test image of the labelled set."""
     mat = LabeledMat(mat_path)
     train, test = read_splits(splits_path, len(mat.scenes))
-    mapping = class_ids(mat.names, classes, "warn", mat.path)
+    table = mat.class_table(class_ids(mat.names, classes, "warn", mat.path))
     n_classes = len(classes)
+    height, width = mat.image_size
+    intr = color_intrinsics(width, height)
     parts = {}
     for split, indices in (("train", train[:: max(1, image_stride)]), ("test", test[:: max(1, image_stride)])):
         rows = []
         for i in tqdm(indices, desc=f"NYU {split} images", disable=not progress):
-            color = mat.image(int(i))
-            intr = color_intrinsics(color.shape[1], color.shape[0])
-            features, counts = image_segments(color, mat.depth_m(int(i)), mat.class_labels(int(i), mapping), intr, n_classes, felzenszwalb, params)
+            features, counts = image_segments(mat.image(int(i)), mat.depth_m(int(i)), mat.class_labels(int(i), table), intr, n_classes, felzenszwalb, params)
             rows.append((features, counts, np.full(len(features), int(i))))
         features, counts, image = (np.concatenate(column) for column in zip(*rows))
         parts[split] = (features.astype(np.float32), counts.astype(np.int64), image.astype(np.int64))

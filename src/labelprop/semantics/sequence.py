@@ -20,7 +20,9 @@ from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
 from labelprop.segmentation.graph_segments import segment_frame
 from labelprop.segmentation.store import SegmentedSequence
-from labelprop.semantics.features import N_FEATURES, estimate_floor_height, segment_features, segment_majority, world_points
+from labelprop.semantics.features import (
+    N_FEATURES, estimate_floor_height, segment_class_counts, segment_features, segment_majority, world_points,
+)
 
 SEGMENTATIONS = ("independent", "consistent")
 
@@ -85,10 +87,8 @@ def sequence_features(store, poses: dict, consistent: SegmentedSequence, feature
 
 def _annotated_majority(segments, labels, ids, n_classes) -> np.ndarray:
     """Majority annotated class of each segment, ignoring unlabelled pixels (-1 if none)."""
-    index = np.searchsorted(ids, segments.reshape(-1))
-    flat = labels.reshape(-1).astype(np.int64)
-    known = flat > 0
-    counts = np.bincount(index[known] * n_classes + flat[known], minlength=len(ids) * n_classes).reshape(len(ids), n_classes)
+    counts = segment_class_counts(segments, labels, ids, n_classes)
+    counts[:, 0] = 0
     return np.where(counts.sum(axis=1) > 0, counts.argmax(axis=1), -1)
 
 
