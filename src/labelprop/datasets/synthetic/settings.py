@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 REFERENCE_WIDTH = 640
 REFERENCE_HEIGHT = 480
@@ -13,6 +13,9 @@ REFERENCE_HEIGHT = 480
 @dataclass
 class SyntheticSettings:
     """How synthetic RGB-D frames are rendered (the room itself depends only on the seed).
+
+    The defaults are the clean world (`dataset=synthetic_clean`); `config/dataset/synthetic.yaml`
+    turns on the sensor, camera and geometry effects calibrated against real Kinect frames.
 
     Intrinsics are given for a 640x480 image and scaled with the resolution, so changing
     `width`/`height` keeps the field of view: see `intrinsics()`.
@@ -32,7 +35,8 @@ class SyntheticSettings:
     """Principal point y in pixels, at 640x480."""
     frame_step: float = 1.0 / 15.0
     """Seconds of camera trajectory time between two rendered frames; frame i has timestamp
-    i * frame_step. The default (1/15 s, every 2nd frame of a 30 Hz camera) gives 1-3 cm and about 0.5-2 degrees of motion a frame."""
+    i * frame_step. 1/30 is a 30 Hz camera, as SUN3D's and 7-Scenes' Kinects (the realistic
+    config); the default 1/15 is every 2nd frame of it."""
     depth_min: float = 0.4
     """Nearest measurable z-depth in metres; closer surfaces read 0."""
     depth_max: float = 4.5
@@ -49,6 +53,43 @@ class SyntheticSettings:
     """Largest relative change of the slowly drifting camera gain (0 = fixed exposure)."""
     threads: int = 1
     """Open3D ray-casting threads (0 = all cores). Results do not depend on it."""
+    # --- room geometry (labelprop.datasets.synthetic.layout) ---
+    room_types: list = field(default_factory=lambda: ["boxes"])
+    """Room types a sequence's room is drawn from (by its seed); `boxes` is the axis-aligned
+    world of earlier versions, kept byte for byte."""
+    # --- materials ---
+    no_depth_materials: list = field(default_factory=list)
+    """Texture kinds that return no depth (glass, black screens): the projector's pattern is
+    transmitted or absorbed."""
+    dark_dropout: float = 0.0
+    """Chance that a black surface returns no depth; falls linearly to 0 at `dark_albedo`."""
+    dark_albedo: float = 0.2
+    """Albedo luminance (0-1) above which a surface is bright enough to always return depth."""
+    specular_materials: list = field(default_factory=list)
+    """Texture kinds that mirror the projector away (metal, gloss) when seen near head-on."""
+    specular_deg: float = 12.0
+    """Glossy surfaces seen within this angle of their normal return no depth."""
+    # --- depth sensor ---
+    depth_noise_scale: float = 1.0
+    """Multiplier of the axial noise std (calibrated against a real sensor)."""
+    depth_noise_correlation_px: float = 0.0
+    """Width in pixels of spatially correlated depth noise (0 = independent per pixel);
+    structured-light depth is block-matched, so neighbouring errors agree."""
+    depth_quantisation: bool = False
+    """Kinect v1 disparity steps: 1/8 pixel of disparity over a 7.5 cm baseline at f = 580 px,
+    so depth comes in steps of about 2.85e-3 z^2 metres."""
+    depth_registration_px: list = field(default_factory=lambda: [0.0, 0.0])
+    """(dx, dy) pixels by which the depth image is shifted against colour: the two cameras
+    of a Kinect are calibrated only approximately."""
+    depth_time_offset_s: float = 0.0
+    """Depth is captured this many seconds after colour (unsynchronised streams)."""
+    # --- colour camera ---
+    motion_blur_s: float = 0.0
+    """Exposure time in seconds: the image smears along the camera's own motion during it."""
+    white_balance_drift: float = 0.0
+    """Largest relative change of each colour channel's slowly drifting gain."""
+    jpeg_quality: int = 0
+    """Colour is JPEG-compressed at this quality (1-100) as Kinect recordings are; 0 = lossless."""
 
     def __post_init__(self) -> None:
         checks = {
@@ -62,6 +103,16 @@ class SyntheticSettings:
             "color_noise must be >= 0": self.color_noise >= 0,
             "exposure_drift must lie in [0, 1)": 0 <= self.exposure_drift < 1,
             "threads must be >= 0": self.threads >= 0,
+            "room_types must name at least one room type": len(self.room_types) > 0,
+            "dark_dropout must lie in [0, 1]": 0 <= self.dark_dropout <= 1,
+            "dark_albedo must lie in (0, 1]": 0 < self.dark_albedo <= 1,
+            "specular_deg must lie in [0, 90)": 0 <= self.specular_deg < 90,
+            "depth_noise_scale must be >= 0": self.depth_noise_scale >= 0,
+            "depth_noise_correlation_px must be >= 0": self.depth_noise_correlation_px >= 0,
+            "depth_registration_px must be [dx, dy]": len(self.depth_registration_px) == 2,
+            "motion_blur_s must be >= 0": self.motion_blur_s >= 0,
+            "white_balance_drift must lie in [0, 1)": 0 <= self.white_balance_drift < 1,
+            "jpeg_quality must lie in [0, 100]": 0 <= self.jpeg_quality <= 100,
         }
         for message, ok in checks.items():
             if not ok:
