@@ -1,7 +1,7 @@
 # Paper 2's 12 NYU Depth v2 classes: id = position in the list, 0 = unknown / unlabelled.
 name: nyu12
 classes:
-  - {name: unknown, color: [0, 0, 0], raw: [unlabeled, unlabelled, void, other, pillow, box, book, books, lamp, bag, bottle, cup, sofa, person, door, curtain, rug, dresser, nightstand, counter]}
+  - {name: unknown, color: [0, 0, 0], raw: [unlabeled, unlabelled, void, other, pillow, cushion, plant, box, book, books, lamp, bag, bottle, cup, sofa, person, door, curtain, rug, dresser, nightstand, counter]}
   - {name: wall, color: [174, 199, 232], raw: [wall]}
   - {name: floor, color: [152, 223, 138], raw: [floor, floor mat]}
   - {name: cabinet, color: [31, 119, 180], raw: [cabinet, kitchen cabinet]}
@@ -9,7 +9,7 @@ classes:
   - {name: chair, color: [188, 189, 34], raw: [chair]}
   - {name: table, color: [140, 86, 75], raw: [table, desk]}
   - {name: window, color: [255, 152, 150], raw: [window]}
-  - {name: bookshelf, color: [214, 39, 40], raw: [bookshelf, bookcase, shelves]}
+  - {name: bookshelf, color: [214, 39, 40], raw: [bookshelf, bookcase, shelves, shelf]}
   - {name: picture, color: [197, 176, 213], raw: [picture, painting, poster]}
   - {name: blinds, color: [148, 103, 189], raw: [blinds]}
   - {name: ceiling, color: [196, 156, 148], raw: [ceiling]}

@@ -1,9 +1,11 @@
-"""Procedural room layout: which objects a room holds and where, as axis-aligned boxes.
+"""Procedural room layout: which objects a room holds and where.
 
 The room spans [0, Lx] x [0, Ly] x [0, H] in world metres, z up, closed by thick boxes.
-Furniture stands with its back to a wall; windows and pictures hang just in front of walls;
-a free zone of floor is kept clear for the camera. Placement rejects overlapping footprints
-and occupied wall spans, so objects touch at most along faces.
+A free zone of floor is kept clear for the camera. Placement rejects overlapping footprints
+and occupied wall spans, so objects touch at most along faces. This module holds the
+builder every room type uses and the `boxes` room type: furniture of axis-aligned boxes
+with its back to a wall, windows and pictures just in front of walls. Other room types
+are in `rooms.py`.
 """
 
 from __future__ import annotations
@@ -14,11 +16,16 @@ import numpy as np
 
 from labelprop.datasets.synthetic import furniture
 from labelprop.datasets.synthetic.furniture import LocalObject, Workshop
+from labelprop.datasets.synthetic.meshes import Box, Part, Pose
 from labelprop.datasets.synthetic.textures import Material
 
-RAW_CLASS_NAMES = (
+BOXES_CLASS_NAMES = (
     "wall", "floor", "ceiling", "window", "blinds", "picture", "bed", "pillow",
     "table", "chair", "cabinet", "bookshelf", "box", "book", "tv",
+)
+"""Raw class names of the `boxes` room type."""
+RAW_CLASS_NAMES = BOXES_CLASS_NAMES + (
+    "door", "sofa", "cushion", "lamp", "plant", "monitor", "shelf", "counter",
 )
 """Raw class name of every object instance; class sets map these names to class ids."""
 
@@ -38,23 +45,21 @@ NEAR_WALL = 0.15
 
 Rect = tuple[float, float, float, float]
 """Floor rectangle (xmin, ymin, xmax, ymax)."""
-
-
-@dataclass(frozen=True)
-class Box:
-    """An axis-aligned box in world coordinates with the index of its material."""
-
-    lo: tuple[float, float, float]
-    hi: tuple[float, float, float]
-    material: int
+Footprint = Rect | np.ndarray
+"""An axis-aligned floor rectangle, or the (k, 2) corners of a convex floor polygon."""
 
 
 @dataclass
 class Instance:
-    """One object instance: its raw class name and the boxes it is made of."""
+    """One object instance: its raw class name and the solid parts it is made of."""
 
     class_name: str
-    boxes: list[Box]
+    parts: list[Part]
+
+    @property
+    def boxes(self) -> list[Box]:
+        """The axis-aligned boxes among the parts (all of them in the `boxes` room type)."""
+        return [p for p in self.parts if isinstance(p, Box)]
 
 
 @dataclass
@@ -68,6 +73,8 @@ class RoomLayout:
     focus: tuple[float, float]
     """Floor point the camera mostly looks towards: the middle of the bed."""
     light: tuple[float, float, float]
+    room_type: str = "boxes"
+    """Which room type drew the room (see `rooms.ROOM_TYPES`)."""
 
 
 @dataclass(frozen=True)
@@ -101,10 +108,44 @@ class Frame2D:
         p = self.point(x, y)
         return Frame2D((float(p[0]), float(p[1])), (-self.along[0], -self.along[1]), (-self.inward[0], -self.inward[1]))
 
+    def pose(self, x: float = 0.0, y: float = 0.0, yaw: float = 0.0) -> Pose:
+        """The rigid motion of local (x, y) turned by `yaw` in this frame, into the room."""
+        p = self.point(x, y)
+        return Pose(float(p[0]), float(p[1]), 0.0, float(np.arctan2(self.along[1], self.along[0])) + yaw)
+
 
 def rects_overlap(a: Rect, b: Rect, gap: float = 0.0) -> bool:
     """Whether the rectangles come closer than `gap` (or overlap)."""
     return a[0] < b[2] + gap and b[0] < a[2] + gap and a[1] < b[3] + gap and b[1] < a[3] + gap
+
+
+def polygon_of(footprint: Footprint) -> np.ndarray:
+    """(k, 2) counter-clockwise corners of a footprint."""
+    if isinstance(footprint, np.ndarray):
+        return footprint
+    x0, y0, x1, y1 = footprint
+    return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], float)
+
+
+def footprints_overlap(a: Footprint, b: Footprint, gap: float = 0.0) -> bool:
+    """Whether two convex footprints may come closer than `gap`. Conservative: polygons are
+    apart only if one of their edge normals separates them by `gap` (separating axes)."""
+    if not isinstance(a, np.ndarray) and not isinstance(b, np.ndarray):
+        return rects_overlap(a, b, gap)
+    pa, pb = polygon_of(a), polygon_of(b)
+    for poly in (pa, pb):
+        edges = np.roll(poly, -1, axis=0) - poly
+        axes = np.stack([edges[:, 1], -edges[:, 0]], 1) / np.linalg.norm(edges, axis=1, keepdims=True)
+        ra, rb = pa @ axes.T, pb @ axes.T
+        if np.any((ra.max(0) + gap <= rb.min(0)) | (rb.max(0) + gap <= ra.min(0))):
+            return False
+    return True
+
+
+def bounding_rect(footprint: Footprint) -> Rect:
+    corners = polygon_of(footprint)
+    lo, hi = corners.min(0), corners.max(0)
+    return (float(lo[0]), float(lo[1]), float(hi[0]), float(hi[1]))
 
 
 @dataclass
@@ -128,7 +169,7 @@ class _RoomBuilder:
         self.workshop = Workshop(rng)
         self.size = (float(rng.uniform(4.0, 6.0)), float(rng.uniform(4.0, 5.5)), float(rng.uniform(2.5, 3.0)))
         self.instances: list[Instance] = []
-        self.footprints: list[Rect] = []
+        self.footprints: list[Footprint] = []
         self.camera_zone: Rect | None = None
         lx, ly, _ = self.size
         self.walls = [
@@ -139,19 +180,29 @@ class _RoomBuilder:
         ]
 
     def add(self, frame: Frame2D, parts: LocalObject) -> None:
+        """Instances of boxes given in the axis-aligned local frame `frame`."""
         for class_name, boxes in parts:
             self.instances.append(Instance(class_name, [frame.box(lo, hi, m) for lo, hi, m in boxes]))
 
-    def fits(self, rect: Rect) -> bool:
+    def add_posed(self, pose: Pose, parts: LocalObject) -> None:
+        """Instances of local parts (solids, or (lo, hi, material) boxes) moved by `pose`."""
+        for class_name, local in parts:
+            self.instances.append(Instance(class_name, [
+                (Box(*p) if isinstance(p, tuple) else p).placed(pose) for p in local
+            ]))
+
+    def fits(self, rect: Footprint, gap: float = FOOTPRINT_GAP) -> bool:
         lx, ly, _ = self.size
-        inside = rect[0] >= 0 and rect[1] >= 0 and rect[2] <= lx and rect[3] <= ly
-        clear = not any(rects_overlap(rect, f, FOOTPRINT_GAP) for f in self.footprints)
-        zone_clear = self.camera_zone is None or not rects_overlap(rect, self.camera_zone, FURNITURE_CLEARANCE)
+        box = bounding_rect(rect)
+        inside = box[0] >= 0 and box[1] >= 0 and box[2] <= lx and box[3] <= ly
+        clear = not any(footprints_overlap(rect, f, gap) for f in self.footprints)
+        zone_clear = self.camera_zone is None or not footprints_overlap(rect, self.camera_zone, FURNITURE_CLEARANCE)
         return inside and clear and zone_clear
 
-    def occupy(self, rect: Rect, height: float) -> None:
+    def occupy(self, rect: Footprint, height: float) -> None:
         """Record a footprint, and its span on every wall it stands close to."""
         self.footprints.append(rect)
+        rect = bounding_rect(rect)
         for wall in self.walls:
             if rects_overlap(rect, wall.frame.rect(0, 0, wall.length, NEAR_WALL)):
                 origin, along = np.asarray(wall.frame.origin), np.asarray(wall.frame.along)
@@ -195,7 +246,7 @@ class _RoomBuilder:
             cx = self.rng.uniform(WALL_CLEARANCE + half, lx - WALL_CLEARANCE - half)
             cy = self.rng.uniform(WALL_CLEARANCE + half, ly - WALL_CLEARANCE - half)
             zone = (cx - half, cy - half, cx + half, cy + half)
-            if not any(rects_overlap(zone, f, FURNITURE_CLEARANCE) for f in self.footprints):
+            if not any(footprints_overlap(zone, f, FURNITURE_CLEARANCE) for f in self.footprints):
                 self.camera_zone = zone
                 return True
         return False
@@ -213,7 +264,7 @@ class _RoomBuilder:
                 within = min(trial[0], trial[1]) >= WALL_CLEARANCE and trial[2] <= lx - WALL_CLEARANCE \
                     and trial[3] <= ly - WALL_CLEARANCE
                 small = max(trial[2] - trial[0], trial[3] - trial[1]) <= CAMERA_ZONE_MAX
-                clear = not any(rects_overlap(tuple(trial), f, FURNITURE_CLEARANCE) for f in self.footprints)
+                clear = not any(footprints_overlap(tuple(trial), f, FURNITURE_CLEARANCE) for f in self.footprints)
                 if within and small and clear:
                     zone, grown = trial, True
         self.camera_zone = tuple(float(z) for z in zone)
@@ -324,7 +375,7 @@ def place_hangings(b: _RoomBuilder) -> None:
 
 
 def make_layout(rng: np.random.Generator) -> RoomLayout:
-    """A furnished room drawn from `rng`."""
+    """A furnished room of the `boxes` type drawn from `rng`."""
     b = _RoomBuilder(rng)
     place_shell(b)
     bed = place_bed(b)

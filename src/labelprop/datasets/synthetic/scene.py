@@ -9,9 +9,10 @@ from __future__ import annotations
 import numpy as np
 import open3d as o3d
 
-from labelprop.datasets.synthetic.layout import Box, RoomLayout, make_layout
+from labelprop.datasets.synthetic.layout import RoomLayout
+from labelprop.datasets.synthetic.rooms import make_layout, room_type_of
 from labelprop.datasets.synthetic.settings import SyntheticSettings
-from labelprop.datasets.synthetic.textures import TEXTURE_SIZE, Material, make_texture
+from labelprop.datasets.synthetic.textures import make_texture
 
 
 class SyntheticScene:
@@ -65,81 +66,40 @@ class SyntheticScene:
 
 
 def build_scene(seed: int, settings: SyntheticSettings) -> SyntheticScene:
-    """The room drawn from `seed`: the same seed gives the same room, byte for byte."""
+    """The room drawn from `seed`: the same seed gives the same room, byte for byte. Its type
+    is one of `settings.room_types`, picked by the seed too."""
+    room_type = room_type_of(seed, settings.room_types)
     layout_seed, texture_seed = np.random.SeedSequence([seed, 0]).spawn(2)
-    layout = make_layout(np.random.Generator(np.random.PCG64(layout_seed)))
+    layout = make_layout(np.random.Generator(np.random.PCG64(layout_seed)), room_type)
     texture_rng = np.random.Generator(np.random.PCG64(texture_seed))
     textures = np.stack([make_texture(m, texture_rng) for m in layout.materials])
     return SyntheticScene(layout, textures, threads=settings.threads)
 
 
 def _triangulate(layout: RoomLayout):
-    """All boxes as one triangle soup, 12 triangles a box, with per-triangle attributes."""
+    """All parts' faces as one triangle soup with per-triangle attributes: a polygon of k
+    corners becomes the fan of k - 2 triangles from its first corner."""
     vertices, triangles, instance, normals, texture, uv = [], [], [], [], [], []
+    n_vertices = 0
     for instance_id, inst in enumerate(layout.instances, start=1):
-        for box in inst.boxes:
-            for corners, normal, face_uv in _box_faces(box, layout.materials[box.material]):
-                base = 4 * len(vertices)
-                vertices.append(corners)
-                triangles += [(base, base + 1, base + 2), (base, base + 2, base + 3)]
-                instance += [instance_id, instance_id]
-                normals += [normal, normal]
-                texture += [box.material, box.material]
-                uv += [face_uv, face_uv]
+        for part in inst.parts:
+            faces = part.faces(layout.materials[part.material])
+            n, k = faces.corners.shape[:2]
+            fan = np.stack([np.zeros(k - 2, int), np.arange(1, k - 1), np.arange(2, k)], axis=1)
+            tris = (n_vertices + k * np.arange(n)[:, None, None] + fan[None]).reshape(-1, 3)
+            vertices.append(faces.corners.reshape(-1, 3))
+            triangles.append(tris)
+            per_triangle = np.repeat(np.arange(n), k - 2)
+            normals.append(faces.normals[per_triangle])
+            uv.append(faces.texel_maps[per_triangle])
+            instance.append(np.full(len(tris), instance_id))
+            texture.append(np.full(len(tris), part.material))
+            n_vertices += n * k
     return (
         np.concatenate(vertices).astype(np.float32),
-        np.asarray(triangles, dtype=np.uint32),
-        np.asarray(instance, dtype=np.uint16),
-        np.asarray(normals, dtype=np.float32),
-        np.asarray(texture, dtype=np.int32),
-        np.asarray(uv, dtype=np.float32),
+        np.concatenate(triangles).astype(np.uint32),
+        np.concatenate(instance).astype(np.uint16),
+        np.concatenate(normals).astype(np.float32),
+        np.concatenate(texture).astype(np.int32),
+        np.concatenate(uv).astype(np.float32),
     )
-
-
-def _box_faces(box: Box, material: Material):
-    """(4 corners counter-clockwise seen from outside, outward normal, texel map) for each of
-    the 6 faces.
-
-    Texture u runs along a horizontal edge of side faces and v down them, so pictures and
-    windows stand upright; on top and bottom faces u follows the longer edge (wood grain).
-    """
-    lo, hi = np.asarray(box.lo, float), np.asarray(box.hi, float)
-    extent = hi - lo
-    for axis in range(3):
-        for side, point in ((-1, lo), (1, hi)):
-            if axis < 2:
-                u_axis, v_axis, v_down = 1 - axis, 2, True
-            else:
-                u_axis = 0 if extent[0] >= extent[1] else 1
-                v_axis, v_down = 1 - u_axis, False
-            corners = _face_corners(lo, hi, axis, point[axis], u_axis, v_axis)
-            if np.cross(corners[1] - corners[0], corners[2] - corners[0])[axis] * side < 0:
-                corners = corners[::-1]
-            normal = np.zeros(3)
-            normal[axis] = side
-            yield corners, normal, _texel_map(lo, hi, u_axis, v_axis, v_down, material)
-
-
-def _face_corners(lo, hi, axis, level, u_axis, v_axis) -> np.ndarray:
-    corners = np.zeros((4, 3))
-    corners[:, axis] = level
-    for i, (a, b) in enumerate(((0, 0), (1, 0), (1, 1), (0, 1))):
-        corners[i, u_axis] = (lo, hi)[a][u_axis]
-        corners[i, v_axis] = (lo, hi)[b][v_axis]
-    return corners
-
-
-def _texel_map(lo, hi, u_axis, v_axis, v_down, material: Material) -> np.ndarray:
-    """Rows mapping [x, y, z, 1] to texel u and v on one face."""
-    extent = np.maximum(hi - lo, 1e-6)
-    if material.tile_m is None:
-        scale_u, scale_v = TEXTURE_SIZE / extent[u_axis], TEXTURE_SIZE / extent[v_axis]
-    else:
-        scale_u = scale_v = TEXTURE_SIZE / material.tile_m
-    rows = np.zeros((2, 4))
-    rows[0, u_axis], rows[0, 3] = scale_u, -lo[u_axis] * scale_u
-    if v_down:
-        rows[1, v_axis], rows[1, 3] = -scale_v, hi[v_axis] * scale_v
-    else:
-        rows[1, v_axis], rows[1, 3] = scale_v, -lo[v_axis] * scale_v
-    return rows
