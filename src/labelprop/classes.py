@@ -27,15 +27,24 @@ class ClassSet:
     raw_to_id: dict
 
     @classmethod
-    def from_dict(cls, config: dict) -> "ClassSet":
+    def from_dict(cls, config: dict, where=None) -> "ClassSet":
+        """The class set of a config/classes/ entry; `where` (its file) is named in errors.
+
+        Class ids are list positions and names are how every reader finds a class, so a name
+        given twice (two ids for one class) or a raw name under two classes is refused."""
         names, colors, raw_to_id = [], [], {}
         for class_id, entry in enumerate(config["classes"]):
-            names.append(entry["name"])
+            name = entry["name"]
+            if name in names:
+                raise InputError(where, f"class set {config['name']!r}: class name {name!r} is given twice (ids {names.index(name)} "
+                                        f"and {class_id}); every class needs its own name: merge the two entries or rename one")
+            names.append(name)
             colors.append(tuple(int(c) for c in entry["color"]))
-            for raw in [entry["name"], *entry.get("raw", [])]:
+            for raw in [name, *entry.get("raw", [])]:
                 key = normalise_name(raw)
                 if raw_to_id.get(key, class_id) != class_id:
-                    raise ValueError(f"class set {config['name']}: raw name {raw!r} maps to two classes")
+                    raise InputError(where, f"class set {config['name']!r}: raw name {raw!r} maps to two classes "
+                                            f"({names[raw_to_id[key]]!r} and {name!r}); keep it under one of them")
                 raw_to_id[key] = class_id
         return cls(config["name"], tuple(names), tuple(colors), raw_to_id)
 

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
+import re
+import typing
 from pathlib import Path
 from typing import Sequence
 
@@ -9,9 +12,11 @@ from hydra import compose, initialize_config_dir
 from hydra.core.config_store import ConfigStore
 from hydra.errors import HydraException
 from omegaconf import OmegaConf
-from omegaconf.errors import OmegaConfBaseException
+from omegaconf.errors import OmegaConfBaseException, ValidationError
 
+from labelprop.classes import ClassSet
 from labelprop.config.schema import Config
+from labelprop.errors import InputError
 
 
 class ConfigError(ValueError):
@@ -38,15 +43,56 @@ def compose_config(overrides: Sequence[str] = (), config_dir: str | Path | None 
     register_schema()
     try:
         with initialize_config_dir(config_dir=str(config_dir), version_base="1.3", job_name="labelprop"):
-            composed = compose(config_name="config", overrides=list(overrides))
+            composed = compose(config_name="config", overrides=list(overrides), return_hydra_config=True)
         # re-check as plain data: a `+key` override may add a key the schema does not have
-        plain = OmegaConf.create(OmegaConf.to_container(composed, resolve=False))
-        merged = OmegaConf.merge(OmegaConf.structured(Config), plain)
+        data = OmegaConf.to_container(composed, resolve=False)
+        choices = data.pop("hydra")["runtime"]["choices"]
+        merged = OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.create(data))
         config = OmegaConf.to_container(merged, resolve=True, throw_on_missing=True)
     except (HydraException, OmegaConfBaseException) as exc:
-        raise ConfigError(f"invalid configuration (config dir {config_dir}, overrides {list(overrides)}):\n{exc}") from exc
+        wrong_type = type_mismatch(exc)
+        detail = f"{wrong_type}\n({exc})" if wrong_type else str(exc)
+        raise ConfigError(f"invalid configuration (config dir {config_dir}, overrides {list(overrides)}):\n{detail}") from exc
     check_config(config)
+    check_class_sets(config, {which: config_dir / "classes" / f"{choices[f'classes@classes.{which}']}.yaml"
+                              for which in config["classes"] if f"classes@classes.{which}" in choices})
     return config
+
+
+def _schema_type(owner, key) -> str | None:
+    """The annotated type of field `key` of schema dataclass `owner`, as it reads in the schema."""
+    if not (isinstance(owner, type) and dataclasses.is_dataclass(owner)):
+        return None
+    hint = typing.get_type_hints(owner).get(str(key))
+    if hint is None:
+        return None
+    return getattr(hint, "__name__", None) if not typing.get_args(hint) else str(hint).replace("typing.", "")
+
+
+def type_mismatch(exc: BaseException) -> str | None:
+    """'key: expected T, found V' for a value of the wrong type (an override such as
+    propagation.potts=abc), else None. Hydra reports only 'Error merging override'; the key,
+    the value and the schema's type sit in the OmegaConf error it wraps."""
+    while exc is not None and not (isinstance(exc, ValidationError) and getattr(exc, "full_key", None)):
+        exc = exc.__cause__ or exc.__context__
+    if exc is None:
+        return None
+    expected = _schema_type(exc.object_type, exc.key)
+    if expected is None:
+        match = re.search(r"converted to (\w+)", exc.msg or "")
+        expected = match.group(1).lower() if match else "the type the schema declares"
+    return (f"{exc.full_key}: expected {expected}, found {exc.value!r} ({type(exc.value).__name__}); "
+            f"give {exc.full_key} a value of type {expected}")
+
+
+def check_class_sets(config: dict, files: dict) -> None:
+    """Each class set must build (unique class names, each raw name under one class); the
+    error names the config/classes/ file it came from."""
+    for which, class_set in config["classes"].items():
+        try:
+            ClassSet.from_dict(class_set, where=files.get(which))
+        except InputError as exc:
+            raise ConfigError(f"classes.{which}: {exc}") from exc
 
 
 def check_config(config: dict) -> None:

@@ -17,6 +17,19 @@ from labelprop.errors import InputError
 log = logging.getLogger("labelprop")
 
 
+def first_repeat(stamps) -> tuple[int, int] | None:
+    """(first index, repeating index) of the first timestamp that occurs twice, else None.
+
+    Streams are paired by time, so two frames of one stream at the same time would both claim
+    the same partner (or pose): the readers refuse them rather than guess which is meant."""
+    seen = {}
+    for index, stamp in enumerate(np.asarray(stamps, dtype=float).tolist()):
+        if stamp in seen:
+            return seen[stamp], index
+        seen[stamp] = index
+    return None
+
+
 def nearest(primary: np.ndarray, secondary: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """For each primary timestamp, the index of the nearest secondary one and the |difference|."""
     primary = np.asarray(primary, dtype=float)

@@ -37,12 +37,26 @@ def source_of(dataset: dict, spec: dict) -> Path:
     'place__scan', SUN3D's mirror layout <dataset.root>/place/scan)."""
     if not dataset.get("root"):
         raise InputError(None, f"dataset.root is not set: point it at the {dataset['name']} folder, e.g. dataset.root=/data/{dataset['name']}")
-    source = Path(dataset["root"]) / spec["name"]
+    root = Path(dataset["root"])
+    source = root / spec["name"]
     if not source.exists() and "__" in spec["name"]:
-        nested = Path(dataset["root"]) / spec["name"].replace("__", "/")
+        nested = root / spec["name"].replace("__", "/")
         if nested.exists():
             return nested
+    if not source.exists():
+        raise InputError(source, missing_sequence_message(root, spec["name"]))
     return source
+
+
+def missing_sequence_message(root: Path, name: str) -> str:
+    """Why the folder of sequence `name` is not found, with what dataset.root does hold, so a
+    typo in the experiment's sequence name or a wrong root shows at once."""
+    if not root.is_dir():
+        return f"the experiment's sequence {name!r} is not there: dataset.root={root} is not a folder; point dataset.root at the dataset"
+    present = sorted(p.name for p in root.iterdir() if not p.name.startswith("."))
+    listed = ", ".join(present[:10]) + (" ..." if len(present) > 10 else "") if present else "nothing"
+    return (f"the experiment's sequence {name!r} has no folder in dataset.root={root} (it holds {listed}); "
+            "fix the sequence name in the experiment (experiment.*_sequences) or dataset.root")
 
 
 def ingest_sequence(dataset: dict, spec: dict, class_set: dict, out_dir: str | Path, progress: bool = True) -> None:

@@ -26,12 +26,13 @@ import cv2
 import numpy as np
 
 from labelprop.classes import ClassSet
-from labelprop.datasets.associate import associate
+from labelprop.datasets.associate import associate, first_repeat
 from labelprop.datasets.labelme_polygons import class_ids
 from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, camera_at, color_format_for, depth_to_mm, select_frames
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, project, zbuffer
 from labelprop.io import SequenceMeta, read_color
+from labelprop.io.images import check_depth_measured
 
 RAW = re.compile(r"^([adr])-(\d+(?:\.\d+)?)-(\d+)\.(pgm|ppm|dump)$")
 DISPARITY_A, DISPARITY_B = 351.3, 1092.5  # metres = A / (B - raw)
@@ -110,6 +111,7 @@ def undistort_color(rgb: np.ndarray) -> np.ndarray:
 
 def _load_raw(depth_path: Path, color_path: Path, register: bool, label_of) -> LoadedFrame:
     metres = raw_to_metres(read_raw_depth(depth_path))
+    check_depth_measured(depth_path, metres)
     color = read_color(color_path)
     if color.shape[:2] != metres.shape:
         raise InputError(color_path, f"colour is {color.shape[1]}x{color.shape[0]}, depth {depth_path.name} is {metres.shape[1]}x{metres.shape[0]}")
@@ -125,8 +127,13 @@ def list_raw(folder: Path) -> dict[str, list[tuple[float, Path]]]:
         match = RAW.match(path.name)
         if match:
             streams[match.group(1)].append((float(match.group(2)), path))
-    for stream in streams.values():
+    for kind, stream in streams.items():
         stream.sort()
+        repeat = first_repeat([t for t, _ in stream])
+        if repeat is not None:
+            first, again = (stream[i][1].name for i in repeat)
+            raise InputError(folder, f"{first} and {again} carry the same capture time: every frame needs its own time "
+                                     "(a frame copied under two counters?); remove the duplicate file")
     return streams
 
 

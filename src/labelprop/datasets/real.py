@@ -51,6 +51,10 @@ class ReadOptions:
             raise ValueError(f"frame range needs frame_start >= 0 and frame_stride >= 1, found {self.frame_start}, {self.frame_stride}")
         if self.frame_limit is not None and self.frame_limit < 1:
             raise ValueError(f"frame limit must be positive, found {self.frame_limit}")
+        if self.intrinsics is not None:
+            values = [float(v) for v in self.intrinsics]
+            if len(values) != 4 or not np.all(np.isfinite(values)):
+                raise ValueError(f"dataset.intrinsics must be four finite numbers [fx, fy, cx, cy], found {list(self.intrinsics)}")
         if self.color_format not in (None, "png", "jpg"):
             raise ValueError(f"color_format must be png, jpg or null (as the source), found {self.color_format!r}")
 

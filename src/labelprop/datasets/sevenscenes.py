@@ -18,6 +18,7 @@ from labelprop.datasets.camera_files import nearest_rigid, read_intrinsic_matrix
 from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, camera_at, color_format_for, select_frames
 from labelprop.errors import InputError
 from labelprop.io import SequenceMeta, read_color, read_uint16
+from labelprop.io.images import check_depth_measured
 
 FRAME = re.compile(r"^frame-(\d+)\.color\.(png|jpg)$")
 DEFAULT_INTRINSICS = (585.0, 585.0, 320.0, 240.0)  # the 7-Scenes Kinect, stated by its authors
@@ -27,6 +28,7 @@ MISSING = 65535
 def read_depth(path: Path, size=None) -> np.ndarray:
     depth = read_uint16(path, size).copy()
     depth[depth == MISSING] = 0
+    check_depth_measured(path, depth)
     return depth
 
 

@@ -20,12 +20,13 @@ from pathlib import Path
 import numpy as np
 
 from labelprop.classes import ClassSet
-from labelprop.datasets.associate import associate
+from labelprop.datasets.associate import associate, first_repeat
 from labelprop.datasets.camera_files import nearest_rigid, read_intrinsic_matrix, read_numbers
 from labelprop.datasets.labelme_polygons import Polygon, class_ids, rasterise
 from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, color_format_for, select_frames
 from labelprop.errors import InputError
 from labelprop.io import SequenceMeta, read_color, read_uint16
+from labelprop.io.images import check_depth_measured
 
 NAME = re.compile(r"^(\d+)-(\d+)\.(jpg|png)$")
 TIMESTAMP_UNIT = 1e-6  # file-name timestamps are microseconds
@@ -54,6 +55,11 @@ def list_frames(folder: Path, suffix: str) -> tuple[list[Path], np.ndarray, list
     if not found:
         raise InputError(folder, f"no <frame>-<timestamp>.{suffix} files (empty sequence)")
     found.sort()
+    repeat = first_repeat([t for t, _, _ in found])
+    if repeat is not None:
+        first, again = (found[i][2].name for i in repeat)
+        raise InputError(folder, f"{first} and {again} carry the same timestamp: every frame needs its own time "
+                                 "(a frame copied under two numbers?); remove the duplicate file")
     return [p for _, _, p in found], np.array([t for t, _, _ in found], dtype=float) * TIMESTAMP_UNIT, [f for _, f, _ in found]
 
 
@@ -100,6 +106,7 @@ def read_annotation(path: Path, n_images: int) -> dict[int, list[Polygon]]:
 def _load(image: Path, depth: Path, size, polygons, mapping, where, margin) -> LoadedFrame:
     color = read_color(image, size)
     depth_mm = decode_depth(read_uint16(depth, size))
+    check_depth_measured(depth, depth_mm)
     label = None if polygons is None else rasterise(polygons, mapping, size[0], size[1], where, margin)
     return LoadedFrame(color, depth_mm, label)
 

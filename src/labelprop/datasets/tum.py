@@ -16,10 +16,11 @@ from pathlib import Path
 import numpy as np
 
 from labelprop.classes import ClassSet
-from labelprop.datasets.associate import associate, nearest
+from labelprop.datasets.associate import associate, first_repeat, nearest
 from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, camera_at, color_format_for, depth_to_mm, select_frames
 from labelprop.errors import InputError
 from labelprop.io import SequenceMeta, read_color, read_uint16
+from labelprop.io.images import check_depth_measured
 from labelprop.io.poses import read_tum_poses
 
 COUNTS_PER_METRE = 5000.0
@@ -42,7 +43,7 @@ def read_list(path: Path) -> tuple[np.ndarray, list[str]]:
     """(timestamps, file names) of rgb.txt / depth.txt."""
     if not path.is_file():
         raise InputError(path, "file list is missing (a TUM sequence has rgb.txt and depth.txt)")
-    stamps, names = [], []
+    stamps, names, numbers = [], [], []
     for number, line in enumerate(path.read_text().splitlines(), start=1):
         line = line.strip()
         if not line or line.startswith("#"):
@@ -55,13 +56,20 @@ def read_list(path: Path) -> tuple[np.ndarray, list[str]]:
         except ValueError as exc:
             raise InputError(path, f"line {number}: timestamp {fields[0]!r} is not a number") from exc
         names.append(fields[1])
+        numbers.append(number)
     if not names:
         raise InputError(path, "file list names no frames (empty sequence)")
+    repeat = first_repeat(stamps)
+    if repeat is not None:
+        first, again = repeat
+        raise InputError(path, f"line {numbers[again]}: timestamp {stamps[again]:.6f} repeats line {numbers[first]} "
+                               f"({names[first]} and {names[again]}): every frame needs its own time; remove the repeated line")
     return np.array(stamps), names
 
 
 def read_depth(path: Path, size, counts_per_metre: float) -> np.ndarray:
     raw = read_uint16(path, size)
+    check_depth_measured(path, raw)
     if counts_per_metre == 1000.0:
         return raw
     return depth_to_mm(raw.astype(np.float64) / counts_per_metre, valid=raw > 0)
@@ -83,6 +91,10 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     poses = None
     if gt_path.is_file():
         gt_stamps, gt_poses = read_tum_poses(gt_path)
+        if len(gt_poses) < len(pairs):
+            raise InputError(gt_path, f"holds {len(gt_poses)} poses for {len(pairs)} frames: the trajectory is cut short "
+                                      "(motion capture runs faster than the camera, so it has more poses than frames); "
+                                      "copy the full groundtruth.txt again, or remove it to ingest without poses")
         index, diff = nearest(rgb_stamps[[i for i, _ in pairs]], gt_stamps)
         keep = diff <= options.association_tolerance
         if not keep.any():

@@ -23,11 +23,18 @@ import numpy as np
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
 from labelprop.io.atomic import atomic_directory
-from labelprop.io.images import read_color, read_label, read_uint16, write_color, write_label, write_uint16
+from labelprop.io.images import read_color, read_depth_mm, read_label, read_uint16, write_color, write_label, write_uint16
 from labelprop.io.poses import check_rigid, read_tum_poses, write_tum_poses
 
 FRAME_ID = re.compile(r"^[A-Za-z0-9_.-]+$")
 DEPTH_UNIT = 0.001  # metres per count: depth is always stored in millimetres
+
+
+def _is_finite_number(value) -> bool:
+    try:
+        return bool(np.isfinite(float(value)))
+    except (TypeError, ValueError):
+        return False
 
 
 @dataclass
@@ -57,6 +64,11 @@ class SequenceMeta:
 
     def validate(self, where: Path | str | None = None) -> None:
         """Raise InputError on inconsistent metadata (ids, timestamps, intrinsics, keyframes)."""
+        camera = {"fx": self.fx, "fy": self.fy, "cx": self.cx, "cy": self.cy}
+        not_finite = {k: v for k, v in camera.items() if not _is_finite_number(v)}
+        if not_finite:
+            raise InputError(where, f"intrinsics must be finite numbers, found {not_finite}: write the camera's calibration "
+                                    "(fx fy cx cy in pixels) or re-ingest the sequence")
         if self.width <= 0 or self.height <= 0:
             raise InputError(where, f"image size {self.width}x{self.height} is not positive")
         if not (self.fx > 0 and self.fy > 0):
@@ -150,7 +162,7 @@ class FrameStore:
         return read_color(self.color_path(frame_id), self.size)
 
     def depth_mm(self, frame_id: str) -> np.ndarray:
-        return read_uint16(self.root / "depth" / f"{frame_id}.png", self.size)
+        return read_depth_mm(self.root / "depth" / f"{frame_id}.png", self.size)
 
     def depth_m(self, frame_id: str) -> np.ndarray:
         """Depth in metres (float32), 0 where there is no measurement."""

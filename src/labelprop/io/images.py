@@ -1,12 +1,13 @@
 """Image formats of the frame store: 8-bit RGB colour, 16-bit depth, indexed label maps.
 
-Readers check what they get (readable, dtype, channels, size) and raise InputError naming
-the file, so a corrupt or mismatched frame stops a stage with one clear message.
-Writers are atomic.
+Readers check what they get (readable, complete, dtype, channels, size, depth that measures
+something) and raise InputError naming the file, so a corrupt or mismatched frame stops a
+stage with one clear message. Writers are atomic.
 """
 
 from __future__ import annotations
 
+import io
 from pathlib import Path
 from typing import Sequence
 
@@ -21,14 +22,35 @@ from labelprop.io.atomic import atomic_path
 def _check_size(path: Path, array: np.ndarray, size: tuple[int, int] | None) -> None:
     if size is not None and array.shape[:2] != (size[1], size[0]):
         raise InputError(
-            path, f"image is {array.shape[1]}x{array.shape[0]}, expected {size[0]}x{size[1]} (width x height)"
+            path, f"image is {array.shape[1]}x{array.shape[0]}, expected {size[0]}x{size[1]} (width x height), the size of "
+                  "the sequence's other frames: colour, depth and labels of one sequence must have one size; "
+                  "replace this file with one of the right size"
         )
+
+
+JPEG_START, JPEG_END = b"\xff\xd8", b"\xff\xd9"
+
+
+def _check_jpeg_complete(path: Path, data: np.ndarray) -> None:
+    """Refuse a JPEG cut short. Decoders differ: some return the top of a truncated JPEG with
+    grey below and only a warning, which would pass as a valid frame. A complete file ends with
+    the end-of-image marker; when it does not (a few writers append bytes after it), PIL's
+    strict decoder settles it."""
+    if data[:2].tobytes() != JPEG_START or data[-64:].tobytes().rstrip(b"\x00").endswith(JPEG_END):
+        return
+    try:
+        with Image.open(io.BytesIO(data.tobytes())) as image:
+            image.load()
+    except Exception as exc:  # PIL raises OSError for truncation, others for corrupt data
+        raise InputError(path, f"JPEG is truncated: it ends before its end-of-image marker ({exc}); the file was cut "
+                               "short (an interrupted copy or download): copy it again from the source") from exc
 
 
 def _imread(path: Path, flags: int) -> np.ndarray:
     if not path.is_file():
         raise InputError(path, "file is missing")
     data = np.fromfile(path, dtype=np.uint8)
+    _check_jpeg_complete(path, data)
     image = cv2.imdecode(data, flags) if data.size else None
     if image is None:
         raise InputError(path, "cannot be decoded as an image (corrupt or truncated file?)")
@@ -83,7 +105,22 @@ def write_uint16(path: str | Path, image: np.ndarray) -> None:
         encoded.tofile(tmp)
 
 
-read_depth_mm = read_uint16
+def check_depth_measured(path: str | Path, depth: np.ndarray) -> None:
+    """Refuse a depth frame without a single measurement: every later stage (poses, projection,
+    mapping) would silently drop the frame or fail far from the cause."""
+    if not np.any(depth):
+        raise InputError(path, "depth frame holds no measurement (every pixel is 0): the sensor recorded nothing or "
+                               "the file was blanked; replace the file, or leave this frame out of the sequence "
+                               "(dataset.frame_start / frame_stop)")
+
+
+def read_depth_mm(path: str | Path, size: tuple[int, int] | None = None) -> np.ndarray:
+    """Read a depth frame (uint16 millimetres, 0 = no measurement) that measures something."""
+    depth = read_uint16(path, size)
+    check_depth_measured(path, depth)
+    return depth
+
+
 write_depth_mm = write_uint16
 
 

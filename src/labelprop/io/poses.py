@@ -1,7 +1,9 @@
 """Camera-to-world trajectories in the TUM RGB-D text format.
 
 One line per pose: `timestamp tx ty tz qx qy qz qw`, quaternion Hamilton with w last.
-Reading validates every pose (finite, unit quaternion) so later geometry never sees NaNs.
+Reading validates every pose (finite, unit quaternion) so later geometry never sees NaNs, and
+every timestamp (unique: poses are matched to frames by time, so a repeated time makes that
+match ambiguous).
 """
 
 from __future__ import annotations
@@ -56,7 +58,7 @@ def read_tum_poses(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
     path = Path(path)
     if not path.is_file():
         raise InputError(path, "pose file is missing")
-    stamps, poses = [], []
+    stamps, poses, line_of = [], [], {}
     for number, line in enumerate(path.read_text().splitlines(), start=1):
         line = line.strip()
         if not line or line.startswith("#"):
@@ -73,6 +75,10 @@ def read_tum_poses(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
         norm = np.linalg.norm(values[4:8])
         if abs(norm - 1.0) > 1e-3:
             raise InputError(path, f"line {number}: quaternion norm is {norm:.4f}, not 1 (not a rotation)")
+        if values[0] in line_of:
+            raise InputError(path, f"line {number}: timestamp {fields[0]} repeats line {line_of[values[0]]}: every pose needs its "
+                                   "own time (a trajectory written twice into one file?); remove the repeated lines")
+        line_of[values[0]] = number
         stamps.append(values[0])
         poses.append(tum_to_pose(values[1:]))
     if not poses:

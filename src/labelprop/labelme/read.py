@@ -18,6 +18,9 @@ def _shape_points(shape: dict, number: int, path: Path) -> np.ndarray:
     kind = shape.get("shape_type") or "polygon"
     points = np.asarray(shape.get("points") or [], dtype=float)
     if kind == "polygon":
+        if points.ndim != 2 or points.shape[1:] != (2,) or len(points) < 3:
+            raise InputError(path, f"shape {number} ({shape.get('label')!r}): a polygon needs at least 3 points, found "
+                                   f"{len(points) if points.ndim == 2 else points.size}; redraw it in LabelMe or delete it")
         return points
     if kind == "rectangle":
         if points.shape != (2, 2):
