@@ -13,6 +13,7 @@ defaults:
   - segmentation: default
   - mapping: default
   - report: default
+  - realism: reference
   - experiment: paper
 
 results: results

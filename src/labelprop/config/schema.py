@@ -10,6 +10,7 @@ from labelprop.config.experiment import ExperimentConfig, SplitConfig
 from labelprop.config.mapping import MappingConfig
 from labelprop.config.poses import PosesConfig
 from labelprop.config.propagation import PropagationConfig
+from labelprop.config.realism import RealismConfig
 from labelprop.config.report import ReportConfig
 from labelprop.config.segmentation import SegmentationConfig
 from labelprop.config.segnet import SegnetConfig
@@ -30,3 +31,4 @@ class Config:
     segmentation: SegmentationConfig = field(default_factory=SegmentationConfig)
     mapping: MappingConfig = field(default_factory=MappingConfig)
     report: ReportConfig = field(default_factory=ReportConfig)
+    realism: RealismConfig = field(default_factory=RealismConfig)

@@ -212,6 +212,7 @@ class FrameSource:
 
 def _store_source(path: Path) -> FrameSource:
     from labelprop.io import FrameStore
+    from labelprop.io.images import read_uint16
 
     store = FrameStore(path)
     depth_dir = path / "depth"
@@ -220,10 +221,15 @@ def _store_source(path: Path) -> FrameSource:
     if store.meta.has_poses:
         table = store.poses_gt()
         poses = [table[f] for f in store.frame_ids]
+
+    def load(frame_id: str):
+        # the raw uint16 reader: a blank depth frame is a sensor outcome to count, not a read error
+        return store.color(frame_id), read_uint16(depth_dir / f"{frame_id}.png", store.size)
+
     return FrameSource(
         name=store.name, where=path, intrinsics=store.intrinsics, frame_ids=list(store.frame_ids),
         timestamps=list(store.meta.timestamps), keyframes=list(store.keyframes), poses=poses,
-        load=lambda frame_id: (store.color(frame_id), store.depth_mm(frame_id)), has_depth_files=has_depth,
+        load=load, has_depth_files=has_depth,
     )
 
 
@@ -357,6 +363,43 @@ def keyframe_spacing_from_table(table: dict, frame_rate: float = 30.0) -> float:
     return float(np.mean([row[0] / row[1] / frame_rate for row in table.values()]))
 
 
+def reference_yaml(stats: SensorStatistics, command: str, date: str, dataset: str) -> str:
+    """The text of config/realism/reference.yaml: the statistics of one real recording, with
+    where they came from. A recording without annotations (7-Scenes) takes the keyframe spacing
+    from paper 1's Table I (SUN3D, annotated at 30 Hz), and says so."""
+    from labelprop.config.realism import RealismConfig
+    from labelprop.paper_numbers import PAPER1_TABLE1
+
+    values = dict(stats.values)
+    keyframes = f"measured on {dataset}"
+    if math.isnan(values["seconds_between_keyframes"]):
+        values["seconds_between_keyframes"] = keyframe_spacing_from_table(PAPER1_TABLE1)
+        rows = ", ".join(f"{name} {frames}/{kf}" for name, (frames, kf, *_rest) in PAPER1_TABLE1.items())
+        keyframes = ("not in the recording (it has no annotations): paper 1 Table I (SUN3D), mean over its 8 sequences of "
+                     f"frames / KF-all / 30 Hz ({rows})")
+    defaults = RealismConfig()
+    frames = (f"{stats.frames_sampled} of {stats.frames_total} frames sampled evenly for the image statistics; "
+              f"all {stats.frames_total} poses for the motion")
+    quote = lambda text: json.dumps(text)  # a JSON string is a valid YAML scalar
+    lines = [
+        "# Real-sensor reference of the synthetic frames (labelprop.datasets.realism, docs/realism.md).",
+        "# Written by the command in source.command; the workflow's results/tables/sensor_realism.md",
+        "# compares every synthetic sequence with these numbers.",
+        f"tolerance: {defaults.tolerance}  # relative: |synthetic / real - 1| <= tolerance matches",
+        f"sample_frames: {defaults.sample_frames}  # frames sampled per synthetic sequence for the image statistics",
+        f"clean_frames: {defaults.clean_frames}  # frames rendered per sequence for the clean-world column",
+        "reference:",
+        *[f"  {name}: {values[name]:.6g}  # {DESCRIPTIONS[name]}" for name in STATISTICS],
+        "source:",
+        f"  dataset: {quote(dataset)}",
+        f"  frames: {quote(frames)}",
+        f"  date: {quote(date)}",
+        f"  command: {quote(command)}",
+        f"  keyframes: {quote(keyframes)}",
+    ]
+    return "\n".join(lines) + "\n"
+
+
 # =========================================================================================
 # Command line
 # =========================================================================================
@@ -382,6 +425,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--frames", type=int, default=DEFAULT_FRAMES,
                    help=f"frames sampled evenly per store for the image statistics (default {DEFAULT_FRAMES})")
     p.add_argument("--json", type=Path, default=None, metavar="OUT", help="also write every value and NaN reason as JSON")
+    p.add_argument("--reference", type=Path, default=None, metavar="YAML",
+                   help="write the one STORE's statistics as the real reference (config/realism/reference.yaml)")
+    p.add_argument("--dataset", default=None, help="with --reference: the recording's name and origin, for the record")
     return p
 
 
@@ -398,6 +444,16 @@ def main(argv=None) -> int:
     print(table_text(stats), end="")
     if args.json is not None:
         atomic_write_text(args.json, json.dumps([s.to_dict() for s in stats], indent=1, sort_keys=True) + "\n")
+    if args.reference is not None:
+        if len(stats) != 1:
+            print("error: --reference takes exactly one STORE (the real recording)", file=sys.stderr)
+            return 2
+        import datetime
+        import shlex
+
+        command = "python -m labelprop.datasets.realism " + " ".join(shlex.quote(a) for a in (sys.argv[1:] if argv is None else argv))
+        date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
+        atomic_write_text(args.reference, reference_yaml(stats[0], command, date, args.dataset or str(args.stores[0])))
     return 0
 
 
