@@ -39,7 +39,7 @@ def render_store(out: Path, frames: int) -> FrameStore:
     from labelprop.datasets.generate import write_synthetic_sequence
 
     classes = ClassSet.from_dict(yaml.safe_load(open(ROOT / "config/classes/nyu12.yaml")))
-    dataset = {"seed": 0, "render": {"width": 640, "height": 480}, "annotation_boundary_px": 0}
+    dataset = {"seed": 0, "render": {"width": 640, "height": 480}}
     write_synthetic_sequence(out, {"name": "scene1", "seed": 101, "frames": frames, "keyframes": 2}, dataset, classes, progress=False)
     return FrameStore(out)
 

@@ -24,7 +24,7 @@ def store(tmp_path_factory):
 
     root = tmp_path_factory.mktemp("seg") / "scene1"
     classes = ClassSet.from_dict(yaml.safe_load(open("config/classes/nyu12.yaml")))
-    dataset = {"seed": 0, "render": {"width": 160, "height": 120}, "annotation_boundary_px": 0}
+    dataset = {"seed": 0, "render": {"width": 160, "height": 120}}
     write_synthetic_sequence(root, {"name": "scene1", "seed": 101, "frames": 6, "keyframes": 2}, dataset, classes, progress=False)
     return FrameStore(root)
 

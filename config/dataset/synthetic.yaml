@@ -1,5 +1,8 @@
 # Built-in procedural indoor scenes rendered with Open3D ray casting (no download needed).
-# Every sequence of the experiment is a room built from (seed, sequence seed).
+# Every sequence of the experiment is a room built from (seed, sequence seed). The sensor,
+# camera and annotation effects below are calibrated against real Kinect frames (7-Scenes
+# redkitchen, config/realism/reference.yaml; results/tables/sensor_realism.md compares them).
+# dataset=synthetic_clean is the clean world of earlier versions.
 name: synthetic
 root: null
 seed: 0
@@ -11,14 +14,35 @@ render:
   fy: 525.0
   cx: 319.5
   cy: 239.5
-  frame_step: 0.0666666667   # trajectory seconds between rendered frames (every 2nd frame of 30 Hz)
+  frame_step: 0.0333333333   # trajectory seconds between rendered frames: a 30 Hz camera
   depth_min: 0.4       # metres; nearer reads 0
   depth_max: 4.5       # metres; farther reads 0
   grazing_deg: 75.0    # steeper viewing angles read 0
-  depth_noise: true    # Kinect axial noise 0.0012 + 0.0019 (z - 0.4)^2 m
+  depth_noise: true    # Kinect axial noise 0.0012 + 0.0019 (z - 0.4)^2 m, times depth_noise_scale
   edge_dropout: 0.5    # chance a pixel behind a depth edge reads 0
   color_noise: 2.0     # colour noise std in intensity levels
   exposure_drift: 0.15 # amplitude of the slow gain drift
   threads: 1           # Open3D ray-casting threads (results do not depend on it)
-# Keyframe annotations: pixels this close to a class border stay unlabelled (as polygons leave them).
-annotation_boundary_px: 0
+  room_types: [boxes]  # room types drawn from per sequence (labelprop.datasets.synthetic.layout)
+  no_depth_materials: [window, screen]  # texture kinds that return no depth
+  dark_dropout: 0.6    # chance a black surface returns no depth
+  dark_albedo: 0.25    # albedo luminance above which surfaces always return depth
+  specular_materials: []   # glossy texture kinds that drop out when seen head-on
+  specular_deg: 12.0
+  depth_noise_scale: 1.0
+  depth_noise_correlation_px: 4.0  # structured light: errors agree over a few pixels
+  depth_quantisation: true         # Kinect v1 1/8-pixel disparity steps
+  depth_registration_px: [3.0, 1.0]  # depth shifted against colour (dx, dy) pixels
+  depth_time_offset_s: 0.016       # depth captured this long after colour
+  motion_blur_s: 0.015             # exposure time: blur along the camera's motion
+  white_balance_drift: 0.05        # amplitude of each channel's slow gain drift
+  jpeg_quality: 85                 # colour JPEG-compressed as recordings are (0 = lossless)
+# Keyframe annotations as a LabelMe annotator makes them (labelprop.datasets.annotation).
+annotation:
+  style: polygons      # exact | polygons
+  boundary_px: 2       # unlabelled pixels either side of class borders
+  tolerance_px: 2.0    # polygon outlines simplified within this many pixels
+  min_area_px: 40      # specks smaller than this get no polygon
+  small_object_px: 1500  # regions smaller than this are small objects...
+  skip_small: 0.3      # ...left out with this chance
+  seed: 0

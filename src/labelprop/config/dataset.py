@@ -7,12 +7,25 @@ from typing import Any, Dict, List, Optional
 
 
 @dataclass
+class AnnotationConfig:
+    """How synthetic keyframes are annotated: as a person with LabelMe would (labelprop.datasets.annotation)."""
+
+    style: str = "exact"  # exact (the ground truth itself) | polygons (traced, simplified outlines)
+    boundary_px: int = 0  # pixels left unlabelled either side of class borders
+    tolerance_px: float = 2.0  # polygons: outlines simplified to within this many pixels
+    min_area_px: int = 40  # polygons: regions smaller than this get no polygon (stay unlabelled)
+    small_object_px: int = 1500  # regions smaller than this count as small objects
+    skip_small: float = 0.0  # chance a small object is left out (unlabelled)
+    seed: int = 0  # which small objects are left out
+
+
+@dataclass
 class DatasetConfig:
     name: str = "synthetic"  # synthetic | sun3d | nyu | tum | sevenscenes
     root: Optional[str] = None  # folder holding the real dataset: sequence <name> is <root>/<name> (unused for synthetic)
     seed: int = 0  # combined with each sequence's seed: same seeds, same bytes
     render: Dict[str, Any] = field(default_factory=dict)  # SyntheticSettings fields (synthetic only)
-    annotation_boundary_px: int = 0  # synthetic keyframes: leave this many pixels unlabelled at class borders
+    annotation: AnnotationConfig = field(default_factory=AnnotationConfig)  # synthetic keyframes: how they are annotated
     # --- real datasets (readers in labelprop.datasets.<name>) ---
     frame_start: int = 0  # first source frame to ingest (after colour/depth pairing)
     frame_stop: Optional[int] = None  # stop before this source frame (null: to the end)

@@ -5,10 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from scipy import ndimage
 from tqdm import tqdm
 
 from labelprop.classes import ClassSet
+from labelprop.datasets.annotation import annotate
 from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence
 from labelprop.io import FrameStoreWriter, SequenceMeta
 
@@ -23,20 +23,6 @@ def keyframe_indices(n_frames: int, n_keyframes: int) -> list[int]:
     if not 1 <= n_keyframes <= n_frames:
         raise ValueError(f"need 1 <= keyframes ({n_keyframes}) <= frames ({n_frames})")
     return sorted(set(np.round(np.linspace(0, n_frames - 1, n_keyframes)).astype(int).tolist()))
-
-
-def annotate(gt: np.ndarray, boundary_px: int) -> np.ndarray:
-    """A keyframe annotation: ground truth with a band of `boundary_px` left unlabelled at class
-    borders, as human polygon annotations leave (0 = unlabelled)."""
-    if boundary_px <= 0:
-        return gt.copy()
-    border = np.zeros(gt.shape, dtype=bool)
-    border[:, 1:] |= gt[:, 1:] != gt[:, :-1]
-    border[1:, :] |= gt[1:, :] != gt[:-1, :]
-    border = ndimage.binary_dilation(border, iterations=boundary_px)
-    labels = gt.copy()
-    labels[border] = 0
-    return labels
 
 
 def frame_id(index: int) -> str:
@@ -57,10 +43,12 @@ def write_synthetic_sequence(out_dir, spec: dict, dataset: dict, classes: ClassS
         extra={"seed": seed, "instance_classes": {str(k): v for k, v in scene.instance_classes.items()}},
     )
     frames = render_sequence(scene, spec["frames"], seed, settings)
+    annotation = dict(dataset.get("annotation") or {})
+    annotator = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, annotation.get("seed", 0), 7])))
     with FrameStoreWriter(Path(out_dir), meta, classes.palette) as writer:
         for frame in tqdm(frames, total=spec["frames"], desc=f"render {spec['name']}", disable=not progress):
             gt = class_of_instance[frame.instances]
-            label = annotate(gt, dataset["annotation_boundary_px"]) if frame.index in keyframes else None
+            label = annotate(gt, annotation, classes.names, annotator) if frame.index in keyframes else None
             writer.add_frame(
                 frame_id(frame.index), frame.timestamp, frame.color, frame.depth_mm,
                 label=label, gt=gt, instances=frame.instances, pose=frame.pose,

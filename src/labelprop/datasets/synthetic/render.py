@@ -1,23 +1,27 @@
 """Rendering RGB-D frames along a trajectory: one ray cast a frame, then vectorised shading.
 
 Colour is albedo from the scene's texture tiles, lit by one point light (Lambertian, with an
-ambient term, no cast shadows), times a slowly drifting camera gain, plus Gaussian sensor
-noise. Depth is the z-depth of the ray hit passed through the Kinect model. Frames are
-generated one at a time, so memory does not grow with the sequence length.
+ambient term, no cast shadows), times a slowly drifting camera gain and white balance,
+blurred along the camera's motion during the exposure, plus Gaussian sensor noise, then
+JPEG-compressed. Depth is the z-depth of the ray hit passed through the Kinect model and
+resampled into the depth camera (misregistered, captured a little later). Every effect is
+set in `SyntheticSettings`; with the defaults none is on. Frames are generated one at a time,
+so memory does not grow with the sequence length.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from labelprop.datasets.synthetic.kinect import measure_depth
+from labelprop.datasets.synthetic.camera import image_motion_px, jpeg_roundtrip, motion_blur
+from labelprop.datasets.synthetic.kinect import depth_camera_homography, into_depth_camera, measure_depth
 from labelprop.datasets.synthetic.noise import Gaussian
 from labelprop.datasets.synthetic.scene import SyntheticScene
 from labelprop.datasets.synthetic.settings import SyntheticSettings
-from labelprop.datasets.synthetic.textures import TEXTURE_SIZE
+from labelprop.datasets.synthetic.textures import PATTERNS, TEXTURE_SIZE
 from labelprop.datasets.synthetic.trajectory import HandheldTrajectory, SmoothSignal
 
 AMBIENT = 0.35
@@ -28,6 +32,21 @@ LIGHT_FALLOFF_M = 3.5
 """Beyond this distance the light weakens as 1 / distance^2."""
 EXPOSURE_HZ = (0.02, 0.08)
 """Frequencies of the auto-exposure gain drift."""
+WHITE_BALANCE_HZ = (0.01, 0.05)
+"""Frequencies of the auto-white-balance drift of each channel."""
+BLUR_DEPTH_M = 2.0
+"""Depth at which the image motion behind the motion blur is measured."""
+
+
+@dataclass
+class FrameEffects:
+    """What varies from frame to frame besides the pose: the camera's gain and white
+    balance, its image motion during the exposure, and where the depth camera looked."""
+
+    gain: float = 1.0
+    white_balance: np.ndarray = field(default_factory=lambda: np.ones(3, np.float32))
+    blur_px: np.ndarray = field(default_factory=lambda: np.zeros(2))
+    depth_homography: np.ndarray = field(default_factory=lambda: np.eye(3))
 
 
 @dataclass
@@ -65,13 +84,26 @@ def render_sequence(
         scene.camera_zone, scene.focus, np.random.Generator(np.random.PCG64(trajectory_seed))
     )
     exposure = SmoothSignal.random(np.random.Generator(np.random.PCG64(exposure_seed)), EXPOSURE_HZ)
+    balance_rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, 3])))
+    balance = [SmoothSignal.random(balance_rng, WHITE_BALANCE_HZ) for _ in range(3)]
     renderer = FrameRenderer(scene, settings)
+    intrinsics = settings.intrinsics()
     for index in range(n_frames):
         t = index * settings.frame_step
         pose = trajectory.pose(t)
-        gain = 1.0 + settings.exposure_drift * exposure(t)
+        effects = FrameEffects(gain=1.0 + settings.exposure_drift * exposure(t))
+        if settings.white_balance_drift > 0:
+            effects.white_balance = np.float32(1.0) + np.float32(settings.white_balance_drift) * np.array(
+                [signal(t) for signal in balance], np.float32)
+        if settings.motion_blur_s > 0:
+            half = settings.motion_blur_s / 2
+            effects.blur_px = image_motion_px(intrinsics, trajectory.pose(t - half), trajectory.pose(t + half), BLUR_DEPTH_M)
+        if settings.depth_time_offset_s > 0 or any(settings.depth_registration_px):
+            depth_rotation = trajectory.pose(t + settings.depth_time_offset_s)[:3, :3]
+            effects.depth_homography = depth_camera_homography(
+                intrinsics, pose[:3, :3], depth_rotation, tuple(settings.depth_registration_px))
         noise_rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, 2, index])))
-        color, depth_mm, instances = renderer.render(pose, gain, noise_rng)
+        color, depth_mm, instances = renderer.render(pose, effects, noise_rng)
         yield SyntheticFrame(index, t, color, depth_mm, instances, pose)
 
 
@@ -87,7 +119,6 @@ class FrameRenderer:
         self.settings = settings
         self.shape = (settings.height, settings.width)
         self.camera_rays = pixel_rays(settings)
-        self.camera_rays_rows = np.ascontiguousarray(self.camera_rays.T)
         self.inverse_ray_length = 1.0 / np.sqrt((self.camera_rays**2).sum(0))
         self.rays = np.empty((self.camera_rays.shape[1], 6), dtype=np.float32)
         # rows: normal x, y, z; texel u = row 3..5 . p + row 6; texel v = row 7..9 . p + row 10
@@ -98,8 +129,24 @@ class FrameRenderer:
         self.packed_textures = rgba.reshape(-1, 4).view(np.uint32).ravel()
         # the 0.5 makes the final truncation to uint8 round to nearest
         self.color_noise = Gaussian(mean=0.5, std=settings.color_noise)
+        kinds = [material.kind for material in scene.layout.materials]
+        self.no_return = self._material_flags(kinds, settings.no_depth_materials, "no_depth_materials")
+        self.glossy = self._material_flags(kinds, settings.specular_materials, "specular_materials")
 
-    def render(self, pose: np.ndarray, gain: float, rng: np.random.Generator):
+    def _material_flags(self, kinds: list[str], names: list[str], setting: str) -> np.ndarray | None:
+        """(F,) bool: triangles whose material kind is one of `names`; None when none is named."""
+        unknown = sorted(set(names) - set(PATTERNS))
+        if unknown:
+            raise ValueError(
+                f"synthetic setting {setting}: unknown material kind(s) {', '.join(map(repr, unknown))}; "
+                f"known kinds: {', '.join(sorted(PATTERNS))}"
+            )
+        if not names:
+            return None
+        of_material = np.array([kind in names for kind in kinds], dtype=bool)
+        return of_material[self.scene.triangle_texture]
+
+    def render(self, pose: np.ndarray, effects: FrameEffects, rng: np.random.Generator):
         """(colour, depth_mm, instances) seen from camera-to-world `pose`."""
         origin, directions, z, triangle = self.cast(pose)
         table = np.take(self.triangle_table, triangle, axis=1)
@@ -108,27 +155,48 @@ class FrameRenderer:
         points += origin[:, None]
         normal_dot_ray = (normal * directions).sum(0)
         shade = lambert(points, normal, normal_dot_ray, self.scene.layout.light)
-        shade *= np.float32(gain)
-        color = self.albedo(triangle, texel_map, points) * shade[:, None]
+        shade *= np.float32(effects.gain)
+        albedo = self.albedo(triangle, texel_map, points)
+        color = albedo * shade[:, None]
+        if self.settings.white_balance_drift > 0:
+            color *= effects.white_balance[None, :]
+        if np.any(effects.blur_px):
+            color = motion_blur(color.reshape(self.shape + (3,)), effects.blur_px).reshape(-1, 3)
         color += self.color_noise.sample(rng, color.size).reshape(color.shape)
         np.clip(color, 0, 255.5, out=color)
         cos_incidence = np.abs(normal_dot_ray) * self.inverse_ray_length
-        depth_mm = measure_depth(z.reshape(self.shape), cos_incidence.reshape(self.shape), rng, self.settings)
+        depth_mm = measure_depth(
+            z.reshape(self.shape), cos_incidence.reshape(self.shape), rng, self.settings,
+            no_return=self._per_pixel(self.no_return, triangle),
+            luminance=self._luminance(albedo) if self.settings.dark_dropout > 0 else None,
+            glossy=self._per_pixel(self.glossy, triangle),
+        )
+        depth_mm = into_depth_camera(depth_mm, effects.depth_homography)
         instances = np.take(self.scene.triangle_instance, triangle).reshape(self.shape)
-        return color.astype(np.uint8).reshape(self.shape + (3,)), depth_mm, instances
+        color = jpeg_roundtrip(color.astype(np.uint8).reshape(self.shape + (3,)), self.settings.jpeg_quality)
+        return color, depth_mm, instances
+
+    def _per_pixel(self, flags: np.ndarray | None, triangle: np.ndarray) -> np.ndarray | None:
+        return None if flags is None else np.take(flags, triangle).reshape(self.shape)
+
+    def _luminance(self, albedo: np.ndarray) -> np.ndarray:
+        """(H, W) float32 albedo luminance in [0, 1] (Rec. 601 weights)."""
+        weights = np.array([0.299, 0.587, 0.114], np.float32) / np.float32(255.0)
+        return (albedo @ weights).reshape(self.shape)
 
     def cast(self, pose: np.ndarray):
         """Camera centre (3,), world ray directions (3, N), z-depth (N,) and hit triangle
         (N,) of every pixel."""
         origin = pose[:3, 3].astype(np.float32)
         rotation = pose[:3, :3].astype(np.float32)
+        directions = rotation @ self.camera_rays
         self.rays[:, :3] = origin
-        np.matmul(self.camera_rays_rows, rotation.T, out=self.rays[:, 3:])
+        self.rays[:, 3:] = directions.T
         hit = self.scene.cast_rays(self.rays)
         z = hit["t_hit"]
         if not np.isfinite(z).all():
             raise RuntimeError("a camera ray left the room: the camera is outside it or the room has a hole")
-        return origin, rotation @ self.camera_rays, z, hit["primitive_ids"].astype(np.intp)
+        return origin, directions, z, hit["primitive_ids"].astype(np.intp)
 
     def albedo(self, triangle: np.ndarray, texel_map: np.ndarray, points: np.ndarray) -> np.ndarray:
         """(N, 3) uint8 view of the texture colour at the hit points."""

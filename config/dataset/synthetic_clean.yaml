@@ -1,0 +1,27 @@
+# The clean synthetic world of earlier versions: axis-aligned boxes, a mild depth model,
+# exact poses and pixel-perfect keyframe labels. Kept to compare with the realistic default
+# (dataset=synthetic): `snakemake -j2 all --config 'overrides=["dataset=synthetic_clean"]'`.
+# Every effect off is SyntheticSettings' defaults; the keys are spelled out to be read.
+name: synthetic
+root: null
+seed: 0
+render:
+  width: 640
+  height: 480
+  fx: 525.0
+  fy: 525.0
+  cx: 319.5
+  cy: 239.5
+  frame_step: 0.0666666667   # every 2nd frame of a 30 Hz camera
+  depth_min: 0.4
+  depth_max: 4.5
+  grazing_deg: 75.0
+  depth_noise: true          # axial noise only, independent per pixel
+  edge_dropout: 0.5
+  color_noise: 2.0
+  exposure_drift: 0.15
+  threads: 1
+  room_types: [boxes]
+annotation:
+  style: exact
+  boundary_px: 0
