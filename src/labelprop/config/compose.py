@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import difflib
 import re
 import typing
 from pathlib import Path
@@ -12,7 +13,7 @@ from hydra import compose, initialize_config_dir
 from hydra.core.config_store import ConfigStore
 from hydra.errors import HydraException
 from omegaconf import OmegaConf
-from omegaconf.errors import OmegaConfBaseException, ValidationError
+from omegaconf.errors import ConfigAttributeError, ConfigKeyError, OmegaConfBaseException, ValidationError
 
 from labelprop.classes import ClassSet
 from labelprop.config.schema import Config
@@ -50,8 +51,8 @@ def compose_config(overrides: Sequence[str] = (), config_dir: str | Path | None 
         merged = OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.create(data))
         config = OmegaConf.to_container(merged, resolve=True, throw_on_missing=True)
     except (HydraException, OmegaConfBaseException) as exc:
-        wrong_type = type_mismatch(exc)
-        detail = f"{wrong_type}\n({exc})" if wrong_type else str(exc)
+        reason = explain(exc)
+        detail = f"{reason}\n({exc})" if reason else str(exc)
         raise ConfigError(f"invalid configuration (config dir {config_dir}, overrides {list(overrides)}):\n{detail}") from exc
     check_config(config)
     check_class_sets(config, {which: config_dir / "classes" / f"{choices[f'classes@classes.{which}']}.yaml"
@@ -69,20 +70,27 @@ def _schema_type(owner, key) -> str | None:
     return getattr(hint, "__name__", None) if not typing.get_args(hint) else str(hint).replace("typing.", "")
 
 
-def type_mismatch(exc: BaseException) -> str | None:
-    """'key: expected T, found V' for a value of the wrong type (an override such as
-    propagation.potts=abc), else None. Hydra reports only 'Error merging override'; the key,
-    the value and the schema's type sit in the OmegaConf error it wraps."""
-    while exc is not None and not (isinstance(exc, ValidationError) and getattr(exc, "full_key", None)):
+def explain(exc: BaseException) -> str | None:
+    """One line naming the key for the two mistakes an override makes most: a value of the
+    wrong type ('propagation.potts: expected float, found 'abc' (str)') and a misspelt key
+    (with the schema's nearest keys). Hydra itself reports 'Error merging override' or
+    suggests appending the key; what is wrong sits in the OmegaConf error it wraps."""
+    while exc is not None and not getattr(exc, "full_key", None):
         exc = exc.__cause__ or exc.__context__
-    if exc is None:
-        return None
-    expected = _schema_type(exc.object_type, exc.key)
-    if expected is None:
-        match = re.search(r"converted to (\w+)", exc.msg or "")
-        expected = match.group(1).lower() if match else "the type the schema declares"
-    return (f"{exc.full_key}: expected {expected}, found {exc.value!r} ({type(exc.value).__name__}); "
-            f"give {exc.full_key} a value of type {expected}")
+    if isinstance(exc, ValidationError):
+        expected = _schema_type(exc.object_type, exc.key)
+        if expected is None:
+            match = re.search(r"converted to (\w+)", exc.msg or "")
+            expected = match.group(1).lower() if match else "the type the schema declares"
+        return (f"{exc.full_key}: expected {expected}, found {exc.value!r} ({type(exc.value).__name__}); "
+                f"give {exc.full_key} a value of type {expected}")
+    if isinstance(exc, (ConfigKeyError, ConfigAttributeError)) and dataclasses.is_dataclass(exc.object_type):
+        fields = [f.name for f in dataclasses.fields(exc.object_type)]
+        parent = exc.full_key.rpartition(".")[0]
+        close = [f"{parent}.{f}" if parent else f for f in difflib.get_close_matches(str(exc.key), fields, n=3)]
+        hint = f"did you mean {' or '.join(close)}? " if close else ""
+        return f"{exc.full_key}: no such key in the schema ({exc.object_type.__name__}); {hint}fix the key's spelling"
+    return None
 
 
 def check_class_sets(config: dict, files: dict) -> None:
