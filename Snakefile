@@ -32,6 +32,7 @@ include: "workflow/rules/segnet.smk"
 include: "workflow/rules/mapping.smk"
 include: "workflow/rules/segmentation.smk"
 include: "workflow/rules/sweeps.smk"
+include: "workflow/rules/realism.smk"
 include: "workflow/rules/report.smk"
 
 

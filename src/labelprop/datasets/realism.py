@@ -363,6 +363,63 @@ def keyframe_spacing_from_table(table: dict, frame_rate: float = 30.0) -> float:
     return float(np.mean([row[0] / row[1] / frame_rate for row in table.values()]))
 
 
+REFERENCE_SIZE = (640, 480)  # the Kinect frames the reference was measured on (7-Scenes)
+PER_PIXEL = ("depth_color_edge_offset_px", "color_sharpness")  # statistics that change with the image size
+
+
+def within_tolerance(synthetic: float, real: float, tolerance: float) -> str:
+    """'yes' when synthetic lies within `tolerance` (relative) of real, 'no' when not, 'n/a'
+    when either is unknown."""
+    if math.isnan(synthetic) or math.isnan(real) or real == 0:
+        return "n/a"
+    return "yes" if abs(synthetic / real - 1.0) <= tolerance + 1e-12 else "no"
+
+
+def comparison_table(synthetic: Sequence[SensorStatistics], clean: Sequence[SensorStatistics], realism_config: dict,
+                     size: tuple[int, int] | None = None):
+    """The sensor realism table: per statistic the real reference, the mean over the synthetic
+    sequences, the same on the clean world, their ratio and whether it is within tolerance;
+    and the notes (source of the reference, every statistic outside tolerance, NaN reasons).
+    Returns (DataFrame, notes). Values are not rounded here: the table writers format them."""
+    import pandas as pd
+
+    reference, tolerance = realism_config["reference"], float(realism_config["tolerance"])
+    ours, theirs = mean_over(synthetic), mean_over(clean)
+    rows, outside = [], []
+    for name in STATISTICS:
+        real = float(reference[name]) if reference[name] is not None else math.nan
+        ratio = ours[name] / real if not (math.isnan(real) or real == 0) else math.nan
+        verdict = within_tolerance(ours[name], real, tolerance)
+        rows.append({"statistic": name, "real_reference": real, "synthetic": ours[name], "synthetic_clean": theirs[name],
+                     "ratio": ratio, "within_tolerance": verdict})
+        if verdict == "no":
+            direction = "above" if ratio > 1 else "below"
+            outside.append(f"- {name} ({DESCRIPTIONS[name]}): synthetic {format_value(ours[name])} is {format_value(ratio)}x "
+                           f"the real {format_value(real)}, {direction} the +/-{tolerance:.0%} tolerance "
+                           f"(clean world: {format_value(theirs[name])}).")
+    source = realism_config["source"]
+    notes = [
+        f"Real reference: {source['dataset']}; {source['frames']}; measured {source['date']} with "
+        f"`{source['command']}`. seconds_between_keyframes: {source['keyframes']}.",
+        f"synthetic: mean over the experiment's {len(synthetic)} propagation sequences "
+        f"({realism_config['sample_frames']} frames sampled from each); synthetic_clean: the same sequences rendered with "
+        f"the clean world (SyntheticSettings defaults at the experiment's size), at most {realism_config['clean_frames']} "
+        f"frames each. ratio = synthetic / real; within_tolerance: |ratio - 1| <= {tolerance:g}.",
+    ]
+    if size is not None and tuple(size) != REFERENCE_SIZE:
+        notes.append(f"The synthetic frames are {size[0]}x{size[1]}, the reference's {REFERENCE_SIZE[0]}x{REFERENCE_SIZE[1]}: "
+                     f"{' and '.join(PER_PIXEL)} are per pixel and change with the image size.")
+    if outside:
+        notes.append("Outside tolerance:\n" + "\n".join(outside))
+    reasons = []
+    for label, group in (("synthetic", synthetic), ("synthetic_clean", clean)):
+        for stats in group:
+            reasons += [f"- {label} {stats.name}: {name} is NaN ({why})" for name, why in sorted(stats.reasons.items())]
+    if reasons:
+        notes.append("Not computed:\n" + "\n".join(reasons))
+    return pd.DataFrame(rows), "\n\n".join(notes)
+
+
 def reference_yaml(stats: SensorStatistics, command: str, date: str, dataset: str) -> str:
     """The text of config/realism/reference.yaml: the statistics of one real recording, with
     where they came from. A recording without annotations (7-Scenes) takes the keyframe spacing
