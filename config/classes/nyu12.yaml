@@ -1,7 +1,7 @@
 # Paper 2's 12 NYU Depth v2 classes: id = position in the list, 0 = unknown / unlabelled.
 name: nyu12
 classes:
-  - {name: unknown, color: [0, 0, 0], raw: [unlabeled, unlabelled, void, other, pillow, cushion, plant, box, book, books, lamp, bag, bottle, cup, sofa, person, door, curtain, rug, dresser, nightstand, counter]}
+  - {name: unknown, color: [0, 0, 0], raw: [unlabeled, unlabelled, void, other, pillow, cushion, plant, vase, box, book, books, lamp, bag, bottle, cup, sofa, person, door, curtain, rug, dresser, nightstand, counter]}
   - {name: wall, color: [174, 199, 232], raw: [wall]}
   - {name: floor, color: [152, 223, 138], raw: [floor, floor mat]}
   - {name: cabinet, color: [31, 119, 180], raw: [cabinet, kitchen cabinet]}

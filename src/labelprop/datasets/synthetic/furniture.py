@@ -1,4 +1,5 @@
-"""Procedural furniture, each piece built from boxes in its own local frame.
+"""Procedural furniture built from boxes, each piece in its own local frame (see pieces.py
+for pieces of shaped parts).
 
 Local frame: x runs along the wall the piece backs onto, y away from that wall into the
 room, z up; a piece of width w and depth d occupies [0, w] x [0, d]. Parts of one piece
@@ -22,6 +23,9 @@ PALETTE = {
     "fabric": [(0.72, 0.20, 0.18), (0.20, 0.34, 0.60), (0.82, 0.78, 0.66), (0.36, 0.52, 0.34), (0.55, 0.45, 0.65),
                (0.90, 0.90, 0.92), (0.85, 0.62, 0.30)],
     "paint": [(0.92, 0.92, 0.90), (0.25, 0.25, 0.28), (0.60, 0.62, 0.66), (0.75, 0.25, 0.20), (0.30, 0.45, 0.55)],
+    "metal": [(0.75, 0.76, 0.78), (0.55, 0.56, 0.58), (0.30, 0.30, 0.32), (0.72, 0.62, 0.42)],
+    "glass": [(0.80, 0.88, 0.86), (0.70, 0.78, 0.80), (0.85, 0.86, 0.84)],
+    "foliage": [(0.22, 0.42, 0.16), (0.30, 0.50, 0.22), (0.16, 0.34, 0.20), (0.40, 0.52, 0.20)],
 }
 """Base colours by family; every material gets its own variant of one."""
 

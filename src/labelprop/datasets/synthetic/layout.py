@@ -25,7 +25,7 @@ BOXES_CLASS_NAMES = (
 )
 """Raw class names of the `boxes` room type."""
 RAW_CLASS_NAMES = BOXES_CLASS_NAMES + (
-    "door", "sofa", "cushion", "lamp", "plant", "monitor", "shelf", "counter",
+    "door", "sofa", "cushion", "lamp", "plant", "monitor", "shelf", "counter", "vase",
 )
 """Raw class name of every object instance; class sets map these names to class ids."""
 
@@ -114,6 +114,13 @@ class Frame2D:
         return Pose(float(p[0]), float(p[1]), 0.0, float(np.arctan2(self.along[1], self.along[0])) + yaw)
 
 
+def centred(x: float, y: float, width: float, depth: float, yaw: float) -> Pose:
+    """The pose turning a local [0, width] x [0, depth] footprint by `yaw` about its centre and
+    putting that centre at (x, y)."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    return Pose(float(x - (c * width - s * depth) / 2), float(y - (s * width + c * depth) / 2), 0.0, float(yaw))
+
+
 def rects_overlap(a: Rect, b: Rect, gap: float = 0.0) -> bool:
     """Whether the rectangles come closer than `gap` (or overlap)."""
     return a[0] < b[2] + gap and b[0] < a[2] + gap and a[1] < b[3] + gap and b[1] < a[3] + gap
@@ -161,7 +168,7 @@ class _Wall:
         return all(s1 + margin <= a or b + margin <= s0 or z1 <= c or d <= z0 for a, b, c, d in self.spans)
 
 
-class _RoomBuilder:
+class RoomBuilder:
     """Places objects one by one, keeping track of what is occupied."""
 
     def __init__(self, rng: np.random.Generator) -> None:
@@ -209,9 +216,11 @@ class _RoomBuilder:
                 s = [float(along @ (np.array(corner) - origin)) for corner in (rect[:2], rect[2:])]
                 wall.spans.append((min(s), max(s), 0.0, height))
 
-    def against_wall(self, width: float, depth: float, height: float, build, tries: int = 60) -> Frame2D | None:
+    def against_wall(self, width: float, depth: float, height: float, build, tries: int = 60,
+                     shaped: bool = False) -> Frame2D | None:
         """Place a piece with a width x depth footprint with its back to a random wall;
-        `build()` returns its instances in local coordinates. The frame used, or None."""
+        `build()` returns its instances in local coordinates, as boxes or (`shaped`) as any
+        parts. The frame used, or None."""
         for _ in range(tries):
             wall = self.walls[self.rng.integers(4)]
             if wall.length < width + 0.1:
@@ -221,8 +230,31 @@ class _RoomBuilder:
             rect = frame.rect(0, 0, width, depth)
             if self.fits(rect):
                 self.occupy(rect, height)
-                self.add(frame, build())
+                if shaped:
+                    self.add_posed(frame.pose(), build())
+                else:
+                    self.add(frame, build())
                 return frame
+        return None
+
+    def place_at(self, pose: Pose, width: float, depth: float, height: float, build) -> bool:
+        """Place a piece whose local [0, width] x [0, depth] footprint `pose` moves into the
+        room, if it fits there; `build()` returns its instances in local coordinates."""
+        footprint = pose.apply([[0, 0, 0], [width, 0, 0], [width, depth, 0], [0, depth, 0]])[:, :2]
+        if not self.fits(footprint):
+            return False
+        self.occupy(footprint, height)
+        self.add_posed(pose, build())
+        return True
+
+    def free_standing(self, width: float, depth: float, height: float, build, tries: int = 40) -> Pose | None:
+        """Place a piece anywhere on the floor at any yaw; the pose used, or None."""
+        lx, ly, _ = self.size
+        for _ in range(tries):
+            pose = centred(self.rng.uniform(0.3, lx - 0.3), self.rng.uniform(0.3, ly - 0.3), width, depth,
+                           self.rng.uniform(0, 2 * np.pi))
+            if self.place_at(pose, width, depth, height, build):
+                return pose
         return None
 
     def on_wall(self, width: float, z0: float, z1: float, offset: float) -> Frame2D | None:
@@ -281,7 +313,7 @@ class _RoomBuilder:
                 [len(wall.spans) for wall in self.walls])
 
 
-def place_shell(b: _RoomBuilder) -> None:
+def place_shell(b: RoomBuilder) -> None:
     """Floor, ceiling and four walls (one instance each): thick boxes that close the room."""
     lx, ly, h = b.size
     t = WALL_THICKNESS
@@ -301,7 +333,7 @@ def place_shell(b: _RoomBuilder) -> None:
     ])
 
 
-def place_bed(b: _RoomBuilder) -> Rect | None:
+def place_bed(b: RoomBuilder) -> Rect | None:
     """The bed goes first (the largest piece), then the camera zone in the floor left.
     The bed's footprint, or None if no try fitted both."""
     ws = b.workshop
@@ -314,7 +346,7 @@ def place_bed(b: _RoomBuilder) -> Rect | None:
     return None
 
 
-def place_table_and_chairs(b: _RoomBuilder) -> None:
+def place_table_and_chairs(b: RoomBuilder) -> None:
     """A table against a wall with one or two chairs on its room side, facing it."""
     ws = b.workshop
     w, d, h = ws.uniform(0.9, 1.5), ws.uniform(0.6, 0.85), ws.uniform(0.72, 0.76)
@@ -331,7 +363,7 @@ def place_table_and_chairs(b: _RoomBuilder) -> None:
             b.add(chair, furniture.chair(ws, side, seat))
 
 
-def place_storage(b: _RoomBuilder) -> None:
+def place_storage(b: RoomBuilder) -> None:
     """One or two cabinets (the first that fits usually carries a tv), a bookshelf, another
     chair and a few boxes, all against walls."""
     ws = b.workshop
@@ -350,8 +382,14 @@ def place_storage(b: _RoomBuilder) -> None:
         b.against_wall(w, d, h, lambda: furniture.floor_box(ws, w, d, h))
 
 
-def place_hangings(b: _RoomBuilder) -> None:
+def place_hangings(b: RoomBuilder) -> None:
     """Windows (most behind blinds) and pictures: thin boxes just in front of the walls."""
+    place_window_hangings(b)
+    place_pictures(b)
+
+
+def place_window_hangings(b: RoomBuilder) -> None:
+    """Windows painted on the walls, most behind blinds."""
     _, _, room_h = b.size
     ws = b.workshop
     for _ in range(int(b.rng.integers(1, 3))):
@@ -366,6 +404,12 @@ def place_hangings(b: _RoomBuilder) -> None:
             slats_m = ws.material("stripes", "paint", tile_m=0.3)
             drop = h * ws.uniform(0.25, 1.0)
             b.add(frame, [("blinds", [((-0.03, 0.045, sill + h - drop), (w + 0.03, 0.06, sill + h + 0.05), slats_m)])])
+
+
+def place_pictures(b: RoomBuilder) -> None:
+    """One to three pictures on free wall spans."""
+    _, _, room_h = b.size
+    ws = b.workshop
     for _ in range(int(b.rng.integers(1, 4))):
         w, h = ws.uniform(0.3, 0.9), ws.uniform(0.3, 0.7)
         z0 = ws.uniform(1.2, min(1.7, room_h - h - 0.2))
@@ -376,7 +420,7 @@ def place_hangings(b: _RoomBuilder) -> None:
 
 def make_layout(rng: np.random.Generator) -> RoomLayout:
     """A furnished room of the `boxes` type drawn from `rng`."""
-    b = _RoomBuilder(rng)
+    b = RoomBuilder(rng)
     place_shell(b)
     bed = place_bed(b)
     if bed is None:

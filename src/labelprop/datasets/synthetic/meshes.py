@@ -1,5 +1,6 @@
 """Solid parts a room is built from, and their faces: planar polygons with an outward normal
-and a planar texel map each.
+and a planar texel map each. A part's `faces()` is a list of `FaceSet`s, one per polygon
+size (a prism's quads and its caps).
 
 Every part is closed, so a ray can only enter it through a face. A part other than the
 axis-aligned `Box` is defined in its own local frame (z up, standing on z = 0 or centred on
@@ -74,7 +75,7 @@ class Box:
     hi: Vec3
     material: int
 
-    def faces(self, material: Material) -> FaceSet:
+    def faces(self, material: Material) -> list[FaceSet]:
         """The 6 faces: -x, +x, -y, +y, -z, +z.
 
         Texture u runs along a horizontal edge of side faces and v down them, so pictures and
@@ -98,7 +99,7 @@ class Box:
                 corners.append(face)
                 normals.append(normal)
                 maps.append(_box_texel_map(lo, hi, u_axis, v_axis, v_down, material))
-        return FaceSet(np.stack(corners), np.stack(normals), np.stack(maps))
+        return [FaceSet(np.stack(corners), np.stack(normals), np.stack(maps))]
 
     def placed(self, pose: Pose) -> "Cuboid":
         """This box, read in a piece's local frame, put into the room by `pose`."""
@@ -122,8 +123,8 @@ class Cuboid:
         sx, sy, sz = self.size
         return Box((-sx / 2, -sy / 2, 0.0), (sx / 2, sy / 2, sz), self.material)
 
-    def faces(self, material: Material) -> FaceSet:
-        return self.local_box().faces(material).moved(self.pose)
+    def faces(self, material: Material) -> list[FaceSet]:
+        return [f.moved(self.pose) for f in self.local_box().faces(material)]
 
     def placed(self, pose: Pose) -> "Cuboid":
         return replace(self, pose=self.pose.then(pose))
@@ -159,7 +160,7 @@ class Cylinder:
         top = ring * [self.taper, self.taper, 0.0] + [0.0, 0.0, self.height]
         return ring, top
 
-    def faces(self, material: Material) -> FaceSet:
+    def faces(self, material: Material) -> list[FaceSet]:
         bottom, top = self.rings()
         nxt = np.roll(np.arange(self.sides), -1)
         side_corners = np.stack([bottom, bottom[nxt], top[nxt], top], axis=1)
@@ -177,7 +178,7 @@ class Cylinder:
         cap_top = _cap(top, 1.0, self.radii, material)
         cap_bottom = _cap(bottom[::-1], -1.0, self.radii, material)
         sides = FaceSet(side_corners, side_normals, side_maps)
-        return concatenate_faces([_nonnegative(sides), cap_top, cap_bottom]).moved(self.pose)
+        return [_nonnegative(sides).moved(self.pose), concatenate_faces([cap_top, cap_bottom]).moved(self.pose)]
 
     def placed(self, pose: Pose) -> "Cylinder":
         return replace(self, pose=self.pose.then(pose))
@@ -226,7 +227,7 @@ class Blob:
         tris += [(ring(r - 2, j), south, ring(r - 2, j + 1)) for j in range(s)]
         return np.asarray(tris)
 
-    def faces(self, material: Material) -> FaceSet:
+    def faces(self, material: Material) -> list[FaceSet]:
         corners = self.vertices()[self.triangles()]
         normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
         inward = (normals * corners.mean(axis=1)).sum(-1) < 0  # a strong bump can fold a face
@@ -234,7 +235,7 @@ class Blob:
         normals[inward] *= -1
         normals = _unit(normals)
         maps = np.stack([_triangle_map(c, n, material) for c, n in zip(corners, normals)])
-        return _nonnegative(FaceSet(corners, normals, maps)).moved(self.pose)
+        return [_nonnegative(FaceSet(corners, normals, maps)).moved(self.pose)]
 
     def placed(self, pose: Pose) -> "Blob":
         return replace(self, pose=self.pose.then(pose))

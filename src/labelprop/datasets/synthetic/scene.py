@@ -10,6 +10,7 @@ import numpy as np
 import open3d as o3d
 
 from labelprop.datasets.synthetic.layout import RoomLayout
+from labelprop.datasets.synthetic.meshes import FaceSet
 from labelprop.datasets.synthetic.rooms import make_layout, room_type_of
 from labelprop.datasets.synthetic.settings import SyntheticSettings
 from labelprop.datasets.synthetic.textures import make_texture
@@ -77,24 +78,15 @@ def build_scene(seed: int, settings: SyntheticSettings) -> SyntheticScene:
 
 
 def _triangulate(layout: RoomLayout):
-    """All parts' faces as one triangle soup with per-triangle attributes: a polygon of k
-    corners becomes the fan of k - 2 triangles from its first corner."""
-    vertices, triangles, instance, normals, texture, uv = [], [], [], [], [], []
+    """All parts' faces as one triangle soup with per-triangle attributes."""
+    pieces = []
     n_vertices = 0
     for instance_id, inst in enumerate(layout.instances, start=1):
         for part in inst.parts:
-            faces = part.faces(layout.materials[part.material])
-            n, k = faces.corners.shape[:2]
-            fan = np.stack([np.zeros(k - 2, int), np.arange(1, k - 1), np.arange(2, k)], axis=1)
-            tris = (n_vertices + k * np.arange(n)[:, None, None] + fan[None]).reshape(-1, 3)
-            vertices.append(faces.corners.reshape(-1, 3))
-            triangles.append(tris)
-            per_triangle = np.repeat(np.arange(n), k - 2)
-            normals.append(faces.normals[per_triangle])
-            uv.append(faces.texel_maps[per_triangle])
-            instance.append(np.full(len(tris), instance_id))
-            texture.append(np.full(len(tris), part.material))
-            n_vertices += n * k
+            for faces in part.faces(layout.materials[part.material]):
+                pieces.append(_fan(faces, n_vertices, instance_id, part.material))
+                n_vertices += faces.corners.shape[0] * faces.corners.shape[1]
+    vertices, triangles, instance, normals, texture, uv = zip(*pieces)
     return (
         np.concatenate(vertices).astype(np.float32),
         np.concatenate(triangles).astype(np.uint32),
@@ -103,3 +95,14 @@ def _triangulate(layout: RoomLayout):
         np.concatenate(texture).astype(np.int32),
         np.concatenate(uv).astype(np.float32),
     )
+
+
+def _fan(faces: FaceSet, first_vertex: int, instance_id: int, material: int):
+    """Vertices, triangles and per-triangle attributes of a face set: a polygon of k corners
+    becomes the fan of k - 2 triangles from its first corner."""
+    n, k = faces.corners.shape[:2]
+    fan = np.stack([np.zeros(k - 2, int), np.arange(1, k - 1), np.arange(2, k)], axis=1)
+    triangles = (first_vertex + k * np.arange(n)[:, None, None] + fan[None]).reshape(-1, 3)
+    per_triangle = np.repeat(np.arange(n), k - 2)
+    return (faces.corners.reshape(-1, 3), triangles, np.full(len(triangles), instance_id),
+            faces.normals[per_triangle], np.full(len(triangles), material), faces.texel_maps[per_triangle])

@@ -155,11 +155,41 @@ def book(m: Material, rng: np.random.Generator, size: int) -> np.ndarray:
     return texture
 
 
+def glass(m: Material, rng: np.random.Generator, size: int) -> np.ndarray:
+    """Glass (table tops, glazed doors): a pale tint with faint diagonal reflections. The
+    sensor's pattern passes through it, so a depth model may treat it as returning nothing."""
+    u, v = _coords(size)
+    streak = np.clip(np.sin(2 * np.pi * (u + v)) - 0.6, 0, None) * 0.4
+    return _tint(m.color, 0.92 + streak + 0.02 * periodic_noise(rng, size, size / 8))
+
+
+def metal(m: Material, rng: np.random.Generator, size: int) -> np.ndarray:
+    """Brushed metal (stands, legs, handles): fine streaks along u and a bright sheen band;
+    glossy, so a depth model may drop it where it faces the sensor."""
+    _, v = _coords(size)
+    brushed = np.repeat(periodic_noise(rng, size, 1.0)[:, :1], size, axis=1)
+    from_band = (v - 0.35 + 0.5) % 1 - 0.5  # periodic, so the tile has no seam
+    sheen = 0.35 * np.exp(-from_band**2 / 0.02)
+    return _tint(m.color, 0.85 + sheen + 0.05 * brushed)
+
+
+def leaves(m: Material, rng: np.random.Generator, size: int) -> np.ndarray:
+    """Foliage: blotches of light and dark leaves at two scales."""
+    blotch = np.tanh(1.5 * periodic_noise(rng, size, size / 24))
+    return _tint(m.color, 0.8 + 0.3 * blotch + 0.08 * periodic_noise(rng, size, 2))
+
+
 PATTERNS = {
     "plain": plain, "wood": wood, "planks": planks, "fabric": fabric, "stripes": stripes,
     "checker": checker, "cardboard": cardboard, "picture": picture, "window": window,
-    "screen": screen, "book": book,
+    "screen": screen, "book": book, "glass": glass, "metal": metal, "leaves": leaves,
 }
+"""Texture kind -> pattern generator; a material's `kind` is one of these keys."""
+
+
+def known_material_kinds() -> frozenset[str]:
+    """Every texture kind a material may have (settings naming kinds are checked against it)."""
+    return frozenset(PATTERNS)
 
 
 def make_texture(material: Material, rng: np.random.Generator, size: int = TEXTURE_SIZE) -> np.ndarray:

@@ -4,7 +4,8 @@ Position, yaw, pitch and roll are each a sum of a few slow sinusoids with random
 and phases, normalised so the sum stays within [-1, 1]. That keeps the camera inside the free
 zone of the room and bounds its speed, whatever the seed. The view swings widely either side
 of a point of interest, so objects leave the field of view and come back, as when someone
-pans away from a bed and back. A faster, tiny wobble on top imitates an unsteady hand.
+pans away from a bed and back. Now and then the person glances up, so the ceiling comes into
+view. A faster, tiny wobble on top imitates an unsteady hand.
 """
 
 from __future__ import annotations
@@ -21,6 +22,12 @@ YAW_OFFSET_DEG = 25.0
 """Largest angle between the mean viewing direction and the point of interest."""
 PITCH_DEG = (-18.0, 10.0)
 """Mean downward tilt and the excursion about it."""
+GLANCE_UP_DEG = 40.0
+"""Largest extra upward pitch of a glance at the ceiling."""
+GLANCE_THRESHOLD = 0.35
+"""A glance happens while its slow signal exceeds this level (of 1), so only now and then."""
+GLANCE_HZ = (0.015, 0.04)
+"""Frequencies of the glancing signal."""
 ROLL_DEG = 3.0
 """Largest tilt of the camera about its viewing axis."""
 WALK_HZ = (0.03, 0.07)
@@ -68,6 +75,8 @@ class HandheldTrajectory:
         self.walk = [SmoothSignal.random(rng, WALK_HZ) for _ in range(3)]
         self.look = [SmoothSignal.random(rng, LOOK_HZ) for _ in range(3)]
         self.shake = [SmoothSignal.random(rng, HAND_HZ) for _ in range(6)]
+        # drawn last, so the other signals are those of a path without glances
+        self.glance = SmoothSignal.random(rng, GLANCE_HZ)
 
     def position(self, t: float) -> np.ndarray:
         xy = self.center + self.half_extent * np.array([self.walk[0](t), self.walk[1](t)])
@@ -80,9 +89,15 @@ class HandheldTrajectory:
         """(yaw about world z, pitch up from horizontal, roll about the view axis), radians."""
         shake = np.radians(HAND_SHAKE_DEG) * np.array([s(t) for s in self.shake[3:]])
         yaw = self.yaw0 + np.radians(YAW_SWING_DEG) * self.look[0](t) + shake[0]
-        pitch = np.radians(PITCH_DEG[0] + PITCH_DEG[1] * self.look[1](t)) + shake[1]
+        pitch = np.radians(PITCH_DEG[0] + PITCH_DEG[1] * self.look[1](t) + GLANCE_UP_DEG * self.glancing(t)) + shake[1]
         roll = np.radians(ROLL_DEG) * self.look[2](t) + shake[2]
         return yaw, pitch, roll
+
+    def glancing(self, t: float) -> float:
+        """How far up (0 to 1) the person glances at time t: zero most of the time, rising
+        and falling smoothly (the square keeps the pitch's rate continuous)."""
+        x = max(self.glance(t) - GLANCE_THRESHOLD, 0.0) / (1 - GLANCE_THRESHOLD)
+        return x * x
 
     def pose(self, t: float) -> np.ndarray:
         """4x4 float64 camera-to-world pose at time t seconds."""

@@ -1,0 +1,330 @@
+"""Furniture of shaped parts: legs, columns, shades, cushions and foliage that are not boxes.
+
+Same local frame as furniture.py: x along the piece's back, y away from it, z up, a piece
+of width w and depth d occupying [0, w] x [0, d]. Parts are solids (meshes.py) or
+(lo, hi, material) boxes; the room builder moves them into the room at any yaw. Parts of
+one instance may overlap (a plant's blobs); different instances only touch.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from labelprop.datasets.synthetic import furniture
+from labelprop.datasets.synthetic.furniture import LocalObject, Workshop
+from labelprop.datasets.synthetic.meshes import Blob, Cuboid, Cylinder, Pose
+
+ROUND = 20
+"""Sides of a round part seen from close by (table tops, lamp shades)."""
+THIN = 8
+"""Sides of a thin round part (legs, poles)."""
+
+
+def column(x: float, y: float, z0: float, radius: float, height: float, material: int,
+           sides: int = THIN, taper: float = 1.0, ry: float | None = None) -> Cylinder:
+    """An upright round part standing at (x, y, z0)."""
+    return Cylinder((radius, radius if ry is None else ry), height, sides, Pose(x, y, z0), material, taper)
+
+
+def blob(ws: Workshop, x: float, y: float, z: float, radii, material: int, lumpiness: float = 0.15) -> Blob:
+    """A lumpy ellipsoid centred at (x, y, z)."""
+    bumps = ws.rng.uniform(1 - lumpiness, 1 + lumpiness, Blob.vertex_count())
+    return Blob(tuple(float(r) for r in radii), Pose(x, y, z, ws.uniform(0, 2 * np.pi)), material,
+                tuple(float(b) for b in bumps))
+
+
+def metal(ws: Workshop) -> int:
+    return ws.material("metal", "metal", tile_m=0.3)
+
+
+def dining_chair(ws: Workshop, w: float, seat: float) -> LocalObject:
+    """Round legs, a seat, two back posts and a back rest along y = 0."""
+    m = ws.material(ws.choice(["wood", "fabric"]), ws.choice(["wood", "fabric"]), tile_m=0.5)
+    leg_m = metal(ws) if ws.chance(0.5) else m
+    r = 0.018
+    legs = [column(x, y, 0.0, r, seat - 0.05, leg_m) for x in (r + 0.01, w - r - 0.01) for y in (r + 0.01, w - r - 0.01)]
+    back_top = seat + ws.uniform(0.35, 0.5)
+    back_z0 = seat + ws.uniform(0.12, 0.2)
+    posts = [((x, 0.0, seat), (x + 0.035, 0.035, back_top), m) for x in (0.0, w - 0.035)]
+    rest = ((0.035, 0.0, back_z0), (w - 0.035, 0.03, back_top - 0.02), m)
+    return [("chair", [((0.0, 0.0, seat - 0.05), (w, w, seat), m), *posts, rest, *legs])]
+
+
+def office_chair(ws: Workshop, w: float, seat: float) -> LocalObject:
+    """A five-spoked base on casters, a gas column, a padded seat and back on a metal post."""
+    m, base_m = ws.material("fabric", "fabric", tile_m=0.4), metal(ws)
+    c = w / 2
+    spokes = [
+        turned_box(c + np.cos(a) * (c - 0.04) / 2, c + np.sin(a) * (c - 0.04) / 2, 0.04, c - 0.04, 0.045, 0.035, a, base_m)
+        for a in 2 * np.pi * np.arange(5) / 5 + ws.uniform(0, 1)
+    ]
+    casters = [column(c + np.cos(a) * (c - 0.05), c + np.sin(a) * (c - 0.05), 0.0, 0.025, 0.04, base_m, sides=6)
+               for a in [float(np.arctan2(s.pose.y - c, s.pose.x - c)) for s in spokes]]
+    col = column(c, c, 0.075, 0.025, seat - 0.155, base_m)
+    cushion = column(c, c, seat - 0.08, w / 2 - 0.01, 0.08, m, sides=ROUND, ry=w / 2 - 0.03)
+    back_top = seat + ws.uniform(0.4, 0.55)
+    post = ((c - 0.02, 0.0, seat), (c + 0.02, 0.03, seat + 0.15), base_m)
+    back = ((0.04, 0.0, seat + 0.15), (w - 0.04, 0.07, back_top), m)
+    return [("chair", [*spokes, *casters, col, cushion, post, back])]
+
+
+def turned_box(x, y, z0, length, width, height, yaw, material) -> Cuboid:
+    """A box of `length` along direction `yaw`, centred at (x, y), standing on z0."""
+    return Cuboid((float(length), float(width), float(height)), Pose(float(x), float(y), float(z0), float(yaw)), material)
+
+
+def round_table(ws: Workshop, diameter: float, h: float) -> LocalObject:
+    """A round top (often glass) on a column and a round foot, with a vase or books on it."""
+    glass = ws.chance(0.5)
+    top_m = ws.material("glass", "glass", tile_m=0.6) if glass else ws.material("wood", "wood", tile_m=0.8)
+    stand_m = metal(ws)
+    r, c = diameter / 2, diameter / 2
+    parts = [
+        column(c, c, h - 0.03, r, 0.03, top_m, sides=ROUND + 4),
+        column(c, c, 0.03, 0.04, h - 0.06, stand_m),
+        column(c, c, 0.0, min(0.3, r * 0.6), 0.03, stand_m, sides=ROUND),
+    ]
+    objects: LocalObject = [("table", parts)]
+    if ws.chance(0.6):
+        objects += vase(ws, c + ws.uniform(-0.15, 0.15) * r, c + ws.uniform(-0.15, 0.15) * r, h)
+    else:
+        objects += furniture.small_object(ws, c - 0.15, c - 0.15, h, 0.3, 0.3)
+    return objects
+
+
+def glass_table(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
+    """A glass top on four metal legs, with objects on it."""
+    top_m, leg_m = ws.material("glass", "glass", tile_m=0.6), metal(ws)
+    legs = [column(x, y, 0.0, 0.02, h - 0.015, leg_m) for x in (0.05, w - 0.05) for y in (0.05, d - 0.05)]
+    objects: LocalObject = [("table", [((0.0, 0.0, h - 0.015), (w, d, h), top_m), *legs])]
+    objects += furniture.small_object(ws, 0.1, 0.1, h, min(0.4, w - 0.2), d - 0.2)
+    if w > 0.8 and ws.chance(0.6):
+        objects += plant(ws, w - 0.2, d / 2, h, 0.09)
+    return objects
+
+
+def vase(ws: Workshop, x: float, y: float, z0: float) -> LocalObject:
+    """A round vase or cup standing at (x, y, z0)."""
+    r, h = ws.uniform(0.03, 0.07), ws.uniform(0.08, 0.3)
+    m = ws.material(ws.choice(["plain", "stripes", "glass"]), ws.choice(["paint", "fabric", "glass"]), tile_m=0.2)
+    return [("vase", [column(x, y, z0, r, h, m, sides=12, taper=ws.uniform(0.6, 1.3))])]
+
+
+def sofa(ws: Workshop, w: float, d: float, class_name: str = "sofa") -> LocalObject:
+    """A frame with a back along y = 0 and two arms; seat and back cushions, throw pillows."""
+    m = ws.material("fabric", "fabric", tile_m=0.5)
+    cushion_m = ws.material(ws.choice(["fabric", "stripes"]), "fabric", tile_m=0.4)
+    seat, arm_w, back_d = ws.uniform(0.38, 0.45), ws.uniform(0.12, 0.2), ws.uniform(0.18, 0.25)
+    back_top, arm_top = seat + ws.uniform(0.35, 0.5), seat + ws.uniform(0.12, 0.22)
+    frame = [
+        ((0.0, 0.0, 0.0), (w, d, seat - 0.12), m),
+        ((0.0, 0.0, seat - 0.12), (w, back_d, back_top), m),
+        ((0.0, back_d, seat - 0.12), (arm_w, d, arm_top), m),
+        ((w - arm_w, back_d, seat - 0.12), (w, d, arm_top), m),
+    ]
+    objects: LocalObject = [(class_name, frame)]
+    n = max(1, int(round((w - 2 * arm_w) / 0.65)))
+    slot = (w - 2 * arm_w) / n
+    for i in range(n):
+        x0 = arm_w + i * slot
+        objects.append(("cushion", [((x0 + 0.005, back_d, seat - 0.12), (x0 + slot - 0.005, d - 0.01, seat), cushion_m)]))
+        if class_name == "sofa" and ws.chance(0.6):
+            pillow_m = ws.material(ws.choice(["fabric", "checker", "stripes"]), "fabric", tile_m=0.25)
+            size = ws.uniform(0.16, 0.22)
+            px = x0 + ws.uniform(0.25, 0.75) * slot
+            objects.append(("cushion", [blob(ws, px, back_d + 0.08, seat + size * 0.9, (size, 0.07, size * 0.85), pillow_m, 0.08)]))
+    return objects
+
+
+def floor_lamp(ws: Workshop, w: float) -> LocalObject:
+    """A round metal foot, a pole and a fabric shade, in a w x w footprint."""
+    stand_m, shade_m = metal(ws), ws.material("fabric", "fabric", tile_m=0.3)
+    c, height = w / 2, ws.uniform(1.4, 1.75)
+    shade_h = ws.uniform(0.25, 0.35)
+    return [("lamp", [
+        column(c, c, 0.0, w / 2 - 0.01, 0.025, stand_m, sides=ROUND),
+        column(c, c, 0.025, 0.014, height - shade_h * 0.5, stand_m),
+        column(c, c, height - shade_h * 0.5, w / 2 - 0.02, shade_h, shade_m, sides=ROUND, taper=ws.uniform(0.55, 0.8)),
+    ])]
+
+
+def desk_lamp(ws: Workshop, x: float, y: float, z0: float, yaw: float | None = None) -> LocalObject:
+    """A small lamp standing at (x, y, z0): foot, stem, an arm towards `yaw` (random if
+    None) and a conical shade."""
+    m, shade_m = metal(ws), ws.material(ws.choice(["metal", "plain"]), "paint", tile_m=0.2)
+    stem = ws.uniform(0.25, 0.4)
+    arm = ws.uniform(0.1, 0.18)
+    yaw = ws.uniform(0, 2 * np.pi) if yaw is None else yaw
+    tip_x, tip_y = x + arm * np.cos(yaw), y + arm * np.sin(yaw)
+    return [("lamp", [
+        column(x, y, z0, 0.07, 0.02, m, sides=12),
+        column(x, y, z0 + 0.02, 0.01, stem, m),
+        turned_box(x + arm / 2 * np.cos(yaw), y + arm / 2 * np.sin(yaw), z0 + 0.02 + stem - 0.02, arm + 0.02, 0.02, 0.02, yaw, m),
+        column(float(tip_x), float(tip_y), z0 + stem - 0.12, 0.08, 0.12, shade_m, sides=12, taper=0.35),
+    ])]
+
+
+def plant(ws: Workshop, x: float, y: float, z0: float, pot_r: float) -> LocalObject:
+    """A flower pot at (x, y, z0), wider at the rim, with foliage of a few lumpy blobs on
+    stems."""
+    pot_m = ws.material(ws.choice(["plain", "cardboard"]), ws.choice(["paint", "wood"]), tile_m=0.3)
+    leaf_m = ws.material("leaves", "foliage", tile_m=0.25)
+    taper = ws.uniform(1.15, 1.35)
+    pot_h = pot_r * ws.uniform(1.4, 2.2)
+    parts = [column(x, y, z0, pot_r, pot_h, pot_m, sides=14, taper=taper)]
+    top = z0 + pot_h
+    size = pot_r * ws.uniform(1.6, 3.5)
+    for _ in range(int(ws.rng.integers(3, 6))):
+        a, spread = ws.uniform(0, 2 * np.pi), ws.uniform(0.1, 0.6) * size
+        bx, by = x + spread * np.cos(a), y + spread * np.sin(a)
+        bz = top + ws.uniform(0.6, 1.6) * size
+        r = size * ws.uniform(0.45, 0.8)
+        parts.append(blob(ws, bx, by, bz, (r, r * ws.uniform(0.7, 1.0), r * ws.uniform(0.6, 1.0)), leaf_m, 0.25))
+        parts.append(column((x + bx) / 2, (y + by) / 2, top - 0.01, 0.008, bz - top, leaf_m, sides=5))
+    return [("plant", parts)]
+
+
+def floor_plant(ws: Workshop, w: float) -> LocalObject:
+    """A big plant in a w x w footprint (foliage may spread a little beyond it)."""
+    return plant(ws, w / 2, w / 2, 0.0, w / 2 / 1.35)
+
+
+def monitor(ws: Workshop, x: float, y: float, z0: float, width: float) -> LocalObject:
+    """A flat screen on a metal foot and neck, its back towards y = 0."""
+    m, screen_m = metal(ws), ws.material("screen", "paint", tile_m=None, color2=(0.05, 0.05, 0.06))
+    height = width * ws.uniform(0.55, 0.65)
+    lift = ws.uniform(0.08, 0.15)
+    return [("monitor", [
+        ((x - 0.1, y - 0.08, z0), (x + 0.1, y + 0.08, z0 + 0.015), m),
+        ((x - 0.025, y - 0.06, z0 + 0.015), (x + 0.025, y - 0.03, z0 + lift + 0.05), m),
+        ((x - width / 2, y - 0.03, z0 + lift), (x + width / 2, y, z0 + lift + height), screen_m),
+    ])]
+
+
+def desk(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
+    """A desk on side panels or metal legs with one or two monitors at the back, a keyboard,
+    and a lamp, books or a plant."""
+    top_m = ws.material(ws.choice(["wood", "plain"]), ws.choice(["wood", "paint"]), tile_m=0.8)
+    if ws.chance(0.5):
+        support = [((0.0, 0.0, 0.0), (0.03, d, h - 0.03), top_m), ((w - 0.03, 0.0, 0.0), (w, d, h - 0.03), top_m)]
+    else:
+        leg_m = metal(ws)
+        support = [column(x, y, 0.0, 0.022, h - 0.03, leg_m) for x in (0.05, w - 0.05) for y in (0.05, d - 0.05)]
+    objects: LocalObject = [("table", [((0.0, 0.0, h - 0.03), (w, d, h), top_m), *support])]
+    n_screens = 2 if w > 1.3 and ws.chance(0.5) else 1
+    screen_w = ws.uniform(0.45, 0.6)
+    for i in range(n_screens):
+        cx = w / 2 + (i - (n_screens - 1) / 2) * (screen_w + 0.04)
+        objects += monitor(ws, cx, 0.2, h, screen_w)
+    key_m = ws.material("plain", "paint", tile_m=1.0)
+    objects.append(("box", [((w / 2 - 0.22, 0.32, h), (w / 2 + 0.22, 0.47, h + 0.025), key_m)]))
+    extra = ws.choice(["lamp", "books", "plant"])
+    if extra == "lamp" and w - n_screens * (screen_w + 0.04) > 0.5:
+        objects += desk_lamp(ws, 0.1, d - 0.15, h, yaw=ws.uniform(-0.3, 0.3))
+    elif extra == "books":
+        objects += furniture.small_object(ws, 0.05, 0.05, h, 0.25, d - 0.1)
+    else:
+        objects += plant(ws, w - 0.12, 0.12, h, 0.06)
+    return objects
+
+
+def open_shelf(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
+    """A shelf unit of metal posts and boards, every level crowded with small objects:
+    standing books, boxes, vases and an occasional small plant."""
+    board_m = ws.material(ws.choice(["wood", "plain"]), ws.choice(["wood", "paint"]), tile_m=0.6)
+    post_m = metal(ws)
+    post = 0.025
+    n_levels = int(np.clip(round(h / 0.4), 3, 5))
+    level_h = (h - 0.1) / n_levels
+    frame = [((x, y, 0.0), (x + post, y + post, h), post_m) for x in (0.0, w - post) for y in (0.0, d - post)]
+    boards = [((post, 0.0, 0.08 + k * level_h), (w - post, d, 0.1 + k * level_h), board_m) for k in range(n_levels + 1)]
+    objects: LocalObject = [("shelf", frame + boards)]
+    covers = [ws.material("book", "fabric", tile_m=None) for _ in range(4)]
+    for k in range(n_levels):
+        z0, room = 0.1 + k * level_h, level_h - 0.04
+        x = post + 0.01
+        while x < w - post - 0.08:
+            kind = ws.choice(["books", "books", "box", "vase", "plant"])
+            if kind == "books":
+                for _ in range(int(ws.rng.integers(3, 9))):
+                    bw = ws.uniform(0.02, 0.05)
+                    if x + bw > w - post - 0.01:
+                        break
+                    bh, bd = min(room, ws.uniform(0.15, 0.28)), min(d - 0.04, ws.uniform(0.14, 0.22))
+                    objects.append(("book", [((x, 0.02, z0), (x + bw, 0.02 + bd, z0 + bh), ws.choice(covers))]))
+                    x += bw + 0.003
+            elif kind == "box":
+                bw = min(w - post - 0.01 - x, ws.uniform(0.08, 0.2))
+                bh = min(room, ws.uniform(0.06, 0.2))
+                m = ws.material(ws.choice(["cardboard", "checker", "plain"]), "wood", tile_m=None)
+                objects.append(("box", [((x, 0.03, z0), (x + bw, d - 0.03, z0 + bh), m)]))
+                x += bw
+            elif kind == "vase" and room > 0.12:
+                r = min(0.05, d / 2 - 0.02)
+                objects += [("vase", [column(x + r + 0.005, d / 2, z0, r, min(room, ws.uniform(0.08, 0.2)), ws.material(
+                    ws.choice(["plain", "glass", "metal"]), ws.choice(["paint", "glass", "metal"]), tile_m=0.2), sides=10)])]
+                x += 2 * r + 0.01
+            elif kind == "plant" and room > 0.25:
+                r = min(0.045, d / 2 - 0.03)
+                objects += plant(ws, x + r * 1.4, d / 2, z0, r)
+                x += 2 * r * 1.4 + 0.01
+            x += ws.uniform(0.02, 0.08)
+    return objects
+
+
+def glazed_cabinet(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
+    """A cabinet with glass doors over shelves of objects, and metal handles."""
+    m, glass_m, handle_m = ws.material("wood", "wood", tile_m=0.8), ws.material("glass", "glass", tile_m=0.6), metal(ws)
+    board = 0.02
+    n_levels = int(np.clip(round(h / 0.4), 2, 4))
+    level_h = (h - 2 * board) / n_levels
+    carcass = [
+        ((0.0, 0.0, 0.0), (w, board, h), m), ((0.0, board, 0.0), (board, d, h), m),
+        ((w - board, board, 0.0), (w, d, h), m), ((board, board, 0.0), (w - board, d, board), m),
+        ((board, board, h - board), (w - board, d, h), m),
+    ]
+    shelves = [((board, board, board + k * level_h), (w - board, d - 0.03, 2 * board + k * level_h), m)
+               for k in range(1, n_levels)]
+    doors = [((x0, d - 0.01, board), (x1, d, h - board), glass_m)
+             for x0, x1 in ((board, w / 2 - 0.002), (w / 2 + 0.002, w - board))]
+    handles = [((x, d, h * 0.5), (x + 0.015, d + 0.02, h * 0.5 + 0.12), handle_m) for x in (w / 2 - 0.04, w / 2 + 0.025)]
+    objects: LocalObject = [("cabinet", carcass + shelves + doors + handles)]
+    for k in range(n_levels):
+        z0 = board + k * level_h + (board if k else 0.0)
+        for x in np.arange(board + 0.05, w - board - 0.12, 0.16):
+            if not ws.chance(0.7):
+                continue
+            if ws.chance(0.5):
+                objects += vase(ws, float(x) + 0.05, d / 2, z0)
+            else:
+                top = z0 + min(level_h - board - 0.03, 0.12)
+                box_m = ws.material("cardboard", "wood", tile_m=None)
+                objects.append(("box", [((float(x), 0.05, z0), (float(x) + 0.1, d - 0.06, top), box_m)]))
+    return objects
+
+
+def counter(ws: Workshop, w: float, d: float) -> LocalObject:
+    """A kitchen counter: base cupboards with metal handles under an overhanging top, and a
+    few things standing on it."""
+    base_m = ws.material(ws.choice(["plain", "wood"]), ws.choice(["paint", "wood"]), tile_m=0.8)
+    top_m = ws.material(ws.choice(["checker", "plain", "wood"]), ws.choice(["paint", "wood"]), tile_m=0.5)
+    handle_m = metal(ws)
+    h = ws.uniform(0.86, 0.92)
+    n_doors = max(1, int(w / 0.5))
+    handles = [((w * (i + 0.5) / n_doors - 0.06, d - 0.03, h - 0.15), (w * (i + 0.5) / n_doors + 0.06, d - 0.01, h - 0.13), handle_m)
+               for i in range(n_doors)]
+    objects: LocalObject = [("counter", [((0.0, 0.0, 0.0), (w, d - 0.03, h - 0.04), base_m),
+                                         ((0.0, 0.0, h - 0.04), (w, d, h), top_m), *handles])]
+    objects += vase(ws, 0.15, d / 2, h)
+    objects += furniture.small_object(ws, 0.35, 0.05, h, min(0.3, w - 0.5), d - 0.15)
+    if w > 1.0:
+        objects += plant(ws, w - 0.15, d / 2, h, 0.07)
+    return objects
+
+
+def nightstand(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
+    """A small cabinet with a lamp on it."""
+    m, handle_m = ws.material("wood", "wood", tile_m=0.6), metal(ws)
+    objects: LocalObject = [("cabinet", [((0.0, 0.0, 0.0), (w, d, h), m),
+                                         ((w / 2 - 0.05, d, h * 0.7), (w / 2 + 0.05, d + 0.02, h * 0.7 + 0.02), handle_m)])]
+    return objects + desk_lamp(ws, w / 2, d / 2, h)
