@@ -222,3 +222,33 @@ def test_frames_figure_puts_real_frames_beside_synthetic_ones(shared_data, synth
     for row in panels.rows:
         assert all(image.std() > 0 for image in row)
         assert np.any(np.all(row[real_depth] == 0, axis=-1)), "the real depth's holes are shown black"
+
+
+def test_comparison_table_verdicts_notes_and_identical_bytes(tmp_path):
+    from labelprop.config import compose_config
+    from labelprop.tables import write_table
+
+    config = compose_config(["experiment=smoke"])["realism"]
+    reference = config["reference"]
+
+    def stats(name, scale, reasons=None):
+        values = {k: reference[k] * scale for k in realism.STATISTICS}
+        if reasons:
+            values.update({k: math.nan for k in reasons})
+        return realism.SensorStatistics(name, name, 3, 3, values, reasons or {})
+
+    synthetic = [stats("a", 1.1), stats("b", 1.3, {"seconds_between_keyframes": "1 annotated keyframes (need two)"})]
+    table, notes = realism.comparison_table(synthetic, [stats("clean", 2.0)], config, (160, 120))
+    assert list(table.columns) == ["statistic", "real_reference", "synthetic", "synthetic_clean", "ratio", "within_tolerance"]
+    row = table.set_index("statistic").loc["depth_noise_std_mm_at_2m"]
+    assert row["ratio"] == pytest.approx(1.2) and row["within_tolerance"] == "yes"
+    assert table.set_index("statistic").loc["seconds_between_keyframes", "ratio"] == pytest.approx(1.1)
+    assert "Outside tolerance" not in notes and "is NaN (1 annotated keyframes" in notes and "160x120" in notes
+    _, far_notes = realism.comparison_table([stats("a", 1.5)], [stats("clean", 1.0)], config)
+    assert far_notes.count("above the +/-25% tolerance") == len(realism.STATISTICS)
+    outputs = []
+    for run in ("1", "2"):
+        table, notes = realism.comparison_table(synthetic, [stats("clean", 2.0)], config, (160, 120))
+        write_table(table, tmp_path / f"{run}.csv", tmp_path / f"{run}.md", title="t", notes=notes)
+        outputs.append(((tmp_path / f"{run}.csv").read_bytes(), (tmp_path / f"{run}.md").read_bytes()))
+    assert outputs[0] == outputs[1]
