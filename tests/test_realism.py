@@ -252,3 +252,10 @@ def test_comparison_table_verdicts_notes_and_identical_bytes(tmp_path):
         write_table(table, tmp_path / f"{run}.csv", tmp_path / f"{run}.md", title="t", notes=notes)
         outputs.append(((tmp_path / f"{run}.csv").read_bytes(), (tmp_path / f"{run}.md").read_bytes()))
     assert outputs[0] == outputs[1]
+
+
+def test_docs_show_the_reference_as_the_config_holds_it():
+    docs = (REPO / "docs" / "realism.md").read_text()
+    reference = yaml.safe_load(REFERENCE.read_text())["reference"]
+    for name in realism.STATISTICS:
+        assert f"| `{name}` | {realism.format_value(reference[name])} |" in docs, f"docs/realism.md: {name} differs from {REFERENCE}"
