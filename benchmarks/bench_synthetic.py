@@ -1,6 +1,7 @@
 """Speed and memory of the synthetic RGB-D renderer on one core.
 
     python benchmarks/bench_synthetic.py [--frames N] [--width W --height H] [--seed S]
+                                         [--room-types NAME ...]
 
 Prints scene build time, frames/s, ms/frame and peak memory, and writes them to
 benchmarks/out/synthetic.json.
@@ -34,8 +35,9 @@ def main() -> None:
     parser.add_argument("--width", type=int, default=640)
     parser.add_argument("--height", type=int, default=480)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--room-types", nargs="+", default=["boxes"], help="room types the room is drawn from")
     args = parser.parse_args()
-    settings = SyntheticSettings(width=args.width, height=args.height, threads=1)
+    settings = SyntheticSettings(width=args.width, height=args.height, threads=1, room_types=args.room_types)
 
     start = time.perf_counter()
     scene = build_scene(args.seed, settings)
@@ -59,6 +61,7 @@ def main() -> None:
 
     result = {
         "width": args.width, "height": args.height, "frames": args.frames, "seed": args.seed,
+        "room_type": scene.layout.room_type,
         "triangles": int(len(scene.triangles)), "instances": len(scene.instance_classes),
         "build_s": round(build_s, 3),
         "frames_per_s": round(1000 * len(frame_ms) / sum(frame_ms), 2),

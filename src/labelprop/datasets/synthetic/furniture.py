@@ -25,6 +25,7 @@ PALETTE = {
     "paint": [(0.92, 0.92, 0.90), (0.25, 0.25, 0.28), (0.60, 0.62, 0.66), (0.75, 0.25, 0.20), (0.30, 0.45, 0.55)],
     "metal": [(0.75, 0.76, 0.78), (0.55, 0.56, 0.58), (0.30, 0.30, 0.32), (0.72, 0.62, 0.42)],
     "glass": [(0.80, 0.88, 0.86), (0.70, 0.78, 0.80), (0.85, 0.86, 0.84)],
+    "screen": [(0.10, 0.10, 0.12), (0.16, 0.17, 0.20), (0.08, 0.10, 0.14)],
     "foliage": [(0.22, 0.42, 0.16), (0.30, 0.50, 0.22), (0.16, 0.34, 0.20), (0.40, 0.52, 0.20)],
 }
 """Base colours by family; every material gets its own variant of one."""
@@ -36,6 +37,7 @@ class Workshop:
     def __init__(self, rng: np.random.Generator) -> None:
         self.rng = rng
         self.materials: list[Material] = []
+        self.pools: dict[tuple, list[int]] = {}
 
     def uniform(self, low: float, high: float) -> float:
         return float(self.rng.uniform(low, high))
@@ -52,6 +54,15 @@ class Workshop:
         second = color2 if color2 is not None else self.jitter(self.choice(PALETTE["paint"]))
         self.materials.append(Material(kind, color, tuple(second), tile_m))
         return len(self.materials) - 1
+
+    def pooled(self, kind: str, palette: str, tile_m: float | None = 1.0, size: int = 3) -> int:
+        """A material for small, numerous things: new for the first `size` requests of a
+        look, then one of those again. Every material costs a texture tile to build."""
+        pool = self.pools.setdefault((kind, palette, tile_m), [])
+        if len(pool) < size:
+            pool.append(self.material(kind, palette, tile_m))
+            return pool[-1]
+        return self.choice(pool)
 
     def jitter(self, color) -> tuple[float, float, float]:
         """A per-instance variant of a palette colour."""

@@ -234,7 +234,7 @@ class Blob:
         corners[inward] = corners[inward, ::-1]
         normals[inward] *= -1
         normals = _unit(normals)
-        maps = np.stack([_triangle_map(c, n, material) for c, n in zip(corners, normals)])
+        maps = _triangle_maps(corners, normals, material)
         return [_nonnegative(FaceSet(corners, normals, maps)).moved(self.pose)]
 
     def placed(self, pose: Pose) -> "Blob":
@@ -273,17 +273,24 @@ def _cap(ring: np.ndarray, side: float, radii, material: Material) -> FaceSet:
     return FaceSet(ring[None], normal[None], rows[None])
 
 
-def _triangle_map(corners: np.ndarray, normal: np.ndarray, material: Material) -> np.ndarray:
-    """Planar texel map of one triangle: u horizontal in its plane, v down its slope."""
-    u_dir = np.cross([0.0, 0.0, 1.0], normal)
-    if np.linalg.norm(u_dir) < 1e-6:
-        u_dir = np.array([1.0, 0.0, 0.0])
+def _triangle_maps(corners: np.ndarray, normals: np.ndarray, material: Material) -> np.ndarray:
+    """(n, 2, 4) planar texel maps of n triangles: u horizontal in each one's plane, v down
+    its slope, both starting at the triangle."""
+    u_dir = np.cross([0.0, 0.0, 1.0], normals)
+    flat = np.linalg.norm(u_dir, axis=1) < 1e-6
+    u_dir[flat] = (1.0, 0.0, 0.0)
     u_dir = _unit(u_dir)
-    v_dir = -np.cross(normal, u_dir)
-    extent = float(np.ptp(corners @ u_dir)), float(np.ptp(corners @ v_dir))
-    origin = corners[np.argmin(corners @ u_dir)]
-    v_origin = corners[np.argmin(corners @ v_dir)]
-    return planar_map(origin, u_dir, v_origin, v_dir, *extent, material)
+    v_dir = -np.cross(normals, u_dir)
+    u, v = np.einsum("nkj,nj->nk", corners, u_dir), np.einsum("nkj,nj->nk", corners, v_dir)
+    if material.tile_m is None:
+        scale_u = TEXTURE_SIZE / np.maximum(np.ptp(u, axis=1), 1e-6)
+        scale_v = TEXTURE_SIZE / np.maximum(np.ptp(v, axis=1), 1e-6)
+    else:
+        scale_u = scale_v = np.full(len(corners), TEXTURE_SIZE / material.tile_m)
+    maps = np.zeros((len(corners), 2, 4))
+    maps[:, 0, :3], maps[:, 0, 3] = scale_u[:, None] * u_dir, -scale_u * u.min(axis=1)
+    maps[:, 1, :3], maps[:, 1, 3] = scale_v[:, None] * v_dir, -scale_v * v.min(axis=1)
+    return maps
 
 
 def _nonnegative(faces: FaceSet) -> FaceSet:

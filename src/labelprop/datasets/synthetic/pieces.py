@@ -34,7 +34,7 @@ def blob(ws: Workshop, x: float, y: float, z: float, radii, material: int, lumpi
 
 
 def metal(ws: Workshop) -> int:
-    return ws.material("metal", "metal", tile_m=0.3)
+    return ws.pooled("metal", "metal", tile_m=0.3)
 
 
 def dining_chair(ws: Workshop, w: float, seat: float) -> LocalObject:
@@ -76,7 +76,7 @@ def turned_box(x, y, z0, length, width, height, yaw, material) -> Cuboid:
 def round_table(ws: Workshop, diameter: float, h: float) -> LocalObject:
     """A round top (often glass) on a column and a round foot, with a vase or books on it."""
     glass = ws.chance(0.5)
-    top_m = ws.material("glass", "glass", tile_m=0.6) if glass else ws.material("wood", "wood", tile_m=0.8)
+    top_m = ws.pooled("glass", "glass", tile_m=0.6) if glass else ws.material("wood", "wood", tile_m=0.8)
     stand_m = metal(ws)
     r, c = diameter / 2, diameter / 2
     parts = [
@@ -94,7 +94,7 @@ def round_table(ws: Workshop, diameter: float, h: float) -> LocalObject:
 
 def glass_table(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
     """A glass top on four metal legs, with objects on it."""
-    top_m, leg_m = ws.material("glass", "glass", tile_m=0.6), metal(ws)
+    top_m, leg_m = ws.pooled("glass", "glass", tile_m=0.6), metal(ws)
     legs = [column(x, y, 0.0, 0.02, h - 0.015, leg_m) for x in (0.05, w - 0.05) for y in (0.05, d - 0.05)]
     objects: LocalObject = [("table", [((0.0, 0.0, h - 0.015), (w, d, h), top_m), *legs])]
     objects += furniture.small_object(ws, 0.1, 0.1, h, min(0.4, w - 0.2), d - 0.2)
@@ -106,7 +106,7 @@ def glass_table(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
 def vase(ws: Workshop, x: float, y: float, z0: float) -> LocalObject:
     """A round vase or cup standing at (x, y, z0)."""
     r, h = ws.uniform(0.03, 0.07), ws.uniform(0.08, 0.3)
-    m = ws.material(ws.choice(["plain", "stripes", "glass"]), ws.choice(["paint", "fabric", "glass"]), tile_m=0.2)
+    m = ws.pooled(*ws.choice([("plain", "paint"), ("stripes", "fabric"), ("glass", "glass")]), tile_m=0.2)
     return [("vase", [column(x, y, z0, r, h, m, sides=12, taper=ws.uniform(0.6, 1.3))])]
 
 
@@ -129,7 +129,7 @@ def sofa(ws: Workshop, w: float, d: float, class_name: str = "sofa") -> LocalObj
         x0 = arm_w + i * slot
         objects.append(("cushion", [((x0 + 0.005, back_d, seat - 0.12), (x0 + slot - 0.005, d - 0.01, seat), cushion_m)]))
         if class_name == "sofa" and ws.chance(0.6):
-            pillow_m = ws.material(ws.choice(["fabric", "checker", "stripes"]), "fabric", tile_m=0.25)
+            pillow_m = ws.pooled(ws.choice(["fabric", "checker", "stripes"]), "fabric", tile_m=0.25)
             size = ws.uniform(0.16, 0.22)
             px = x0 + ws.uniform(0.25, 0.75) * slot
             objects.append(("cushion", [blob(ws, px, back_d + 0.08, seat + size * 0.9, (size, 0.07, size * 0.85), pillow_m, 0.08)]))
@@ -151,7 +151,7 @@ def floor_lamp(ws: Workshop, w: float) -> LocalObject:
 def desk_lamp(ws: Workshop, x: float, y: float, z0: float, yaw: float | None = None) -> LocalObject:
     """A small lamp standing at (x, y, z0): foot, stem, an arm towards `yaw` (random if
     None) and a conical shade."""
-    m, shade_m = metal(ws), ws.material(ws.choice(["metal", "plain"]), "paint", tile_m=0.2)
+    m, shade_m = metal(ws), ws.pooled(ws.choice(["metal", "plain"]), "paint", tile_m=0.2)
     stem = ws.uniform(0.25, 0.4)
     arm = ws.uniform(0.1, 0.18)
     yaw = ws.uniform(0, 2 * np.pi) if yaw is None else yaw
@@ -167,8 +167,8 @@ def desk_lamp(ws: Workshop, x: float, y: float, z0: float, yaw: float | None = N
 def plant(ws: Workshop, x: float, y: float, z0: float, pot_r: float) -> LocalObject:
     """A flower pot at (x, y, z0), wider at the rim, with foliage of a few lumpy blobs on
     stems."""
-    pot_m = ws.material(ws.choice(["plain", "cardboard"]), ws.choice(["paint", "wood"]), tile_m=0.3)
-    leaf_m = ws.material("leaves", "foliage", tile_m=0.25)
+    pot_m = ws.pooled(*ws.choice([("plain", "paint"), ("cardboard", "wood")]), tile_m=0.3)
+    leaf_m = ws.pooled("leaves", "foliage", tile_m=0.25)
     taper = ws.uniform(1.15, 1.35)
     pot_h = pot_r * ws.uniform(1.4, 2.2)
     parts = [column(x, y, z0, pot_r, pot_h, pot_m, sides=14, taper=taper)]
@@ -191,7 +191,7 @@ def floor_plant(ws: Workshop, w: float) -> LocalObject:
 
 def monitor(ws: Workshop, x: float, y: float, z0: float, width: float) -> LocalObject:
     """A flat screen on a metal foot and neck, its back towards y = 0."""
-    m, screen_m = metal(ws), ws.material("screen", "paint", tile_m=None, color2=(0.05, 0.05, 0.06))
+    m, screen_m = metal(ws), ws.material("screen", "screen", tile_m=None, color2=(0.05, 0.05, 0.06))
     height = width * ws.uniform(0.55, 0.65)
     lift = ws.uniform(0.08, 0.15)
     return [("monitor", [
@@ -216,7 +216,7 @@ def desk(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
     for i in range(n_screens):
         cx = w / 2 + (i - (n_screens - 1) / 2) * (screen_w + 0.04)
         objects += monitor(ws, cx, 0.2, h, screen_w)
-    key_m = ws.material("plain", "paint", tile_m=1.0)
+    key_m = ws.pooled("plain", "paint", tile_m=1.0)
     objects.append(("box", [((w / 2 - 0.22, 0.32, h), (w / 2 + 0.22, 0.47, h + 0.025), key_m)]))
     extra = ws.choice(["lamp", "books", "plant"])
     if extra == "lamp" and w - n_screens * (screen_w + 0.04) > 0.5:
@@ -239,7 +239,7 @@ def open_shelf(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
     frame = [((x, y, 0.0), (x + post, y + post, h), post_m) for x in (0.0, w - post) for y in (0.0, d - post)]
     boards = [((post, 0.0, 0.08 + k * level_h), (w - post, d, 0.1 + k * level_h), board_m) for k in range(n_levels + 1)]
     objects: LocalObject = [("shelf", frame + boards)]
-    covers = [ws.material("book", "fabric", tile_m=None) for _ in range(4)]
+    covers = [ws.pooled("book", "fabric", tile_m=None, size=8) for _ in range(4)]
     for k in range(n_levels):
         z0, room = 0.1 + k * level_h, level_h - 0.04
         x = post + 0.01
@@ -256,13 +256,13 @@ def open_shelf(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
             elif kind == "box":
                 bw = min(w - post - 0.01 - x, ws.uniform(0.08, 0.2))
                 bh = min(room, ws.uniform(0.06, 0.2))
-                m = ws.material(ws.choice(["cardboard", "checker", "plain"]), "wood", tile_m=None)
+                m = ws.pooled(ws.choice(["cardboard", "checker", "plain"]), "wood", tile_m=None)
                 objects.append(("box", [((x, 0.03, z0), (x + bw, d - 0.03, z0 + bh), m)]))
                 x += bw
             elif kind == "vase" and room > 0.12:
                 r = min(0.05, d / 2 - 0.02)
-                objects += [("vase", [column(x + r + 0.005, d / 2, z0, r, min(room, ws.uniform(0.08, 0.2)), ws.material(
-                    ws.choice(["plain", "glass", "metal"]), ws.choice(["paint", "glass", "metal"]), tile_m=0.2), sides=10)])]
+                objects += [("vase", [column(x + r + 0.005, d / 2, z0, r, min(room, ws.uniform(0.08, 0.2)), ws.pooled(
+                    *ws.choice([("plain", "paint"), ("glass", "glass"), ("metal", "metal")]), tile_m=0.2), sides=10)])]
                 x += 2 * r + 0.01
             elif kind == "plant" and room > 0.25:
                 r = min(0.045, d / 2 - 0.03)
@@ -274,7 +274,7 @@ def open_shelf(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
 
 def glazed_cabinet(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
     """A cabinet with glass doors over shelves of objects, and metal handles."""
-    m, glass_m, handle_m = ws.material("wood", "wood", tile_m=0.8), ws.material("glass", "glass", tile_m=0.6), metal(ws)
+    m, glass_m, handle_m = ws.material("wood", "wood", tile_m=0.8), ws.pooled("glass", "glass", tile_m=0.6), metal(ws)
     board = 0.02
     n_levels = int(np.clip(round(h / 0.4), 2, 4))
     level_h = (h - 2 * board) / n_levels
@@ -298,7 +298,7 @@ def glazed_cabinet(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
                 objects += vase(ws, float(x) + 0.05, d / 2, z0)
             else:
                 top = z0 + min(level_h - board - 0.03, 0.12)
-                box_m = ws.material("cardboard", "wood", tile_m=None)
+                box_m = ws.pooled("cardboard", "wood", tile_m=None)
                 objects.append(("box", [((float(x), 0.05, z0), (float(x) + 0.1, d - 0.06, top), box_m)]))
     return objects
 
