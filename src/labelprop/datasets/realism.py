@@ -468,7 +468,8 @@ def format_value(value: float) -> str:
 
 
 def table_text(stats: Sequence[SensorStatistics]) -> str:
-    header = ["statistic", *[s.name for s in stats]]
+    names = [s.name for s in stats]
+    header = ["statistic", *(names if len(set(names)) == len(names) else [s.where for s in stats])]  # columns must be told apart
     rows = [[name, *[format_value(s.values[name]) for s in stats]] for name in STATISTICS]
     widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
     lines = ["  ".join(str(c).ljust(w) for c, w in zip(r, widths)).rstrip() for r in [header, *rows]]
