@@ -228,3 +228,21 @@ def test_annotation_leaves_an_unlabelled_band_and_skips_small_objects():
     assert (skipped[90:100, 100:108] == 0).all() and (skipped[gt == 9] == 9).all()
     with pytest.raises(ValueError, match="scribbles"):
         annotate(gt, {"style": "scribbles"}, names, np.random.default_rng(0))
+
+
+def test_projector_shadow_is_as_wide_as_the_disparity_jump_left_of_a_near_object():
+    settings = quiet(projector_shadow=True, width=640, height=480)
+    z = np.full((4, 400), 2.0, np.float32)
+    z[:, 200:300] = 1.0
+    depth = measure_depth(z, np.ones_like(z), np.random.default_rng(0), settings)
+    missing = np.flatnonzero(depth[0] == 0)
+    expected = 580.0 * 0.075 * (1 / 1.0 - 1 / 2.0)  # f b (1/z_near - 1/z_far) = 21.75 px
+    assert missing.max() == 199 and len(missing) == pytest.approx(expected, abs=1.0)
+    assert (depth[:, 200:300] > 0).all() and (depth[:, 300:] > 0).all()
+
+
+def test_right_border_columns_never_have_depth():
+    settings = quiet(depth_invalid_columns=8)
+    z = np.full((10, 50), 2.0, np.float32)
+    depth = measure_depth(z, np.ones_like(z), np.random.default_rng(0), settings)
+    assert (depth[:, -8:] == 0).all() and (depth[:, :-8] > 0).all()

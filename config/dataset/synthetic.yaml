@@ -19,21 +19,24 @@ render:
   depth_max: 4.5       # metres; farther reads 0
   grazing_deg: 75.0    # steeper viewing angles read 0
   depth_noise: true    # Kinect axial noise 0.0012 + 0.0019 (z - 0.4)^2 m, times depth_noise_scale
-  edge_dropout: 0.5    # chance a pixel behind a depth edge reads 0
-  color_noise: 2.0     # colour noise std in intensity levels
+  edge_dropout: 0.3    # chance a pixel behind a depth edge reads 0 (besides the projector shadow)
+  color_noise: 3.0     # colour noise std in intensity levels
   exposure_drift: 0.15 # amplitude of the slow gain drift
   threads: 1           # Open3D ray-casting threads (results do not depend on it)
   room_types: [boxes]  # room types drawn from per sequence (labelprop.datasets.synthetic.layout)
   no_depth_materials: [window, screen]  # texture kinds that return no depth
-  dark_dropout: 0.6    # chance a black surface returns no depth
-  dark_albedo: 0.25    # albedo luminance above which surfaces always return depth
+  dark_dropout: 0.8    # chance a black surface returns no depth
+  dark_albedo: 0.5     # albedo luminance above which surfaces always return depth
   specular_materials: []   # glossy texture kinds that drop out when seen head-on
   specular_deg: 12.0
-  depth_noise_scale: 1.0
+  depth_noise_scale: 0.5
   depth_noise_correlation_px: 4.0  # structured light: errors agree over a few pixels
   depth_quantisation: true         # Kinect v1 1/8-pixel disparity steps
-  depth_registration_px: [3.0, 1.0]  # depth shifted against colour (dx, dy) pixels
+  projector_shadow: true           # no depth where the projector (7.5 cm to the right) is blocked
+  depth_invalid_columns: 8         # Kinect v1: the right-most columns never have depth
+  depth_registration_px: [8.0, 2.0]  # unregistered depth: parallax of the 2.5 cm IR-colour baseline at 1.8 m
   depth_time_offset_s: 0.016       # depth captured this long after colour
+  lens_blur_px: 0.5                # soft optics of a consumer colour camera
   motion_blur_s: 0.015             # exposure time: blur along the camera's motion
   white_balance_drift: 0.05        # amplitude of each channel's slow gain drift
   jpeg_quality: 85                 # colour JPEG-compressed as recordings are (0 = lossless)

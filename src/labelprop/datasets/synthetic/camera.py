@@ -1,6 +1,6 @@
 """Colour-camera effects of a hand-held consumer RGB-D sensor after the image is lit.
 
-Motion blur smears the image along the camera's own motion during the exposure (one global
+The lens blurs by a small Gaussian point-spread function; motion blur smears the image along the camera's own motion during the exposure (one global
 direction and length a frame: hand-held blur is dominated by rotation, which moves every
 pixel about alike); auto white balance drifts each channel's gain slowly; recordings are
 JPEG-compressed. Each effect is a pure function of the image and a few numbers, so each has
@@ -30,12 +30,16 @@ def image_motion_px(
     return np.array([fx * in_end[0] / in_end[2], fy * in_end[1] / in_end[2]])
 
 
-def motion_blur_kernel(motion_px: np.ndarray) -> np.ndarray | None:
+def motion_blur_kernel(motion_px: np.ndarray, lens_blur_px: float = 0.0) -> np.ndarray | None:
     """Normalised line kernel along `motion_px` (a box filter of the motion's length in its
-    direction), or None when the motion is under half a pixel."""
+    direction), convolved with the lens's Gaussian of std `lens_blur_px`; None when both are
+    negligible (motion under half a pixel, no lens blur)."""
     length = float(np.hypot(*motion_px))
     if length < 0.5:
-        return None
+        if lens_blur_px <= 0:
+            return None
+        motion_px = np.zeros(2)
+        length = 0.0
     half = int(np.ceil(length / 2)) + 1
     kernel = np.zeros((2 * half + 1, 2 * half + 1), np.float32)
     n = max(2, int(np.ceil(length * BLUR_SUBSAMPLES)))
@@ -47,12 +51,16 @@ def motion_blur_kernel(motion_px: np.ndarray) -> np.ndarray | None:
     fx, fy = xs - x0, ys - y0
     for dx, dy, w in ((0, 0, (1 - fx) * (1 - fy)), (1, 0, fx * (1 - fy)), (0, 1, (1 - fx) * fy), (1, 1, fx * fy)):
         np.add.at(kernel, (y0 + dy, x0 + dx), w.astype(np.float32))
+    if lens_blur_px > 0:
+        radius = int(np.ceil(3 * lens_blur_px))
+        gaussian = cv2.getGaussianKernel(2 * radius + 1, lens_blur_px).astype(np.float32)
+        kernel = cv2.filter2D(np.pad(kernel, radius), -1, gaussian @ gaussian.T, borderType=cv2.BORDER_CONSTANT)
     return kernel / kernel.sum()
 
 
-def motion_blur(image: np.ndarray, motion_px: np.ndarray) -> np.ndarray:
-    """(H, W, 3) float32 image blurred along `motion_px` (replicated borders)."""
-    kernel = motion_blur_kernel(motion_px)
+def motion_blur(image: np.ndarray, motion_px: np.ndarray, lens_blur_px: float = 0.0) -> np.ndarray:
+    """(H, W, 3) float32 image blurred along `motion_px` and by the lens (replicated borders)."""
+    kernel = motion_blur_kernel(motion_px, lens_blur_px)
     if kernel is None:
         return image
     return cv2.filter2D(image, -1, kernel, borderType=cv2.BORDER_REPLICATE)

@@ -5,7 +5,8 @@ Kinect sensor noise for improved 3D reconstruction and tracking") and is spatial
 correlated, since depth comes from block matching of the projected pattern; a Kinect v1
 reports disparity in 1/8-pixel steps, so depth comes in steps that grow as z^2 (Khoshelham and
 Elberink 2012). Surfaces out of range, seen at grazing angles, just behind a depth edge
-(where the projector's pattern is shadowed), made of glass or black screens, dark enough to
+(where the projector's pattern is shadowed: either a random band or the projector's true
+shadow, computed from the baseline), at the right border, made of glass or black screens, dark enough to
 absorb the pattern, or glossy and seen head-on give no reading, written 0. Finally the depth
 image is resampled into the depth camera, which is shifted against the colour camera by a
 few pixels and captures a little later.
@@ -15,6 +16,7 @@ from __future__ import annotations
 
 import cv2
 import numpy as np
+from scipy.special import ndtri
 
 from labelprop.datasets.synthetic.noise import STANDARD_NORMAL
 from labelprop.datasets.synthetic.settings import SyntheticSettings
@@ -47,6 +49,19 @@ def behind_depth_edge(z: np.ndarray) -> np.ndarray:
     edge[:, 1:] |= right > threshold[:, 1:]
     edge[:, :-1] |= -right > threshold[:, :-1]
     return edge
+
+
+def projector_shadow(z: np.ndarray, settings: SyntheticSettings) -> np.ndarray:
+    """(H, W) bool: pixels the projector's light does not reach. With the projector on the
+    camera's right, a pixel u of disparity d(u) = f b / z(u) is lit through projector column
+    p(u) = u - d(u); it is in shadow when a pixel to its right maps to a projector column left
+    of it, i.e. p(u) > min over u' > u of p(u') (a nearer surface took that projector ray)."""
+    focal = DISPARITY_FOCAL_PX * settings.width / 640.0
+    projector = np.arange(z.shape[1], dtype=np.float32)[None, :] - np.float32(focal * DISPARITY_BASELINE_M) / z
+    right_min = np.minimum.accumulate(projector[:, ::-1], axis=1)[:, ::-1]
+    shadow = np.zeros(z.shape, dtype=bool)
+    shadow[:, :-1] = projector[:, :-1] > right_min[:, 1:] + np.float32(0.5)
+    return shadow
 
 
 def disparity_step_constant(settings: SyntheticSettings) -> float:
@@ -87,8 +102,16 @@ def depth_noise(z: np.ndarray, rng: np.random.Generator, settings: SyntheticSett
 
 def dark_dropout_mask(luminance: np.ndarray, rng: np.random.Generator, settings: SyntheticSettings) -> np.ndarray:
     """Pixels whose surface is too dark to reflect the pattern: black drops with probability
-    `dark_dropout`, falling linearly to 0 at albedo luminance `dark_albedo`."""
+    `dark_dropout`, falling linearly to 0 at albedo luminance `dark_albedo`. The draws are
+    spatially correlated (thresholded smooth noise), so holes come in blobs, as block
+    matching loses whole patches, not single pixels."""
     chance = np.clip(1.0 - luminance / np.float32(settings.dark_albedo), 0.0, 1.0) * np.float32(settings.dark_dropout)
+    if settings.depth_noise_correlation_px > 0:
+        field = correlated_noise(rng, luminance.shape, settings.depth_noise_correlation_px)
+        dark = chance > 0
+        dropped = np.zeros(luminance.shape, dtype=bool)
+        dropped[dark] = field[dark] < ndtri(np.minimum(chance[dark], np.float32(1 - 1e-6)))
+        return dropped
     return rng.random(luminance.shape, dtype=np.float32) < chance
 
 
@@ -109,6 +132,10 @@ def measure_depth(
     if settings.edge_dropout > 0:
         edge = behind_depth_edge(z)
         valid[edge] &= rng.random(int(edge.sum()), dtype=np.float32) >= settings.edge_dropout
+    if settings.projector_shadow:
+        valid &= ~projector_shadow(z, settings)
+    if settings.depth_invalid_columns > 0:
+        valid[:, z.shape[1] - settings.depth_invalid_columns:] = False
     if no_return is not None:
         valid &= ~no_return
     if glossy is not None and settings.specular_materials:

@@ -160,8 +160,8 @@ class FrameRenderer:
         color = albedo * shade[:, None]
         if self.settings.white_balance_drift > 0:
             color *= effects.white_balance[None, :]
-        if np.any(effects.blur_px):
-            color = motion_blur(color.reshape(self.shape + (3,)), effects.blur_px).reshape(-1, 3)
+        if np.any(effects.blur_px) or self.settings.lens_blur_px > 0:
+            color = motion_blur(color.reshape(self.shape + (3,)), effects.blur_px, self.settings.lens_blur_px).reshape(-1, 3)
         color += self.color_noise.sample(rng, color.size).reshape(color.shape)
         np.clip(color, 0, 255.5, out=color)
         cos_incidence = np.abs(normal_dot_ray) * self.inverse_ray_length

@@ -62,7 +62,8 @@ class SyntheticSettings:
     """Texture kinds that return no depth (glass, black screens): the projector's pattern is
     transmitted or absorbed."""
     dark_dropout: float = 0.0
-    """Chance that a black surface returns no depth; falls linearly to 0 at `dark_albedo`."""
+    """Chance that a black surface returns no depth; falls linearly to 0 at `dark_albedo`.
+    Holes come in blobs of about `depth_noise_correlation_px` (the sensor matches blocks)."""
     dark_albedo: float = 0.2
     """Albedo luminance (0-1) above which a surface is bright enough to always return depth."""
     specular_materials: list = field(default_factory=list)
@@ -78,12 +79,20 @@ class SyntheticSettings:
     depth_quantisation: bool = False
     """Kinect v1 disparity steps: 1/8 pixel of disparity over a 7.5 cm baseline at f = 580 px,
     so depth comes in steps of about 2.85e-3 z^2 metres."""
+    projector_shadow: bool = False
+    """Pixels the IR projector cannot light, 7.5 cm beside the camera, read 0: a band left of
+    every near object as wide as the disparity jump, f b (1/z_near - 1/z_far) pixels."""
+    depth_invalid_columns: int = 0
+    """Columns at the right border that never have depth (Kinect v1's matching window)."""
     depth_registration_px: list = field(default_factory=lambda: [0.0, 0.0])
     """(dx, dy) pixels by which the depth image is shifted against colour: the two cameras
     of a Kinect are calibrated only approximately."""
     depth_time_offset_s: float = 0.0
     """Depth is captured this many seconds after colour (unsynchronised streams)."""
     # --- colour camera ---
+    lens_blur_px: float = 0.0
+    """Std in pixels of the Gaussian point-spread function of the colour camera's optics
+    (consumer RGB-D colour cameras are soft); 0 = pin-sharp."""
     motion_blur_s: float = 0.0
     """Exposure time in seconds: the image smears along the camera's own motion during it."""
     white_balance_drift: float = 0.0
@@ -109,8 +118,10 @@ class SyntheticSettings:
             "specular_deg must lie in [0, 90)": 0 <= self.specular_deg < 90,
             "depth_noise_scale must be >= 0": self.depth_noise_scale >= 0,
             "depth_noise_correlation_px must be >= 0": self.depth_noise_correlation_px >= 0,
+            "depth_invalid_columns must be >= 0": self.depth_invalid_columns >= 0,
             "depth_registration_px must be [dx, dy]": len(self.depth_registration_px) == 2,
             "motion_blur_s must be >= 0": self.motion_blur_s >= 0,
+            "lens_blur_px must be >= 0": self.lens_blur_px >= 0,
             "white_balance_drift must lie in [0, 1)": 0 <= self.white_balance_drift < 1,
             "jpeg_quality must lie in [0, 100]": 0 <= self.jpeg_quality <= 100,
         }
