@@ -12,7 +12,6 @@ from omegaconf import OmegaConf
 
 from labelprop.config.poses import PosesConfig
 from labelprop.errors import InputError
-from labelprop.figures.trajectory import plot_trajectories
 from labelprop.io import read_tum_poses, write_tum_poses
 from labelprop.poses import estimate_frames, estimate_store, trajectory_error, write_result
 from labelprop.poses.report import poses_table, sequence_errors, write_errors
@@ -60,15 +59,13 @@ def test_identity_anchor_without_ground_truth(synthetic_store):
         estimate_store(synthetic_store, "odometry", {**default_cfg(), "anchor": "origin"})
 
 
-def test_error_json_table_and_plot(synthetic_store, estimated, tmp_path):
+def test_error_json_and_table(synthetic_store, estimated, tmp_path):
     _, files = estimated
     errors, trajectories = sequence_errors(
         synthetic_store, {m: p for m, (p, _) in files.items()}, {m: s for m, (_, s) in files.items()}
     )
     assert set(trajectories) == {"gt", "odometry", "rgbd_odometry"}
     write_errors(errors, tmp_path / "error.json")
-    plot_trajectories(synthetic_store.name, trajectories, errors, tmp_path / "trajectory.png")
-    assert (tmp_path / "trajectory.png").stat().st_size > 1000
     frame = poses_table([synthetic_store.name], [tmp_path / "error.json"], tmp_path / "poses.csv", tmp_path / "poses.md")
     assert list(frame["method"]) == ["odometry", "rgbd_odometry", "odometry", "rgbd_odometry"]
     assert frame["ate_rmse_m"].notna().all()

@@ -1,16 +1,10 @@
-"""Table III and the Fig. 6 figure from SegNet scores and predictions."""
+"""Table III from SegNet scores (what the Fig. 6 figure shows: tests/test_figures_content.py)."""
 
 import numpy as np
 import pytest
 
-from labelprop.classes import ClassSet
 from labelprop.evaluation.table3 import gain_over_gt, runs_table, segnet_table
-from labelprop.figures.segnet import segnet_figure
-from labelprop.io import FrameStore, FrameStoreWriter, SequenceMeta
-from labelprop.io.images import write_label
 from labelprop.nets.experiment import iterations_for
-
-CLASSES = ClassSet.from_dict({"name": "t", "classes": [{"name": "unknown", "color": [0, 0, 0]}, {"name": "a", "color": [255, 0, 0]}, {"name": "b", "color": [0, 0, 255]}]})
 
 
 def test_table3_puts_the_paper_beside_ours_and_computes_the_gain():
@@ -42,19 +36,3 @@ def test_iterations_follow_the_paper_split_between_small_and_large_sets():
     assert [iterations_for(t, settings) for t in ("gt", "prop-small", "gt+prop-small", "prop-large", "gt+prop-large")] == [40000] * 3 + [50000] * 2
     with pytest.raises(ValueError, match="unknown training set"):
         iterations_for("everything", settings)
-
-
-def test_figure_shows_rgb_gt_and_three_models(tmp_path):
-    meta = SequenceMeta(name="s", dataset="synthetic", width=16, height=12, fx=9, fy=9, cx=8, cy=6, class_set="t", keyframes=["0", "2"])
-    with FrameStoreWriter(tmp_path / "s", meta, CLASSES.palette) as writer:
-        for i in range(3):
-            label = np.full((12, 16), 1 + i % 2, np.uint8) if i != 1 else None
-            writer.add_frame(str(i), float(i), np.full((12, 16, 3), 90, np.uint8), np.zeros((12, 16), np.uint16), label=label)
-    store = FrameStore(tmp_path / "s")
-    predictions = {}
-    for model in ("gt", "gt+prop-small", "gt+prop-large"):
-        for frame in ("0", "2"):
-            write_label(tmp_path / model / "s" / f"{frame}.png", np.full((12, 16), 2, np.uint8))
-        predictions[model] = tmp_path / model
-    segnet_figure([store], predictions, CLASSES, 2, tmp_path / "fig.png")
-    assert (tmp_path / "fig.png").stat().st_size > 1000

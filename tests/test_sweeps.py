@@ -14,7 +14,6 @@ import pandas as pd
 import pytest
 
 from labelprop.evaluation.table2 import propagation_table
-from labelprop.figures.sweep import sweep_figure
 from labelprop.propagation.variant import (optical_flow_variant, parse_optical_flow_variant, parse_variant, projection_variant,
                                            split_keyframe_ratio, with_keyframe_ratio, with_potts)
 from labelprop.sweeps import sweep_runs, sweep_summary
@@ -53,7 +52,7 @@ def test_sweep_runs_cover_every_method_and_reuse_the_default_split():
         sweep_runs(RUNS, "seed", [1])
 
 
-def test_summary_averages_sequences_per_value(tmp_path):
+def test_summary_averages_sequences_per_value():
     names = ("unknown", "wall", "floor")
     records, values = [], {}
     for potts, right in ((0.0, 90), (5.0, 60)):
@@ -68,8 +67,6 @@ def test_summary_averages_sequences_per_value(tmp_path):
     assert list(summary["potts"]) == [0.0, 5.0]
     # global accuracy per sequence: (right + extra + 100) / 200, then the mean of the two
     assert summary["global"].tolist() == pytest.approx([100 * (190 + 200) / 400, 100 * (160 + 170) / 400])
-    sweep_figure(summary, "potts", "Potts weight b", tmp_path / "sweep.png", log_x=True)
-    assert (tmp_path / "sweep.png").stat().st_size > 5000
 
 
 # --- the workflow: which jobs a changed sweep value triggers (dry runs only) -----------------

@@ -1,7 +1,14 @@
-"""Shared figure helpers: headless backend, atomic saving, depth colouring."""
+"""Shared figure helpers: headless backend, atomic saving, depth colouring, panel geometry.
+
+Every saved figure carries where its panels (axes) lie, in pixels of the PNG, as a text chunk
+(`read_figure` returns it). A test, or a report that wants to point at one panel, then reads
+the picture itself instead of guessing the layout from the file size or the code.
+"""
 
 from __future__ import annotations
 
+import json
+from dataclasses import dataclass
 from pathlib import Path
 
 import matplotlib
@@ -13,10 +20,58 @@ import numpy as np  # noqa: E402
 from labelprop.io.atomic import atomic_path  # noqa: E402
 
 
+PANELS_KEY = "labelprop:panels"  # PNG text chunk holding the panel boxes as JSON
+
+
+@dataclass(frozen=True)
+class Panel:
+    """One axes of a saved figure: grid position, its texts, and its box in PNG pixels."""
+
+    row: int | None
+    col: int | None
+    title: str
+    ylabel: str
+    box: tuple[int, int, int, int]  # x0, y0, x1, y1 (exclusive), origin top left
+
+    def crop(self, image: np.ndarray, margin: int = 0) -> np.ndarray:
+        """The panel's pixels of `image`, `margin` pixels in from its frame."""
+        x0, y0, x1, y1 = self.box
+        return image[y0 + margin : y1 - margin, x0 + margin : x1 - margin]
+
+
+def _panels(figure, bbox_inches, dpi: int) -> list[dict]:
+    """Boxes of the figure's axes in pixels of the image saved with `bbox_inches` at `dpi`."""
+    inches = figure.dpi_scale_trans.inverted()
+    panels = []
+    for axis in figure.axes:
+        extent = axis.get_window_extent().transformed(inches)
+        spec = axis.get_subplotspec()
+        box = [(extent.x0 - bbox_inches.x0) * dpi, (bbox_inches.y1 - extent.y1) * dpi,
+               (extent.x1 - bbox_inches.x0) * dpi, (bbox_inches.y1 - extent.y0) * dpi]
+        panels.append({"row": None if spec is None else spec.rowspan.start, "col": None if spec is None else spec.colspan.start,
+                       "title": axis.get_title(), "ylabel": axis.get_ylabel(), "box": [int(round(v)) for v in box]})
+    return panels
+
+
 def save_figure(figure, path: str | Path, dpi: int = 100) -> None:
+    """Save as PNG cropped to its content (as bbox_inches="tight"), with the panel boxes."""
+    renderer = figure.canvas.get_renderer()
+    figure.draw(renderer)  # applies the images' aspect ratios: the axes boxes are final
+    bbox = figure.get_tightbbox(renderer).padded(plt.rcParams["savefig.pad_inches"])
+    metadata = {PANELS_KEY: json.dumps(_panels(figure, bbox, dpi))}
     with atomic_path(path) as tmp:
-        figure.savefig(tmp, dpi=dpi, format="png", bbox_inches="tight")
+        figure.savefig(tmp, dpi=dpi, format="png", bbox_inches=bbox, metadata=metadata)
     plt.close(figure)
+
+
+def read_figure(path: str | Path) -> tuple[np.ndarray, list[Panel]]:
+    """(H, W, 3) uint8 RGB pixels of a saved figure and its panels, in drawing order."""
+    from PIL import Image
+
+    with Image.open(path) as image:
+        panels = json.loads(image.text.get(PANELS_KEY, "[]"))
+        rgb = np.array(image.convert("RGB"))
+    return rgb, [Panel(p["row"], p["col"], p["title"], p["ylabel"], tuple(p["box"])) for p in panels]
 
 
 def colorize_depth(depth_m: np.ndarray, max_depth: float = 5.0) -> np.ndarray:
