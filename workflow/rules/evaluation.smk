@@ -43,6 +43,7 @@ rule table2:
         runs=lambda w: table2_params(TABLE2_RUNS.items()),
         sequences=PROP_SEQUENCES,
         classes=CFG["classes"]["propagation"],
+        poses=CFG["poses"]["method"],
         title="Table II: label propagation accuracy (%) per sequence (paper 1)",
     log:
         log_file("evaluation", "table2"),

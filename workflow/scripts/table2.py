@@ -15,6 +15,13 @@ ground truth; means average over the classes present. paper_* = paper 1's Table 
 Variant: poses_<trajectory>-sp_<superpixels>-potts<b>-occ_<depth|zbuffer|none>; optical_flow (paper 1's OF
 baseline): flow_<dis|farneback>-sp_<superpixels>-potts<b>."""
 
+POSES = {
+    "gt": "the frame store's ground-truth trajectory (for synthetic data: the renderer's exact poses)",
+    "odometry": "visual odometry estimated from the frames themselves (paper 2, section 3.1), as a user without "
+                "ground truth gets them",
+    "rgbd_odometry": "Open3D's RGB-D odometry estimated from the frames themselves",
+}
+
 with log_to(snakemake.log[0]):
     classes = ClassSet.from_dict(snakemake.params.classes)
     stores = {s: FrameStore(p) for s, p in zip(snakemake.params.sequences, snakemake.input.stores)}
@@ -26,4 +33,6 @@ with log_to(snakemake.log[0]):
         for protocol, confusion in confusions.items():
             records.append({**run, "protocol": protocol, "confusion": confusion})
     table = propagation_table(records, classes.names)
-    write_table(table, snakemake.output[0], snakemake.output[1], title=snakemake.params.title, notes=NOTES)
+    poses = snakemake.params.get("poses")
+    notes = NOTES if poses is None else NOTES + f"\nPoses used to propagate: {poses} = {POSES.get(poses, poses)}."
+    write_table(table, snakemake.output[0], snakemake.output[1], title=snakemake.params.title, notes=notes)
