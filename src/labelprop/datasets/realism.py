@@ -16,6 +16,7 @@ A STORE is a frame store folder (sequence.json) or a 7-Scenes sequence folder
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import logging
 import math
@@ -82,6 +83,7 @@ def depth_missing_fraction(depth_mm: np.ndarray) -> float:
     return float(np.count_nonzero(depth_mm == 0)) / depth_mm.size
 
 
+@functools.lru_cache(maxsize=8)
 def _plane_residual_projector(window: int) -> np.ndarray:
     """(n, n) matrix I - A pinv(A) that maps a patch's values to its least-squares plane residuals,
     with A = [du, dv, 1] over the window's pixel offsets (the same for every patch)."""
@@ -106,13 +108,13 @@ def plane_residual_stds_mm(depth_mm: np.ndarray, window: int = NOISE_WINDOW, nea
     rows, cols = height // window, width // window
     if rows == 0 or cols == 0:
         return np.empty(0)
-    z = depth_mm[: rows * window, : cols * window].astype(np.float64) / 1000.0
-    patches = z.reshape(rows, window, cols, window).transpose(0, 2, 1, 3).reshape(-1, window * window)
-    lo, hi = patches.min(axis=1), patches.max(axis=1)
+    blocks = depth_mm[: rows * window, : cols * window].reshape(rows, window, cols, window).transpose(0, 2, 1, 3)
+    blocks = blocks.reshape(-1, window * window)
+    lo, hi = blocks.min(axis=1).astype(np.float64) / 1000.0, blocks.max(axis=1).astype(np.float64) / 1000.0
     keep = (lo >= near_m) & (hi <= far_m) & (hi - lo <= max_range_m)
-    patches = patches[keep]
-    if len(patches) == 0:
+    if not keep.any():
         return np.empty(0)
+    patches = blocks[keep].astype(np.float64) / 1000.0
     inverse = 1.0 / patches
     fitted = inverse - inverse @ _plane_residual_projector(window).T
     residual_mm = (patches - 1.0 / fitted) * 1000.0
@@ -137,7 +139,7 @@ def depth_edges(depth_mm: np.ndarray, relative_jump: float = EDGE_RELATIVE_JUMP)
     differ by more than `relative_jump` of the nearer one. The pixel left of (above) the jump is
     marked, the same side as Canny marks a colour step, so aligned edges are 0 px apart; holes
     (depth 0) are not edges (they are counted by depth_missing_fraction)."""
-    z = depth_mm.astype(np.float64)
+    z = depth_mm.astype(np.float32)
     edges = np.zeros(z.shape, dtype=bool)
     for a, b, target in ((z[:, :-1], z[:, 1:], edges[:, :-1]), (z[:-1, :], z[1:, :], edges[:-1, :])):
         jump = (a > 0) & (b > 0) & (np.abs(a - b) > relative_jump * np.minimum(a, b))
