@@ -75,6 +75,8 @@ class RoomLayout:
     light: tuple[float, float, float]
     room_type: str = "boxes"
     """Which room type drew the room (see `rooms.ROOM_TYPES`)."""
+    footprints: list[np.ndarray] = field(default_factory=list)
+    """(k, 2) floor polygons the furniture was placed in (and floor kept clear at doors)."""
 
 
 @dataclass(frozen=True)
@@ -432,4 +434,5 @@ def make_layout(rng: np.random.Generator) -> RoomLayout:
     lx, ly, h = b.size
     light = (float(rng.uniform(0.3, 0.7) * lx), float(rng.uniform(0.3, 0.7) * ly), h - 0.4)
     focus = ((bed[0] + bed[2]) / 2, (bed[1] + bed[3]) / 2)
-    return RoomLayout(b.size, b.instances, b.workshop.materials, b.camera_zone, focus, light)
+    return RoomLayout(b.size, b.instances, b.workshop.materials, b.camera_zone, focus, light,
+                      footprints=[polygon_of(f) for f in b.footprints])

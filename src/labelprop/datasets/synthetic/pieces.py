@@ -99,7 +99,7 @@ def glass_table(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
     objects: LocalObject = [("table", [((0.0, 0.0, h - 0.015), (w, d, h), top_m), *legs])]
     objects += furniture.small_object(ws, 0.1, 0.1, h, min(0.4, w - 0.2), d - 0.2)
     if w > 0.8 and ws.chance(0.6):
-        objects += plant(ws, w - 0.2, d / 2, h, 0.09)
+        objects += plant(ws, w - 0.2, d / 2, h, 0.12, 0.4)
     return objects
 
 
@@ -164,29 +164,32 @@ def desk_lamp(ws: Workshop, x: float, y: float, z0: float, yaw: float | None = N
     ])]
 
 
-def plant(ws: Workshop, x: float, y: float, z0: float, pot_r: float) -> LocalObject:
+def plant(ws: Workshop, x: float, y: float, z0: float, reach: float, height: float) -> LocalObject:
     """A flower pot at (x, y, z0), wider at the rim, with foliage of a few lumpy blobs on
-    stems."""
+    stems; all of it within `reach` of the pot's axis and `height` above z0."""
     pot_m = ws.pooled(*ws.choice([("plain", "paint"), ("cardboard", "wood")]), tile_m=0.3)
     leaf_m = ws.pooled("leaves", "foliage", tile_m=0.25)
+    lumpiness = 0.25
     taper = ws.uniform(1.15, 1.35)
-    pot_h = pot_r * ws.uniform(1.4, 2.2)
+    pot_r = reach * ws.uniform(0.4, 0.55) / taper
+    pot_h = min(0.35 * height, pot_r * ws.uniform(1.4, 2.2))
     parts = [column(x, y, z0, pot_r, pot_h, pot_m, sides=14, taper=taper)]
     top = z0 + pot_h
-    size = pot_r * ws.uniform(1.6, 3.5)
     for _ in range(int(ws.rng.integers(3, 6))):
-        a, spread = ws.uniform(0, 2 * np.pi), ws.uniform(0.1, 0.6) * size
+        r = reach * ws.uniform(0.35, 0.6)
+        rz = min(r * ws.uniform(0.6, 1.0), (height - pot_h) / 2 / (1 + lumpiness))
+        a, spread = ws.uniform(0, 2 * np.pi), ws.uniform(0, reach - (1 + lumpiness) * r)
         bx, by = x + spread * np.cos(a), y + spread * np.sin(a)
-        bz = top + ws.uniform(0.6, 1.6) * size
-        r = size * ws.uniform(0.45, 0.8)
-        parts.append(blob(ws, bx, by, bz, (r, r * ws.uniform(0.7, 1.0), r * ws.uniform(0.6, 1.0)), leaf_m, 0.25))
+        low, high = top + rz, z0 + height - (1 + lumpiness) * rz
+        bz = ws.uniform(low, high) if high > low else (top + z0 + height) / 2
+        parts.append(blob(ws, bx, by, bz, (r, r * ws.uniform(0.7, 1.0), rz), leaf_m, lumpiness))
         parts.append(column((x + bx) / 2, (y + by) / 2, top - 0.01, 0.008, bz - top, leaf_m, sides=5))
     return [("plant", parts)]
 
 
 def floor_plant(ws: Workshop, w: float) -> LocalObject:
-    """A big plant in a w x w footprint (foliage may spread a little beyond it)."""
-    return plant(ws, w / 2, w / 2, 0.0, w / 2 / 1.35)
+    """A big plant in a w x w footprint."""
+    return plant(ws, w / 2, w / 2, 0.0, w / 2, ws.uniform(0.7, 1.4))
 
 
 def monitor(ws: Workshop, x: float, y: float, z0: float, width: float) -> LocalObject:
@@ -218,13 +221,17 @@ def desk(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
         objects += monitor(ws, cx, 0.2, h, screen_w)
     key_m = ws.pooled("plain", "paint", tile_m=1.0)
     objects.append(("box", [((w / 2 - 0.22, 0.32, h), (w / 2 + 0.22, 0.47, h + 0.025), key_m)]))
+    side = (w - n_screens * (screen_w + 0.04)) / 2
+    if side < 0.28:
+        return objects
     extra = ws.choice(["lamp", "books", "plant"])
-    if extra == "lamp" and w - n_screens * (screen_w + 0.04) > 0.5:
-        objects += desk_lamp(ws, 0.1, d - 0.15, h, yaw=ws.uniform(-0.3, 0.3))
+    x = ws.choice([0.0, w - side])
+    if extra == "lamp":
+        objects += desk_lamp(ws, x + 0.1, d - 0.15, h, yaw=ws.uniform(-0.3, 0.3) + (np.pi if x else 0.0))
     elif extra == "books":
-        objects += furniture.small_object(ws, 0.05, 0.05, h, 0.25, d - 0.1)
+        objects += furniture.small_object(ws, x + 0.03, 0.05, h, side - 0.06, d - 0.1)
     else:
-        objects += plant(ws, w - 0.12, 0.12, h, 0.06)
+        objects += plant(ws, x + side / 2, d / 2, h, min(0.12, side / 2 - 0.02), 0.35)
     return objects
 
 
@@ -242,34 +249,36 @@ def open_shelf(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
     covers = [ws.pooled("book", "fabric", tile_m=None, size=8) for _ in range(4)]
     for k in range(n_levels):
         z0, room = 0.1 + k * level_h, level_h - 0.04
-        x = post + 0.01
-        while x < w - post - 0.08:
-            kind = ws.choice(["books", "books", "box", "vase", "plant"])
-            if kind == "books":
-                for _ in range(int(ws.rng.integers(3, 9))):
-                    bw = ws.uniform(0.02, 0.05)
-                    if x + bw > w - post - 0.01:
-                        break
-                    bh, bd = min(room, ws.uniform(0.15, 0.28)), min(d - 0.04, ws.uniform(0.14, 0.22))
-                    objects.append(("book", [((x, 0.02, z0), (x + bw, 0.02 + bd, z0 + bh), ws.choice(covers))]))
-                    x += bw + 0.003
-            elif kind == "box":
-                bw = min(w - post - 0.01 - x, ws.uniform(0.08, 0.2))
-                bh = min(room, ws.uniform(0.06, 0.2))
-                m = ws.pooled(ws.choice(["cardboard", "checker", "plain"]), "wood", tile_m=None)
-                objects.append(("box", [((x, 0.03, z0), (x + bw, d - 0.03, z0 + bh), m)]))
-                x += bw
-            elif kind == "vase" and room > 0.12:
-                r = min(0.05, d / 2 - 0.02)
-                objects += [("vase", [column(x + r + 0.005, d / 2, z0, r, min(room, ws.uniform(0.08, 0.2)), ws.pooled(
-                    *ws.choice([("plain", "paint"), ("glass", "glass"), ("metal", "metal")]), tile_m=0.2), sides=10)])]
-                x += 2 * r + 0.01
-            elif kind == "plant" and room > 0.25:
-                r = min(0.045, d / 2 - 0.03)
-                objects += plant(ws, x + r * 1.4, d / 2, z0, r)
-                x += 2 * r * 1.4 + 0.01
-            x += ws.uniform(0.02, 0.08)
+        x, end = post + 0.01, w - post - 0.01
+        while x < end - 0.06:
+            items, width = _shelf_item(ws, ws.choice(["books", "books", "box", "vase", "plant"]), x, z0, room, d, covers)
+            if x + width > end:
+                break
+            objects += items
+            x += width + ws.uniform(0.02, 0.08)
     return objects
+
+
+def _shelf_item(ws: Workshop, kind: str, x: float, z0: float, room: float, d: float, covers: list[int]):
+    """Objects of one kind standing on a shelf board from x on, and the width they take."""
+    if kind == "books" or (kind == "plant" and room < 0.25) or (kind == "vase" and room < 0.12):
+        items, at = [], x
+        for _ in range(int(ws.rng.integers(3, 9))):
+            bw = ws.uniform(0.02, 0.05)
+            bh, bd = min(room, ws.uniform(0.15, 0.28)), min(d - 0.04, ws.uniform(0.14, 0.22))
+            items.append(("book", [((at, 0.02, z0), (at + bw, 0.02 + bd, z0 + bh), ws.choice(covers))]))
+            at += bw + 0.003
+        return items, at - x
+    if kind == "box":
+        bw, bh = ws.uniform(0.08, 0.2), min(room, ws.uniform(0.06, 0.2))
+        m = ws.pooled(ws.choice(["cardboard", "checker", "plain"]), "wood", tile_m=None)
+        return [("box", [((x, 0.03, z0), (x + bw, d - 0.03, z0 + bh), m)])], bw
+    if kind == "vase":
+        r = min(0.05, d / 2 - 0.02)
+        m = ws.pooled(*ws.choice([("plain", "paint"), ("glass", "glass"), ("metal", "metal")]), tile_m=0.2)
+        return [("vase", [column(x + r, d / 2, z0, r, min(room, ws.uniform(0.08, 0.2)), m, sides=10)])], 2 * r
+    reach = min(0.1, d / 2 - 0.01)
+    return plant(ws, x + reach, d / 2, z0, reach, room), 2 * reach
 
 
 def glazed_cabinet(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
@@ -318,7 +327,7 @@ def counter(ws: Workshop, w: float, d: float) -> LocalObject:
     objects += vase(ws, 0.15, d / 2, h)
     objects += furniture.small_object(ws, 0.35, 0.05, h, min(0.3, w - 0.5), d - 0.15)
     if w > 1.0:
-        objects += plant(ws, w - 0.15, d / 2, h, 0.07)
+        objects += plant(ws, w - 0.15, d / 2, h, 0.12, 0.45)
     return objects
 
 

@@ -15,7 +15,7 @@ import numpy as np
 from labelprop.datasets.synthetic import furniture, pieces
 from labelprop.datasets.synthetic import layout as boxes
 from labelprop.datasets.synthetic.furniture import Workshop
-from labelprop.datasets.synthetic.layout import Frame2D, RoomBuilder, RoomLayout, centred
+from labelprop.datasets.synthetic.layout import Frame2D, RoomBuilder, RoomLayout, centred, polygon_of
 from labelprop.datasets.synthetic.meshes import Pose
 from labelprop.datasets.synthetic.walls import place_shell_with_openings
 
@@ -80,7 +80,7 @@ def _scatter(b: RoomBuilder, count: int, choices: dict) -> None:
 
 def _plant(b: RoomBuilder) -> None:
     ws = b.workshop
-    w = ws.uniform(0.3, 0.5)
+    w = ws.uniform(0.4, 0.65)
     build = lambda: pieces.floor_plant(ws, w)  # noqa: E731
     if ws.chance(0.5):
         b.against_wall(w, w, 1.2, build, shaped=True)
@@ -152,7 +152,8 @@ def _finish(b: RoomBuilder, focus: tuple[float, float], room_type: str) -> RoomL
     b.grow_camera_zone()
     lx, ly, h = b.size
     light = (float(b.rng.uniform(0.3, 0.7) * lx), float(b.rng.uniform(0.3, 0.7) * ly), h - 0.4)
-    return RoomLayout(b.size, b.instances, b.workshop.materials, b.camera_zone, focus, light, room_type)
+    return RoomLayout(b.size, b.instances, b.workshop.materials, b.camera_zone, focus, light, room_type,
+                      [polygon_of(f) for f in b.footprints])
 
 
 def _centre(frame: Frame2D, w: float, d: float) -> tuple[float, float]:

@@ -66,11 +66,15 @@ def place_shell_with_openings(b: RoomBuilder) -> None:
     door_wall = int(b.rng.integers(4))
     door = _place_door(b, door_wall, wall_m, floor_m, ceiling_m)
     openings[door_wall].append(door)
-    for _ in range(int(b.rng.integers(1, 4))):
+    n_windows = int(b.rng.integers(1, 4))
+    for _ in range(4 * n_windows):
         i = int(b.rng.integers(4))
         window = _place_window(b, i)
         if window is not None:
             openings[i].append(window)
+            n_windows -= 1
+            if n_windows == 0:
+                break
     for i, wall in enumerate(b.walls):
         extend = t if i % 2 == 0 else 0.0
         boxes = [wall.frame.box(lo, hi, wall_m) for lo, hi in wall_pieces(wall.length, h, openings[i], extend)]
