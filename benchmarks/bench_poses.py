@@ -2,7 +2,8 @@
 
     .venv/bin/python benchmarks/bench_poses.py [--frames N] [--synthetic-frames N]
 
-Real data: 7-Scenes redkitchen (../shared/data/7scenes-redkitchen/data, 1000 Kinect frames,
+Real data: 7-Scenes redkitchen (<shared data>/7scenes-redkitchen/data, the shared data folder
+being $LABELPROP_SHARED_DATA or ../shared/data: labelprop.shared_data; 1000 Kinect frames,
 KinectFusion poses as reference). Synthetic: a scene of labelprop.datasets.synthetic, when that
 generator is installed. Writes benchmarks/out/poses.json.
 """
@@ -29,11 +30,12 @@ from labelprop.io import read_color  # noqa: E402
 from labelprop.poses.chain import anchor_trajectory, chain_trajectory, make_frame  # noqa: E402
 from labelprop.poses.stage import make_estimator  # noqa: E402
 from labelprop.poses.trajectory import trajectory_error  # noqa: E402
+from labelprop.shared_data import REDKITCHEN, SharedDataMissing, find_shared_data, shared_data_root  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from benchlib import peak_rss_mib  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-SEVEN_SCENES = ROOT.parent / "shared" / "data" / "7scenes-redkitchen" / "data"
+SEVEN_SCENES = shared_data_root().joinpath(*REDKITCHEN)
 
 
 def default_cfg() -> dict:
@@ -151,12 +153,13 @@ def main() -> None:
             node = node[p]
         node[last] = type(node[last])(value) if not isinstance(node[last], bool) else value.lower() == "true"
     rows, notes = [], []
-    if SEVEN_SCENES.is_dir():
-        intr, ids, stamps, gt, frames = load_sevenscenes(limit=args.frames)
+    try:
+        intr, ids, stamps, gt, frames = load_sevenscenes(find_shared_data(*REDKITCHEN), limit=args.frames)
+    except SharedDataMissing as missing:
+        notes.append(str(missing))
+    else:
         for method in args.methods:
             rows.append(run(method, cfg, intr, frames, stamps, gt, "7scenes-redkitchen"))
-    else:
-        notes.append(f"7-Scenes data not found at {SEVEN_SCENES}")
     synthetic, why = synthetic_sequence(args.synthetic_frames)
     if synthetic is None:
         notes.append(why)

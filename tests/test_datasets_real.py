@@ -17,10 +17,6 @@ from labelprop.datasets.download import DownloadError, fetch_nyu_labeled, fetch_
 from labelprop.io import FrameStore, read_uint16
 
 ROOT = Path(__file__).resolve().parents[1]
-SAMPLES = ROOT.parent / "shared" / "data" / "format-samples" / "rgbd" / "other_formats"
-REDKITCHEN = ROOT.parent / "shared" / "data" / "7scenes-redkitchen" / "data"
-needs_samples = pytest.mark.skipif(not SAMPLES.is_dir(), reason=f"real format samples not found at {SAMPLES}")
-needs_7scenes = pytest.mark.skipif(not REDKITCHEN.is_dir(), reason=f"7-Scenes redkitchen not found at {REDKITCHEN}")
 
 
 def metric_range(mm):
@@ -28,32 +24,28 @@ def metric_range(mm):
     return valid.min(), valid.max()
 
 
-@needs_samples
-def test_real_tum_depth():
-    lo, hi = metric_range(tum.read_depth(SAMPLES / "TUM_depth.png", (640, 480), tum.COUNTS_PER_METRE))
+def test_real_tum_depth(format_samples):
+    lo, hi = metric_range(tum.read_depth(format_samples / "TUM_depth.png", (640, 480), tum.COUNTS_PER_METRE))
     assert 1.3 < lo < 1.6 and 9.0 < hi < 9.5
 
 
-@needs_samples
-def test_real_sun3d_depth():
-    raw = read_uint16(SAMPLES / "SUN_depth.png")
+def test_real_sun3d_depth(format_samples):
+    raw = read_uint16(format_samples / "SUN_depth.png")
     lo, hi = metric_range(sun3d.decode_depth(raw))
     assert 1.0 < lo < 1.2 and 9.7 < hi < 10.0
     assert metric_range(raw)[1] > 30  # undecoded bits give nonsense ranges
 
 
-@needs_samples
-def test_real_nyu_depth():
-    metres = nyu.raw_to_metres(nyu.read_raw_depth(SAMPLES / "NYU_depth.pgm"))
+def test_real_nyu_depth(format_samples):
+    metres = nyu.raw_to_metres(nyu.read_raw_depth(format_samples / "NYU_depth.pgm"))
     valid = metres[metres > 0]
     assert 1.3 < valid.min() < 1.5 and 6.5 < valid.max() < 6.9
     registered = nyu.register_depth(metres)
     assert (registered > 0).mean() > 0.6 and 6.5 < registered.max() < 6.9
 
 
-@needs_7scenes
-def test_real_sevenscenes_cli(tmp_path):
-    assert main(["sevenscenes", str(REDKITCHEN), str(tmp_path / "store"), "--sequence", "redkitchen",
+def test_real_sevenscenes_cli(redkitchen, tmp_path):
+    assert main(["sevenscenes", str(redkitchen), str(tmp_path / "store"), "--sequence", "redkitchen",
                  "--limit", "3", "--stride", "10", "--quiet"]) == 0
     store = FrameStore(tmp_path / "store")
     assert store.frame_ids == ["000000", "000010", "000020"] and store.keyframes == []
@@ -79,11 +71,10 @@ def test_download_fails_clearly_offline(tmp_path):
     assert not (tmp_path / "labeled.mat").exists()
 
 
-@needs_7scenes
-def test_sevenscenes_through_the_workflow(tmp_path):
+def test_sevenscenes_through_the_workflow(redkitchen, tmp_path):
     """ingest + poses_gt + frame figure on 30 real frames, through Snakemake."""
     (tmp_path / "root").mkdir()
-    (tmp_path / "root" / "redkitchen").symlink_to(REDKITCHEN)
+    (tmp_path / "root" / "redkitchen").symlink_to(redkitchen)
     results = tmp_path / "results"
     overrides = ["dataset=sevenscenes", "experiment=sevenscenes", f"dataset.root={tmp_path / 'root'}", f"results={results}"]
     targets = [f"{results}/sevenscenes/redkitchen/poses/gt.txt", f"{results}/figures/frames/redkitchen.png"]

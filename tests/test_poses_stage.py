@@ -80,14 +80,11 @@ def test_pose_file_of_wrong_length_is_an_input_error(synthetic_store, estimated,
         sequence_errors(synthetic_store, {"odometry": tmp_path / "short.txt"}, {"odometry": files["odometry"][1]})
 
 
-def test_short_run_on_real_7scenes_frames(shared_data):
-    root = shared_data / "7scenes-redkitchen" / "data"
-    if not root.is_dir():
-        pytest.skip(f"7-Scenes sample not found at {root}")
+def test_short_run_on_real_7scenes_frames(redkitchen):
     spec = importlib.util.spec_from_file_location("bench_poses", REPO / "benchmarks" / "bench_poses.py")
     bench = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench)
-    intr, ids, stamps, gt, frames = bench.load_sevenscenes(root, limit=30)
+    intr, ids, stamps, gt, frames = bench.load_sevenscenes(redkitchen, limit=30)
     poses, statuses = estimate_frames(frames(), intr, "odometry", default_cfg(), gt[0])
     assert all(s.status in ("anchor", "tracked") or s.flag == "identical_frame" for s in statuses)
     err = trajectory_error(stamps, poses, gt)
