@@ -273,6 +273,13 @@ def not_a_frame_store(tmp):
     return Bad(lambda: FrameStore(tmp), tmp / "sequence.json", ("sequence.json is missing", "ingest the sequence"))
 
 
+@case("NaN in the configured intrinsics (dataset.intrinsics)", "labelprop.datasets.real.ReadOptions")
+def configured_intrinsics_nan(tmp):
+    source = sevenscenes_source(tmp)
+    return Bad(lambda: ingest("sevenscenes", source, tmp / "store", intrinsics=[30.0, float("nan"), 15.5, 11.5])(),
+               "dataset.intrinsics", ("four finite numbers", "nan"), tmp / "store", error=ValueError)
+
+
 # --- sequences and streams -------------------------------------------------------------
 @case("experiment names a sequence folder that does not exist", "labelprop.datasets.ingest.source_of")
 def sequence_folder_missing(tmp):

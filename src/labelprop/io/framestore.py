@@ -193,7 +193,8 @@ class FrameStore:
             path = self.root / "poses_gt.txt"
             stamps, poses = read_tum_poses(path)
             if len(poses) != len(self.frame_ids):
-                raise InputError(path, f"{len(poses)} poses for {len(self.frame_ids)} frames")
+                raise InputError(path, f"{len(poses)} poses for {len(self.frame_ids)} frames: the file needs one pose per frame "
+                                       "of sequence.json; ingest the sequence again")
             for stamp, pose in zip(stamps, poses):
                 check_rigid(pose, path)
             self._poses = dict(zip(self.frame_ids, poses))

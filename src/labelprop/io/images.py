@@ -140,7 +140,8 @@ def read_label(path: str | Path, size: tuple[int, int] | None = None, n_classes:
         raise InputError(path, f"cannot be decoded as a PNG label map ({exc})") from exc
     _check_size(path, labels, size)
     if n_classes is not None and labels.size and int(labels.max()) >= n_classes:
-        raise InputError(path, f"label id {int(labels.max())} is outside the class set (0..{n_classes - 1})")
+        raise InputError(path, f"label id {int(labels.max())} is outside the class set (0..{n_classes - 1}): the map was made "
+                               "with another class set; write it again with this sequence's classes")
     return labels.astype(np.uint8, copy=False)
 
 
