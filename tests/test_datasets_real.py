@@ -14,6 +14,7 @@ import pytest
 from labelprop.datasets import nyu, sun3d, tum
 from labelprop.datasets.__main__ import main
 from labelprop.datasets.download import DownloadError, fetch_nyu_labeled, fetch_sun3d
+from labelprop.figures.common import read_figure
 from labelprop.io import FrameStore, read_uint16
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -85,4 +86,8 @@ def test_sevenscenes_through_the_workflow(redkitchen, tmp_path):
     store = FrameStore(results / "data" / "sevenscenes" / "redkitchen")
     assert len(store.frame_ids) == 30 and store.keyframes == []
     lines = [l for l in Path(targets[0]).read_text().splitlines() if not l.startswith("#")]
-    assert len(lines) == 30 and Path(targets[1]).stat().st_size > 10000
+    assert len(lines) == 30
+    image, panels = read_figure(targets[1])  # the frames figure shows the real colour and depth
+    titles = {p.col: p.title for p in panels if p.row == 0}
+    shown = [p for p in panels if any(word in titles[p.col] for word in ("colour", "depth"))]
+    assert len(shown) >= 2 and all(len(np.unique(p.crop(image, 3).reshape(-1, 3), axis=0)) > 1 for p in shown), titles
