@@ -175,8 +175,8 @@ class Cylinder:
             planar_map(origin_u - s * a, a, origin_v, d, chord.sum(), slant, material)
             for origin_u, s, a, origin_v, d in zip(bottom, start, along, top, down)
         ])
-        cap_top = _cap(top, 1.0, self.radii, material)
-        cap_bottom = _cap(bottom[::-1], -1.0, self.radii, material)
+        cap_top = _cap(top, 1.0, material)
+        cap_bottom = _cap(bottom[::-1], -1.0, material)
         sides = FaceSet(side_corners, side_normals, side_maps)
         return [_nonnegative(sides).moved(self.pose), concatenate_faces([cap_top, cap_bottom]).moved(self.pose)]
 
@@ -265,11 +265,12 @@ def planar_map(origin, u_dir, v_origin, v_dir, extent_u: float, extent_v: float,
     return rows
 
 
-def _cap(ring: np.ndarray, side: float, radii, material: Material) -> FaceSet:
-    """A horizontal polygon closing a prism, u along local x and v along y."""
+def _cap(ring: np.ndarray, side: float, material: Material) -> FaceSet:
+    """A horizontal polygon closing a prism, u along local x and v along y from its corner."""
     normal = np.array([0.0, 0.0, side])
-    origin = np.array([-radii[0], -radii[1], 0.0])
-    rows = planar_map(origin, (1.0, 0.0, 0.0), origin, (0.0, 1.0, 0.0), 2 * radii[0], 2 * radii[1], material)
+    origin = ring.min(axis=0)
+    extent = np.ptp(ring, axis=0)
+    rows = planar_map(origin, (1.0, 0.0, 0.0), origin, (0.0, 1.0, 0.0), extent[0], extent[1], material)
     return FaceSet(ring[None], normal[None], rows[None])
 
 

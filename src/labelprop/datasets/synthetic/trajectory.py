@@ -23,10 +23,11 @@ YAW_OFFSET_DEG = 25.0
 PITCH_DEG = (-18.0, 10.0)
 """Mean downward tilt and the excursion about it."""
 GLANCE_UP_DEG = 40.0
-"""Largest extra upward pitch of a glance at the ceiling."""
-GLANCE_THRESHOLD = 0.35
-"""A glance happens while its slow signal exceeds this level (of 1), so only now and then."""
-GLANCE_HZ = (0.015, 0.04)
+"""Extra upward pitch of a full glance at the ceiling."""
+GLANCE_LEVELS = (0.3, 0.7)
+"""A glance starts when its slow signal (within [-1, 1]) rises above the first level and is
+full above the second, so it happens only now and then."""
+GLANCE_HZ = (0.01, 0.03)
 """Frequencies of the glancing signal."""
 ROLL_DEG = 3.0
 """Largest tilt of the camera about its viewing axis."""
@@ -95,9 +96,10 @@ class HandheldTrajectory:
 
     def glancing(self, t: float) -> float:
         """How far up (0 to 1) the person glances at time t: zero most of the time, rising
-        and falling smoothly (the square keeps the pitch's rate continuous)."""
-        x = max(self.glance(t) - GLANCE_THRESHOLD, 0.0) / (1 - GLANCE_THRESHOLD)
-        return x * x
+        and falling smoothly (a smoothstep, so the pitch's rate stays continuous)."""
+        low, high = GLANCE_LEVELS
+        x = min(max((self.glance(t) - low) / (high - low), 0.0), 1.0)
+        return x * x * (3 - 2 * x)
 
     def pose(self, t: float) -> np.ndarray:
         """4x4 float64 camera-to-world pose at time t seconds."""
