@@ -26,11 +26,12 @@ def column(x: float, y: float, z0: float, radius: float, height: float, material
     return Cylinder((radius, radius if ry is None else ry), height, sides, Pose(x, y, z0), material, taper)
 
 
-def blob(ws: Workshop, x: float, y: float, z: float, radii, material: int, lumpiness: float = 0.15) -> Blob:
-    """A lumpy ellipsoid centred at (x, y, z)."""
+def blob(ws: Workshop, x: float, y: float, z: float, radii, material: int, lumpiness: float = 0.15,
+         yaw: float | None = None) -> Blob:
+    """A lumpy ellipsoid centred at (x, y, z), turned by `yaw` (random if None)."""
     bumps = ws.rng.uniform(1 - lumpiness, 1 + lumpiness, Blob.vertex_count())
-    return Blob(tuple(float(r) for r in radii), Pose(x, y, z, ws.uniform(0, 2 * np.pi)), material,
-                tuple(float(b) for b in bumps))
+    yaw = ws.uniform(0, 2 * np.pi) if yaw is None else yaw
+    return Blob(tuple(float(r) for r in radii), Pose(x, y, z, yaw), material, tuple(float(b) for b in bumps))
 
 
 def metal(ws: Workshop) -> int:
@@ -132,7 +133,35 @@ def sofa(ws: Workshop, w: float, d: float, class_name: str = "sofa") -> LocalObj
             pillow_m = ws.pooled(ws.choice(["fabric", "checker", "stripes"]), "fabric", tile_m=0.25)
             size = ws.uniform(0.16, 0.22)
             px = x0 + ws.uniform(0.25, 0.75) * slot
-            objects.append(("cushion", [blob(ws, px, back_d + 0.08, seat + size * 0.9, (size, 0.07, size * 0.85), pillow_m, 0.08)]))
+            pillow = blob(ws, px, back_d + 0.09, seat + size * 0.9, (size, 0.07, size * 0.85), pillow_m, 0.08, yaw=0.0)
+            objects.append(("cushion", [pillow]))
+    return objects
+
+
+def bed(ws: Workshop, w: float, length: float) -> LocalObject:
+    """A bed on round legs: frame, mattress, a blanket, a headboard at y = 0, and soft
+    pillows at the head."""
+    wood_m, sheet_m = ws.material("wood", "wood", tile_m=0.8), ws.material("fabric", "fabric", tile_m=0.5)
+    blanket_m = ws.material(ws.choice(["fabric", "stripes", "checker"]), "fabric", tile_m=0.6)
+    leg_top = ws.uniform(0.08, 0.15)
+    frame_top = leg_top + ws.uniform(0.12, 0.2)
+    mattress_top = frame_top + ws.uniform(0.15, 0.25)
+    legs = [column(x, y, 0.0, 0.03, leg_top, wood_m) for x in (0.06, w - 0.06) for y in (0.1, length - 0.06)]
+    parts = [
+        ((0.0, 0.05, leg_top), (w, length, frame_top), wood_m),
+        ((0.02, 0.07, frame_top), (w - 0.02, length - 0.02, mattress_top), sheet_m),
+        ((0.0, 0.0, 0.0), (w, 0.05, frame_top + ws.uniform(0.5, 0.8)), wood_m),
+        ((0.01, ws.uniform(0.7, 1.0), mattress_top), (w - 0.01, length - 0.01, mattress_top + 0.04), blanket_m),
+        *legs,
+    ]
+    objects: LocalObject = [("bed", parts)]
+    n_pillows = 2 if w > 1.2 else 1
+    slot = (w - 0.04) / n_pillows
+    for i in range(n_pillows):
+        half_w = min(0.32, slot / 2 - 0.05)
+        pillow_m = ws.pooled("fabric", "fabric", tile_m=0.4)
+        pillow = blob(ws, 0.02 + (i + 0.5) * slot, 0.3, mattress_top + 0.07, (half_w, 0.2, 0.08), pillow_m, 0.06, yaw=0.0)
+        objects.append(("pillow", [pillow]))
     return objects
 
 

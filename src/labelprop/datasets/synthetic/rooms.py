@@ -60,14 +60,13 @@ def _dining_group(b: RoomBuilder) -> None:
     if table is None:
         return
     for k in range(int(b.rng.integers(2, 5))):
+        # sides in turn: the front (-y), right (+x), back (+y) and left (-x) of the table
         angle = np.pi / 2 * k + ws.uniform(-0.2, 0.2)
-        reach = (max(w, d) / 2 if k % 2 else d / 2) + ws.uniform(0.1, 0.25) + 0.25
-        if k % 2:
-            reach = w / 2 + ws.uniform(0.1, 0.25) + 0.25
+        reach = (w if k % 2 else d) / 2 + ws.uniform(0.1, 0.25) + 0.25
         x, y = w / 2 + reach * np.sin(angle), d / 2 - reach * np.cos(angle)
-        ws_side, seat = ws.uniform(0.42, 0.48), ws.uniform(0.44, 0.48)
-        pose = centred(x, y, ws_side, ws_side, angle).then(table)
-        b.place_at(pose, ws_side, ws_side, seat + 0.55, lambda: pieces.dining_chair(ws, ws_side, seat))
+        side, seat = ws.uniform(0.42, 0.48), ws.uniform(0.44, 0.48)
+        pose = centred(x, y, side, side, angle).then(table)
+        b.place_at(pose, side, side, seat + 0.55, lambda: pieces.dining_chair(ws, side, seat))
 
 
 def _scatter(b: RoomBuilder, count: int, choices: dict) -> None:
@@ -170,7 +169,7 @@ def make_bedroom(rng: np.random.Generator) -> RoomLayout:
 
     def draw_bed():
         w, length = ws.uniform(1.2, 1.8), ws.uniform(1.9, 2.1)
-        return w, length, 1.1, lambda: furniture.bed(ws, w, length)
+        return w, length, 1.1, lambda: pieces.bed(ws, w, length)
 
     bed, w, length = _main_piece(b, draw_bed)
     for x in (-0.5, w + 0.05):
@@ -247,6 +246,11 @@ ROOM_TYPES: dict[str, Callable[[np.random.Generator], RoomLayout]] = {
     "office": make_office,
 }
 """Room type name -> function drawing a furnished room of that type from a generator."""
+
+
+def known_room_types() -> tuple[str, ...]:
+    """Names of every room type (settings naming room types are checked against them)."""
+    return tuple(ROOM_TYPES)
 
 
 def check_room_types(names) -> None:
