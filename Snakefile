@@ -8,14 +8,46 @@ import sys
 from pathlib import Path
 
 # Jobs run side by side, one core each unless a rule declares more threads: keep numerical
-# libraries (OpenMP, BLAS, torch) from starting a thread per core in every job.
-for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-    os.environ.setdefault(_var, "1")
+# libraries from starting a thread per core in every job. LABELPROP_THREADS=N gives every job N
+# BLAS (OpenBLAS, MKL) and OpenCV threads instead; tables do not depend on it
+# (tests/test_reproducible.py). Values inherited from the shell are replaced, not kept:
+# - OpenMP stays at one thread: Open3D's RANSAC plane fit (superpixels) draws its samples from
+#   OpenMP threads in a run-dependent order, so two threads give different superpixels from
+#   run to run (docs/reproducibility.md);
+# - torch's thread count is segnet.num_threads (a config key, in SegNet's params): SegNet's
+#   weights depend on it, so it belongs to the experiment, not to the machine.
+THREADS = os.environ.get("LABELPROP_THREADS", "").strip()
+if THREADS and not (THREADS.isdigit() and int(THREADS) > 0):
+    raise ValueError(f"LABELPROP_THREADS must be a positive whole number of threads, found {THREADS!r}")
+os.environ["OMP_NUM_THREADS"] = "1"
+for _var in ("OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OPENCV_FOR_THREADS_NUM"):
+    os.environ[_var] = THREADS or "1"
 
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 
 from labelprop.config import compose_config
+from labelprop.config.compose import ConfigError
 
+
+def check_command_line_config(config):
+    """Hydra overrides are the only way in: `--config experiment=smoke` would otherwise be
+    ignored without a word (the run would use the default experiment)."""
+    unknown = [key for key in config if key != "overrides"]
+    if unknown:
+        given = config.get("overrides", [])
+        given = [given] if isinstance(given, str) else list(given) if isinstance(given, list) else []
+        suggestion = ",".join(f'"{o}"' for o in [*given, *(f"{key}={config[key]}" for key in unknown)])
+        names = ", ".join(repr(key) for key in unknown)
+        raise ConfigError(
+            f"unknown --config key{'s' if len(unknown) > 1 else ''} {names}; pass Hydra overrides as "
+            f"--config 'overrides=[{suggestion}]' (the only --config key this workflow reads)"
+        )
+    overrides = config.get("overrides", [])
+    if not isinstance(overrides, (str, list)) or not all(isinstance(o, str) for o in ([overrides] if isinstance(overrides, str) else overrides)):
+        raise ConfigError(f"--config overrides must be a list of Hydra overrides such as 'overrides=[\"experiment=smoke\"]', found {overrides!r}")
+
+
+check_command_line_config(config)
 _overrides = config.get("overrides", [])
 OVERRIDES = [_overrides] if isinstance(_overrides, str) else list(_overrides)
 CFG = compose_config(OVERRIDES, config_dir=Path(workflow.basedir) / "config")
@@ -34,6 +66,7 @@ include: "workflow/rules/segmentation.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/realism.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/summary.smk"  # last: it summarises every table the files above add
 
 
 rule all:

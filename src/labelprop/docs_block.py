@@ -1,0 +1,87 @@
+"""Copy the run's `results/summary.md` into the README's marked results block.
+
+    python -m labelprop.docs_block [--summary results/summary.md] [--readme README.md] [--check]
+
+Numbers in the docs come from the run, never typed: the block between the two markers is
+replaced by the summary page (written by the workflow's `summary` rule), everything outside it
+is left byte for byte. `--check` changes nothing and exits 1 when the block is out of date.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from labelprop.io.atomic import atomic_write_text
+
+BEGIN = "<!-- results:begin -->"
+END = "<!-- results:end -->"
+
+
+class DocsBlockError(ValueError):
+    """The README's markers or the summary are missing; the message says what to do."""
+
+
+def block_span(text: str, path: str | Path = "README.md") -> tuple[int, int]:
+    """(start, end) of the text between the markers: just after BEGIN's line, at END's line."""
+    if text.count(BEGIN) != 1 or text.count(END) != 1:
+        raise DocsBlockError(f"{path}: needs exactly one {BEGIN} line and one {END} line (found "
+                             f"{text.count(BEGIN)} and {text.count(END)}); put them around the results block")
+    begin, end = text.index(BEGIN), text.index(END)
+    line_end = text.find("\n", begin)
+    if not (begin < line_end < end) or text[end - 1] != "\n":
+        raise DocsBlockError(f"{path}: {BEGIN} must come before {END}, each marker on a line of its own")
+    return line_end + 1, end
+
+
+def read_block(text: str, path: str | Path = "README.md") -> str:
+    start, end = block_span(text, path)
+    return text[start:end]
+
+
+def with_block(text: str, block: str, path: str | Path = "README.md") -> str:
+    """`text` with the block between the markers replaced by `block` (ending in a newline)."""
+    start, end = block_span(text, path)
+    block = block if block.endswith("\n") else block + "\n"
+    return text[:start] + block + text[end:]
+
+
+def read_summary(path: str | Path) -> str:
+    path = Path(path)
+    if not path.is_file():
+        raise DocsBlockError(f"{path}: no summary yet; run the workflow first (make reproduce, or make smoke "
+                             f"for a quick look), it writes results/summary.md")
+    return path.read_text()
+
+
+def update_readme(summary: str | Path, readme: str | Path, check: bool = False) -> bool:
+    """Write the summary into `readme`'s block; True when the block changed (or, with check,
+    would change)."""
+    text = Path(readme).read_text()
+    new = with_block(text, read_summary(summary), readme)
+    if new != text and not check:
+        atomic_write_text(readme, new)
+    return new != text
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m labelprop.docs_block", description=__doc__.split("\n\n")[0])
+    parser.add_argument("--summary", default="results/summary.md", help="the run's summary page")
+    parser.add_argument("--readme", default="README.md", help="the file with the marked block")
+    parser.add_argument("--check", action="store_true", help="exit 1 when the block differs from the summary")
+    args = parser.parse_args(argv)
+    try:
+        changed = update_readme(args.summary, args.readme, check=args.check)
+    except DocsBlockError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if args.check:
+        print(f"{args.readme}: results block {'differs from' if changed else 'matches'} {args.summary}")
+        return 1 if changed else 0
+    print(f"{args.readme}: results block {'updated from' if changed else 'already matches'} {args.summary}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
