@@ -4,10 +4,26 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 JOBS   ?= 2
+RESULTS ?= results
 
-.PHONY: setup reproduce test smoke lock bench clean-results system-deps
+# Which torch build `setup` installs (docs/reproducibility.md, docs/gpu.md): cpu, the default, or
+# cuda. An environment made with TORCH_BUILD=cuda remembers it (.venv/.torch-build-cuda), so later
+# `make` calls keep it; `make setup TORCH_BUILD=cpu` switches back. TORCH_INDEX_URL: an extra
+# package index that serves the asked build, where pip's configured sources do not.
+TORCH_BUILD     ?= $(if $(wildcard $(VENV)/.torch-build-cuda),cuda,cpu)
+TORCH_INDEX_URL ?=
+TORCH_VERSION   := $(shell sed -n 's/^torch==//p' environment.lock)
+TORCH_SPEC      := torch==$(TORCH_VERSION)$(if $(filter cpu,$(TORCH_BUILD)),+cpu)
+TORCH_PIP_FLAGS := $(if $(TORCH_INDEX_URL),--extra-index-url $(TORCH_INDEX_URL))
+# a switch of build makes the set-up out of date: to cuda through the missing marker file, back
+# to cpu through a phony prerequisite
+TORCH_STAMP     := $(if $(filter cuda,$(TORCH_BUILD)),$(VENV)/.torch-build-cuda,$(if $(wildcard $(VENV)/.torch-build-cuda),torch-build-switch))
 
+.PHONY: setup reproduce test smoke docs lock bench clean-results system-deps torch-check torch-build-switch
+
+# every set-up ends with the torch check, also when nothing had to be installed
 setup: $(STAMP)
+	@$(MAKE) -s --no-print-directory torch-check TORCH_BUILD=$(TORCH_BUILD) BIN=$(BIN)
 
 # Open3D's wheel links against libusb-1.0; install it when we may, otherwise say how.
 system-deps:
@@ -21,11 +37,50 @@ system-deps:
 	  fi; \
 	fi
 
-$(STAMP): environment.lock pyproject.toml | system-deps
+# The asked torch build goes in first (replacing the other build); the lock's torch==VERSION
+# then finds it installed. torch-check and pip check make a wrong or inconsistent set-up fail here.
+$(STAMP): environment.lock pyproject.toml $(TORCH_STAMP) | system-deps
+	@case "$(TORCH_BUILD)" in cpu|cuda) ;; *) echo "error: TORCH_BUILD must be cpu or cuda, found '$(TORCH_BUILD)'" >&2; exit 1;; esac
 	$(PYTHON) -m venv $(VENV)
+	@installed=$$($(BIN)/python -c 'import torch; print("cuda" if torch.version.cuda else "cpu")' 2>/dev/null); \
+	if [ -n "$$installed" ] && [ "$$installed" != "$(TORCH_BUILD)" ]; then \
+	  echo "replacing the $$installed build of torch with the $(TORCH_BUILD) build"; $(BIN)/pip uninstall -y -q torch; \
+	fi
+	@echo "installing $(TORCH_SPEC) (TORCH_BUILD=$(TORCH_BUILD))"
+	@$(BIN)/pip install -q $(TORCH_PIP_FLAGS) "$(TORCH_SPEC)" || { \
+	  echo "error: pip found no $(TORCH_SPEC) for TORCH_BUILD=$(TORCH_BUILD); name an index that serves that build with" >&2; \
+	  echo "  make setup TORCH_BUILD=$(TORCH_BUILD) TORCH_INDEX_URL=<index>   (docs/gpu.md)" >&2; exit 1; }
 	$(BIN)/pip install -q -r environment.lock
 	$(BIN)/pip install -q --no-deps --no-build-isolation -e .
+	@$(MAKE) -s --no-print-directory torch-check TORCH_BUILD=$(TORCH_BUILD) BIN=$(BIN)
+	$(BIN)/pip check
+	rm -f $(VENV)/.torch-build-cuda
+	$(if $(filter cuda,$(TORCH_BUILD)),touch $(VENV)/.torch-build-cuda)
 	touch $(STAMP)
+
+$(VENV)/.torch-build-cuda: ;
+torch-build-switch: ;
+
+# Which torch build is installed, against the one asked for; stops with what to do when they differ.
+define TORCH_CHECK_PY
+import sys
+import torch
+want = sys.argv[1]
+have = "cuda" if torch.version.cuda else "cpu"
+if want not in ("cpu", "cuda"):
+    sys.exit(f"error: TORCH_BUILD must be cpu or cuda, found {want!r}")
+if have != want:
+    fix = {"cpu": "name an index that serves the CPU wheel with TORCH_INDEX_URL=<index>",
+           "cuda": "name an index that serves a CUDA wheel for your driver with TORCH_INDEX_URL=<index>"}[want]
+    sys.exit(f"error: TORCH_BUILD={want} asked for the {want} build of torch, but torch {torch.__version__} "
+             f"is the {have} build (torch.version.cuda={torch.version.cuda}); {fix} and rerun make setup "
+             f"TORCH_BUILD={want}, or pass TORCH_BUILD={have} to keep it (docs/gpu.md)")
+print(f"torch {torch.__version__}: the {have} build" + (f" (CUDA {torch.version.cuda})" if torch.version.cuda else "") + ", as asked")
+endef
+export TORCH_CHECK_PY
+
+torch-check:
+	@$(BIN)/python -c "$$TORCH_CHECK_PY" "$(TORCH_BUILD)"
 
 reproduce: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all
@@ -33,8 +88,14 @@ reproduce: setup
 smoke: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=smoke"]'
 
+# --dist loadgroup: the tests sharing the smoke runs (xdist_group "smoke") stay on one worker.
 test: setup
-	$(BIN)/python -m pytest -n $(JOBS) -q
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup -q
+
+# The README's results block (between <!-- results:begin --> and <!-- results:end -->) from the
+# run's results/summary.md, which every `snakemake all` writes (RESULTS=<folder> for another run).
+docs: setup
+	$(BIN)/python -m labelprop.docs_block --summary $(RESULTS)/summary.md --readme README.md
 
 bench: setup
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
@@ -42,7 +103,7 @@ bench: setup
 # Regenerate the lock from pyproject's direct dependencies in a throw-away venv.
 lock:
 	rm -rf build/lockenv && $(PYTHON) -m venv build/lockenv
-	build/lockenv/bin/pip install -q torch==2.13.0 && build/lockenv/bin/pip install -q ".[test]"
+	build/lockenv/bin/pip install -q $(TORCH_PIP_FLAGS) "$(TORCH_SPEC)" && build/lockenv/bin/pip install -q ".[test]"
 	build/lockenv/bin/pip freeze --all --exclude labelprop --exclude pip | sed 's/^torch==\(.*\)+cpu$$/torch==\1/' > environment.lock
 	rm -rf build/lockenv
 
