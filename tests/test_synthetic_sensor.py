@@ -242,7 +242,9 @@ def test_projector_shadow_is_as_wide_as_the_disparity_jump_left_of_a_near_object
 
 
 def test_right_border_columns_never_have_depth():
-    settings = quiet(depth_invalid_columns=8)
+    settings = quiet(depth_invalid_columns=8, width=640, height=480)
     z = np.full((10, 50), 2.0, np.float32)
     depth = measure_depth(z, np.ones_like(z), np.random.default_rng(0), settings)
     assert (depth[:, -8:] == 0).all() and (depth[:, :-8] > 0).all()
+    smaller = measure_depth(z, np.ones_like(z), np.random.default_rng(0), quiet(depth_invalid_columns=8))
+    assert (smaller[:, -2:] == 0).all() and (smaller[:, :-2] > 0).all()  # 8 px at 640 wide are 2 at 160

@@ -65,10 +65,9 @@ def projector_shadow(z: np.ndarray, settings: SyntheticSettings) -> np.ndarray:
 
 
 def disparity_step_constant(settings: SyntheticSettings) -> float:
-    """c in z = c / d, d in 1/8-pixel disparity units, for this image width (the IR focal
-    length scales with the resolution as the colour intrinsics do)."""
-    focal = DISPARITY_FOCAL_PX * settings.width / 640.0
-    return DISPARITY_SUBPIXEL * focal * DISPARITY_BASELINE_M
+    """c in z = c / d, d in 1/8-pixel disparity units of the sensor's native 640x480 image:
+    a smaller image is a subsampled Kinect image, so its depth keeps the native steps."""
+    return DISPARITY_SUBPIXEL * DISPARITY_FOCAL_PX * DISPARITY_BASELINE_M
 
 
 def quantise_depth(z: np.ndarray, settings: SyntheticSettings) -> np.ndarray:
@@ -94,7 +93,7 @@ def depth_noise(z: np.ndarray, rng: np.random.Generator, settings: SyntheticSett
     `depth_noise_correlation_px` (all per pixel when that is 0)."""
     white = STANDARD_NORMAL.sample(rng, z.size).reshape(z.shape)
     if settings.depth_noise_correlation_px > 0:
-        white += correlated_noise(rng, z.shape, settings.depth_noise_correlation_px)
+        white += correlated_noise(rng, z.shape, settings.pixels(settings.depth_noise_correlation_px))
         white *= np.float32(np.sqrt(0.5))
     white *= (np.float32(settings.depth_noise_scale) * axial_noise_std(z)).astype(np.float32)
     return white
@@ -107,7 +106,7 @@ def dark_dropout_mask(luminance: np.ndarray, rng: np.random.Generator, settings:
     matching loses whole patches, not single pixels."""
     chance = np.clip(1.0 - luminance / np.float32(settings.dark_albedo), 0.0, 1.0) * np.float32(settings.dark_dropout)
     if settings.depth_noise_correlation_px > 0:
-        field = correlated_noise(rng, luminance.shape, settings.depth_noise_correlation_px)
+        field = correlated_noise(rng, luminance.shape, settings.pixels(settings.depth_noise_correlation_px))
         dark = chance > 0
         dropped = np.zeros(luminance.shape, dtype=bool)
         dropped[dark] = field[dark] < ndtri(np.minimum(chance[dark], np.float32(1 - 1e-6)))
@@ -134,8 +133,9 @@ def measure_depth(
         valid[edge] &= rng.random(int(edge.sum()), dtype=np.float32) >= settings.edge_dropout
     if settings.projector_shadow:
         valid &= ~projector_shadow(z, settings)
-    if settings.depth_invalid_columns > 0:
-        valid[:, z.shape[1] - settings.depth_invalid_columns:] = False
+    invalid_columns = int(round(settings.pixels(settings.depth_invalid_columns)))
+    if invalid_columns > 0:
+        valid[:, z.shape[1] - invalid_columns:] = False
     if no_return is not None:
         valid &= ~no_return
     if glossy is not None and settings.specular_materials:

@@ -101,7 +101,7 @@ def render_sequence(
         if settings.depth_time_offset_s > 0 or any(settings.depth_registration_px):
             depth_rotation = trajectory.pose(t + settings.depth_time_offset_s)[:3, :3]
             effects.depth_homography = depth_camera_homography(
-                intrinsics, pose[:3, :3], depth_rotation, tuple(settings.depth_registration_px))
+                intrinsics, pose[:3, :3], depth_rotation, tuple(settings.pixels(d) for d in settings.depth_registration_px))
         noise_rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, 2, index])))
         color, depth_mm, instances = renderer.render(pose, effects, noise_rng)
         yield SyntheticFrame(index, t, color, depth_mm, instances, pose)
@@ -161,7 +161,7 @@ class FrameRenderer:
         if self.settings.white_balance_drift > 0:
             color *= effects.white_balance[None, :]
         if np.any(effects.blur_px) or self.settings.lens_blur_px > 0:
-            color = motion_blur(color.reshape(self.shape + (3,)), effects.blur_px, self.settings.lens_blur_px).reshape(-1, 3)
+            color = motion_blur(color.reshape(self.shape + (3,)), effects.blur_px, self.settings.pixels(self.settings.lens_blur_px)).reshape(-1, 3)
         color += self.color_noise.sample(rng, color.size).reshape(color.shape)
         np.clip(color, 0, 255.5, out=color)
         cos_incidence = np.abs(normal_dot_ray) * self.inverse_ray_length

@@ -74,7 +74,7 @@ class SyntheticSettings:
     depth_noise_scale: float = 1.0
     """Multiplier of the axial noise std (calibrated against a real sensor)."""
     depth_noise_correlation_px: float = 0.0
-    """Width in pixels of spatially correlated depth noise (0 = independent per pixel);
+    """Width in pixels (at 640x480) of spatially correlated depth noise (0 = independent per pixel);
     structured-light depth is block-matched, so neighbouring errors agree."""
     depth_quantisation: bool = False
     """Kinect v1 disparity steps: 1/8 pixel of disparity over a 7.5 cm baseline at f = 580 px,
@@ -83,15 +83,15 @@ class SyntheticSettings:
     """Pixels the IR projector cannot light, 7.5 cm beside the camera, read 0: a band left of
     every near object as wide as the disparity jump, f b (1/z_near - 1/z_far) pixels."""
     depth_invalid_columns: int = 0
-    """Columns at the right border that never have depth (Kinect v1's matching window)."""
+    """Columns (at 640x480) at the right border that never have depth (Kinect v1's matching window)."""
     depth_registration_px: list = field(default_factory=lambda: [0.0, 0.0])
-    """(dx, dy) pixels by which the depth image is shifted against colour: the two cameras
+    """(dx, dy) pixels (at 640x480) by which the depth image is shifted against colour: the two cameras
     of a Kinect are calibrated only approximately."""
     depth_time_offset_s: float = 0.0
     """Depth is captured this many seconds after colour (unsynchronised streams)."""
     # --- colour camera ---
     lens_blur_px: float = 0.0
-    """Std in pixels of the Gaussian point-spread function of the colour camera's optics
+    """Std in pixels (at 640x480) of the Gaussian point-spread function of the colour camera's optics
     (consumer RGB-D colour cameras are soft); 0 = pin-sharp."""
     motion_blur_s: float = 0.0
     """Exposure time in seconds: the image smears along the camera's own motion during it."""
@@ -147,6 +147,11 @@ class SyntheticSettings:
         sx = self.width / REFERENCE_WIDTH
         sy = self.height / REFERENCE_HEIGHT
         return (self.fx * sx, self.fy * sy, (self.cx + 0.5) * sx - 0.5, (self.cy + 0.5) * sy - 0.5)
+
+    def pixels(self, at_reference: float) -> float:
+        """A length given in pixels of a 640-wide image, at this resolution (every pixel
+        length of the sensor model is given at 640x480, as the intrinsics are)."""
+        return at_reference * self.width / REFERENCE_WIDTH
 
     @property
     def grazing_cos(self) -> float:
