@@ -71,7 +71,8 @@ class RoomLayout:
     materials: list[Material]
     camera_zone: Rect
     focus: tuple[float, float]
-    """Floor point the camera mostly looks towards: the middle of the bed."""
+    """Floor point the camera mostly looks towards: the middle of the main piece (the bed
+    in `boxes` rooms and bedrooms, the sofa, the desk)."""
     light: tuple[float, float, float]
     room_type: str = "boxes"
     """Which room type drew the room (see `rooms.ROOM_TYPES`)."""
