@@ -9,7 +9,7 @@ from scipy import ndimage
 from labelprop.datasets.annotation import annotate, class_borders
 from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence
 from labelprop.datasets.synthetic.camera import (
-    image_motion_px, jpeg_roundtrip, motion_blur, motion_blur_kernel,
+    blur, image_motion_px, jpeg_roundtrip, motion_blur_kernel,
 )
 from labelprop.datasets.synthetic.kinect import (
     correlated_noise, depth_camera_homography, disparity_step_constant, into_depth_camera, measure_depth,
@@ -148,19 +148,25 @@ def test_motion_blur_kernel_is_a_normalised_line_of_the_motion_length():
     kernel = motion_blur_kernel(np.array([8.0, 0.0]))
     assert kernel.sum() == pytest.approx(1.0)
     rows = np.flatnonzero(kernel.sum(1) > 1e-6)
-    assert len(rows) == 1  # horizontal motion: one row
-    assert (kernel[rows[0]] > 1e-6).sum() in (8, 9)
+    assert kernel.shape[0] == 1  # horizontal motion: one row, cropped to its support
+    assert (kernel[0] > 1e-6).sum() in (8, 9)
+    diagonal = motion_blur_kernel(np.array([3.0, 3.0]))
+    assert diagonal.shape[0] == diagonal.shape[1] and np.allclose(diagonal, diagonal.T, atol=1e-6)
     assert motion_blur_kernel(np.array([0.2, 0.1])) is None
 
 
 def test_motion_blur_turns_a_step_edge_into_a_ramp_of_the_motion_length():
     image = np.zeros((20, 60, 3), np.float32)
     image[:, 30:] = 200.0
-    blurred = motion_blur(image, np.array([10.0, 0.0]))
+    blurred = blur(image, np.array([10.0, 0.0]))
     row = blurred[10, :, 0]
     ramp = np.flatnonzero((row > 1.0) & (row < 199.0))
     assert len(ramp) in (9, 10, 11)
     assert np.allclose(blurred[:, :, 0], blurred[:, :, 1])
+    soft = blur(image, np.zeros(2), lens_blur_px=1.0)[10, :, 0]
+    # a Gaussian of std 1 px spreads the step over about +-3 px, symmetric about the edge
+    assert 4 <= np.count_nonzero((soft > 1.0) & (soft < 199.0)) <= 7
+    assert soft[29] + soft[30] == pytest.approx(200.0, abs=1.0)
 
 
 def test_image_motion_of_a_turning_camera():

@@ -30,16 +30,12 @@ def image_motion_px(
     return np.array([fx * in_end[0] / in_end[2], fy * in_end[1] / in_end[2]])
 
 
-def motion_blur_kernel(motion_px: np.ndarray, lens_blur_px: float = 0.0) -> np.ndarray | None:
+def motion_blur_kernel(motion_px: np.ndarray) -> np.ndarray | None:
     """Normalised line kernel along `motion_px` (a box filter of the motion's length in its
-    direction), convolved with the lens's Gaussian of std `lens_blur_px`; None when both are
-    negligible (motion under half a pixel, no lens blur)."""
+    direction), cropped to its support; None when the motion is under half a pixel."""
     length = float(np.hypot(*motion_px))
     if length < 0.5:
-        if lens_blur_px <= 0:
-            return None
-        motion_px = np.zeros(2)
-        length = 0.0
+        return None
     half = int(np.ceil(length / 2)) + 1
     kernel = np.zeros((2 * half + 1, 2 * half + 1), np.float32)
     n = max(2, int(np.ceil(length * BLUR_SUBSAMPLES)))
@@ -51,16 +47,20 @@ def motion_blur_kernel(motion_px: np.ndarray, lens_blur_px: float = 0.0) -> np.n
     fx, fy = xs - x0, ys - y0
     for dx, dy, w in ((0, 0, (1 - fx) * (1 - fy)), (1, 0, fx * (1 - fy)), (0, 1, (1 - fx) * fy), (1, 1, fx * fy)):
         np.add.at(kernel, (y0 + dy, x0 + dx), w.astype(np.float32))
-    if lens_blur_px > 0:
-        radius = int(np.ceil(3 * lens_blur_px))
-        gaussian = cv2.getGaussianKernel(2 * radius + 1, lens_blur_px).astype(np.float32)
-        kernel = cv2.filter2D(np.pad(kernel, radius), -1, gaussian @ gaussian.T, borderType=cv2.BORDER_CONSTANT)
+    # crop to the support, keeping the kernel centred (filter2D anchors at the middle)
+    rows, cols = np.flatnonzero(kernel.sum(1) > 1e-7), np.flatnonzero(kernel.sum(0) > 1e-7)
+    reach_y = max(half - rows[0], rows[-1] - half)
+    reach_x = max(half - cols[0], cols[-1] - half)
+    kernel = kernel[half - reach_y:half + reach_y + 1, half - reach_x:half + reach_x + 1]
     return kernel / kernel.sum()
 
 
-def motion_blur(image: np.ndarray, motion_px: np.ndarray, lens_blur_px: float = 0.0) -> np.ndarray:
-    """(H, W, 3) float32 image blurred along `motion_px` and by the lens (replicated borders)."""
-    kernel = motion_blur_kernel(motion_px, lens_blur_px)
+def blur(image: np.ndarray, motion_px: np.ndarray, lens_blur_px: float = 0.0) -> np.ndarray:
+    """(H, W, 3) float32 image through the lens's Gaussian of std `lens_blur_px` and smeared
+    along `motion_px` (replicated borders); the two filters commute."""
+    if lens_blur_px > 0:
+        image = cv2.GaussianBlur(image, (0, 0), lens_blur_px, borderType=cv2.BORDER_REPLICATE)
+    kernel = motion_blur_kernel(motion_px)
     if kernel is None:
         return image
     return cv2.filter2D(image, -1, kernel, borderType=cv2.BORDER_REPLICATE)

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from labelprop.datasets.synthetic.camera import image_motion_px, jpeg_roundtrip, motion_blur
+from labelprop.datasets.synthetic.camera import blur, image_motion_px, jpeg_roundtrip
 from labelprop.datasets.synthetic.kinect import depth_camera_homography, into_depth_camera, measure_depth
 from labelprop.datasets.synthetic.noise import Gaussian
 from labelprop.datasets.synthetic.scene import SyntheticScene
@@ -132,6 +132,10 @@ class FrameRenderer:
         kinds = [material.kind for material in scene.layout.materials]
         self.no_return = self._material_flags(kinds, settings.no_depth_materials, "no_depth_materials")
         self.glossy = self._material_flags(kinds, settings.specular_materials, "specular_materials")
+        # the projector's pattern is lost on dark materials: their mean albedo luminance in [0, 1]
+        weights = np.array([0.299, 0.587, 0.114]) / 255.0
+        tile_luminance = (scene.textures.reshape(len(scene.textures), -1, 3).mean(1) @ weights).astype(np.float32)
+        self.triangle_luminance = tile_luminance[scene.triangle_texture]
 
     def _material_flags(self, kinds: list[str], names: list[str], setting: str) -> np.ndarray | None:
         """(F,) bool: triangles whose material kind is one of `names`; None when none is named."""
@@ -156,19 +160,18 @@ class FrameRenderer:
         normal_dot_ray = (normal * directions).sum(0)
         shade = lambert(points, normal, normal_dot_ray, self.scene.layout.light)
         shade *= np.float32(effects.gain)
-        albedo = self.albedo(triangle, texel_map, points)
-        color = albedo * shade[:, None]
+        color = self.albedo(triangle, texel_map, points) * shade[:, None]
         if self.settings.white_balance_drift > 0:
             color *= effects.white_balance[None, :]
         if np.any(effects.blur_px) or self.settings.lens_blur_px > 0:
-            color = motion_blur(color.reshape(self.shape + (3,)), effects.blur_px, self.settings.pixels(self.settings.lens_blur_px)).reshape(-1, 3)
+            color = blur(color.reshape(self.shape + (3,)), effects.blur_px, self.settings.pixels(self.settings.lens_blur_px)).reshape(-1, 3)
         color += self.color_noise.sample(rng, color.size).reshape(color.shape)
         np.clip(color, 0, 255.5, out=color)
         cos_incidence = np.abs(normal_dot_ray) * self.inverse_ray_length
         depth_mm = measure_depth(
             z.reshape(self.shape), cos_incidence.reshape(self.shape), rng, self.settings,
             no_return=self._per_pixel(self.no_return, triangle),
-            luminance=self._luminance(albedo) if self.settings.dark_dropout > 0 else None,
+            luminance=self._per_pixel(self.triangle_luminance, triangle) if self.settings.dark_dropout > 0 else None,
             glossy=self._per_pixel(self.glossy, triangle),
         )
         depth_mm = into_depth_camera(depth_mm, effects.depth_homography)
@@ -178,11 +181,6 @@ class FrameRenderer:
 
     def _per_pixel(self, flags: np.ndarray | None, triangle: np.ndarray) -> np.ndarray | None:
         return None if flags is None else np.take(flags, triangle).reshape(self.shape)
-
-    def _luminance(self, albedo: np.ndarray) -> np.ndarray:
-        """(H, W) float32 albedo luminance in [0, 1] (Rec. 601 weights)."""
-        weights = np.array([0.299, 0.587, 0.114], np.float32) / np.float32(255.0)
-        return (albedo @ weights).reshape(self.shape)
 
     def cast(self, pose: np.ndarray):
         """Camera centre (3,), world ray directions (3, N), z-depth (N,) and hit triangle
