@@ -15,7 +15,7 @@ from labelprop.datasets.synthetic.layout import BOXES_CLASS_NAMES
 from labelprop.datasets.synthetic.meshes import Blob, Box, Cuboid, Cylinder, Pose
 from labelprop.datasets.synthetic.rooms import ROOM_TYPES, room_type_of
 from labelprop.datasets.synthetic.textures import PATTERNS, TEXTURE_SIZE, Material, known_material_kinds
-from labelprop.datasets.synthetic.trajectory import HandheldTrajectory
+from labelprop.datasets.synthetic.trajectory import GLANCE_UP_DEG, HandheldTrajectory
 
 NEW_ROOM_TYPES = ("bedroom", "living_room", "office")
 NEW_CLASS_NAMES = set(RAW_CLASS_NAMES) - set(BOXES_CLASS_NAMES)
@@ -295,3 +295,12 @@ def test_the_camera_glances_at_the_ceiling_now_and_then():
     assert (glancing == 0).mean() > 0.6
     assert (pitches > 10).any(axis=1).sum() >= 4
     assert np.abs(np.diff(pitches, axis=1)).max() < 15  # degrees in half a second
+
+
+def test_without_glances_the_path_is_the_same_elsewhere():
+    with_glances = HandheldTrajectory((1.0, 1.0, 2.0, 2.0), (3.0, 3.0), np.random.default_rng(1))
+    without = HandheldTrajectory((1.0, 1.0, 2.0, 2.0), (3.0, 3.0), np.random.default_rng(1), glance_up_deg=0.0)
+    for t in np.arange(0.0, 120.0, 0.7):
+        np.testing.assert_allclose(with_glances.position(t), without.position(t))
+        yaw, pitch, roll = with_glances.angles(t)
+        assert without.angles(t) == pytest.approx((yaw, pitch - np.radians(GLANCE_UP_DEG) * with_glances.glancing(t), roll))

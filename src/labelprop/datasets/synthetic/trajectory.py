@@ -64,10 +64,12 @@ class SmoothSignal:
 class HandheldTrajectory:
     """Camera-to-world poses (OpenCV axes: x right, y down, z forward) of a person looking
     around a room while walking inside `zone` = (xmin, ymin, xmax, ymax), looking mostly
-    towards the floor point `focus`."""
+    towards the floor point `focus`. `glance_up_deg` = 0 gives the path without glances at the
+    ceiling (the same poses otherwise)."""
 
     def __init__(
-        self, zone: tuple[float, float, float, float], focus: tuple[float, float], rng: np.random.Generator
+        self, zone: tuple[float, float, float, float], focus: tuple[float, float], rng: np.random.Generator,
+        glance_up_deg: float = GLANCE_UP_DEG,
     ) -> None:
         self.center = np.array([(zone[0] + zone[2]) / 2, (zone[1] + zone[3]) / 2])
         self.half_extent = np.array([(zone[2] - zone[0]) / 2, (zone[3] - zone[1]) / 2])
@@ -78,6 +80,7 @@ class HandheldTrajectory:
         self.shake = [SmoothSignal.random(rng, HAND_HZ) for _ in range(6)]
         # drawn last, so the other signals are those of a path without glances
         self.glance = SmoothSignal.random(rng, GLANCE_HZ)
+        self.glance_up = np.radians(glance_up_deg)
 
     def position(self, t: float) -> np.ndarray:
         xy = self.center + self.half_extent * np.array([self.walk[0](t), self.walk[1](t)])
@@ -90,7 +93,7 @@ class HandheldTrajectory:
         """(yaw about world z, pitch up from horizontal, roll about the view axis), radians."""
         shake = np.radians(HAND_SHAKE_DEG) * np.array([s(t) for s in self.shake[3:]])
         yaw = self.yaw0 + np.radians(YAW_SWING_DEG) * self.look[0](t) + shake[0]
-        pitch = np.radians(PITCH_DEG[0] + PITCH_DEG[1] * self.look[1](t) + GLANCE_UP_DEG * self.glancing(t)) + shake[1]
+        pitch = np.radians(PITCH_DEG[0] + PITCH_DEG[1] * self.look[1](t)) + self.glance_up * self.glancing(t) + shake[1]
         roll = np.radians(ROLL_DEG) * self.look[2](t) + shake[2]
         return yaw, pitch, roll
 
