@@ -1,34 +1,26 @@
-"""Smoke run of the whole workflow on the tiny experiment, in a temporary directory."""
+"""Smoke run of the whole workflow on the tiny experiment, in a temporary directory.
+
+The run itself is the session fixture `smoke_run` (tests/conftest.py), shared with
+tests/test_reproducible.py; tests here read it or dry-run against it, and copy it to change it.
+"""
 
 from __future__ import annotations
 
 import json
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import run_snakemake
 
-REPO = Path(__file__).resolve().parents[1]
-SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile")]
-
-
-def snakemake(workdir: Path, *args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [*SNAKEMAKE, "--directory", str(workdir), "-j2", *args],
-        capture_output=True, text=True, timeout=1200,
-    )
+# every test of this file on one xdist worker (`make test` runs --dist loadgroup) with the shared run
+pytestmark = pytest.mark.xdist_group("smoke")
 
 
-@pytest.fixture(scope="module")
-def smoke_run(tmp_path_factory):
-    workdir = tmp_path_factory.mktemp("workflow")
-    result = snakemake(workdir, "all", "--config", 'overrides=["experiment=smoke"]')
-    assert result.returncode == 0, result.stderr[-4000:]
-    return workdir
+def snakemake(workdir: Path, *args: str):
+    return run_snakemake(workdir, *args)
 
 
 @pytest.mark.workflow

@@ -3,6 +3,8 @@
 cores: 2
 printshellcmds: true
 show-failed-logs: true
+# A run killed mid-way (kill -9, power loss) resumes with the same command after `snakemake --unlock`:
+# outputs of the jobs that were running are rebuilt, finished ones kept (docs/reproducibility.md).
 rerun-incomplete: true
 rerun-triggers: [mtime, params, input, code]
 default-resources:
