@@ -8,6 +8,7 @@ import itertools
 import numpy as np
 import pytest
 
+from labelprop.datasets.synthetic.layout import BOXES_CLASS_NAMES
 from labelprop.datasets.synthetic import (
     RAW_CLASS_NAMES,
     SyntheticScene,
@@ -119,7 +120,7 @@ def test_same_seed_gives_identical_bytes_and_another_seed_another_scene(scene):
 def test_scene_holds_most_classes_and_only_known_names(seed):
     classes = set(build_scene(seed, SyntheticSettings()).instance_classes.values())
     assert classes <= set(RAW_CLASS_NAMES)
-    assert len(classes) >= len(RAW_CLASS_NAMES) - 2
+    assert len(classes) >= len(BOXES_CLASS_NAMES) - 2
     assert {"wall", "floor", "ceiling", "bed", "pillow", "table", "chair", "window", "picture"} <= classes
 
 

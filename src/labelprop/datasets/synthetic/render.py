@@ -21,7 +21,7 @@ from labelprop.datasets.synthetic.kinect import depth_camera_homography, into_de
 from labelprop.datasets.synthetic.noise import Gaussian
 from labelprop.datasets.synthetic.scene import SyntheticScene
 from labelprop.datasets.synthetic.settings import SyntheticSettings
-from labelprop.datasets.synthetic.textures import PATTERNS, TEXTURE_SIZE
+from labelprop.datasets.synthetic.textures import TEXTURE_SIZE, known_material_kinds
 from labelprop.datasets.synthetic.trajectory import HandheldTrajectory, SmoothSignal
 
 AMBIENT = 0.35
@@ -81,7 +81,8 @@ def render_sequence(
     trajectory drawn from `seed`; same inputs, same bytes."""
     trajectory_seed, exposure_seed = np.random.SeedSequence([seed, 1]).spawn(2)
     trajectory = HandheldTrajectory(
-        scene.camera_zone, scene.focus, np.random.Generator(np.random.PCG64(trajectory_seed))
+        scene.camera_zone, scene.focus, np.random.Generator(np.random.PCG64(trajectory_seed)),
+        glance_up_deg=settings.glance_up_deg, walk_pace=settings.walk_pace, look_pace=settings.look_pace,
     )
     exposure = SmoothSignal.random(np.random.Generator(np.random.PCG64(exposure_seed)), EXPOSURE_HZ)
     balance_rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, 3])))
@@ -139,11 +140,12 @@ class FrameRenderer:
 
     def _material_flags(self, kinds: list[str], names: list[str], setting: str) -> np.ndarray | None:
         """(F,) bool: triangles whose material kind is one of `names`; None when none is named."""
-        unknown = sorted(set(names) - set(PATTERNS))
+        known = known_material_kinds()
+        unknown = sorted(set(names) - set(known))
         if unknown:
             raise ValueError(
                 f"synthetic setting {setting}: unknown material kind(s) {', '.join(map(repr, unknown))}; "
-                f"known kinds: {', '.join(sorted(PATTERNS))}"
+                f"known kinds: {', '.join(sorted(known))}"
             )
         if not names:
             return None

@@ -57,6 +57,14 @@ class SyntheticSettings:
     room_types: list = field(default_factory=lambda: ["boxes"])
     """Room types a sequence's room is drawn from (by its seed); `boxes` is the axis-aligned
     world of earlier versions, kept byte for byte."""
+    # --- camera path (labelprop.datasets.synthetic.trajectory) ---
+    glance_up_deg: float = 0.0
+    """Largest extra upward pitch when the person now and then glances at the ceiling
+    (0 = never: the clean world's path)."""
+    walk_pace: float = 1.0
+    """Speed-up of the walking (translation) of the hand-held path."""
+    look_pace: float = 1.0
+    """Speed-up of the looking around (rotation) of the hand-held path."""
     # --- materials ---
     no_depth_materials: list = field(default_factory=list)
     """Texture kinds that return no depth (glass, black screens): the projector's pattern is
@@ -113,6 +121,8 @@ class SyntheticSettings:
             "exposure_drift must lie in [0, 1)": 0 <= self.exposure_drift < 1,
             "threads must be >= 0": self.threads >= 0,
             "room_types must name at least one room type": len(self.room_types) > 0,
+            "glance_up_deg must lie in [0, 90)": 0 <= self.glance_up_deg < 90,
+            "walk_pace and look_pace must be positive": self.walk_pace > 0 and self.look_pace > 0,
             "dark_dropout must lie in [0, 1]": 0 <= self.dark_dropout <= 1,
             "dark_albedo must lie in (0, 1]": 0 < self.dark_albedo <= 1,
             "specular_deg must lie in [0, 90)": 0 <= self.specular_deg < 90,
@@ -128,6 +138,9 @@ class SyntheticSettings:
         for message, ok in checks.items():
             if not ok:
                 raise ValueError(f"synthetic settings: {message}")
+        from labelprop.datasets.synthetic.rooms import check_room_types  # the registry imports the geometry
+
+        check_room_types(self.room_types)
 
     @classmethod
     def from_dict(cls, d: dict) -> "SyntheticSettings":

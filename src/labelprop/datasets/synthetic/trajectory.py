@@ -65,12 +65,15 @@ class HandheldTrajectory:
     """Camera-to-world poses (OpenCV axes: x right, y down, z forward) of a person looking
     around a room while walking inside `zone` = (xmin, ymin, xmax, ymax), looking mostly
     towards the floor point `focus`. `glance_up_deg` = 0 gives the path without glances at the
-    ceiling (the same poses otherwise)."""
+    ceiling (the same poses otherwise). `walk_pace` and `look_pace` speed up (> 1) or slow
+    down the walking and the looking around, so a camera's speed can be matched to a real
+    recording without changing where it goes."""
 
     def __init__(
         self, zone: tuple[float, float, float, float], focus: tuple[float, float], rng: np.random.Generator,
-        glance_up_deg: float = GLANCE_UP_DEG,
+        glance_up_deg: float = GLANCE_UP_DEG, walk_pace: float = 1.0, look_pace: float = 1.0,
     ) -> None:
+        self.walk_pace, self.look_pace = float(walk_pace), float(look_pace)
         self.center = np.array([(zone[0] + zone[2]) / 2, (zone[1] + zone[3]) / 2])
         self.half_extent = np.array([(zone[2] - zone[0]) / 2, (zone[3] - zone[1]) / 2])
         to_focus = np.asarray(focus) - self.center
@@ -83,18 +86,20 @@ class HandheldTrajectory:
         self.glance_up = np.radians(glance_up_deg)
 
     def position(self, t: float) -> np.ndarray:
-        xy = self.center + self.half_extent * np.array([self.walk[0](t), self.walk[1](t)])
+        walk_t = t * self.walk_pace
+        xy = self.center + self.half_extent * np.array([self.walk[0](walk_t), self.walk[1](walk_t)])
         low, high = EYE_HEIGHT
-        z = (low + high) / 2 + (high - low) / 2 * self.walk[2](t)
+        z = (low + high) / 2 + (high - low) / 2 * self.walk[2](walk_t)
         shake = HAND_SHAKE_M * np.array([s(t) for s in self.shake[:3]])
         return np.array([xy[0], xy[1], z]) + shake
 
     def angles(self, t: float) -> tuple[float, float, float]:
         """(yaw about world z, pitch up from horizontal, roll about the view axis), radians."""
         shake = np.radians(HAND_SHAKE_DEG) * np.array([s(t) for s in self.shake[3:]])
-        yaw = self.yaw0 + np.radians(YAW_SWING_DEG) * self.look[0](t) + shake[0]
-        pitch = np.radians(PITCH_DEG[0] + PITCH_DEG[1] * self.look[1](t)) + self.glance_up * self.glancing(t) + shake[1]
-        roll = np.radians(ROLL_DEG) * self.look[2](t) + shake[2]
+        look_t = t * self.look_pace
+        yaw = self.yaw0 + np.radians(YAW_SWING_DEG) * self.look[0](look_t) + shake[0]
+        pitch = np.radians(PITCH_DEG[0] + PITCH_DEG[1] * self.look[1](look_t)) + self.glance_up * self.glancing(look_t) + shake[1]
+        roll = np.radians(ROLL_DEG) * self.look[2](look_t) + shake[2]
         return yaw, pitch, roll
 
     def glancing(self, t: float) -> float:
