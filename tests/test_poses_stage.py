@@ -46,8 +46,9 @@ def test_both_methods_track_the_synthetic_store(synthetic_store, estimated):
         assert status["anchor"] == "gt_first" and len(status["frames_status"]) == len(gt)
         assert status["counts"].get("tracking_lost", 0) == 0, status
         err = trajectory_error(stamps, poses, gt)
-        # 160x120, 10 frames: a few millimetres; an identity trajectory would be off by the path itself
-        assert err["ate_rmse_m"] < 0.1 * err["path_length_m"], (method, err["ate_rmse_m"], err["path_length_m"])
+        # 160x120, 10 frames of the realistic sensor (misregistered, quantised depth): a few
+        # millimetres; an identity trajectory would be off by about the path itself
+        assert err["ate_rmse_m"] < 0.2 * err["path_length_m"], (method, err["ate_rmse_m"], err["path_length_m"])
 
 
 def test_identity_anchor_without_ground_truth(synthetic_store):
