@@ -16,8 +16,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
 from scipy.sparse import coo_matrix
 
+from labelprop.arrays import distinct
 from labelprop.propagation.flow import flow_targets
 from labelprop.propagation.histograms import chi2_similarity
 from labelprop.propagation.keyframes import propagation_sources
@@ -43,7 +45,7 @@ def flowed_candidates(segments: np.ndarray, segments_prev: np.ndarray, targets: 
     flat = segments.ravel().astype(np.int64)
     n_sp, n_prev, n_pix = int(flat.max()) + 1, int(segments_prev.max()) + 1, segments_prev.size
     inside = targets >= 0
-    landed = np.unique(flat[inside] * n_pix + targets[inside])  # W_j: distinct pixels, duplicates collapse
+    landed = distinct(flat[inside] * n_pix + targets[inside])  # W_j: distinct pixels, duplicates collapse
     j, t = landed // n_pix, landed % n_pix
     size_w = np.bincount(j, minlength=n_sp) + np.bincount(flat[~inside], minlength=n_sp)
     pair, inter = np.unique(j * n_prev + segments_prev.ravel()[t], return_counts=True)

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from labelprop.arrays import distinct
+
 
 def superpixel_fractions(segments: np.ndarray, pixels: np.ndarray, labels: np.ndarray, n_labels: int, unique: bool = False) -> np.ndarray:
     """(n_superpixels, n_labels) fraction of each superpixel's pixels that received each label.
@@ -20,7 +22,7 @@ def superpixel_fractions(segments: np.ndarray, pixels: np.ndarray, labels: np.nd
     pixels = np.asarray(pixels, dtype=np.int64)
     labels = np.asarray(labels, dtype=np.int64)
     if unique and len(pixels):
-        pairs = np.unique(pixels * n_labels + labels)
+        pairs = distinct(pixels * n_labels + labels)
         pixels, labels = pairs // n_labels, pairs % n_labels
     size = np.bincount(flat, minlength=n_sp).astype(np.float64)
     counts = np.bincount(flat[pixels] * n_labels + labels, minlength=n_sp * n_labels).reshape(n_sp, n_labels)

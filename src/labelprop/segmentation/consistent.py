@@ -10,8 +10,10 @@ from __future__ import annotations
 from typing import Iterable, Iterator
 
 import numpy as np
+
 from tqdm import tqdm
 
+from labelprop.arrays import distinct
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, relative_pose
 from labelprop.segmentation.graph_segments import segment_frame
@@ -30,7 +32,7 @@ def consistent_frames(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]
         if prev is None:
             ids = (labels + next_free).astype(np.uint32)
             next_free = int(ids.max()) + 1
-            present = np.unique(ids)
+            present = distinct(ids)
             result = (ids, present, np.full(len(present), NEW))
         else:
             prev_ids, prev_depth, prev_pose = prev

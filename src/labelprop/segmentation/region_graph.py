@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from labelprop.arrays import distinct
+
 
 def adjacency_pairs(labels: np.ndarray) -> np.ndarray:
     """Unique unordered pairs (a, b), a < b, of labels that touch horizontally or vertically."""
@@ -32,7 +34,7 @@ def unique_pairs(a: np.ndarray, b: np.ndarray, ordered: bool = False) -> np.ndar
     if not len(a):
         return np.zeros((0, 2), dtype=np.int64)
     span = int(max(a.max(), b.max())) + 1
-    keys = np.unique(a * span + b)
+    keys = distinct(a * span + b)
     return np.stack([keys // span, keys % span], axis=1)
 
 

@@ -17,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from labelprop.arrays import distinct
 from labelprop.errors import InputError
 from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
@@ -49,7 +50,7 @@ def origin_from_labels(labels: np.ndarray) -> np.ndarray:
     counts as matched, any other as new."""
     rows, previous = [], np.zeros(0, dtype=np.uint32)
     for index, frame in enumerate(labels):
-        ids = np.unique(frame)
+        ids = distinct(frame)
         cases = np.where(np.isin(ids, previous), MATCHED, NEW)
         rows.append(np.stack([np.full(len(ids), index), ids, cases], axis=1))
         previous = ids
