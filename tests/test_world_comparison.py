@@ -1,0 +1,35 @@
+"""The clean-vs-realistic section is read from both runs' tables."""
+
+import pandas as pd
+import pytest
+
+from labelprop.world_comparison import ComparisonError, comparison_markdown, side_by_side, table2_means
+
+
+def write_run(root, global_value, variant):
+    (root / "tables").mkdir(parents=True)
+    rows = []
+    for protocol in ("keyframes", "dense"):
+        for sequence, value in (("a", global_value - 1), ("mean", global_value)):
+            rows.append({"protocol": protocol, "method": "projection", "variant": variant, "sequence": sequence,
+                         "global": value, "average_per_class": value - 10, "mean_iou": value - 20})
+    pd.DataFrame(rows).to_csv(root / "tables" / "propagation_table2.csv", index=False)
+    (root / "tables" / "sensor_realism.md").write_text("# Sensor realism\n\n| statistic | real |\n|---|---|\n| x | 1 |\n")
+
+
+def test_means_side_by_side_with_the_change(tmp_path):
+    write_run(tmp_path / "clean", 98.0, "poses_gt")
+    write_run(tmp_path / "real", 80.5, "poses_odometry")
+    frame = side_by_side(table2_means(tmp_path / "clean/tables/propagation_table2.csv"),
+                         table2_means(tmp_path / "real/tables/propagation_table2.csv"))
+    assert list(frame["protocol"]) == ["keyframes", "dense"]
+    assert frame["global_change"].tolist() == pytest.approx([-17.5, -17.5])
+    assert frame["mean_iou_realistic"].tolist() == pytest.approx([60.5, 60.5])
+    text = comparison_markdown(tmp_path / "clean", tmp_path / "real")
+    assert "poses_odometry" in text and "-17.5" in text and "| x | 1 |" in text and "# Sensor realism" not in text
+
+
+def test_a_missing_run_names_the_table_and_the_command(tmp_path):
+    write_run(tmp_path / "real", 80.5, "poses_odometry")
+    with pytest.raises(ComparisonError, match="make reproduce-clean"):
+        comparison_markdown(tmp_path / "clean", tmp_path / "real")
