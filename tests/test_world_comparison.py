@@ -26,7 +26,7 @@ def test_means_side_by_side_with_the_change(tmp_path):
     assert frame["global_change"].tolist() == pytest.approx([-17.5, -17.5])
     assert frame["mean_iou_realistic"].tolist() == pytest.approx([60.5, 60.5])
     text = comparison_markdown(tmp_path / "clean", tmp_path / "real")
-    assert "poses_odometry" in text and "-17.5" in text and "| x | 1 |" in text and "# Sensor realism" not in text
+    assert "poses_odometry" in text and "-17.5" in text and "| x | 1 |" in text and "\n# Sensor realism" not in text and "\n\n\n" not in text
 
 
 def test_a_missing_run_names_the_table_and_the_command(tmp_path):

@@ -77,6 +77,8 @@ def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
     body = realism.read_text().strip().splitlines()
     if body and body[0].startswith("# "):
         body = body[1:]
+    while body and not body[0].strip():
+        body = body[1:]
     lines += body
     return "\n".join(lines).strip() + "\n"
 
