@@ -23,10 +23,34 @@ import tracemalloc  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
+import yaml  # noqa: E402
 
 from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence  # noqa: E402
 
 OUT = Path(__file__).resolve().parent / "out" / "synthetic.json"
+REALISTIC = Path(__file__).resolve().parents[1] / "config" / "dataset" / "synthetic.yaml"
+
+
+def bench_settings(args) -> SyntheticSettings:
+    """The realistic default's renderer settings (or the clean world's) at the asked size."""
+    render = {} if args.clean else dict(yaml.safe_load(REALISTIC.read_text())["render"])
+    render.update(width=args.width, height=args.height, threads=1)
+    if args.room_types:
+        render["room_types"] = args.room_types
+    return SyntheticSettings.from_dict(render)
+
+
+def ray_cast_ms(scene, poses, settings) -> float:
+    """Median ms of Open3D's ray cast alone (rays built as the renderer builds them)."""
+    from labelprop.datasets.synthetic.render import FrameRenderer
+
+    renderer = FrameRenderer(scene, settings)
+    times = []
+    for pose in poses:
+        start = time.perf_counter()
+        renderer.cast(pose)
+        times.append((time.perf_counter() - start) * 1000)
+    return float(np.median(times))
 
 
 def main() -> None:
@@ -35,23 +59,26 @@ def main() -> None:
     parser.add_argument("--width", type=int, default=640)
     parser.add_argument("--height", type=int, default=480)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--room-types", nargs="+", default=["boxes"], help="room types the room is drawn from")
+    parser.add_argument("--room-types", nargs="+", help="room types the room is drawn from (default: the config's)")
+    parser.add_argument("--clean", action="store_true", help="the clean world (dataset=synthetic_clean) instead")
     args = parser.parse_args()
-    settings = SyntheticSettings(width=args.width, height=args.height, threads=1, room_types=args.room_types)
+    settings = bench_settings(args)
 
     start = time.perf_counter()
     scene = build_scene(args.seed, settings)
     build_s = time.perf_counter() - start
 
-    frame_ms, cpu_ms = [], []
+    frame_ms, cpu_ms, poses = [], [], []
     frames = render_sequence(scene, args.frames, args.seed, settings)
     start, cpu_start = time.perf_counter(), time.process_time()
-    for _ in frames:
+    for frame in frames:
         now, cpu_now = time.perf_counter(), time.process_time()
+        poses.append(frame.pose)
         frame_ms.append((now - start) * 1000)
         cpu_ms.append((cpu_now - cpu_start) * 1000)
         start, cpu_start = now, cpu_now
     rss_after_render = peak_rss_mib()
+    cast_ms = ray_cast_ms(scene, poses, settings)
 
     tracemalloc.start()
     for _ in render_sequence(scene, 3, args.seed, settings):
@@ -69,6 +96,9 @@ def main() -> None:
         "ms_per_frame_min": round(min(frame_ms), 2),
         "ms_per_frame_max": round(max(frame_ms), 2),
         "cpu_ms_per_frame_median": round(float(np.median(cpu_ms)), 2),
+        "world": "clean" if args.clean else "realistic",
+        "ray_cast_ms_median": round(cast_ms, 2),
+        "effects_and_shading_ms_median": round(float(np.median(frame_ms)) - cast_ms, 2),
         "load_average_1min": round(os.getloadavg()[0], 2),
         "peak_rss_mib": round(rss_after_render, 1),
         "peak_traced_mib_per_frame": round(traced_peak / 2**20, 1),
@@ -78,7 +108,8 @@ def main() -> None:
         f"synthetic {args.width}x{args.height}, {result['triangles']} triangles: build {build_s:.2f} s; "
         f"{result['frames_per_s']} frames/s, {result['ms_per_frame_median']} ms/frame median "
         f"(min {result['ms_per_frame_min']}, max {result['ms_per_frame_max']}) over {args.frames} frames, "
-        f"{result['cpu_ms_per_frame_median']} ms CPU/frame; "
+        f"{result['cpu_ms_per_frame_median']} ms CPU/frame ({result['world']} world; Open3D's ray cast alone "
+        f"{result['ray_cast_ms_median']} ms, shading and effects {result['effects_and_shading_ms_median']} ms); "
         f"peak RSS {result['peak_rss_mib']} MiB, numpy peak {result['peak_traced_mib_per_frame']} MiB; "
         f"load average {result['load_average_1min']}"
     )
