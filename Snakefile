@@ -10,12 +10,10 @@ from pathlib import Path
 # Jobs run side by side, one core each unless a rule declares more threads: keep numerical
 # libraries from starting a thread per core in every job. LABELPROP_THREADS=N gives every job N
 # BLAS (OpenBLAS, MKL) and OpenCV threads instead; tables do not depend on it
-# (tests/test_reproducible.py). Values inherited from the shell are replaced, not kept:
-# - OpenMP stays at one thread: Open3D's RANSAC plane fit (superpixels) draws its samples from
-#   OpenMP threads in a run-dependent order, so two threads give different superpixels from
-#   run to run (docs/reproducibility.md);
-# - torch's thread count is segnet.num_threads (a config key, in SegNet's params): SegNet's
-#   weights depend on it, so it belongs to the experiment, not to the machine.
+# (tests/test_reproducible.py). Values inherited from the shell are replaced, not kept. torch's
+# thread count is segnet.num_threads (a config key, in SegNet's params): SegNet's weights depend
+# on it, so it belongs to the experiment, not to the machine. Open3D sizes its own (oneTBB)
+# thread pool and ignores all of these (docs/reproducibility.md).
 THREADS = os.environ.get("LABELPROP_THREADS", "").strip()
 if THREADS and not (THREADS.isdigit() and int(THREADS) > 0):
     raise ValueError(f"LABELPROP_THREADS must be a positive whole number of threads, found {THREADS!r}")

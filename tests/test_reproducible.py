@@ -50,9 +50,14 @@ def assert_same_outputs(run: Path, reference: Path) -> None:
     assert any(k.startswith("results/tables/") for k in theirs) and any("/propagated/" in k for k in theirs)
     assert sorted(ours) == sorted(theirs), "the two runs wrote different sets of tables and label images"
     differ = sorted(k for k in theirs if ours[k] != theirs[k])
-    # both runs read the working tree: an edit of the renderer between them changes every frame
+    # where it starts: both runs read the working tree, so an edit of the renderer between them
+    # changes every frame; superpixels that differ on the same frames point at the plane fit
     inputs = "" if frame_digest(run) == frame_digest(reference) else (
         " (their rendered frames differ too: the code changed between the two runs, rerun the tests)")
+    superpixels = [str(Path(f).relative_to(reference)) for f in sorted(glob.glob(str(reference / "results/*/*/superpixels/*/superpixels.npz")))
+                   if Path(f).read_bytes() != (run / Path(f).relative_to(reference)).read_bytes()]
+    if superpixels and not inputs:
+        inputs = f" (superpixels already differ: {superpixels}; see Open3D's RANSAC in docs/reproducibility.md)"
     assert not differ, f"{len(differ)} of {len(theirs)} files differ between the runs{inputs}, e.g. {differ[:8]}"
 
 
