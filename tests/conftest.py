@@ -112,5 +112,5 @@ def smoke_run(tmp_path_factory, worker_id) -> Path:
 
 @pytest.fixture(scope="session")
 def smoke_run_two_threads(tmp_path_factory, worker_id) -> Path:
-    """The same run with LABELPROP_THREADS=2 (two BLAS and OpenCV threads in every job)."""
+    """The same run with LABELPROP_THREADS=2 (two OpenMP, BLAS and OpenCV threads in every job)."""
     return shared_smoke_run(tmp_path_factory, worker_id, "smoke-2threads", threads="2")

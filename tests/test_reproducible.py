@@ -66,7 +66,7 @@ def assert_same_outputs(run: Path, reference: Path) -> None:
 @pytest.mark.workflow
 @SMOKE_GROUP
 def test_two_threads_write_the_same_tables_and_labels_as_one(smoke_run, smoke_run_two_threads):
-    """LABELPROP_THREADS=2 (two BLAS and OpenCV threads a job) against the default of one: every
+    """LABELPROP_THREADS=2 (two OpenMP, BLAS and OpenCV threads a job) against one: every
     table CSV and label PNG is byte-identical, so no table holds a timing or a thread-dependent sum."""
     assert_same_outputs(smoke_run_two_threads, smoke_run)
     assert "LABELPROP_THREADS=2" in (smoke_run_two_threads / "results" / "summary.md").read_text()
