@@ -8,6 +8,7 @@ import numpy as np
 import open3d as o3d
 
 from labelprop.geometry import Intrinsics, backproject
+from labelprop.open3d_threads import single_threaded
 
 REG = o3d.pipelines.registration
 
@@ -34,6 +35,7 @@ class IcpResult:
 
 def icp(source: o3d.geometry.PointCloud, target: o3d.geometry.PointCloud, init: np.ndarray, cfg: dict) -> IcpResult:
     """Point-to-plane or coloured ICP from `init`, coarse-to-fine over two correspondence radii."""
+    single_threaded()  # Open3D's own thread pool makes results depend on scheduling
     criteria = REG.ICPConvergenceCriteria(max_iteration=cfg["iterations"])
     transform = np.asarray(init, dtype=float)
     result = None

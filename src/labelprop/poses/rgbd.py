@@ -12,6 +12,7 @@ import numpy as np
 import open3d as o3d
 
 from labelprop.geometry import Intrinsics, invert_rigid
+from labelprop.open3d_threads import single_threaded
 from labelprop.poses.chain import Frame, FrameStatus
 
 ODO = o3d.pipelines.odometry
@@ -19,6 +20,7 @@ ODO = o3d.pipelines.odometry
 
 class RgbdOdometry:
     def __init__(self, intr: Intrinsics, cfg: dict):
+        single_threaded()  # Open3D's own thread pool makes results depend on scheduling
         self.scale = float(cfg["rgbd_scale"])
         small = intr.scaled(max(1, round(intr.width * self.scale)), max(1, round(intr.height * self.scale)))
         self.size = (small.width, small.height)

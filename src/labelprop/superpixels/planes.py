@@ -16,6 +16,7 @@ from scipy.sparse.csgraph import connected_components
 from skimage.color import rgb2lab
 
 from labelprop.geometry import Intrinsics, backproject
+from labelprop.open3d_threads import single_threaded
 from labelprop.superpixels.image import felzenszwalb_segments, relabel, slic_segments
 
 
@@ -91,6 +92,7 @@ def ransac_planes(points: np.ndarray, normals: np.ndarray, axes: np.ndarray, par
     """Manhattan-aligned planes (a, b, c, d), unit normal, found one at a time by Open3D RANSAC."""
     cos_tol = np.cos(np.radians(params["angle_deg"]))
     min_points = max(3, int(params["min_plane_fraction"] * len(points)))
+    single_threaded()  # RANSAC on several threads draws in scheduling order: not reproducible
     o3d.utility.random.seed(int(seed))
     remaining = np.arange(len(points))
     planes = []
