@@ -19,7 +19,7 @@ TORCH_PIP_FLAGS := $(if $(TORCH_INDEX_URL),--extra-index-url $(TORCH_INDEX_URL))
 # to cpu through a phony prerequisite
 TORCH_STAMP     := $(if $(filter cuda,$(TORCH_BUILD)),$(VENV)/.torch-build-cuda,$(if $(wildcard $(VENV)/.torch-build-cuda),torch-build-switch))
 
-.PHONY: setup reproduce test smoke docs lock bench clean-results system-deps torch-check torch-build-switch
+.PHONY: setup reproduce reproduce-clean reproduce-all test smoke docs lock bench clean-results system-deps torch-check torch-build-switch
 
 # every set-up ends with the torch check, also when nothing had to be installed
 setup: $(STAMP)
@@ -88,14 +88,33 @@ reproduce: setup
 smoke: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=smoke"]'
 
+# The clean synthetic world and the former default experiment (experiment=paper_clean), Table II
+# only, into results_clean/: the README's clean-vs-realistic block compares it with results/.
+reproduce-clean: setup
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) results_clean/tables/propagation_table2.csv \
+	  --config 'overrides=["experiment=paper_clean","results=results_clean"]'
+
+# Every study: the default run, the clean world, and the Potts and keyframe-ratio sweeps (each
+# sweep reuses the default run's cache and adds its own points).
+reproduce-all: reproduce reproduce-clean
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_potts"]'
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_keyframes"]'
+
 # --dist loadgroup: the tests sharing the smoke runs (xdist_group "smoke") stay on one worker.
 test: setup
 	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup -q
 
 # The README's results block (between <!-- results:begin --> and <!-- results:end -->) from the
-# run's results/summary.md, which every `snakemake all` writes (RESULTS=<folder> for another run).
+# run's results/summary.md, which every `snakemake all` writes (RESULTS=<folder> for another run);
+# its worlds block from results_clean/ against it, when make reproduce-clean has run; and the
+# configuration reference docs/config.md from the schemas.
 docs: setup
+	$(BIN)/python -m labelprop.config.describe --page > docs/config.md.tmp && mv docs/config.md.tmp docs/config.md
 	$(BIN)/python -m labelprop.docs_block --summary $(RESULTS)/summary.md --readme README.md
+	@if [ -f results_clean/tables/propagation_table2.csv ]; then \
+	  $(BIN)/python -m labelprop.world_comparison --clean results_clean --realistic $(RESULTS) --out $(RESULTS)/world_comparison.md \
+	  && $(BIN)/python -m labelprop.docs_block --block worlds --summary $(RESULTS)/world_comparison.md --readme README.md; \
+	else echo "no results_clean/ yet: make reproduce-clean fills the README's clean-vs-realistic block"; fi
 
 bench: setup
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done

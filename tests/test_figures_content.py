@@ -266,3 +266,14 @@ def test_trajectory_figure_draws_every_path_and_its_error(tmp_path):
         assert share(top.crop(image, MARGIN), rgb, tolerance=10) > 0.002, f"camera path of {method} is not drawn"
         in_ate = share(ate.crop(image, MARGIN), rgb, tolerance=10)
         assert (in_ate > 0.002) == (method in errors), f"ATE of {method}: {in_ate:.2%} of the panel"
+
+
+def test_fig5_frames_snap_to_the_frames_every_run_labelled():
+    from labelprop.figures.fig5 import snap_to_labelled
+
+    ids = [f"{i:06d}" for i in range(20)]
+    event = Reappearance("s", 3, ["000002", "000007", "000011", "000016"], "000002", "000011", (0,))
+    snapped = snap_to_labelled(event, ids, {"000000", "000005", "000010", "000015"})
+    assert snapped.frames == ["000000", "000005", "000010", "000015"]
+    assert (snapped.left, snapped.back) == ("000000", "000010")
+    assert snap_to_labelled(event, ids, set()) is event

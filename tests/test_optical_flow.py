@@ -149,7 +149,7 @@ def test_end_to_end_on_a_synthetic_store(synthetic_store, flow_run):
     manifest = json.loads((root / "out" / "manifest.json").read_text())
     first = manifest["frames"][out.frames[0]]
     assert first["previous"] in synthetic_store.frame_ids and first["keyframes"][0] in split["propagate"]
-    confusions = evaluate_run(synthetic_store, out, split["evaluate"], len(classes))
+    confusions = evaluate_run(synthetic_store, out, split, len(classes))
     dense = confusions["dense"]
     assert np.trace(dense[1:, 1:]) / dense[1:].sum() > 0.6  # most pixels keep their class along the chain
     assert out.confidence(out.frames[0]).max() > 0

@@ -133,7 +133,7 @@ def test_end_to_end_on_a_synthetic_store(synthetic_store, propagated):
     assert out.frames == expected and set(split["evaluate"]) <= set(out.frames)
     with Image.open(root / "out" / "labels" / f"{expected[0]}.png") as image:
         assert image.mode == "P" and image.getpalette()[3:6] == list(classes.colors[1])
-    confusions = evaluate_run(synthetic_store, out, split["evaluate"], len(classes))
+    confusions = evaluate_run(synthetic_store, out, split, len(classes))
     table = propagation_table([{"sequence": synthetic_store.name, "method": "projection", "variant": "v", "protocol": p, "confusion": c} for p, c in confusions.items()], classes.names)
     dense = table[(table.protocol == "dense") & (table.sequence == "mean")].iloc[0]
     assert dense["global"] > 75 and dense["paper_global"] == 96.1
@@ -160,3 +160,28 @@ def test_bad_input_label_size_and_missing_pose(synthetic_store, propagated, tmp_
     assert not (tmp_path / "b").exists()
     with pytest.raises(InputError, match="no propagation keyframe"):
         propagate_projection(synthetic_store, [], synthetic_store.poses_gt(), sp, config["propagation"], classes.palette, tmp_path / "c", progress=False)
+
+
+def test_projection_labels_only_the_scored_frames_and_table_ii_scores_the_same_frames(synthetic_store, propagated, tmp_path):
+    from labelprop.propagation.keyframes import scored_frames
+
+    root, split, classes, config = propagated
+    ids = synthetic_store.frame_ids
+    scored = scored_frames(ids, split["propagate"], split["evaluate"], 3)
+    assert set(split["evaluate"]) <= set(scored) and not set(split["propagate"]) & set(scored)
+    assert all(ids.index(f) % 3 == 0 or f in split["evaluate"] for f in scored)
+    sp = read_superpixels(root / "sp", synthetic_store.size)
+    propagate_projection(synthetic_store, split["propagate"], synthetic_store.poses_gt(), sp, config["propagation"],
+                         classes.palette, tmp_path / "every3", progress=False, targets=scored)
+    subset = PropagatedLabels(tmp_path / "every3", synthetic_store.size)
+    full = PropagatedLabels(root / "out", synthetic_store.size)
+    assert subset.frames == scored
+    # the same frames, the same labels, whichever run they come from
+    assert all(np.array_equal(subset.labels(f), full.labels(f)) for f in scored)
+    for name in ("keyframes", "dense"):
+        assert np.array_equal(evaluate_run(synthetic_store, subset, split, len(classes), 3)[name],
+                              evaluate_run(synthetic_store, full, split, len(classes), 3)[name])
+    with pytest.raises(InputError, match="frame_every=1"):
+        evaluate_run(synthetic_store, subset, split, len(classes), 1)
+    with pytest.raises(ValueError, match="frame_every"):
+        scored_frames(ids, split["propagate"], split["evaluate"], 0)

@@ -22,11 +22,11 @@ SMOKE = 'overrides=["experiment=smoke"]'
 
 
 def test_config_docs_list_every_key():
-    documented = (REPO / "README.md").read_text()
+    documented = (REPO / "docs" / "config.md").read_text()
     keys = [key for key, _, _ in rows(Config, "", {})]
     assert len(keys) > 100 and "propagation.potts" in keys and "experiment.sweeps.potts" in keys
     missing = [k for k in keys if f"| `{k}` |" not in documented]
-    assert not missing, f"README.md's config table lacks {missing}: regenerate it with python -m labelprop.config.describe"
+    assert not missing, f"docs/config.md lacks {missing}: regenerate it with make docs"
 
 
 def test_describe_reads_defaults_and_comments():

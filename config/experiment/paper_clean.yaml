@@ -26,3 +26,6 @@ experiment:
     - {name: scene2, role: train, frames: 40, keyframes: 4, seed: 102}
     - {name: scene3, role: train, frames: 40, keyframes: 4, seed: 103}
     - {name: scene4, role: train, frames: 40, keyframes: 4, seed: 104}
+# projection labelled every frame then
+propagation:
+  frame_every: 1

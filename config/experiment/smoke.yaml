@@ -11,6 +11,9 @@ dataset:
   render:
     width: 160
     height: 120
+# Eight frames: projection labels every one of them (Prop-large takes every 2nd).
+propagation:
+  frame_every: 1
 # SegNet (Table III) in seconds: a few iterations; every 2nd frame so Prop-large is not empty.
 segnet:
   iterations_small: 20

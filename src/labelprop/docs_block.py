@@ -19,12 +19,18 @@ BEGIN = "<!-- results:begin -->"
 END = "<!-- results:end -->"
 
 
+def markers(block: str = "results") -> tuple[str, str]:
+    """The begin and end marker lines of a named generated block (`results`, `worlds`)."""
+    return f"<!-- {block}:begin -->", f"<!-- {block}:end -->"
+
+
 class DocsBlockError(ValueError):
     """The README's markers or the summary are missing; the message says what to do."""
 
 
-def block_span(text: str, path: str | Path = "README.md") -> tuple[int, int]:
+def block_span(text: str, path: str | Path = "README.md", block: str = "results") -> tuple[int, int]:
     """(start, end) of the text between the markers: just after BEGIN's line, at END's line."""
+    BEGIN, END = markers(block)
     if text.count(BEGIN) != 1 or text.count(END) != 1:
         raise DocsBlockError(f"{path}: needs exactly one {BEGIN} line and one {END} line (found "
                              f"{text.count(BEGIN)} and {text.count(END)}); put them around the results block")
@@ -35,14 +41,15 @@ def block_span(text: str, path: str | Path = "README.md") -> tuple[int, int]:
     return line_end + 1, end
 
 
-def read_block(text: str, path: str | Path = "README.md") -> str:
-    start, end = block_span(text, path)
+def read_block(text: str, path: str | Path = "README.md", block: str = "results") -> str:
+    start, end = block_span(text, path, block)
     return text[start:end]
 
 
-def with_block(text: str, block: str, path: str | Path = "README.md") -> str:
-    """`text` with the block between the markers replaced by `block` (ending in a newline)."""
-    start, end = block_span(text, path)
+def with_block(text: str, content: str, path: str | Path = "README.md", block: str = "results") -> str:
+    """`text` with the named block between its markers replaced by `content` (ending in a newline)."""
+    start, end = block_span(text, path, block)
+    block = content
     block = block if block.endswith("\n") else block + "\n"
     return text[:start] + block + text[end:]
 
@@ -55,11 +62,11 @@ def read_summary(path: str | Path) -> str:
     return path.read_text()
 
 
-def update_readme(summary: str | Path, readme: str | Path, check: bool = False) -> bool:
-    """Write the summary into `readme`'s block; True when the block changed (or, with check,
-    would change)."""
+def update_readme(summary: str | Path, readme: str | Path, check: bool = False, block: str = "results") -> bool:
+    """Write the summary (or another generated page) into `readme`'s named block; True when the
+    block changed (or, with check, would change)."""
     text = Path(readme).read_text()
-    new = with_block(text, read_summary(summary), readme)
+    new = with_block(text, read_summary(summary), readme, block)
     if new != text and not check:
         atomic_write_text(readme, new)
     return new != text
@@ -70,16 +77,17 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--summary", default="results/summary.md", help="the run's summary page")
     parser.add_argument("--readme", default="README.md", help="the file with the marked block")
     parser.add_argument("--check", action="store_true", help="exit 1 when the block differs from the summary")
+    parser.add_argument("--block", default="results", help="which marked block: results (default) or worlds")
     args = parser.parse_args(argv)
     try:
-        changed = update_readme(args.summary, args.readme, check=args.check)
+        changed = update_readme(args.summary, args.readme, check=args.check, block=args.block)
     except DocsBlockError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
     if args.check:
-        print(f"{args.readme}: results block {'differs from' if changed else 'matches'} {args.summary}")
+        print(f"{args.readme}: {args.block} block {'differs from' if changed else 'matches'} {args.summary}")
         return 1 if changed else 0
-    print(f"{args.readme}: results block {'updated from' if changed else 'already matches'} {args.summary}")
+    print(f"{args.readme}: {args.block} block {'updated from' if changed else 'already matches'} {args.summary}")
     return 0
 
 

@@ -43,6 +43,7 @@ rule table2:
         runs=lambda w: table2_params(TABLE2_RUNS.items()),
         sequences=PROP_SEQUENCES,
         classes=CFG["classes"]["propagation"],
+        frame_every=stage_params("propagation")["frame_every"],
         poses=CFG["poses"]["method"],
         title="Table II: label propagation accuracy (%) per sequence (paper 1)",
     log:
@@ -68,6 +69,7 @@ rule propagation_sweep:
         runs=table2_params([("projection", v) for v in sweep_projection_variants()]),
         sequences=PROP_SEQUENCES,
         classes=CFG["classes"]["propagation"],
+        frame_every=stage_params("propagation")["frame_every"],
         title="Projection propagation sweep: superpixels x occlusion handling x Potts weight (%)",
     log:
         log_file("evaluation", "propagation_sweep"),

@@ -32,6 +32,7 @@ rule sweep_table:
         runs=lambda w: sweep_jobs(w.parameter),
         sequences=PROP_SEQUENCES,
         classes=CFG["classes"]["propagation"],
+        frame_every=stage_params("propagation")["frame_every"],
         label=lambda w: PARAMETERS[w.parameter],
     log:
         log_file("sweeps", "table-{parameter}"),

@@ -7,6 +7,7 @@ from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation import propagate_projection
+from labelprop.propagation.keyframes import scored_frames
 from labelprop.propagation.poses import poses_by_frame
 from labelprop.superpixels import read_superpixels
 from labelprop.split import read_split
@@ -16,9 +17,12 @@ with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)
     split = read_split(snakemake.input.split)
     classes = ClassSet.from_dict(snakemake.params.classes)
+    params = snakemake.params.propagation
+    targets = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], params.get("frame_every", 1))
     propagate_projection(
         store, split["propagate"], poses_by_frame(snakemake.input.poses, store),
         read_superpixels(snakemake.input.superpixels, store.size), snakemake.params.propagation,
         classes.palette, snakemake.output[0], poses_path=snakemake.input.poses,
         info={"method": "projection", "variant": snakemake.wildcards.variant, "classes": classes.name},
+        targets=targets,
     )

@@ -18,7 +18,7 @@ with log_to(snakemake.log[0]) as log:
     for run, path, split_path in zip(snakemake.params.runs, snakemake.input.runs, snakemake.input.splits):
         store = stores[run["sequence"]]
         split = read_split(split_path)
-        confusions = evaluate_run(store, PropagatedLabels(path, store.size), split["evaluate"], len(classes))
+        confusions = evaluate_run(store, PropagatedLabels(path, store.size), split, len(classes), snakemake.params.frame_every)
         values[(run["method"], run["variant"])] = run["value"]
         for protocol, confusion in confusions.items():
             records.append({**run, "protocol": protocol, "confusion": confusion})
@@ -26,5 +26,5 @@ with log_to(snakemake.log[0]) as log:
     summary = sweep_summary(propagation_table(records, classes.names), values, parameter)
     notes = (f"Mean over the sequences {', '.join(snakemake.params.sequences)} of each run's scores (%), against "
              f"{snakemake.params.label}. protocol keyframes: evaluation keyframes of the run's own split; dense: every "
-             "propagated frame against the dense ground truth (synthetic data). Variants name every swept value.")
+             "propagation.frame_every-th frame and the evaluation keyframes against the dense ground truth (synthetic data). Variants name every swept value.")
     write_table(summary, snakemake.output.csv, snakemake.output.md, title=f"Propagation sweep over the {snakemake.params.label}", notes=notes)

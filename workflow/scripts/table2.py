@@ -10,7 +10,8 @@ from labelprop.tables import write_table
 from labelprop.split import read_split
 
 NOTES = """protocol keyframes = the paper's (evaluation keyframes against their annotations); dense = every
-propagated frame against the dense ground truth (synthetic data). Class 0 (unknown) is ignored in the
+propagation.frame_every-th frame and every evaluation keyframe, the same frames for every method, against the
+dense ground truth (synthetic data). Class 0 (unknown) is ignored in the
 ground truth; means average over the classes present. paper_* = paper 1's Table II mean row (SUN3D).
 Variant: poses_<trajectory>-sp_<superpixels>-potts<b>-occ_<depth|zbuffer|none>; optical_flow (paper 1's OF
 baseline): flow_<dis|farneback>-sp_<superpixels>-potts<b>."""
@@ -29,7 +30,8 @@ with log_to(snakemake.log[0]):
     records = []
     for run, path in zip(snakemake.params.runs, snakemake.input.runs):
         store = stores[run["sequence"]]
-        confusions = evaluate_run(store, PropagatedLabels(path, store.size), splits[run["sequence"]]["evaluate"], len(classes))
+        confusions = evaluate_run(store, PropagatedLabels(path, store.size), splits[run["sequence"]], len(classes),
+                                  snakemake.params.frame_every)
         for protocol, confusion in confusions.items():
             records.append({**run, "protocol": protocol, "confusion": confusion})
     table = propagation_table(records, classes.names)

@@ -117,6 +117,10 @@ def check_config(config: dict) -> None:
         raise ConfigError(f"split.ratio must lie strictly between 0 and 1, found {config['split']['ratio']}")
     if config["segnet"]["trainsets"] and not config["segnet"]["seeds"]:
         raise ConfigError("segnet.seeds is empty: Table III needs at least one seed per training set")
+    every, large = config["propagation"]["frame_every"], config["segnet"]["prop_large_every"]
+    if every < 1 or large % every:
+        raise ConfigError(f"propagation.frame_every={every} must be >= 1 and divide segnet.prop_large_every={large}: "
+                          "Prop-large trains on every prop_large_every-th frame, which projection must have labelled")
     classifier = config["mapping"]["classifier"]
     if classifier["protocol"] == "nyu_labelled":
         unset = [key for key in ("nyu_labelled_mat", "nyu_splits_mat") if not classifier[key]]

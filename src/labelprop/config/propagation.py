@@ -49,5 +49,6 @@ class PropagationConfig:
     no_evidence: str = "crf"  # pixels whose superpixel got no projected label: crf (the CRF's choice) | unknown (label 0)
     max_cycles: int = 2  # alpha-expansion passes over the labels (each stops early once nothing moves)
     band_px: int = 3  # a pixel may take a label only within this many pixels of a superpixel with evidence for it
+    frame_every: int = 5  # projection labels every n-th frame and every evaluation keyframe (1: every frame); Table II's dense protocol scores these frames for every method, SegNet's Prop sets draw from them
     sweep: SweepConfig = field(default_factory=SweepConfig)
     optical_flow: OpticalFlowConfig = field(default_factory=OpticalFlowConfig)  # the optical-flow baseline (Table II's OF rows)

@@ -10,20 +10,34 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from labelprop.errors import InputError
 from labelprop.io import FrameStore
 from labelprop.metrics import confusion_matrix, scores
 from labelprop.paper_numbers import PAPER1_TABLE2_MEAN
+from labelprop.propagation.keyframes import scored_frames
 from labelprop.propagation.outputs import PropagatedLabels
 
 
-def evaluate_run(store: FrameStore, propagated: PropagatedLabels, evaluate: list[str], n_classes: int) -> dict[str, np.ndarray]:
-    """Confusion matrices of one propagation run: {'keyframes': ..., 'dense': ... (if the store has gt)}."""
+def evaluate_run(store: FrameStore, propagated: PropagatedLabels, split: dict, n_classes: int,
+                 frame_every: int = 1) -> dict[str, np.ndarray]:
+    """Confusion matrices of one propagation run: {'keyframes': ..., 'dense': ... (if the store has gt)}.
+
+    keyframes: the split's evaluation keyframes against their annotations (the paper's protocol);
+    dense: the frames `scored_frames` names for `frame_every` (the same for every method, so
+    methods that label more frames are not scored on more) against the dense ground truth.
+    """
     result = {"keyframes": np.zeros((n_classes, n_classes), dtype=np.int64)}
-    for frame_id in evaluate:
+    for frame_id in split["evaluate"]:
         result["keyframes"] += confusion_matrix(store.label(frame_id), propagated.labels(frame_id), n_classes)
     if store.meta.has_gt:
         dense = np.zeros((n_classes, n_classes), dtype=np.int64)
-        for frame_id in propagated.frames:
+        scored = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], frame_every)
+        labelled = set(propagated.frames)
+        missing = [f for f in scored if f not in labelled]
+        if missing:
+            raise InputError(propagated.root, f"frame {missing[0]} (one of {len(missing)} scored frames) has no propagated "
+                             f"label: the run labelled fewer frames than propagation.frame_every={frame_every} asks; rerun it")
+        for frame_id in scored:
             dense += confusion_matrix(store.gt(frame_id), propagated.labels(frame_id), n_classes)
         result["dense"] = dense
     return result

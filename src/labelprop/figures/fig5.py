@@ -74,6 +74,23 @@ def find_reappearance(store: FrameStore, propagate: list[str], min_fraction: flo
     return best
 
 
+def snap_to_labelled(event: Reappearance, frame_ids: list[str], labelled: set[str]) -> Reappearance:
+    """The event with every shown frame moved to the nearest frame every run labelled
+    (projection labels every propagation.frame_every-th frame), order kept, duplicates dropped."""
+    if not labelled:
+        return event
+    positions = sorted(frame_ids.index(f) for f in labelled)
+
+    def nearest(frame_id: str) -> str:
+        if frame_id in labelled:
+            return frame_id
+        i = frame_ids.index(frame_id)
+        return frame_ids[min(positions, key=lambda p: (abs(p - i), p))]
+
+    shown = list(dict.fromkeys(nearest(f) for f in event.frames))
+    return Reappearance(event.sequence, event.instance, shown, nearest(event.left), nearest(event.back), event.score)
+
+
 def instance_accuracy(store: FrameStore, instance: int, frame_id: str, labels: np.ndarray) -> float:
     """Fraction of the instance's pixels whose label equals the dense ground truth."""
     mask = store.instances(frame_id) == instance

@@ -51,7 +51,8 @@ def propagation_intervals(frame_ids: list[str], keyframes: list[str]) -> list[li
 def _propagated(seq: TrainingSequence, frame_id: str) -> Sample:
     path = Path(seq.propagated_dir) / "labels" / f"{frame_id}.png"
     if not path.is_file():
-        raise InputError(path, f"propagated label of frame {frame_id} of {seq.store.name} is missing; run the propagation stage for this sequence")
+        raise InputError(path, f"propagated label of frame {frame_id} of {seq.store.name} is missing; run the propagation "
+                               "stage for this sequence (propagation.frame_every must divide segnet.prop_large_every)")
     return Sample(str(seq.store.color_path(frame_id)), str(path), seq.store.name, frame_id, "prop")
 
 
@@ -71,7 +72,9 @@ def build_training_sets(sequences: list[TrainingSequence], seed: int, every: int
         gt += [_keyframe(seq, k) for k in seq.propagate]
         rng = np.random.default_rng([seed, zlib.crc32(seq.store.name.encode())])
         for run in propagation_intervals(ids, seq.propagate):
-            small.append(_propagated(seq, run[int(rng.integers(len(run)))]))
+            # Prop-small draws from the frames the run labelled (every propagation.frame_every-th)
+            labelled = [f for f in run if (Path(seq.propagated_dir) / "labels" / f"{f}.png").is_file()] or run
+            small.append(_propagated(seq, labelled[int(rng.integers(len(labelled)))]))
         keep = set(seq.propagate)
         large += [_propagated(seq, f) for i, f in enumerate(ids) if i % every == 0 and f not in keep]
     return {"gt": gt, "prop-small": small, "prop-large": large, "gt+prop-small": gt + small, "gt+prop-large": gt + large}

@@ -35,3 +35,16 @@ def propagation_sources(frame_ids: list[str], propagate: list[str], where=None) 
             chosen.append(frame_ids[positions[at]])
         sources[frame_id] = chosen
     return sources
+
+
+def scored_frames(frame_ids: list[str], propagate: list[str], evaluate: list[str], every: int) -> list[str]:
+    """The frames projection labels and Table II's dense protocol scores: every `every`-th frame
+    of the sequence (by position) and every evaluation keyframe, never a propagation keyframe.
+
+    The CRF is the cost of a propagated frame; frames a few hundredths of a second apart add
+    little to a mean, so the paper's own sampling for Prop-large (every 5th frame) is enough.
+    """
+    if every < 1:
+        raise ValueError(f"propagation.frame_every must be >= 1, found {every}")
+    keep, wanted = set(propagate), set(evaluate)
+    return [f for i, f in enumerate(frame_ids) if f not in keep and (i % every == 0 or f in wanted)]

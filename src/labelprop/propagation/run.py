@@ -38,13 +38,18 @@ def propagate_projection(
     info: dict | None = None,
     poses_path=None,
     progress: bool = True,
+    targets: list[str] | None = None,
 ) -> dict:
-    """Propagate the `propagate` keyframes' labels into every other frame of `store`.
+    """Propagate the `propagate` keyframes' labels into every other frame of `store`, or only
+    into `targets` (`keyframes.scored_frames`).
 
     poses: frame id -> camera-to-world; superpixels: frame id -> (H, W) ids (SuperpixelMaps).
     Returns the manifest's per-frame details.
     """
     sources = propagation_sources(store.frame_ids, propagate, where=store.root / "sequence.json")
+    if targets is not None:
+        wanted = set(targets)
+        sources = {frame_id: keyframes for frame_id, keyframes in sources.items() if frame_id in wanted}
     needed = sorted(set(propagate) | set(sources), key=store.frame_ids.index)
     for frame_id in needed:
         if frame_id not in poses:
