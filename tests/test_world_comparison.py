@@ -33,3 +33,17 @@ def test_a_missing_run_names_the_table_and_the_command(tmp_path):
     write_run(tmp_path / "real", 80.5, "poses_odometry")
     with pytest.raises(ComparisonError, match="make reproduce-clean"):
         comparison_markdown(tmp_path / "clean", tmp_path / "real")
+
+
+def test_the_worlds_block_is_replaced_and_the_results_block_kept(tmp_path):
+    from labelprop import docs_block
+
+    readme = tmp_path / "README.md"
+    readme.write_text("# t\n<!-- results:begin -->\nR\n<!-- results:end -->\n<!-- worlds:begin -->\nold\n<!-- worlds:end -->\nend\n")
+    page = tmp_path / "worlds.md"
+    page.write_text("## Clean world against realistic scenes\n")
+    assert docs_block.update_readme(page, readme, block="worlds")
+    text = readme.read_text()
+    assert docs_block.read_block(text, block="worlds") == "## Clean world against realistic scenes\n"
+    assert docs_block.read_block(text) == "R\n" and text.endswith("end\n")
+    assert not docs_block.update_readme(page, readme, check=True, block="worlds")
