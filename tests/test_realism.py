@@ -246,6 +246,9 @@ def test_comparison_table_verdicts_notes_and_identical_bytes(tmp_path):
     assert "Outside tolerance" not in notes and "is NaN (1 annotated keyframes" in notes and "160x120" in notes
     _, far_notes = realism.comparison_table([stats("a", 1.5)], [stats("clean", 1.0)], config)
     assert far_notes.count("above the +/-25% tolerance") == len(realism.STATISTICS)
+    # a statistic outside tolerance carries its known reason from the config, the others none
+    assert far_notes.count("Why: ") == len(config["known_gaps"]) > 0
+    assert f"Why: {config['known_gaps']['color_sharpness']}" in far_notes
     outputs = []
     for run in ("1", "2"):
         table, notes = realism.comparison_table(synthetic, [stats("clean", 2.0)], config, (160, 120))

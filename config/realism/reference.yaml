@@ -18,3 +18,7 @@ source:
   date: "2026-12-15"
   command: "python -m labelprop.datasets.realism /work/shared/data/7scenes-redkitchen/data --frames 200 --reference config/realism/reference.yaml --dataset 'Microsoft 7-Scenes redkitchen (hand-held Kinect v1, 640x480, 30 Hz), frames 000000-000999 as redistributed in andyzeng/tsdf-fusion-python'"
   keyframes: "not in the recording (it has no annotations): paper 1 Table I (SUN3D), mean over its 8 sequences of frames / KF-all / 30 Hz (hotel-umd 1869/82, hv-c5 2063/24, studyroom 3322/49, mit-32 5444/109, dorm 2675/56, hv-c6 961/25, hv-c8 1003/23, mit-lab 1906/13)"
+# Why a statistic may stay outside tolerance; printed under the table when it does.
+known_gaps:
+  depth_color_edge_offset_px: "the procedural textures (wood grain, fabric, checker floors) give Canny far more colour edges than the real kitchen, so the colour edge nearest to a displaced depth edge is often a texture edge; the depth image is shifted by 8 px, the parallax of the Kinect's 2.5 cm IR-to-colour baseline at 1.8 m, and 11 px still read only 4.3 px."
+  color_sharpness: "dataset.render.lens_blur_px was calibrated on four 90-frame stretches, where the ratio was 1.16; the full default sequences see more close, textured furniture. A larger lens_blur_px lowers it."

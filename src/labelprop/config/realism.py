@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Dict
 
 
 @dataclass
@@ -37,3 +38,4 @@ class RealismConfig:
     clean_frames: int = 30  # frames rendered per sequence for the clean-world column (at most the sequence's frames)
     reference: RealismValues = field(default_factory=RealismValues)  # real-sensor values (config/realism/reference.yaml)
     source: RealismSource = field(default_factory=RealismSource)  # provenance of the reference values
+    known_gaps: Dict[str, str] = field(default_factory=dict)  # statistic -> why it may stay outside tolerance (printed under the table when it does)
