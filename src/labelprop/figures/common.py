@@ -88,6 +88,13 @@ def image_grid(rows: list[list[np.ndarray]], titles: list[str], row_labels: list
     height, width = rows[0][0].shape[:2]
     scale = 3.2 / width * 100
     figure, axes = plt.subplots(n_rows, n_cols, figsize=(n_cols * width * scale / 100, n_rows * height * scale / 100 + 0.3), squeeze=False)
+    fill_grid(axes, rows, titles, row_labels)
+    figure.tight_layout()
+    save_figure(figure, path)
+
+
+def fill_grid(axes, rows: list[list[np.ndarray]], titles: list[str], row_labels: list[str]) -> None:
+    """Show every image in its axis, without ticks; titles over the first row, labels left of the first column."""
     for r, row in enumerate(rows):
         for c, image in enumerate(row):
             axis = axes[r][c]
@@ -98,5 +105,3 @@ def image_grid(rows: list[list[np.ndarray]], titles: list[str], row_labels: list
                 axis.set_title(titles[c], fontsize=9)
             if c == 0:
                 axis.set_ylabel(row_labels[r], fontsize=8)
-    figure.tight_layout()
-    save_figure(figure, path)

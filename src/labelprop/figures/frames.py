@@ -18,7 +18,7 @@ import cv2
 import numpy as np
 
 from labelprop.classes import ClassSet
-from labelprop.figures.common import colorize_depth, plt, save_figure
+from labelprop.figures.common import colorize_depth, fill_grid, plt, save_figure
 from labelprop.io import FrameStore
 
 REAL_SCENE = "7scenes-redkitchen"  # the folder of real frames under the shared data folder
@@ -122,16 +122,7 @@ def draw_panels(panels: Panels, path) -> None:
     caption = textwrap.fill(panels.caption, width=max(40, int(n_cols * panel_w * 14)))
     caption_h = 0.18 * (caption.count("\n") + 1) + 0.2
     figure, axes = plt.subplots(n_rows, n_cols, figsize=(n_cols * panel_w, n_rows * panel_h + 0.3 + caption_h), squeeze=False)
-    for r, row in enumerate(panels.rows):
-        for c, image in enumerate(row):
-            axis = axes[r][c]
-            axis.imshow(image, interpolation="nearest")
-            axis.set_xticks([])
-            axis.set_yticks([])
-            if r == 0:
-                axis.set_title(panels.titles[c], fontsize=9)
-            if c == 0:
-                axis.set_ylabel(panels.labels[r], fontsize=8)
+    fill_grid(axes, panels.rows, panels.titles, panels.labels)
     figure.tight_layout(rect=(0, caption_h / figure.get_figheight(), 1, 1))
     figure.text(0.01, 0.01, caption, fontsize=8, ha="left", va="bottom")
     save_figure(figure, path)
