@@ -31,6 +31,7 @@ import numpy as np
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
 from labelprop.io.atomic import atomic_write_text
+from labelprop.propagation.flow import to_gray
 
 log = logging.getLogger("labelprop.realism")
 
@@ -71,11 +72,6 @@ CANNY_LOW, CANNY_HIGH = 50, 150  # Canny hysteresis thresholds on 8-bit grey (af
 # =========================================================================================
 # Statistics on arrays (one frame, or one trajectory)
 # =========================================================================================
-
-
-def grey_of(color: np.ndarray) -> np.ndarray:
-    """8-bit grey of an (H, W, 3) RGB image (OpenCV's luma weights)."""
-    return cv2.cvtColor(np.ascontiguousarray(color), cv2.COLOR_RGB2GRAY)
 
 
 def depth_missing_fraction(depth_mm: np.ndarray) -> float:
@@ -150,7 +146,7 @@ def depth_edges(depth_mm: np.ndarray, relative_jump: float = EDGE_RELATIVE_JUMP)
 def color_edges(color: np.ndarray) -> np.ndarray:
     """Canny edges of the grey image, after a 5x5 Gaussian blur so sensor and JPEG noise do not
     count as edges."""
-    blurred = cv2.GaussianBlur(grey_of(color), (5, 5), 1.0)
+    blurred = cv2.GaussianBlur(to_gray(color), (5, 5), 1.0)
     return cv2.Canny(blurred, CANNY_LOW, CANNY_HIGH) > 0
 
 
@@ -169,7 +165,7 @@ def edge_offsets_px(color: np.ndarray, depth_mm: np.ndarray) -> np.ndarray:
 def color_sharpness(color: np.ndarray) -> float:
     """Variance of the Laplacian of grey: falls with blur (motion, defocus, JPEG). It depends on
     the resolution, so compare stores of the same image size."""
-    return float(cv2.Laplacian(grey_of(color), cv2.CV_64F).var())
+    return float(cv2.Laplacian(to_gray(color), cv2.CV_64F).var())
 
 
 def relative_motion(poses: Sequence[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:

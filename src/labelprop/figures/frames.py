@@ -8,7 +8,6 @@ results/tables/sensor_realism.* (labelprop.datasets.realism).
 
 from __future__ import annotations
 
-import os
 import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,9 +19,8 @@ import numpy as np
 from labelprop.classes import ClassSet
 from labelprop.figures.common import colorize_depth, fill_grid, plt, save_figure
 from labelprop.io import FrameStore
+from labelprop.shared_data import ENV_VAR, REDKITCHEN, shared_data_root
 
-REAL_SCENE = "7scenes-redkitchen"  # the folder of real frames under the shared data folder
-SHARED_DATA_ENV = "LABELPROP_SHARED_DATA"  # a folder holding 7scenes-redkitchen/
 
 
 def instance_colors(instances: np.ndarray) -> np.ndarray:
@@ -33,16 +31,9 @@ def instance_colors(instances: np.ndarray) -> np.ndarray:
     return table[instances]
 
 
-def shared_data_dir() -> Path:
-    """$LABELPROP_SHARED_DATA if set, else <project>/../shared/data (development machines)."""
-    if os.environ.get(SHARED_DATA_ENV):
-        return Path(os.environ[SHARED_DATA_ENV])
-    return Path(__file__).resolve().parents[3].parent / "shared" / "data"
-
-
 def real_frames_dir() -> Path:
     """Where the real 7-Scenes frames shown beside synthetic ones are looked for."""
-    return shared_data_dir() / REAL_SCENE / "data"
+    return shared_data_root().joinpath(*REDKITCHEN)
 
 
 @dataclass
@@ -109,8 +100,8 @@ def frame_panels(store: FrameStore, classes: ClassSet, n_frames: int, real_dir: 
     elif synthetic and looked_at is None:
         caption += " No real frames were asked for beside it."
     elif synthetic:
-        caption += (f" Real 7-Scenes frames not found at {looked_at} (set {SHARED_DATA_ENV} to a folder holding "
-                    f"{REAL_SCENE}/): the real columns are left out.")
+        caption += (f" Real 7-Scenes frames not found at {looked_at} (set {ENV_VAR} to a folder holding "
+                    f"{REDKITCHEN[0]}/): the real columns are left out.")
     return Panels(rows, titles, labels, caption, None if real is None else real.where)
 
 

@@ -71,9 +71,10 @@ def build_training_sets(sequences: list[TrainingSequence], seed: int, every: int
         ids = seq.store.frame_ids
         gt += [_keyframe(seq, k) for k in seq.propagate]
         rng = np.random.default_rng([seed, zlib.crc32(seq.store.name.encode())])
+        # Prop-small draws from the frames the run labelled (every propagation.frame_every-th)
+        labelled_ids = {path.stem for path in (Path(seq.propagated_dir) / "labels").glob("*.png")}
         for run in propagation_intervals(ids, seq.propagate):
-            # Prop-small draws from the frames the run labelled (every propagation.frame_every-th)
-            labelled = [f for f in run if (Path(seq.propagated_dir) / "labels" / f"{f}.png").is_file()] or run
+            labelled = [f for f in run if f in labelled_ids] or run
             small.append(_propagated(seq, labelled[int(rng.integers(len(labelled)))]))
         keep = set(seq.propagate)
         large += [_propagated(seq, f) for i, f in enumerate(ids) if i % every == 0 and f not in keep]
