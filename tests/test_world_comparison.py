@@ -47,3 +47,19 @@ def test_the_worlds_block_is_replaced_and_the_results_block_kept(tmp_path):
     assert docs_block.read_block(text, block="worlds") == "## Clean world against realistic scenes\n"
     assert docs_block.read_block(text) == "R\n" and text.endswith("end\n")
     assert not docs_block.update_readme(page, readme, check=True, block="worlds")
+
+
+def test_projection_gain_interval_and_verdict(tmp_path):
+    from labelprop.world_comparison import projection_gain
+
+    rows = []
+    for i, (proj, flow) in enumerate([(90, 80), (85, 80), (88, 86), (92, 81)]):
+        rows += [{"protocol": "keyframes", "method": "projection", "sequence": f"s{i}", "global": proj},
+                 {"protocol": "keyframes", "method": "optical_flow", "sequence": f"s{i}", "global": flow}]
+    rows.append({"protocol": "keyframes", "method": "projection", "sequence": "mean", "global": 0})
+    path = tmp_path / "t.csv"
+    pd.DataFrame(rows).to_csv(path, index=False)
+    gain = projection_gain(path)
+    assert gain["gain"] == pytest.approx(7.0) and gain["sequences"] == 4
+    assert 2.0 <= gain["low"] < 7.0 < gain["high"] <= 11.0 and gain["verdict"] == "holds"
+    assert projection_gain(path) == gain  # seeded: the same interval every run

@@ -13,6 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from labelprop.io.atomic import atomic_write_text
@@ -54,10 +55,33 @@ def side_by_side(clean: pd.DataFrame, realistic: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(columns)
 
 
+BOOTSTRAP_DRAWS = 2000
+BOOTSTRAP_SEED = 0
+
+
+def projection_gain(path: Path, protocol: str = "keyframes") -> dict:
+    """Paper 1's claim on one run: projection's global accuracy minus optical flow's, mean over
+    the sequences, with a 95 % bootstrap interval over sequences (seeded, so reruns agree)."""
+    table = pd.read_csv(path)
+    rows = table[(table["protocol"] == protocol) & (table["sequence"] != "mean")]
+    by = {m: rows[rows["method"] == m].set_index("sequence")["global"] for m in ("projection", "optical_flow")}
+    gains = (by["projection"] - by["optical_flow"]).dropna().to_numpy()
+    rng = np.random.default_rng(BOOTSTRAP_SEED)
+    means = gains[rng.integers(0, len(gains), (BOOTSTRAP_DRAWS, len(gains)))].mean(axis=1)
+    low, high = np.percentile(means, [2.5, 97.5])
+    verdict = "holds" if low > 0 else ("does not hold" if high < 0 else "undecided")
+    return {"gain": float(gains.mean()), "low": float(low), "high": float(high), "sequences": len(gains), "verdict": verdict}
+
+
+def claim_line(world: str, gain: dict) -> str:
+    return (f"- {world}: projection - optical flow = {gain['gain']:+.1f} points global, 95 % bootstrap interval over "
+            f"{gain['sequences']} sequences [{gain['low']:+.1f}, {gain['high']:+.1f}]: the claim {gain['verdict']}.")
+
+
 def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
     """The Markdown section comparing the two runs."""
-    clean = table2_means(_table(clean_results, "propagation_table2.csv",
-                                "run the clean world first: make reproduce-clean"))
+    clean_path = _table(clean_results, "propagation_table2.csv", "run the clean world first: make reproduce-clean")
+    clean = table2_means(clean_path)
     realistic_path = _table(realistic_results, "propagation_table2.csv", "run the default experiment: make reproduce")
     realistic = table2_means(realistic_path)
     realism = _table(realistic_results, "sensor_realism.md", "run the default experiment: make reproduce")
@@ -70,6 +94,14 @@ def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
         "Table II's mean over the 8 sequences, in %, and the change in points.",
         "",
         frame.to_markdown(index=False, floatfmt=".4g"),
+        "",
+        "Paper 1's claim, projection beats the optical-flow baseline (paper: +2.2 points global on SUN3D), on the "
+        "keyframe protocol:",
+        "",
+        claim_line("clean world", projection_gain(clean_path)),
+        claim_line("realistic scenes", projection_gain(realistic_path)),
+        "",
+        "Floors, oracle ceilings and the paper-faithful variant of Table II are not in this comparison yet.",
         "",
         "### Sensor realism of the default experiment",
         "",
