@@ -66,10 +66,12 @@ def projection_gain(path: Path, protocol: str = "keyframes") -> dict:
     rows = table[(table["protocol"] == protocol) & (table["sequence"] != "mean")]
     by = {m: rows[rows["method"] == m].set_index("sequence")["global"] for m in ("projection", "optical_flow")}
     gains = (by["projection"] - by["optical_flow"]).dropna().to_numpy()
+    if len(gains) == 0:
+        return {"gain": float("nan"), "low": float("nan"), "high": float("nan"), "sequences": 0, "verdict": "is undecided (no sequence has both methods)"}
     rng = np.random.default_rng(BOOTSTRAP_SEED)
     means = gains[rng.integers(0, len(gains), (BOOTSTRAP_DRAWS, len(gains)))].mean(axis=1)
     low, high = np.percentile(means, [2.5, 97.5])
-    verdict = "holds" if low > 0 else ("does not hold" if high < 0 else "undecided")
+    verdict = "holds" if low > 0 else ("does not hold" if high < 0 else "is undecided")
     return {"gain": float(gains.mean()), "low": float(low), "high": float(high), "sequences": len(gains), "verdict": verdict}
 
 
