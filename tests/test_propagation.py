@@ -181,7 +181,7 @@ def test_projection_labels_only_the_scored_frames_and_table_ii_scores_the_same_f
     for name in ("keyframes", "dense"):
         assert np.array_equal(evaluate_run(synthetic_store, subset, split, len(classes), 3)[name],
                               evaluate_run(synthetic_store, full, split, len(classes), 3)[name])
-    with pytest.raises(InputError, match="frame_every=1"):
+    with pytest.raises(InputError, match="every 1-th frame the table scores"):
         evaluate_run(synthetic_store, subset, split, len(classes), 1)
     with pytest.raises(ValueError, match="frame_every"):
         scored_frames(ids, split["propagate"], split["evaluate"], 0)

@@ -43,3 +43,21 @@ def test_class_sets_map_raw_names_with_instance_suffixes():
     assert normalise_name(" Kitchen Cabinet 12 ") == "kitchen cabinet"
     with pytest.raises(InputError, match="'spaceship' is not in class set 'paper1'"):
         paper1.id_of("spaceship", where="annotation/index.json")
+
+
+def test_evaluation_only_frames_always_evaluate_and_sit_between_keyframes():
+    from labelprop.datasets.generate import evaluation_frame_indices, keyframe_indices
+
+    grid = keyframe_indices(100, 4)
+    extra = evaluation_frame_indices(100, grid, 4, seed=3)
+    assert len(extra) == 4 and not set(extra) & set(grid) and all(grid[0] < i < grid[-1] for i in extra)
+    # one per quarter of the sequence, reproducibly
+    assert [i * 4 // 100 for i in extra] == [0, 1, 2, 3] and extra == evaluation_frame_indices(100, grid, 4, seed=3)
+    assert evaluation_frame_indices(100, grid, 0, seed=3) == []
+    names = [f"{i:06d}" for i in sorted(grid + extra)]
+    held_out = [f"{i:06d}" for i in extra]
+    for ratio in (0.75, 0.5):
+        split = split_keyframes(names, ratio, 0, "seq", held_out)
+        assert set(held_out) <= set(split["evaluate"]) and split["evaluation_only"] == held_out
+        assert not set(held_out) & set(split["propagate"])
+        assert len(split["propagate"]) == propagation_count(4, ratio)  # the grid alone is split by the ratio

@@ -2,7 +2,8 @@
 # Default experiment: paper 1's 8 sequences with the keyframe spacing of its Table I in seconds
 # (SUN3D at 30 Hz: Table I's frames / KF-all, 0.76 s for hotel-umd to 4.9 s for mit-lab), as
 # shorter contiguous stretches of 4 keyframes each (3 propagate, 1 evaluates), so the laptop
-# budget is kept without compressing time. Frames are rendered at 30 Hz on the realistic
+# budget is kept without compressing time. Four more annotated frames per sequence, drawn between
+# the keyframes, only evaluate: Table II scores 5 frames per sequence, 40 in all. Frames are rendered at 30 Hz on the realistic
 # synthetic scenes, and propagation uses poses estimated from the degraded frames (visual
 # odometry), as a user gets them. Sequences 1-4 train SegNet, 5-8 test it.
 # Paper 2's four scenes (NYU classes) are the mapping sequences.
@@ -13,14 +14,14 @@ defaults:
 experiment:
   name: paper
   propagation_sequences:
-    - {name: hotel-umd, role: train, frames: 69, keyframes: 4, seed: 1}
-    - {name: hv-c5, role: train, frames: 259, keyframes: 4, seed: 2}
-    - {name: studyroom, role: train, frames: 204, keyframes: 4, seed: 3}
-    - {name: mit-32, role: train, frames: 151, keyframes: 4, seed: 4}
-    - {name: dorm, role: test, frames: 144, keyframes: 4, seed: 5}
-    - {name: hv-c6, role: test, frames: 116, keyframes: 4, seed: 6}
-    - {name: hv-c8, role: test, frames: 132, keyframes: 4, seed: 7}
-    - {name: mit-lab, role: test, frames: 441, keyframes: 4, seed: 8}
+    - {name: hotel-umd, role: train, frames: 69, keyframes: 4, seed: 1, evaluation_frames: 4}
+    - {name: hv-c5, role: train, frames: 259, keyframes: 4, seed: 2, evaluation_frames: 4}
+    - {name: studyroom, role: train, frames: 204, keyframes: 4, seed: 3, evaluation_frames: 4}
+    - {name: mit-32, role: train, frames: 151, keyframes: 4, seed: 4, evaluation_frames: 4}
+    - {name: dorm, role: test, frames: 144, keyframes: 4, seed: 5, evaluation_frames: 4}
+    - {name: hv-c6, role: test, frames: 116, keyframes: 4, seed: 6, evaluation_frames: 4}
+    - {name: hv-c8, role: test, frames: 132, keyframes: 4, seed: 7, evaluation_frames: 4}
+    - {name: mit-lab, role: test, frames: 441, keyframes: 4, seed: 8, evaluation_frames: 4}
   mapping_sequences:
     - {name: scene1, role: train, frames: 40, keyframes: 4, seed: 101}
     - {name: scene2, role: train, frames: 40, keyframes: 4, seed: 102}

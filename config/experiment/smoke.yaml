@@ -14,6 +14,7 @@ dataset:
 # Eight frames: projection labels every one of them (Prop-large takes every 2nd).
 propagation:
   frame_every: 1
+  score_every: 2
 # SegNet (Table III) in seconds: a few iterations; every 2nd frame so Prop-large is not empty.
 segnet:
   iterations_small: 20

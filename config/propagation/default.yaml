@@ -11,3 +11,10 @@ optical_flow:
   dis_preset: medium
   hsv_bins: [8, 4, 4]
   combine: sum
+# Table II's dense protocol: every 30th frame (1 s at 30 Hz) and every evaluation frame.
+score_every: 30
+# projection_refined (beyond the paper): the pixels' own votes and image edges may cut superpixels.
+refined:
+  vote_weight: 1.0
+  contrast: true
+  max_cycles: 1

@@ -45,3 +45,24 @@ def scores(confusion: np.ndarray) -> dict:
         "per_class_iou": iou,
         "pixels": int(total),
     }
+
+
+def batch_scores(confusions: np.ndarray) -> dict[str, np.ndarray]:
+    """global, average_per_class and mean_iou (fractions) of a stack (B, n, n) of confusion
+    matrices at once, as `scores` computes them one by one (the bootstrap scores thousands)."""
+    confusions = np.asarray(confusions, dtype=np.float64)
+    tp = np.diagonal(confusions, axis1=1, axis2=2)
+    gt_count = confusions.sum(axis=2)
+    pred_count = confusions.sum(axis=1)
+    present = gt_count > 0
+    present[:, 0] = False
+    with np.errstate(invalid="ignore", divide="ignore"):
+        accuracy = np.where(present, tp / gt_count, np.nan)
+        iou = np.where(present, tp / (gt_count + pred_count - tp), np.nan)
+        total = gt_count[:, 1:].sum(axis=1)
+        n_present = present.sum(axis=1)
+        return {
+            "global": np.where(total > 0, tp[:, 1:].sum(axis=1) / total, np.nan),
+            "average_per_class": np.where(n_present > 0, np.nansum(accuracy, axis=1) / n_present, np.nan),
+            "mean_iou": np.where(n_present > 0, np.nansum(iou, axis=1) / n_present, np.nan),
+        }

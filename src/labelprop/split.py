@@ -5,6 +5,9 @@ Rule (paper 1, Table I): ceil(ratio * KF-all) keyframes propagate, the rest eval
 random, seeded by (split seed, sequence name), from the interior keyframes only, so each one
 lies between two propagation keyframes exactly as the unlabelled frames do; the first and
 last keyframes always propagate (unless there are too few keyframes for that).
+
+A store's `evaluation_only` frames (annotated off the keyframe grid) are not split: they always
+evaluate, whatever the ratio, and are listed again under `evaluation_only`.
 """
 
 from __future__ import annotations
@@ -24,7 +27,10 @@ def propagation_count(n_keyframes: int, ratio: float) -> int:
     return min(n_keyframes, max(1, math.ceil(ratio * n_keyframes - 1e-9)))
 
 
-def split_keyframes(keyframes: list[str], ratio: float, seed: int, sequence: str) -> dict:
+def split_keyframes(keyframes: list[str], ratio: float, seed: int, sequence: str, evaluation_only=()) -> dict:
+    held_out = set(evaluation_only)
+    annotated = keyframes
+    keyframes = [k for k in keyframes if k not in held_out]
     if not keyframes:
         raise ValueError(f"sequence {sequence} has no annotated keyframes to split")
     n_eval = len(keyframes) - propagation_count(len(keyframes), ratio)
@@ -37,7 +43,8 @@ def split_keyframes(keyframes: list[str], ratio: float, seed: int, sequence: str
         "ratio": ratio,
         "seed": seed,
         "propagate": [k for i, k in enumerate(keyframes) if i not in chosen],
-        "evaluate": [k for i, k in enumerate(keyframes) if i in chosen],
+        "evaluate": [k for k in annotated if k in held_out or (k in keyframes and keyframes.index(k) in chosen)],
+        "evaluation_only": [k for k in annotated if k in held_out],
     }
 
 

@@ -36,14 +36,16 @@ rule table2:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
-        runs=lambda w: table2_inputs(TABLE2_RUNS.items()),
+        runs=lambda w: table2_inputs(TABLE2_ROWS.items()),
     output:
         table_files("propagation_table2"),
+        differences=f"{RESULTS}/tables/propagation_table2_differences.csv",
+        errors=table_files("propagation_table2_errors"),
     params:
-        runs=lambda w: table2_params(TABLE2_RUNS.items()),
+        runs=lambda w: table2_params(TABLE2_ROWS.items()),
         sequences=PROP_SEQUENCES,
         classes=CFG["classes"]["propagation"],
-        frame_every=stage_params("propagation")["frame_every"],
+        score_every=stage_params("propagation")["score_every"],
         poses=CFG["poses"]["method"],
         title="Table II: label propagation accuracy (%) per sequence (paper 1)",
     log:
@@ -69,7 +71,7 @@ rule propagation_sweep:
         runs=table2_params([("projection", v) for v in sweep_projection_variants()]),
         sequences=PROP_SEQUENCES,
         classes=CFG["classes"]["propagation"],
-        frame_every=stage_params("propagation")["frame_every"],
+        score_every=stage_params("propagation")["frame_every"],
         title="Projection propagation sweep: superpixels x occlusion handling x Potts weight (%)",
     log:
         log_file("evaluation", "propagation_sweep"),

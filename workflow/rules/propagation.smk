@@ -4,12 +4,25 @@
 from labelprop.propagation.variant import optical_flow_variant, parse_optical_flow_variant, parse_variant, projection_variant
 
 
-def default_projection_variant():
+PROJECTION_METHODS = ("projection", "projection_paper", "projection_votes", "projection_refined")
+FLOOR_METHODS = ("copy_previous_keyframe", "copy_nearest_keyframe")
+
+wildcard_constraints:
+    projection_method="|".join(PROJECTION_METHODS),
+    floor_method="|".join(FLOOR_METHODS),
+
+
+def default_projection_variant(method="projection"):
+    """The variant Table II runs for a projection method (labelprop.propagation.run): the paper's
+    decode goes without the occlusion test, as the paper does; pixel votes use no superpixels."""
     p = stage_params("propagation")
-    return projection_variant(CFG["poses"]["method"], CFG["superpixels"]["method"], p["potts"], p["occlusion"])
+    superpixels = "none" if method == "projection_votes" else CFG["superpixels"]["method"]
+    potts = 0.0 if method == "projection_votes" else p["potts"]
+    occlusion = "none" if method == "projection_paper" else p["occlusion"]
+    return projection_variant(CFG["poses"]["method"], superpixels, potts, occlusion)
 
 
-# Runs that Table II compares: method -> variant. Other propagation methods add their entry.
+# Runs that sweeps vary (labelprop.sweeps): method -> variant. Other propagation methods add their entry.
 TABLE2_RUNS = {"projection": default_projection_variant()}
 
 
@@ -19,11 +32,27 @@ def sweep_projection_variants():
             for sp in sweep["superpixels"] for occ in sweep["occlusion"] for potts in sweep["potts"]]
 
 
+# Every projection method labels the frames Table II scores; the default one also every
+# frame_every-th frame, which SegNet's Prop sets train on.
+LABELLED_EVERY = {"projection": "frame_every"}
+# Keys of the propagation group a method's result does not depend on, so editing them reruns nothing of it.
+NOT_READ_BY = {"projection": ("refined",), "projection_paper": ("refined", "band_px", "max_cycles", "no_evidence"),
+               "projection_votes": ("refined", "band_px", "max_cycles", "no_evidence", "potts"), "projection_refined": ()}
+
+
 def projection_params(w):
     swept = parse_variant(w.variant)
     # neither the OF knobs nor the sweep lists (which only name other variants) rerun projection
-    shared = {k: v for k, v in stage_params("propagation").items() if k not in ("optical_flow", "sweep")}
-    return {**shared, "potts": swept["potts"], "occlusion": swept["occlusion"]}
+    skip = ("optical_flow", "sweep", "frame_every", "score_every") + NOT_READ_BY[w.projection_method]
+    p = stage_params("propagation")
+    shared = {k: v for k, v in p.items() if k not in skip}
+    every = p[LABELLED_EVERY.get(w.projection_method, "score_every")]
+    return {**shared, "potts": swept["potts"], "occlusion": swept["occlusion"], "label_every": every}
+
+
+def projection_superpixels(w):
+    method = parse_variant(w.variant)["superpixels"]
+    return [] if method == "none" else superpixels_dir(w.sequence, method)
 
 
 rule propagate_projection:
@@ -31,16 +60,16 @@ rule propagate_projection:
         store=lambda w: store_dir(w.sequence),
         split=lambda w: variant_split_file(w.sequence, w.variant),  # -kf<ratio> variants: that split
         poses=lambda w: poses_file(w.sequence, parse_variant(w.variant)["poses"]),
-        superpixels=lambda w: superpixels_dir(w.sequence, parse_variant(w.variant)["superpixels"]),
+        superpixels=projection_superpixels,
     output:
-        directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/projection/{{variant}}"),
+        directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/{{projection_method}}/{{variant}}"),
     params:
         propagation=projection_params,
         classes=lambda w: class_set_for(w.sequence),
     log:
-        log_file("propagation", "{sequence}-projection-{variant}"),
+        log_file("propagation", "{sequence}-{projection_method}-{variant}"),
     benchmark:
-        bench_file("propagation", "{sequence}-projection-{variant}")
+        bench_file("propagation", "{sequence}-{projection_method}-{variant}")
     resources:
         mem_mb=3000,
         runtime=60,
@@ -49,6 +78,56 @@ rule propagate_projection:
 
 
 ALL_TARGETS += [propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES]
+
+
+# Table II's floors: a frame copies one propagation keyframe's annotation (labelprop.propagation.floors).
+FLOOR_VARIANT = "annotations"
+
+
+rule propagate_floor:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        split=lambda w: variant_split_file(w.sequence, w.variant),
+    output:
+        directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/{{floor_method}}/{{variant}}"),
+    params:
+        score_every=stage_params("propagation")["score_every"],
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("propagation", "{sequence}-{floor_method}-{variant}"),
+    benchmark:
+        bench_file("propagation", "{sequence}-{floor_method}-{variant}")
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/propagate_floor.py"
+
+
+# Table II's ceiling: every superpixel takes its majority true class (labelprop.propagation.oracle).
+def oracle_variant():
+    return f"sp_{CFG['superpixels']['method']}"
+
+
+rule propagate_superpixel_oracle:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        split=lambda w: split_file(w.sequence),
+        superpixels=lambda w: superpixels_dir(w.sequence, w.superpixels),
+    output:
+        directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/superpixel_oracle/sp_{{superpixels}}"),
+    params:
+        score_every=stage_params("propagation")["score_every"],
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("propagation", "{sequence}-superpixel_oracle-{superpixels}"),
+    benchmark:
+        bench_file("propagation", "{sequence}-superpixel_oracle-{superpixels}")
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/propagate_oracle.py"
 
 
 # Optical-flow baseline (paper 1, IV-A): labels pass frame to frame along the flow k -> k-1.
@@ -93,6 +172,19 @@ rule propagate_optical_flow:
 
 
 ALL_TARGETS += [propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES]
+
+
+# Table II's rows, in reading order: floors, the raw votes, the baseline, the paper's method as
+# written, ours, ours refined, and the superpixel oracle (a ceiling: it reads the ground truth).
+TABLE2_ROWS = {
+    **{m: FLOOR_VARIANT for m in FLOOR_METHODS},
+    "projection_votes": default_projection_variant("projection_votes"),
+    "optical_flow": TABLE2_RUNS["optical_flow"],
+    "projection_paper": default_projection_variant("projection_paper"),
+    "projection": TABLE2_RUNS["projection"],
+    "projection_refined": default_projection_variant("projection_refined"),
+    "superpixel_oracle": oracle_variant(),
+}
 
 
 rule figure_propagation:

@@ -1,4 +1,4 @@
-"""Rule propagate_projection: paper 1's projection propagation of one sequence, one variant."""
+"""Rule propagate_projection: one projection method (labelprop.propagation.run) of one sequence, one variant."""
 
 
 import cv2
@@ -18,11 +18,12 @@ with log_to(snakemake.log[0]):
     split = read_split(snakemake.input.split)
     classes = ClassSet.from_dict(snakemake.params.classes)
     params = snakemake.params.propagation
-    targets = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], params.get("frame_every", 1))
+    method = snakemake.wildcards.projection_method
+    targets = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], params["label_every"])
+    superpixels = read_superpixels(snakemake.input.superpixels, store.size) if snakemake.input.superpixels else None
     propagate_projection(
-        store, split["propagate"], poses_by_frame(snakemake.input.poses, store),
-        read_superpixels(snakemake.input.superpixels, store.size), snakemake.params.propagation,
+        store, split["propagate"], poses_by_frame(snakemake.input.poses, store), superpixels, params,
         classes.palette, snakemake.output[0], poses_path=snakemake.input.poses,
-        info={"method": "projection", "variant": snakemake.wildcards.variant, "classes": classes.name},
-        targets=targets,
+        info={"method": method, "variant": snakemake.wildcards.variant, "classes": classes.name},
+        targets=targets, method=method,
     )

@@ -1,20 +1,35 @@
-"""Rules table2 / propagation_sweep: paper 1's Table II from propagated labels, both protocols."""
+"""Rules table2 / propagation_sweep: paper 1's Table II from propagated labels, both protocols,
+with bootstrap intervals and (table2) the paired differences that matter."""
 
 
 from labelprop.classes import ClassSet
-from labelprop.evaluation.table2 import evaluate_run, propagation_table
+from labelprop.evaluation.error_sources import error_causes, error_table
+from labelprop.evaluation.table2 import difference_notes, evaluate_frames, paired_differences, propagation_table, run_energy
 from labelprop.io import FrameStore
+from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
+from labelprop.propagation.keyframes import scored_frames
 from labelprop.tables import write_table
 from labelprop.split import read_split
 
-NOTES = """protocol keyframes = the paper's (evaluation keyframes against their annotations); dense = every
-propagation.frame_every-th frame and every evaluation keyframe, the same frames for every method, against the
-dense ground truth (synthetic data). Class 0 (unknown) is ignored in the
-ground truth; means average over the classes present. paper_* = paper 1's Table II mean row (SUN3D).
+NOTES = """protocol keyframes = the paper's (evaluation frames against their annotations: the held-out keyframes and the
+annotated frames between keyframes that only evaluate); dense = every propagation.score_every-th frame and every
+evaluation frame, the same frames for every method, against the dense ground truth (synthetic data). Class 0
+(unknown) is ignored in the ground truth; a pixel a method leaves at 0 counts as wrong; means average over the
+classes present. *_ci_low / *_ci_high: 95 % bootstrap interval (2000 seeded resamples) over the frames of a
+sequence, over the sequences for the mean row. role: floors copy a keyframe's annotation; superpixel_oracle
+gives every superpixel its true majority class, it reads the ground truth and is a ceiling, not a method.
+energy: mean per-pixel energy of paper 1's eq. 1 of the run's own labelling (projection_paper: no occlusion
+test, so its own unary). paper_* = paper 1's Table II mean row (SUN3D).
 Variant: poses_<trajectory>-sp_<superpixels>-potts<b>-occ_<depth|zbuffer|none>; optical_flow (paper 1's OF
 baseline): flow_<dis|farneback>-sp_<superpixels>-potts<b>."""
+
+ERROR_METHODS = ("projection_paper", "projection", "projection_refined")
+ERROR_NOTES = """Each wrong pixel of the dense protocol's frames gets the first cause that applies (labelprop.evaluation.error_sources):
+unseen = no keyframe label projects within 8 px; superpixel boundary = the superpixel oracle is wrong there too;
+pose / projection = the keyframes' own votes at the pixel name a wrong class; CRF = the rest (votes right or absent,
+oracle right, the decode chose wrong). error = all wrong pixels; the causes add up to it."""
 
 POSES = {
     "gt": "the frame store's ground-truth trajectory (for synthetic data: the renderer's exact poses)",
@@ -27,14 +42,36 @@ with log_to(snakemake.log[0]):
     classes = ClassSet.from_dict(snakemake.params.classes)
     stores = {s: FrameStore(p) for s, p in zip(snakemake.params.sequences, snakemake.input.stores)}
     splits = {s: read_split(p) for s, p in zip(snakemake.params.sequences, snakemake.input.splits)}
-    records = []
+    records, runs = [], {}
     for run, path in zip(snakemake.params.runs, snakemake.input.runs):
         store = stores[run["sequence"]]
-        confusions = evaluate_run(store, PropagatedLabels(path, store.size), splits[run["sequence"]], len(classes),
-                                  snakemake.params.frame_every)
-        for protocol, confusion in confusions.items():
-            records.append({**run, "protocol": protocol, "confusion": confusion})
+        propagated = PropagatedLabels(path, store.size)
+        runs[(run["method"], run["sequence"])] = propagated
+        scored = evaluate_frames(store, propagated, splits[run["sequence"]], len(classes), snakemake.params.score_every)
+        for protocol, frames in scored.items():
+            records.append({**run, "protocol": protocol, "confusions": frames["confusions"],
+                            "energy": run_energy(propagated, frames["frames"])})
     table = propagation_table(records, classes.names)
     poses = snakemake.params.get("poses")
     notes = NOTES if poses is None else NOTES + f"\nPoses used to propagate: {poses} = {POSES.get(poses, poses)}."
+    if "differences" in snakemake.output.keys():
+        differences = paired_differences(records)
+        atomic_write_text(snakemake.output.differences, differences.to_csv(index=False, float_format="%.4g"))
+        notes += ("\n\nDifferences of the mean rows in points, paired 95 % bootstrap interval over sequences "
+                  "(tables/propagation_table2_differences.csv has every sequence, paired over frames):\n" + difference_notes(differences))
     write_table(table, snakemake.output[0], snakemake.output[1], title=snakemake.params.title, notes=notes)
+    if "errors" in snakemake.output.keys():
+        rows = []
+        for method in ERROR_METHODS:
+            for sequence, store in stores.items():
+                needed = [runs.get((m, sequence)) for m in (method, "projection_votes", "superpixel_oracle")]
+                if None in needed or not store.meta.has_gt:
+                    continue
+                ours, votes, oracle = needed
+                split = splits[sequence]
+                for frame_id in scored_frames(store.frame_ids, split["propagate"], split["evaluate"], snakemake.params.score_every):
+                    rows.append({"method": method, "sequence": sequence, **error_causes(store.gt(frame_id), ours.labels(frame_id),
+                                 votes.labels(frame_id), oracle.labels(frame_id))})
+        errors = error_table(rows)
+        write_table(errors, snakemake.output.errors[0], snakemake.output.errors[1],
+                    title="Where Table II's remaining error comes from (dense protocol, % of labelled pixels)", notes=ERROR_NOTES)

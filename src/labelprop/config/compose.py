@@ -121,6 +121,10 @@ def check_config(config: dict) -> None:
     if every < 1 or large % every:
         raise ConfigError(f"propagation.frame_every={every} must be >= 1 and divide segnet.prop_large_every={large}: "
                           "Prop-large trains on every prop_large_every-th frame, which projection must have labelled")
+    score = config["propagation"]["score_every"]
+    if score < 1 or score % every:
+        raise ConfigError(f"propagation.score_every={score} must be a multiple of propagation.frame_every={every}: "
+                          "Table II scores every method on frames the default projection run has labelled")
     classifier = config["mapping"]["classifier"]
     if classifier["protocol"] == "nyu_labelled":
         unset = [key for key in ("nyu_labelled_mat", "nyu_splits_mat") if not classifier[key]]

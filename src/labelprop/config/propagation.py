@@ -39,6 +39,15 @@ class OpticalFlowConfig:
 
 
 @dataclass
+class RefinedConfig:
+    """projection_refined (beyond the paper): the pixels' own votes and image edges may cut a superpixel."""
+
+    vote_weight: float = 1.0  # unary = -(F of the superpixel + vote_weight x the pixel's vote fraction V)
+    contrast: bool = True  # contrast-sensitive Potts: exp(-||dLab||^2 / 2<||dLab||^2>) times potts per pair
+    max_cycles: int = 1  # alpha-expansion passes (a second one changed no score on the default scenes)
+
+
+@dataclass
 class PropagationConfig:
     method: str = "projection"  # propagation method of the default run (projection: paper 1, III-B)
     potts: float = 2.5  # Potts weight b of the pairwise term (paper 1: 2.5)
@@ -50,5 +59,7 @@ class PropagationConfig:
     max_cycles: int = 2  # alpha-expansion passes over the labels (each stops early once nothing moves)
     band_px: int = 3  # a pixel may take a label only within this many pixels of a superpixel with evidence for it
     frame_every: int = 5  # projection labels every n-th frame and every evaluation keyframe (1: every frame); Table II's dense protocol scores these frames for every method, SegNet's Prop sets draw from them
+    score_every: int = 30  # Table II's dense protocol scores every n-th frame (a multiple of frame_every) and every evaluation frame; its comparison rows label only those
+    refined: RefinedConfig = field(default_factory=RefinedConfig)
     sweep: SweepConfig = field(default_factory=SweepConfig)
     optical_flow: OpticalFlowConfig = field(default_factory=OpticalFlowConfig)  # the optical-flow baseline (Table II's OF rows)

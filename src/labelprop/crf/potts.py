@@ -13,14 +13,18 @@ import maxflow
 import numpy as np
 
 
-def potts_energy(unary: np.ndarray, labels: np.ndarray, weight: float) -> float:
-    """Energy of a labelling: unary (H, W, L), labels (H, W) ints, Potts weight per cut edge."""
+def potts_energy(unary: np.ndarray, labels: np.ndarray, weight: float, edge_weights: np.ndarray | None = None) -> float:
+    """Energy of a labelling: unary (H, W, L), labels (H, W) ints, Potts weight per cut edge
+    (times edge_weights, in `grid_pairs` order, when given)."""
     data = np.take_along_axis(unary, labels[..., None].astype(np.int64), axis=-1).sum()
-    cuts = np.count_nonzero(labels[:, 1:] != labels[:, :-1]) + np.count_nonzero(labels[1:] != labels[:-1])
-    return float(data + weight * cuts)
+    if edge_weights is None:
+        cuts = np.count_nonzero(labels[:, 1:] != labels[:, :-1]) + np.count_nonzero(labels[1:] != labels[:-1])
+        return float(data + weight * cuts)
+    cut = np.concatenate([(labels[:, 1:] != labels[:, :-1]).ravel(), (labels[1:] != labels[:-1]).ravel()])
+    return float(data + weight * float(np.sum(edge_weights[cut], dtype=np.float64)))
 
 
-def _grid_pairs(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
+def grid_pairs(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
     """Flat indices (p, q) of every 4-connected neighbour pair, right then down."""
     index = np.arange(height * width, dtype=np.int64).reshape(height, width)
     p = np.concatenate([index[:, :-1].ravel(), index[:-1].ravel()])
@@ -32,8 +36,10 @@ def _sum(index: np.ndarray, values: np.ndarray, n: int) -> np.ndarray:
     return np.bincount(index, values, minlength=n).astype(np.float64, copy=False)
 
 
-def expansion_move(unary: np.ndarray, labels: np.ndarray, alpha: int, weight: float, active: np.ndarray, pairs) -> int:
+def expansion_move(unary: np.ndarray, labels: np.ndarray, alpha: int, weight, active: np.ndarray, pairs) -> int:
     """One optimal alpha-expansion over the `active` pixels (flat masks); updates `labels` in place.
+
+    weight: the Potts weight, a number or one value per pair of `pairs` (contrast-sensitive).
 
     Binary variable x = 1 switches a pixel to alpha. For a pair (p, q) with current labels
     (a, b): E00 = w[a != b], E01 = w[a != alpha], E10 = w[alpha != b], E11 = 0, written as
@@ -52,6 +58,8 @@ def expansion_move(unary: np.ndarray, labels: np.ndarray, alpha: int, weight: fl
     p_all, q_all = pairs
     touch = active[p_all] | active[q_all]
     p, q = p_all[touch], q_all[touch]
+    if not np.isscalar(weight):
+        weight = np.asarray(weight)[touch]
     fp, fq = labels[p], labels[q]
     e00 = weight * (fp != fq)
     e01 = weight * (fp != alpha)
@@ -84,12 +92,15 @@ def alpha_expansion(
     labels: np.ndarray | None = None,
     allowed: np.ndarray | None = None,
     max_cycles: int = 2,
+    edge_weights: np.ndarray | None = None,
 ) -> np.ndarray:
     """Minimise a grid Potts energy; returns (H, W) int32 labels indexing unary's last axis.
 
     unary: (H, W, L) costs. labels: initial labelling (default: per-pixel unary minimum).
     allowed: optional (H, W, L) bool, which labels each pixel may take (the initial label
     must be allowed). max_cycles: passes over all labels (each stops early when nothing moves).
+    edge_weights: optional per-pair factors on `weight`, in `grid_pairs` order (right pairs, then
+    down pairs): a contrast-sensitive Potts term.
     """
     height, width, n_labels = unary.shape
     flat_unary = unary.reshape(-1, n_labels)
@@ -98,14 +109,15 @@ def alpha_expansion(
     else:
         current = np.asarray(labels, dtype=np.int64).ravel().copy()
     flat_allowed = None if allowed is None else allowed.reshape(-1, n_labels)
-    pairs = _grid_pairs(height, width)
+    pairs = grid_pairs(height, width)
+    pair_weight = weight if edge_weights is None else weight * np.asarray(edge_weights, dtype=np.float64)
     for _ in range(max(1, int(max_cycles))):
         moved = 0
         for alpha in range(n_labels):
             active = current != alpha
             if flat_allowed is not None:
                 active &= flat_allowed[:, alpha]
-            moved += expansion_move(flat_unary, current, alpha, weight, active, pairs)
+            moved += expansion_move(flat_unary, current, alpha, pair_weight, active, pairs)
         if moved == 0:
             break
     return current.reshape(height, width).astype(np.int32)

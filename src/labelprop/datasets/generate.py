@@ -25,6 +25,30 @@ def keyframe_indices(n_frames: int, n_keyframes: int) -> list[int]:
     return sorted(set(np.round(np.linspace(0, n_frames - 1, n_keyframes)).astype(int).tolist()))
 
 
+def evaluation_frame_indices(n_frames: int, keyframes: list[int], count: int, seed: int) -> list[int]:
+    """`count` extra annotated frames that only score (never propagate): one drawn at random from
+    each of `count` equal stretches between the first and last keyframe, never a keyframe.
+
+    Drawn apart from the keyframe grid, they let Table II average over many frames at every
+    distance from a propagation keyframe while the grid keeps Table I's spacing in seconds.
+    """
+    if count <= 0:
+        return []
+    first, last = min(keyframes), max(keyframes)
+    edges = np.linspace(first, last, count + 1)
+    rng = np.random.default_rng([seed, 11])
+    taken = set(keyframes)
+    chosen = []
+    for low, high in zip(edges[:-1], edges[1:]):
+        pool = [i for i in range(int(np.ceil(low)), int(np.floor(high)) + 1) if i not in taken]
+        if not pool:
+            raise ValueError(f"cannot place {count} evaluation frames between keyframes {first} and {last}: too few frames")
+        pick = int(rng.choice(pool))
+        chosen.append(pick)
+        taken.add(pick)
+    return sorted(chosen)
+
+
 def frame_id(index: int) -> str:
     return f"{index:06d}"
 
@@ -35,20 +59,28 @@ def write_synthetic_sequence(out_dir, spec: dict, dataset: dict, classes: ClassS
     scene = build_scene(seed, settings)
     class_of_instance = classes.lookup_table(scene.instance_classes, where=f"synthetic scene {spec['name']}")
     keyframes = keyframe_indices(spec["frames"], spec["keyframes"])
+    held_out = evaluation_frame_indices(spec["frames"], keyframes, int(spec.get("evaluation_frames") or 0), seed)
     fx, fy, cx, cy = settings.intrinsics()
     meta = SequenceMeta(
         name=spec["name"], dataset="synthetic", width=settings.width, height=settings.height,
         fx=fx, fy=fy, cx=cx, cy=cy, class_set=classes.name,
-        keyframes=[frame_id(k) for k in keyframes],
+        keyframes=[frame_id(k) for k in sorted(keyframes + held_out)],
+        evaluation_only=[frame_id(k) for k in held_out],
         extra={"seed": seed, "instance_classes": {str(k): v for k, v in scene.instance_classes.items()}},
     )
     frames = render_sequence(scene, spec["frames"], seed, settings)
     annotation = dict(dataset.get("annotation") or {})
     annotator = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, annotation.get("seed", 0), 7])))
+    # a separate stream, so adding evaluation frames leaves the keyframes' annotations as they were
+    held_out_annotator = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, annotation.get("seed", 0), 8])))
     with FrameStoreWriter(Path(out_dir), meta, classes.palette) as writer:
         for frame in tqdm(frames, total=spec["frames"], desc=f"render {spec['name']}", disable=not progress):
             gt = class_of_instance[frame.instances]
-            label = annotate(gt, annotation, classes.names, annotator) if frame.index in keyframes else None
+            label = None
+            if frame.index in keyframes:
+                label = annotate(gt, annotation, classes.names, annotator)
+            elif frame.index in held_out:
+                label = annotate(gt, annotation, classes.names, held_out_annotator)
             writer.add_frame(
                 frame_id(frame.index), frame.timestamp, frame.color, frame.depth_mm,
                 label=label, gt=gt, instances=frame.instances, pose=frame.pose,

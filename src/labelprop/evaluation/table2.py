@@ -10,37 +10,54 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from labelprop.bootstrap import frame_intervals, frame_resampled_scores, mean_interval, percentile_interval, resampling_weights, verdict
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
-from labelprop.metrics import confusion_matrix, scores
+from labelprop.metrics import batch_scores, confusion_matrix, scores
 from labelprop.paper_numbers import PAPER1_TABLE2_MEAN
 from labelprop.propagation.keyframes import scored_frames
 from labelprop.propagation.outputs import PropagatedLabels
 
 
-def evaluate_run(store: FrameStore, propagated: PropagatedLabels, split: dict, n_classes: int,
-                 frame_every: int = 1) -> dict[str, np.ndarray]:
-    """Confusion matrices of one propagation run: {'keyframes': ..., 'dense': ... (if the store has gt)}.
+def evaluate_frames(store: FrameStore, propagated: PropagatedLabels, split: dict, n_classes: int,
+                    score_every: int = 1) -> dict[str, dict]:
+    """Per-frame confusion matrices of one propagation run, per protocol:
+    {'keyframes': {'frames': [...], 'confusions': (n, C, C)}, 'dense': ... (if the store has gt)}.
 
-    keyframes: the split's evaluation keyframes against their annotations (the paper's protocol);
-    dense: the frames `scored_frames` names for `frame_every` (the same for every method, so
+    keyframes: the split's evaluation frames against their annotations (the paper's protocol);
+    dense: the frames `scored_frames` names for `score_every` (the same for every method, so
     methods that label more frames are not scored on more) against the dense ground truth.
     """
-    result = {"keyframes": np.zeros((n_classes, n_classes), dtype=np.int64)}
-    for frame_id in split["evaluate"]:
-        result["keyframes"] += confusion_matrix(store.label(frame_id), propagated.labels(frame_id), n_classes)
+    evaluate = list(split["evaluate"])
+    result = {"keyframes": _stack(evaluate, lambda f: confusion_matrix(store.label(f), propagated.labels(f), n_classes), n_classes)}
     if store.meta.has_gt:
-        dense = np.zeros((n_classes, n_classes), dtype=np.int64)
-        scored = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], frame_every)
+        scored = scored_frames(store.frame_ids, split["propagate"], evaluate, score_every)
         labelled = set(propagated.frames)
         missing = [f for f in scored if f not in labelled]
         if missing:
             raise InputError(propagated.root, f"frame {missing[0]} (one of {len(missing)} scored frames) has no propagated "
-                             f"label: the run labelled fewer frames than propagation.frame_every={frame_every} asks; rerun it")
-        for frame_id in scored:
-            dense += confusion_matrix(store.gt(frame_id), propagated.labels(frame_id), n_classes)
-        result["dense"] = dense
+                             f"label: the run labelled fewer frames than the every {score_every}-th frame the table scores; rerun it")
+        result["dense"] = _stack(scored, lambda f: confusion_matrix(store.gt(f), propagated.labels(f), n_classes), n_classes)
     return result
+
+
+def _stack(frames: list[str], confusion_of, n_classes: int) -> dict:
+    confusions = np.stack([confusion_of(f) for f in frames]) if frames else np.zeros((0, n_classes, n_classes), np.int64)
+    return {"frames": list(frames), "confusions": confusions}
+
+
+def evaluate_run(store: FrameStore, propagated: PropagatedLabels, split: dict, n_classes: int,
+                 score_every: int = 1) -> dict[str, np.ndarray]:
+    """Summed confusion matrix per protocol of `evaluate_frames` (what a table row scores)."""
+    return {protocol: scored["confusions"].sum(axis=0) for protocol, scored in
+            evaluate_frames(store, propagated, split, n_classes, score_every).items()}
+
+
+def run_energy(propagated: PropagatedLabels, frames: list[str]) -> float:
+    """Mean per-pixel CRF energy (eq. 1) the run recorded for `frames`; NaN when it records none."""
+    values = [propagated.manifest["frames"][f].get("energy") for f in frames if f in propagated.manifest["frames"]]
+    values = [v for v in values if v is not None]
+    return float(np.mean(values)) if values else float("nan")
 
 
 def _metric_row(confusion: np.ndarray, class_names) -> dict:
@@ -54,24 +71,114 @@ def _metric_row(confusion: np.ndarray, class_names) -> dict:
     return row
 
 
+# What each row is, for a reader of the table: floors and the oracle bound the methods.
+METHOD_ROLES = {
+    "copy_previous_keyframe": "floor",
+    "copy_nearest_keyframe": "floor",
+    "projection_votes": "ablation: no superpixels, no CRF",
+    "optical_flow": "baseline (paper 1)",
+    "projection_paper": "paper 1 as written",
+    "projection": "ours (default)",
+    "projection_refined": "ours, refined",
+    "superpixel_oracle": "ORACLE (ceiling; reads the ground truth)",
+}
+SUMMARY_METRICS = ("global", "average_per_class", "mean_iou")
+
+
 def propagation_table(records: list[dict], class_names) -> pd.DataFrame:
-    """records: dicts with sequence, method, variant, protocol, confusion. One row each, then a
-    `mean` row per (protocol, method, variant) averaging the sequences, with the paper's mean."""
+    """records: dicts with sequence, method, variant, protocol and either confusion (C, C) or
+    confusions (n_frames, C, C) (then each row gets a 95 % bootstrap interval over its frames),
+    optionally energy. One row each, then a `mean` row per (protocol, method, variant) averaging
+    the sequences, with the paper's mean and an interval over sequences."""
     rows = []
     for record in records:
-        rows.append({"protocol": record["protocol"], "method": record["method"], "variant": record["variant"], "sequence": record["sequence"], **_metric_row(record["confusion"], class_names)})
+        confusions = record.get("confusions")
+        confusion = record["confusion"] if confusions is None else np.asarray(confusions).sum(axis=0)
+        row = {"protocol": record["protocol"], "method": record["method"], "variant": record["variant"],
+               "sequence": record["sequence"], **_metric_row(confusion, class_names)}
+        intervals = frame_intervals(confusions) if confusions is not None else {}
+        for metric in SUMMARY_METRICS:
+            row[f"{metric}_ci_low"], row[f"{metric}_ci_high"] = intervals.get(metric, (np.nan, np.nan))
+        row["frames"] = len(confusions) if confusions is not None else np.nan
+        row["energy"] = record.get("energy", np.nan)
+        rows.append(row)
     table = pd.DataFrame(rows)
-    metric_columns = [c for c in table.columns if c not in ("protocol", "method", "variant", "sequence", "pixels")]
+    interval_columns = [f"{m}_ci_{side}" for m in SUMMARY_METRICS for side in ("low", "high")]
+    metric_columns = [c for c in table.columns if c not in ("protocol", "method", "variant", "sequence", "pixels", "frames", *interval_columns)]
     out = []
     for (protocol, method, variant), group in table.groupby(["protocol", "method", "variant"], sort=False):
         out.append(group)
         mean = {"protocol": protocol, "method": method, "variant": variant, "sequence": "mean"}
         mean.update(group[metric_columns].mean(skipna=True).to_dict())
+        for metric in SUMMARY_METRICS:
+            mean[f"{metric}_ci_low"], mean[f"{metric}_ci_high"] = mean_interval(group[metric].to_numpy())
         mean["pixels"] = group["pixels"].sum()
+        mean["frames"] = group["frames"].sum(min_count=1)
         out.append(pd.DataFrame([mean]))
     table = pd.concat(out, ignore_index=True)
-    for metric in ("global", "average_per_class", "mean_iou"):
+    table.insert(table.columns.get_loc("method") + 1, "role", [METHOD_ROLES.get(m, "") for m in table["method"]])
+    for metric in SUMMARY_METRICS:
         paper = [PAPER1_TABLE2_MEAN.get(m, {}).get(metric) if s == "mean" else None for m, s in zip(table["method"], table["sequence"])]
         table.insert(table.columns.get_loc(metric) + 1, f"paper_{metric}", pd.array(paper, dtype="Float64"))
+        for side in ("high", "low"):
+            column = table.pop(f"{metric}_ci_{side}")
+            table.insert(table.columns.get_loc(metric) + 1, f"{metric}_ci_{side}", column)
     table["pixels"] = table["pixels"].astype("Int64")
+    table["frames"] = table["frames"].astype("Int64")
+    if table["energy"].isna().all():
+        table = table.drop(columns="energy")
     return table
+
+
+# Differences Table II's notes state with paired intervals: (a, b) means a - b.
+DIFFERENCES = (("projection", "optical_flow"), ("projection_refined", "projection"),
+               ("projection_refined", "superpixel_oracle"), ("projection_refined", "projection_votes"),
+               ("projection", "projection_paper"))
+
+
+def paired_differences(records: list[dict], pairs=DIFFERENCES) -> pd.DataFrame:
+    """a - b per protocol, sequence and metric with a paired 95 % bootstrap interval: over the
+    frames both scored (same resamples for both) for a sequence, over sequences for the mean."""
+    by = {(r["protocol"], r["method"], r["sequence"]): r for r in records if r.get("confusions") is not None}
+    rows = []
+    protocols = list(dict.fromkeys(r["protocol"] for r in records))
+    sequences = list(dict.fromkeys(r["sequence"] for r in records))
+    for protocol in protocols:
+        for a, b in pairs:
+            per_sequence = {m: [] for m in SUMMARY_METRICS}
+            for sequence in sequences:
+                ra, rb = by.get((protocol, a, sequence)), by.get((protocol, b, sequence))
+                if ra is None or rb is None:
+                    continue
+                ca, cb = np.asarray(ra["confusions"]), np.asarray(rb["confusions"])
+                point_a = batch_scores(ca.sum(axis=0)[None])
+                point_b = batch_scores(cb.sum(axis=0)[None])
+                samples = None
+                if len(ca) >= 2 and len(ca) == len(cb):
+                    weights = resampling_weights(len(ca))
+                    sa, sb = frame_resampled_scores(ca, weights), frame_resampled_scores(cb, weights)
+                    samples = {m: sa[m] - sb[m] for m in SUMMARY_METRICS}
+                for metric in SUMMARY_METRICS:
+                    difference = 100.0 * float(point_a[metric][0] - point_b[metric][0])
+                    low, high = percentile_interval(samples[metric]) if samples else (np.nan, np.nan)
+                    per_sequence[metric].append(difference)
+                    rows.append({"protocol": protocol, "difference": f"{a} - {b}", "sequence": sequence, "metric": metric,
+                                 "value": difference, "ci_low": low, "ci_high": high, "verdict": verdict(low, high)})
+            for metric in SUMMARY_METRICS:
+                values = np.asarray(per_sequence[metric])
+                if len(values) == 0:
+                    continue
+                low, high = mean_interval(values)
+                rows.append({"protocol": protocol, "difference": f"{a} - {b}", "sequence": "mean", "metric": metric,
+                             "value": float(values.mean()), "ci_low": low, "ci_high": high, "verdict": verdict(low, high)})
+    return pd.DataFrame(rows, columns=["protocol", "difference", "sequence", "metric", "value", "ci_low", "ci_high", "verdict"])
+
+
+def difference_notes(differences: pd.DataFrame) -> str:
+    """One line per difference of the mean rows: value, paired interval, verdict."""
+    means = differences[differences["sequence"] == "mean"]
+    lines = []
+    for (protocol, difference), group in means.groupby(["protocol", "difference"], sort=False):
+        parts = [f"{r.metric} {r.value:+.1f} [{r.ci_low:+.1f}, {r.ci_high:+.1f}] {r.verdict}" for r in group.itertuples()]
+        lines.append(f"- {protocol}: {difference}: " + "; ".join(parts))
+    return "\n".join(lines)

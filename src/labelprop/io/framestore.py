@@ -51,6 +51,7 @@ class SequenceMeta:
     frame_ids: list[str] = field(default_factory=list)
     timestamps: list[float] = field(default_factory=list)
     keyframes: list[str] = field(default_factory=list)
+    evaluation_only: list[str] = field(default_factory=list)  # annotated frames kept out of propagation: they only score
     depth_unit: float = DEPTH_UNIT
     color_format: str = "png"
     has_gt: bool = False
@@ -92,6 +93,9 @@ class SequenceMeta:
         order = {f: i for i, f in enumerate(self.frame_ids)}
         if [order[k] for k in self.keyframes] != sorted(order[k] for k in self.keyframes):
             raise InputError(where, "keyframes must be listed in frame order")
+        not_annotated = [f for f in self.evaluation_only if f not in set(self.keyframes)]
+        if not_annotated:
+            raise InputError(where, f"evaluation_only frames {not_annotated[:3]} are not annotated keyframes")
         if self.color_format not in ("png", "jpg"):
             raise InputError(where, f"color_format must be png or jpg, found {self.color_format!r}")
         if self.depth_unit != DEPTH_UNIT:
@@ -114,6 +118,7 @@ class SequenceMeta:
             raise InputError(path, f"missing keys {missing}")
         data["frame_ids"] = [str(f) for f in data.get("frame_ids", [])]
         data["keyframes"] = [str(f) for f in data.get("keyframes", [])]
+        data["evaluation_only"] = [str(f) for f in data.get("evaluation_only", [])]
         meta = cls(**data)
         meta.validate(path)
         return meta

@@ -1,11 +1,19 @@
-"""Superpixel scores -> per-pixel labels and confidence by the grid Potts CRF (paper 1, eq. 1)."""
+"""Scores -> per-pixel labels and confidence by the grid Potts CRF (paper 1, eq. 1).
+
+decode_labels is the default (labels restricted to those with evidence nearby, bounded cycles);
+decode_paper the paper's decode as written; decode_refined adds the pixels' own votes and a
+contrast-sensitive Potts term, so labels may cross superpixel boundaries.
+"""
 
 from __future__ import annotations
 
 import cv2
 import numpy as np
+from maxflow import fastmin
 
 from labelprop.crf import alpha_expansion
+from labelprop.crf.contrast import contrast_factors
+from labelprop.crf.potts import potts_energy
 
 NO_EVIDENCE = ("crf", "unknown")
 
@@ -47,3 +55,67 @@ def decode_labels(scores: np.ndarray, segments: np.ndarray, params: dict) -> tup
     if params["no_evidence"] == "unknown":
         labels_out[no_evidence_sp[segments]] = 0
     return labels_out, confidence.astype(np.float32)
+
+
+def labelling_energy(scores: np.ndarray, segments: np.ndarray, labels: np.ndarray, potts: float) -> float:
+    """Paper 1's eq. 1 energy per pixel of a labelling: unary -F(c) of the pixel's superpixel
+    over the classes 1.. (the unknown class 0 never competes) plus potts per cut 4-neighbour pair."""
+    unary = -scores[:, 1:].astype(np.float32)[segments]
+    chosen = np.clip(labels.astype(np.int64) - 1, 0, None)
+    return potts_energy(unary, chosen, float(potts)) / labels.size
+
+
+def decode_paper(scores: np.ndarray, segments: np.ndarray, potts: float) -> tuple[np.ndarray, np.ndarray]:
+    """Paper 1's decode as written: alpha-expansion over every class, run to convergence, with
+    no restriction of labels to those with evidence (PyMaxflow's grid alpha-expansion)."""
+    unary = -scores[:, 1:].astype(np.float64)[segments]
+    n_labels = unary.shape[-1]
+    pairwise = float(potts) * (1.0 - np.eye(n_labels))
+    start = np.argmin(unary, axis=-1).astype(np.int32)
+    chosen = fastmin.aexpansion_grid(unary, pairwise, max_cycles=None, labels=start).astype(np.int64)
+    confidence = np.take_along_axis(scores[:, 1:][segments], chosen[..., None], axis=-1)[..., 0]
+    return (chosen + 1).astype(np.uint8), confidence.astype(np.float32)
+
+
+def decode_refined(scores: np.ndarray, votes: np.ndarray, segments: np.ndarray, color: np.ndarray, params: dict) -> tuple[np.ndarray, np.ndarray]:
+    """Labels that may cross superpixel boundaries where the pixels' own votes say so.
+
+    Unary = -(F of the pixel's superpixel + vote_weight * V of the pixel itself); the Potts term
+    is contrast-sensitive, so the CRF cuts a superpixel along an image edge rather than straight
+    across it. A pixel may take a label within band_px of evidence for it (superpixel or vote).
+    votes: (H*W, n_classes) pixel vote fractions V (labelprop.propagation.pixel_votes).
+    """
+    refined = params["refined"]
+    weight = float(refined["vote_weight"])
+    vote_classes = np.flatnonzero(votes[:, 1:].max(axis=0) > 0) + 1
+    candidates = np.union1d(candidate_labels(scores), vote_classes)
+    if len(candidates) == 0:
+        return np.zeros(segments.shape, np.uint8), np.zeros(segments.shape, np.float32)
+    sub = scores[:, candidates].astype(np.float32)
+    pixel = votes[:, candidates].reshape(*segments.shape, len(candidates))
+    evidence = (sub[segments] + weight * pixel) / (1.0 + weight)
+    no_evidence_sp = sub.max(axis=1) <= 0
+    band = int(params.get("band_px", 0))
+    kernel = np.ones((2 * band + 1, 2 * band + 1), np.uint8) if band > 0 else None
+    allowed = np.empty(evidence.shape, dtype=bool)
+    for j in range(len(candidates)):
+        mask = ((sub[:, j] > 0) | no_evidence_sp)[segments] | (pixel[..., j] > 0)
+        allowed[..., j] = cv2.dilate(mask.view(np.uint8), kernel).astype(bool) if kernel is not None else mask
+    start = np.argmax(evidence, axis=-1)
+    settle = int(refined.get("settle_px", 0))
+    if settle > 0:
+        # a pixel whose whole band agrees on its best label, with evidence for it, keeps that label:
+        # the pairwise term is local, so only the pixels near a disagreement need the graph cut
+        best = start.astype(np.uint8)
+        window = np.ones((2 * settle + 1, 2 * settle + 1), np.uint8)
+        settled = (cv2.dilate(best, window) == cv2.erode(best, window)) & (evidence.max(axis=-1) > 0)
+        allowed[settled] = False
+        allowed[settled, start[settled]] = True
+    if len(candidates) > 1:
+        factors = contrast_factors(color) if refined["contrast"] else None
+        chosen = alpha_expansion(-evidence, float(params["potts"]), labels=start, allowed=allowed,
+                                 max_cycles=refined["max_cycles"], edge_weights=factors)
+    else:
+        chosen = np.zeros(segments.shape, dtype=np.int32)
+    confidence = np.take_along_axis(evidence, chosen[..., None], axis=-1)[..., 0]
+    return candidates[chosen].astype(np.uint8), confidence.astype(np.float32)

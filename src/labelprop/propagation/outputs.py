@@ -81,3 +81,16 @@ class PropagatedLabels:
 
     def confidence(self, frame_id: str) -> np.ndarray:
         return read_label(self.root / "confidence" / f"{frame_id}.png", self.size).astype(np.float32) / 255.0
+
+
+def write_run(out_dir, info: dict, palette, frames: list[str], label_of, progress: bool = True, desc: str = "") -> dict:
+    """A propagation output from a per-frame function: label_of(frame_id) -> (labels, confidence,
+    details). For the methods without shared per-sequence state (floors, oracles)."""
+    from tqdm import tqdm
+
+    with PropagationWriter(out_dir, info, palette) as writer:
+        for frame_id in tqdm(frames, desc=desc, disable=not progress):
+            start = time.perf_counter()
+            labels, confidence, details = label_of(frame_id)
+            writer.add(frame_id, labels, confidence, details, started=start)
+    return writer.frames

@@ -1,4 +1,13 @@
-"""Projection propagation of a whole sequence (paper 1, III-B), written as propagated labels."""
+"""Projection propagation of a whole sequence (paper 1, III-B), written as propagated labels.
+
+Every projection method shares the per-frame work (keyframe clouds projected into the frame)
+and differs only in how the votes become labels (PROJECTION_METHODS):
+
+    projection          superpixel fractions F + the default CRF decode (labelprop.propagation.decode)
+    projection_paper    F + alpha-expansion over every class to convergence (the paper's decode)
+    projection_votes    each pixel's own votes, no superpixels, no CRF (pixels without a vote: 0)
+    projection_refined  F + the pixels' votes + a contrast-sensitive Potts term
+"""
 
 from __future__ import annotations
 
@@ -10,13 +19,16 @@ from tqdm import tqdm
 
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
-from labelprop.propagation.decode import decode_labels
+from labelprop.propagation.decode import decode_labels, decode_paper, decode_refined, labelling_energy
 from labelprop.propagation.keyframes import propagation_sources
 from labelprop.propagation.outputs import PropagationWriter
-from labelprop.propagation.projection import keyframe_cloud, keyframe_fractions
-from labelprop.propagation.votes import average_scores
+from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
+from labelprop.propagation.projection import keyframe_cloud, project_votes
+from labelprop.propagation.votes import average_scores, superpixel_fractions
 
 log = logging.getLogger("labelprop")
+
+PROJECTION_METHODS = ("projection", "projection_paper", "projection_votes", "projection_refined")
 
 
 def keyframe_label(store: FrameStore, frame_id: str, n_classes: int) -> np.ndarray:
@@ -39,13 +51,16 @@ def propagate_projection(
     poses_path=None,
     progress: bool = True,
     targets: list[str] | None = None,
+    method: str = "projection",
 ) -> dict:
     """Propagate the `propagate` keyframes' labels into every other frame of `store`, or only
-    into `targets` (`keyframes.scored_frames`).
+    into `targets` (`keyframes.scored_frames`), by one of PROJECTION_METHODS.
 
-    poses: frame id -> camera-to-world; superpixels: frame id -> (H, W) ids (SuperpixelMaps).
-    Returns the manifest's per-frame details.
+    poses: frame id -> camera-to-world; superpixels: frame id -> (H, W) ids (SuperpixelMaps;
+    None for projection_votes). Returns the manifest's per-frame details.
     """
+    if method not in PROJECTION_METHODS:
+        raise ValueError(f"projection method must be one of {PROJECTION_METHODS}, found {method!r}")
     sources = propagation_sources(store.frame_ids, propagate, where=store.root / "sequence.json")
     if targets is not None:
         wanted = set(targets)
@@ -67,10 +82,34 @@ def propagate_projection(
             for kf in keyframes:
                 if kf not in clouds:
                     clouds[kf] = keyframe_cloud(kf, store.depth_m(kf), keyframe_label(store, kf, n_classes), poses[kf], intr)
-            segments = superpixels[frame_id]
             depth = store.depth_m(frame_id)
-            scores = average_scores([keyframe_fractions(clouds[kf], poses[frame_id], depth, segments, intr, params, n_classes) for kf in keyframes])
-            labels, confidence = decode_labels(scores, segments, params)
-            writer.add(frame_id, labels, confidence, {"keyframes": keyframes}, started=start)
+            position = store.frame_ids.index(frame_id)
+            nearest_first = sorted(keyframes, key=lambda kf: abs(store.frame_ids.index(kf) - position))
+            votes = [project_votes(clouds[kf], poses[frame_id], depth, intr, params) for kf in nearest_first]
+            labels, confidence, details = _decode(method, votes, superpixels, store, frame_id, params, n_classes)
+            writer.add(frame_id, labels, confidence, {"keyframes": keyframes, **details}, started=start)
     log.info("%s: %d frames propagated, %.3f s per frame", store.name, len(writer.frames), writer.mean_seconds())
     return writer.frames
+
+
+def _decode(method: str, votes: list, superpixels, store: FrameStore, frame_id: str, params: dict, n_classes: int):
+    """(labels, confidence, manifest details) of one frame from its keyframes' projected votes,
+    nearest keyframe first (it wins ties of projection_votes)."""
+    height, width = store.size[1], store.size[0]
+    if method == "projection_votes":
+        fractions = pixel_vote_fractions([(p, c) for p, c, _ in votes], height * width, n_classes)
+        nearest = pixel_vote_fractions([(p, c) for p, c, _ in votes[:1]], height * width, n_classes) if len(votes) > 1 else None
+        labels = winning_votes(fractions, nearest)
+        confidence = np.take_along_axis(fractions, labels[:, None], axis=1)[:, 0] * (labels > 0)
+        return labels.reshape(height, width).astype(np.uint8), confidence.reshape(height, width).astype(np.float32), {}
+    segments = superpixels[frame_id]
+    scores = average_scores([superpixel_fractions(segments, p, c, n_classes, unique=several) for p, c, several in votes])
+    if method == "projection_refined":
+        fractions = pixel_vote_fractions([(p, c) for p, c, _ in votes], height * width, n_classes)
+        labels, confidence = decode_refined(scores, fractions, segments, store.color(frame_id), params)
+        return labels, confidence, {}
+    if method == "projection_paper":
+        labels, confidence = decode_paper(scores, segments, params["potts"])
+    else:
+        labels, confidence = decode_labels(scores, segments, params)
+    return labels, confidence, {"energy": round(labelling_energy(scores, segments, labels, params["potts"]), 6)}

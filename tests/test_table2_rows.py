@@ -1,0 +1,151 @@
+"""Table II's new rows on hand-made cases: floors, the superpixel oracle, pixel votes, the paper's
+decode, the refined decode that cuts a superpixel, and the bootstrap intervals."""
+
+import numpy as np
+import pytest
+
+from labelprop.bootstrap import frame_intervals, mean_interval, percentile_interval, verdict
+from labelprop.crf import potts_energy
+from labelprop.evaluation.table2 import paired_differences, propagation_table
+from labelprop.metrics import batch_scores, confusion_matrix, scores
+from labelprop.propagation.decode import decode_labels, decode_paper, decode_refined, labelling_energy
+from labelprop.propagation.floors import floor_source, propagate_floor
+from labelprop.propagation.oracle import superpixel_oracle
+from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
+
+FRAMES = [f"{i:02d}" for i in range(10)]
+REFINED = {"potts": 1.0, "band_px": 2, "refined": {"vote_weight": 1.0, "contrast": True, "max_cycles": 2}}
+
+
+def test_floors_copy_the_previous_or_the_nearest_keyframe():
+    propagate = ["02", "08"]
+    assert floor_source(FRAMES, propagate, "00", "copy_previous_keyframe") == "02"  # before the first: the first
+    assert floor_source(FRAMES, propagate, "07", "copy_previous_keyframe") == "02"
+    assert floor_source(FRAMES, propagate, "09", "copy_previous_keyframe") == "08"
+    assert floor_source(FRAMES, propagate, "06", "copy_nearest_keyframe") == "08"
+    assert floor_source(FRAMES, propagate, "05", "copy_nearest_keyframe") == "02"  # a tie goes to the earlier one
+    assert floor_source(FRAMES, propagate, "04", "copy_nearest_keyframe") == "02"
+    with pytest.raises(ValueError, match="floor method"):
+        floor_source(FRAMES, propagate, "04", "copy_random")
+
+
+def test_floor_run_writes_the_keyframe_annotation(synthetic_store, tmp_path):
+    keyframes = synthetic_store.keyframes
+    targets = [f for f in synthetic_store.frame_ids if f not in keyframes[:2]]
+    propagate_floor(synthetic_store, keyframes[:2], "copy_previous_keyframe", [(0, 0, 0)] * 12, tmp_path / "floor", targets, progress=False)
+    out = PropagatedLabels(tmp_path / "floor", synthetic_store.size)
+    assert out.frames == targets
+    assert np.array_equal(out.labels(targets[-1]), synthetic_store.label(keyframes[1]))
+
+
+def test_superpixel_oracle_on_a_two_superpixel_frame():
+    segments = np.zeros((4, 6), np.int32)
+    segments[:, 3:] = 1
+    truth = np.ones((4, 6), np.uint8)
+    truth[:, 2:] = 2  # superpixel 0 is 2/3 class 1, superpixel 1 all class 2
+    truth[0, 3] = 0  # unlabelled pixels never vote
+    oracle = superpixel_oracle(segments, truth, 3)
+    assert np.array_equal(oracle[:, :3], np.ones((4, 3))) and np.array_equal(oracle[:, 3:], np.full((4, 3), 2))
+    # its accuracy is the best any superpixel-constant labelling gets: 4 of 24 pixels wrong
+    assert scores(confusion_matrix(truth, oracle, 3))["global"] == pytest.approx(19 / 23)
+    assert superpixel_oracle(segments, np.zeros((4, 6), np.uint8), 3).max() == 0
+
+
+def test_pixel_votes_fractions_and_ties_to_the_nearest_keyframe():
+    near = (np.array([0, 1, 2]), np.array([1, 1, 2]))
+    far = (np.array([1, 2, 2, 3]), np.array([2, 1, 2, 2]))  # pixel 2 gets two classes from one keyframe
+    fractions = pixel_vote_fractions([near, far], 5, 3)
+    np.testing.assert_allclose(fractions[:4], [[0, 1, 0], [0, 0.5, 0.5], [0, 0.5, 1.0], [0, 0, 1]])
+    assert fractions[4].sum() == 0
+    labels = winning_votes(fractions, pixel_vote_fractions([near], 5, 3))
+    assert labels.tolist() == [1, 1, 2, 2, 0]  # pixel 1 ties 1:1 and takes the nearer keyframe's class
+
+
+def cut_superpixel_case():
+    """One superpixel over a dark-left / bright-right frame; the keyframes' votes say the left is
+    class 1 and the right class 2, with holes (no depth) near the boundary."""
+    height, width = 8, 12
+    color = np.full((height, width, 3), 40, np.uint8)
+    color[:, 7:] = 220
+    truth = np.ones((height, width), np.uint8)
+    truth[:, 7:] = 2
+    segments = np.zeros((height, width), np.int32)
+    votes = np.zeros((height * width, 3), np.float32)
+    flat = truth.ravel()
+    votes[np.arange(flat.size), flat] = 1.0
+    holes = np.zeros((height, width), bool)
+    holes[:, 5:9] = True  # four columns around the boundary get no vote
+    votes[holes.ravel()] = 0.0
+    scores_sp = np.array([[0.0, 0.55, 0.45]], np.float32)  # the pooled fractions favour class 1
+    return color, truth, segments, votes, scores_sp
+
+
+def test_refined_decode_recovers_a_boundary_that_cuts_a_superpixel():
+    color, truth, segments, votes, scores_sp = cut_superpixel_case()
+    ours, _ = decode_labels(scores_sp, segments, {"potts": 1.0, "band_px": 2, "no_evidence": "crf", "max_cycles": 2})
+    assert (ours == 1).all()  # superpixel-constant: the whole right side is wrong
+    refined, confidence = decode_refined(scores_sp, votes, segments, color, REFINED)
+    assert np.array_equal(refined, truth)  # the holes follow the colour edge
+    assert confidence.min() > 0
+    without_contrast = decode_refined(scores_sp, votes, segments, color, {**REFINED, "refined": {**REFINED["refined"], "contrast": False}})[0]
+    assert (without_contrast != truth).sum() > 0  # a plain Potts cut does not know where the edge is
+
+
+def test_paper_decode_reaches_at_most_the_energy_of_ours():
+    rng = np.random.default_rng(0)
+    segments = rng.integers(0, 6, (10, 12)).astype(np.int32)
+    fractions = rng.random((6, 5)).astype(np.float32)
+    fractions[:, 3:] = 0  # two classes without evidence: ours never considers them
+    ours, _ = decode_labels(fractions, segments, {"potts": 0.3, "band_px": 0, "no_evidence": "crf", "max_cycles": 2})
+    paper, _ = decode_paper(fractions, segments, 0.3)
+    assert labelling_energy(fractions, segments, paper, 0.3) <= labelling_energy(fractions, segments, ours, 0.3) + 1e-9
+    independent, _ = decode_paper(fractions, segments, 0.0)
+    assert np.array_equal(independent, np.argmax(fractions[:, 1:], axis=1)[segments] + 1)
+    energy = potts_energy(-fractions[:, 1:][segments], paper.astype(np.int64) - 1, 0.3)
+    assert labelling_energy(fractions, segments, paper, 0.3) == pytest.approx(energy / segments.size)
+
+
+def test_batch_scores_match_scores():
+    rng = np.random.default_rng(1)
+    stack = rng.integers(0, 50, (7, 4, 4))
+    stack[2, 3] = 0  # a class absent from one matrix
+    batch = batch_scores(stack)
+    for i, confusion in enumerate(stack):
+        one = scores(confusion)
+        for metric in ("global", "average_per_class", "mean_iou"):
+            assert batch[metric][i] == pytest.approx(one[metric])
+
+
+def test_bootstrap_intervals_on_known_cases():
+    # the mean of two values resampled: 0, 1/2 or 1 with chances 1/4, 1/2, 1/4 -> the interval is [0, 1]
+    assert mean_interval(np.array([0.0, 1.0])) == (0.0, 1.0)
+    assert mean_interval(np.array([3.0, 3.0, 3.0])) == (3.0, 3.0)
+    assert np.isnan(mean_interval(np.array([5.0]))[0])
+    # a large sample: close to the normal interval mean +- 1.96 sd / sqrt(n)
+    values = np.random.default_rng(2).normal(10.0, 2.0, 400)
+    low, high = mean_interval(values)
+    half = 1.96 * values.std() / np.sqrt(len(values))
+    assert low == pytest.approx(values.mean() - half, abs=0.05) and high == pytest.approx(values.mean() + half, abs=0.05)
+    # frames with identical confusions: no spread at all
+    frame = np.array([[0, 0, 0], [0, 8, 2], [0, 0, 10]])
+    intervals = frame_intervals(np.stack([frame] * 4))
+    assert intervals["global"] == pytest.approx((90.0, 90.0))
+    assert percentile_interval(np.array([np.nan])) != percentile_interval(np.array([np.nan]))  # NaN, NaN
+    assert (verdict(0.1, 2.0), verdict(-2.0, -0.1), verdict(-1.0, 1.0)) == ("holds", "does not hold", "undecided")
+
+
+def test_paired_differences_and_table_intervals():
+    good = np.array([[[0, 0, 0], [0, 9, 1], [0, 0, 10]]] * 3)
+    worse = np.array([[[0, 0, 0], [0, 6, 4], [0, 1, 9]]] * 2 + [[[0, 0, 0], [0, 7, 3], [0, 2, 8]]])
+    records = [{"protocol": "keyframes", "method": m, "variant": "v", "sequence": s, "confusions": c}
+               for s in ("a", "b") for m, c in (("projection", good), ("optical_flow", worse))]
+    differences = paired_differences(records, pairs=(("projection", "optical_flow"), ("projection", "projection")))
+    gain = differences[(differences.difference == "projection - optical_flow") & (differences.metric == "global")]
+    assert (gain["verdict"] == "holds").all() and (gain["value"] > 0).all()
+    same = differences[differences.difference == "projection - projection"]
+    assert (same["value"] == 0).all() and (same["verdict"] == "undecided").all()
+    table = propagation_table(records, ["unknown", "wall", "floor"])
+    row = table[(table.method == "projection") & (table.sequence == "a")].iloc[0]
+    assert row["global_ci_low"] == row["global"] == row["global_ci_high"] == 95.0 and row["frames"] == 3
+    assert table[table.method == "projection"]["role"].iloc[0] == "ours (default)"
