@@ -94,9 +94,17 @@ reproduce-clean: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) results_clean/tables/propagation_table2.csv \
 	  --config 'overrides=["experiment=paper_clean","results=results_clean"]'
 
-# Every study: the default run, the clean world, and the Potts and keyframe-ratio sweeps (each
-# sweep reuses the default run's cache and adds its own points).
-reproduce-all: reproduce reproduce-clean
+# Accuracy against pose noise, depth-to-colour misregistration and keyframe spacing
+# (experiment=robustness, docs/robustness.md) into results_robustness/: its own world (a
+# registered sensor, exact poses), so none of the default run's cache; ~23 min on 2 cores (estimate
+# in config/experiment/robustness.yaml).
+.PHONY: reproduce-robustness
+reproduce-robustness: setup
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=robustness"]'
+
+# Every study: the default run, the clean world, the robustness curves, and the Potts and
+# keyframe-ratio sweeps (each sweep reuses the default run's cache and adds its own points).
+reproduce-all: reproduce reproduce-clean reproduce-robustness
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_potts"]'
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_keyframes"]'
 

@@ -61,6 +61,7 @@ include: "workflow/rules/segnet.smk"
 include: "workflow/rules/mapping.smk"
 include: "workflow/rules/segmentation.smk"
 include: "workflow/rules/sweeps.smk"
+include: "workflow/rules/robustness.smk"
 include: "workflow/rules/realism.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/summary.smk"  # last: it summarises every table the files above add

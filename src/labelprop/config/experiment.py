@@ -34,8 +34,19 @@ class SweepsConfig:
 
 
 @dataclass
+class RobustnessConfig:
+    """Robustness curves in `all` (tables/robustness.*, figures/robustness.png; experiment=robustness); empty = none."""
+
+    translation_cm: List[float] = field(default_factory=list)  # pose noise: every camera pose moved this far (cm) in a random direction, no rotation
+    rotation_deg: List[float] = field(default_factory=list)  # pose noise: every camera pose turned this far (degrees) about a random axis, no translation
+    shift_px: List[int] = field(default_factory=list)  # depth-to-colour misregistration: every depth map shifted this many pixels to the right
+    keyframe_ratio: List[float] = field(default_factory=list)  # keyframe splits (fraction of keyframes that propagate); x = their mean seconds between propagation keyframes
+
+
+@dataclass
 class ExperimentConfig:
     name: str = "???"  # the experiment's name, shown in tables and the report
     propagation_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 1
     mapping_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 2
     sweeps: SweepsConfig = field(default_factory=SweepsConfig)  # parameter sweeps of paper 1's propagation
+    robustness: RobustnessConfig = field(default_factory=RobustnessConfig)  # accuracy against pose noise, misregistration and keyframe spacing

@@ -1,0 +1,59 @@
+# robustness: Table II accuracy against pose noise, depth-to-colour misregistration and keyframe
+# spacing (labelprop.robustness, docs/robustness.md). experiment.robustness lists expand into one
+# propagation variant per value and method, each cached under propagated/<method>/<variant>/
+# (the zero point is the default variant); tables/robustness.{csv,md}, figures/robustness.png.
+
+from labelprop.robustness import METHODS as ROBUSTNESS_METHODS, robustness_points, unique_runs
+
+ROBUSTNESS = EXPERIMENT["robustness"]
+ROBUSTNESS_POINTS = robustness_points({m: TABLE2_ROWS[m] for m in ROBUSTNESS_METHODS}, ROBUSTNESS, CFG["split"]["ratio"])
+# every distinct run once per sequence: the axes share their zero point and optical flow's reference
+ROBUSTNESS_RUNS = [{**run, "sequence": s} for run in unique_runs(ROBUSTNESS_POINTS) for s in PROP_SEQUENCES]
+# the keyframe axis' x value: each ratio's split, per sequence
+ROBUSTNESS_SPACING = [{"setting": r, "sequence": s} for r in ROBUSTNESS["keyframe_ratio"] for s in PROP_SEQUENCES]
+
+
+rule robustness_table:
+    input:
+        stores=[store_dir(s) for s in PROP_SEQUENCES],
+        runs=[propagated_dir(r["sequence"], r["method"], r["variant"]) for r in ROBUSTNESS_RUNS],
+        splits=[variant_split_file(r["sequence"], r["variant"]) for r in ROBUSTNESS_RUNS],
+        spacing_splits=[split_file(j["sequence"], j["setting"]) for j in ROBUSTNESS_SPACING],
+    output:
+        csv=f"{RESULTS}/tables/robustness.csv",
+        md=f"{RESULTS}/tables/robustness.md",
+    params:
+        runs=ROBUSTNESS_RUNS,
+        points=ROBUSTNESS_POINTS,
+        spacing=ROBUSTNESS_SPACING,
+        sequences=PROP_SEQUENCES,
+        classes=CFG["classes"]["propagation"],
+        score_every=stage_params("propagation")["score_every"],
+    log:
+        log_file("robustness", "table"),
+    benchmark:
+        bench_file("robustness", "table")
+    resources:
+        mem_mb=1000,
+        runtime=20,
+    script:
+        "../scripts/robustness_table.py"
+
+
+rule robustness_figure:
+    input:
+        f"{RESULTS}/tables/robustness.csv",
+    output:
+        report(f"{RESULTS}/figures/robustness.png", category="Paper 1: label propagation", subcategory="Robustness curves"),
+    log:
+        log_file("robustness", "figure"),
+    benchmark:
+        bench_file("robustness", "figure")
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/robustness_figure.py"
+
+
+ALL_TARGETS += table_files("robustness") + [f"{RESULTS}/figures/robustness.png"] if ROBUSTNESS_POINTS and PROP_SEQUENCES else []
