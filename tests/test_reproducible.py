@@ -195,7 +195,7 @@ def test_summary_holds_every_tables_headline_and_its_provenance(smoke_run):
     means = raw[raw["sequence"] == "mean"]
     assert len(means) >= 2
     for _, row in means.iterrows():
-        assert f"| {row['protocol']} | {row['method']} | {row['variant']} | mean | {row['global']} |" in summary
+        assert f"| {row['protocol']} | {row['method']} | {row['role']} | {row['variant']} | mean | {row['global']} |" in summary
     assert "experiment: `smoke`" in summary and "`experiment=smoke`" in summary
     commit = re.search(r"commit `([0-9a-f]{40})`", summary)
     assert commit, "the summary names no commit"

@@ -53,8 +53,8 @@ def test_superpixel_oracle_on_a_two_superpixel_frame():
 
 
 def test_pixel_votes_fractions_and_ties_to_the_nearest_keyframe():
-    near = (np.array([0, 1, 2]), np.array([1, 1, 2]))
-    far = (np.array([1, 2, 2, 3]), np.array([2, 1, 2, 2]))  # pixel 2 gets two classes from one keyframe
+    near = (np.array([0, 1, 2]), np.array([1, 1, 2]), False)
+    far = (np.array([1, 2, 2, 2, 3]), np.array([2, 1, 2, 2, 2]), True)  # pixel 2: two classes, one twice, from one keyframe
     fractions = pixel_vote_fractions([near, far], 5, 3)
     np.testing.assert_allclose(fractions[:4], [[0, 1, 0], [0, 0.5, 0.5], [0, 0.5, 1.0], [0, 0, 1]])
     assert fractions[4].sum() == 0
@@ -149,3 +149,40 @@ def test_paired_differences_and_table_intervals():
     row = table[(table.method == "projection") & (table.sequence == "a")].iloc[0]
     assert row["global_ci_low"] == row["global"] == row["global_ci_high"] == 95.0 and row["frames"] == 3
     assert table[table.method == "projection"]["role"].iloc[0] == "ours (default)"
+
+
+def test_reading_page_states_claims_and_the_largest_error_source_from_the_tables():
+    from labelprop.evaluation.error_sources import error_causes, error_table
+    from labelprop.evaluation.table2_reading import reading_markdown
+
+    good = np.array([[[0, 0, 0], [0, 9, 1], [0, 0, 10]]] * 3)
+    worse = np.array([[[0, 0, 0], [0, 6, 4], [0, 1, 9]]] * 2 + [[[0, 0, 0], [0, 7, 3], [0, 2, 8]]])
+    records = [{"protocol": "dense", "method": m, "variant": "v", "sequence": s, "confusions": c}
+               for s in ("a", "b", "c") for m, c in (("projection", good), ("optical_flow", worse))]
+    table = propagation_table(records, ["unknown", "wall", "floor"])
+    truth = np.ones((4, 4), np.uint8)
+    predicted = truth.copy()
+    predicted[0, :3] = 2  # three pixels wrong where the votes were right and the oracle right: the CRF's doing
+    predicted[3, 3] = 2  # one wrong pixel the oracle gets wrong too
+    oracle = truth.copy()
+    oracle[3, 3] = 2
+    causes = error_causes(truth, predicted, truth, oracle, unseen_px=0)
+    assert (causes["wrong"], causes["CRF"], causes["superpixel boundary"], causes["unseen"]) == (4, 3, 1, 0)
+    errors = error_table([{"method": "projection", "sequence": "a", **causes}])
+    page = reading_markdown(table, paired_differences(records), errors)
+    assert "projection beats the optical-flow baseline (paper 1's claim)" in page and "**holds**" in page
+    assert "the largest share is *CRF* (18.75 points), then *superpixel boundary* (6.25)" in page
+    assert error_table([]).empty
+
+
+def test_keyframe_depth_holes_are_filled_from_the_surface_around_them():
+    from labelprop.propagation.depth_fill import fill_depth_holes
+
+    rows, cols = np.mgrid[0:48, 0:64]
+    plane = (2.0 + 0.01 * cols + 0.005 * rows).astype(np.float32)  # a tilted wall
+    depth = plane.copy()
+    depth[16:32, 20:40] = 0  # a window: no depth
+    filled = fill_depth_holes(depth)
+    assert np.array_equal(filled[depth > 0], depth[depth > 0])
+    assert (filled > 0).all() and np.abs(filled - plane)[16:32, 20:40].max() < 0.1
+    assert np.array_equal(fill_depth_holes(np.zeros((8, 8), np.float32)), np.zeros((8, 8), np.float32))

@@ -38,6 +38,30 @@ def test_smoke_run_writes_table1(smoke_run):
 
 
 @pytest.mark.workflow
+def test_smoke_run_writes_table2_with_floors_the_oracle_intervals_and_error_sources(smoke_run):
+    tables = smoke_run / "results" / "tables"
+    table = pd.read_csv(tables / "propagation_table2.csv")
+    assert list(dict.fromkeys(table.method)) == ["copy_previous_keyframe", "copy_nearest_keyframe", "projection_votes", "optical_flow",
+                                                  "projection_paper", "projection", "projection_refined", "superpixel_oracle"]
+    assert table[table.method == "superpixel_oracle"]["role"].str.startswith("ORACLE").all()
+    means = table[table.sequence == "mean"]
+    assert len(means) == 16  # 8 methods x 2 protocols
+    for metric in ("global", "average_per_class", "mean_iou"):
+        assert ((means[f"{metric}_ci_low"] <= means[metric] + 1e-6) & (means[metric] <= means[f"{metric}_ci_high"] + 1e-6)).all()
+    dense = table[(table.protocol == "dense") & (table.sequence != "mean")]
+    assert (dense["frames"] >= 2).all() and dense[["global_ci_low", "global_ci_high"]].notna().all().all()
+    energy = table[table.method.isin(["projection", "projection_paper"])]["energy"]
+    assert energy.notna().all() and (energy < 0).all()
+    differences = pd.read_csv(tables / "propagation_table2_differences.csv")
+    assert {"projection - optical_flow", "projection_refined - superpixel_oracle"} <= set(differences["difference"])
+    assert "Differences of the mean rows" in (tables / "propagation_table2.md").read_text()
+    errors = pd.read_csv(tables / "propagation_table2_errors.csv")
+    causes = [c for c in errors.columns if c.endswith("(%)")]
+    assert len(causes) == 4 and np.allclose(errors[causes].sum(axis=1), errors["error"], atol=0.02)
+    assert set(errors.method) == {"projection_paper", "projection", "projection_refined"}
+
+
+@pytest.mark.workflow
 def test_smoke_run_writes_table3_over_two_seeds(smoke_run):
     tables = smoke_run / "results" / "tables"
     table = pd.read_csv(tables / "propagation_table3.csv").set_index("train_set")

@@ -18,3 +18,4 @@ refined:
   vote_weight: 1.0
   contrast: true
   max_cycles: 1
+  fill_depth_holes: true

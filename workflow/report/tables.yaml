@@ -11,7 +11,13 @@ propagation_table2:
   subcategory: "Propagation accuracy (Table II)"
   rule: table2
   groups: propagation, superpixels, poses, split
-  description: "Table II: global, class-average and per-class accuracy and IoU of the propagated labels per sequence and method (projection, optical flow), on the evaluation keyframes and, for synthetic data, on every frame's dense ground truth; paper 1's mean row beside ours."
+  description: "Table II: global, class-average and per-class accuracy and IoU of the propagated labels per sequence and method, with 95 % bootstrap intervals: floors (copy a keyframe), raw pixel votes, the optical-flow baseline, paper 1's method as written, ours, ours refined, and the superpixel oracle (a ceiling that reads the ground truth); on the evaluation frames and, for synthetic data, on the dense ground truth; paper 1's mean row beside ours. The notes give the paired differences that matter."
+propagation_table2_errors:
+  category: "Paper 1: label propagation"
+  subcategory: "Propagation accuracy (Table II)"
+  rule: table2
+  groups: propagation, superpixels, poses, split
+  description: "Where the remaining error of the projection methods comes from: regions no keyframe sees, superpixel boundaries (the oracle is wrong too), pose / projection error (the keyframes' own votes are wrong), and the CRF's choice, in % of the labelled pixels of the dense protocol."
 propagation_table3:
   category: "Paper 1: label propagation"
   subcategory: "SegNet (Table III)"

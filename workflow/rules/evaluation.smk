@@ -41,6 +41,7 @@ rule table2:
         table_files("propagation_table2"),
         differences=f"{RESULTS}/tables/propagation_table2_differences.csv",
         errors=table_files("propagation_table2_errors"),
+        reading=f"{RESULTS}/tables/propagation_table2_reading.md",
     params:
         runs=lambda w: table2_params(TABLE2_ROWS.items()),
         sequences=PROP_SEQUENCES,
@@ -84,4 +85,4 @@ rule propagation_sweep:
         "../scripts/table2.py"
 
 
-ALL_TARGETS += table_files("propagation_table2") if PROP_SEQUENCES else []
+ALL_TARGETS += table_files("propagation_table2") + table_files("propagation_table2_errors") if PROP_SEQUENCES else []

@@ -3,13 +3,13 @@ with bootstrap intervals and (table2) the paired differences that matter."""
 
 
 from labelprop.classes import ClassSet
-from labelprop.evaluation.error_sources import error_causes, error_table
+from labelprop.evaluation.error_sources import error_table, sequence_error_rows
+from labelprop.evaluation.table2_reading import reading_markdown
 from labelprop.evaluation.table2 import difference_notes, evaluate_frames, paired_differences, propagation_table, run_energy
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
-from labelprop.propagation.keyframes import scored_frames
 from labelprop.tables import write_table
 from labelprop.split import read_split
 
@@ -54,6 +54,7 @@ with log_to(snakemake.log[0]):
     table = propagation_table(records, classes.names)
     poses = snakemake.params.get("poses")
     notes = NOTES if poses is None else NOTES + f"\nPoses used to propagate: {poses} = {POSES.get(poses, poses)}."
+    differences, errors = None, None
     if "differences" in snakemake.output.keys():
         differences = paired_differences(records)
         atomic_write_text(snakemake.output.differences, differences.to_csv(index=False, float_format="%.4g"))
@@ -61,17 +62,8 @@ with log_to(snakemake.log[0]):
                   "(tables/propagation_table2_differences.csv has every sequence, paired over frames):\n" + difference_notes(differences))
     write_table(table, snakemake.output[0], snakemake.output[1], title=snakemake.params.title, notes=notes)
     if "errors" in snakemake.output.keys():
-        rows = []
-        for method in ERROR_METHODS:
-            for sequence, store in stores.items():
-                needed = [runs.get((m, sequence)) for m in (method, "projection_votes", "superpixel_oracle")]
-                if None in needed or not store.meta.has_gt:
-                    continue
-                ours, votes, oracle = needed
-                split = splits[sequence]
-                for frame_id in scored_frames(store.frame_ids, split["propagate"], split["evaluate"], snakemake.params.score_every):
-                    rows.append({"method": method, "sequence": sequence, **error_causes(store.gt(frame_id), ours.labels(frame_id),
-                                 votes.labels(frame_id), oracle.labels(frame_id))})
-        errors = error_table(rows)
+        errors = error_table(sequence_error_rows(stores, splits, runs, ERROR_METHODS, snakemake.params.score_every))
         write_table(errors, snakemake.output.errors[0], snakemake.output.errors[1],
                     title="Where Table II's remaining error comes from (dense protocol, % of labelled pixels)", notes=ERROR_NOTES)
+    if "reading" in snakemake.output.keys():
+        atomic_write_text(snakemake.output.reading, reading_markdown(table, differences, errors))

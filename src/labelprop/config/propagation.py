@@ -45,6 +45,7 @@ class RefinedConfig:
     vote_weight: float = 1.0  # unary = -(F of the superpixel + vote_weight x the pixel's vote fraction V)
     contrast: bool = True  # contrast-sensitive Potts: exp(-||dLab||^2 / 2<||dLab||^2>) times potts per pair
     max_cycles: int = 1  # alpha-expansion passes (a second one changed no score on the default scenes)
+    fill_depth_holes: bool = True  # inpaint the keyframes' depth holes (windows, screens, dark patches) so their labels project too
 
 
 @dataclass

@@ -15,6 +15,8 @@ import cv2
 import numpy as np
 import pandas as pd
 
+from labelprop.propagation.keyframes import scored_frames
+
 CAUSES = ("unseen", "superpixel boundary", "pose / projection", "CRF")
 
 
@@ -37,11 +39,33 @@ def error_causes(truth: np.ndarray, predicted: np.ndarray, votes: np.ndarray, or
     return {"labelled": int(labelled.sum()), "wrong": int(wrong.sum()), **dict(zip(CAUSES, counts))}
 
 
+def sequence_error_rows(stores: dict, splits: dict, runs: dict, methods, score_every: int) -> list[dict]:
+    """`error_causes` of every dense-protocol frame, for each of `methods` whose run, and the
+    projection_votes and superpixel_oracle runs of the same sequence, are in `runs`
+    ((method, sequence) -> PropagatedLabels). Stores without dense ground truth give no rows."""
+    rows = []
+    for method in methods:
+        for sequence, store in stores.items():
+            needed = [runs.get((m, sequence)) for m in (method, "projection_votes", "superpixel_oracle")]
+            if None in needed or not store.meta.has_gt:
+                continue
+            ours, votes, oracle = needed
+            split = splits[sequence]
+            for frame_id in scored_frames(store.frame_ids, split["propagate"], split["evaluate"], score_every):
+                causes = error_causes(store.gt(frame_id), ours.labels(frame_id), votes.labels(frame_id), oracle.labels(frame_id))
+                rows.append({"method": method, "sequence": sequence, **causes})
+    return rows
+
+
 def error_table(rows: list[dict]) -> pd.DataFrame:
     """rows: {method, sequence, labelled, wrong, <cause>...} summed per frame. Per method and
-    sequence (and `all`): error and each cause in percent of the labelled pixels."""
-    frame = pd.DataFrame(rows)
+    sequence (and `all`): error and each cause in percent of the labelled pixels (no rows: an
+    empty table with the same columns)."""
     columns = ["labelled", "wrong", *CAUSES]
+    names = {"wrong": "error", **{c: f"{c} (%)" for c in CAUSES}}
+    if not rows:
+        return pd.DataFrame(columns=["method", "sequence", *[names.get(c, c) for c in columns]])
+    frame = pd.DataFrame(rows)
     per_sequence = frame.groupby(["method", "sequence"], sort=False)[columns].sum().reset_index()
     total = frame.groupby("method", sort=False)[columns].sum().reset_index()
     total.insert(1, "sequence", "all")
@@ -51,4 +75,4 @@ def error_table(rows: list[dict]) -> pd.DataFrame:
     table = pd.concat(out, ignore_index=True)
     for column in ["wrong", *CAUSES]:
         table[column] = 100.0 * table[column] / table["labelled"].clip(lower=1)
-    return table.rename(columns={"wrong": "error", **{c: f"{c} (%)" for c in CAUSES}})
+    return table.rename(columns=names)

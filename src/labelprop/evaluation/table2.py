@@ -119,10 +119,11 @@ def propagation_table(records: list[dict], class_names) -> pd.DataFrame:
     table.insert(table.columns.get_loc("method") + 1, "role", [METHOD_ROLES.get(m, "") for m in table["method"]])
     for metric in SUMMARY_METRICS:
         paper = [PAPER1_TABLE2_MEAN.get(m, {}).get(metric) if s == "mean" else None for m, s in zip(table["method"], table["sequence"])]
-        table.insert(table.columns.get_loc(metric) + 1, f"paper_{metric}", pd.array(paper, dtype="Float64"))
-        for side in ("high", "low"):
-            column = table.pop(f"{metric}_ci_{side}")
-            table.insert(table.columns.get_loc(metric) + 1, f"{metric}_ci_{side}", column)
+        table[f"paper_{metric}"] = pd.array(paper, dtype="Float64")
+    # the three summary metrics first, then their intervals, then the paper's values, then the rest
+    leading = ["protocol", "method", "role", "variant", "sequence", *SUMMARY_METRICS, *interval_columns,
+               *[f"paper_{m}" for m in SUMMARY_METRICS], "frames", "energy"]
+    table = table[leading + [c for c in table.columns if c not in leading]]
     table["pixels"] = table["pixels"].astype("Int64")
     table["frames"] = table["frames"].astype("Int64")
     if table["energy"].isna().all():

@@ -12,15 +12,19 @@ import numpy as np
 from labelprop.arrays import distinct
 
 
-def pixel_vote_fractions(votes: list[tuple[np.ndarray, np.ndarray]], n_pixels: int, n_classes: int) -> np.ndarray:
-    """(n_pixels, n_classes) float32 V from each keyframe's (flat pixels, labels); a pixel one
-    keyframe reaches with several points (occlusion='none') counts each class once for it."""
+def pixel_vote_fractions(votes: list[tuple], n_pixels: int, n_classes: int) -> np.ndarray:
+    """(n_pixels, n_classes) float32 V from each keyframe's (flat pixels, labels, several) as
+    `project_votes` returns them; where `several` (occlusion='none') a pixel one keyframe reaches
+    with several points counts each class once for it."""
     counts = np.zeros(n_pixels * n_classes, dtype=np.float32)
     voters = np.zeros(n_pixels, dtype=np.float32)
-    for pixels, labels in votes:
-        pairs = distinct(np.asarray(pixels, np.int64) * n_classes + np.asarray(labels, np.int64))
+    for pixels, labels, several in votes:
+        pairs = np.asarray(pixels, np.int64) * n_classes + np.asarray(labels, np.int64)
+        if several:
+            pairs = distinct(pairs)
         counts += np.bincount(pairs, minlength=n_pixels * n_classes).astype(np.float32)
-        voters += np.bincount(distinct(pairs // n_classes), minlength=n_pixels).astype(np.float32)
+        voted = distinct(pairs // n_classes) if several else pairs // n_classes
+        voters += np.bincount(voted, minlength=n_pixels).astype(np.float32)
     return counts.reshape(n_pixels, n_classes) / np.maximum(voters, 1.0)[:, None]
 
 

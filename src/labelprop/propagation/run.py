@@ -6,7 +6,8 @@ and differs only in how the votes become labels (PROJECTION_METHODS):
     projection          superpixel fractions F + the default CRF decode (labelprop.propagation.decode)
     projection_paper    F + alpha-expansion over every class to convergence (the paper's decode)
     projection_votes    each pixel's own votes, no superpixels, no CRF (pixels without a vote: 0)
-    projection_refined  F + the pixels' votes + a contrast-sensitive Potts term
+    projection_refined  F + the pixels' votes + a contrast-sensitive Potts term, from keyframe
+                        clouds whose depth holes are filled (labelprop.propagation.depth_fill)
 """
 
 from __future__ import annotations
@@ -19,6 +20,7 @@ from tqdm import tqdm
 
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
+from labelprop.propagation.depth_fill import fill_depth_holes
 from labelprop.propagation.decode import decode_labels, decode_paper, decode_refined, labelling_energy
 from labelprop.propagation.keyframes import propagation_sources
 from labelprop.propagation.outputs import PropagationWriter
@@ -72,6 +74,7 @@ def propagate_projection(
             raise InputError(poses_path, f"no pose for {role} {frame_id} of {store.name}; the trajectory must cover every frame (rerun the poses stage)")
     n_classes = len(palette)
     intr = store.intrinsics
+    fill_holes = method == "projection_refined" and params["refined"]["fill_depth_holes"]
     clouds: dict[str, object] = {}
     info = {**(info or {}), "sequence": store.name, "propagation_keyframes": list(propagate), "params": params}
     with PropagationWriter(out_dir, info, palette) as writer:
@@ -81,31 +84,34 @@ def propagate_projection(
                 del clouds[stale]
             for kf in keyframes:
                 if kf not in clouds:
-                    clouds[kf] = keyframe_cloud(kf, store.depth_m(kf), keyframe_label(store, kf, n_classes), poses[kf], intr)
+                    depth = store.depth_m(kf)
+                    if fill_holes:
+                        depth = fill_depth_holes(depth)
+                    clouds[kf] = keyframe_cloud(kf, depth, keyframe_label(store, kf, n_classes), poses[kf], intr)
             depth = store.depth_m(frame_id)
             position = store.frame_ids.index(frame_id)
             nearest_first = sorted(keyframes, key=lambda kf: abs(store.frame_ids.index(kf) - position))
             votes = [project_votes(clouds[kf], poses[frame_id], depth, intr, params) for kf in nearest_first]
-            labels, confidence, details = _decode(method, votes, superpixels, store, frame_id, params, n_classes)
+            labels, confidence, details = decode_frame(method, votes, superpixels, store, frame_id, params, n_classes)
             writer.add(frame_id, labels, confidence, {"keyframes": keyframes, **details}, started=start)
     log.info("%s: %d frames propagated, %.3f s per frame", store.name, len(writer.frames), writer.mean_seconds())
     return writer.frames
 
 
-def _decode(method: str, votes: list, superpixels, store: FrameStore, frame_id: str, params: dict, n_classes: int):
+def decode_frame(method: str, votes: list, superpixels, store: FrameStore, frame_id: str, params: dict, n_classes: int):
     """(labels, confidence, manifest details) of one frame from its keyframes' projected votes,
     nearest keyframe first (it wins ties of projection_votes)."""
     height, width = store.size[1], store.size[0]
     if method == "projection_votes":
-        fractions = pixel_vote_fractions([(p, c) for p, c, _ in votes], height * width, n_classes)
-        nearest = pixel_vote_fractions([(p, c) for p, c, _ in votes[:1]], height * width, n_classes) if len(votes) > 1 else None
+        fractions = pixel_vote_fractions(votes, height * width, n_classes)
+        nearest = pixel_vote_fractions(votes[:1], height * width, n_classes) if len(votes) > 1 else None
         labels = winning_votes(fractions, nearest)
         confidence = np.take_along_axis(fractions, labels[:, None], axis=1)[:, 0] * (labels > 0)
         return labels.reshape(height, width).astype(np.uint8), confidence.reshape(height, width).astype(np.float32), {}
     segments = superpixels[frame_id]
     scores = average_scores([superpixel_fractions(segments, p, c, n_classes, unique=several) for p, c, several in votes])
     if method == "projection_refined":
-        fractions = pixel_vote_fractions([(p, c) for p, c, _ in votes], height * width, n_classes)
+        fractions = pixel_vote_fractions(votes, height * width, n_classes)
         labels, confidence = decode_refined(scores, fractions, segments, store.color(frame_id), params)
         return labels, confidence, {}
     if method == "projection_paper":
