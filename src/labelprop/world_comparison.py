@@ -103,7 +103,7 @@ def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
         claim_line("clean world", projection_gain(clean_path)),
         claim_line("realistic scenes", projection_gain(realistic_path)),
         "",
-        "Floors, oracle ceilings and the paper-faithful variant of Table II are not in this comparison yet.",
+        "Rows compared (Table II methods present in both runs): " + ", ".join(f"`{m}`" for m in dict.fromkeys(frame["method"])) + ".",
         "",
         "### Sensor realism of the default experiment",
         "",

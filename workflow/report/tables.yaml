@@ -66,3 +66,9 @@ mapping_table3:
   rule: mapping_table3
   groups: mapping, segmentation
   description: "Table 3: accuracy of the semantic transfer variants, beside paper 2's numbers."
+robustness:
+  category: "Paper 1: label propagation"
+  subcategory: "Robustness curves"
+  rule: robustness_table
+  groups: experiment.robustness, propagation, poses, split
+  description: "Accuracy (global, average per class, mean IoU, with 95 % bootstrap intervals over sequences) of projection, projection_refined and optical flow against pose noise, depth-to-colour misregistration and keyframe spacing (experiment=robustness); optical flow's single run is the reference on the axes it does not depend on."

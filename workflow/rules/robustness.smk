@@ -44,7 +44,8 @@ rule robustness_figure:
     input:
         f"{RESULTS}/tables/robustness.csv",
     output:
-        report(f"{RESULTS}/figures/robustness.png", category="Paper 1: label propagation", subcategory="Robustness curves"),
+        report(f"{RESULTS}/figures/robustness.png", caption="../report/figure_robustness.rst",
+               category="Paper 1: label propagation", subcategory="Robustness curves"),
     log:
         log_file("robustness", "figure"),
     benchmark:
