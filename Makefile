@@ -125,6 +125,9 @@ docs: setup
 	  $(BIN)/python -m labelprop.world_comparison --clean results_clean --realistic $(RESULTS) --out $(RESULTS)/world_comparison.md \
 	  && $(BIN)/python -m labelprop.docs_block --block worlds --summary $(RESULTS)/world_comparison.md --readme README.md; \
 	else echo "no results_clean/ yet: make reproduce-clean fills the README's clean-vs-realistic block"; fi
+	@if [ -f results_robustness/tables/robustness.md ]; then \
+	  $(BIN)/python -m labelprop.docs_block --block robustness --summary results_robustness/tables/robustness.md --readme docs/robustness.md; \
+	else echo "no results_robustness/ yet: make reproduce-robustness fills docs/robustness.md's table"; fi
 
 bench: setup
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
