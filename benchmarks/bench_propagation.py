@@ -21,7 +21,7 @@ import numpy as np  # noqa: E402
 from labelprop.config import compose_config  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
-from labelprop.propagation.floors import FLOOR_METHODS, floor_source  # noqa: E402
+from labelprop.propagation.floors import FLOOR_METHODS, floor_sources  # noqa: E402
 from labelprop.propagation.keyframes import propagation_sources  # noqa: E402
 from labelprop.propagation.oracle import superpixel_oracle  # noqa: E402
 from labelprop.propagation.projection import keyframe_cloud, project_votes  # noqa: E402
@@ -64,8 +64,9 @@ def main():
         results = {"width": store.size[0], "height": store.size[1], "frames": len(sources), "occlusion": params["occlusion"]}
         for method in FLOOR_METHODS:
             start = time.process_time()
+            copied = floor_sources(store.frame_ids, store.keyframes, method)
             for frame_id in sources:
-                store.label(floor_source(store.frame_ids, store.keyframes, frame_id, method))
+                store.label(copied[frame_id])
             results[f"{method}_seconds_per_frame"] = round((time.process_time() - start) / len(sources), 4)
         start = time.process_time()
         for frame_id in sources:

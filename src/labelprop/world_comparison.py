@@ -13,9 +13,9 @@ import argparse
 import sys
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
+from labelprop.bootstrap import mean_interval, verdict
 from labelprop.io.atomic import atomic_write_text
 
 METRICS = ("global", "average_per_class", "mean_iou")
@@ -55,10 +55,6 @@ def side_by_side(clean: pd.DataFrame, realistic: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(columns)
 
 
-BOOTSTRAP_DRAWS = 2000
-BOOTSTRAP_SEED = 0
-
-
 def projection_gain(path: Path, protocol: str = "keyframes") -> dict:
     """Paper 1's claim on one run: projection's global accuracy minus optical flow's, mean over
     the sequences, with a 95 % bootstrap interval over sequences (seeded, so reruns agree)."""
@@ -68,11 +64,9 @@ def projection_gain(path: Path, protocol: str = "keyframes") -> dict:
     gains = (by["projection"] - by["optical_flow"]).dropna().to_numpy()
     if len(gains) == 0:
         return {"gain": float("nan"), "low": float("nan"), "high": float("nan"), "sequences": 0, "verdict": "is undecided (no sequence has both methods)"}
-    rng = np.random.default_rng(BOOTSTRAP_SEED)
-    means = gains[rng.integers(0, len(gains), (BOOTSTRAP_DRAWS, len(gains)))].mean(axis=1)
-    low, high = np.percentile(means, [2.5, 97.5])
-    verdict = "holds" if low > 0 else ("does not hold" if high < 0 else "is undecided")
-    return {"gain": float(gains.mean()), "low": float(low), "high": float(high), "sequences": len(gains), "verdict": verdict}
+    low, high = mean_interval(gains)
+    said = {"holds": "holds", "does not hold": "does not hold", "undecided": "is undecided"}[verdict(low, high)]
+    return {"gain": float(gains.mean()), "low": float(low), "high": float(high), "sequences": len(gains), "verdict": said}
 
 
 def claim_line(world: str, gain: dict) -> str:

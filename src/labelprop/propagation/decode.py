@@ -23,6 +23,15 @@ def candidate_labels(scores: np.ndarray) -> np.ndarray:
     return np.flatnonzero(scores[:, 1:].max(axis=0) > 0) + 1
 
 
+def allowed_near_evidence(evidence: list[np.ndarray], band: int) -> np.ndarray:
+    """(H, W, L) bool: a pixel may take label j within `band` pixels of evidence[j] (an (H, W) mask)."""
+    kernel = np.ones((2 * band + 1, 2 * band + 1), np.uint8) if band > 0 else None
+    allowed = np.empty((*evidence[0].shape, len(evidence)), dtype=bool)
+    for j, mask in enumerate(evidence):
+        allowed[..., j] = cv2.dilate(mask.view(np.uint8), kernel).astype(bool) if kernel is not None else mask
+    return allowed
+
+
 def decode_labels(scores: np.ndarray, segments: np.ndarray, params: dict) -> tuple[np.ndarray, np.ndarray]:
     """(labels uint8 (H, W), confidence float32 (H, W)) from superpixel scores F (n_sp, n_classes).
 
@@ -39,12 +48,8 @@ def decode_labels(scores: np.ndarray, segments: np.ndarray, params: dict) -> tup
     sub = scores[:, candidates].astype(np.float32)
     no_evidence_sp = sub.max(axis=1) <= 0
     unary = -sub[segments]
-    band = int(params.get("band_px", 0))
-    kernel = np.ones((2 * band + 1, 2 * band + 1), np.uint8) if band > 0 else None
-    allowed = np.empty(unary.shape, dtype=bool)
-    for j in range(len(candidates)):
-        mask = ((sub[:, j] > 0) | no_evidence_sp)[segments]
-        allowed[..., j] = cv2.dilate(mask.view(np.uint8), kernel).astype(bool) if kernel is not None else mask
+    allowed = allowed_near_evidence([((sub[:, j] > 0) | no_evidence_sp)[segments] for j in range(len(candidates))],
+                                    int(params.get("band_px", 0)))
     start = np.argmax(sub, axis=1)[segments]
     if len(candidates) > 1:
         chosen = alpha_expansion(unary, float(params["potts"]), labels=start, allowed=allowed, max_cycles=params["max_cycles"])
@@ -95,22 +100,9 @@ def decode_refined(scores: np.ndarray, votes: np.ndarray, segments: np.ndarray, 
     pixel = votes[:, candidates].reshape(*segments.shape, len(candidates))
     evidence = (sub[segments] + weight * pixel) / (1.0 + weight)
     no_evidence_sp = sub.max(axis=1) <= 0
-    band = int(params.get("band_px", 0))
-    kernel = np.ones((2 * band + 1, 2 * band + 1), np.uint8) if band > 0 else None
-    allowed = np.empty(evidence.shape, dtype=bool)
-    for j in range(len(candidates)):
-        mask = ((sub[:, j] > 0) | no_evidence_sp)[segments] | (pixel[..., j] > 0)
-        allowed[..., j] = cv2.dilate(mask.view(np.uint8), kernel).astype(bool) if kernel is not None else mask
+    allowed = allowed_near_evidence([((sub[:, j] > 0) | no_evidence_sp)[segments] | (pixel[..., j] > 0) for j in range(len(candidates))],
+                                    int(params.get("band_px", 0)))
     start = np.argmax(evidence, axis=-1)
-    settle = int(refined.get("settle_px", 0))
-    if settle > 0:
-        # a pixel whose whole band agrees on its best label, with evidence for it, keeps that label:
-        # the pairwise term is local, so only the pixels near a disagreement need the graph cut
-        best = start.astype(np.uint8)
-        window = np.ones((2 * settle + 1, 2 * settle + 1), np.uint8)
-        settled = (cv2.dilate(best, window) == cv2.erode(best, window)) & (evidence.max(axis=-1) > 0)
-        allowed[settled] = False
-        allowed[settled, start[settled]] = True
     if len(candidates) > 1:
         factors = contrast_factors(color) if refined["contrast"] else None
         chosen = alpha_expansion(-evidence, float(params["potts"]), labels=start, allowed=allowed,

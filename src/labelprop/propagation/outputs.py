@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 from PIL import Image
+from tqdm import tqdm
 
 from labelprop.errors import InputError
 from labelprop.io.atomic import atomic_directory
@@ -86,8 +87,6 @@ class PropagatedLabels:
 def write_run(out_dir, info: dict, palette, frames: list[str], label_of, progress: bool = True, desc: str = "") -> dict:
     """A propagation output from a per-frame function: label_of(frame_id) -> (labels, confidence,
     details). For the methods without shared per-sequence state (floors, oracles)."""
-    from tqdm import tqdm
-
     with PropagationWriter(out_dir, info, palette) as writer:
         for frame_id in tqdm(frames, desc=desc, disable=not progress):
             start = time.perf_counter()

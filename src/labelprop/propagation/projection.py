@@ -62,7 +62,12 @@ def project_votes(cloud: LabelledCloud, pose: np.ndarray, depth_m: np.ndarray, i
     return pixels[keep], labels[keep], False
 
 
+def votes_fractions(votes: tuple, segments: np.ndarray, n_classes: int) -> np.ndarray:
+    """f_l(c) of paper 1 from one keyframe's `project_votes` result."""
+    pixels, labels, multiple = votes
+    return superpixel_fractions(segments, pixels, labels, n_classes, unique=multiple)
+
+
 def keyframe_fractions(cloud: LabelledCloud, pose: np.ndarray, depth_m: np.ndarray, segments: np.ndarray, intr: Intrinsics, params: dict, n_classes: int) -> np.ndarray:
     """f_l(c) of paper 1: per superpixel, the fraction of its pixels receiving class c from one keyframe."""
-    pixels, labels, multiple = project_votes(cloud, pose, depth_m, intr, params)
-    return superpixel_fractions(segments, pixels, labels, n_classes, unique=multiple)
+    return votes_fractions(project_votes(cloud, pose, depth_m, intr, params), segments, n_classes)

@@ -25,8 +25,8 @@ from labelprop.propagation.decode import decode_labels, decode_paper, decode_ref
 from labelprop.propagation.keyframes import propagation_sources
 from labelprop.propagation.outputs import PropagationWriter
 from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
-from labelprop.propagation.projection import keyframe_cloud, project_votes
-from labelprop.propagation.votes import average_scores, superpixel_fractions
+from labelprop.propagation.projection import keyframe_cloud, project_votes, votes_fractions
+from labelprop.propagation.votes import average_scores
 
 log = logging.getLogger("labelprop")
 
@@ -75,6 +75,7 @@ def propagate_projection(
     n_classes = len(palette)
     intr = store.intrinsics
     fill_holes = method == "projection_refined" and params["refined"]["fill_depth_holes"]
+    position = {f: i for i, f in enumerate(store.frame_ids)}
     clouds: dict[str, object] = {}
     info = {**(info or {}), "sequence": store.name, "propagation_keyframes": list(propagate), "params": params}
     with PropagationWriter(out_dir, info, palette) as writer:
@@ -89,8 +90,7 @@ def propagate_projection(
                         depth = fill_depth_holes(depth)
                     clouds[kf] = keyframe_cloud(kf, depth, keyframe_label(store, kf, n_classes), poses[kf], intr)
             depth = store.depth_m(frame_id)
-            position = store.frame_ids.index(frame_id)
-            nearest_first = sorted(keyframes, key=lambda kf: abs(store.frame_ids.index(kf) - position))
+            nearest_first = sorted(keyframes, key=lambda kf: abs(position[kf] - position[frame_id]))
             votes = [project_votes(clouds[kf], poses[frame_id], depth, intr, params) for kf in nearest_first]
             labels, confidence, details = decode_frame(method, votes, superpixels, store, frame_id, params, n_classes)
             writer.add(frame_id, labels, confidence, {"keyframes": keyframes, **details}, started=start)
@@ -109,7 +109,7 @@ def decode_frame(method: str, votes: list, superpixels, store: FrameStore, frame
         confidence = np.take_along_axis(fractions, labels[:, None], axis=1)[:, 0] * (labels > 0)
         return labels.reshape(height, width).astype(np.uint8), confidence.reshape(height, width).astype(np.float32), {}
     segments = superpixels[frame_id]
-    scores = average_scores([superpixel_fractions(segments, p, c, n_classes, unique=several) for p, c, several in votes])
+    scores = average_scores([votes_fractions(v, segments, n_classes) for v in votes])
     if method == "projection_refined":
         fractions = pixel_vote_fractions(votes, height * width, n_classes)
         labels, confidence = decode_refined(scores, fractions, segments, store.color(frame_id), params)
