@@ -51,3 +51,74 @@ def test_allowed_mask_is_respected():
     allowed[:, :2, 2] = False
     labels = alpha_expansion(unary, 0.1, labels=np.zeros((4, 4), int), allowed=allowed)
     assert np.all(labels[:, :2] != 2) and np.all(labels[:, 2:] == 2)
+
+
+def reference_alpha_expansion(unary, weight, labels, allowed, max_cycles, edge_weights=None):
+    """The plain algorithm: every move a min-cut over all pixels that may take alpha, pairs to the
+    rest written out per move (no fixed-pixel reduction)."""
+    import maxflow
+
+    from labelprop.crf.potts import grid_pairs
+
+    height, width, n_labels = unary.shape
+    flat, current, ok = unary.reshape(-1, n_labels), labels.ravel().astype(np.int64).copy(), allowed.reshape(-1, n_labels)
+    p, q = grid_pairs(height, width)
+    w = np.broadcast_to(weight * (1.0 if edge_weights is None else np.asarray(edge_weights)), p.shape)
+    for _ in range(max_cycles):
+        moved = 0
+        for alpha in range(n_labels):
+            active = (current != alpha) & ok[:, alpha]
+            idx = np.flatnonzero(active)
+            if len(idx) == 0:
+                continue
+            graph = maxflow.Graph[float]()
+            graph.add_nodes(len(idx))
+            node = {int(i): k for k, i in enumerate(idx)}
+            cost = flat[idx, alpha] - flat[idx, current[idx]]
+            for a, b, wab in zip(p, q, w):
+                la, lb = current[a], current[b]
+                e00, e01, e10 = wab * (la != lb), wab * (la != alpha), wab * (alpha != lb)
+                if active[a] and active[b]:
+                    cost[node[a]] += e10 - e00
+                    cost[node[b]] -= e10
+                    graph.add_edge(node[a], node[b], e01 + e10 - e00, 0.0)
+                elif active[a]:
+                    cost[node[a]] += e10 - e00
+                elif active[b]:
+                    cost[node[b]] += e01 - e00
+            for k, c in enumerate(cost):
+                graph.add_tedge(k, max(c, 0.0), max(-c, 0.0))
+            graph.maxflow()
+            switch = np.array([graph.get_segment(k) == 1 for k in range(len(idx))])
+            current[idx[switch]] = alpha
+            moved += int(switch.sum())
+        if moved == 0:
+            break
+    return current.reshape(height, width)
+
+
+def superpixel_case(seed, size=(14, 18), n_labels=4):
+    """A frame-like problem: unary constant per block 'superpixel', labels allowed near evidence."""
+    rng = np.random.default_rng(seed)
+    blocks = rng.random((size[0] // 2 + 1, size[1] // 3 + 1, n_labels))
+    unary = -np.repeat(np.repeat(blocks, 2, axis=0), 3, axis=1)[: size[0], : size[1]]
+    allowed = rng.random((*size, n_labels)) < 0.6
+    start = np.argmin(unary, axis=-1)
+    allowed[np.arange(size[0])[:, None], np.arange(size[1]), start] = True
+    allowed[:4, :5] = False  # a fixed corner, allowed only its start label
+    allowed[:4, :5, 0] = True
+    start[:4, :5] = 0
+    return unary, start, allowed
+
+
+@pytest.mark.parametrize("seed", range(5))
+@pytest.mark.parametrize("contrast", [False, True])
+def test_reduction_to_free_pixels_gives_the_plain_algorithms_labels(seed, contrast):
+    unary, start, allowed = superpixel_case(seed)
+    n_pairs = unary.shape[0] * (unary.shape[1] - 1) + (unary.shape[0] - 1) * unary.shape[1]
+    factors = np.random.default_rng(seed).uniform(0.1, 1.0, n_pairs) if contrast else None
+    weight = 0.3
+    ours = alpha_expansion(unary, weight, labels=start, allowed=allowed, max_cycles=3, edge_weights=factors)
+    plain = reference_alpha_expansion(unary, weight, start, allowed, 3, factors)
+    assert np.array_equal(ours, plain)
+    assert np.all(ours[:4, :5] == 0)  # fixed pixels keep their only label

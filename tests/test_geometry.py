@@ -71,3 +71,17 @@ def test_zbuffer_keeps_the_nearest_point_per_pixel():
 def test_scaled_intrinsics_keep_the_pixel_centre_convention():
     half = Intrinsics(640, 480, 525, 525, 319.5, 239.5).scaled(320, 240)
     assert (half.fx, half.cx, half.cy) == (262.5, 159.5, 119.5)
+
+
+def test_zbuffer_matches_a_stable_sort_with_ties():
+    rng = np.random.default_rng(3)
+    u, v = rng.integers(0, INTR.width, 4000), rng.integers(0, INTR.height, 4000)
+    z = rng.choice(np.array([1.0, 1.5, 2.0], np.float32), 4000)  # many exact ties per pixel
+    depth, winner = zbuffer(u, v, z, INTR)
+    flat = v * INTR.width + u
+    order = np.lexsort((z, flat))  # by pixel, nearest first, earliest point among equals
+    first = np.r_[True, flat[order][1:] != flat[order][:-1]]
+    expected = np.full(INTR.width * INTR.height, -1)
+    expected[flat[order[first]]] = order[first]
+    assert np.array_equal(winner.ravel(), expected)
+    assert np.array_equal(depth.ravel()[expected >= 0], z[expected[expected >= 0]])

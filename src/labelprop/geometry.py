@@ -89,14 +89,13 @@ def zbuffer(u: np.ndarray, v: np.ndarray, z: np.ndarray, intr: Intrinsics) -> tu
     The winner index refers to positions in the (u, v, z) arrays, so values carried by the
     points can be splatted with `values[winner]`.
     """
+    n_pixels = intr.width * intr.height
     flat = v * intr.width + u
-    order = np.lexsort((z, flat))  # by pixel, then nearest first
-    flat_sorted = flat[order]
-    first = np.ones(len(order), dtype=bool)
-    first[1:] = flat_sorted[1:] != flat_sorted[:-1]
-    winners = order[first]
-    depth = np.full(intr.width * intr.height, np.inf, dtype=np.float32)
-    winner = np.full(intr.width * intr.height, -1, dtype=np.int64)
-    depth[flat[winners]] = z[winners]
-    winner[flat[winners]] = winners
-    return depth.reshape(intr.height, intr.width), winner.reshape(intr.height, intr.width)
+    depth = np.full(n_pixels, np.inf, dtype=z.dtype)
+    np.minimum.at(depth, flat, z)
+    # among the points at a pixel's nearest depth the first one wins, as a stable sort would pick
+    nearest = np.flatnonzero(z == depth[flat])
+    winner = np.full(n_pixels, len(z), dtype=np.int64)
+    np.minimum.at(winner, flat[nearest], nearest)
+    winner[winner == len(z)] = -1
+    return depth.astype(np.float32, copy=False).reshape(intr.height, intr.width), winner.reshape(intr.height, intr.width)

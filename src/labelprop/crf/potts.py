@@ -1,13 +1,17 @@
 """Potts model on the 4-connected pixel grid, minimised by alpha-expansion (Boykov et al. 2001).
 
 Paper 1 (III-B) labels every pixel of a frame by minimising sum_i theta_i(x_i) + sum_ij b [x_i != x_j]
-with graph cuts. Each expansion move is one s-t min-cut (PyMaxflow), built only over the pixels
-that may take the label being expanded: with `allowed` restricting labels per pixel, a warm
-start from the unary minimum and a bound on the cycles, a 640x480 frame takes a fraction of a
-second instead of the ~20 s of a naive full expansion over 11 labels.
+with graph cuts. Each expansion move is one s-t min-cut (PyMaxflow). Two reductions keep a
+640x480 frame well under a second without changing the result:
+
+- pixels allowed a single label never move, so they leave the problem once: each pair between
+  such a fixed pixel and a free one becomes a unary term of the free pixel (`FreePixels`);
+- each move is built only over the free pixels that may take the label being expanded.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import maxflow
 import numpy as np
@@ -32,58 +36,85 @@ def grid_pairs(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
     return p, q
 
 
-def _sum(index: np.ndarray, values: np.ndarray, n: int) -> np.ndarray:
-    return np.bincount(index, values, minlength=n).astype(np.float64, copy=False)
+@dataclass
+class FreePixels:
+    """The pixels that may change label, as a Potts problem of their own.
+
+    pixels: flat indices into the frame; unary (n, L) float64 with every pair to a fixed pixel of
+    label b folded in as + w [l != b] (up to a constant per pixel, which no move sees); allowed
+    (n, L) or None; p, q, weight: the pairs with both ends free, in local indices.
+    """
+
+    pixels: np.ndarray
+    unary: np.ndarray
+    allowed: np.ndarray | None
+    p: np.ndarray
+    q: np.ndarray
+    weight: np.ndarray
+
+    @classmethod
+    def of(cls, flat_unary, labels, flat_allowed, pairs, pair_weight) -> "FreePixels":
+        n_pixels, n_labels = flat_unary.shape
+        free = np.ones(n_pixels, dtype=bool) if flat_allowed is None else np.count_nonzero(flat_allowed, axis=1) > 1
+        pixels = np.flatnonzero(free)
+        local = np.full(n_pixels, -1, dtype=np.int64)
+        local[pixels] = np.arange(len(pixels))
+        p, q = pairs
+        weight = np.broadcast_to(np.asarray(pair_weight, dtype=np.float64), p.shape)
+        free_p, free_q = free[p], free[q]
+        unary = flat_unary[pixels].astype(np.float64)
+        for near, far, mask in ((p, q, free_p & ~free_q), (q, p, free_q & ~free_p)):
+            # + w [l != b] = w - w [l == b]: the constant w per pixel changes no move's choice
+            slot = local[near[mask]] * n_labels + labels[far[mask]]
+            unary -= np.bincount(slot, weight[mask], minlength=unary.size).reshape(unary.shape)
+        both = free_p & free_q
+        allowed = None if flat_allowed is None else flat_allowed[pixels]
+        return cls(pixels, unary, allowed, local[p[both]], local[q[both]], np.ascontiguousarray(weight[both]))
 
 
-def expansion_move(unary: np.ndarray, labels: np.ndarray, alpha: int, weight, active: np.ndarray, pairs) -> int:
-    """One optimal alpha-expansion over the `active` pixels (flat masks); updates `labels` in place.
-
-    weight: the Potts weight, a number or one value per pair of `pairs` (contrast-sensitive).
+def expansion_move(problem: FreePixels, labels: np.ndarray, alpha: int) -> int:
+    """One optimal alpha-expansion over the free pixels that may take alpha; updates `labels`
+    (the free pixels' current labels) in place and returns how many pixels switched.
 
     Binary variable x = 1 switches a pixel to alpha. For a pair (p, q) with current labels
-    (a, b): E00 = w[a != b], E01 = w[a != alpha], E10 = w[alpha != b], E11 = 0, written as
-    E00 + (E10 - E00) x_p + (E11 - E10) x_q + (E01 + E10 - E00 - E11)(1 - x_p) x_q;
-    the last coefficient is >= 0 for the Potts metric, so the move is a min-cut.
-    Returns how many pixels switched.
+    (a, b) and weight w: E00 = w[a != b], E01 = w[a != alpha], E10 = w[alpha != b], E11 = 0,
+    written as E00 + (E10 - E00) x_p + (E11 - E10) x_q + (E01 + E10 - E00 - E11)(1 - x_p) x_q;
+    the last coefficient is >= 0 for the Potts metric, so the move is a min-cut. A pair with one
+    end kept (x = 0 fixed) adds E(x_p, 0) - E00 or E(0, x_q) - E00 to the free end's cost of
+    switching.
     """
+    active = labels != alpha
+    if problem.allowed is not None:
+        active &= problem.allowed[:, alpha]
     idx = np.flatnonzero(active)
     n = len(idx)
     if n == 0:
         return 0
-    node = np.full(labels.size, -1, dtype=np.int64)
-    node[idx] = np.arange(n)
-    cost0 = unary[idx, labels[idx]].astype(np.float64)
-    cost1 = unary[idx, alpha].astype(np.float64)
-    p_all, q_all = pairs
-    touch = active[p_all] | active[q_all]
-    p, q = p_all[touch], q_all[touch]
-    if not np.isscalar(weight):
-        weight = np.asarray(weight)[touch]
-    fp, fq = labels[p], labels[q]
-    e00 = weight * (fp != fq)
-    e01 = weight * (fp != alpha)
-    e10 = weight * (fq != alpha)
+    node = np.cumsum(active) - 1  # local index -> node id, valid where active
+    p, q, w = problem.p, problem.q, problem.weight
     ap, aq = active[p], active[q]
+    touch = ap | aq
+    p, q, w, ap, aq = p[touch], q[touch], w[touch], ap[touch], aq[touch]
+    lp, lq = labels[p], labels[q]
+    e00 = w * (lp != lq)
+    # cost of switching: alpha's unary minus the current label's, plus each pair's linear part
+    switch_cost = problem.unary[idx, alpha] - problem.unary[idx, labels[idx]]
+    to_p = w * (lq != alpha) - e00  # E10 - E00, whether or not q is free
+    to_q = np.where(ap, -w, w * (lp != alpha) - e00)  # E11 - E10 with p free, E01 - E00 with p kept
+    switch_cost += np.bincount(node[p[ap]], to_p[ap], minlength=n) + np.bincount(node[q[aq]], to_q[aq], minlength=n)
     both = ap & aq
-    only_p = ap & ~aq  # q keeps its label: E(x_p, 0)
-    only_q = aq & ~ap  # p keeps its label: E(0, x_q)
-    cost0 += _sum(node[p[only_p]], e00[only_p], n) + _sum(node[q[only_q]], e00[only_q], n)
-    cost1 += _sum(node[p[only_p]], e10[only_p], n) + _sum(node[q[only_q]], e01[only_q], n)
-    # both free: linear parts (E10 - E00) on x_p and (0 - E10) on x_q, plus the pairwise edge p -> q
-    cost1 += _sum(node[p[both]], (e10 - e00)[both], n) - _sum(node[q[both]], e10[both], n)
-    graph = maxflow.Graph[float](n, int(both.sum()))
+    coupling = (2.0 * w - e00)[both]  # E01 + E10 - E00 with both labels != alpha
+    p, q = p[both], q[both]
+    graph = maxflow.Graph[float](n, len(coupling))
     nodes = graph.add_nodes(n)
     nodes = np.arange(nodes, nodes + n) if np.isscalar(nodes) else np.asarray(nodes)
-    coupling = (e01 + e10 - e00)[both]
     if len(coupling):
-        graph.add_edges(node[p[both]], node[q[both]], coupling, np.zeros_like(coupling))
-    diff = cost1 - cost0
-    graph.add_grid_tedges(nodes, np.maximum(diff, 0.0), np.maximum(-diff, 0.0))
+        graph.add_edges(node[p], node[q], coupling, np.zeros_like(coupling))
+    graph.add_grid_tedges(nodes, np.maximum(switch_cost, 0.0), np.maximum(-switch_cost, 0.0))
     graph.maxflow()
     switch = graph.get_grid_segments(nodes)  # True: sink side, x = 1
     labels[idx[switch]] = alpha
-    return int(switch.sum())
+    return int(np.count_nonzero(switch))
 
 
 def alpha_expansion(
@@ -109,15 +140,12 @@ def alpha_expansion(
     else:
         current = np.asarray(labels, dtype=np.int64).ravel().copy()
     flat_allowed = None if allowed is None else allowed.reshape(-1, n_labels)
-    pairs = grid_pairs(height, width)
     pair_weight = weight if edge_weights is None else weight * np.asarray(edge_weights, dtype=np.float64)
+    problem = FreePixels.of(flat_unary, current, flat_allowed, grid_pairs(height, width), pair_weight)
+    free_labels = current[problem.pixels]
     for _ in range(max(1, int(max_cycles))):
-        moved = 0
-        for alpha in range(n_labels):
-            active = current != alpha
-            if flat_allowed is not None:
-                active &= flat_allowed[:, alpha]
-            moved += expansion_move(flat_unary, current, alpha, pair_weight, active, pairs)
+        moved = sum(expansion_move(problem, free_labels, alpha) for alpha in range(n_labels))
         if moved == 0:
             break
+    current[problem.pixels] = free_labels
     return current.reshape(height, width).astype(np.int32)
