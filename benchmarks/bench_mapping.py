@@ -1,11 +1,13 @@
 """Benchmark of the mapping stage on one core: dense CRF time per map and per million voxels
-(paper 2 quotes 0.2-0.7 s per map), voxel fusion and segment features per 640x480 frame, the
+(paper 2 quotes 0.2-0.7 s per map) against pydensecrf's plain DenseCRF on the same points in
+the same run (CPU time, with the label agreement of the two), voxel fusion and segment features per 640x480 frame, the
 whole treatment of one NYU labelled image (Felzenszwalb, gravity, features), and peak memory.
 
     .venv/bin/python benchmarks/bench_mapping.py [--voxels 100000 300000 1000000] [--frames 10]
 
 Voxel clouds are 5 cm voxel centres on the six faces of a room scaled to hold them, with
-noisy per-region unaries over 12 classes; frames are synthetic depth planes seen from random
+noisy per-region unaries over 12 classes, in random order (the peer is also timed on the
+voxel key order fusion emits); frames are synthetic depth planes seen from random
 poses, segmented into a grid of ~100 segments. Writes benchmarks/out/mapping.json.
 """
 
@@ -25,12 +27,14 @@ import numpy as np  # noqa: E402
 from labelprop.config.mapping import MappingConfig  # noqa: E402
 from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
-from labelprop.mapping.dense_crf import dense_crf  # noqa: E402
+import pydensecrf.densecrf as dcrf  # noqa: E402
+
+from labelprop.mapping.dense_crf import crf_features, dense_crf  # noqa: E402
 from labelprop.mapping.fusion import fuse_frames  # noqa: E402
 from labelprop.semantics.features import segment_features  # noqa: E402
 from labelprop.semantics.nyu_labelled import image_segments  # noqa: E402
 
-from benchlib import peak_rss_mib, write_report  # noqa: E402
+from benchlib import comparison, peak_rss_mib, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 INTR = Intrinsics(640, 480, 525.0, 525.0, 319.5, 239.5)
@@ -56,13 +60,45 @@ def room_cloud(n: int, rng: np.random.Generator, labels: int = 12):
     return -np.log(prob), points, colors, truth
 
 
+def plain_dense_crf(unary, points, colors, params) -> np.ndarray:
+    """The peer: pydensecrf's general DenseCRF on the same features, weights and iterations."""
+    n, n_labels = unary.shape
+    crf = dcrf.DenseCRF(n, n_labels)
+    crf.setUnaryEnergy(np.ascontiguousarray(unary.T, dtype=np.float32))
+    appearance, smoothness = crf_features(points, colors, params)
+    crf.addPairwiseEnergy(appearance, compat=float(params["appearance_weight"]))
+    crf.addPairwiseEnergy(smoothness, compat=float(params["smoothness_weight"]))
+    q = np.asarray(crf.inference(int(params["iterations"]))).reshape(n_labels, n)
+    return q.argmax(axis=0)
+
+
+def cpu_timed(function, *args):
+    start = time.process_time()
+    result = function(*args)
+    return result, time.process_time() - start
+
+
 def bench_crf(n: int, params: dict, rng) -> dict:
     unary, points, colors, truth = room_cloud(n, rng)
-    start = time.perf_counter()
-    labels, _ = dense_crf(unary, points, colors, params)
-    seconds = time.perf_counter() - start
+    (labels, _), seconds = cpu_timed(dense_crf, unary, points, colors, params)
+    peer, peer_seconds = cpu_timed(plain_dense_crf, unary, points, colors, params)
+    key_order = np.lexsort(np.floor(points / 0.05).T[::-1])
+    _, peer_key_seconds = cpu_timed(plain_dense_crf, unary[key_order], points[key_order], colors[key_order], params)
     return {"voxels": n, "seconds": seconds, "seconds_per_million": seconds / n * 1e6,
-            "unary_accuracy": float(np.mean(unary.argmin(axis=1) == truth)), "crf_accuracy": float(np.mean(labels == truth))}
+            "peer_seconds": peer_seconds, "peer_seconds_per_million": peer_seconds / n * 1e6,
+            "peer_key_order_seconds_per_million": peer_key_seconds / n * 1e6,
+            "label_agreement_with_peer": float(np.mean(labels == peer)),
+            "unary_accuracy": float(np.mean(unary.argmin(axis=1) == truth)), "crf_accuracy": float(np.mean(labels == truth)),
+            "peer_accuracy": float(np.mean(peer == truth))}
+
+
+def crf_comparison(rows: list[dict]) -> dict:
+    """The speed-summary row of the largest cloud."""
+    row = max(rows, key=lambda r: r["voxels"])
+    note = (f"{row['voxels']} voxels in random order, CPU time on one core; label agreement {row['label_agreement_with_peer']:.5f}; "
+            f"the peer on the voxels in fusion's key order: {row['peer_key_order_seconds_per_million']:.2f} s per million")
+    return comparison("dense CRF (map)", "s per million voxels", row["seconds_per_million"], "pydensecrf DenseCRF",
+                      row["peer_seconds_per_million"], target=2.0, note=note)
 
 
 def frames(count: int, rng):
@@ -110,6 +146,7 @@ def main() -> None:
         "features_seconds_per_frame": features, "features_segments_per_frame": 100,
         "nyu_labelled_image_seconds": labelled_image,
         "peak_traced_mib": peak, "peak_rss_mib": peak_rss_mib(),
+        "comparisons": [crf_comparison(crf)],
     }
     write_report("mapping", report)
 

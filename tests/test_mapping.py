@@ -15,7 +15,7 @@ from labelprop.evaluation.mapping_table2 import class_precision, pixel_accuracy,
 from labelprop.evaluation.mapping_table3 import table3
 from labelprop.figures.maps import look_at, render_points
 from labelprop.geometry import Intrinsics
-from labelprop.mapping.dense_crf import dense_crf
+from labelprop.mapping.dense_crf import _spread_bits, dense_crf, mean_field, morton_order
 from labelprop.mapping.export import read_labelled_ply, read_map_arrays, write_labelled_ply, write_map_arrays
 from labelprop.mapping.fusion import FusedPixels, fuse_frames, pack_keys, unpack_keys
 from labelprop.mapping.vote import geometric_mean_unary, majority_vote, safe_log
@@ -80,6 +80,29 @@ def test_dense_crf_keeps_a_region_of_another_colour():
     labels, _ = dense_crf(-np.log(probs), points, colors, CRF)
     np.testing.assert_array_equal(labels, right.astype(int))
     assert dense_crf(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 3)), CRF)[0].shape == (0,)
+
+
+def test_morton_bits_match_a_bit_by_bit_spread():
+    values = np.random.default_rng(0).integers(0, 1 << 21, 200)
+    slow = np.array([sum(((int(v) >> b) & 1) << (3 * b) for b in range(21)) for v in values], dtype=np.uint64)
+    np.testing.assert_array_equal(_spread_bits(values), slow)
+    order = morton_order(np.array([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0], [0.1, 0.0, 0.0], [0.0, 0.1, 0.0]]), 0.1)
+    np.testing.assert_array_equal(order, [0, 2, 3, 1])
+
+
+def test_dense_crf_in_morton_order_matches_pydensecrf_in_input_order():
+    """Reordering the voxels only changes the float32 summation order of the lattice filter."""
+    rng = np.random.default_rng(1)
+    points = rng.uniform(0, 2, (3000, 3))
+    labels_true = (points[:, 0] > 1).astype(int) + 2 * (points[:, 2] > 1)
+    colors = np.clip(np.array([[30, 30, 30], [200, 30, 30], [30, 200, 30], [30, 30, 200]])[labels_true] + rng.normal(0, 10, (3000, 3)), 0, 255)
+    logits = rng.normal(0, 1, (3000, 4))
+    logits[np.arange(3000), labels_true] += 1.0
+    unary = -np.log(np.exp(logits) / np.exp(logits).sum(axis=1, keepdims=True))
+    labels, q = dense_crf(unary, points, colors, CRF)
+    plain = mean_field(unary, points, colors, CRF)
+    assert np.abs(q - plain).max() < 1e-4
+    assert np.mean(labels == plain.argmax(axis=1)) >= 0.999
 
 
 def test_fusion_two_views_share_voxels():
