@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import hashlib
 import inspect
 import itertools
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from labelprop.datasets.synthetic.layout import BOXES_CLASS_NAMES
 from labelprop.datasets.synthetic import (
@@ -17,7 +20,9 @@ from labelprop.datasets.synthetic import (
     render_sequence,
 )
 from labelprop.datasets.synthetic.kinect import axial_noise_std
+from labelprop.datasets.synthetic.render import FrameRenderer
 
+REALISTIC_CONFIG = Path(__file__).resolve().parents[1] / "config" / "dataset" / "synthetic.yaml"
 SMALL = dict(width=160, height=120)
 TINY = dict(width=40, height=30)
 """Enough pixels to see which objects are in view; cheap enough for long trajectories."""
@@ -111,6 +116,31 @@ def test_same_seed_gives_identical_bytes_and_another_seed_another_scene(scene):
     other = build_scene(1, SyntheticSettings(**SMALL))
     assert other.room_size != scene.room_size
     assert render(scene, 6, 1, **SMALL)[0].pose.tobytes() != render(scene, 5, 1, **SMALL)[0].pose.tobytes()
+
+
+REALISTIC_SMALL_DIGEST = "fda00361cd8293f06d2a8bb2be75e96d7da62357f2ade48b9ce849898f86e2f2"
+"""SHA-256 of three 160x120 frames of seed 0 in the realistic world, as rendered before the
+renderer's speed-ups; a change that is meant to alter the frames updates it."""
+
+
+def test_speed_ups_leave_the_realistic_frames_identical():
+    render_settings = dict(yaml.safe_load(REALISTIC_CONFIG.read_text())["render"])
+    settings = SyntheticSettings.from_dict(dict(render_settings, **SMALL))
+    digest = hashlib.sha256()
+    for frame in render_sequence(build_scene(0, settings), 3, 0, settings):
+        for array in (frame.color, frame.depth_mm, frame.instances):
+            digest.update(array.tobytes())
+    assert digest.hexdigest() == REALISTIC_SMALL_DIGEST
+
+
+def test_ray_table_interleaves_origin_and_directions():
+    renderer = FrameRenderer(build_scene(0, SyntheticSettings(**TINY)), SyntheticSettings(**TINY))
+    origin = np.array([1.0, 2.0, 3.0], np.float32)
+    directions = np.random.default_rng(0).normal(size=(3, 40 * 30)).astype(np.float32)
+    table = renderer.ray_table(origin, directions)
+    assert table.shape == (40 * 30, 6) and table.dtype == np.float32
+    np.testing.assert_array_equal(table[:, :3], np.broadcast_to(origin, (40 * 30, 3)))
+    np.testing.assert_array_equal(table[:, 3:], directions.T)
 
 
 # -- scene ---------------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pytest
 from scipy import ndimage
@@ -179,6 +180,14 @@ def test_image_motion_of_a_turning_camera():
     # turning right moves the scene left in the image by f tan(yaw)
     assert motion[0] == pytest.approx(-settings.intrinsics()[0] * np.tan(yaw), rel=1e-6)
     assert motion[1] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_jpeg_roundtrip_matches_the_reversed_view_reference():
+    """The channel swaps by cvtColor give the bytes of the earlier numpy-view version."""
+    image = np.random.default_rng(3).integers(0, 256, (48, 64, 3), dtype=np.uint8)
+    ok, encoded = cv2.imencode(".jpg", image[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, 85])
+    assert ok
+    np.testing.assert_array_equal(jpeg_roundtrip(image, 85), cv2.imdecode(encoded, cv2.IMREAD_COLOR)[..., ::-1])
 
 
 def test_jpeg_roundtrip_loses_little_and_is_deterministic():

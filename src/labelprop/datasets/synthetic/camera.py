@@ -70,7 +70,8 @@ def jpeg_roundtrip(rgb: np.ndarray, quality: int) -> np.ndarray:
     """(H, W, 3) uint8 image after JPEG compression at `quality` (1-100); 0 leaves it as is."""
     if quality <= 0:
         return rgb
-    ok, encoded = cv2.imencode(".jpg", rgb[..., ::-1], [cv2.IMWRITE_JPEG_QUALITY, int(quality)])
+    # cvtColor swaps the channels in one vectorised pass; a reversed numpy view is copied slowly
+    ok, encoded = cv2.imencode(".jpg", cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR), [cv2.IMWRITE_JPEG_QUALITY, int(quality)])
     if not ok:
         raise RuntimeError("JPEG encoding failed")
-    return np.ascontiguousarray(cv2.imdecode(encoded, cv2.IMREAD_COLOR)[..., ::-1])
+    return cv2.cvtColor(cv2.imdecode(encoded, cv2.IMREAD_COLOR), cv2.COLOR_BGR2RGB)

@@ -21,7 +21,8 @@ class Gaussian:
         self.quantiles = (mean + std * _STANDARD_QUANTILES).astype(np.float32)
 
     def sample(self, rng: np.random.Generator, size: int) -> np.ndarray:
-        return np.take(self.quantiles, rng.integers(0, 2**16, size, dtype=np.uint16))
+        # uint16 draws always index the table: clip mode skips numpy's bounds check
+        return np.take(self.quantiles, rng.integers(0, 2**16, size, dtype=np.uint16), mode="clip")
 
 
 STANDARD_NORMAL = Gaussian()

@@ -14,6 +14,7 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
+import cv2
 import numpy as np
 
 from labelprop.datasets.synthetic.camera import blur, image_motion_px, jpeg_roundtrip
@@ -121,7 +122,6 @@ class FrameRenderer:
         self.shape = (settings.height, settings.width)
         self.camera_rays = pixel_rays(settings)
         self.inverse_ray_length = 1.0 / np.sqrt((self.camera_rays**2).sum(0))
-        self.rays = np.empty((self.camera_rays.shape[1], 6), dtype=np.float32)
         # rows: normal x, y, z; texel u = row 3..5 . p + row 6; texel v = row 7..9 . p + row 10
         self.triangle_table = np.ascontiguousarray(np.concatenate(
             [scene.triangle_normals.T, scene.triangle_uv.reshape(-1, 8).T], axis=0
@@ -155,7 +155,7 @@ class FrameRenderer:
     def render(self, pose: np.ndarray, effects: FrameEffects, rng: np.random.Generator):
         """(colour, depth_mm, instances) seen from camera-to-world `pose`."""
         origin, directions, z, triangle = self.cast(pose)
-        table = np.take(self.triangle_table, triangle, axis=1)
+        table = gather(self.triangle_table, triangle, axis=1)
         normal, texel_map = table[:3], table[3:]
         points = directions * z
         points += origin[:, None]
@@ -177,12 +177,12 @@ class FrameRenderer:
             glossy=self._per_pixel(self.glossy, triangle),
         )
         depth_mm = into_depth_camera(depth_mm, effects.depth_homography)
-        instances = np.take(self.scene.triangle_instance, triangle).reshape(self.shape)
+        instances = gather(self.scene.triangle_instance, triangle).reshape(self.shape)
         color = jpeg_roundtrip(color.astype(np.uint8).reshape(self.shape + (3,)), self.settings.jpeg_quality)
         return color, depth_mm, instances
 
     def _per_pixel(self, flags: np.ndarray | None, triangle: np.ndarray) -> np.ndarray | None:
-        return None if flags is None else np.take(flags, triangle).reshape(self.shape)
+        return None if flags is None else gather(flags, triangle).reshape(self.shape)
 
     def cast(self, pose: np.ndarray):
         """Camera centre (3,), world ray directions (3, N), z-depth (N,) and hit triangle
@@ -190,25 +190,48 @@ class FrameRenderer:
         origin = pose[:3, 3].astype(np.float32)
         rotation = pose[:3, :3].astype(np.float32)
         directions = rotation @ self.camera_rays
-        self.rays[:, :3] = origin
-        self.rays[:, 3:] = directions.T
-        hit = self.scene.cast_rays(self.rays)
+        hit = self.scene.cast_rays(self.ray_table(origin, directions))
         z = hit["t_hit"]
         if not np.isfinite(z).all():
             raise RuntimeError("a camera ray left the room: the camera is outside it or the room has a hole")
         return origin, directions, z, hit["primitive_ids"].astype(np.intp)
 
+    def ray_table(self, origin: np.ndarray, directions: np.ndarray) -> np.ndarray:
+        """(N, 6) float32 rows [origin, direction]: OpenCV's channel merge interleaves the six
+        planes several times faster than a strided numpy copy."""
+        planes = [np.full(directions.shape[1], value, np.float32) for value in origin]
+        return cv2.merge(planes + list(directions)).reshape(-1, 6)
+
     def albedo(self, triangle: np.ndarray, texel_map: np.ndarray, points: np.ndarray) -> np.ndarray:
         """(N, 3) uint8 view of the texture colour at the hit points."""
-        px, py, pz = points
-        u = texel_map[0] * px + texel_map[1] * py + texel_map[2] * pz + texel_map[3]
-        v = texel_map[4] * px + texel_map[5] * py + texel_map[6] * pz + texel_map[7]
         # texel coordinates are >= 0 on a face (up to rounding), so truncation is floor
-        iu = u.astype(np.int32) & (TEXTURE_SIZE - 1)
-        iv = v.astype(np.int32) & (TEXTURE_SIZE - 1)
-        tile = np.take(self.scene.triangle_texture, triangle)
-        texel = np.take(self.packed_textures, (tile * TEXTURE_SIZE + iv) * TEXTURE_SIZE + iu)
+        iu = texel_coordinate(texel_map[:4], points).astype(np.int32)
+        iu &= TEXTURE_SIZE - 1
+        iv = texel_coordinate(texel_map[4:], points).astype(np.int32)
+        iv &= TEXTURE_SIZE - 1
+        index = gather(self.scene.triangle_texture, triangle)
+        index *= TEXTURE_SIZE
+        index += iv
+        index *= TEXTURE_SIZE
+        index += iu
+        texel = gather(self.packed_textures, index)
         return texel.view(np.uint8).reshape(-1, 4)[:, :3]
+
+
+def gather(values: np.ndarray, index: np.ndarray, axis: int | None = None) -> np.ndarray:
+    """np.take without numpy's bounds check: hit triangles and masked texel indices are in
+    range by construction."""
+    return np.take(values, index, axis=axis, mode="clip")
+
+
+def texel_coordinate(rows: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """rows[0] px + rows[1] py + rows[2] pz + rows[3], summed left to right as written, in
+    place to spare the temporaries. rows: (4, N), points: (3, N)."""
+    total = rows[0] * points[0]
+    for k in (1, 2):
+        total += rows[k] * points[k]
+    total += rows[3]
+    return total
 
 
 def lambert(points: np.ndarray, normal: np.ndarray, normal_dot_ray: np.ndarray, light) -> np.ndarray:
