@@ -4,7 +4,7 @@ method: projection
 potts: 2.5
 occlusion: depth
 no_evidence: crf
-max_cycles: 2
+max_cycles: 1
 # Optical-flow baseline (paper 1, IV-A): flow k -> k-1, eq. 4 unary, the same CRF as above.
 optical_flow:
   flow: dis

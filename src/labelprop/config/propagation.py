@@ -57,7 +57,7 @@ class PropagationConfig:
     depth_tolerance_rel: float = 0.03  # ... plus this fraction of the measured depth
     accept_missing_depth: bool = True  # depth test: a pixel without a depth measurement accepts the nearest point
     no_evidence: str = "crf"  # pixels whose superpixel got no projected label: crf (the CRF's choice) | unknown (label 0)
-    max_cycles: int = 2  # alpha-expansion passes over the labels (each stops early once nothing moves)
+    max_cycles: int = 1  # alpha-expansion passes over the labels (a second pass moves about 0.005 % of the pixels and costs as much as the first: docs/speed.md)
     band_px: int = 3  # a pixel may take a label only within this many pixels of a superpixel with evidence for it
     frame_every: int = 5  # projection labels every n-th frame and every evaluation keyframe (1: every frame); Table II's dense protocol scores these frames for every method, SegNet's Prop sets draw from them
     score_every: int = 30  # Table II's dense protocol scores every n-th frame (a multiple of frame_every) and every evaluation frame; its comparison rows label only those

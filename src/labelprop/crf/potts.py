@@ -12,6 +12,7 @@ with graph cuts. Each expansion move is one s-t min-cut (PyMaxflow). Two reducti
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import maxflow
 import numpy as np
@@ -28,12 +29,25 @@ def potts_energy(unary: np.ndarray, labels: np.ndarray, weight: float, edge_weig
     return float(data + weight * float(np.sum(edge_weights[cut], dtype=np.float64)))
 
 
+@lru_cache(maxsize=4)
 def grid_pairs(height: int, width: int) -> tuple[np.ndarray, np.ndarray]:
-    """Flat indices (p, q) of every 4-connected neighbour pair, right then down."""
+    """Flat indices (p, q) of every 4-connected neighbour pair, right then down (read-only,
+    shared by every frame of a size)."""
     index = np.arange(height * width, dtype=np.int64).reshape(height, width)
     p = np.concatenate([index[:, :-1].ravel(), index[:-1].ravel()])
     q = np.concatenate([index[:, 1:].ravel(), index[1:].ravel()])
+    p.flags.writeable = q.flags.writeable = False
     return p, q
+
+
+def more_than_one(allowed: np.ndarray) -> np.ndarray:
+    """(N,) bool: rows of an (N, L) bool array with at least two True (a column loop beats a
+    row reduction over a short last axis)."""
+    seen, twice = allowed[:, 0].copy(), np.zeros(len(allowed), dtype=bool)
+    for column in range(1, allowed.shape[1]):
+        twice |= seen & allowed[:, column]
+        seen |= allowed[:, column]
+    return twice
 
 
 @dataclass
@@ -42,7 +56,8 @@ class FreePixels:
 
     pixels: flat indices into the frame; unary (n, L) float64 with every pair to a fixed pixel of
     label b folded in as + w [l != b] (up to a constant per pixel, which no move sees); allowed
-    (n, L) or None; p, q, weight: the pairs with both ends free, in local indices.
+    (n, L) or None; p, q, weight: the pairs with both ends free, in local indices, and their
+    Potts weight (one number for a plain Potts term, one per pair for a contrast-sensitive one).
     """
 
     pixels: np.ndarray
@@ -50,26 +65,30 @@ class FreePixels:
     allowed: np.ndarray | None
     p: np.ndarray
     q: np.ndarray
-    weight: np.ndarray
+    weight: float | np.ndarray
 
     @classmethod
     def of(cls, flat_unary, labels, flat_allowed, pairs, pair_weight) -> "FreePixels":
         n_pixels, n_labels = flat_unary.shape
-        free = np.ones(n_pixels, dtype=bool) if flat_allowed is None else np.count_nonzero(flat_allowed, axis=1) > 1
+        free = np.ones(n_pixels, dtype=bool) if flat_allowed is None else more_than_one(flat_allowed)
         pixels = np.flatnonzero(free)
         local = np.full(n_pixels, -1, dtype=np.int64)
         local[pixels] = np.arange(len(pixels))
         p, q = pairs
-        weight = np.broadcast_to(np.asarray(pair_weight, dtype=np.float64), p.shape)
+        uniform = np.isscalar(pair_weight)
         free_p, free_q = free[p], free[q]
         unary = flat_unary[pixels].astype(np.float64)
         for near, far, mask in ((p, q, free_p & ~free_q), (q, p, free_q & ~free_p)):
             # + w [l != b] = w - w [l == b]: the constant w per pixel changes no move's choice
             slot = local[near[mask]] * n_labels + labels[far[mask]]
-            unary -= np.bincount(slot, weight[mask], minlength=unary.size).reshape(unary.shape)
+            if uniform:
+                unary -= float(pair_weight) * np.bincount(slot, minlength=unary.size).reshape(unary.shape)
+            else:
+                unary -= np.bincount(slot, pair_weight[mask], minlength=unary.size).reshape(unary.shape)
         both = free_p & free_q
         allowed = None if flat_allowed is None else flat_allowed[pixels]
-        return cls(pixels, unary, allowed, local[p[both]], local[q[both]], np.ascontiguousarray(weight[both]))
+        weight = float(pair_weight) if uniform else np.ascontiguousarray(pair_weight[both], dtype=np.float64)
+        return cls(pixels, unary, allowed, local[p[both]], local[q[both]], weight)
 
 
 def expansion_move(problem: FreePixels, labels: np.ndarray, alpha: int) -> int:
@@ -94,7 +113,9 @@ def expansion_move(problem: FreePixels, labels: np.ndarray, alpha: int) -> int:
     p, q, w = problem.p, problem.q, problem.weight
     ap, aq = active[p], active[q]
     touch = ap | aq
-    p, q, w, ap, aq = p[touch], q[touch], w[touch], ap[touch], aq[touch]
+    p, q, ap, aq = p[touch], q[touch], ap[touch], aq[touch]
+    if not np.isscalar(w):
+        w = w[touch]
     lp, lq = labels[p], labels[q]
     e00 = w * (lp != lq)
     # cost of switching: alpha's unary minus the current label's, plus each pair's linear part
@@ -140,9 +161,9 @@ def alpha_expansion(
     else:
         current = np.asarray(labels, dtype=np.int64).ravel().copy()
     flat_allowed = None if allowed is None else allowed.reshape(-1, n_labels)
-    pair_weight = weight if edge_weights is None else weight * np.asarray(edge_weights, dtype=np.float64)
+    pair_weight = float(weight) if edge_weights is None else weight * np.asarray(edge_weights, dtype=np.float64)
     problem = FreePixels.of(flat_unary, current, flat_allowed, grid_pairs(height, width), pair_weight)
-    free_labels = current[problem.pixels]
+    free_labels = current[problem.pixels].astype(np.uint8 if n_labels <= 256 else np.int64)
     for _ in range(max(1, int(max_cycles))):
         moved = sum(expansion_move(problem, free_labels, alpha) for alpha in range(n_labels))
         if moved == 0:

@@ -13,7 +13,6 @@ from maxflow import fastmin
 
 from labelprop.crf import alpha_expansion
 from labelprop.crf.contrast import contrast_factors
-from labelprop.crf.potts import potts_energy
 
 NO_EVIDENCE = ("crf", "unknown")
 
@@ -56,7 +55,7 @@ def decode_labels(scores: np.ndarray, segments: np.ndarray, params: dict) -> tup
     else:
         chosen = np.zeros(segments.shape, dtype=np.int32)
     labels_out = candidates[chosen].astype(np.uint8)
-    confidence = np.take_along_axis(sub[segments], chosen[..., None], axis=-1)[..., 0]
+    confidence = sub[segments, chosen]
     if params["no_evidence"] == "unknown":
         labels_out[no_evidence_sp[segments]] = 0
     return labels_out, confidence.astype(np.float32)
@@ -65,9 +64,10 @@ def decode_labels(scores: np.ndarray, segments: np.ndarray, params: dict) -> tup
 def labelling_energy(scores: np.ndarray, segments: np.ndarray, labels: np.ndarray, potts: float) -> float:
     """Paper 1's eq. 1 energy per pixel of a labelling: unary -F(c) of the pixel's superpixel
     over the classes 1.. (the unknown class 0 never competes) plus potts per cut 4-neighbour pair."""
-    unary = -scores[:, 1:].astype(np.float32)[segments]
     chosen = np.clip(labels.astype(np.int64) - 1, 0, None)
-    return potts_energy(unary, chosen, float(potts)) / labels.size
+    data = -scores[:, 1:].astype(np.float32)[segments, chosen].sum()
+    cuts = np.count_nonzero(chosen[:, 1:] != chosen[:, :-1]) + np.count_nonzero(chosen[1:] != chosen[:-1])
+    return float(data + float(potts) * cuts) / labels.size
 
 
 def decode_paper(scores: np.ndarray, segments: np.ndarray, potts: float) -> tuple[np.ndarray, np.ndarray]:
