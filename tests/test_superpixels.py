@@ -93,3 +93,19 @@ def test_relabel_and_store_round_trip(tmp_path):
         read_superpixels(tmp_path / "sp", size=(4, 4))["000001"]
     with pytest.raises(InputError, match="missing"):
         read_superpixels(tmp_path / "nothing")
+
+
+def sorted_relabel(segments: np.ndarray) -> np.ndarray:
+    """The former relabel, by sorting every pixel: the reference the hashing one must equal."""
+    _, first, inverse = np.unique(segments.ravel(), return_index=True, return_inverse=True)
+    rank = np.empty(len(first), dtype=np.int32)
+    rank[np.argsort(first)] = np.arange(len(first), dtype=np.int32)
+    return rank[inverse].reshape(segments.shape)
+
+
+@pytest.mark.parametrize("offset", [0, -50, 10**6])
+def test_relabel_equals_the_sorting_reference(offset):
+    segments = np.random.default_rng(3).integers(0, 300, size=(48, 64)) + offset
+    segments[:, :5] = offset + 299  # ids absent from the lookup range and one large block
+    assert np.array_equal(relabel(segments), sorted_relabel(segments))
+    assert relabel(segments).dtype == np.int32

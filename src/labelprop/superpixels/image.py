@@ -5,16 +5,20 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
+import pandas as pd
 from skimage.segmentation import felzenszwalb, slic
 
 
 def relabel(segments: np.ndarray) -> np.ndarray:
-    """Consecutive ids 0..n-1 (int32), in order of first appearance in raster order."""
+    """Consecutive ids 0..n-1 (int32), in order of first appearance in raster order.
+
+    pandas.unique hashes and keeps the order of appearance: linear time, where np.unique sorts
+    every pixel (a third of the planes method's time went to such sorts)."""
     flat = segments.ravel()
-    _, first, inverse = np.unique(flat, return_index=True, return_inverse=True)
-    rank = np.empty(len(first), dtype=np.int32)
-    rank[np.argsort(first)] = np.arange(len(first), dtype=np.int32)
-    return rank[inverse].reshape(segments.shape)
+    first = pd.unique(flat)
+    lookup = np.empty(int(first.max()) - int(first.min()) + 1, dtype=np.int32)
+    lookup[first - first.min()] = np.arange(len(first), dtype=np.int32)
+    return lookup[flat - first.min()].reshape(segments.shape)
 
 
 def slic_segments(image: np.ndarray, params: dict, scale: float = 1.0) -> np.ndarray:
