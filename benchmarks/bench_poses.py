@@ -5,7 +5,8 @@
 Real data: 7-Scenes redkitchen (<shared data>/7scenes-redkitchen/data, the shared data folder
 being $LABELPROP_SHARED_DATA or ../shared/data: labelprop.shared_data; 1000 Kinect frames,
 KinectFusion poses as reference). Synthetic: a scene of labelprop.datasets.synthetic, when that
-generator is installed. Writes benchmarks/out/poses.json.
+generator is installed. Writes benchmarks/out/poses.json (benchlib.write_report) with a
+"comparisons" list: our odometry against Open3D's RGB-D odometry on the same frames, per data set.
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ from labelprop.poses.stage import make_estimator  # noqa: E402
 from labelprop.poses.trajectory import trajectory_error  # noqa: E402
 from labelprop.shared_data import REDKITCHEN, SharedDataMissing, find_shared_data, shared_data_root  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from benchlib import peak_rss_mib  # noqa: E402
+from benchlib import comparison, peak_rss_mib, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SEVEN_SCENES = shared_data_root().joinpath(*REDKITCHEN)
@@ -173,14 +174,30 @@ def main() -> None:
         "threads": 1,
         "peak_rss_mb": peak_rss_mib(),
         "overrides": args.set,
+        "comparisons": comparisons(rows),
         "results": rows,
         "notes": notes,
     }
-    path = ROOT / "benchmarks" / "out" / "poses.json"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(out, indent=1) + "\n")
-    print(json.dumps({k: v for k, v in out.items() if k != "results"}))
+    write_report("poses", out)
 
+
+def comparisons(rows: list[dict]) -> list[dict]:
+    """Per data set: median and p90 CPU time per frame pair (targets 20 and 40 ms) and ATE
+    (target: Open3D's ATE on the same frames), ours ("odometry") against "rgbd_odometry"."""
+    out = []
+    for data in dict.fromkeys(r["data"] for r in rows):
+        by_method = {r["method"]: r for r in rows if r["data"] == data}
+        ours, peer = by_method.get("odometry"), by_method.get("rgbd_odometry")
+        if ours is None:
+            continue
+        peer_value = (lambda key: None if peer is None else peer[key])
+        for label, key, unit, target in (
+            ("median", "median_cpu_ms_per_pair", "ms/frame pair", 20),
+            ("p90", "p90_cpu_ms_per_pair", "ms/frame pair", 40),
+            ("ATE", "ate_percent_of_path", "% of path", peer_value("ate_percent_of_path")),
+        ):
+            out.append(comparison(f"odometry ({data}, {label})", unit, ours[key], "Open3D RGB-D odometry", peer_value(key), target=target))
+    return out
 
 if __name__ == "__main__":
     sys.exit(main())

@@ -13,7 +13,7 @@ from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, backproject, invert_rigid, project, transform_points, zbuffer
 from labelprop.poses import chain_trajectory, estimate_frames, kabsch, make_frame, ransac_rigid, trajectory_error
 from labelprop.poses.chain import FrameStatus, anchor_trajectory
-from labelprop.poses.icp import frame_cloud, icp
+from labelprop.poses.icp import icp, icp_image, icp_size
 
 INTR = Intrinsics(320, 240, 290.0, 290.0, 159.5, 119.5)
 
@@ -113,11 +113,16 @@ def test_icp_recovers_motion_from_identity():
     color0, depth0 = room_view(np.eye(4))
     color1, depth1 = room_view(invert_rigid(truth))  # camera 1 sees camera-0 points at truth @ p
     config = cfg()["icp"]
-    result = icp(frame_cloud(depth0, color0, INTR, 0.02), frame_cloud(depth1, color1, INTR, 0.02), np.eye(4), config)
+    size = icp_size(INTR, 0.5)
+    images = icp_image(depth0, color0, size), icp_image(depth1, color1, size)
+    result = icp(*images, INTR.scaled(*size), np.eye(4), config)
     assert result.fitness > 0.8
     assert_close_motion(result.transform, truth, 0.003, 0.2)
-    colored = icp(frame_cloud(depth0, color0, INTR, 0.02), frame_cloud(depth1, color1, INTR, 0.02), np.eye(4), {**config, "method": "colored"})
-    assert_close_motion(colored.transform, truth, 0.005, 0.3)
+    colored = icp(*images, INTR.scaled(*size), np.eye(4), {**config, "method": "colored"})
+    assert_close_motion(colored.transform, truth, 0.015, 0.5)  # the photometric term converges less far from identity
+    flat = np.full_like(depth0, 2.0)  # a wall facing the camera leaves sliding along it unconstrained
+    lost = icp(icp_image(flat, color0, size), icp_image(flat, color1, size), INTR.scaled(*size), np.eye(4), config)
+    assert np.isfinite(lost.transform).all()
 
 
 # --- odometry on known motions ----------------------------------------------------------------

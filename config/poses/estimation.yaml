@@ -31,9 +31,9 @@ ransac:
   seed: 0
 icp:
   method: point_to_plane
-  voxel_m: 0.02
+  scale: 0.25
   max_distance_m: 0.05
-  iterations: 30
+  iterations: 10
   min_fitness: 0.3
   refine: false
 rgbd_max_depth_diff_m: 0.07

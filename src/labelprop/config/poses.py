@@ -35,10 +35,10 @@ class RansacConfig:
 
 @dataclass
 class IcpConfig:
-    method: str = "point_to_plane"  # point_to_plane | colored (Open3D registration)
-    voxel_m: float = 0.02  # voxel size the clouds are downsampled to before ICP
-    max_distance_m: float = 0.05  # correspondence search radius
-    iterations: int = 30  # ICP iterations at most
+    method: str = "point_to_plane"  # point_to_plane | colored (projective ICP of Open3D's tensor RGB-D odometry)
+    scale: float = 0.25  # ICP runs on the depth and colour images resized by this (0.25: 640x480 -> 160x120)
+    max_distance_m: float = 0.05  # correspondences farther apart than this are outliers, metres
+    iterations: int = 10  # ICP iterations at most on the coarsest pyramid level (half, a quarter on the finer two)
     min_fitness: float = 0.3  # fraction of source points with a correspondence; below -> tracking lost
     refine: bool = False  # also polish every RANSAC result with ICP (off = the paper: ICP only as fallback)
 

@@ -1,23 +1,26 @@
 """Feature visual odometry of paper 2, section 3.1, matched against a keyframe to limit drift.
 
 Correspondences between the reference (key)frame and the current frame come from Shi-Tomasi
-corners of the reference tracked frame by frame with Lucas-Kanade, and from SIFT/ORB keypoints
-matched with FLANN. Both are lifted to 3D with depth; RANSAC over Kabsch fits gives the motion.
-With too few inliers, ICP from the constant-velocity guess takes over. The reference moves to
-the current frame when it yields fewer than `keyframe_min_inliers` inliers, after
+corners of the reference tracked frame by frame with Lucas-Kanade, lifted to 3D with depth;
+RANSAC over Kabsch fits gives the motion. Only when the tracks give too few inliers are SIFT/ORB
+keypoints matched with FLANN added (detecting and describing costs twice the tracking), and
+with still too few, projective ICP from the constant-velocity guess takes over. The reference
+moves to the current frame when it yields fewer than `keyframe_min_inliers` inliers, after
 `keyframe_max_gap` frames, or after a fallback; with keyframe_min_inliers larger than any
 inlier count every frame is the reference (pure frame-to-frame, as in the paper).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from labelprop.geometry import Intrinsics, invert_rigid
 from labelprop.poses.chain import Frame, FrameStatus
 from labelprop.poses.features import DescriptorMatcher, Keypoints, detect_corners, track_lk
-from labelprop.poses.icp import frame_cloud, icp
-from labelprop.poses.rigid import ransac_rigid
+from labelprop.poses.icp import icp, icp_image, icp_size
+from labelprop.poses.rigid import RigidFit, ransac_rigid
 
 
 def lift(points: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, edge_ratio: float = 0.03) -> tuple[np.ndarray, np.ndarray]:
@@ -47,21 +50,58 @@ def lift(points: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, edge_ratio: 
     return xyz.astype(np.float64), valid
 
 
+def depth_mask(frame: Frame) -> np.ndarray:
+    return (frame.depth_m > 0).astype(np.uint8)
+
+
+class _FrameData:
+    """What a fallback computes for a frame (keypoints, ICP image), kept in case the frame
+    becomes the reference so that it is never computed twice."""
+
+    def __init__(self, frame: Frame):
+        self.frame = frame
+        self.keypoints: Keypoints | None = None
+        self.image = None
+
+    def described(self, matcher: DescriptorMatcher) -> Keypoints:
+        if self.keypoints is None:
+            self.keypoints = matcher.describe(self.frame.gray, depth_mask(self.frame))
+        return self.keypoints
+
+    def icp_image(self, size):
+        if self.image is None:
+            self.image = icp_image(self.frame.depth_m, self.frame.color, size)
+        return self.image
+
+
 class _Reference:
-    def __init__(self, frame: Frame, pose: np.ndarray, corners: np.ndarray, corners_xyz: np.ndarray, keypoints: Keypoints, kp_xyz, kp_valid):
-        self.frame, self.pose = frame, pose
+    def __init__(self, data: _FrameData, pose: np.ndarray, corners: np.ndarray, corners_xyz: np.ndarray):
+        self.data, self.pose = data, pose
         self.corners_xyz = corners_xyz  # 3D of the valid corners, reference camera frame
         self.tracks = corners  # their positions in the latest committed frame
         self.alive = np.ones(len(corners), bool)
-        self.keypoints = Keypoints(keypoints.points[kp_valid], None if keypoints.descriptors is None else keypoints.descriptors[kp_valid])
-        self.kp_xyz = kp_xyz[kp_valid]
         self.age = 0
-        self._cloud = None
+        self._keypoints = None
 
-    def cloud(self, intr: Intrinsics, icp_cfg: dict):
-        if self._cloud is None:
-            self._cloud = frame_cloud(self.frame.depth_m, self.frame.color, intr, icp_cfg["voxel_m"])
-        return self._cloud
+    def keypoints(self, matcher: DescriptorMatcher, intr: Intrinsics) -> tuple[Keypoints, np.ndarray]:
+        """The reference's keypoints with valid 3D, and that 3D (described on first use)."""
+        if self._keypoints is None:
+            keypoints = self.data.described(matcher)
+            xyz, valid = lift(keypoints.points, self.data.frame.depth_m, intr)
+            descriptors = None if keypoints.descriptors is None else keypoints.descriptors[valid]
+            self._keypoints = (Keypoints(keypoints.points[valid], descriptors), xyz[valid])
+        return self._keypoints
+
+
+@dataclass
+class _Pairs:
+    """3D-3D correspondences, reference camera (src) to current camera (dst)."""
+
+    src: np.ndarray
+    dst: np.ndarray
+
+    def add(self, src: np.ndarray, dst: np.ndarray) -> "_Pairs":
+        return _Pairs(np.concatenate([self.src, src]), np.concatenate([self.dst, dst]))
 
 
 class FeatureOdometry:
@@ -72,9 +112,11 @@ class FeatureOdometry:
         self.fcfg, self.rcfg, self.icfg = cfg["features"], cfg["ransac"], cfg["icp"]
         self.matcher = DescriptorMatcher(self.fcfg)
         self.rng = np.random.default_rng(self.rcfg["seed"])
+        self.icp_size = icp_size(intr, float(self.icfg["scale"]))
+        self.icp_intr = intr.scaled(*self.icp_size)
         self.ref: _Reference | None = None
         self.prev_gray = None
-        self._current: tuple | None = None  # (tracked positions, ok, keypoints) of the frame being estimated
+        self._current: tuple | None = None  # (frame data, tracked positions, ok) of the frame being estimated
 
     @property
     def has_reference(self) -> bool:
@@ -82,42 +124,54 @@ class FeatureOdometry:
 
     def estimate(self, frame: Frame, guess: np.ndarray, status: FrameStatus) -> np.ndarray | None:
         ref = self.ref
+        data = _FrameData(frame)
         tracked, ok = track_lk(self.prev_gray, frame.gray, ref.tracks, self.fcfg)
         ok &= ref.alive
-        keypoints = self.matcher.describe(frame.gray, (frame.depth_m > 0).astype(np.uint8))
-        self._current = (tracked, ok, keypoints)
-        src, dst = [], []
+        self._current = (data, tracked, ok)
         xyz, valid = lift(tracked[ok], frame.depth_m, self.intr)
-        src.append(ref.corners_xyz[ok][valid])
-        dst.append(xyz[valid])
-        ia, ib = self.matcher.match(ref.keypoints, keypoints)
-        if len(ia):
-            xyz, valid = lift(keypoints.points[ib], frame.depth_m, self.intr)
-            src.append(ref.kp_xyz[ia][valid])
-            dst.append(xyz[valid])
-        src, dst = np.concatenate(src), np.concatenate(dst)
-        status.correspondences = len(src)
-        fit = ransac_rigid(src, dst, self.rcfg["threshold_m"], self.rcfg["iterations"], self.rcfg["refine_rounds"], self.rng)
+        pairs = _Pairs(ref.corners_xyz[ok][valid], xyz[valid])
+        fit = self._fit(pairs)
+        if not self._enough(fit, pairs) and self.matcher.detector is not None:
+            pairs = pairs.add(*self._keypoint_pairs(data))
+            fit = self._fit(pairs)
+        status.correspondences = len(pairs.src)
         status.inliers = 0 if fit is None else fit.n_inliers
-        enough = fit is not None and fit.n_inliers >= self.rcfg["min_inliers"] and fit.n_inliers >= self.rcfg["min_inlier_ratio"] * len(src)
+        enough = self._enough(fit, pairs)
         if enough and not self.icfg["refine"]:
             status.status = "tracked"
             return ref.pose @ invert_rigid(fit.transform)
         # ICP: the RANSAC motion when it is good, else the constant-velocity guess (paper: previous motion)
         init = fit.transform if enough else invert_rigid(guess) @ ref.pose
-        result = icp(ref.cloud(self.intr, self.icfg), frame_cloud(frame.depth_m, frame.color, self.intr, self.icfg["voxel_m"]), init, self.icfg)
+        result = icp(ref.data.icp_image(self.icp_size), data.icp_image(self.icp_size), self.icp_intr, init, self.icfg)
         status.icp_fitness = result.fitness
         if result.fitness < self.icfg["min_fitness"]:
             return None if not enough else ref.pose @ invert_rigid(fit.transform)
         status.status = "tracked" if enough else "icp"
         return ref.pose @ invert_rigid(result.transform)
 
+    def _fit(self, pairs: _Pairs) -> RigidFit | None:
+        r = self.rcfg
+        return ransac_rigid(pairs.src, pairs.dst, r["threshold_m"], r["iterations"], r["refine_rounds"], self.rng)
+
+    def _enough(self, fit: RigidFit | None, pairs: _Pairs) -> bool:
+        r = self.rcfg
+        return fit is not None and fit.n_inliers >= r["min_inliers"] and fit.n_inliers >= r["min_inlier_ratio"] * len(pairs.src)
+
+    def _keypoint_pairs(self, data: _FrameData) -> tuple[np.ndarray, np.ndarray]:
+        """Descriptor matches between the reference's keypoints and the current frame's, in 3D."""
+        ref_keypoints, ref_xyz = self.ref.keypoints(self.matcher, self.intr)
+        keypoints = data.described(self.matcher)
+        ia, ib = self.matcher.match(ref_keypoints, keypoints)
+        xyz, valid = lift(keypoints.points[ib], data.frame.depth_m, self.intr)
+        return ref_xyz[ia][valid], xyz[valid]
+
     def commit(self, frame: Frame, pose: np.ndarray, reset: bool, status: FrameStatus) -> None:
         ref = self.ref
-        keypoints = None if self._current is None else self._current[2]
+        if self._current is None:  # no estimate for this frame (the first one)
+            self._current = (_FrameData(frame), None, None)
+        data, tracked, ok = self._current
         if not reset and ref is not None:
             ref.age += 1
-            tracked, ok, _ = self._current
             reset = (
                 status.status != "tracked"
                 or status.inliers < self.cfg["keyframe_min_inliers"]
@@ -126,12 +180,9 @@ class FeatureOdometry:
             if not reset:
                 ref.tracks, ref.alive = tracked, ok
         if reset:
-            if keypoints is None:
-                keypoints = self.matcher.describe(frame.gray, (frame.depth_m > 0).astype(np.uint8))
-            corners = detect_corners(frame.gray, self.fcfg, (frame.depth_m > 0).astype(np.uint8))
+            corners = detect_corners(frame.gray, self.fcfg, depth_mask(frame))
             corners_xyz, valid = lift(corners, frame.depth_m, self.intr)
-            kp_xyz, kp_valid = lift(keypoints.points, frame.depth_m, self.intr)
-            self.ref = _Reference(frame, pose, corners[valid], corners_xyz[valid], keypoints, kp_xyz, kp_valid)
+            self.ref = _Reference(data, pose, corners[valid], corners_xyz[valid])
             status.keyframe = True
         self.prev_gray = frame.gray
         self._current = None
