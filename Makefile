@@ -128,9 +128,18 @@ docs: setup
 	@if [ -f results_robustness/tables/robustness.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block robustness --summary results_robustness/tables/robustness.md --readme docs/robustness.md; \
 	else echo "no results_robustness/ yet: make reproduce-robustness fills docs/robustness.md's table"; fi
+	@if [ -f benchmarks/out/summary.md ]; then \
+	  $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme README.md \
+	  && $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme docs/speed.md; \
+	else echo "no benchmarks/out/summary.md yet: make bench fills the benchmark tables"; fi
+	@if [ -f $(RESULTS)/benchmarks/speed.md ]; then \
+	  $(BIN)/python -m labelprop.docs_block --block speed --summary $(RESULTS)/benchmarks/speed.md --readme docs/speed.md; \
+	else echo "no $(RESULTS)/benchmarks/speed.md yet: make reproduce fills docs/speed.md's run table"; fi
 
+# Every stage's benchmark, then one summary of each against its peer library (benchmarks/out/summary.md).
 bench: setup
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+	$(BIN)/python benchmarks/summary.py
 
 # Regenerate the lock from pyproject's direct dependencies in a throw-away venv.
 lock:

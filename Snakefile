@@ -64,7 +64,8 @@ include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/robustness.smk"
 include: "workflow/rules/realism.smk"
 include: "workflow/rules/report.smk"
-include: "workflow/rules/summary.smk"  # last: it summarises every table the files above add
+include: "workflow/rules/summary.smk"  # it summarises every table the files above add
+include: "workflow/rules/speed.smk"  # last: it waits for every other target
 
 
 rule all:

@@ -25,7 +25,7 @@ from labelprop.propagation.histograms import superpixel_histograms  # noqa: E402
 from labelprop.propagation.optical_flow import transfer_scores  # noqa: E402
 from labelprop.superpixels import compute_superpixels  # noqa: E402
 
-from benchlib import peak_rss_mib, write_report  # noqa: E402
+from benchlib import comparison, peak_rss_mib, write_report  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 8
@@ -69,6 +69,10 @@ def main():
             means = {name: float(np.mean(values)) for name, values in timings.items()}
             results[method] = {f"{name}_seconds_per_frame": round(value, 4) for name, value in means.items()}
             results[method]["propagation_seconds_per_frame"] = round(sum(means.values()), 4)
+        results["comparisons"] = [comparison(
+            "optical-flow baseline (DIS flow + eq. 4 + CRF)", "s/frame", results["dis"]["propagation_seconds_per_frame"],
+            "the same with OpenCV Farneback flow", results["farneback"]["propagation_seconds_per_frame"], target=0.35,
+            note=f"CRF {results['dis']['crf_seconds_per_frame']:.3f} s of it")]
         tracemalloc.start()  # peak memory of one default step, measured apart (tracing slows numpy down)
         step(frames, 1, start_labels, params, n_classes, None)
         results["peak_python_mib_per_frame"] = round(tracemalloc.get_traced_memory()[1] / 2**20, 1)

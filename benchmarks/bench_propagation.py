@@ -25,10 +25,15 @@ from labelprop.propagation.floors import FLOOR_METHODS, floor_sources  # noqa: E
 from labelprop.propagation.keyframes import propagation_sources  # noqa: E402
 from labelprop.propagation.oracle import superpixel_oracle  # noqa: E402
 from labelprop.propagation.projection import keyframe_cloud, project_votes  # noqa: E402
+from labelprop.propagation.decode import grid_problem  # noqa: E402
+from labelprop.propagation.projection import votes_fractions  # noqa: E402
 from labelprop.propagation.run import PROJECTION_METHODS, decode_frame  # noqa: E402
+from labelprop.propagation.votes import average_scores  # noqa: E402
 from labelprop.superpixels import compute_superpixels  # noqa: E402
+from labelprop.crf import alpha_expansion, potts_energy  # noqa: E402
+from maxflow import fastmin  # noqa: E402
 
-from benchlib import peak_rss_mib, write_report  # noqa: E402
+from benchlib import comparison, peak_rss_mib, write_report  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 10
@@ -48,6 +53,31 @@ def time_projection_method(method, store, sources, superpixels, clouds, poses, p
         project.append(t1 - t0)
         decode.append(time.process_time() - t1)
     return float(np.mean(project)), float(np.mean(decode))
+
+
+def crf_against_pymaxflow(store, sources, superpixels, clouds, poses, params, n_classes):
+    """Our alpha-expansion against PyMaxflow's fastmin.aexpansion_grid on the default decode's
+    CRF of every frame: same unaries, Potts weight, warm start and number of passes; the peer
+    knows no label restriction, so a disallowed label costs it a prohibitive unary instead."""
+    ours_s, peer_s, ours_e, peer_e = [], [], [], []
+    weight, cycles = float(params["potts"]), int(params["max_cycles"])
+    for frame_id, keyframes in sources.items():
+        votes = [project_votes(clouds[k], poses[frame_id], store.depth_m(frame_id), store.intrinsics, params) for k in keyframes]
+        scores = average_scores([votes_fractions(v, superpixels[frame_id], n_classes) for v in votes])
+        problem = grid_problem(scores, superpixels[frame_id], int(params["band_px"]))
+        t0 = time.process_time()
+        ours = alpha_expansion(problem.unary, weight, labels=problem.start, allowed=problem.allowed, max_cycles=cycles)
+        t1 = time.process_time()
+        n_labels = problem.unary.shape[-1]
+        restricted = np.where(problem.allowed, problem.unary, 1e6).astype(np.float64)
+        peer = fastmin.aexpansion_grid(restricted, weight * (1.0 - np.eye(n_labels)), max_cycles=cycles,
+                                       labels=problem.start.astype(np.int32))
+        t2 = time.process_time()
+        ours_s.append(t1 - t0)
+        peer_s.append(t2 - t1)
+        ours_e.append(potts_energy(problem.unary, ours, weight))
+        peer_e.append(potts_energy(problem.unary, peer.astype(np.int64), weight))
+    return float(np.mean(ours_s)), float(np.mean(peer_s)), float(np.sum(ours_e)), float(np.sum(peer_e))
 
 
 def main():
@@ -88,6 +118,16 @@ def main():
         cloud_start = time.process_time()
         keyframe_cloud("k", store.depth_m(store.keyframes[0]), store.label(store.keyframes[0]), poses[store.keyframes[0]], intr)
         results["keyframe_cloud_seconds_once_per_keyframe"] = round(time.process_time() - cloud_start, 4)
+        ours_s, peer_s, ours_e, peer_e = crf_against_pymaxflow(store, sources, superpixels, clouds, poses, params, n_classes)
+        results["alpha_expansion_seconds_per_frame"] = round(ours_s, 4)
+        results["pymaxflow_aexpansion_grid_seconds_per_frame"] = round(peer_s, 4)
+        results["energy_ours_over_pymaxflow"] = round(ours_e / peer_e, 5)
+        results["comparisons"] = [
+            comparison("alpha-expansion (default decode)", "s/frame", ours_s, "PyMaxflow fastmin.aexpansion_grid", peer_s,
+                       note=f"same unaries, weight and passes; energy ours/peer {ours_e / peer_e:.4f}"),
+            comparison("projection + CRF", "s/frame", results["projection_seconds_per_frame"],
+                       "paper's decode (aexpansion_grid to convergence)", results["projection_paper_seconds_per_frame"], target=0.15),
+        ]
         results["peak_python_mib_per_frame"] = round(peak, 1)
         results["max_rss_mib"] = peak_rss_mib()
         write_report("propagation", results)

@@ -7,6 +7,8 @@ contrast-sensitive Potts term, so labels may cross superpixel boundaries.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import cv2
 import numpy as np
 from maxflow import fastmin
@@ -31,33 +33,52 @@ def allowed_near_evidence(evidence: list[np.ndarray], band: int) -> np.ndarray:
     return allowed
 
 
+@dataclass
+class GridProblem:
+    """The default decode's CRF: candidate classes, their superpixel scores, and per pixel the
+    unary -F, the labels allowed near evidence and the warm start (the superpixel's argmax)."""
+
+    candidates: np.ndarray  # (L,) class ids
+    scores: np.ndarray  # (n_sp, L) float32 F of the candidates
+    unary: np.ndarray  # (H, W, L)
+    allowed: np.ndarray  # (H, W, L) bool
+    start: np.ndarray  # (H, W) indices into candidates
+
+
+def grid_problem(scores: np.ndarray, segments: np.ndarray, band_px: int) -> GridProblem | None:
+    """The CRF decode_labels solves (None when no class has evidence). A pixel may take label c
+    only within band_px of a superpixel with evidence for c; superpixels without any evidence
+    may take every candidate."""
+    candidates = candidate_labels(scores)
+    if len(candidates) == 0:
+        return None
+    sub = scores[:, candidates].astype(np.float32)
+    no_evidence_sp = sub.max(axis=1) <= 0
+    allowed = allowed_near_evidence([((sub[:, j] > 0) | no_evidence_sp)[segments] for j in range(len(candidates))], band_px)
+    return GridProblem(candidates, sub, -sub[segments], allowed, np.argmax(sub, axis=1)[segments])
+
+
 def decode_labels(scores: np.ndarray, segments: np.ndarray, params: dict) -> tuple[np.ndarray, np.ndarray]:
     """(labels uint8 (H, W), confidence float32 (H, W)) from superpixel scores F (n_sp, n_classes).
 
-    Unary = -F of the pixel's superpixel; Potts weight params['potts']. A pixel may take label c
-    only within params['band_px'] of a superpixel with evidence for c (superpixels without any
-    evidence may take every candidate). Confidence is F of the chosen label (0 without evidence).
+    Unary = -F of the pixel's superpixel; Potts weight params['potts']; labels restricted to
+    params['band_px'] of their evidence (grid_problem). Confidence is F of the chosen label
+    (0 without evidence).
     """
     if params["no_evidence"] not in NO_EVIDENCE:
         raise ValueError(f"propagation.no_evidence must be one of {NO_EVIDENCE}, found {params['no_evidence']!r}")
-    labels_out = np.zeros(segments.shape, dtype=np.uint8)
-    candidates = candidate_labels(scores)
-    if len(candidates) == 0:
-        return labels_out, np.zeros(segments.shape, dtype=np.float32)
-    sub = scores[:, candidates].astype(np.float32)
-    no_evidence_sp = sub.max(axis=1) <= 0
-    unary = -sub[segments]
-    allowed = allowed_near_evidence([((sub[:, j] > 0) | no_evidence_sp)[segments] for j in range(len(candidates))],
-                                    int(params.get("band_px", 0)))
-    start = np.argmax(sub, axis=1)[segments]
-    if len(candidates) > 1:
-        chosen = alpha_expansion(unary, float(params["potts"]), labels=start, allowed=allowed, max_cycles=params["max_cycles"])
+    problem = grid_problem(scores, segments, int(params.get("band_px", 0)))
+    if problem is None:
+        return np.zeros(segments.shape, dtype=np.uint8), np.zeros(segments.shape, dtype=np.float32)
+    if len(problem.candidates) > 1:
+        chosen = alpha_expansion(problem.unary, float(params["potts"]), labels=problem.start, allowed=problem.allowed,
+                                 max_cycles=params["max_cycles"])
     else:
         chosen = np.zeros(segments.shape, dtype=np.int32)
-    labels_out = candidates[chosen].astype(np.uint8)
-    confidence = sub[segments, chosen]
+    labels_out = problem.candidates[chosen].astype(np.uint8)
+    confidence = problem.scores[segments, chosen]
     if params["no_evidence"] == "unknown":
-        labels_out[no_evidence_sp[segments]] = 0
+        labels_out[(problem.scores.max(axis=1) <= 0)[segments]] = 0
     return labels_out, confidence.astype(np.float32)
 
 
