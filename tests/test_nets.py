@@ -6,6 +6,7 @@ import torch
 
 from labelprop.io.images import write_color, write_label
 from labelprop.nets import LabelledImages, Sample, SegNet, class_pixel_counts, median_frequency_weights, predict_labels, train_segnet
+from labelprop.nets.data import MEAN, STD
 from labelprop.nets.segnet import DecoderStage, EncoderStage, max_unpool2x2
 from labelprop.nets.training import load_model, save_model, weighted_loss
 
@@ -16,18 +17,27 @@ TINY = {
 
 
 def test_pooling_indices_unpool_back_to_the_encoder_size():
-    x = torch.randn(2, 3, 13, 18)  # odd height: unpooling must restore it exactly
-    enc, dec = EncoderStage(3, 5, 1), DecoderStage(5, 3, 2)
-    pooled, indices, size = enc(x)
-    assert pooled.shape == (2, 5, 6, 9) and indices.shape == pooled.shape
-    assert dec(pooled, indices, size).shape == (2, 3, 13, 18)
-    # unpooling puts every pooled maximum back where the encoder found it, as MaxUnpool2d does
-    unpooled = max_unpool2x2(pooled, indices, size)
-    assert torch.equal(unpooled, torch.nn.MaxUnpool2d(2, 2)(pooled, indices, output_size=size))
-    feats = enc.convs(x)
-    nonzero = unpooled != 0
-    assert torch.equal(unpooled[nonzero], feats[nonzero])
-    assert int(nonzero.sum()) <= pooled.numel()
+    for layout in (torch.contiguous_format, torch.channels_last):
+        x = torch.randn(2, 3, 13, 18).to(memory_format=layout)  # odd height: unpooling must restore it exactly
+        enc, dec = EncoderStage(3, 5, 1), DecoderStage(5, 3, 2)
+        pooled, indices, prepool = enc(x)
+        assert pooled.shape == (2, 5, 6, 9) and indices.shape == pooled.shape and prepool.shape == (2, 5, 13, 18)
+        assert dec(pooled, indices, prepool).shape == (2, 3, 13, 18)
+        # unpooling puts every pooled maximum back where the encoder found it, as MaxUnpool2d does
+        unpooled = max_unpool2x2(pooled, indices, prepool)
+        assert torch.equal(unpooled, torch.nn.MaxUnpool2d(2, 2)(pooled, indices, output_size=prepool.shape[-2:]))
+        assert unpooled.is_contiguous(memory_format=layout)
+        nonzero = unpooled != 0
+        assert torch.equal(unpooled[nonzero], prepool[nonzero])
+        assert int(nonzero.sum()) <= pooled.numel()
+
+
+def test_unpooling_gradient_is_the_gather_at_the_indices():
+    pooled, indices = torch.nn.functional.max_pool2d(torch.randn(2, 4, 10, 12), 2, 2, return_indices=True)
+    pooled.requires_grad_()
+    grad = torch.randn(2, 4, 10, 12)
+    max_unpool2x2(pooled, indices, torch.empty(2, 4, 10, 12)).backward(grad)
+    assert torch.equal(pooled.grad, grad.flatten(2).gather(2, indices.flatten(2)).view_as(pooled))
 
 
 def test_segnet_output_has_input_size_and_class_channels():
@@ -97,10 +107,13 @@ def test_training_reduces_the_loss_and_predicts_the_pattern(tiny_images):
     assert (predicted[label > 0] == label[label > 0]).mean() > 0.8
 
 
-def test_one_step_is_deterministic(tiny_images):
+def test_training_is_deterministic_and_restores_torch_settings(tiny_images):
     weights = np.array([0.0, 1.0, 1.0])
-    a = train_segnet(tiny_images, weights, TINY, iterations=1, progress=False)
-    b = train_segnet(tiny_images, weights, TINY, iterations=1, progress=False)
+    fill = torch.utils.deterministic.fill_uninitialized_memory
+    a = train_segnet(tiny_images, weights, TINY, iterations=3, progress=False)
+    b = train_segnet(tiny_images, weights, TINY, iterations=3, progress=False)
+    assert torch.utils.deterministic.fill_uninitialized_memory == fill
+    assert not torch.are_deterministic_algorithms_enabled()
     assert a.losses == b.losses
     for p, q in zip(a.model.state_dict().values(), b.model.state_dict().values()):
         assert torch.equal(p, q)
@@ -130,6 +143,34 @@ def test_saved_model_round_trip(tiny_images, tmp_path):
     assert meta["size"] == [24, 16] and meta["widths"] == [4, 8]
     x = torch.randn(1, 3, 16, 24)
     assert torch.equal(model(x), result.model(x))
+
+
+def test_batch_is_the_normalised_mirrored_images(tiny_images):
+    indices, flips = [2, 0, 2], [True, False, False]
+    images, targets = tiny_images.batch(indices, flips)
+    assert images.shape == (3, 3, 16, 24) and images.is_contiguous(memory_format=torch.channels_last)
+    assert targets.dtype == torch.int64
+    for image, target, index, flip in zip(images, targets, indices, flips):
+        rgb, label = tiny_images.arrays(index)
+        if flip:
+            rgb, label = rgb[:, ::-1], label[:, ::-1]
+        expected = (rgb.astype(np.float32) / 255.0 - MEAN) / STD
+        assert torch.equal(image.permute(1, 2, 0), torch.from_numpy(expected))
+        assert torch.equal(target, torch.from_numpy(label.astype(np.int64)))
+    assert np.array_equal(tiny_images.arrays(2)[0], tiny_images.read(2)[0])  # the batch left the cache as read
+    uncached = LabelledImages(tiny_images.samples, tiny_images.size, 3, cache=False)
+    assert all(torch.equal(p, q) for p, q in zip(uncached.batch(indices, flips), (images, targets)))
+
+
+def test_prediction_batches_frames_of_each_size(tiny_images):
+    model = SegNet(3, (4, 8), (1, 1)).eval()
+    rgb = tiny_images.arrays(1)[0]
+    frames = [rgb, np.ascontiguousarray(rgb[:, ::-1]), np.pad(rgb, ((0, 8), (0, 8), (0, 0))), rgb]
+    together = predict_labels(model, frames, (24, 16), batch_size=3)
+    alone = [predict_labels(model, [f], (24, 16))[0] for f in frames]
+    assert [p.shape for p in together] == [(16, 24), (16, 24), (24, 32), (16, 24)]
+    assert all(np.array_equal(p, q) for p, q in zip(together, alone))
+    assert np.array_equal(together[0], together[3]) and all(set(np.unique(p)) <= {1, 2} for p in together)
 
 
 def test_bad_label_file_names_the_file(tmp_path):

@@ -45,13 +45,24 @@ def resize_label(label: np.ndarray, size: tuple[int, int]) -> np.ndarray:
     return cv2.resize(label, size, interpolation=cv2.INTER_NEAREST)
 
 
-def to_tensor(rgb: np.ndarray) -> torch.Tensor:
-    """(H, W, 3) uint8 RGB -> normalised (3, H, W) float32."""
-    return torch.from_numpy(((rgb.astype(np.float32) / 255.0 - MEAN) / STD).transpose(2, 0, 1).copy())
+def normalize(rgb: torch.Tensor) -> torch.Tensor:
+    """(N, H, W, 3) uint8 RGB -> normalised (N, 3, H, W) float32, channels-last in memory (the
+    layout the network's convolutions run in, so they need no copy)."""
+    x = rgb.to(torch.float32) / 255.0
+    return ((x - torch.from_numpy(MEAN)) / torch.from_numpy(STD)).permute(0, 3, 1, 2)
+
+
+def mirror(batch: torch.Tensor, flips) -> torch.Tensor:
+    """Flip, in place, the images of `batch` (N, H, W, ...) whose entry in `flips` is true."""
+    flips = torch.as_tensor(np.asarray(flips, dtype=bool))
+    if bool(flips.any()):
+        batch[flips] = batch[flips].flip(2)
+    return batch
 
 
 class LabelledImages:
-    """Samples read once at `size` (width, height) and kept in memory as uint8 arrays."""
+    """Samples read once at `size` (width, height); with `cache`, kept in memory as two uint8
+    arrays (images and labels of every sample), so a batch is one indexing of each."""
 
     def __init__(self, samples: list[Sample], size: tuple[int, int], n_classes: int, cache: bool = True):
         if not samples:
@@ -60,34 +71,45 @@ class LabelledImages:
         self.size = tuple(size)
         self.n_classes = n_classes
         self.cache = cache
-        self._store: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        width, height = self.size
+        self._rgb = np.zeros((len(samples), height, width, 3), np.uint8) if cache else None
+        self._label = np.zeros((len(samples), height, width), np.uint8) if cache else None
+        self._loaded = np.zeros(len(samples), bool)
 
     def __len__(self) -> int:
         return len(self.samples)
 
-    def arrays(self, index: int) -> tuple[np.ndarray, np.ndarray]:
-        if index in self._store:
-            return self._store[index]
+    def read(self, index: int) -> tuple[np.ndarray, np.ndarray]:
+        """Decode sample `index` from its files, at network resolution."""
         sample = self.samples[index]
         rgb = read_color(sample.color)
         label = read_label(sample.label, size=(rgb.shape[1], rgb.shape[0]), n_classes=self.n_classes)
-        pair = (resize_color(rgb, self.size), resize_label(label, self.size))
-        if self.cache:
-            self._store[index] = pair
-        return pair
+        return resize_color(rgb, self.size), resize_label(label, self.size)
+
+    def arrays(self, index: int) -> tuple[np.ndarray, np.ndarray]:
+        if not self.cache:
+            return self.read(index)
+        if not self._loaded[index]:
+            self._rgb[index], self._label[index] = self.read(index)
+            self._loaded[index] = True
+        return self._rgb[index], self._label[index]
 
     def labels(self):
         """Every label map at network resolution (for the class weights)."""
         for index in range(len(self)):
             yield self.arrays(index)[1]
 
+    def _gather(self, indices) -> tuple[torch.Tensor, torch.Tensor]:
+        """Images (N, H, W, 3) and labels (N, H, W) of `indices` as new uint8 tensors."""
+        if not self.cache:
+            pairs = [self.read(int(i)) for i in indices]
+            return torch.from_numpy(np.stack([p[0] for p in pairs])), torch.from_numpy(np.stack([p[1] for p in pairs]))
+        for index in indices:  # decodes only what no earlier batch has
+            self.arrays(int(index))
+        order = torch.as_tensor(np.asarray(indices, dtype=np.int64))
+        return torch.from_numpy(self._rgb)[order], torch.from_numpy(self._label)[order]
+
     def batch(self, indices, flips) -> tuple[torch.Tensor, torch.Tensor]:
         """Images (N, 3, H, W) and targets (N, H, W) int64, mirrored where `flips` is true."""
-        images, targets = [], []
-        for index, flip in zip(indices, flips):
-            rgb, label = self.arrays(int(index))
-            if flip:
-                rgb, label = rgb[:, ::-1], label[:, ::-1]
-            images.append(to_tensor(rgb))
-            targets.append(torch.from_numpy(label.astype(np.int64)))
-        return torch.stack(images), torch.stack(targets)
+        rgb, labels = self._gather(indices)
+        return normalize(mirror(rgb, flips)), mirror(labels, flips).to(torch.int64)

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import contextlib
+import ctypes
+import ctypes.util
 import random
 
 import numpy as np
@@ -17,18 +19,35 @@ def select_device(name: str = "auto") -> torch.device:
     return torch.device(name)
 
 
+def keep_freed_memory(limit: int = 1 << 30) -> bool:
+    """Ask glibc to keep freed blocks of up to `limit` bytes for reuse instead of unmapping them.
+
+    By default a training step's large activation buffers go back to the OS when freed and are
+    page-faulted in afresh at the next step (about 5000 faults, a sixth of a CPU step at
+    128x96). Process-wide and idempotent; values are unaffected. False where the C library is
+    not glibc."""
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        m_trim_threshold, m_mmap_threshold = -1, -3
+        return bool(libc.mallopt(m_mmap_threshold, limit)) and bool(libc.mallopt(m_trim_threshold, limit))
+    except (OSError, AttributeError):
+        return False
+
+
 @contextlib.contextmanager
 def deterministic(seed: int, num_threads: int, device: torch.device):
     """Fixed seeds and deterministic kernels within the block; torch's global thread count and
-    determinism flag are restored afterwards, so callers in the same process are unaffected."""
+    determinism settings are restored afterwards, so callers in the same process are unaffected."""
     threads, flag = torch.get_num_threads(), torch.are_deterministic_algorithms_enabled()
     warn = torch.is_deterministic_algorithms_warn_only_enabled()
+    fill = torch.utils.deterministic.fill_uninitialized_memory
     try:
         make_deterministic(seed, num_threads, device)
         yield
     finally:
         torch.set_num_threads(threads)
         torch.use_deterministic_algorithms(flag, warn_only=warn)
+        torch.utils.deterministic.fill_uninitialized_memory = fill
 
 
 def make_deterministic(seed: int, num_threads: int, device: torch.device) -> None:
@@ -39,5 +58,8 @@ def make_deterministic(seed: int, num_threads: int, device: torch.device) -> Non
     if num_threads > 0:
         torch.set_num_threads(num_threads)
     torch.use_deterministic_algorithms(True, warn_only=device.type == "cuda")
+    # Deterministic mode also fills every new tensor with NaN, about 5 % of a CPU training step;
+    # no kernel here reads memory it has not written (two runs give byte-identical weights).
+    torch.utils.deterministic.fill_uninitialized_memory = False
     if device.type == "cuda":
         torch.backends.cudnn.benchmark = False

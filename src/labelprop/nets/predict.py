@@ -8,21 +8,31 @@ import numpy as np
 import torch
 from torch.nn import functional as F
 
-from labelprop.nets.data import resize_color, to_tensor
+from labelprop.nets.data import normalize, resize_color
+from labelprop.nets.device import keep_freed_memory
 from labelprop.nets.segnet import SegNet
 
 
-@torch.no_grad()
+def best_labels(logits: torch.Tensor, shape: tuple[int, int]) -> np.ndarray:
+    """(N, n_classes, h, w) logits -> (N, H, W) uint8 best class of 1..n-1 at frame size `shape`."""
+    full = F.interpolate(logits, size=shape, mode="bilinear", align_corners=False)
+    return (full[:, 1:].argmax(1) + 1).to(torch.uint8).cpu().numpy()
+
+
+@torch.inference_mode()
 def predict_labels(model: SegNet, frames: list[np.ndarray], size: tuple[int, int], device="cpu", batch_size: int = 8) -> list[np.ndarray]:
-    """RGB frames (H, W, 3) uint8 -> (H, W) uint8 predicted class ids, each at its own size."""
+    """RGB frames (H, W, 3) uint8 -> (H, W) uint8 predicted class ids, each at its own size.
+    Frames of one size share a forward pass and one upsampling, `batch_size` at a time."""
     model.eval()
-    out = []
-    for start in range(0, len(frames), batch_size):
-        chunk = frames[start : start + batch_size]
-        images = torch.stack([to_tensor(resize_color(f, tuple(size))) for f in chunk]).to(device)
-        logits = model(images)
-        for frame, logit in zip(chunk, logits):
-            full = F.interpolate(logit[None], size=frame.shape[:2], mode="bilinear", align_corners=False)[0]
-            full[0] = -torch.inf
-            out.append(full.argmax(0).to(torch.uint8).cpu().numpy())
+    keep_freed_memory()
+    out: list[np.ndarray | None] = [None] * len(frames)
+    by_shape: dict[tuple[int, int], list[int]] = {}
+    for i, frame in enumerate(frames):
+        by_shape.setdefault(frame.shape[:2], []).append(i)
+    for shape, members in by_shape.items():
+        for start in range(0, len(members), batch_size):
+            chunk = members[start : start + batch_size]
+            rgb = torch.from_numpy(np.stack([resize_color(frames[i], tuple(size)) for i in chunk]))
+            for i, labels in zip(chunk, best_labels(model(normalize(rgb).to(device)), shape)):
+                out[i] = labels
     return out

@@ -31,27 +31,21 @@ class EncoderStage(nn.Module):
         self.pool = nn.MaxPool2d(2, stride=2, return_indices=True)
 
     def forward(self, x: torch.Tensor):
+        """-> (pooled, indices, the pre-pool map): the decoder unpools into the last one's shape."""
         x = self.convs(x)
-        size = x.shape[-2:]
         pooled, indices = self.pool(x)
-        return pooled, indices, size
+        return pooled, indices, x
 
 
-def max_unpool2x2(x: torch.Tensor, indices: torch.Tensor, size) -> torch.Tensor:
-    """Place each value back at its 2x2-window maximum's position (zeros elsewhere).
+def max_unpool2x2(x: torch.Tensor, indices: torch.Tensor, like: torch.Tensor) -> torch.Tensor:
+    """Place each value back at its 2x2-window maximum's position in a zero map shaped like `like`
+    (the encoder's pre-pool map; odd sizes keep a zero last row / column).
 
-    Same result as nn.MaxUnpool2d(2, 2), written with masks and a reshape instead of a
-    scatter: 2x2 / stride-2 windows never overlap, so this is exact, and it has a
-    deterministic backward (PyTorch flags max_unpool2d as nondeterministic)."""
-    height, width = int(size[0]), int(size[1])
-    n, c, h, w = x.shape
-    row, col = indices // width, indices % width
-    local = (row % 2) * 2 + (col % 2)  # which cell of its window held the maximum
-    cells = torch.stack([x * (local == k) for k in range(4)], dim=2)  # (n, c, 4, h, w)
-    out = cells.view(n, c, 2, 2, h, w).permute(0, 1, 4, 2, 5, 3).reshape(n, c, 2 * h, 2 * w)
-    if (2 * h, 2 * w) != (height, width):  # odd sizes: the dropped last row/column is zero
-        out = nn.functional.pad(out, (0, width - 2 * w, 0, height - 2 * h))
-    return out
+    Same result as nn.MaxUnpool2d(2, 2), computed as max pooling's own backward: a scatter at the
+    indices whose gradient is a gather. Both are deterministic on CPU (PyTorch flags
+    max_unpool2d as nondeterministic), take one pass each, and keep `like`'s memory layout, so
+    the next convolution needs no channels-last copy."""
+    return torch.ops.aten.max_pool2d_with_indices_backward(x, like.detach(), [2, 2], [2, 2], [0, 0], [1, 1], False, indices)
 
 
 class DecoderStage(nn.Module):
@@ -62,8 +56,8 @@ class DecoderStage(nn.Module):
         layers = [conv_bn_relu(c_in, c_in) for _ in range(n_convs - 1)] + [conv_bn_relu(c_in, c_out)]
         self.convs = nn.Sequential(*layers)
 
-    def forward(self, x: torch.Tensor, indices: torch.Tensor, size) -> torch.Tensor:
-        return self.convs(max_unpool2x2(x, indices, size))
+    def forward(self, x: torch.Tensor, indices: torch.Tensor, like: torch.Tensor) -> torch.Tensor:
+        return self.convs(max_unpool2x2(x, indices, like))
 
 
 class SegNet(nn.Module):
@@ -89,10 +83,10 @@ class SegNet(nn.Module):
         """(N, 3, H, W) images -> (N, n_classes, H, W) logits; any H, W of at least 2**stages."""
         skips = []
         for stage in self.encoder:
-            x, indices, size = stage(x)
-            skips.append((indices, size))
-        for stage, (indices, size) in zip(reversed(self.decoder), reversed(skips)):
-            x = stage(x, indices, size)
+            x, indices, like = stage(x)
+            skips.append((indices, like))
+        for stage, (indices, like) in zip(reversed(self.decoder), reversed(skips)):
+            x = stage(x, indices, like)
         return self.classifier(x)
 
 

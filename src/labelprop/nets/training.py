@@ -22,7 +22,7 @@ from tqdm import tqdm
 
 from labelprop.io.atomic import atomic_path
 from labelprop.nets.data import LabelledImages
-from labelprop.nets.device import deterministic, select_device
+from labelprop.nets.device import deterministic, keep_freed_memory, select_device
 from labelprop.nets.segnet import SegNet, build_segnet
 
 log = logging.getLogger("labelprop")
@@ -81,7 +81,7 @@ def run_key(settings: dict, data: LabelledImages, weights: np.ndarray, iteration
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
-def _save_checkpoint(path: Path, key: str, iteration: int, model, optimizer, losses) -> None:
+def save_checkpoint(path: Path, key: str, iteration: int, model, optimizer, losses) -> None:
     with atomic_path(path) as tmp:
         torch.save({"key": key, "iteration": iteration, "model": model.state_dict(), "optimizer": optimizer.state_dict(), "losses": losses}, tmp)
 
@@ -97,6 +97,7 @@ def train_segnet(
 ) -> TrainResult:
     """Train for `iterations`; `stop_after` ends early (as an interruption would, for tests)."""
     device = select_device(settings["device"])
+    keep_freed_memory()
     with deterministic(settings["seed"], settings["num_threads"], device):
         return _train(data, weights, settings, iterations, device, checkpoint_dir, progress, stop_after)
 
@@ -134,7 +135,7 @@ def _train(data, weights, settings, iterations, device, checkpoint_dir, progress
         bar.set_postfix(loss=f"{losses[-1][1]:.3f}", refresh=False)
         done = iteration + 1
         if checkpoint is not None and (done % settings["checkpoint_every"] == 0 or done == end):
-            _save_checkpoint(checkpoint, key, done, model, optimizer, losses)
+            save_checkpoint(checkpoint, key, done, model, optimizer, losses)
     bar.close()
     return TrainResult(model.eval(), losses, start)
 
