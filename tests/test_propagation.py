@@ -126,6 +126,27 @@ def propagated(synthetic_store, tmp_path_factory):
     return root, split, classes, config
 
 
+@pytest.mark.parametrize("max_cycles", [1, 2])
+def test_the_fast_crf_labels_the_smoke_frames_as_the_plain_one(synthetic_store, propagated, tmp_path, monkeypatch, max_cycles):
+    """The fixed-pixel reduction of labelprop.crf.potts is exact: the smoke sequence propagated
+    with it and with the plain alpha-expansion (tests/plain_potts.py) gets the same labels."""
+    import labelprop.propagation.decode as decode
+    from plain_potts import plain_alpha_expansion
+
+    root, split, classes, config = propagated
+    params = {**config["propagation"], "max_cycles": max_cycles}
+    superpixels = read_superpixels(root / "sp", synthetic_store.size)
+    runs = {}
+    for name, solver in (("fast", decode.alpha_expansion), ("plain", plain_alpha_expansion)):
+        monkeypatch.setattr(decode, "alpha_expansion", solver)
+        propagate_projection(synthetic_store, split["propagate"], synthetic_store.poses_gt(), superpixels, params,
+                             classes.palette, tmp_path / name, progress=False)
+        runs[name] = PropagatedLabels(tmp_path / name, synthetic_store.size)
+    assert runs["fast"].frames == runs["plain"].frames
+    for frame_id in runs["fast"].frames:
+        assert np.array_equal(runs["fast"].labels(frame_id), runs["plain"].labels(frame_id)), frame_id
+
+
 def test_end_to_end_on_a_synthetic_store(synthetic_store, propagated):
     root, split, classes, _ = propagated
     out = PropagatedLabels(root / "out", synthetic_store.size)
