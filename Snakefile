@@ -23,6 +23,11 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OPEN
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 
 from labelprop.config import compose_config
+from labelprop.memory import with_malloc_tunables
+
+# Every job keeps freed memory for reuse instead of page-faulting its per-frame arrays in afresh
+# (labelprop.memory; a third of the CRF's time). Tunables the shell already sets are kept.
+os.environ["GLIBC_TUNABLES"] = with_malloc_tunables(os.environ.get("GLIBC_TUNABLES"))
 from labelprop.config.compose import ConfigError
 
 

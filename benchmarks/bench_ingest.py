@@ -19,13 +19,14 @@ from labelprop.classes import ClassSet  # noqa: E402
 from labelprop.datasets.ingest import convert  # noqa: E402
 from labelprop.datasets.real import ReadOptions  # noqa: E402
 from labelprop.shared_data import REDKITCHEN, shared_data_root  # noqa: E402
-from benchlib import peak_rss_mib, write_report  # noqa: E402
+from benchlib import peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 SOURCE = shared_data_root().joinpath(*REDKITCHEN)  # $LABELPROP_SHARED_DATA, else ../shared/data
 CLASSES = {"name": "bench", "classes": [{"name": "unknown", "color": [0, 0, 0]}, {"name": "wall", "color": [9, 9, 9]}]}
 
 
 def main() -> None:
+    pipeline_allocator()
     parser = argparse.ArgumentParser()
     parser.add_argument("--frames", type=int, default=100)
     parser.add_argument("--source", type=Path, default=SOURCE)

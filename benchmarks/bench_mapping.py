@@ -34,7 +34,7 @@ from labelprop.mapping.fusion import fuse_frames  # noqa: E402
 from labelprop.semantics.features import segment_features  # noqa: E402
 from labelprop.semantics.nyu_labelled import image_segments  # noqa: E402
 
-from benchlib import comparison, peak_rss_mib, write_report  # noqa: E402
+from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 INTR = Intrinsics(640, 480, 525.0, 525.0, 319.5, 239.5)
@@ -113,6 +113,7 @@ def frames(count: int, rng):
 
 
 def main() -> None:
+    pipeline_allocator()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--voxels", type=int, nargs="+", default=[100_000, 300_000, 1_000_000])
     parser.add_argument("--frames", type=int, default=10)

@@ -25,7 +25,7 @@ from labelprop.propagation.histograms import superpixel_histograms  # noqa: E402
 from labelprop.propagation.optical_flow import transfer_scores  # noqa: E402
 from labelprop.superpixels import compute_superpixels  # noqa: E402
 
-from benchlib import comparison, peak_rss_mib, write_report  # noqa: E402
+from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 8
@@ -50,6 +50,7 @@ def step(frames, k, labels_prev, params, n_classes, timings):
 
 
 def main():
+    pipeline_allocator()
     config = compose_config([])
     params = config["propagation"]
     n_classes = len(config["classes"]["propagation"]["classes"])

@@ -33,7 +33,7 @@ from labelprop.poses.stage import make_estimator  # noqa: E402
 from labelprop.poses.trajectory import trajectory_error  # noqa: E402
 from labelprop.shared_data import REDKITCHEN, SharedDataMissing, find_shared_data, shared_data_root  # noqa: E402
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from benchlib import comparison, peak_rss_mib, write_report  # noqa: E402
+from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 SEVEN_SCENES = shared_data_root().joinpath(*REDKITCHEN)
@@ -137,6 +137,7 @@ def synthetic_sequence(n_frames: int):
 
 
 def main() -> None:
+    pipeline_allocator()
     parser = argparse.ArgumentParser()
     parser.add_argument("--frames", type=int, default=None, help="7-Scenes frames to use (default all 1000)")
     parser.add_argument("--synthetic-frames", type=int, default=120)

@@ -33,7 +33,7 @@ from labelprop.superpixels import compute_superpixels  # noqa: E402
 from labelprop.crf import alpha_expansion, potts_energy  # noqa: E402
 from maxflow import fastmin  # noqa: E402
 
-from benchlib import comparison, peak_rss_mib, write_report  # noqa: E402
+from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 10
@@ -81,6 +81,7 @@ def crf_against_pymaxflow(store, sources, superpixels, clouds, poses, params, n_
 
 
 def main():
+    pipeline_allocator()
     config = compose_config([])
     params = config["propagation"]
     with tempfile.TemporaryDirectory() as tmp:

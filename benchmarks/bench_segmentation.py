@@ -29,7 +29,7 @@ from labelprop.io import FrameStore  # noqa: E402
 from labelprop.segmentation import segment_sequence  # noqa: E402
 from labelprop.segmentation.streamgbh import streamgbh_sequence  # noqa: E402
 
-from benchlib import peak_rss_mib, write_report  # noqa: E402
+from benchlib import peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -57,6 +57,7 @@ def timed(function):
 
 
 def main() -> None:
+    pipeline_allocator()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=20)
     parser.add_argument("--store", type=Path, default=None)

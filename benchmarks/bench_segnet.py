@@ -257,7 +257,8 @@ def measure_paper(threads: int, iterations: int) -> dict:
     import torch
 
     from labelprop.config import compose_config
-    from labelprop.nets.device import deterministic, keep_freed_memory, select_device
+    from labelprop.memory import keep_freed_memory
+    from labelprop.nets.device import deterministic, select_device
     from labelprop.nets.segnet import build_segnet
     from labelprop.nets.training import make_optimizer, weighted_loss
 

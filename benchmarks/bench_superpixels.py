@@ -22,7 +22,7 @@ from labelprop.config import compose_config  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
 from labelprop.superpixels import METHODS, compute_superpixels  # noqa: E402
-from benchlib import comparison, peak_rss_mib, write_report  # noqa: E402
+from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 cv2.setNumThreads(1)
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
@@ -70,6 +70,7 @@ def matched(frames, intr, config, method: str, target: float, rounds: int = 4) -
 
 
 def main():
+    pipeline_allocator()
     with tempfile.TemporaryDirectory() as tmp:
         store, config = bench_store(Path(tmp))
         frames = [(store.color(f), store.depth_m(f)) for f in store.frame_ids]

@@ -27,7 +27,7 @@ import numpy as np  # noqa: E402
 import open3d as o3d  # noqa: E402
 import yaml  # noqa: E402
 
-from benchlib import comparison, peak_rss_mib, write_report  # noqa: E402
+from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence  # noqa: E402
 from labelprop.datasets.synthetic.render import FrameRenderer  # noqa: E402
 from labelprop.open3d_threads import single_threaded  # noqa: E402
@@ -69,6 +69,7 @@ def render_comparison(cpu_ms: list[float], cast_ms: float, settings) -> dict:
 
 
 def main() -> None:
+    pipeline_allocator()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=60)
     parser.add_argument("--width", type=int, default=640)

@@ -7,7 +7,15 @@ import json
 import resource
 from pathlib import Path
 
+from labelprop.memory import keep_freed_memory
+
 OUT = Path(__file__).resolve().parent / "out"
+
+
+def pipeline_allocator() -> bool:
+    """Run with the allocator setting every workflow job has (labelprop.memory), so a benchmark
+    measures what the stage costs in the pipeline."""
+    return keep_freed_memory()
 
 
 def peak_rss_mib() -> float:

@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import contextlib
-import ctypes
-import ctypes.util
 import random
 
 import numpy as np
@@ -17,22 +15,6 @@ def select_device(name: str = "auto") -> torch.device:
     if name.startswith("cuda") and not torch.cuda.is_available():
         raise ValueError(f"segnet.device={name} but no CUDA GPU is available; use device=auto or cpu")
     return torch.device(name)
-
-
-def keep_freed_memory(limit: int = 1 << 30) -> bool:
-    """Ask glibc to keep freed blocks of up to `limit` bytes for reuse instead of unmapping them.
-
-    By default a training step's large activation buffers go back to the OS when freed and are
-    page-faulted in afresh at the next step (about 5000 faults, a sixth of a CPU step at
-    128x96). Process-wide and idempotent; values are unaffected. False where the C library is
-    not glibc."""
-    try:
-        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
-        m_trim_threshold, m_mmap_threshold = -1, -3
-        return bool(libc.mallopt(m_mmap_threshold, limit)) and bool(libc.mallopt(m_trim_threshold, limit))
-    except (OSError, AttributeError):
-        return False
-
 
 @contextlib.contextmanager
 def deterministic(seed: int, num_threads: int, device: torch.device):
@@ -48,7 +30,6 @@ def deterministic(seed: int, num_threads: int, device: torch.device):
         torch.set_num_threads(threads)
         torch.use_deterministic_algorithms(flag, warn_only=warn)
         torch.utils.deterministic.fill_uninitialized_memory = fill
-
 
 def make_deterministic(seed: int, num_threads: int, device: torch.device) -> None:
     """Fixed seeds and deterministic kernels (CUDA only warns where an op has none)."""

@@ -9,7 +9,7 @@ import torch
 from torch.nn import functional as F
 
 from labelprop.nets.data import normalize, resize_color
-from labelprop.nets.device import keep_freed_memory
+from labelprop.memory import keep_freed_memory
 from labelprop.nets.segnet import SegNet
 
 

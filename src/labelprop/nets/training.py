@@ -22,7 +22,8 @@ from tqdm import tqdm
 
 from labelprop.io.atomic import atomic_path
 from labelprop.nets.data import LabelledImages
-from labelprop.nets.device import deterministic, keep_freed_memory, select_device
+from labelprop.memory import keep_freed_memory
+from labelprop.nets.device import deterministic, select_device
 from labelprop.nets.segnet import SegNet, build_segnet
 
 log = logging.getLogger("labelprop")
