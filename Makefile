@@ -133,7 +133,8 @@ docs: setup
 	  && $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme docs/speed.md; \
 	else echo "no benchmarks/out/summary.md yet: make bench fills the benchmark tables"; fi
 	@if [ -f $(RESULTS)/benchmarks/speed.md ]; then \
-	  $(BIN)/python -m labelprop.docs_block --block speed --summary $(RESULTS)/benchmarks/speed.md --readme docs/speed.md; \
+	  $(BIN)/python -m labelprop.docs_block --block speed --summary $(RESULTS)/benchmarks/speed.md --readme docs/speed.md \
+	  && $(BIN)/python -m labelprop.docs_block --block runtime --summary $(RESULTS)/benchmarks/speed_summary.md --readme README.md; \
 	else echo "no $(RESULTS)/benchmarks/speed.md yet: make reproduce fills docs/speed.md's run table"; fi
 
 # Every stage's benchmark, then one summary of each against its peer library (benchmarks/out/summary.md).

@@ -67,6 +67,9 @@ def test_written_table_and_a_broken_benchmark_file(run):
     assert "94 s of jobs in all, 2.0 min from the first job's start to the last job's end" in text
     assert [line.split("|")[1].strip() for line in text.splitlines() if line.startswith("| ")][1:] == ["segnet", "superpixels", "propagation"]
     assert pd.read_csv(md.with_suffix(".csv"))["jobs"].sum() == 4
+    line = (run / "benchmarks" / "speed_summary.md").read_text()
+    assert "4 jobs, 94 s of job time" in line and "2.0 min from the first job's start" in line
+    assert "the largest costs: segnet train 60 s, superpixels planes 30 s, propagation projection 4 s" in line
     (run / "benchmarks" / "poses").mkdir()
     (run / "benchmarks" / "poses" / "bad.tsv").write_text("not a table")
     with pytest.raises(InputError, match="bad.tsv"):

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,6 +21,7 @@ from pathlib import Path
 import pandas as pd
 
 from labelprop.errors import InputError
+from labelprop.io.atomic import atomic_write_text
 from labelprop.tables import write_table
 
 # stages whose jobs each handle one sequence, and the folder holding what they handled
@@ -134,7 +136,17 @@ def write_speed_table(results: Path) -> Path:
     out = results / "benchmarks" / "speed"
     write_table(table.round({"seconds": 1, "seconds_per_frame": 4, "max_seconds": 1, "peak_rss_mb": 0}),
                 out.with_suffix(".csv"), out.with_suffix(".md"), title="Speed of the last run, per stage", notes=notes)
+    atomic_write_text(results / "benchmarks" / "speed_summary.md", run_sentence(table, span, results.name))
     return out.with_suffix(".md")
+
+
+def run_sentence(table: pd.DataFrame, span: float, results_name: str) -> str:
+    """One line for the README: the run's wall time and its three largest costs."""
+    top = ", ".join(f"{r.stage} {r.method} {r.seconds:.0f} s" for r in table.head(3).itertuples())
+    return (f"Time of the run in `{results_name}/`, measured: {int(table['jobs'].sum())} jobs, "
+            f"{table['seconds'].sum():.0f} s of job time on {os.cpu_count()} cores, "
+            f"{span / 60:.1f} min from the first job's start to the last job's end; the largest costs: {top} "
+            f"(docs/speed.md).\n")
 
 
 def main(argv=None) -> None:

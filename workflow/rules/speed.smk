@@ -12,6 +12,7 @@ rule speed_table:
     output:
         csv=f"{SPEED_TABLE}.csv",
         md=f"{SPEED_TABLE}.md",
+        sentence=f"{RESULTS}/benchmarks/speed_summary.md",
         html=report(f"{RESULTS}/report/speed.html", caption="../report/speed.rst", category="Speed",
                     subcategory="Time and memory per stage"),
     log:
@@ -23,4 +24,4 @@ rule speed_table:
         "../scripts/speed_table.py"
 
 
-ALL_TARGETS += [f"{SPEED_TABLE}.csv", f"{SPEED_TABLE}.md", f"{RESULTS}/report/speed.html"]
+ALL_TARGETS += [f"{SPEED_TABLE}.csv", f"{SPEED_TABLE}.md", f"{RESULTS}/benchmarks/speed_summary.md", f"{RESULTS}/report/speed.html"]
