@@ -146,6 +146,19 @@ def test_feature_odometry_recovers_known_motion(descriptor):
         assert_close_motion(estimate, truth, 0.003, 0.15)
 
 
+def test_keypoints_on_every_frame_join_the_tracked_corners():
+    gt = circle_poses(4)
+    runs = {use: estimate_frames(room_frames(gt), INTR, "odometry", cfg(features__keypoints=use, features__descriptor_scale=1.0))
+            for use in ("fallback", "always")}
+    fallback, always = (runs[u][1][1:] for u in ("fallback", "always"))
+    # the tracked corners suffice here, so only `always` adds descriptor matches
+    assert all(a.correspondences > f.correspondences for a, f in zip(always, fallback))
+    for estimate, truth in zip(runs["always"][0], gt):
+        assert_close_motion(estimate, truth, 0.003, 0.15)
+    with pytest.raises(ValueError, match="poses.features.keypoints"):
+        estimate_frames(room_frames(gt), INTR, "odometry", cfg(features__keypoints="sometimes"))
+
+
 def test_icp_fallback_when_ransac_has_too_few_inliers():
     gt = circle_poses(3)
     config = cfg(ransac__min_inliers=10**6)  # no feature fit is ever accepted

@@ -22,6 +22,7 @@ features:
   descriptor_scale: 0.5
   ratio: 0.8
   flann_checks: 32
+  keypoints: fallback
 ransac:
   iterations: 300
   threshold_m: 0.02

@@ -21,6 +21,7 @@ class FeaturesConfig:
     descriptor_scale: float = 0.5  # detect keypoints on the image scaled by this (SIFT's first octave upsamples x2)
     ratio: float = 0.8  # Lowe's ratio test on the two nearest neighbours of the KD-tree (FLANN) search
     flann_checks: int = 32  # leaves visited per FLANN query (speed/accuracy of the approximate search)
+    keypoints: str = "fallback"  # fallback: match keypoints only when the tracked corners give too few inliers | always: on every frame (slower, docs/poses.md)
 
 
 @dataclass

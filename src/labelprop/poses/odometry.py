@@ -23,6 +23,9 @@ from labelprop.poses.icp import icp, icp_image, icp_size
 from labelprop.poses.rigid import RigidFit, ransac_rigid
 
 
+KEYPOINT_USE = ("fallback", "always")  # when descriptor matches join the tracked corners
+
+
 def lift(points: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, edge_ratio: float = 0.03) -> tuple[np.ndarray, np.ndarray]:
     """Pixels (N, 2) -> camera points (N, 3) and a validity mask.
 
@@ -110,6 +113,8 @@ class FeatureOdometry:
     def __init__(self, intr: Intrinsics, cfg: dict):
         self.intr, self.cfg = intr, cfg
         self.fcfg, self.rcfg, self.icfg = cfg["features"], cfg["ransac"], cfg["icp"]
+        if self.fcfg["keypoints"] not in KEYPOINT_USE:
+            raise ValueError(f"poses.features.keypoints must be one of {KEYPOINT_USE}, found {self.fcfg['keypoints']!r}")
         self.matcher = DescriptorMatcher(self.fcfg)
         self.rng = np.random.default_rng(self.rcfg["seed"])
         self.icp_size = icp_size(intr, float(self.icfg["scale"]))
@@ -131,7 +136,8 @@ class FeatureOdometry:
         xyz, valid = lift(tracked[ok], frame.depth_m, self.intr)
         pairs = _Pairs(ref.corners_xyz[ok][valid], xyz[valid])
         fit = self._fit(pairs)
-        if not self._enough(fit, pairs) and self.matcher.detector is not None:
+        always = self.fcfg["keypoints"] == "always"
+        if (always or not self._enough(fit, pairs)) and self.matcher.detector is not None:
             pairs = pairs.add(*self._keypoint_pairs(data))
             fit = self._fit(pairs)
         status.correspondences = len(pairs.src)
