@@ -14,7 +14,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -22,9 +21,10 @@ import pandas as pd
 
 from labelprop.errors import InputError
 from labelprop.io.atomic import atomic_write_text
+from labelprop.propagation.outputs import PropagatedLabels
 from labelprop.tables import write_table
 
-# stages whose jobs each handle one sequence, and the folder holding what they handled
+# stages whose jobs each handle one sequence (and are named after it)
 PER_SEQUENCE = ("ingest", "poses", "superpixels", "propagation", "realism", "split")
 COLUMNS = ["stage", "method", "jobs", "frames", "seconds", "seconds_per_frame", "max_seconds", "peak_rss_mb"]
 
@@ -53,9 +53,21 @@ def read_jobs(results: Path) -> list[Job]:
     return [read_benchmark(p, p.parent.name) for p in sorted(folder.glob("*/*.tsv"))]
 
 
-def sequences_of(results: Path) -> dict[str, Path]:
-    """Sequence name -> its frame store folder, over every dataset of the run."""
-    return {p.name: p for p in sorted((Path(results) / "data").glob("*/*")) if (p / "sequence.json").is_file()}
+@dataclass(frozen=True)
+class Store:
+    folder: Path
+    n_frames: int
+
+
+def sequences_of(results: Path) -> dict[str, Store]:
+    """Sequence name -> its frame store folder and frame count, over every dataset of the run
+    (each sequence.json read once, not once per job)."""
+    stores = {}
+    for folder in sorted((Path(results) / "data").glob("*/*")):
+        if (folder / "sequence.json").is_file():
+            with open(folder / "sequence.json") as handle:
+                stores[folder.name] = Store(folder, len(json.load(handle).get("frame_ids", [])))
+    return stores
 
 
 def split_name(name: str, sequences) -> tuple[str | None, str]:
@@ -74,41 +86,35 @@ def job_method(stage: str, rest: str) -> str:
         return "render_clean"
     if stage in ("ingest", "split") or not rest:
         return "all"
-    return re.split(r"-", rest, maxsplit=1)[0]
-
-
-def store_frames(store: Path) -> int:
-    with open(store / "sequence.json") as handle:
-        return len(json.load(handle).get("frame_ids", []))
+    return rest.split("-", 1)[0]
 
 
 def propagated_frames(results: Path, store: Path, rest: str) -> int | None:
     """Frames a propagation run labelled, from its manifest (the variant folder after the method)."""
     method, _, variant = rest.partition("-")
-    manifest = Path(results) / store.parent.name / store.name / "propagated" / method / variant / "manifest.json"
-    if not manifest.is_file():
-        return None
-    with open(manifest) as handle:
-        return len(json.load(handle).get("frames", {}))
+    run = Path(results) / store.parent.name / store.name / "propagated" / method / variant
+    return len(PropagatedLabels(run).frames) if (run / "manifest.json").is_file() else None
 
 
-def job_row(job: Job, results: Path, stores: dict[str, Path]) -> dict:
+def job_row(job: Job, results: Path, stores: dict[str, Store]) -> dict:
     sequence, rest = split_name(job.name, stores) if job.stage in PER_SEQUENCE else (None, job.name)
     if job.stage == "realism":
         sequence, rest = split_name(job.name.removeprefix("clean-"), stores)
     frames = None
     if sequence is not None:
         store = stores[sequence]
-        frames = propagated_frames(results, store, rest) if job.stage == "propagation" else store_frames(store)
+        frames = propagated_frames(results, store.folder, rest) if job.stage == "propagation" else store.n_frames
     return {"stage": job.stage, "method": job_method(job.stage, rest if sequence else job.name),
             "seconds": job.seconds, "frames": frames, "peak_rss_mb": job.peak_rss_mb}
 
 
-def speed_table(results: Path) -> pd.DataFrame:
+def speed_table(results: Path, jobs: list[Job] | None = None) -> pd.DataFrame:
     """One row per (stage, method): jobs, frames handled, wall seconds (sum and slowest job),
-    seconds per frame where jobs handle frames, and the largest peak memory of a job."""
+    seconds per frame where jobs handle frames, and the largest peak memory of a job.
+    jobs: the run's read_jobs, when the caller has them already."""
     stores = sequences_of(results)
-    rows = pd.DataFrame([job_row(job, results, stores) for job in read_jobs(results)])
+    jobs = read_jobs(results) if jobs is None else jobs
+    rows = pd.DataFrame([job_row(job, results, stores) for job in jobs])
     if rows.empty:
         return pd.DataFrame(columns=COLUMNS)
     grouped = rows.groupby(["stage", "method"], sort=True)
@@ -118,17 +124,18 @@ def speed_table(results: Path) -> pd.DataFrame:
     return table.sort_values("seconds", ascending=False, kind="stable")[COLUMNS].reset_index(drop=True)
 
 
-def run_span_seconds(results: Path) -> float:
+def run_span_seconds(results: Path, jobs: list[Job] | None = None) -> float:
     """Wall time from the first job's start to the last job's end (jobs overlap, so this is less
     than the sum of their seconds)."""
-    jobs = read_jobs(results)
+    jobs = read_jobs(results) if jobs is None else jobs
     return max(j.finished for j in jobs) - min(j.finished - j.seconds for j in jobs) if jobs else 0.0
 
 
 def write_speed_table(results: Path) -> Path:
     results = Path(results)
-    table = speed_table(results)
-    total, span = float(table["seconds"].sum()), run_span_seconds(results)
+    jobs = read_jobs(results)
+    table = speed_table(results, jobs)
+    total, span = float(table["seconds"].sum()), run_span_seconds(results, jobs)
     notes = (f"Wall seconds of every job of the last run, from its Snakemake benchmark file, summed per stage and method; "
              f"{total:.0f} s of jobs in all, {span / 60:.1f} min from the first job's start to the last job's end. "
              "seconds_per_frame divides by the frames the jobs handled (a propagation run: the frames it labelled). "

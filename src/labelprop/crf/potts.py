@@ -23,10 +23,15 @@ def potts_energy(unary: np.ndarray, labels: np.ndarray, weight: float, edge_weig
     (times edge_weights, in `grid_pairs` order, when given)."""
     data = np.take_along_axis(unary, labels[..., None].astype(np.int64), axis=-1).sum()
     if edge_weights is None:
-        cuts = np.count_nonzero(labels[:, 1:] != labels[:, :-1]) + np.count_nonzero(labels[1:] != labels[:-1])
-        return float(data + weight * cuts)
+        return float(data + weight * cut_pairs(labels))
     cut = np.concatenate([(labels[:, 1:] != labels[:, :-1]).ravel(), (labels[1:] != labels[:-1]).ravel()])
     return float(data + weight * float(np.sum(edge_weights[cut], dtype=np.float64)))
+
+
+def cut_pairs(labels: np.ndarray) -> np.int64:
+    """4-connected neighbour pairs of an (H, W) labelling with different labels (a numpy integer,
+    so energies keep float64 arithmetic)."""
+    return np.count_nonzero(labels[:, 1:] != labels[:, :-1]) + np.count_nonzero(labels[1:] != labels[:-1])
 
 
 @lru_cache(maxsize=4)

@@ -15,6 +15,7 @@ from maxflow import fastmin
 
 from labelprop.crf import alpha_expansion
 from labelprop.crf.contrast import contrast_factors
+from labelprop.crf.potts import cut_pairs
 
 NO_EVIDENCE = ("crf", "unknown")
 
@@ -87,8 +88,7 @@ def labelling_energy(scores: np.ndarray, segments: np.ndarray, labels: np.ndarra
     over the classes 1.. (the unknown class 0 never competes) plus potts per cut 4-neighbour pair."""
     chosen = np.clip(labels.astype(np.int64) - 1, 0, None)
     data = -scores[:, 1:].astype(np.float32)[segments, chosen].sum()
-    cuts = np.count_nonzero(chosen[:, 1:] != chosen[:, :-1]) + np.count_nonzero(chosen[1:] != chosen[:-1])
-    return float(data + float(potts) * cuts) / labels.size
+    return float(data + float(potts) * cut_pairs(chosen)) / labels.size
 
 
 def decode_paper(scores: np.ndarray, segments: np.ndarray, potts: float) -> tuple[np.ndarray, np.ndarray]:
