@@ -14,6 +14,7 @@ READERS = {
     "nyu": "labelprop.datasets.nyu",
     "tum": "labelprop.datasets.tum",
     "sevenscenes": "labelprop.datasets.sevenscenes",
+    "folder": "labelprop.datasets.folder",
 }
 
 
