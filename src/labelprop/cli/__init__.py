@@ -1,0 +1,11 @@
+"""The `labelprop` command: label one's own RGB-D video from ingest to export.
+
+    labelprop ingest folder ~/rec kitchen     # the recording into the frame store + an experiment
+    labelprop suggest kitchen --budget 5      # which frames to annotate: LabelMe files to fill in
+    labelprop run kitchen                     # import the annotations, propagate (the workflow)
+    labelprop review kitchen                  # the review page in the browser
+    labelprop export kitchen --format png     # png | labelme | ply
+
+One module per subcommand; `project` says where each sequence's files live and `workflow`
+runs the Snakemake workflow for them.
+"""

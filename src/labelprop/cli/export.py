@@ -1,0 +1,88 @@
+"""`labelprop export NAME --format png|labelme|ply`: the labels of every frame in common formats."""
+
+from __future__ import annotations
+
+import shutil
+
+import numpy as np
+from tqdm import tqdm
+
+from labelprop.classes import ClassSet
+from labelprop.cli.project import Project
+from labelprop.errors import InputError
+from labelprop.io import FrameStore, atomic_directory, write_label
+from labelprop.labelme import export_propagated
+from labelprop.mapping.export import write_labelled_ply
+from labelprop.mapping.fusion import fuse_frames
+from labelprop.mapping.vote import majority_vote
+from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.viewer.layers import frame_layers
+
+HELP = """Write the labels of every frame (annotations on keyframes, propagated labels elsewhere) to
+results/export/NAME/<format>: png (labels/<id>.png indexed with the class colours, confidence/<id>.png
+0-255), labelme (one LabelMe JSON per frame, to correct and feed back with `labelprop run`), or ply
+(a point cloud of the fused frames coloured by class, by majority vote per voxel)."""
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("export", help="write the labels as PNG, LabelMe or a PLY point cloud", description=HELP)
+    p.add_argument("name", metavar="NAME")
+    p.add_argument("--format", required=True, choices=["png", "labelme", "ply"])
+    p.add_argument("--voxel", type=float, default=0.02, help="ply: voxel size in metres (default 0.02)")
+    p.add_argument("--frame-step", type=int, default=5, help="ply: fuse every n-th frame (default 5)")
+    p.set_defaults(run=run)
+
+
+def export_png(store: FrameStore, propagated: PropagatedLabels, classes: ClassSet, out) -> int:
+    with atomic_directory(out) as tmp:
+        (tmp / "labels").mkdir()
+        (tmp / "confidence").mkdir()
+        count = 0
+        for frame_id in tqdm(store.frame_ids, desc=f"export png {store.name}", unit="frame"):
+            if frame_id in propagated.manifest["frames"]:
+                shutil.copy(propagated.root / "labels" / f"{frame_id}.png", tmp / "labels")
+                shutil.copy(propagated.root / "confidence" / f"{frame_id}.png", tmp / "confidence")
+            elif frame_id in store.keyframes:
+                write_label(tmp / "labels" / f"{frame_id}.png", store.label(frame_id), classes.palette)
+            else:
+                continue
+            count += 1
+    return count
+
+
+def export_ply(store: FrameStore, propagated: PropagatedLabels, classes: ClassSet, poses: dict, out, voxel: float, step: int) -> int:
+    frames = [frame_layers(store, propagated, f) for f in store.frame_ids[::step]]
+    frames = [f for f in frames if f.labels is not None and f.frame_id in poses]
+    if not frames:
+        raise InputError(propagated.root, "no labelled frame with a pose to fuse: run `labelprop run` first")
+    fused = fuse_frames(((store.color(f.frame_id), store.depth_m(f.frame_id), poses[f.frame_id]) for f in tqdm(frames, desc=f"fuse {store.name}")),
+                        store.intrinsics, voxel)
+    stacked = np.stack([f.labels.reshape(-1) for f in frames])
+    per_pixel = stacked[fused.frame, fused.flat]
+    votes = fused.votes(per_pixel, len(classes))
+    write_labelled_ply(out, fused.centroid, majority_vote(votes), np.array(classes.palette))
+    return fused.n_voxels
+
+
+def run(args) -> None:
+    from labelprop.cli.poses import sequence_poses
+
+    project = Project(args.name, args.directory)
+    config = project.config()
+    store = FrameStore(project.store(config))
+    run_dir = project.propagated(config)
+    if not (run_dir / "manifest.json").is_file():
+        raise InputError(run_dir, f"no propagated labels yet: run `labelprop run {args.name}` first")
+    propagated = PropagatedLabels(run_dir, store.size)
+    classes = ClassSet.from_dict(config["classes"]["propagation"])
+    out = project.exports / args.format
+    if args.format == "png":
+        count = export_png(store, propagated, classes, out)
+        print(f"{store.name}: {count} label maps (and confidence) in {out}")
+    elif args.format == "labelme":
+        ids = export_propagated(store, propagated, classes, out)
+        print(f"{store.name}: {len(ids)} LabelMe files in {out} (open with: labelme {out})")
+    else:
+        path = project.exports / f"{store.name}.ply"
+        voxels = export_ply(store, propagated, classes, sequence_poses(project, config, store), path, args.voxel, args.frame_step)
+        print(f"{store.name}: {voxels} labelled points in {path}")

@@ -1,0 +1,93 @@
+"""Where everything of one sequence lives for the `labelprop` command, under the working folder.
+
+    results/sources/<name>               link to the recording (dataset.root is results/sources)
+    results/config/experiment/<name>.yaml  the experiment `ingest` writes (a Hydra search path)
+    results/data/<dataset>/<name>/        the frame store, as the workflow's ingest rule writes it
+    results/annotations/<name>/<id>.json  LabelMe files: suggested frames, then annotated ones
+    results/viewer/<name>/index.html      the review page
+    results/export/<name>/                exports
+
+Everything else (poses, superpixels, propagation) is the workflow's own output for that
+experiment, so `labelprop run` and `snakemake` share one cache.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from labelprop.config import compose_config
+from labelprop.errors import InputError
+from labelprop.propagation.variant import projection_variant
+
+NAME = re.compile(r"^[A-Za-z0-9_-]+$")
+
+
+@dataclass
+class Project:
+    name: str
+    workdir: Path
+
+    def __post_init__(self):
+        if not NAME.match(self.name):
+            raise InputError(None, f"sequence name {self.name!r} may hold only letters, digits, '_' and '-': choose another name")
+        self.workdir = Path(self.workdir).resolve()
+
+    @property
+    def results(self) -> Path:
+        return self.workdir / "results"
+
+    @property
+    def config_dir(self) -> Path:
+        return self.results / "config"
+
+    @property
+    def experiment_file(self) -> Path:
+        return self.config_dir / "experiment" / f"{self.name}.yaml"
+
+    @property
+    def source_link(self) -> Path:
+        return self.results / "sources" / self.name
+
+    @property
+    def annotations(self) -> Path:
+        return self.results / "annotations" / self.name
+
+    @property
+    def viewer(self) -> Path:
+        return self.results / "viewer" / self.name
+
+    @property
+    def exports(self) -> Path:
+        return self.results / "export" / self.name
+
+    def overrides(self, extra=()) -> list[str]:
+        """Hydra overrides that select this sequence's experiment, then the user's own."""
+        return [f"hydra.searchpath=[file://{self.config_dir}]", f"experiment={self.name}", *extra]
+
+    def require(self) -> None:
+        if not self.experiment_file.is_file():
+            raise InputError(self.experiment_file, f"no sequence {self.name!r} in {self.workdir}: ingest it first "
+                                                   f"(labelprop ingest folder <recording> {self.name}), or run from the folder you ingested in")
+
+    def config(self, extra=()) -> dict:
+        self.require()
+        return compose_config(self.overrides(extra))
+
+
+    # --- the workflow's outputs for this sequence, under the composed config ---------------
+    def store(self, config: dict) -> Path:
+        return self.workdir / config["results"] / "data" / config["dataset"]["name"] / self.name
+
+    def sequence_outputs(self, config: dict) -> Path:
+        return self.workdir / config["results"] / config["dataset"]["name"] / self.name
+
+    def poses(self, config: dict) -> Path:
+        return self.sequence_outputs(config) / "poses" / f"{config['poses']['method']}.txt"
+
+    def propagated(self, config: dict) -> Path:
+        """The default projection run of the workflow (propagation.smk's default_projection_variant)."""
+        p = config["propagation"]
+        variant = projection_variant(config["poses"]["method"], config["superpixels"]["method"], p["potts"], p["occlusion"])
+        return self.sequence_outputs(config) / "propagated" / "projection" / variant

@@ -1,0 +1,42 @@
+"""`labelprop review NAME`: build the review page of the sequence's last run and open it."""
+
+from __future__ import annotations
+
+import webbrowser
+from pathlib import Path
+
+from labelprop.classes import ClassSet
+from labelprop.cli.project import Project
+from labelprop.io import FrameStore
+from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.viewer import build_page
+
+HELP = """Write results/viewer/NAME/index.html (one file, opens without a server) and open it in the
+browser: a frame slider and play button, the propagated labels, confidence, ground truth or the
+low-confidence pixels over the colour at adjustable opacity, keyframes and per-frame accuracy on
+the timeline. Before the first `labelprop run` it shows the frames and the annotations only."""
+
+
+def add_parser(sub) -> None:
+    p = sub.add_parser("review", help="build and open the review page", description=HELP)
+    p.add_argument("name", metavar="NAME")
+    p.add_argument("--no-open", action="store_true", help="build the page only")
+    p.add_argument("--max-frames", type=int, default=600, help="frames on the page (long videos are sampled)")
+    p.add_argument("--width", type=int, default=480, help="frame width on the page in pixels")
+    p.set_defaults(run=run)
+
+
+def build_review(project: Project, config: dict, store: FrameStore, max_frames: int = 600, width: int = 480) -> Path:
+    run_dir = project.propagated(config)
+    propagated = PropagatedLabels(run_dir, store.size) if (run_dir / "manifest.json").is_file() else None
+    classes = ClassSet.from_dict(config["classes"]["propagation"])
+    return build_page(store, propagated, classes, project.viewer, max_frames, width)
+
+
+def run(args) -> None:
+    project = Project(args.name, args.directory)
+    config = project.config()
+    page = build_review(project, config, FrameStore(project.store(config)), args.max_frames, args.width)
+    print(f"review page: {page}")
+    if not args.no_open:
+        webbrowser.open(page.as_uri())

@@ -1,0 +1,70 @@
+"""The review page: one self-contained HTML file (frames embedded as data URIs, script and style
+inline) that opens from disk with no server. Data URIs keep the canvas readable from a file://
+page, which the low-confidence view needs (it thresholds the confidence pixels in the page)."""
+
+from __future__ import annotations
+
+import base64
+import html
+import json
+from pathlib import Path
+from typing import Optional
+
+import cv2
+import numpy as np
+from tqdm import tqdm
+
+from labelprop.classes import ClassSet
+from labelprop.io import FrameStore, atomic_write_text
+from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.viewer.layers import frame_layers
+from labelprop.viewer.template import PAGE
+
+
+def data_uri(image: np.ndarray, kind: str) -> str:
+    """RGB (H, W, 3) or grey (H, W) uint8 -> data:image/<kind> URI."""
+    bgr = cv2.cvtColor(image, cv2.COLOR_RGB2BGR) if image.ndim == 3 else image
+    params = [cv2.IMWRITE_JPEG_QUALITY, 85] if kind == "jpeg" else []
+    ok, encoded = cv2.imencode(".jpg" if kind == "jpeg" else ".png", bgr, params)
+    if not ok:
+        raise ValueError(f"cannot encode a {kind} frame")
+    return f"data:image/{kind};base64," + base64.b64encode(encoded.tobytes()).decode("ascii")
+
+
+def shrink(image: np.ndarray, size: tuple[int, int], nearest: bool) -> np.ndarray:
+    if (image.shape[1], image.shape[0]) == size:
+        return image
+    return cv2.resize(image, size, interpolation=cv2.INTER_NEAREST if nearest else cv2.INTER_AREA)
+
+
+def page_frames(store: FrameStore, max_frames: int) -> list[str]:
+    """Every frame, or every n-th one of a long video (annotated frames always)."""
+    stride = max(1, -(-len(store.frame_ids) // max_frames))
+    return [f for i, f in enumerate(store.frame_ids) if i % stride == 0 or f in set(store.keyframes)]
+
+
+def build_page(store: FrameStore, propagated: Optional[PropagatedLabels], classes: ClassSet, out_dir: str | Path,
+               max_frames: int = 600, width: int = 480, progress: bool = True) -> Path:
+    """Write <out_dir>/index.html for the store and (if given) a propagation run; returns its path."""
+    palette = np.array(classes.palette, dtype=np.uint8)
+    scale = min(1.0, width / store.size[0])
+    size = (max(1, round(store.size[0] * scale)), max(1, round(store.size[1] * scale)))
+    frames = []
+    for frame_id in tqdm(page_frames(store, max_frames), desc=f"review page {store.name}", unit="frame", disable=not progress):
+        layers = frame_layers(store, propagated, frame_id)
+        entry = {"id": frame_id, "keyframe": layers.keyframe, "accuracy": layers.accuracy,
+                 "color": data_uri(shrink(store.color(frame_id), size, False), "jpeg")}
+        if layers.labels is not None:
+            entry["labels"] = data_uri(palette[shrink(layers.labels, size, True)], "png")
+            entry["confidence"] = data_uri(shrink(np.round(layers.confidence * 255).astype(np.uint8), size, True), "png")
+        if layers.truth is not None:
+            entry["truth"] = data_uri(palette[shrink(layers.truth, size, True)], "png")
+        frames.append(entry)
+    data = {"name": store.name, "width": size[0], "height": size[1], "frames": frames,
+            "method": propagated.manifest.get("method", "propagation") if propagated is not None else None,
+            "classes": [{"name": n, "color": "#%02x%02x%02x" % tuple(c)} for n, c in zip(classes.names, classes.colors)]}
+    blob = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
+    out = Path(out_dir) / "index.html"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out, PAGE.replace("__TITLE__", html.escape(f"labelprop review: {store.name}")).replace("__DATA__", blob))
+    return out
