@@ -25,15 +25,17 @@ def add_parser(sub) -> None:
     p.set_defaults(run=run)
 
 
-def import_annotations(project: Project, config: dict) -> FrameStore:
+def import_annotations(project: Project, config: dict, dry_run: bool = False) -> FrameStore:
     store = FrameStore(project.store(config))
     changed = changed_annotations(store, project.annotations)
-    if changed:
+    if changed and dry_run:
+        print(f"{store.name}: would import {len(changed)} annotated frames: {', '.join(p.stem for p in changed)}")
+    elif changed:
         classes = ClassSet.from_dict(config["classes"]["propagation"])
         ids = import_keyframes(store.root, changed, classes)
         print(f"{store.name}: imported {len(ids)} annotated frames: {', '.join(ids)}")
         store = FrameStore(store.root)
-    if not store.keyframes:
+    if not store.keyframes and not (dry_run and changed):
         raise InputError(project.annotations, f"no annotated frame yet: run `labelprop suggest {project.name} --budget 5`, "
                                               "draw polygons in the LabelMe files it writes, save them, and run again")
     return store
@@ -44,7 +46,7 @@ def run(args) -> None:
 
     project = Project(args.name, args.directory)
     config = project.config(args.overrides)
-    store = import_annotations(project, config)
+    store = import_annotations(project, config, args.dry_run)
     target = project.propagated(config)
     run_workflow(project, [target], args.overrides, args.cores, ["--dry-run"] if args.dry_run else [])
     if not args.dry_run:

@@ -1,0 +1,86 @@
+"""The `labelprop` command as a new user meets it: --help everywhere, clear one-line errors, and
+(workflow-marked) ingest -> suggest -> annotate -> run -> review -> export on real 7-Scenes frames."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import numpy as np
+import pytest
+
+from labelprop.cli.__main__ import main, parser
+from labelprop.datasets.__main__ import load_class_set
+from labelprop.io import FrameStore
+from labelprop.labelme import read_labelme
+from test_folder_format import folder_from_sample, folder_from_sevenscenes, shared
+
+COMMANDS = ["ingest", "suggest", "run", "review", "export"]
+
+
+@pytest.mark.parametrize("command", COMMANDS)
+def test_every_subcommand_has_help(command, capsys):
+    with pytest.raises(SystemExit) as done:
+        parser().parse_args([command, "--help"])
+    assert done.value.code == 0 and "usage: labelprop" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("remove, named", [("depth", "depth"), ("intrinsics.txt", "kitchen")])
+def test_a_folder_missing_depth_or_intrinsics_says_what_to_do(redkitchen, tmp_path, capsys, remove, named):
+    source = folder_from_sevenscenes(redkitchen, tmp_path / "kitchen", 2)
+    shutil.rmtree(source / remove) if (source / remove).is_dir() else (source / remove).unlink()
+    assert main(["-C", str(tmp_path), "ingest", "folder", str(source), "kitchen"]) == 2
+    error = capsys.readouterr().err.strip().splitlines()[-1]
+    assert error.startswith("labelprop ingest: error: ") and f"{named}:" in error
+    assert ("depth folder is missing" if remove == "depth" else "no intrinsics.json or intrinsics.txt") in error
+
+
+def test_commands_on_a_sequence_never_ingested_say_to_ingest(tmp_path, capsys):
+    assert main(["-C", str(tmp_path), "suggest", "nothing", "--budget", "2"]) == 2
+    assert "labelprop ingest folder" in capsys.readouterr().err
+
+
+def test_sample_with_open3d_intrinsics_ingests_and_writes_its_experiment(tmp_path, capsys):
+    source = folder_from_sample(shared("format-samples", "rgbd"), tmp_path / "living")
+    assert main(["-C", str(tmp_path), "ingest", "folder", str(source), "living"]) == 0
+    experiment = (tmp_path / "results" / "config" / "experiment" / "living.yaml").read_text()
+    assert "override /poses: odometry" in experiment  # no poses.txt: the workflow estimates them
+    assert FrameStore(tmp_path / "results" / "data" / "folder" / "living").meta.fx == 525.0
+
+
+def annotate(path, classes=("wall", "table")) -> None:
+    """What a person does in LabelMe: draw polygons on the frame and save."""
+    document = json.loads(path.read_text())
+    w, h = document["imageWidth"], document["imageHeight"]
+    document["shapes"] = [
+        {"label": classes[0], "points": [[0, 0], [w - 1, 0], [w - 1, h / 2], [0, h / 2]], "shape_type": "polygon"},
+        {"label": classes[1], "points": [[0, h / 2], [w - 1, h / 2], [w - 1, h - 1], [0, h - 1]], "shape_type": "polygon"},
+    ]
+    path.write_text(json.dumps(document))
+
+
+@pytest.mark.workflow
+def test_own_video_from_ingest_to_export(redkitchen, tmp_path, capsys):
+    source = folder_from_sevenscenes(redkitchen, tmp_path / "rec", 60)
+    cli = ["-C", str(tmp_path)]
+    assert main([*cli, "ingest", "folder", str(source), "kitchen", "--stride", "4"]) == 0
+    assert main([*cli, "suggest", "kitchen", "--budget", "2"]) == 0
+    folder = tmp_path / "results" / "annotations" / "kitchen"
+    suggested = sorted(folder.glob("*.json"))
+    assert len(suggested) == 2
+    annotate(suggested[0])
+    kept = suggested[0].read_text()
+    assert main([*cli, "suggest", "kitchen", "--budget", "1"]) == 0  # existing files are kept
+    assert suggested[0].read_text() == kept and len(list(folder.glob("*.json"))) == 3
+    assert main([*cli, "run", "kitchen", "-j", "1", "superpixels.work_scale=0.25"]) == 0
+    store = FrameStore(tmp_path / "results" / "data" / "folder" / "kitchen")
+    assert store.keyframes == [suggested[0].stem]
+    page = tmp_path / "results" / "viewer" / "kitchen" / "index.html"
+    assert page.is_file() and page.stat().st_size > 50_000
+    for kind in ("png", "labelme", "ply"):
+        assert main([*cli, "export", "kitchen", "--format", kind]) == 0
+    export = tmp_path / "results" / "export" / "kitchen"
+    assert len(list((export / "png" / "labels").glob("*.png"))) == len(store.frame_ids)
+    frame_id, labels = read_labelme(export / "labelme" / f"{store.frame_ids[-1]}.json", load_class_set("paper1"))
+    assert frame_id == store.frame_ids[-1] and np.count_nonzero(labels) > 0
+    assert (export / "kitchen.ply").stat().st_size > 1000

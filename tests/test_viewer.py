@@ -1,0 +1,69 @@
+"""The review page (labelprop.viewer): built from a store with ground truth and a propagation
+run, then opened in headless Chromium (skipped when it is not installed, as test_report does):
+the page loads, moving the slider changes the frame, and the screenshot is not blank."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from labelprop.classes import ClassSet
+from labelprop.propagation.outputs import PropagatedLabels, write_run
+from labelprop.viewer import build_page
+from test_report import chromium, headless
+from conftest import smoke_config
+
+
+@pytest.fixture(scope="module")
+def page(synthetic_store, tmp_path_factory):
+    """A run that is right on the top half of every frame and says so in its confidence."""
+    store = synthetic_store
+    classes = ClassSet.from_dict(smoke_config()["classes"]["propagation"])
+    targets = [f for f in store.frame_ids if f not in store.keyframes]
+    rows = np.arange(store.size[1])[:, None] < store.size[1] // 2
+
+    def label_of(frame_id):
+        truth = store.gt(frame_id)
+        labels = np.where(rows, truth, (truth + 1) % len(classes)).astype(np.uint8)
+        return labels, np.where(rows, 0.9, 0.2).repeat(store.size[0], axis=1).astype(np.float32), {}
+
+    out = tmp_path_factory.mktemp("viewer")
+    write_run(out / "run", {"method": "projection"}, classes.palette, targets, label_of, progress=False)
+    return build_page(store, PropagatedLabels(out / "run", store.size), classes, out / "viewer", progress=False), store
+
+
+def embedded(path):
+    return json.loads(re.search(r'<script id="data" type="application/json">(.*?)</script>', path.read_text(), re.S).group(1).replace("<\\/", "</"))
+
+
+def test_page_embeds_every_frame_with_its_layers_and_accuracy(page):
+    path, store = page
+    data = embedded(path)
+    assert [f["id"] for f in data["frames"]] == store.frame_ids
+    keyframes = [f["id"] for f in data["frames"] if f["keyframe"]]
+    assert keyframes == store.keyframes
+    propagated = [f for f in data["frames"] if not f["keyframe"]]
+    assert all(f["labels"].startswith("data:image/png;base64,") and f["confidence"] and f["truth"] for f in propagated)
+    assert all(0.0 <= f["accuracy"] < 1.0 for f in propagated)  # the bottom half is wrong
+    assert [c["name"] for c in data["classes"]][:2] == ["unknown", "bed"]
+    assert "src=" not in path.read_text().split('<script id="data"')[0]  # nothing loaded from elsewhere
+
+
+def test_page_in_headless_chromium(page, tmp_path):
+    path, store = page
+    if chromium() is None:
+        pytest.skip("chromium not installed: the page was built but not opened (apt-get install chromium)")
+    dom = headless("--dump-dom", path.as_uri() + "#selftest", profile=tmp_path / "dom")
+    assert dom.returncode == 0, dom.stderr[-2000:]
+    body = re.search(r"<body[^>]*>", dom.stdout).group(0)
+    assert 'data-selftest="frame-changed"' in body, body
+    assert f'data-frame="{store.frame_ids[-1]}"' in body
+    shot = tmp_path / "page.png"
+    result = headless(f"--screenshot={shot}", "--window-size=1200,900", path.as_uri() + "#frame=3", profile=tmp_path / "shot")
+    assert result.returncode == 0, result.stderr[-2000:]
+    pixels = np.asarray(Image.open(shot).convert("RGB"), dtype=float)
+    assert pixels.std() > 20 and len(np.unique(pixels.reshape(-1, 3)[::50], axis=0)) > 50
