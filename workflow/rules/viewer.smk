@@ -1,0 +1,25 @@
+# viewer: the review page of each propagated sequence (labelprop.viewer), one self-contained
+# HTML file that the report links to (category Review) and `labelprop review` also builds.
+
+
+rule viewer:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        propagated=lambda w: propagated_dir(w.sequence, "projection", TABLE2_RUNS["projection"]),
+    output:
+        report(f"{RESULTS}/viewer/{{sequence}}/index.html", category="Review", subcategory="Review pages",
+               labels={"sequence": "{sequence}"}),
+    params:
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("viewer", "{sequence}"),
+    benchmark:
+        bench_file("viewer", "{sequence}")
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    script:
+        "../scripts/viewer.py"
+
+
+ALL_TARGETS += [f"{RESULTS}/viewer/{s}/index.html" for s in PROP_SEQUENCES]

@@ -1,0 +1,15 @@
+"""Rule viewer: the review page of one sequence's default projection run."""
+
+from pathlib import Path
+
+from labelprop.classes import ClassSet
+from labelprop.io import FrameStore
+from labelprop.logs import log_to
+from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.viewer import build_page
+
+with log_to(snakemake.log[0]) as log:
+    store = FrameStore(snakemake.input.store)
+    propagated = PropagatedLabels(snakemake.input.propagated, store.size)
+    page = build_page(store, propagated, ClassSet.from_dict(snakemake.params.classes), Path(snakemake.output[0]).parent)
+    log.info("%s: review page %s", store.name, page)
