@@ -114,13 +114,14 @@ test: setup
 
 # The README's results block (between <!-- results:begin --> and <!-- results:end -->) from the
 # run's results/summary.md, which every `snakemake all` writes (RESULTS=<folder> for another run);
-# its table2 block from the run's Table II reading; its worlds block from results_clean/ against it,
+# its table2 and table3 blocks from the run's Table II and Table III readings; its worlds block from results_clean/ against it,
 # when make reproduce-clean has run; and the
 # configuration reference docs/config.md from the schemas.
 docs: setup
 	$(BIN)/python -m labelprop.config.describe --page > docs/config.md.tmp && mv docs/config.md.tmp docs/config.md
 	$(BIN)/python -m labelprop.docs_block --summary $(RESULTS)/summary.md --readme README.md
 	$(BIN)/python -m labelprop.docs_block --block table2 --summary $(RESULTS)/tables/propagation_table2_reading.md --readme README.md
+	$(BIN)/python -m labelprop.docs_block --block table3 --summary $(RESULTS)/tables/propagation_table3_reading.md --readme README.md
 	@if [ -f results_clean/tables/propagation_table2.csv ]; then \
 	  $(BIN)/python -m labelprop.world_comparison --clean results_clean --realistic $(RESULTS) --out $(RESULTS)/world_comparison.md \
 	  && $(BIN)/python -m labelprop.docs_block --block worlds --summary $(RESULTS)/world_comparison.md --readme README.md; \

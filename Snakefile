@@ -69,6 +69,7 @@ include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/robustness.smk"
 include: "workflow/rules/realism.smk"
 include: "workflow/rules/report.smk"
+include: "workflow/rules/viewer.smk"
 include: "workflow/rules/summary.smk"  # it summarises every table the files above add
 include: "workflow/rules/speed.smk"  # last: it waits for every other target
 

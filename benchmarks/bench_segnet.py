@@ -227,7 +227,7 @@ def measure_cpu(threads: int, iterations: int, before: bool) -> dict:
         use_previous_implementation()
     from labelprop.config import compose_config
     from labelprop.nets.data import LabelledImages
-    from labelprop.nets.experiment import class_weights
+    from labelprop.nets.experiment import class_weights, planned_runs, unique_models
     from labelprop.nets.segnet import build_segnet
 
     settings = dict(compose_config(["segnet=cpu"])["segnet"], seed=0, num_threads=threads, device="cpu")
@@ -246,9 +246,13 @@ def measure_cpu(threads: int, iterations: int, before: bool) -> dict:
         if not before:
             report["step_ms_by_phase"] = step_phases(data, weights, settings, min(iterations, 30))
             report["step_ms_by_operator"] = step_operators(data, weights, settings)
-    runs = len(settings["seeds"]) * (3 * settings["iterations_small"] + 2 * settings["iterations_large"])
+    models = unique_models(planned_runs(settings))  # Table III's models under both schedules
+    iterations_all = sum(length for _, length, _ in models)
     report["peak_rss_mb"] = peak_rss_mib()
-    report["estimated_training_minutes_all_models"] = round(result["seconds_per_iteration"] * runs / 60, 1)
+    report["iterations_per_second"] = round(1.0 / result["seconds_per_iteration"], 2)
+    report["table3_models"] = len(models)
+    report["table3_iterations"] = iterations_all
+    report["estimated_training_minutes_all_models"] = round(result["seconds_per_iteration"] * iterations_all / 60, 1)
     return report
 
 

@@ -32,7 +32,7 @@ SMOKE_GROUP = pytest.mark.xdist_group("smoke")  # the tests that share the smoke
 def digests(workdir: Path) -> dict[str, str]:
     """SHA-256 of every table CSV and every label PNG (propagated labels and confidences, SegNet
     predictions) of a run, keyed by path relative to the working directory."""
-    patterns = ["results/tables/*.csv", "results/*/*/propagated/*/*/*/*.png", "results/segnet/*/*/predictions/*/*.png"]
+    patterns = ["results/tables/*.csv", "results/*/*/propagated/*/*/*/*.png", "results/segnet/*/*/*/predictions/*/*.png"]
     files = sorted({path for pattern in patterns for path in glob.glob(str(workdir / pattern))})
     return {str(Path(f).relative_to(workdir)): hashlib.sha256(Path(f).read_bytes()).hexdigest() for f in files}
 
@@ -109,8 +109,8 @@ def test_opencv_optical_flow_does_not_depend_on_its_thread_count(synthetic_store
 def started_work(workdir: Path) -> bool:
     """A SegNet checkpoint or model, or a propagation output folder, exists: the run is mid-way."""
     results = workdir / "results"
-    return bool(glob.glob(str(results / "segnet" / "*" / "seed*" / "*.pt"))
-                or glob.glob(str(results / "segnet" / "*" / "seed*" / "checkpoints"))
+    return bool(glob.glob(str(results / "segnet" / "*" / "it*" / "seed*" / "*.pt"))
+                or glob.glob(str(results / "segnet" / "checkpoints" / "*"))
                 or glob.glob(str(results / "*" / "*" / "propagated" / "*" / "*")))
 
 

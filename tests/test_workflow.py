@@ -62,16 +62,21 @@ def test_smoke_run_writes_table2_with_floors_the_oracle_intervals_and_error_sour
 
 
 @pytest.mark.workflow
-def test_smoke_run_writes_table3_over_two_seeds(smoke_run):
+def test_smoke_run_writes_table3_its_tests_and_reading_over_two_seeds(smoke_run):
     tables = smoke_run / "results" / "tables"
     table = pd.read_csv(tables / "propagation_table3.csv").set_index("train_set")
     runs = pd.read_csv(tables / "propagation_table3_runs.csv")
     assert list(table.index) == ["GT", "Prop-small", "Prop-large", "GT+Prop-small", "GT+Prop-large"]
-    assert (table.seeds == 2).all() and len(runs) == 10 and sorted(set(runs.seed)) == [0, 1]
-    gt = runs[runs.train_set == "GT"]["global"]
+    assert (table.seeds == 2).all() and (table.equal_seeds == 2).all()
+    assert len(runs) == 2 * 5 * 2 and sorted(set(runs.seed)) == [0, 1] and set(runs.schedule) == {"paper", "equal"}
+    gt = runs[(runs.train_set == "GT") & (runs.schedule == "paper")]["global"]
     assert table.loc["GT", "global"] == pytest.approx(gt.mean(), abs=0.02)
     assert table.loc["GT", "global_std"] == pytest.approx(gt.std(ddof=1), abs=0.02)
     assert "Seeds GT+Prop-large wins, same seed against same seed: global" in (tables / "propagation_table3.md").read_text()
+    tests = pd.read_csv(tables / "propagation_table3_tests.csv")
+    assert len(tests) == 2 * 3 * 3 and (tests.seeds == 2).all() and set(tests.verdict) <= {"holds", "does not hold", "undecided"}
+    reading = (tables / "propagation_table3_reading.md").read_text()
+    assert all(f"{claim} (paper 1's schedule, 2 seeds)" in reading for claim in set(tests.claim))
 
 
 @pytest.mark.workflow
@@ -102,9 +107,21 @@ def test_an_added_seed_trains_only_its_own_models(smoke_run):
     result = snakemake(smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.seeds=[0,1,2]"]', "--dry-run")
     assert result.returncode == 0, result.stderr[-4000:]
     jobs = planned_jobs(result.stdout)
+    # five sets; the smoke's two schedules train equally long, so one model serves both
     assert jobs["segnet_train"] == 5 and jobs["segnet_evaluate"] == 5 and jobs["table3"] == 1
     assert "splits" not in jobs and "figure_segnet" not in jobs
-    assert "results/segnet/gt/seed2/model.pt" in result.stdout and "seed0/model.pt" not in result.stdout
+    assert "results/segnet/gt/it20/seed2/model.pt" in result.stdout and "seed0/model.pt" not in result.stdout
+
+
+@pytest.mark.workflow
+def test_a_changed_equal_budget_trains_only_the_models_it_names(smoke_run):
+    """equal_iterations 30: every set at 30 iterations is new (two seeds each); the paper's
+    schedule (20 iterations in the smoke) keeps its models."""
+    result = snakemake(smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.equal_iterations=30"]', "--dry-run")
+    assert result.returncode == 0, result.stderr[-4000:]
+    jobs = planned_jobs(result.stdout)
+    assert jobs["segnet_train"] == 10 and jobs["table3"] == 1 and "figure_segnet" not in jobs
+    assert "results/segnet/gt+prop-large/it30/seed1/model.pt" in result.stdout and "/it20/seed" not in result.stdout
 
 
 @pytest.mark.workflow

@@ -15,9 +15,16 @@ dataset:
 propagation:
   frame_every: 1
   score_every: 2
-# SegNet (Table III) in seconds: a few iterations; every 2nd frame so Prop-large is not empty.
+# SegNet (Table III) in seconds: a two-stage network, a few iterations, both schedules of
+# equal length (so each model serves both column groups); every 2nd frame so Prop-large is not
+# empty; two seeds, the fewest a paired test takes.
 segnet:
+  widths: [8, 16]
+  convs: [1, 1]
+  width: 64
+  height: 48
   iterations_small: 20
-  iterations_large: 25
+  iterations_large: 20
+  equal_iterations: 20
   prop_large_every: 2
   seeds: [0, 1]

@@ -26,7 +26,7 @@ KEY_SETTINGS = (
     "dataset.name", "dataset.render.width", "dataset.render.height", "split.ratio", "split.seed",
     "poses.method", "superpixels.method", "propagation.method", "propagation.potts", "propagation.occlusion",
     "propagation.optical_flow.flow", "segnet.name", "segnet.seeds", "segnet.iterations_small",
-    "segnet.iterations_large", "segnet.width", "segnet.height", "segmentation.method",
+    "segnet.iterations_large", "segnet.equal_iterations", "segnet.width", "segnet.height", "segmentation.method",
     "mapping.classifier.protocol", "mapping.voxel_size",
 )
 

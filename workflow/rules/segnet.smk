@@ -1,16 +1,25 @@
 # segnet: paper 1's SegNet experiment (Sec. IV-B, Table III): five training sets over the
-# training sequences, one model each, scored on every annotated keyframe of the test sequences.
+# training sequences, one model per set, seed and training length, scored on every annotated
+# keyframe of the test sequences. Table III compares the sets under paper 1's schedule and, when
+# segnet.equal_iterations is set, under one equal budget.
 
 import re as _re
+
+from labelprop.nets.experiment import planned_runs, unique_models
 
 SEGNET = stage_params("segnet")
 SEGNET_TRAIN = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "train"]
 SEGNET_TEST = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
 TRAINSET_NAMES = list(SEGNET["trainsets"])
 SEGNET_SEEDS = list(dict.fromkeys(int(s) for s in SEGNET["seeds"]))
-# what training depends on: editing the figure, evaluation or set-construction keys, or adding
-# a seed, retrains nothing already trained (each job gets its own seed)
-SEGNET_TRAINING = {k: v for k, v in SEGNET.items() if k not in ("figure_frames", "eval_batch_size", "prop_small_seed", "prop_large_every", "trainsets", "seeds", "train_mem_mb", "train_runtime_min")}
+SEGNET_RUNS = planned_runs(SEGNET)  # Table III's cells: schedule, set, iterations, seed
+SEGNET_MODELS = unique_models(SEGNET_RUNS)  # (set, iterations, seed), each trained once
+# what training depends on: the iterations are in the model's path, so editing the figure,
+# evaluation or set-construction keys, a schedule, or adding a seed retrains no model already
+# trained (each job gets its own seed and length)
+SEGNET_TRAINING = {k: v for k, v in SEGNET.items() if k not in (
+    "figure_frames", "eval_batch_size", "prop_small_seed", "prop_large_every", "trainsets", "seeds",
+    "iterations_small", "iterations_large", "equal_iterations", "train_mem_mb", "train_runtime_min")}
 SEGNET_SETS = {k: SEGNET[k] for k in ("prop_small_seed", "prop_large_every")}  # what rule splits reads (it writes all five sets)
 SEGNET_EVALUATION = {k: SEGNET[k] for k in ("device", "eval_batch_size", "num_threads")}  # and segnet_evaluate
 
@@ -21,17 +30,21 @@ def segnet_propagated_dir(sequence):
     return propagated_dir(sequence, "projection", default_projection_variant())
 
 
-def segnet_run_dir(trainset, seed):
-    """One trained model: a training set and a seed."""
-    return f"{RESULTS}/segnet/{trainset}/seed{seed}"
+def segnet_run_dir(trainset, iterations, seed):
+    """One trained model: a training set, its length in iterations and a seed."""
+    return f"{RESULTS}/segnet/{trainset}/it{iterations}/seed{seed}"
 
 
+# Fig. 6's models: GT, GT+Prop-small and GT+Prop-large under the paper's schedule, first seed
+SEGNET_FIGURE_MODELS = [(r["trainset"], r["iterations"], r["seed"]) for r in SEGNET_RUNS
+                        if r["schedule"] == "paper" and r["seed"] == SEGNET_SEEDS[0] and r["trainset"] in ("gt", "gt+prop-small", "gt+prop-large")]
 SEGNET_TRAINSETS_FILE = f"{RESULTS}/segnet/trainsets.json"
 SEGNET_FIGURE = f"{RESULTS}/figures/segnet_fig6.png"
 
 
 wildcard_constraints:
     trainset="|".join(_re.escape(t) for t in TRAINSET_NAMES) or "none",
+    iterations=r"\d+",
     seed=r"\d+",
 
 
@@ -59,18 +72,18 @@ rule segnet_train:
     input:
         trainsets=SEGNET_TRAINSETS_FILE,
     output:
-        model=segnet_run_dir("{trainset}", "{seed}") + "/model.pt",
-        losses=segnet_run_dir("{trainset}", "{seed}") + "/losses.csv",
+        model=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/model.pt",
+        losses=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/losses.csv",
     params:
         segnet=SEGNET_TRAINING,
         classes=CFG["classes"]["propagation"],
         # not an output: Snakemake would delete it before a rerun, and resuming needs it
-        checkpoints=lambda w: f"{RESULTS}/segnet/checkpoints/{w.trainset}-seed{w.seed}",
+        checkpoints=lambda w: f"{RESULTS}/segnet/checkpoints/{w.trainset}-it{w.iterations}-seed{w.seed}",
     threads: SEGNET["num_threads"]
     log:
-        log_file("segnet", "train-{trainset}-seed{seed}"),
+        log_file("segnet", "train-{trainset}-it{iterations}-seed{seed}"),
     benchmark:
-        bench_file("segnet", "train-{trainset}-seed{seed}")
+        bench_file("segnet", "train-{trainset}-it{iterations}-seed{seed}")
     resources:
         gpu=1,
         mem_mb=SEGNET["train_mem_mb"],
@@ -81,19 +94,19 @@ rule segnet_train:
 
 rule segnet_evaluate:
     input:
-        model=segnet_run_dir("{trainset}", "{seed}") + "/model.pt",
+        model=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/model.pt",
         stores=[store_dir(s) for s in SEGNET_TEST],
     output:
-        predictions=directory(segnet_run_dir("{trainset}", "{seed}") + "/predictions"),
-        scores=segnet_run_dir("{trainset}", "{seed}") + "/scores.json",
+        predictions=directory(segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/predictions"),
+        scores=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/scores.json",
     params:
         segnet=SEGNET_EVALUATION,
         classes=CFG["classes"]["propagation"],
     threads: SEGNET["num_threads"]
     log:
-        log_file("segnet", "evaluate-{trainset}-seed{seed}"),
+        log_file("segnet", "evaluate-{trainset}-it{iterations}-seed{seed}"),
     benchmark:
-        bench_file("segnet", "evaluate-{trainset}-seed{seed}")
+        bench_file("segnet", "evaluate-{trainset}-it{iterations}-seed{seed}")
     resources:
         gpu=1,
         mem_mb=2000,
@@ -105,14 +118,18 @@ rule segnet_evaluate:
 rule table3:
     input:
         trainsets=SEGNET_TRAINSETS_FILE,
-        scores=[f"{segnet_run_dir(t, s)}/scores.json" for t in TRAINSET_NAMES for s in SEGNET_SEEDS],
+        scores=[f"{segnet_run_dir(*model)}/scores.json" for model in SEGNET_MODELS],
     output:
         *table_files("propagation_table3"),
         runs=f"{RESULTS}/tables/propagation_table3_runs.csv",
+        tests=f"{RESULTS}/tables/propagation_table3_tests.csv",
+        reading=f"{RESULTS}/tables/propagation_table3_reading.md",
     params:
         segnet=SEGNET,
-        runs=[(t, s) for t in TRAINSET_NAMES for s in SEGNET_SEEDS],
+        runs=SEGNET_RUNS,
+        models=SEGNET_MODELS,
         test_sequences=SEGNET_TEST,
+        classes=CFG["classes"]["propagation"],
     log:
         log_file("segnet", "table3"),
     benchmark:
@@ -128,13 +145,13 @@ rule figure_segnet:
     input:
         stores=[store_dir(s) for s in SEGNET_TEST],
         # the first seed's models
-        predictions=[f"{segnet_run_dir(t, SEGNET_SEEDS[0])}/predictions" for t in ("gt", "gt+prop-small", "gt+prop-large") if t in TRAINSET_NAMES],
+        predictions=[f"{segnet_run_dir(*model)}/predictions" for model in SEGNET_FIGURE_MODELS],
     output:
         report(SEGNET_FIGURE, caption="../report/figure_segnet.rst", category="Paper 1: label propagation", subcategory="SegNet (Table III)"),
     params:
         figure_frames=SEGNET["figure_frames"],
         classes=CFG["classes"]["propagation"],
-        models=[t for t in ("gt", "gt+prop-small", "gt+prop-large") if t in TRAINSET_NAMES],
+        models=[model[0] for model in SEGNET_FIGURE_MODELS],
     log:
         log_file("segnet", "figure"),
     benchmark:

@@ -21,6 +21,7 @@ with log_to(snakemake.log[0]) as log:
              result["global"], result["average_per_class"], result["mean_iou"], len(pairs))
     out = {
         "trainset": snakemake.wildcards.trainset,
+        "iterations": int(snakemake.wildcards.iterations),
         "seed": int(snakemake.wildcards.seed),
         "keyframes": len(pairs),
         "sequences": [s.name for s in stores],

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import List
+from typing import List, Optional
 
 
 @dataclass
@@ -17,6 +17,9 @@ class SegnetConfig:
     # optimisation: iterations as in paper 1 (40k for GT, Prop-small, GT+Prop-small; 50k for the Prop-large sets)
     iterations_small: int = 300  # GT, Prop-small, GT+Prop-small
     iterations_large: int = 375  # Prop-large, GT+Prop-large
+    # Table III's second column group: every set trains this many iterations, so a gain is not
+    # just longer training; null: the paper's schedule only
+    equal_iterations: Optional[int] = 300
     batch_size: int = 4  # images per iteration
     optimizer: str = "adam"  # sgd (SegNet's Caffe solver) | adam
     lr: float = 0.001  # paper 1: 0.001

@@ -55,7 +55,7 @@ def main(argv=None) -> int:
     defaults = {"tum": 0.02, "sun3d": 0.05, "nyu": 0.05, "sevenscenes": 0.02}
     options = ReadOptions(
         frame_start=args.start, frame_stop=args.stop, frame_stride=args.stride, frame_limit=args.limit,
-        association_tolerance=args.tolerance if args.tolerance is not None else defaults[args.dataset],
+        association_tolerance=args.tolerance if args.tolerance is not None else defaults.get(args.dataset, 0.02),
         unknown_names=args.unknown_names, color_format=args.color_format,
         nyu_labeled_mat=args.labeled_mat, nyu_register_depth=not args.no_register,
     )

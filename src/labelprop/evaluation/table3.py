@@ -2,9 +2,12 @@
 ours beside the paper's (global, average per-class and mean IoU accuracy, %).
 
 A short training run from scratch ends wherever its seed leads it, so every training set is
-trained with each of `segnet.seeds`: the table gives the mean over seeds and the sample
-standard deviation (`*_std`, empty with one seed), and the gain of GT+Prop-large over GT is
-also compared seed by seed (same initial weights and batch order for both sets).
+trained with each of `segnet.seeds` (the same seeds for every set: same initial weights), and
+the table gives the mean over seeds and their sample standard deviation (`*_std`). Two column
+groups: paper 1's schedule, where the Prop-large sets train longer, and an equal budget where
+every set trains `equal_iterations` (`equal_*`), so a gain can be told apart from longer
+training. Each claim of paper 1 is tested on the seed-by-seed gains (`labelprop.evaluation.paired`).
+A floor row predicts the training labels' most frequent class everywhere.
 """
 
 from __future__ import annotations
@@ -12,57 +15,125 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from labelprop.evaluation.paired import TEST_NAME, claim_verdict, paired_t
+from labelprop.metrics import scores
 from labelprop.nets.trainsets import TRAINSETS
 from labelprop.paper_numbers import PAPER1_TABLE3, PAPER1_TABLE3_SIZES
 
 METRICS = ("global", "per_class", "iou")
+METRIC_NAMES = {"global": "global", "per_class": "average per class", "iou": "mean IoU"}
+# paper 1's claims about its training sets: (better, worse, the claim)
+CLAIMS = (
+    ("Prop-large", "Prop-small", "Prop-large beats Prop-small"),
+    ("GT+Prop-large", "GT", "GT+Prop-large beats GT"),
+    ("GT+Prop-small", "GT", "GT+Prop-small beats GT"),
+)
+FLOOR = "floor: most frequent class"
+SCHEDULE_PREFIX = {"paper": "", "equal": "equal_"}
 
 
-def _spread(values: list[float]) -> float:
+def _spread(values) -> float:
     return float(np.std(values, ddof=1)) if len(values) > 1 else float("nan")
 
 
-def segnet_table(rows: list[dict]) -> pd.DataFrame:
-    """rows: one per training set, dicts with trainset (slug), images, gt_images, prop_images,
-    iterations and `runs`, a list of {seed, global, per_class, iou} with scores in [0, 1]."""
+def runs_table(runs: list[dict], model_scores: dict[tuple[str, int, int], dict]) -> pd.DataFrame:
+    """Every Table III cell's model, one row per (schedule, training set, seed), scores in %.
+    runs: `labelprop.nets.experiment.planned_runs`; model_scores: (set, iterations, seed) ->
+    the model's scores.json (global, per_class, iou in [0, 1])."""
     records = []
-    for row in rows:
-        name = TRAINSETS[row["trainset"]]
+    for run in runs:
+        score = model_scores[(run["trainset"], run["iterations"], run["seed"])]
+        records.append({"schedule": run["schedule"], "train_set": TRAINSETS[run["trainset"]], "iterations": run["iterations"],
+                        "seed": run["seed"], **{m: 100.0 * score[m] for m in METRICS}})
+    return pd.DataFrame.from_records(records, columns=["schedule", "train_set", "iterations", "seed", *METRICS])
+
+
+def majority_floor(train_label_counts: np.ndarray, test_confusion_rows: np.ndarray) -> dict:
+    """Scores (%) of predicting everywhere the class with the most training pixels (class 0,
+    unknown, never), on test pixels whose true classes count `test_confusion_rows`."""
+    counts = np.asarray(train_label_counts, dtype=np.int64).copy()
+    counts[0] = -1
+    majority = int(np.argmax(counts))
+    truth = np.asarray(test_confusion_rows, dtype=np.int64)
+    confusion = np.zeros((len(truth), len(truth)), dtype=np.int64)
+    confusion[1:, majority] = truth[1:]
+    result = scores(confusion)
+    return {"class": majority, "global": 100.0 * result["global"], "per_class": 100.0 * result["average_per_class"],
+            "iou": 100.0 * result["mean_iou"]}
+
+
+def segnet_table(runs: pd.DataFrame, sizes: dict[str, dict], floor: dict | None = None) -> pd.DataFrame:
+    """One row per training set (and the floor first, when given): set sizes and their ratio to
+    GT beside the paper's, then per schedule the iterations, seeds, mean and std of each metric.
+    sizes: set name -> {images, gt_images, prop_images}."""
+    gt_images = sizes.get("GT", {}).get("images")
+    records = []
+    if floor is not None:
+        records.append({"train_set": FLOOR, **{m: floor[m] for m in METRICS},
+                        **{f"equal_{m}": floor[m] for m in METRICS if "equal" in set(runs["schedule"])}})
+    for name in dict.fromkeys(runs["train_set"]):
+        size = sizes[name]
         paper = PAPER1_TABLE3.get(name, (None,) * 3)
-        record = {"train_set": name, "images": row["images"], "gt_images": row["gt_images"],
-                  "prop_images": row["prop_images"], "iterations": row["iterations"], "seeds": len(row["runs"])}
-        for metric in METRICS:
-            values = [100 * run[metric] for run in row["runs"]]
-            record[metric] = float(np.mean(values))
-            record[f"{metric}_std"] = _spread(values)
-        record.update({"paper_images": PAPER1_TABLE3_SIZES.get(name), "paper_global": paper[0],
-                       "paper_per_class": paper[1], "paper_iou": paper[2]})
+        record = {"train_set": name, **size, "images_per_gt": size["images"] / gt_images if gt_images else float("nan")}
+        for schedule, prefix in SCHEDULE_PREFIX.items():
+            cell = runs[(runs["train_set"] == name) & (runs["schedule"] == schedule)]
+            if cell.empty:
+                continue
+            record[f"{prefix}iterations"] = int(cell["iterations"].iloc[0])
+            record[f"{prefix}seeds"] = len(cell)
+            for metric in METRICS:
+                record[f"{prefix}{metric}"] = float(cell[metric].mean())
+                record[f"{prefix}{metric}_std"] = _spread(cell[metric].to_numpy())
+        paper_images = PAPER1_TABLE3_SIZES.get(name)
+        record.update({"paper_images": paper_images, "paper_images_per_gt": paper_images / PAPER1_TABLE3_SIZES["GT"] if paper_images else None,
+                       "paper_global": paper[0], "paper_per_class": paper[1], "paper_iou": paper[2]})
         records.append(record)
+    columns = ["train_set", "images", "gt_images", "prop_images", "images_per_gt"]
+    for prefix in SCHEDULE_PREFIX.values():
+        columns += [f"{prefix}iterations", f"{prefix}seeds"] + [f"{prefix}{m}{s}" for m in METRICS for s in ("", "_std")]
+    columns += ["paper_images", "paper_images_per_gt", "paper_global", "paper_per_class", "paper_iou"]
     table = pd.DataFrame.from_records(records)
-    for column in ("images", "gt_images", "prop_images", "iterations", "seeds", "paper_images"):
-        table[column] = table[column].astype("Int64")
+    table = table[[c for c in columns if c in table]]
+    for column in ("images", "gt_images", "prop_images", "iterations", "seeds", "equal_iterations", "equal_seeds", "paper_images"):
+        if column in table:
+            table[column] = table[column].astype("Int64")
     return table
 
 
-def runs_table(rows: list[dict]) -> pd.DataFrame:
-    """Every (training set, seed) run's scores in %, the long form behind Table III."""
-    return pd.DataFrame.from_records([
-        {"train_set": TRAINSETS[row["trainset"]], "seed": run["seed"], **{m: 100 * run[m] for m in METRICS}}
-        for row in rows for run in row["runs"]
-    ])
+def claim_tests(runs: pd.DataFrame) -> pd.DataFrame:
+    """Each claim of paper 1, per schedule and metric: the gain seed against seed (only seeds
+    both sets trained), its mean, 95 % interval, the paired t-test and the verdict at p < 0.05,
+    and the paper's own gain."""
+    records = []
+    for schedule in dict.fromkeys(runs["schedule"]):
+        of_schedule = runs[runs["schedule"] == schedule]
+        for better, worse, claim in CLAIMS:
+            if not {better, worse} <= set(of_schedule["train_set"]):
+                continue
+            for metric in METRICS:
+                by_seed = of_schedule.pivot(index="seed", columns="train_set", values=metric)[[better, worse]].dropna()
+                test = paired_t(by_seed[better].to_numpy(), by_seed[worse].to_numpy())
+                index = METRICS.index(metric)
+                records.append({"schedule": schedule, "claim": claim, "better": better, "worse": worse, "metric": metric,
+                                "seeds": test["n"], "mean_gain": test["mean_gain"], "ci_low": test["ci_low"], "ci_high": test["ci_high"],
+                                "test": TEST_NAME, "t": test["t"], "p_value": test["p_value"],
+                                "verdict": claim_verdict(test["mean_gain"], test["p_value"]),
+                                "paper_gain": PAPER1_TABLE3[better][index] - PAPER1_TABLE3[worse][index]})
+    return pd.DataFrame.from_records(records)
 
 
 def gain_over_gt(table: pd.DataFrame, runs: pd.DataFrame | None = None, name: str = "GT+Prop-large") -> dict:
-    """Points gained by `name` over GT (means over seeds), the paper's, and with `runs` for
-    every metric the seed-by-seed gains (`paired_<metric>`) and how many seeds `name` wins
-    (`wins_<metric>`)."""
+    """Points gained by `name` over GT under the paper's schedule (means over seeds), the
+    paper's, and with `runs` for every metric the seed-by-seed gains (`paired_<metric>`) and
+    how many seeds `name` wins (`wins_<metric>`)."""
     ours = table.set_index("train_set")
     out = {}
     for metric in METRICS:
         out[metric] = float(ours.loc[name, metric] - ours.loc["GT", metric])
         out[f"paper_{metric}"] = float(ours.loc[name, f"paper_{metric}"] - ours.loc["GT", f"paper_{metric}"])
         if runs is not None:
-            by_seed = runs.pivot(index="seed", columns="train_set", values=metric)
+            paper = runs[runs["schedule"] == "paper"] if "schedule" in runs else runs
+            by_seed = paper.pivot(index="seed", columns="train_set", values=metric)
             paired = (by_seed[name] - by_seed["GT"]).dropna()
             out[f"paired_{metric}"] = [float(v) for v in paired]
             out[f"wins_{metric}"] = int((paired > 0).sum())

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import os
 import random
 
 import numpy as np
@@ -43,4 +44,8 @@ def make_deterministic(seed: int, num_threads: int, device: torch.device) -> Non
     # no kernel here reads memory it has not written (two runs give byte-identical weights).
     torch.utils.deterministic.fill_uninitialized_memory = False
     if device.type == "cuda":
+        # cuBLAS picks its reduction order per workspace unless given a fixed one (read when its
+        # first handle is made, so it is set before any CUDA work of the job)
+        os.environ.setdefault("CUBLAS_WORKSPACE_CONFIG", ":4096:8")
+        torch.cuda.manual_seed_all(seed)
         torch.backends.cudnn.benchmark = False

@@ -24,10 +24,38 @@ log = logging.getLogger("labelprop")
 LARGE_SETS = ("prop-large", "gt+prop-large")  # paper 1 trains these longer (50k vs 40k iterations)
 
 
-def iterations_for(trainset: str, settings: dict) -> int:
+SCHEDULES = {"paper": "paper 1's schedule (the Prop-large sets train longer)", "equal": "every set trains equally long"}
+
+
+def iterations_for(trainset: str, settings: dict, schedule: str = "paper") -> int:
+    """Training iterations of a set: paper 1's split between small and large sets, or under the
+    equal budget `equal_iterations` for every set."""
     if trainset not in TRAINSETS:
         raise ValueError(f"unknown training set {trainset!r}; choose from {list(TRAINSETS)}")
+    if schedule == "equal":
+        return int(settings["equal_iterations"])
+    if schedule != "paper":
+        raise ValueError(f"unknown training schedule {schedule!r}; choose from {list(SCHEDULES)}")
     return settings["iterations_large"] if trainset in LARGE_SETS else settings["iterations_small"]
+
+
+def schedules(settings: dict) -> list[str]:
+    """The schedules Table III compares: the paper's, and the equal budget when one is set."""
+    return ["paper"] + (["equal"] if settings.get("equal_iterations") else [])
+
+
+def planned_runs(settings: dict) -> list[dict]:
+    """Every (schedule, training set, seed) cell of Table III with the iterations it trains. Cells
+    with the same set, iterations and seed are one model (GT under both schedules when the equal
+    budget is the small sets' iterations), so `unique_models` trains it once."""
+    seeds = list(dict.fromkeys(int(s) for s in settings["seeds"]))
+    return [{"schedule": schedule, "trainset": trainset, "iterations": iterations_for(trainset, settings, schedule), "seed": seed}
+            for schedule in schedules(settings) for trainset in settings["trainsets"] for seed in seeds]
+
+
+def unique_models(runs: list[dict]) -> list[tuple[str, int, int]]:
+    """(training set, iterations, seed) of each model the runs need, in first-use order."""
+    return list(dict.fromkeys((r["trainset"], r["iterations"], r["seed"]) for r in runs))
 
 
 def class_weights(data: LabelledImages, balancing: str) -> np.ndarray:
@@ -40,15 +68,15 @@ def class_weights(data: LabelledImages, balancing: str) -> np.ndarray:
     raise ValueError(f"segnet.class_balancing must be median_frequency or none, found {balancing!r}")
 
 
-def train_on(samples: list[Sample], trainset: str, n_classes: int, settings: dict, model_path, checkpoint_dir=None, progress=True) -> TrainResult:
-    """Train on one training set and save the model (with its class weights) to `model_path`."""
+def train_on(samples: list[Sample], trainset: str, n_classes: int, settings: dict, iterations: int, model_path, checkpoint_dir=None, progress=True) -> TrainResult:
+    """Train on one training set for `iterations` and save the model (with its class weights) to `model_path`."""
     if not samples:
         raise ValueError(f"training set {trainset} is empty: check the training sequences and their propagated labels")
     size = (settings["width"], settings["height"])
     data = LabelledImages(samples, size, n_classes, cache=settings["cache_images"])
     weights = class_weights(data, settings["class_balancing"])
     log.info("%s: %d images, class weights %s", trainset, len(data), np.round(weights, 3).tolist())
-    result = train_segnet(data, weights, settings, iterations_for(trainset, settings), checkpoint_dir, progress)
+    result = train_segnet(data, weights, settings, iterations, checkpoint_dir, progress)
     save_model(model_path, result.model, settings, weights, size)
     return result
 

@@ -67,7 +67,17 @@ def weighted_loss(logits: torch.Tensor, target: torch.Tensor, weights: torch.Ten
     """Class-weighted cross-entropy over labelled pixels (a batch with none gives 0)."""
     if not bool((target != 0).any()):
         return logits.sum() * 0.0
+    if logits.device.type == "cuda":
+        return _one_hot_weighted_loss(logits, target, weights)
     return nn.functional.cross_entropy(logits, target, weight=weights, ignore_index=0)
+
+
+def _one_hot_weighted_loss(logits: torch.Tensor, target: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
+    """The same loss from elementwise products and sums only: CUDA's weighted NLL kernels add
+    with atomics in a varying order, so two GPU runs would drift apart in the last bits."""
+    picked = (nn.functional.log_softmax(logits, dim=1) * nn.functional.one_hot(target, logits.shape[1]).permute(0, 3, 1, 2)).sum(dim=1)
+    pixel_weights = weights[target] * (target != 0)
+    return -(pixel_weights * picked).sum() / pixel_weights.sum()
 
 
 def batch_plan(seed: int, iteration: int, n_samples: int, batch_size: int, hflip: bool):

@@ -1,0 +1,110 @@
+"""Table III read aloud: the sets' sizes beside the paper's, the mean and spread over seeds under
+both schedules, and each claim of paper 1 with its paired test, as one short Markdown page
+(`tables/propagation_table3_reading.md`) that `make docs` copies into the README. Every number
+and verdict is computed here from the run's tables, so the prose cannot drift from them.
+"""
+
+from __future__ import annotations
+
+import pandas as pd
+
+from labelprop.evaluation.paired import TEST_NAME
+from labelprop.evaluation.table3 import CLAIMS, FLOOR, METRIC_NAMES, METRICS
+
+SCHEDULE_TITLES = {"paper": "paper 1's schedule", "equal": "equal budget"}
+
+
+def _cell(row, prefix: str, metric: str) -> str:
+    value, spread = row.get(f"{prefix}{metric}"), row.get(f"{prefix}{metric}_std")
+    if value is None or pd.isna(value):
+        return ""
+    return f"{value:.1f}" + (f" ± {spread:.1f}" if spread is not None and pd.notna(spread) else "")
+
+
+def table_lines(table: pd.DataFrame) -> list[str]:
+    """Mean ± std over seeds of IoU and global accuracy per set and schedule, with the set sizes."""
+    has_equal = "equal_iou" in table
+    head = "| training set | images (x GT) | paper 1's images (x GT) | iterations | global | mean IoU |"
+    rule = "|---|---|---|---|---|---|"
+    if has_equal:
+        head += " equal-budget iterations | global | mean IoU |"
+        rule += "---|---|---|"
+    lines = [head, rule]
+    for _, row in table.iterrows():
+        if row["train_set"] == FLOOR:
+            sizes, paper, iterations = "", "", ""
+        else:
+            sizes = f"{row['images']} ({row['images_per_gt']:.1f}x)"
+            paper = f"{row['paper_images']} ({row['paper_images_per_gt']:.1f}x)"
+            iterations = f"{row['iterations']}"
+        line = f"| {row['train_set']} | {sizes} | {paper} | {iterations} | {_cell(row, '', 'global')} | {_cell(row, '', 'iou')} |"
+        if has_equal:
+            equal = "" if row["train_set"] == FLOOR else f"{row['equal_iterations']}"
+            line += f" {equal} | {_cell(row, 'equal_', 'global')} | {_cell(row, 'equal_', 'iou')} |"
+        lines.append(line)
+    return lines
+
+
+def _gain(row) -> str:
+    return f"{row['mean_gain']:+.1f} [{row['ci_low']:+.1f}, {row['ci_high']:+.1f}], p = {row['p_value']:.3f}"
+
+
+def claim_lines(tests: pd.DataFrame) -> list[str]:
+    """One line per claim and schedule: the gain per metric and the verdict."""
+    lines = []
+    for schedule in dict.fromkeys(tests["schedule"]):
+        for _, _, claim in CLAIMS:
+            rows = tests[(tests["schedule"] == schedule) & (tests["claim"] == claim)].set_index("metric")
+            if rows.empty:
+                continue
+            parts = "; ".join(f"{METRIC_NAMES[m]} {_gain(rows.loc[m])}" for m in METRICS if m in rows.index)
+            verdicts = list(dict.fromkeys(rows["verdict"]))
+            verdict = verdicts[0] if len(verdicts) == 1 else ", ".join(f"{METRIC_NAMES[m]}: {rows.loc[m, 'verdict']}" for m in METRICS if m in rows.index)
+            paper = ", ".join(f"{rows.loc[m, 'paper_gain']:+.1f}" for m in METRICS if m in rows.index)
+            lines.append(f"- {claim} ({SCHEDULE_TITLES.get(schedule, schedule)}, {int(rows['seeds'].iloc[0])} seeds): {parts} "
+                         f"(paper: {paper}): **{verdict}**.")
+    return lines
+
+
+def budget_line(tests: pd.DataFrame) -> str:
+    """Whether a gain of the large sets survives the equal budget: more data, or more training."""
+    if "equal" not in set(tests["schedule"]):
+        return "No equal-budget group in this run (segnet.equal_iterations is null): data and training length are not told apart."
+    claim = CLAIMS[1][2]  # GT+Prop-large beats GT
+    iou = tests[(tests["claim"] == claim) & (tests["metric"] == "iou")].set_index("schedule")["verdict"]
+    paper, equal = iou.get("paper"), iou.get("equal")
+    if paper == "holds" and equal == "holds":
+        return f"{claim} in mean IoU under both schedules: the propagated data, not the longer training, makes the difference."
+    if paper == "holds":
+        return f"{claim} in mean IoU under paper 1's schedule only ({equal} with equal budgets): the gain cannot be told apart from the longer training."
+    if equal == "holds":
+        return f"{claim} in mean IoU under the equal budget only (paper's schedule: {paper})."
+    return f"{claim} in mean IoU under neither schedule (paper's: {paper}, equal budget: {equal}), so neither more data nor more training is shown to help."
+
+
+def reading_markdown(table: pd.DataFrame, tests: pd.DataFrame, settings: dict) -> str:
+    seeds = sorted({int(s) for s in settings["seeds"]})
+    lines = [
+        f"**Table III of the run**: mean ± standard deviation over {len(seeds)} seeds ({', '.join(map(str, seeds))}; "
+        f"the same seeds for every set), test keyframes of the test sequences, in %.",
+        "",
+        *table_lines(table),
+        "",
+        f"Paper 1's claims, gain seed against seed in points, 95 % interval of the mean gain and {TEST_NAME} p-value; "
+        "a claim holds or does not hold at p < 0.05, otherwise the seeds cannot tell:",
+        "",
+        *claim_lines(tests),
+        "",
+        budget_line(tests),
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def floor_note(table: pd.DataFrame) -> str:
+    rows = table[table["train_set"] == FLOOR]
+    if rows.empty:
+        return ""
+    row = rows.iloc[0]
+    return (f"{FLOOR}: predicting the training labels' most frequent class everywhere scores global {row['global']:.1f}, "
+            f"average per class {row['per_class']:.1f}, mean IoU {row['iou']:.1f}.")
+
