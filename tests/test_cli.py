@@ -84,3 +84,27 @@ def test_own_video_from_ingest_to_export(redkitchen, tmp_path, capsys):
     frame_id, labels = read_labelme(export / "labelme" / f"{store.frame_ids[-1]}.json", load_class_set("paper1"))
     assert frame_id == store.frame_ids[-1] and np.count_nonzero(labels) > 0
     assert (export / "kitchen.ply").stat().st_size > 1000
+
+
+def test_reingest_keeps_imported_annotations(redkitchen, tmp_path):
+    """The LabelMe files are the record of the keyframes: when the workflow ingests the store again
+    (forced, or after a code change) the annotations `labelprop run` imported are still there."""
+    from labelprop.cli.project import Project
+    from labelprop.cli.run import import_annotations
+    from labelprop.datasets.ingest import ingest_sequence
+    from labelprop.suggest.labelme_files import write_stubs
+
+    source = folder_from_sevenscenes(redkitchen, tmp_path / "rec", 4)
+    assert main(["-C", str(tmp_path), "ingest", "folder", str(source), "kitchen"]) == 0
+    project = Project("kitchen", tmp_path)
+    config = project.config()
+    store = FrameStore(project.store(config))
+    annotate(write_stubs(store, project.annotations, ["000002"])[0])
+    imported = import_annotations(project, config)
+    assert imported.keyframes == ["000002"]
+    before = imported.label("000002")
+    spec = config["experiment"]["propagation_sequences"][0]
+    ingest_sequence(config["dataset"], spec, config["classes"]["propagation"], store.root, progress=False)  # the ingest rule
+    again = FrameStore(store.root)
+    assert again.keyframes == ["000002"] and np.array_equal(again.label("000002"), before) and before.any()
+    assert not (source / "annotations").exists()  # the recording itself is left as it was

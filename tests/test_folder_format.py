@@ -100,3 +100,37 @@ def test_broken_folders_name_the_file_and_the_fix(redkitchen, tmp_path, breakage
         ingest(source, tmp_path / "store")
     assert error.value.path.name == named and says in str(error.value)
     assert not (tmp_path / "store").exists()
+
+
+def labelme_file(path: Path, frame_id: str, width: int, height: int, label: str = "wall", bottom: float | None = None) -> Path:
+    """A LabelMe file with one polygon over the top half (or down to `bottom`) of the frame."""
+    import json
+
+    bottom = height / 2 if bottom is None else bottom
+    shape = {"label": label, "points": [[0, 0], [width - 1, 0], [width - 1, bottom], [0, bottom]], "shape_type": "polygon"}
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"shapes": [shape], "imagePath": f"color/{frame_id}.jpg", "imageWidth": width, "imageHeight": height}))
+    return path
+
+
+def test_annotations_folder_makes_keyframes(redkitchen, tmp_path):
+    """<recording>/annotations/*.json become keyframes at ingest; an empty (suggested) file does not."""
+    source = folder_from_sevenscenes(redkitchen, tmp_path / "kitchen", 4)
+    labelme_file(source / "annotations" / "000002.json", "000002", 640, 480)
+    (source / "annotations" / "000001.json").write_text('{"shapes": [], "imagePath": "color/000001.jpg"}')
+    store = ingest(source, tmp_path / "store")
+    classes = load_class_set("paper1")
+    assert store.keyframes == ["000002"]
+    labels = store.label("000002")
+    assert set(np.unique(labels[:200])) == {classes.names.index("wall")} and not labels[300:].any()
+
+
+@pytest.mark.parametrize("breakage, says", [("unknown_frame", "not among the 3 ingested frames"), ("wrong_size", "")])
+def test_bad_annotation_file_stops_ingest_naming_it(redkitchen, tmp_path, breakage, says):
+    source = folder_from_sevenscenes(redkitchen, tmp_path / "kitchen", 3)
+    frame, width = ("000007", 640) if breakage == "unknown_frame" else ("000001", 320)
+    bad = labelme_file(source / "annotations" / f"{frame}.json", frame, width, 480)
+    with pytest.raises(InputError) as error:
+        ingest(source, tmp_path / "store")
+    assert error.value.path == bad and says in str(error.value)
+    assert not (tmp_path / "store").exists()

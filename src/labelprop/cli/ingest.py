@@ -7,7 +7,7 @@ from pathlib import Path
 
 from labelprop.cli.experiment import write_experiment
 from labelprop.cli.project import Project
-from labelprop.datasets.ingest import READERS, ingest_sequence
+from labelprop.datasets.ingest import ANNOTATIONS, READERS, ingest_sequence
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
 
@@ -35,14 +35,26 @@ def add_parser(sub) -> None:
 
 
 def link_source(project: Project, source: Path) -> None:
-    """results/sources/NAME -> the recording, so the workflow's ingest rule reads the same folder."""
-    link = project.source_link
+    """results/sources/NAME: a folder linking each entry of the recording, plus annotations/ ->
+    results/annotations/NAME, so the workflow's ingest rule reads the same recording and makes the
+    annotated frames keyframes every time it runs (the LabelMe files are the one record of them)."""
+    folder = project.source_link
     target = source.resolve()
-    if link.is_symlink() and link.resolve() != target:
-        link.unlink()  # ingesting NAME again from elsewhere replaces it
-    if not link.is_symlink():
-        link.parent.mkdir(parents=True, exist_ok=True)
-        link.symlink_to(target, target_is_directory=target.is_dir())
+    if folder.is_symlink() or folder.is_file():
+        folder.unlink()  # a single link: an older project, or a recording that is one file (NYU .mat)
+    if not target.is_dir():
+        folder.parent.mkdir(parents=True, exist_ok=True)
+        folder.symlink_to(target)
+        return
+    folder.mkdir(parents=True, exist_ok=True)
+    for old in folder.iterdir():
+        if old.is_symlink():
+            old.unlink()  # ingesting NAME again (perhaps from elsewhere) links afresh
+    for entry in sorted(target.iterdir()):
+        if entry.name != ANNOTATIONS:
+            (folder / entry.name).symlink_to(entry, target_is_directory=entry.is_dir())
+    project.annotations.mkdir(parents=True, exist_ok=True)
+    (folder / ANNOTATIONS).symlink_to(project.annotations, target_is_directory=True)
 
 
 def run(args) -> None:

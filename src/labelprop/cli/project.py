@@ -1,9 +1,11 @@
 """Where everything of one sequence lives for the `labelprop` command, under the working folder.
 
-    results/sources/<name>               link to the recording (dataset.root is results/sources)
+    results/sources/<name>/              links to the recording's entries, and annotations/ -> the
+                                         LabelMe folder below (dataset.root is results/sources)
     results/config/experiment/<name>.yaml  the experiment `ingest` writes (a Hydra search path)
     results/data/<dataset>/<name>/        the frame store, as the workflow's ingest rule writes it
-    results/annotations/<name>/<id>.json  LabelMe files: suggested frames, then annotated ones
+    results/annotations/<name>/<id>.json  LabelMe files: suggested frames, then annotated ones; the
+                                         one record of the annotations (every ingest reads them)
     results/viewer/<name>/index.html      the review page
     results/export/<name>/                exports
 

@@ -4,11 +4,13 @@
     <folder>/depth/<stem>.png              uint16 depth, `depth_scale` counts per metre (default 1000: mm)
     <folder>/intrinsics.json | .txt        the colour camera (see read_camera)
     <folder>/poses.txt                     optional: camera-to-world, TUM format, one line per frame in order
+    <folder>/annotations/<stem>.json       optional: LabelMe files; their frames become keyframes
 
 Depth must be registered to colour (same size, same camera), as every SDK can export it. Without
 poses.txt the store has no poses and the workflow estimates them (poses=odometry). There are
-no timestamps in the format: frame n is at n / frame_rate seconds. No labels: keyframes come
-later, from LabelMe files (`labelprop suggest`, then `labelprop run`).
+no timestamps in the format: frame n is at n / frame_rate seconds. Labels come only from LabelMe
+files in annotations/ (labelprop.datasets.ingest.with_annotations, at every ingest): `labelprop
+suggest` writes them there, empty, for a person to draw on.
 """
 
 from __future__ import annotations

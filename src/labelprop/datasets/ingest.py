@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
+from functools import partial
 from pathlib import Path
 
 from labelprop.classes import ClassSet
@@ -17,6 +19,10 @@ READERS = {
     "folder": "labelprop.datasets.folder",
 }
 
+# <source>/annotations/<frame>.json: LabelMe files (`labelprop suggest`, then LabelMe) that make
+# their frames keyframes at every ingest, so re-ingesting a sequence never loses them.
+ANNOTATIONS = "annotations"
+
 
 def reader(name: str):
     if name not in READERS:
@@ -30,7 +36,35 @@ def convert(dataset_name: str, source: str | Path, out_dir: str | Path, name: st
     from labelprop.datasets.real import write_plan
 
     plan = reader(dataset_name).plan(Path(source), name, classes, options)
+    plan = with_annotations(plan, Path(source) / ANNOTATIONS, classes, options)
     write_plan(plan, out_dir, classes.palette, progress=progress, desc=f"ingest {dataset_name} {name}")
+
+
+def _labelled(load, labels):
+    return dataclasses.replace(load(), label=labels)
+
+
+def with_annotations(plan, folder: Path, classes: ClassSet, options):
+    """The plan with the frame of each annotated LabelMe file in `folder` as a keyframe holding
+    that file's labels (over any label the dataset has for it). Every file is read and checked
+    before a frame is written; files without shapes (suggested, not yet drawn) are skipped."""
+    from labelprop.labelme import read_labelme
+    from labelprop.suggest.labelme_files import annotated_files
+
+    files = annotated_files(folder)
+    if not files:
+        return plan
+    frames = {f.frame_id: f for f in plan.frames}
+    size = (plan.meta.width, plan.meta.height)
+    for path in files.values():
+        frame_id, labels = read_labelme(path, classes, size, options.unknown_names, options.polygon_margin_px)
+        if frame_id not in frames:
+            raise InputError(path, f"annotates frame {frame_id!r}, which is not among the {len(frames)} ingested frames of "
+                                   f"{plan.meta.name}: ingest with the frame range it was annotated in, or remove the file")
+        frame = frames[frame_id]
+        frame.keyframe = True
+        frame.load = partial(_labelled, frame.load, labels)
+    return plan
 
 
 def source_of(dataset: dict, spec: dict) -> Path:
