@@ -1,15 +1,14 @@
-"""Next-frame selection (labelprop.suggest): the greedy choice on hand-made footprints, and its
-speed on the 1,000 real 7-Scenes frames (at most 2 s of one core)."""
+"""Next-frame selection (labelprop.suggest): the greedy choice on hand-made footprints and on a
+tiny store with a known answer (its speed on 1,000 real frames: benchmarks/bench_suggest.py)."""
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
+import pytest
 from scipy import sparse
 
-from labelprop.datasets.sevenscenes import read_pose
-from labelprop.io import FrameStore, SequenceMeta, write_tum_poses
+from labelprop.io import FrameStore, SequenceMeta
+from labelprop.io.framestore import FrameStoreWriter
 from labelprop.suggest import suggest_frames
 from labelprop.suggest.footprints import Footprints
 from labelprop.suggest.greedy import greedy_picks
@@ -53,28 +52,24 @@ def test_low_confidence_draws_the_next_frame():
     assert greedy_picks(fp, [], 1, known_need=True)[0].frame_id in ("02", "03")
 
 
-def kitchen_store(redkitchen, root) -> FrameStore:
-    """A store over the 1,000 real frames whose depth/ links to the originals (suggest reads depth and poses only)."""
-    (root / "depth").mkdir(parents=True)
-    ids = [f"{n:06d}" for n in range(1000)]
-    for frame_id in ids:
-        (root / "depth" / f"{frame_id}.png").symlink_to(redkitchen / f"frame-{frame_id}.depth.png")
-    write_tum_poses(root / "poses_gt.txt", [n / 30 for n in range(1000)], [read_pose(redkitchen / f"frame-{i}.pose.txt") for i in ids])
-    meta = SequenceMeta("redkitchen", "sevenscenes", 640, 480, 585.0, 585.0, 320.0, 240.0, "paper1", ids,
-                        [n / 30 for n in range(1000)], has_poses=True, color_format="jpg")
-    (root / "sequence.json").write_text(meta.to_json())
+def two_places_store(root) -> FrameStore:
+    """Four 32x24 frames facing a wall 2 m away: frames 0 and 1 from one place, frames 2 and 3
+    from another 10 m away, so each pair sees voxels the other pair never sees."""
+    meta = SequenceMeta("two_places", "folder", 32, 24, 30.0, 30.0, 16.0, 12.0, "paper1")
+    depth = np.full((24, 32), 2000, np.uint16)
+    with FrameStoreWriter(root, meta) as writer:
+        for n, x in enumerate([0.0, 0.0, 10.0, 10.0]):
+            pose = np.eye(4)
+            pose[0, 3] = x
+            writer.add_frame(f"{n:02d}", n / 30, np.zeros((24, 32, 3), np.uint8), depth, pose=pose)
     return FrameStore(root)
 
 
-def test_a_thousand_frames_in_two_seconds_of_one_core(redkitchen, tmp_path):
-    store = kitchen_store(redkitchen, tmp_path / "store")
-    poses = store.poses_gt()
-    start = time.process_time()
-    picks = suggest_frames(store, poses, ["000000"], 10)
-    seconds = time.process_time() - start
-    assert seconds < 2.0, f"suggest took {seconds:.2f} s of CPU for 1,000 frames"
-    ids = [p.frame_id for p in picks]
-    assert len(ids) == 10 and len(set(ids)) == 10 and "000000" not in ids
-    # spread over the video, not bunched next to the annotated frame
-    assert np.ptp([int(i) for i in ids]) > 500
-    assert sum(p.share for p in picks) <= 1.0 + 1e-9
+def test_suggest_on_a_tiny_store_takes_the_unseen_place(tmp_path):
+    """Known answer: frame 00 is annotated and covers 01 (same view); 02 and 03 show the other
+    place. Annotating 02 labels 02 and 03, half of the measured pixels; the tie with 03 goes to
+    the earlier frame. Nothing more is worth annotating after that."""
+    store = two_places_store(tmp_path / "store")
+    picks = suggest_frames(store, store.poses_gt(), ["00"], 3, pixel_step=4)
+    assert [p.frame_id for p in picks] == ["02"]
+    assert picks[0].share == pytest.approx(0.5) and picks[0].gain == 2 * 6 * 8  # two frames of 6x8 sampled pixels
