@@ -1,15 +1,18 @@
-# CPU default: a narrow 4-stage SegNet at 128x96 so the five Table III models, three seeds
-# each, train in about 7 minutes on 2 cores. Same loss, class balancing and learning rate as
-# paper 1; Adam instead of SGD and a step decaying to 0 so a few hundred iterations converge
-# (paper: 40k / 50k SGD iterations); one short run from scratch lands within several points of
-# another seed's, hence the mean of three.
+# CPU default: a narrow 4-stage SegNet at 96x64 so Table III's 35 models (five training sets
+# under paper 1's schedule, the two Prop-large sets again under the equal budget, five seeds
+# each) train in about 14 minutes of job time on 2 cores (59 ms per iteration on one core).
+# Same loss, class balancing and learning rate as paper 1; Adam instead of SGD and a step
+# decaying to 0 so a few hundred iterations converge (paper: 40k / 50k SGD iterations); one
+# short run from scratch lands within several points of another seed's, hence five seeds and
+# paired tests.
 name: cpu
-widths: [16, 32, 64, 128]
+widths: [12, 24, 48, 96]
 convs: [2, 2, 2, 2]
-width: 128
-height: 96
+width: 96
+height: 64
 iterations_small: 300
 iterations_large: 375
+equal_iterations: 300
 batch_size: 4
 optimizer: adam
 lr: 0.001
@@ -19,7 +22,7 @@ momentum: 0.9
 weight_decay: 0.0005
 hflip: true
 class_balancing: median_frequency
-seeds: [0, 1, 2]
+seeds: [0, 1, 2, 3, 4]
 device: auto
 num_threads: 1
 checkpoint_every: 50

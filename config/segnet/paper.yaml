@@ -7,6 +7,7 @@ width: 640
 height: 480
 iterations_small: 40000
 iterations_large: 50000
+equal_iterations: 40000
 batch_size: 4
 optimizer: sgd
 lr: 0.001

@@ -10,10 +10,10 @@ from typing import List, Optional
 class SegnetConfig:
     name: str = "cpu"  # the option's name (cpu | paper), shown in Table III
     # network: encoder stage widths and 3x3 convolutions per stage (VGG16: 64..512 / 2,2,3,3,3)
-    widths: List[int] = field(default_factory=lambda: [16, 32, 64, 128])
+    widths: List[int] = field(default_factory=lambda: [12, 24, 48, 96])
     convs: List[int] = field(default_factory=lambda: [2, 2, 2, 2])  # 3x3 convolutions per encoder stage
-    width: int = 128  # training / inference resolution (frames are resized; predictions upsampled back)
-    height: int = 96  # (training / inference height)
+    width: int = 96  # training / inference resolution (frames are resized; predictions upsampled back)
+    height: int = 64  # (training / inference height)
     # optimisation: iterations as in paper 1 (40k for GT, Prop-small, GT+Prop-small; 50k for the Prop-large sets)
     iterations_small: int = 300  # GT, Prop-small, GT+Prop-small
     iterations_large: int = 375  # Prop-large, GT+Prop-large
@@ -29,7 +29,7 @@ class SegnetConfig:
     weight_decay: float = 0.0005  # L2 penalty on the weights
     hflip: bool = True  # random horizontal mirroring (seeded per iteration)
     class_balancing: str = "median_frequency"  # median_frequency (paper 1, SegNet) | none
-    seeds: List[int] = field(default_factory=lambda: [0, 1, 2])  # one model per seed (initial weights, batch order) and training set; Table III gives their mean and spread
+    seeds: List[int] = field(default_factory=lambda: [0, 1, 2, 3, 4])  # one model per seed (initial weights, batch order) and training set; Table III gives their mean and spread
     device: str = "auto"  # auto (GPU if present) | cpu | cuda | cuda:N
     num_threads: int = 1  # torch CPU threads (also the rule's threads); parallel jobs each get one core
     checkpoint_every: int = 50  # iterations between checkpoints (resume after interruption)
