@@ -1,0 +1,74 @@
+# calibration: is the propagated confidence a probability? Fit on the propagation keyframes
+# (each propagated from the others), measured on the evaluation frames (labelprop.calibration).
+# Include after propagation.smk and evaluation.smk (it reads TABLE2_ROWS), before report.smk.
+
+from types import SimpleNamespace as _Namespace
+
+# Table II's methods whose held-out labels cost one frame each (labelprop.calibration.runners)
+CALIBRATED_METHODS = [m for m in TABLE2_ROWS if m in (*FLOOR_METHODS, *PROJECTION_METHODS)]
+
+
+def calibration_methods():
+    """method -> its Table II variant and the params its propagation rule gets."""
+    methods = {}
+    for method in CALIBRATED_METHODS:
+        variant = TABLE2_ROWS[method]
+        params = projection_params(_Namespace(variant=variant, projection_method=method)) if method in PROJECTION_METHODS else {}
+        methods[method] = {"variant": variant, "params": params}
+    return methods
+
+
+def holdout_file(sequence):
+    return f"{seq_dir(sequence)}/calibration/holdout.json"
+
+
+rule calibration_holdout:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        split=lambda w: split_file(w.sequence),
+        poses=lambda w: poses_file(w.sequence, parse_variant(TABLE2_ROWS["projection"])["poses"]),
+        superpixels=lambda w: superpixels_dir(w.sequence),
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/calibration/holdout.json",
+    params:
+        methods=calibration_methods(),
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("calibration", "holdout-{sequence}"),
+    benchmark:
+        bench_file("calibration", "holdout-{sequence}")
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    script:
+        "../scripts/calibration_holdout.py"
+
+
+rule calibration_table:
+    input:
+        stores=[store_dir(s) for s in PROP_SEQUENCES],
+        splits=[split_file(s) for s in PROP_SEQUENCES],
+        holdouts=[holdout_file(s) for s in PROP_SEQUENCES],
+        runs=table2_inputs([(m, TABLE2_ROWS[m]) for m in CALIBRATED_METHODS]),
+    output:
+        table=table_files("confidence_calibration"),
+        maps=f"{RESULTS}/tables/confidence_calibration_maps.csv",
+        figure=report(f"{RESULTS}/figures/confidence_calibration.png", caption="../report/confidence_calibration.rst",
+                      category="Paper 1: label propagation", subcategory="Confidence calibration"),
+    params:
+        methods={m: TABLE2_ROWS[m] for m in CALIBRATED_METHODS},
+        sequences=PROP_SEQUENCES,
+        runs=table2_params([(m, TABLE2_ROWS[m]) for m in CALIBRATED_METHODS]),
+    log:
+        log_file("calibration", "table"),
+    benchmark:
+        bench_file("calibration", "table")
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/calibration_table.py"
+
+
+# (the maps come with the table; a tables/*.csv target would also want a report page and a .md)
+ALL_TARGETS += table_files("confidence_calibration") + [f"{RESULTS}/figures/confidence_calibration.png"] if PROP_SEQUENCES else []
