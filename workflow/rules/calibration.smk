@@ -18,25 +18,26 @@ def calibration_methods():
     return methods
 
 
-def holdout_file(sequence):
-    return f"{seq_dir(sequence)}/calibration/holdout.json"
+HOLDOUT_FILE = f"{RESULTS}/{DATASET}/calibration/holdout.json"
 
 
+# One job for every sequence: each costs a few frames per method, less than starting a job.
 rule calibration_holdout:
     input:
-        store=lambda w: store_dir(w.sequence),
-        split=lambda w: split_file(w.sequence),
-        poses=lambda w: poses_file(w.sequence, parse_variant(TABLE2_ROWS["projection"])["poses"]),
-        superpixels=lambda w: superpixels_dir(w.sequence),
+        stores=[store_dir(s) for s in PROP_SEQUENCES],
+        splits=[split_file(s) for s in PROP_SEQUENCES],
+        poses=[poses_file(s, parse_variant(TABLE2_ROWS["projection"])["poses"]) for s in PROP_SEQUENCES],
+        superpixels=[superpixels_dir(s) for s in PROP_SEQUENCES],
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/calibration/holdout.json",
+        HOLDOUT_FILE,
     params:
         methods=calibration_methods(),
-        classes=lambda w: class_set_for(w.sequence),
+        sequences=PROP_SEQUENCES,
+        classes=CFG["classes"]["propagation"],
     log:
-        log_file("calibration", "holdout-{sequence}"),
+        log_file("calibration", "holdout"),
     benchmark:
-        bench_file("calibration", "holdout-{sequence}")
+        bench_file("calibration", "holdout")
     resources:
         mem_mb=2000,
         runtime=20,
@@ -48,7 +49,7 @@ rule calibration_table:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
-        holdouts=[holdout_file(s) for s in PROP_SEQUENCES],
+        holdout=HOLDOUT_FILE,
         runs=table2_inputs([(m, TABLE2_ROWS[m]) for m in CALIBRATED_METHODS]),
     output:
         table=table_files("confidence_calibration"),

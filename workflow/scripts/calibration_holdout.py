@@ -1,5 +1,6 @@
-"""Rule calibration_holdout: each calibrated method's labels of the sequence's propagation
-keyframes, each propagated from the others, as right/wrong counts per confidence level."""
+"""Rule calibration_holdout: each calibrated method's labels of every sequence's propagation
+keyframes, each propagated from the others, as right/wrong counts per confidence level. One job
+for all sequences: a sequence costs a few frames per method, less than starting a job."""
 
 import cv2
 
@@ -15,15 +16,20 @@ from labelprop.superpixels import read_superpixels
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]) as log:
-    store = FrameStore(snakemake.input.store)
-    split = read_split(snakemake.input.split)
     classes = ClassSet.from_dict(snakemake.params.classes)
-    poses = poses_by_frame(snakemake.input.poses, store)
-    superpixels = read_superpixels(snakemake.input.superpixels, store.size)
-    methods = {}
-    for method, run in snakemake.params.methods.items():
-        runner = method_runner(method, store, poses, superpixels, run["params"], classes.palette)
-        counts, held = holdout_counts(store, split["propagate"], runner)
-        methods[method] = {"variant": run["variant"], "keyframes": held, "counts": counts}
-        log.info("%s %s: %d keyframes held out, %d pixels", store.name, method, len(held), int(counts.sum()))
-    write_holdout(snakemake.output[0], store.name, methods)
+    inputs = snakemake.input
+    sequences = {}
+    for name, store_path, split_path, poses_path, superpixels_path in zip(
+            snakemake.params.sequences, inputs.stores, inputs.splits, inputs.poses, inputs.superpixels):
+        store = FrameStore(store_path)
+        propagate = read_split(split_path)["propagate"]
+        poses = poses_by_frame(poses_path, store)
+        superpixels = read_superpixels(superpixels_path, store.size)
+        methods = {}
+        for method, run in snakemake.params.methods.items():
+            runner = method_runner(method, store, poses, superpixels, run["params"], classes.palette)
+            counts, held = holdout_counts(store, propagate, runner)
+            methods[method] = {"variant": run["variant"], "keyframes": held, "counts": counts}
+            log.info("%s %s: %d keyframes held out, %d pixels", name, method, len(held), int(counts.sum()))
+        sequences[name] = methods
+    write_holdout(snakemake.output[0], sequences)

@@ -29,7 +29,7 @@ with log_to(snakemake.log[0]):
     sequences = snakemake.params.sequences
     stores = {s: FrameStore(p) for s, p in zip(sequences, snakemake.input.stores)}
     splits = {s: read_split(p) for s, p in zip(sequences, snakemake.input.splits)}
-    holdouts = {s: read_holdout(p) for s, p in zip(sequences, snakemake.input.holdouts)}
+    holdouts = read_holdout(snakemake.input.holdout)
     runs = dict(zip(((r["method"], r["sequence"]) for r in snakemake.params.runs), snakemake.input.runs))
     methods = []
     for method, variant in snakemake.params.methods.items():
