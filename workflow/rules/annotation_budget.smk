@@ -1,0 +1,73 @@
+# annotation budget: accuracy of the labelled video against the number of annotated keyframes,
+# uniform spacing against `labelprop suggest` (labelprop.suggest.budget), on synthetic data.
+#   snakemake -j2 annotation_budget --config 'overrides=["experiment=annotation_budget"]'
+# Include after propagation.smk (it reads TABLE2_RUNS and projection_params). In `all` only
+# under experiment=annotation_budget (its own results folder, results/annotation_budget).
+
+from types import SimpleNamespace as _BudgetNamespace
+
+BUDGET_STRATEGIES = ("uniform", "suggested")
+BUDGET_KEYFRAMES = (1, 2, 3, 4, 5, 6, 8)  # annotated keyframes per sequence (the paper experiment has 4)
+
+wildcard_constraints:
+    strategy="|".join(BUDGET_STRATEGIES),
+
+
+def budget_points_file(sequence, strategy):
+    return f"{seq_dir(sequence)}/annotation_budget/{strategy}.json"
+
+
+def budget_keyframes(sequence):
+    """The budgets a sequence can take: fewer keyframes than it has frames."""
+    frames = PROP_SPECS[sequence].get("frames")
+    return [n for n in BUDGET_KEYFRAMES if frames is None or n < frames]
+
+
+rule annotation_budget_points:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        poses=lambda w: poses_file(w.sequence),
+        superpixels=lambda w: superpixels_dir(w.sequence),
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/annotation_budget/{{strategy}}.json",
+    params:
+        budgets=lambda w: budget_keyframes(w.sequence),
+        propagation=projection_params(_BudgetNamespace(variant=TABLE2_RUNS["projection"], projection_method="projection")),
+        annotation=CFG["dataset"]["annotation"],
+        every=stage_params("propagation")["score_every"],
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("annotation_budget", "{sequence}-{strategy}"),
+    benchmark:
+        bench_file("annotation_budget", "{sequence}-{strategy}")
+    resources:
+        mem_mb=3000,
+        runtime=60,
+    script:
+        "../scripts/annotation_budget_points.py"
+
+
+rule annotation_budget:
+    input:
+        points=[budget_points_file(s, k) for s in PROP_SEQUENCES for k in BUDGET_STRATEGIES],
+    output:
+        table=table_files("annotation_budget"),
+        figure=report(f"{RESULTS}/figures/annotation_budget.png", caption="../report/annotation_budget.rst",
+                      category="Paper 1: label propagation", subcategory="Annotation budget"),
+    params:
+        runs=[{"sequence": s, "strategy": k} for s in PROP_SEQUENCES for k in BUDGET_STRATEGIES],
+        classes=CFG["classes"]["propagation"],
+        every=stage_params("propagation")["score_every"],
+    log:
+        log_file("annotation_budget", "table"),
+    benchmark:
+        bench_file("annotation_budget", "table")
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/annotation_budget_table.py"
+
+
+if EXPERIMENT["name"] == "annotation_budget" and PROP_SEQUENCES:
+    ALL_TARGETS += table_files("annotation_budget") + [f"{RESULTS}/figures/annotation_budget.png"]
