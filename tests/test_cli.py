@@ -108,3 +108,19 @@ def test_reingest_keeps_imported_annotations(redkitchen, tmp_path):
     again = FrameStore(store.root)
     assert again.keyframes == ["000002"] and np.array_equal(again.label("000002"), before) and before.any()
     assert not (source / "annotations").exists()  # the recording itself is left as it was
+
+
+def test_run_gives_a_project_ingested_as_one_link_its_annotations_folder(redkitchen, tmp_path):
+    from labelprop.cli.project import Project
+    from labelprop.cli.run import import_annotations
+    from labelprop.suggest.labelme_files import write_stubs
+
+    source = folder_from_sevenscenes(redkitchen, tmp_path / "rec", 3)
+    assert main(["-C", str(tmp_path), "ingest", "folder", str(source), "kitchen"]) == 0
+    project = Project("kitchen", tmp_path)
+    shutil.rmtree(project.source_link)
+    project.source_link.symlink_to(source)  # as the first version of `labelprop ingest` left it
+    config = project.config()
+    annotate(write_stubs(FrameStore(project.store(config)), project.annotations, ["000001"])[0])
+    import_annotations(project, config)
+    assert (project.source_link / "annotations" / "000001.json").is_file() and not project.source_link.is_symlink()

@@ -4,6 +4,7 @@ propagation for the sequence, and build the review page."""
 from __future__ import annotations
 
 from labelprop.classes import ClassSet
+from labelprop.cli.ingest import link_source
 from labelprop.cli.project import Project
 from labelprop.cli.workflow import run_workflow
 from labelprop.errors import InputError
@@ -26,6 +27,11 @@ def add_parser(sub) -> None:
 
 
 def import_annotations(project: Project, config: dict, dry_run: bool = False) -> FrameStore:
+    """The changed LabelMe files into the store now (the workflow's ingest reads them too, should
+    it write the store again)."""
+    source = project.source_link
+    if source.is_symlink() and source.resolve().is_dir() and not dry_run:
+        link_source(project, source.resolve())  # a project ingested as one link: its ingest gets the annotations too
     store = FrameStore(project.store(config))
     changed = changed_annotations(store, project.annotations)
     if changed and dry_run:
