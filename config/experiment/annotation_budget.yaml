@@ -8,7 +8,7 @@ defaults:
   - paper
   - _self_
 
-results: results/annotation_budget
+results: results_annotation_budget
 
 experiment:
   name: annotation_budget

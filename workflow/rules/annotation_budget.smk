@@ -2,7 +2,7 @@
 # uniform spacing against `labelprop suggest` (labelprop.suggest.budget), on synthetic data.
 #   snakemake -j2 annotation_budget --config 'overrides=["experiment=annotation_budget"]'
 # Include after propagation.smk (it reads TABLE2_RUNS and projection_params). In `all` only
-# under experiment=annotation_budget (its own results folder, results/annotation_budget).
+# under experiment=annotation_budget (its own results folder, results_annotation_budget/).
 
 from types import SimpleNamespace as _BudgetNamespace
 
