@@ -101,7 +101,9 @@ def test_claim_tests_pair_seeds_within_each_schedule():
     equal_iou = tests.loc[("equal", "GT+Prop-large beats GT", "iou")]
     assert equal_iou["mean_gain"] == pytest.approx(0.0) and equal_iou["verdict"] == "undecided"
     assert tests.loc[("paper", "GT+Prop-large beats GT", "global"), "mean_gain"] == pytest.approx(6.0)
-    assert "paper 1's schedule only" in budget_line(claim_tests(example_runs()))
+    line = budget_line(claim_tests(example_runs()))
+    assert "in mean IoU under paper 1's schedule only (undecided with equal budgets)" in line
+    assert "in global under neither schedule" in line
 
 
 def test_the_floor_predicts_the_most_frequent_training_class():

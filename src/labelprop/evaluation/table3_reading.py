@@ -67,19 +67,25 @@ def claim_lines(tests: pd.DataFrame) -> list[str]:
 
 
 def budget_line(tests: pd.DataFrame) -> str:
-    """Whether a gain of the large sets survives the equal budget: more data, or more training."""
+    """Whether each gain of GT+Prop-large over GT survives the equal budget: more data, or
+    more training (one sentence per metric)."""
     if "equal" not in set(tests["schedule"]):
         return "No equal-budget group in this run (segnet.equal_iterations is null): data and training length are not told apart."
     claim = CLAIMS[1][2]  # GT+Prop-large beats GT
-    iou = tests[(tests["claim"] == claim) & (tests["metric"] == "iou")].set_index("schedule")["verdict"]
-    paper, equal = iou.get("paper"), iou.get("equal")
-    if paper == "holds" and equal == "holds":
-        return f"{claim} in mean IoU under both schedules: the propagated data, not the longer training, makes the difference."
-    if paper == "holds":
-        return f"{claim} in mean IoU under paper 1's schedule only ({equal} with equal budgets): the gain cannot be told apart from the longer training."
-    if equal == "holds":
-        return f"{claim} in mean IoU under the equal budget only (paper's schedule: {paper})."
-    return f"{claim} in mean IoU under neither schedule (paper's: {paper}, equal budget: {equal}), so neither more data nor more training is shown to help."
+    sentences = []
+    for metric in METRICS:
+        verdicts = tests[(tests["claim"] == claim) & (tests["metric"] == metric)].set_index("schedule")["verdict"]
+        paper, equal = verdicts.get("paper"), verdicts.get("equal")
+        name = METRIC_NAMES[metric]
+        if paper == "holds" and equal == "holds":
+            sentences.append(f"in {name} under both schedules: the propagated data, not the longer training, makes the difference")
+        elif paper == "holds":
+            sentences.append(f"in {name} under paper 1's schedule only ({equal} with equal budgets): the gain cannot be told apart from the longer training")
+        elif equal == "holds":
+            sentences.append(f"in {name} under the equal budget only (paper's schedule: {paper})")
+        else:
+            sentences.append(f"in {name} under neither schedule (paper's: {paper}, equal budget: {equal})")
+    return f"{claim} " + "; ".join(sentences) + "."
 
 
 def reading_markdown(table: pd.DataFrame, tests: pd.DataFrame, settings: dict) -> str:
