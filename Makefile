@@ -102,9 +102,15 @@ reproduce-clean: setup
 reproduce-robustness: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=robustness"]'
 
+# Accuracy against annotated keyframes, uniform spacing against `labelprop suggest`
+# (experiment=annotation_budget, docs/annotation_budget.md) into results_annotation_budget/.
+.PHONY: reproduce-annotation-budget
+reproduce-annotation-budget: setup
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) annotation_budget --config 'overrides=["experiment=annotation_budget"]'
+
 # Every study: the default run, the clean world, the robustness curves, and the Potts and
 # keyframe-ratio sweeps (each sweep reuses the default run's cache and adds its own points).
-reproduce-all: reproduce reproduce-clean reproduce-robustness
+reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_potts"]'
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_keyframes"]'
 

@@ -68,6 +68,8 @@ include: "workflow/rules/segmentation.smk"
 include: "workflow/rules/sweeps.smk"
 include: "workflow/rules/robustness.smk"
 include: "workflow/rules/realism.smk"
+include: "workflow/rules/calibration.smk"  # reads TABLE2_ROWS: after propagation.smk and evaluation.smk, before report.smk
+include: "workflow/rules/annotation_budget.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/viewer.smk"
 include: "workflow/rules/summary.smk"  # it summarises every table the files above add

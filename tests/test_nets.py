@@ -143,6 +143,9 @@ def test_saved_model_round_trip(tiny_images, tmp_path):
     assert meta["size"] == [24, 16] and meta["widths"] == [4, 8]
     x = torch.randn(1, 3, 16, 24)
     assert torch.equal(model(x), result.model(x))
+    # the same weights saved again give the same bytes (no temporary name inside the archive)
+    save_model(tmp_path / "again.pt", result.model, TINY, np.array([0.0, 1.0, 1.0]), (24, 16))
+    assert (tmp_path / "again.pt").read_bytes() == (tmp_path / "m.pt").read_bytes()
 
 
 def test_batch_is_the_normalised_mirrored_images(tiny_images):

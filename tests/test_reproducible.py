@@ -30,9 +30,10 @@ SMOKE_GROUP = pytest.mark.xdist_group("smoke")  # the tests that share the smoke
 
 
 def digests(workdir: Path) -> dict[str, str]:
-    """SHA-256 of every table CSV and every label PNG (propagated labels and confidences, SegNet
-    predictions) of a run, keyed by path relative to the working directory."""
-    patterns = ["results/tables/*.csv", "results/*/*/propagated/*/*/*/*.png", "results/segnet/*/*/*/predictions/*/*.png"]
+    """SHA-256 of every table CSV, every label PNG (propagated labels and confidences, SegNet
+    predictions) and every SegNet model of a run, keyed by path relative to the working directory."""
+    patterns = ["results/tables/*.csv", "results/*/*/propagated/*/*/*/*.png", "results/segnet/*/*/*/predictions/*/*.png",
+                "results/segnet/*/*/*/model.pt"]
     files = sorted({path for pattern in patterns for path in glob.glob(str(workdir / pattern))})
     return {str(Path(f).relative_to(workdir)): hashlib.sha256(Path(f).read_bytes()).hexdigest() for f in files}
 

@@ -72,3 +72,15 @@ robustness:
   rule: robustness_table
   groups: experiment.robustness, propagation, poses, split
   description: "Accuracy (global, average per class, mean IoU, with 95 % bootstrap intervals over sequences) of projection, projection_refined and optical flow against pose noise, depth-to-colour misregistration and keyframe spacing (experiment=robustness); optical flow's single run is the reference on the axes it does not depend on."
+confidence_calibration:
+  category: "Paper 1: label propagation"
+  subcategory: "Confidence calibration"
+  rule: calibration_table
+  groups: propagation, superpixels, poses, split
+  description: "Expected calibration error of each method's per-pixel confidence on the evaluation frames, raw and after an isotonic map fitted on the propagation keyframes only (each propagated from the others)."
+annotation_budget:
+  category: "Paper 1: label propagation"
+  subcategory: "Annotation budget"
+  rule: annotation_budget
+  groups: experiment, propagation, superpixels, poses, dataset
+  description: "Mean accuracy and IoU against annotated keyframes per sequence, uniform spacing against labelprop suggest, and the keyframes uniform spacing needs for the same mean IoU."

@@ -10,6 +10,7 @@ of the settings, samples and class weights) matches, so a changed config starts 
 from __future__ import annotations
 
 import hashlib
+import io
 import json
 import logging
 from dataclasses import dataclass, field
@@ -92,9 +93,17 @@ def run_key(settings: dict, data: LabelledImages, weights: np.ndarray, iteration
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
-def save_checkpoint(path: Path, key: str, iteration: int, model, optimizer, losses) -> None:
+def save_torch(path: Path, obj) -> None:
+    """torch.save through memory, then one atomic write: saved to a file, the archive's inner
+    folder would take the temporary file's random name, so equal weights gave unequal bytes."""
+    buffer = io.BytesIO()
+    torch.save(obj, buffer)
     with atomic_path(path) as tmp:
-        torch.save({"key": key, "iteration": iteration, "model": model.state_dict(), "optimizer": optimizer.state_dict(), "losses": losses}, tmp)
+        Path(tmp).write_bytes(buffer.getvalue())
+
+
+def save_checkpoint(path: Path, key: str, iteration: int, model, optimizer, losses) -> None:
+    save_torch(path, {"key": key, "iteration": iteration, "model": model.state_dict(), "optimizer": optimizer.state_dict(), "losses": losses})
 
 
 def train_segnet(
@@ -154,8 +163,7 @@ def _train(data, weights, settings, iterations, device, checkpoint_dir, progress
 def save_model(path: str | Path, model: SegNet, settings: dict, weights: np.ndarray, size: tuple[int, int]) -> None:
     """Weights plus what is needed to rebuild the network and read images for it."""
     meta = {"n_classes": model.n_classes, "widths": list(settings["widths"]), "convs": list(settings["convs"]), "size": list(size), "class_weights": [float(w) for w in weights]}
-    with atomic_path(path) as tmp:
-        torch.save({"meta": meta, "model": {k: v.cpu() for k, v in model.state_dict().items()}}, tmp)
+    save_torch(path, {"meta": meta, "model": {k: v.cpu() for k, v in model.state_dict().items()}})
 
 
 def load_model(path: str | Path, device: torch.device | str = "cpu") -> tuple[SegNet, dict]:
