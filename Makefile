@@ -135,6 +135,9 @@ docs: setup
 	@if [ -f results_robustness/tables/robustness.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block robustness --summary results_robustness/tables/robustness.md --readme docs/robustness.md; \
 	else echo "no results_robustness/ yet: make reproduce-robustness fills docs/robustness.md's table"; fi
+	@if [ -f results_annotation_budget/tables/annotation_budget.md ]; then \
+	  $(BIN)/python -m labelprop.docs_block --block annotation_budget --summary results_annotation_budget/tables/annotation_budget.md --readme docs/annotation_budget.md; \
+	else echo "no results_annotation_budget/ yet: make reproduce-annotation-budget fills docs/annotation_budget.md's table"; fi
 	@if [ -f benchmarks/out/summary.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme README.md \
 	  && $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme docs/speed.md; \

@@ -66,7 +66,8 @@ def test_smoke_run_writes_table3_its_tests_and_reading_over_two_seeds(smoke_run)
     tables = smoke_run / "results" / "tables"
     table = pd.read_csv(tables / "propagation_table3.csv").set_index("train_set")
     runs = pd.read_csv(tables / "propagation_table3_runs.csv")
-    assert list(table.index) == ["GT", "Prop-small", "Prop-large", "GT+Prop-small", "GT+Prop-large"]
+    assert list(table.index) == ["floor: most frequent class", "GT", "Prop-small", "Prop-large", "GT+Prop-small", "GT+Prop-large"]
+    table = table.drop(index="floor: most frequent class")
     assert (table.seeds == 2).all() and (table.equal_seeds == 2).all()
     assert len(runs) == 2 * 5 * 2 and sorted(set(runs.seed)) == [0, 1] and set(runs.schedule) == {"paper", "equal"}
     gt = runs[(runs.train_set == "GT") & (runs.schedule == "paper")]["global"]
@@ -121,7 +122,9 @@ def test_a_changed_equal_budget_trains_only_the_models_it_names(smoke_run):
     assert result.returncode == 0, result.stderr[-4000:]
     jobs = planned_jobs(result.stdout)
     assert jobs["segnet_train"] == 10 and jobs["table3"] == 1 and "figure_segnet" not in jobs
-    assert "results/segnet/gt+prop-large/it30/seed1/model.pt" in result.stdout and "/it20/seed" not in result.stdout
+    outputs = [line for line in result.stdout.splitlines() if line.strip().startswith("output:")]
+    assert any("results/segnet/gt+prop-large/it30/seed1/model.pt" in line for line in outputs)
+    assert not any("/it20/" in line for line in outputs)  # the paper's schedule's models are kept
 
 
 @pytest.mark.workflow
