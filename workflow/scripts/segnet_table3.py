@@ -10,6 +10,7 @@ from labelprop.evaluation.table3_reading import floor_note, reading_markdown
 from labelprop.io import atomic_write_text
 from labelprop.io.images import read_label
 from labelprop.logs import log_to
+from labelprop.nets.class_weights import class_pixel_counts
 from labelprop.nets.trainsets import TRAINSETS, trainset_from_json
 from labelprop.tables import write_table
 
@@ -23,8 +24,8 @@ with log_to(snakemake.log[0]):
         sizes[TRAINSETS[slug]] = {"images": len(samples), "gt_images": sum(s["source"] == "gt" for s in samples),
                                   "prop_images": sum(s["source"] == "prop" for s in samples)}
     n_classes = len(snakemake.params.classes["classes"])
-    gt_labels = [read_label(s.label) for s in trainset_from_json(manifest, "gt", snakemake.input.trainsets)]
-    train_counts = sum(np.bincount(label.ravel(), minlength=n_classes)[:n_classes] for label in gt_labels)
+    gt_labels = (read_label(s.label) for s in trainset_from_json(manifest, "gt", snakemake.input.trainsets))
+    train_counts, _ = class_pixel_counts(gt_labels, n_classes)
     test_truth = np.asarray(next(iter(model_scores.values()))["confusion"]).sum(axis=1)
     table = segnet_table(runs, sizes, majority_floor(train_counts, test_truth))
     tests = claim_tests(runs)

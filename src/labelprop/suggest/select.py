@@ -23,9 +23,9 @@ def suggest_frames(store: FrameStore, poses: dict[str, np.ndarray], annotated: l
     missing = [f for f in store.frame_ids if f not in poses]
     if missing:
         raise InputError(store.root, f"{len(missing)} frames have no camera pose (first {missing[0]}): estimate the poses first")
-    annotated = [f for f in store.frame_ids if f in set(annotated)]
-    frames, stride = sampled_frames(store.frame_ids, max_frames, always=annotated)
     keyset = set(annotated)
+    annotated = [f for f in store.frame_ids if f in keyset]
+    frames, stride = sampled_frames(store.frame_ids, max_frames, always=annotated)
 
     def need_of(frame_id: str):
         if frame_id in keyset:

@@ -17,6 +17,7 @@ from tqdm import tqdm
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore, atomic_write_text
 from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.suggest.footprints import sampled_frames
 from labelprop.viewer.layers import frame_layers
 from labelprop.viewer.template import PAGE
 
@@ -37,20 +38,15 @@ def shrink(image: np.ndarray, size: tuple[int, int], nearest: bool) -> np.ndarra
     return cv2.resize(image, size, interpolation=cv2.INTER_NEAREST if nearest else cv2.INTER_AREA)
 
 
-def page_frames(store: FrameStore, max_frames: int) -> list[str]:
-    """Every frame, or every n-th one of a long video (annotated frames always)."""
-    stride = max(1, -(-len(store.frame_ids) // max_frames))
-    return [f for i, f in enumerate(store.frame_ids) if i % stride == 0 or f in set(store.keyframes)]
-
-
 def build_page(store: FrameStore, propagated: Optional[PropagatedLabels], classes: ClassSet, out_dir: str | Path,
                max_frames: int = 600, width: int = 480, progress: bool = True) -> Path:
-    """Write <out_dir>/index.html for the store and (if given) a propagation run; returns its path."""
+    """Write <out_dir>/index.html for the store and (if given) a propagation run; returns its path.
+    A long video shows every n-th frame (at most about max_frames), annotated frames always."""
     palette = np.array(classes.palette, dtype=np.uint8)
     scale = min(1.0, width / store.size[0])
     size = (max(1, round(store.size[0] * scale)), max(1, round(store.size[1] * scale)))
     frames = []
-    for frame_id in tqdm(page_frames(store, max_frames), desc=f"review page {store.name}", unit="frame", disable=not progress):
+    for frame_id in tqdm(sampled_frames(store.frame_ids, max_frames, always=store.keyframes)[0], desc=f"review page {store.name}", unit="frame", disable=not progress):
         layers = frame_layers(store, propagated, frame_id)
         entry = {"id": frame_id, "keyframe": layers.keyframe, "accuracy": layers.accuracy,
                  "color": data_uri(shrink(store.color(frame_id), size, False), "jpeg")}
