@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 from labelprop.evaluation.paired import claim_verdict, paired_t
-from labelprop.evaluation.table3 import FLOOR, claim_tests, gain_over_gt, majority_floor, runs_table, segnet_table
+from labelprop.evaluation.table3 import CEILING, FLOOR, claim_tests, gain_over_gt, majority_floor, resolution_ceiling, runs_table, segnet_table
 from labelprop.evaluation.table3_reading import budget_line, reading_markdown
 from labelprop.nets.experiment import iterations_for, planned_runs, unique_models
 
@@ -113,6 +113,19 @@ def test_the_floor_predicts_the_most_frequent_training_class():
     assert floor["per_class"] == pytest.approx(50.0) and floor["iou"] == pytest.approx(12.5)
     table = segnet_table(example_runs(), SIZES, floor)
     assert table.loc[0, "train_set"] == FLOOR and table.loc[0, "equal_global"] == pytest.approx(25.0) and pd.isna(table.loc[0, "images"])
+
+
+def test_the_ceiling_loses_what_the_network_resolution_cannot_hold():
+    """An 8x8 annotation: class 1 everywhere but a one-pixel column of class 2. At 4x4 (nearest)
+    the column is kept or dropped whole; here it is dropped, so class 2 is all wrong."""
+    truth = np.ones((8, 8), np.uint8)
+    truth[:, 3] = 2
+    ceiling = resolution_ceiling([truth], (4, 4), 3)
+    assert ceiling["global"] == pytest.approx(100 * 56 / 64) and ceiling["per_class"] == pytest.approx(50.0)
+    assert ceiling["iou"] == pytest.approx(100 * (56 / 64) / 2)
+    assert resolution_ceiling([truth], (8, 8), 3)["iou"] == pytest.approx(100.0)
+    table = segnet_table(example_runs(), SIZES, None, ceiling)
+    assert table.iloc[-1]["train_set"] == CEILING and table.iloc[-1]["equal_iou"] == pytest.approx(ceiling["iou"])
 
 
 def test_reading_states_every_claim_with_its_verdict():

@@ -66,8 +66,10 @@ def test_smoke_run_writes_table3_its_tests_and_reading_over_two_seeds(smoke_run)
     tables = smoke_run / "results" / "tables"
     table = pd.read_csv(tables / "propagation_table3.csv").set_index("train_set")
     runs = pd.read_csv(tables / "propagation_table3_runs.csv")
-    assert list(table.index) == ["floor: most frequent class", "GT", "Prop-small", "Prop-large", "GT+Prop-small", "GT+Prop-large"]
-    table = table.drop(index="floor: most frequent class")
+    assert list(table.index) == ["floor: most frequent class", "GT", "Prop-small", "Prop-large", "GT+Prop-small", "GT+Prop-large",
+                                 "ceiling (ORACLE): annotations at the network's resolution"]
+    assert table.iloc[-1]["iou"] > table.iloc[0]["iou"]
+    table = table.iloc[1:-1]
     assert (table.seeds == 2).all() and (table.equal_seeds == 2).all()
     assert len(runs) == 2 * 5 * 2 and sorted(set(runs.seed)) == [0, 1] and set(runs.schedule) == {"paper", "equal"}
     gt = runs[(runs.train_set == "GT") & (runs.schedule == "paper")]["global"]

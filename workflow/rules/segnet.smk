@@ -119,6 +119,7 @@ rule table3:
     input:
         trainsets=SEGNET_TRAINSETS_FILE,
         scores=[f"{segnet_run_dir(*model)}/scores.json" for model in SEGNET_MODELS],
+        test_stores=[store_dir(s) for s in SEGNET_TEST],  # the ceiling row reads their annotations
     output:
         *table_files("propagation_table3"),
         runs=f"{RESULTS}/tables/propagation_table3_runs.csv",

@@ -5,9 +5,9 @@ import json
 
 import numpy as np
 
-from labelprop.evaluation.table3 import claim_tests, gain_over_gt, majority_floor, runs_table, segnet_table
+from labelprop.evaluation.table3 import claim_tests, gain_over_gt, majority_floor, resolution_ceiling, runs_table, segnet_table
 from labelprop.evaluation.table3_reading import floor_note, reading_markdown
-from labelprop.io import atomic_write_text
+from labelprop.io import FrameStore, atomic_write_text
 from labelprop.io.images import read_label
 from labelprop.logs import log_to
 from labelprop.nets.class_weights import class_pixel_counts
@@ -27,9 +27,11 @@ with log_to(snakemake.log[0]):
     gt_labels = (read_label(s.label) for s in trainset_from_json(manifest, "gt", snakemake.input.trainsets))
     train_counts, _ = class_pixel_counts(gt_labels, n_classes)
     test_truth = np.asarray(next(iter(model_scores.values()))["confusion"]).sum(axis=1)
-    table = segnet_table(runs, sizes, majority_floor(train_counts, test_truth))
-    tests = claim_tests(runs)
     p = snakemake.params.segnet
+    test_annotations = (store.label(k) for store in map(FrameStore, snakemake.input.test_stores) for k in store.keyframes)
+    ceiling = resolution_ceiling(test_annotations, (p["width"], p["height"]), n_classes)
+    table = segnet_table(runs, sizes, majority_floor(train_counts, test_truth), ceiling)
+    tests = claim_tests(runs)
     keyframes = next(iter(model_scores.values()))["keyframes"]
     seeds = sorted({int(s) for s in p["seeds"]})
     notes = [

@@ -7,16 +7,19 @@ the table gives the mean over seeds and their sample standard deviation (`*_std`
 groups: paper 1's schedule, where the Prop-large sets train longer, and an equal budget where
 every set trains `equal_iterations` (`equal_*`), so a gain can be told apart from longer
 training. Each claim of paper 1 is tested on the seed-by-seed gains (`labelprop.evaluation.paired`).
-A floor row predicts the training labels' most frequent class everywhere.
+A floor row predicts the training labels' most frequent class everywhere; a ceiling row (an
+oracle: it reads the test annotations) scores the annotations themselves after shrinking them to
+the network's resolution and growing them back, the best any model at that size can do.
 """
 
 from __future__ import annotations
 
+import cv2
 import numpy as np
 import pandas as pd
 
 from labelprop.evaluation.paired import TEST_NAME, claim_verdict, paired_t
-from labelprop.metrics import scores
+from labelprop.metrics import confusion_matrix, scores
 from labelprop.nets.trainsets import TRAINSETS
 from labelprop.paper_numbers import PAPER1_TABLE3, PAPER1_TABLE3_SIZES
 
@@ -29,6 +32,7 @@ CLAIMS = (
     ("GT+Prop-small", "GT", "GT+Prop-small beats GT"),
 )
 FLOOR = "floor: most frequent class"
+CEILING = "ceiling (ORACLE): annotations at the network's resolution"
 SCHEDULE_PREFIX = {"paper": "", "equal": "equal_"}
 
 
@@ -62,15 +66,30 @@ def majority_floor(train_label_counts: np.ndarray, test_confusion_rows: np.ndarr
             "iou": 100.0 * result["mean_iou"]}
 
 
-def segnet_table(runs: pd.DataFrame, sizes: dict[str, dict], floor: dict | None = None) -> pd.DataFrame:
-    """One row per training set (and the floor first, when given): set sizes and their ratio to
+def resolution_ceiling(annotations, size: tuple[int, int], n_classes: int) -> dict:
+    """Scores (%) of the test annotations shrunk to `size` (width, height) and grown back to their
+    own size, nearest neighbour both ways: a prediction at the network's resolution can do no better."""
+    confusion = np.zeros((n_classes, n_classes), np.int64)
+    for truth in annotations:
+        small = cv2.resize(truth, size, interpolation=cv2.INTER_NEAREST)
+        confusion += confusion_matrix(truth, cv2.resize(small, (truth.shape[1], truth.shape[0]), interpolation=cv2.INTER_NEAREST), n_classes)
+    result = scores(confusion)
+    return {"global": 100.0 * result["global"], "per_class": 100.0 * result["average_per_class"], "iou": 100.0 * result["mean_iou"]}
+
+
+def _bound_row(name: str, bound: dict, runs: pd.DataFrame) -> dict:
+    return {"train_set": name, **{m: bound[m] for m in METRICS},
+            **{f"equal_{m}": bound[m] for m in METRICS if "equal" in set(runs["schedule"])}}
+
+
+def segnet_table(runs: pd.DataFrame, sizes: dict[str, dict], floor: dict | None = None, ceiling: dict | None = None) -> pd.DataFrame:
+    """One row per training set (the floor first and the ceiling last, when given): set sizes and their ratio to
     GT beside the paper's, then per schedule the iterations, seeds, mean and std of each metric.
     sizes: set name -> {images, gt_images, prop_images}."""
     gt_images = sizes.get("GT", {}).get("images")
     records = []
     if floor is not None:
-        records.append({"train_set": FLOOR, **{m: floor[m] for m in METRICS},
-                        **{f"equal_{m}": floor[m] for m in METRICS if "equal" in set(runs["schedule"])}})
+        records.append(_bound_row(FLOOR, floor, runs))
     for name in dict.fromkeys(runs["train_set"]):
         size = sizes[name]
         paper = PAPER1_TABLE3.get(name, (None,) * 3)
@@ -88,6 +107,8 @@ def segnet_table(runs: pd.DataFrame, sizes: dict[str, dict], floor: dict | None 
         record.update({"paper_images": paper_images, "paper_images_per_gt": paper_images / PAPER1_TABLE3_SIZES["GT"] if paper_images else None,
                        "paper_global": paper[0], "paper_per_class": paper[1], "paper_iou": paper[2]})
         records.append(record)
+    if ceiling is not None:
+        records.append(_bound_row(CEILING, ceiling, runs))
     columns = ["train_set", "images", "gt_images", "prop_images", "images_per_gt"]
     for prefix in SCHEDULE_PREFIX.values():
         columns += [f"{prefix}iterations", f"{prefix}seeds"] + [f"{prefix}{m}{s}" for m in METRICS for s in ("", "_std")]

@@ -9,7 +9,7 @@ from __future__ import annotations
 import pandas as pd
 
 from labelprop.evaluation.paired import TEST_NAME
-from labelprop.evaluation.table3 import CLAIMS, FLOOR, METRIC_NAMES, METRICS
+from labelprop.evaluation.table3 import CEILING, CLAIMS, FLOOR, METRIC_NAMES, METRICS
 
 SCHEDULE_TITLES = {"paper": "paper 1's schedule", "equal": "equal budget"}
 
@@ -31,7 +31,8 @@ def table_lines(table: pd.DataFrame) -> list[str]:
         rule += "---|---|---|"
     lines = [head, rule]
     for _, row in table.iterrows():
-        if row["train_set"] == FLOOR:
+        bound = row["train_set"] in (FLOOR, CEILING)
+        if bound:
             sizes, paper, iterations = "", "", ""
         else:
             sizes = f"{row['images']} ({row['images_per_gt']:.1f}x)"
@@ -39,7 +40,7 @@ def table_lines(table: pd.DataFrame) -> list[str]:
             iterations = f"{row['iterations']}"
         line = f"| {row['train_set']} | {sizes} | {paper} | {iterations} | {_cell(row, '', 'global')} | {_cell(row, '', 'iou')} |"
         if has_equal:
-            equal = "" if row["train_set"] == FLOOR else f"{row['equal_iterations']}"
+            equal = "" if bound else f"{row['equal_iterations']}"
             line += f" {equal} | {_cell(row, 'equal_', 'global')} | {_cell(row, 'equal_', 'iou')} |"
         lines.append(line)
     return lines
@@ -106,11 +107,20 @@ def reading_markdown(table: pd.DataFrame, tests: pd.DataFrame, settings: dict) -
     return "\n".join(lines) + "\n"
 
 
+BOUND_TEXT = {
+    FLOOR: "predicting the training labels' most frequent class everywhere",
+    CEILING: "the test annotations themselves, shrunk to the network's resolution and grown back (reads the ground truth)",
+}
+
+
 def floor_note(table: pd.DataFrame) -> str:
-    rows = table[table["train_set"] == FLOOR]
-    if rows.empty:
-        return ""
-    row = rows.iloc[0]
-    return (f"{FLOOR}: predicting the training labels' most frequent class everywhere scores global {row['global']:.1f}, "
-            f"average per class {row['per_class']:.1f}, mean IoU {row['iou']:.1f}.")
+    """One sentence per bound row (floor, ceiling) of the table, with its scores."""
+    notes = []
+    for name, text in BOUND_TEXT.items():
+        rows = table[table["train_set"] == name]
+        if not rows.empty:
+            row = rows.iloc[0]
+            notes.append(f"{name}: {text} scores global {row['global']:.1f}, average per class {row['per_class']:.1f}, "
+                         f"mean IoU {row['iou']:.1f}.")
+    return " ".join(notes)
 
