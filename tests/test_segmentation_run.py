@@ -1,5 +1,7 @@
 """StreamGBH baseline, the segment file format, bad input, and a short run on a synthetic store."""
 
+import hashlib
+
 import numpy as np
 import pytest
 import yaml
@@ -10,7 +12,8 @@ from labelprop.config.segmentation import SegmentationConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.mapping_table1 import score_sequence, table1
 from labelprop.io import FrameStore, write_tum_poses
-from labelprop.segmentation import SegmentedSequence, poses_for_store, read_segments, segment_sequence, write_segments
+from labelprop.segmentation import SegmentedSequence, poses_for_store, read_segments, segment_sequence, segment_sequences, write_segments
+from labelprop.segmentation.matching import CARRIED, NEW
 from labelprop.segmentation.region_graph import adjacency_pairs, fh_merge
 from labelprop.segmentation.store import origin_from_labels
 from labelprop.segmentation.streamgbh import StreamGBH, choose_level, streamgbh_sequence
@@ -122,6 +125,24 @@ def test_short_run_on_a_synthetic_store(store, tmp_path):
     table = table1(rows)
     assert list(table["method"]) == ["streamgbh", "consistent"]
     assert table.loc[1, "paper_accuracy_3d"] == pytest.approx(0.7793)
+
+
+def test_one_pass_gives_ours_and_both_controls(store):
+    sequences = segment_sequences(store, store.poses_gt(), PARAMS, progress=False)
+    assert list(sequences) == ["consistent", "consistent_nocarry", "independent"]
+    assert all(s.method == m and s.labels.shape == (6, 120, 160) for m, s in sequences.items())
+    ours, nocarry, independent = sequences.values()
+    # ours is what the single-matcher code wrote before the controls (digest of its labels and origin)
+    digest = hashlib.sha256(ours.labels.astype(np.uint32).tobytes() + ours.origin.astype(np.uint32).tobytes()).hexdigest()
+    assert digest.startswith("ee7abe4d3dab1a2c")
+    assert (ours.origin[:, 2] == CARRIED).any() and not (nocarry.origin[:, 2] == CARRIED).any()
+    assert len(nocarry.inherited(3)) > 0  # still matched, only case 3 is off
+    ids = independent.origin[:, 1]
+    assert len(np.unique(ids)) == len(ids) and (independent.origin[:, 2] == NEW).all()  # no id in two frames
+    # the same per-frame segments: each frame's partition is the same up to renaming
+    for k in range(6):
+        pairs = np.unique(np.stack([independent.labels[k].ravel(), nocarry.labels[k].ravel()]), axis=1)
+        assert len(np.unique(pairs[0])) == pairs.shape[1]
 
 
 def test_scores_need_instances_and_matching_frames(store):

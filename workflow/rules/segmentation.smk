@@ -6,7 +6,10 @@ rule segmentation_consistent:
         store=lambda w: store_dir(w.sequence),
         poses=lambda w: poses_file(w.sequence),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/segments/consistent.npz",
+        # the controls come from the same per-frame segments; the mapping ablation reads them
+        consistent=f"{RESULTS}/{DATASET}/{{sequence}}/segments/consistent.npz",
+        consistent_nocarry=f"{RESULTS}/{DATASET}/{{sequence}}/segments/consistent_nocarry.npz",
+        independent=f"{RESULTS}/{DATASET}/{{sequence}}/segments/independent.npz",
     params:
         segmentation=stage_params("segmentation"),
     log:
