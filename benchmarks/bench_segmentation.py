@@ -24,7 +24,7 @@ import yaml  # noqa: E402
 from omegaconf import OmegaConf  # noqa: E402
 
 from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
-from labelprop.evaluation.mapping_table1 import score_sequence  # noqa: E402
+from labelprop.evaluation.mapping_table1 import score_sequences  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
 from labelprop.segmentation import segment_sequence  # noqa: E402
 from labelprop.segmentation.streamgbh import streamgbh_sequence  # noqa: E402
@@ -72,14 +72,15 @@ def main() -> None:
         ours, t_ours, m_ours = timed(lambda: segment_sequence(store, store.poses_gt(), params, progress=False))
         (baseline, summary), t_base, m_base = timed(
             lambda: streamgbh_sequence(store, params["streamgbh"], ours.mean_segments_per_frame(), progress=False))
+        scores = score_sequences(store, {"consistent": ours, "streamgbh": baseline}, params, store.poses_gt())
         report = {
             "resolution": f"{store.meta.width}x{store.meta.height}",
             "frames": n,
             "threads": 1,
             "consistent": {"seconds_per_frame": t_ours[0] / n, "cpu_seconds_per_frame": t_ours[1] / n, "peak_traced_mib": m_ours, "segments_per_frame": ours.mean_segments_per_frame(),
-                           "metrics": score_sequence(store, ours, params["metrics"])},
+                           "metrics": scores["consistent"]},
             "streamgbh": {"seconds_per_frame": t_base[0] / n, "cpu_seconds_per_frame": t_base[1] / n, "peak_traced_mib": m_base, "segments_per_frame": baseline.mean_segments_per_frame(),
-                          "level": summary["level"], "metrics": score_sequence(store, baseline, params["metrics"])},
+                          "level": summary["level"], "metrics": scores["streamgbh"]},
             "peak_rss_mib": peak_rss_mib(),
         }
     write_report("segmentation", report)

@@ -10,13 +10,13 @@ from omegaconf import OmegaConf
 from labelprop.classes import ClassSet
 from labelprop.config.segmentation import SegmentationConfig
 from labelprop.errors import InputError
-from labelprop.evaluation.mapping_table1 import score_sequence, table1
+from labelprop.evaluation.mapping_table1 import score_sequences, table1
 from labelprop.io import FrameStore, write_tum_poses
 from labelprop.segmentation import SegmentedSequence, poses_for_store, read_segments, segment_sequence, segment_sequences, write_segments
 from labelprop.segmentation.matching import CARRIED, NEW
 from labelprop.segmentation.region_graph import adjacency_pairs, fh_merge
 from labelprop.segmentation.store import origin_from_labels
-from labelprop.segmentation.streamgbh import StreamGBH, choose_level, streamgbh_sequence
+from labelprop.segmentation.streamgbh import StreamGBH, choose_level, choose_level_total, streamgbh_sequence, streamgbh_sequences
 
 PARAMS = OmegaConf.to_container(OmegaConf.structured(SegmentationConfig()))
 
@@ -73,6 +73,19 @@ def test_streamgbh_carries_ids_across_windows():
     assert choose_level(segmenter, target=None, level=99) == params["levels"] - 1
 
 
+def test_level_matched_on_total_supervoxels():
+    """Two levels with the same segments per frame: only the total count tells them apart."""
+    params = {**PARAMS["streamgbh"], "levels": 2}
+    segmenter = StreamGBH(params, (1, 2))
+    segmenter.level0 = [np.array([[0, 1]], dtype=np.int32)] * 4
+    # level 0 renames both segments every frame (8 supervoxels), level 1 keeps them (2)
+    segmenter.lookups = [[np.array([2 * k + 1, 2 * k + 2], dtype=np.uint32) for k in range(4)],
+                         [np.array([1, 2], dtype=np.uint32)] * 4]
+    assert segmenter.segments_per_frame(0) == segmenter.segments_per_frame(1) == 2
+    assert [segmenter.segments_total(k) for k in range(2)] == [8, 2]
+    assert choose_level_total(segmenter, 3) == 1 and choose_level_total(segmenter, 7) == 0
+
+
 def test_origin_from_labels():
     labels = np.array([[[1, 2]], [[2, 3]]], dtype=np.uint32)
     assert origin_from_labels(labels).tolist() == [[0, 1, 0], [0, 2, 0], [1, 2, 1], [1, 3, 0]]
@@ -112,18 +125,22 @@ def test_short_run_on_a_synthetic_store(store, tmp_path):
     # ids persist: most of each frame's segments came from the previous frame
     for k in range(1, 6):
         assert len(ours.inherited(k)) >= 0.5 * len(ours.segments(k)[0])
-    baseline, summary = streamgbh_sequence(store, PARAMS["streamgbh"], ours.mean_segments_per_frame(), progress=False)
+    baselines, summary = streamgbh_sequences(store, PARAMS["streamgbh"], ours.mean_segments_per_frame(), ours.segments_total(), progress=False)
+    baseline = baselines["streamgbh"]
     assert baseline.labels.shape == ours.labels.shape
-    counts = summary["segments_per_frame_by_level"]
+    counts, totals = summary["segments_per_frame_by_level"], summary["segments_total_by_level"]
     assert summary["level"] == int(np.argmin([abs(c - ours.mean_segments_per_frame()) for c in counts]))
+    assert summary["total_level"] == int(np.argmin([abs(c - ours.segments_total()) for c in totals]))
+    assert baselines["streamgbh_total"].segments_total() == totals[summary["total_level"]]
+    scores = score_sequences(store, {"streamgbh": baseline, "consistent": ours}, PARAMS, poses_for_store(store, tmp_path / "gt.txt"))
     rows = []
-    for sequence in (baseline, ours):
-        scores = score_sequence(store, sequence, PARAMS["metrics"])
-        assert 0 <= scores["accuracy_3d"] <= scores["accuracy_2d"] + 1e-9 <= 1 + 1e-9
-        assert 0 <= scores["explained_variation"] <= 1 and scores["ue_3d"] >= 0
-        rows.append({"scene": "scene1", "paper_scene": "scene1", "method": sequence.method, **scores})
+    for method, score in scores.items():
+        assert 0 <= score["accuracy_3d"] <= score["accuracy_2d"] + 1e-9 <= 1 + 1e-9
+        assert 0 <= score["explained_variation"] <= 1 and score["ue_3d_median"] >= 0
+        assert 0 <= score["switch_fraction"] <= 1 and 1 <= score["mean_duration"] <= 6
+        rows.append({"scene": "scene1", "paper_scene": "scene1", "method": method, **score})
     table = table1(rows)
-    assert list(table["method"]) == ["streamgbh", "consistent"]
+    assert list(table["method"]) == ["streamgbh", "consistent"] * 2 and list(table["scene"]) == ["scene1"] * 2 + ["mean"] * 2
     assert table.loc[1, "paper_accuracy_3d"] == pytest.approx(0.7793)
 
 
@@ -149,4 +166,4 @@ def test_scores_need_instances_and_matching_frames(store):
     labels = np.ones((2, 120, 160), dtype=np.uint32)
     other = SegmentedSequence("consistent", ["x", "y"], labels, origin_from_labels(labels))
     with pytest.raises(InputError, match="other frames"):
-        score_sequence(store, other, PARAMS["metrics"])
+        score_sequences(store, {"consistent": other}, PARAMS, store.poses_gt())

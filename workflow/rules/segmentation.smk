@@ -1,5 +1,7 @@
 # segmentation: temporally consistent segments (paper 2, section 3) against StreamGBH, Table 1.
 
+from labelprop.evaluation.mapping_table1 import METHODS as SEGMENTATION_METHODS  # Table 1's rows
+
 
 rule segmentation_consistent:
     input:
@@ -29,6 +31,7 @@ rule segmentation_streamgbh:
         consistent=lambda w: segments_file(w.sequence, "consistent"),
     output:
         segments=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh.npz",
+        segments_total=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh_total.npz",  # level matched on total supervoxels
         summary=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh.json",
     params:
         segmentation=stage_params("segmentation"),
@@ -46,8 +49,8 @@ rule segmentation_streamgbh:
 rule segmentation_metrics:
     input:
         store=lambda w: store_dir(w.sequence),
-        consistent=lambda w: segments_file(w.sequence, "consistent"),
-        streamgbh=lambda w: segments_file(w.sequence, "streamgbh"),
+        poses=lambda w: poses_file(w.sequence),  # the switch fraction follows 3D points between frames
+        **{m: (lambda w, m=m: segments_file(w.sequence, m)) for m in SEGMENTATION_METHODS},
     output:
         f"{RESULTS}/{DATASET}/{{sequence}}/segments/metrics.json",
     params:

@@ -1,4 +1,5 @@
-"""Rule segmentation_streamgbh: the StreamGBH baseline at a segment count comparable to ours."""
+"""Rule segmentation_streamgbh: the StreamGBH baseline at the levels matched to ours on segments
+per frame and on total supervoxels."""
 
 import json
 
@@ -6,12 +7,16 @@ from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
 from labelprop.segmentation import read_segments, write_segments
-from labelprop.segmentation.streamgbh import streamgbh_sequence
+from labelprop.segmentation.streamgbh import streamgbh_sequences
 
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
-    target = read_segments(snakemake.input.consistent).mean_segments_per_frame()
-    sequence, summary = streamgbh_sequence(store, snakemake.params.segmentation["streamgbh"], target)
-    log.info("%s: level %d, %.1f segments per frame (ours %.1f)", store.name, summary["level"], sequence.mean_segments_per_frame(), target)
-    write_segments(snakemake.output.segments, sequence)
+    ours = read_segments(snakemake.input.consistent)
+    target, target_total = ours.mean_segments_per_frame(), ours.segments_total()
+    sequences, summary = streamgbh_sequences(store, snakemake.params.segmentation["streamgbh"], target, target_total)
+    log.info("%s: level %d, %.1f segments per frame (ours %.1f); level %d, %d supervoxels (ours %d)", store.name,
+             summary["level"], sequences["streamgbh"].mean_segments_per_frame(), target,
+             summary["total_level"], sequences["streamgbh_total"].segments_total(), target_total)
+    write_segments(snakemake.output.segments, sequences["streamgbh"])
+    write_segments(snakemake.output.segments_total, sequences["streamgbh_total"])
     atomic_write_text(snakemake.output.summary, json.dumps(summary, indent=1) + "\n")

@@ -1,8 +1,8 @@
-"""Rule mapping_table1: paper 2's Table 1 (StreamGBH against the consistent segmentation)."""
+"""Rule mapping_table1: paper 2's Table 1 (StreamGBH against the consistent segmentation, with controls)."""
 
 import json
 
-from labelprop.evaluation.mapping_table1 import table1
+from labelprop.evaluation.mapping_table1 import TABLE1_NOTES, table1
 from labelprop.logs import log_to
 from labelprop.tables import write_table
 
@@ -14,6 +14,5 @@ with log_to(snakemake.log[0]):
     write_table(
         table1(rows), snakemake.output[0], snakemake.output[1],
         title="Table 1: StreamGBH against the temporally consistent segmentation (paper 2)",
-        notes="UE = undersegmentation error (lower is better), accuracy, boundary recall, explained variation "
-        "(higher is better), against object instances as ground-truth segments. paper_*: paper 2's NYU v2 scenes.",
+        notes=TABLE1_NOTES,
     )

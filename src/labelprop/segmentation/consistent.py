@@ -84,10 +84,7 @@ def consistent_frames(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]
 
 def segment_sequences(store, poses: dict[str, np.ndarray], params: dict, progress: bool = True) -> dict[str, SegmentedSequence]:
     """Every segmentation of SEGMENTATIONS of a FrameStore, with camera-to-world `poses` per frame id."""
-    missing = [f for f in store.frame_ids if f not in poses]
-    if missing:
-        raise InputError(None, f"sequence {store.name}: no pose for frames {missing[:3]} (the pose file must cover every frame)")
-    frames = ((store.color(f), store.depth_m(f), poses[f]) for f in store.frame_ids)
+    frames = ((store.color(f), store.depth_m(f), pose) for f, pose in zip(store.frame_ids, poses_in_order(store, poses)))
     labels = {method: [] for method in SEGMENTATIONS}
     origin = {method: [] for method in SEGMENTATIONS}
     stream = segmentation_frames(frames, store.intrinsics, params)
@@ -104,6 +101,14 @@ def segment_sequences(store, poses: dict[str, np.ndarray], params: dict, progres
 def segment_sequence(store, poses: dict[str, np.ndarray], params: dict, progress: bool = True) -> SegmentedSequence:
     """Consistent segmentation of every frame of a FrameStore, with camera-to-world `poses` per frame id."""
     return segment_sequences(store, poses, params, progress)["consistent"]
+
+
+def poses_in_order(store, poses: dict[str, np.ndarray]) -> list[np.ndarray]:
+    """The pose of every frame of the store, in frame order."""
+    missing = [f for f in store.frame_ids if f not in poses]
+    if missing:
+        raise InputError(None, f"sequence {store.name}: no pose for frames {missing[:3]} (the pose file must cover every frame)")
+    return [poses[f] for f in store.frame_ids]
 
 
 def poses_for_store(store, path) -> dict[str, np.ndarray]:

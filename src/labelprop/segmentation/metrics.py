@@ -13,6 +13,7 @@ the 2D metrics (computed per frame, then averaged over frames).
 UE and ACCU are averaged over ground-truth segments of at least `min_gt_size` voxels (2D: in
 the frame, 3D: over the video): a sliver of a few pixels touching one large segment would
 otherwise dominate the mean UE. Smaller ground-truth segments still occupy their voxels.
+UE also has a median over the same ground-truth segments (2D: per frame, averaged over frames).
 """
 
 from __future__ import annotations
@@ -28,11 +29,18 @@ def contingency(gt: np.ndarray, seg: np.ndarray) -> tuple[np.ndarray, np.ndarray
     g, _ = relabel_compact(gt)
     s, _ = relabel_compact(seg)
     n_g, n_s = int(g.max()) + 1, int(s.max()) + 1
-    keys, counts = np.unique(g.reshape(-1).astype(np.int64) * n_s + s.reshape(-1), return_counts=True)
+    keys = g.reshape(-1).astype(np.int64) * n_s + s.reshape(-1)
+    if n_g * n_s <= 4 * keys.size:  # a dense table is cheaper to count than to sort
+        table = np.bincount(keys, minlength=n_g * n_s)
+        keys = np.flatnonzero(table)
+        counts = table[keys]
+    else:
+        keys, counts = np.unique(keys, return_counts=True)
     return keys // n_s, keys % n_s, counts, n_g, n_s
 
 
-def _ue_accuracy(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0) -> tuple[float, float]:
+def per_segment_ue_accuracy(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """(UE, ACCU) of every ground-truth segment of at least `min_gt_size` voxels."""
     g, s, counts, n_g, n_s = contingency(gt, seg)
     vol_g = np.bincount(g, weights=counts, minlength=n_g)
     vol_s = np.bincount(s, weights=counts, minlength=n_s)
@@ -40,20 +48,39 @@ def _ue_accuracy(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0) -> tuple
     inside = 2 * counts > vol_s[s]  # most of s lies in g
     accuracy = np.bincount(g[inside], weights=counts[inside], minlength=n_g) / vol_g
     counted = vol_g >= min_gt_size
-    if not counted.any():
-        return float("nan"), float("nan")
-    return float(ue[counted].mean()), float(accuracy[counted].mean())
+    return ue[counted], accuracy[counted]
+
+
+def _summary(gt: np.ndarray, seg: np.ndarray, min_gt_size: int) -> tuple[float, float, float]:
+    """(mean UE, median UE, mean ACCU) over ground-truth segments: the median is reported beside
+    the mean because one large object meeting many segments can dominate the mean UE."""
+    ue, accuracy = per_segment_ue_accuracy(gt, seg, min_gt_size)
+    if not len(ue):
+        return float("nan"), float("nan"), float("nan")
+    return float(ue.mean()), float(np.median(ue)), float(accuracy.mean())
+
+
+def ue_accuracy_3d(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0) -> tuple[float, float, float]:
+    """(3D UE mean, 3D UE median, 3D accuracy) over space-time volumes."""
+    return _summary(gt, seg, min_gt_size)
+
+
+def ue_accuracy_2d(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0) -> tuple[float, float, float]:
+    """(2D UE mean, 2D UE median, 2D accuracy): each frame on its own, then averaged over frames."""
+    values = np.array([_summary(g, s, min_gt_size) for g, s in zip(gt, seg)])
+    return tuple(float(v) for v in np.nanmean(values, axis=0))
 
 
 def undersegmentation_accuracy_3d(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0) -> tuple[float, float]:
     """(3D UE, 3D accuracy) over space-time volumes."""
-    return _ue_accuracy(gt, seg, min_gt_size)
+    ue, _, accuracy = ue_accuracy_3d(gt, seg, min_gt_size)
+    return ue, accuracy
 
 
 def undersegmentation_accuracy_2d(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0) -> tuple[float, float]:
     """(2D UE, 2D accuracy): each frame on its own, averaged over frames."""
-    values = np.array([_ue_accuracy(g, s, min_gt_size) for g, s in zip(gt, seg)])
-    return float(np.nanmean(values[:, 0])), float(np.nanmean(values[:, 1]))
+    ue, _, accuracy = ue_accuracy_2d(gt, seg, min_gt_size)
+    return ue, accuracy
 
 
 def boundaries(volume: np.ndarray, temporal: bool) -> np.ndarray:
@@ -79,31 +106,37 @@ def boundary_recall(gt: np.ndarray, seg: np.ndarray, temporal: bool, tolerance: 
 
 
 def explained_variation(seg: np.ndarray, values: np.ndarray) -> float:
-    """R^2 of replacing each voxel's value (e.g. RGB, (N, H, W, C)) by its supervoxel's mean."""
+    """R^2 of replacing each voxel's value (e.g. RGB, (N, H, W, C)) by its supervoxel's mean.
+
+    Both sums of squares come from per-segment sums (sum n_s mean_s^2 - n mu^2 and
+    sum x^2 - n mu^2), so no float copy of the video is made."""
     s, _ = relabel_compact(seg)
     flat_s = s.reshape(-1)
-    x = values.reshape(flat_s.size, -1).astype(np.float64)
+    x = values.reshape(flat_s.size, -1)
     n = np.bincount(flat_s).astype(np.float64)
-    mu = x.mean(axis=0)
     explained = total = 0.0
     for c in range(x.shape[1]):
-        means = np.bincount(flat_s, weights=x[:, c]) / n
-        explained += float((n * (means - mu[c]) ** 2).sum())
-        total += float(((x[:, c] - mu[c]) ** 2).sum())
+        channel = x[:, c]
+        sums = np.bincount(flat_s, weights=channel)
+        squares = float(np.square(channel, dtype=np.float64).sum())
+        offset = sums.sum() ** 2 / flat_s.size
+        explained += float((sums**2 / n).sum()) - offset
+        total += squares - offset
     return explained / total if total > 0 else 1.0
 
 
-METRICS = ["ue_2d", "ue_3d", "accuracy_2d", "accuracy_3d", "boundary_2d", "boundary_3d", "explained_variation"]
+METRICS = ["ue_2d", "ue_2d_median", "ue_3d", "ue_3d_median", "accuracy_2d", "accuracy_3d", "boundary_2d", "boundary_3d", "explained_variation"]
 
 
 def evaluate(gt: np.ndarray, seg: np.ndarray, color: np.ndarray, tolerance: int = 1, min_gt_size: int = 0) -> dict[str, float]:
     """Every Table 1 metric of segmentation `seg` against ground-truth segments `gt` (N, H, W)."""
     if gt.shape != seg.shape or color.shape[:3] != gt.shape:
         raise ValueError(f"shapes differ: gt {gt.shape}, segments {seg.shape}, colour {color.shape}")
-    ue_2d, acc_2d = undersegmentation_accuracy_2d(gt, seg, min_gt_size)
-    ue_3d, acc_3d = undersegmentation_accuracy_3d(gt, seg, min_gt_size)
+    ue_2d, ue_2d_median, acc_2d = ue_accuracy_2d(gt, seg, min_gt_size)
+    ue_3d, ue_3d_median, acc_3d = ue_accuracy_3d(gt, seg, min_gt_size)
     return {
-        "ue_2d": ue_2d, "ue_3d": ue_3d, "accuracy_2d": acc_2d, "accuracy_3d": acc_3d,
+        "ue_2d": ue_2d, "ue_2d_median": ue_2d_median, "ue_3d": ue_3d, "ue_3d_median": ue_3d_median,
+        "accuracy_2d": acc_2d, "accuracy_3d": acc_3d,
         "boundary_2d": boundary_recall(gt, seg, temporal=False, tolerance=tolerance),
         "boundary_3d": boundary_recall(gt, seg, temporal=True, tolerance=tolerance),
         "explained_variation": explained_variation(seg, color),

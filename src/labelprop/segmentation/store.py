@@ -44,6 +44,10 @@ class SegmentedSequence:
     def mean_segments_per_frame(self) -> float:
         return len(self.origin) / max(1, len(self.frame_ids))
 
+    def segments_total(self) -> int:
+        """Distinct ids over the whole sequence: the number of supervoxels."""
+        return len(np.unique(self.origin[:, 1]))
+
 
 def origin_from_labels(labels: np.ndarray) -> np.ndarray:
     """Origin table for a segmentation without explicit cases: an id seen in the previous frame

@@ -156,28 +156,66 @@ class StreamGBH:
     def segments_per_frame(self, level: int) -> float:
         return float(np.mean([len(np.unique(lookup[np.unique(regions)])) for lookup, regions in zip(self.lookups[level], self.level0)]))
 
+    def segments_total(self, level: int) -> int:
+        """Distinct ids of a level over the whole video: its number of supervoxels."""
+        return len(np.unique(np.concatenate(self.lookups[level])))
+
+
+def _closest(counts: list[float], target: float) -> int:
+    return int(np.argmin([abs(c - target) for c in counts]))
+
 
 def choose_level(segmenter: StreamGBH, target: float | None, level: int = -1) -> int:
     """The configured level, or the one whose mean segments per frame is closest to `target`."""
     if level >= 0:
         return min(level, segmenter.params["levels"] - 1)
-    counts = [segmenter.segments_per_frame(k) for k in range(segmenter.params["levels"])]
-    return int(np.argmin([abs(c - target) for c in counts]))
+    return _closest([segmenter.segments_per_frame(k) for k in range(segmenter.params["levels"])], target)
 
 
-def streamgbh_sequence(store, params: dict, target_segments: float | None = None, progress: bool = True) -> tuple[SegmentedSequence, dict]:
-    """StreamGBH over a FrameStore's colour frames; returns the chosen level and a summary."""
+def choose_level_total(segmenter: StreamGBH, target_total: int) -> int:
+    """The level whose total number of supervoxels over the video is closest to `target_total`:
+    matching segments per frame alone lets a method that renames segments often look coarse."""
+    return _closest([segmenter.segments_total(k) for k in range(segmenter.params["levels"])], target_total)
+
+
+def run_streamgbh(store, params: dict, progress: bool = True) -> StreamGBH:
+    """StreamGBH over a FrameStore's colour frames, every level kept."""
     segmenter = StreamGBH(params, (store.meta.height, store.meta.width))
     for frame_id in tqdm(store.frame_ids, desc=f"streamgbh {store.name}", disable=not progress):
         segmenter.add(store.color(frame_id))
     segmenter.finish()
+    return segmenter
+
+
+def level_sequence(store, segmenter: StreamGBH, level: int, method: str = "streamgbh") -> SegmentedSequence:
+    labels = segmenter.labels(level)
+    return SegmentedSequence(method, list(store.frame_ids), labels, origin_from_labels(labels))
+
+
+def streamgbh_sequences(store, params: dict, target_segments: float | None = None, target_total: int | None = None,
+                        progress: bool = True) -> tuple[dict[str, SegmentedSequence], dict]:
+    """StreamGBH at the level matched on segments per frame ("streamgbh") and, given
+    `target_total`, at the level matched on total supervoxels ("streamgbh_total"); and a summary."""
     if params["level"] < 0 and target_segments is None:
         raise ValueError("streamgbh.level = -1 needs the consistent segmentation's segment count as target")
+    segmenter = run_streamgbh(store, params, progress)
+    levels = range(params["levels"])
     level = choose_level(segmenter, target_segments, params["level"])
-    labels = segmenter.labels(level)
+    sequences = {"streamgbh": level_sequence(store, segmenter, level)}
     summary = {
         "level": level,
         "target_segments_per_frame": target_segments,
-        "segments_per_frame_by_level": [segmenter.segments_per_frame(k) for k in range(params["levels"])],
+        "segments_per_frame_by_level": [segmenter.segments_per_frame(k) for k in levels],
+        "segments_total_by_level": [segmenter.segments_total(k) for k in levels],
     }
-    return SegmentedSequence("streamgbh", list(store.frame_ids), labels, origin_from_labels(labels)), summary
+    if target_total is not None:
+        summary["total_level"] = choose_level_total(segmenter, target_total)
+        summary["target_segments_total"] = target_total
+        sequences["streamgbh_total"] = level_sequence(store, segmenter, summary["total_level"], "streamgbh_total")
+    return sequences, summary
+
+
+def streamgbh_sequence(store, params: dict, target_segments: float | None = None, progress: bool = True) -> tuple[SegmentedSequence, dict]:
+    """StreamGBH over a FrameStore's colour frames; returns the chosen level and a summary."""
+    sequences, summary = streamgbh_sequences(store, params, target_segments, progress=progress)
+    return sequences["streamgbh"], summary
