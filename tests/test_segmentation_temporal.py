@@ -78,3 +78,22 @@ def test_table_rows_and_columns_from_dicts():
     paper = table.set_index(["scene", "method"])["paper_accuracy_3d"]
     assert paper["b", "consistent"] == pytest.approx(0.7793) and paper["b", "streamgbh"] == pytest.approx(0.3942)
     assert paper[["b"]].drop(["consistent", "streamgbh"], level="method").isna().all()
+
+
+def test_level_curve_points_and_figure(tmp_path):
+    from labelprop.evaluation.level_curve import CURVE_METRICS, curve_points
+    from labelprop.figures.common import read_figure
+    from labelprop.figures.level_curve import level_curve_figure
+
+    def scores(total):
+        return {**{c: 0.5 for c in COLUMNS}, "segments_total": total}
+
+    levels = [[{"level": k, **scores(1000 // (k + 1))} for k in range(3)] for _ in range(2)]
+    metrics = [{m: scores(t) for m, t in (("streamgbh", 500), ("consistent", 100), ("consistent_nocarry", 120), ("independent", 4000))}] * 2
+    points = curve_points(["s1", "s2"], levels, metrics)
+    assert len(points) == 2 * (3 + 3)
+    assert list(points[points["scene"] == "s1"]["method"]) == ["streamgbh"] * 3 + ["consistent", "consistent_nocarry", "independent"]
+    assert points["level"].isna().sum() == 6 and list(points["level"].dropna()[:3]) == [0, 1, 2]
+    level_curve_figure(points, tmp_path / "curve.png")
+    _, panels = read_figure(tmp_path / "curve.png")
+    assert [p.ylabel for p in panels] == CURVE_METRICS

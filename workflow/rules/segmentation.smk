@@ -105,5 +105,50 @@ rule segmentation_figure:
         "../scripts/segmentation_figure.py"
 
 
+rule segmentation_levels:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        poses=lambda w: poses_file(w.sequence),
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/segments/levels.json",
+    params:
+        segmentation=stage_params("segmentation"),
+    log:
+        log_file("segmentation", "{sequence}-levels"),
+    benchmark:
+        bench_file("segmentation", "{sequence}-levels")
+    resources:
+        mem_mb=4000,
+        runtime=30,
+    script:
+        "../scripts/segmentation_levels.py"
+
+
+LEVEL_CURVE_FIGURE = f"{RESULTS}/figures/segmentation/level_curve.png"
+
+
+rule segmentation_level_curve:
+    input:
+        levels=[f"{seq_dir(s)}/segments/levels.json" for s in MAP_SEQUENCES],
+        metrics=[f"{seq_dir(s)}/segments/metrics.json" for s in MAP_SEQUENCES],
+    output:
+        csv=table_files("segmentation_level_curve")[0],
+        md=table_files("segmentation_level_curve")[1],
+        figure=LEVEL_CURVE_FIGURE,
+    params:
+        specs=[MAP_SPECS[s] for s in MAP_SEQUENCES],
+    log:
+        log_file("segmentation", "level_curve"),
+    benchmark:
+        bench_file("segmentation", "level_curve")
+    resources:
+        mem_mb=1000,
+        runtime=5,
+    script:
+        "../scripts/segmentation_level_curve.py"
+
+
 ALL_TARGETS += table_files("mapping_table1") if MAP_SEQUENCES else []
+# the curve scores every StreamGBH level: about a minute per scene, so only when asked for
+ALL_TARGETS += table_files("segmentation_level_curve") + [LEVEL_CURVE_FIGURE] if MAP_SEQUENCES and CFG["segmentation"]["level_curve"] else []
 ALL_TARGETS += [f"{RESULTS}/figures/segmentation/{s}.png" for s in MAP_SEQUENCES]

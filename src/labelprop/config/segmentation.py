@@ -56,3 +56,7 @@ class SegmentationConfig:
     streamgbh: StreamGBHConfig = field(default_factory=StreamGBHConfig)
     metrics: MetricsConfig = field(default_factory=MetricsConfig)
     figure_frames: int = 4  # frames shown in the Fig. 3-like figure, spread over the sequence
+    # Table 1 over every StreamGBH hierarchy level (total supervoxels against 3D UE, accuracy,
+    # boundary recall, switch fraction; ours and the controls as points): about a minute per
+    # scene, so off in the default run (experiment mapping_ablation turns it on)
+    level_curve: bool = False

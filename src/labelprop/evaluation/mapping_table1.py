@@ -4,6 +4,8 @@ segments, StreamGBH at matched total supervoxels, and temporal-consistency colum
 
 from __future__ import annotations
 
+from typing import Iterable
+
 import numpy as np
 import pandas as pd
 
@@ -37,9 +39,11 @@ with segments_total and the temporal columns. paper_*: paper 2's NYU v2 scenes, 
 """
 
 
-def score_sequences(store, sequences: dict[str, SegmentedSequence], params: dict, poses: dict[str, np.ndarray]) -> dict[str, dict[str, float]]:
+def score_sequences(store, sequences: dict[str, SegmentedSequence] | Iterable[tuple[str, SegmentedSequence]], params: dict,
+                    poses: dict[str, np.ndarray]) -> dict[str, dict[str, float]]:
     """Every Table 1 metric of each segmented sequence against the store's object instances;
-    `params` is the segmentation config, `poses` camera-to-world per frame id."""
+    `params` is the segmentation config, `poses` camera-to-world per frame id. `sequences` may be
+    (name, sequence) pairs made one at a time, so only one is in memory."""
     if not store.meta.has_instances:
         raise InputError(store.root, "the frame store has no instances/: Table 1 needs ground-truth segments (object instance ids)")
     ordered = poses_in_order(store, poses)
@@ -48,7 +52,7 @@ def score_sequences(store, sequences: dict[str, SegmentedSequence], params: dict
     pairs = correspondences([store.depth_m(f) for f in store.frame_ids], ordered, store.intrinsics, params["matching"])
     metrics = params["metrics"]
     scores = {}
-    for method, sequence in sequences.items():
+    for method, sequence in (sequences.items() if isinstance(sequences, dict) else sequences):
         if sequence.frame_ids != store.frame_ids:
             raise InputError(store.root, f"the {sequence.method} segmentation covers other frames than the store: re-run it")
         if sequence.labels.shape != gt.shape:
