@@ -49,11 +49,11 @@ def per_segment_ue_accuracy(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 
     g, s, counts, n_g, n_s = contingency(gt, seg, compact)
     vol_g = np.bincount(g, weights=counts, minlength=n_g)
     vol_s = np.bincount(s, weights=counts, minlength=n_s)
-    ue = (np.bincount(g, weights=vol_s[s], minlength=n_g) - vol_g) / vol_g
-    inside = 2 * counts > vol_s[s]  # most of s lies in g
-    accuracy = np.bincount(g[inside], weights=counts[inside], minlength=n_g) / vol_g
     counted = (vol_g > 0) & (vol_g >= min_gt_size)
-    return ue[counted], accuracy[counted]
+    met = np.bincount(g, weights=vol_s[s], minlength=n_g)[counted]
+    inside = 2 * counts > vol_s[s]  # most of s lies in g
+    covered = np.bincount(g[inside], weights=counts[inside], minlength=n_g)[counted]
+    return (met - vol_g[counted]) / vol_g[counted], covered / vol_g[counted]
 
 
 def _summary(gt: np.ndarray, seg: np.ndarray, min_gt_size: int, compact: bool) -> tuple[float, float, float]:
