@@ -66,6 +66,12 @@ mapping_table3:
   rule: mapping_table3
   groups: mapping, segmentation
   description: "Table 3: accuracy of the semantic transfer variants, beside paper 2's numbers."
+mapping_table3_ablation:
+  category: "Paper 2: semantic mapping"
+  subcategory: "Semantic maps (Tables 2, 3)"
+  rule: mapping_table3_ablation
+  groups: mapping, segmentation, experiment.mapping_ablation
+  description: "Table 3 taken apart: map accuracy per scene for segments (independent, consistent, consistent without carried segments) x scores (SVM, transferred, the segment oracle as a ceiling) x fusion (vote, dense CRF over three unaries), with a floor; the claims' paired tests are in mapping_table3_ablation_tests.csv."
 robustness:
   category: "Paper 1: label propagation"
   subcategory: "Robustness curves"

@@ -50,3 +50,4 @@ class ExperimentConfig:
     mapping_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 2
     sweeps: SweepsConfig = field(default_factory=SweepsConfig)  # parameter sweeps of paper 1's propagation
     robustness: RobustnessConfig = field(default_factory=RobustnessConfig)  # accuracy against pose noise, misregistration and keyframe spacing
+    mapping_ablation: bool = False  # paper 2's Table 3 taken apart, every cell a cached job (experiment=mapping_ablation)

@@ -57,6 +57,27 @@ def sequence_floor_height(store, poses, params: dict) -> float:
     return estimate_floor_height(np.concatenate(heights), params["floor_percentile"])
 
 
+def _segment_rows(store, poses: dict, index: int, frame_id: str, segments: np.ndarray, floor: float, p: dict,
+                  n_classes: int, color=None, depth=None, gt=None, key=None) -> tuple[np.ndarray, ...]:
+    """(frame index, ids, features, majority gt, majority keyframe annotation) of one frame's segments."""
+    ids, feats = segment_features(color, depth, segments, store.intrinsics, poses[frame_id], floor,
+                                  p["min_depth_m"], p["max_depth_m"], p["normal_step"])
+    gt_major = segment_majority(segments, gt, ids, n_classes)[0] if gt is not None else np.full(len(ids), -1)
+    key_major = _annotated_majority(segments, key, ids, n_classes) if key is not None else np.full(len(ids), -1)
+    return np.full(len(ids), index), ids, feats, gt_major, key_major
+
+
+def _frame_inputs(store, frame_id: str, keyframes: set) -> dict:
+    return {"color": store.color(frame_id), "depth": store.depth_m(frame_id),
+            "gt": store.gt(frame_id) if store.meta.has_gt else None,
+            "key": store.label(frame_id) if frame_id in keyframes else None}
+
+
+def _as_table(parts: list[tuple[np.ndarray, ...]]) -> SegmentTable:
+    frame, ids, feats, gt, key = (np.concatenate(column) for column in zip(*parts))
+    return SegmentTable(frame.astype(np.int64), ids.astype(np.int64), feats.astype(np.float32), gt.astype(np.int64), key.astype(np.int64))
+
+
 def sequence_features(store, poses: dict, consistent: SegmentedSequence, features_params: dict, felzenszwalb: dict,
                       n_classes: int, progress: bool = True) -> SequenceFeatures:
     if consistent.frame_ids != store.frame_ids:
@@ -67,22 +88,26 @@ def sequence_features(store, poses: dict, consistent: SegmentedSequence, feature
     independent = []
     keyframes = set(store.keyframes)
     for index, frame_id in enumerate(tqdm(store.frame_ids, desc=f"features {store.name}", disable=not progress)):
-        color, depth = store.color(frame_id), store.depth_m(frame_id)
-        own = (segment_frame(color, felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]) + 1).astype(np.uint32)
+        inputs = _frame_inputs(store, frame_id, keyframes)
+        own = (segment_frame(inputs["color"], felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]) + 1).astype(np.uint32)
         independent.append(own)
-        gt = store.gt(frame_id) if store.meta.has_gt else None
-        key = store.label(frame_id) if frame_id in keyframes else None
         for name, segments in (("independent", own), ("consistent", consistent.labels[index])):
-            ids, feats = segment_features(color, depth, segments, store.intrinsics, poses[frame_id], floor,
-                                          p["min_depth_m"], p["max_depth_m"], p["normal_step"])
-            gt_major = segment_majority(segments, gt, ids, n_classes)[0] if gt is not None else np.full(len(ids), -1)
-            key_major = _annotated_majority(segments, key, ids, n_classes) if key is not None else np.full(len(ids), -1)
-            rows[name].append((np.full(len(ids), index), ids, feats, gt_major, key_major))
-    tables = {}
-    for name, parts in rows.items():
-        frame, ids, feats, gt, key = (np.concatenate(column) for column in zip(*parts))
-        tables[name] = SegmentTable(frame.astype(np.int64), ids.astype(np.int64), feats.astype(np.float32), gt.astype(np.int64), key.astype(np.int64))
+            rows[name].append(_segment_rows(store, poses, index, frame_id, segments, floor, p, n_classes, **inputs))
+    tables = {name: _as_table(parts) for name, parts in rows.items()}
     return SequenceFeatures(tables, np.stack(independent), floor)
+
+
+def segmentation_table(store, poses: dict, segmented: SegmentedSequence, features_params: dict, floor: float,
+                       n_classes: int, progress: bool = True) -> SegmentTable:
+    """Features of one more segmentation of the sequence (an ablation's), on the floor height the
+    sequence's own features used, so its rows compare with theirs."""
+    if segmented.frame_ids != store.frame_ids:
+        raise InputError(store.root, f"the {segmented.method} segmentation covers other frames than the store: re-run the segmentation rules")
+    keyframes = set(store.keyframes)
+    parts = [_segment_rows(store, poses, index, frame_id, segmented.labels[index], floor, features_params, n_classes,
+                           **_frame_inputs(store, frame_id, keyframes))
+             for index, frame_id in enumerate(tqdm(store.frame_ids, desc=f"features {store.name} {segmented.method}", disable=not progress))]
+    return _as_table(parts)
 
 
 def _annotated_majority(segments, labels, ids, n_classes) -> np.ndarray:
@@ -98,6 +123,18 @@ def write_features(path: str | Path, data: SequenceFeatures) -> None:
         arrays.update({f"{name}_frame": table.frame, f"{name}_id": table.segment_id, f"{name}_features": table.features,
                        f"{name}_gt": table.gt, f"{name}_key": table.key})
     atomic_savez(path, **arrays)
+
+
+def write_segment_table(path: str | Path, table: SegmentTable) -> None:
+    atomic_savez(path, frame=table.frame, id=table.segment_id, features=table.features, gt=table.gt, key=table.key)
+
+
+def read_segment_table(path: str | Path) -> SegmentTable:
+    with open_artifact(path, "segment feature file", "mapping_features_segmentation") as data:
+        table = SegmentTable(data["frame"], data["id"], data["features"], data["gt"], data["key"])
+    if table.features.ndim != 2 or table.features.shape[1] != N_FEATURES:
+        raise InputError(path, f"features have shape {table.features.shape}, expected (*, {N_FEATURES}): re-run mapping_features_segmentation")
+    return table
 
 
 def read_features(path: str | Path) -> SequenceFeatures:

@@ -1,0 +1,93 @@
+"""Paper 2's Table 3 taken apart: which segments, which per-segment scores, which fusion.
+
+Table 3 compares two recipes that differ in three switches at once (the segments, semantic
+transfer, the dense CRF). The ablation crosses them, each cell a cached variant:
+
+  segments  independent (per-frame Felzenszwalb, the baseline's), consistent (ours),
+            consistent_nocarry (ours without carried segments, case 3 off)
+  scores    svm (the classifier's), transferred (equation 2 along the segment ids; segments
+            whose ids never come from the previous frame have nothing to transfer, so
+            independent segments have no such cell), oracle (each segment's true majority
+            class: the ceiling a segmentation allows, marked as such)
+  fusion    vote (majority of the pixels' most probable classes) or the dense CRF over the
+            geometric mean (equation 4), the arithmetic mean or the vote fractions
+Oracle scores are fused by vote only: they are one-hot, so every unary agrees with the vote.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from labelprop.mapping.evidence import EvidenceAccumulator, VoxelEvidence
+from labelprop.mapping.fusion import fuse_frames
+from labelprop.mapping.labelling import FUSIONS
+from labelprop.mapping.semantic_map import table_scores, voxel_truth_votes
+from labelprop.mapping.vote import majority_vote
+from labelprop.semantics.sequence import SegmentTable
+from labelprop.semantics.transfer import transfer_sequence
+
+SEGMENTS = ("independent", "consistent", "consistent_nocarry")
+SCORES = ("svm", "transferred", "oracle")
+PAPER_BASELINE = ("independent", "svm", "vote")
+PAPER_OURS = ("consistent", "transferred", "crf_geometric")
+
+
+def evidence_variants() -> list[tuple[str, str]]:
+    """(segments, scores) pairs with evidence of their own."""
+    return [(seg, scores) for seg in SEGMENTS for scores in SCORES if not (seg == "independent" and scores == "transferred")]
+
+
+def cells() -> list[tuple[str, str, str]]:
+    """Every (segments, scores, fusion) of the grid, in table order."""
+    return [(seg, scores, fusion) for seg, scores in evidence_variants() for fusion in (("vote",) if scores == "oracle" else FUSIONS)]
+
+
+def cell_name(segments: str, scores: str, fusion: str) -> str:
+    return f"{segments}-{scores}-{fusion}"
+
+
+def oracle_scores(table: SegmentTable, n_labels: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per frame (ids, one-hot probabilities of each segment's majority ground-truth class);
+    segments without known ground truth get a uniform distribution (they then carry no vote
+    the truth could score)."""
+    probs = np.full((len(table.gt), n_labels), 1.0 / n_labels)
+    known = table.gt > 0
+    probs[known] = 0.0
+    probs[np.flatnonzero(known), table.gt[known] - 1] = 1.0
+    n_frames = int(table.frame.max()) + 1 if len(table.frame) else 0
+    return [(table.segment_id[rows], probs[rows]) for rows in (table.rows_of(k) for k in range(n_frames))]
+
+
+def segment_scores(scores: str, table: SegmentTable, classifier, inherited: list[np.ndarray] | None, c: float,
+                   n_labels: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per frame (sorted segment ids, (S, L) class probabilities) under one choice of scores
+    (the oracle needs no classifier)."""
+    if scores == "oracle":
+        return oracle_scores(table, n_labels)
+    svm = table_scores(classifier, table)
+    if scores == "svm":
+        return svm
+    if scores == "transferred":
+        if inherited is None:
+            raise ValueError("transferred scores need a segmentation whose ids carry over between frames")
+        return list(zip([ids for ids, _ in svm], transfer_sequence(svm, inherited, c)))
+    raise ValueError(f"unknown scores {scores!r}: expected one of {SCORES}")
+
+
+def variant_evidence(store, poses: dict, labels: np.ndarray, frame_scores: list[tuple[np.ndarray, np.ndarray]],
+                     n_labels: int, params: dict) -> VoxelEvidence:
+    """Fuse the sequence (as mapping_map does) and sum one segmentation's scores into the voxels.
+
+    labels (N, H, W) segment ids of every frame; frame_scores per frame (ids, probabilities)."""
+    frames = [(store.color(f), store.depth_m(f), poses[f]) for f in store.frame_ids]
+    fused = fuse_frames(frames, store.intrinsics, params["voxel_size"], params["pixel_stride"], params["features"]["min_depth_m"], params["features"]["max_depth_m"])
+    n_classes = n_labels + 1
+    accumulator = EvidenceAccumulator(fused, n_labels, params["crf"]["probability_floor"])
+    truth_votes = np.zeros((fused.n_voxels, n_classes), np.int64)
+    for k, frame_id in enumerate(store.frame_ids):
+        ids, probs = frame_scores[k]
+        accumulator.add_frame(k, labels[k], ids, probs, f"frame {frame_id}")
+        if store.meta.has_gt:
+            truth_votes += voxel_truth_votes(fused, k, store.gt(frame_id), n_classes)
+    truth = majority_vote(truth_votes) if store.meta.has_gt else np.zeros(fused.n_voxels, np.int64)
+    return accumulator.evidence(truth)

@@ -1,0 +1,135 @@
+# mapping ablation: paper 2's Table 3 taken apart (labelprop.mapping.ablation): segments x
+# scores x fusion, each cell its own cached job on one scene's cached voxel evidence. In `all`
+# when experiment.mapping_ablation is true (experiment=mapping_ablation, which reuses the default
+# run's cache). A cell's params hold only the switches it reads, so changing one (the CRF's
+# weights, transfer's c) reruns only the cells that use it.
+
+from labelprop.mapping.ablation import SCORES, SEGMENTS, cell_name, cells
+from labelprop.mapping.labelling import FUSIONS
+
+MAPPING_ABLATION = bool(EXPERIMENT.get("mapping_ablation")) and bool(MAP_SEQUENCES)
+
+
+def ablation_dir(sequence):
+    return f"{map_dir(sequence)}/ablation"
+
+
+def evidence_params(scores):
+    """What one evidence file depends on: the fusion of the frames, the probability floor of the
+    logs, and transfer's c only for transferred scores."""
+    m = stage_params("mapping")
+    params = {"voxel_size": m["voxel_size"], "pixel_stride": m["pixel_stride"],
+              "features": {k: m["features"][k] for k in ("min_depth_m", "max_depth_m")},
+              "crf": {"probability_floor": m["crf"]["probability_floor"]}}
+    if scores == "transferred":
+        params["transfer"] = m["transfer"]
+    return params
+
+
+def evidence_inputs(w):
+    """The segment maps and features of the asked segmentation (the independent segments live in
+    features.npz itself); the classifier only when it scores them."""
+    inputs = {"store": store_dir(w.sequence), "poses": poses_file(w.sequence),
+              "features": f"{semantics_dir(w.sequence)}/features.npz"}
+    if w.segments != "independent":
+        inputs["segments"] = segments_file(w.sequence, w.segments)
+    if w.segments == "consistent_nocarry":
+        inputs["table"] = f"{semantics_dir(w.sequence)}/features-{w.segments}.npz"
+    if w.scores != "oracle":
+        inputs["classifier"] = scene_classifier(w.sequence)
+    return inputs
+
+
+CELL_WILDCARDS = {"segments": "|".join(SEGMENTS), "scores": "|".join(SCORES), "fusion": "|".join(FUSIONS)}
+
+
+rule mapping_features_segmentation:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        poses=lambda w: poses_file(w.sequence),
+        segments=lambda w: segments_file(w.sequence, w.segmentation),
+        features=lambda w: f"{semantics_dir(w.sequence)}/features.npz",
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/semantics/features-{{segmentation}}.npz",
+    wildcard_constraints:
+        segmentation="consistent_nocarry",
+    params:
+        features=stage_params("mapping")["features"],
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("mapping", "{sequence}-features-{segmentation}"),
+    benchmark:
+        bench_file("mapping", "{sequence}-features-{segmentation}")
+    resources:
+        mem_mb=3000,
+        runtime=30,
+    script:
+        "../scripts/mapping_features_segmentation.py"
+
+
+rule mapping_evidence:
+    input:
+        unpack(evidence_inputs),
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/maps/ablation/evidence-{{segments}}-{{scores}}.npz",
+    wildcard_constraints:
+        segments=CELL_WILDCARDS["segments"],
+        scores=CELL_WILDCARDS["scores"],
+    params:
+        mapping=lambda w: evidence_params(w.scores),
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("mapping", "{sequence}-evidence-{segments}-{scores}"),
+    benchmark:
+        bench_file("mapping", "{sequence}-evidence-{segments}-{scores}")
+    resources:
+        mem_mb=3000,
+        runtime=20,
+    script:
+        "../scripts/mapping_evidence.py"
+
+
+rule mapping_cell:
+    input:
+        lambda w: f"{ablation_dir(w.sequence)}/evidence-{w.segments}-{w.scores}.npz",
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/maps/ablation/{{segments}}-{{scores}}-{{fusion}}.json",
+    wildcard_constraints:
+        **CELL_WILDCARDS,
+    params:
+        crf=lambda w: stage_params("mapping")["crf"] if w.fusion != "vote" else {},
+    log:
+        log_file("mapping", "{sequence}-cell-{segments}-{scores}-{fusion}"),
+    benchmark:
+        bench_file("mapping", "{sequence}-cell-{segments}-{scores}-{fusion}")
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/mapping_cell.py"
+
+
+ABLATION_TABLE = table_files("mapping_table3_ablation")
+ABLATION_EXTRA = [f"{RESULTS}/tables/mapping_table3_ablation_tests.csv", f"{RESULTS}/tables/mapping_table3_ablation_reading.md"]
+
+
+rule mapping_table3_ablation:
+    input:
+        cells=[f"{ablation_dir(s)}/{cell_name(*c)}.json" for s in MAP_SEQUENCES for c in cells()],
+    output:
+        ABLATION_TABLE + ABLATION_EXTRA,
+    params:
+        scenes=MAP_SEQUENCES,
+        cells=[cell_name(*c) for c in cells()],
+    log:
+        log_file("mapping", "table3_ablation"),
+    benchmark:
+        bench_file("mapping", "table3_ablation")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/mapping_table3_ablation.py"
+
+
+ALL_TARGETS += ABLATION_TABLE + ABLATION_EXTRA[1:] if MAPPING_ABLATION else []  # the tests CSV comes with them, without a report page

@@ -1,0 +1,33 @@
+"""Rule mapping_evidence: one segmentation's scores summed into the voxels of a sequence's map."""
+
+import numpy as np
+
+from labelprop.classes import ClassSet
+from labelprop.io import FrameStore
+from labelprop.logs import log_to
+from labelprop.mapping.ablation import segment_scores, variant_evidence
+from labelprop.mapping.evidence import write_evidence
+from labelprop.segmentation import poses_for_store, read_segments
+from labelprop.semantics import load_classifier
+from labelprop.semantics.sequence import read_features, read_segment_table
+
+with log_to(snakemake.log[0]) as log:
+    store = FrameStore(snakemake.input.store)
+    segments, scores = snakemake.wildcards.segments, snakemake.wildcards.scores
+    params = snakemake.params.mapping
+    n_labels = len(ClassSet.from_dict(snakemake.params.classes)) - 1
+    features = read_features(snakemake.input.features)
+    if segments == "independent":
+        labels, table, inherited = features.independent_labels, features.tables["independent"], None
+    else:
+        segmented = read_segments(snakemake.input.segments)
+        labels = segmented.labels
+        table = features.tables["consistent"] if segments == "consistent" else read_segment_table(snakemake.input.table)
+        inherited = [segmented.inherited(k).astype(np.int64) for k in range(len(segmented.frame_ids))]
+    classifier = load_classifier(snakemake.input.classifier) if scores != "oracle" else None
+    if classifier is not None and classifier.n_labels != n_labels:
+        raise ValueError(f"{snakemake.input.classifier}: a classifier of {classifier.n_labels} classes for a class set of {n_labels}")
+    frame_scores = segment_scores(scores, table, classifier, inherited, params.get("transfer", {}).get("c", 0.0), n_labels)
+    evidence = variant_evidence(store, poses_for_store(store, snakemake.input.poses), labels, frame_scores, n_labels, params)
+    log.info("%s %s-%s: %d voxels", store.name, segments, scores, len(evidence.count))
+    write_evidence(snakemake.output[0], evidence)
