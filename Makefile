@@ -108,9 +108,14 @@ reproduce-robustness: setup
 reproduce-annotation-budget: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) annotation_budget --config 'overrides=["experiment=annotation_budget"]'
 
+# Paper 2's Table 3 taken apart (docs/mapping_ablation.md): in results/, reusing the default run's cache.
+.PHONY: reproduce-mapping-ablation
+reproduce-mapping-ablation: setup
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) mapping_ablation --config 'overrides=["experiment=mapping_ablation"]'
+
 # Every study: the default run, the clean world, the robustness curves, and the Potts and
 # keyframe-ratio sweeps (each sweep reuses the default run's cache and adds its own points).
-reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget
+reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_potts"]'
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_keyframes"]'
 
@@ -138,6 +143,11 @@ docs: setup
 	@if [ -f results_annotation_budget/tables/annotation_budget.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block annotation_budget --summary results_annotation_budget/tables/annotation_budget.md --readme docs/annotation_budget.md; \
 	else echo "no results_annotation_budget/ yet: make reproduce-annotation-budget fills docs/annotation_budget.md's table"; fi
+	@if [ -f $(RESULTS)/tables/mapping_table3_ablation_reading.md ]; then \
+	  $(BIN)/python -m labelprop.docs_block --block mapping_ablation --summary $(RESULTS)/tables/mapping_table3_ablation_reading.md --readme docs/mapping_ablation.md \
+	  && $(BIN)/python -m labelprop.docs_block --block mapping_ablation_table --summary $(RESULTS)/tables/mapping_table3_ablation.md --readme docs/mapping_ablation.md \
+	  && $(BIN)/python -m labelprop.docs_block --block mapping_ablation --summary $(RESULTS)/tables/mapping_table3_ablation_reading.md --readme README.md; \
+	else echo "no $(RESULTS)/tables/mapping_table3_ablation_reading.md yet: make reproduce-mapping-ablation fills docs/mapping_ablation.md and the README's ablation block"; fi
 	@if [ -f benchmarks/out/summary.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme README.md \
 	  && $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme docs/speed.md; \

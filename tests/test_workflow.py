@@ -163,3 +163,32 @@ def test_nyu_protocol_trains_one_classifier_for_every_scene(smoke_run, tmp_path)
     assert table.loc["per-pixel", "ours"] == pytest.approx(100 * np.trace(confusion[1:, 1:]) / confusion[1:].sum(), abs=0.05)  # the csv rounds to 0.1
     assert "ours_scene1" in table.columns
     assert "2 test images" in (workdir / "results" / "tables" / "mapping_table2.md").read_text()
+
+
+@pytest.mark.workflow
+def test_mapping_ablation_cells_match_table3_and_each_switch_reruns_only_its_cells(smoke_run, tmp_path):
+    """experiment.mapping_ablation on the smoke run: only the ablation's jobs run; its paper
+    cells are Table 3's two maps; a CRF weight reruns only the CRF cells, transfer's c only the
+    transferred evidence and its cells."""
+    workdir = tmp_path / "workflow"  # a copy: the other tests expect the smoke run unchanged
+    shutil.copytree(smoke_run, workdir, symlinks=True)
+    switch = '"experiment=smoke","experiment.mapping_ablation=true"'
+    result = snakemake(workdir, "all", "--config", f"overrides=[{switch}]")
+    assert result.returncode == 0, result.stderr[-4000:]
+    jobs = planned_jobs(result.stdout + result.stderr)
+    assert jobs["mapping_evidence"] == 8 and jobs["mapping_cell"] == 23 and jobs["mapping_table3_ablation"] == 1
+    assert "mapping_map" not in jobs and "segmentation_consistent" not in jobs
+    tables = workdir / "results" / "tables"
+    cells = pd.read_csv(tables / "mapping_table3_ablation.csv").set_index(["segments", "scores", "fusion"])
+    table3 = pd.read_csv(tables / "mapping_table3.csv").set_index("scene")
+    assert cells.loc[("independent", "svm", "vote"), "scene1"] == pytest.approx(table3.loc["scene1", "baseline"], abs=1e-3)
+    assert cells.loc[("consistent", "transferred", "crf_geometric"), "scene1"] == pytest.approx(table3.loc["scene1", "ours"], abs=1e-3)
+    assert cells.loc[("consistent", "oracle", "vote"), "scene1"] >= cells["scene1"].drop(index=[c for c in cells.index if c[1] == "oracle"]).max()
+    assert len(pd.read_csv(tables / "mapping_table3_ablation_tests.csv")) == 9
+
+    crf = snakemake(workdir, "all", "--config", f'overrides=[{switch},"mapping.crf.smoothness_weight=2.0"]', "--dry-run")
+    jobs = planned_jobs(crf.stdout)
+    assert jobs["mapping_cell"] == 15 and "mapping_evidence" not in jobs  # 5 scored evidences x 3 unaries
+    transfer = snakemake(workdir, "all", "--config", f'overrides=[{switch},"mapping.transfer.c=0.3"]', "--dry-run")
+    jobs = planned_jobs(transfer.stdout)
+    assert jobs["mapping_evidence"] == 2 and jobs["mapping_cell"] == 8  # consistent and nocarry, 4 fusions each

@@ -1,7 +1,7 @@
 # mapping ablation: paper 2's Table 3 taken apart (labelprop.mapping.ablation): segments x
 # scores x fusion, each cell its own cached job on one scene's cached voxel evidence. In `all`
 # when experiment.mapping_ablation is true (experiment=mapping_ablation, which reuses the default
-# run's cache). A cell's params hold only the switches it reads, so changing one (the CRF's
+# run's cache; the target `mapping_ablation` builds it alone). A cell's params hold only the switches it reads, so changing one (the CRF's
 # weights, transfer's c) reruns only the cells that use it.
 
 from labelprop.mapping.ablation import SCORES, SEGMENTS, cell_name, cells
@@ -130,6 +130,12 @@ rule mapping_table3_ablation:
         runtime=5,
     script:
         "../scripts/mapping_table3_ablation.py"
+
+
+rule mapping_ablation:
+    """The ablation alone: snakemake -j2 mapping_ablation --config 'overrides=["experiment=mapping_ablation"]'."""
+    input:
+        ABLATION_TABLE + ABLATION_EXTRA,
 
 
 ALL_TARGETS += ABLATION_TABLE + ABLATION_EXTRA[1:] if MAPPING_ABLATION else []  # the tests CSV comes with them, without a report page
