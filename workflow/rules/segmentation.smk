@@ -3,6 +3,12 @@
 from labelprop.evaluation.mapping_table1 import METHODS as SEGMENTATION_METHODS  # Table 1's rows
 
 
+def segmentation_job_params():
+    """The segmentation config less `level_curve`: that key only picks targets, so turning the
+    curve on (experiment mapping_ablation) must not rerun the segmentation jobs."""
+    return {k: v for k, v in stage_params("segmentation").items() if k != "level_curve"}
+
+
 rule segmentation_consistent:
     input:
         store=lambda w: store_dir(w.sequence),
@@ -13,7 +19,7 @@ rule segmentation_consistent:
         consistent_nocarry=f"{RESULTS}/{DATASET}/{{sequence}}/segments/consistent_nocarry.npz",
         independent=f"{RESULTS}/{DATASET}/{{sequence}}/segments/independent.npz",
     params:
-        segmentation=stage_params("segmentation"),
+        segmentation=segmentation_job_params(),
     log:
         log_file("segmentation", "{sequence}-consistent"),
     benchmark:
@@ -34,7 +40,7 @@ rule segmentation_streamgbh:
         segments_total=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh_total.npz",  # level matched on total supervoxels
         summary=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh.json",
     params:
-        segmentation=stage_params("segmentation"),
+        segmentation=segmentation_job_params(),
     log:
         log_file("segmentation", "{sequence}-streamgbh"),
     benchmark:
@@ -54,7 +60,7 @@ rule segmentation_metrics:
     output:
         f"{RESULTS}/{DATASET}/{{sequence}}/segments/metrics.json",
     params:
-        segmentation=stage_params("segmentation"),
+        segmentation=segmentation_job_params(),
     log:
         log_file("segmentation", "{sequence}-metrics"),
     benchmark:
@@ -93,7 +99,7 @@ rule segmentation_figure:
         report(f"{RESULTS}/figures/segmentation/{{sequence}}.png", caption="../report/figure_segmentation.rst",
                category="Paper 2: semantic mapping", subcategory="Segmentation (Table 1)"),
     params:
-        segmentation=stage_params("segmentation"),
+        segmentation=segmentation_job_params(),
     log:
         log_file("segmentation", "figure-{sequence}"),
     benchmark:
@@ -112,7 +118,7 @@ rule segmentation_levels:
     output:
         f"{RESULTS}/{DATASET}/{{sequence}}/segments/levels.json",
     params:
-        segmentation=stage_params("segmentation"),
+        segmentation=segmentation_job_params(),
     log:
         log_file("segmentation", "{sequence}-levels"),
     benchmark:
