@@ -10,6 +10,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import pandas as pd  # noqa: E402
+from matplotlib.ticker import NullFormatter  # noqa: E402
 
 from labelprop.evaluation.level_curve import CURVE_METRICS, POINTS  # noqa: E402
 from labelprop.figures.common import save_figure  # noqa: E402
@@ -36,9 +37,11 @@ def level_curve_figure(points: pd.DataFrame, path: str | Path) -> None:
             axis.plot(levels["segments_total"], levels[metric], "-o", markersize=3, color=colours[scene], label=f"{scene}: StreamGBH levels")
             for method in POINTS:
                 row = part[part["method"] == method]
-                axis.scatter(row["segments_total"], row[metric], marker=MARKERS[method], s=70, color=colours[scene],
-                             label=LABELS[method] if scene == scenes[0] else None, zorder=3)
+                axis.scatter(row["segments_total"], row[metric], marker=MARKERS[method], s=70, color=colours[scene], zorder=3)
+        for method in POINTS:  # one legend entry per method, in grey: the colour is the scene's
+            axis.scatter([], [], marker=MARKERS[method], s=70, color="0.4", label=LABELS[method])
         axis.set_xscale("log")
+        axis.xaxis.set_minor_formatter(NullFormatter())
         axis.set_xlabel("total supervoxels over the video")
         axis.set_ylabel(metric)
         axis.set_title(TITLES[metric], fontsize=9)
