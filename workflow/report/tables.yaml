@@ -53,7 +53,13 @@ mapping_table1:
   subcategory: "Segmentation (Table 1)"
   rule: mapping_table1
   groups: segmentation
-  description: "Table 1: supervoxel metrics (undersegmentation error, boundary recall, segmentation accuracy, explained variation, temporal length) of the temporally consistent segmentation and the StreamGBH baseline."
+  description: "Table 1: supervoxel metrics (undersegmentation error mean and median, boundary recall, segmentation accuracy, explained variation) and temporal consistency (mean segment duration, fraction of 3D points switching segment between frames, total supervoxels) of the temporally consistent segmentation, the StreamGBH baseline at matched segments per frame and at matched total supervoxels, and two controls from the same per-frame segments: without carried segments, and fresh ids every frame."
+segmentation_level_curve:
+  category: "Paper 2: semantic mapping"
+  subcategory: "Segmentation (Table 1)"
+  rule: segmentation_level_curve
+  groups: segmentation
+  description: "Table 1 over every StreamGBH hierarchy level (segmentation.level_curve): total supervoxels against each metric, with ours and the two controls as single points; the figure is figures/segmentation/level_curve.png."
 mapping_table2:
   category: "Paper 2: semantic mapping"
   subcategory: "Semantic maps (Tables 2, 3)"
