@@ -113,9 +113,16 @@ reproduce-annotation-budget: setup
 reproduce-mapping-ablation: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) mapping_ablation --config 'overrides=["experiment=mapping_ablation"]'
 
+# Paper 2 on ground-truth poses and in the consecutive-frame regime, each in its own folder;
+# make docs sets them beside the default run (labelprop.mapping_comparison).
+.PHONY: reproduce-mapping-conditions
+reproduce-mapping-conditions: setup
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=mapping_gt_poses"]'
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=mapping_consecutive"]'
+
 # Every study: the default run, the clean world, the robustness curves, and the Potts and
 # keyframe-ratio sweeps (each sweep reuses the default run's cache and adds its own points).
-reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation
+reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation reproduce-mapping-conditions
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_potts"]'
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_keyframes"]'
 
@@ -143,6 +150,11 @@ docs: setup
 	@if [ -f results_annotation_budget/tables/annotation_budget.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block annotation_budget --summary results_annotation_budget/tables/annotation_budget.md --readme docs/annotation_budget.md; \
 	else echo "no results_annotation_budget/ yet: make reproduce-annotation-budget fills docs/annotation_budget.md's table"; fi
+	@if [ -f results_mapping_gt_poses/tables/mapping_table3.csv ] && [ -f results_mapping_consecutive/tables/mapping_table3.csv ]; then \
+	  $(BIN)/python -m labelprop.mapping_comparison --run "default=$(RESULTS)" --run "ground-truth poses=results_mapping_gt_poses" \
+	    --run "consecutive frames=results_mapping_consecutive" --out $(RESULTS)/mapping_comparison.md \
+	  && $(BIN)/python -m labelprop.docs_block --block mapping_runs --summary $(RESULTS)/mapping_comparison.md --readme README.md; \
+	else echo "no results_mapping_gt_poses/ or results_mapping_consecutive/ yet: make reproduce-mapping-conditions fills the README's paper-2 conditions block"; fi
 	@if [ -f $(RESULTS)/tables/mapping_table3_ablation_reading.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block mapping_ablation --summary $(RESULTS)/tables/mapping_table3_ablation_reading.md --readme docs/mapping_ablation.md \
 	  && $(BIN)/python -m labelprop.docs_block --block mapping_ablation_table --summary $(RESULTS)/tables/mapping_table3_ablation.md --readme docs/mapping_ablation.md \

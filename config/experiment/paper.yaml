@@ -6,7 +6,9 @@
 # the keyframes, only evaluate: Table II scores 5 frames per sequence, 40 in all. Frames are rendered at 30 Hz on the realistic
 # synthetic scenes, and propagation uses poses estimated from the degraded frames (visual
 # odometry), as a user gets them. Sequences 1-4 train SegNet, 5-8 test it.
-# Paper 2's four scenes (NYU classes) are the mapping sequences.
+# Paper 2's four scenes (NYU classes) are the mapping sequences: 150 frames (5 s) of video each,
+# mapped at keyframes chosen by motion on the estimated trajectory (mapping.frames), as paper 2
+# runs; experiment=mapping_consecutive keeps the consecutive-frame regime.
 defaults:
   - override /poses: odometry
   - _self_
@@ -23,7 +25,7 @@ experiment:
     - {name: hv-c8, role: test, frames: 132, keyframes: 4, seed: 7, evaluation_frames: 4}
     - {name: mit-lab, role: test, frames: 441, keyframes: 4, seed: 8, evaluation_frames: 4}
   mapping_sequences:
-    - {name: scene1, role: train, frames: 40, keyframes: 4, seed: 101}
-    - {name: scene2, role: train, frames: 40, keyframes: 4, seed: 102}
-    - {name: scene3, role: train, frames: 40, keyframes: 4, seed: 103}
-    - {name: scene4, role: train, frames: 40, keyframes: 4, seed: 104}
+    - {name: scene1, role: train, frames: 150, keyframes: 4, seed: 101}
+    - {name: scene2, role: train, frames: 150, keyframes: 4, seed: 102}
+    - {name: scene3, role: train, frames: 150, keyframes: 4, seed: 103}
+    - {name: scene4, role: train, frames: 150, keyframes: 4, seed: 104}

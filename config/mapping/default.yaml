@@ -1,5 +1,12 @@
 # Semantic mapping (paper 2, sections 3.4, 4, 5.3): segment features + probabilistic SVM,
 # semantic transfer, voxel fusion, majority vote (baseline) and dense CRF (ours).
+frames:
+  selection: motion
+  min_translation_m: 0.10
+  min_rotation_deg: 10.0
+  gravity: estimate
+  gravity_frame_stride: 2
+  gravity_normal_step: 10
 voxel_size: 0.05
 pixel_stride: 2
 features:

@@ -72,6 +72,22 @@ def update_readme(summary: str | Path, readme: str | Path, check: bool = False, 
     return new != text
 
 
+def emit_section(build, out: Path | None, expected: tuple[type[Exception], ...]) -> int:
+    """Exit status of a section generator: build() gives the Markdown, written to `out`
+    (atomically) or printed; an expected error (a run's table is missing) is one line on
+    stderr and status 2."""
+    try:
+        text = build()
+    except expected as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if out:
+        atomic_write_text(out, text)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m labelprop.docs_block", description=__doc__.split("\n\n")[0])
     parser.add_argument("--summary", default="results/summary.md", help="the run's summary page")

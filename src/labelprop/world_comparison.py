@@ -10,13 +10,12 @@ number is read from the runs' CSV/Markdown tables; nothing is typed.
 from __future__ import annotations
 
 import argparse
-import sys
 from pathlib import Path
 
 import pandas as pd
 
 from labelprop.bootstrap import mean_interval, verdict
-from labelprop.io.atomic import atomic_write_text
+from labelprop.docs_block import emit_section
 
 METRICS = ("global", "average_per_class", "mean_iou")
 """Table II's three metrics, in the paper's order."""
@@ -117,16 +116,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--realistic", type=Path, default=Path("results"), help="results folder of the default experiment")
     parser.add_argument("--out", type=Path, help="write the section here (default: print it)")
     args = parser.parse_args(argv)
-    try:
-        text = comparison_markdown(args.clean, args.realistic)
-    except ComparisonError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    if args.out:
-        atomic_write_text(args.out, text)
-    else:
-        sys.stdout.write(text)
-    return 0
+    return emit_section(lambda: comparison_markdown(args.clean, args.realistic), args.out, (ComparisonError,))
 
 
 if __name__ == "__main__":

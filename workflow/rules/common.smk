@@ -54,6 +54,16 @@ def poses_file(sequence, method=None):
     return f"{seq_dir(sequence)}/poses/{method or CFG['poses']['method']}.txt"
 
 
+def mapping_store_dir(sequence):
+    """The frames paper 2 maps (labelprop.mapping.frames): a frame store of the kept frames."""
+    return f"{seq_dir(sequence)}/mapping_frames"
+
+
+def mapping_poses_file(sequence):
+    """Their poses in the world frame paper 2 works in (mapping.frames.gravity)."""
+    return f"{seq_dir(sequence)}/poses/mapping.txt"
+
+
 def log_file(stage, name):
     return f"{RESULTS}/logs/{stage}/{name}.log"
 

@@ -22,10 +22,48 @@ def scene_classifier(sequence):
     return f"{semantics_dir(sequence)}/classifier.pkl"
 
 
-rule mapping_features:
+rule mapping_frames:
     input:
         store=lambda w: store_dir(w.sequence),
         poses=lambda w: poses_file(w.sequence),
+    output:
+        store=directory(f"{RESULTS}/{DATASET}/{{sequence}}/mapping_frames"),
+        poses=f"{RESULTS}/{DATASET}/{{sequence}}/poses/mapping.txt",
+        report=f"{RESULTS}/{DATASET}/{{sequence}}/poses/mapping.json",
+    params:
+        frames=stage_params("mapping")["frames"],
+        features=stage_params("mapping")["features"],
+    log:
+        log_file("mapping", "{sequence}-frames"),
+    benchmark:
+        bench_file("mapping", "{sequence}-frames")
+    resources:
+        mem_mb=2000,
+        runtime=10,
+    script:
+        "../scripts/mapping_frames.py"
+
+
+rule mapping_frames_table:
+    input:
+        reports=[f"{seq_dir(s)}/poses/mapping.json" for s in MAP_SEQUENCES],
+    output:
+        table_files("mapping_frames"),
+    log:
+        log_file("mapping", "frames_table"),
+    benchmark:
+        bench_file("mapping", "frames_table")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/mapping_frames_table.py"
+
+
+rule mapping_features:
+    input:
+        store=lambda w: mapping_store_dir(w.sequence),
+        poses=lambda w: mapping_poses_file(w.sequence),
         segments=lambda w: segments_file(w.sequence),
     output:
         f"{RESULTS}/{DATASET}/{{sequence}}/semantics/features.npz",
@@ -108,8 +146,8 @@ rule mapping_nyu_classifier:
 
 rule mapping_map:
     input:
-        store=lambda w: store_dir(w.sequence),
-        poses=lambda w: poses_file(w.sequence),
+        store=lambda w: mapping_store_dir(w.sequence),
+        poses=lambda w: mapping_poses_file(w.sequence),
         segments=lambda w: segments_file(w.sequence),
         features=lambda w: f"{semantics_dir(w.sequence)}/features.npz",
         classifier=lambda w: scene_classifier(w.sequence),
@@ -174,8 +212,8 @@ rule mapping_table3:
 
 rule mapping_figure:
     input:
-        store=lambda w: store_dir(w.sequence),
-        poses=lambda w: poses_file(w.sequence),
+        store=lambda w: mapping_store_dir(w.sequence),
+        poses=lambda w: mapping_poses_file(w.sequence),
         arrays=lambda w: f"{map_dir(w.sequence)}/map.npz",
     output:
         report(f"{RESULTS}/figures/mapping/{{sequence}}.png", caption="../report/figure_mapping.rst",
@@ -194,6 +232,6 @@ rule mapping_figure:
         "../scripts/mapping_figure.py"
 
 
-ALL_TARGETS += table_files("mapping_table2") + table_files("mapping_table3") if MAP_SEQUENCES else []
+ALL_TARGETS += table_files("mapping_table2") + table_files("mapping_table3") + table_files("mapping_frames") if MAP_SEQUENCES else []
 ALL_TARGETS += [f"{RESULTS}/maps/{s}.ply" for s in MAP_SEQUENCES]
 ALL_TARGETS += [f"{RESULTS}/figures/mapping/{s}.png" for s in MAP_SEQUENCES]

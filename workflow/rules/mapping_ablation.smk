@@ -29,7 +29,7 @@ def evidence_params(scores):
 def evidence_inputs(w):
     """The segment maps and features of the asked segmentation (the independent segments live in
     features.npz itself); the classifier only when it scores them."""
-    inputs = {"store": store_dir(w.sequence), "poses": poses_file(w.sequence),
+    inputs = {"store": mapping_store_dir(w.sequence), "poses": mapping_poses_file(w.sequence),
               "features": f"{semantics_dir(w.sequence)}/features.npz"}
     if w.segments != "independent":
         inputs["segments"] = segments_file(w.sequence, w.segments)
@@ -45,8 +45,8 @@ CELL_WILDCARDS = {"segments": "|".join(SEGMENTS), "scores": "|".join(SCORES), "f
 
 rule mapping_features_segmentation:
     input:
-        store=lambda w: store_dir(w.sequence),
-        poses=lambda w: poses_file(w.sequence),
+        store=lambda w: mapping_store_dir(w.sequence),
+        poses=lambda w: mapping_poses_file(w.sequence),
         segments=lambda w: segments_file(w.sequence, w.segmentation),
         features=lambda w: f"{semantics_dir(w.sequence)}/features.npz",
     output:
@@ -136,6 +136,8 @@ rule mapping_ablation:
     """The ablation alone: snakemake -j2 mapping_ablation --config 'overrides=["experiment=mapping_ablation"]'."""
     input:
         ABLATION_TABLE + ABLATION_EXTRA,
+        # and Table 1 over StreamGBH's levels when the experiment turns it on (segmentation.smk)
+        table_files("segmentation_level_curve") + [LEVEL_CURVE_FIGURE] if CFG["segmentation"]["level_curve"] else [],
 
 
 ALL_TARGETS += ABLATION_TABLE + ABLATION_EXTRA[1:] if MAPPING_ABLATION else []  # the tests CSV comes with them, without a report page

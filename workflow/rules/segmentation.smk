@@ -11,8 +11,8 @@ def segmentation_job_params():
 
 rule segmentation_consistent:
     input:
-        store=lambda w: store_dir(w.sequence),
-        poses=lambda w: poses_file(w.sequence),
+        store=lambda w: mapping_store_dir(w.sequence),
+        poses=lambda w: mapping_poses_file(w.sequence),
     output:
         # the controls come from the same per-frame segments; the mapping ablation reads them
         consistent=f"{RESULTS}/{DATASET}/{{sequence}}/segments/consistent.npz",
@@ -33,7 +33,7 @@ rule segmentation_consistent:
 
 rule segmentation_streamgbh:
     input:
-        store=lambda w: store_dir(w.sequence),
+        store=lambda w: mapping_store_dir(w.sequence),
         consistent=lambda w: segments_file(w.sequence, "consistent"),
     output:
         segments=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh.npz",
@@ -54,8 +54,8 @@ rule segmentation_streamgbh:
 
 rule segmentation_metrics:
     input:
-        store=lambda w: store_dir(w.sequence),
-        poses=lambda w: poses_file(w.sequence),  # the switch fraction follows 3D points between frames
+        store=lambda w: mapping_store_dir(w.sequence),
+        poses=lambda w: mapping_poses_file(w.sequence),  # the switch fraction follows 3D points between frames
         **{m: (lambda w, m=m: segments_file(w.sequence, m)) for m in SEGMENTATION_METHODS},
     output:
         f"{RESULTS}/{DATASET}/{{sequence}}/segments/metrics.json",
@@ -92,7 +92,7 @@ rule mapping_table1:
 
 rule segmentation_figure:
     input:
-        store=lambda w: store_dir(w.sequence),
+        store=lambda w: mapping_store_dir(w.sequence),
         consistent=lambda w: segments_file(w.sequence, "consistent"),
         streamgbh=lambda w: segments_file(w.sequence, "streamgbh"),
     output:
@@ -113,8 +113,8 @@ rule segmentation_figure:
 
 rule segmentation_levels:
     input:
-        store=lambda w: store_dir(w.sequence),
-        poses=lambda w: poses_file(w.sequence),
+        store=lambda w: mapping_store_dir(w.sequence),
+        poses=lambda w: mapping_poses_file(w.sequence),
     output:
         f"{RESULTS}/{DATASET}/{{sequence}}/segments/levels.json",
     params:

@@ -8,6 +8,18 @@ from typing import Optional
 
 
 @dataclass
+class MappingFramesConfig:
+    """Which frames paper 2 maps and in which world frame (labelprop.mapping.frames)."""
+
+    selection: str = "motion"  # motion: keyframes at least min_translation_m or min_rotation_deg apart on the estimated trajectory (the paper's regime) | all: every frame (the consecutive regime)
+    min_translation_m: float = 0.10
+    min_rotation_deg: float = 10.0
+    gravity: str = "estimate"  # estimate: first camera at the origin, up from the surface normals, floor at z = 0 (as the paper) | world: the trajectory's own frame (synthetic: z up, floor at 0)
+    gravity_frame_stride: int = 2  # the up direction and floor come from every n-th mapped frame
+    gravity_normal_step: int = 10  # pixel baseline (at 640 wide, scaled with the width) of the normals the up direction comes from: wider than the features' (noisy depth tilts short-baseline normals; 3 px gave 2.5-10 degrees of error on the default scenes, 10 px under 0.5)
+
+
+@dataclass
 class MappingFeaturesConfig:
     """Per-segment geometry and appearance features (labelprop.semantics.features)."""
 
@@ -66,6 +78,7 @@ class MappingFigureConfig:
 
 @dataclass
 class MappingConfig:
+    frames: MappingFramesConfig = field(default_factory=MappingFramesConfig)
     voxel_size: float = 0.05  # edge of the map's voxels, metres
     pixel_stride: int = 2  # every n-th pixel along rows and columns of every frame is fused
     features: MappingFeaturesConfig = field(default_factory=MappingFeaturesConfig)
