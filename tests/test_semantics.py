@@ -194,3 +194,23 @@ def test_features_round_trip(tmp_path):
     (tmp_path / "bad.npz").write_bytes(b"junk")
     with pytest.raises(InputError, match="unreadable"):
         read_features(tmp_path / "bad.npz")
+
+
+def test_room_features_train_only_on_every_strided_frame_and_round_trip(synthetic_store, tmp_path):
+    """A training room's features: independent segments of frames 0, 3, 6, 9, labelled by the
+    dense ground truth, no consistent table and no segment maps; they read back and train."""
+    from labelprop.semantics.sequence import room_features
+
+    store = synthetic_store
+    params = {"min_depth_m": 0.1, "max_depth_m": 10.0, "normal_step": 3, "floor_height": 0.0, "floor_percentile": 1.0}
+    felzenszwalb = {"scale": 300.0, "sigma": 0.8, "min_size": 100}
+    data = room_features(store, store.poses_gt(), params, felzenszwalb, 8, frame_stride=3, progress=False)
+    table = data.tables["independent"]
+    assert sorted(set(table.frame.tolist())) == [0, 3, 6, 9]
+    assert len(data.tables["consistent"].frame) == 0 and data.independent_labels.shape[0] == 0
+    assert (table.gt > 0).any()
+    write_features(tmp_path / "room.npz", data)
+    back = read_features(tmp_path / "room.npz")
+    np.testing.assert_array_equal(back.tables["independent"].features, table.features)
+    x, y = training_set({"scene": scenes()["a"], "room": back}, "scene", "leave_one_scene_out", 3)
+    assert len(y) == len(table.gt)  # the held-out scene trains on the room alone, all of its rows

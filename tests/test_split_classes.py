@@ -61,3 +61,20 @@ def test_evaluation_only_frames_always_evaluate_and_sit_between_keyframes():
         assert set(held_out) <= set(split["evaluate"]) and split["evaluation_only"] == held_out
         assert not set(held_out) & set(split["propagate"])
         assert len(split["propagate"]) == propagation_count(4, ratio)  # the grid alone is split by the ratio
+
+
+def test_docs_table_of_nyu40_classes_matches_the_class_set():
+    """docs/classes.md lists all 40 NYU-40 classes once, each with the class the config gives it."""
+    from pathlib import Path
+
+    import yaml
+
+    root = Path(__file__).resolve().parents[1]
+    classes = ClassSet.from_dict(yaml.safe_load((root / "config" / "classes" / "nyu12.yaml").read_text()))
+    rows = [line.split("|")[1:-1] for line in (root / "docs" / "classes.md").read_text().splitlines()
+            if line.startswith("| ") and line.split("|")[1].strip().isdigit()]
+    assert [int(r[0]) for r in rows] == list(range(1, 41))
+    for _, name, target, reason in rows:
+        assert classes.names[classes.id_of(name.strip())] == target.strip(), name
+        assert reason.strip()
+    assert len(classes) == 13 and classes.names[0] == "unknown"

@@ -1,7 +1,10 @@
 # Paper 2's 12 NYU Depth v2 classes: id = position in the list, 0 = unknown / unlabelled.
+# `raw`: the dataset object names (NYU-40 and the synthetic scenes' own) each class takes.
 name: nyu12
 classes:
-  - {name: unknown, color: [0, 0, 0], raw: [unlabeled, unlabelled, void, other, pillow, cushion, plant, vase, box, book, books, lamp, bag, bottle, cup, sofa, person, door, curtain, rug, dresser, nightstand, counter]}
+  # every NYU-40 class paper 2 does not keep is named here, so none is silently unmapped
+  # (docs/classes.md: each NYU-40 id, where it goes and why)
+  - {name: unknown, color: [0, 0, 0], raw: [unlabeled, unlabelled, void, other, pillow, cushion, plant, vase, box, book, books, lamp, bag, bottle, cup, sofa, person, door, curtain, rug, dresser, nightstand, night stand, counter, mirror, clothes, refridgerator, refrigerator, paper, towel, shower curtain, whiteboard, toilet, sink, bathtub, otherstructure, otherfurniture, otherprop]}
   - {name: wall, color: [174, 199, 232], raw: [wall]}
   - {name: floor, color: [152, 223, 138], raw: [floor, floor mat]}
   - {name: cabinet, color: [31, 119, 180], raw: [cabinet, kitchen cabinet]}

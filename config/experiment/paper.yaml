@@ -29,3 +29,12 @@ experiment:
     - {name: scene2, role: train, frames: 150, keyframes: 4, seed: 102}
     - {name: scene3, role: train, frames: 150, keyframes: 4, seed: 103}
     - {name: scene4, role: train, frames: 150, keyframes: 4, seed: 104}
+  # Six more rooms that only train the segment classifier (Table 2 leaves one of ten rooms out):
+  # 40 frames each, every mapping.classifier.train_frame_stride-th used, never mapped.
+  classifier_rooms:
+    - {name: room5, role: train, frames: 40, keyframes: 2, seed: 105}
+    - {name: room6, role: train, frames: 40, keyframes: 2, seed: 106}
+    - {name: room7, role: train, frames: 40, keyframes: 2, seed: 107}
+    - {name: room8, role: train, frames: 40, keyframes: 2, seed: 108}
+    - {name: room9, role: train, frames: 40, keyframes: 2, seed: 109}
+    - {name: room10, role: train, frames: 40, keyframes: 2, seed: 110}

@@ -8,10 +8,12 @@ ALL_PROP_SPECS = {s["name"]: s for s in EXPERIMENT["propagation_sequences"]}
 # TUM) still get ingest, poses, superpixels and figures.
 PROP_SPECS = {n: s for n, s in ALL_PROP_SPECS.items() if s["labelled"]}
 MAP_SPECS = {s["name"]: s for s in EXPERIMENT["mapping_sequences"]}
-SPECS = {**ALL_PROP_SPECS, **MAP_SPECS}
+ROOM_SPECS = {s["name"]: s for s in EXPERIMENT["classifier_rooms"]}  # only train paper 2's classifier
+SPECS = {**ALL_PROP_SPECS, **MAP_SPECS, **ROOM_SPECS}
 PROP_SEQUENCES = list(PROP_SPECS)
 MAP_SEQUENCES = list(MAP_SPECS)
-SEQUENCES = list(SPECS)
+ROOM_SEQUENCES = list(ROOM_SPECS)
+SEQUENCES = [s for s in SPECS if s not in ROOM_SPECS]
 SPLIT_RATIO = f"{CFG['split']['ratio']:g}"
 
 ALL_TARGETS = []  # each stage file appends the artifacts `all` must build

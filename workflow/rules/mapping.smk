@@ -82,13 +82,41 @@ rule mapping_features:
         "../scripts/mapping_features.py"
 
 
+rule mapping_room_features:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        poses=lambda w: poses_file(w.sequence, "gt"),
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/semantics/room_features.npz",
+    params:
+        features=stage_params("mapping")["features"],
+        felzenszwalb=stage_params("segmentation")["felzenszwalb"],
+        frame_stride=MAPPING_CLASSIFIER["train_frame_stride"],
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("mapping", "{sequence}-room-features"),
+    benchmark:
+        bench_file("mapping", "{sequence}-room-features")
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    script:
+        "../scripts/mapping_room_features.py"
+
+
+def classifier_features():
+    """Every mapping scene's features, then the training rooms' (experiment.classifier_rooms)."""
+    return ([f"{semantics_dir(s)}/features.npz" for s in MAP_SEQUENCES]
+            + [f"{semantics_dir(s)}/room_features.npz" for s in ROOM_SEQUENCES])
+
+
 rule mapping_classifier:
     input:
-        features=[f"{semantics_dir(s)}/features.npz" for s in MAP_SEQUENCES],
+        features=classifier_features(),
     output:
         f"{RESULTS}/{DATASET}/{{sequence}}/semantics/classifier.pkl",
     params:
-        scenes=MAP_SEQUENCES,
+        scenes=MAP_SEQUENCES + ROOM_SEQUENCES,
         classifier=stage_params("mapping")["classifier"],
         classes=lambda w: class_set_for(w.sequence),
     log:

@@ -65,5 +65,5 @@ rule realism_table:
         "../scripts/realism_table.py"
 
 
-if DATASET == "synthetic":
+if DATASET == "synthetic" and REALISM_SEQUENCES:  # a mapping-only experiment has no sequences to compare
     ALL_TARGETS += table_files("sensor_realism")

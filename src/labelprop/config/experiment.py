@@ -48,6 +48,7 @@ class ExperimentConfig:
     name: str = "???"  # the experiment's name, shown in tables and the report
     propagation_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 1
     mapping_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 2
+    classifier_rooms: List[SequenceSpec] = field(default_factory=list)  # paper 2: more rooms that only train the segment classifier (leave_one_scene_out), as NYU's training images
     sweeps: SweepsConfig = field(default_factory=SweepsConfig)  # parameter sweeps of paper 1's propagation
     robustness: RobustnessConfig = field(default_factory=RobustnessConfig)  # accuracy against pose noise, misregistration and keyframe spacing
     mapping_ablation: bool = False  # paper 2's Table 3 taken apart, every cell a cached job (experiment=mapping_ablation)

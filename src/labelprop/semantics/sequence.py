@@ -97,6 +97,27 @@ def sequence_features(store, poses: dict, consistent: SegmentedSequence, feature
     return SequenceFeatures(tables, np.stack(independent), floor)
 
 
+def room_features(store, poses: dict, features_params: dict, felzenszwalb: dict, n_classes: int, frame_stride: int,
+                  progress: bool = True) -> SequenceFeatures:
+    """Independent-segment features of every `frame_stride`-th frame of a room that only trains
+    the classifier (experiment.classifier_rooms): no consistent segmentation, no map, no segment
+    maps kept; its world frame is its poses' (z up, floor at `floor_height` or estimated)."""
+    p = features_params
+    floor = sequence_floor_height(store, poses, p) if p["floor_height"] is None else float(p["floor_height"])
+    keyframes = set(store.keyframes)
+    parts = []
+    for index in tqdm(range(0, len(store.frame_ids), max(1, frame_stride)), desc=f"features {store.name}", disable=not progress):
+        frame_id = store.frame_ids[index]
+        inputs = _frame_inputs(store, frame_id, keyframes)
+        own = (segment_frame(inputs["color"], felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]) + 1).astype(np.uint32)
+        parts.append(_segment_rows(store, poses, index, frame_id, own, floor, p, n_classes, **inputs))
+    independent = _as_table(parts)
+    empty = SegmentTable(*(np.zeros(0, np.int64) for _ in range(2)), np.zeros((0, independent.features.shape[1]), np.float32),
+                         np.zeros(0, np.int64), np.zeros(0, np.int64))
+    height, width = store.meta.height, store.meta.width
+    return SequenceFeatures({"independent": independent, "consistent": empty}, np.zeros((0, height, width), np.uint32), floor)
+
+
 def segmentation_table(store, poses: dict, segmented: SegmentedSequence, features_params: dict, floor: float,
                        n_classes: int, progress: bool = True) -> SegmentTable:
     """Features of one more segmentation of the sequence (an ablation's), on the floor height the
