@@ -1,7 +1,8 @@
 """Benchmark of the mapping stage on one core: dense CRF time per map and per million voxels
 (paper 2 quotes 0.2-0.7 s per map) against pydensecrf's plain DenseCRF on the same points in
 the same run (CPU time, with the label agreement of the two), voxel fusion and segment features per 640x480 frame, the
-whole treatment of one NYU labelled image (Felzenszwalb, gravity, features), and peak memory.
+whole treatment of one NYU labelled image (Felzenszwalb, gravity, features), the normals a
+sequence's up direction comes from (mapping.frames, per frame), and peak memory.
 
     .venv/bin/python benchmarks/bench_mapping.py [--voxels 100000 300000 1000000] [--frames 10]
 
@@ -30,6 +31,7 @@ from labelprop.geometry import Intrinsics  # noqa: E402
 import pydensecrf.densecrf as dcrf  # noqa: E402
 
 from labelprop.mapping.dense_crf import crf_features, dense_crf  # noqa: E402
+from labelprop.mapping.frames import estimate_up  # noqa: E402
 from labelprop.mapping.fusion import fuse_frames  # noqa: E402
 from labelprop.semantics.features import segment_features  # noqa: E402
 from labelprop.semantics.nyu_labelled import image_segments  # noqa: E402
@@ -112,6 +114,16 @@ def frames(count: int, rng):
         yield color, depth, pose
 
 
+class FramesOf:
+    """The depth and intrinsics of benchmark frames, as a frame store gives them."""
+
+    def __init__(self, data):
+        self.data, self.intrinsics = data, INTR
+
+    def depth_m(self, frame_id: str) -> np.ndarray:
+        return self.data[int(frame_id)][1]
+
+
 def main() -> None:
     pipeline_allocator()
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -134,6 +146,11 @@ def main() -> None:
     for color, depth, pose in data:
         segment_features(color, depth, segments, INTR, pose)
     features = (time.perf_counter() - start) / args.frames
+    frame_ids = [str(k) for k in range(len(data))]
+    start = time.perf_counter()
+    estimate_up(FramesOf(data), frame_ids, {f: pose for f, (_, _, pose) in zip(frame_ids, data)},
+                {**vars(config.features), "normal_step": config.frames.gravity_normal_step})
+    gravity = (time.perf_counter() - start) / args.frames
     felzenszwalb = vars(SegmentationConfig().felzenszwalb)
     start = time.perf_counter()
     for color, depth, _ in data:
@@ -145,6 +162,7 @@ def main() -> None:
         "resolution": "640x480", "threads": 1, "crf_iterations": config.crf.iterations, "dense_crf": crf,
         "fusion_seconds_per_frame": fusion, "fusion_pixel_stride": config.pixel_stride, "fused_voxels": fused.n_voxels,
         "features_seconds_per_frame": features, "features_segments_per_frame": 100,
+        "gravity_seconds_per_frame": gravity,
         "nyu_labelled_image_seconds": labelled_image,
         "peak_traced_mib": peak, "peak_rss_mib": peak_rss_mib(),
         "comparisons": [crf_comparison(crf)],

@@ -137,7 +137,7 @@ def test_short_run_on_a_synthetic_store(store, tmp_path):
     for method, score in scores.items():
         assert 0 <= score["accuracy_3d"] <= score["accuracy_2d"] + 1e-9 <= 1 + 1e-9
         assert 0 <= score["explained_variation"] <= 1 and score["ue_3d_median"] >= 0
-        assert 0 <= score["switch_fraction"] <= 1 and 1 <= score["mean_duration"] <= 6
+        assert 0 <= score["switch_fraction"] <= 1 and 1 <= score["mean_segment_frames"] <= 6
         rows.append({"scene": "scene1", "paper_scene": "scene1", "method": method, **score})
     table = table1(rows)
     assert list(table["method"]) == ["streamgbh", "consistent"] * 2 and list(table["scene"]) == ["scene1"] * 2 + ["mean"] * 2

@@ -6,7 +6,7 @@ import pytest
 from labelprop.evaluation.mapping_table1 import COLUMNS, table1
 from labelprop.geometry import Intrinsics
 from labelprop.segmentation.metrics import ue_accuracy_2d, ue_accuracy_3d
-from labelprop.segmentation.temporal import correspondences, mean_duration, switch_fraction, temporal_scores
+from labelprop.segmentation.temporal import correspondences, mean_segment_frames, switch_fraction, temporal_scores
 
 INTR = Intrinsics(4, 4, 4.0, 4.0, 1.5, 1.5)
 MATCHING = {"min_depth_m": 0.1, "max_depth_m": 10.0, "occlusion_tolerance": 0.05}
@@ -40,15 +40,15 @@ def test_switch_fraction_follows_the_camera():
     pairs = correspondences([depth, depth], [np.eye(4), shift], INTR, MATCHING)
     assert len(pairs[0][0]) == 12  # the last column of frame 1 sees ground frame 0 did not
     scores = temporal_scores(np.stack([first, moved]), pairs)
-    assert scores["switch_fraction"] == 0.0 and scores["mean_duration"] == pytest.approx(8 / 5)
+    assert scores["switch_fraction"] == 0.0 and scores["mean_segment_frames"] == pytest.approx(8 / 5)
     assert switch_fraction(np.stack([first, first]), pairs) == 1.0
 
 
-def test_mean_duration_counts_frames_of_each_id():
+def test_mean_segment_frames_counts_frames_of_each_id():
     labels = two_frames()
-    assert mean_duration(labels) == pytest.approx((2 + 1 + 1) / 3)  # id 1 in both frames, 2 and 3 in one
+    assert mean_segment_frames(labels) == pytest.approx((2 + 1 + 1) / 3)  # id 1 in both frames, 2 and 3 in one
     gap = np.stack([labels[0], labels[1], labels[0]])  # id 2 leaves and comes back: 2 frames, not 3
-    assert mean_duration(gap) == pytest.approx((3 + 2 + 1) / 3)
+    assert mean_segment_frames(gap) == pytest.approx((3 + 2 + 1) / 3)
 
 
 def test_median_beside_mean():
@@ -70,7 +70,7 @@ def test_table_rows_and_columns_from_dicts():
     table = table1(rows)
     order = ["streamgbh", "streamgbh_total", "consistent", "consistent_nocarry", "independent"]
     assert list(table["method"]) == order * 3 and list(table["scene"]) == ["b"] * 5 + ["a"] * 5 + ["mean"] * 5
-    for column in ("ue_3d_median", "ue_2d_median", "mean_duration", "switch_fraction", "segments_total"):
+    for column in ("ue_3d_median", "ue_2d_median", "mean_segment_frames", "switch_fraction", "segments_total"):
         assert column in table.columns
     means = table[table["scene"] == "mean"].set_index("method")
     assert means.loc["independent", "switch_fraction"] == pytest.approx(1.5)

@@ -22,7 +22,7 @@ import pandas as pd
 from labelprop.docs_block import emit_section
 from labelprop.world_comparison import ComparisonError
 
-TABLE1_METRICS = ("ue_3d_median", "accuracy_3d", "boundary_3d", "mean_duration", "switch_fraction", "segments_total")
+TABLE1_METRICS = ("ue_3d_median", "accuracy_3d", "boundary_3d", "mean_segment_frames", "switch_fraction", "segments_total")
 TABLE1_METHODS = ("consistent", "streamgbh")
 
 

@@ -30,7 +30,7 @@ fresh ids every frame (no temporal consistency). scene "mean" = mean over the sc
 
 Columns: ue_* = undersegmentation error, mean and median over ground-truth segments (lower is
 better); accuracy_*, boundary_* (recall), explained_variation: higher is better; 2D per frame,
-3D over the video, against object instances as ground-truth segments. mean_duration = mean
+3D over the video, against object instances as ground-truth segments. mean_segment_frames = mean
 number of frames a segment id occurs in (higher is more consistent); switch_fraction = fraction
 of pixels back-projecting onto a surface of the previous frame whose segment id changes there
 (lower is more consistent); segments_per_frame, segments_total = mean segments in a frame and

@@ -2,10 +2,12 @@
 for, which the space-time UE, accuracy and boundary recall of Table 1 do not isolate (per-frame
 segments with fresh ids every frame score well on those).
 
-  mean duration     mean over segment ids of the number of frames the id occurs in (at least
-                    one pixel), as Xu & Corso's LIBSVX benchmark reports the average temporal
-                    length of supervoxels; frames are counted, not last - first + 1, so a
-                    segment that leaves and re-enters is not credited with the gap
+  mean segment frames  mean over segment ids of the number of frames the id occurs in (at
+                    least one pixel): Xu & Corso's "mean duration", the average temporal
+                    length of supervoxels in their LIBSVX benchmark (a column name without
+                    "duration", which would read as a timing); frames are counted, not
+                    last - first + 1, so a segment that leaves and re-enters is not credited
+                    with the gap
   switch fraction   of the pixels of frame t+1 that back-project onto a surface of frame t
                     (matching.back_projection: with depth, inside frame t, not occluded), the
                     fraction whose segment id differs from the id at their correspondence in
@@ -23,7 +25,7 @@ from labelprop.geometry import Intrinsics, relative_pose
 from labelprop.segmentation.matching import back_projection
 
 
-def mean_duration(labels: np.ndarray) -> float:
+def mean_segment_frames(labels: np.ndarray) -> float:
     """(N, H, W) segment ids -> mean number of frames a segment id occurs in (higher: longer-lived)."""
     ids = np.concatenate([distinct(frame) for frame in labels])
     return float(len(ids) / len(np.unique(ids)))
@@ -51,8 +53,8 @@ def switch_fraction(labels: np.ndarray, pairs: list[tuple[np.ndarray, np.ndarray
     return changed / total if total else float("nan")
 
 
-TEMPORAL_METRICS = ["mean_duration", "switch_fraction"]
+TEMPORAL_METRICS = ["mean_segment_frames", "switch_fraction"]
 
 
 def temporal_scores(labels: np.ndarray, pairs: list[tuple[np.ndarray, np.ndarray]]) -> dict[str, float]:
-    return {"mean_duration": mean_duration(labels), "switch_fraction": switch_fraction(labels, pairs)}
+    return {"mean_segment_frames": mean_segment_frames(labels), "switch_fraction": switch_fraction(labels, pairs)}
