@@ -5,6 +5,9 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 JOBS   ?= 2
 RESULTS ?= results
+# paper 2's two condition runs (make reproduce-mapping-conditions), for make docs
+MAPPING_GT_POSES    ?= results_mapping_gt_poses
+MAPPING_CONSECUTIVE ?= results_mapping_consecutive
 
 # Which torch build `setup` installs (docs/reproducibility.md, docs/gpu.md): cpu, the default, or
 # cuda. An environment made with TORCH_BUILD=cuda remembers it (.venv/.torch-build-cuda), so later
@@ -150,9 +153,9 @@ docs: setup
 	@if [ -f results_annotation_budget/tables/annotation_budget.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block annotation_budget --summary results_annotation_budget/tables/annotation_budget.md --readme docs/annotation_budget.md; \
 	else echo "no results_annotation_budget/ yet: make reproduce-annotation-budget fills docs/annotation_budget.md's table"; fi
-	@if [ -f results_mapping_gt_poses/tables/mapping_table3.csv ] && [ -f results_mapping_consecutive/tables/mapping_table3.csv ]; then \
-	  $(BIN)/python -m labelprop.mapping_comparison --run "default=$(RESULTS)" --run "ground-truth poses=results_mapping_gt_poses" \
-	    --run "consecutive frames=results_mapping_consecutive" --out $(RESULTS)/mapping_comparison.md \
+	@if [ -f $(MAPPING_GT_POSES)/tables/mapping_table3.csv ] && [ -f $(MAPPING_CONSECUTIVE)/tables/mapping_table3.csv ]; then \
+	  $(BIN)/python -m labelprop.mapping_comparison --run "default=$(RESULTS)" --run "ground-truth poses=$(MAPPING_GT_POSES)" \
+	    --run "consecutive frames=$(MAPPING_CONSECUTIVE)" --out $(RESULTS)/mapping_comparison.md \
 	  && $(BIN)/python -m labelprop.docs_block --block mapping_runs --summary $(RESULTS)/mapping_comparison.md --readme README.md; \
 	else echo "no results_mapping_gt_poses/ or results_mapping_consecutive/ yet: make reproduce-mapping-conditions fills the README's paper-2 conditions block"; fi
 	@if [ -f $(RESULTS)/tables/mapping_table3_ablation_reading.md ]; then \
