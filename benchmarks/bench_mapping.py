@@ -31,7 +31,7 @@ from labelprop.geometry import Intrinsics  # noqa: E402
 import pydensecrf.densecrf as dcrf  # noqa: E402
 
 from labelprop.mapping.dense_crf import crf_features, dense_crf  # noqa: E402
-from labelprop.mapping.frames import estimate_up  # noqa: E402
+from labelprop.mapping.frames import estimate_up, sample_points  # noqa: E402
 from labelprop.mapping.fusion import fuse_frames  # noqa: E402
 from labelprop.semantics.features import segment_features  # noqa: E402
 from labelprop.semantics.nyu_labelled import image_segments  # noqa: E402
@@ -148,8 +148,8 @@ def main() -> None:
     features = (time.perf_counter() - start) / args.frames
     frame_ids = [str(k) for k in range(len(data))]
     start = time.perf_counter()
-    estimate_up(FramesOf(data), frame_ids, {f: pose for f, (_, _, pose) in zip(frame_ids, data)},
-                {**vars(config.features), "normal_step": config.frames.gravity_normal_step})
+    points = sample_points(FramesOf(data), frame_ids, vars(config.features))
+    estimate_up(points, {f: pose for f, (_, _, pose) in zip(frame_ids, data)}, config.frames.gravity_normal_step)
     gravity = (time.perf_counter() - start) / args.frames
     felzenszwalb = vars(SegmentationConfig().felzenszwalb)
     start = time.perf_counter()

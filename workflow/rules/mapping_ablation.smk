@@ -14,13 +14,18 @@ def ablation_dir(sequence):
     return f"{map_dir(sequence)}/ablation"
 
 
-def evidence_params(scores):
-    """What one evidence file depends on: the fusion of the frames, the probability floor of the
-    logs, and transfer's c only for transferred scores."""
+def fusion_params():
+    """What a scene's fusion depends on: voxel size, pixel stride and depth range."""
     m = stage_params("mapping")
-    params = {"voxel_size": m["voxel_size"], "pixel_stride": m["pixel_stride"],
-              "features": {k: m["features"][k] for k in ("min_depth_m", "max_depth_m")},
-              "crf": {"probability_floor": m["crf"]["probability_floor"]}}
+    return {"voxel_size": m["voxel_size"], "pixel_stride": m["pixel_stride"],
+            "features": {k: m["features"][k] for k in ("min_depth_m", "max_depth_m")}}
+
+
+def evidence_params(scores):
+    """What one evidence file depends on beyond the fusion: the probability floor of the logs,
+    and transfer's c only for transferred scores."""
+    m = stage_params("mapping")
+    params = {"crf": {"probability_floor": m["crf"]["probability_floor"]}}
     if scores == "transferred":
         params["transfer"] = m["transfer"]
     return params
@@ -29,8 +34,7 @@ def evidence_params(scores):
 def evidence_inputs(w):
     """The segment maps and features of the asked segmentation (the independent segments live in
     features.npz itself); the classifier only when it scores them."""
-    inputs = {"store": mapping_store_dir(w.sequence), "poses": mapping_poses_file(w.sequence),
-              "features": f"{semantics_dir(w.sequence)}/features.npz"}
+    inputs = {"fused": f"{ablation_dir(w.sequence)}/fused.npz", "features": f"{semantics_dir(w.sequence)}/features.npz"}
     if w.segments != "independent":
         inputs["segments"] = segments_file(w.sequence, w.segments)
     if w.segments == "consistent_nocarry":
@@ -65,6 +69,26 @@ rule mapping_features_segmentation:
         runtime=30,
     script:
         "../scripts/mapping_features_segmentation.py"
+
+
+rule mapping_fused:
+    input:
+        store=lambda w: mapping_store_dir(w.sequence),
+        poses=lambda w: mapping_poses_file(w.sequence),
+    output:
+        f"{RESULTS}/{DATASET}/{{sequence}}/maps/ablation/fused.npz",
+    params:
+        mapping=fusion_params(),
+        classes=lambda w: class_set_for(w.sequence),
+    log:
+        log_file("mapping", "{sequence}-fused"),
+    benchmark:
+        bench_file("mapping", "{sequence}-fused")
+    resources:
+        mem_mb=3000,
+        runtime=20,
+    script:
+        "../scripts/mapping_fused.py"
 
 
 rule mapping_evidence:

@@ -3,16 +3,14 @@
 import numpy as np
 
 from labelprop.classes import ClassSet
-from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.mapping.ablation import segment_scores, variant_evidence
-from labelprop.mapping.evidence import write_evidence
-from labelprop.segmentation import poses_for_store, read_segments
+from labelprop.mapping.evidence import read_fused, write_evidence
+from labelprop.segmentation import read_segments
 from labelprop.semantics import load_classifier
 from labelprop.semantics.sequence import read_features, read_segment_table
 
 with log_to(snakemake.log[0]) as log:
-    store = FrameStore(snakemake.input.store)
     segments, scores = snakemake.wildcards.segments, snakemake.wildcards.scores
     params = snakemake.params.mapping
     n_labels = len(ClassSet.from_dict(snakemake.params.classes)) - 1
@@ -28,6 +26,9 @@ with log_to(snakemake.log[0]) as log:
     if classifier is not None and classifier.n_labels != n_labels:
         raise ValueError(f"{snakemake.input.classifier}: a classifier of {classifier.n_labels} classes for a class set of {n_labels}")
     frame_scores = segment_scores(scores, table, classifier, inherited, params.get("transfer", {}).get("c", 0.0), n_labels)
-    evidence = variant_evidence(store, poses_for_store(store, snakemake.input.poses), labels, frame_scores, n_labels, params)
-    log.info("%s %s-%s: %d voxels", store.name, segments, scores, len(evidence.count))
+    fused, truth = read_fused(snakemake.input.fused)
+    if len(frame_scores) != len(labels) or int(fused.frame.max(initial=-1)) >= len(labels):
+        raise ValueError(f"{snakemake.input.fused}: fused from other frames than the segments; re-run mapping_fused")
+    evidence = variant_evidence(fused, truth, labels, frame_scores, n_labels, params["crf"]["probability_floor"])
+    log.info("%s %s-%s: %d voxels", snakemake.wildcards.sequence, segments, scores, len(evidence.count))
     write_evidence(snakemake.output[0], evidence)

@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from labelprop.mapping.evidence import EvidenceAccumulator, VoxelEvidence
-from labelprop.mapping.fusion import fuse_frames
+from labelprop.mapping.fusion import FusedPixels, fuse_frames
 from labelprop.mapping.labelling import FUSIONS
 from labelprop.mapping.semantic_map import table_scores, voxel_truth_votes
 from labelprop.mapping.vote import majority_vote
@@ -74,20 +74,25 @@ def segment_scores(scores: str, table: SegmentTable, classifier, inherited: list
     raise ValueError(f"unknown scores {scores!r}: expected one of {SCORES}")
 
 
-def variant_evidence(store, poses: dict, labels: np.ndarray, frame_scores: list[tuple[np.ndarray, np.ndarray]],
-                     n_labels: int, params: dict) -> VoxelEvidence:
-    """Fuse the sequence (as mapping_map does) and sum one segmentation's scores into the voxels.
-
-    labels (N, H, W) segment ids of every frame; frame_scores per frame (ids, probabilities)."""
-    frames = [(store.color(f), store.depth_m(f), poses[f]) for f in store.frame_ids]
+def fuse_with_truth(store, poses: dict, params: dict, n_classes: int) -> tuple[FusedPixels, np.ndarray]:
+    """The scene's fusion (as mapping_map does) and each voxel's truth: what every evidence file of
+    the scene shares, so the frames are read once per scene, not once per evidence file."""
+    frames = ((store.color(f), store.depth_m(f), poses[f]) for f in store.frame_ids)
     fused = fuse_frames(frames, store.intrinsics, params["voxel_size"], params["pixel_stride"], params["features"]["min_depth_m"], params["features"]["max_depth_m"])
-    n_classes = n_labels + 1
-    accumulator = EvidenceAccumulator(fused, n_labels, params["crf"]["probability_floor"])
+    if not store.meta.has_gt:
+        return fused, np.zeros(fused.n_voxels, np.int64)
     truth_votes = np.zeros((fused.n_voxels, n_classes), np.int64)
     for k, frame_id in enumerate(store.frame_ids):
-        ids, probs = frame_scores[k]
-        accumulator.add_frame(k, labels[k], ids, probs, f"frame {frame_id}")
-        if store.meta.has_gt:
-            truth_votes += voxel_truth_votes(fused, k, store.gt(frame_id), n_classes)
-    truth = majority_vote(truth_votes) if store.meta.has_gt else np.zeros(fused.n_voxels, np.int64)
+        truth_votes += voxel_truth_votes(fused, k, store.gt(frame_id), n_classes)
+    return fused, majority_vote(truth_votes)
+
+
+def variant_evidence(fused: FusedPixels, truth: np.ndarray, labels: np.ndarray, frame_scores: list[tuple[np.ndarray, np.ndarray]],
+                     n_labels: int, probability_floor: float) -> VoxelEvidence:
+    """One segmentation's scores summed into the voxels of the scene's fusion.
+
+    labels (N, H, W) segment ids of every frame; frame_scores per frame (ids, probabilities)."""
+    accumulator = EvidenceAccumulator(fused, n_labels, probability_floor)
+    for k, (ids, probs) in enumerate(frame_scores):
+        accumulator.add_frame(k, labels[k], ids, probs, f"frame {k}")
     return accumulator.evidence(truth)

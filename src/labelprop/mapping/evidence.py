@@ -79,6 +79,26 @@ class EvidenceAccumulator:
         return VoxelEvidence(self.votes, self.log_sum, self.prob_sum, f.count, truth, f.centroid, f.color)
 
 
+FUSED_ARRAYS = ("frame", "flat", "voxel", "keys", "centroid", "color", "count")
+
+
+def write_fused(path: str | Path, fused: FusedPixels, truth: np.ndarray) -> None:
+    """A scene's fusion and its voxels' truth, shared by the scene's evidence files."""
+    atomic_savez(path, voxel_size=np.array(fused.voxel_size), truth=truth, **{name: getattr(fused, name) for name in FUSED_ARRAYS})
+
+
+def read_fused(path: str | Path) -> tuple[FusedPixels, np.ndarray]:
+    with open_artifact(path, "fused voxel file", "mapping_fused") as data:
+        missing = {"voxel_size", "truth", *FUSED_ARRAYS} - set(data.files)
+        if missing:
+            raise InputError(path, f"not a fused voxel file: arrays {sorted(missing)} are missing (re-run mapping_fused)")
+        fused = FusedPixels(float(data["voxel_size"]), *(data[name] for name in FUSED_ARRAYS))
+        truth = data["truth"]
+    if len(truth) != fused.n_voxels or len(fused.voxel) != len(fused.frame):
+        raise InputError(path, f"arrays of mismatched shapes: {fused.n_voxels} voxels, {len(truth)} truths, {len(fused.voxel)} fused pixels")
+    return fused, truth
+
+
 def write_evidence(path: str | Path, evidence: VoxelEvidence) -> None:
     atomic_savez(path, **{name: getattr(evidence, name) for name in EVIDENCE_ARRAYS})
 

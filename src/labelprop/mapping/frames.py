@@ -28,7 +28,7 @@ import numpy as np
 from labelprop.geometry import invert_rigid
 from labelprop.io.atomic import atomic_directory
 from labelprop.io.poses import write_tum_poses
-from labelprop.semantics.features import estimate_floor_height, pixel_normals, world_points
+from labelprop.semantics.features import camera_points, estimate_floor_height, pixel_normals, to_world
 from labelprop.semantics.gravity import CAMERA_UP, gravity_aligned_pose, gravity_up
 
 SELECTIONS = ("motion", "all")
@@ -67,12 +67,17 @@ def _even(n: int, count: int) -> np.ndarray:
     return np.linspace(0, n - 1, min(n, count)).astype(np.int64) if n else np.zeros(0, np.int64)
 
 
-def estimate_up(store, frame_ids: list[str], poses: dict[str, np.ndarray], features: dict) -> np.ndarray:
-    """Unit up vector in the trajectory's world frame, from the normals of the given frames."""
+def sample_points(store, frame_ids: list[str], features: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Camera points and validity of each frame, its depth read once for both the up direction
+    and the floor."""
+    return {f: camera_points(store.depth_m(f), store.intrinsics, features["min_depth_m"], features["max_depth_m"]) for f in frame_ids}
+
+
+def estimate_up(points: dict[str, tuple[np.ndarray, np.ndarray]], poses: dict[str, np.ndarray], normal_step: int) -> np.ndarray:
+    """Unit up vector in the trajectory's world frame, from the normals of the frames in `points`."""
     normals, initial = [], None
-    for frame_id in frame_ids:
-        camera, _, valid = world_points(store.depth_m(frame_id), store.intrinsics, poses[frame_id], features["min_depth_m"], features["max_depth_m"])
-        n = pixel_normals(camera, valid, features["normal_step"]).reshape(-1, 3)
+    for frame_id, (camera, valid) in points.items():
+        n = pixel_normals(camera, valid, normal_step).reshape(-1, 3)
         n = n[np.linalg.norm(n, axis=1) > 0.5]
         rotation = poses[frame_id][:3, :3]
         normals.append(n[_even(len(n), NORMALS_PER_FRAME)] @ rotation.T)
@@ -81,13 +86,12 @@ def estimate_up(store, frame_ids: list[str], poses: dict[str, np.ndarray], featu
     return gravity_up(np.concatenate(normals), initial=initial)
 
 
-def floor_height(store, frame_ids: list[str], poses: dict[str, np.ndarray], features: dict) -> float:
+def floor_height(points: dict[str, tuple[np.ndarray, np.ndarray]], poses: dict[str, np.ndarray], percentile: float) -> float:
     heights = []
-    for frame_id in frame_ids:
-        _, world, valid = world_points(store.depth_m(frame_id), store.intrinsics, poses[frame_id], features["min_depth_m"], features["max_depth_m"])
-        z = world[..., 2][valid]
+    for frame_id, (camera, valid) in points.items():
+        z = to_world(poses[frame_id], camera)[..., 2][valid]
         heights.append(z[_even(len(z), NORMALS_PER_FRAME)])
-    return estimate_floor_height(np.concatenate(heights), features["floor_percentile"])
+    return estimate_floor_height(np.concatenate(heights), percentile)
 
 
 def mapped_frames(store, poses: dict[str, np.ndarray], frames: dict) -> tuple[list[str], dict]:
@@ -117,10 +121,11 @@ def gravity_frame(store, sample_ids: list[str], frame_ids: list[str], poses: dic
     store, the report holds the errors against them."""
     first = invert_rigid(poses[frame_ids[0]])
     anchored = {f: first @ poses[f] for f in frame_ids}
-    up = estimate_up(store, sample_ids, anchored, features)
+    points = sample_points(store, sample_ids, features)
+    up = estimate_up(points, anchored, features["normal_step"])
     turn = gravity_aligned_pose(up)
     turned = {f: turn @ anchored[f] for f in frame_ids}
-    floor = floor_height(store, sample_ids, turned, features)
+    floor = floor_height(points, turned, features["floor_percentile"])
     shift = np.eye(4)
     shift[2, 3] = -floor
     aligned = {f: shift @ turned[f] for f in frame_ids}

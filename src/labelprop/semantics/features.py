@@ -62,11 +62,21 @@ def estimate_floor_height(heights: np.ndarray, percentile: float) -> float:
     return float(np.percentile(heights, percentile)) if heights.size else 0.0
 
 
+def camera_points(depth_m: np.ndarray, intr: Intrinsics, min_depth: float, max_depth: float):
+    """(camera points (H, W, 3), valid (H, W)): depth outside [min, max] counts as missing."""
+    valid = (depth_m >= min_depth) & (depth_m <= max_depth)
+    return backproject(np.where(valid, depth_m, 0.0), intr), valid
+
+
+def to_world(pose: np.ndarray, camera: np.ndarray) -> np.ndarray:
+    """World points (H, W, 3) of camera points, with the pose in float32 as the features use it."""
+    return transform_points(np.asarray(pose, dtype=np.float32), camera)
+
+
 def world_points(depth_m: np.ndarray, intr: Intrinsics, pose: np.ndarray, min_depth: float, max_depth: float):
     """(camera points (H, W, 3), world points (H, W, 3), valid (H, W))."""
-    valid = (depth_m >= min_depth) & (depth_m <= max_depth)
-    camera = backproject(np.where(valid, depth_m, 0.0), intr)
-    return camera, transform_points(np.asarray(pose, dtype=np.float32), camera), valid
+    camera, valid = camera_points(depth_m, intr, min_depth, max_depth)
+    return camera, to_world(pose, camera), valid
 
 
 def segment_features(
