@@ -145,3 +145,15 @@ def test_table_and_claims_from_cell_scores():
     assert tests.loc["consistent segments beat independent ones (SVM scores, vote)", "verdict"] == "undecided"
     text = reading(table, claim_tests(table, scenes), scenes)
     assert "**holds**" in text and "95.0 % (independent)" in text
+
+
+def test_each_row_has_a_mean_and_its_interval_over_the_scenes():
+    scenes = ["s1", "s2", "s3"]
+    grid = cells()
+    accuracy = {(cell_name(*c), s): v for c in grid for s, v in zip(scenes, (0.5, 0.6, 0.7))}
+    table = ablation_table(grid, scenes, accuracy, {s: np.array([0, 60, 40]) for s in scenes})
+    row = table.iloc[1]
+    assert row["mean"] == pytest.approx(60.0)
+    half = 4.302652729911275 * 10.0 / np.sqrt(3)  # t(0.975, 2) * sd / sqrt(n)
+    assert (row.ci_low, row.ci_high) == pytest.approx((60.0 - half, 60.0 + half))
+    assert table.iloc[0].ci_low == table.iloc[0].ci_high == pytest.approx(60.0)  # the floor: the same on every scene

@@ -54,15 +54,20 @@ def floor_accuracies(truth_counts: dict[str, np.ndarray]) -> dict[str, float]:
 def ablation_table(cells: list[tuple[str, str, str]], scenes: list[str], accuracy: dict[tuple[str, str], float],
                    truth_counts: dict[str, np.ndarray]) -> pd.DataFrame:
     """accuracy[(cell name, scene)] in [0, 1]; truth_counts[scene] (C,) voxels per ground-truth class."""
-    records = []
     floor = floor_accuracies(truth_counts)
-    records.append({"segments": "", "scores": "", "fusion": "", "role": FLOOR, **{s: floor[s] for s in scenes},
-                    "mean": float(np.mean([floor[s] for s in scenes]))})
+    records = [{"segments": "", "scores": "", "fusion": "", "role": FLOOR, **_with_mean({s: floor[s] for s in scenes})}]
     for cell in cells:
         values = {s: 100.0 * accuracy[(cell_name(*cell), s)] for s in scenes}
-        records.append({"segments": cell[0], "scores": cell[1], "fusion": cell[2], "role": role(cell), **values,
-                        "mean": float(np.mean(list(values.values())))})
+        records.append({"segments": cell[0], "scores": cell[1], "fusion": cell[2], "role": role(cell), **_with_mean(values)})
     return pd.DataFrame.from_records(records)
+
+
+def _with_mean(values: dict[str, float]) -> dict[str, float]:
+    """The scenes' values, their mean and its 95 % t-interval over the scenes (the claims' test,
+    of the values against zero)."""
+    scores = np.array(list(values.values()), dtype=np.float64)
+    interval = paired_t(scores, np.zeros_like(scores))
+    return {**values, "mean": float(scores.mean()), "ci_low": interval["ci_low"], "ci_high": interval["ci_high"]}
 
 
 def claim_tests(table: pd.DataFrame, scenes: list[str]) -> pd.DataFrame:
