@@ -24,19 +24,17 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
+import pydensecrf.densecrf as dcrf  # noqa: E402
 
+from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.config.mapping import MappingConfig  # noqa: E402
 from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
-import pydensecrf.densecrf as dcrf  # noqa: E402
-
 from labelprop.mapping.dense_crf import crf_features, dense_crf  # noqa: E402
 from labelprop.mapping.frames import estimate_up, sample_points  # noqa: E402
 from labelprop.mapping.fusion import fuse_frames  # noqa: E402
 from labelprop.semantics.features import segment_features  # noqa: E402
 from labelprop.semantics.nyu_labelled import image_segments  # noqa: E402
-
-from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 INTR = Intrinsics(640, 480, 525.0, 525.0, 319.5, 239.5)
@@ -86,26 +84,43 @@ def bench_crf(n: int, params: dict, rng) -> dict:
     peer, peer_seconds = cpu_timed(plain_dense_crf, unary, points, colors, params)
     key_order = np.lexsort(np.floor(points / 0.05).T[::-1])
     _, peer_key_seconds = cpu_timed(plain_dense_crf, unary[key_order], points[key_order], colors[key_order], params)
-    return {"voxels": n, "seconds": seconds, "seconds_per_million": seconds / n * 1e6,
-            "peer_seconds": peer_seconds, "peer_seconds_per_million": peer_seconds / n * 1e6,
-            "peer_key_order_seconds_per_million": peer_key_seconds / n * 1e6,
-            "label_agreement_with_peer": float(np.mean(labels == peer)),
-            "unary_accuracy": float(np.mean(unary.argmin(axis=1) == truth)), "crf_accuracy": float(np.mean(labels == truth)),
-            "peer_accuracy": float(np.mean(peer == truth))}
+    return {
+        "voxels": n,
+        "seconds": seconds,
+        "seconds_per_million": seconds / n * 1e6,
+        "peer_seconds": peer_seconds,
+        "peer_seconds_per_million": peer_seconds / n * 1e6,
+        "peer_key_order_seconds_per_million": peer_key_seconds / n * 1e6,
+        "label_agreement_with_peer": float(np.mean(labels == peer)),
+        "unary_accuracy": float(np.mean(unary.argmin(axis=1) == truth)),
+        "crf_accuracy": float(np.mean(labels == truth)),
+        "peer_accuracy": float(np.mean(peer == truth)),
+    }
 
 
 def crf_comparison(rows: list[dict]) -> dict:
     """The speed-summary row of the largest cloud."""
     row = max(rows, key=lambda r: r["voxels"])
-    note = (f"{row['voxels']} voxels in random order, CPU time on one core; label agreement {row['label_agreement_with_peer']:.5f}; "
-            f"the peer on the voxels in fusion's key order: {row['peer_key_order_seconds_per_million']:.2f} s per million")
-    return comparison("dense CRF (map)", "s per million voxels", row["seconds_per_million"], "pydensecrf DenseCRF",
-                      row["peer_seconds_per_million"], target=2.0, note=note)
+    note = (
+        f"{row['voxels']} voxels in random order, CPU time on one core; label agreement {row['label_agreement_with_peer']:.5f}; "
+        f"the peer on the voxels in fusion's key order: {row['peer_key_order_seconds_per_million']:.2f} s per million"
+    )
+    return comparison(
+        "dense CRF (map)",
+        "s per million voxels",
+        row["seconds_per_million"],
+        "pydensecrf DenseCRF",
+        row["peer_seconds_per_million"],
+        target=2.0,
+        note=note,
+    )
 
 
 def frames(count: int, rng):
     for _ in range(count):
-        depth = (2.0 + 0.5 * np.sin(np.linspace(0, 3, 640))[None, :] + np.linspace(0, 1, 480)[:, None]).astype(np.float32)
+        depth = (2.0 + 0.5 * np.sin(np.linspace(0, 3, 640))[None, :] + np.linspace(0, 1, 480)[:, None]).astype(
+            np.float32
+        )
         color = rng.integers(0, 255, (480, 640, 3), dtype=np.uint8)
         angle = rng.uniform(0, np.pi)
         pose = np.eye(4)
@@ -159,12 +174,19 @@ def main() -> None:
     peak = tracemalloc.get_traced_memory()[1] / 2**20
     tracemalloc.stop()
     report = {
-        "resolution": "640x480", "threads": 1, "crf_iterations": config.crf.iterations, "dense_crf": crf,
-        "fusion_seconds_per_frame": fusion, "fusion_pixel_stride": config.pixel_stride, "fused_voxels": fused.n_voxels,
-        "features_seconds_per_frame": features, "features_segments_per_frame": 100,
+        "resolution": "640x480",
+        "threads": 1,
+        "crf_iterations": config.crf.iterations,
+        "dense_crf": crf,
+        "fusion_seconds_per_frame": fusion,
+        "fusion_pixel_stride": config.pixel_stride,
+        "fused_voxels": fused.n_voxels,
+        "features_seconds_per_frame": features,
+        "features_segments_per_frame": 100,
         "gravity_seconds_per_frame": gravity,
         "nyu_labelled_image_seconds": labelled_image,
-        "peak_traced_mib": peak, "peak_rss_mib": peak_rss_mib(),
+        "peak_traced_mib": peak,
+        "peak_rss_mib": peak_rss_mib(),
         "comparisons": [crf_comparison(crf)],
     }
     write_report("mapping", report)

@@ -16,6 +16,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
+from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.config import compose_config  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
@@ -24,8 +25,6 @@ from labelprop.propagation.flow import dense_flow, to_gray  # noqa: E402
 from labelprop.propagation.histograms import superpixel_histograms  # noqa: E402
 from labelprop.propagation.optical_flow import transfer_scores  # noqa: E402
 from labelprop.superpixels import compute_superpixels  # noqa: E402
-
-from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 8
@@ -37,7 +36,10 @@ def step(frames, k, labels_prev, params, n_classes, timings):
     t0 = time.process_time()
     flow = dense_flow(to_gray(color), to_gray(color_p), flow_params)
     t1 = time.process_time()
-    hist_p, hist = superpixel_histograms(color_p, seg_p, flow_params["hsv_bins"]), superpixel_histograms(color, seg, flow_params["hsv_bins"])
+    hist_p, hist = (
+        superpixel_histograms(color_p, seg_p, flow_params["hsv_bins"]),
+        superpixel_histograms(color, seg, flow_params["hsv_bins"]),
+    )
     scores = transfer_scores(flow, seg, seg_p, labels_prev, hist, hist_p, n_classes, flow_params["combine"])
     t2 = time.process_time()
     labels, _ = decode_labels(scores, seg, params)
@@ -58,7 +60,13 @@ def main():
         spec = dict(config["experiment"]["propagation_sequences"][0], frames=N_FRAMES, keyframes=2)
         ingest_sequence(config["dataset"], spec, config["classes"]["propagation"], Path(tmp) / "s", progress=False)
         store = FrameStore(Path(tmp) / "s")
-        frames = [(store.color(f), compute_superpixels(store.color(f), store.depth_m(f), store.intrinsics, config["superpixels"])) for f in store.frame_ids]
+        frames = [
+            (
+                store.color(f),
+                compute_superpixels(store.color(f), store.depth_m(f), store.intrinsics, config["superpixels"]),
+            )
+            for f in store.frame_ids
+        ]
         start_labels = store.label(store.frame_ids[0])
         results = {"width": store.size[0], "height": store.size[1], "frames": len(frames) - 1}
         for method in ("dis", "farneback"):
@@ -70,10 +78,17 @@ def main():
             means = {name: float(np.mean(values)) for name, values in timings.items()}
             results[method] = {f"{name}_seconds_per_frame": round(value, 4) for name, value in means.items()}
             results[method]["propagation_seconds_per_frame"] = round(sum(means.values()), 4)
-        results["comparisons"] = [comparison(
-            "optical-flow baseline (DIS flow + eq. 4 + CRF)", "s/frame", results["dis"]["propagation_seconds_per_frame"],
-            "the same with OpenCV Farneback flow", results["farneback"]["propagation_seconds_per_frame"], target=0.35,
-            note=f"CRF {results['dis']['crf_seconds_per_frame']:.3f} s of it")]
+        results["comparisons"] = [
+            comparison(
+                "optical-flow baseline (DIS flow + eq. 4 + CRF)",
+                "s/frame",
+                results["dis"]["propagation_seconds_per_frame"],
+                "the same with OpenCV Farneback flow",
+                results["farneback"]["propagation_seconds_per_frame"],
+                target=0.35,
+                note=f"CRF {results['dis']['crf_seconds_per_frame']:.3f} s of it",
+            )
+        ]
         tracemalloc.start()  # peak memory of one default step, measured apart (tracing slows numpy down)
         step(frames, 1, start_labels, params, n_classes, None)
         results["peak_python_mib_per_frame"] = round(tracemalloc.get_traced_memory()[1] / 2**20, 1)

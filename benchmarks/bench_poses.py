@@ -32,6 +32,7 @@ from labelprop.poses.chain import anchor_trajectory, chain_trajectory, make_fram
 from labelprop.poses.stage import make_estimator  # noqa: E402
 from labelprop.poses.trajectory import trajectory_error  # noqa: E402
 from labelprop.shared_data import REDKITCHEN, SharedDataMissing, find_shared_data, shared_data_root  # noqa: E402
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
@@ -191,14 +192,24 @@ def comparisons(rows: list[dict]) -> list[dict]:
         ours, peer = by_method.get("odometry"), by_method.get("rgbd_odometry")
         if ours is None:
             continue
-        peer_value = (lambda key: None if peer is None else peer[key])
+        peer_value = lambda key: None if peer is None else peer[key]
         for label, key, unit, target in (
             ("median", "median_cpu_ms_per_pair", "ms/frame pair", 20),
             ("p90", "p90_cpu_ms_per_pair", "ms/frame pair", 40),
             ("ATE", "ate_percent_of_path", "% of path", peer_value("ate_percent_of_path")),
         ):
-            out.append(comparison(f"odometry ({data}, {label})", unit, ours[key], "Open3D RGB-D odometry", peer_value(key), target=target))
+            out.append(
+                comparison(
+                    f"odometry ({data}, {label})",
+                    unit,
+                    ours[key],
+                    "Open3D RGB-D odometry",
+                    peer_value(key),
+                    target=target,
+                )
+            )
     return out
+
 
 if __name__ == "__main__":
     sys.exit(main())

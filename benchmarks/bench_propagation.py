@@ -17,23 +17,25 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
-
-from labelprop.config import compose_config  # noqa: E402
-from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
-from labelprop.io import FrameStore  # noqa: E402
-from labelprop.propagation.floors import FLOOR_METHODS, floor_sources  # noqa: E402
-from labelprop.propagation.keyframes import propagation_sources  # noqa: E402
-from labelprop.propagation.oracle import superpixel_oracle  # noqa: E402
-from labelprop.propagation.projection import keyframe_cloud, project_votes  # noqa: E402
-from labelprop.propagation.decode import grid_problem  # noqa: E402
-from labelprop.propagation.projection import votes_fractions  # noqa: E402
-from labelprop.propagation.run import PROJECTION_METHODS, decode_frame  # noqa: E402
-from labelprop.propagation.votes import average_scores  # noqa: E402
-from labelprop.superpixels import compute_superpixels  # noqa: E402
-from labelprop.crf import alpha_expansion, potts_energy  # noqa: E402
 from maxflow import fastmin  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
+from labelprop.config import compose_config  # noqa: E402
+from labelprop.crf import alpha_expansion, potts_energy  # noqa: E402
+from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
+from labelprop.io import FrameStore  # noqa: E402
+from labelprop.propagation.decode import grid_problem  # noqa: E402
+from labelprop.propagation.floors import FLOOR_METHODS, floor_sources  # noqa: E402
+from labelprop.propagation.keyframes import propagation_sources  # noqa: E402
+from labelprop.propagation.oracle import superpixel_oracle  # noqa: E402
+from labelprop.propagation.projection import (  # noqa: E402
+    keyframe_cloud,
+    project_votes,
+    votes_fractions,  # noqa: E402
+)
+from labelprop.propagation.run import PROJECTION_METHODS, decode_frame  # noqa: E402
+from labelprop.propagation.votes import average_scores  # noqa: E402
+from labelprop.superpixels import compute_superpixels  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 10
@@ -62,7 +64,10 @@ def crf_against_pymaxflow(store, sources, superpixels, clouds, poses, params, n_
     ours_s, peer_s, ours_e, peer_e = [], [], [], []
     weight, cycles = float(params["potts"]), int(params["max_cycles"])
     for frame_id, keyframes in sources.items():
-        votes = [project_votes(clouds[k], poses[frame_id], store.depth_m(frame_id), store.intrinsics, params) for k in keyframes]
+        votes = [
+            project_votes(clouds[k], poses[frame_id], store.depth_m(frame_id), store.intrinsics, params)
+            for k in keyframes
+        ]
         scores = average_scores([votes_fractions(v, superpixels[frame_id], n_classes) for v in votes])
         problem = grid_problem(scores, superpixels[frame_id], int(params["band_px"]))
         t0 = time.process_time()
@@ -70,8 +75,9 @@ def crf_against_pymaxflow(store, sources, superpixels, clouds, poses, params, n_
         t1 = time.process_time()
         n_labels = problem.unary.shape[-1]
         restricted = np.where(problem.allowed, problem.unary, 1e6).astype(np.float64)
-        peer = fastmin.aexpansion_grid(restricted, weight * (1.0 - np.eye(n_labels)), max_cycles=cycles,
-                                       labels=problem.start.astype(np.int32))
+        peer = fastmin.aexpansion_grid(
+            restricted, weight * (1.0 - np.eye(n_labels)), max_cycles=cycles, labels=problem.start.astype(np.int32)
+        )
         t2 = time.process_time()
         ours_s.append(t1 - t0)
         peer_s.append(t2 - t1)
@@ -90,9 +96,16 @@ def main():
         store = FrameStore(Path(tmp) / "s")
         intr, poses, n_classes = store.intrinsics, store.poses_gt(), len(config["classes"]["propagation"]["classes"])
         sources = propagation_sources(store.frame_ids, store.keyframes)
-        superpixels = {f: compute_superpixels(store.color(f), store.depth_m(f), intr, config["superpixels"]) for f in sources}
+        superpixels = {
+            f: compute_superpixels(store.color(f), store.depth_m(f), intr, config["superpixels"]) for f in sources
+        }
         clouds = {k: keyframe_cloud(k, store.depth_m(k), store.label(k), poses[k], intr) for k in store.keyframes}
-        results = {"width": store.size[0], "height": store.size[1], "frames": len(sources), "occlusion": params["occlusion"]}
+        results = {
+            "width": store.size[0],
+            "height": store.size[1],
+            "frames": len(sources),
+            "occlusion": params["occlusion"],
+        }
         for method in FLOOR_METHODS:
             start = time.process_time()
             copied = floor_sources(store.frame_ids, store.keyframes, method)
@@ -104,10 +117,14 @@ def main():
             superpixel_oracle(superpixels[frame_id], store.gt(frame_id), n_classes)
         results["superpixel_oracle_seconds_per_frame"] = round((time.process_time() - start) / len(sources), 4)
         for method in PROJECTION_METHODS:
-            project, decode = time_projection_method(method, store, sources, superpixels, clouds, poses, params, n_classes)
+            project, decode = time_projection_method(
+                method, store, sources, superpixels, clouds, poses, params, n_classes
+            )
             results[f"{method}_seconds_per_frame"] = round(project + decode, 4)
             results[f"{method}_decode_seconds_per_frame"] = round(decode, 4)
-        results["projection_unary_seconds_per_frame"] = round(results["projection_seconds_per_frame"] - results["projection_decode_seconds_per_frame"], 4)
+        results["projection_unary_seconds_per_frame"] = round(
+            results["projection_seconds_per_frame"] - results["projection_decode_seconds_per_frame"], 4
+        )
         tracemalloc.start()  # peak memory of one frame of each method, measured apart (tracing slows numpy down)
         frame_id, keyframes = next(iter(sources.items()))
         for method in PROJECTION_METHODS:
@@ -117,17 +134,33 @@ def main():
         peak = tracemalloc.get_traced_memory()[1] / 2**20
         tracemalloc.stop()
         cloud_start = time.process_time()
-        keyframe_cloud("k", store.depth_m(store.keyframes[0]), store.label(store.keyframes[0]), poses[store.keyframes[0]], intr)
+        keyframe_cloud(
+            "k", store.depth_m(store.keyframes[0]), store.label(store.keyframes[0]), poses[store.keyframes[0]], intr
+        )
         results["keyframe_cloud_seconds_once_per_keyframe"] = round(time.process_time() - cloud_start, 4)
-        ours_s, peer_s, ours_e, peer_e = crf_against_pymaxflow(store, sources, superpixels, clouds, poses, params, n_classes)
+        ours_s, peer_s, ours_e, peer_e = crf_against_pymaxflow(
+            store, sources, superpixels, clouds, poses, params, n_classes
+        )
         results["alpha_expansion_seconds_per_frame"] = round(ours_s, 4)
         results["pymaxflow_aexpansion_grid_seconds_per_frame"] = round(peer_s, 4)
         results["energy_ours_over_pymaxflow"] = round(ours_e / peer_e, 5)
         results["comparisons"] = [
-            comparison("alpha-expansion (default decode)", "s/frame", ours_s, "PyMaxflow fastmin.aexpansion_grid", peer_s,
-                       note=f"same unaries, weight and passes; energy ours/peer {ours_e / peer_e:.4f}"),
-            comparison("projection + CRF", "s/frame", results["projection_seconds_per_frame"],
-                       "paper's decode (aexpansion_grid to convergence)", results["projection_paper_seconds_per_frame"], target=0.15),
+            comparison(
+                "alpha-expansion (default decode)",
+                "s/frame",
+                ours_s,
+                "PyMaxflow fastmin.aexpansion_grid",
+                peer_s,
+                note=f"same unaries, weight and passes; energy ours/peer {ours_e / peer_e:.4f}",
+            ),
+            comparison(
+                "projection + CRF",
+                "s/frame",
+                results["projection_seconds_per_frame"],
+                "paper's decode (aexpansion_grid to convergence)",
+                results["projection_paper_seconds_per_frame"],
+                target=0.15,
+            ),
         ]
         results["peak_python_mib_per_frame"] = round(peak, 1)
         results["max_rss_mib"] = peak_rss_mib()

@@ -23,13 +23,12 @@ import cv2  # noqa: E402
 import yaml  # noqa: E402
 from omegaconf import OmegaConf  # noqa: E402
 
+from benchlib import peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
 from labelprop.evaluation.mapping_table1 import score_sequences  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
 from labelprop.segmentation import segment_sequence  # noqa: E402
 from labelprop.segmentation.streamgbh import streamgbh_sequence  # noqa: E402
-
-from benchlib import peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -40,7 +39,9 @@ def render_store(out: Path, frames: int) -> FrameStore:
 
     classes = ClassSet.from_dict(yaml.safe_load(open(ROOT / "config/classes/nyu12.yaml")))
     dataset = {"seed": 0, "render": {"width": 640, "height": 480}}
-    write_synthetic_sequence(out, {"name": "scene1", "seed": 101, "frames": frames, "keyframes": 2}, dataset, classes, progress=False)
+    write_synthetic_sequence(
+        out, {"name": "scene1", "seed": 101, "frames": frames, "keyframes": 2}, dataset, classes, progress=False
+    )
     return FrameStore(out)
 
 
@@ -71,16 +72,28 @@ def main() -> None:
             store.color(f), store.depth_mm(f)
         ours, t_ours, m_ours = timed(lambda: segment_sequence(store, store.poses_gt(), params, progress=False))
         (baseline, summary), t_base, m_base = timed(
-            lambda: streamgbh_sequence(store, params["streamgbh"], ours.mean_segments_per_frame(), progress=False))
+            lambda: streamgbh_sequence(store, params["streamgbh"], ours.mean_segments_per_frame(), progress=False)
+        )
         scores = score_sequences(store, {"consistent": ours, "streamgbh": baseline}, params, store.poses_gt())
         report = {
             "resolution": f"{store.meta.width}x{store.meta.height}",
             "frames": n,
             "threads": 1,
-            "consistent": {"seconds_per_frame": t_ours[0] / n, "cpu_seconds_per_frame": t_ours[1] / n, "peak_traced_mib": m_ours, "segments_per_frame": ours.mean_segments_per_frame(),
-                           "metrics": scores["consistent"]},
-            "streamgbh": {"seconds_per_frame": t_base[0] / n, "cpu_seconds_per_frame": t_base[1] / n, "peak_traced_mib": m_base, "segments_per_frame": baseline.mean_segments_per_frame(),
-                          "level": summary["level"], "metrics": scores["streamgbh"]},
+            "consistent": {
+                "seconds_per_frame": t_ours[0] / n,
+                "cpu_seconds_per_frame": t_ours[1] / n,
+                "peak_traced_mib": m_ours,
+                "segments_per_frame": ours.mean_segments_per_frame(),
+                "metrics": scores["consistent"],
+            },
+            "streamgbh": {
+                "seconds_per_frame": t_base[0] / n,
+                "cpu_seconds_per_frame": t_base[1] / n,
+                "peak_traced_mib": m_base,
+                "segments_per_frame": baseline.mean_segments_per_frame(),
+                "level": summary["level"],
+                "metrics": scores["streamgbh"],
+            },
             "peak_rss_mib": peak_rss_mib(),
         }
     write_report("segmentation", report)

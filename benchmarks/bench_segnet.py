@@ -34,12 +34,24 @@ EVAL_FRAMES = 32
 FRAME = (480, 640)
 N_CLASSES = 11
 OP_GROUPS = {  # operator name fragment -> group of the step-time breakdown
-    "convolution_backward": "convolution backward", "convolution": "convolution forward",
-    "batch_norm": "batch norm", "threshold_backward": "relu", "clamp_min": "relu", "relu": "relu",
-    "max_pool2d": "pooling and unpooling", "gather": "pooling and unpooling", "remainder": "pooling and unpooling",
-    "floor_divide": "pooling and unpooling", "stack": "pooling and unpooling", "softmax": "loss", "nll_loss": "loss",
-    "_foreach": "optimizer", "adam": "optimizer", "fill_": "allocation fills and layout copies",
-    "copy_": "allocation fills and layout copies", "clone": "allocation fills and layout copies",
+    "convolution_backward": "convolution backward",
+    "convolution": "convolution forward",
+    "batch_norm": "batch norm",
+    "threshold_backward": "relu",
+    "clamp_min": "relu",
+    "relu": "relu",
+    "max_pool2d": "pooling and unpooling",
+    "gather": "pooling and unpooling",
+    "remainder": "pooling and unpooling",
+    "floor_divide": "pooling and unpooling",
+    "stack": "pooling and unpooling",
+    "softmax": "loss",
+    "nll_loss": "loss",
+    "_foreach": "optimizer",
+    "adam": "optimizer",
+    "fill_": "allocation fills and layout copies",
+    "copy_": "allocation fills and layout copies",
+    "clone": "allocation fills and layout copies",
 }
 
 
@@ -101,7 +113,9 @@ def use_previous_implementation() -> None:
             chunk = frames[start : start + batch_size]
             logits = model(torch.stack([to_tensor(data.resize_color(f, tuple(size))) for f in chunk]).to(device))
             for frame, logit in zip(chunk, logits):
-                full = nn.functional.interpolate(logit[None], size=frame.shape[:2], mode="bilinear", align_corners=False)[0]
+                full = nn.functional.interpolate(
+                    logit[None], size=frame.shape[:2], mode="bilinear", align_corners=False
+                )[0]
                 full[0] = -torch.inf
                 out.append(full.argmax(0).to(torch.uint8).cpu().numpy())
         return out
@@ -129,8 +143,11 @@ def training_speed(data, weights, settings, iterations: int) -> dict:
         start = time.process_time()
         train_segnet(data, weights, settings, iterations, checkpoints, progress=False)
         seconds = time.process_time() - start
-    return {"iterations_timed": iterations, "seconds_per_iteration": round(seconds / iterations, 4),
-            "iterations_per_second": round(iterations / seconds, 2)}
+    return {
+        "iterations_timed": iterations,
+        "seconds_per_iteration": round(seconds / iterations, 4),
+        "iterations_per_second": round(iterations / seconds, 2),
+    }
 
 
 def step_phases(data, weights, settings, iterations: int) -> dict:
@@ -154,7 +171,9 @@ def step_phases(data, weights, settings, iterations: int) -> dict:
         class_weights = torch.as_tensor(weights, dtype=torch.float32)
         for iteration in range(iterations):
             t = time.process_time()
-            images, targets = data.batch(*batch_plan(0, iteration, len(data), settings["batch_size"], settings["hflip"]))
+            images, targets = data.batch(
+                *batch_plan(0, iteration, len(data), settings["batch_size"], settings["hflip"])
+            )
             t = lap("batch assembly", t)
             for group in optimizer.param_groups:
                 group["lr"] = learning_rate(settings, iteration, iterations)
@@ -189,7 +208,9 @@ def step_operators(data, weights, settings, iterations: int = 5) -> dict:
         class_weights = torch.as_tensor(weights, dtype=torch.float32)
 
         def step(iteration: int) -> None:
-            images, targets = data.batch(*batch_plan(0, iteration, len(data), settings["batch_size"], settings["hflip"]))
+            images, targets = data.batch(
+                *batch_plan(0, iteration, len(data), settings["batch_size"], settings["hflip"])
+            )
             optimizer.zero_grad(set_to_none=True)
             weighted_loss(model(images), targets, class_weights).backward()
             optimizer.step()
@@ -218,8 +239,11 @@ def evaluation_speed(model, settings) -> dict:
     predict.predict_labels(model, frames[: settings["eval_batch_size"]], size, batch_size=settings["eval_batch_size"])
     start = time.process_time()
     predict.predict_labels(model, frames, size, batch_size=settings["eval_batch_size"])
-    return {"eval_frames": EVAL_FRAMES, "eval_frame_size": f"{FRAME[1]}x{FRAME[0]}",
-            "eval_images_per_second": round(EVAL_FRAMES / (time.process_time() - start), 1)}
+    return {
+        "eval_frames": EVAL_FRAMES,
+        "eval_frame_size": f"{FRAME[1]}x{FRAME[0]}",
+        "eval_images_per_second": round(EVAL_FRAMES / (time.process_time() - start), 1),
+    }
 
 
 def measure_cpu(threads: int, iterations: int, before: bool) -> dict:
@@ -232,17 +256,28 @@ def measure_cpu(threads: int, iterations: int, before: bool) -> dict:
 
     settings = dict(compose_config(["segnet=cpu"])["segnet"], seed=0, num_threads=threads, device="cpu")
     with tempfile.TemporaryDirectory() as folder:
-        data = LabelledImages(write_samples(Path(folder), 48), (settings["width"], settings["height"]), N_CLASSES, cache=settings["cache_images"])
+        data = LabelledImages(
+            write_samples(Path(folder), 48),
+            (settings["width"], settings["height"]),
+            N_CLASSES,
+            cache=settings["cache_images"],
+        )
         start = time.process_time()
         weights = class_weights(data, settings["class_balancing"])  # decodes and caches every sample
         load = time.process_time() - start
         result = training_speed(data, weights, settings, iterations)
         model = build_segnet(N_CLASSES, settings["widths"], settings["convs"])
-        report = {"variant": "cpu-before" if before else "cpu", "device": "cpu", "threads": threads,
-                  "resolution": f"{settings['width']}x{settings['height']}", "batch": settings["batch_size"],
-                  "parameters": sum(p.numel() for p in model.parameters()), **result,
-                  "decode_and_class_weights_ms_per_image": round(1000 * load / len(data), 2),
-                  **evaluation_speed(model, settings)}
+        report = {
+            "variant": "cpu-before" if before else "cpu",
+            "device": "cpu",
+            "threads": threads,
+            "resolution": f"{settings['width']}x{settings['height']}",
+            "batch": settings["batch_size"],
+            "parameters": sum(p.numel() for p in model.parameters()),
+            **result,
+            "decode_and_class_weights_ms_per_image": round(1000 * load / len(data), 2),
+            **evaluation_speed(model, settings),
+        }
         if not before:
             report["step_ms_by_phase"] = step_phases(data, weights, settings, min(iterations, 30))
             report["step_ms_by_operator"] = step_operators(data, weights, settings)
@@ -282,14 +317,24 @@ def measure_paper(threads: int, iterations: int) -> dict:
             if i:
                 times.append(time.process_time() - start)
     per_iteration = sum(times) / len(times)
-    return {"variant": "paper", "device": "cpu", "threads": threads, "resolution": f"{FRAME[1]}x{FRAME[0]}", "batch": 1,
-            "parameters": sum(p.numel() for p in model.parameters()), "iterations_timed": len(times),
-            "seconds_per_iteration": round(per_iteration, 3), "peak_rss_mb": peak_rss_mib()}
+    return {
+        "variant": "paper",
+        "device": "cpu",
+        "threads": threads,
+        "resolution": f"{FRAME[1]}x{FRAME[0]}",
+        "batch": 1,
+        "parameters": sum(p.numel() for p in model.parameters()),
+        "iterations_timed": len(times),
+        "seconds_per_iteration": round(per_iteration, 3),
+        "peak_rss_mb": peak_rss_mib(),
+    }
 
 
 def run_child(variant: str, threads: int, iterations: int) -> dict:
     command = [sys.executable, __file__, "--threads", str(threads), "--iterations", str(iterations), "--child", variant]
-    run = subprocess.run(command, check=True, capture_output=True, text=True, env={**os.environ, "OMP_NUM_THREADS": str(threads)})
+    run = subprocess.run(
+        command, check=True, capture_output=True, text=True, env={**os.environ, "OMP_NUM_THREADS": str(threads)}
+    )
     return json.loads(run.stdout.strip().splitlines()[-1])
 
 
@@ -302,7 +347,11 @@ def main() -> None:
     args = parser.parse_args()
     if args.child:
         os.environ["OMP_NUM_THREADS"] = str(args.threads)
-        result = measure_paper(args.threads, 2) if args.child == "paper" else measure_cpu(args.threads, args.iterations, args.child == "cpu-before")
+        result = (
+            measure_paper(args.threads, 2)
+            if args.child == "paper"
+            else measure_cpu(args.threads, args.iterations, args.child == "cpu-before")
+        )
         print(json.dumps(result))
         return
     results = {}
@@ -313,17 +362,32 @@ def main() -> None:
                 results[variant] = run
     results["paper"] = run_child("paper", args.threads, args.iterations)
     now, before = results["cpu"], results["cpu-before"]
-    write_report("segnet", {
-        "benchmark": "segnet training and evaluation", "results": list(results.values()),
-        "comparisons": [
-            comparison(stage="segnet training", unit="s/iteration", ours=now["seconds_per_iteration"],
-                       peer_name="same network, naive loop (before)", peer=before["seconds_per_iteration"],
-                       note=f"{now['threads']} thread(s), {now['resolution']}, batch {now['batch']}; byte-identical weights"),
-            comparison(stage="segnet evaluation", unit="images/s", ours=now["eval_images_per_second"],
-                       peer_name="same network, per-frame upsampling (before)", peer=before["eval_images_per_second"],
-                       higher_is_better=True, note=f"{now['eval_frame_size']} frames; identical predictions"),
-        ],
-    })
+    write_report(
+        "segnet",
+        {
+            "benchmark": "segnet training and evaluation",
+            "results": list(results.values()),
+            "comparisons": [
+                comparison(
+                    stage="segnet training",
+                    unit="s/iteration",
+                    ours=now["seconds_per_iteration"],
+                    peer_name="same network, naive loop (before)",
+                    peer=before["seconds_per_iteration"],
+                    note=f"{now['threads']} thread(s), {now['resolution']}, batch {now['batch']}; byte-identical weights",
+                ),
+                comparison(
+                    stage="segnet evaluation",
+                    unit="images/s",
+                    ours=now["eval_images_per_second"],
+                    peer_name="same network, per-frame upsampling (before)",
+                    peer=before["eval_images_per_second"],
+                    higher_is_better=True,
+                    note=f"{now['eval_frame_size']} frames; identical predictions",
+                ),
+            ],
+        },
+    )
 
 
 if __name__ == "__main__":

@@ -18,13 +18,13 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
+from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.datasets.sevenscenes import read_pose  # noqa: E402
 from labelprop.io import FrameStore, SequenceMeta, write_tum_poses  # noqa: E402
 from labelprop.shared_data import REDKITCHEN, find_shared_data  # noqa: E402
 from labelprop.suggest import suggest_frames  # noqa: E402
 from labelprop.suggest.footprints import footprints, sampled_frames  # noqa: E402
 from labelprop.suggest.greedy import greedy_picks  # noqa: E402
-from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 BUDGET = int(sys.argv[1]) if len(sys.argv) > 1 else 10
 N_FRAMES = 1000
@@ -39,8 +39,21 @@ def kitchen_store(redkitchen: Path, root: Path) -> FrameStore:
         (root / "depth" / f"{frame_id}.png").symlink_to(redkitchen / f"frame-{frame_id}.depth.png")
     times = [n / 30 for n in range(N_FRAMES)]
     write_tum_poses(root / "poses_gt.txt", times, [read_pose(redkitchen / f"frame-{i}.pose.txt") for i in ids])
-    meta = SequenceMeta("redkitchen", "sevenscenes", 640, 480, 585.0, 585.0, 320.0, 240.0, "paper1", ids, times,
-                        has_poses=True, color_format="jpg")
+    meta = SequenceMeta(
+        "redkitchen",
+        "sevenscenes",
+        640,
+        480,
+        585.0,
+        585.0,
+        320.0,
+        240.0,
+        "paper1",
+        ids,
+        times,
+        has_poses=True,
+        color_format="jpg",
+    )
     (root / "sequence.json").write_text(meta.to_json())
     return FrameStore(root)
 
@@ -70,23 +83,42 @@ def main():
         tracemalloc.stop()
     ids = [int(p.frame_id) for p in picks]
     results = {
-        "frames": N_FRAMES, "sampled_frames": len(frames), "budget": BUDGET, "annotated": annotated,
-        "seconds_total": round(total, 4), "seconds_per_frame": round(total / N_FRAMES, 6),
-        "seconds_footprints": round(reading, 4), "seconds_greedy": round(greedy, 4),
-        "seconds_depth_reading_only": round(depth_only, 4), "seconds_uniform_spacing": round(uniform, 6),
-        "peak_python_mib": round(peak, 1), "picks": [p.frame_id for p in picks],
-        "picks_span_frames": int(np.ptp(ids)) if ids else 0, "picked_share": round(sum(p.share for p in picks), 4),
+        "frames": N_FRAMES,
+        "sampled_frames": len(frames),
+        "budget": BUDGET,
+        "annotated": annotated,
+        "seconds_total": round(total, 4),
+        "seconds_per_frame": round(total / N_FRAMES, 6),
+        "seconds_footprints": round(reading, 4),
+        "seconds_greedy": round(greedy, 4),
+        "seconds_depth_reading_only": round(depth_only, 4),
+        "seconds_uniform_spacing": round(uniform, 6),
+        "peak_python_mib": round(peak, 1),
+        "picks": [p.frame_id for p in picks],
+        "picks_span_frames": int(np.ptp(ids)) if ids else 0,
+        "picked_share": round(sum(p.share for p in picks), 4),
     }
-    note = (f"{BUDGET} frames chosen of {N_FRAMES} ({len(frames)} sampled); footprints {reading:.2f} s, greedy {greedy:.3f} s; "
-            f"uniform spacing reads nothing")
+    note = (
+        f"{BUDGET} frames chosen of {N_FRAMES} ({len(frames)} sampled); footprints {reading:.2f} s, greedy {greedy:.3f} s; "
+        f"uniform spacing reads nothing"
+    )
     results["comparisons"] = [
         comparison("suggest (1,000 frames)", "s", total, "uniform spacing", uniform, target=TARGET_S, note=note),
-        comparison("suggest (1,000 frames)", "s", total, "reading the sampled depth maps alone", depth_only, target=TARGET_S,
-                   note=f"{len(frames)} depth PNGs of 640x480"),
+        comparison(
+            "suggest (1,000 frames)",
+            "s",
+            total,
+            "reading the sampled depth maps alone",
+            depth_only,
+            target=TARGET_S,
+            note=f"{len(frames)} depth PNGs of 640x480",
+        ),
     ]
     results["max_rss_mib"] = peak_rss_mib()
-    print(f"suggest: {total:.3f} s for {N_FRAMES} frames ({1000 * total / N_FRAMES:.2f} ms/frame; footprints {reading:.3f} s, "
-          f"greedy {greedy:.4f} s), peak {peak:.0f} MiB (numpy allocations)")
+    print(
+        f"suggest: {total:.3f} s for {N_FRAMES} frames ({1000 * total / N_FRAMES:.2f} ms/frame; footprints {reading:.3f} s, "
+        f"greedy {greedy:.4f} s), peak {peak:.0f} MiB (numpy allocations)"
+    )
     write_report("suggest", results)
 
 

@@ -18,11 +18,11 @@ import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 import open3d as o3d  # noqa: E402
 
+from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.config import compose_config  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
 from labelprop.superpixels import METHODS, compute_superpixels  # noqa: E402
-from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 
 cv2.setNumThreads(1)
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
@@ -46,7 +46,11 @@ def timed(frames, intr, params) -> dict:
     compute_superpixels(*frames[0], intr, params)
     peak = tracemalloc.get_traced_memory()[1] / 2**20
     tracemalloc.stop()
-    return {"seconds_per_frame": round(seconds, 4), "peak_python_mib": round(peak, 1), "superpixels_per_frame": float(np.mean(counts))}
+    return {
+        "seconds_per_frame": round(seconds, 4),
+        "peak_python_mib": round(peak, 1),
+        "superpixels_per_frame": float(np.mean(counts)),
+    }
 
 
 def mean_count(frames, intr, params) -> float:
@@ -85,14 +89,28 @@ def main():
             row = timed(frames, intr, params)
             knob = {"slic": "n_segments", "felzenszwalb": "scale"}[peer]
             results["methods"][f"{peer}_matched"] = {**row, knob: params[peer][knob]}
-            note = (f"segments per frame: planes {ours['superpixels_per_frame']:.0f}, {peer} {row['superpixels_per_frame']:.0f} "
-                    f"({knob}={params[peer][knob]}); work_scale {config['superpixels']['work_scale']}")
-            results["comparisons"].append(comparison("superpixels (planes)", "s/frame", ours["seconds_per_frame"], name,
-                                                     row["seconds_per_frame"], target=0.08, note=note))
+            note = (
+                f"segments per frame: planes {ours['superpixels_per_frame']:.0f}, {peer} {row['superpixels_per_frame']:.0f} "
+                f"({knob}={params[peer][knob]}); work_scale {config['superpixels']['work_scale']}"
+            )
+            results["comparisons"].append(
+                comparison(
+                    "superpixels (planes)",
+                    "s/frame",
+                    ours["seconds_per_frame"],
+                    name,
+                    row["seconds_per_frame"],
+                    target=0.08,
+                    note=note,
+                )
+            )
         for method, row in results["methods"].items():
-            print(f"{method:20s} {row['seconds_per_frame']:.3f} s/frame  {row['superpixels_per_frame']:.0f} superpixels  peak {row['peak_python_mib']:.0f} MiB (numpy allocations)")
+            print(
+                f"{method:20s} {row['seconds_per_frame']:.3f} s/frame  {row['superpixels_per_frame']:.0f} superpixels  peak {row['peak_python_mib']:.0f} MiB (numpy allocations)"
+            )
         results["max_rss_mib"] = peak_rss_mib()
         write_report("superpixels", results)
+
 
 if __name__ == "__main__":
     main()

@@ -52,7 +52,9 @@ def ray_cast_cpu_ms(scene, poses, settings) -> float:
     renderer = FrameRenderer(scene, settings)
     times = []
     for pose in poses:
-        rays = o3d.core.Tensor.from_numpy(renderer.ray_table(pose[:3, 3].astype(np.float32), pose[:3, :3].astype(np.float32) @ renderer.camera_rays))
+        rays = o3d.core.Tensor.from_numpy(
+            renderer.ray_table(pose[:3, 3].astype(np.float32), pose[:3, :3].astype(np.float32) @ renderer.camera_rays)
+        )
         start = time.process_time()
         caster.cast_rays(rays, nthreads=1)
         times.append((time.process_time() - start) * 1000)
@@ -62,10 +64,20 @@ def ray_cast_cpu_ms(scene, poses, settings) -> float:
 def render_comparison(cpu_ms: list[float], cast_ms: float, settings) -> dict:
     ours = 1000 * len(cpu_ms) / sum(cpu_ms)
     peer = 1000 / cast_ms
-    note = (f"CPU time on one core, median ray cast {cast_ms:.1f} ms of a median frame {np.median(cpu_ms):.1f} ms; "
-            "the ray cast alone is the ceiling of any renderer built on it")
-    return comparison(f"rendering ({settings.width}x{settings.height})", "frames/s", ours, "Open3D ray casting alone", peer,
-                      target=30, higher_is_better=True, note=note)
+    note = (
+        f"CPU time on one core, median ray cast {cast_ms:.1f} ms of a median frame {np.median(cpu_ms):.1f} ms; "
+        "the ray cast alone is the ceiling of any renderer built on it"
+    )
+    return comparison(
+        f"rendering ({settings.width}x{settings.height})",
+        "frames/s",
+        ours,
+        "Open3D ray casting alone",
+        peer,
+        target=30,
+        higher_is_better=True,
+        note=note,
+    )
 
 
 def main() -> None:
@@ -105,9 +117,13 @@ def main() -> None:
     tracemalloc.stop()
 
     result = {
-        "width": args.width, "height": args.height, "frames": args.frames, "seed": args.seed,
+        "width": args.width,
+        "height": args.height,
+        "frames": args.frames,
+        "seed": args.seed,
         "room_type": scene.layout.room_type,
-        "triangles": int(len(scene.triangles)), "instances": len(scene.instance_classes),
+        "triangles": int(len(scene.triangles)),
+        "instances": len(scene.instance_classes),
         "build_s": round(build_s, 3),
         "frames_per_s": round(1000 * len(frame_ms) / sum(frame_ms), 2),
         "ms_per_frame_median": round(float(np.median(frame_ms)), 2),

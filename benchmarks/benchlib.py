@@ -23,8 +23,16 @@ def peak_rss_mib() -> float:
     return round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
 
 
-def comparison(stage: str, unit: str, ours: float, peer_name: str, peer: float | None,
-               target: float | None = None, higher_is_better: bool = False, note: str = "") -> dict:
+def comparison(
+    stage: str,
+    unit: str,
+    ours: float,
+    peer_name: str,
+    peer: float | None,
+    target: float | None = None,
+    higher_is_better: bool = False,
+    note: str = "",
+) -> dict:
     """One row of the speed summary: our time (or rate) against a peer's measured in the same run.
 
     ratio = ours / peer for times (below 1: we are faster) and peer / ours for rates
@@ -36,9 +44,18 @@ def comparison(stage: str, unit: str, ours: float, peer_name: str, peer: float |
     met = None
     if target is not None:
         met = bool(ours >= target) if higher_is_better else bool(ours <= target)
-    return {"stage": stage, "unit": unit, "ours": round(float(ours), 4), "peer_name": peer_name,
-            "peer": None if peer is None else round(float(peer), 4), "ratio": ratio,
-            "target": target, "target_met": met, "higher_is_better": higher_is_better, "note": note}
+    return {
+        "stage": stage,
+        "unit": unit,
+        "ours": round(float(ours), 4),
+        "peer_name": peer_name,
+        "peer": None if peer is None else round(float(peer), 4),
+        "ratio": ratio,
+        "target": target,
+        "target_met": met,
+        "higher_is_better": higher_is_better,
+        "note": note,
+    }
 
 
 def write_report(name: str, report: dict) -> None:

@@ -45,14 +45,21 @@ def summary_rows(out: Path = OUT) -> tuple[list[dict], list[str]]:
 
 
 def markdown(rows: list[dict], missing: list[str]) -> str:
-    lines = ["| stage | ours | peer (same run) | peer's figure | ours / peer | target | peak RSS |",
-             "| --- | --- | --- | --- | --- | --- | --- |"]
+    lines = [
+        "| stage | ours | peer (same run) | peer's figure | ours / peer | target | peak RSS |",
+        "| --- | --- | --- | --- | --- | --- | --- |",
+    ]
     for r in rows:
         ratio = "" if r["ratio"] is None else f"{r['ratio']:.2f}"
         peak = "" if r["peak_rss_mib"] is None else f"{r['peak_rss_mib']:.0f} MiB"
         stage = r["stage"] + (f" ({r['note']})" if r["note"] else "")
-        lines.append(f"| {stage} | {figure(r['ours'], r['unit'])} | {r['peer_name']} | {figure(r['peer'], r['unit'])} | {ratio} | {verdict(r)} | {peak} |")
-    text = "\n".join(lines) + "\n\nOne core, 640x480, CPU seconds of the benchmark process (`make bench`). Ratio: ours over the peer's time, or the peer's rate over ours for frames/s; below 1 is better than the peer.\n"
+        lines.append(
+            f"| {stage} | {figure(r['ours'], r['unit'])} | {r['peer_name']} | {figure(r['peer'], r['unit'])} | {ratio} | {verdict(r)} | {peak} |"
+        )
+    text = (
+        "\n".join(lines)
+        + "\n\nOne core, 640x480, CPU seconds of the benchmark process (`make bench`). Ratio: ours over the peer's time, or the peer's rate over ours for frames/s; below 1 is better than the peer.\n"
+    )
     if missing:
         text += f"\nNot measured in this run (report missing): {', '.join(missing)}.\n"
     return text

@@ -73,13 +73,20 @@ WORKFLOW_PROFILE = ["--workflow-profile", str(REPO / "workflow" / "profiles" / "
 SMOKE_CONFIG = ["--config", 'overrides=["experiment=smoke"]']
 
 
-def run_snakemake(workdir: Path, *args: str, threads: str | None = None, timeout: float = 1200) -> subprocess.CompletedProcess:
+def run_snakemake(
+    workdir: Path, *args: str, threads: str | None = None, timeout: float = 1200
+) -> subprocess.CompletedProcess:
     """snakemake in `workdir` with the default profile; threads: LABELPROP_THREADS (None: unset)."""
     env = {k: v for k, v in os.environ.items() if k != "LABELPROP_THREADS"}
     if threads is not None:
         env["LABELPROP_THREADS"] = threads
-    return subprocess.run([*SNAKEMAKE, *WORKFLOW_PROFILE, "--directory", str(workdir), "-j2", *args],
-                          capture_output=True, text=True, timeout=timeout, env=env)
+    return subprocess.run(
+        [*SNAKEMAKE, *WORKFLOW_PROFILE, "--directory", str(workdir), "-j2", *args],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        env=env,
+    )
 
 
 def shared_smoke_run(tmp_path_factory, worker_id: str, name: str, threads: str | None = None) -> Path:

@@ -34,8 +34,13 @@ def write_splits(path, train, test):
     """0-based index lists -> splits.mat with 1-based column vectors, as NYU ships it."""
     import scipy.io
 
-    scipy.io.savemat(path, {"trainNdxs": np.asarray(train, dtype=np.float64)[:, None] + 1,
-                            "testNdxs": np.asarray(test, dtype=np.float64)[:, None] + 1})
+    scipy.io.savemat(
+        path,
+        {
+            "trainNdxs": np.asarray(train, dtype=np.float64)[:, None] + 1,
+            "testNdxs": np.asarray(test, dtype=np.float64)[:, None] + 1,
+        },
+    )
 
 
 def camera_rotation(pitch_deg: float, roll_deg: float) -> np.ndarray:
@@ -73,12 +78,16 @@ def write_room_set(folder, n_images: int, width: int = 96, height: int = 72, see
 
     rng = np.random.default_rng(seed)
     intr = color_intrinsics(width, height)
-    frames = [render_room(intr, rng.uniform(1.2, 1.6), rng.uniform(10, 30), rng.uniform(-8, 8), rng.uniform(2.5, 4.0), rng)
-              for _ in range(n_images)]
+    frames = [
+        render_room(intr, rng.uniform(1.2, 1.6), rng.uniform(10, 30), rng.uniform(-8, 8), rng.uniform(2.5, 4.0), rng)
+        for _ in range(n_images)
+    ]
     colors, depths, labels = (np.stack(column) for column in zip(*frames))
     scenes = [f"room_{k:04d}" for k in range(n_images)]
     mat, splits = folder / "nyu_depth_v2_labeled.mat", folder / "splits.mat"
-    write_labeled_mat(mat, colors, depths, labels, ROOM_NAMES, scenes, [f"{s}/d-0.0-{k}.pgm" for k, s in enumerate(scenes)])
+    write_labeled_mat(
+        mat, colors, depths, labels, ROOM_NAMES, scenes, [f"{s}/d-0.0-{k}.pgm" for k, s in enumerate(scenes)]
+    )
     n_test = max(1, n_images // 3)
     write_splits(splits, range(n_images - n_test), range(n_images - n_test, n_images))
     return mat, splits

@@ -8,13 +8,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from conftest import smoke_config
 from labelprop.classes import ClassSet
 from labelprop.suggest.budget import AnnotatedFrames, budget_points, keyframe_choices, uniform_keyframes
 from labelprop.suggest.budget_files import read_points, write_points
 from labelprop.suggest.budget_table import budget_records, budget_table, reading, uniform_need
 from labelprop.superpixels import read_superpixels
 from labelprop.superpixels.run import segment_sequence
-from conftest import smoke_config
 
 
 def test_uniform_keyframes_sit_in_the_middle_of_equal_shares():
@@ -54,17 +54,36 @@ def test_budget_points_on_a_tiny_sequence(synthetic_store, tmp_path):
     superpixels = read_superpixels(tmp_path / "sp", synthetic_store.size)
     points = {}
     for strategy in ("uniform", "suggested"):
-        run = budget_points(synthetic_store, strategy, [1, 3], synthetic_store.poses_gt(), superpixels, config["propagation"],
-                            classes.palette, config["dataset"]["annotation"], classes.names, every=2)
+        run = budget_points(
+            synthetic_store,
+            strategy,
+            [1, 3],
+            synthetic_store.poses_gt(),
+            superpixels,
+            config["propagation"],
+            classes.palette,
+            config["dataset"]["annotation"],
+            classes.names,
+            every=2,
+        )
         write_points(tmp_path / f"{strategy}.json", synthetic_store.name, strategy, run)
         points[(synthetic_store.name, strategy)] = read_points(tmp_path / f"{strategy}.json")
         assert [p["budget"] for p in run] == [1, 3] and all(
-            p["frames"] == [f for f in synthetic_store.frame_ids[::2] if f not in p["keyframes"]] for p in run)
+            p["frames"] == [f for f in synthetic_store.frame_ids[::2] if f not in p["keyframes"]] for p in run
+        )
         assert np.array_equal(points[(synthetic_store.name, strategy)][1]["confusions"], run[1]["confusions"])
         accuracy = [np.trace(p["confusions"].sum(axis=0)) / p["confusions"].sum() for p in run]
-        assert min(accuracy) > 0.5, (strategy, accuracy)  # labels propagate (one keyframe alone already labels most pixels)
+        assert min(accuracy) > 0.5, (
+            strategy,
+            accuracy,
+        )  # labels propagate (one keyframe alone already labels most pixels)
     table = budget_table(budget_records(points), classes.names)
-    assert list(table["strategy"]) == ["suggested", "suggested", "uniform", "uniform"] and list(table["keyframes"]) == [1, 3, 1, 3]
+    assert list(table["strategy"]) == ["suggested", "suggested", "uniform", "uniform"] and list(table["keyframes"]) == [
+        1,
+        3,
+        1,
+        3,
+    ]
     assert table["mean_iou"].between(0, 100).all() and table["uniform_keyframes_same_iou"].iloc[2:].isna().all()
     assert "Goal (the same mean IoU with at least 30 % fewer keyframes)" in reading(table)
 
@@ -77,12 +96,20 @@ def test_uniform_need_interpolates_and_never_extrapolates():
 
 
 def test_reading_states_the_goal_per_budget():
-    table = pd.DataFrame({
-        "strategy": ["suggested", "suggested", "suggested", "uniform", "uniform", "uniform"], "keyframes": [2, 4, 8, 2, 4, 8],
-        "mean_iou": [60.0, 71.0, 55.0, 50.0, 60.0, 70.0], "uniform_keyframes_same_iou": [4.0, np.nan, 3.0, np.nan, np.nan, np.nan],
-        "keyframes_saved_percent": [50.0, np.nan, -166.7, np.nan, np.nan, np.nan],
-    })
+    table = pd.DataFrame(
+        {
+            "strategy": ["suggested", "suggested", "suggested", "uniform", "uniform", "uniform"],
+            "keyframes": [2, 4, 8, 2, 4, 8],
+            "mean_iou": [60.0, 71.0, 55.0, 50.0, 60.0, 70.0],
+            "uniform_keyframes_same_iou": [4.0, np.nan, 3.0, np.nan, np.nan, np.nan],
+            "keyframes_saved_percent": [50.0, np.nan, -166.7, np.nan, np.nan, np.nan],
+        }
+    )
     text = reading(table)
-    assert "2 suggested keyframes: mean IoU 60.0 %, which uniform spacing reaches with 4.00: 50 % fewer keyframes." in text
-    assert "8 suggested keyframes: mean IoU 55.0 %, which uniform spacing reaches with 3.00: 167 % more keyframes." in text
+    assert (
+        "2 suggested keyframes: mean IoU 60.0 %, which uniform spacing reaches with 4.00: 50 % fewer keyframes." in text
+    )
+    assert (
+        "8 suggested keyframes: mean IoU 55.0 %, which uniform spacing reaches with 3.00: 167 % more keyframes." in text
+    )
     assert "outside uniform spacing's curve" in text and "holds in part at 1 of 2 compared budgets" in text

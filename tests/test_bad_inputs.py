@@ -35,7 +35,8 @@ from labelprop.labelme import read_labelme
 from test_datasets_formats import CLASSES as TINY_CLASSES
 from test_datasets_formats import annotation, arrays, png, write_sevenscenes, write_sun3d, write_tum
 from test_io import write_store
-from test_labelme import CLASSES as PAPER1, write_json
+from test_labelme import CLASSES as PAPER1
+from test_labelme import write_json
 
 REPO = Path(__file__).resolve().parents[1]
 DOC = REPO / "docs" / "bad_inputs.md"
@@ -66,9 +67,11 @@ CASES: dict[str, Case] = {}
 
 def case(title: str, reader: str, new: bool = True):
     """Register a case builder under its function name (the test id)."""
+
     def register(make: Callable[[Path], Bad]) -> Callable[[Path], Bad]:
         CASES[make.__name__] = Case(title, new, make, reader)
         return make
+
     return register
 
 
@@ -113,8 +116,12 @@ def truncated_jpeg(tmp):
     source = sun3d_source(tmp)
     image = sorted((source / "image").iterdir())[1]
     image.write_bytes(image.read_bytes()[:-200])
-    return Bad(ingest("sun3d", source, tmp / "store", association_tolerance=0.05), image,
-               ("JPEG is truncated", "copy it again"), tmp / "store")
+    return Bad(
+        ingest("sun3d", source, tmp / "store", association_tolerance=0.05),
+        image,
+        ("JPEG is truncated", "copy it again"),
+        tmp / "store",
+    )
 
 
 @case("depth frame with no measurement (all zeros, 7-Scenes)", "labelprop.datasets.sevenscenes.read_depth")
@@ -122,7 +129,9 @@ def depth_all_zeros(tmp):
     source = sevenscenes_source(tmp)
     depth = source / "frame-000001.depth.png"
     png(depth, np.full((24, 32), 65535, np.uint16))  # 65535 = no measurement in 7-Scenes
-    return Bad(ingest("sevenscenes", source, tmp / "store"), depth, ("no measurement", "every pixel is 0"), tmp / "store")
+    return Bad(
+        ingest("sevenscenes", source, tmp / "store"), depth, ("no measurement", "every pixel is 0"), tmp / "store"
+    )
 
 
 @case("colour and depth of different sizes (TUM ingest)", "labelprop.io.images.read_uint16")
@@ -130,7 +139,9 @@ def colour_depth_sizes_differ(tmp):
     source = tum_source(tmp)
     depth = source / data_lines(source / "depth.txt")[2].split()[1]
     png(depth, np.full((24, 20), 5000, np.uint16))
-    return Bad(ingest("tum", source, tmp / "store"), depth, ("image is 20x24, expected 32x24", "one size"), tmp / "store")
+    return Bad(
+        ingest("tum", source, tmp / "store"), depth, ("image is 20x24, expected 32x24", "one size"), tmp / "store"
+    )
 
 
 @case("colour and depth of different sizes (frame store)", "labelprop.io.FrameStore", new=False)
@@ -205,8 +216,12 @@ def file_name_timestamp_repeats(tmp):
     source = sun3d_source(tmp)
     first = sorted((source / "image").iterdir())[0]
     shutil.copy(first, source / "image" / f"0000099-{first.name.split('-')[1]}")
-    return Bad(ingest("sun3d", source, tmp / "store", association_tolerance=0.05), source / "image",
-               (first.name, "same timestamp"), tmp / "store")
+    return Bad(
+        ingest("sun3d", source, tmp / "store", association_tolerance=0.05),
+        source / "image",
+        (first.name, "same timestamp"),
+        tmp / "store",
+    )
 
 
 @case("repeated timestamps (frame store sequence.json)", "labelprop.io.SequenceMeta.validate", new=False)
@@ -276,8 +291,13 @@ def not_a_frame_store(tmp):
 @case("NaN in the configured intrinsics (dataset.intrinsics)", "labelprop.datasets.real.ReadOptions")
 def configured_intrinsics_nan(tmp):
     source = sevenscenes_source(tmp)
-    return Bad(lambda: ingest("sevenscenes", source, tmp / "store", intrinsics=[30.0, float("nan"), 15.5, 11.5])(),
-               "dataset.intrinsics", ("four finite numbers", "nan"), tmp / "store", error=ValueError)
+    return Bad(
+        lambda: ingest("sevenscenes", source, tmp / "store", intrinsics=[30.0, float("nan"), 15.5, 11.5])(),
+        "dataset.intrinsics",
+        ("four finite numbers", "nan"),
+        tmp / "store",
+        error=ValueError,
+    )
 
 
 # --- sequences and streams -------------------------------------------------------------
@@ -285,13 +305,17 @@ def configured_intrinsics_nan(tmp):
 def sequence_folder_missing(tmp):
     sun3d_source(tmp)
     dataset = {"name": "sun3d", "root": str(tmp), "association_tolerance": 0.05}
-    run = lambda: ingest_sequence(dataset, {"name": "hotel_typo", "frames": 2}, TINY_CLASSES, tmp / "store", progress=False)  # noqa: E731
+    run = lambda: ingest_sequence(
+        dataset, {"name": "hotel_typo", "frames": 2}, TINY_CLASSES, tmp / "store", progress=False
+    )  # noqa: E731
     return Bad(run, tmp / "hotel_typo", ("'hotel_typo' has no folder", "it holds src", "sequence name"), tmp / "store")
 
 
 @case("dataset.root not set for a real dataset", "labelprop.datasets.ingest.source_of", new=False)
 def dataset_root_unset(tmp):
-    run = lambda: ingest_sequence({"name": "tum", "root": None}, {"name": "x"}, TINY_CLASSES, tmp / "store", progress=False)  # noqa: E731
+    run = lambda: ingest_sequence(
+        {"name": "tum", "root": None}, {"name": "x"}, TINY_CLASSES, tmp / "store", progress=False
+    )  # noqa: E731
     return Bad(run, "dataset.root", ("is not set", "dataset.root=/data/tum"), tmp / "store")
 
 
@@ -299,15 +323,21 @@ def dataset_root_unset(tmp):
 def streams_do_not_match(tmp):
     colors, depth, poses = arrays(1)
     write_tum(tmp / "src", colors, depth, poses, n_depth=2)
-    return Bad(ingest("tum", tmp / "src", tmp / "store"), tmp / "src" / "depth.txt",
-               ("2 of 4 colour", "dataset.association_tolerance"), tmp / "store")
+    return Bad(
+        ingest("tum", tmp / "src", tmp / "store"),
+        tmp / "src" / "depth.txt",
+        ("2 of 4 colour", "dataset.association_tolerance"),
+        tmp / "store",
+    )
 
 
 # --- annotations -----------------------------------------------------------------------
 @case("LabelMe polygon with fewer than 3 points", "labelprop.labelme.read_labelme")
 def labelme_polygon_two_points(tmp):
     path = write_json(tmp / "000001.json", [{"label": "wall", "points": [[0, 0], [50, 40]], "shape_type": "polygon"}])
-    return Bad(lambda: read_labelme(path, PAPER1, (160, 120)), path, ("shape 0 ('wall')", "at least 3 points", "found 2"))
+    return Bad(
+        lambda: read_labelme(path, PAPER1, (160, 120)), path, ("shape 0 ('wall')", "at least 3 points", "found 2")
+    )
 
 
 @case("LabelMe polygon outside the image", "labelprop.datasets.labelme_polygons.rasterise", new=False)
@@ -322,12 +352,20 @@ def labelme_other_size(tmp):
     return Bad(lambda: read_labelme(path, PAPER1, (160, 120)), path, ("320x240", "160x120"))
 
 
-@case("unknown object name (SUN3D annotation, unknown_names=error)", "labelprop.datasets.labelme_polygons.class_ids", new=False)
+@case(
+    "unknown object name (SUN3D annotation, unknown_names=error)",
+    "labelprop.datasets.labelme_polygons.class_ids",
+    new=False,
+)
 def unknown_object_name(tmp):
     colors, depth, poses = arrays(2)
     write_sun3d(tmp / "src", colors, depth, poses, annotation(name2="spaceship:1"))
-    return Bad(ingest("sun3d", tmp / "src", tmp / "store", association_tolerance=0.05, unknown_names="error"),
-               tmp / "src" / "annotation" / "index.json", ("spaceship:1", "config/classes/"), tmp / "store")
+    return Bad(
+        ingest("sun3d", tmp / "src", tmp / "store", association_tolerance=0.05, unknown_names="error"),
+        tmp / "src" / "annotation" / "index.json",
+        ("spaceship:1", "config/classes/"),
+        tmp / "store",
+    )
 
 
 # --- configuration ---------------------------------------------------------------------
@@ -341,19 +379,32 @@ def class_name_repeats(tmp):
     config = config_copy(tmp)
     path = config / "classes" / "paper1.yaml"
     path.write_text(path.read_text().replace("{name: window,", "{name: wall,"))
-    return Bad(lambda: compose_config(["experiment=smoke"], config_dir=config), path,
-               ("class name 'wall' is given twice", "ids 9 and 10"), error=ConfigError)
+    return Bad(
+        lambda: compose_config(["experiment=smoke"], config_dir=config),
+        path,
+        ("class name 'wall' is given twice", "ids 9 and 10"),
+        error=ConfigError,
+    )
 
 
 @case("Hydra override of the wrong type", "labelprop.config.compose.compose_config")
 def override_wrong_type(tmp):
-    return Bad(lambda: compose_config(["propagation.potts=abc"]), "propagation.potts",
-               ("expected float", "found 'abc' (str)"), error=ConfigError)
+    return Bad(
+        lambda: compose_config(["propagation.potts=abc"]),
+        "propagation.potts",
+        ("expected float", "found 'abc' (str)"),
+        error=ConfigError,
+    )
 
 
 @case("unknown config key (a typo in an override)", "labelprop.config.compose.compose_config", new=False)
 def unknown_config_key(tmp):
-    return Bad(lambda: compose_config(["dataset.sed=3"]), "dataset.sed", ("no such key", "did you mean dataset.seed?"), error=ConfigError)
+    return Bad(
+        lambda: compose_config(["dataset.sed=3"]),
+        "dataset.sed",
+        ("no such key", "did you mean dataset.seed?"),
+        error=ConfigError,
+    )
 
 
 # --- the tests -------------------------------------------------------------------------
@@ -405,25 +456,29 @@ def table() -> str:
             _, message = refusal(name, Path(tmp))
             message = message.replace(str(Path(tmp).resolve()), "TMP").replace(str(tmp), "TMP")
         message = message.replace(f"{REPO}/", "").replace("\n", "<br>")
-        rows.append(f"| {markdown_cell(entry.title)} | {'new' if entry.new else 'before'} | `{entry.reader}` | {markdown_cell(message)} |")
-    return "\n".join([
-        "# Bad inputs and their messages",
-        "",
-        "Every bad input below stops the stage with one error (`labelprop.errors.InputError`, or",
-        "`labelprop.config.ConfigError` for configuration) that names the file, or the config key,",
-        "and says how to fix it; readers that write (ingest) leave no half-written output.",
-        "The messages are the ones real runs print, generated from the cases of",
-        "`tests/test_bad_inputs.py` (`TMP` is the temporary folder each case builds its input in):",
-        "",
-        "    .venv/bin/python tests/test_bad_inputs.py    # rewrites this page",
-        "",
-        "\"new\" marks the cases refused since issue 16; \"before\" the ones refused already.",
-        "",
-        "| bad input | since | refused by | message |",
-        "| --- | --- | --- | --- |",
-        *rows,
-        "",
-    ])
+        rows.append(
+            f"| {markdown_cell(entry.title)} | {'new' if entry.new else 'before'} | `{entry.reader}` | {markdown_cell(message)} |"
+        )
+    return "\n".join(
+        [
+            "# Bad inputs and their messages",
+            "",
+            "Every bad input below stops the stage with one error (`labelprop.errors.InputError`, or",
+            "`labelprop.config.ConfigError` for configuration) that names the file, or the config key,",
+            "and says how to fix it; readers that write (ingest) leave no half-written output.",
+            "The messages are the ones real runs print, generated from the cases of",
+            "`tests/test_bad_inputs.py` (`TMP` is the temporary folder each case builds its input in):",
+            "",
+            "    .venv/bin/python tests/test_bad_inputs.py    # rewrites this page",
+            "",
+            '"new" marks the cases refused since issue 16; "before" the ones refused already.',
+            "",
+            "| bad input | since | refused by | message |",
+            "| --- | --- | --- | --- |",
+            *rows,
+            "",
+        ]
+    )
 
 
 def test_docs_table_is_current():

@@ -7,7 +7,15 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from labelprop.calibration import LEVELS, expected_calibration_error, fit_isotonic, frame_counts, holdout_counts, holdout_keyframes
+from conftest import smoke_config
+from labelprop.calibration import (
+    LEVELS,
+    expected_calibration_error,
+    fit_isotonic,
+    frame_counts,
+    holdout_counts,
+    holdout_keyframes,
+)
 from labelprop.calibration.ece import RAW
 from labelprop.calibration.runners import method_runner
 from labelprop.calibration.table import MethodCounts, calibration_table
@@ -15,7 +23,6 @@ from labelprop.classes import ClassSet
 from labelprop.figures.calibration import AFTER, BEFORE, reliability_figure
 from labelprop.figures.common import read_figure
 from labelprop.split import split_keyframes
-from conftest import smoke_config
 
 
 def counts_of(cells: dict[int, tuple[int, int]]) -> np.ndarray:
@@ -43,7 +50,9 @@ def test_ece_by_hand():
     truthful[255], truthful[51] = 0.8, 0.5  # confidence equal to each level's accuracy
     assert expected_calibration_error(counts, truthful) == pytest.approx(0.0)
     # two levels in one bin pool before the gap is taken: 0.9 and 1.0 average 0.95, accuracy 0.95
-    assert expected_calibration_error(counts_of({230: (1, 9), 255: (0, 10)})) == pytest.approx(abs(0.95 - (230 / 255 + 1) / 2))
+    assert expected_calibration_error(counts_of({230: (1, 9), 255: (0, 10)})) == pytest.approx(
+        abs(0.95 - (230 / 255 + 1) / 2)
+    )
 
 
 def test_isotonic_map_is_monotone_and_fits_the_accuracies():
@@ -57,9 +66,14 @@ def test_isotonic_map_is_monotone_and_fits_the_accuracies():
     assert np.array_equal(fit_isotonic(np.zeros((LEVELS, 2))), RAW)
 
 
-@pytest.mark.parametrize("propagate, held", [
-    (["a", "b", "c", "d"], ["b", "c"]), (["a", "b"], ["a", "b"]), (["a"], []),
-])
+@pytest.mark.parametrize(
+    "propagate, held",
+    [
+        (["a", "b", "c", "d"], ["b", "c"]),
+        (["a", "b"], ["a", "b"]),
+        (["a"], []),
+    ],
+)
 def test_interior_keyframes_are_held_out_else_every_one(propagate, held):
     assert holdout_keyframes(propagate) == held
 
@@ -112,7 +126,7 @@ def test_table_reports_ece_before_and_after_in_percent():
 
 
 def colour_near(pixels: np.ndarray, colour, tolerance: int = 40) -> np.ndarray:
-    rgb = np.array([int(colour[i:i + 2], 16) for i in (1, 3, 5)])
+    rgb = np.array([int(colour[i : i + 2], 16) for i in (1, 3, 5)])
     return np.abs(pixels.astype(int) - rgb).max(axis=2) <= tolerance
 
 
@@ -130,7 +144,7 @@ def test_reliability_diagram_draws_raw_below_the_diagonal_and_calibrated_on_it(t
 
     def at(x: float, y: float, colour: str) -> bool:  # the colour within 6 px of data point (x, y)
         px, py = int(round(x0 + x * (x1 - x0))), int(round(y1 - y * (y1 - y0)))
-        return bool(colour_near(image[py - 6:py + 7, px - 6:px + 7], to_hex(colour)).any())
+        return bool(colour_near(image[py - 6 : py + 7, px - 6 : px + 7], to_hex(colour)).any())
 
     assert at(1.0, 0.8, BEFORE) and at(0.2, 0.5, BEFORE)  # raw: below the diagonal at 1.0, above at 0.2
     assert at(0.8, 0.8, AFTER) and at(0.5, 0.5, AFTER)  # calibrated: on it

@@ -54,7 +54,11 @@ def annotate(path, classes=("wall", "table")) -> None:
     w, h = document["imageWidth"], document["imageHeight"]
     document["shapes"] = [
         {"label": classes[0], "points": [[0, 0], [w - 1, 0], [w - 1, h / 2], [0, h / 2]], "shape_type": "polygon"},
-        {"label": classes[1], "points": [[0, h / 2], [w - 1, h / 2], [w - 1, h - 1], [0, h - 1]], "shape_type": "polygon"},
+        {
+            "label": classes[1],
+            "points": [[0, h / 2], [w - 1, h / 2], [w - 1, h - 1], [0, h - 1]],
+            "shape_type": "polygon",
+        },
     ]
     path.write_text(json.dumps(document))
 
@@ -104,7 +108,9 @@ def test_reingest_keeps_imported_annotations(redkitchen, tmp_path):
     assert imported.keyframes == ["000002"]
     before = imported.label("000002")
     spec = config["experiment"]["propagation_sequences"][0]
-    ingest_sequence(config["dataset"], spec, config["classes"]["propagation"], store.root, progress=False)  # the ingest rule
+    ingest_sequence(
+        config["dataset"], spec, config["classes"]["propagation"], store.root, progress=False
+    )  # the ingest rule
     again = FrameStore(store.root)
     assert again.keyframes == ["000002"] and np.array_equal(again.label("000002"), before) and before.any()
     assert not (source / "annotations").exists()  # the recording itself is left as it was

@@ -21,7 +21,9 @@ RULE_FILES = sorted((REPO / "workflow" / "rules").glob("*.smk"))
 
 
 def run(workdir: Path, *args: str, timeout: int = 300) -> subprocess.CompletedProcess:
-    return subprocess.run([*SNAKEMAKE, "--directory", str(workdir), *args], capture_output=True, text=True, timeout=timeout)
+    return subprocess.run(
+        [*SNAKEMAKE, "--directory", str(workdir), *args], capture_output=True, text=True, timeout=timeout
+    )
 
 
 def rules_with_bodies():
@@ -67,11 +69,28 @@ def test_table1_runs_through_a_cluster_submit_script(tmp_path):
     logs = tmp_path / "sbatch"
     logs.mkdir()
     result = subprocess.run(
-        [*SNAKEMAKE, "--directory", str(tmp_path), "--executor", "cluster-generic",
-         "--cluster-generic-submit-cmd", str(REPO / "tests" / "fixtures" / "fake_sbatch.sh"),
-         "-j", "2", "--latency-wait", "10", "--max-status-checks-per-second", "5",
-         "results/tables/propagation_table1.csv", "--config", SMOKE],
-        capture_output=True, text=True, timeout=600, env={**__import__("os").environ, "FAKE_SBATCH_LOGDIR": str(logs)},
+        [
+            *SNAKEMAKE,
+            "--directory",
+            str(tmp_path),
+            "--executor",
+            "cluster-generic",
+            "--cluster-generic-submit-cmd",
+            str(REPO / "tests" / "fixtures" / "fake_sbatch.sh"),
+            "-j",
+            "2",
+            "--latency-wait",
+            "10",
+            "--max-status-checks-per-second",
+            "5",
+            "results/tables/propagation_table1.csv",
+            "--config",
+            SMOKE,
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env={**__import__("os").environ, "FAKE_SBATCH_LOGDIR": str(logs)},
     )
     assert result.returncode == 0, result.stderr[-4000:] + "\n".join(p.read_text()[-2000:] for p in logs.glob("*.out"))
     submitted = list(logs.glob("fake*.out"))

@@ -10,7 +10,10 @@ from labelprop.crf import alpha_expansion, potts_energy
 
 def brute_force(unary, weight):
     height, width, n = unary.shape
-    best = min(itertools.product(range(n), repeat=height * width), key=lambda c: potts_energy(unary, np.array(c).reshape(height, width), weight))
+    best = min(
+        itertools.product(range(n), repeat=height * width),
+        key=lambda c: potts_energy(unary, np.array(c).reshape(height, width), weight),
+    )
     return np.array(best).reshape(height, width)
 
 
@@ -33,7 +36,9 @@ def test_three_labels_within_expansion_bound(seed):
     energy = potts_energy(unary, labels, weight)
     assert optimum - 1e-9 <= energy <= 2 * optimum + 1e-9  # Boykov et al.: factor 2 for Potts
     # a local minimum: no single expansion move lowers the energy further
-    assert potts_energy(unary, alpha_expansion(unary, weight, labels=labels, max_cycles=1), weight) == pytest.approx(energy)
+    assert potts_energy(unary, alpha_expansion(unary, weight, labels=labels, max_cycles=1), weight) == pytest.approx(
+        energy
+    )
 
 
 def test_smoothing_removes_an_isolated_pixel_and_keeps_a_large_region():
@@ -61,7 +66,11 @@ def reference_alpha_expansion(unary, weight, labels, allowed, max_cycles, edge_w
     from labelprop.crf.potts import grid_pairs
 
     height, width, n_labels = unary.shape
-    flat, current, ok = unary.reshape(-1, n_labels), labels.ravel().astype(np.int64).copy(), allowed.reshape(-1, n_labels)
+    flat, current, ok = (
+        unary.reshape(-1, n_labels),
+        labels.ravel().astype(np.int64).copy(),
+        allowed.reshape(-1, n_labels),
+    )
     p, q = grid_pairs(height, width)
     w = np.broadcast_to(weight * (1.0 if edge_weights is None else np.asarray(edge_weights)), p.shape)
     for _ in range(max_cycles):

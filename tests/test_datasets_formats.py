@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from labelprop.classes import ClassSet
-from labelprop.datasets import nyu, sun3d, tum
+from labelprop.datasets import nyu, sun3d
 from labelprop.datasets.ingest import convert, ingest_sequence
 from labelprop.datasets.real import ReadOptions
 from labelprop.errors import InputError
@@ -18,11 +18,14 @@ from labelprop.io.poses import pose_to_tum
 from nyu_files import write_labeled_mat
 
 W, H, N = 32, 24, 4
-CLASSES = {"name": "tiny", "classes": [
-    {"name": "unknown", "color": [0, 0, 0]},
-    {"name": "wall", "color": [200, 0, 0], "raw": ["wall"]},
-    {"name": "chair", "color": [0, 200, 0], "raw": ["chair"]},
-]}
+CLASSES = {
+    "name": "tiny",
+    "classes": [
+        {"name": "unknown", "color": [0, 0, 0]},
+        {"name": "wall", "color": [200, 0, 0], "raw": ["wall"]},
+        {"name": "chair", "color": [0, 200, 0], "raw": ["chair"]},
+    ],
+}
 
 
 def classes():
@@ -168,8 +171,12 @@ def annotation(name2="chair:2", x_max=20.0):
     return {
         "objects": [{"name": "wall:1"}, {"name": name2}],
         "frames": [
-            {"polygon": [{"x": [0, 31, 31, 0], "y": [0, 0, 23, 23], "object": 0},
-                         {"x": [4, x_max, x_max, 4], "y": [4, 4, 12, 12], "object": 1}]},
+            {
+                "polygon": [
+                    {"x": [0, 31, 31, 0], "y": [0, 0, 23, 23], "object": 0},
+                    {"x": [4, x_max, x_max, 4], "y": [4, 4, 12, 12], "object": 1},
+                ]
+            },
             {"polygon": []},
             None,
             {"polygon": [{"x": [10, 15, 15], "y": [2, 2, 9], "object": 1}]},
@@ -186,7 +193,15 @@ def test_sun3d_depth_bit_rotation():
 def test_sun3d_round_trip_with_keyframes(tmp_path):
     colors, depth, poses = arrays(2)
     write_sun3d(tmp_path / "src", colors, depth, poses, annotation())
-    convert("sun3d", tmp_path / "src", tmp_path / "store", "seq", classes(), ReadOptions(association_tolerance=0.05), progress=False)
+    convert(
+        "sun3d",
+        tmp_path / "src",
+        tmp_path / "store",
+        "seq",
+        classes(),
+        ReadOptions(association_tolerance=0.05),
+        progress=False,
+    )
     store = FrameStore(tmp_path / "store")
     check_store(store, colors, depth, poses)
     assert store.meta.color_format == "jpg"
@@ -212,14 +227,37 @@ def test_sun3d_bad_input(tmp_path, caplog):
         convert("sun3d", tmp_path / "noK", tmp_path / "store", "s", classes(), ReadOptions(), progress=False)
     write_sun3d(tmp_path / "out", colors, depth, poses, annotation(x_max=40.0))
     with pytest.raises(InputError, match="index.json.*outside the 32x24 image"):
-        convert("sun3d", tmp_path / "out", tmp_path / "store", "s", classes(), ReadOptions(association_tolerance=0.05), progress=False)
+        convert(
+            "sun3d",
+            tmp_path / "out",
+            tmp_path / "store",
+            "s",
+            classes(),
+            ReadOptions(association_tolerance=0.05),
+            progress=False,
+        )
     assert not (tmp_path / "store").exists()
     write_sun3d(tmp_path / "unk", colors, depth, poses, annotation(name2="spaceship:1"))
     with pytest.raises(InputError, match="spaceship"):
-        convert("sun3d", tmp_path / "unk", tmp_path / "store", "s", classes(),
-                ReadOptions(association_tolerance=0.05, unknown_names="error"), progress=False)
+        convert(
+            "sun3d",
+            tmp_path / "unk",
+            tmp_path / "store",
+            "s",
+            classes(),
+            ReadOptions(association_tolerance=0.05, unknown_names="error"),
+            progress=False,
+        )
     with caplog.at_level("WARNING", logger="labelprop"):
-        convert("sun3d", tmp_path / "unk", tmp_path / "store", "s", classes(), ReadOptions(association_tolerance=0.05), progress=False)
+        convert(
+            "sun3d",
+            tmp_path / "unk",
+            tmp_path / "store",
+            "s",
+            classes(),
+            ReadOptions(association_tolerance=0.05),
+            progress=False,
+        )
     assert "spaceship:1" in caplog.text
     assert (FrameStore(tmp_path / "store").label("0000001") == 2).sum() == 0
 
@@ -315,7 +353,9 @@ def test_nyu_raw_with_labeled_keyframes(tmp_path):
     d_names = sorted(p.name for p in (tmp_path / "bedroom_0001").glob("d-*.pgm"))
     labels = np.ones((1, H, W), dtype=np.uint16)
     mat = tmp_path / "labeled.mat"
-    write_labeled_mat(mat, colors[:1], depth[:1] / 1000.0, labels, ["wall"], ["bedroom_0001"], [f"bedroom_0001/{d_names[2]}"])
+    write_labeled_mat(
+        mat, colors[:1], depth[:1] / 1000.0, labels, ["wall"], ["bedroom_0001"], [f"bedroom_0001/{d_names[2]}"]
+    )
     options = ReadOptions(association_tolerance=0.05, nyu_labeled_mat=str(mat), nyu_register_depth=False)
     convert("nyu", tmp_path / "bedroom_0001", tmp_path / "store", "bedroom_0001", classes(), options, progress=False)
     store = FrameStore(tmp_path / "store")

@@ -46,8 +46,23 @@ def test_real_nyu_depth(format_samples):
 
 
 def test_real_sevenscenes_cli(redkitchen, tmp_path):
-    assert main(["sevenscenes", str(redkitchen), str(tmp_path / "store"), "--sequence", "redkitchen",
-                 "--limit", "3", "--stride", "10", "--quiet"]) == 0
+    assert (
+        main(
+            [
+                "sevenscenes",
+                str(redkitchen),
+                str(tmp_path / "store"),
+                "--sequence",
+                "redkitchen",
+                "--limit",
+                "3",
+                "--stride",
+                "10",
+                "--quiet",
+            ]
+        )
+        == 0
+    )
     store = FrameStore(tmp_path / "store")
     assert store.frame_ids == ["000000", "000010", "000020"] and store.keyframes == []
     store.validate()
@@ -77,11 +92,29 @@ def test_sevenscenes_through_the_workflow(redkitchen, tmp_path):
     (tmp_path / "root").mkdir()
     (tmp_path / "root" / "redkitchen").symlink_to(redkitchen)
     results = tmp_path / "results"
-    overrides = ["dataset=sevenscenes", "experiment=sevenscenes", f"dataset.root={tmp_path / 'root'}", f"results={results}"]
+    overrides = [
+        "dataset=sevenscenes",
+        "experiment=sevenscenes",
+        f"dataset.root={tmp_path / 'root'}",
+        f"results={results}",
+    ]
     targets = [f"{results}/sevenscenes/redkitchen/poses/gt.txt", f"{results}/figures/frames/redkitchen.png"]
-    command = [sys.executable, "-m", "snakemake", "-j2", "--snakefile", str(ROOT / "Snakefile"), "--directory", str(tmp_path),
-               *targets, "--config", f"overrides={overrides!r}".replace("'", '"')]
-    done = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=600, env={**os.environ, "OMP_NUM_THREADS": "1"})
+    command = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "-j2",
+        "--snakefile",
+        str(ROOT / "Snakefile"),
+        "--directory",
+        str(tmp_path),
+        *targets,
+        "--config",
+        f"overrides={overrides!r}".replace("'", '"'),
+    ]
+    done = subprocess.run(
+        command, cwd=ROOT, capture_output=True, text=True, timeout=600, env={**os.environ, "OMP_NUM_THREADS": "1"}
+    )
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     store = FrameStore(results / "data" / "sevenscenes" / "redkitchen")
     assert len(store.frame_ids) == 30 and store.keyframes == []

@@ -27,15 +27,20 @@ from labelprop.figures.trajectory import COLORS, plot_trajectories
 from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStore, FrameStoreWriter, SequenceMeta, write_label
 
-CLASSES = ClassSet.from_dict({"name": "figures", "classes": [
-    {"name": "unknown", "color": [0, 0, 0]},
-    {"name": "wall", "color": [200, 30, 30]},
-    {"name": "floor", "color": [30, 160, 30]},
-    {"name": "chair", "color": [40, 60, 220]},
-    {"name": "table", "color": [230, 200, 20]},
-    {"name": "window", "color": [20, 210, 220]},
-    {"name": "bed", "color": [180, 40, 200]},
-]})
+CLASSES = ClassSet.from_dict(
+    {
+        "name": "figures",
+        "classes": [
+            {"name": "unknown", "color": [0, 0, 0]},
+            {"name": "wall", "color": [200, 30, 30]},
+            {"name": "floor", "color": [30, 160, 30]},
+            {"name": "chair", "color": [40, 60, 220]},
+            {"name": "table", "color": [230, 200, 20]},
+            {"name": "window", "color": [20, 210, 220]},
+            {"name": "bed", "color": [180, 40, 200]},
+        ],
+    }
+)
 W, H, N = 16, 12, 6
 MARGIN = 3  # pixels kept clear of a panel's frame (spines, their antialiasing)
 
@@ -103,14 +108,31 @@ def instances(i: int) -> np.ndarray:
 
 
 def write_tiny_store(root, keyframes=("000000", "000003")) -> FrameStore:
-    meta = SequenceMeta(name=root.name, dataset="test", width=W, height=H, fx=20.0, fy=20.0, cx=7.5, cy=5.5,
-                        class_set=CLASSES.name, keyframes=list(keyframes))
+    meta = SequenceMeta(
+        name=root.name,
+        dataset="test",
+        width=W,
+        height=H,
+        fx=20.0,
+        fy=20.0,
+        cx=7.5,
+        cy=5.5,
+        class_set=CLASSES.name,
+        keyframes=list(keyframes),
+    )
     with FrameStoreWriter(root, meta, CLASSES.palette) as writer:
         for i in range(N):
             fid = f"{i:06d}"
             labels = frame_labels(i)
-            writer.add_frame(fid, 0.1 * i, frame_color(i), np.full((H, W), 1500, np.uint16), gt=labels,
-                             instances=instances(i), label=labels if fid in keyframes else None)
+            writer.add_frame(
+                fid,
+                0.1 * i,
+                frame_color(i),
+                np.full((H, W), 1500, np.uint16),
+                gt=labels,
+                instances=instances(i),
+                label=labels if fid in keyframes else None,
+            )
     return FrameStore(root)
 
 
@@ -150,7 +172,10 @@ def test_propagation_figure_shows_each_frames_ground_truth_and_each_runs_labels(
 
 def test_fig5_strip_outlines_the_instance_and_shows_each_runs_labels(store, tmp_path):
     event = Reappearance(store.name, 5, ["000000", "000002", "000004", "000005"], "000000", "000004", ())
-    runs = {"optical flow": Run(["000001", "000002", "000004", "000005"], 2), "projection": Run(["000001", "000002", "000004", "000005"], 0)}
+    runs = {
+        "optical flow": Run(["000001", "000002", "000004", "000005"], 2),
+        "projection": Run(["000001", "000002", "000004", "000005"], 0),
+    }
     accuracy = fig5_strip(store, CLASSES, event, runs, tmp_path / "fig5.png")
     assert accuracy["projection"]["000004"] == 1.0 and accuracy["optical flow"]["000004"] == 0.0
     image, panels = grid(tmp_path / "fig5.png")
@@ -199,7 +224,11 @@ def test_segmentation_figure_colours_each_methods_segments(store, tmp_path):
     assert [panels[r, 0].ylabel for r in range(4)] == ["colour", "StreamGBH", "consistent", "instances (ground truth)"]
     for c, k in enumerate(picks):
         assert_shows(panels[0, c], image, store.color(store.frame_ids[k]), f"colour of frame {k}")
-        shown = [(methods["StreamGBH"].labels[k], 1), (methods["consistent"].labels[k], 2), (store.instances(store.frame_ids[k]), 3)]
+        shown = [
+            (methods["StreamGBH"].labels[k], 1),
+            (methods["consistent"].labels[k], 2),
+            (store.instances(store.frame_ids[k]), 3),
+        ]
         for segments, r in shown:
             assert_shows(panels[r, c], image, instance_colors(segments), f"{panels[r, 0].ylabel} of frame {k}")
 
@@ -209,11 +238,25 @@ def test_map_figure_renders_each_labelling_in_its_class_colours(tmp_path):
     y, z = np.meshgrid(np.arange(-1.0, 1.0, 0.04), np.arange(0.0, 2.0, 0.04))
     centroid = np.column_stack([np.full(y.size, 3.0), y.ravel(), z.ravel()])
     truth = np.where(centroid[:, 1] > 0, CLASSES.names.index("wall"), CLASSES.names.index("window")).astype(np.uint8)
-    arrays = {"centroid": centroid, "color": np.tile([90.0, 120.0, 150.0], (len(centroid), 1)) + centroid[:, 2:] * 40,
-              "truth": truth, "baseline": np.full_like(truth, CLASSES.names.index("floor")), "ours": truth}
+    arrays = {
+        "centroid": centroid,
+        "color": np.tile([90.0, 120.0, 150.0], (len(centroid), 1)) + centroid[:, 2:] * 40,
+        "truth": truth,
+        "baseline": np.full_like(truth, CLASSES.names.index("floor")),
+        "ours": truth,
+    }
     poses = {f: look_at(np.array([0.0, 0.0, 1.0]), np.array([3.0, 0.0, 1.0])) for f in ("a", "b", "c")}
     params = {"voxel_size": 0.04, "figure": {"back_off_m": 1.0, "raise_m": 0.5, "width": 96, "height": 72}}
-    map_figure(arrays, poses, list(poses), CLASSES, params, Intrinsics(64, 48, 50.0, 50.0, 31.5, 23.5), tmp_path / "map.png", "seq")
+    map_figure(
+        arrays,
+        poses,
+        list(poses),
+        CLASSES,
+        params,
+        Intrinsics(64, 48, 50.0, 50.0, 31.5, 23.5),
+        tmp_path / "map.png",
+        "seq",
+    )
     image, panels = grid(tmp_path / "map.png")
     assert [panels[0, c].title.split()[0] for c in range(4)] == ["colour", "ground", "majority", "dense"]
     assert panels[0, 3].title == "dense CRF (100.0 %)" and panels[0, 2].title == "majority vote (0.0 %)"
@@ -230,8 +273,24 @@ def test_sweep_figure_draws_every_method_in_every_panel_at_its_height(tmp_path):
     rows = []
     for protocol in ("keyframes", "dense"):
         for potts in (0.0, 1.0, 5.0):
-            rows.append({"protocol": protocol, "method": "projection", "potts": potts, "global": 80 + potts, "mean_iou": 60 + potts})
-            rows.append({"protocol": protocol, "method": "optical_flow", "potts": potts, "global": 40 - potts, "mean_iou": 20 - potts})
+            rows.append(
+                {
+                    "protocol": protocol,
+                    "method": "projection",
+                    "potts": potts,
+                    "global": 80 + potts,
+                    "mean_iou": 60 + potts,
+                }
+            )
+            rows.append(
+                {
+                    "protocol": protocol,
+                    "method": "optical_flow",
+                    "potts": potts,
+                    "global": 40 - potts,
+                    "mean_iou": 20 - potts,
+                }
+            )
     sweep_figure(pd.DataFrame(rows), "potts", "Potts weight b", tmp_path / "sweep.png", log_x=True)
     image, panels = grid(tmp_path / "sweep.png")
     assert sorted(panels) == [(0, 0), (0, 1), (1, 0), (1, 1)]
@@ -251,12 +310,17 @@ def test_sweep_figure_draws_every_method_in_every_panel_at_its_height(tmp_path):
 
 def test_trajectory_figure_draws_every_path_and_its_error(tmp_path):
     angles = np.linspace(0, np.pi, 20)
+
     def path(radius):
         poses = np.repeat(np.eye(4)[None], len(angles), axis=0)
         poses[:, 0, 3], poses[:, 1, 3] = radius * np.cos(angles), radius * np.sin(angles)
         return poses
+
     trajectories = {"gt": path(1.0), "odometry": path(1.1), "rgbd_odometry": path(0.8)}
-    errors = {m: {"ate_rmse_m": abs(r - 1.0), "ate_errors_m": list(np.linspace(0, abs(r - 1.0), 20))} for m, r in (("odometry", 1.1), ("rgbd_odometry", 0.8))}
+    errors = {
+        m: {"ate_rmse_m": abs(r - 1.0), "ate_errors_m": list(np.linspace(0, abs(r - 1.0), 20))}
+        for m, r in (("odometry", 1.1), ("rgbd_odometry", 0.8))
+    }
     plot_trajectories("seq", trajectories, errors, tmp_path / "trajectory.png")
     image, panels = grid(tmp_path / "trajectory.png")
     top, ate = panels[0, 0], panels[0, 1]

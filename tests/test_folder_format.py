@@ -79,12 +79,15 @@ def test_depth_scale_converts_to_millimetres(redkitchen, tmp_path):
     assert np.array_equal(scaled[measured], 2 * counts[measured])
 
 
-@pytest.mark.parametrize("breakage, named, says", [
-    ("no_depth_folder", "depth", "depth folder is missing"),
-    ("one_depth_missing", "000002.png", "depth frame is missing"),
-    ("no_intrinsics", "kitchen", "no intrinsics.json or intrinsics.txt"),
-    ("short_poses", "poses.txt", "holds 2 poses for 3 colour frames"),
-])
+@pytest.mark.parametrize(
+    "breakage, named, says",
+    [
+        ("no_depth_folder", "depth", "depth folder is missing"),
+        ("one_depth_missing", "000002.png", "depth frame is missing"),
+        ("no_intrinsics", "kitchen", "no intrinsics.json or intrinsics.txt"),
+        ("short_poses", "poses.txt", "holds 2 poses for 3 colour frames"),
+    ],
+)
 def test_broken_folders_name_the_file_and_the_fix(redkitchen, tmp_path, breakage, named, says):
     source = folder_from_sevenscenes(redkitchen, tmp_path / "kitchen", 3)
     if breakage == "no_depth_folder":
@@ -102,14 +105,24 @@ def test_broken_folders_name_the_file_and_the_fix(redkitchen, tmp_path, breakage
     assert not (tmp_path / "store").exists()
 
 
-def labelme_file(path: Path, frame_id: str, width: int, height: int, label: str = "wall", bottom: float | None = None) -> Path:
+def labelme_file(
+    path: Path, frame_id: str, width: int, height: int, label: str = "wall", bottom: float | None = None
+) -> Path:
     """A LabelMe file with one polygon over the top half (or down to `bottom`) of the frame."""
     import json
 
     bottom = height / 2 if bottom is None else bottom
-    shape = {"label": label, "points": [[0, 0], [width - 1, 0], [width - 1, bottom], [0, bottom]], "shape_type": "polygon"}
+    shape = {
+        "label": label,
+        "points": [[0, 0], [width - 1, 0], [width - 1, bottom], [0, bottom]],
+        "shape_type": "polygon",
+    }
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps({"shapes": [shape], "imagePath": f"color/{frame_id}.jpg", "imageWidth": width, "imageHeight": height}))
+    path.write_text(
+        json.dumps(
+            {"shapes": [shape], "imagePath": f"color/{frame_id}.jpg", "imageWidth": width, "imageHeight": height}
+        )
+    )
     return path
 
 

@@ -25,8 +25,18 @@ W, H = 16, 12
 
 
 def make_meta(**changes):
-    meta = dict(name="seq", dataset="test", width=W, height=H, fx=20.0, fy=20.0, cx=7.5, cy=5.5,
-                class_set="paper1", keyframes=["000000", "000002"])
+    meta = dict(
+        name="seq",
+        dataset="test",
+        width=W,
+        height=H,
+        fx=20.0,
+        fy=20.0,
+        cx=7.5,
+        cy=5.5,
+        class_set="paper1",
+        keyframes=["000000", "000002"],
+    )
     meta.update(changes)
     return SequenceMeta(**meta)
 
@@ -52,8 +62,16 @@ def write_store(path, n=3, **meta_changes):
     with FrameStoreWriter(path, make_meta(**meta_changes), palette=[(i, i, i) for i in range(11)]) as writer:
         for i, (color, depth, labels) in enumerate(frames):
             fid = f"{i:06d}"
-            writer.add_frame(fid, 0.5 * i, color, depth, gt=labels, instances=depth,
-                             label=labels if fid in writer.meta.keyframes else None, pose=pose_at(i))
+            writer.add_frame(
+                fid,
+                0.5 * i,
+                color,
+                depth,
+                gt=labels,
+                instances=depth,
+                label=labels if fid in writer.meta.keyframes else None,
+                pose=pose_at(i),
+            )
     return frames
 
 

@@ -70,21 +70,39 @@ def test_simplification_reduces_vertices():
 
 
 def test_rectangles_and_paint_order(tmp_path):
-    shapes = [{"label": "wall", "points": [[0, 0], [159, 119]], "shape_type": "rectangle"},
-              {"label": "Chair:2", "points": [[10, 10], [40, 10], [40, 40], [10, 40]], "shape_type": "polygon"}]
+    shapes = [
+        {"label": "wall", "points": [[0, 0], [159, 119]], "shape_type": "rectangle"},
+        {"label": "Chair:2", "points": [[10, 10], [40, 10], [40, 40], [10, 40]], "shape_type": "polygon"},
+    ]
     _, labels = read_labelme(write_json(tmp_path / "r.json", shapes), CLASSES)
     assert labels[0, 0] == CLASSES.id_of("wall") and labels[25, 25] == CLASSES.id_of("chair")
 
 
-@pytest.mark.parametrize("document, message", [
-    ("{not json", "not a LabelMe JSON"),
-    (json.dumps({"imageWidth": 160}), "no 'shapes'"),
-    (json.dumps({"shapes": []}), "imageWidth"),
-    (json.dumps(labelme_document([{"label": "wall", "points": [[0, 0], [5, 5]], "shape_type": "circle"}], "a.png", 160, 120)), "circle"),
-    (json.dumps(labelme_document([{"label": "", "points": [[0, 0], [5, 0], [5, 5]]}], "a.png", 160, 120)), "no label"),
-    (json.dumps(labelme_document([{"label": "wall", "points": [[0, 0], [500, 0], [5, 5]]}], "a.png", 160, 120)), "outside"),
-    (json.dumps(labelme_document([], "a.png", 320, 240)), "320x240"),
-])
+@pytest.mark.parametrize(
+    "document, message",
+    [
+        ("{not json", "not a LabelMe JSON"),
+        (json.dumps({"imageWidth": 160}), "no 'shapes'"),
+        (json.dumps({"shapes": []}), "imageWidth"),
+        (
+            json.dumps(
+                labelme_document(
+                    [{"label": "wall", "points": [[0, 0], [5, 5]], "shape_type": "circle"}], "a.png", 160, 120
+                )
+            ),
+            "circle",
+        ),
+        (
+            json.dumps(labelme_document([{"label": "", "points": [[0, 0], [5, 0], [5, 5]]}], "a.png", 160, 120)),
+            "no label",
+        ),
+        (
+            json.dumps(labelme_document([{"label": "wall", "points": [[0, 0], [500, 0], [5, 5]]}], "a.png", 160, 120)),
+            "outside",
+        ),
+        (json.dumps(labelme_document([], "a.png", 320, 240)), "320x240"),
+    ],
+)
 def test_bad_files_name_the_problem(tmp_path, document, message):
     path = tmp_path / "bad.json"
     path.write_text(document)
@@ -113,7 +131,9 @@ def test_export_then_import_as_keyframes(synthetic_store, tmp_path):
     # an annotator "corrects" a non-keyframe: its gt traced as LabelMe, fed back as a keyframe
     frame = next(f for f in store.frame_ids if f not in store.keyframes)
     gt = store.gt(frame)
-    corrected = write_json(tmp_path / f"{frame}.json", trace_shapes(gt, CLASSES.names), *store.size, image=f"../color/{frame}.png")
+    corrected = write_json(
+        tmp_path / f"{frame}.json", trace_shapes(gt, CLASSES.names), *store.size, image=f"../color/{frame}.png"
+    )
     assert cli(["import", str(store_dir), str(corrected)]) == 0
     store = FrameStore(store_dir)
     assert frame in store.keyframes and store.keyframes == [f for f in store.frame_ids if f in store.keyframes]

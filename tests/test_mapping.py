@@ -7,7 +7,6 @@ from collections import Counter
 from types import SimpleNamespace
 
 import numpy as np
-import pandas as pd
 import pytest
 
 from labelprop.errors import InputError
@@ -20,14 +19,29 @@ from labelprop.mapping.export import read_labelled_ply, read_map_arrays, write_l
 from labelprop.mapping.fusion import FusedPixels, fuse_frames, pack_keys, unpack_keys
 from labelprop.mapping.vote import geometric_mean_unary, majority_vote, safe_log
 
-CRF = {"iterations": 10, "appearance_weight": 5.0, "appearance_theta_m": 0.2, "appearance_theta_color": 20.0,
-       "smoothness_weight": 3.0, "smoothness_theta_m": 0.08, "probability_floor": 1e-4}
+CRF = {
+    "iterations": 10,
+    "appearance_weight": 5.0,
+    "appearance_theta_m": 0.2,
+    "appearance_theta_color": 20.0,
+    "smoothness_weight": 3.0,
+    "smoothness_theta_m": 0.08,
+    "probability_floor": 1e-4,
+}
 
 
 def fused_from(voxel: np.ndarray) -> FusedPixels:
     n = int(voxel.max()) + 1
-    return FusedPixels(0.05, np.zeros(len(voxel), np.int32), np.arange(len(voxel)), voxel.astype(np.int64),
-                       np.zeros((n, 3), np.int64), np.zeros((n, 3), np.float32), np.zeros((n, 3), np.float32), np.bincount(voxel, minlength=n))
+    return FusedPixels(
+        0.05,
+        np.zeros(len(voxel), np.int32),
+        np.arange(len(voxel)),
+        voxel.astype(np.int64),
+        np.zeros((n, 3), np.int64),
+        np.zeros((n, 3), np.float32),
+        np.zeros((n, 3), np.float32),
+        np.bincount(voxel, minlength=n),
+    )
 
 
 def test_majority_vote_matches_brute_force():
@@ -95,7 +109,12 @@ def test_dense_crf_in_morton_order_matches_pydensecrf_in_input_order():
     rng = np.random.default_rng(1)
     points = rng.uniform(0, 2, (3000, 3))
     labels_true = (points[:, 0] > 1).astype(int) + 2 * (points[:, 2] > 1)
-    colors = np.clip(np.array([[30, 30, 30], [200, 30, 30], [30, 200, 30], [30, 30, 200]])[labels_true] + rng.normal(0, 10, (3000, 3)), 0, 255)
+    colors = np.clip(
+        np.array([[30, 30, 30], [200, 30, 30], [30, 200, 30], [30, 30, 200]])[labels_true]
+        + rng.normal(0, 10, (3000, 3)),
+        0,
+        255,
+    )
     logits = rng.normal(0, 1, (3000, 4))
     logits[np.arange(3000), labels_true] += 1.0
     unary = -np.log(np.exp(logits) / np.exp(logits).sum(axis=1, keepdims=True))
@@ -143,8 +162,14 @@ def test_ply_and_map_round_trip(tmp_path):
     np.testing.assert_array_equal(back_labels, labels)
     with pytest.raises(InputError, match="class colours"):
         read_labelled_ply(tmp_path / "m.ply", palette[:2])
-    arrays = {"centroid": points.astype(np.float32), "color": np.zeros((3, 3), np.float32), "count": np.ones(3, np.int64),
-              "truth": labels, "baseline": labels, "ours": labels}
+    arrays = {
+        "centroid": points.astype(np.float32),
+        "color": np.zeros((3, 3), np.float32),
+        "count": np.ones(3, np.int64),
+        "truth": labels,
+        "baseline": labels,
+        "ours": labels,
+    }
     write_map_arrays(tmp_path / "map.npz", arrays)
     np.testing.assert_array_equal(read_map_arrays(tmp_path / "map.npz")["ours"], labels)
     with pytest.raises(InputError, match="mapping_map"):
@@ -163,8 +188,10 @@ def test_table2_precision_by_hand():
 
 
 def test_table3_average_row():
-    rows = [{"scene": "scene1", "paper_scene": "scene1", "baseline": 0.8, "ours": 0.9, "voxels": 10, "crf_seconds": 0.1},
-            {"scene": "scene2", "paper_scene": "scene2", "baseline": 0.6, "ours": 0.5, "voxels": 30, "crf_seconds": 0.3}]
+    rows = [
+        {"scene": "scene1", "paper_scene": "scene1", "baseline": 0.8, "ours": 0.9, "voxels": 10, "crf_seconds": 0.1},
+        {"scene": "scene2", "paper_scene": "scene2", "baseline": 0.6, "ours": 0.5, "voxels": 30, "crf_seconds": 0.3},
+    ]
     frame = table3(rows)
     average = frame.iloc[-1]
     assert average["scene"] == "average"
@@ -197,10 +224,17 @@ def test_short_run_on_synthetic_store(synthetic_store, tmp_path):
     store, poses = synthetic_store, synthetic_store.poses_gt()
     params = config["mapping"]
     segments = segment_sequence(store, poses, config["segmentation"], progress=False)
-    features = sequence_features(store, poses, segments, params["features"], config["segmentation"]["felzenszwalb"], len(classes), progress=False)
+    features = sequence_features(
+        store, poses, segments, params["features"], config["segmentation"]["felzenszwalb"], len(classes), progress=False
+    )
     x, y = training_set({store.name: features}, store.name, "leave_one_scene_out", 1)  # one scene: keyframes
     classifier = train_classifier(x, y, len(classes) - 1, params["classifier"])
-    outputs = SimpleNamespace(arrays=tmp_path / "map.npz", metrics=tmp_path / "m.json", ply=tmp_path / "o.ply", baseline_ply=tmp_path / "b.ply")
+    outputs = SimpleNamespace(
+        arrays=tmp_path / "map.npz",
+        metrics=tmp_path / "m.json",
+        ply=tmp_path / "o.ply",
+        baseline_ply=tmp_path / "b.ply",
+    )
     metrics = map_sequence(store, poses, features, segments, classifier, params, classes, 1, outputs)
     assert metrics["protocol"] == "keyframes" and metrics["test_frames"] == len(store.frame_ids) - len(store.keyframes)
     assert metrics["voxels"] > 100 and 0.3 < metrics["baseline"] <= 1 and 0.3 < metrics["ours"] <= 1

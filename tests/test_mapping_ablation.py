@@ -6,22 +6,53 @@ import numpy as np
 import pytest
 
 from labelprop.errors import InputError
-from labelprop.evaluation.mapping_ablation import CEILING, CLAIMS, FLOOR, ablation_table, claim_tests, floor_accuracies, reading
-from labelprop.mapping.ablation import PAPER_BASELINE, PAPER_OURS, cell_name, cells, evidence_variants, oracle_scores, segment_scores
+from labelprop.evaluation.mapping_ablation import (
+    CEILING,
+    CLAIMS,
+    FLOOR,
+    ablation_table,
+    claim_tests,
+    floor_accuracies,
+    reading,
+)
+from labelprop.mapping.ablation import (
+    PAPER_BASELINE,
+    PAPER_OURS,
+    cell_name,
+    cells,
+    evidence_variants,
+    oracle_scores,
+    segment_scores,
+)
 from labelprop.mapping.evidence import EvidenceAccumulator, VoxelEvidence, read_evidence, write_evidence
 from labelprop.mapping.fusion import FusedPixels
 from labelprop.mapping.labelling import FUSIONS, label_voxels, unary_energy, voxel_accuracy
 from labelprop.semantics.sequence import SegmentTable
 
-CRF = {"iterations": 5, "appearance_weight": 5.0, "appearance_theta_m": 0.2, "appearance_theta_color": 20.0,
-       "smoothness_weight": 3.0, "smoothness_theta_m": 0.08, "probability_floor": 1e-4}
+CRF = {
+    "iterations": 5,
+    "appearance_weight": 5.0,
+    "appearance_theta_m": 0.2,
+    "appearance_theta_color": 20.0,
+    "smoothness_weight": 3.0,
+    "smoothness_theta_m": 0.08,
+    "probability_floor": 1e-4,
+}
 
 
 def two_voxel_fusion() -> FusedPixels:
     """One 2x2 frame: pixels 0, 1, 2 fused into voxel 0, pixel 3 into voxel 1."""
     voxel = np.array([0, 0, 0, 1])
-    return FusedPixels(0.05, np.zeros(4, np.int32), np.arange(4), voxel, np.zeros((2, 3), np.int64),
-                       np.array([[0, 0, 0], [1, 0, 0]], np.float32), np.full((2, 3), 128, np.float32), np.bincount(voxel))
+    return FusedPixels(
+        0.05,
+        np.zeros(4, np.int32),
+        np.arange(4),
+        voxel,
+        np.zeros((2, 3), np.int64),
+        np.array([[0, 0, 0], [1, 0, 0]], np.float32),
+        np.full((2, 3), 128, np.float32),
+        np.bincount(voxel),
+    )
 
 
 def test_evidence_sums_votes_logs_and_probabilities_by_hand():
@@ -46,8 +77,15 @@ def test_evidence_names_a_segment_without_scores():
 def evidence(votes, prob_sum, log_sum, truth) -> VoxelEvidence:
     votes = np.asarray(votes)
     n = len(votes)
-    return VoxelEvidence(votes, np.asarray(log_sum, float), np.asarray(prob_sum, float), votes.sum(axis=1), np.asarray(truth),
-                         np.arange(3 * n, dtype=np.float32).reshape(n, 3) * 10, np.zeros((n, 3), np.float32))
+    return VoxelEvidence(
+        votes,
+        np.asarray(log_sum, float),
+        np.asarray(prob_sum, float),
+        votes.sum(axis=1),
+        np.asarray(truth),
+        np.arange(3 * n, dtype=np.float32).reshape(n, 3) * 10,
+        np.zeros((n, 3), np.float32),
+    )
 
 
 def test_unaries_by_hand_and_where_they_disagree():
@@ -65,7 +103,9 @@ def test_unaries_by_hand_and_where_they_disagree():
 
 
 def test_vote_fusion_is_the_majority_and_crf_cells_label_every_voxel():
-    ev = evidence([[3, 1], [0, 2], [1, 4]], [[3, 1], [0, 2], [1, 4]], np.log([[0.7, 0.3], [0.1, 0.9], [0.2, 0.8]]), [1, 2, 0])
+    ev = evidence(
+        [[3, 1], [0, 2], [1, 4]], [[3, 1], [0, 2], [1, 4]], np.log([[0.7, 0.3], [0.1, 0.9], [0.2, 0.8]]), [1, 2, 0]
+    )
     labels, seconds = label_voxels(ev, "vote", {})
     np.testing.assert_array_equal(labels, [1, 2, 2])
     assert seconds == 0.0
@@ -99,7 +139,9 @@ def test_grid_crosses_every_switch_once():
 
 
 def test_oracle_scores_are_one_hot_on_the_true_class():
-    table = SegmentTable(np.array([0, 0, 1]), np.array([1, 2, 1]), np.zeros((3, 4), np.float32), np.array([2, 0, 1]), np.full(3, -1))
+    table = SegmentTable(
+        np.array([0, 0, 1]), np.array([1, 2, 1]), np.zeros((3, 4), np.float32), np.array([2, 0, 1]), np.full(3, -1)
+    )
     frames = oracle_scores(table, 3)
     np.testing.assert_array_equal(frames[0][0], [1, 2])
     np.testing.assert_array_equal(frames[0][1], [[0, 1, 0], [1 / 3, 1 / 3, 1 / 3]])

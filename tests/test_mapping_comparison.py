@@ -12,12 +12,31 @@ from labelprop.world_comparison import ComparisonError
 def write_run(root, ours: float, mapped: float):
     tables = root / "tables"
     tables.mkdir(parents=True)
-    pd.DataFrame({"scene": ["s1", "mean"], "frames": [150, 150], "mapped": [mapped, mapped], "mean_translation_m": [0.1, 0.1],
-                  "mean_rotation_deg": [3.0, 3.0], "up_error_deg": [0.5, 0.5], "height_error_cm": [1.0, 1.0]}).to_csv(tables / "mapping_frames.csv", index=False)
-    pd.DataFrame({"scene": ["s1", "average"], "baseline": [60.0, 60.0], "ours": [ours, ours], "gain": [ours - 60, ours - 60]}).to_csv(tables / "mapping_table3.csv", index=False)
-    pd.DataFrame({"class": ["wall", "per-pixel", "per-class"], "ours": [70.0, 72.0, 20.0]}).to_csv(tables / "mapping_table2.csv", index=False)
-    pd.DataFrame({"scene": ["s1", "s2", "mean"], "method": ["consistent", "consistent", "consistent"],
-                  "ue_3d_median": [10.0, 20.0, 99.0], "switch_fraction": [0.02, 0.04, 0.03]}).to_csv(tables / "mapping_table1.csv", index=False)
+    pd.DataFrame(
+        {
+            "scene": ["s1", "mean"],
+            "frames": [150, 150],
+            "mapped": [mapped, mapped],
+            "mean_translation_m": [0.1, 0.1],
+            "mean_rotation_deg": [3.0, 3.0],
+            "up_error_deg": [0.5, 0.5],
+            "height_error_cm": [1.0, 1.0],
+        }
+    ).to_csv(tables / "mapping_frames.csv", index=False)
+    pd.DataFrame(
+        {"scene": ["s1", "average"], "baseline": [60.0, 60.0], "ours": [ours, ours], "gain": [ours - 60, ours - 60]}
+    ).to_csv(tables / "mapping_table3.csv", index=False)
+    pd.DataFrame({"class": ["wall", "per-pixel", "per-class"], "ours": [70.0, 72.0, 20.0]}).to_csv(
+        tables / "mapping_table2.csv", index=False
+    )
+    pd.DataFrame(
+        {
+            "scene": ["s1", "s2", "mean"],
+            "method": ["consistent", "consistent", "consistent"],
+            "ue_3d_median": [10.0, 20.0, 99.0],
+            "switch_fraction": [0.02, 0.04, 0.03],
+        }
+    ).to_csv(tables / "mapping_table1.csv", index=False)
     return root
 
 

@@ -8,9 +8,21 @@ import pytest
 
 from labelprop.evaluation.mapping_frames import frames_table
 from labelprop.io import FrameStore
-from labelprop.mapping.frames import gravity_frame, mapped_frames, motion_keyframes, rotation_deg, scaled_step, write_frame_subset
+from labelprop.mapping.frames import (
+    gravity_frame,
+    mapped_frames,
+    motion_keyframes,
+    rotation_deg,
+    scaled_step,
+    write_frame_subset,
+)
 
-FEATURES = {"min_depth_m": 0.1, "max_depth_m": 10.0, "normal_step": scaled_step(10, 160), "floor_percentile": 1.0}  # the 160x120 store
+FEATURES = {
+    "min_depth_m": 0.1,
+    "max_depth_m": 10.0,
+    "normal_step": scaled_step(10, 160),
+    "floor_percentile": 1.0,
+}  # the 160x120 store
 
 
 def pose(x: float = 0.0, yaw_deg: float = 0.0) -> np.ndarray:
@@ -80,8 +92,20 @@ def test_mapped_frames_keeps_the_annotated_keyframes_and_rejects_unknown_setting
 
 
 def test_frames_table_has_a_mean_row():
-    reports = [{"sequence": s, "selection": "motion", "gravity": "estimate", "frames": 150, "mapped": m, "mean_translation_m": 0.1,
-                "mean_rotation_deg": 5.0, "up_error_deg": e, "height_error_m": 0.02} for s, m, e in (("a", 30, 1.0), ("b", 40, 3.0))]
+    reports = [
+        {
+            "sequence": s,
+            "selection": "motion",
+            "gravity": "estimate",
+            "frames": 150,
+            "mapped": m,
+            "mean_translation_m": 0.1,
+            "mean_rotation_deg": 5.0,
+            "up_error_deg": e,
+            "height_error_m": 0.02,
+        }
+        for s, m, e in (("a", 30, 1.0), ("b", 40, 3.0))
+    ]
     table = frames_table(reports).set_index("scene")
     assert table.loc["mean", "mapped"] == 35 and table.loc["mean", "up_error_deg"] == 2.0
     assert table.loc["a", "height_error_cm"] == pytest.approx(2.0)

@@ -5,14 +5,34 @@ import pytest
 import torch
 
 from labelprop.io.images import write_color, write_label
-from labelprop.nets import LabelledImages, Sample, SegNet, class_pixel_counts, median_frequency_weights, predict_labels, train_segnet
+from labelprop.nets import (
+    LabelledImages,
+    Sample,
+    SegNet,
+    class_pixel_counts,
+    median_frequency_weights,
+    predict_labels,
+    train_segnet,
+)
 from labelprop.nets.data import MEAN, STD
 from labelprop.nets.segnet import DecoderStage, EncoderStage, max_unpool2x2
 from labelprop.nets.training import load_model, save_model, weighted_loss
 
 TINY = {
-    "widths": [4, 8], "convs": [1, 1], "batch_size": 2, "optimizer": "adam", "lr": 0.01, "lr_schedule": "constant", "lr_power": 0.9, "momentum": 0.9,
-    "weight_decay": 0.0, "hflip": True, "seed": 0, "device": "cpu", "num_threads": 1, "checkpoint_every": 3,
+    "widths": [4, 8],
+    "convs": [1, 1],
+    "batch_size": 2,
+    "optimizer": "adam",
+    "lr": 0.01,
+    "lr_schedule": "constant",
+    "lr_power": 0.9,
+    "momentum": 0.9,
+    "weight_decay": 0.0,
+    "hflip": True,
+    "seed": 0,
+    "device": "cpu",
+    "num_threads": 1,
+    "checkpoint_every": 3,
 }
 
 
@@ -86,7 +106,9 @@ def tiny_images(tmp_path):
         label = np.ones((16, 24), np.uint8)
         label[:, 12 + i % 3 :] = 2
         label[0] = 0
-        rgb = np.where(label[..., None] == 2, 200, 40).astype(np.uint8) + rng.integers(0, 20, (16, 24, 3), dtype=np.uint8)
+        rgb = np.where(label[..., None] == 2, 200, 40).astype(np.uint8) + rng.integers(
+            0, 20, (16, 24, 3), dtype=np.uint8
+        )
         write_color(tmp_path / f"{i}.png", rgb)
         write_label(tmp_path / f"{i}_l.png", label)
         samples.append(Sample(str(tmp_path / f"{i}.png"), str(tmp_path / f"{i}_l.png"), "s", str(i), "gt"))
@@ -124,7 +146,9 @@ def test_resume_after_interruption_gives_the_same_weights(tiny_images, tmp_path)
     decaying = dict(TINY, lr_schedule="poly")  # the step size depends on the iteration: resuming must keep it
     straight = train_segnet(tiny_images, weights, decaying, iterations=6, progress=False)
     ckpt = tmp_path / "ckpt"
-    first = train_segnet(tiny_images, weights, decaying, iterations=6, checkpoint_dir=ckpt, progress=False, stop_after=3)
+    first = train_segnet(
+        tiny_images, weights, decaying, iterations=6, checkpoint_dir=ckpt, progress=False, stop_after=3
+    )
     assert len(first.losses) == 3 and (ckpt / "checkpoint.pt").is_file()
     resumed = train_segnet(tiny_images, weights, decaying, iterations=6, checkpoint_dir=ckpt, progress=False)
     assert resumed.resumed_from == 3
@@ -132,7 +156,9 @@ def test_resume_after_interruption_gives_the_same_weights(tiny_images, tmp_path)
     for p, q in zip(straight.model.state_dict().values(), resumed.model.state_dict().values()):
         assert torch.equal(p, q)
     # a checkpoint written for other settings is not resumed
-    other = train_segnet(tiny_images, weights, dict(TINY, lr=0.02), iterations=6, checkpoint_dir=ckpt, progress=False, stop_after=1)
+    other = train_segnet(
+        tiny_images, weights, dict(TINY, lr=0.02), iterations=6, checkpoint_dir=ckpt, progress=False, stop_after=1
+    )
     assert other.resumed_from == 0
 
 

@@ -14,15 +14,25 @@ from labelprop.segmentation.graph_segments import segment_frame
 from labelprop.semantics import feature_names, train_classifier
 from labelprop.semantics.gravity import CAMERA_UP, gravity_aligned_pose, gravity_up
 from labelprop.semantics.nyu_labelled import (
-    held_out_confusion, labelled_set_features, read_labelled_set, read_splits, write_labelled_set,
+    held_out_confusion,
+    labelled_set_features,
+    read_labelled_set,
+    read_splits,
+    write_labelled_set,
 )
 from nyu_files import camera_rotation, write_room_set, write_splits
 
 
 def surface_normals(rotation, rng, n=600):
     """Camera-frame normals of floor (up) and two walls, with noise and 20 % clutter."""
-    world = np.concatenate([np.tile([0.0, 0.0, 1.0], (n, 1)), np.tile([0.0, -1.0, 0.0], (n // 2, 1)),
-                            np.tile([1.0, 0.0, 0.0], (n // 2, 1)), rng.normal(size=(n // 2, 3))])
+    world = np.concatenate(
+        [
+            np.tile([0.0, 0.0, 1.0], (n, 1)),
+            np.tile([0.0, -1.0, 0.0], (n // 2, 1)),
+            np.tile([1.0, 0.0, 0.0], (n // 2, 1)),
+            rng.normal(size=(n // 2, 3)),
+        ]
+    )
     world += rng.normal(0.0, 0.05, world.shape)
     world /= np.linalg.norm(world, axis=1, keepdims=True)
     return world @ rotation  # world -> camera: R^T n, row-wise
@@ -78,7 +88,11 @@ def room_set(tmp_path_factory):
 
 def test_labelled_set_features_follow_the_splits(room_set, tmp_path):
     _, classes, _, _, data = room_set
-    assert sorted(set(data.train_image.tolist())) == list(range(6)) and sorted(set(data.test_image.tolist())) == [6, 7, 8]
+    assert sorted(set(data.train_image.tolist())) == list(range(6)) and sorted(set(data.test_image.tolist())) == [
+        6,
+        7,
+        8,
+    ]
     assert data.test_counts.shape == (len(data.test_features), len(classes))
     assert data.test_counts.sum() == 3 * 96 * 72  # every test pixel is in exactly one segment
     wall, floor, picture = (classes.id_of(n) for n in ("wall", "floor", "picture"))
@@ -106,7 +120,9 @@ def test_held_out_confusion_counts_every_test_pixel_once(room_set):
     predicted = classifier.predict_proba(data.test_features).argmax(axis=1) + 1
     expected = np.zeros_like(confusion)
     for image in (6, 7, 8):
-        segments = segment_frame(mat.image(image), felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"])
+        segments = segment_frame(
+            mat.image(image), felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]
+        )
         painted = predicted[data.test_image == image][np.searchsorted(np.unique(segments), segments)]
         np.add.at(expected, (mat.class_labels(image, table), painted), 1)
     expected[0] = 0  # unknown ground truth is not scored

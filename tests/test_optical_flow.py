@@ -11,7 +11,13 @@ from labelprop.classes import ClassSet
 from labelprop.config import compose_config
 from labelprop.errors import InputError
 from labelprop.evaluation.table2 import evaluate_run
-from labelprop.propagation import PropagatedLabels, decode_labels, optical_flow_variant, parse_optical_flow_variant, propagate_optical_flow
+from labelprop.propagation import (
+    PropagatedLabels,
+    decode_labels,
+    optical_flow_variant,
+    parse_optical_flow_variant,
+    propagate_optical_flow,
+)
 from labelprop.propagation.flow import dense_flow, flow_targets, to_gray
 from labelprop.propagation.histograms import chi2_distance, chi2_similarity, superpixel_histograms
 from labelprop.propagation.optical_flow import flow_order, flow_scores, flowed_candidates, transfer_scores
@@ -19,8 +25,13 @@ from labelprop.split import split_keyframes
 from labelprop.superpixels import read_superpixels, write_superpixels
 from labelprop.superpixels.run import segment_sequence
 
-FLOW = {"flow": "dis", "dis_preset": "medium", "hsv_bins": [8, 4, 4], "combine": "sum",
-        "farneback": {"pyr_scale": 0.5, "levels": 5, "winsize": 21, "iterations": 3, "poly_n": 7, "poly_sigma": 1.5}}
+FLOW = {
+    "flow": "dis",
+    "dis_preset": "medium",
+    "hsv_bins": [8, 4, 4],
+    "combine": "sum",
+    "farneback": {"pyr_scale": 0.5, "levels": 5, "winsize": 21, "iterations": 3, "poly_n": 7, "poly_sigma": 1.5},
+}
 CRF = {"potts": 2.5, "no_evidence": "crf", "max_cycles": 2, "band_px": 3}
 
 
@@ -70,8 +81,12 @@ def test_iou_weighting_on_hand_made_superpixels():
     # two candidates of one class: sum adds them, max keeps the best
     fractions = np.array([[0, 1.0], [0, 1.0], [0, 1.0]])
     cand = flowed_candidates(segments, previous, flow_targets(zero))
-    np.testing.assert_allclose(flow_scores(cand, np.ones((2, 1)), np.ones((3, 1)), fractions, 2, "sum")[:, 1], [5 / 6, 5 / 6])
-    np.testing.assert_allclose(flow_scores(cand, np.ones((2, 1)), np.ones((3, 1)), fractions, 2, "max")[:, 1], [0.5, 0.5])
+    np.testing.assert_allclose(
+        flow_scores(cand, np.ones((2, 1)), np.ones((3, 1)), fractions, 2, "sum")[:, 1], [5 / 6, 5 / 6]
+    )
+    np.testing.assert_allclose(
+        flow_scores(cand, np.ones((2, 1)), np.ones((3, 1)), fractions, 2, "max")[:, 1], [0.5, 0.5]
+    )
     with pytest.raises(ValueError, match="combine"):
         flow_scores(cand, np.ones((2, 1)), np.ones((3, 1)), fractions, 2, "mean")
 
@@ -88,7 +103,13 @@ def textured_scene(height=96, width=128, seed=0):
 
 def shift(image, dx, dy):
     """Content moves by (+dx, +dy): out[y, x] = image[y - dy, x - dx] (edge-replicated)."""
-    return cv2.warpAffine(image, np.float32([[1, 0, dx], [0, 1, dy]]), image.shape[1::-1], flags=cv2.INTER_NEAREST, borderMode=cv2.BORDER_REPLICATE)
+    return cv2.warpAffine(
+        image,
+        np.float32([[1, 0, dx], [0, 1, dy]]),
+        image.shape[1::-1],
+        flags=cv2.INTER_NEAREST,
+        borderMode=cv2.BORDER_REPLICATE,
+    )
 
 
 @pytest.mark.parametrize("method", ["dis", "farneback"])
@@ -102,7 +123,10 @@ def test_labels_follow_a_pure_translation(method):
     np.testing.assert_allclose(np.median(flow[interior].reshape(-1, 2), axis=0), [-dx, -dy], atol=0.3)
     blocks_prev = (np.arange(96)[:, None] // 16) * 8 + np.arange(128)[None] // 16  # k-1 superpixels
     blocks = shift(blocks_prev.astype(np.uint16), dx, dy).astype(np.int64)  # frame k: the same regions, moved
-    hist, hist_prev = superpixel_histograms(rgb, blocks, [8, 4, 4]), superpixel_histograms(rgb_prev, blocks_prev, [8, 4, 4])
+    hist, hist_prev = (
+        superpixel_histograms(rgb, blocks, [8, 4, 4]),
+        superpixel_histograms(rgb_prev, blocks_prev, [8, 4, 4]),
+    )
     scores = transfer_scores(flow, blocks, blocks_prev, labels_prev, hist, hist_prev, 5)
     labels, confidence = decode_labels(scores, blocks, CRF)
     assert np.mean(labels[dy:, dx:] == labels_true[dy:, dx:]) > 0.99
@@ -112,8 +136,16 @@ def test_labels_follow_a_pure_translation(method):
 def test_order_forward_from_each_keyframe_and_backward_before_the_first():
     frames = list("abcdefghij")
     order = flow_order(frames, ["g", "c"])
-    assert order == [("b", "c", "c"), ("a", "b", "c"), ("d", "c", "c"), ("e", "d", "c"), ("f", "e", "c"),
-                     ("h", "g", "g"), ("i", "h", "g"), ("j", "i", "g")]
+    assert order == [
+        ("b", "c", "c"),
+        ("a", "b", "c"),
+        ("d", "c", "c"),
+        ("e", "d", "c"),
+        ("f", "e", "c"),
+        ("h", "g", "g"),
+        ("i", "h", "g"),
+        ("j", "i", "g"),
+    ]
     with pytest.raises(InputError, match="no propagation keyframe"):
         flow_order(frames, [])
     with pytest.raises(InputError, match="not a frame"):
@@ -136,8 +168,16 @@ def flow_run(synthetic_store, tmp_path_factory):
     split = split_keyframes(synthetic_store.keyframes, 0.75, 0, synthetic_store.name)
     classes = ClassSet.from_dict(config["classes"]["propagation"])
     superpixels = read_superpixels(root / "sp", synthetic_store.size)
-    propagate_optical_flow(synthetic_store, split["propagate"], superpixels, config["propagation"], classes.palette,
-                           root / "out", info={"method": "optical_flow"}, progress=False)
+    propagate_optical_flow(
+        synthetic_store,
+        split["propagate"],
+        superpixels,
+        config["propagation"],
+        classes.palette,
+        root / "out",
+        info={"method": "optical_flow"},
+        progress=False,
+    )
     return config, root, split, classes, superpixels
 
 
@@ -159,13 +199,39 @@ def test_bad_input_names_the_problem_and_writes_nothing(synthetic_store, flow_ru
     config, root, split, classes, superpixels = flow_run
     params = config["propagation"]
     with pytest.raises(ValueError, match="optical_flow.flow must be one of"):
-        propagate_optical_flow(synthetic_store, split["propagate"], superpixels, {**params, "optical_flow": {**params["optical_flow"], "flow": "tvl1"}},
-                               classes.palette, tmp_path / "a", progress=False)
+        propagate_optical_flow(
+            synthetic_store,
+            split["propagate"],
+            superpixels,
+            {**params, "optical_flow": {**params["optical_flow"], "flow": "tvl1"}},
+            classes.palette,
+            tmp_path / "a",
+            progress=False,
+        )
     with pytest.raises(InputError, match="class id .* outside the class set"):
-        propagate_optical_flow(synthetic_store, split["propagate"], superpixels, params, classes.palette[:2], tmp_path / "b", progress=False)
+        propagate_optical_flow(
+            synthetic_store,
+            split["propagate"],
+            superpixels,
+            params,
+            classes.palette[:2],
+            tmp_path / "b",
+            progress=False,
+        )
     partial = tmp_path_factory.mktemp("partial") / "sp"
-    write_superpixels(partial, {f: superpixels[f] for f in superpixels.frame_ids if f != PropagatedLabels(root / "out").frames[-1]}, {"method": "truncated"})
+    write_superpixels(
+        partial,
+        {f: superpixels[f] for f in superpixels.frame_ids if f != PropagatedLabels(root / "out").frames[-1]},
+        {"method": "truncated"},
+    )
     with pytest.raises(InputError, match="no superpixels for frame"):
-        propagate_optical_flow(synthetic_store, split["propagate"], read_superpixels(partial, synthetic_store.size), params,
-                               classes.palette, tmp_path / "c", progress=False)
+        propagate_optical_flow(
+            synthetic_store,
+            split["propagate"],
+            read_superpixels(partial, synthetic_store.size),
+            params,
+            classes.palette,
+            tmp_path / "c",
+            progress=False,
+        )
     assert not any(tmp_path.iterdir())

@@ -10,9 +10,9 @@ from scipy.spatial.transform import Rotation
 from labelprop.config import compose_config
 from labelprop.config.poses import PosesConfig
 from labelprop.errors import InputError
-from labelprop.geometry import Intrinsics, backproject, invert_rigid, project, transform_points, zbuffer
+from labelprop.geometry import Intrinsics, invert_rigid, transform_points
 from labelprop.poses import chain_trajectory, estimate_frames, kabsch, make_frame, ransac_rigid, trajectory_error
-from labelprop.poses.chain import FrameStatus, anchor_trajectory
+from labelprop.poses.chain import anchor_trajectory
 from labelprop.poses.icp import icp, icp_image, icp_size
 
 INTR = Intrinsics(320, 240, 290.0, 290.0, 159.5, 119.5)
@@ -57,7 +57,13 @@ def room_view(pose: np.ndarray, intr: Intrinsics = INTR):
     best_t = np.full(u.shape, np.inf)
     coords = np.zeros(u.shape + (2,))
     # planes: x = +-1.2, y = +-1.0, z = 3.5 (back wall)
-    for axis, offset, (a, b) in ((0, 1.2, (1, 2)), (0, -1.2, (1, 2)), (1, 1.0, (0, 2)), (1, -1.0, (0, 2)), (2, 3.5, (0, 1))):
+    for axis, offset, (a, b) in (
+        (0, 1.2, (1, 2)),
+        (0, -1.2, (1, 2)),
+        (1, 1.0, (0, 2)),
+        (1, -1.0, (0, 2)),
+        (2, 3.5, (0, 1)),
+    ):
         with np.errstate(divide="ignore", invalid="ignore"):
             t = (offset - origin[axis]) / d_world[..., axis]
         hit = (t > 0) & (t < best_t)
@@ -148,8 +154,12 @@ def test_feature_odometry_recovers_known_motion(descriptor):
 
 def test_keypoints_on_every_frame_join_the_tracked_corners():
     gt = circle_poses(4)
-    runs = {use: estimate_frames(room_frames(gt), INTR, "odometry", cfg(features__keypoints=use, features__descriptor_scale=1.0))
-            for use in ("fallback", "always")}
+    runs = {
+        use: estimate_frames(
+            room_frames(gt), INTR, "odometry", cfg(features__keypoints=use, features__descriptor_scale=1.0)
+        )
+        for use in ("fallback", "always")
+    }
     fallback, always = (runs[u][1][1:] for u in ("fallback", "always"))
     # the tracked corners suffice here, so only `always` adds descriptor matches
     assert all(a.correspondences > f.correspondences for a, f in zip(always, fallback))

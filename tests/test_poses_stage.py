@@ -67,7 +67,9 @@ def test_error_json_and_table(synthetic_store, estimated, tmp_path):
     )
     assert set(trajectories) == {"gt", "odometry", "rgbd_odometry"}
     write_errors(errors, tmp_path / "error.json")
-    frame = poses_table([synthetic_store.name], [tmp_path / "error.json"], tmp_path / "poses.csv", tmp_path / "poses.md")
+    frame = poses_table(
+        [synthetic_store.name], [tmp_path / "error.json"], tmp_path / "poses.csv", tmp_path / "poses.md"
+    )
     assert list(frame["method"]) == ["odometry", "rgbd_odometry", "odometry", "rgbd_odometry"]
     assert frame["ate_rmse_m"].notna().all()
     assert "ATE" in (tmp_path / "poses.md").read_text()

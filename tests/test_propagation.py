@@ -13,15 +13,30 @@ from labelprop.errors import InputError
 from labelprop.evaluation.table2 import evaluate_run, propagation_table
 from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStore
-from labelprop.propagation import PropagatedLabels, decode_labels, parse_variant, projection_variant, propagate_projection, propagation_sources
+from labelprop.propagation import (
+    PropagatedLabels,
+    decode_labels,
+    parse_variant,
+    projection_variant,
+    propagate_projection,
+    propagation_sources,
+)
 from labelprop.propagation.projection import LabelledCloud, keyframe_cloud, keyframe_fractions, project_votes
 from labelprop.split import split_keyframes
 from labelprop.superpixels import read_superpixels
 from labelprop.superpixels.run import segment_sequence
 
 INTR = Intrinsics(8, 6, 4.0, 4.0, 3.5, 2.5)
-PARAMS = {"occlusion": "depth", "depth_tolerance_m": 0.05, "depth_tolerance_rel": 0.03, "accept_missing_depth": True,
-          "potts": 2.5, "no_evidence": "crf", "max_cycles": 2, "band_px": 1}
+PARAMS = {
+    "occlusion": "depth",
+    "depth_tolerance_m": 0.05,
+    "depth_tolerance_rel": 0.03,
+    "accept_missing_depth": True,
+    "potts": 2.5,
+    "no_evidence": "crf",
+    "max_cycles": 2,
+    "band_px": 1,
+}
 
 
 def pose_x(x):
@@ -68,7 +83,9 @@ def occlusion_cloud():
 def test_zbuffer_keeps_the_nearest_point_and_the_paper_mode_keeps_both():
     depth = np.full((6, 8), 1.0, np.float32)
     centre = 3 * 8 + 4  # x = y = 0 lands on (cx, cy) = (3.5, 2.5), i.e. pixel (u=4, v=3)
-    pixels, labels, multiple = project_votes(occlusion_cloud(), np.eye(4), depth, INTR, {**PARAMS, "occlusion": "zbuffer"})
+    pixels, labels, multiple = project_votes(
+        occlusion_cloud(), np.eye(4), depth, INTR, {**PARAMS, "occlusion": "zbuffer"}
+    )
     assert not multiple and pixels.tolist() == [centre] and labels.tolist() == [2]
     pixels, labels, multiple = project_votes(occlusion_cloud(), np.eye(4), depth, INTR, {**PARAMS, "occlusion": "none"})
     assert multiple and sorted(labels.tolist()) == [1, 2] and set(pixels.tolist()) == {centre}
@@ -121,13 +138,23 @@ def propagated(synthetic_store, tmp_path_factory):
     segment_sequence(synthetic_store, config["superpixels"], root / "sp", progress=False)
     split = split_keyframes(synthetic_store.keyframes, 0.75, 0, synthetic_store.name)
     classes = ClassSet.from_dict(config["classes"]["propagation"])
-    propagate_projection(synthetic_store, split["propagate"], synthetic_store.poses_gt(), read_superpixels(root / "sp", synthetic_store.size),
-                         config["propagation"], classes.palette, root / "out", progress=False)
+    propagate_projection(
+        synthetic_store,
+        split["propagate"],
+        synthetic_store.poses_gt(),
+        read_superpixels(root / "sp", synthetic_store.size),
+        config["propagation"],
+        classes.palette,
+        root / "out",
+        progress=False,
+    )
     return root, split, classes, config
 
 
 @pytest.mark.parametrize("max_cycles", [1, 2])
-def test_the_fast_crf_labels_the_smoke_frames_as_the_plain_one(synthetic_store, propagated, tmp_path, monkeypatch, max_cycles):
+def test_the_fast_crf_labels_the_smoke_frames_as_the_plain_one(
+    synthetic_store, propagated, tmp_path, monkeypatch, max_cycles
+):
     """The fixed-pixel reduction of labelprop.crf.potts is exact: the smoke sequence propagated
     with it and with the plain alpha-expansion (tests/plain_potts.py) gets the same labels."""
     import labelprop.propagation.decode as decode
@@ -139,8 +166,16 @@ def test_the_fast_crf_labels_the_smoke_frames_as_the_plain_one(synthetic_store, 
     runs = {}
     for name, solver in (("fast", decode.alpha_expansion), ("plain", plain_alpha_expansion)):
         monkeypatch.setattr(decode, "alpha_expansion", solver)
-        propagate_projection(synthetic_store, split["propagate"], synthetic_store.poses_gt(), superpixels, params,
-                             classes.palette, tmp_path / name, progress=False)
+        propagate_projection(
+            synthetic_store,
+            split["propagate"],
+            synthetic_store.poses_gt(),
+            superpixels,
+            params,
+            classes.palette,
+            tmp_path / name,
+            progress=False,
+        )
         runs[name] = PropagatedLabels(tmp_path / name, synthetic_store.size)
     assert runs["fast"].frames == runs["plain"].frames
     for frame_id in runs["fast"].frames:
@@ -155,7 +190,13 @@ def test_end_to_end_on_a_synthetic_store(synthetic_store, propagated):
     with Image.open(root / "out" / "labels" / f"{expected[0]}.png") as image:
         assert image.mode == "P" and image.getpalette()[3:6] == list(classes.colors[1])
     confusions = evaluate_run(synthetic_store, out, split, len(classes))
-    table = propagation_table([{"sequence": synthetic_store.name, "method": "projection", "variant": "v", "protocol": p, "confusion": c} for p, c in confusions.items()], classes.names)
+    table = propagation_table(
+        [
+            {"sequence": synthetic_store.name, "method": "projection", "variant": "v", "protocol": p, "confusion": c}
+            for p, c in confusions.items()
+        ],
+        classes.names,
+    )
     dense = table[(table.protocol == "dense") & (table.sequence == "mean")].iloc[0]
     assert dense["global"] > 75 and dense["paper_global"] == 96.1
     assert 0 < dense["mean_iou"] <= dense["average_per_class"] + 1e-9
@@ -170,20 +211,49 @@ def test_bad_input_label_size_and_missing_pose(synthetic_store, propagated, tmp_
     keyframe = split["propagate"][1]
     del poses[keyframe]
     with pytest.raises(InputError, match=f"no pose for keyframe {keyframe}"):
-        propagate_projection(synthetic_store, split["propagate"], poses, sp, config["propagation"], classes.palette, tmp_path / "a", progress=False)
+        propagate_projection(
+            synthetic_store,
+            split["propagate"],
+            poses,
+            sp,
+            config["propagation"],
+            classes.palette,
+            tmp_path / "a",
+            progress=False,
+        )
     assert not (tmp_path / "a").exists()
     copy = tmp_path / "store"
     shutil.copytree(synthetic_store.root, copy)
     label = copy / "labels" / f"{split['propagate'][0]}.png"
     Image.fromarray(np.zeros((10, 10), np.uint8), mode="L").save(label)
     with pytest.raises(InputError, match=split["propagate"][0]):
-        propagate_projection(FrameStore(copy), split["propagate"], synthetic_store.poses_gt(), sp, config["propagation"], classes.palette, tmp_path / "b", progress=False)
+        propagate_projection(
+            FrameStore(copy),
+            split["propagate"],
+            synthetic_store.poses_gt(),
+            sp,
+            config["propagation"],
+            classes.palette,
+            tmp_path / "b",
+            progress=False,
+        )
     assert not (tmp_path / "b").exists()
     with pytest.raises(InputError, match="no propagation keyframe"):
-        propagate_projection(synthetic_store, [], synthetic_store.poses_gt(), sp, config["propagation"], classes.palette, tmp_path / "c", progress=False)
+        propagate_projection(
+            synthetic_store,
+            [],
+            synthetic_store.poses_gt(),
+            sp,
+            config["propagation"],
+            classes.palette,
+            tmp_path / "c",
+            progress=False,
+        )
 
 
-def test_projection_labels_only_the_scored_frames_and_table_ii_scores_the_same_frames(synthetic_store, propagated, tmp_path):
+def test_projection_labels_only_the_scored_frames_and_table_ii_scores_the_same_frames(
+    synthetic_store, propagated, tmp_path
+):
     from labelprop.propagation.keyframes import scored_frames
 
     root, split, classes, config = propagated
@@ -192,16 +262,27 @@ def test_projection_labels_only_the_scored_frames_and_table_ii_scores_the_same_f
     assert set(split["evaluate"]) <= set(scored) and not set(split["propagate"]) & set(scored)
     assert all(ids.index(f) % 3 == 0 or f in split["evaluate"] for f in scored)
     sp = read_superpixels(root / "sp", synthetic_store.size)
-    propagate_projection(synthetic_store, split["propagate"], synthetic_store.poses_gt(), sp, config["propagation"],
-                         classes.palette, tmp_path / "every3", progress=False, targets=scored)
+    propagate_projection(
+        synthetic_store,
+        split["propagate"],
+        synthetic_store.poses_gt(),
+        sp,
+        config["propagation"],
+        classes.palette,
+        tmp_path / "every3",
+        progress=False,
+        targets=scored,
+    )
     subset = PropagatedLabels(tmp_path / "every3", synthetic_store.size)
     full = PropagatedLabels(root / "out", synthetic_store.size)
     assert subset.frames == scored
     # the same frames, the same labels, whichever run they come from
     assert all(np.array_equal(subset.labels(f), full.labels(f)) for f in scored)
     for name in ("keyframes", "dense"):
-        assert np.array_equal(evaluate_run(synthetic_store, subset, split, len(classes), 3)[name],
-                              evaluate_run(synthetic_store, full, split, len(classes), 3)[name])
+        assert np.array_equal(
+            evaluate_run(synthetic_store, subset, split, len(classes), 3)[name],
+            evaluate_run(synthetic_store, full, split, len(classes), 3)[name],
+        )
     with pytest.raises(InputError, match="every 1-th frame the table scores"):
         evaluate_run(synthetic_store, subset, split, len(classes), 1)
     with pytest.raises(ValueError, match="frame_every"):

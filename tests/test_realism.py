@@ -15,7 +15,7 @@ import yaml
 from labelprop.classes import ClassSet
 from labelprop.datasets import realism
 from labelprop.errors import InputError
-from labelprop.io import FrameStore, FrameStoreWriter, SequenceMeta
+from labelprop.io import FrameStoreWriter, SequenceMeta
 
 REPO = Path(__file__).resolve().parents[1]
 REFERENCE = REPO / "config" / "realism" / "reference.yaml"
@@ -26,15 +26,30 @@ def write_store(path: Path, depths, colors=None, poses=None, keyframes=(), times
     """A frame store of the given depth (mm) frames; grey colour and no poses unless given."""
     n = len(depths)
     width, height = depths[0].shape[1], depths[0].shape[0]
-    meta = SequenceMeta(name=path.name, dataset="test", width=width, height=height, fx=150.0, fy=150.0,
-                        cx=(width - 1) / 2, cy=(height - 1) / 2, class_set="paper1",
-                        keyframes=[f"{k:06d}" for k in keyframes])
+    meta = SequenceMeta(
+        name=path.name,
+        dataset="test",
+        width=width,
+        height=height,
+        fx=150.0,
+        fy=150.0,
+        cx=(width - 1) / 2,
+        cy=(height - 1) / 2,
+        class_set="paper1",
+        keyframes=[f"{k:06d}" for k in keyframes],
+    )
     with FrameStoreWriter(path, meta) as writer:
         for i in range(n):
             color = colors[i] if colors is not None else np.full((height, width, 3), 128, np.uint8)
             label = np.ones((height, width), np.uint8) if i in keyframes else None
-            writer.add_frame(f"{i:06d}", timestamps[i] if timestamps is not None else i / 30.0, color,
-                             depths[i].astype(np.uint16), label=label, pose=None if poses is None else poses[i])
+            writer.add_frame(
+                f"{i:06d}",
+                timestamps[i] if timestamps is not None else i / 30.0,
+                color,
+                depths[i].astype(np.uint16),
+                label=label,
+                pose=None if poses is None else poses[i],
+            )
     return path
 
 
@@ -81,7 +96,7 @@ def test_depth_edges_shifted_k_pixels_from_colour_edges_give_k(tmp_path, k):
     color[:, 80:] = 200  # a vertical colour step between columns 79 and 80
     color[:30] = 40  # a horizontal colour step between rows 29 and 30 (right half only)
     depth = np.full((H, W), 3000)
-    depth[30 + k:, 80 + k:] = 1500  # the near box's depth, shifted by k right and k down
+    depth[30 + k :, 80 + k :] = 1500  # the near box's depth, shifted by k right and k down
     depth[:, :4] = 0  # holes are not depth edges
     stats = realism.measure_path(write_store(tmp_path / f"edge{k}", [depth], colors=[color]), frames=1)
     assert stats.values["depth_color_edge_offset_px"] == pytest.approx(k, abs=0.01)
@@ -104,7 +119,9 @@ def test_known_poses_give_known_motion_per_frame(tmp_path):
 def test_keyframe_timestamps_give_the_spacing(tmp_path):
     stamps = [0.1 * i for i in range(11)]
     depths = [np.full((H, W), 2000) for _ in stamps]
-    stats = realism.measure_path(write_store(tmp_path / "kf", depths, keyframes=(0, 4, 10), timestamps=stamps), frames=2)
+    stats = realism.measure_path(
+        write_store(tmp_path / "kf", depths, keyframes=(0, 4, 10), timestamps=stamps), frames=2
+    )
     assert stats.values["seconds_between_keyframes"] == pytest.approx(0.5)
 
 
@@ -156,8 +173,21 @@ def test_command_prints_a_table_and_writes_json(tmp_path, capsys):
 def test_table_one_keyframe_spacing():
     from labelprop.paper_numbers import PAPER1_TABLE1
 
-    expected = np.mean([f / kf / 30 for f, kf in [(1869, 82), (2063, 24), (3322, 49), (5444, 109), (2675, 56),
-                                                   (961, 25), (1003, 23), (1906, 13)]])
+    expected = np.mean(
+        [
+            f / kf / 30
+            for f, kf in [
+                (1869, 82),
+                (2063, 24),
+                (3322, 49),
+                (5444, 109),
+                (2675, 56),
+                (961, 25),
+                (1003, 23),
+                (1906, 13),
+            ]
+        ]
+    )
     assert realism.keyframe_spacing_from_table(PAPER1_TABLE1) == pytest.approx(expected)
     reference = yaml.safe_load(REFERENCE.read_text())
     assert reference["reference"]["seconds_between_keyframes"] == pytest.approx(expected, rel=1e-5)
@@ -187,6 +217,7 @@ def test_real_sevenscenes_statistics_match_the_reference(shared_data):
 
 
 # --- the frames figure ---------------------------------------------------------------------
+
 
 def test_frames_figure_panels_show_the_data_and_class_colours(tmp_path, synthetic_store, monkeypatch):
     from labelprop.figures.frames import frame_panels, frames_figure
@@ -239,7 +270,14 @@ def test_comparison_table_verdicts_notes_and_identical_bytes(tmp_path):
 
     synthetic = [stats("a", 1.1), stats("b", 1.3, {"seconds_between_keyframes": "1 annotated keyframes (need two)"})]
     table, notes = realism.comparison_table(synthetic, [stats("clean", 2.0)], config, (160, 120))
-    assert list(table.columns) == ["statistic", "real_reference", "synthetic", "synthetic_clean", "ratio", "within_tolerance"]
+    assert list(table.columns) == [
+        "statistic",
+        "real_reference",
+        "synthetic",
+        "synthetic_clean",
+        "ratio",
+        "within_tolerance",
+    ]
     row = table.set_index("statistic").loc["depth_noise_std_mm_at_2m"]
     assert row["ratio"] == pytest.approx(1.2) and row["within_tolerance"] == "yes"
     assert table.set_index("statistic").loc["seconds_between_keyframes", "ratio"] == pytest.approx(1.1)
@@ -261,4 +299,6 @@ def test_docs_show_the_reference_as_the_config_holds_it():
     docs = (REPO / "docs" / "realism.md").read_text()
     reference = yaml.safe_load(REFERENCE.read_text())["reference"]
     for name in realism.STATISTICS:
-        assert f"| `{name}` | {realism.format_value(reference[name])} |" in docs, f"docs/realism.md: {name} differs from {REFERENCE}"
+        assert f"| `{name}` | {realism.format_value(reference[name])} |" in docs, (
+            f"docs/realism.md: {name} differs from {REFERENCE}"
+        )

@@ -38,8 +38,13 @@ def test_describe_reads_defaults_and_comments():
 
 def test_table_page_keeps_title_values_and_notes(tmp_path):
     frame = pd.DataFrame({"sequence": ["a", "mean"], "global": [91.234567, 80.0]})
-    write_table(frame, tmp_path / "t.csv", tmp_path / "t.md", title="Table X: something", notes="first note\n\nsecond <note>")
-    assert markdown_title_and_notes((tmp_path / "t.md").read_text()) == ("Table X: something", "first note\n\nsecond <note>")
+    write_table(
+        frame, tmp_path / "t.csv", tmp_path / "t.md", title="Table X: something", notes="first note\n\nsecond <note>"
+    )
+    assert markdown_title_and_notes((tmp_path / "t.md").read_text()) == (
+        "Table X: something",
+        "first note\n\nsecond <note>",
+    )
     write_table_html(tmp_path / "t.csv", tmp_path / "t.md", tmp_path / "t.html")
     page = (tmp_path / "t.html").read_text()
     assert "<h2>Table X: something</h2>" in page and "91.23" in page and "second &lt;note&gt;" in page
@@ -52,21 +57,39 @@ def chromium() -> str | None:
 
 
 def headless(*args: str, profile: Path) -> subprocess.CompletedProcess:
-    flags = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-             "--disable-sync", "--no-first-run", f"--user-data-dir={profile}", "--virtual-time-budget=8000"]
+    flags = [
+        "--headless",
+        "--no-sandbox",
+        "--disable-gpu",
+        "--disable-background-networking",
+        "--disable-component-update",
+        "--disable-sync",
+        "--no-first-run",
+        f"--user-data-dir={profile}",
+        "--virtual-time-budget=8000",
+    ]
     return subprocess.run([chromium(), *flags, *args], capture_output=True, text=True, timeout=120)
 
 
 @pytest.mark.workflow
 def test_report_gathers_tables_and_figures(tmp_path):
     targets = ["results/report/tables/propagation_table1.html", "results/figures/frames/dorm.png"]
-    built = subprocess.run([*SNAKEMAKE, "--directory", str(tmp_path), "-j2", *targets, "--config", SMOKE], capture_output=True, text=True, timeout=600)
+    built = subprocess.run(
+        [*SNAKEMAKE, "--directory", str(tmp_path), "-j2", *targets, "--config", SMOKE],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert built.returncode == 0, built.stderr[-3000:]
     page = (tmp_path / "results" / "report" / "tables" / "propagation_table1.html").read_text()
     assert "hotel-umd" in page and "paper_kf_all" in page
     report = tmp_path / "report.html"
-    made = subprocess.run([*SNAKEMAKE, "--directory", str(tmp_path), "--report", str(report), *targets, "--config", SMOKE],
-                          capture_output=True, text=True, timeout=300)
+    made = subprocess.run(
+        [*SNAKEMAKE, "--directory", str(tmp_path), "--report", str(report), *targets, "--config", SMOKE],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert made.returncode == 0, made.stderr[-3000:]
     text = report.read_text()
     for expected in ("Paper 1: label propagation", "Data (Table I)", "propagation_table1.html", "dorm.png", "Frames"):
@@ -77,5 +100,7 @@ def test_report_gathers_tables_and_figures(tmp_path):
     assert dom.returncode == 0, dom.stderr[-2000:]
     assert "Paper 1: label propagation" in dom.stdout, "the report's page did not render its categories"
     shot = tmp_path / "report.png"
-    result = headless(f"--screenshot={shot}", "--window-size=1280,900", report.as_uri(), profile=tmp_path / "chrome-shot")
+    result = headless(
+        f"--screenshot={shot}", "--window-size=1280,900", report.as_uri(), profile=tmp_path / "chrome-shot"
+    )
     assert result.returncode == 0 and shot.stat().st_size > 10_000, result.stderr[-2000:]

@@ -21,8 +21,8 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import REPO, SMOKE_CONFIG, SNAKEMAKE, WORKFLOW_PROFILE, run_snakemake
 
+from conftest import REPO, SMOKE_CONFIG, SNAKEMAKE, WORKFLOW_PROFILE, run_snakemake
 from labelprop import docs_block
 from labelprop.summary import headline
 
@@ -32,8 +32,12 @@ SMOKE_GROUP = pytest.mark.xdist_group("smoke")  # the tests that share the smoke
 def digests(workdir: Path) -> dict[str, str]:
     """SHA-256 of every table CSV, every label PNG (propagated labels and confidences, SegNet
     predictions) and every SegNet model of a run, keyed by path relative to the working directory."""
-    patterns = ["results/tables/*.csv", "results/*/*/propagated/*/*/*/*.png", "results/segnet/*/*/*/predictions/*/*.png",
-                "results/segnet/*/*/*/model.pt"]
+    patterns = [
+        "results/tables/*.csv",
+        "results/*/*/propagated/*/*/*/*.png",
+        "results/segnet/*/*/*/predictions/*/*.png",
+        "results/segnet/*/*/*/model.pt",
+    ]
     files = sorted({path for pattern in patterns for path in glob.glob(str(workdir / pattern))})
     return {str(Path(f).relative_to(workdir)): hashlib.sha256(Path(f).read_bytes()).hexdigest() for f in files}
 
@@ -53,16 +57,23 @@ def assert_same_outputs(run: Path, reference: Path) -> None:
     differ = sorted(k for k in theirs if ours[k] != theirs[k])
     # where it starts: both runs read the working tree, so an edit of the renderer between them
     # changes every frame; superpixels that differ on the same frames point at the plane fit
-    inputs = "" if frame_digest(run) == frame_digest(reference) else (
-        " (their rendered frames differ too: the code changed between the two runs, rerun the tests)")
-    superpixels = [str(Path(f).relative_to(reference)) for f in sorted(glob.glob(str(reference / "results/*/*/superpixels/*/superpixels.npz")))
-                   if Path(f).read_bytes() != (run / Path(f).relative_to(reference)).read_bytes()]
+    inputs = (
+        ""
+        if frame_digest(run) == frame_digest(reference)
+        else (" (their rendered frames differ too: the code changed between the two runs, rerun the tests)")
+    )
+    superpixels = [
+        str(Path(f).relative_to(reference))
+        for f in sorted(glob.glob(str(reference / "results/*/*/superpixels/*/superpixels.npz")))
+        if Path(f).read_bytes() != (run / Path(f).relative_to(reference)).read_bytes()
+    ]
     if superpixels and not inputs:
         inputs = f" (superpixels already differ: {superpixels}; see Open3D's RANSAC in docs/reproducibility.md)"
     assert not differ, f"{len(differ)} of {len(theirs)} files differ between the runs{inputs}, e.g. {differ[:8]}"
 
 
 # --- 1. identical reruns -----------------------------------------------------------------------
+
 
 @pytest.mark.workflow
 @SMOKE_GROUP
@@ -79,7 +90,9 @@ def test_no_table_has_a_time_column(smoke_run):
     """Timings live in logs/ and benchmarks/; a seconds column would make reruns differ."""
     for path in sorted((smoke_run / "results" / "tables").glob("*.csv")):
         columns = pd.read_csv(path, nrows=0).columns
-        timed = [c for c in columns if re.search(r"(^|_)(seconds?|secs?|time|runtime|elapsed|duration|fps)($|_)", c.lower())]
+        timed = [
+            c for c in columns if re.search(r"(^|_)(seconds?|secs?|time|runtime|elapsed|duration|fps)($|_)", c.lower())
+        ]
         assert not timed, f"{path.name} has timing columns {timed}"
 
 
@@ -95,7 +108,10 @@ def test_opencv_optical_flow_does_not_depend_on_its_thread_count(synthetic_store
     farneback = {"pyr_scale": 0.5, "levels": 3, "winsize": 15, "iterations": 3, "poly_n": 5, "poly_sigma": 1.2}
     before = cv2.getNumThreads()
     try:
-        for params in ({"flow": "dis", "dis_preset": "medium"}, {"flow": "farneback", "dis_preset": "medium", "farneback": farneback}):
+        for params in (
+            {"flow": "dis", "dis_preset": "medium"},
+            {"flow": "farneback", "dis_preset": "medium", "farneback": farneback},
+        ):
             flows = []
             for threads in (1, 4):
                 cv2.setNumThreads(threads)
@@ -107,12 +123,15 @@ def test_opencv_optical_flow_does_not_depend_on_its_thread_count(synthetic_store
 
 # --- 2. kill and resume --------------------------------------------------------------------------
 
+
 def started_work(workdir: Path) -> bool:
     """A SegNet checkpoint or model, or a propagation output folder, exists: the run is mid-way."""
     results = workdir / "results"
-    return bool(glob.glob(str(results / "segnet" / "*" / "it*" / "seed*" / "*.pt"))
-                or glob.glob(str(results / "segnet" / "checkpoints" / "*"))
-                or glob.glob(str(results / "*" / "*" / "propagated" / "*" / "*")))
+    return bool(
+        glob.glob(str(results / "segnet" / "*" / "it*" / "seed*" / "*.pt"))
+        or glob.glob(str(results / "segnet" / "checkpoints" / "*"))
+        or glob.glob(str(results / "*" / "*" / "propagated" / "*" / "*"))
+    )
 
 
 @pytest.mark.workflow
@@ -124,11 +143,18 @@ def test_a_killed_run_resumes_to_the_tables_of_an_uninterrupted_one(smoke_run, t
     workdir.mkdir()
     env = {k: v for k, v in os.environ.items() if k != "LABELPROP_THREADS"}
     with open(tmp_path / "first.log", "w") as log:
-        process = subprocess.Popen([*SNAKEMAKE, *WORKFLOW_PROFILE, "--directory", str(workdir), "-j2", "all", *SMOKE_CONFIG],
-                                   stdout=log, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+        process = subprocess.Popen(
+            [*SNAKEMAKE, *WORKFLOW_PROFILE, "--directory", str(workdir), "-j2", "all", *SMOKE_CONFIG],
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            env=env,
+            start_new_session=True,
+        )
         deadline = time.monotonic() + 900
         while not started_work(workdir):
-            assert process.poll() is None, f"the run ended before it could be killed:\n{(tmp_path / 'first.log').read_text()[-3000:]}"
+            assert process.poll() is None, (
+                f"the run ended before it could be killed:\n{(tmp_path / 'first.log').read_text()[-3000:]}"
+            )
             assert time.monotonic() < deadline, "no SegNet or propagation output after 15 minutes"
             time.sleep(0.05)
         os.killpg(process.pid, signal.SIGKILL)
@@ -149,6 +175,7 @@ def test_a_killed_run_resumes_to_the_tables_of_an_uninterrupted_one(smoke_run, t
 
 # --- 3. strict command line ---------------------------------------------------------------------
 
+
 def test_a_config_key_other_than_overrides_stops_before_any_job(tmp_path):
     """`--config experiment=smoke` would silently run the default experiment; it fails instead,
     naming the key and showing the overrides form, before a single job (dry run or not)."""
@@ -167,17 +194,23 @@ def test_the_profile_and_the_overrides_form_pass_the_check(tmp_path):
     result = run_snakemake(tmp_path, "-n", *SMOKE_CONFIG)
     assert result.returncode == 0, result.stderr[-3000:]
     assert "summary" in result.stdout
-    bare = subprocess.run([*SNAKEMAKE, "--directory", str(tmp_path), "-n", "-j1", "summary"], capture_output=True, text=True, timeout=600)
+    bare = subprocess.run(
+        [*SNAKEMAKE, "--directory", str(tmp_path), "-n", "-j1", "summary"], capture_output=True, text=True, timeout=600
+    )
     assert bare.returncode == 0, bare.stderr[-3000:]
 
 
 @pytest.mark.parametrize("value", ["overrides=3", "overrides={experiment: smoke}"])
 def test_overrides_must_be_a_list_of_strings(tmp_path, value):
     result = run_snakemake(tmp_path, "-n", "--config", value)
-    assert result.returncode != 0 and "--config overrides must be a list of Hydra overrides" in result.stdout + result.stderr
+    assert (
+        result.returncode != 0
+        and "--config overrides must be a list of Hydra overrides" in result.stdout + result.stderr
+    )
 
 
 # --- 4. numbers from the run --------------------------------------------------------------------
+
 
 @pytest.mark.workflow
 @SMOKE_GROUP
@@ -196,11 +229,16 @@ def test_summary_holds_every_tables_headline_and_its_provenance(smoke_run):
     means = raw[raw["sequence"] == "mean"]
     assert len(means) >= 2
     for _, row in means.iterrows():
-        assert f"| {row['protocol']} | {row['method']} | {row['role']} | {row['variant']} | mean | {row['global']} |" in summary
+        assert (
+            f"| {row['protocol']} | {row['method']} | {row['role']} | {row['variant']} | mean | {row['global']} |"
+            in summary
+        )
     assert "experiment: `smoke`" in summary and "`experiment=smoke`" in summary
     commit = re.search(r"commit `([0-9a-f]{40})`", summary)
     assert commit, "the summary names no commit"
-    known = subprocess.run(["git", "-C", str(REPO), "cat-file", "-e", f"{commit.group(1)}^{{commit}}"], capture_output=True)
+    known = subprocess.run(
+        ["git", "-C", str(REPO), "cat-file", "-e", f"{commit.group(1)}^{{commit}}"], capture_output=True
+    )
     assert known.returncode == 0, f"{commit.group(1)} is not a commit of this checkout"
     assert ("uncommitted changes" in summary) != ("clean working tree" in summary)
 
@@ -232,7 +270,10 @@ def test_docs_block_says_what_is_missing(tmp_path):
         docs_block.update_readme(summary, readme)
     readme.write_text(f"# title\n{docs_block.BEGIN}\nold\n{docs_block.END}\nafter\n")
     assert docs_block.update_readme(summary, readme, check=True) and "old" in readme.read_text()
-    assert docs_block.update_readme(summary, readme) and readme.read_text() == f"# title\n{docs_block.BEGIN}\n## Headline results\n{docs_block.END}\nafter\n"
+    assert (
+        docs_block.update_readme(summary, readme)
+        and readme.read_text() == f"# title\n{docs_block.BEGIN}\n## Headline results\n{docs_block.END}\nafter\n"
+    )
     assert docs_block.main(["--summary", str(tmp_path / "none.md"), "--readme", str(readme)]) == 2
 
 
@@ -249,9 +290,14 @@ def test_headline_picks_summary_rows_and_keeps_the_csv_spelling(tmp_path):
 
 # --- 5. an honest lock --------------------------------------------------------------------------
 
+
 def make(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(["make", "-s", "-C", str(REPO), *args, f"BIN={Path(sys.executable).parent}"],
-                          capture_output=True, text=True, timeout=300)
+    return subprocess.run(
+        ["make", "-s", "-C", str(REPO), *args, f"BIN={Path(sys.executable).parent}"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
 
 
 def test_setup_checks_which_torch_build_is_installed():

@@ -12,15 +12,21 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 
 from labelprop.bootstrap import mean_interval
 from labelprop.figures.common import read_figure
 from labelprop.figures.robustness import robustness_figure
 from labelprop.propagation.perturb import ShiftedDepthStore, misregistered, perturb_poses, shift_depth
-from labelprop.propagation.variant import (optical_flow_variant, parse_variant, projection_variant, split_keyframe_ratio,
-                                           with_depth_shift, with_keyframe_ratio, with_pose_noise)
+from labelprop.propagation.variant import (
+    optical_flow_variant,
+    parse_variant,
+    projection_variant,
+    split_keyframe_ratio,
+    with_depth_shift,
+    with_keyframe_ratio,
+    with_pose_noise,
+)
 from labelprop.robustness import keyframe_spacing_s, robustness_points, robustness_table, unique_runs
 
 REPO = Path(__file__).resolve().parents[1]
@@ -29,6 +35,7 @@ RUNS = {"projection": BASE, "projection_refined": BASE, "optical_flow": optical_
 
 
 # --- variant names -----------------------------------------------------------------------------
+
 
 def test_perturbed_variants_round_trip_and_keep_the_keyframe_suffix_last():
     noisy = with_pose_noise(BASE, 2, 0.5)
@@ -68,6 +75,7 @@ def test_bad_perturbations_are_refused():
 
 
 # --- perturbations -----------------------------------------------------------------------------
+
 
 def _rotation_angle_deg(rotation: np.ndarray) -> float:
     return math.degrees(math.acos(np.clip((np.trace(rotation) - 1) / 2, -1, 1)))
@@ -152,7 +160,9 @@ def test_points_share_the_default_run_and_optical_flow_is_a_reference():
     assert by[("keyframe spacing", "projection", 0.75)]["variant"] == BASE  # split.ratio: the default run
     assert by[("keyframe spacing", "optical_flow", 0.5)]["variant"] == RUNS["optical_flow"] + "-kf0.5"
     references = [p for p in points if p["reference"]]
-    assert [(p["axis"], p["variant"]) for p in references] == [(a, RUNS["optical_flow"]) for a in ("pose translation", "pose rotation", "misregistration")]
+    assert [(p["axis"], p["variant"]) for p in references] == [
+        (a, RUNS["optical_flow"]) for a in ("pose translation", "pose rotation", "misregistration")
+    ]
     # 2 projection methods x (1 default + 5cm + 2deg + 4px + kf0.5) and optical flow's 2
     assert len(unique_runs(points)) == 2 * 5 + 2
     assert robustness_points(RUNS, {}) == []
@@ -173,7 +183,9 @@ def _records(points: list[dict]) -> list[dict]:
     for run in unique_runs(points):
         right = 60 if "noise" in run["variant"] or run["method"] == "optical_flow" else 90
         for sequence, extra in (("a", 0), ("b", 10)):
-            records.append({**run, "sequence": sequence, "protocol": "keyframes", "confusion": _confusion(right + extra)})
+            records.append(
+                {**run, "sequence": sequence, "protocol": "keyframes", "confusion": _confusion(right + extra)}
+            )
     return records
 
 
@@ -186,7 +198,9 @@ def test_table_means_sequences_with_intervals_per_point():
     per_sequence = {0.0: [95.0, 100.0], 5.0: [80.0, 85.0]}
     assert projection["global"].tolist() == pytest.approx([97.5, 82.5])
     for (_, row), value in zip(projection.iterrows(), (0.0, 5.0)):
-        assert (row["global_ci_low"], row["global_ci_high"]) == pytest.approx(mean_interval(np.array(per_sequence[value])))
+        assert (row["global_ci_low"], row["global_ci_high"]) == pytest.approx(
+            mean_interval(np.array(per_sequence[value]))
+        )
         assert row["sequences"] == 2
     # the default run is the zero point of the pose axis and split.ratio's point of the keyframe axis
     spacing = table[(table["axis"] == "keyframe spacing") & (table["method"] == "projection")]
@@ -213,8 +227,11 @@ def test_figure_has_one_panel_per_axis_and_protocol(tmp_path):
     path = tmp_path / "robustness.png"
     robustness_figure(table, path)
     _, panels = read_figure(path)
-    assert [p.title for p in panels] == [f"{axis}, {protocol} protocol" for protocol in ("keyframes", "dense")
-                                         for axis in ("pose translation", "pose rotation", "misregistration", "keyframe spacing")]
+    assert [p.title for p in panels] == [
+        f"{axis}, {protocol} protocol"
+        for protocol in ("keyframes", "dense")
+        for axis in ("pose translation", "pose rotation", "misregistration", "keyframe spacing")
+    ]
     assert all(p.ylabel == "mean IoU (%)" for p in panels)
 
 
@@ -225,11 +242,17 @@ TARGETS = ["results/tables/robustness.csv", "results/figures/robustness.png"]
 
 
 def snakemake_dry(workdir: Path, translation: str, *flags: str) -> str:
-    overrides = ('overrides=["experiment=smoke",'
-                 f'"experiment.robustness.translation_cm={translation}","experiment.robustness.shift_px=[0,4]",'
-                 '"experiment.robustness.keyframe_ratio=[0.5,0.75]"]')
-    result = subprocess.run([*SNAKEMAKE, "--directory", str(workdir), *(flags or ["-n"]), *TARGETS, "--config", overrides],
-                            capture_output=True, text=True, timeout=300)
+    overrides = (
+        'overrides=["experiment=smoke",'
+        f'"experiment.robustness.translation_cm={translation}","experiment.robustness.shift_px=[0,4]",'
+        '"experiment.robustness.keyframe_ratio=[0.5,0.75]"]'
+    )
+    result = subprocess.run(
+        [*SNAKEMAKE, "--directory", str(workdir), *(flags or ["-n"]), *TARGETS, "--config", overrides],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert result.returncode == 0, result.stderr[-3000:]
     return result.stdout + result.stderr
 

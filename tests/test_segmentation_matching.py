@@ -1,7 +1,6 @@
 """The four matching cases of paper 2, section 3.3, on a constructed two-frame example."""
 
 import numpy as np
-import pytest
 
 from labelprop.geometry import Intrinsics
 from labelprop.segmentation.matching import CARRIED, MATCHED, NEW, back_projection, best_correspondences, match_segments

@@ -4,7 +4,11 @@ import numpy as np
 import pytest
 
 from labelprop.segmentation.metrics import (
-    boundary_recall, evaluate, explained_variation, undersegmentation_accuracy_2d, undersegmentation_accuracy_3d,
+    boundary_recall,
+    evaluate,
+    explained_variation,
+    undersegmentation_accuracy_2d,
+    undersegmentation_accuracy_3d,
 )
 
 

@@ -12,11 +12,23 @@ from labelprop.config.segmentation import SegmentationConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.mapping_table1 import score_sequences, table1
 from labelprop.io import FrameStore, write_tum_poses
-from labelprop.segmentation import SegmentedSequence, poses_for_store, read_segments, segment_sequence, segment_sequences, write_segments
+from labelprop.segmentation import (
+    SegmentedSequence,
+    poses_for_store,
+    read_segments,
+    segment_sequence,
+    segment_sequences,
+    write_segments,
+)
 from labelprop.segmentation.matching import CARRIED, NEW
 from labelprop.segmentation.region_graph import adjacency_pairs, fh_merge
 from labelprop.segmentation.store import origin_from_labels
-from labelprop.segmentation.streamgbh import StreamGBH, choose_level, choose_level_total, streamgbh_sequence, streamgbh_sequences
+from labelprop.segmentation.streamgbh import (
+    StreamGBH,
+    choose_level,
+    choose_level_total,
+    streamgbh_sequences,
+)
 
 PARAMS = OmegaConf.to_container(OmegaConf.structured(SegmentationConfig()))
 
@@ -28,7 +40,9 @@ def store(tmp_path_factory):
     root = tmp_path_factory.mktemp("seg") / "scene1"
     classes = ClassSet.from_dict(yaml.safe_load(open("config/classes/nyu12.yaml")))
     dataset = {"seed": 0, "render": {"width": 160, "height": 120}}
-    write_synthetic_sequence(root, {"name": "scene1", "seed": 101, "frames": 6, "keyframes": 2}, dataset, classes, progress=False)
+    write_synthetic_sequence(
+        root, {"name": "scene1", "seed": 101, "frames": 6, "keyframes": 2}, dataset, classes, progress=False
+    )
     return FrameStore(root)
 
 
@@ -52,7 +66,7 @@ def two_halves(n_frames=6, size=(40, 60)):
     for _ in range(n_frames):
         frame = np.zeros(size + (3,), dtype=np.uint8)
         frame[:, : size[1] // 2] = (200, 30, 30)
-        frame[:, size[1] // 2:] = (30, 30, 200)
+        frame[:, size[1] // 2 :] = (30, 30, 200)
         frames.append(np.clip(frame + rng.integers(-8, 8, frame.shape), 0, 255).astype(np.uint8))
     return frames
 
@@ -79,8 +93,10 @@ def test_level_matched_on_total_supervoxels():
     segmenter = StreamGBH(params, (1, 2))
     segmenter.level0 = [np.array([[0, 1]], dtype=np.int32)] * 4
     # level 0 renames both segments every frame (8 supervoxels), level 1 keeps them (2)
-    segmenter.lookups = [[np.array([2 * k + 1, 2 * k + 2], dtype=np.uint32) for k in range(4)],
-                         [np.array([1, 2], dtype=np.uint32)] * 4]
+    segmenter.lookups = [
+        [np.array([2 * k + 1, 2 * k + 2], dtype=np.uint32) for k in range(4)],
+        [np.array([1, 2], dtype=np.uint32)] * 4,
+    ]
     assert segmenter.segments_per_frame(0) == segmenter.segments_per_frame(1) == 2
     assert [segmenter.segments_total(k) for k in range(2)] == [8, 2]
     assert choose_level_total(segmenter, 3) == 1 and choose_level_total(segmenter, 7) == 0
@@ -125,14 +141,18 @@ def test_short_run_on_a_synthetic_store(store, tmp_path):
     # ids persist: most of each frame's segments came from the previous frame
     for k in range(1, 6):
         assert len(ours.inherited(k)) >= 0.5 * len(ours.segments(k)[0])
-    baselines, summary = streamgbh_sequences(store, PARAMS["streamgbh"], ours.mean_segments_per_frame(), ours.segments_total(), progress=False)
+    baselines, summary = streamgbh_sequences(
+        store, PARAMS["streamgbh"], ours.mean_segments_per_frame(), ours.segments_total(), progress=False
+    )
     baseline = baselines["streamgbh"]
     assert baseline.labels.shape == ours.labels.shape
     counts, totals = summary["segments_per_frame_by_level"], summary["segments_total_by_level"]
     assert summary["level"] == int(np.argmin([abs(c - ours.mean_segments_per_frame()) for c in counts]))
     assert summary["total_level"] == int(np.argmin([abs(c - ours.segments_total()) for c in totals]))
     assert baselines["streamgbh_total"].segments_total() == totals[summary["total_level"]]
-    scores = score_sequences(store, {"streamgbh": baseline, "consistent": ours}, PARAMS, poses_for_store(store, tmp_path / "gt.txt"))
+    scores = score_sequences(
+        store, {"streamgbh": baseline, "consistent": ours}, PARAMS, poses_for_store(store, tmp_path / "gt.txt")
+    )
     rows = []
     for method, score in scores.items():
         assert 0 <= score["accuracy_3d"] <= score["accuracy_2d"] + 1e-9 <= 1 + 1e-9
@@ -140,7 +160,10 @@ def test_short_run_on_a_synthetic_store(store, tmp_path):
         assert 0 <= score["switch_fraction"] <= 1 and 1 <= score["mean_segment_frames"] <= 6
         rows.append({"scene": "scene1", "paper_scene": "scene1", "method": method, **score})
     table = table1(rows)
-    assert list(table["method"]) == ["streamgbh", "consistent"] * 2 and list(table["scene"]) == ["scene1"] * 2 + ["mean"] * 2
+    assert (
+        list(table["method"]) == ["streamgbh", "consistent"] * 2
+        and list(table["scene"]) == ["scene1"] * 2 + ["mean"] * 2
+    )
     assert table.loc[1, "paper_accuracy_3d"] == pytest.approx(0.7793)
 
 
@@ -150,7 +173,9 @@ def test_one_pass_gives_ours_and_both_controls(store):
     assert all(s.method == m and s.labels.shape == (6, 120, 160) for m, s in sequences.items())
     ours, nocarry, independent = sequences.values()
     # ours is what the single-matcher code wrote before the controls (digest of its labels and origin)
-    digest = hashlib.sha256(ours.labels.astype(np.uint32).tobytes() + ours.origin.astype(np.uint32).tobytes()).hexdigest()
+    digest = hashlib.sha256(
+        ours.labels.astype(np.uint32).tobytes() + ours.origin.astype(np.uint32).tobytes()
+    ).hexdigest()
     assert digest.startswith("ee7abe4d3dab1a2c")
     assert (ours.origin[:, 2] == CARRIED).any() and not (nocarry.origin[:, 2] == CARRIED).any()
     assert len(nocarry.inherited(3)) > 0  # still matched, only case 3 is off

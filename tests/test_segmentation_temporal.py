@@ -64,9 +64,17 @@ def test_table_rows_and_columns_from_dicts():
     def scores(value):
         return {c: value for c in COLUMNS}
 
-    rows = [{"scene": s, "paper_scene": "scene1", "method": m, **scores(v + k)}
-            for k, s in enumerate(["b", "a"])
-            for m, v in (("independent", 1.0), ("consistent", 2.0), ("streamgbh_total", 3.0), ("consistent_nocarry", 4.0), ("streamgbh", 5.0))]
+    rows = [
+        {"scene": s, "paper_scene": "scene1", "method": m, **scores(v + k)}
+        for k, s in enumerate(["b", "a"])
+        for m, v in (
+            ("independent", 1.0),
+            ("consistent", 2.0),
+            ("streamgbh_total", 3.0),
+            ("consistent_nocarry", 4.0),
+            ("streamgbh", 5.0),
+        )
+    ]
     table = table1(rows)
     order = ["streamgbh", "streamgbh_total", "consistent", "consistent_nocarry", "independent"]
     assert list(table["method"]) == order * 3 and list(table["scene"]) == ["b"] * 5 + ["a"] * 5 + ["mean"] * 5
@@ -89,10 +97,19 @@ def test_level_curve_points_and_figure(tmp_path):
         return {**{c: 0.5 for c in COLUMNS}, "segments_total": total}
 
     levels = [[{"level": k, **scores(1000 // (k + 1))} for k in range(3)] for _ in range(2)]
-    metrics = [{m: scores(t) for m, t in (("streamgbh", 500), ("consistent", 100), ("consistent_nocarry", 120), ("independent", 4000))}] * 2
+    metrics = [
+        {
+            m: scores(t)
+            for m, t in (("streamgbh", 500), ("consistent", 100), ("consistent_nocarry", 120), ("independent", 4000))
+        }
+    ] * 2
     points = curve_points(["s1", "s2"], levels, metrics)
     assert len(points) == 2 * (3 + 3)
-    assert list(points[points["scene"] == "s1"]["method"]) == ["streamgbh"] * 3 + ["consistent", "consistent_nocarry", "independent"]
+    assert list(points[points["scene"] == "s1"]["method"]) == ["streamgbh"] * 3 + [
+        "consistent",
+        "consistent_nocarry",
+        "independent",
+    ]
     assert points["level"].isna().sum() == 6 and list(points["level"].dropna()[:3]) == [0, 1, 2]
     level_curve_figure(points, tmp_path / "curve.png")
     _, panels = read_figure(tmp_path / "curve.png")

@@ -8,7 +8,16 @@ import pandas as pd
 import pytest
 
 from labelprop.evaluation.paired import claim_verdict, paired_t
-from labelprop.evaluation.table3 import CEILING, FLOOR, claim_tests, gain_over_gt, majority_floor, resolution_ceiling, runs_table, segnet_table
+from labelprop.evaluation.table3 import (
+    CEILING,
+    FLOOR,
+    claim_tests,
+    gain_over_gt,
+    majority_floor,
+    resolution_ceiling,
+    runs_table,
+    segnet_table,
+)
 from labelprop.evaluation.table3_reading import budget_line, reading_markdown
 from labelprop.nets.experiment import iterations_for, planned_runs, unique_models
 
@@ -27,22 +36,35 @@ def test_paired_t_matches_the_hand_computed_case():
 
 
 def test_paired_t_verdicts_and_degenerate_cases():
-    assert claim_verdict(**{k: paired_t([5, 6, 7, 8, 9], [1, 1, 2, 2, 3])[k] for k in ("mean_gain", "p_value")}) == "holds"
+    assert (
+        claim_verdict(**{k: paired_t([5, 6, 7, 8, 9], [1, 1, 2, 2, 3])[k] for k in ("mean_gain", "p_value")}) == "holds"
+    )
     worse = paired_t([1, 1, 2, 2, 3], [5, 6, 7, 8, 9])
-    assert worse["mean_gain"] < 0 and worse["p_value"] < 0.05 and claim_verdict(worse["mean_gain"], worse["p_value"]) == "does not hold"
+    assert (
+        worse["mean_gain"] < 0
+        and worse["p_value"] < 0.05
+        and claim_verdict(worse["mean_gain"], worse["p_value"]) == "does not hold"
+    )
     same = paired_t([3, 3, 3], [1, 1, 1])
     assert same["p_value"] == 0.0 and same["ci_low"] == same["ci_high"] == 2.0
     assert paired_t([1, 2], [1, 2])["p_value"] == 1.0
     one = paired_t([1.0], [0.0])
-    assert one["n"] == 1 and math.isnan(one["p_value"]) and claim_verdict(one["mean_gain"], one["p_value"]) == "undecided"
+    assert (
+        one["n"] == 1 and math.isnan(one["p_value"]) and claim_verdict(one["mean_gain"], one["p_value"]) == "undecided"
+    )
 
 
 def _scores(g, i):
     return {"global": g, "per_class": 0.5, "iou": i}
 
 
-SETTINGS = {"seeds": [0, 1, 2], "trainsets": ["gt", "prop-small", "gt+prop-large"], "iterations_small": 40,
-            "iterations_large": 50, "equal_iterations": 40}
+SETTINGS = {
+    "seeds": [0, 1, 2],
+    "trainsets": ["gt", "prop-small", "gt+prop-large"],
+    "iterations_small": 40,
+    "iterations_large": 50,
+    "equal_iterations": 40,
+}
 
 
 def test_planned_runs_share_the_models_both_schedules_train_alike():
@@ -69,8 +91,11 @@ def example_runs():
     return runs_table(planned_runs(SETTINGS), scores)
 
 
-SIZES = {"GT": {"images": 10, "gt_images": 10, "prop_images": 0}, "Prop-small": {"images": 10, "gt_images": 0, "prop_images": 10},
-         "GT+Prop-large": {"images": 90, "gt_images": 10, "prop_images": 80}}
+SIZES = {
+    "GT": {"images": 10, "gt_images": 10, "prop_images": 0},
+    "Prop-small": {"images": 10, "gt_images": 0, "prop_images": 10},
+    "GT+Prop-large": {"images": 90, "gt_images": 10, "prop_images": 80},
+}
 
 
 def test_table3_puts_both_schedules_and_the_paper_beside_ours():
@@ -82,12 +107,20 @@ def test_table3_puts_both_schedules_and_the_paper_beside_ours():
     assert table.loc[1, "per_class_std"] == pytest.approx(0.0)
     assert list(table.iterations) == [40, 40, 50] and list(table.equal_iterations) == [40, 40, 40]
     assert table.loc[2, "equal_iou"] == pytest.approx(31.0) and table.loc[2, "iou"] == pytest.approx(33.0)
-    assert table.loc[2, "images_per_gt"] == pytest.approx(9.0) and table.loc[2, "paper_images_per_gt"] == pytest.approx(2687 / 199)
-    assert table.loc[0, "paper_global"] == 65.1 and table.loc[2, "paper_iou"] == 41.7 and table.loc[2, "paper_images"] == 2687
+    assert table.loc[2, "images_per_gt"] == pytest.approx(9.0) and table.loc[2, "paper_images_per_gt"] == pytest.approx(
+        2687 / 199
+    )
+    assert (
+        table.loc[0, "paper_global"] == 65.1
+        and table.loc[2, "paper_iou"] == 41.7
+        and table.loc[2, "paper_images"] == 2687
+    )
     gain = gain_over_gt(table, runs)
     assert gain["global"] == pytest.approx(6.0) and gain["iou"] == pytest.approx(2.0)
     assert gain["paired_global"] == pytest.approx([10.0, -4.0, 12.0]) and gain["wins_global"] == 2
-    assert gain["paired_iou"] == pytest.approx([2.0, 2.0, 2.0]) and gain["wins_iou"] == 3 and gain["wins_per_class"] == 0
+    assert (
+        gain["paired_iou"] == pytest.approx([2.0, 2.0, 2.0]) and gain["wins_iou"] == 3 and gain["wins_per_class"] == 0
+    )
     assert gain["paper_global"] == pytest.approx(5.7) and gain["paper_iou"] == pytest.approx(5.3)
 
 
@@ -96,7 +129,9 @@ def test_claim_tests_pair_seeds_within_each_schedule():
     # Prop-large and GT+Prop-small are not trained here: one claim remains, per schedule and metric
     assert len(tests) == 2 * 1 * 3
     paper_iou = tests.loc[("paper", "GT+Prop-large beats GT", "iou")]
-    assert paper_iou["mean_gain"] == pytest.approx(2.0) and paper_iou["p_value"] == 0.0 and paper_iou["verdict"] == "holds"
+    assert (
+        paper_iou["mean_gain"] == pytest.approx(2.0) and paper_iou["p_value"] == 0.0 and paper_iou["verdict"] == "holds"
+    )
     assert paper_iou["paper_gain"] == pytest.approx(41.7 - 36.4) and paper_iou["seeds"] == 3
     equal_iou = tests.loc[("equal", "GT+Prop-large beats GT", "iou")]
     assert equal_iou["mean_gain"] == pytest.approx(0.0) and equal_iou["verdict"] == "undecided"
@@ -112,7 +147,11 @@ def test_the_floor_predicts_the_most_frequent_training_class():
     assert floor["class"] == 2 and floor["global"] == pytest.approx(25.0)
     assert floor["per_class"] == pytest.approx(50.0) and floor["iou"] == pytest.approx(12.5)
     table = segnet_table(example_runs(), SIZES, floor)
-    assert table.loc[0, "train_set"] == FLOOR and table.loc[0, "equal_global"] == pytest.approx(25.0) and pd.isna(table.loc[0, "images"])
+    assert (
+        table.loc[0, "train_set"] == FLOOR
+        and table.loc[0, "equal_global"] == pytest.approx(25.0)
+        and pd.isna(table.loc[0, "images"])
+    )
 
 
 def test_the_ceiling_loses_what_the_network_resolution_cannot_hold():
@@ -133,12 +172,17 @@ def test_reading_states_every_claim_with_its_verdict():
     text = reading_markdown(segnet_table(runs, SIZES), claim_tests(runs), SETTINGS)
     assert "3 seeds (0, 1, 2" in text and "| GT+Prop-large | 90 (9.0x) | 2687 (13.5x) | 50 |" in text
     assert "GT+Prop-large beats GT (paper 1's schedule, 3 seeds): global +6.0" in text
-    assert "mean IoU +2.0 [+2.0, +2.0], p = 0.000" in text and "**holds**" not in text.split("equal budget, 3 seeds")[1].split("\n")[0]
+    assert (
+        "mean IoU +2.0 [+2.0, +2.0], p = 0.000" in text
+        and "**holds**" not in text.split("equal budget, 3 seeds")[1].split("\n")[0]
+    )
 
 
 def test_iterations_follow_the_paper_split_between_small_and_large_sets():
     settings = {"iterations_small": 40000, "iterations_large": 50000, "equal_iterations": 40000}
-    assert [iterations_for(t, settings) for t in ("gt", "prop-small", "gt+prop-small", "prop-large", "gt+prop-large")] == [40000] * 3 + [50000] * 2
+    assert [
+        iterations_for(t, settings) for t in ("gt", "prop-small", "gt+prop-small", "prop-large", "gt+prop-large")
+    ] == [40000] * 3 + [50000] * 2
     assert iterations_for("prop-large", settings, "equal") == 40000
     with pytest.raises(ValueError, match="unknown training set"):
         iterations_for("everything", settings)

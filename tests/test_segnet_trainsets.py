@@ -6,13 +6,29 @@ import pytest
 from labelprop.errors import InputError
 from labelprop.io import FrameStore, FrameStoreWriter, SequenceMeta
 from labelprop.io.images import write_label
-from labelprop.nets.trainsets import TrainingSequence, build_training_sets, propagation_intervals, trainset_from_json, trainsets_to_json
+from labelprop.nets.trainsets import (
+    TrainingSequence,
+    build_training_sets,
+    propagation_intervals,
+    trainset_from_json,
+    trainsets_to_json,
+)
 
 
 def make_store(root, name, n_frames, keyframes):
     ids = [f"{i:06d}" for i in range(n_frames)]
-    meta = SequenceMeta(name=name, dataset="synthetic", width=8, height=6, fx=5, fy=5, cx=4, cy=3,
-                        class_set="paper1", keyframes=[ids[k] for k in keyframes])
+    meta = SequenceMeta(
+        name=name,
+        dataset="synthetic",
+        width=8,
+        height=6,
+        fx=5,
+        fy=5,
+        cx=4,
+        cy=3,
+        class_set="paper1",
+        keyframes=[ids[k] for k in keyframes],
+    )
     with FrameStoreWriter(root / name, meta) as writer:
         for i, f in enumerate(ids):
             label = np.ones((6, 8), np.uint8) if i in keyframes else None
@@ -31,8 +47,10 @@ def test_intervals_are_the_frames_strictly_between_keyframes():
 def test_training_set_sizes_and_membership(tmp_path):
     a, prop_a = make_store(tmp_path, "a", 21, [0, 5, 10, 15, 20])
     b, prop_b = make_store(tmp_path, "b", 12, [0, 6, 11])
-    seqs = [TrainingSequence(a, ["000000", "000005", "000015", "000020"], prop_a),  # 000010 evaluates
-            TrainingSequence(b, ["000000", "000006", "000011"], prop_b)]
+    seqs = [
+        TrainingSequence(a, ["000000", "000005", "000015", "000020"], prop_a),  # 000010 evaluates
+        TrainingSequence(b, ["000000", "000006", "000011"], prop_b),
+    ]
     sets = build_training_sets(seqs, seed=0, every=5)
     assert len(sets["gt"]) == 7 and all(s.source == "gt" and "/labels/" in s.label for s in sets["gt"])
     # one propagated frame per interval: a has 3 intervals, b has 2

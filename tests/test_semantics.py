@@ -8,8 +8,15 @@ import pytest
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
 from labelprop.semantics import (
-    N_FEATURES, feature_names, load_classifier, save_classifier, segment_features, segment_majority,
-    train_classifier, transfer_frame, transfer_sequence,
+    N_FEATURES,
+    feature_names,
+    load_classifier,
+    save_classifier,
+    segment_features,
+    segment_majority,
+    train_classifier,
+    transfer_frame,
+    transfer_sequence,
 )
 from labelprop.semantics.sequence import SegmentTable, SequenceFeatures, read_features, write_features
 from labelprop.semantics.training import effective_protocol, training_set
@@ -57,7 +64,9 @@ def test_feature_shapes_and_names():
 def test_wall_features_known_values():
     color = np.zeros((60, 80, 3), np.uint8)
     color[:, :40] = (255, 255, 255)
-    ids, f = segment_features(color, np.full((60, 80), 2.0, np.float32), halves(), INTR, wall_pose(1.5), floor_height=0.0)
+    ids, f = segment_features(
+        color, np.full((60, 80), 2.0, np.float32), halves(), INTR, wall_pose(1.5), floor_height=0.0
+    )
     np.testing.assert_allclose(f[:, column("log_area_fraction")], np.log(0.5), atol=1e-6)
     np.testing.assert_allclose(f[:, column("valid_depth_fraction")], 1.0)
     np.testing.assert_allclose(f[:, column("depth[0]")], 2.0, atol=1e-5)  # mean depth
@@ -72,7 +81,9 @@ def test_wall_features_known_values():
 
 
 def test_floor_faces_up_at_floor_height():
-    ids, f = segment_features(np.full((60, 80, 3), 90, np.uint8), np.full((60, 80), 2.0, np.float32), halves(), INTR, floor_pose(2.0))
+    ids, f = segment_features(
+        np.full((60, 80, 3), 90, np.uint8), np.full((60, 80), 2.0, np.float32), halves(), INTR, floor_pose(2.0)
+    )
     np.testing.assert_allclose(f[:, column("normal_up[0]")], 1.0, atol=1e-3)  # oriented to the camera: up
     np.testing.assert_allclose(f[:, column("plane_normal_up")], 1.0, atol=1e-3)
     np.testing.assert_allclose(f[:, column("height[0]")], 0.0, atol=1e-4)
@@ -104,19 +115,31 @@ def blobs(n_per_class=40, seed=0):
     return x.astype(np.float32), y
 
 
-PARAMS = {"kernel": "rbf", "C": 10.0, "gamma": "scale", "class_weight": None, "seed": 0, "max_train_segments": 1000, "calibration_folds": 3}
+PARAMS = {
+    "kernel": "rbf",
+    "C": 10.0,
+    "gamma": "scale",
+    "class_weight": None,
+    "seed": 0,
+    "max_train_segments": 1000,
+    "calibration_folds": 3,
+}
 
 
 def test_classifier_probabilities(tmp_path):
     x, y = blobs()
-    classifier = train_classifier(x, np.where(np.arange(len(y)) % 10 == 0, 0, y), 5, PARAMS)  # some unknown rows are skipped
+    classifier = train_classifier(
+        x, np.where(np.arange(len(y)) % 10 == 0, 0, y), 5, PARAMS
+    )  # some unknown rows are skipped
     probs = classifier.predict_proba(np.array([[0.0, 0.0], [5.0, 0.0], [0.0, 5.0]], np.float32))
     assert probs.shape == (3, 5)
     np.testing.assert_allclose(probs.sum(axis=1), 1.0, rtol=1e-5)
     assert probs.argmax(axis=1).tolist() == [0, 1, 3]  # class ids 1, 2, 4
     assert np.all(probs[:, [2, 4]] == 0)  # classes 3 and 5 never trained
     save_classifier(tmp_path / "c.pkl", classifier)
-    np.testing.assert_array_equal(load_classifier(tmp_path / "c.pkl").predict_proba(x[:5]), classifier.predict_proba(x[:5]))
+    np.testing.assert_array_equal(
+        load_classifier(tmp_path / "c.pkl").predict_proba(x[:5]), classifier.predict_proba(x[:5])
+    )
 
 
 def test_classifier_is_deterministic():
@@ -148,8 +171,11 @@ def test_transfer_equation():
 
 
 def test_transfer_sequence_chains_frames():
-    frames = [(np.array([1]), np.array([[1.0, 0.0]], np.float32)), (np.array([1]), np.array([[0.0, 1.0]], np.float32)),
-              (np.array([1]), np.array([[0.0, 1.0]], np.float32))]
+    frames = [
+        (np.array([1]), np.array([[1.0, 0.0]], np.float32)),
+        (np.array([1]), np.array([[0.0, 1.0]], np.float32)),
+        (np.array([1]), np.array([[0.0, 1.0]], np.float32)),
+    ]
     out = transfer_sequence(frames, [np.zeros(0), np.array([1]), np.array([1])], c=1.0)
     np.testing.assert_allclose(out[1][0], [0.5, 0.5])
     np.testing.assert_allclose(out[2][0], [0.25, 0.75])  # (0,1) + (0.5,0.5), normalised
@@ -158,7 +184,13 @@ def test_transfer_sequence_chains_frames():
 
 def table(frames, gt, key, offset=0.0):
     n = len(frames)
-    return SegmentTable(np.asarray(frames), np.arange(n) + 1, np.full((n, N_FEATURES), offset, np.float32), np.asarray(gt), np.asarray(key))
+    return SegmentTable(
+        np.asarray(frames),
+        np.arange(n) + 1,
+        np.full((n, N_FEATURES), offset, np.float32),
+        np.asarray(gt),
+        np.asarray(key),
+    )
 
 
 def scenes():

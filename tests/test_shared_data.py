@@ -23,7 +23,10 @@ def test_the_environment_variable_wins_over_the_project_default(tmp_path):
     chosen = make_data(tmp_path / "elsewhere")
     assert shared_data_root({}, project) == default
     assert find_shared_data(*REDKITCHEN, environ={}, project_root=project) == default / "7scenes-redkitchen" / "data"
-    assert find_shared_data(*REDKITCHEN, environ={ENV_VAR: str(chosen)}, project_root=project) == chosen / "7scenes-redkitchen" / "data"
+    assert (
+        find_shared_data(*REDKITCHEN, environ={ENV_VAR: str(chosen)}, project_root=project)
+        == chosen / "7scenes-redkitchen" / "data"
+    )
 
 
 def test_a_set_variable_pointing_nowhere_is_reported_not_replaced(tmp_path):

@@ -22,7 +22,9 @@ def bench(results, stage, name, seconds, rss, end):
 def store(results, name, n_frames):
     folder = results / "data" / "synthetic" / name
     folder.mkdir(parents=True)
-    (folder / "sequence.json").write_text(json.dumps({"name": name, "frame_ids": [f"{i:06d}" for i in range(n_frames)]}))
+    (folder / "sequence.json").write_text(
+        json.dumps({"name": name, "frame_ids": [f"{i:06d}" for i in range(n_frames)]})
+    )
 
 
 @pytest.fixture
@@ -65,7 +67,11 @@ def test_written_table_and_a_broken_benchmark_file(run):
     md = write_speed_table(run)
     text = md.read_text()
     assert "94 s of jobs in all, 2.0 min from the first job's start to the last job's end" in text
-    assert [line.split("|")[1].strip() for line in text.splitlines() if line.startswith("| ")][1:] == ["segnet", "superpixels", "propagation"]
+    assert [line.split("|")[1].strip() for line in text.splitlines() if line.startswith("| ")][1:] == [
+        "segnet",
+        "superpixels",
+        "propagation",
+    ]
     assert pd.read_csv(md.with_suffix(".csv"))["jobs"].sum() == 4
     line = (run / "benchmarks" / "speed_summary.md").read_text()
     assert "4 jobs, 94 s of job time" in line and "2.0 min from the first job's start" in line

@@ -26,7 +26,7 @@ def test_split_is_seeded_and_keeps_the_ends_for_propagation():
 
 
 def test_split_of_a_single_keyframe_propagates_it():
-    assert split_keyframes(["000003"], 0.75, 0, "s") ["propagate"] == ["000003"]
+    assert split_keyframes(["000003"], 0.75, 0, "s")["propagate"] == ["000003"]
     with pytest.raises(ValueError, match="no annotated keyframes"):
         split_keyframes([], 0.75, 0, "s")
 
@@ -71,8 +71,11 @@ def test_docs_table_of_nyu40_classes_matches_the_class_set():
 
     root = Path(__file__).resolve().parents[1]
     classes = ClassSet.from_dict(yaml.safe_load((root / "config" / "classes" / "nyu12.yaml").read_text()))
-    rows = [line.split("|")[1:-1] for line in (root / "docs" / "classes.md").read_text().splitlines()
-            if line.startswith("| ") and line.split("|")[1].strip().isdigit()]
+    rows = [
+        line.split("|")[1:-1]
+        for line in (root / "docs" / "classes.md").read_text().splitlines()
+        if line.startswith("| ") and line.split("|")[1].strip().isdigit()
+    ]
     assert [int(r[0]) for r in rows] == list(range(1, 41))
     for _, name, target, reason in rows:
         assert classes.names[classes.id_of(name.strip())] == target.strip(), name

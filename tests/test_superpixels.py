@@ -10,11 +10,22 @@ from labelprop.superpixels.planes import find_plane_regions, manhattan_axes, pla
 
 INTR = Intrinsics(120, 90, 100.0, 100.0, 59.5, 44.5)
 CONFIG = {
-    "method": "planes", "work_scale": 1.0, "seed": 0,
+    "method": "planes",
+    "work_scale": 1.0,
+    "seed": 0,
     "slic": {"n_segments": 80, "compactness": 10.0, "sigma": 1.0},
     "felzenszwalb": {"scale": 200.0, "sigma": 0.8, "min_size": 20},
-    "planes": {"base": "felzenszwalb", "stride": 2, "angle_deg": 12.0, "distance_m": 0.03, "ransac_iterations": 200,
-               "max_planes": 6, "min_plane_fraction": 0.03, "merge_color": 12.0, "max_depth_jump": 0.03},
+    "planes": {
+        "base": "felzenszwalb",
+        "stride": 2,
+        "angle_deg": 12.0,
+        "distance_m": 0.03,
+        "ransac_iterations": 200,
+        "max_planes": 6,
+        "min_plane_fraction": 0.03,
+        "merge_color": 12.0,
+        "max_depth_jump": 0.03,
+    },
 }
 
 
@@ -24,7 +35,13 @@ def corner_room():
     Returns depth and the id of the surface each pixel sees (1 back, 2 left, 3 floor)."""
     u, v = np.meshgrid(np.arange(INTR.width), np.arange(INTR.height))
     rx, ry = (u - INTR.cx) / INTR.fx, (v - INTR.cy) / INTR.fy
-    candidates = np.stack([np.full(rx.shape, 3.0), np.where(rx < 0, -1.0 / np.minimum(rx, -1e-9), np.inf), np.where(ry > 0, 1.0 / np.maximum(ry, 1e-9), np.inf)])
+    candidates = np.stack(
+        [
+            np.full(rx.shape, 3.0),
+            np.where(rx < 0, -1.0 / np.minimum(rx, -1e-9), np.inf),
+            np.where(ry > 0, 1.0 / np.maximum(ry, 1e-9), np.inf),
+        ]
+    )
     surface = np.argmin(candidates, axis=0) + 1
     return np.min(candidates, axis=0).astype(np.float32), surface
 

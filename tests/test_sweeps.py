@@ -10,16 +10,25 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 
 from labelprop.evaluation.table2 import propagation_table
-from labelprop.propagation.variant import (optical_flow_variant, parse_optical_flow_variant, parse_variant, projection_variant,
-                                           split_keyframe_ratio, with_keyframe_ratio, with_potts)
+from labelprop.propagation.variant import (
+    optical_flow_variant,
+    parse_optical_flow_variant,
+    parse_variant,
+    projection_variant,
+    split_keyframe_ratio,
+    with_keyframe_ratio,
+    with_potts,
+)
 from labelprop.sweeps import sweep_runs, sweep_summary
 
 REPO = Path(__file__).resolve().parents[1]
-RUNS = {"projection": projection_variant("gt", "planes", 2.5, "depth"), "optical_flow": optical_flow_variant("dis", "planes", 2.5)}
+RUNS = {
+    "projection": projection_variant("gt", "planes", 2.5, "depth"),
+    "optical_flow": optical_flow_variant("dis", "planes", 2.5),
+}
 
 
 def test_variant_rewrites_keep_the_schemes_parseable():
@@ -62,7 +71,15 @@ def test_summary_averages_sequences_per_value():
             confusion = np.zeros((3, 3), dtype=np.int64)
             confusion[1, 1], confusion[1, 2] = right + extra, 100 - right - extra
             confusion[2, 2] = 100
-            records.append({"sequence": sequence, "method": "projection", "variant": variant, "protocol": "keyframes", "confusion": confusion})
+            records.append(
+                {
+                    "sequence": sequence,
+                    "method": "projection",
+                    "variant": variant,
+                    "protocol": "keyframes",
+                    "confusion": confusion,
+                }
+            )
     summary = sweep_summary(propagation_table(records, names), values, "potts")
     assert list(summary["potts"]) == [0.0, 5.0]
     # global accuracy per sequence: (right + extra + 100) / 200, then the mean of the two
@@ -76,9 +93,15 @@ TARGET = "results/figures/sweeps/potts.png"
 
 
 def dry_run(workdir: Path, potts: str, ratios: str = "[]", *flags: str) -> str:
-    overrides = f'overrides=["experiment=smoke","experiment.sweeps.potts={potts}","experiment.sweeps.keyframe_ratio={ratios}"]'
-    result = subprocess.run([*SNAKEMAKE, "--directory", str(workdir), *(flags or ["-n"]), TARGET, "--config", overrides],
-                            capture_output=True, text=True, timeout=300)
+    overrides = (
+        f'overrides=["experiment=smoke","experiment.sweeps.potts={potts}","experiment.sweeps.keyframe_ratio={ratios}"]'
+    )
+    result = subprocess.run(
+        [*SNAKEMAKE, "--directory", str(workdir), *(flags or ["-n"]), TARGET, "--config", overrides],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert result.returncode == 0, result.stderr[-3000:]
     return result.stdout + result.stderr
 
@@ -86,8 +109,12 @@ def dry_run(workdir: Path, potts: str, ratios: str = "[]", *flags: str) -> str:
 def planned_outputs(workdir: Path, potts: str) -> list[str]:
     """Output paths of the dry run's jobs, upstream first."""
     overrides = f'overrides=["experiment=smoke","experiment.sweeps.potts={potts}"]'
-    result = subprocess.run([*SNAKEMAKE, "--directory", str(workdir), "-n", TARGET, "--config", overrides],
-                            capture_output=True, text=True, timeout=300)
+    result = subprocess.run(
+        [*SNAKEMAKE, "--directory", str(workdir), "-n", TARGET, "--config", overrides],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert result.returncode == 0, result.stderr[-3000:]
     outputs = [o for line in re.findall(r"^\s+output: (.+)$", result.stdout, re.M) for o in line.split(", ")]
     stages = ["/data/", "/poses/", "/superpixels/", "/split/", "/propagated/", "/tables/", "/figures/"]
@@ -111,7 +138,9 @@ def test_changing_one_potts_value_reruns_only_its_runs(tmp_path):
             path.parent.mkdir(parents=True, exist_ok=True)
             path.write_text("stand-in")
         os.utime(path, (1_000_000 + age, 1_000_000 + age))
-    dry_run(tmp_path, "[0,2.5]", "[]", "--touch", "-j1")  # records Snakemake's metadata (params, code) for the stand-ins
+    dry_run(
+        tmp_path, "[0,2.5]", "[]", "--touch", "-j1"
+    )  # records Snakemake's metadata (params, code) for the stand-ins
     assert "Nothing to be done" in dry_run(tmp_path, "[0,2.5]")
     counts = job_counts(dry_run(tmp_path, "[0,5]"))  # 2.5 -> 5: one new run per method and sequence
     assert counts == {"propagate_projection": 2, "propagate_optical_flow": 2, "sweep_table": 1, "sweep_figure": 1}

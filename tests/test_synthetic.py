@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 import yaml
 
-from labelprop.datasets.synthetic.layout import BOXES_CLASS_NAMES
 from labelprop.datasets.synthetic import (
     RAW_CLASS_NAMES,
     SyntheticScene,
@@ -19,6 +18,7 @@ from labelprop.datasets.synthetic import (
     render_sequence,
 )
 from labelprop.datasets.synthetic.kinect import axial_noise_std
+from labelprop.datasets.synthetic.layout import BOXES_CLASS_NAMES
 from labelprop.datasets.synthetic.render import FrameRenderer
 
 REALISTIC_CONFIG = Path(__file__).resolve().parents[1] / "config" / "dataset" / "synthetic.yaml"

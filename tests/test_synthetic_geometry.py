@@ -34,12 +34,29 @@ CLASS_SETS = Path(__file__).resolve().parents[1] / "config" / "classes"
 def room_digest(scene) -> str:
     """SHA-256 over the mesh, its attributes, textures and the layout's values."""
     h = hashlib.sha256()
-    for a in (scene.vertices, scene.triangles, scene.triangle_instance, scene.triangle_normals,
-              scene.triangle_texture, scene.triangle_uv, scene.textures):
+    for a in (
+        scene.vertices,
+        scene.triangles,
+        scene.triangle_instance,
+        scene.triangle_normals,
+        scene.triangle_texture,
+        scene.triangle_uv,
+        scene.textures,
+    ):
         h.update(a.tobytes())
     layout = scene.layout
-    h.update(repr([layout.size, layout.camera_zone, layout.focus, layout.light,
-                   [i.class_name for i in layout.instances], layout.materials]).encode())
+    h.update(
+        repr(
+            [
+                layout.size,
+                layout.camera_zone,
+                layout.focus,
+                layout.light,
+                [i.class_name for i in layout.instances],
+                layout.materials,
+            ]
+        ).encode()
+    )
     return h.hexdigest()
 
 
@@ -303,4 +320,6 @@ def test_without_glances_the_path_is_the_same_elsewhere():
     for t in np.arange(0.0, 120.0, 0.7):
         np.testing.assert_allclose(with_glances.position(t), without.position(t))
         yaw, pitch, roll = with_glances.angles(t)
-        assert without.angles(t) == pytest.approx((yaw, pitch - np.radians(GLANCE_UP_DEG) * with_glances.glancing(t), roll))
+        assert without.angles(t) == pytest.approx(
+            (yaw, pitch - np.radians(GLANCE_UP_DEG) * with_glances.glancing(t), roll)
+        )

@@ -10,10 +10,17 @@ from scipy import ndimage
 from labelprop.datasets.annotation import annotate, class_borders
 from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence
 from labelprop.datasets.synthetic.camera import (
-    blur, image_motion_px, jpeg_roundtrip, motion_blur_kernel,
+    blur,
+    image_motion_px,
+    jpeg_roundtrip,
+    motion_blur_kernel,
 )
 from labelprop.datasets.synthetic.kinect import (
-    correlated_noise, depth_camera_homography, disparity_step_constant, into_depth_camera, measure_depth,
+    correlated_noise,
+    depth_camera_homography,
+    disparity_step_constant,
+    into_depth_camera,
+    measure_depth,
 )
 from labelprop.datasets.synthetic.render import FrameRenderer
 from labelprop.datasets.synthetic.trajectory import camera_rotation
@@ -81,12 +88,15 @@ def test_no_depth_materials_return_nothing():
     target = scene.vertices[scene.triangles[is_window].ravel()].mean(0)
     window_instances = np.unique(scene.triangle_instance[is_window])
     color, depth, instances = FrameRenderer(scene, settings).render(
-        looking_at(scene, target), FrameEffects(), np.random.default_rng(0))
+        looking_at(scene, target), FrameEffects(), np.random.default_rng(0)
+    )
     window = np.isin(instances, window_instances)
     assert window.sum() > 50, "the camera should see the window"
     assert (depth[window] == 0).all()
     plain = SyntheticSettings(**SMALL)
-    _, plain_depth, _ = FrameRenderer(scene, plain).render(looking_at(scene, target), FrameEffects(), np.random.default_rng(0))
+    _, plain_depth, _ = FrameRenderer(scene, plain).render(
+        looking_at(scene, target), FrameEffects(), np.random.default_rng(0)
+    )
     assert (plain_depth[window] > 0).mean() > 0.5  # without the setting, glass reads like a wall
 
 
@@ -192,7 +202,9 @@ def test_jpeg_roundtrip_matches_the_reversed_view_reference():
 
 def test_jpeg_roundtrip_loses_little_and_is_deterministic():
     rng = np.random.default_rng(0)
-    image = np.clip(ndimage.gaussian_filter(rng.uniform(0, 255, (64, 64, 3)), (3, 3, 0)) * 2 - 128, 0, 255).astype(np.uint8)
+    image = np.clip(ndimage.gaussian_filter(rng.uniform(0, 255, (64, 64, 3)), (3, 3, 0)) * 2 - 128, 0, 255).astype(
+        np.uint8
+    )
     once = jpeg_roundtrip(image, 85)
     assert not np.array_equal(once, image)
     assert np.array_equal(once, jpeg_roundtrip(image, 85))
@@ -238,8 +250,9 @@ def test_annotation_leaves_an_unlabelled_band_and_skips_small_objects():
     band = banded == 0
     assert band[75:85, 40].sum() == 4  # 2 pixels either side of the wall/floor border
     assert (banded[~band] == gt[~band]).all()
-    skipped = annotate(gt, {"style": "exact", "skip_small": 1.0, "small_object_px": 200}, names,
-                       np.random.default_rng(0))
+    skipped = annotate(
+        gt, {"style": "exact", "skip_small": 1.0, "small_object_px": 200}, names, np.random.default_rng(0)
+    )
     assert (skipped[90:100, 100:108] == 0).all() and (skipped[gt == 9] == 9).all()
     with pytest.raises(ValueError, match="scribbles"):
         annotate(gt, {"style": "scribbles"}, names, np.random.default_rng(0))

@@ -33,7 +33,15 @@ def test_floors_copy_the_previous_or_the_nearest_keyframe():
 def test_floor_run_writes_the_keyframe_annotation(synthetic_store, tmp_path):
     keyframes = synthetic_store.keyframes
     targets = [f for f in synthetic_store.frame_ids if f not in keyframes[:2]]
-    propagate_floor(synthetic_store, keyframes[:2], "copy_previous_keyframe", [(0, 0, 0)] * 12, tmp_path / "floor", targets, progress=False)
+    propagate_floor(
+        synthetic_store,
+        keyframes[:2],
+        "copy_previous_keyframe",
+        [(0, 0, 0)] * 12,
+        tmp_path / "floor",
+        targets,
+        progress=False,
+    )
     out = PropagatedLabels(tmp_path / "floor", synthetic_store.size)
     assert out.frames == targets
     assert np.array_equal(out.labels(targets[-1]), synthetic_store.label(keyframes[1]))
@@ -54,7 +62,11 @@ def test_superpixel_oracle_on_a_two_superpixel_frame():
 
 def test_pixel_votes_fractions_and_ties_to_the_nearest_keyframe():
     near = (np.array([0, 1, 2]), np.array([1, 1, 2]), False)
-    far = (np.array([1, 2, 2, 2, 3]), np.array([2, 1, 2, 2, 2]), True)  # pixel 2: two classes, one twice, from one keyframe
+    far = (
+        np.array([1, 2, 2, 2, 3]),
+        np.array([2, 1, 2, 2, 2]),
+        True,
+    )  # pixel 2: two classes, one twice, from one keyframe
     fractions = pixel_vote_fractions([near, far], 5, 3)
     np.testing.assert_allclose(fractions[:4], [[0, 1, 0], [0, 0.5, 0.5], [0, 0.5, 1.0], [0, 0, 1]])
     assert fractions[4].sum() == 0
@@ -88,7 +100,9 @@ def test_refined_decode_recovers_a_boundary_that_cuts_a_superpixel():
     refined, confidence = decode_refined(scores_sp, votes, segments, color, REFINED)
     assert np.array_equal(refined, truth)  # the holes follow the colour edge
     assert confidence.min() > 0
-    without_contrast = decode_refined(scores_sp, votes, segments, color, {**REFINED, "refined": {**REFINED["refined"], "contrast": False}})[0]
+    without_contrast = decode_refined(
+        scores_sp, votes, segments, color, {**REFINED, "refined": {**REFINED["refined"], "contrast": False}}
+    )[0]
     assert (without_contrast != truth).sum() > 0  # a plain Potts cut does not know where the edge is
 
 
@@ -126,7 +140,9 @@ def test_bootstrap_intervals_on_known_cases():
     values = np.random.default_rng(2).normal(10.0, 2.0, 400)
     low, high = mean_interval(values)
     half = 1.96 * values.std() / np.sqrt(len(values))
-    assert low == pytest.approx(values.mean() - half, abs=0.05) and high == pytest.approx(values.mean() + half, abs=0.05)
+    assert low == pytest.approx(values.mean() - half, abs=0.05) and high == pytest.approx(
+        values.mean() + half, abs=0.05
+    )
     # frames with identical confusions: no spread at all
     frame = np.array([[0, 0, 0], [0, 8, 2], [0, 0, 10]])
     intervals = frame_intervals(np.stack([frame] * 4))
@@ -138,8 +154,11 @@ def test_bootstrap_intervals_on_known_cases():
 def test_paired_differences_and_table_intervals():
     good = np.array([[[0, 0, 0], [0, 9, 1], [0, 0, 10]]] * 3)
     worse = np.array([[[0, 0, 0], [0, 6, 4], [0, 1, 9]]] * 2 + [[[0, 0, 0], [0, 7, 3], [0, 2, 8]]])
-    records = [{"protocol": "keyframes", "method": m, "variant": "v", "sequence": s, "confusions": c}
-               for s in ("a", "b") for m, c in (("projection", good), ("optical_flow", worse))]
+    records = [
+        {"protocol": "keyframes", "method": m, "variant": "v", "sequence": s, "confusions": c}
+        for s in ("a", "b")
+        for m, c in (("projection", good), ("optical_flow", worse))
+    ]
     differences = paired_differences(records, pairs=(("projection", "optical_flow"), ("projection", "projection")))
     gain = differences[(differences.difference == "projection - optical_flow") & (differences.metric == "global")]
     assert (gain["verdict"] == "holds").all() and (gain["value"] > 0).all()
@@ -157,8 +176,11 @@ def test_reading_page_states_claims_and_the_largest_error_source_from_the_tables
 
     good = np.array([[[0, 0, 0], [0, 9, 1], [0, 0, 10]]] * 3)
     worse = np.array([[[0, 0, 0], [0, 6, 4], [0, 1, 9]]] * 2 + [[[0, 0, 0], [0, 7, 3], [0, 2, 8]]])
-    records = [{"protocol": "dense", "method": m, "variant": "v", "sequence": s, "confusions": c}
-               for s in ("a", "b", "c") for m, c in (("projection", good), ("optical_flow", worse))]
+    records = [
+        {"protocol": "dense", "method": m, "variant": "v", "sequence": s, "confusions": c}
+        for s in ("a", "b", "c")
+        for m, c in (("projection", good), ("optical_flow", worse))
+    ]
     table = propagation_table(records, ["unknown", "wall", "floor"])
     truth = np.ones((4, 4), np.uint8)
     predicted = truth.copy()

@@ -11,11 +11,11 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from conftest import smoke_config
 from labelprop.classes import ClassSet
 from labelprop.propagation.outputs import PropagatedLabels, write_run
 from labelprop.viewer import build_page
 from test_report import chromium, headless
-from conftest import smoke_config
 
 
 @pytest.fixture(scope="module")
@@ -37,7 +37,11 @@ def page(synthetic_store, tmp_path_factory):
 
 
 def embedded(path):
-    return json.loads(re.search(r'<script id="data" type="application/json">(.*?)</script>', path.read_text(), re.S).group(1).replace("<\\/", "</"))
+    return json.loads(
+        re.search(r'<script id="data" type="application/json">(.*?)</script>', path.read_text(), re.S)
+        .group(1)
+        .replace("<\\/", "</")
+    )
 
 
 def test_page_embeds_every_frame_with_its_layers_and_accuracy(page):
@@ -63,7 +67,9 @@ def test_page_in_headless_chromium(page, tmp_path):
     assert 'data-selftest="frame-changed"' in body, body
     assert f'data-frame="{store.frame_ids[-1]}"' in body
     shot = tmp_path / "page.png"
-    result = headless(f"--screenshot={shot}", "--window-size=1200,900", path.as_uri() + "#frame=3", profile=tmp_path / "shot")
+    result = headless(
+        f"--screenshot={shot}", "--window-size=1200,900", path.as_uri() + "#frame=3", profile=tmp_path / "shot"
+    )
     assert result.returncode == 0, result.stderr[-2000:]
     pixels = np.asarray(Image.open(shot).convert("RGB"), dtype=float)
     assert pixels.std() > 20 and len(np.unique(pixels.reshape(-1, 3)[::50], axis=0)) > 50

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+
 from conftest import run_snakemake
 
 # every test of this file on one xdist worker (`make test` runs --dist loadgroup) with the shared run
@@ -29,7 +30,11 @@ def test_smoke_run_writes_table1(smoke_run):
     rows = table.set_index("sequence")
     assert list(rows.index) == ["hotel-umd", "dorm", "total"]
     assert rows.loc["hotel-umd", "frames"] == 8
-    assert (rows.loc["hotel-umd", "kf_all"], rows.loc["hotel-umd", "kf_prop"], rows.loc["hotel-umd", "kf_eval"]) == (4, 3, 1)
+    assert (rows.loc["hotel-umd", "kf_all"], rows.loc["hotel-umd", "kf_prop"], rows.loc["hotel-umd", "kf_eval"]) == (
+        4,
+        3,
+        1,
+    )
     assert rows.loc["hotel-umd", "paper_kf_all"] == 82
     assert rows.loc["total", "frames"] == 16
     markdown = (smoke_run / "results" / "tables" / "propagation_table1.md").read_text()
@@ -41,13 +46,23 @@ def test_smoke_run_writes_table1(smoke_run):
 def test_smoke_run_writes_table2_with_floors_the_oracle_intervals_and_error_sources(smoke_run):
     tables = smoke_run / "results" / "tables"
     table = pd.read_csv(tables / "propagation_table2.csv")
-    assert list(dict.fromkeys(table.method)) == ["copy_previous_keyframe", "copy_nearest_keyframe", "projection_votes", "optical_flow",
-                                                  "projection_paper", "projection", "projection_refined", "superpixel_oracle"]
+    assert list(dict.fromkeys(table.method)) == [
+        "copy_previous_keyframe",
+        "copy_nearest_keyframe",
+        "projection_votes",
+        "optical_flow",
+        "projection_paper",
+        "projection",
+        "projection_refined",
+        "superpixel_oracle",
+    ]
     assert table[table.method == "superpixel_oracle"]["role"].str.startswith("ORACLE").all()
     means = table[table.sequence == "mean"]
     assert len(means) == 16  # 8 methods x 2 protocols
     for metric in ("global", "average_per_class", "mean_iou"):
-        assert ((means[f"{metric}_ci_low"] <= means[metric] + 1e-6) & (means[metric] <= means[f"{metric}_ci_high"] + 1e-6)).all()
+        assert (
+            (means[f"{metric}_ci_low"] <= means[metric] + 1e-6) & (means[metric] <= means[f"{metric}_ci_high"] + 1e-6)
+        ).all()
     dense = table[(table.protocol == "dense") & (table.sequence != "mean")]
     assert (dense["frames"] >= 2).all() and dense[["global_ci_low", "global_ci_high"]].notna().all().all()
     energy = table[table.method.isin(["projection", "projection_paper"])]["energy"]
@@ -66,8 +81,15 @@ def test_smoke_run_writes_table3_its_tests_and_reading_over_two_seeds(smoke_run)
     tables = smoke_run / "results" / "tables"
     table = pd.read_csv(tables / "propagation_table3.csv").set_index("train_set")
     runs = pd.read_csv(tables / "propagation_table3_runs.csv")
-    assert list(table.index) == ["floor: most frequent class", "GT", "Prop-small", "Prop-large", "GT+Prop-small", "GT+Prop-large",
-                                 "ceiling (ORACLE): annotations at the network's resolution"]
+    assert list(table.index) == [
+        "floor: most frequent class",
+        "GT",
+        "Prop-small",
+        "Prop-large",
+        "GT+Prop-small",
+        "GT+Prop-large",
+        "ceiling (ORACLE): annotations at the network's resolution",
+    ]
     assert table.iloc[-1]["iou"] > table.iloc[0]["iou"]
     table = table.iloc[1:-1]
     assert (table.seeds == 2).all() and (table.equal_seeds == 2).all()
@@ -75,9 +97,16 @@ def test_smoke_run_writes_table3_its_tests_and_reading_over_two_seeds(smoke_run)
     gt = runs[(runs.train_set == "GT") & (runs.schedule == "paper")]["global"]
     assert table.loc["GT", "global"] == pytest.approx(gt.mean(), abs=0.02)
     assert table.loc["GT", "global_std"] == pytest.approx(gt.std(ddof=1), abs=0.02)
-    assert "Seeds GT+Prop-large wins, same seed against same seed: global" in (tables / "propagation_table3.md").read_text()
+    assert (
+        "Seeds GT+Prop-large wins, same seed against same seed: global"
+        in (tables / "propagation_table3.md").read_text()
+    )
     tests = pd.read_csv(tables / "propagation_table3_tests.csv")
-    assert len(tests) == 2 * 3 * 3 and (tests.seeds == 2).all() and set(tests.verdict) <= {"holds", "does not hold", "undecided"}
+    assert (
+        len(tests) == 2 * 3 * 3
+        and (tests.seeds == 2).all()
+        and set(tests.verdict) <= {"holds", "does not hold", "undecided"}
+    )
     reading = (tables / "propagation_table3_reading.md").read_text()
     assert all(f"{claim} (paper 1's schedule, 2 seeds)" in reading for claim in set(tests.claim))
 
@@ -107,7 +136,9 @@ def test_changed_split_seed_reruns_only_what_depends_on_it(smoke_run):
 
 @pytest.mark.workflow
 def test_an_added_seed_trains_only_its_own_models(smoke_run):
-    result = snakemake(smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.seeds=[0,1,2]"]', "--dry-run")
+    result = snakemake(
+        smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.seeds=[0,1,2]"]', "--dry-run"
+    )
     assert result.returncode == 0, result.stderr[-4000:]
     jobs = planned_jobs(result.stdout)
     # five sets; the smoke's two schedules train equally long, so one model serves both
@@ -120,7 +151,9 @@ def test_an_added_seed_trains_only_its_own_models(smoke_run):
 def test_a_changed_equal_budget_trains_only_the_models_it_names(smoke_run):
     """equal_iterations 30: every set at 30 iterations is new (two seeds each); the paper's
     schedule (20 iterations in the smoke) keeps its models."""
-    result = snakemake(smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.equal_iterations=30"]', "--dry-run")
+    result = snakemake(
+        smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.equal_iterations=30"]', "--dry-run"
+    )
     assert result.returncode == 0, result.stderr[-4000:]
     jobs = planned_jobs(result.stdout)
     assert jobs["segnet_train"] == 10 and jobs["table3"] == 1 and "figure_segnet" not in jobs
@@ -146,9 +179,11 @@ def test_nyu_protocol_trains_one_classifier_for_every_scene(smoke_run, tmp_path)
     workdir = tmp_path / "workflow"  # a copy: the other tests expect the smoke run unchanged
     shutil.copytree(smoke_run, workdir, symlinks=True)
     mat, splits = write_room_set(tmp_path, 6)
-    overrides = ('overrides=["experiment=smoke","mapping.classifier.protocol=nyu_labelled",'
-                 f'"mapping.classifier.nyu_labelled_mat={mat}","mapping.classifier.nyu_splits_mat={splits}",'
-                 '"mapping.classifier.calibration_folds=2"]')
+    overrides = (
+        'overrides=["experiment=smoke","mapping.classifier.protocol=nyu_labelled",'
+        f'"mapping.classifier.nyu_labelled_mat={mat}","mapping.classifier.nyu_splits_mat={splits}",'
+        '"mapping.classifier.calibration_folds=2"]'
+    )
     planned = snakemake(workdir, "mapping_table2", "--config", overrides, "--dry-run")
     assert planned.returncode == 0, planned.stderr[-4000:]
     jobs = planned_jobs(planned.stdout)
@@ -160,7 +195,9 @@ def test_nyu_protocol_trains_one_classifier_for_every_scene(smoke_run, tmp_path)
     assert (metrics["train_images"], metrics["test_images"]) == (4, 2)
     table = pd.read_csv(workdir / "results" / "tables" / "mapping_table2.csv").set_index("class")
     confusion = np.asarray(metrics["confusion"])
-    assert table.loc["per-pixel", "ours"] == pytest.approx(100 * np.trace(confusion[1:, 1:]) / confusion[1:].sum(), abs=0.05)  # the csv rounds to 0.1
+    assert table.loc["per-pixel", "ours"] == pytest.approx(
+        100 * np.trace(confusion[1:, 1:]) / confusion[1:].sum(), abs=0.05
+    )  # the csv rounds to 0.1
     assert "ours_scene1" in table.columns
     assert "2 test images" in (workdir / "results" / "tables" / "mapping_table2.md").read_text()
 
@@ -181,12 +218,21 @@ def test_mapping_ablation_cells_match_table3_and_each_switch_reruns_only_its_cel
     tables = workdir / "results" / "tables"
     cells = pd.read_csv(tables / "mapping_table3_ablation.csv").set_index(["segments", "scores", "fusion"])
     table3 = pd.read_csv(tables / "mapping_table3.csv").set_index("scene")
-    assert cells.loc[("independent", "svm", "vote"), "scene1"] == pytest.approx(table3.loc["scene1", "baseline"], abs=1e-3)
-    assert cells.loc[("consistent", "transferred", "crf_geometric"), "scene1"] == pytest.approx(table3.loc["scene1", "ours"], abs=1e-3)
-    assert cells.loc[("consistent", "oracle", "vote"), "scene1"] >= cells["scene1"].drop(index=[c for c in cells.index if c[1] == "oracle"]).max()
+    assert cells.loc[("independent", "svm", "vote"), "scene1"] == pytest.approx(
+        table3.loc["scene1", "baseline"], abs=1e-3
+    )
+    assert cells.loc[("consistent", "transferred", "crf_geometric"), "scene1"] == pytest.approx(
+        table3.loc["scene1", "ours"], abs=1e-3
+    )
+    assert (
+        cells.loc[("consistent", "oracle", "vote"), "scene1"]
+        >= cells["scene1"].drop(index=[c for c in cells.index if c[1] == "oracle"]).max()
+    )
     assert len(pd.read_csv(tables / "mapping_table3_ablation_tests.csv")) == 9
 
-    crf = snakemake(workdir, "all", "--config", f'overrides=[{switch},"mapping.crf.smoothness_weight=2.0"]', "--dry-run")
+    crf = snakemake(
+        workdir, "all", "--config", f'overrides=[{switch},"mapping.crf.smoothness_weight=2.0"]', "--dry-run"
+    )
     jobs = planned_jobs(crf.stdout)
     assert jobs["mapping_cell"] == 15 and "mapping_evidence" not in jobs  # 5 scored evidences x 3 unaries
     transfer = snakemake(workdir, "all", "--config", f'overrides=[{switch},"mapping.transfer.c=0.3"]', "--dry-run")

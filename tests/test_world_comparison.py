@@ -11,22 +11,41 @@ def write_run(root, global_value, variant):
     rows = []
     for protocol in ("keyframes", "dense"):
         for sequence, value in (("a", global_value - 1), ("mean", global_value)):
-            rows.append({"protocol": protocol, "method": "projection", "variant": variant, "sequence": sequence,
-                         "global": value, "average_per_class": value - 10, "mean_iou": value - 20})
+            rows.append(
+                {
+                    "protocol": protocol,
+                    "method": "projection",
+                    "variant": variant,
+                    "sequence": sequence,
+                    "global": value,
+                    "average_per_class": value - 10,
+                    "mean_iou": value - 20,
+                }
+            )
     pd.DataFrame(rows).to_csv(root / "tables" / "propagation_table2.csv", index=False)
-    (root / "tables" / "sensor_realism.md").write_text("# Sensor realism\n\n| statistic | real |\n|---|---|\n| x | 1 |\n")
+    (root / "tables" / "sensor_realism.md").write_text(
+        "# Sensor realism\n\n| statistic | real |\n|---|---|\n| x | 1 |\n"
+    )
 
 
 def test_means_side_by_side_with_the_change(tmp_path):
     write_run(tmp_path / "clean", 98.0, "poses_gt")
     write_run(tmp_path / "real", 80.5, "poses_odometry")
-    frame = side_by_side(table2_means(tmp_path / "clean/tables/propagation_table2.csv"),
-                         table2_means(tmp_path / "real/tables/propagation_table2.csv"))
+    frame = side_by_side(
+        table2_means(tmp_path / "clean/tables/propagation_table2.csv"),
+        table2_means(tmp_path / "real/tables/propagation_table2.csv"),
+    )
     assert list(frame["protocol"]) == ["keyframes", "dense"]
     assert frame["global_change"].tolist() == pytest.approx([-17.5, -17.5])
     assert frame["mean_iou_realistic"].tolist() == pytest.approx([60.5, 60.5])
     text = comparison_markdown(tmp_path / "clean", tmp_path / "real")
-    assert "poses_odometry" in text and "-17.5" in text and "| x | 1 |" in text and "\n# Sensor realism" not in text and "\n\n\n" not in text
+    assert (
+        "poses_odometry" in text
+        and "-17.5" in text
+        and "| x | 1 |" in text
+        and "\n# Sensor realism" not in text
+        and "\n\n\n" not in text
+    )
 
 
 def test_a_missing_run_names_the_table_and_the_command(tmp_path):
@@ -39,7 +58,9 @@ def test_the_worlds_block_is_replaced_and_the_results_block_kept(tmp_path):
     from labelprop import docs_block
 
     readme = tmp_path / "README.md"
-    readme.write_text("# t\n<!-- results:begin -->\nR\n<!-- results:end -->\n<!-- worlds:begin -->\nold\n<!-- worlds:end -->\nend\n")
+    readme.write_text(
+        "# t\n<!-- results:begin -->\nR\n<!-- results:end -->\n<!-- worlds:begin -->\nold\n<!-- worlds:end -->\nend\n"
+    )
     page = tmp_path / "worlds.md"
     page.write_text("## Clean world against realistic scenes\n")
     assert docs_block.update_readme(page, readme, block="worlds")
@@ -54,8 +75,10 @@ def test_projection_gain_interval_and_verdict(tmp_path):
 
     rows = []
     for i, (proj, flow) in enumerate([(90, 80), (85, 80), (88, 86), (92, 81)]):
-        rows += [{"protocol": "keyframes", "method": "projection", "sequence": f"s{i}", "global": proj},
-                 {"protocol": "keyframes", "method": "optical_flow", "sequence": f"s{i}", "global": flow}]
+        rows += [
+            {"protocol": "keyframes", "method": "projection", "sequence": f"s{i}", "global": proj},
+            {"protocol": "keyframes", "method": "optical_flow", "sequence": f"s{i}", "global": flow},
+        ]
     rows.append({"protocol": "keyframes", "method": "projection", "sequence": "mean", "global": 0})
     path = tmp_path / "t.csv"
     pd.DataFrame(rows).to_csv(path, index=False)

@@ -36,15 +36,21 @@ class ClassSet:
         for class_id, entry in enumerate(config["classes"]):
             name = entry["name"]
             if name in names:
-                raise InputError(where, f"class set {config['name']!r}: class name {name!r} is given twice (ids {names.index(name)} "
-                                        f"and {class_id}); every class needs its own name: merge the two entries or rename one")
+                raise InputError(
+                    where,
+                    f"class set {config['name']!r}: class name {name!r} is given twice (ids {names.index(name)} "
+                    f"and {class_id}); every class needs its own name: merge the two entries or rename one",
+                )
             names.append(name)
             colors.append(tuple(int(c) for c in entry["color"]))
             for raw in [name, *entry.get("raw", [])]:
                 key = normalise_name(raw)
                 if raw_to_id.get(key, class_id) != class_id:
-                    raise InputError(where, f"class set {config['name']!r}: raw name {raw!r} maps to two classes "
-                                            f"({names[raw_to_id[key]]!r} and {name!r}); keep it under one of them")
+                    raise InputError(
+                        where,
+                        f"class set {config['name']!r}: raw name {raw!r} maps to two classes "
+                        f"({names[raw_to_id[key]]!r} and {name!r}); keep it under one of them",
+                    )
                 raw_to_id[key] = class_id
         return cls(config["name"], tuple(names), tuple(colors), raw_to_id)
 
@@ -59,7 +65,10 @@ class ClassSet:
         """Class id of a dataset object name; InputError (naming `where`) if it is not mapped."""
         key = normalise_name(raw)
         if key not in self.raw_to_id:
-            raise InputError(where, f"object name {raw!r} is not in class set {self.name!r}; add it to a class's raw list in config/classes/")
+            raise InputError(
+                where,
+                f"object name {raw!r} is not in class set {self.name!r}; add it to a class's raw list in config/classes/",
+            )
         return self.raw_to_id[key]
 
     def lookup_table(self, id_to_raw: dict[int, str], where=None) -> np.ndarray:

@@ -32,8 +32,10 @@ def block_span(text: str, path: str | Path = "README.md", block: str = "results"
     """(start, end) of the text between the markers: just after BEGIN's line, at END's line."""
     BEGIN, END = markers(block)
     if text.count(BEGIN) != 1 or text.count(END) != 1:
-        raise DocsBlockError(f"{path}: needs exactly one {BEGIN} line and one {END} line (found "
-                             f"{text.count(BEGIN)} and {text.count(END)}); put them around the results block")
+        raise DocsBlockError(
+            f"{path}: needs exactly one {BEGIN} line and one {END} line (found "
+            f"{text.count(BEGIN)} and {text.count(END)}); put them around the results block"
+        )
     begin, end = text.index(BEGIN), text.index(END)
     line_end = text.find("\n", begin)
     if not (begin < line_end < end) or text[end - 1] != "\n":
@@ -57,8 +59,10 @@ def with_block(text: str, content: str, path: str | Path = "README.md", block: s
 def read_summary(path: str | Path) -> str:
     path = Path(path)
     if not path.is_file():
-        raise DocsBlockError(f"{path}: no summary yet; run the workflow first (make reproduce, or make smoke "
-                             f"for a quick look), it writes results/summary.md")
+        raise DocsBlockError(
+            f"{path}: no summary yet; run the workflow first (make reproduce, or make smoke "
+            f"for a quick look), it writes results/summary.md"
+        )
     return path.read_text()
 
 

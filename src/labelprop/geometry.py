@@ -98,4 +98,6 @@ def zbuffer(u: np.ndarray, v: np.ndarray, z: np.ndarray, intr: Intrinsics) -> tu
     winner = np.full(n_pixels, len(z), dtype=np.int64)
     np.minimum.at(winner, flat[nearest], nearest)
     winner[winner == len(z)] = -1
-    return depth.astype(np.float32, copy=False).reshape(intr.height, intr.width), winner.reshape(intr.height, intr.width)
+    return depth.astype(np.float32, copy=False).reshape(intr.height, intr.width), winner.reshape(
+        intr.height, intr.width
+    )

@@ -38,7 +38,15 @@ PAPER1_TABLE2_MEAN = {
 # Paper 2, Table 1: StreamGBH against the temporally consistent segmentation, per NYU scene.
 # metric -> value, metrics in the table's column order: 2D/3D undersegmentation error, 2D/3D
 # segmentation accuracy, 2D/3D boundary recall, explained variation.
-PAPER2_TABLE1_METRICS = ("ue_2d", "ue_3d", "accuracy_2d", "accuracy_3d", "boundary_2d", "boundary_3d", "explained_variation")
+PAPER2_TABLE1_METRICS = (
+    "ue_2d",
+    "ue_3d",
+    "accuracy_2d",
+    "accuracy_3d",
+    "boundary_2d",
+    "boundary_3d",
+    "explained_variation",
+)
 PAPER2_TABLE1 = {
     ("scene1", "streamgbh"): (12.5185, 15.695, 0.4214, 0.3942, 0.0993, 0.5365, 0.2823),
     ("scene1", "consistent"): (4.3192, 7.339, 0.8292, 0.7793, 0.2, 0.9043, 0.7835),
@@ -53,8 +61,18 @@ PAPER2_TABLE1 = {
 # Paper 2, Table 2: SVM labelling of the NYU v2 test images, class precision TP / (TP + FP + FN)
 # in %, then the average per-pixel and per-class values.
 PAPER2_TABLE2 = {
-    "wall": 73.69, "floor": 81.98, "cabinet": 44.34, "bed": 49.74, "chair": 46.81, "table": 31.78,
-    "window": 35.15, "bookshelf": 30.57, "picture": 37.91, "blinds": 37.91, "ceiling": 53.08, "tv": 22.13,
+    "wall": 73.69,
+    "floor": 81.98,
+    "cabinet": 44.34,
+    "bed": 49.74,
+    "chair": 46.81,
+    "table": 31.78,
+    "window": 35.15,
+    "bookshelf": 30.57,
+    "picture": 37.91,
+    "blinds": 37.91,
+    "ceiling": 53.08,
+    "tv": 22.13,
 }
 PAPER2_TABLE2_AVERAGES = {"per_pixel": 73.45, "per_class": 45.42}
 

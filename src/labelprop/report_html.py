@@ -19,7 +19,7 @@ def markdown_title_and_notes(markdown: str) -> tuple[str, str]:
     lines = markdown.splitlines()
     title = lines[0][2:].strip() if lines and lines[0].startswith("# ") else ""
     last_row = max((i for i, line in enumerate(lines) if line.startswith("|")), default=-1)
-    notes = "\n".join(lines[last_row + 1:]).strip()
+    notes = "\n".join(lines[last_row + 1 :]).strip()
     return title, notes
 
 

@@ -49,7 +49,9 @@ def robustness_points(runs: dict[str, str], config: dict, default_ratio: float |
     a keyframe ratio equal to `default_ratio` (split.ratio) is the default variant itself."""
     missing = [m for m in METHODS if m not in runs]
     if missing:
-        raise ValueError(f"robustness curves need the propagation methods {missing}, which this workflow does not define")
+        raise ValueError(
+            f"robustness curves need the propagation methods {missing}, which this workflow does not define"
+        )
     points = []
     for key, (axis, unit) in AXES.items():
         values = list(config.get(key) or [])
@@ -68,7 +70,14 @@ def robustness_points(runs: dict[str, str], config: dict, default_ratio: float |
 
 
 def _point(axis: str, unit: str, setting, method: str, variant: str, reference: bool = False) -> dict:
-    return {"axis": axis, "unit": unit, "setting": setting, "method": method, "variant": variant, "reference": reference}
+    return {
+        "axis": axis,
+        "unit": unit,
+        "setting": setting,
+        "method": method,
+        "variant": variant,
+        "reference": reference,
+    }
 
 
 def unique_runs(points: list[dict]) -> list[dict]:
@@ -83,7 +92,9 @@ def keyframe_spacing_s(timestamps: list[float]) -> float:
     return float(np.diff(times).mean()) if len(times) > 1 else float("nan")
 
 
-def robustness_table(records: list[dict], points: list[dict], class_names, spacing_s: dict[float, float] | None = None) -> pd.DataFrame:
+def robustness_table(
+    records: list[dict], points: list[dict], class_names, spacing_s: dict[float, float] | None = None
+) -> pd.DataFrame:
     """Sequence-mean scores (%) with 95 % bootstrap intervals over sequences, one row per point
     and protocol, in axis order (AXES), then protocol (PROTOCOLS), method (METHODS) and value.
 
@@ -94,7 +105,9 @@ def robustness_table(records: list[dict], points: list[dict], class_names, spaci
     keys = [(r["sequence"], r["method"], r["variant"], r["protocol"]) for r in records]
     repeated = sorted({k for k in keys if keys.count(k) > 1})
     if repeated:
-        raise ValueError(f"records list the run {repeated[0]} more than once; give each (sequence, method, variant, protocol) once")
+        raise ValueError(
+            f"records list the run {repeated[0]} more than once; give each (sequence, method, variant, protocol) once"
+        )
     table = propagation_table(records, class_names)
     means = table[table["sequence"] == "mean"]
     sequences = pd.DataFrame(records).groupby(["protocol", "method", "variant"])["sequence"].nunique()
@@ -108,14 +121,24 @@ def robustness_table(records: list[dict], points: list[dict], class_names, spaci
         if point["axis"] == KEYFRAME_AXIS:
             value = (spacing_s or {}).get(value, float("nan"))
         for _, mean in found.iterrows():
-            rows.append({"axis": point["axis"], "value": np.nan if value is None else float(value), "unit": point["unit"],
-                         "method": point["method"], "protocol": mean["protocol"],
-                         **{c: float(mean[c]) for c in columns},
-                         "sequences": int(sequences[(mean["protocol"], point["method"], point["variant"])]),
-                         "reference": bool(point["reference"]),
-                         "setting": np.nan if point["setting"] is None else float(point["setting"]), "variant": point["variant"]})
+            rows.append(
+                {
+                    "axis": point["axis"],
+                    "value": np.nan if value is None else float(value),
+                    "unit": point["unit"],
+                    "method": point["method"],
+                    "protocol": mean["protocol"],
+                    **{c: float(mean[c]) for c in columns},
+                    "sequences": int(sequences[(mean["protocol"], point["method"], point["variant"])]),
+                    "reference": bool(point["reference"]),
+                    "setting": np.nan if point["setting"] is None else float(point["setting"]),
+                    "variant": point["variant"],
+                }
+            )
     out = pd.DataFrame(rows)
     order = {"axis": [a for a, _ in AXES.values()], "protocol": list(PROTOCOLS), "method": list(METHODS)}
-    ranks = {f"_{k}": out[k].map({name: i for i, name in enumerate(names)}).fillna(len(names)) for k, names in order.items()}
+    ranks = {
+        f"_{k}": out[k].map({name: i for i, name in enumerate(names)}).fillna(len(names)) for k, names in order.items()
+    }
     out = out.assign(**ranks).sort_values([*ranks, "value"], kind="stable")
     return out.drop(columns=list(ranks)).reset_index(drop=True)

@@ -42,5 +42,7 @@ def find_shared_data(*parts: str, environ: Mapping[str, str] | None = None, proj
         where = f"{ENV_VAR}={root}"
     else:
         where = f"{root} ({ENV_VAR} is not set)"
-    raise SharedDataMissing(f"real sample data {'/'.join(parts) or 'folder'} not found under {where}: set {ENV_VAR} "
-                            "to a folder holding 7scenes-redkitchen/ and format-samples/")
+    raise SharedDataMissing(
+        f"real sample data {'/'.join(parts) or 'folder'} not found under {where}: set {ENV_VAR} "
+        "to a folder holding 7scenes-redkitchen/ and format-samples/"
+    )

@@ -75,7 +75,7 @@ def split_name(name: str, sequences) -> tuple[str | None, str]:
     since names such as hotel-umd hold dashes themselves); (None, name) for other jobs."""
     for sequence in sorted(sequences, key=len, reverse=True):
         if name == sequence or name.startswith(sequence + "-"):
-            return sequence, name[len(sequence) + 1:]
+            return sequence, name[len(sequence) + 1 :]
     return None, name
 
 
@@ -104,8 +104,13 @@ def job_row(job: Job, results: Path, stores: dict[str, Store]) -> dict:
     if sequence is not None:
         store = stores[sequence]
         frames = propagated_frames(results, store.folder, rest) if job.stage == "propagation" else store.n_frames
-    return {"stage": job.stage, "method": job_method(job.stage, rest if sequence else job.name),
-            "seconds": job.seconds, "frames": frames, "peak_rss_mb": job.peak_rss_mb}
+    return {
+        "stage": job.stage,
+        "method": job_method(job.stage, rest if sequence else job.name),
+        "seconds": job.seconds,
+        "frames": frames,
+        "peak_rss_mb": job.peak_rss_mb,
+    }
 
 
 def speed_table(results: Path, jobs: list[Job] | None = None) -> pd.DataFrame:
@@ -118,8 +123,13 @@ def speed_table(results: Path, jobs: list[Job] | None = None) -> pd.DataFrame:
     if rows.empty:
         return pd.DataFrame(columns=COLUMNS)
     grouped = rows.groupby(["stage", "method"], sort=True)
-    table = grouped.agg(jobs=("seconds", "size"), frames=("frames", lambda f: f.sum(min_count=1)),
-                        seconds=("seconds", "sum"), max_seconds=("seconds", "max"), peak_rss_mb=("peak_rss_mb", "max")).reset_index()
+    table = grouped.agg(
+        jobs=("seconds", "size"),
+        frames=("frames", lambda f: f.sum(min_count=1)),
+        seconds=("seconds", "sum"),
+        max_seconds=("seconds", "max"),
+        peak_rss_mb=("peak_rss_mb", "max"),
+    ).reset_index()
     table["seconds_per_frame"] = (table["seconds"] / table["frames"]).where(table["frames"] > 0)
     return table.sort_values("seconds", ascending=False, kind="stable")[COLUMNS].reset_index(drop=True)
 
@@ -136,13 +146,20 @@ def write_speed_table(results: Path) -> Path:
     jobs = read_jobs(results)
     table = speed_table(results, jobs)
     total, span = float(table["seconds"].sum()), run_span_seconds(results, jobs)
-    notes = (f"Wall seconds of every job of the last run, from its Snakemake benchmark file, summed per stage and method; "
-             f"{total:.0f} s of jobs in all, {span / 60:.1f} min from the first job's start to the last job's end. "
-             "seconds_per_frame divides by the frames the jobs handled (a propagation run: the frames it labelled). "
-             "peak_rss_mb is the largest peak of one job. Timings vary from run to run; they never enter results/tables/.")
+    notes = (
+        f"Wall seconds of every job of the last run, from its Snakemake benchmark file, summed per stage and method; "
+        f"{total:.0f} s of jobs in all, {span / 60:.1f} min from the first job's start to the last job's end. "
+        "seconds_per_frame divides by the frames the jobs handled (a propagation run: the frames it labelled). "
+        "peak_rss_mb is the largest peak of one job. Timings vary from run to run; they never enter results/tables/."
+    )
     out = results / "benchmarks" / "speed"
-    write_table(table.round({"seconds": 1, "seconds_per_frame": 4, "max_seconds": 1, "peak_rss_mb": 0}),
-                out.with_suffix(".csv"), out.with_suffix(".md"), title="Speed of the last run, per stage", notes=notes)
+    write_table(
+        table.round({"seconds": 1, "seconds_per_frame": 4, "max_seconds": 1, "peak_rss_mb": 0}),
+        out.with_suffix(".csv"),
+        out.with_suffix(".md"),
+        title="Speed of the last run, per stage",
+        notes=notes,
+    )
     atomic_write_text(results / "benchmarks" / "speed_summary.md", run_sentence(table, span, results.name))
     return out.with_suffix(".md")
 
@@ -150,10 +167,12 @@ def write_speed_table(results: Path) -> Path:
 def run_sentence(table: pd.DataFrame, span: float, results_name: str) -> str:
     """One line for the README: the run's wall time and its three largest costs."""
     top = ", ".join(f"{r.stage} {r.method} {r.seconds:.0f} s" for r in table.head(3).itertuples())
-    return (f"Time of the run in `{results_name}/`, measured: {int(table['jobs'].sum())} jobs, "
-            f"{table['seconds'].sum():.0f} s of job time on {os.cpu_count()} cores, "
-            f"{span / 60:.1f} min from the first job's start to the last job's end; the largest costs: {top} "
-            f"(docs/speed.md).\n")
+    return (
+        f"Time of the run in `{results_name}/`, measured: {int(table['jobs'].sum())} jobs, "
+        f"{table['seconds'].sum():.0f} s of job time on {os.cpu_count()} cores, "
+        f"{span / 60:.1f} min from the first job's start to the last job's end; the largest costs: {top} "
+        f"(docs/speed.md).\n"
+    )
 
 
 def main(argv=None) -> None:

@@ -23,11 +23,27 @@ MAX_COLUMNS = 12  # wider tables show their first columns; the full table is one
 
 # Settings worth a glance next to the numbers (dotted paths into the composed config; missing ones are skipped).
 KEY_SETTINGS = (
-    "dataset.name", "dataset.render.width", "dataset.render.height", "split.ratio", "split.seed",
-    "poses.method", "superpixels.method", "propagation.method", "propagation.potts", "propagation.occlusion",
-    "propagation.optical_flow.flow", "segnet.name", "segnet.seeds", "segnet.iterations_small",
-    "segnet.iterations_large", "segnet.equal_iterations", "segnet.width", "segnet.height", "segmentation.method",
-    "mapping.classifier.protocol", "mapping.voxel_size",
+    "dataset.name",
+    "dataset.render.width",
+    "dataset.render.height",
+    "split.ratio",
+    "split.seed",
+    "poses.method",
+    "superpixels.method",
+    "propagation.method",
+    "propagation.potts",
+    "propagation.occlusion",
+    "propagation.optical_flow.flow",
+    "segnet.name",
+    "segnet.seeds",
+    "segnet.iterations_small",
+    "segnet.iterations_large",
+    "segnet.equal_iterations",
+    "segnet.width",
+    "segnet.height",
+    "segmentation.method",
+    "mapping.classifier.protocol",
+    "mapping.voxel_size",
 )
 
 
@@ -86,8 +102,12 @@ def headline(csv_path: str | Path, md_path: str | Path | None = None) -> Headlin
     hidden = max(0, len(keep) - MAX_COLUMNS)
     keep = keep[:MAX_COLUMNS]
     return Headline(
-        stem=csv_path.stem, title=markdown_title(md_path, csv_path.stem), columns=[header[j] for j in keep],
-        rows=[[r[j] for j in keep] for r in chosen], total_rows=len(body), hidden_columns=hidden,
+        stem=csv_path.stem,
+        title=markdown_title(md_path, csv_path.stem),
+        columns=[header[j] for j in keep],
+        rows=[[r[j] for j in keep] for r in chosen],
+        total_rows=len(body),
+        hidden_columns=hidden,
         summary_rows=summary_rows,
     )
 
@@ -109,17 +129,29 @@ def headline_markdown(item: Headline) -> list[str]:
         shown += f", first {len(item.columns)} of {len(item.columns) + item.hidden_columns} non-empty columns"
     if not item.rows:
         return [f"### {item.title}", "", f"`tables/{item.stem}.md` has no rows.", ""]
-    return [f"### {item.title}", "", f"`tables/{item.stem}.md` ({shown}):", "", *markdown_rows(item.columns, item.rows), ""]
+    return [
+        f"### {item.title}",
+        "",
+        f"`tables/{item.stem}.md` ({shown}):",
+        "",
+        *markdown_rows(item.columns, item.rows),
+        "",
+    ]
 
 
 def git_state(repo: str | Path) -> dict:
     """{'commit': sha or None, 'dirty': bool or None, 'changed': count} of the checkout at `repo`."""
+
     def git(*args: str) -> str:
-        return subprocess.run(["git", "-C", str(repo), *args], capture_output=True, text=True, check=True, timeout=60).stdout
+        return subprocess.run(
+            ["git", "-C", str(repo), *args], capture_output=True, text=True, check=True, timeout=60
+        ).stdout
 
     try:
         commit = git("rev-parse", "HEAD").strip()
-        changed = [line for line in git("status", "--porcelain", "--untracked-files=normal").splitlines() if line.strip()]
+        changed = [
+            line for line in git("status", "--porcelain", "--untracked-files=normal").splitlines() if line.strip()
+        ]
     except (OSError, subprocess.SubprocessError):
         return {"commit": None, "dirty": None, "changed": 0}
     return {"commit": commit, "dirty": bool(changed), "changed": len(changed)}
@@ -145,8 +177,9 @@ def key_settings(config: dict, keys=KEY_SETTINGS) -> dict:
     return out
 
 
-def provenance_markdown(experiment: str, overrides: list[str], settings: dict, threads: str | None, git: dict,
-                        sequences: list[str]) -> list[str]:
+def provenance_markdown(
+    experiment: str, overrides: list[str], settings: dict, threads: str | None, git: dict, sequences: list[str]
+) -> list[str]:
     if git["commit"] is None:
         source = "not a git checkout (commit unknown)"
     elif git["dirty"]:
@@ -165,8 +198,15 @@ def provenance_markdown(experiment: str, overrides: list[str], settings: dict, t
     ]
 
 
-def summary_markdown(tables: list[tuple[str | Path, str | Path | None]], experiment: str, overrides: list[str],
-                     settings: dict, threads: str | None, git: dict, sequences: list[str]) -> str:
+def summary_markdown(
+    tables: list[tuple[str | Path, str | Path | None]],
+    experiment: str,
+    overrides: list[str],
+    settings: dict,
+    threads: str | None,
+    git: dict,
+    sequences: list[str],
+) -> str:
     """The whole page; `tables` holds (csv, md) pairs, shown sorted by stem."""
     lines = [
         f"## Headline results: experiment `{experiment}`",

@@ -19,8 +19,13 @@ PARAMETERS = {
 SUMMARY_METRICS = ("global", "average_per_class", "mean_iou")
 
 
-def sweep_runs(runs: dict[str, str], parameter: str, values: list[float], methods: list[str] | None = None,
-               default_ratio: float | None = None) -> list[dict]:
+def sweep_runs(
+    runs: dict[str, str],
+    parameter: str,
+    values: list[float],
+    methods: list[str] | None = None,
+    default_ratio: float | None = None,
+) -> list[dict]:
     """One {method, variant, value} per method of `runs` (method -> default variant) and value.
 
     A keyframe ratio equal to `default_ratio` (split.ratio) is the method's default run itself,
@@ -29,7 +34,9 @@ def sweep_runs(runs: dict[str, str], parameter: str, values: list[float], method
         raise ValueError(f"unknown sweep parameter {parameter!r}; known: {sorted(PARAMETERS)}")
     unknown = sorted(set(methods or []) - set(runs))
     if unknown:
-        raise ValueError(f"experiment.sweeps.methods names {unknown}, which are not propagation methods of this workflow {sorted(runs)}")
+        raise ValueError(
+            f"experiment.sweeps.methods names {unknown}, which are not propagation methods of this workflow {sorted(runs)}"
+        )
     if len(set(values)) != len(values):
         raise ValueError(f"sweep values of {parameter} repeat: {values}")
     chosen = [m for m in runs if not methods or m in methods]

@@ -62,15 +62,29 @@ def projection_gain(path: Path, protocol: str = "keyframes") -> dict:
     by = {m: rows[rows["method"] == m].set_index("sequence")["global"] for m in ("projection", "optical_flow")}
     gains = (by["projection"] - by["optical_flow"]).dropna().to_numpy()
     if len(gains) == 0:
-        return {"gain": float("nan"), "low": float("nan"), "high": float("nan"), "sequences": 0, "verdict": "is undecided (no sequence has both methods)"}
+        return {
+            "gain": float("nan"),
+            "low": float("nan"),
+            "high": float("nan"),
+            "sequences": 0,
+            "verdict": "is undecided (no sequence has both methods)",
+        }
     low, high = mean_interval(gains)
     said = {"holds": "holds", "does not hold": "does not hold", "undecided": "is undecided"}[verdict(low, high)]
-    return {"gain": float(gains.mean()), "low": float(low), "high": float(high), "sequences": len(gains), "verdict": said}
+    return {
+        "gain": float(gains.mean()),
+        "low": float(low),
+        "high": float(high),
+        "sequences": len(gains),
+        "verdict": said,
+    }
 
 
 def claim_line(world: str, gain: dict) -> str:
-    return (f"- {world}: projection - optical flow = {gain['gain']:+.1f} points global, 95 % bootstrap interval over "
-            f"{gain['sequences']} sequences [{gain['low']:+.1f}, {gain['high']:+.1f}]: the claim {gain['verdict']}.")
+    return (
+        f"- {world}: projection - optical flow = {gain['gain']:+.1f} points global, 95 % bootstrap interval over "
+        f"{gain['sequences']} sequences [{gain['low']:+.1f}, {gain['high']:+.1f}]: the claim {gain['verdict']}."
+    )
 
 
 def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
@@ -96,7 +110,9 @@ def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
         claim_line("clean world", projection_gain(clean_path)),
         claim_line("realistic scenes", projection_gain(realistic_path)),
         "",
-        "Rows compared (Table II methods present in both runs): " + ", ".join(f"`{m}`" for m in dict.fromkeys(frame["method"])) + ".",
+        "Rows compared (Table II methods present in both runs): "
+        + ", ".join(f"`{m}`" for m in dict.fromkeys(frame["method"]))
+        + ".",
         "",
         "### Sensor realism of the default experiment",
         "",
@@ -112,8 +128,12 @@ def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m labelprop.world_comparison", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--clean", type=Path, default=Path("results_clean"), help="results folder of experiment=paper_clean")
-    parser.add_argument("--realistic", type=Path, default=Path("results"), help="results folder of the default experiment")
+    parser.add_argument(
+        "--clean", type=Path, default=Path("results_clean"), help="results folder of experiment=paper_clean"
+    )
+    parser.add_argument(
+        "--realistic", type=Path, default=Path("results"), help="results folder of the default experiment"
+    )
     parser.add_argument("--out", type=Path, help="write the section here (default: print it)")
     args = parser.parse_args(argv)
     return emit_section(lambda: comparison_markdown(args.clean, args.realistic), args.out, (ComparisonError,))

@@ -15,10 +15,19 @@ with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
     classes = ClassSet.from_dict(snakemake.params.classes)
     strategy = snakemake.wildcards.strategy
-    points = budget_points(store, strategy, list(snakemake.params.budgets), poses_by_frame(snakemake.input.poses, store),
-                           read_superpixels(snakemake.input.superpixels, store.size), snakemake.params.propagation,
-                           classes.palette, snakemake.params.annotation, classes.names, snakemake.params.every,
-                           seed=snakemake.params.annotation.get("seed", 0))
+    points = budget_points(
+        store,
+        strategy,
+        list(snakemake.params.budgets),
+        poses_by_frame(snakemake.input.poses, store),
+        read_superpixels(snakemake.input.superpixels, store.size),
+        snakemake.params.propagation,
+        classes.palette,
+        snakemake.params.annotation,
+        classes.names,
+        snakemake.params.every,
+        seed=snakemake.params.annotation.get("seed", 0),
+    )
     for point in points:
         log.info("%s %s %d: keyframes %s", store.name, strategy, point["budget"], " ".join(point["keyframes"]))
     write_points(snakemake.output[0], store.name, strategy, points)

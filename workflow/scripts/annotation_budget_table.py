@@ -21,10 +21,16 @@ keyframes_saved_percent = 1 - keyframes_used / that. Goal: at least {goal:.0f} %
 
 with log_to(snakemake.log[0]):
     classes = ClassSet.from_dict(snakemake.params.classes)
-    points = {(r["sequence"], r["strategy"]): read_points(p) for r, p in zip(snakemake.params.runs, snakemake.input.points)}
+    points = {
+        (r["sequence"], r["strategy"]): read_points(p) for r, p in zip(snakemake.params.runs, snakemake.input.points)
+    }
     summary = budget_table(budget_records(points), classes.names)
-    write_table(summary, snakemake.output.table[0], snakemake.output.table[1],
-                title="Annotation budget: accuracy against annotated keyframes, uniform spacing against suggested",
-                notes=NOTES.format(goal=GOAL_SAVED, reading=reading(summary)))
+    write_table(
+        summary,
+        snakemake.output.table[0],
+        snakemake.output.table[1],
+        title="Annotation budget: accuracy against annotated keyframes, uniform spacing against suggested",
+        notes=NOTES.format(goal=GOAL_SAVED, reading=reading(summary)),
+    )
     curve = summary.rename(columns={"strategy": "method"}).assign(protocol="dense")
     sweep_figure(curve, PARAMETER, "annotated keyframes per sequence", snakemake.output.figure)

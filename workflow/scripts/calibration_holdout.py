@@ -20,7 +20,8 @@ with log_to(snakemake.log[0]) as log:
     inputs = snakemake.input
     sequences = {}
     for name, store_path, split_path, poses_path, superpixels_path in zip(
-            snakemake.params.sequences, inputs.stores, inputs.splits, inputs.poses, inputs.superpixels):
+        snakemake.params.sequences, inputs.stores, inputs.splits, inputs.poses, inputs.superpixels
+    ):
         store = FrameStore(store_path)
         propagate = read_split(split_path)["propagate"]
         poses = poses_by_frame(poses_path, store)

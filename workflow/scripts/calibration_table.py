@@ -36,10 +36,25 @@ with log_to(snakemake.log[0]):
         fit = sum((holdouts[s][method]["counts"] for s in sequences), np.zeros((256, 2), np.int64))
         evaluation = np.zeros((256, 2), np.int64)
         for s in sequences:
-            evaluation += run_counts(stores[s], PropagatedLabels(runs[(method, s)], stores[s].size), splits[s]["evaluate"])
-        methods.append(MethodCounts(method, variant, fit, sum(len(holdouts[s][method]["keyframes"]) for s in sequences),
-                                    evaluation, sum(len(splits[s]["evaluate"]) for s in sequences)))
-    write_table(calibration_table(methods), snakemake.output.table[0], snakemake.output.table[1],
-                title="Calibration of the propagated confidence (expected calibration error, %)", notes=NOTES)
+            evaluation += run_counts(
+                stores[s], PropagatedLabels(runs[(method, s)], stores[s].size), splits[s]["evaluate"]
+            )
+        methods.append(
+            MethodCounts(
+                method,
+                variant,
+                fit,
+                sum(len(holdouts[s][method]["keyframes"]) for s in sequences),
+                evaluation,
+                sum(len(splits[s]["evaluate"]) for s in sequences),
+            )
+        )
+    write_table(
+        calibration_table(methods),
+        snakemake.output.table[0],
+        snakemake.output.table[1],
+        title="Calibration of the propagated confidence (expected calibration error, %)",
+        notes=NOTES,
+    )
     atomic_write_text(snakemake.output.maps, maps_table(methods).to_csv(index=False, float_format="%.6g"))
     reliability_figure(methods, snakemake.output.figure)

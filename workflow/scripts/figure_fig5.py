@@ -16,8 +16,17 @@ with log_to(snakemake.log[0]):
     event = pick_event(stores, splits)
     store = stores[event.sequence]
     at = sequences.index(event.sequence)
-    runs = {"OF": PropagatedLabels(snakemake.input.flow[at], store.size), "Ours": PropagatedLabels(snakemake.input.projection[at], store.size)}
+    runs = {
+        "OF": PropagatedLabels(snakemake.input.flow[at], store.size),
+        "Ours": PropagatedLabels(snakemake.input.projection[at], store.size),
+    }
     labelled = set.intersection(*(set(run.frames) for run in runs.values()))
     event = snap_to_labelled(event, store.frame_ids, labelled)
     accuracy = fig5_strip(store, ClassSet.from_dict(snakemake.params.classes), event, runs, snakemake.output[0])
-    logging.getLogger("labelprop").info("Fig. 5: %s instance %d frames %s; instance-pixel accuracy %s", event.sequence, event.instance, event.frames, accuracy)
+    logging.getLogger("labelprop").info(
+        "Fig. 5: %s instance %d frames %s; instance-pixel accuracy %s",
+        event.sequence,
+        event.instance,
+        event.frames,
+        accuracy,
+    )

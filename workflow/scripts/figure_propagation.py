@@ -11,6 +11,8 @@ from labelprop.propagation import PropagatedLabels
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)
     classes = ClassSet.from_dict(snakemake.params.classes)
-    runs = {name: PropagatedLabels(path, store.size) for name, path in zip(snakemake.params.methods, snakemake.input.runs)}
+    runs = {
+        name: PropagatedLabels(path, store.size) for name, path in zip(snakemake.params.methods, snakemake.input.runs)
+    }
     evaluate = json.loads(open(snakemake.input.split).read())["evaluate"]
     propagation_figure(store, classes, runs, evaluate, snakemake.params.frames, snakemake.output[0])

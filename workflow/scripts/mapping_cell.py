@@ -13,10 +13,17 @@ with log_to(snakemake.log[0]) as log:
     evidence = read_evidence(snakemake.input[0])
     labels, seconds = label_voxels(evidence, snakemake.wildcards.fusion, snakemake.params.crf)
     metrics = {
-        "accuracy": voxel_accuracy(evidence.truth, labels), "voxels": int(len(labels)),
+        "accuracy": voxel_accuracy(evidence.truth, labels),
+        "voxels": int(len(labels)),
         "voxels_with_truth": int(np.sum(evidence.truth > 0)),
         "truth_counts": np.bincount(evidence.truth, minlength=evidence.n_labels + 1).tolist(),
         "crf_seconds": seconds,
     }
-    log.info("%s: accuracy %.4f over %d voxels, dense CRF %.3f s", snakemake.output[0], metrics["accuracy"], metrics["voxels"], seconds)
+    log.info(
+        "%s: accuracy %.4f over %d voxels, dense CRF %.3f s",
+        snakemake.output[0],
+        metrics["accuracy"],
+        metrics["voxels"],
+        seconds,
+    )
     atomic_write_text(snakemake.output[0], json.dumps(metrics, indent=1) + "\n")

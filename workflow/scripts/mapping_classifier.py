@@ -10,7 +10,15 @@ with log_to(snakemake.log[0]) as log:
     params = snakemake.params.classifier
     scenes = {name: read_features(path) for name, path in zip(snakemake.params.scenes, snakemake.input.features)}
     protocol = effective_protocol(params["protocol"], len(scenes))
-    features, labels = training_set(scenes, snakemake.wildcards.sequence, params["protocol"], params["train_frame_stride"])
+    features, labels = training_set(
+        scenes, snakemake.wildcards.sequence, params["protocol"], params["train_frame_stride"]
+    )
     classifier = train_classifier(features, labels, len(ClassSet.from_dict(snakemake.params.classes)) - 1, params)
-    log.info("%s: protocol %s, %d training segments, classes %s", snakemake.wildcards.sequence, protocol, int((labels > 0).sum()), classifier.trained_classes.tolist())
+    log.info(
+        "%s: protocol %s, %d training segments, classes %s",
+        snakemake.wildcards.sequence,
+        protocol,
+        int((labels > 0).sum()),
+        classifier.trained_classes.tolist(),
+    )
     save_classifier(snakemake.output[0], classifier)

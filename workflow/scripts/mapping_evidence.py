@@ -24,8 +24,12 @@ with log_to(snakemake.log[0]) as log:
         inherited = [segmented.inherited(k).astype(np.int64) for k in range(len(segmented.frame_ids))]
     classifier = load_classifier(snakemake.input.classifier) if scores != "oracle" else None
     if classifier is not None and classifier.n_labels != n_labels:
-        raise ValueError(f"{snakemake.input.classifier}: a classifier of {classifier.n_labels} classes for a class set of {n_labels}")
-    frame_scores = segment_scores(scores, table, classifier, inherited, params.get("transfer", {}).get("c", 0.0), n_labels)
+        raise ValueError(
+            f"{snakemake.input.classifier}: a classifier of {classifier.n_labels} classes for a class set of {n_labels}"
+        )
+    frame_scores = segment_scores(
+        scores, table, classifier, inherited, params.get("transfer", {}).get("c", 0.0), n_labels
+    )
     fused, truth = read_fused(snakemake.input.fused)
     if len(frame_scores) != len(labels) or int(fused.frame.max(initial=-1)) >= len(labels):
         raise ValueError(f"{snakemake.input.fused}: fused from other frames than the segments; re-run mapping_fused")

@@ -10,8 +10,17 @@ with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
     classes = ClassSet.from_dict(snakemake.params.classes)
     data = sequence_features(
-        store, poses_for_store(store, snakemake.input.poses), read_segments(snakemake.input.segments),
-        snakemake.params.mapping["features"], snakemake.params.felzenszwalb, len(classes),
+        store,
+        poses_for_store(store, snakemake.input.poses),
+        read_segments(snakemake.input.segments),
+        snakemake.params.mapping["features"],
+        snakemake.params.felzenszwalb,
+        len(classes),
     )
-    log.info("%s: floor at z = %.3f m, %s segments", store.name, data.floor_height, {k: len(t.frame) for k, t in data.tables.items()})
+    log.info(
+        "%s: floor at z = %.3f m, %s segments",
+        store.name,
+        data.floor_height,
+        {k: len(t.frame) for k, t in data.tables.items()},
+    )
     write_features(snakemake.output[0], data)

@@ -10,7 +10,13 @@ from labelprop.semantics.sequence import read_features, segmentation_table, writ
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
     floor = read_features(snakemake.input.features).floor_height
-    table = segmentation_table(store, poses_for_store(store, snakemake.input.poses), read_segments(snakemake.input.segments),
-                               snakemake.params.features, floor, len(ClassSet.from_dict(snakemake.params.classes)))
+    table = segmentation_table(
+        store,
+        poses_for_store(store, snakemake.input.poses),
+        read_segments(snakemake.input.segments),
+        snakemake.params.features,
+        floor,
+        len(ClassSet.from_dict(snakemake.params.classes)),
+    )
     log.info("%s %s: %d segments", store.name, snakemake.wildcards.segmentation, len(table.frame))
     write_segment_table(snakemake.output[0], table)

@@ -9,5 +9,13 @@ from labelprop.segmentation import poses_for_store
 
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)
-    map_figure(read_map_arrays(snakemake.input.arrays), poses_for_store(store, snakemake.input.poses), store.frame_ids,
-               ClassSet.from_dict(snakemake.params.classes), snakemake.params.mapping, store.intrinsics, snakemake.output[0], store.name)
+    map_figure(
+        read_map_arrays(snakemake.input.arrays),
+        poses_for_store(store, snakemake.input.poses),
+        store.frame_ids,
+        ClassSet.from_dict(snakemake.params.classes),
+        snakemake.params.mapping,
+        store.intrinsics,
+        snakemake.output[0],
+        store.name,
+    )

@@ -21,8 +21,23 @@ with log_to(snakemake.log[0]) as log:
         aligned, gravity = world_frame(kept, poses)
     write_frame_subset(store, kept, snakemake.output.store)
     write_tum_poses(snakemake.output.poses, [store.timestamp(f) for f in kept], [aligned[f] for f in kept])
-    report = {"sequence": store.name, "selection": frames["selection"], "gravity": frames["gravity"], "frames": len(store.frame_ids),
-              "mapped": len(kept), "mapped_ids": kept, **motion, **gravity}
+    report = {
+        "sequence": store.name,
+        "selection": frames["selection"],
+        "gravity": frames["gravity"],
+        "frames": len(store.frame_ids),
+        "mapped": len(kept),
+        "mapped_ids": kept,
+        **motion,
+        **gravity,
+    }
     atomic_write_text(snakemake.output.report, json.dumps(report, indent=1) + "\n")
-    log.info("%s: %d of %d frames mapped, %.3f m and %.1f deg apart on average; up error %s deg",
-             store.name, len(kept), len(store.frame_ids), motion["mean_translation_m"], motion["mean_rotation_deg"], gravity["up_error_deg"])
+    log.info(
+        "%s: %d of %d frames mapped, %.3f m and %.1f deg apart on average; up error %s deg",
+        store.name,
+        len(kept),
+        len(store.frame_ids),
+        motion["mean_translation_m"],
+        motion["mean_rotation_deg"],
+        gravity["up_error_deg"],
+    )

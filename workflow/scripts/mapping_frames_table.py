@@ -9,7 +9,9 @@ from labelprop.tables import write_table
 with log_to(snakemake.log[0]):
     reports = [json.loads(open(path).read()) for path in snakemake.input.reports]
     write_table(
-        frames_table(reports), snakemake.output[0], snakemake.output[1],
+        frames_table(reports),
+        snakemake.output[0],
+        snakemake.output[1],
         title="Frames paper 2 maps, and its world frame (paper 2, sections 3.1 and 4)",
         notes="frames: frames of the video; mapped: frames segmented, classified and fused (selection motion: each at "
         "least mapping.frames.min_translation_m or min_rotation_deg from the last, on the estimated trajectory, plus "

@@ -9,7 +9,11 @@ from labelprop.segmentation import poses_for_store
 
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
-    fused, truth = fuse_with_truth(store, poses_for_store(store, snakemake.input.poses), snakemake.params.mapping,
-                                   len(ClassSet.from_dict(snakemake.params.classes)))
+    fused, truth = fuse_with_truth(
+        store,
+        poses_for_store(store, snakemake.input.poses),
+        snakemake.params.mapping,
+        len(ClassSet.from_dict(snakemake.params.classes)),
+    )
     log.info("%s: %d voxels from %d fused pixels", store.name, fused.n_voxels, len(fused.voxel))
     write_fused(snakemake.output[0], fused, truth)

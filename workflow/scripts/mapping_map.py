@@ -11,9 +11,21 @@ from labelprop.semantics.sequence import read_features
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
     metrics = map_sequence(
-        store, poses_for_store(store, snakemake.input.poses), read_features(snakemake.input.features),
-        read_segments(snakemake.input.segments), load_classifier(snakemake.input.classifier),
-        snakemake.params.mapping, ClassSet.from_dict(snakemake.params.classes), snakemake.params.n_scenes,
+        store,
+        poses_for_store(store, snakemake.input.poses),
+        read_features(snakemake.input.features),
+        read_segments(snakemake.input.segments),
+        load_classifier(snakemake.input.classifier),
+        snakemake.params.mapping,
+        ClassSet.from_dict(snakemake.params.classes),
+        snakemake.params.n_scenes,
         snakemake.output,
     )
-    log.info("%s: %d voxels, baseline %.4f, ours %.4f, dense CRF %.3f s", store.name, metrics["voxels"], metrics["baseline"], metrics["ours"], metrics["crf_seconds"])
+    log.info(
+        "%s: %d voxels, baseline %.4f, ours %.4f, dense CRF %.3f s",
+        store.name,
+        metrics["voxels"],
+        metrics["baseline"],
+        metrics["ours"],
+        metrics["crf_seconds"],
+    )

@@ -14,8 +14,16 @@ with log_to(snakemake.log[0]) as log:
     n_labels = len(ClassSet.from_dict(snakemake.params.classes)) - 1
     classifier = train_classifier(data.train_features, data.train_labels, n_labels, snakemake.params.classifier)
     confusion = held_out_confusion(classifier, data)
-    metrics = {"protocol": "nyu_labelled", "test_images": len(set(data.test_image.tolist())),
-               "train_images": len(set(data.train_image.tolist())), "confusion": confusion.tolist()}
-    log.info("NYU test images: pixel accuracy %.4f, trained classes %s", pixel_accuracy(confusion), classifier.trained_classes.tolist())
+    metrics = {
+        "protocol": "nyu_labelled",
+        "test_images": len(set(data.test_image.tolist())),
+        "train_images": len(set(data.train_image.tolist())),
+        "confusion": confusion.tolist(),
+    }
+    log.info(
+        "NYU test images: pixel accuracy %.4f, trained classes %s",
+        pixel_accuracy(confusion),
+        classifier.trained_classes.tolist(),
+    )
     save_classifier(snakemake.output.classifier, classifier)
     atomic_write_text(snakemake.output.metrics, json.dumps(metrics, indent=1) + "\n")

@@ -9,8 +9,14 @@ from labelprop.semantics.sequence import room_features, write_features
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
     classes = ClassSet.from_dict(snakemake.params.classes)
-    data = room_features(store, poses_for_store(store, snakemake.input.poses), snakemake.params.features,
-                         snakemake.params.felzenszwalb, len(classes), snakemake.params.frame_stride)
+    data = room_features(
+        store,
+        poses_for_store(store, snakemake.input.poses),
+        snakemake.params.features,
+        snakemake.params.felzenszwalb,
+        len(classes),
+        snakemake.params.frame_stride,
+    )
     counts = {c: int((data.tables["independent"].gt == k).sum()) for k, c in enumerate(classes.names) if k}
     log.info("%s: %d training segments, per class %s", store.name, len(data.tables["independent"].frame), counts)
     write_features(snakemake.output[0], data)

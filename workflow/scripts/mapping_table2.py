@@ -18,7 +18,9 @@ with log_to(snakemake.log[0]):
     else:
         ours = f"protocol {', '.join(sorted({m['protocol'] for m in metrics}))}; ours = all scenes' test pixels pooled"
     write_table(
-        table2(names, confusions, None if nyu is None else np.asarray(nyu["confusion"])), snakemake.output[0], snakemake.output[1],
+        table2(names, confusions, None if nyu is None else np.asarray(nyu["confusion"])),
+        snakemake.output[0],
+        snakemake.output[1],
         title="Table 2: segment classifier, class precision TP / (TP + FP + FN) in % (paper 2)",
         notes=f"Probabilistic SVM on independent per-frame segments, {ours}, ours_<scene> per mapping scene; "
         "per-pixel = pixel accuracy, per-class = mean over classes present "

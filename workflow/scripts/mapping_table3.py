@@ -11,9 +11,16 @@ with log_to(snakemake.log[0]) as log:
     for spec, path in zip(snakemake.params.specs, snakemake.input.metrics):
         m = json.loads(open(path).read())
         rows.append({"scene": spec["name"], "paper_scene": spec.get("paper_name") or spec["name"], **m})
-        log.info("%s: dense CRF %.3f s for %d voxels (timings stay out of the table)", spec["name"], m["crf_seconds"], m["voxels"])
+        log.info(
+            "%s: dense CRF %.3f s for %d voxels (timings stay out of the table)",
+            spec["name"],
+            m["crf_seconds"],
+            m["voxels"],
+        )
     write_table(
-        table3(rows), snakemake.output[0], snakemake.output[1],
+        table3(rows),
+        snakemake.output[0],
+        snakemake.output[1],
         title="Table 3: semantic mapping accuracy in % (paper 2)",
         notes="Accuracy of the voxel labels against each voxel's ground truth (majority ground-truth class of the "
         "pixels fused into it; unknown voxels left out). baseline: independent segments + SVM, majority vote; "

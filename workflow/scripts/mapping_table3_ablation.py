@@ -21,7 +21,10 @@ with log_to(snakemake.log[0]) as log:
     tests = claim_tests(table, scenes)
     csv, md, tests_csv, reading_md = snakemake.output
     write_table(
-        table, csv, md, title="Table 3 ablation: semantic map accuracy in % per cell (paper 2)",
+        table,
+        csv,
+        md,
+        title="Table 3 ablation: semantic map accuracy in % per cell (paper 2)",
         notes="segments: independent (per-frame Felzenszwalb), consistent (ours), consistent_nocarry (ours without "
         "carried segments). scores: svm, transferred (equation 2), oracle (each segment's true majority class: a "
         "ceiling, not a method). fusion: vote (majority of the pixels' most probable classes) or the dense CRF over "

@@ -8,6 +8,11 @@ from labelprop.poses.report import sequence_errors, write_errors
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)
     methods = snakemake.params.methods
-    errors, trajectories = sequence_errors(store, dict(zip(methods, snakemake.input.poses)), dict(zip(methods, snakemake.input.status)), snakemake.params.delta)
+    errors, trajectories = sequence_errors(
+        store,
+        dict(zip(methods, snakemake.input.poses)),
+        dict(zip(methods, snakemake.input.status)),
+        snakemake.params.delta,
+    )
     write_errors(errors, snakemake.output.error)
     plot_trajectories(store.name, trajectories, errors, snakemake.output.figure)

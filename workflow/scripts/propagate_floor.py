@@ -12,5 +12,12 @@ with log_to(snakemake.log[0]):
     split = read_split(snakemake.input.split)
     classes = ClassSet.from_dict(snakemake.params.classes)
     targets = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], snakemake.params.score_every)
-    propagate_floor(store, split["propagate"], snakemake.wildcards.floor_method, classes.palette, snakemake.output[0], targets,
-                    info={"variant": snakemake.wildcards.variant, "classes": classes.name})
+    propagate_floor(
+        store,
+        split["propagate"],
+        snakemake.wildcards.floor_method,
+        classes.palette,
+        snakemake.output[0],
+        targets,
+        info={"variant": snakemake.wildcards.variant, "classes": classes.name},
+    )

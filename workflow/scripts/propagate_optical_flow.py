@@ -1,14 +1,13 @@
 """Rule propagate_optical_flow: paper 1's optical-flow baseline on one sequence, one variant."""
 
-
 import cv2
 
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation import propagate_optical_flow
-from labelprop.superpixels import read_superpixels
 from labelprop.split import read_split
+from labelprop.superpixels import read_superpixels
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]):
@@ -16,7 +15,11 @@ with log_to(snakemake.log[0]):
     split = read_split(snakemake.input.split)
     classes = ClassSet.from_dict(snakemake.params.classes)
     propagate_optical_flow(
-        store, split["propagate"], read_superpixels(snakemake.input.superpixels, store.size), snakemake.params.propagation,
-        classes.palette, snakemake.output[0],
+        store,
+        split["propagate"],
+        read_superpixels(snakemake.input.superpixels, store.size),
+        snakemake.params.propagation,
+        classes.palette,
+        snakemake.output[0],
         info={"method": "optical_flow", "variant": snakemake.wildcards.variant, "classes": classes.name},
     )

@@ -13,5 +13,12 @@ with log_to(snakemake.log[0]):
     split = read_split(snakemake.input.split)
     classes = ClassSet.from_dict(snakemake.params.classes)
     targets = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], snakemake.params.score_every)
-    propagate_oracle(store, read_superpixels(snakemake.input.superpixels, store.size), len(classes), classes.palette,
-                     snakemake.output[0], targets, info={"variant": f"sp_{snakemake.wildcards.superpixels}", "classes": classes.name})
+    propagate_oracle(
+        store,
+        read_superpixels(snakemake.input.superpixels, store.size),
+        len(classes),
+        classes.palette,
+        snakemake.output[0],
+        targets,
+        info={"variant": f"sp_{snakemake.wildcards.superpixels}", "classes": classes.name},
+    )

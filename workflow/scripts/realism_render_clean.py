@@ -6,5 +6,9 @@ from labelprop.datasets.generate import write_synthetic_sequence
 from labelprop.logs import log_to
 
 with log_to(snakemake.log[0]):
-    write_synthetic_sequence(snakemake.output[0], snakemake.params.spec, snakemake.params.dataset,
-                             ClassSet.from_dict(snakemake.params.classes))
+    write_synthetic_sequence(
+        snakemake.output[0],
+        snakemake.params.spec,
+        snakemake.params.dataset,
+        ClassSet.from_dict(snakemake.params.classes),
+    )

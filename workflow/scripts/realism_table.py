@@ -18,5 +18,10 @@ with log_to(snakemake.log[0]) as logger:
     size = FrameStore(snakemake.input.stores[0]).size
     table, notes = comparison_table(synthetic, clean, config, size)
     logger.info("sensor realism:\n%s", table.to_string(index=False))
-    write_table(table, snakemake.output.csv, snakemake.output.md,
-                title="Sensor realism: synthetic frames against real Kinect frames", notes=notes)
+    write_table(
+        table,
+        snakemake.output.csv,
+        snakemake.output.md,
+        title="Sensor realism: synthetic frames against real Kinect frames",
+        notes=notes,
+    )

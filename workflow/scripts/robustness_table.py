@@ -1,7 +1,6 @@
 """Rule robustness_table: evaluate every robustness run once (Table II's two protocols), then
 one row per axis point and protocol with its interval over sequences (labelprop.robustness)."""
 
-
 from labelprop.classes import ClassSet
 from labelprop.evaluation.table2 import evaluate_frames
 from labelprop.io import FrameStore
@@ -28,15 +27,28 @@ with log_to(snakemake.log[0]) as log:
     records = []
     for run, path, split_path in zip(snakemake.params.runs, snakemake.input.runs, snakemake.input.splits):
         store = stores[run["sequence"]]
-        scored = evaluate_frames(store, PropagatedLabels(path, store.size), read_split(split_path), len(classes), snakemake.params.score_every)
+        scored = evaluate_frames(
+            store,
+            PropagatedLabels(path, store.size),
+            read_split(split_path),
+            len(classes),
+            snakemake.params.score_every,
+        )
         for protocol, frames in scored.items():
             records.append({**run, "protocol": protocol, "confusions": frames["confusions"]})
         log.info("%s %s %s evaluated", run["sequence"], run["method"], run["variant"])
     per_ratio = {}
     for job, split_path in zip(snakemake.params.spacing, snakemake.input.spacing_splits):
         store = stores[job["sequence"]]
-        per_ratio.setdefault(job["setting"], []).append(keyframe_spacing_s([store.timestamp(f) for f in read_split(split_path)["propagate"]]))
+        per_ratio.setdefault(job["setting"], []).append(
+            keyframe_spacing_s([store.timestamp(f) for f in read_split(split_path)["propagate"]])
+        )
     spacing = {ratio: sum(values) / len(values) for ratio, values in per_ratio.items()}
     table = robustness_table(records, snakemake.params.points, classes.names, spacing)
-    write_table(table, snakemake.output.csv, snakemake.output.md, title="Propagation accuracy against pose noise, misregistration and keyframe spacing",
-                notes=NOTES.format(sequences=", ".join(snakemake.params.sequences)))
+    write_table(
+        table,
+        snakemake.output.csv,
+        snakemake.output.md,
+        title="Propagation accuracy against pose noise, misregistration and keyframe spacing",
+        notes=NOTES.format(sequences=", ".join(snakemake.params.sequences)),
+    )

@@ -9,5 +9,11 @@ with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
     sequences = segment_sequences(store, poses_for_store(store, snakemake.input.poses), snakemake.params.segmentation)
     for method, sequence in sequences.items():
-        log.info("%s %s: %.1f segments per frame, %d ids", store.name, method, sequence.mean_segments_per_frame(), len(set(sequence.origin[:, 1].tolist())))
+        log.info(
+            "%s %s: %.1f segments per frame, %d ids",
+            store.name,
+            method,
+            sequence.mean_segments_per_frame(),
+            len(set(sequence.origin[:, 1].tolist())),
+        )
         write_segments(snakemake.output[method], sequence)

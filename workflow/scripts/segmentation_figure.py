@@ -7,5 +7,8 @@ from labelprop.segmentation import read_segments
 
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)
-    methods = {"StreamGBH": read_segments(snakemake.input.streamgbh), "ours (consistent)": read_segments(snakemake.input.consistent)}
+    methods = {
+        "StreamGBH": read_segments(snakemake.input.streamgbh),
+        "ours (consistent)": read_segments(snakemake.input.consistent),
+    }
     segmentation_figure(store, methods, snakemake.params.segmentation["figure_frames"], snakemake.output[0])

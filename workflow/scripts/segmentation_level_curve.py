@@ -14,7 +14,9 @@ with log_to(snakemake.log[0]):
         [json.loads(open(path).read()) for path in snakemake.input.metrics],
     )
     write_table(
-        points, snakemake.output.csv, snakemake.output.md,
+        points,
+        snakemake.output.csv,
+        snakemake.output.md,
         title="Table 1 over StreamGBH's hierarchy levels (paper 2)",
         notes="One row per scene and StreamGBH level (method streamgbh), then ours (consistent) and the two controls "
         "as single points; columns as in mapping_table1. Lower is better for UE and switch_fraction, higher for the others.",

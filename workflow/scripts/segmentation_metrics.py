@@ -11,5 +11,7 @@ from labelprop.segmentation import poses_for_store, read_segments
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)
     sequences = {method: read_segments(snakemake.input[method]) for method in METHODS}
-    scores = score_sequences(store, sequences, snakemake.params.segmentation, poses_for_store(store, snakemake.input.poses))
+    scores = score_sequences(
+        store, sequences, snakemake.params.segmentation, poses_for_store(store, snakemake.input.poses)
+    )
     atomic_write_text(snakemake.output[0], json.dumps(scores, indent=1) + "\n")

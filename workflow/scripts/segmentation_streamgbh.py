@@ -14,9 +14,16 @@ with log_to(snakemake.log[0]) as log:
     ours = read_segments(snakemake.input.consistent)
     target, target_total = ours.mean_segments_per_frame(), ours.segments_total()
     sequences, summary = streamgbh_sequences(store, snakemake.params.segmentation["streamgbh"], target, target_total)
-    log.info("%s: level %d, %.1f segments per frame (ours %.1f); level %d, %d supervoxels (ours %d)", store.name,
-             summary["level"], sequences["streamgbh"].mean_segments_per_frame(), target,
-             summary["total_level"], sequences["streamgbh_total"].segments_total(), target_total)
+    log.info(
+        "%s: level %d, %.1f segments per frame (ours %.1f); level %d, %d supervoxels (ours %d)",
+        store.name,
+        summary["level"],
+        sequences["streamgbh"].mean_segments_per_frame(),
+        target,
+        summary["total_level"],
+        sequences["streamgbh_total"].segments_total(),
+        target_total,
+    )
     write_segments(snakemake.output.segments, sequences["streamgbh"])
     write_segments(snakemake.output.segments_total, sequences["streamgbh_total"])
     atomic_write_text(snakemake.output.summary, json.dumps(summary, indent=1) + "\n")

@@ -10,9 +10,18 @@ with log_to(snakemake.log[0]):
     rows = []
     for spec, path in zip(snakemake.params.specs, snakemake.input.metrics):
         for method, scores in json.loads(open(path).read()).items():
-            rows.append({"scene": spec["name"], "paper_scene": spec.get("paper_name") or spec["name"], "method": method, **scores})
+            rows.append(
+                {
+                    "scene": spec["name"],
+                    "paper_scene": spec.get("paper_name") or spec["name"],
+                    "method": method,
+                    **scores,
+                }
+            )
     write_table(
-        table1(rows), snakemake.output[0], snakemake.output[1],
+        table1(rows),
+        snakemake.output[0],
+        snakemake.output[1],
         title="Table 1: StreamGBH against the temporally consistent segmentation (paper 2)",
         notes=TABLE1_NOTES,
     )

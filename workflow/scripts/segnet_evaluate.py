@@ -17,8 +17,14 @@ with log_to(snakemake.log[0]) as log:
     pairs = predict_test_keyframes(snakemake.input.model, stores, snakemake.output.predictions, classes, settings)
     confusion = sum(confusion_matrix(gt, pred, len(classes)) for gt, pred in pairs)
     result = scores(confusion)
-    log.info("%s: global %.3f, per-class %.3f, IoU %.3f on %d keyframes", snakemake.wildcards.trainset,
-             result["global"], result["average_per_class"], result["mean_iou"], len(pairs))
+    log.info(
+        "%s: global %.3f, per-class %.3f, IoU %.3f on %d keyframes",
+        snakemake.wildcards.trainset,
+        result["global"],
+        result["average_per_class"],
+        result["mean_iou"],
+        len(pairs),
+    )
     out = {
         "trainset": snakemake.wildcards.trainset,
         "iterations": int(snakemake.wildcards.iterations),
@@ -28,8 +34,12 @@ with log_to(snakemake.log[0]) as log:
         "global": result["global"],
         "per_class": result["average_per_class"],
         "iou": result["mean_iou"],
-        "per_class_accuracy": {n: (None if np.isnan(v) else float(v)) for n, v in zip(classes.names, result["per_class_accuracy"])},
-        "per_class_iou": {n: (None if np.isnan(v) else float(v)) for n, v in zip(classes.names, result["per_class_iou"])},
+        "per_class_accuracy": {
+            n: (None if np.isnan(v) else float(v)) for n, v in zip(classes.names, result["per_class_accuracy"])
+        },
+        "per_class_iou": {
+            n: (None if np.isnan(v) else float(v)) for n, v in zip(classes.names, result["per_class_iou"])
+        },
         "confusion": np.asarray(confusion).tolist(),
     }
     atomic_write_text(snakemake.output.scores, json.dumps(out, indent=1) + "\n")

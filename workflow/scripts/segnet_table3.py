@@ -5,7 +5,14 @@ import json
 
 import numpy as np
 
-from labelprop.evaluation.table3 import claim_tests, gain_over_gt, majority_floor, resolution_ceiling, runs_table, segnet_table
+from labelprop.evaluation.table3 import (
+    claim_tests,
+    gain_over_gt,
+    majority_floor,
+    resolution_ceiling,
+    runs_table,
+    segnet_table,
+)
 from labelprop.evaluation.table3_reading import floor_note, reading_markdown
 from labelprop.io import FrameStore, atomic_write_text
 from labelprop.io.images import read_label
@@ -16,19 +23,27 @@ from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]):
     manifest = json.loads(open(snakemake.input.trainsets).read())
-    model_scores = {tuple(model): json.loads(open(path).read()) for model, path in zip(snakemake.params.models, snakemake.input.scores)}
+    model_scores = {
+        tuple(model): json.loads(open(path).read())
+        for model, path in zip(snakemake.params.models, snakemake.input.scores)
+    }
     runs = runs_table(snakemake.params.runs, model_scores)
     sizes = {}
     for slug in dict.fromkeys(r["trainset"] for r in snakemake.params.runs):
         samples = manifest["sets"][slug]
-        sizes[TRAINSETS[slug]] = {"images": len(samples), "gt_images": sum(s["source"] == "gt" for s in samples),
-                                  "prop_images": sum(s["source"] == "prop" for s in samples)}
+        sizes[TRAINSETS[slug]] = {
+            "images": len(samples),
+            "gt_images": sum(s["source"] == "gt" for s in samples),
+            "prop_images": sum(s["source"] == "prop" for s in samples),
+        }
     n_classes = len(snakemake.params.classes["classes"])
     gt_labels = (read_label(s.label) for s in trainset_from_json(manifest, "gt", snakemake.input.trainsets))
     train_counts, _ = class_pixel_counts(gt_labels, n_classes)
     test_truth = np.asarray(next(iter(model_scores.values()))["confusion"]).sum(axis=1)
     p = snakemake.params.segnet
-    test_annotations = (store.label(k) for store in map(FrameStore, snakemake.input.test_stores) for k in store.keyframes)
+    test_annotations = (
+        store.label(k) for store in map(FrameStore, snakemake.input.test_stores) for k in store.keyframes
+    )
     ceiling = resolution_ceiling(test_annotations, (p["width"], p["height"]), n_classes)
     table = segnet_table(runs, sizes, majority_floor(train_counts, test_truth), ceiling)
     tests = claim_tests(runs)
@@ -50,14 +65,20 @@ with log_to(snakemake.log[0]):
         gain = gain_over_gt(table, runs)
         seed_by_seed = "; ".join(
             f"{label} {gain[f'wins_{m}']} of {len(gain[f'paired_{m}'])} ({', '.join(f'{v:+.1f}' for v in gain[f'paired_{m}'])})"
-            for m, label in (("global", "global"), ("per_class", "per-class"), ("iou", "IoU")))
+            for m, label in (("global", "global"), ("per_class", "per-class"), ("iou", "IoU"))
+        )
         notes.append(
             f"GT+Prop-large - GT (paper's schedule): global {gain['global']:+.1f}, per-class {gain['per_class']:+.1f}, IoU {gain['iou']:+.1f} points "
             f"(paper: {gain['paper_global']:+.1f}, {gain['paper_per_class']:+.1f}, {gain['paper_iou']:+.1f}). "
             f"Seeds GT+Prop-large wins, same seed against same seed: {seed_by_seed}."
         )
-    write_table(table, snakemake.output[0], snakemake.output[1], title="Table III: SegNet trained on propagated labels (paper 1)",
-                notes="\n\n".join(n for n in notes if n))
+    write_table(
+        table,
+        snakemake.output[0],
+        snakemake.output[1],
+        title="Table III: SegNet trained on propagated labels (paper 1)",
+        notes="\n\n".join(n for n in notes if n),
+    )
     atomic_write_text(snakemake.output.runs, runs.to_csv(index=False, float_format="%.2f"))
     atomic_write_text(snakemake.output.tests, tests.to_csv(index=False, float_format="%.4g"))
     atomic_write_text(snakemake.output.reading, reading_markdown(table, tests, p))

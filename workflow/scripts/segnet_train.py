@@ -16,7 +16,17 @@ with log_to(snakemake.log[0]) as log:
     settings = dict(snakemake.params.segnet, num_threads=snakemake.threads, seed=int(snakemake.wildcards.seed))
     n_classes = len(snakemake.params.classes["classes"])
     iterations = int(snakemake.wildcards.iterations)
-    result = train_on(samples, trainset, n_classes, settings, iterations, snakemake.output.model, snakemake.params.checkpoints)
+    result = train_on(
+        samples, trainset, n_classes, settings, iterations, snakemake.output.model, snakemake.params.checkpoints
+    )
     losses = pd.DataFrame(result.losses, columns=["iteration", "loss"])
     atomic_write_text(snakemake.output.losses, losses.to_csv(index=False, float_format="%.6g"))
-    log.info("%s, %d iterations, seed %s: loss %.4f -> %.4f over %d iterations", trainset, iterations, snakemake.wildcards.seed, losses.loss.iloc[0], losses.loss.iloc[-1], len(losses))
+    log.info(
+        "%s, %d iterations, seed %s: loss %.4f -> %.4f over %d iterations",
+        trainset,
+        iterations,
+        snakemake.wildcards.seed,
+        losses.loss.iloc[0],
+        losses.loss.iloc[-1],
+        len(losses),
+    )

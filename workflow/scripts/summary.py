@@ -11,8 +11,12 @@ with log_to(snakemake.log[0]) as log:
     git = git_state(repo)
     markdown = {Path(md).stem: md for md in snakemake.input.md}  # titles; a table may come without one
     text = summary_markdown(
-        [(csv, markdown.get(Path(csv).stem)) for csv in snakemake.input.csv], snakemake.params.experiment,
-        list(snakemake.params.overrides), dict(snakemake.params.settings), snakemake.params.threads, git,
+        [(csv, markdown.get(Path(csv).stem)) for csv in snakemake.input.csv],
+        snakemake.params.experiment,
+        list(snakemake.params.overrides),
+        dict(snakemake.params.settings),
+        snakemake.params.threads,
+        git,
         list(snakemake.params.sequences),
     )
     atomic_write_text(snakemake.output[0], text)

@@ -1,14 +1,13 @@
 """Rule sweep_table: evaluate every sweep point on its own keyframe split, summarise per value."""
 
-
 from labelprop.classes import ClassSet
 from labelprop.evaluation.table2 import evaluate_run, propagation_table
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
+from labelprop.split import read_split
 from labelprop.sweeps import sweep_summary
 from labelprop.tables import write_table
-from labelprop.split import read_split
 
 parameter = snakemake.wildcards.parameter
 with log_to(snakemake.log[0]) as log:
@@ -18,13 +17,23 @@ with log_to(snakemake.log[0]) as log:
     for run, path, split_path in zip(snakemake.params.runs, snakemake.input.runs, snakemake.input.splits):
         store = stores[run["sequence"]]
         split = read_split(split_path)
-        confusions = evaluate_run(store, PropagatedLabels(path, store.size), split, len(classes), snakemake.params.frame_every)
+        confusions = evaluate_run(
+            store, PropagatedLabels(path, store.size), split, len(classes), snakemake.params.frame_every
+        )
         values[(run["method"], run["variant"])] = run["value"]
         for protocol, confusion in confusions.items():
             records.append({**run, "protocol": protocol, "confusion": confusion})
         log.info("%s %s %s = %g evaluated", run["sequence"], run["method"], parameter, run["value"])
     summary = sweep_summary(propagation_table(records, classes.names), values, parameter)
-    notes = (f"Mean over the sequences {', '.join(snakemake.params.sequences)} of each run's scores (%), against "
-             f"{snakemake.params.label}. protocol keyframes: evaluation keyframes of the run's own split; dense: every "
-             "propagation.frame_every-th frame and the evaluation keyframes against the dense ground truth (synthetic data). Variants name every swept value.")
-    write_table(summary, snakemake.output.csv, snakemake.output.md, title=f"Propagation sweep over the {snakemake.params.label}", notes=notes)
+    notes = (
+        f"Mean over the sequences {', '.join(snakemake.params.sequences)} of each run's scores (%), against "
+        f"{snakemake.params.label}. protocol keyframes: evaluation keyframes of the run's own split; dense: every "
+        "propagation.frame_every-th frame and the evaluation keyframes against the dense ground truth (synthetic data). Variants name every swept value."
+    )
+    write_table(
+        summary,
+        snakemake.output.csv,
+        snakemake.output.md,
+        title=f"Propagation sweep over the {snakemake.params.label}",
+        notes=notes,
+    )

@@ -1,17 +1,22 @@
 """Rules table2 / propagation_sweep: paper 1's Table II from propagated labels, both protocols,
 with bootstrap intervals and (table2) the paired differences that matter."""
 
-
 from labelprop.classes import ClassSet
 from labelprop.evaluation.error_sources import error_table, sequence_error_rows
+from labelprop.evaluation.table2 import (
+    difference_notes,
+    evaluate_frames,
+    paired_differences,
+    propagation_table,
+    run_energy,
+)
 from labelprop.evaluation.table2_reading import reading_markdown
-from labelprop.evaluation.table2 import difference_notes, evaluate_frames, paired_differences, propagation_table, run_energy
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
-from labelprop.tables import write_table
 from labelprop.split import read_split
+from labelprop.tables import write_table
 
 NOTES = """protocol keyframes = the paper's (evaluation frames against their annotations: the held-out keyframes and the
 annotated frames between keyframes that only evaluate); dense = every propagation.score_every-th frame and every
@@ -34,7 +39,7 @@ oracle right, the decode chose wrong). error = all wrong pixels; the causes add 
 POSES = {
     "gt": "the frame store's ground-truth trajectory (for synthetic data: the renderer's exact poses)",
     "odometry": "visual odometry estimated from the frames themselves (paper 2, section 3.1), as a user without "
-                "ground truth gets them",
+    "ground truth gets them",
     "rgbd_odometry": "Open3D's RGB-D odometry estimated from the frames themselves",
 }
 
@@ -49,8 +54,14 @@ with log_to(snakemake.log[0]):
         runs[(run["method"], run["sequence"])] = propagated
         scored = evaluate_frames(store, propagated, splits[run["sequence"]], len(classes), snakemake.params.score_every)
         for protocol, frames in scored.items():
-            records.append({**run, "protocol": protocol, "confusions": frames["confusions"],
-                            "energy": run_energy(propagated, frames["frames"])})
+            records.append(
+                {
+                    **run,
+                    "protocol": protocol,
+                    "confusions": frames["confusions"],
+                    "energy": run_energy(propagated, frames["frames"]),
+                }
+            )
     table = propagation_table(records, classes.names)
     poses = snakemake.params.get("poses")
     notes = NOTES if poses is None else NOTES + f"\nPoses used to propagate: {poses} = {POSES.get(poses, poses)}."
@@ -58,12 +69,20 @@ with log_to(snakemake.log[0]):
     if "differences" in snakemake.output.keys():
         differences = paired_differences(records)
         atomic_write_text(snakemake.output.differences, differences.to_csv(index=False, float_format="%.4g"))
-        notes += ("\n\nDifferences of the mean rows in points, paired 95 % bootstrap interval over sequences "
-                  "(tables/propagation_table2_differences.csv has every sequence, paired over frames):\n" + difference_notes(differences))
+        notes += (
+            "\n\nDifferences of the mean rows in points, paired 95 % bootstrap interval over sequences "
+            "(tables/propagation_table2_differences.csv has every sequence, paired over frames):\n"
+            + difference_notes(differences)
+        )
     write_table(table, snakemake.output[0], snakemake.output[1], title=snakemake.params.title, notes=notes)
     if "errors" in snakemake.output.keys():
         errors = error_table(sequence_error_rows(stores, splits, runs, ERROR_METHODS, snakemake.params.score_every))
-        write_table(errors, snakemake.output.errors[0], snakemake.output.errors[1],
-                    title="Where Table II's remaining error comes from (dense protocol, % of labelled pixels)", notes=ERROR_NOTES)
+        write_table(
+            errors,
+            snakemake.output.errors[0],
+            snakemake.output.errors[1],
+            title="Where Table II's remaining error comes from (dense protocol, % of labelled pixels)",
+            notes=ERROR_NOTES,
+        )
     if "reading" in snakemake.output.keys():
         atomic_write_text(snakemake.output.reading, reading_markdown(table, differences, errors))

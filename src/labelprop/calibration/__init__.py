@@ -11,5 +11,13 @@ from labelprop.calibration.ece import expected_calibration_error, reliability
 from labelprop.calibration.fit import fit_isotonic
 from labelprop.calibration.holdout import holdout_counts, holdout_keyframes
 
-__all__ = ["LEVELS", "expected_calibration_error", "fit_isotonic", "frame_counts", "holdout_counts", "holdout_keyframes",
-           "reliability", "run_counts"]
+__all__ = [
+    "LEVELS",
+    "expected_calibration_error",
+    "fit_isotonic",
+    "frame_counts",
+    "holdout_counts",
+    "holdout_keyframes",
+    "reliability",
+    "run_counts",
+]

@@ -1,6 +1,6 @@
 """The holdout rule's file: per sequence, each method's counts on its held-out propagation keyframes.
 
-    {"sequences": {name: {method: {"variant": v, "keyframes": [ids], "counts": [[wrong, right], ...256]}}}}
+{"sequences": {name: {method: {"variant": v, "keyframes": [ids], "counts": [[wrong, right], ...256]}}}}
 """
 
 from __future__ import annotations
@@ -17,8 +17,12 @@ from labelprop.io import atomic_write_text
 
 def write_holdout(path, sequences: dict[str, dict[str, dict]]) -> None:
     """sequences: name -> method -> {"variant", "keyframes", "counts" ((256, 2) array)}."""
-    body = {"sequences": {s: {m: {**r, "counts": np.asarray(r["counts"]).tolist()} for m, r in methods.items()}
-                          for s, methods in sequences.items()}}
+    body = {
+        "sequences": {
+            s: {m: {**r, "counts": np.asarray(r["counts"]).tolist()} for m, r in methods.items()}
+            for s, methods in sequences.items()
+        }
+    }
     atomic_write_text(path, json.dumps(body) + "\n")
 
 
@@ -27,7 +31,9 @@ def read_holdout(path) -> dict[str, dict[str, dict]]:
     path = Path(path)
     try:
         sequences = json.loads(path.read_text())["sequences"]
-        return {s: {m: {**r, "counts": np.asarray(r["counts"], np.int64).reshape(LEVELS, 2)} for m, r in methods.items()}
-                for s, methods in sequences.items()}
+        return {
+            s: {m: {**r, "counts": np.asarray(r["counts"], np.int64).reshape(LEVELS, 2)} for m, r in methods.items()}
+            for s, methods in sequences.items()
+        }
     except (OSError, ValueError, KeyError, TypeError, AttributeError) as exc:
         raise InputError(path, f"not a calibration holdout file ({exc}); rerun the calibration_holdout rule") from exc

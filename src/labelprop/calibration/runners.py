@@ -21,8 +21,11 @@ def method_runner(method: str, store: FrameStore, poses, superpixels, params: di
     """run(propagate, targets, out_dir) for `method` with the params and inputs of its Table II run
     (superpixels: None for projection_votes and the floors, which use none)."""
     if method in FLOOR_METHODS:
-        return lambda propagate, targets, out: propagate_floor(store, propagate, method, palette, out, targets, progress=False)
+        return lambda propagate, targets, out: propagate_floor(
+            store, propagate, method, palette, out, targets, progress=False
+        )
     if method in PROJECTION_METHODS:
-        return lambda propagate, targets, out: propagate_projection(store, propagate, poses, superpixels, params, palette, out,
-                                                                    progress=False, targets=targets, method=method)
+        return lambda propagate, targets, out: propagate_projection(
+            store, propagate, poses, superpixels, params, palette, out, progress=False, targets=targets, method=method
+        )
     raise ValueError(f"confidence calibration covers {', '.join(CALIBRATED_METHODS)}; not {method!r}")

@@ -38,12 +38,17 @@ def method_row(counts: MethodCounts) -> dict:
     ev = counts.evaluation
     pixels = int(ev.sum())
     return {
-        "method": counts.method, "variant": counts.variant,
-        "fit_keyframes": counts.fit_frames, "fit_pixels": int(counts.fit.sum()),
-        "evaluation_frames": counts.evaluation_frames, "evaluation_pixels": pixels,
+        "method": counts.method,
+        "variant": counts.variant,
+        "fit_keyframes": counts.fit_frames,
+        "fit_pixels": int(counts.fit.sum()),
+        "evaluation_frames": counts.evaluation_frames,
+        "evaluation_pixels": pixels,
         "accuracy": 100 * ev[:, 1].sum() / pixels if pixels else float("nan"),
-        "confidence_before": 100 * _mean(ev, RAW), "confidence_after": 100 * _mean(ev, mapped),
-        "ece_before": 100 * expected_calibration_error(ev, RAW), "ece_after": 100 * expected_calibration_error(ev, mapped),
+        "confidence_before": 100 * _mean(ev, RAW),
+        "confidence_after": 100 * _mean(ev, mapped),
+        "ece_before": 100 * expected_calibration_error(ev, RAW),
+        "ece_after": 100 * expected_calibration_error(ev, mapped),
         "fit_ece_before": 100 * expected_calibration_error(counts.fit, RAW),
     }
 

@@ -13,10 +13,18 @@ from labelprop.errors import InputError
 
 
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="labelprop", description=sys.modules["labelprop.cli"].__doc__.split("\n\nOne module")[0],
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--directory", "-C", type=Path, default=Path.cwd(),
-                   help="working folder holding results/ (default: the current folder)")
+    p = argparse.ArgumentParser(
+        prog="labelprop",
+        description=sys.modules["labelprop.cli"].__doc__.split("\n\nOne module")[0],
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument(
+        "--directory",
+        "-C",
+        type=Path,
+        default=Path.cwd(),
+        help="working folder holding results/ (default: the current folder)",
+    )
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for module in (ingest, suggest, run, review, export):
         module.add_parser(sub)
@@ -27,7 +35,11 @@ def main(argv=None) -> int:
     p = parser()
     args, extra = p.parse_known_args(argv)
     # Hydra overrides (key=value) may come after options: `labelprop run NAME -j 1 propagation.potts=5`
-    if extra and getattr(args, "overrides", None) is not None and all("=" in e and not e.startswith("-") for e in extra):
+    if (
+        extra
+        and getattr(args, "overrides", None) is not None
+        and all("=" in e and not e.startswith("-") for e in extra)
+    ):
         args.overrides = [*args.overrides, *extra]
     elif extra:
         p.error(f"unrecognized arguments: {' '.join(extra)}")

@@ -14,15 +14,27 @@ HEADER = """# @package _global_
 """
 
 
-def write_experiment(project: Project, dataset: str, estimate_poses: bool, dataset_options: dict, frames: int | None,
-                     classes: str = "paper1") -> None:
+def write_experiment(
+    project: Project,
+    dataset: str,
+    estimate_poses: bool,
+    dataset_options: dict,
+    frames: int | None,
+    classes: str = "paper1",
+) -> None:
     """One labelled sequence read from results/sources/<name>; every annotated frame propagates
     (split.ratio just under 1) and every frame is labelled and scored (frame_every, score_every 1)."""
     body = {
-        "defaults": [{"override /dataset": dataset}, {"override /poses": "odometry" if estimate_poses else "gt"},
-                     {"override /classes@classes.propagation": classes}],
-        "experiment": {"name": project.name, "mapping_sequences": [],
-                       "propagation_sequences": [{"name": project.name, "role": "train", "frames": frames}]},
+        "defaults": [
+            {"override /dataset": dataset},
+            {"override /poses": "odometry" if estimate_poses else "gt"},
+            {"override /classes@classes.propagation": classes},
+        ],
+        "experiment": {
+            "name": project.name,
+            "mapping_sequences": [],
+            "propagation_sequences": [{"name": project.name, "role": "train", "frames": frames}],
+        },
         "dataset": {"root": str(project.source_link.parent), **dataset_options},
         "split": {"ratio": 0.999},
         "propagation": {"frame_every": 1, "score_every": 1},

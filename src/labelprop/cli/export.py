@@ -50,13 +50,21 @@ def export_png(store: FrameStore, propagated: PropagatedLabels, classes: ClassSe
     return count
 
 
-def export_ply(store: FrameStore, propagated: PropagatedLabels, classes: ClassSet, poses: dict, out, voxel: float, step: int) -> int:
+def export_ply(
+    store: FrameStore, propagated: PropagatedLabels, classes: ClassSet, poses: dict, out, voxel: float, step: int
+) -> int:
     frames = [frame_layers(store, propagated, f) for f in store.frame_ids[::step]]
     frames = [f for f in frames if f.labels is not None and f.frame_id in poses]
     if not frames:
         raise InputError(propagated.root, "no labelled frame with a pose to fuse: run `labelprop run` first")
-    fused = fuse_frames(((store.color(f.frame_id), store.depth_m(f.frame_id), poses[f.frame_id]) for f in tqdm(frames, desc=f"fuse {store.name}")),
-                        store.intrinsics, voxel)
+    fused = fuse_frames(
+        (
+            (store.color(f.frame_id), store.depth_m(f.frame_id), poses[f.frame_id])
+            for f in tqdm(frames, desc=f"fuse {store.name}")
+        ),
+        store.intrinsics,
+        voxel,
+    )
     stacked = np.stack([f.labels.reshape(-1) for f in frames])
     per_pixel = stacked[fused.frame, fused.flat]
     votes = fused.votes(per_pixel, len(classes))
@@ -84,5 +92,7 @@ def run(args) -> None:
         print(f"{store.name}: {len(ids)} LabelMe files in {out} (open with: labelme {out})")
     else:
         path = project.exports / f"{store.name}.ply"
-        voxels = export_ply(store, propagated, classes, sequence_poses(project, config, store), path, args.voxel, args.frame_step)
+        voxels = export_ply(
+            store, propagated, classes, sequence_poses(project, config, store), path, args.voxel, args.frame_step
+        )
         print(f"{store.name}: {voxels} labelled points in {path}")

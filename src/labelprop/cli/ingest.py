@@ -19,14 +19,26 @@ TUM poses.txt; poses are estimated when it is missing), sevenscenes, tum, sun3d,
 
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("ingest", help="read a recording into the frame store", description=HELP,
-                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = sub.add_parser(
+        "ingest",
+        help="read a recording into the frame store",
+        description=HELP,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     p.add_argument("format", choices=sorted(READERS), help="how SRC is laid out")
     p.add_argument("source", type=Path, metavar="SRC", help="the recording's folder")
     p.add_argument("name", metavar="NAME", help="the sequence's name in every later command (letters, digits, _ and -)")
-    p.add_argument("--depth-scale", type=float, default=None, help="depth counts per metre (folder default 1000: millimetres)")
-    p.add_argument("--intrinsics", type=float, nargs=4, metavar=("FX", "FY", "CX", "CY"), default=None,
-                   help="the colour camera in pixels, instead of the folder's intrinsics file")
+    p.add_argument(
+        "--depth-scale", type=float, default=None, help="depth counts per metre (folder default 1000: millimetres)"
+    )
+    p.add_argument(
+        "--intrinsics",
+        type=float,
+        nargs=4,
+        metavar=("FX", "FY", "CX", "CY"),
+        default=None,
+        help="the colour camera in pixels, instead of the folder's intrinsics file",
+    )
     p.add_argument("--start", type=int, default=0, help="first frame to take")
     p.add_argument("--stride", type=int, default=1, help="take every n-th frame")
     p.add_argument("--limit", type=int, default=None, help="at most this many frames")
@@ -75,6 +87,8 @@ def run(args) -> None:
     store = FrameStore(store_dir)
     write_experiment(project, args.format, not store.meta.has_poses, options, args.limit, args.classes)
     poses = "from the recording" if store.meta.has_poses else "to be estimated by the workflow (no poses.txt)"
-    print(f"{store.name}: {len(store.frame_ids)} frames {store.size[0]}x{store.size[1]}, poses {poses}\n"
-          f"  store       {store_dir}\n  experiment  {project.experiment_file}\n"
-          f"next: labelprop suggest {store.name} --budget 5")
+    print(
+        f"{store.name}: {len(store.frame_ids)} frames {store.size[0]}x{store.size[1]}, poses {poses}\n"
+        f"  store       {store_dir}\n  experiment  {project.experiment_file}\n"
+        f"next: labelprop suggest {store.name} --budget 5"
+    )

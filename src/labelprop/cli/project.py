@@ -33,7 +33,9 @@ class Project:
 
     def __post_init__(self):
         if not NAME.match(self.name):
-            raise InputError(None, f"sequence name {self.name!r} may hold only letters, digits, '_' and '-': choose another name")
+            raise InputError(
+                None, f"sequence name {self.name!r} may hold only letters, digits, '_' and '-': choose another name"
+            )
         self.workdir = Path(self.workdir).resolve()
 
     @property
@@ -70,13 +72,15 @@ class Project:
 
     def require(self) -> None:
         if not self.experiment_file.is_file():
-            raise InputError(self.experiment_file, f"no sequence {self.name!r} in {self.workdir}: ingest it first "
-                                                   f"(labelprop ingest folder <recording> {self.name}), or run from the folder you ingested in")
+            raise InputError(
+                self.experiment_file,
+                f"no sequence {self.name!r} in {self.workdir}: ingest it first "
+                f"(labelprop ingest folder <recording> {self.name}), or run from the folder you ingested in",
+            )
 
     def config(self, extra=()) -> dict:
         self.require()
         return compose_config(self.overrides(extra))
-
 
     # --- the workflow's outputs for this sequence, under the composed config ---------------
     def store(self, config: dict) -> Path:
@@ -91,5 +95,7 @@ class Project:
     def propagated(self, config: dict) -> Path:
         """The default projection run of the workflow (propagation.smk's default_projection_variant)."""
         p = config["propagation"]
-        variant = projection_variant(config["poses"]["method"], config["superpixels"]["method"], p["potts"], p["occlusion"])
+        variant = projection_variant(
+            config["poses"]["method"], config["superpixels"]["method"], p["potts"], p["occlusion"]
+        )
         return self.sequence_outputs(config) / "propagated" / "projection" / variant

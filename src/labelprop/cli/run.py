@@ -42,8 +42,11 @@ def import_annotations(project: Project, config: dict, dry_run: bool = False) ->
         print(f"{store.name}: imported {len(ids)} annotated frames: {', '.join(ids)}")
         store = FrameStore(store.root)
     if not store.keyframes and not (dry_run and changed):
-        raise InputError(project.annotations, f"no annotated frame yet: run `labelprop suggest {project.name} --budget 5`, "
-                                              "draw polygons in the LabelMe files it writes, save them, and run again")
+        raise InputError(
+            project.annotations,
+            f"no annotated frame yet: run `labelprop suggest {project.name} --budget 5`, "
+            "draw polygons in the LabelMe files it writes, save them, and run again",
+        )
     return store
 
 
@@ -57,6 +60,8 @@ def run(args) -> None:
     run_workflow(project, [target], args.overrides, args.cores, ["--dry-run"] if args.dry_run else [])
     if not args.dry_run:
         page = build_review(project, config, store)
-        print(f"{store.name}: {len(store.keyframes)} keyframes propagated to {len(store.frame_ids)} frames\n"
-              f"  labels   {target}\n  review   {page}\nnext: labelprop review {store.name}   or   "
-              f"labelprop export {store.name} --format png")
+        print(
+            f"{store.name}: {len(store.keyframes)} keyframes propagated to {len(store.frame_ids)} frames\n"
+            f"  labels   {target}\n  review   {page}\nnext: labelprop review {store.name}   or   "
+            f"labelprop export {store.name} --format png"
+        )

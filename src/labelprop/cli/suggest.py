@@ -22,7 +22,9 @@ def add_parser(sub) -> None:
     p = sub.add_parser("suggest", help="which frames to annotate next", description=HELP)
     p.add_argument("name", metavar="NAME")
     p.add_argument("--budget", "-n", type=int, required=True, help="how many frames to add")
-    p.add_argument("--max-frames", type=int, default=150, help="frames read to measure coverage (long videos are sampled)")
+    p.add_argument(
+        "--max-frames", type=int, default=150, help="frames read to measure coverage (long videos are sampled)"
+    )
     p.add_argument("--voxel", type=float, default=0.05, help="voxel size in metres of the coverage model")
     p.set_defaults(run=run)
 
@@ -55,7 +57,9 @@ def run(args) -> None:
     seconds = time.perf_counter() - start
     paths = write_stubs(store, project.annotations, [p.frame_id for p in picks])
     weighting = "last run's confidence" if confidence else "3D coverage of the annotated frames"
-    print(f"{store.name}: {len(annotated)} frames annotated so far; {len(picks)} suggested in {seconds:.1f} s ({weighting}):")
+    print(
+        f"{store.name}: {len(annotated)} frames annotated so far; {len(picks)} suggested in {seconds:.1f} s ({weighting}):"
+    )
     for pick, path in zip(picks, paths):
         print(f"  {pick.frame_id}  +{100 * pick.share:5.1f} % of measured pixels   {path}")
     if len(picks) < args.budget:

@@ -7,7 +7,6 @@ import json
 import os
 import subprocess
 import sys
-from pathlib import Path
 
 from labelprop.cli.project import Project
 from labelprop.config import default_config_dir
@@ -18,10 +17,27 @@ CHECKOUT = default_config_dir().parent
 
 def snakemake_command(project: Project, targets, overrides=(), cores: int = 2, extra=()) -> list[str]:
     config = "overrides=" + json.dumps(project.overrides(overrides))
-    targets = [os.path.relpath(t, project.workdir) for t in targets]  # rules name their outputs relative to the working folder
-    return [sys.executable, "-m", "snakemake", "-s", str(CHECKOUT / "Snakefile"), "--directory", str(project.workdir),
-            "--workflow-profile", str(CHECKOUT / "workflow" / "profiles" / "default"), "--cores", str(cores),
-            *extra, "--config", config, "--", *targets]
+    targets = [
+        os.path.relpath(t, project.workdir) for t in targets
+    ]  # rules name their outputs relative to the working folder
+    return [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "-s",
+        str(CHECKOUT / "Snakefile"),
+        "--directory",
+        str(project.workdir),
+        "--workflow-profile",
+        str(CHECKOUT / "workflow" / "profiles" / "default"),
+        "--cores",
+        str(cores),
+        *extra,
+        "--config",
+        config,
+        "--",
+        *targets,
+    ]
 
 
 def run_workflow(project: Project, targets, overrides=(), cores: int = 2, extra=()) -> None:
@@ -29,5 +45,8 @@ def run_workflow(project: Project, targets, overrides=(), cores: int = 2, extra=
     an InputError pointing at the logs, since the failing rule's log names the cause."""
     command = snakemake_command(project, targets, overrides, cores, extra)
     if subprocess.run(command).returncode != 0:
-        raise InputError(project.results / "logs", "the workflow stopped (its message is above; each rule's log is in this folder): "
-                                                   "fix the input it names and run the same command again")
+        raise InputError(
+            project.results / "logs",
+            "the workflow stopped (its message is above; each rule's log is in this folder): "
+            "fix the input it names and run the same command again",
+        )

@@ -53,10 +53,18 @@ def compose_config(overrides: Sequence[str] = (), config_dir: str | Path | None 
     except (HydraException, OmegaConfBaseException) as exc:
         reason = explain(exc)
         detail = f"{reason}\n({exc})" if reason else str(exc)
-        raise ConfigError(f"invalid configuration (config dir {config_dir}, overrides {list(overrides)}):\n{detail}") from exc
+        raise ConfigError(
+            f"invalid configuration (config dir {config_dir}, overrides {list(overrides)}):\n{detail}"
+        ) from exc
     check_config(config)
-    check_class_sets(config, {which: config_dir / "classes" / f"{choices[f'classes@classes.{which}']}.yaml"
-                              for which in config["classes"] if f"classes@classes.{which}" in choices})
+    check_class_sets(
+        config,
+        {
+            which: config_dir / "classes" / f"{choices[f'classes@classes.{which}']}.yaml"
+            for which in config["classes"]
+            if f"classes@classes.{which}" in choices
+        },
+    )
     return config
 
 
@@ -82,8 +90,10 @@ def explain(exc: BaseException) -> str | None:
         if expected is None:
             match = re.search(r"converted to (\w+)", exc.msg or "")
             expected = match.group(1).lower() if match else "the type the schema declares"
-        return (f"{exc.full_key}: expected {expected}, found {exc.value!r} ({type(exc.value).__name__}); "
-                f"give {exc.full_key} a value of type {expected}")
+        return (
+            f"{exc.full_key}: expected {expected}, found {exc.value!r} ({type(exc.value).__name__}); "
+            f"give {exc.full_key} a value of type {expected}"
+        )
     if isinstance(exc, (ConfigKeyError, ConfigAttributeError)) and dataclasses.is_dataclass(exc.object_type):
         fields = [f.name for f in dataclasses.fields(exc.object_type)]
         parent = exc.full_key.rpartition(".")[0]
@@ -119,18 +129,24 @@ def check_config(config: dict) -> None:
         raise ConfigError("segnet.seeds is empty: Table III needs at least one seed per training set")
     every, large = config["propagation"]["frame_every"], config["segnet"]["prop_large_every"]
     if every < 1 or large % every:
-        raise ConfigError(f"propagation.frame_every={every} must be >= 1 and divide segnet.prop_large_every={large}: "
-                          "Prop-large trains on every prop_large_every-th frame, which projection must have labelled")
+        raise ConfigError(
+            f"propagation.frame_every={every} must be >= 1 and divide segnet.prop_large_every={large}: "
+            "Prop-large trains on every prop_large_every-th frame, which projection must have labelled"
+        )
     score = config["propagation"]["score_every"]
     if score < 1 or score % every:
-        raise ConfigError(f"propagation.score_every={score} must be a multiple of propagation.frame_every={every}: "
-                          "Table II scores every method on frames the default projection run has labelled")
+        raise ConfigError(
+            f"propagation.score_every={score} must be a multiple of propagation.frame_every={every}: "
+            "Table II scores every method on frames the default projection run has labelled"
+        )
     classifier = config["mapping"]["classifier"]
     if classifier["protocol"] == "nyu_labelled":
         unset = [key for key in ("nyu_labelled_mat", "nyu_splits_mat") if not classifier[key]]
         if unset:
-            raise ConfigError(f"mapping.classifier.protocol=nyu_labelled needs mapping.classifier.{' and '.join(unset)} "
-                              "(paths of nyu_depth_v2_labeled.mat and splits.mat)")
+            raise ConfigError(
+                f"mapping.classifier.protocol=nyu_labelled needs mapping.classifier.{' and '.join(unset)} "
+                "(paths of nyu_depth_v2_labeled.mat and splits.mat)"
+            )
     for which, class_set in config["classes"].items():
         if len(class_set["classes"]) < 2:
             raise ConfigError(f"classes.{which} ({class_set['name']}) needs unknown plus at least one class")

@@ -22,10 +22,14 @@ class AnnotationConfig:
 @dataclass
 class DatasetConfig:
     name: str = "synthetic"  # synthetic | sun3d | nyu | tum | sevenscenes
-    root: Optional[str] = None  # folder holding the real dataset: sequence <name> is <root>/<name> (unused for synthetic)
+    root: Optional[str] = (
+        None  # folder holding the real dataset: sequence <name> is <root>/<name> (unused for synthetic)
+    )
     seed: int = 0  # combined with each sequence's seed: same seeds, same bytes
     render: Dict[str, Any] = field(default_factory=dict)  # SyntheticSettings fields (synthetic only)
-    annotation: AnnotationConfig = field(default_factory=AnnotationConfig)  # synthetic keyframes: how they are annotated
+    annotation: AnnotationConfig = field(
+        default_factory=AnnotationConfig
+    )  # synthetic keyframes: how they are annotated
     # --- real datasets (readers in labelprop.datasets.<name>) ---
     frame_start: int = 0  # first source frame to ingest (after colour/depth pairing)
     frame_stop: Optional[int] = None  # stop before this source frame (null: to the end)

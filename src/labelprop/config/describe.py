@@ -44,7 +44,11 @@ def field_comments(cls) -> dict[str, str]:
 def rows(cls=Config, prefix: str = "", values: dict | None = None) -> Iterator[tuple[str, object, str]]:
     """(dotted key, default, description) of every leaf field, nested dataclasses flattened."""
     comments = field_comments(cls)
-    group = (inspect.getdoc(cls) or "").split("\n\n")[0].replace("\n", " ") if cls.__doc__ and not cls.__doc__.startswith(cls.__name__ + "(") else ""
+    group = (
+        (inspect.getdoc(cls) or "").split("\n\n")[0].replace("\n", " ")
+        if cls.__doc__ and not cls.__doc__.startswith(cls.__name__ + "(")
+        else ""
+    )
     for f in dataclasses.fields(cls):
         key = f"{prefix}{f.name}"
         if key in SKIP:

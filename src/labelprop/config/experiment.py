@@ -28,8 +28,12 @@ class SplitConfig:
 class SweepsConfig:
     """Parameter sweeps in `all` (tables/sweep_<parameter>.*, figures/sweeps/<parameter>.png); empty = none."""
 
-    potts: List[float] = field(default_factory=list)  # Potts weights b: one propagation run per value and method (experiment=sweep_potts)
-    keyframe_ratio: List[float] = field(default_factory=list)  # split ratios (fraction of keyframes that propagate; experiment=sweep_keyframes)
+    potts: List[float] = field(
+        default_factory=list
+    )  # Potts weights b: one propagation run per value and method (experiment=sweep_potts)
+    keyframe_ratio: List[float] = field(
+        default_factory=list
+    )  # split ratios (fraction of keyframes that propagate; experiment=sweep_keyframes)
     methods: List[str] = field(default_factory=list)  # propagation methods swept (empty: every Table II method)
 
 
@@ -37,10 +41,18 @@ class SweepsConfig:
 class RobustnessConfig:
     """Robustness curves in `all` (tables/robustness.*, figures/robustness.png; experiment=robustness); empty = none."""
 
-    translation_cm: List[float] = field(default_factory=list)  # pose noise: every camera pose moved this far (cm) in a random direction, no rotation
-    rotation_deg: List[float] = field(default_factory=list)  # pose noise: every camera pose turned this far (degrees) about a random axis, no translation
-    shift_px: List[int] = field(default_factory=list)  # depth-to-colour misregistration: every depth map shifted this many pixels to the right
-    keyframe_ratio: List[float] = field(default_factory=list)  # keyframe splits (fraction of keyframes that propagate); x = their mean seconds between propagation keyframes
+    translation_cm: List[float] = field(
+        default_factory=list
+    )  # pose noise: every camera pose moved this far (cm) in a random direction, no rotation
+    rotation_deg: List[float] = field(
+        default_factory=list
+    )  # pose noise: every camera pose turned this far (degrees) about a random axis, no translation
+    shift_px: List[int] = field(
+        default_factory=list
+    )  # depth-to-colour misregistration: every depth map shifted this many pixels to the right
+    keyframe_ratio: List[float] = field(
+        default_factory=list
+    )  # keyframe splits (fraction of keyframes that propagate); x = their mean seconds between propagation keyframes
 
 
 @dataclass
@@ -48,7 +60,13 @@ class ExperimentConfig:
     name: str = "???"  # the experiment's name, shown in tables and the report
     propagation_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 1
     mapping_sequences: List[SequenceSpec] = field(default_factory=list)  # paper 2
-    classifier_rooms: List[SequenceSpec] = field(default_factory=list)  # paper 2: more rooms that only train the segment classifier (leave_one_scene_out), as NYU's training images
+    classifier_rooms: List[SequenceSpec] = field(
+        default_factory=list
+    )  # paper 2: more rooms that only train the segment classifier (leave_one_scene_out), as NYU's training images
     sweeps: SweepsConfig = field(default_factory=SweepsConfig)  # parameter sweeps of paper 1's propagation
-    robustness: RobustnessConfig = field(default_factory=RobustnessConfig)  # accuracy against pose noise, misregistration and keyframe spacing
-    mapping_ablation: bool = False  # paper 2's Table 3 taken apart, every cell a cached job (experiment=mapping_ablation)
+    robustness: RobustnessConfig = field(
+        default_factory=RobustnessConfig
+    )  # accuracy against pose noise, misregistration and keyframe spacing
+    mapping_ablation: bool = (
+        False  # paper 2's Table 3 taken apart, every cell a cached job (experiment=mapping_ablation)
+    )

@@ -26,7 +26,9 @@ class MappingFeaturesConfig:
     min_depth_m: float = 0.1  # depth outside [min, max] counts as missing
     max_depth_m: float = 10.0
     normal_step: int = 3  # pixel baseline of the central differences that give surface normals
-    floor_height: Optional[float] = 0.0  # world z of the floor (world z is up; synthetic scenes: 0); null = estimate per sequence
+    floor_height: Optional[float] = (
+        0.0  # world z of the floor (world z is up; synthetic scenes: 0); null = estimate per sequence
+    )
     floor_percentile: float = 1.0  # the estimate: this percentile of the sequence's world z
 
 

@@ -54,13 +54,17 @@ class PosesConfig:
     identical_threshold: float = 0.05  # mean absolute grey-level difference under which a frame repeats the last
     max_translation_m: float = 0.3  # per-frame motions beyond these are implausible at sensor rate -> tracking lost
     max_rotation_deg: float = 30.0  # (rotation bound of a plausible per-frame motion)
-    keyframe_min_inliers: int = 150  # keep matching against the last keyframe while it yields this many inliers (1e9 = pure frame-to-frame)
+    keyframe_min_inliers: int = (
+        150  # keep matching against the last keyframe while it yields this many inliers (1e9 = pure frame-to-frame)
+    )
     keyframe_max_gap: int = 30  # ... and for at most this many frames
     features: FeaturesConfig = field(default_factory=FeaturesConfig)
     ransac: RansacConfig = field(default_factory=RansacConfig)
     icp: IcpConfig = field(default_factory=IcpConfig)
     rgbd_max_depth_diff_m: float = 0.07  # Open3D RGB-D odometry: depth difference for a valid correspondence
     rgbd_scale: float = 0.5  # Open3D RGB-D odometry runs on images scaled by this (full 640x480 costs ~0.4 s a frame)
-    table_methods: List[str] = field(default_factory=lambda: ["odometry", "rgbd_odometry"])  # compared with gt in tables/poses.*
+    table_methods: List[str] = field(
+        default_factory=lambda: ["odometry", "rgbd_odometry"]
+    )  # compared with gt in tables/poses.*
     table: bool = True  # build tables/poses.* and the trajectory figures in `all` (covers every experiment sequence)
     rpe_delta_frames: int = 1  # relative pose error between frames this far apart

@@ -34,7 +34,9 @@ class OpticalFlowConfig:
     flow: str = "dis"  # dense flow k -> k-1: dis (OpenCV DIS) | farneback (paper 1: LDOF; TV-L1 needs opencv-contrib)
     dis_preset: str = "medium"  # DIS preset: ultrafast | fast | medium
     farneback: FarnebackConfig = field(default_factory=FarnebackConfig)
-    hsv_bins: List[int] = field(default_factory=lambda: [8, 4, 4])  # joint HSV histogram bins (hue, saturation, value) for phi = 1 - chi2
+    hsv_bins: List[int] = field(
+        default_factory=lambda: [8, 4, 4]
+    )  # joint HSV histogram bins (hue, saturation, value) for phi = 1 - chi2
     combine: str = "sum"  # candidates of one class: sum their scores G | max: keep the best one
 
 
@@ -45,7 +47,9 @@ class RefinedConfig:
     vote_weight: float = 1.0  # unary = -(F of the superpixel + vote_weight x the pixel's vote fraction V)
     contrast: bool = True  # contrast-sensitive Potts: exp(-||dLab||^2 / 2<||dLab||^2>) times potts per pair
     max_cycles: int = 1  # alpha-expansion passes (a second one changed no score on the default scenes)
-    fill_depth_holes: bool = True  # inpaint the keyframes' depth holes (windows, screens, dark patches) so their labels project too
+    fill_depth_holes: bool = (
+        True  # inpaint the keyframes' depth holes (windows, screens, dark patches) so their labels project too
+    )
 
 
 @dataclass
@@ -56,11 +60,15 @@ class PropagationConfig:
     depth_tolerance_m: float = 0.05  # depth test: |z_projected - z_measured| allowed, metres ...
     depth_tolerance_rel: float = 0.03  # ... plus this fraction of the measured depth
     accept_missing_depth: bool = True  # depth test: a pixel without a depth measurement accepts the nearest point
-    no_evidence: str = "crf"  # pixels whose superpixel got no projected label: crf (the CRF's choice) | unknown (label 0)
+    no_evidence: str = (
+        "crf"  # pixels whose superpixel got no projected label: crf (the CRF's choice) | unknown (label 0)
+    )
     max_cycles: int = 1  # alpha-expansion passes over the labels (a second pass moves about 0.005 % of the pixels and costs as much as the first: docs/speed.md)
     band_px: int = 3  # a pixel may take a label only within this many pixels of a superpixel with evidence for it
     frame_every: int = 5  # projection labels every n-th frame and every evaluation keyframe (1: every frame); Table II's dense protocol scores these frames for every method, SegNet's Prop sets draw from them
     score_every: int = 30  # Table II's dense protocol scores every n-th frame (a multiple of frame_every) and every evaluation frame; its comparison rows label only those
     refined: RefinedConfig = field(default_factory=RefinedConfig)
     sweep: SweepConfig = field(default_factory=SweepConfig)
-    optical_flow: OpticalFlowConfig = field(default_factory=OpticalFlowConfig)  # the optical-flow baseline (Table II's OF rows)
+    optical_flow: OpticalFlowConfig = field(
+        default_factory=OpticalFlowConfig
+    )  # the optical-flow baseline (Table II's OF rows)

@@ -13,7 +13,9 @@ class RealismValues:
 
     depth_missing_fraction: float = math.nan  # fraction of pixels with depth 0
     depth_noise_std_mm_at_2m: float = math.nan  # median residual std (mm) of 7x7 plane fits on depth 1.5-2.5 m
-    depth_color_edge_offset_px: float = math.nan  # median distance (px) from depth edges to the nearest Canny colour edge
+    depth_color_edge_offset_px: float = (
+        math.nan
+    )  # median distance (px) from depth edges to the nearest Canny colour edge
     translation_per_frame_mm: float = math.nan  # median camera translation between consecutive frames (mm)
     rotation_per_frame_deg: float = math.nan  # median camera rotation between consecutive frames (degrees)
     color_sharpness: float = math.nan  # variance of the Laplacian of grey, mean over sampled frames
@@ -36,6 +38,10 @@ class RealismConfig:
     tolerance: float = 0.25  # relative: a synthetic statistic within this fraction of the real one matches
     sample_frames: int = 30  # frames sampled evenly per sequence for the image statistics of the realism table
     clean_frames: int = 30  # frames rendered per sequence for the clean-world column (at most the sequence's frames)
-    reference: RealismValues = field(default_factory=RealismValues)  # real-sensor values (config/realism/reference.yaml)
+    reference: RealismValues = field(
+        default_factory=RealismValues
+    )  # real-sensor values (config/realism/reference.yaml)
     source: RealismSource = field(default_factory=RealismSource)  # provenance of the reference values
-    known_gaps: Dict[str, str] = field(default_factory=dict)  # statistic -> why it may stay outside tolerance (printed under the table when it does)
+    known_gaps: Dict[str, str] = field(
+        default_factory=dict
+    )  # statistic -> why it may stay outside tolerance (printed under the table when it does)

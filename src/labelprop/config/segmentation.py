@@ -21,9 +21,13 @@ class MatchingConfig:
 
     min_depth_m: float = 0.1  # depth outside [min, max] is treated as missing (no correspondence)
     max_depth_m: float = 10.0
-    occlusion_tolerance: float = 0.05  # a back-projected pixel is occluded in frame t when its depth exceeds t's by this fraction
+    occlusion_tolerance: float = (
+        0.05  # a back-projected pixel is occluded in frame t when its depth exceeds t's by this fraction
+    )
     carry_disappearing: bool = True  # case 3: propagate segments of t that vanish from t+1 by the 3D transform
-    min_carried_size: int = 100  # carried fragments smaller than this (pixels at 640x480) are registration noise, dropped
+    min_carried_size: int = (
+        100  # carried fragments smaller than this (pixels at 640x480) are registration noise, dropped
+    )
 
 
 @dataclass
@@ -45,7 +49,9 @@ class MetricsConfig:
     """Xu & Corso's supervoxel benchmark metrics against ground-truth segments (object instances)."""
 
     boundary_tolerance_px: int = 1  # a ground-truth boundary pixel counts as recalled within this distance
-    min_gt_size: int = 1000  # UE and accuracy average over ground-truth segments of at least this many pixels at 640x480
+    min_gt_size: int = (
+        1000  # UE and accuracy average over ground-truth segments of at least this many pixels at 640x480
+    )
 
 
 @dataclass

@@ -29,7 +29,9 @@ class SegnetConfig:
     weight_decay: float = 0.0005  # L2 penalty on the weights
     hflip: bool = True  # random horizontal mirroring (seeded per iteration)
     class_balancing: str = "median_frequency"  # median_frequency (paper 1, SegNet) | none
-    seeds: List[int] = field(default_factory=lambda: [0, 1, 2, 3, 4])  # one model per seed (initial weights, batch order) and training set; Table III gives their mean and spread
+    seeds: List[int] = field(
+        default_factory=lambda: [0, 1, 2, 3, 4]
+    )  # one model per seed (initial weights, batch order) and training set; Table III gives their mean and spread
     device: str = "auto"  # auto (GPU if present) | cpu | cuda | cuda:N
     num_threads: int = 1  # torch CPU threads (also the rule's threads); parallel jobs each get one core
     checkpoint_every: int = 50  # iterations between checkpoints (resume after interruption)
@@ -38,7 +40,9 @@ class SegnetConfig:
     # training sets (rule splits)
     prop_small_seed: int = 0  # which frame of each propagation interval goes into Prop-small
     prop_large_every: int = 5  # Prop-large: every n-th frame (paper 1: 5)
-    trainsets: List[str] = field(default_factory=lambda: ["gt", "prop-small", "prop-large", "gt+prop-small", "gt+prop-large"])  # which of the five models to train
+    trainsets: List[str] = field(
+        default_factory=lambda: ["gt", "prop-small", "prop-large", "gt+prop-small", "gt+prop-large"]
+    )  # which of the five models to train
     figure_frames: int = 3  # test keyframes shown in the Fig. 6 style figure
     train_mem_mb: int = 3000  # SLURM resources of a training job
     train_runtime_min: int = 30  # (minutes)

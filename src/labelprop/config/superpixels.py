@@ -29,15 +29,23 @@ class PlanesConfig:
     distance_m: float = 0.03  # RANSAC inlier distance to a plane, metres
     ransac_iterations: int = 200  # Open3D segment_plane iterations per plane
     max_planes: int = 8  # planes extracted per frame at most
-    min_plane_fraction: float = 0.03  # a plane (and each of its connected regions) covers at least this fraction of the image
-    merge_color: float = 12.0  # adjacent superpixels on the same plane merge when their mean CIE-Lab colours differ less
-    max_depth_jump: float = 0.03  # depth edge (no normal) where neighbours differ by more than this x z^2 x stride, metres
+    min_plane_fraction: float = (
+        0.03  # a plane (and each of its connected regions) covers at least this fraction of the image
+    )
+    merge_color: float = (
+        12.0  # adjacent superpixels on the same plane merge when their mean CIE-Lab colours differ less
+    )
+    max_depth_jump: float = (
+        0.03  # depth edge (no normal) where neighbours differ by more than this x z^2 x stride, metres
+    )
 
 
 @dataclass
 class SuperpixelsConfig:
     method: str = "planes"  # slic | felzenszwalb | planes (ours: graph-based segments + dominant-plane boundaries)
-    work_scale: float = 0.5  # segment the frame resized by this factor, ids upsampled back (0.5: 640x480 -> 320x240; speed)
+    work_scale: float = (
+        0.5  # segment the frame resized by this factor, ids upsampled back (0.5: 640x480 -> 320x240; speed)
+    )
     seed: int = 0  # seeds RANSAC, so runs are reproducible
     slic: SlicConfig = field(default_factory=SlicConfig)
     felzenszwalb: FelzenszwalbConfig = field(default_factory=FelzenszwalbConfig)

@@ -1,6 +1,6 @@
 """Convert a real RGB-D sequence to a frame store by hand:
 
-    python -m labelprop.datasets <sun3d|nyu|tum|sevenscenes> <source> <frame store> [options]
+python -m labelprop.datasets <sun3d|nyu|tum|sevenscenes> <source> <frame store> [options]
 """
 
 from __future__ import annotations
@@ -30,12 +30,16 @@ def load_class_set(value: str) -> ClassSet:
 
 
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="python -m labelprop.datasets", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p = argparse.ArgumentParser(
+        prog="python -m labelprop.datasets", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
     p.add_argument("dataset", choices=sorted(READERS))
     p.add_argument("source", type=Path, help="sequence folder (NYU: raw scene folder or nyu_depth_v2_labeled.mat)")
     p.add_argument("store", type=Path, help="frame store folder to write (replaced whole on success)")
     p.add_argument("--sequence", help="sequence name (default: the source folder's name; NYU .mat: the scene to take)")
-    p.add_argument("--classes", default="paper1", help="class set name in config/classes/ or a YAML path (default paper1)")
+    p.add_argument(
+        "--classes", default="paper1", help="class set name in config/classes/ or a YAML path (default paper1)"
+    )
     p.add_argument("--start", type=int, default=0, help="first frame")
     p.add_argument("--stop", type=int, default=None, help="stop before this frame")
     p.add_argument("--stride", type=int, default=1, help="take every n-th frame")
@@ -54,14 +58,21 @@ def main(argv=None) -> int:
     logging.basicConfig(level=logging.INFO, format="%(levelname)s %(message)s")
     defaults = {"tum": 0.02, "sun3d": 0.05, "nyu": 0.05, "sevenscenes": 0.02}
     options = ReadOptions(
-        frame_start=args.start, frame_stop=args.stop, frame_stride=args.stride, frame_limit=args.limit,
+        frame_start=args.start,
+        frame_stop=args.stop,
+        frame_stride=args.stride,
+        frame_limit=args.limit,
         association_tolerance=args.tolerance if args.tolerance is not None else defaults.get(args.dataset, 0.02),
-        unknown_names=args.unknown_names, color_format=args.color_format,
-        nyu_labeled_mat=args.labeled_mat, nyu_register_depth=not args.no_register,
+        unknown_names=args.unknown_names,
+        color_format=args.color_format,
+        nyu_labeled_mat=args.labeled_mat,
+        nyu_register_depth=not args.no_register,
     )
     name = args.sequence or (args.source.stem if args.source.suffix == ".mat" else args.source.resolve().name)
     try:
-        convert(args.dataset, args.source, args.store, name, load_class_set(args.classes), options, progress=not args.quiet)
+        convert(
+            args.dataset, args.source, args.store, name, load_class_set(args.classes), options, progress=not args.quiet
+        )
     except InputError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2

@@ -40,8 +40,9 @@ def polygon_annotation(gt: np.ndarray, class_names, tolerance_px: float, min_are
     return rasterise(polygons, mapping, width, height, where="synthetic annotation")
 
 
-def skip_small_objects(labels: np.ndarray, gt: np.ndarray, small_px: int, chance: float,
-                       rng: np.random.Generator) -> np.ndarray:
+def skip_small_objects(
+    labels: np.ndarray, gt: np.ndarray, small_px: int, chance: float, rng: np.random.Generator
+) -> np.ndarray:
     """Labels with each connected region of one class in `gt` smaller than `small_px`
     left unlabelled with probability `chance` (regions visited in a fixed order)."""
     if chance <= 0:
@@ -74,7 +75,10 @@ def annotate(gt: np.ndarray, config: dict, class_names, rng: np.random.Generator
     labels = skip_small_objects(labels, gt, config.get("small_object_px", 1500), config.get("skip_small", 0.0), rng)
     boundary_px = int(config.get("boundary_px", 0))
     if boundary_px > 0:
-        band = ndimage.binary_dilation(class_borders(gt), iterations=max(boundary_px - 1, 0)) \
-            if boundary_px > 1 else class_borders(gt)
+        band = (
+            ndimage.binary_dilation(class_borders(gt), iterations=max(boundary_px - 1, 0))
+            if boundary_px > 1
+            else class_borders(gt)
+        )
         labels[band] = 0
     return labels

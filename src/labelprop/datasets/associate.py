@@ -101,6 +101,13 @@ def associate(
             f"dataset.association_tolerance / dataset.max_unpaired",
         )
     if unpaired:
-        log.warning("%s: %d of %d %s frames have no %s frame within %g s and are skipped",
-                    where, unpaired, primary.size, names[0], names[1], tolerance)
+        log.warning(
+            "%s: %d of %d %s frames have no %s frame within %g s and are skipped",
+            where,
+            unpaired,
+            primary.size,
+            names[0],
+            names[1],
+            tolerance,
+        )
     return pairs

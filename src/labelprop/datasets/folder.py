@@ -41,7 +41,11 @@ def read_intrinsics_json(path: Path) -> tuple[tuple[float, float, float, float],
         data = json.loads(path.read_text())
     except (OSError, json.JSONDecodeError, UnicodeDecodeError) as exc:
         raise InputError(path, f"not a readable JSON file ({exc})") from exc
-    size = (int(data["width"]), int(data["height"])) if isinstance(data, dict) and "width" in data and "height" in data else None
+    size = (
+        (int(data["width"]), int(data["height"]))
+        if isinstance(data, dict) and "width" in data and "height" in data
+        else None
+    )
     if isinstance(data, dict) and all(k in data for k in ("fx", "fy", "cx", "cy")):
         return tuple(float(data[k]) for k in ("fx", "fy", "cx", "cy")), size
     matrix = data.get("intrinsic_matrix") if isinstance(data, dict) else None
@@ -59,7 +63,9 @@ def read_intrinsics_txt(path: Path) -> tuple[float, float, float, float]:
     return read_intrinsic_matrix(path)
 
 
-def read_camera(source: Path, options: ReadOptions) -> tuple[tuple[float, float, float, float], tuple[int, int] | None, Path | None]:
+def read_camera(
+    source: Path, options: ReadOptions
+) -> tuple[tuple[float, float, float, float], tuple[int, int] | None, Path | None]:
     """The camera: dataset.intrinsics if set, else intrinsics.json or intrinsics.txt."""
     if options.intrinsics is not None:
         return tuple(float(v) for v in options.intrinsics), None, None
@@ -70,8 +76,11 @@ def read_camera(source: Path, options: ReadOptions) -> tuple[tuple[float, float,
                 camera, size = read_intrinsics_json(path)
                 return camera, size, path
             return read_intrinsics_txt(path), None, path
-    raise InputError(source, "no intrinsics.json or intrinsics.txt: write the colour camera's calibration there "
-                             "(Open3D JSON, 'fx fy cx cy', or a 3x3 matrix) or pass the intrinsics as an option (fx fy cx cy)")
+    raise InputError(
+        source,
+        "no intrinsics.json or intrinsics.txt: write the colour camera's calibration there "
+        "(Open3D JSON, 'fx fy cx cy', or a 3x3 matrix) or pass the intrinsics as an option (fx fy cx cy)",
+    )
 
 
 def color_frames(source: Path) -> list[Path]:
@@ -83,15 +92,20 @@ def color_frames(source: Path) -> list[Path]:
         raise InputError(folder, "holds no .png or .jpg frames (empty sequence)")
     bad = [p.name for p in frames if not FRAME_ID.match(p.stem)]
     if bad:
-        raise InputError(folder / bad[0], "frame file names may hold only letters, digits, '_', '-' and '.': rename the frames")
+        raise InputError(
+            folder / bad[0], "frame file names may hold only letters, digits, '_', '-' and '.': rename the frames"
+        )
     return frames
 
 
 def read_poses(path: Path, n_frames: int) -> list[np.ndarray]:
     _, poses = read_tum_poses(path)
     if len(poses) != n_frames:
-        raise InputError(path, f"holds {len(poses)} poses for {n_frames} colour frames: write one pose per frame, in frame "
-                               "order, or remove poses.txt to have them estimated")
+        raise InputError(
+            path,
+            f"holds {len(poses)} poses for {n_frames} colour frames: write one pose per frame, in frame "
+            "order, or remove poses.txt to have them estimated",
+        )
     return list(poses)
 
 
@@ -102,13 +116,19 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     colors = color_frames(source)
     depth_folder = source / "depth"
     if not depth_folder.is_dir():
-        raise InputError(depth_folder, "depth folder is missing: put one uint16 PNG per colour frame in depth/ "
-                                       "(same file name, registered to colour)")
+        raise InputError(
+            depth_folder,
+            "depth folder is missing: put one uint16 PNG per colour frame in depth/ "
+            "(same file name, registered to colour)",
+        )
     camera, camera_size, camera_file = read_camera(source, options)
     height, width = read_color(colors[0]).shape[:2]
     if camera_size is not None and camera_size != (width, height):
-        raise InputError(camera_file, f"calibrates a {camera_size[0]}x{camera_size[1]} camera but the frames are {width}x{height}: "
-                                      "use the calibration of the stream the frames come from")
+        raise InputError(
+            camera_file,
+            f"calibrates a {camera_size[0]}x{camera_size[1]} camera but the frames are {width}x{height}: "
+            "use the calibration of the stream the frames come from",
+        )
     counts = float(options.depth_scale or MM_PER_METRE)
     if counts <= 0:
         raise InputError(source, f"depth scale must be positive counts per metre, found {counts}")
@@ -116,8 +136,16 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     poses = read_poses(poses_file, len(colors)) if poses_file.is_file() else None
     fx, fy, cx, cy = camera
     meta = SequenceMeta(
-        name=name, dataset="folder", width=width, height=height, fx=fx, fy=fy, cx=cx, cy=cy,
-        class_set=classes.name, color_format=color_format_for(colors[0].suffix.replace(".jpeg", ".jpg"), options),
+        name=name,
+        dataset="folder",
+        width=width,
+        height=height,
+        fx=fx,
+        fy=fy,
+        cx=cx,
+        cy=cy,
+        class_set=classes.name,
+        color_format=color_format_for(colors[0].suffix.replace(".jpeg", ".jpg"), options),
         extra={"source": str(source), "depth_counts_per_metre": counts},
     )
     frames = []
@@ -125,10 +153,15 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         color_path = colors[index]
         depth_path = depth_folder / f"{color_path.stem}.png"
         if not depth_path.is_file():
-            raise InputError(depth_path, f"depth frame is missing (colour frame {color_path.name} needs depth/{color_path.stem}.png)")
-        frames.append(SourceFrame(
-            frame_id=color_path.stem, timestamp=index / options.frame_rate,
-            load=partial(load_frame, color_path, depth_path, (width, height), counts),
-            pose=None if poses is None else poses[index],
-        ))
+            raise InputError(
+                depth_path, f"depth frame is missing (colour frame {color_path.name} needs depth/{color_path.stem}.png)"
+            )
+        frames.append(
+            SourceFrame(
+                frame_id=color_path.stem,
+                timestamp=index / options.frame_rate,
+                load=partial(load_frame, color_path, depth_path, (width, height), counts),
+                pose=None if poses is None else poses[index],
+            )
+        )
     return Plan(meta, frames)

@@ -42,7 +42,9 @@ def evaluation_frame_indices(n_frames: int, keyframes: list[int], count: int, se
     for low, high in zip(edges[:-1], edges[1:]):
         pool = [i for i in range(int(np.ceil(low)), int(np.floor(high)) + 1) if i not in taken]
         if not pool:
-            raise ValueError(f"cannot place {count} evaluation frames between keyframes {first} and {last}: too few frames")
+            raise ValueError(
+                f"cannot place {count} evaluation frames between keyframes {first} and {last}: too few frames"
+            )
         pick = int(rng.choice(pool))
         chosen.append(pick)
         taken.add(pick)
@@ -62,8 +64,15 @@ def write_synthetic_sequence(out_dir, spec: dict, dataset: dict, classes: ClassS
     held_out = evaluation_frame_indices(spec["frames"], keyframes, int(spec.get("evaluation_frames") or 0), seed)
     fx, fy, cx, cy = settings.intrinsics()
     meta = SequenceMeta(
-        name=spec["name"], dataset="synthetic", width=settings.width, height=settings.height,
-        fx=fx, fy=fy, cx=cx, cy=cy, class_set=classes.name,
+        name=spec["name"],
+        dataset="synthetic",
+        width=settings.width,
+        height=settings.height,
+        fx=fx,
+        fy=fy,
+        cx=cx,
+        cy=cy,
+        class_set=classes.name,
         keyframes=[frame_id(k) for k in sorted(keyframes + held_out)],
         evaluation_only=[frame_id(k) for k in held_out],
         extra={"seed": seed, "instance_classes": {str(k): v for k, v in scene.instance_classes.items()}},
@@ -72,7 +81,9 @@ def write_synthetic_sequence(out_dir, spec: dict, dataset: dict, classes: ClassS
     annotation = dict(dataset.get("annotation") or {})
     annotator = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, annotation.get("seed", 0), 7])))
     # a separate stream, so adding evaluation frames leaves the keyframes' annotations as they were
-    held_out_annotator = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, annotation.get("seed", 0), 8])))
+    held_out_annotator = np.random.Generator(
+        np.random.PCG64(np.random.SeedSequence([seed, annotation.get("seed", 0), 8]))
+    )
     with FrameStoreWriter(Path(out_dir), meta, classes.palette) as writer:
         for frame in tqdm(frames, total=spec["frames"], desc=f"render {spec['name']}", disable=not progress):
             gt = class_of_instance[frame.instances]
@@ -82,6 +93,12 @@ def write_synthetic_sequence(out_dir, spec: dict, dataset: dict, classes: ClassS
             elif frame.index in held_out:
                 label = annotate(gt, annotation, classes.names, held_out_annotator)
             writer.add_frame(
-                frame_id(frame.index), frame.timestamp, frame.color, frame.depth_mm,
-                label=label, gt=gt, instances=frame.instances, pose=frame.pose,
+                frame_id(frame.index),
+                frame.timestamp,
+                frame.color,
+                frame.depth_mm,
+                label=label,
+                gt=gt,
+                instances=frame.instances,
+                pose=frame.pose,
             )

@@ -30,8 +30,15 @@ def reader(name: str):
     return importlib.import_module(READERS[name])
 
 
-def convert(dataset_name: str, source: str | Path, out_dir: str | Path, name: str, classes: ClassSet,
-            options, progress: bool = True) -> None:
+def convert(
+    dataset_name: str,
+    source: str | Path,
+    out_dir: str | Path,
+    name: str,
+    classes: ClassSet,
+    options,
+    progress: bool = True,
+) -> None:
     """Read one real sequence folder (or NYU .mat) and write it as a frame store."""
     from labelprop.datasets.real import write_plan
 
@@ -59,8 +66,11 @@ def with_annotations(plan, folder: Path, classes: ClassSet, options):
     for path in files.values():
         frame_id, labels = read_labelme(path, classes, size, options.unknown_names, options.polygon_margin_px)
         if frame_id not in frames:
-            raise InputError(path, f"annotates frame {frame_id!r}, which is not among the {len(frames)} ingested frames of "
-                                   f"{plan.meta.name}: ingest with the frame range it was annotated in, or remove the file")
+            raise InputError(
+                path,
+                f"annotates frame {frame_id!r}, which is not among the {len(frames)} ingested frames of "
+                f"{plan.meta.name}: ingest with the frame range it was annotated in, or remove the file",
+            )
         frame = frames[frame_id]
         frame.keyframe = True
         frame.load = partial(_labelled, frame.load, labels)
@@ -71,7 +81,10 @@ def source_of(dataset: dict, spec: dict) -> Path:
     """Where sequence `spec` of a real dataset lives: <dataset.root>/<name> (or, for a name
     'place__scan', SUN3D's mirror layout <dataset.root>/place/scan)."""
     if not dataset.get("root"):
-        raise InputError(None, f"dataset.root is not set: point it at the {dataset['name']} folder, e.g. dataset.root=/data/{dataset['name']}")
+        raise InputError(
+            None,
+            f"dataset.root is not set: point it at the {dataset['name']} folder, e.g. dataset.root=/data/{dataset['name']}",
+        )
     root = Path(dataset["root"])
     source = root / spec["name"]
     if not source.exists() and "__" in spec["name"]:
@@ -90,8 +103,10 @@ def missing_sequence_message(root: Path, name: str) -> str:
         return f"the experiment's sequence {name!r} is not there: dataset.root={root} is not a folder; point dataset.root at the dataset"
     present = sorted(p.name for p in root.iterdir() if not p.name.startswith("."))
     listed = ", ".join(present[:10]) + (" ..." if len(present) > 10 else "") if present else "nothing"
-    return (f"the experiment's sequence {name!r} has no folder in dataset.root={root} (it holds {listed}); "
-            "fix the sequence name in the experiment (experiment.*_sequences) or dataset.root")
+    return (
+        f"the experiment's sequence {name!r} has no folder in dataset.root={root} (it holds {listed}); "
+        "fix the sequence name in the experiment (experiment.*_sequences) or dataset.root"
+    )
 
 
 def ingest_sequence(dataset: dict, spec: dict, class_set: dict, out_dir: str | Path, progress: bool = True) -> None:
@@ -106,4 +121,6 @@ def ingest_sequence(dataset: dict, spec: dict, class_set: dict, out_dir: str | P
     from labelprop.datasets.real import ReadOptions
 
     reader(name)  # unknown names fail before anything is read
-    convert(name, source_of(dataset, spec), out_dir, spec["name"], classes, ReadOptions.from_config(dataset, spec), progress)
+    convert(
+        name, source_of(dataset, spec), out_dir, spec["name"], classes, ReadOptions.from_config(dataset, spec), progress
+    )

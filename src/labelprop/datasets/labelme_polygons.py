@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Iterable
 
 import numpy as np
@@ -46,24 +45,34 @@ def class_ids(names: Iterable[str], classes: ClassSet, policy: str = "warn", whe
         listed = sorted(unknown)
         text = f"{len(listed)} object names are not in class set {classes.name!r}: {listed[:30]}{' ...' if len(listed) > 30 else ''}"
         if policy == "error":
-            raise InputError(where, text + "; add them to a class's raw list in config/classes/ (or set dataset.unknown_names=warn)")
+            raise InputError(
+                where, text + "; add them to a class's raw list in config/classes/ (or set dataset.unknown_names=warn)"
+            )
         log.warning("%s: %s; they are left unlabelled (0)", where, text)
     return mapping
 
 
-def rasterise(polygons: Iterable[Polygon], mapping: dict[str, int], width: int, height: int,
-              where=None, margin_px: float = 2.0) -> np.ndarray:
+def rasterise(
+    polygons: Iterable[Polygon], mapping: dict[str, int], width: int, height: int, where=None, margin_px: float = 2.0
+) -> np.ndarray:
     """(H, W) uint8 label map of the polygons; a vertex further than `margin_px` outside the
     image is an error (wrong image size or a corrupt annotation), nearer ones are clipped."""
     labels = np.zeros((height, width), dtype=np.uint8)
     for number, poly in enumerate(polygons):
         points = np.asarray(poly.points, dtype=float)
         if points.ndim != 2 or points.shape[1] != 2 or len(points) < 3:
-            raise InputError(where, f"polygon {number} ({poly.name!r}) needs at least 3 (x, y) vertices, found shape {points.shape}")
+            raise InputError(
+                where, f"polygon {number} ({poly.name!r}) needs at least 3 (x, y) vertices, found shape {points.shape}"
+            )
         if not np.all(np.isfinite(points)):
             raise InputError(where, f"polygon {number} ({poly.name!r}) has NaN or infinite coordinates")
         x, y = points[:, 0], points[:, 1]
-        if x.min() < -0.5 - margin_px or y.min() < -0.5 - margin_px or x.max() > width - 0.5 + margin_px or y.max() > height - 0.5 + margin_px:
+        if (
+            x.min() < -0.5 - margin_px
+            or y.min() < -0.5 - margin_px
+            or x.max() > width - 0.5 + margin_px
+            or y.max() > height - 0.5 + margin_px
+        ):
             raise InputError(
                 where,
                 f"polygon {number} ({poly.name!r}) reaches ({x.min():.1f}..{x.max():.1f}, {y.min():.1f}..{y.max():.1f}), "

@@ -28,7 +28,15 @@ import numpy as np
 from labelprop.classes import ClassSet
 from labelprop.datasets.associate import associate, first_repeat
 from labelprop.datasets.labelme_polygons import class_ids
-from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, camera_at, color_format_for, depth_to_mm, select_frames
+from labelprop.datasets.real import (
+    LoadedFrame,
+    Plan,
+    ReadOptions,
+    SourceFrame,
+    camera_at,
+    depth_to_mm,
+    select_frames,
+)
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, project, zbuffer
 from labelprop.io import SequenceMeta, read_color
@@ -41,12 +49,28 @@ MAX_DEPTH_M = 10.0  # the toolbox's maximum depth; beyond is noise
 
 # Kinect calibration of NYU Depth v2 (toolbox camera_params.m), 1-based pixel coordinates.
 K_RGB = (5.1885790117450188e02, 5.1946961112127485e02, 3.2558244941119034e02, 2.5373616633400465e02)
-DIST_RGB = (2.0796615318809061e-01, -5.8613825163911781e-01, 7.2231363135888329e-04, 1.0479627195765181e-03, 4.9856986684705107e-01)
+DIST_RGB = (
+    2.0796615318809061e-01,
+    -5.8613825163911781e-01,
+    7.2231363135888329e-04,
+    1.0479627195765181e-03,
+    4.9856986684705107e-01,
+)
 K_DEPTH = (5.8262448167737955e02, 5.8269103270988637e02, 3.1304475870804731e02, 2.3844389626620386e02)
-DIST_DEPTH = (-9.9897236553084481e-02, 3.9065324602765344e-01, 1.9290592870229277e-03, -1.9422022475975055e-03, -5.1031725053400578e-01)
-_M = np.array([[9.9997798940829263e-01, 5.0518419386157446e-03, 4.3011152014118693e-03],
-               [-5.0359919480810989e-03, 9.9998051861143999e-01, -3.6879781309514218e-03],
-               [-4.3196624923060242e-03, 3.6662365748484798e-03, 9.9998394948385538e-01]])
+DIST_DEPTH = (
+    -9.9897236553084481e-02,
+    3.9065324602765344e-01,
+    1.9290592870229277e-03,
+    -1.9422022475975055e-03,
+    -5.1031725053400578e-01,
+)
+_M = np.array(
+    [
+        [9.9997798940829263e-01, 5.0518419386157446e-03, 4.3011152014118693e-03],
+        [-5.0359919480810989e-03, 9.9998051861143999e-01, -3.6879781309514218e-03],
+        [-4.3196624923060242e-03, 3.6662365748484798e-03, 9.9998394948385538e-01],
+    ]
+)
 # depth camera -> colour camera. The toolbox applies R = -inv(M) and T = (t_x, t_z, t_y) and
 # projects; projection ignores the overall sign, so the transform it uses is inv(M), -T.
 ROTATION_D2RGB = np.linalg.inv(_M)
@@ -114,7 +138,10 @@ def _load_raw(depth_path: Path, color_path: Path, register: bool, label_of) -> L
     check_depth_measured(depth_path, metres)
     color = read_color(color_path)
     if color.shape[:2] != metres.shape:
-        raise InputError(color_path, f"colour is {color.shape[1]}x{color.shape[0]}, depth {depth_path.name} is {metres.shape[1]}x{metres.shape[0]}")
+        raise InputError(
+            color_path,
+            f"colour is {color.shape[1]}x{color.shape[0]}, depth {depth_path.name} is {metres.shape[1]}x{metres.shape[0]}",
+        )
     if register:
         metres, color = register_depth(metres), undistort_color(color)
     label = label_of() if label_of is not None else None
@@ -132,8 +159,11 @@ def list_raw(folder: Path) -> dict[str, list[tuple[float, Path]]]:
         repeat = first_repeat([t for t, _ in stream])
         if repeat is not None:
             first, again = (stream[i][1].name for i in repeat)
-            raise InputError(folder, f"{first} and {again} carry the same capture time: every frame needs its own time "
-                                     "(a frame copied under two counters?); remove the duplicate file")
+            raise InputError(
+                folder,
+                f"{first} and {again} carry the same capture time: every frame needs its own time "
+                "(a frame copied under two counters?); remove the duplicate file",
+            )
     return streams
 
 
@@ -161,7 +191,9 @@ class LabeledMat:
             raise InputError(self.path, f"lacks the datasets {missing} of nyu_depth_v2_labeled.mat")
         self.names = _strings(self.h5, self.h5["names"])
         self.scenes = _strings(self.h5, self.h5["scenes"])
-        self.raw_depth_files = _strings(self.h5, self.h5["rawDepthFilenames"]) if "rawDepthFilenames" in self.h5 else None
+        self.raw_depth_files = (
+            _strings(self.h5, self.h5["rawDepthFilenames"]) if "rawDepthFilenames" in self.h5 else None
+        )
         n = self.h5["images"].shape[0]
         if len(self.scenes) != n or self.h5["labels"].shape[0] != n or self.h5["depths"].shape[0] != n:
             raise InputError(self.path, "images, depths, labels and scenes hold different numbers of frames")
@@ -222,9 +254,19 @@ def plan_labeled(path: Path, name: str, classes: ClassSet, options: ReadOptions)
     table = mat.class_table(class_ids(mat.label_names(indices), classes, options.unknown_names, path))
     height, width = mat.image_size
     fx, fy, cx, cy = camera_at(_zero_based(K_RGB), width, height)
-    meta = SequenceMeta(name=name, dataset="nyu", width=width, height=height, fx=fx, fy=fy, cx=cx, cy=cy,
-                        class_set=classes.name, color_format=options.color_format or "png",
-                        extra={"source": str(path), "labeled_indices": indices})
+    meta = SequenceMeta(
+        name=name,
+        dataset="nyu",
+        width=width,
+        height=height,
+        fx=fx,
+        fy=fy,
+        cx=cx,
+        cy=cy,
+        class_set=classes.name,
+        color_format=options.color_format or "png",
+        extra={"source": str(path), "labeled_indices": indices},
+    )
     frames = []
     for i in indices:
         stamp = _stamp_of(mat.raw_depth_files[i], float(i)) if mat.raw_depth_files else float(i)
@@ -243,15 +285,24 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         raise InputError(source, "no d-<time>-<n>.pgm depth files: not an NYU raw scene folder (empty sequence)")
     depth_stamps = np.array([t for t, _ in streams["d"]])
     color_stamps = np.array([t for t, _ in streams["r"]])
-    pairs = associate(depth_stamps, color_stamps, options.association_tolerance, max_unpaired=options.max_unpaired,
-                      where=source, names=("depth (d-*.pgm)", "colour (r-*.ppm)"))
+    pairs = associate(
+        depth_stamps,
+        color_stamps,
+        options.association_tolerance,
+        max_unpaired=options.max_unpaired,
+        where=source,
+        names=("depth (d-*.pgm)", "colour (r-*.ppm)"),
+    )
     labeled, label_index, table = None, {}, None
     if options.nyu_labeled_mat:
         labeled = LabeledMat(options.nyu_labeled_mat)
         if labeled.raw_depth_files is None:
             raise InputError(labeled.path, "has no rawDepthFilenames: cannot match labelled frames to raw frames")
-        label_index = {Path(f).name: i for i, f in enumerate(labeled.raw_depth_files)
-                       if labeled.scenes[i] == source.name or Path(f).parent.name == source.name}
+        label_index = {
+            Path(f).name: i
+            for i, f in enumerate(labeled.raw_depth_files)
+            if labeled.scenes[i] == source.name or Path(f).parent.name == source.name
+        }
     keep = [k for k, (i, _) in enumerate(pairs) if streams["d"][i][1].name in label_index]
     chosen = [pairs[k] for k in select_frames(len(pairs), options, keep=keep)]
     used = [label_index[streams["d"][i][1].name] for i, _ in chosen if streams["d"][i][1].name in label_index]
@@ -260,19 +311,35 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     first = read_color(streams["r"][chosen[0][1]][1])
     height, width = first.shape[:2]
     if options.nyu_register_depth and (width, height) != (640, 480):
-        raise InputError(streams["r"][chosen[0][1]][1], f"depth registration needs the Kinect's 640x480 frames, found {width}x{height} (set dataset.nyu_register_depth=false)")
+        raise InputError(
+            streams["r"][chosen[0][1]][1],
+            f"depth registration needs the Kinect's 640x480 frames, found {width}x{height} (set dataset.nyu_register_depth=false)",
+        )
     fx, fy, cx, cy = camera_at(_zero_based(K_RGB if options.nyu_register_depth else K_DEPTH), width, height)
-    meta = SequenceMeta(name=name, dataset="nyu", width=width, height=height, fx=fx, fy=fy, cx=cx, cy=cy,
-                        class_set=classes.name, color_format=options.color_format or "png",
-                        extra={"source": str(source), "registered": bool(options.nyu_register_depth)})
+    meta = SequenceMeta(
+        name=name,
+        dataset="nyu",
+        width=width,
+        height=height,
+        fx=fx,
+        fy=fy,
+        cx=cx,
+        cy=cy,
+        class_set=classes.name,
+        color_format=options.color_format or "png",
+        extra={"source": str(source), "registered": bool(options.nyu_register_depth)},
+    )
     frames = []
     for i, j in chosen:
         depth_path = streams["d"][i][1]
         k = label_index.get(depth_path.name)
         label_of = None if k is None else partial(labeled.class_labels, k, table)
-        frames.append(SourceFrame(
-            frame_id=f"{depth_stamps[i]:.6f}", timestamp=float(depth_stamps[i]),
-            load=partial(_load_raw, depth_path, streams["r"][j][1], options.nyu_register_depth, label_of),
-            keyframe=k is not None,
-        ))
+        frames.append(
+            SourceFrame(
+                frame_id=f"{depth_stamps[i]:.6f}",
+                timestamp=float(depth_stamps[i]),
+                load=partial(_load_raw, depth_path, streams["r"][j][1], options.nyu_register_depth, label_of),
+                keyframe=k is not None,
+            )
+        )
     return Plan(meta, frames)

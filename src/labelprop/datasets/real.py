@@ -48,13 +48,17 @@ class ReadOptions:
 
     def __post_init__(self):
         if self.frame_start < 0 or self.frame_stride < 1:
-            raise ValueError(f"frame range needs frame_start >= 0 and frame_stride >= 1, found {self.frame_start}, {self.frame_stride}")
+            raise ValueError(
+                f"frame range needs frame_start >= 0 and frame_stride >= 1, found {self.frame_start}, {self.frame_stride}"
+            )
         if self.frame_limit is not None and self.frame_limit < 1:
             raise ValueError(f"frame limit must be positive, found {self.frame_limit}")
         if self.intrinsics is not None:
             values = [float(v) for v in self.intrinsics]
             if len(values) != 4 or not np.all(np.isfinite(values)):
-                raise ValueError(f"dataset.intrinsics must be four finite numbers [fx, fy, cx, cy], found {list(self.intrinsics)}")
+                raise ValueError(
+                    f"dataset.intrinsics must be four finite numbers [fx, fy, cx, cy], found {list(self.intrinsics)}"
+                )
         if self.color_format not in (None, "png", "jpg"):
             raise ValueError(f"color_format must be png, jpg or null (as the source), found {self.color_format!r}")
 
@@ -118,8 +122,13 @@ def write_plan(plan: Plan, out_dir: str | Path, palette=None, progress: bool = T
         for frame in tqdm(plan.frames, desc=desc, unit="frame", disable=not progress):
             loaded = frame.load()
             writer.add_frame(
-                frame.frame_id, frame.timestamp, loaded.color, loaded.depth_mm,
-                label=loaded.label if frame.keyframe else None, gt=loaded.gt, pose=frame.pose,
+                frame.frame_id,
+                frame.timestamp,
+                loaded.color,
+                loaded.depth_mm,
+                label=loaded.label if frame.keyframe else None,
+                gt=loaded.gt,
+                pose=frame.pose,
             )
 
 

@@ -88,8 +88,13 @@ def _plane_residual_projector(window: int) -> np.ndarray:
     return np.eye(window * window) - design @ np.linalg.pinv(design)
 
 
-def plane_residual_stds_mm(depth_mm: np.ndarray, window: int = NOISE_WINDOW, near_m: float = NOISE_NEAR_M,
-                           far_m: float = NOISE_FAR_M, max_range_m: float = NOISE_MAX_RANGE_M) -> np.ndarray:
+def plane_residual_stds_mm(
+    depth_mm: np.ndarray,
+    window: int = NOISE_WINDOW,
+    near_m: float = NOISE_NEAR_M,
+    far_m: float = NOISE_FAR_M,
+    max_range_m: float = NOISE_MAX_RANGE_M,
+) -> np.ndarray:
     """Residual std (mm, along z) of a plane fitted to each non-overlapping `window` x `window`
     patch whose pixels all have depth in [near_m, far_m] and span at most `max_range_m`.
 
@@ -225,9 +230,15 @@ def _store_source(path: Path) -> FrameSource:
         return store.color(frame_id), read_uint16(depth_dir / f"{frame_id}.png", store.size)
 
     return FrameSource(
-        name=store.name, where=path, intrinsics=store.intrinsics, frame_ids=list(store.frame_ids),
-        timestamps=list(store.meta.timestamps), keyframes=list(store.keyframes), poses=poses,
-        load=load, has_depth_files=has_depth,
+        name=store.name,
+        where=path,
+        intrinsics=store.intrinsics,
+        frame_ids=list(store.frame_ids),
+        timestamps=list(store.meta.timestamps),
+        keyframes=list(store.keyframes),
+        poses=poses,
+        load=load,
+        has_depth_files=has_depth,
     )
 
 
@@ -246,8 +257,14 @@ def _sevenscenes_source(path: Path) -> FrameSource:
         return loaded.color, loaded.depth_mm
 
     return FrameSource(
-        name=plan.meta.name, where=path, intrinsics=plan.meta.intrinsics, frame_ids=list(frames),
-        timestamps=[f.timestamp for f in plan.frames], keyframes=[], poses=[f.pose for f in plan.frames], load=load,
+        name=plan.meta.name,
+        where=path,
+        intrinsics=plan.meta.intrinsics,
+        frame_ids=list(frames),
+        timestamps=[f.timestamp for f in plan.frames],
+        keyframes=[],
+        poses=[f.pose for f in plan.frames],
+        load=load,
     )
 
 
@@ -258,7 +275,9 @@ def open_source(path: str | Path) -> FrameSource:
         return _store_source(path)
     if path.is_dir() and any(path.glob("frame-*.color.*")):
         return _sevenscenes_source(path)
-    raise InputError(path, "neither a frame store (no sequence.json) nor a 7-Scenes folder (no frame-NNNNNN.color.* files)")
+    raise InputError(
+        path, "neither a frame store (no sequence.json) nor a 7-Scenes folder (no frame-NNNNNN.color.* files)"
+    )
 
 
 def sample_ids(frame_ids: Sequence[str], count: int) -> list[str]:
@@ -315,7 +334,9 @@ def measure(source: FrameSource, frames: int = DEFAULT_FRAMES) -> SensorStatisti
     noise_all = np.concatenate(noise)
     values["depth_noise_std_mm_at_2m"] = robust_noise_std_mm(noise_all)
     if noise_all.size == 0:
-        reasons["depth_noise_std_mm_at_2m"] = f"no {NOISE_WINDOW}x{NOISE_WINDOW} patch lies wholly within {NOISE_NEAR_M}-{NOISE_FAR_M} m"
+        reasons["depth_noise_std_mm_at_2m"] = (
+            f"no {NOISE_WINDOW}x{NOISE_WINDOW} patch lies wholly within {NOISE_NEAR_M}-{NOISE_FAR_M} m"
+        )
     offsets_all = np.concatenate(offsets)
     values["depth_color_edge_offset_px"] = float(np.median(offsets_all)) if offsets_all.size else math.nan
     if offsets_all.size == 0:
@@ -337,8 +358,9 @@ def measure(source: FrameSource, frames: int = DEFAULT_FRAMES) -> SensorStatisti
         reasons["seconds_between_keyframes"] = f"{len(source.keyframes)} annotated keyframes (need two)"
     for name, reason in reasons.items():
         log.warning("%s: %s is NaN: %s", source.where, name, reason)
-    return SensorStatistics(source.name, str(source.where), len(picks), len(source.frame_ids),
-                            {k: values[k] for k in STATISTICS}, reasons)
+    return SensorStatistics(
+        source.name, str(source.where), len(picks), len(source.frame_ids), {k: values[k] for k in STATISTICS}, reasons
+    )
 
 
 def measure_path(path: str | Path, frames: int = DEFAULT_FRAMES) -> SensorStatistics:
@@ -373,8 +395,12 @@ def within_tolerance(synthetic: float, real: float, tolerance: float) -> str:
     return "yes" if abs(synthetic / real - 1.0) <= tolerance + 1e-12 else "no"
 
 
-def comparison_table(synthetic: Sequence[SensorStatistics], clean: Sequence[SensorStatistics], realism_config: dict,
-                     size: tuple[int, int] | None = None):
+def comparison_table(
+    synthetic: Sequence[SensorStatistics],
+    clean: Sequence[SensorStatistics],
+    realism_config: dict,
+    size: tuple[int, int] | None = None,
+):
     """The sensor realism table: per statistic the real reference, the mean over the synthetic
     sequences, the same on the clean world, their ratio and whether it is within tolerance;
     and the notes (source of the reference, every statistic outside tolerance, NaN reasons).
@@ -388,14 +414,28 @@ def comparison_table(synthetic: Sequence[SensorStatistics], clean: Sequence[Sens
         real = float(reference[name]) if reference[name] is not None else math.nan
         ratio = ours[name] / real if not (math.isnan(real) or real == 0) else math.nan
         verdict = within_tolerance(ours[name], real, tolerance)
-        rows.append({"statistic": name, "real_reference": real, "synthetic": ours[name], "synthetic_clean": theirs[name],
-                     "ratio": ratio, "within_tolerance": verdict})
+        rows.append(
+            {
+                "statistic": name,
+                "real_reference": real,
+                "synthetic": ours[name],
+                "synthetic_clean": theirs[name],
+                "ratio": ratio,
+                "within_tolerance": verdict,
+            }
+        )
         if verdict == "no":
             direction = "above" if ratio > 1 else "below"
-            outside.append(f"- {name} ({DESCRIPTIONS[name]}): synthetic {format_value(ours[name])} is {format_value(ratio)}x "
-                           f"the real {format_value(real)}, {direction} the +/-{tolerance:.0%} tolerance "
-                           f"(clean world: {format_value(theirs[name])})."
-                           + (f" Why: {realism_config['known_gaps'][name]}" if name in realism_config.get("known_gaps", {}) else ""))
+            outside.append(
+                f"- {name} ({DESCRIPTIONS[name]}): synthetic {format_value(ours[name])} is {format_value(ratio)}x "
+                f"the real {format_value(real)}, {direction} the +/-{tolerance:.0%} tolerance "
+                f"(clean world: {format_value(theirs[name])})."
+                + (
+                    f" Why: {realism_config['known_gaps'][name]}"
+                    if name in realism_config.get("known_gaps", {})
+                    else ""
+                )
+            )
     source = realism_config["source"]
     notes = [
         f"Real reference: {source['dataset']}; {source['frames']}; measured {source['date']} with "
@@ -406,8 +446,10 @@ def comparison_table(synthetic: Sequence[SensorStatistics], clean: Sequence[Sens
         f"frames each. ratio = synthetic / real; within_tolerance: |ratio - 1| <= {tolerance:g}.",
     ]
     if size is not None and tuple(size) != REFERENCE_SIZE:
-        notes.append(f"The synthetic frames are {size[0]}x{size[1]}, the reference's {REFERENCE_SIZE[0]}x{REFERENCE_SIZE[1]}: "
-                     f"{' and '.join(PER_PIXEL)} are per pixel and change with the image size.")
+        notes.append(
+            f"The synthetic frames are {size[0]}x{size[1]}, the reference's {REFERENCE_SIZE[0]}x{REFERENCE_SIZE[1]}: "
+            f"{' and '.join(PER_PIXEL)} are per pixel and change with the image size."
+        )
     if outside:
         notes.append("Outside tolerance:\n" + "\n".join(outside))
     reasons = []
@@ -431,11 +473,15 @@ def reference_yaml(stats: SensorStatistics, command: str, date: str, dataset: st
     if math.isnan(values["seconds_between_keyframes"]):
         values["seconds_between_keyframes"] = keyframe_spacing_from_table(PAPER1_TABLE1)
         rows = ", ".join(f"{name} {frames}/{kf}" for name, (frames, kf, *_rest) in PAPER1_TABLE1.items())
-        keyframes = ("not in the recording (it has no annotations): paper 1 Table I (SUN3D), mean over its 8 sequences of "
-                     f"frames / KF-all / 30 Hz ({rows})")
+        keyframes = (
+            "not in the recording (it has no annotations): paper 1 Table I (SUN3D), mean over its 8 sequences of "
+            f"frames / KF-all / 30 Hz ({rows})"
+        )
     defaults = RealismConfig()
-    frames = (f"{stats.frames_sampled} of {stats.frames_total} frames sampled evenly for the image statistics; "
-              f"all {stats.frames_total} poses for the motion")
+    frames = (
+        f"{stats.frames_sampled} of {stats.frames_total} frames sampled evenly for the image statistics; "
+        f"all {stats.frames_total} poses for the motion"
+    )
     quote = lambda text: json.dumps(text)  # a JSON string is a valid YAML scalar
     lines = [
         "# Real-sensor reference of the synthetic frames (labelprop.datasets.realism, docs/realism.md).",
@@ -468,7 +514,10 @@ def format_value(value: float) -> str:
 
 def table_text(stats: Sequence[SensorStatistics]) -> str:
     names = [s.name for s in stats]
-    header = ["statistic", *(names if len(set(names)) == len(names) else [s.where for s in stats])]  # columns must be told apart
+    header = [
+        "statistic",
+        *(names if len(set(names)) == len(names) else [s.where for s in stats]),
+    ]  # columns must be told apart
     rows = [[name, *[format_value(s.values[name]) for s in stats]] for name in STATISTICS]
     widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
     lines = ["  ".join(str(c).ljust(w) for c, w in zip(r, widths)).rstrip() for r in [header, *rows]]
@@ -476,14 +525,30 @@ def table_text(stats: Sequence[SensorStatistics]) -> str:
 
 
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="python -m labelprop.datasets.realism", description=__doc__,
-                                formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("stores", nargs="+", type=Path, metavar="STORE", help="frame store folder or 7-Scenes sequence folder")
-    p.add_argument("--frames", type=int, default=DEFAULT_FRAMES,
-                   help=f"frames sampled evenly per store for the image statistics (default {DEFAULT_FRAMES})")
-    p.add_argument("--json", type=Path, default=None, metavar="OUT", help="also write every value and NaN reason as JSON")
-    p.add_argument("--reference", type=Path, default=None, metavar="YAML",
-                   help="write the one STORE's statistics as the real reference (config/realism/reference.yaml)")
+    p = argparse.ArgumentParser(
+        prog="python -m labelprop.datasets.realism",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument(
+        "stores", nargs="+", type=Path, metavar="STORE", help="frame store folder or 7-Scenes sequence folder"
+    )
+    p.add_argument(
+        "--frames",
+        type=int,
+        default=DEFAULT_FRAMES,
+        help=f"frames sampled evenly per store for the image statistics (default {DEFAULT_FRAMES})",
+    )
+    p.add_argument(
+        "--json", type=Path, default=None, metavar="OUT", help="also write every value and NaN reason as JSON"
+    )
+    p.add_argument(
+        "--reference",
+        type=Path,
+        default=None,
+        metavar="YAML",
+        help="write the one STORE's statistics as the real reference (config/realism/reference.yaml)",
+    )
     p.add_argument("--dataset", default=None, help="with --reference: the recording's name and origin, for the record")
     return p
 
@@ -508,7 +573,9 @@ def main(argv=None) -> int:
         import datetime
         import shlex
 
-        command = "python -m labelprop.datasets.realism " + " ".join(shlex.quote(a) for a in (sys.argv[1:] if argv is None else argv))
+        command = "python -m labelprop.datasets.realism " + " ".join(
+            shlex.quote(a) for a in (sys.argv[1:] if argv is None else argv)
+        )
         date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
         atomic_write_text(args.reference, reference_yaml(stats[0], command, date, args.dataset or str(args.stores[0])))
     return 0

@@ -15,7 +15,15 @@ import numpy as np
 
 from labelprop.classes import ClassSet
 from labelprop.datasets.camera_files import nearest_rigid, read_intrinsic_matrix, read_numbers
-from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, camera_at, color_format_for, select_frames
+from labelprop.datasets.real import (
+    LoadedFrame,
+    Plan,
+    ReadOptions,
+    SourceFrame,
+    camera_at,
+    color_format_for,
+    select_frames,
+)
 from labelprop.errors import InputError
 from labelprop.io import SequenceMeta, read_color, read_uint16
 from labelprop.io.images import check_depth_measured
@@ -63,8 +71,16 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         fx, fy, cx, cy = camera_at(DEFAULT_INTRINSICS, width, height)  # the default is for 640x480
     size = (width, height)
     meta = SequenceMeta(
-        name=name, dataset="sevenscenes", width=width, height=height, fx=fx, fy=fy, cx=cx, cy=cy,
-        class_set=classes.name, color_format=color_format_for(colors[0][1].suffix, options),
+        name=name,
+        dataset="sevenscenes",
+        width=width,
+        height=height,
+        fx=fx,
+        fy=fy,
+        cx=cx,
+        cy=cy,
+        class_set=classes.name,
+        color_format=color_format_for(colors[0][1].suffix, options),
         extra={"source": str(source)},
     )
     frames = []
@@ -74,8 +90,12 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         depth_path = source / f"{stem}.depth.png"
         if not depth_path.is_file():
             raise InputError(depth_path, "depth frame is missing (every colour frame needs its depth)")
-        frames.append(SourceFrame(
-            frame_id=f"{number:06d}", timestamp=number / options.frame_rate,
-            load=partial(_load, color_path, depth_path, size), pose=read_pose(source / f"{stem}.pose.txt"),
-        ))
+        frames.append(
+            SourceFrame(
+                frame_id=f"{number:06d}",
+                timestamp=number / options.frame_rate,
+                load=partial(_load, color_path, depth_path, size),
+                pose=read_pose(source / f"{stem}.pose.txt"),
+            )
+        )
     return Plan(meta, frames)

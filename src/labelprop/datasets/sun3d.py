@@ -46,7 +46,7 @@ def encode_depth(mm: np.ndarray) -> np.ndarray:
 
 def list_frames(folder: Path, suffix: str) -> tuple[list[Path], np.ndarray, list[str]]:
     if not folder.is_dir():
-        raise InputError(folder, f"folder is missing (a SUN3D sequence has image/ and depth/)")
+        raise InputError(folder, "folder is missing (a SUN3D sequence has image/ and depth/)")
     found = []
     for path in folder.iterdir():
         match = NAME.match(path.name)
@@ -58,9 +58,16 @@ def list_frames(folder: Path, suffix: str) -> tuple[list[Path], np.ndarray, list
     repeat = first_repeat([t for t, _, _ in found])
     if repeat is not None:
         first, again = (found[i][2].name for i in repeat)
-        raise InputError(folder, f"{first} and {again} carry the same timestamp: every frame needs its own time "
-                                 "(a frame copied under two numbers?); remove the duplicate file")
-    return [p for _, _, p in found], np.array([t for t, _, _ in found], dtype=float) * TIMESTAMP_UNIT, [f for _, f, _ in found]
+        raise InputError(
+            folder,
+            f"{first} and {again} carry the same timestamp: every frame needs its own time "
+            "(a frame copied under two numbers?); remove the duplicate file",
+        )
+    return (
+        [p for _, _, p in found],
+        np.array([t for t, _, _ in found], dtype=float) * TIMESTAMP_UNIT,
+        [f for _, f, _ in found],
+    )
 
 
 def read_extrinsics(folder: Path, n_images: int) -> list[np.ndarray] | None:
@@ -71,7 +78,9 @@ def read_extrinsics(folder: Path, n_images: int) -> list[np.ndarray] | None:
     path = files[-1]
     values = read_numbers(path, "extrinsics")
     if values.size % 12 or values.size // 12 != n_images:
-        raise InputError(path, f"holds {values.size / 12:g} 3x4 poses for {n_images} images: extrinsics and image/ do not match")
+        raise InputError(
+            path, f"holds {values.size / 12:g} 3x4 poses for {n_images} images: extrinsics and image/ do not match"
+        )
     return [nearest_rigid(m, f"{path} pose {i}") for i, m in enumerate(values.reshape(-1, 3, 4))]
 
 
@@ -93,11 +102,15 @@ def read_annotation(path: Path, n_images: int) -> dict[int, list[Polygon]]:
             where = f"frame {index} polygon {number}"
             obj = poly.get("object")
             if not isinstance(obj, int) or not 0 <= obj < len(objects) or not objects[obj]:
-                raise InputError(path, f"{where}: object index {obj!r} names no object of the {len(objects)} in 'objects'")
+                raise InputError(
+                    path, f"{where}: object index {obj!r} names no object of the {len(objects)} in 'objects'"
+                )
             x, y = poly.get("x") or [], poly.get("y") or []
             if len(x) != len(y):
                 raise InputError(path, f"{where}: {len(x)} x but {len(y)} y coordinates")
-            shapes.append(Polygon(str(objects[obj]["name"]), np.column_stack([x, y]).astype(float) if x else np.zeros((0, 2))))
+            shapes.append(
+                Polygon(str(objects[obj]["name"]), np.column_stack([x, y]).astype(float) if x else np.zeros((0, 2)))
+            )
         if shapes:
             annotated[index] = shapes
     return annotated
@@ -118,28 +131,58 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     fx, fy, cx, cy = read_intrinsic_matrix(source / "intrinsics.txt")
     images, image_stamps, image_numbers = list_frames(source / "image", "jpg")
     depths, depth_stamps, _ = list_frames(source / "depth", "png")
-    pairs = dict(associate(image_stamps, depth_stamps, options.association_tolerance,
-                           max_unpaired=options.max_unpaired, where=source / "depth", names=("image", "depth")))
+    pairs = dict(
+        associate(
+            image_stamps,
+            depth_stamps,
+            options.association_tolerance,
+            max_unpaired=options.max_unpaired,
+            where=source / "depth",
+            names=("image", "depth"),
+        )
+    )
     poses = read_extrinsics(source / "extrinsics", len(images))
     annotation_path = source / "annotation" / "index.json"
     annotated = read_annotation(annotation_path, len(images)) if annotation_path.is_file() else {}
     paired = [i for i in range(len(images)) if i in pairs]
-    chosen = [paired[k] for k in select_frames(len(paired), options, keep=[paired.index(a) for a in annotated if a in pairs])]
+    chosen = [
+        paired[k] for k in select_frames(len(paired), options, keep=[paired.index(a) for a in annotated if a in pairs])
+    ]
     names = [p.name for i in chosen if i in annotated for p in annotated[i]]
     mapping = class_ids(names, classes, options.unknown_names, annotation_path)
     height, width = read_color(images[0]).shape[:2]
     meta = SequenceMeta(
-        name=name, dataset="sun3d", width=width, height=height, fx=fx, fy=fy, cx=cx, cy=cy,
-        class_set=classes.name, color_format=color_format_for(".jpg", options),
+        name=name,
+        dataset="sun3d",
+        width=width,
+        height=height,
+        fx=fx,
+        fy=fy,
+        cx=cx,
+        cy=cy,
+        class_set=classes.name,
+        color_format=color_format_for(".jpg", options),
         extra={"source": str(source)},
     )
     frames = []
     for i in chosen:
         polygons = annotated.get(i)
-        frames.append(SourceFrame(
-            frame_id=image_numbers[i], timestamp=float(image_stamps[i]),
-            load=partial(_load, images[i], depths[pairs[i]], (width, height), polygons, mapping,
-                         f"{annotation_path} (frame {i}, {images[i].name})", options.polygon_margin_px),
-            pose=None if poses is None else poses[i], keyframe=polygons is not None,
-        ))
+        frames.append(
+            SourceFrame(
+                frame_id=image_numbers[i],
+                timestamp=float(image_stamps[i]),
+                load=partial(
+                    _load,
+                    images[i],
+                    depths[pairs[i]],
+                    (width, height),
+                    polygons,
+                    mapping,
+                    f"{annotation_path} (frame {i}, {images[i].name})",
+                    options.polygon_margin_px,
+                ),
+                pose=None if poses is None else poses[i],
+                keyframe=polygons is not None,
+            )
+        )
     return Plan(meta, frames)

@@ -17,7 +17,16 @@ import numpy as np
 
 from labelprop.classes import ClassSet
 from labelprop.datasets.associate import associate, first_repeat, nearest
-from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, camera_at, color_format_for, depth_to_mm, select_frames
+from labelprop.datasets.real import (
+    LoadedFrame,
+    Plan,
+    ReadOptions,
+    SourceFrame,
+    camera_at,
+    color_format_for,
+    depth_to_mm,
+    select_frames,
+)
 from labelprop.errors import InputError
 from labelprop.io import SequenceMeta, read_color, read_uint16
 from labelprop.io.images import check_depth_measured
@@ -62,8 +71,11 @@ def read_list(path: Path) -> tuple[np.ndarray, list[str]]:
     repeat = first_repeat(stamps)
     if repeat is not None:
         first, again = repeat
-        raise InputError(path, f"line {numbers[again]}: timestamp {stamps[again]:.6f} repeats line {numbers[first]} "
-                               f"({names[first]} and {names[again]}): every frame needs its own time; remove the repeated line")
+        raise InputError(
+            path,
+            f"line {numbers[again]}: timestamp {stamps[again]:.6f} repeats line {numbers[first]} "
+            f"({names[first]} and {names[again]}): every frame needs its own time; remove the repeated line",
+        )
     return np.array(stamps), names
 
 
@@ -85,24 +97,40 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         raise InputError(source, "TUM RGB-D sequence folder is missing")
     rgb_stamps, rgb_names = read_list(source / "rgb.txt")
     depth_stamps, depth_names = read_list(source / "depth.txt")
-    pairs = associate(rgb_stamps, depth_stamps, options.association_tolerance, unique=True,
-                      max_unpaired=options.max_unpaired, where=source / "depth.txt", names=("colour (rgb.txt)", "depth (depth.txt)"))
+    pairs = associate(
+        rgb_stamps,
+        depth_stamps,
+        options.association_tolerance,
+        unique=True,
+        max_unpaired=options.max_unpaired,
+        where=source / "depth.txt",
+        names=("colour (rgb.txt)", "depth (depth.txt)"),
+    )
     gt_path = source / "groundtruth.txt"
     poses = None
     if gt_path.is_file():
         gt_stamps, gt_poses = read_tum_poses(gt_path)
         if len(gt_poses) < len(pairs):
-            raise InputError(gt_path, f"holds {len(gt_poses)} poses for {len(pairs)} frames: the trajectory is cut short "
-                                      "(motion capture runs faster than the camera, so it has more poses than frames); "
-                                      "copy the full groundtruth.txt again, or remove it to ingest without poses")
+            raise InputError(
+                gt_path,
+                f"holds {len(gt_poses)} poses for {len(pairs)} frames: the trajectory is cut short "
+                "(motion capture runs faster than the camera, so it has more poses than frames); "
+                "copy the full groundtruth.txt again, or remove it to ingest without poses",
+            )
         index, diff = nearest(rgb_stamps[[i for i, _ in pairs]], gt_stamps)
         keep = diff <= options.association_tolerance
         if not keep.any():
-            raise InputError(gt_path, f"no ground-truth pose lies within {options.association_tolerance} s of any frame")
+            raise InputError(
+                gt_path, f"no ground-truth pose lies within {options.association_tolerance} s of any frame"
+            )
         if not keep.all():
             logging.getLogger("labelprop").warning(
                 "%s: %d of %d frames have no pose within %g s (outside the motion-capture range) and are skipped",
-                gt_path, int((~keep).sum()), keep.size, options.association_tolerance)
+                gt_path,
+                int((~keep).sum()),
+                keep.size,
+                options.association_tolerance,
+            )
         poses = {pairs[k][0]: gt_poses[index[k]] for k in np.flatnonzero(keep)}
         pairs = [p for k, p in enumerate(pairs) if keep[k]]
     first = read_color(source / rgb_names[pairs[0][0]])
@@ -113,16 +141,27 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         fx, fy, cx, cy = camera_at(intrinsics_for(name + " " + source.name), width, height)
     counts = float(options.depth_scale or COUNTS_PER_METRE)
     meta = SequenceMeta(
-        name=name, dataset="tum", width=width, height=height, fx=float(fx), fy=float(fy), cx=float(cx), cy=float(cy),
-        class_set=classes.name, color_format=color_format_for(Path(rgb_names[0]).suffix, options),
+        name=name,
+        dataset="tum",
+        width=width,
+        height=height,
+        fx=float(fx),
+        fy=float(fy),
+        cx=float(cx),
+        cy=float(cy),
+        class_set=classes.name,
+        color_format=color_format_for(Path(rgb_names[0]).suffix, options),
         extra={"source": str(source), "depth_counts_per_metre": counts},
     )
     frames = []
     for k in select_frames(len(pairs), options):
         i, j = pairs[k]
-        frames.append(SourceFrame(
-            frame_id=f"{rgb_stamps[i]:.6f}", timestamp=float(rgb_stamps[i]),
-            load=partial(_load, source / rgb_names[i], source / depth_names[j], (width, height), counts),
-            pose=None if poses is None else poses[i],
-        ))
+        frames.append(
+            SourceFrame(
+                frame_id=f"{rgb_stamps[i]:.6f}",
+                timestamp=float(rgb_stamps[i]),
+                load=partial(_load, source / rgb_names[i], source / depth_names[j], (width, height), counts),
+                pose=None if poses is None else poses[i],
+            )
+        )
     return Plan(meta, frames)

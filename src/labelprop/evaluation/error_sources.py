@@ -23,7 +23,9 @@ CAUSES = ("unseen", "superpixel boundary", "pose / projection", "CRF")
 UNSEEN_PX = 8  # a pixel this far from every projected label counts as unseen
 
 
-def error_causes(truth: np.ndarray, predicted: np.ndarray, votes: np.ndarray, oracle: np.ndarray, unseen_px: int = UNSEEN_PX) -> dict:
+def error_causes(
+    truth: np.ndarray, predicted: np.ndarray, votes: np.ndarray, oracle: np.ndarray, unseen_px: int = UNSEEN_PX
+) -> dict:
     """Counts of labelled pixels, of wrong ones and of each cause in one frame.
     votes: projection_votes' labels (0 = no vote); oracle: the superpixel oracle's labels."""
     labelled = truth > 0
@@ -52,7 +54,9 @@ def sequence_error_rows(stores: dict, splits: dict, runs: dict, methods, score_e
             ours, votes, oracle = needed
             split = splits[sequence]
             for frame_id in scored_frames(store.frame_ids, split["propagate"], split["evaluate"], score_every):
-                causes = error_causes(store.gt(frame_id), ours.labels(frame_id), votes.labels(frame_id), oracle.labels(frame_id))
+                causes = error_causes(
+                    store.gt(frame_id), ours.labels(frame_id), votes.labels(frame_id), oracle.labels(frame_id)
+                )
                 rows.append({"method": method, "sequence": sequence, **causes})
     return rows
 

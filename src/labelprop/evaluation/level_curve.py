@@ -27,8 +27,15 @@ def curve_points(scenes: list[str], levels: list[list[dict]], metrics: list[dict
     method of POINTS (level empty), from `level_scores` and the segmentation_metrics files."""
     records = []
     for scene, per_level, scores in zip(scenes, levels, metrics):
-        records += [{"scene": scene, "method": "streamgbh", "level": row["level"], **{c: row[c] for c in COLUMNS}} for row in per_level]
-        records += [{"scene": scene, "method": m, "level": None, **{c: scores[m][c] for c in COLUMNS}} for m in POINTS if m in scores]
+        records += [
+            {"scene": scene, "method": "streamgbh", "level": row["level"], **{c: row[c] for c in COLUMNS}}
+            for row in per_level
+        ]
+        records += [
+            {"scene": scene, "method": m, "level": None, **{c: scores[m][c] for c in COLUMNS}}
+            for m in POINTS
+            if m in scores
+        ]
     frame = pd.DataFrame.from_records(records)
     frame["level"] = frame["level"].astype("Int64")
     return frame

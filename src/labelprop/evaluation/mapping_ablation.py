@@ -19,14 +19,42 @@ CEILING = "ceiling (ORACLE): segments given their true majority class"
 # (claim, better cell, worse cell): each switch of Table 3 on its own, the rest held fixed
 CLAIMS = [
     ("ours beats the baseline (Table 3)", PAPER_OURS, PAPER_BASELINE),
-    ("consistent segments beat independent ones (SVM scores, vote)", ("consistent", "svm", "vote"), ("independent", "svm", "vote")),
+    (
+        "consistent segments beat independent ones (SVM scores, vote)",
+        ("consistent", "svm", "vote"),
+        ("independent", "svm", "vote"),
+    ),
     ("semantic transfer helps the vote", ("consistent", "transferred", "vote"), ("consistent", "svm", "vote")),
-    ("semantic transfer helps the dense CRF", ("consistent", "transferred", "crf_geometric"), ("consistent", "svm", "crf_geometric")),
-    ("the dense CRF beats the vote (consistent, transferred)", ("consistent", "transferred", "crf_geometric"), ("consistent", "transferred", "vote")),
-    ("the dense CRF beats the vote (independent, SVM)", ("independent", "svm", "crf_geometric"), ("independent", "svm", "vote")),
-    ("carried segments help (transferred, dense CRF)", ("consistent", "transferred", "crf_geometric"), ("consistent_nocarry", "transferred", "crf_geometric")),
-    ("equation 4's geometric mean beats the arithmetic mean", ("consistent", "transferred", "crf_geometric"), ("consistent", "transferred", "crf_arithmetic")),
-    ("equation 4's geometric mean beats the vote fractions", ("consistent", "transferred", "crf_geometric"), ("consistent", "transferred", "crf_votes")),
+    (
+        "semantic transfer helps the dense CRF",
+        ("consistent", "transferred", "crf_geometric"),
+        ("consistent", "svm", "crf_geometric"),
+    ),
+    (
+        "the dense CRF beats the vote (consistent, transferred)",
+        ("consistent", "transferred", "crf_geometric"),
+        ("consistent", "transferred", "vote"),
+    ),
+    (
+        "the dense CRF beats the vote (independent, SVM)",
+        ("independent", "svm", "crf_geometric"),
+        ("independent", "svm", "vote"),
+    ),
+    (
+        "carried segments help (transferred, dense CRF)",
+        ("consistent", "transferred", "crf_geometric"),
+        ("consistent_nocarry", "transferred", "crf_geometric"),
+    ),
+    (
+        "equation 4's geometric mean beats the arithmetic mean",
+        ("consistent", "transferred", "crf_geometric"),
+        ("consistent", "transferred", "crf_arithmetic"),
+    ),
+    (
+        "equation 4's geometric mean beats the vote fractions",
+        ("consistent", "transferred", "crf_geometric"),
+        ("consistent", "transferred", "crf_votes"),
+    ),
 ]
 
 
@@ -51,14 +79,20 @@ def floor_accuracies(truth_counts: dict[str, np.ndarray]) -> dict[str, float]:
     return out
 
 
-def ablation_table(cells: list[tuple[str, str, str]], scenes: list[str], accuracy: dict[tuple[str, str], float],
-                   truth_counts: dict[str, np.ndarray]) -> pd.DataFrame:
+def ablation_table(
+    cells: list[tuple[str, str, str]],
+    scenes: list[str],
+    accuracy: dict[tuple[str, str], float],
+    truth_counts: dict[str, np.ndarray],
+) -> pd.DataFrame:
     """accuracy[(cell name, scene)] in [0, 1]; truth_counts[scene] (C,) voxels per ground-truth class."""
     floor = floor_accuracies(truth_counts)
     records = [{"segments": "", "scores": "", "fusion": "", "role": FLOOR, **_with_mean({s: floor[s] for s in scenes})}]
     for cell in cells:
         values = {s: 100.0 * accuracy[(cell_name(*cell), s)] for s in scenes}
-        records.append({"segments": cell[0], "scores": cell[1], "fusion": cell[2], "role": role(cell), **_with_mean(values)})
+        records.append(
+            {"segments": cell[0], "scores": cell[1], "fusion": cell[2], "role": role(cell), **_with_mean(values)}
+        )
     return pd.DataFrame.from_records(records)
 
 
@@ -75,9 +109,20 @@ def claim_tests(table: pd.DataFrame, scenes: list[str]) -> pd.DataFrame:
     records = []
     for claim, better, worse in CLAIMS:
         test = paired_t(_scenes_of(table, better, scenes), _scenes_of(table, worse, scenes))
-        records.append({"claim": claim, "better": cell_name(*better), "worse": cell_name(*worse), "scenes": test["n"],
-                        "mean_gain": test["mean_gain"], "ci_low": test["ci_low"], "ci_high": test["ci_high"],
-                        "p_value": test["p_value"], "verdict": claim_verdict(test["mean_gain"], test["p_value"]), "test": TEST_NAME})
+        records.append(
+            {
+                "claim": claim,
+                "better": cell_name(*better),
+                "worse": cell_name(*worse),
+                "scenes": test["n"],
+                "mean_gain": test["mean_gain"],
+                "ci_low": test["ci_low"],
+                "ci_high": test["ci_high"],
+                "p_value": test["p_value"],
+                "verdict": claim_verdict(test["mean_gain"], test["p_value"]),
+                "test": TEST_NAME,
+            }
+        )
     return pd.DataFrame.from_records(records)
 
 
@@ -92,6 +137,7 @@ def _signed(value: float) -> str:
 
 def reading(table: pd.DataFrame, tests: pd.DataFrame, scenes: list[str]) -> str:
     """Markdown paragraph and list stating which of paper 2's claims the ablation supports."""
+
     def mean_of(cell):
         return float(np.mean(_scenes_of(table, cell, scenes)))
 
@@ -99,22 +145,33 @@ def reading(table: pd.DataFrame, tests: pd.DataFrame, scenes: list[str]) -> str:
     ceilings = table[table.role == CEILING]
     best = table[table.role != FLOOR].sort_values("mean", ascending=False, kind="stable")
     best = best[best.role != CEILING].iloc[0]
-    same = all(np.array_equal(_scenes_of(table, ("consistent_nocarry", "svm", f), scenes), _scenes_of(table, ("independent", "svm", f), scenes))
-               for f in FUSIONS)
+    same = all(
+        np.array_equal(
+            _scenes_of(table, ("consistent_nocarry", "svm", f), scenes),
+            _scenes_of(table, ("independent", "svm", f), scenes),
+        )
+        for f in FUSIONS
+    )
     lines = [
         f"Mean voxel accuracy over the {len(scenes)} mapping scenes ({', '.join(scenes)}): the floor is {floor:.1f} %, "
         f"paper 2's baseline {mean_of(PAPER_BASELINE):.1f} %, its method {mean_of(PAPER_OURS):.1f} %, and the best cell "
         f"({best.segments}, {best.scores} scores, {best.fusion}) {best['mean']:.1f} %. The segment oracles reach "
         + ", ".join(f"{r['mean']:.1f} % ({r.segments})" for _, r in ceilings.iterrows())
         + ": the segments are not what holds the maps back; the classifier's scores are."
-        + (" Without carried segments the consistent segmentation is the per-frame one with its ids renamed: with SVM "
-           "scores its cells equal the independent ones on every scene, so all it adds is semantic transfer." if same else ""),
+        + (
+            " Without carried segments the consistent segmentation is the per-frame one with its ids renamed: with SVM "
+            "scores its cells equal the independent ones on every scene, so all it adds is semantic transfer."
+            if same
+            else ""
+        ),
         "",
         f"Each claim, tested cell against cell on the same scenes ({TEST_NAME}, 95 % interval, a claim holds at p < 0.05; "
         f"with {len(scenes)} scenes only large, consistent gains can):",
         "",
     ]
     for _, t in tests.iterrows():
-        lines.append(f"- {t.claim}: {_signed(t.mean_gain)} points [{_signed(t.ci_low)}, {_signed(t.ci_high)}], "
-                     f"p = {t.p_value:.2g}: **{t.verdict}**.")
+        lines.append(
+            f"- {t.claim}: {_signed(t.mean_gain)} points [{_signed(t.ci_low)}, {_signed(t.ci_high)}], "
+            f"p = {t.p_value:.2g}: **{t.verdict}**."
+        )
     return "\n".join(lines) + "\n"

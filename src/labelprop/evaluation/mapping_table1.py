@@ -39,25 +39,42 @@ with segments_total and the temporal columns. paper_*: paper 2's NYU v2 scenes, 
 """
 
 
-def score_sequences(store, sequences: dict[str, SegmentedSequence] | Iterable[tuple[str, SegmentedSequence]], params: dict,
-                    poses: dict[str, np.ndarray]) -> dict[str, dict[str, float]]:
+def score_sequences(
+    store,
+    sequences: dict[str, SegmentedSequence] | Iterable[tuple[str, SegmentedSequence]],
+    params: dict,
+    poses: dict[str, np.ndarray],
+) -> dict[str, dict[str, float]]:
     """Every Table 1 metric of each segmented sequence against the store's object instances;
     `params` is the segmentation config, `poses` camera-to-world per frame id. `sequences` may be
     (name, sequence) pairs made one at a time, so only one is in memory."""
     if not store.meta.has_instances:
-        raise InputError(store.root, "the frame store has no instances/: Table 1 needs ground-truth segments (object instance ids)")
+        raise InputError(
+            store.root, "the frame store has no instances/: Table 1 needs ground-truth segments (object instance ids)"
+        )
     ordered = poses_in_order(store, poses)
     gt = np.stack([store.instances(f) for f in store.frame_ids])
     color = np.stack([store.color(f) for f in store.frame_ids])
     pairs = correspondences([store.depth_m(f) for f in store.frame_ids], ordered, store.intrinsics, params["matching"])
     metrics = params["metrics"]
     scores = {}
-    for method, sequence in (sequences.items() if isinstance(sequences, dict) else sequences):
+    for method, sequence in sequences.items() if isinstance(sequences, dict) else sequences:
         if sequence.frame_ids != store.frame_ids:
-            raise InputError(store.root, f"the {sequence.method} segmentation covers other frames than the store: re-run it")
+            raise InputError(
+                store.root, f"the {sequence.method} segmentation covers other frames than the store: re-run it"
+            )
         if sequence.labels.shape != gt.shape:
-            raise InputError(store.root, f"{sequence.method} segment maps are {sequence.labels.shape}, frames are {gt.shape}: re-run it")
-        scores[method] = evaluate(gt, sequence.labels, color, metrics["boundary_tolerance_px"], scaled_min_size(metrics["min_gt_size"], gt.shape[1:]))
+            raise InputError(
+                store.root,
+                f"{sequence.method} segment maps are {sequence.labels.shape}, frames are {gt.shape}: re-run it",
+            )
+        scores[method] = evaluate(
+            gt,
+            sequence.labels,
+            color,
+            metrics["boundary_tolerance_px"],
+            scaled_min_size(metrics["min_gt_size"], gt.shape[1:]),
+        )
         scores[method].update(temporal_scores(sequence.labels, pairs))
         scores[method]["segments_per_frame"] = sequence.mean_segments_per_frame()
         scores[method]["segments_total"] = sequence.segments_total()
@@ -78,7 +95,9 @@ def table1(rows: list[dict]) -> pd.DataFrame:
     frame = pd.DataFrame.from_records(records)
     scenes = {s: k for k, s in enumerate(dict.fromkeys(frame["scene"]))}
     methods = {m: k for k, m in enumerate(METHODS)}
-    frame = frame.sort_values(["scene", "method"], key=lambda c: c.map(methods if c.name == "method" else scenes), kind="stable")
+    frame = frame.sort_values(
+        ["scene", "method"], key=lambda c: c.map(methods if c.name == "method" else scenes), kind="stable"
+    )
     means = frame.drop(columns="scene").groupby("method", sort=False).mean(numeric_only=True).reset_index()
     means.insert(0, "scene", "mean")
     return pd.concat([frame, means], ignore_index=True)

@@ -25,7 +25,9 @@ def pixel_accuracy(confusion: np.ndarray) -> float:
     return float(np.trace(c[1:, 1:]) / total) if total else float("nan")
 
 
-def table2(class_names: list[str], confusions: dict[str, np.ndarray], headline: np.ndarray | None = None) -> pd.DataFrame:
+def table2(
+    class_names: list[str], confusions: dict[str, np.ndarray], headline: np.ndarray | None = None
+) -> pd.DataFrame:
     """class_names: the class set's names (0 = unknown first); confusions: scene -> (C, C);
     headline: the confusion of the `ours` column (NYU's test images under the nyu_labelled
     protocol), by default all scenes pooled. Rows: every class, then per-pixel and per-class;
@@ -38,7 +40,11 @@ def table2(class_names: list[str], confusions: dict[str, np.ndarray], headline: 
         values = [*precision, pixel_accuracy(conf) * 100, np.nanmean(precision)]
         for record, value in zip(records, values):
             record[column] = value
-    paper = {**PAPER2_TABLE2, "per-pixel": PAPER2_TABLE2_AVERAGES["per_pixel"], "per-class": PAPER2_TABLE2_AVERAGES["per_class"]}
+    paper = {
+        **PAPER2_TABLE2,
+        "per-pixel": PAPER2_TABLE2_AVERAGES["per_pixel"],
+        "per-class": PAPER2_TABLE2_AVERAGES["per_class"],
+    }
     for record in records:
         record["paper"] = paper.get(record["class"])
     return pd.DataFrame.from_records(records)

@@ -18,13 +18,26 @@ def table3(rows: list[dict]) -> pd.DataFrame:
     records = []
     for row in rows:
         paper = PAPER2_TABLE3.get(row["paper_scene"], (None, None))
-        records.append({
-            "scene": row["scene"], "baseline": 100 * row["baseline"], "ours": 100 * row["ours"],
-            "gain": 100 * (row["ours"] - row["baseline"]), "voxels": int(row["voxels"]),
-            "paper_baseline": paper[0], "paper_ours": paper[1],
-        })
+        records.append(
+            {
+                "scene": row["scene"],
+                "baseline": 100 * row["baseline"],
+                "ours": 100 * row["ours"],
+                "gain": 100 * (row["ours"] - row["baseline"]),
+                "voxels": int(row["voxels"]),
+                "paper_baseline": paper[0],
+                "paper_ours": paper[1],
+            }
+        )
     if records:
         mean = {key: float(np.mean([r[key] for r in records])) for key in ("baseline", "ours", "gain")}
-        records.append({"scene": "average", **mean, "voxels": int(round(np.mean([r["voxels"] for r in records]))),
-                        "paper_baseline": PAPER2_TABLE3_AVERAGE[0], "paper_ours": PAPER2_TABLE3_AVERAGE[1]})
+        records.append(
+            {
+                "scene": "average",
+                **mean,
+                "voxels": int(round(np.mean([r["voxels"] for r in records]))),
+                "paper_baseline": PAPER2_TABLE3_AVERAGE[0],
+                "paper_ours": PAPER2_TABLE3_AVERAGE[1],
+            }
+        )
     return pd.DataFrame.from_records(records)

@@ -30,8 +30,13 @@ def paired_t(better: np.ndarray, worse: np.ndarray) -> dict:
     sd = float(gains.std(ddof=1))
     if sd == 0.0:
         mean = out["mean_gain"]
-        return {**out, "ci_low": mean, "ci_high": mean, "t": float("nan") if mean == 0 else float(np.sign(mean) * np.inf),
-                "p_value": 1.0 if mean == 0 else 0.0}
+        return {
+            **out,
+            "ci_low": mean,
+            "ci_high": mean,
+            "t": float("nan") if mean == 0 else float(np.sign(mean) * np.inf),
+            "p_value": 1.0 if mean == 0 else 0.0,
+        }
     se = sd / np.sqrt(n)
     half = float(stats.t.ppf(1.0 - ALPHA / 2, n - 1)) * se
     t = out["mean_gain"] / se

@@ -10,7 +10,14 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from labelprop.bootstrap import frame_intervals, frame_resampled_scores, mean_interval, percentile_interval, resampling_weights, verdict
+from labelprop.bootstrap import (
+    frame_intervals,
+    frame_resampled_scores,
+    mean_interval,
+    percentile_interval,
+    resampling_weights,
+    verdict,
+)
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
 from labelprop.metrics import batch_scores, confusion_matrix, scores
@@ -19,8 +26,9 @@ from labelprop.propagation.keyframes import scored_frames
 from labelprop.propagation.outputs import PropagatedLabels
 
 
-def evaluate_frames(store: FrameStore, propagated: PropagatedLabels, split: dict, n_classes: int,
-                    score_every: int = 1) -> dict[str, dict]:
+def evaluate_frames(
+    store: FrameStore, propagated: PropagatedLabels, split: dict, n_classes: int, score_every: int = 1
+) -> dict[str, dict]:
     """Per-frame confusion matrices of one propagation run, per protocol:
     {'keyframes': {'frames': [...], 'confusions': (n, C, C)}, 'dense': ... (if the store has gt)}.
 
@@ -29,28 +37,42 @@ def evaluate_frames(store: FrameStore, propagated: PropagatedLabels, split: dict
     methods that label more frames are not scored on more) against the dense ground truth.
     """
     evaluate = list(split["evaluate"])
-    result = {"keyframes": _stack(evaluate, lambda f: confusion_matrix(store.label(f), propagated.labels(f), n_classes), n_classes)}
+    result = {
+        "keyframes": _stack(
+            evaluate, lambda f: confusion_matrix(store.label(f), propagated.labels(f), n_classes), n_classes
+        )
+    }
     if store.meta.has_gt:
         scored = scored_frames(store.frame_ids, split["propagate"], evaluate, score_every)
         labelled = set(propagated.frames)
         missing = [f for f in scored if f not in labelled]
         if missing:
-            raise InputError(propagated.root, f"frame {missing[0]} (one of {len(missing)} scored frames) has no propagated "
-                             f"label: the run labelled fewer frames than the every {score_every}-th frame the table scores; rerun it")
-        result["dense"] = _stack(scored, lambda f: confusion_matrix(store.gt(f), propagated.labels(f), n_classes), n_classes)
+            raise InputError(
+                propagated.root,
+                f"frame {missing[0]} (one of {len(missing)} scored frames) has no propagated "
+                f"label: the run labelled fewer frames than the every {score_every}-th frame the table scores; rerun it",
+            )
+        result["dense"] = _stack(
+            scored, lambda f: confusion_matrix(store.gt(f), propagated.labels(f), n_classes), n_classes
+        )
     return result
 
 
 def _stack(frames: list[str], confusion_of, n_classes: int) -> dict:
-    confusions = np.stack([confusion_of(f) for f in frames]) if frames else np.zeros((0, n_classes, n_classes), np.int64)
+    confusions = (
+        np.stack([confusion_of(f) for f in frames]) if frames else np.zeros((0, n_classes, n_classes), np.int64)
+    )
     return {"frames": list(frames), "confusions": confusions}
 
 
-def evaluate_run(store: FrameStore, propagated: PropagatedLabels, split: dict, n_classes: int,
-                 score_every: int = 1) -> dict[str, np.ndarray]:
+def evaluate_run(
+    store: FrameStore, propagated: PropagatedLabels, split: dict, n_classes: int, score_every: int = 1
+) -> dict[str, np.ndarray]:
     """Summed confusion matrix per protocol of `evaluate_frames` (what a table row scores)."""
-    return {protocol: scored["confusions"].sum(axis=0) for protocol, scored in
-            evaluate_frames(store, propagated, split, n_classes, score_every).items()}
+    return {
+        protocol: scored["confusions"].sum(axis=0)
+        for protocol, scored in evaluate_frames(store, propagated, split, n_classes, score_every).items()
+    }
 
 
 def run_energy(propagated: PropagatedLabels, frames: list[str]) -> float:
@@ -62,7 +84,11 @@ def run_energy(propagated: PropagatedLabels, frames: list[str]) -> float:
 
 def _metric_row(confusion: np.ndarray, class_names) -> dict:
     values = scores(confusion)
-    row = {"global": 100 * values["global"], "average_per_class": 100 * values["average_per_class"], "mean_iou": 100 * values["mean_iou"]}
+    row = {
+        "global": 100 * values["global"],
+        "average_per_class": 100 * values["average_per_class"],
+        "mean_iou": 100 * values["mean_iou"],
+    }
     for c, name in enumerate(class_names[1:], start=1):
         row[f"acc_{name}"] = 100 * values["per_class_accuracy"][c]
     for c, name in enumerate(class_names[1:], start=1):
@@ -94,8 +120,13 @@ def propagation_table(records: list[dict], class_names) -> pd.DataFrame:
     for record in records:
         confusions = record.get("confusions")
         confusion = record["confusion"] if confusions is None else np.asarray(confusions).sum(axis=0)
-        row = {"protocol": record["protocol"], "method": record["method"], "variant": record["variant"],
-               "sequence": record["sequence"], **_metric_row(confusion, class_names)}
+        row = {
+            "protocol": record["protocol"],
+            "method": record["method"],
+            "variant": record["variant"],
+            "sequence": record["sequence"],
+            **_metric_row(confusion, class_names),
+        }
         intervals = frame_intervals(confusions) if confusions is not None else {}
         for metric in SUMMARY_METRICS:
             row[f"{metric}_ci_low"], row[f"{metric}_ci_high"] = intervals.get(metric, (np.nan, np.nan))
@@ -104,7 +135,11 @@ def propagation_table(records: list[dict], class_names) -> pd.DataFrame:
         rows.append(row)
     table = pd.DataFrame(rows)
     interval_columns = [f"{m}_ci_{side}" for m in SUMMARY_METRICS for side in ("low", "high")]
-    metric_columns = [c for c in table.columns if c not in ("protocol", "method", "variant", "sequence", "pixels", "frames", *interval_columns)]
+    metric_columns = [
+        c
+        for c in table.columns
+        if c not in ("protocol", "method", "variant", "sequence", "pixels", "frames", *interval_columns)
+    ]
     out = []
     for (protocol, method, variant), group in table.groupby(["protocol", "method", "variant"], sort=False):
         out.append(group)
@@ -118,11 +153,24 @@ def propagation_table(records: list[dict], class_names) -> pd.DataFrame:
     table = pd.concat(out, ignore_index=True)
     table.insert(table.columns.get_loc("method") + 1, "role", [METHOD_ROLES.get(m, "") for m in table["method"]])
     for metric in SUMMARY_METRICS:
-        paper = [PAPER1_TABLE2_MEAN.get(m, {}).get(metric) if s == "mean" else None for m, s in zip(table["method"], table["sequence"])]
+        paper = [
+            PAPER1_TABLE2_MEAN.get(m, {}).get(metric) if s == "mean" else None
+            for m, s in zip(table["method"], table["sequence"])
+        ]
         table[f"paper_{metric}"] = pd.array(paper, dtype="Float64")
     # the three summary metrics first, then their intervals, then the paper's values, then the rest
-    leading = ["protocol", "method", "role", "variant", "sequence", *SUMMARY_METRICS, *interval_columns,
-               *[f"paper_{m}" for m in SUMMARY_METRICS], "frames", "energy"]
+    leading = [
+        "protocol",
+        "method",
+        "role",
+        "variant",
+        "sequence",
+        *SUMMARY_METRICS,
+        *interval_columns,
+        *[f"paper_{m}" for m in SUMMARY_METRICS],
+        "frames",
+        "energy",
+    ]
     table = table[leading + [c for c in table.columns if c not in leading]]
     table["pixels"] = table["pixels"].astype("Int64")
     table["frames"] = table["frames"].astype("Int64")
@@ -132,9 +180,13 @@ def propagation_table(records: list[dict], class_names) -> pd.DataFrame:
 
 
 # Differences Table II's notes state with paired intervals: (a, b) means a - b.
-DIFFERENCES = (("projection", "optical_flow"), ("projection_refined", "projection"),
-               ("projection_refined", "superpixel_oracle"), ("projection_refined", "projection_votes"),
-               ("projection", "projection_paper"))
+DIFFERENCES = (
+    ("projection", "optical_flow"),
+    ("projection_refined", "projection"),
+    ("projection_refined", "superpixel_oracle"),
+    ("projection_refined", "projection_votes"),
+    ("projection", "projection_paper"),
+)
 
 
 def paired_differences(records: list[dict], pairs=DIFFERENCES) -> pd.DataFrame:
@@ -163,16 +215,38 @@ def paired_differences(records: list[dict], pairs=DIFFERENCES) -> pd.DataFrame:
                     difference = 100.0 * float(point_a[metric][0] - point_b[metric][0])
                     low, high = percentile_interval(samples[metric]) if samples else (np.nan, np.nan)
                     per_sequence[metric].append(difference)
-                    rows.append({"protocol": protocol, "difference": f"{a} - {b}", "sequence": sequence, "metric": metric,
-                                 "value": difference, "ci_low": low, "ci_high": high, "verdict": verdict(low, high)})
+                    rows.append(
+                        {
+                            "protocol": protocol,
+                            "difference": f"{a} - {b}",
+                            "sequence": sequence,
+                            "metric": metric,
+                            "value": difference,
+                            "ci_low": low,
+                            "ci_high": high,
+                            "verdict": verdict(low, high),
+                        }
+                    )
             for metric in SUMMARY_METRICS:
                 values = np.asarray(per_sequence[metric])
                 if len(values) == 0:
                     continue
                 low, high = mean_interval(values)
-                rows.append({"protocol": protocol, "difference": f"{a} - {b}", "sequence": "mean", "metric": metric,
-                             "value": float(values.mean()), "ci_low": low, "ci_high": high, "verdict": verdict(low, high)})
-    return pd.DataFrame(rows, columns=["protocol", "difference", "sequence", "metric", "value", "ci_low", "ci_high", "verdict"])
+                rows.append(
+                    {
+                        "protocol": protocol,
+                        "difference": f"{a} - {b}",
+                        "sequence": "mean",
+                        "metric": metric,
+                        "value": float(values.mean()),
+                        "ci_low": low,
+                        "ci_high": high,
+                        "verdict": verdict(low, high),
+                    }
+                )
+    return pd.DataFrame(
+        rows, columns=["protocol", "difference", "sequence", "metric", "value", "ci_low", "ci_high", "verdict"]
+    )
 
 
 def difference_notes(differences: pd.DataFrame) -> str:
@@ -180,6 +254,8 @@ def difference_notes(differences: pd.DataFrame) -> str:
     means = differences[differences["sequence"] == "mean"]
     lines = []
     for (protocol, difference), group in means.groupby(["protocol", "difference"], sort=False):
-        parts = [f"{r.metric} {r.value:+.1f} [{r.ci_low:+.1f}, {r.ci_high:+.1f}] {r.verdict}" for r in group.itertuples()]
+        parts = [
+            f"{r.metric} {r.value:+.1f} [{r.ci_low:+.1f}, {r.ci_high:+.1f}] {r.verdict}" for r in group.itertuples()
+        ]
         lines.append(f"- {protocol}: {difference}: " + "; ".join(parts))
     return "\n".join(lines)

@@ -16,7 +16,10 @@ CLAIMS = (
     ("projection - projection_paper", "our decode and occlusion test beat paper 1's method as written"),
     ("projection_refined - projection", "the refined decode beats ours"),
     ("projection_refined - projection_votes", "the refined decode beats the raw pixel votes"),
-    ("projection_refined - superpixel_oracle", "the refined decode beats the superpixel oracle (the ceiling of superpixel-constant labels)"),
+    (
+        "projection_refined - superpixel_oracle",
+        "the refined decode beats the superpixel oracle (the ceiling of superpixel-constant labels)",
+    ),
 )
 
 
@@ -28,7 +31,9 @@ def mean_rows_markdown(table: pd.DataFrame, protocol: str) -> list[str]:
     means = table[(table["protocol"] == protocol) & (table["sequence"] == "mean")]
     lines = ["| method | role | global | average per class | mean IoU |", "|---|---|---|---|---|"]
     for _, row in means.iterrows():
-        lines.append(f"| {row['method']} | {row['role']} | {_interval(row, 'global')} | {_interval(row, 'average_per_class')} | {_interval(row, 'mean_iou')} |")
+        lines.append(
+            f"| {row['method']} | {row['role']} | {_interval(row, 'global')} | {_interval(row, 'average_per_class')} | {_interval(row, 'mean_iou')} |"
+        )
     return lines
 
 
@@ -39,8 +44,11 @@ def claim_lines(differences: pd.DataFrame, protocol: str) -> list[str]:
         rows = means[means["difference"] == difference].set_index("metric")
         if rows.empty:
             continue
-        parts = [f"{name} {rows.loc[metric, 'value']:+.1f} [{rows.loc[metric, 'ci_low']:+.1f}, {rows.loc[metric, 'ci_high']:+.1f}]"
-                 for metric, name in (("global", "global"), ("mean_iou", "IoU")) if metric in rows.index]
+        parts = [
+            f"{name} {rows.loc[metric, 'value']:+.1f} [{rows.loc[metric, 'ci_low']:+.1f}, {rows.loc[metric, 'ci_high']:+.1f}]"
+            for metric, name in (("global", "global"), ("mean_iou", "IoU"))
+            if metric in rows.index
+        ]
         verdicts = {rows.loc[m, "verdict"] for m in ("global", "mean_iou") if m in rows.index}
         verdict = verdicts.pop() if len(verdicts) == 1 else "holds for one metric only"
         lines.append(f"- {claim}: {'; '.join(parts)} points: **{verdict}**.")
@@ -51,13 +59,17 @@ def error_lines(errors: pd.DataFrame) -> list[str]:
     totals = errors[errors["sequence"] == "all"]
     lines = ["| method | error | " + " | ".join(CAUSES) + " |", "|---|---|" + "---|" * len(CAUSES)]
     for _, row in totals.iterrows():
-        lines.append(f"| {row['method']} | {row['error']:.2f} | " + " | ".join(f"{row[f'{c} (%)']:.2f}" for c in CAUSES) + " |")
+        lines.append(
+            f"| {row['method']} | {row['error']:.2f} | " + " | ".join(f"{row[f'{c} (%)']:.2f}" for c in CAUSES) + " |"
+        )
     lines.append("")
     for _, row in totals.iterrows():
         shares = sorted(((row[f"{c} (%)"], c) for c in CAUSES), reverse=True)
         (first, cause), (second, other) = shares[0], shares[1]
-        lines.append(f"- {row['method']}: {row['error']:.2f} % of the labelled pixels are wrong; the largest share is "
-                     f"*{cause}* ({first:.2f} points), then *{other}* ({second:.2f}).")
+        lines.append(
+            f"- {row['method']}: {row['error']:.2f} % of the labelled pixels are wrong; the largest share is "
+            f"*{cause}* ({first:.2f} points), then *{other}* ({second:.2f})."
+        )
     return lines
 
 
@@ -65,9 +77,20 @@ def reading_markdown(table: pd.DataFrame, differences: pd.DataFrame, errors: pd.
     protocols = list(dict.fromkeys(table["protocol"]))
     parts = []
     for protocol in protocols:
-        parts += [f"**Protocol `{protocol}`**: mean over the sequences, 95 % bootstrap interval over sequences.", "",
-                  *mean_rows_markdown(table, protocol), "", *claim_lines(differences, protocol), ""]
+        parts += [
+            f"**Protocol `{protocol}`**: mean over the sequences, 95 % bootstrap interval over sequences.",
+            "",
+            *mean_rows_markdown(table, protocol),
+            "",
+            *claim_lines(differences, protocol),
+            "",
+        ]
     if errors is not None and not errors.empty:
-        parts += ["**Where the remaining error is** (dense protocol, % of labelled pixels; "
-                  "`tables/propagation_table2_errors.md`):", "", *error_lines(errors), ""]
+        parts += [
+            "**Where the remaining error is** (dense protocol, % of labelled pixels; "
+            "`tables/propagation_table2_errors.md`):",
+            "",
+            *error_lines(errors),
+            "",
+        ]
     return "\n".join(parts)

@@ -47,8 +47,15 @@ def runs_table(runs: list[dict], model_scores: dict[tuple[str, int, int], dict])
     records = []
     for run in runs:
         score = model_scores[(run["trainset"], run["iterations"], run["seed"])]
-        records.append({"schedule": run["schedule"], "train_set": TRAINSETS[run["trainset"]], "iterations": run["iterations"],
-                        "seed": run["seed"], **{m: 100.0 * score[m] for m in METRICS}})
+        records.append(
+            {
+                "schedule": run["schedule"],
+                "train_set": TRAINSETS[run["trainset"]],
+                "iterations": run["iterations"],
+                "seed": run["seed"],
+                **{m: 100.0 * score[m] for m in METRICS},
+            }
+        )
     return pd.DataFrame.from_records(records, columns=["schedule", "train_set", "iterations", "seed", *METRICS])
 
 
@@ -62,8 +69,12 @@ def majority_floor(train_label_counts: np.ndarray, test_confusion_rows: np.ndarr
     confusion = np.zeros((len(truth), len(truth)), dtype=np.int64)
     confusion[1:, majority] = truth[1:]
     result = scores(confusion)
-    return {"class": majority, "global": 100.0 * result["global"], "per_class": 100.0 * result["average_per_class"],
-            "iou": 100.0 * result["mean_iou"]}
+    return {
+        "class": majority,
+        "global": 100.0 * result["global"],
+        "per_class": 100.0 * result["average_per_class"],
+        "iou": 100.0 * result["mean_iou"],
+    }
 
 
 def resolution_ceiling(annotations, size: tuple[int, int], n_classes: int) -> dict:
@@ -72,17 +83,28 @@ def resolution_ceiling(annotations, size: tuple[int, int], n_classes: int) -> di
     confusion = np.zeros((n_classes, n_classes), np.int64)
     for truth in annotations:
         small = cv2.resize(truth, size, interpolation=cv2.INTER_NEAREST)
-        confusion += confusion_matrix(truth, cv2.resize(small, (truth.shape[1], truth.shape[0]), interpolation=cv2.INTER_NEAREST), n_classes)
+        confusion += confusion_matrix(
+            truth, cv2.resize(small, (truth.shape[1], truth.shape[0]), interpolation=cv2.INTER_NEAREST), n_classes
+        )
     result = scores(confusion)
-    return {"global": 100.0 * result["global"], "per_class": 100.0 * result["average_per_class"], "iou": 100.0 * result["mean_iou"]}
+    return {
+        "global": 100.0 * result["global"],
+        "per_class": 100.0 * result["average_per_class"],
+        "iou": 100.0 * result["mean_iou"],
+    }
 
 
 def _bound_row(name: str, bound: dict, runs: pd.DataFrame) -> dict:
-    return {"train_set": name, **{m: bound[m] for m in METRICS},
-            **{f"equal_{m}": bound[m] for m in METRICS if "equal" in set(runs["schedule"])}}
+    return {
+        "train_set": name,
+        **{m: bound[m] for m in METRICS},
+        **{f"equal_{m}": bound[m] for m in METRICS if "equal" in set(runs["schedule"])},
+    }
 
 
-def segnet_table(runs: pd.DataFrame, sizes: dict[str, dict], floor: dict | None = None, ceiling: dict | None = None) -> pd.DataFrame:
+def segnet_table(
+    runs: pd.DataFrame, sizes: dict[str, dict], floor: dict | None = None, ceiling: dict | None = None
+) -> pd.DataFrame:
     """One row per training set (the floor first and the ceiling last, when given): set sizes and their ratio to
     GT beside the paper's, then per schedule the iterations, seeds, mean and std of each metric.
     sizes: set name -> {images, gt_images, prop_images}."""
@@ -104,18 +126,36 @@ def segnet_table(runs: pd.DataFrame, sizes: dict[str, dict], floor: dict | None 
                 record[f"{prefix}{metric}"] = float(cell[metric].mean())
                 record[f"{prefix}{metric}_std"] = _spread(cell[metric].to_numpy())
         paper_images = PAPER1_TABLE3_SIZES.get(name)
-        record.update({"paper_images": paper_images, "paper_images_per_gt": paper_images / PAPER1_TABLE3_SIZES["GT"] if paper_images else None,
-                       "paper_global": paper[0], "paper_per_class": paper[1], "paper_iou": paper[2]})
+        record.update(
+            {
+                "paper_images": paper_images,
+                "paper_images_per_gt": paper_images / PAPER1_TABLE3_SIZES["GT"] if paper_images else None,
+                "paper_global": paper[0],
+                "paper_per_class": paper[1],
+                "paper_iou": paper[2],
+            }
+        )
         records.append(record)
     if ceiling is not None:
         records.append(_bound_row(CEILING, ceiling, runs))
     columns = ["train_set", "images", "gt_images", "prop_images", "images_per_gt"]
     for prefix in SCHEDULE_PREFIX.values():
-        columns += [f"{prefix}iterations", f"{prefix}seeds"] + [f"{prefix}{m}{s}" for m in METRICS for s in ("", "_std")]
+        columns += [f"{prefix}iterations", f"{prefix}seeds"] + [
+            f"{prefix}{m}{s}" for m in METRICS for s in ("", "_std")
+        ]
     columns += ["paper_images", "paper_images_per_gt", "paper_global", "paper_per_class", "paper_iou"]
     table = pd.DataFrame.from_records(records)
     table = table[[c for c in columns if c in table]]
-    for column in ("images", "gt_images", "prop_images", "iterations", "seeds", "equal_iterations", "equal_seeds", "paper_images"):
+    for column in (
+        "images",
+        "gt_images",
+        "prop_images",
+        "iterations",
+        "seeds",
+        "equal_iterations",
+        "equal_seeds",
+        "paper_images",
+    ):
         if column in table:
             table[column] = table[column].astype("Int64")
     return table
@@ -135,11 +175,24 @@ def claim_tests(runs: pd.DataFrame) -> pd.DataFrame:
                 by_seed = of_schedule.pivot(index="seed", columns="train_set", values=metric)[[better, worse]].dropna()
                 test = paired_t(by_seed[better].to_numpy(), by_seed[worse].to_numpy())
                 index = METRICS.index(metric)
-                records.append({"schedule": schedule, "claim": claim, "better": better, "worse": worse, "metric": metric,
-                                "seeds": test["n"], "mean_gain": test["mean_gain"], "ci_low": test["ci_low"], "ci_high": test["ci_high"],
-                                "test": TEST_NAME, "t": test["t"], "p_value": test["p_value"],
-                                "verdict": claim_verdict(test["mean_gain"], test["p_value"]),
-                                "paper_gain": PAPER1_TABLE3[better][index] - PAPER1_TABLE3[worse][index]})
+                records.append(
+                    {
+                        "schedule": schedule,
+                        "claim": claim,
+                        "better": better,
+                        "worse": worse,
+                        "metric": metric,
+                        "seeds": test["n"],
+                        "mean_gain": test["mean_gain"],
+                        "ci_low": test["ci_low"],
+                        "ci_high": test["ci_high"],
+                        "test": TEST_NAME,
+                        "t": test["t"],
+                        "p_value": test["p_value"],
+                        "verdict": claim_verdict(test["mean_gain"], test["p_value"]),
+                        "paper_gain": PAPER1_TABLE3[better][index] - PAPER1_TABLE3[worse][index],
+                    }
+                )
     return pd.DataFrame.from_records(records)
 
 

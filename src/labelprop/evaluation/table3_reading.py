@@ -60,10 +60,16 @@ def claim_lines(tests: pd.DataFrame) -> list[str]:
                 continue
             parts = "; ".join(f"{METRIC_NAMES[m]} {_gain(rows.loc[m])}" for m in METRICS if m in rows.index)
             verdicts = list(dict.fromkeys(rows["verdict"]))
-            verdict = verdicts[0] if len(verdicts) == 1 else ", ".join(f"{METRIC_NAMES[m]}: {rows.loc[m, 'verdict']}" for m in METRICS if m in rows.index)
+            verdict = (
+                verdicts[0]
+                if len(verdicts) == 1
+                else ", ".join(f"{METRIC_NAMES[m]}: {rows.loc[m, 'verdict']}" for m in METRICS if m in rows.index)
+            )
             paper = ", ".join(f"{rows.loc[m, 'paper_gain']:+.1f}" for m in METRICS if m in rows.index)
-            lines.append(f"- {claim} ({SCHEDULE_TITLES.get(schedule, schedule)}, {int(rows['seeds'].iloc[0])} seeds): {parts} "
-                         f"(paper: {paper}): **{verdict}**.")
+            lines.append(
+                f"- {claim} ({SCHEDULE_TITLES.get(schedule, schedule)}, {int(rows['seeds'].iloc[0])} seeds): {parts} "
+                f"(paper: {paper}): **{verdict}**."
+            )
     return lines
 
 
@@ -79,9 +85,13 @@ def budget_line(tests: pd.DataFrame) -> str:
         paper, equal = verdicts.get("paper"), verdicts.get("equal")
         name = METRIC_NAMES[metric]
         if paper == "holds" and equal == "holds":
-            sentences.append(f"in {name} under both schedules: the propagated data, not the longer training, makes the difference")
+            sentences.append(
+                f"in {name} under both schedules: the propagated data, not the longer training, makes the difference"
+            )
         elif paper == "holds":
-            sentences.append(f"in {name} under paper 1's schedule only ({equal} with equal budgets): the gain cannot be told apart from the longer training")
+            sentences.append(
+                f"in {name} under paper 1's schedule only ({equal} with equal budgets): the gain cannot be told apart from the longer training"
+            )
         elif equal == "holds":
             sentences.append(f"in {name} under the equal budget only (paper's schedule: {paper})")
         else:
@@ -120,7 +130,8 @@ def floor_note(table: pd.DataFrame) -> str:
         rows = table[table["train_set"] == name]
         if not rows.empty:
             row = rows.iloc[0]
-            notes.append(f"{name}: {text} scores global {row['global']:.1f}, average per class {row['per_class']:.1f}, "
-                         f"mean IoU {row['iou']:.1f}.")
+            notes.append(
+                f"{name}: {text} scores global {row['global']:.1f}, average per class {row['per_class']:.1f}, "
+                f"mean IoU {row['iou']:.1f}."
+            )
     return " ".join(notes)
-

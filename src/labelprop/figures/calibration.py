@@ -31,7 +31,7 @@ def reliability_figure(methods: list[MethodCounts], path: str | Path) -> None:
     rows = max(1, -(-len(methods) // COLUMNS))
     columns = min(COLUMNS, max(1, len(methods)))
     figure, axes = plt.subplots(rows, columns, figsize=(3.3 * columns, 3.3 * rows), squeeze=False)
-    for axis in axes.flat[len(methods):]:
+    for axis in axes.flat[len(methods) :]:
         axis.remove()
     for axis, counts in zip(axes.flat, methods):
         mapped = counts.calibration()

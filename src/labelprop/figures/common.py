@@ -19,7 +19,6 @@ import numpy as np  # noqa: E402
 
 from labelprop.io.atomic import atomic_path  # noqa: E402
 
-
 PANELS_KEY = "labelprop:panels"  # PNG text chunk holding the panel boxes as JSON
 
 
@@ -46,10 +45,21 @@ def _panels(figure, bbox_inches, dpi: int) -> list[dict]:
     for axis in figure.axes:
         extent = axis.get_window_extent().transformed(inches)
         spec = axis.get_subplotspec()
-        box = [(extent.x0 - bbox_inches.x0) * dpi, (bbox_inches.y1 - extent.y1) * dpi,
-               (extent.x1 - bbox_inches.x0) * dpi, (bbox_inches.y1 - extent.y0) * dpi]
-        panels.append({"row": None if spec is None else spec.rowspan.start, "col": None if spec is None else spec.colspan.start,
-                       "title": axis.get_title(), "ylabel": axis.get_ylabel(), "box": [int(round(v)) for v in box]})
+        box = [
+            (extent.x0 - bbox_inches.x0) * dpi,
+            (bbox_inches.y1 - extent.y1) * dpi,
+            (extent.x1 - bbox_inches.x0) * dpi,
+            (bbox_inches.y1 - extent.y0) * dpi,
+        ]
+        panels.append(
+            {
+                "row": None if spec is None else spec.rowspan.start,
+                "col": None if spec is None else spec.colspan.start,
+                "title": axis.get_title(),
+                "ylabel": axis.get_ylabel(),
+                "box": [int(round(v)) for v in box],
+            }
+        )
     return panels
 
 
@@ -87,7 +97,9 @@ def image_grid(rows: list[list[np.ndarray]], titles: list[str], row_labels: list
     n_rows, n_cols = len(rows), len(titles)
     height, width = rows[0][0].shape[:2]
     scale = 3.2 / width * 100
-    figure, axes = plt.subplots(n_rows, n_cols, figsize=(n_cols * width * scale / 100, n_rows * height * scale / 100 + 0.3), squeeze=False)
+    figure, axes = plt.subplots(
+        n_rows, n_cols, figsize=(n_cols * width * scale / 100, n_rows * height * scale / 100 + 0.3), squeeze=False
+    )
     fill_grid(axes, rows, titles, row_labels)
     figure.tight_layout()
     save_figure(figure, path)

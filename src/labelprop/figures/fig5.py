@@ -34,7 +34,9 @@ def instance_areas(store: FrameStore) -> tuple[np.ndarray, np.ndarray]:
     return ids[ids > 0], areas[ids[ids > 0]]
 
 
-def find_reappearance(store: FrameStore, propagate: list[str], min_fraction: float = 0.01, dip: float = 0.1) -> Reappearance | None:
+def find_reappearance(
+    store: FrameStore, propagate: list[str], min_fraction: float = 0.01, dip: float = 0.1
+) -> Reappearance | None:
     """The best leave-and-return event of one sequence (see module docstring), or None.
 
     An absence is a run of frames where the instance has no pixel (or, failing any, less than
@@ -61,7 +63,11 @@ def find_reappearance(store: FrameStore, propagate: list[str], min_fraction: flo
                 a, b = int(before[-1]), int(after[0])
                 chain = [k for k in keys if k <= b]
                 source = chain[-1] if chain else keys[0]
-                cls = np.bincount(store.gt(frames[b])[store.instances(frames[b]) == instance]).argmax() if store.meta.has_gt else -1
+                cls = (
+                    np.bincount(store.gt(frames[b])[store.instances(frames[b]) == instance]).argmax()
+                    if store.meta.has_gt
+                    else -1
+                )
                 class_unseen = cls > 0 and not np.any(store.label(frames[source]) == cls)
                 score = (class_unseen, bool(area[source] < min_area), full, g1 - g0 + 1, int(area[b]))
                 if best is None or score > best.score:
@@ -116,7 +122,9 @@ def fig5_strip(store: FrameStore, classes: ClassSet, event: Reappearance, runs: 
         for frame_id in event.frames:
             labels = run.labels(frame_id) if frame_id in available else store.label(frame_id)
             row.append(classes.colorize(labels))
-            accuracy.setdefault(name, {})[frame_id] = round(instance_accuracy(store, event.instance, frame_id, labels), 3)
+            accuracy.setdefault(name, {})[frame_id] = round(
+                instance_accuracy(store, event.instance, frame_id, labels), 3
+            )
         rows.append(row)
     titles = [f"{f}{' (left)' if f == event.left else ''}{' (back)' if f == event.back else ''}" for f in event.frames]
     row_labels = ["RGB"] + [f"{name}" for name in runs]
@@ -127,8 +135,13 @@ def fig5_strip(store: FrameStore, classes: ClassSet, event: Reappearance, runs: 
 def pick_event(stores: dict[str, FrameStore], splits: dict[str, dict]) -> Reappearance:
     """The best event over the sequences; without any (short runs), 4 evenly spaced propagated
     frames of the longest sequence with instance 0 (nothing outlined) so the strip still shows both methods."""
-    events = [e for name, store in stores.items() if store.meta.has_instances
-              for e in [find_reappearance(store, splits[name]["propagate"])] if e is not None]
+    events = [
+        e
+        for name, store in stores.items()
+        if store.meta.has_instances
+        for e in [find_reappearance(store, splits[name]["propagate"])]
+        if e is not None
+    ]
     if events:
         return max(events, key=lambda e: e.score)
     name = max(stores, key=lambda n: len(stores[n].frame_ids))

@@ -22,7 +22,6 @@ from labelprop.io import FrameStore
 from labelprop.shared_data import ENV_VAR, REDKITCHEN, shared_data_root
 
 
-
 def instance_colors(instances: np.ndarray) -> np.ndarray:
     """Stable pseudo-random colour per instance id."""
     rng = np.random.default_rng(0)
@@ -91,17 +90,23 @@ def frame_panels(store: FrameStore, classes: ClassSet, n_frames: int, real_dir: 
     if real is not None:
         labels = [f"{label}\nreal {r}" for label, r in zip(labels, real_picks)]
     width, height = store.size
-    caption = (f"Sequence {store.name} ({store.meta.dataset}, {width}x{height}): colour, depth (black: no measurement), "
-               f"{label_title}{', instances' if store.meta.has_instances else ''}.")
+    caption = (
+        f"Sequence {store.name} ({store.meta.dataset}, {width}x{height}): colour, depth (black: no measurement), "
+        f"{label_title}{', instances' if store.meta.has_instances else ''}."
+    )
     if real is not None:
-        caption += (f" Beside it, real Kinect frames of 7-Scenes redkitchen (frames {', '.join(real_picks)}, "
-                    f"{real.intrinsics.width}x{real.intrinsics.height} shown at {width}x{height}): colour and depth "
-                    "with its holes (black). Sensor statistics of both: results/tables/sensor_realism.md.")
+        caption += (
+            f" Beside it, real Kinect frames of 7-Scenes redkitchen (frames {', '.join(real_picks)}, "
+            f"{real.intrinsics.width}x{real.intrinsics.height} shown at {width}x{height}): colour and depth "
+            "with its holes (black). Sensor statistics of both: results/tables/sensor_realism.md."
+        )
     elif synthetic and looked_at is None:
         caption += " No real frames were asked for beside it."
     elif synthetic:
-        caption += (f" Real 7-Scenes frames not found at {looked_at} (set {ENV_VAR} to a folder holding "
-                    f"{REDKITCHEN[0]}/): the real columns are left out.")
+        caption += (
+            f" Real 7-Scenes frames not found at {looked_at} (set {ENV_VAR} to a folder holding "
+            f"{REDKITCHEN[0]}/): the real columns are left out."
+        )
     return Panels(rows, titles, labels, caption, None if real is None else real.where)
 
 
@@ -112,14 +117,18 @@ def draw_panels(panels: Panels, path) -> None:
     panel_w, panel_h = 3.2, 3.2 * height / width
     caption = textwrap.fill(panels.caption, width=max(40, int(n_cols * panel_w * 14)))
     caption_h = 0.18 * (caption.count("\n") + 1) + 0.2
-    figure, axes = plt.subplots(n_rows, n_cols, figsize=(n_cols * panel_w, n_rows * panel_h + 0.3 + caption_h), squeeze=False)
+    figure, axes = plt.subplots(
+        n_rows, n_cols, figsize=(n_cols * panel_w, n_rows * panel_h + 0.3 + caption_h), squeeze=False
+    )
     fill_grid(axes, panels.rows, panels.titles, panels.labels)
     figure.tight_layout(rect=(0, caption_h / figure.get_figheight(), 1, 1))
     figure.text(0.01, 0.01, caption, fontsize=8, ha="left", va="bottom")
     save_figure(figure, path)
 
 
-def frames_figure(store: FrameStore, classes: ClassSet, n_frames: int, path, real_dir: Path | None | str = "auto") -> str:
+def frames_figure(
+    store: FrameStore, classes: ClassSet, n_frames: int, path, real_dir: Path | None | str = "auto"
+) -> str:
     """Draw the frames figure to `path`; returns its caption (which says whether real frames are in it)."""
     panels = frame_panels(store, classes, n_frames, real_dir)
     draw_panels(panels, path)

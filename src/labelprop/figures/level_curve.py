@@ -22,7 +22,11 @@ TITLES = {
     "switch_fraction": "3D points switching segment (lower is better)",
 }
 MARKERS = {"consistent": "*", "consistent_nocarry": "s", "independent": "x"}
-LABELS = {"consistent": "ours", "consistent_nocarry": "ours, no carried segments", "independent": "independent (fresh ids)"}
+LABELS = {
+    "consistent": "ours",
+    "consistent_nocarry": "ours, no carried segments",
+    "independent": "independent (fresh ids)",
+}
 
 
 def level_curve_figure(points: pd.DataFrame, path: str | Path) -> None:
@@ -34,10 +38,19 @@ def level_curve_figure(points: pd.DataFrame, path: str | Path) -> None:
         for scene in scenes:
             part = points[points["scene"] == scene]
             levels = part[part["method"] == "streamgbh"].sort_values("segments_total")
-            axis.plot(levels["segments_total"], levels[metric], "-o", markersize=3, color=colours[scene], label=f"{scene}: StreamGBH levels")
+            axis.plot(
+                levels["segments_total"],
+                levels[metric],
+                "-o",
+                markersize=3,
+                color=colours[scene],
+                label=f"{scene}: StreamGBH levels",
+            )
             for method in POINTS:
                 row = part[part["method"] == method]
-                axis.scatter(row["segments_total"], row[metric], marker=MARKERS[method], s=70, color=colours[scene], zorder=3)
+                axis.scatter(
+                    row["segments_total"], row[metric], marker=MARKERS[method], s=70, color=colours[scene], zorder=3
+                )
         for method in POINTS:  # one legend entry per method, in grey: the colour is the scene's
             axis.scatter([], [], marker=MARKERS[method], s=70, color="0.4", label=LABELS[method])
         axis.set_xscale("log")

@@ -32,8 +32,14 @@ def overview_pose(pose: np.ndarray, target: np.ndarray, back_off_m: float, raise
     return look_at(eye, target)
 
 
-def render_points(points: np.ndarray, colors: np.ndarray, pose: np.ndarray, intr: Intrinsics, voxel_size: float,
-                  background=(255, 255, 255)) -> np.ndarray:
+def render_points(
+    points: np.ndarray,
+    colors: np.ndarray,
+    pose: np.ndarray,
+    intr: Intrinsics,
+    voxel_size: float,
+    background=(255, 255, 255),
+) -> np.ndarray:
     """(H, W, 3) uint8 view of coloured points (N, 3) from camera-to-world `pose`."""
     camera = transform_points(invert_rigid(pose), np.asarray(points, np.float64))
     index, u, v, z = project(camera, intr)
@@ -55,7 +61,9 @@ def render_points(points: np.ndarray, colors: np.ndarray, pose: np.ndarray, intr
     return image
 
 
-def map_figure(arrays: dict, poses: dict, frame_ids: list[str], classes, params: dict, intr: Intrinsics, path, title: str) -> None:
+def map_figure(
+    arrays: dict, poses: dict, frame_ids: list[str], classes, params: dict, intr: Intrinsics, path, title: str
+) -> None:
     """One row: the map in its colours, ground truth, majority vote (baseline), dense CRF (ours)."""
     from labelprop.figures.common import image_grid
 
@@ -67,12 +75,20 @@ def map_figure(arrays: dict, poses: dict, frame_ids: list[str], classes, params:
     camera = intr.scaled(fig["width"], fig["height"])
     palette = np.asarray(classes.colors, np.uint8)
     known = arrays["truth"] > 0
-    accuracy = {k: float(np.mean(arrays[k][known] == arrays["truth"][known])) * 100 if known.any() else float("nan") for k in ("baseline", "ours")}
+    accuracy = {
+        k: float(np.mean(arrays[k][known] == arrays["truth"][known])) * 100 if known.any() else float("nan")
+        for k in ("baseline", "ours")
+    }
     images = [
         render_points(centroid, np.clip(arrays["color"], 0, 255).astype(np.uint8), view, camera, params["voxel_size"]),
         render_points(centroid, palette[arrays["truth"]], view, camera, params["voxel_size"]),
         render_points(centroid, palette[arrays["baseline"]], view, camera, params["voxel_size"]),
         render_points(centroid, palette[arrays["ours"]], view, camera, params["voxel_size"]),
     ]
-    titles = ["colour", "ground truth", f"majority vote ({accuracy['baseline']:.1f} %)", f"dense CRF ({accuracy['ours']:.1f} %)"]
+    titles = [
+        "colour",
+        "ground truth",
+        f"majority vote ({accuracy['baseline']:.1f} %)",
+        f"dense CRF ({accuracy['ours']:.1f} %)",
+    ]
     image_grid([images], titles, [title], path)

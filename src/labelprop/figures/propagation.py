@@ -20,13 +20,22 @@ def pick_frames(evaluate: list[str], propagated: list[str], n: int) -> list[str]
     return sorted(picks, key=order.get)
 
 
-def propagation_figure(store: FrameStore, classes: ClassSet, runs: dict, evaluate: list[str], n_frames: int, path) -> None:
+def propagation_figure(
+    store: FrameStore, classes: ClassSet, runs: dict, evaluate: list[str], n_frames: int, path
+) -> None:
     """runs: column title -> PropagatedLabels. Ground truth: dense where the store has it, else the annotation."""
     first = next(iter(runs.values()))
     frames = pick_frames(evaluate, first.frames, n_frames)
     rows = []
     for frame_id in frames:
-        gt = store.gt(frame_id) if store.meta.has_gt else (store.label(frame_id) if frame_id in store.keyframes else np.zeros(store.size[::-1], np.uint8))
-        rows.append([store.color(frame_id), classes.colorize(gt)] + [classes.colorize(run.labels(frame_id)) for run in runs.values()])
+        gt = (
+            store.gt(frame_id)
+            if store.meta.has_gt
+            else (store.label(frame_id) if frame_id in store.keyframes else np.zeros(store.size[::-1], np.uint8))
+        )
+        rows.append(
+            [store.color(frame_id), classes.colorize(gt)]
+            + [classes.colorize(run.labels(frame_id)) for run in runs.values()]
+        )
     labels = [f"{f}{' (eval KF)' if f in evaluate else ''}" for f in frames]
     image_grid(rows, ["RGB", "GT", *runs], labels, path)

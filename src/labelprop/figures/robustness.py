@@ -27,8 +27,9 @@ def robustness_figure(table: pd.DataFrame, path: str | Path, metric: str = "mean
     """One row of panels per protocol (keyframes, dense), one column per axis the table has."""
     axes_present = [a for a, _ in AXES.values() if a in set(table["axis"])]
     protocols = list(dict.fromkeys(table["protocol"]))
-    figure, panels = plt.subplots(len(protocols), len(axes_present), figsize=(4.0 * len(axes_present), 3.3 * len(protocols)),
-                                  squeeze=False)
+    figure, panels = plt.subplots(
+        len(protocols), len(axes_present), figsize=(4.0 * len(axes_present), 3.3 * len(protocols)), squeeze=False
+    )
     colours = {m: f"C{i}" for i, m in enumerate(METHODS)}
     for row, protocol in enumerate(protocols):
         for col, axis_name in enumerate(axes_present):

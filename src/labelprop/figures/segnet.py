@@ -18,7 +18,11 @@ FIG6_MODELS = ("gt", "gt+prop-small", "gt+prop-large")
 
 def pick_keyframes(stores: list[FrameStore], n: int) -> list[tuple[FrameStore, str]]:
     """`n` test keyframes spread over the sequences (round robin, evenly within each)."""
-    per_store = [[(s, s.keyframes[i]) for i in np.unique(np.linspace(0, len(s.keyframes) - 1, n).round().astype(int))] for s in stores if s.keyframes]
+    per_store = [
+        [(s, s.keyframes[i]) for i in np.unique(np.linspace(0, len(s.keyframes) - 1, n).round().astype(int))]
+        for s in stores
+        if s.keyframes
+    ]
     picks = []
     while len(picks) < n and any(per_store):
         for queue in per_store:
@@ -27,14 +31,18 @@ def pick_keyframes(stores: list[FrameStore], n: int) -> list[tuple[FrameStore, s
     return picks
 
 
-def segnet_figure(stores: list[FrameStore], predictions: dict[str, str | Path], classes: ClassSet, n_frames: int, path) -> None:
+def segnet_figure(
+    stores: list[FrameStore], predictions: dict[str, str | Path], classes: ClassSet, n_frames: int, path
+) -> None:
     """predictions: training-set slug -> folder of <sequence>/<frame_id>.png predicted labels."""
     models = [m for m in FIG6_MODELS if m in predictions]
     rows, labels = [], []
     for store, frame_id in pick_keyframes(stores, n_frames):
         row = [store.color(frame_id), classes.colorize(store.label(frame_id))]
         for model in models:
-            row.append(classes.colorize(read_label(Path(predictions[model]) / store.name / f"{frame_id}.png", store.size)))
+            row.append(
+                classes.colorize(read_label(Path(predictions[model]) / store.name / f"{frame_id}.png", store.size))
+            )
         rows.append(row)
         labels.append(f"{store.name} {frame_id}")
     if not rows:

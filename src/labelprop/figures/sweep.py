@@ -18,7 +18,9 @@ METRICS = {"global": "global accuracy (%)", "mean_iou": "mean IoU (%)"}
 def sweep_figure(summary: pd.DataFrame, parameter: str, label: str, path: str | Path, log_x: bool = False) -> None:
     """One row of panels per protocol (keyframes, dense), columns global / mean IoU."""
     protocols = list(dict.fromkeys(summary["protocol"]))
-    figure, axes = plt.subplots(len(protocols), len(METRICS), figsize=(4.2 * len(METRICS), 3.2 * len(protocols)), squeeze=False)
+    figure, axes = plt.subplots(
+        len(protocols), len(METRICS), figsize=(4.2 * len(METRICS), 3.2 * len(protocols)), squeeze=False
+    )
     for row, protocol in enumerate(protocols):
         part = summary[summary["protocol"] == protocol]
         for col, (metric, title) in enumerate(METRICS.items()):

@@ -18,12 +18,21 @@ import json
 import re
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+
 import numpy as np
 
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
 from labelprop.io.atomic import atomic_directory
-from labelprop.io.images import read_color, read_depth_mm, read_label, read_uint16, write_color, write_label, write_uint16
+from labelprop.io.images import (
+    read_color,
+    read_depth_mm,
+    read_label,
+    read_uint16,
+    write_color,
+    write_label,
+    write_uint16,
+)
 from labelprop.io.poses import check_rigid, read_tum_poses, write_tum_poses
 
 FRAME_ID = re.compile(r"^[A-Za-z0-9_.-]+$")
@@ -51,7 +60,9 @@ class SequenceMeta:
     frame_ids: list[str] = field(default_factory=list)
     timestamps: list[float] = field(default_factory=list)
     keyframes: list[str] = field(default_factory=list)
-    evaluation_only: list[str] = field(default_factory=list)  # annotated frames kept out of propagation: they only score
+    evaluation_only: list[str] = field(
+        default_factory=list
+    )  # annotated frames kept out of propagation: they only score
     depth_unit: float = DEPTH_UNIT
     color_format: str = "png"
     has_gt: bool = False
@@ -68,14 +79,19 @@ class SequenceMeta:
         camera = {"fx": self.fx, "fy": self.fy, "cx": self.cx, "cy": self.cy}
         not_finite = {k: v for k, v in camera.items() if not _is_finite_number(v)}
         if not_finite:
-            raise InputError(where, f"intrinsics must be finite numbers, found {not_finite}: write the camera's calibration "
-                                    "(fx fy cx cy in pixels) or re-ingest the sequence")
+            raise InputError(
+                where,
+                f"intrinsics must be finite numbers, found {not_finite}: write the camera's calibration "
+                "(fx fy cx cy in pixels) or re-ingest the sequence",
+            )
         if self.width <= 0 or self.height <= 0:
             raise InputError(where, f"image size {self.width}x{self.height} is not positive")
         if not (self.fx > 0 and self.fy > 0):
             raise InputError(where, f"focal lengths must be positive, found fx={self.fx} fy={self.fy}")
         if not (0 <= self.cx < self.width and 0 <= self.cy < self.height):
-            raise InputError(where, f"principal point ({self.cx}, {self.cy}) lies outside the {self.width}x{self.height} image")
+            raise InputError(
+                where, f"principal point ({self.cx}, {self.cy}) lies outside the {self.width}x{self.height} image"
+            )
         if not self.frame_ids:
             raise InputError(where, "sequence has no frames")
         bad = [f for f in self.frame_ids if not FRAME_ID.match(str(f))]
@@ -104,7 +120,9 @@ class SequenceMeta:
     @classmethod
     def from_json(cls, path: Path) -> "SequenceMeta":
         if not path.is_file():
-            raise InputError(path, "sequence.json is missing: this folder is not a frame store (ingest the sequence first)")
+            raise InputError(
+                path, "sequence.json is missing: this folder is not a frame store (ingest the sequence first)"
+            )
         try:
             data = json.loads(path.read_text())
         except json.JSONDecodeError as exc:
@@ -113,7 +131,9 @@ class SequenceMeta:
         unknown = sorted(set(data) - known)
         if unknown:
             raise InputError(path, f"unknown keys {unknown}")
-        missing = sorted(k for k in ("name", "dataset", "width", "height", "fx", "fy", "cx", "cy", "class_set") if k not in data)
+        missing = sorted(
+            k for k in ("name", "dataset", "width", "height", "fx", "fy", "cx", "cy", "class_set") if k not in data
+        )
         if missing:
             raise InputError(path, f"missing keys {missing}")
         data["frame_ids"] = [str(f) for f in data.get("frame_ids", [])]
@@ -198,8 +218,11 @@ class FrameStore:
             path = self.root / "poses_gt.txt"
             stamps, poses = read_tum_poses(path)
             if len(poses) != len(self.frame_ids):
-                raise InputError(path, f"{len(poses)} poses for {len(self.frame_ids)} frames: the file needs one pose per frame "
-                                       "of sequence.json; ingest the sequence again")
+                raise InputError(
+                    path,
+                    f"{len(poses)} poses for {len(self.frame_ids)} frames: the file needs one pose per frame "
+                    "of sequence.json; ingest the sequence again",
+                )
             for stamp, pose in zip(stamps, poses):
                 check_rigid(pose, path)
             self._poses = dict(zip(self.frame_ids, poses))
@@ -223,8 +246,8 @@ class FrameStore:
 class FrameStoreWriter:
     """Write a sequence into a temporary folder that becomes the frame store on success.
 
-        with FrameStoreWriter(path, meta, palette) as writer:
-            for ...: writer.add_frame(frame_id, timestamp, color, depth_mm, ...)
+    with FrameStoreWriter(path, meta, palette) as writer:
+        for ...: writer.add_frame(frame_id, timestamp, color, depth_mm, ...)
     """
 
     def __init__(self, root: str | Path, meta: SequenceMeta, palette=None):
@@ -256,9 +279,18 @@ class FrameStoreWriter:
         pose: np.ndarray | None = None,
     ) -> None:
         expected = (self.meta.height, self.meta.width)
-        for what, array in (("color", color), ("depth", depth_mm), ("label", label), ("gt", gt), ("instances", instances)):
+        for what, array in (
+            ("color", color),
+            ("depth", depth_mm),
+            ("label", label),
+            ("gt", gt),
+            ("instances", instances),
+        ):
             if array is not None and array.shape[:2] != expected:
-                raise InputError(None, f"frame {frame_id}: {what} is {array.shape[1]}x{array.shape[0]}, sequence is {self.meta.width}x{self.meta.height}")
+                raise InputError(
+                    None,
+                    f"frame {frame_id}: {what} is {array.shape[1]}x{array.shape[0]}, sequence is {self.meta.width}x{self.meta.height}",
+                )
         tmp = self._tmp
         write_color(tmp / "color" / f"{frame_id}.{self.meta.color_format}", color)
         write_uint16(tmp / "depth" / f"{frame_id}.png", depth_mm)
@@ -299,4 +331,3 @@ class FrameStoreWriter:
             raise InputError(None, f"keyframes {missing[:3]} have no label map")
         meta.validate(self.root / "sequence.json")
         (tmp / "sequence.json").write_text(meta.to_json())
-

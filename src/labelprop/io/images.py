@@ -22,9 +22,10 @@ from labelprop.io.atomic import atomic_path
 def _check_size(path: Path, array: np.ndarray, size: tuple[int, int] | None) -> None:
     if size is not None and array.shape[:2] != (size[1], size[0]):
         raise InputError(
-            path, f"image is {array.shape[1]}x{array.shape[0]}, expected {size[0]}x{size[1]} (width x height), the size of "
-                  "the sequence's other frames: colour, depth and labels of one sequence must have one size; "
-                  "replace this file with one of the right size"
+            path,
+            f"image is {array.shape[1]}x{array.shape[0]}, expected {size[0]}x{size[1]} (width x height), the size of "
+            "the sequence's other frames: colour, depth and labels of one sequence must have one size; "
+            "replace this file with one of the right size",
         )
 
 
@@ -42,8 +43,11 @@ def _check_jpeg_complete(path: Path, data: np.ndarray) -> None:
         with Image.open(io.BytesIO(data.tobytes())) as image:
             image.load()
     except Exception as exc:  # PIL raises OSError for truncation, others for corrupt data
-        raise InputError(path, f"JPEG is truncated: it ends before its end-of-image marker ({exc}); the file was cut "
-                               "short (an interrupted copy or download): copy it again from the source") from exc
+        raise InputError(
+            path,
+            f"JPEG is truncated: it ends before its end-of-image marker ({exc}); the file was cut "
+            "short (an interrupted copy or download): copy it again from the source",
+        ) from exc
 
 
 def _imread(path: Path, flags: int) -> np.ndarray:
@@ -109,9 +113,12 @@ def check_depth_measured(path: str | Path, depth: np.ndarray) -> None:
     """Refuse a depth frame without a single measurement: every later stage (poses, projection,
     mapping) would silently drop the frame or fail far from the cause."""
     if not np.any(depth):
-        raise InputError(path, "depth frame holds no measurement (every pixel is 0): the sensor recorded nothing or "
-                               "the file was blanked; replace the file, or leave this frame out of the sequence "
-                               "(dataset.frame_start / frame_stop)")
+        raise InputError(
+            path,
+            "depth frame holds no measurement (every pixel is 0): the sensor recorded nothing or "
+            "the file was blanked; replace the file, or leave this frame out of the sequence "
+            "(dataset.frame_start / frame_stop)",
+        )
 
 
 def read_depth_mm(path: str | Path, size: tuple[int, int] | None = None) -> np.ndarray:
@@ -140,8 +147,11 @@ def read_label(path: str | Path, size: tuple[int, int] | None = None, n_classes:
         raise InputError(path, f"cannot be decoded as a PNG label map ({exc})") from exc
     _check_size(path, labels, size)
     if n_classes is not None and labels.size and int(labels.max()) >= n_classes:
-        raise InputError(path, f"label id {int(labels.max())} is outside the class set (0..{n_classes - 1}): the map was made "
-                               "with another class set; write it again with this sequence's classes")
+        raise InputError(
+            path,
+            f"label id {int(labels.max())} is outside the class set (0..{n_classes - 1}): the map was made "
+            "with another class set; write it again with this sequence's classes",
+        )
     return labels.astype(np.uint8, copy=False)
 
 

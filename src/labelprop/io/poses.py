@@ -65,7 +65,9 @@ def read_tum_poses(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
             continue
         fields = line.split()
         if len(fields) != 8:
-            raise InputError(path, f"line {number}: expected 8 values 'timestamp tx ty tz qx qy qz qw', found {len(fields)}")
+            raise InputError(
+                path, f"line {number}: expected 8 values 'timestamp tx ty tz qx qy qz qw', found {len(fields)}"
+            )
         try:
             values = np.array([float(v) for v in fields])
         except ValueError as exc:
@@ -76,8 +78,11 @@ def read_tum_poses(path: str | Path) -> tuple[np.ndarray, np.ndarray]:
         if abs(norm - 1.0) > 1e-3:
             raise InputError(path, f"line {number}: quaternion norm is {norm:.4f}, not 1 (not a rotation)")
         if values[0] in line_of:
-            raise InputError(path, f"line {number}: timestamp {fields[0]} repeats line {line_of[values[0]]}: every pose needs its "
-                                   "own time (a trajectory written twice into one file?); remove the repeated lines")
+            raise InputError(
+                path,
+                f"line {number}: timestamp {fields[0]} repeats line {line_of[values[0]]}: every pose needs its "
+                "own time (a trajectory written twice into one file?); remove the repeated lines",
+            )
         line_of[values[0]] = number
         stamps.append(values[0])
         poses.append(tum_to_pose(values[1:]))

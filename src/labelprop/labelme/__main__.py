@@ -24,20 +24,32 @@ from labelprop.propagation.outputs import PropagatedLabels
 
 
 def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="python -m labelprop.labelme", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--classes", default=None, help="class set name in config/classes/ or a YAML path (default: the store's class set)")
+    p = argparse.ArgumentParser(
+        prog="python -m labelprop.labelme", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    p.add_argument(
+        "--classes",
+        default=None,
+        help="class set name in config/classes/ or a YAML path (default: the store's class set)",
+    )
     sub = p.add_subparsers(dest="command", required=True)
     ex = sub.add_parser("export", help="label maps -> LabelMe JSON per frame")
     ex.add_argument("store", type=Path)
     ex.add_argument("out", type=Path, help="folder to write <frame id>.json into (replaced whole)")
     ex.add_argument("--propagated", type=Path, help="a propagation output folder (propagated/<method>/<variant>)")
     ex.add_argument("--no-keyframes", action="store_true", help="leave the annotated keyframes out")
-    ex.add_argument("--min-area", type=int, default=10, help="regions smaller than this many pixels are dropped (default 10)")
-    ex.add_argument("--tolerance", type=float, default=0.5, help="polygon simplification tolerance in pixels (default 0.5)")
+    ex.add_argument(
+        "--min-area", type=int, default=10, help="regions smaller than this many pixels are dropped (default 10)"
+    )
+    ex.add_argument(
+        "--tolerance", type=float, default=0.5, help="polygon simplification tolerance in pixels (default 0.5)"
+    )
     im = sub.add_parser("import", help="LabelMe JSON -> annotated keyframes of a frame store")
     im.add_argument("store", type=Path)
     im.add_argument("files", type=Path, nargs="+", help="LabelMe JSON files or folders of them")
-    im.add_argument("--unknown-names", choices=["warn", "error"], default="warn", help="object names not in the class set")
+    im.add_argument(
+        "--unknown-names", choices=["warn", "error"], default="warn", help="object names not in the class set"
+    )
     return p
 
 
@@ -49,7 +61,9 @@ def main(argv=None) -> int:
         classes = load_class_set(args.classes or store.meta.class_set)
         if args.command == "export":
             propagated = PropagatedLabels(args.propagated, store.size) if args.propagated else None
-            ids = export_propagated(store, propagated, classes, args.out, not args.no_keyframes, args.min_area, args.tolerance)
+            ids = export_propagated(
+                store, propagated, classes, args.out, not args.no_keyframes, args.min_area, args.tolerance
+            )
             print(f"wrote {len(ids)} LabelMe files to {args.out}")
         else:
             files = [f for p in args.files for f in (sorted(p.glob("*.json")) if p.is_dir() else [p])]

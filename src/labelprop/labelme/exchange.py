@@ -19,8 +19,16 @@ from labelprop.labelme.trace import trace_shapes
 from labelprop.propagation.outputs import PropagatedLabels
 
 
-def export_propagated(store: FrameStore, propagated: PropagatedLabels | None, classes: ClassSet, out_dir: str | Path,
-                      keyframes: bool = True, min_area_px: int = 10, tolerance_px: float = 0.5, progress: bool = True) -> list[str]:
+def export_propagated(
+    store: FrameStore,
+    propagated: PropagatedLabels | None,
+    classes: ClassSet,
+    out_dir: str | Path,
+    keyframes: bool = True,
+    min_area_px: int = 10,
+    tolerance_px: float = 0.5,
+    progress: bool = True,
+) -> list[str]:
     """Write <out_dir>/<frame id>.json for every propagated frame (and the annotated keyframes,
     unless `keyframes` is false); imagePath points at the store's colour image, relative to the
     JSON, so LabelMe opens the frame with its labels. The folder is replaced whole. Returns the ids."""
@@ -41,20 +49,31 @@ def export_propagated(store: FrameStore, propagated: PropagatedLabels | None, cl
     return order
 
 
-def import_keyframes(store_root: str | Path, json_paths: Iterable[str | Path], classes: ClassSet,
-                     unknown_names: str = "warn", margin_px: float = 2.0) -> list[str]:
+def import_keyframes(
+    store_root: str | Path,
+    json_paths: Iterable[str | Path],
+    classes: ClassSet,
+    unknown_names: str = "warn",
+    margin_px: float = 2.0,
+) -> list[str]:
     """Make the frames of these LabelMe files annotated keyframes of the store (labels/<id>.png,
     sequence.json's keyframes); a frame that is a keyframe already gets the new labels. Every file
     is read and checked before anything is written. Returns the imported frame ids."""
     store = FrameStore(store_root)
     if store.meta.class_set != classes.name:
-        raise InputError(store.root / "sequence.json", f"the store uses class set {store.meta.class_set!r}, not {classes.name!r}: pass the matching class set")
+        raise InputError(
+            store.root / "sequence.json",
+            f"the store uses class set {store.meta.class_set!r}, not {classes.name!r}: pass the matching class set",
+        )
     imported: dict[str, object] = {}
     for path in json_paths:
         frame_id, labels = read_labelme(path, classes, store.size, unknown_names, margin_px)
         if frame_id not in store.frame_ids:
-            raise InputError(path, f"imagePath names frame {frame_id!r}, which is not a frame of {store.name}: "
-                                   "annotate the images of the store's color/ folder")
+            raise InputError(
+                path,
+                f"imagePath names frame {frame_id!r}, which is not a frame of {store.name}: "
+                "annotate the images of the store's color/ folder",
+            )
         if frame_id in imported:
             raise InputError(path, f"frame {frame_id!r} appears in two LabelMe files: keep one")
         imported[frame_id] = labels

@@ -19,16 +19,25 @@ def _shape_points(shape: dict, number: int, path: Path) -> np.ndarray:
     points = np.asarray(shape.get("points") or [], dtype=float)
     if kind == "polygon":
         if points.ndim != 2 or points.shape[1:] != (2,) or len(points) < 3:
-            raise InputError(path, f"shape {number} ({shape.get('label')!r}): a polygon needs at least 3 points, found "
-                                   f"{len(points) if points.ndim == 2 else points.size}; redraw it in LabelMe or delete it")
+            raise InputError(
+                path,
+                f"shape {number} ({shape.get('label')!r}): a polygon needs at least 3 points, found "
+                f"{len(points) if points.ndim == 2 else points.size}; redraw it in LabelMe or delete it",
+            )
         return points
     if kind == "rectangle":
         if points.shape != (2, 2):
-            raise InputError(path, f"shape {number} ({shape.get('label')!r}): a rectangle needs 2 corner points, found {points.shape}")
+            raise InputError(
+                path,
+                f"shape {number} ({shape.get('label')!r}): a rectangle needs 2 corner points, found {points.shape}",
+            )
         (x0, y0), (x1, y1) = points
         return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
-    raise InputError(path, f"shape {number} ({shape.get('label')!r}) is a {kind!r}; only polygon and rectangle shapes carry area labels "
-                           "(redraw it as a polygon in LabelMe)")
+    raise InputError(
+        path,
+        f"shape {number} ({shape.get('label')!r}) is a {kind!r}; only polygon and rectangle shapes carry area labels "
+        "(redraw it as a polygon in LabelMe)",
+    )
 
 
 def frame_id_of(document: dict, path: Path) -> str:
@@ -38,8 +47,13 @@ def frame_id_of(document: dict, path: Path) -> str:
     return name.rsplit(".", 1)[0]
 
 
-def read_labelme(path: str | Path, classes: ClassSet, size: tuple[int, int] | None = None,
-                 unknown_names: str = "warn", margin_px: float = 2.0) -> tuple[str, np.ndarray]:
+def read_labelme(
+    path: str | Path,
+    classes: ClassSet,
+    size: tuple[int, int] | None = None,
+    unknown_names: str = "warn",
+    margin_px: float = 2.0,
+) -> tuple[str, np.ndarray]:
     """(frame id, (H, W) uint8 class ids) of a LabelMe file; later shapes paint over earlier ones.
 
     `size` (width, height) is the frame store's image size: a file made for another size is an error."""
@@ -55,10 +69,15 @@ def read_labelme(path: str | Path, classes: ClassSet, size: tuple[int, int] | No
     try:
         width, height = int(document["imageWidth"]), int(document["imageHeight"])
     except (KeyError, TypeError, ValueError):
-        raise InputError(path, "imageWidth / imageHeight are missing: save the file from LabelMe with its image open") from None
+        raise InputError(
+            path, "imageWidth / imageHeight are missing: save the file from LabelMe with its image open"
+        ) from None
     if size is not None and (width, height) != tuple(size):
-        raise InputError(path, f"annotates a {width}x{height} image but the sequence's frames are {size[0]}x{size[1]}: "
-                               "annotate the frame store's colour image (see imagePath)")
+        raise InputError(
+            path,
+            f"annotates a {width}x{height} image but the sequence's frames are {size[0]}x{size[1]}: "
+            "annotate the frame store's colour image (see imagePath)",
+        )
     polygons = []
     for number, shape in enumerate(document["shapes"]):
         label = shape.get("label")
@@ -71,5 +90,12 @@ def read_labelme(path: str | Path, classes: ClassSet, size: tuple[int, int] | No
 
 def labelme_document(shapes: list[dict], image_path: str, width: int, height: int) -> dict:
     """A LabelMe JSON document (imageData left out: LabelMe loads the image from imagePath)."""
-    return {"version": LABELME_VERSION, "flags": {}, "shapes": shapes, "imagePath": image_path,
-            "imageData": None, "imageHeight": int(height), "imageWidth": int(width)}
+    return {
+        "version": LABELME_VERSION,
+        "flags": {},
+        "shapes": shapes,
+        "imagePath": image_path,
+        "imageData": None,
+        "imageHeight": int(height),
+        "imageWidth": int(width),
+    }

@@ -23,7 +23,7 @@ def _region_outlines(mask: np.ndarray, min_area_px: int, tolerance_px: float) ->
         if stats[index, cv2.CC_STAT_AREA] < min_area_px:
             continue
         x, y, w, h = stats[index, :4]
-        crop = (components[y:y + h, x:x + w] == index).astype(np.uint8)
+        crop = (components[y : y + h, x : x + w] == index).astype(np.uint8)
         big = np.pad(np.repeat(np.repeat(crop, 2, axis=0), 2, axis=1), 1)
         contours, _ = cv2.findContours(big, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
         contour = max(contours, key=cv2.contourArea)
@@ -37,8 +37,9 @@ def _region_outlines(mask: np.ndarray, min_area_px: int, tolerance_px: float) ->
     return out
 
 
-def trace_shapes(labels: np.ndarray, class_names, min_area_px: int = 10, tolerance_px: float = 0.5,
-                 unknown_id: int = 0) -> list[dict]:
+def trace_shapes(
+    labels: np.ndarray, class_names, min_area_px: int = 10, tolerance_px: float = 0.5, unknown_id: int = 0
+) -> list[dict]:
     """LabelMe shapes (largest first) for a (H, W) class-id map; class 0 is written only where it
     lies inside another region (a hole), since an empty LabelMe canvas is unlabelled already."""
     labels = np.asarray(labels)
@@ -58,5 +59,14 @@ def trace_shapes(labels: np.ndarray, class_names, min_area_px: int = 10, toleran
     for area, points in _region_outlines(unknown, min_area_px, tolerance_px):
         regions.append((area, unknown_id, points))
     regions.sort(key=lambda r: -r[0])
-    return [{"label": class_names[class_id], "points": np.round(points, 2).tolist(), "group_id": None,
-             "description": "", "shape_type": "polygon", "flags": {}} for _, class_id, points in regions]
+    return [
+        {
+            "label": class_names[class_id],
+            "points": np.round(points, 2).tolist(),
+            "group_id": None,
+            "description": "",
+            "shape_type": "polygon",
+            "flags": {},
+        }
+        for _, class_id, points in regions
+    ]

@@ -34,12 +34,18 @@ PAPER_OURS = ("consistent", "transferred", "crf_geometric")
 
 def evidence_variants() -> list[tuple[str, str]]:
     """(segments, scores) pairs with evidence of their own."""
-    return [(seg, scores) for seg in SEGMENTS for scores in SCORES if not (seg == "independent" and scores == "transferred")]
+    return [
+        (seg, scores) for seg in SEGMENTS for scores in SCORES if not (seg == "independent" and scores == "transferred")
+    ]
 
 
 def cells() -> list[tuple[str, str, str]]:
     """Every (segments, scores, fusion) of the grid, in table order."""
-    return [(seg, scores, fusion) for seg, scores in evidence_variants() for fusion in (("vote",) if scores == "oracle" else FUSIONS)]
+    return [
+        (seg, scores, fusion)
+        for seg, scores in evidence_variants()
+        for fusion in (("vote",) if scores == "oracle" else FUSIONS)
+    ]
 
 
 def cell_name(segments: str, scores: str, fusion: str) -> str:
@@ -58,8 +64,9 @@ def oracle_scores(table: SegmentTable, n_labels: int) -> list[tuple[np.ndarray, 
     return [(table.segment_id[rows], probs[rows]) for rows in (table.rows_of(k) for k in range(n_frames))]
 
 
-def segment_scores(scores: str, table: SegmentTable, classifier, inherited: list[np.ndarray] | None, c: float,
-                   n_labels: int) -> list[tuple[np.ndarray, np.ndarray]]:
+def segment_scores(
+    scores: str, table: SegmentTable, classifier, inherited: list[np.ndarray] | None, c: float, n_labels: int
+) -> list[tuple[np.ndarray, np.ndarray]]:
     """Per frame (sorted segment ids, (S, L) class probabilities) under one choice of scores
     (the oracle needs no classifier)."""
     if scores == "oracle":
@@ -78,7 +85,14 @@ def fuse_with_truth(store, poses: dict, params: dict, n_classes: int) -> tuple[F
     """The scene's fusion (as mapping_map does) and each voxel's truth: what every evidence file of
     the scene shares, so the frames are read once per scene, not once per evidence file."""
     frames = ((store.color(f), store.depth_m(f), poses[f]) for f in store.frame_ids)
-    fused = fuse_frames(frames, store.intrinsics, params["voxel_size"], params["pixel_stride"], params["features"]["min_depth_m"], params["features"]["max_depth_m"])
+    fused = fuse_frames(
+        frames,
+        store.intrinsics,
+        params["voxel_size"],
+        params["pixel_stride"],
+        params["features"]["min_depth_m"],
+        params["features"]["max_depth_m"],
+    )
     if not store.meta.has_gt:
         return fused, np.zeros(fused.n_voxels, np.int64)
     truth_votes = np.zeros((fused.n_voxels, n_classes), np.int64)
@@ -87,8 +101,14 @@ def fuse_with_truth(store, poses: dict, params: dict, n_classes: int) -> tuple[F
     return fused, majority_vote(truth_votes)
 
 
-def variant_evidence(fused: FusedPixels, truth: np.ndarray, labels: np.ndarray, frame_scores: list[tuple[np.ndarray, np.ndarray]],
-                     n_labels: int, probability_floor: float) -> VoxelEvidence:
+def variant_evidence(
+    fused: FusedPixels,
+    truth: np.ndarray,
+    labels: np.ndarray,
+    frame_scores: list[tuple[np.ndarray, np.ndarray]],
+    n_labels: int,
+    probability_floor: float,
+) -> VoxelEvidence:
     """One segmentation's scores summed into the voxels of the scene's fusion.
 
     labels (N, H, W) segment ids of every frame; frame_scores per frame (ids, probabilities)."""

@@ -26,7 +26,9 @@ def crf_features(positions: np.ndarray, colors: np.ndarray, params: dict) -> tup
     so the Gaussian in feature space has unit width."""
     pos = np.asarray(positions, dtype=np.float64)
     pos = pos - pos.mean(axis=0) if len(pos) else pos  # float32 keeps precision near the origin
-    appearance = np.concatenate([pos / params["appearance_theta_m"], np.asarray(colors, np.float64) / params["appearance_theta_color"]], axis=1)
+    appearance = np.concatenate(
+        [pos / params["appearance_theta_m"], np.asarray(colors, np.float64) / params["appearance_theta_color"]], axis=1
+    )
     smoothness = pos / params["smoothness_theta_m"]
     return np.ascontiguousarray(appearance.T, dtype=np.float32), np.ascontiguousarray(smoothness.T, dtype=np.float32)
 
@@ -34,8 +36,13 @@ def crf_features(positions: np.ndarray, colors: np.ndarray, params: dict) -> tup
 def _spread_bits(values: np.ndarray) -> np.ndarray:
     """uint64 with bit b of `values` (< 2^21) moved to bit 3b."""
     x = values.astype(np.uint64) & np.uint64(0x1FFFFF)
-    for shift, mask in ((32, 0x1F00000000FFFF), (16, 0x1F0000FF0000FF), (8, 0x100F00F00F00F00F),
-                        (4, 0x10C30C30C30C30C3), (2, 0x1249249249249249)):
+    for shift, mask in (
+        (32, 0x1F00000000FFFF),
+        (16, 0x1F0000FF0000FF),
+        (8, 0x100F00F00F00F00F),
+        (4, 0x10C30C30C30C30C3),
+        (2, 0x1249249249249249),
+    ):
         x = (x | (x << np.uint64(shift))) & np.uint64(mask)
     return x
 
@@ -44,7 +51,11 @@ def morton_order(positions: np.ndarray, cell: float) -> np.ndarray:
     """Permutation visiting the points along a Z-curve over cubes of edge `cell`."""
     cells = np.floor((positions - positions.min(axis=0)) / cell).astype(np.int64)
     cells = np.minimum(cells, (1 << MORTON_BITS) - 1)
-    code = _spread_bits(cells[:, 0]) | (_spread_bits(cells[:, 1]) << np.uint64(1)) | (_spread_bits(cells[:, 2]) << np.uint64(2))
+    code = (
+        _spread_bits(cells[:, 0])
+        | (_spread_bits(cells[:, 1]) << np.uint64(1))
+        | (_spread_bits(cells[:, 2]) << np.uint64(2))
+    )
     return np.argsort(code, kind="stable")
 
 
@@ -61,7 +72,9 @@ def mean_field(unary: np.ndarray, positions: np.ndarray, colors: np.ndarray, par
     return np.asarray(crf.inference(int(params["iterations"])), dtype=np.float32).reshape(n_labels, n).T
 
 
-def dense_crf(unary: np.ndarray, positions: np.ndarray, colors: np.ndarray, params: dict) -> tuple[np.ndarray, np.ndarray]:
+def dense_crf(
+    unary: np.ndarray, positions: np.ndarray, colors: np.ndarray, params: dict
+) -> tuple[np.ndarray, np.ndarray]:
     """unary (V, L) energies (e.g. equation 4), positions (V, 3), colors (V, 3) ->
     (labels (V,) in 0..L-1 = argmax of Q, Q (V, L) mean-field marginals), in the input order."""
     n, n_labels = unary.shape

@@ -49,7 +49,10 @@ def pixel_rows(segments: np.ndarray, ids: np.ndarray, flat: np.ndarray, where: s
     values = segments.reshape(-1)[flat]
     rows = np.searchsorted(ids, values)
     if np.any(rows >= len(ids)) or np.any(ids[np.minimum(rows, len(ids) - 1)] != values):
-        raise InputError(None, f"{where}: the segment features do not cover every segment of the segment map (re-run mapping_features)")
+        raise InputError(
+            None,
+            f"{where}: the segment features do not cover every segment of the segment map (re-run mapping_features)",
+        )
     return rows
 
 
@@ -68,7 +71,9 @@ class EvidenceAccumulator:
         flat, voxel = self.fused.pixels_of(index)
         rows = pixel_rows(segments, ids, flat, where)
         n_voxels, n_labels = self.fused.n_voxels, self.n_labels
-        self.votes += np.bincount(voxel * n_labels + probs.argmax(axis=1)[rows], minlength=n_voxels * n_labels).reshape(-1, n_labels)
+        self.votes += np.bincount(voxel * n_labels + probs.argmax(axis=1)[rows], minlength=n_voxels * n_labels).reshape(
+            -1, n_labels
+        )
         log_p, p = safe_log(probs, self.floor)[rows], probs[rows]
         for label in range(n_labels):
             self.log_sum[:, label] += np.bincount(voxel, weights=log_p[:, label], minlength=n_voxels)
@@ -84,18 +89,28 @@ FUSED_ARRAYS = ("frame", "flat", "voxel", "keys", "centroid", "color", "count")
 
 def write_fused(path: str | Path, fused: FusedPixels, truth: np.ndarray) -> None:
     """A scene's fusion and its voxels' truth, shared by the scene's evidence files."""
-    atomic_savez(path, voxel_size=np.array(fused.voxel_size), truth=truth, **{name: getattr(fused, name) for name in FUSED_ARRAYS})
+    atomic_savez(
+        path,
+        voxel_size=np.array(fused.voxel_size),
+        truth=truth,
+        **{name: getattr(fused, name) for name in FUSED_ARRAYS},
+    )
 
 
 def read_fused(path: str | Path) -> tuple[FusedPixels, np.ndarray]:
     with open_artifact(path, "fused voxel file", "mapping_fused") as data:
         missing = {"voxel_size", "truth", *FUSED_ARRAYS} - set(data.files)
         if missing:
-            raise InputError(path, f"not a fused voxel file: arrays {sorted(missing)} are missing (re-run mapping_fused)")
+            raise InputError(
+                path, f"not a fused voxel file: arrays {sorted(missing)} are missing (re-run mapping_fused)"
+            )
         fused = FusedPixels(float(data["voxel_size"]), *(data[name] for name in FUSED_ARRAYS))
         truth = data["truth"]
     if len(truth) != fused.n_voxels or len(fused.voxel) != len(fused.frame):
-        raise InputError(path, f"arrays of mismatched shapes: {fused.n_voxels} voxels, {len(truth)} truths, {len(fused.voxel)} fused pixels")
+        raise InputError(
+            path,
+            f"arrays of mismatched shapes: {fused.n_voxels} voxels, {len(truth)} truths, {len(fused.voxel)} fused pixels",
+        )
     return fused, truth
 
 
@@ -107,8 +122,13 @@ def read_evidence(path: str | Path) -> VoxelEvidence:
     with open_artifact(path, "voxel evidence file", "mapping_evidence") as data:
         missing = set(EVIDENCE_ARRAYS) - set(data.files)
         if missing:
-            raise InputError(path, f"not a voxel evidence file: arrays {sorted(missing)} are missing (re-run mapping_evidence)")
+            raise InputError(
+                path, f"not a voxel evidence file: arrays {sorted(missing)} are missing (re-run mapping_evidence)"
+            )
         evidence = VoxelEvidence(**{name: data[name] for name in EVIDENCE_ARRAYS})
     if evidence.votes.shape != evidence.log_sum.shape or len(evidence.count) != len(evidence.votes):
-        raise InputError(path, f"arrays of mismatched shapes: votes {evidence.votes.shape}, log_sum {evidence.log_sum.shape}, count {evidence.count.shape}")
+        raise InputError(
+            path,
+            f"arrays of mismatched shapes: votes {evidence.votes.shape}, log_sum {evidence.log_sum.shape}, count {evidence.count.shape}",
+        )
     return evidence

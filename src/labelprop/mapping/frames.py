@@ -47,8 +47,9 @@ def rotation_deg(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.degrees(np.arccos(np.clip((np.trace(r) - 1.0) / 2.0, -1.0, 1.0))))
 
 
-def motion_keyframes(poses: list[np.ndarray], min_translation_m: float, min_rotation_deg: float,
-                     forced: set[int] = frozenset()) -> list[int]:
+def motion_keyframes(
+    poses: list[np.ndarray], min_translation_m: float, min_rotation_deg: float, forced: set[int] = frozenset()
+) -> list[int]:
     """Indices of the frames kept: the first, then each frame at least min_translation_m or
     min_rotation_deg from the last kept one; `forced` indices are kept too (and count as kept)."""
     kept: list[int] = []
@@ -70,10 +71,15 @@ def _even(n: int, count: int) -> np.ndarray:
 def sample_points(store, frame_ids: list[str], features: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """Camera points and validity of each frame, its depth read once for both the up direction
     and the floor."""
-    return {f: camera_points(store.depth_m(f), store.intrinsics, features["min_depth_m"], features["max_depth_m"]) for f in frame_ids}
+    return {
+        f: camera_points(store.depth_m(f), store.intrinsics, features["min_depth_m"], features["max_depth_m"])
+        for f in frame_ids
+    }
 
 
-def estimate_up(points: dict[str, tuple[np.ndarray, np.ndarray]], poses: dict[str, np.ndarray], normal_step: int) -> np.ndarray:
+def estimate_up(
+    points: dict[str, tuple[np.ndarray, np.ndarray]], poses: dict[str, np.ndarray], normal_step: int
+) -> np.ndarray:
     """Unit up vector in the trajectory's world frame, from the normals of the frames in `points`."""
     normals, initial = [], None
     for frame_id, (camera, valid) in points.items():
@@ -86,7 +92,9 @@ def estimate_up(points: dict[str, tuple[np.ndarray, np.ndarray]], poses: dict[st
     return gravity_up(np.concatenate(normals), initial=initial)
 
 
-def floor_height(points: dict[str, tuple[np.ndarray, np.ndarray]], poses: dict[str, np.ndarray], percentile: float) -> float:
+def floor_height(
+    points: dict[str, tuple[np.ndarray, np.ndarray]], poses: dict[str, np.ndarray], percentile: float
+) -> float:
     heights = []
     for frame_id, (camera, valid) in points.items():
         z = to_world(poses[frame_id], camera)[..., 2][valid]
@@ -108,14 +116,21 @@ def mapped_frames(store, poses: dict[str, np.ndarray], frames: dict) -> tuple[li
         kept = motion_keyframes(trajectory, frames["min_translation_m"], frames["min_rotation_deg"], annotated)
     steps = list(zip(kept[:-1], kept[1:]))
     motion = {
-        "mean_translation_m": float(np.mean([np.linalg.norm(trajectory[b][:3, 3] - trajectory[a][:3, 3]) for a, b in steps])) if steps else 0.0,
-        "mean_rotation_deg": float(np.mean([rotation_deg(trajectory[a], trajectory[b]) for a, b in steps])) if steps else 0.0,
+        "mean_translation_m": float(
+            np.mean([np.linalg.norm(trajectory[b][:3, 3] - trajectory[a][:3, 3]) for a, b in steps])
+        )
+        if steps
+        else 0.0,
+        "mean_rotation_deg": float(np.mean([rotation_deg(trajectory[a], trajectory[b]) for a, b in steps]))
+        if steps
+        else 0.0,
     }
     return [store.frame_ids[i] for i in kept], motion
 
 
-def gravity_frame(store, sample_ids: list[str], frame_ids: list[str], poses: dict[str, np.ndarray],
-                  features: dict) -> tuple[dict[str, np.ndarray], dict]:
+def gravity_frame(
+    store, sample_ids: list[str], frame_ids: list[str], poses: dict[str, np.ndarray], features: dict
+) -> tuple[dict[str, np.ndarray], dict]:
     """(poses of `frame_ids` in the estimated gravity frame, what was estimated from the frames
     `sample_ids`). With ground-truth poses of the synthetic world (z up, floor at z = 0) in the
     store, the report holds the errors against them."""
@@ -130,7 +145,12 @@ def gravity_frame(store, sample_ids: list[str], frame_ids: list[str], poses: dic
     shift[2, 3] = -floor
     aligned = {f: shift @ turned[f] for f in frame_ids}
     # the anchored world is the first camera's frame: `up` is seen from the first camera
-    report = {"up_in_first_camera": up.tolist(), "first_camera_height_m": -floor, "up_error_deg": None, "height_error_m": None}
+    report = {
+        "up_in_first_camera": up.tolist(),
+        "first_camera_height_m": -floor,
+        "up_error_deg": None,
+        "height_error_m": None,
+    }
     if store.meta.has_poses and store.meta.dataset == "synthetic":  # a world known to be z up, floor at 0
         truth = store.poses_gt()[frame_ids[0]]
         true_up = truth[:3, :3].T @ np.array([0.0, 0.0, 1.0])
@@ -141,8 +161,12 @@ def gravity_frame(store, sample_ids: list[str], frame_ids: list[str], poses: dic
 
 def world_frame(frame_ids: list[str], poses: dict[str, np.ndarray]) -> tuple[dict[str, np.ndarray], dict]:
     """The trajectory as it is (gravity: world): the synthetic world's z up and floor at 0."""
-    return {f: poses[f] for f in frame_ids}, {"up_in_first_camera": None, "first_camera_height_m": None,
-                                              "up_error_deg": None, "height_error_m": None}
+    return {f: poses[f] for f in frame_ids}, {
+        "up_in_first_camera": None,
+        "first_camera_height_m": None,
+        "up_error_deg": None,
+        "height_error_m": None,
+    }
 
 
 def write_frame_subset(store, frame_ids: list[str], root: str | Path) -> None:
@@ -151,9 +175,13 @@ def write_frame_subset(store, frame_ids: list[str], root: str | Path) -> None:
     keep = set(frame_ids)
     meta = store.meta
     index = {f: i for i, f in enumerate(meta.frame_ids)}
-    subset = replace(meta, frame_ids=list(frame_ids), timestamps=[meta.timestamps[index[f]] for f in frame_ids],
-                     keyframes=[k for k in meta.keyframes if k in keep],
-                     evaluation_only=[k for k in meta.evaluation_only if k in keep])
+    subset = replace(
+        meta,
+        frame_ids=list(frame_ids),
+        timestamps=[meta.timestamps[index[f]] for f in frame_ids],
+        keyframes=[k for k in meta.keyframes if k in keep],
+        evaluation_only=[k for k in meta.evaluation_only if k in keep],
+    )
     with atomic_directory(root) as tmp:
         for sub in ("color", "depth", "labels", "gt", "instances"):
             source = store.root / sub

@@ -45,11 +45,16 @@ class FusedPixels:
         """Per-voxel sum of a per-fused-pixel quantity (P,) or (P, K)."""
         if values.ndim == 1:
             return np.bincount(self.voxel, weights=values, minlength=self.n_voxels)
-        return np.stack([np.bincount(self.voxel, weights=values[:, k], minlength=self.n_voxels) for k in range(values.shape[1])], axis=1)
+        return np.stack(
+            [np.bincount(self.voxel, weights=values[:, k], minlength=self.n_voxels) for k in range(values.shape[1])],
+            axis=1,
+        )
 
     def votes(self, labels: np.ndarray, n_labels: int) -> np.ndarray:
         """(V, n_labels) count of each label among a voxel's fused pixels."""
-        return np.bincount(self.voxel * n_labels + labels.astype(np.int64), minlength=self.n_voxels * n_labels).reshape(self.n_voxels, n_labels)
+        return np.bincount(self.voxel * n_labels + labels.astype(np.int64), minlength=self.n_voxels * n_labels).reshape(
+            self.n_voxels, n_labels
+        )
 
 
 def voxel_keys(points: np.ndarray, voxel_size: float) -> np.ndarray:
@@ -69,8 +74,14 @@ def unpack_keys(packed: np.ndarray) -> np.ndarray:
     return np.stack([(packed >> 42) & mask, (packed >> 21) & mask, packed & mask], axis=1) - _OFFSET
 
 
-def fuse_frames(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], intr: Intrinsics, voxel_size: float,
-                pixel_stride: int = 1, min_depth: float = 0.1, max_depth: float = 10.0) -> FusedPixels:
+def fuse_frames(
+    frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]],
+    intr: Intrinsics,
+    voxel_size: float,
+    pixel_stride: int = 1,
+    min_depth: float = 0.1,
+    max_depth: float = 10.0,
+) -> FusedPixels:
     """frames: (color (H, W, 3) uint8, depth metres (H, W), camera-to-world pose) in order.
     Every `pixel_stride`-th pixel along rows and columns with valid depth is fused."""
     sample = np.zeros((intr.height, intr.width), dtype=bool)
@@ -79,7 +90,9 @@ def fuse_frames(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], int
     for index, (color, depth, pose) in enumerate(frames):
         valid = sample & (depth >= min_depth) & (depth <= max_depth)
         flat = np.flatnonzero(valid)
-        world = transform_points(np.asarray(pose, dtype=np.float64), backproject(depth, intr).reshape(-1, 3)[flat].astype(np.float64))
+        world = transform_points(
+            np.asarray(pose, dtype=np.float64), backproject(depth, intr).reshape(-1, 3)[flat].astype(np.float64)
+        )
         frame_of.append(np.full(len(flat), index, dtype=np.int32))
         flat_of.append(flat)
         packed.append(pack_keys(voxel_keys(world, voxel_size)))
@@ -91,7 +104,21 @@ def fuse_frames(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], int
     count = np.bincount(voxel, minlength=len(unique))
     pts = np.concatenate(points).astype(np.float64)
     rgb = np.concatenate(colors).astype(np.float64)
-    centroid = np.stack([np.bincount(voxel, weights=pts[:, a], minlength=len(unique)) for a in range(3)], axis=1) / count[:, None]
-    mean_rgb = np.stack([np.bincount(voxel, weights=rgb[:, a], minlength=len(unique)) for a in range(3)], axis=1) / count[:, None]
-    return FusedPixels(voxel_size, np.concatenate(frame_of), np.concatenate(flat_of), voxel.astype(np.int64), unpack_keys(unique),
-                       centroid.astype(np.float32), mean_rgb.astype(np.float32), count)
+    centroid = (
+        np.stack([np.bincount(voxel, weights=pts[:, a], minlength=len(unique)) for a in range(3)], axis=1)
+        / count[:, None]
+    )
+    mean_rgb = (
+        np.stack([np.bincount(voxel, weights=rgb[:, a], minlength=len(unique)) for a in range(3)], axis=1)
+        / count[:, None]
+    )
+    return FusedPixels(
+        voxel_size,
+        np.concatenate(frame_of),
+        np.concatenate(flat_of),
+        voxel.astype(np.int64),
+        unpack_keys(unique),
+        centroid.astype(np.float32),
+        mean_rgb.astype(np.float32),
+        count,
+    )

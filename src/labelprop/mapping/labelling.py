@@ -35,7 +35,7 @@ def label_voxels(evidence: VoxelEvidence, fusion: str, crf: dict) -> tuple[np.nd
         return majority_vote(evidence.votes) + 1, 0.0
     if not fusion.startswith("crf_"):
         raise ValueError(f"unknown fusion {fusion!r}: expected one of {FUSIONS}")
-    unary = unary_energy(evidence, fusion[len("crf_"):], crf["probability_floor"])
+    unary = unary_energy(evidence, fusion[len("crf_") :], crf["probability_floor"])
     start = time.perf_counter()
     labels, _ = dense_crf(unary, evidence.centroid, evidence.color, crf)
     return labels + 1, time.perf_counter() - start

@@ -13,21 +13,37 @@ from labelprop.mapping.semantic_map import build_maps
 from labelprop.semantics.training import effective_protocol, test_frames
 
 
-def map_sequence(store, poses, features, segments, classifier, params: dict, classes: ClassSet, n_scenes: int, outputs) -> dict:
+def map_sequence(
+    store, poses, features, segments, classifier, params: dict, classes: ClassSet, n_scenes: int, outputs
+) -> dict:
     """outputs: .arrays (npz), .metrics (json), .ply (ours), .baseline_ply. Returns the metrics."""
     protocol = params["classifier"]["protocol"]
     keyframes = [store.frame_ids.index(k) for k in store.keyframes]
     tests = test_frames(len(store.frame_ids), keyframes, protocol, n_scenes)
     maps, confusion = build_maps(store, poses, features, segments, classifier, params, tests)
     fused = maps.fused
-    write_map_arrays(outputs.arrays, {"centroid": fused.centroid, "color": fused.color, "count": fused.count,
-                                      "truth": maps.truth, "baseline": maps.baseline, "ours": maps.ours})
+    write_map_arrays(
+        outputs.arrays,
+        {
+            "centroid": fused.centroid,
+            "color": fused.color,
+            "count": fused.count,
+            "truth": maps.truth,
+            "baseline": maps.baseline,
+            "ours": maps.ours,
+        },
+    )
     write_labelled_ply(outputs.ply, fused.centroid, maps.ours, classes.colors)
     write_labelled_ply(outputs.baseline_ply, fused.centroid, maps.baseline, classes.colors)
     metrics = {
-        "baseline": maps.accuracy(maps.baseline), "ours": maps.accuracy(maps.ours), "voxels": fused.n_voxels,
-        "voxels_with_truth": int(np.sum(maps.truth > 0)), "fused_pixels": int(len(fused.voxel)),
-        "crf_seconds": maps.crf_seconds, "protocol": effective_protocol(protocol, n_scenes), "test_frames": len(tests),
+        "baseline": maps.accuracy(maps.baseline),
+        "ours": maps.accuracy(maps.ours),
+        "voxels": fused.n_voxels,
+        "voxels_with_truth": int(np.sum(maps.truth > 0)),
+        "fused_pixels": int(len(fused.voxel)),
+        "crf_seconds": maps.crf_seconds,
+        "protocol": effective_protocol(protocol, n_scenes),
+        "test_frames": len(tests),
         "confusion": confusion.tolist(),
     }
     atomic_write_text(outputs.metrics, json.dumps(metrics, indent=1) + "\n")

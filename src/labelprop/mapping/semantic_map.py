@@ -20,7 +20,7 @@ from labelprop.mapping.labelling import label_voxels, voxel_accuracy
 from labelprop.mapping.vote import majority_vote
 from labelprop.segmentation.store import SegmentedSequence
 from labelprop.semantics.classifier import SegmentClassifier
-from labelprop.semantics.sequence import SequenceFeatures, SegmentTable
+from labelprop.semantics.sequence import SegmentTable, SequenceFeatures
 from labelprop.semantics.transfer import transfer_sequence
 
 
@@ -59,21 +59,45 @@ def confusion(gt: np.ndarray, predicted: np.ndarray, n_classes: int) -> np.ndarr
 def voxel_truth_votes(fused: FusedPixels, index: int, gt: np.ndarray, n_classes: int) -> np.ndarray:
     """(V, C) ground-truth class counts of the pixels frame `index` fused into each voxel."""
     flat, voxel = fused.pixels_of(index)
-    return np.bincount(voxel * n_classes + gt.reshape(-1)[flat], minlength=fused.n_voxels * n_classes).reshape(-1, n_classes)
+    return np.bincount(voxel * n_classes + gt.reshape(-1)[flat], minlength=fused.n_voxels * n_classes).reshape(
+        -1, n_classes
+    )
 
 
-def build_maps(store, poses: dict, features: SequenceFeatures, consistent: SegmentedSequence, classifier: SegmentClassifier,
-               params: dict, test_frames: list[int], progress: bool = True) -> tuple[SemanticMaps, np.ndarray]:
+def build_maps(
+    store,
+    poses: dict,
+    features: SequenceFeatures,
+    consistent: SegmentedSequence,
+    classifier: SegmentClassifier,
+    params: dict,
+    test_frames: list[int],
+    progress: bool = True,
+) -> tuple[SemanticMaps, np.ndarray]:
     """Both maps of a sequence and the classifier's Table 2 confusion on its test frames."""
     n_labels, n_classes = classifier.n_labels, classifier.n_labels + 1
     if consistent.frame_ids != store.frame_ids or len(features.independent_labels) != len(store.frame_ids):
-        raise InputError(store.root, "segments or features cover other frames than the store: re-run the segmentation and mapping_features rules")
+        raise InputError(
+            store.root,
+            "segments or features cover other frames than the store: re-run the segmentation and mapping_features rules",
+        )
     independent = table_scores(classifier, features.tables["independent"])
     svm_consistent = table_scores(classifier, features.tables["consistent"])
-    transferred = transfer_sequence(svm_consistent, [consistent.inherited(k).astype(np.int64) for k in range(len(store.frame_ids))], params["transfer"]["c"])
+    transferred = transfer_sequence(
+        svm_consistent,
+        [consistent.inherited(k).astype(np.int64) for k in range(len(store.frame_ids))],
+        params["transfer"]["c"],
+    )
 
     frames = [(store.color(f), store.depth_m(f), poses[f]) for f in store.frame_ids]
-    fused = fuse_frames(frames, store.intrinsics, params["voxel_size"], params["pixel_stride"], params["features"]["min_depth_m"], params["features"]["max_depth_m"])
+    fused = fuse_frames(
+        frames,
+        store.intrinsics,
+        params["voxel_size"],
+        params["pixel_stride"],
+        params["features"]["min_depth_m"],
+        params["features"]["max_depth_m"],
+    )
     floor = params["crf"]["probability_floor"]
     baseline_evidence = EvidenceAccumulator(fused, n_labels, floor)
     ours_evidence = EvidenceAccumulator(fused, n_labels, floor)

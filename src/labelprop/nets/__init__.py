@@ -9,7 +9,19 @@ from labelprop.nets.training import TrainResult, load_model, save_model, train_s
 from labelprop.nets.trainsets import TRAINSETS, TrainingSequence, build_training_sets, propagation_intervals
 
 __all__ = [
-    "LabelledImages", "Sample", "SegNet", "TRAINSETS", "TrainResult", "TrainingSequence",
-    "build_segnet", "build_training_sets", "class_pixel_counts", "load_model", "median_frequency_weights",
-    "predict_labels", "propagation_intervals", "save_model", "train_segnet",
+    "LabelledImages",
+    "Sample",
+    "SegNet",
+    "TRAINSETS",
+    "TrainResult",
+    "TrainingSequence",
+    "build_segnet",
+    "build_training_sets",
+    "class_pixel_counts",
+    "load_model",
+    "median_frequency_weights",
+    "predict_labels",
+    "propagation_intervals",
+    "save_model",
+    "train_segnet",
 ]

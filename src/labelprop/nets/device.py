@@ -17,6 +17,7 @@ def select_device(name: str = "auto") -> torch.device:
         raise ValueError(f"segnet.device={name} but no CUDA GPU is available; use device=auto or cpu")
     return torch.device(name)
 
+
 @contextlib.contextmanager
 def deterministic(seed: int, num_threads: int, device: torch.device):
     """Fixed seeds and deterministic kernels within the block; torch's global thread count and
@@ -31,6 +32,7 @@ def deterministic(seed: int, num_threads: int, device: torch.device):
         torch.set_num_threads(threads)
         torch.use_deterministic_algorithms(flag, warn_only=warn)
         torch.utils.deterministic.fill_uninitialized_memory = fill
+
 
 def make_deterministic(seed: int, num_threads: int, device: torch.device) -> None:
     """Fixed seeds and deterministic kernels (CUDA only warns where an op has none)."""

@@ -49,8 +49,17 @@ def planned_runs(settings: dict) -> list[dict]:
     with the same set, iterations and seed are one model (GT under both schedules when the equal
     budget is the small sets' iterations), so `unique_models` trains it once."""
     seeds = list(dict.fromkeys(int(s) for s in settings["seeds"]))
-    return [{"schedule": schedule, "trainset": trainset, "iterations": iterations_for(trainset, settings, schedule), "seed": seed}
-            for schedule in schedules(settings) for trainset in settings["trainsets"] for seed in seeds]
+    return [
+        {
+            "schedule": schedule,
+            "trainset": trainset,
+            "iterations": iterations_for(trainset, settings, schedule),
+            "seed": seed,
+        }
+        for schedule in schedules(settings)
+        for trainset in settings["trainsets"]
+        for seed in seeds
+    ]
 
 
 def unique_models(runs: list[dict]) -> list[tuple[str, int, int]]:
@@ -68,7 +77,16 @@ def class_weights(data: LabelledImages, balancing: str) -> np.ndarray:
     raise ValueError(f"segnet.class_balancing must be median_frequency or none, found {balancing!r}")
 
 
-def train_on(samples: list[Sample], trainset: str, n_classes: int, settings: dict, iterations: int, model_path, checkpoint_dir=None, progress=True) -> TrainResult:
+def train_on(
+    samples: list[Sample],
+    trainset: str,
+    n_classes: int,
+    settings: dict,
+    iterations: int,
+    model_path,
+    checkpoint_dir=None,
+    progress=True,
+) -> TrainResult:
     """Train on one training set for `iterations` and save the model (with its class weights) to `model_path`."""
     if not samples:
         raise ValueError(f"training set {trainset} is empty: check the training sequences and their propagated labels")
@@ -81,7 +99,9 @@ def train_on(samples: list[Sample], trainset: str, n_classes: int, settings: dic
     return result
 
 
-def predict_test_keyframes(model_path, stores: list[FrameStore], out_dir, classes: ClassSet, settings: dict, progress=True) -> list[tuple[np.ndarray, np.ndarray]]:
+def predict_test_keyframes(
+    model_path, stores: list[FrameStore], out_dir, classes: ClassSet, settings: dict, progress=True
+) -> list[tuple[np.ndarray, np.ndarray]]:
     """Predict every annotated keyframe of the test stores, write them as indexed PNGs under
     out_dir/<sequence>/<frame_id>.png, and return (annotation, prediction) pairs."""
     device = select_device(settings["device"])
@@ -90,9 +110,13 @@ def predict_test_keyframes(model_path, stores: list[FrameStore], out_dir, classe
     with atomic_directory(out_dir) as tmp:
         for store in stores:
             frames = store.keyframes
-            for start in tqdm(range(0, len(frames), settings["eval_batch_size"]), desc=f"predict {store.name}", disable=not progress):
+            for start in tqdm(
+                range(0, len(frames), settings["eval_batch_size"]), desc=f"predict {store.name}", disable=not progress
+            ):
                 chunk = frames[start : start + settings["eval_batch_size"]]
-                predicted = predict_labels(model, [store.color(f) for f in chunk], tuple(meta["size"]), device, len(chunk))
+                predicted = predict_labels(
+                    model, [store.color(f) for f in chunk], tuple(meta["size"]), device, len(chunk)
+                )
                 for frame_id, labels in zip(chunk, predicted):
                     write_label(Path(tmp) / store.name / f"{frame_id}.png", labels, classes.palette)
                     pairs.append((store.label(frame_id), labels))

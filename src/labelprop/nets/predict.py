@@ -8,8 +8,8 @@ import numpy as np
 import torch
 from torch.nn import functional as F
 
-from labelprop.nets.data import normalize, resize_color
 from labelprop.memory import keep_freed_memory
+from labelprop.nets.data import normalize, resize_color
 from labelprop.nets.segnet import SegNet
 
 
@@ -20,7 +20,9 @@ def best_labels(logits: torch.Tensor, shape: tuple[int, int]) -> np.ndarray:
 
 
 @torch.inference_mode()
-def predict_labels(model: SegNet, frames: list[np.ndarray], size: tuple[int, int], device="cpu", batch_size: int = 8) -> list[np.ndarray]:
+def predict_labels(
+    model: SegNet, frames: list[np.ndarray], size: tuple[int, int], device="cpu", batch_size: int = 8
+) -> list[np.ndarray]:
     """RGB frames (H, W, 3) uint8 -> (H, W) uint8 predicted class ids, each at its own size.
     Frames of one size share a forward pass and one upsampling, `batch_size` at a time."""
     model.eval()

@@ -45,7 +45,9 @@ def max_unpool2x2(x: torch.Tensor, indices: torch.Tensor, like: torch.Tensor) ->
     indices whose gradient is a gather. Both are deterministic on CPU (PyTorch flags
     max_unpool2d as nondeterministic), take one pass each, and keep `like`'s memory layout, so
     the next convolution needs no channels-last copy."""
-    return torch.ops.aten.max_pool2d_with_indices_backward(x, like.detach(), [2, 2], [2, 2], [0, 0], [1, 1], False, indices)
+    return torch.ops.aten.max_pool2d_with_indices_backward(
+        x, like.detach(), [2, 2], [2, 2], [0, 0], [1, 1], False, indices
+    )
 
 
 class DecoderStage(nn.Module):
@@ -61,7 +63,13 @@ class DecoderStage(nn.Module):
 
 
 class SegNet(nn.Module):
-    def __init__(self, n_classes: int, widths: Sequence[int] = VGG16_WIDTHS, convs: Sequence[int] = VGG16_CONVS, in_channels: int = 3):
+    def __init__(
+        self,
+        n_classes: int,
+        widths: Sequence[int] = VGG16_WIDTHS,
+        convs: Sequence[int] = VGG16_CONVS,
+        in_channels: int = 3,
+    ):
         super().__init__()
         if len(widths) != len(convs) or not widths:
             raise ValueError(f"widths {list(widths)} and convs {list(convs)} must be non-empty and of equal length")

@@ -22,8 +22,8 @@ from torch import nn
 from tqdm import tqdm
 
 from labelprop.io.atomic import atomic_path
-from labelprop.nets.data import LabelledImages
 from labelprop.memory import keep_freed_memory
+from labelprop.nets.data import LabelledImages
 from labelprop.nets.device import deterministic, select_device
 from labelprop.nets.segnet import SegNet, build_segnet
 
@@ -40,7 +40,9 @@ class TrainResult:
 
 def make_optimizer(model: nn.Module, settings: dict) -> torch.optim.Optimizer:
     if settings["optimizer"] == "sgd":
-        return torch.optim.SGD(model.parameters(), lr=settings["lr"], momentum=settings["momentum"], weight_decay=settings["weight_decay"])
+        return torch.optim.SGD(
+            model.parameters(), lr=settings["lr"], momentum=settings["momentum"], weight_decay=settings["weight_decay"]
+        )
     if settings["optimizer"] == "adam":
         return torch.optim.Adam(model.parameters(), lr=settings["lr"], weight_decay=settings["weight_decay"])
     raise ValueError(f"segnet.optimizer must be sgd or adam, found {settings['optimizer']!r}")
@@ -76,7 +78,9 @@ def weighted_loss(logits: torch.Tensor, target: torch.Tensor, weights: torch.Ten
 def _one_hot_weighted_loss(logits: torch.Tensor, target: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
     """The same loss from elementwise products and sums only: CUDA's weighted NLL kernels add
     with atomics in a varying order, so two GPU runs would drift apart in the last bits."""
-    picked = (nn.functional.log_softmax(logits, dim=1) * nn.functional.one_hot(target, logits.shape[1]).permute(0, 3, 1, 2)).sum(dim=1)
+    picked = (
+        nn.functional.log_softmax(logits, dim=1) * nn.functional.one_hot(target, logits.shape[1]).permute(0, 3, 1, 2)
+    ).sum(dim=1)
     pixel_weights = weights[target] * (target != 0)
     return -(pixel_weights * picked).sum() / pixel_weights.sum()
 
@@ -89,7 +93,15 @@ def batch_plan(seed: int, iteration: int, n_samples: int, batch_size: int, hflip
 
 
 def run_key(settings: dict, data: LabelledImages, weights: np.ndarray, iterations: int) -> str:
-    blob = json.dumps({"settings": settings, "samples": [s.to_dict() for s in data.samples], "weights": [round(float(w), 9) for w in weights], "iterations": iterations}, sort_keys=True)
+    blob = json.dumps(
+        {
+            "settings": settings,
+            "samples": [s.to_dict() for s in data.samples],
+            "weights": [round(float(w), 9) for w in weights],
+            "iterations": iterations,
+        },
+        sort_keys=True,
+    )
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
 
 
@@ -103,7 +115,16 @@ def save_torch(path: Path, obj) -> None:
 
 
 def save_checkpoint(path: Path, key: str, iteration: int, model, optimizer, losses) -> None:
-    save_torch(path, {"key": key, "iteration": iteration, "model": model.state_dict(), "optimizer": optimizer.state_dict(), "losses": losses})
+    save_torch(
+        path,
+        {
+            "key": key,
+            "iteration": iteration,
+            "model": model.state_dict(),
+            "optimizer": optimizer.state_dict(),
+            "losses": losses,
+        },
+    )
 
 
 def train_segnet(
@@ -162,7 +183,13 @@ def _train(data, weights, settings, iterations, device, checkpoint_dir, progress
 
 def save_model(path: str | Path, model: SegNet, settings: dict, weights: np.ndarray, size: tuple[int, int]) -> None:
     """Weights plus what is needed to rebuild the network and read images for it."""
-    meta = {"n_classes": model.n_classes, "widths": list(settings["widths"]), "convs": list(settings["convs"]), "size": list(size), "class_weights": [float(w) for w in weights]}
+    meta = {
+        "n_classes": model.n_classes,
+        "widths": list(settings["widths"]),
+        "convs": list(settings["convs"]),
+        "size": list(size),
+        "class_weights": [float(w) for w in weights],
+    }
     save_torch(path, {"meta": meta, "model": {k: v.cpu() for k, v in model.state_dict().items()}})
 
 

@@ -51,14 +51,20 @@ def propagation_intervals(frame_ids: list[str], keyframes: list[str]) -> list[li
 def _propagated(seq: TrainingSequence, frame_id: str) -> Sample:
     path = Path(seq.propagated_dir) / "labels" / f"{frame_id}.png"
     if not path.is_file():
-        raise InputError(path, f"propagated label of frame {frame_id} of {seq.store.name} is missing; run the propagation "
-                               "stage for this sequence (propagation.frame_every must divide segnet.prop_large_every)")
+        raise InputError(
+            path,
+            f"propagated label of frame {frame_id} of {seq.store.name} is missing; run the propagation "
+            "stage for this sequence (propagation.frame_every must divide segnet.prop_large_every)",
+        )
     return Sample(str(seq.store.color_path(frame_id)), str(path), seq.store.name, frame_id, "prop")
 
 
 def _keyframe(seq: TrainingSequence, frame_id: str) -> Sample:
     if frame_id not in seq.store.keyframes:
-        raise InputError(seq.store.root / "sequence.json", f"split keyframe {frame_id} is not an annotated keyframe of {seq.store.name}; re-run the split")
+        raise InputError(
+            seq.store.root / "sequence.json",
+            f"split keyframe {frame_id} is not an annotated keyframe of {seq.store.name}; re-run the split",
+        )
     path = seq.store.root / "labels" / f"{frame_id}.png"
     return Sample(str(seq.store.color_path(frame_id)), str(path), seq.store.name, frame_id, "gt")
 
@@ -78,7 +84,13 @@ def build_training_sets(sequences: list[TrainingSequence], seed: int, every: int
             small.append(_propagated(seq, labelled[int(rng.integers(len(labelled)))]))
         keep = set(seq.propagate)
         large += [_propagated(seq, f) for i, f in enumerate(ids) if i % every == 0 and f not in keep]
-    return {"gt": gt, "prop-small": small, "prop-large": large, "gt+prop-small": gt + small, "gt+prop-large": gt + large}
+    return {
+        "gt": gt,
+        "prop-small": small,
+        "prop-large": large,
+        "gt+prop-small": gt + small,
+        "gt+prop-large": gt + large,
+    }
 
 
 def trainsets_to_json(sets: dict[str, list[Sample]], settings: dict) -> dict:
@@ -87,5 +99,7 @@ def trainsets_to_json(sets: dict[str, list[Sample]], settings: dict) -> dict:
 
 def trainset_from_json(manifest: dict, name: str, where=None) -> list[Sample]:
     if name not in manifest.get("sets", {}):
-        raise InputError(where, f"training set {name!r} is not in the manifest (has {sorted(manifest.get('sets', {}))})")
+        raise InputError(
+            where, f"training set {name!r} is not in the manifest (has {sorted(manifest.get('sets', {}))})"
+        )
     return [Sample.from_dict(d) for d in manifest["sets"][name]]

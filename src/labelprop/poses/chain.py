@@ -79,7 +79,9 @@ def plausible(motion: np.ndarray, cfg: dict) -> bool:
     """Finite, and within the per-frame translation and rotation a hand-held sensor can make."""
     if not np.all(np.isfinite(motion)) or not np.allclose(motion[:3, :3].T @ motion[:3, :3], np.eye(3), atol=1e-4):
         return False
-    return bool(np.linalg.norm(motion[:3, 3]) <= cfg["max_translation_m"] and rotation_deg(motion) <= cfg["max_rotation_deg"])
+    return bool(
+        np.linalg.norm(motion[:3, 3]) <= cfg["max_translation_m"] and rotation_deg(motion) <= cfg["max_rotation_deg"]
+    )
 
 
 def chain_trajectory(frames: Iterable[Frame], estimator: Estimator, cfg: dict, total: int | None = None):

@@ -33,7 +33,8 @@ def icp_image(depth_m: np.ndarray, color: np.ndarray, size: tuple[int, int]) -> 
         color = cv2.resize(color, size, interpolation=cv2.INTER_AREA)
     color = np.ascontiguousarray(color, dtype=np.float32) / 255.0
     return o3d.t.geometry.RGBDImage(
-        o3d.t.geometry.Image(o3d.core.Tensor(color)), o3d.t.geometry.Image(o3d.core.Tensor(np.ascontiguousarray(depth_m, dtype=np.float32)))
+        o3d.t.geometry.Image(o3d.core.Tensor(color)),
+        o3d.t.geometry.Image(o3d.core.Tensor(np.ascontiguousarray(depth_m, dtype=np.float32))),
     )
 
 
@@ -44,7 +45,9 @@ class IcpResult:
     rmse: float  # of those correspondences, metres
 
 
-def icp(source: o3d.t.geometry.RGBDImage, target: o3d.t.geometry.RGBDImage, intr: Intrinsics, init: np.ndarray, cfg: dict) -> IcpResult:
+def icp(
+    source: o3d.t.geometry.RGBDImage, target: o3d.t.geometry.RGBDImage, intr: Intrinsics, init: np.ndarray, cfg: dict
+) -> IcpResult:
     """Point-to-plane or coloured projective ICP from `init`; `intr` is that of the resized images."""
     if cfg["method"] not in LOSSES:
         raise ValueError(f"poses.icp.method must be point_to_plane or colored, found {cfg['method']!r}")
@@ -52,10 +55,20 @@ def icp(source: o3d.t.geometry.RGBDImage, target: o3d.t.geometry.RGBDImage, intr
     k = o3d.core.Tensor(np.array([[intr.fx, 0, intr.cx], [0, intr.fy, intr.cy], [0, 0, 1]], dtype=np.float64))
     iterations = int(cfg["iterations"])
     criteria = [ODO.OdometryConvergenceCriteria(max(1, iterations // d)) for d in (1, 2, 4)]  # coarse to fine
-    loss = ODO.OdometryLossParams(depth_outlier_trunc=cfg["max_distance_m"], depth_huber_delta=0.99 * cfg["max_distance_m"])  # squared loss inside (Open3D warns when equal)
+    loss = ODO.OdometryLossParams(
+        depth_outlier_trunc=cfg["max_distance_m"], depth_huber_delta=0.99 * cfg["max_distance_m"]
+    )  # squared loss inside (Open3D warns when equal)
     try:
         result = ODO.rgbd_odometry_multi_scale(
-            source, target, k, o3d.core.Tensor(np.asarray(init, dtype=np.float64)), 1.0, 1e3, criteria, LOSSES[cfg["method"]], loss
+            source,
+            target,
+            k,
+            o3d.core.Tensor(np.asarray(init, dtype=np.float64)),
+            1.0,
+            1e3,
+            criteria,
+            LOSSES[cfg["method"]],
+            loss,
         )
     except RuntimeError:  # a singular system: too little structure to constrain the motion
         return IcpResult(np.asarray(init, dtype=float), 0.0, float("inf"))

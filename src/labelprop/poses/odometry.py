@@ -22,11 +22,12 @@ from labelprop.poses.features import DescriptorMatcher, Keypoints, detect_corner
 from labelprop.poses.icp import icp, icp_image, icp_size
 from labelprop.poses.rigid import RigidFit, ransac_rigid
 
-
 KEYPOINT_USE = ("fallback", "always")  # when descriptor matches join the tracked corners
 
 
-def lift(points: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, edge_ratio: float = 0.03) -> tuple[np.ndarray, np.ndarray]:
+def lift(
+    points: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, edge_ratio: float = 0.03
+) -> tuple[np.ndarray, np.ndarray]:
     """Pixels (N, 2) -> camera points (N, 3) and a validity mask.
 
     Depth is interpolated bilinearly at the sub-pixel position. A point is valid where its 3x3
@@ -46,8 +47,10 @@ def lift(points: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, edge_ratio: 
     fx = np.clip(points[:, 0] - x0, 0, 1)
     fy = np.clip(points[:, 1] - y0, 0, 1)
     z = (
-        depth_m[y0, x0] * (1 - fx) * (1 - fy) + depth_m[y0, x0 + 1] * fx * (1 - fy)
-        + depth_m[y0 + 1, x0] * (1 - fx) * fy + depth_m[y0 + 1, x0 + 1] * fx * fy
+        depth_m[y0, x0] * (1 - fx) * (1 - fy)
+        + depth_m[y0, x0 + 1] * fx * (1 - fy)
+        + depth_m[y0 + 1, x0] * (1 - fx) * fy
+        + depth_m[y0 + 1, x0 + 1] * fx * fy
     )
     xyz = np.stack([(points[:, 0] - intr.cx) * z / intr.fx, (points[:, 1] - intr.cy) * z / intr.fy, z], axis=1)
     return xyz.astype(np.float64), valid
@@ -114,7 +117,9 @@ class FeatureOdometry:
         self.intr, self.cfg = intr, cfg
         self.fcfg, self.rcfg, self.icfg = cfg["features"], cfg["ransac"], cfg["icp"]
         if self.fcfg["keypoints"] not in KEYPOINT_USE:
-            raise ValueError(f"poses.features.keypoints must be one of {KEYPOINT_USE}, found {self.fcfg['keypoints']!r}")
+            raise ValueError(
+                f"poses.features.keypoints must be one of {KEYPOINT_USE}, found {self.fcfg['keypoints']!r}"
+            )
         self.matcher = DescriptorMatcher(self.fcfg)
         self.rng = np.random.default_rng(self.rcfg["seed"])
         self.icp_size = icp_size(intr, float(self.icfg["scale"]))
@@ -161,7 +166,11 @@ class FeatureOdometry:
 
     def _enough(self, fit: RigidFit | None, pairs: _Pairs) -> bool:
         r = self.rcfg
-        return fit is not None and fit.n_inliers >= r["min_inliers"] and fit.n_inliers >= r["min_inlier_ratio"] * len(pairs.src)
+        return (
+            fit is not None
+            and fit.n_inliers >= r["min_inliers"]
+            and fit.n_inliers >= r["min_inlier_ratio"] * len(pairs.src)
+        )
 
     def _keypoint_pairs(self, data: _FrameData) -> tuple[np.ndarray, np.ndarray]:
         """Descriptor matches between the reference's keypoints and the current frame's, in 3D."""

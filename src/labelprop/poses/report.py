@@ -13,7 +13,15 @@ from labelprop.io import FrameStore, atomic_write_text, read_tum_poses
 from labelprop.poses.trajectory import trajectory_error
 from labelprop.tables import write_table
 
-SUMMARY_KEYS = ("frames", "path_length_m", "ate_rmse_m", "ate_percent_of_path", "ate_max_m", "rpe_trans_rmse_m", "rpe_rot_rmse_deg")
+SUMMARY_KEYS = (
+    "frames",
+    "path_length_m",
+    "ate_rmse_m",
+    "ate_percent_of_path",
+    "ate_max_m",
+    "rpe_trans_rmse_m",
+    "rpe_rot_rmse_deg",
+)
 
 
 def sequence_errors(store: FrameStore, pose_files: dict, status_files: dict, delta: int = 1):
@@ -27,12 +35,20 @@ def sequence_errors(store: FrameStore, pose_files: dict, status_files: dict, del
     for method, path in pose_files.items():
         stamps, estimated = read_tum_poses(path)
         if len(estimated) != len(store.frame_ids):
-            raise InputError(path, f"{len(estimated)} poses for {len(store.frame_ids)} frames of {store.name}: re-run the poses stage")
+            raise InputError(
+                path,
+                f"{len(estimated)} poses for {len(store.frame_ids)} frames of {store.name}: re-run the poses stage",
+            )
         trajectories[method] = estimated
         status = json.loads(Path(status_files[method]).read_text())
         counts = status["counts"]
         flagged = sum(counts.get(k, 0) for k in ("insufficient_depth", "identical_frame", "tracking_lost"))
-        entry = {"counts": counts, "guessed_frames": flagged, "icp_frames": counts.get("icp", 0), "anchor": status["anchor"]}
+        entry = {
+            "counts": counts,
+            "guessed_frames": flagged,
+            "icp_frames": counts.get("icp", 0),
+            "anchor": status["anchor"],
+        }
         if gt is not None:
             entry.update(trajectory_error(stamps, estimated, gt, delta))
         errors[method] = entry
@@ -57,14 +73,21 @@ def poses_table(sequences: list[str], error_files: list[str | Path], csv_path, m
         totals = []
         for method, group in frame.groupby("method", sort=False):
             path = group["path_length_m"].sum()
-            totals.append({
-                "sequence": "all (mean)", "method": method, "frames": group["frames"].sum(), "path_length_m": path,
-                "ate_rmse_m": group["ate_rmse_m"].mean(),
-                "ate_percent_of_path": 100.0 * group["ate_rmse_m"].sum() / path if path > 0 else np.nan,
-                "ate_max_m": group["ate_max_m"].max(), "rpe_trans_rmse_m": group["rpe_trans_rmse_m"].mean(),
-                "rpe_rot_rmse_deg": group["rpe_rot_rmse_deg"].mean(),
-                "guessed_frames": group["guessed_frames"].sum(), "icp_frames": group["icp_frames"].sum(),
-            })
+            totals.append(
+                {
+                    "sequence": "all (mean)",
+                    "method": method,
+                    "frames": group["frames"].sum(),
+                    "path_length_m": path,
+                    "ate_rmse_m": group["ate_rmse_m"].mean(),
+                    "ate_percent_of_path": 100.0 * group["ate_rmse_m"].sum() / path if path > 0 else np.nan,
+                    "ate_max_m": group["ate_max_m"].max(),
+                    "rpe_trans_rmse_m": group["rpe_trans_rmse_m"].mean(),
+                    "rpe_rot_rmse_deg": group["rpe_rot_rmse_deg"].mean(),
+                    "guessed_frames": group["guessed_frames"].sum(),
+                    "icp_frames": group["icp_frames"].sum(),
+                }
+            )
         frame = pd.concat([frame, pd.DataFrame(totals)], ignore_index=True)
     notes = (
         "ATE: RMSE of camera positions after the least-squares rigid alignment (Umeyama, no scale) to ground truth; "

@@ -24,7 +24,9 @@ class RgbdOdometry:
         self.scale = float(cfg["rgbd_scale"])
         small = intr.scaled(max(1, round(intr.width * self.scale)), max(1, round(intr.height * self.scale)))
         self.size = (small.width, small.height)
-        self.intrinsic = o3d.camera.PinholeCameraIntrinsic(small.width, small.height, small.fx, small.fy, small.cx, small.cy)
+        self.intrinsic = o3d.camera.PinholeCameraIntrinsic(
+            small.width, small.height, small.fx, small.fy, small.cx, small.cy
+        )
         self.option = ODO.OdometryOption(
             iteration_number_per_pyramid_level=o3d.utility.IntVector([20, 10, 5]),
             depth_diff_max=cfg["rgbd_max_depth_diff_m"],
@@ -56,7 +58,12 @@ class RgbdOdometry:
         init = invert_rigid(guess) @ self.prev_pose  # previous camera -> current camera
         # Open3D returns the transform taking source (current) points into the target (previous) frame
         ok, transform, _ = ODO.compute_rgbd_odometry(
-            current, self.prev, self.intrinsic, invert_rigid(init), ODO.RGBDOdometryJacobianFromHybridTerm(), self.option
+            current,
+            self.prev,
+            self.intrinsic,
+            invert_rigid(init),
+            ODO.RGBDOdometryJacobianFromHybridTerm(),
+            self.option,
         )
         if not ok:
             return None

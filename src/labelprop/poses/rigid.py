@@ -82,7 +82,11 @@ def ransac_rigid(
         return None
     rng = rng or np.random.default_rng(0)
     # three distinct indices per hypothesis
-    picks = np.stack([rng.choice(n, 3, replace=False) for _ in range(iterations)]) if n < 12 else _distinct_triples(rng, n, iterations)
+    picks = (
+        np.stack([rng.choice(n, 3, replace=False) for _ in range(iterations)])
+        if n < 12
+        else _distinct_triples(rng, n, iterations)
+    )
     hypotheses = kabsch_batch(src[picks], dst[picks])
     # squared residuals of every correspondence under every hypothesis, (K, n)
     moved = np.matmul(hypotheses[:, :3, :3], src.T) + hypotheses[:, :3, 3:]

@@ -33,7 +33,12 @@ class PoseResult:
 
     def summary(self) -> dict:
         counts = Counter(s.flag or s.status for s in self.statuses)
-        return {"method": self.method, "anchor": self.anchor, "frames": len(self.frame_ids), "counts": dict(sorted(counts.items()))}
+        return {
+            "method": self.method,
+            "anchor": self.anchor,
+            "frames": len(self.frame_ids),
+            "counts": dict(sorted(counts.items())),
+        }
 
 
 def make_estimator(method: str, intr: Intrinsics, cfg: dict):
@@ -60,7 +65,14 @@ def estimate_store(store: FrameStore, method: str, cfg: dict) -> PoseResult:
         anchor = store.poses_gt()[store.frame_ids[0]]
     frames = ((f, store.color(f), store.depth_m(f)) for f in store.frame_ids)
     poses, statuses = estimate_frames(frames, store.intrinsics, method, cfg, anchor, total=len(store.frame_ids))
-    result = PoseResult(method, list(store.frame_ids), list(store.meta.timestamps), poses, statuses, "identity" if anchor is None else "gt_first")
+    result = PoseResult(
+        method,
+        list(store.frame_ids),
+        list(store.meta.timestamps),
+        poses,
+        statuses,
+        "identity" if anchor is None else "gt_first",
+    )
     log.info("%s %s: %s", store.name, method, result.summary()["counts"])
     return result
 

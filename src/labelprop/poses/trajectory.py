@@ -31,7 +31,10 @@ def trajectory_error(timestamps, estimated: np.ndarray, reference: np.ndarray, d
     """ATE RMSE (m, after alignment), RPE translation (m) and rotation (deg) per frame pair, path length."""
     estimated, reference = np.asarray(estimated), np.asarray(reference)
     if estimated.shape != reference.shape or estimated.ndim != 3 or len(estimated) != len(timestamps):
-        raise InputError(None, f"trajectories differ in length: {len(estimated)} estimated vs {len(reference)} reference poses (one per frame needed)")
+        raise InputError(
+            None,
+            f"trajectories differ in length: {len(estimated)} estimated vs {len(reference)} reference poses (one per frame needed)",
+        )
     ref = _trajectory(timestamps, reference)
     est = _trajectory(timestamps, estimated)
     aligned = copy.deepcopy(est)
@@ -47,11 +50,16 @@ def trajectory_error(timestamps, estimated: np.ndarray, reference: np.ndarray, d
         "ate_errors_m": ape.error.tolist(),
     }
     if len(reference) > delta:
-        for name, relation in (("trans", metrics.PoseRelation.translation_part), ("rot", metrics.PoseRelation.rotation_angle_deg)):
+        for name, relation in (
+            ("trans", metrics.PoseRelation.translation_part),
+            ("rot", metrics.PoseRelation.rotation_angle_deg),
+        ):
             rpe = metrics.RPE(relation, delta=delta, delta_unit=metrics.Unit.frames, all_pairs=False)
             rpe.process_data((ref, est))
             unit = "m" if name == "trans" else "deg"
             out[f"rpe_{name}_rmse_{unit}"] = float(rpe.get_statistic(metrics.StatisticsType.rmse))
             out[f"rpe_{name}_{unit}"] = rpe.error.tolist()
-    out["ate_percent_of_path"] = 100.0 * out["ate_rmse_m"] / out["path_length_m"] if out["path_length_m"] > 0 else float("nan")
+    out["ate_percent_of_path"] = (
+        100.0 * out["ate_rmse_m"] / out["path_length_m"] if out["path_length_m"] > 0 else float("nan")
+    )
     return out

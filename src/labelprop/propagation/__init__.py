@@ -12,7 +12,12 @@ from labelprop.propagation.keyframes import propagation_sources
 from labelprop.propagation.optical_flow_run import propagate_optical_flow
 from labelprop.propagation.outputs import PropagatedLabels, PropagationWriter
 from labelprop.propagation.run import propagate_projection
-from labelprop.propagation.variant import optical_flow_variant, parse_optical_flow_variant, parse_variant, projection_variant
+from labelprop.propagation.variant import (
+    optical_flow_variant,
+    parse_optical_flow_variant,
+    parse_variant,
+    projection_variant,
+)
 from labelprop.propagation.votes import average_scores, superpixel_fractions
 
 __all__ = [

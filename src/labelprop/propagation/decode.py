@@ -55,7 +55,9 @@ def grid_problem(scores: np.ndarray, segments: np.ndarray, band_px: int) -> Grid
         return None
     sub = scores[:, candidates].astype(np.float32)
     no_evidence_sp = sub.max(axis=1) <= 0
-    allowed = allowed_near_evidence([((sub[:, j] > 0) | no_evidence_sp)[segments] for j in range(len(candidates))], band_px)
+    allowed = allowed_near_evidence(
+        [((sub[:, j] > 0) | no_evidence_sp)[segments] for j in range(len(candidates))], band_px
+    )
     return GridProblem(candidates, sub, -sub[segments], allowed, np.argmax(sub, axis=1)[segments])
 
 
@@ -72,8 +74,13 @@ def decode_labels(scores: np.ndarray, segments: np.ndarray, params: dict) -> tup
     if problem is None:
         return np.zeros(segments.shape, dtype=np.uint8), np.zeros(segments.shape, dtype=np.float32)
     if len(problem.candidates) > 1:
-        chosen = alpha_expansion(problem.unary, float(params["potts"]), labels=problem.start, allowed=problem.allowed,
-                                 max_cycles=params["max_cycles"])
+        chosen = alpha_expansion(
+            problem.unary,
+            float(params["potts"]),
+            labels=problem.start,
+            allowed=problem.allowed,
+            max_cycles=params["max_cycles"],
+        )
     else:
         chosen = np.zeros(segments.shape, dtype=np.int32)
     labels_out = problem.candidates[chosen].astype(np.uint8)
@@ -103,7 +110,9 @@ def decode_paper(scores: np.ndarray, segments: np.ndarray, potts: float) -> tupl
     return (chosen + 1).astype(np.uint8), confidence.astype(np.float32)
 
 
-def decode_refined(scores: np.ndarray, votes: np.ndarray, segments: np.ndarray, color: np.ndarray, params: dict) -> tuple[np.ndarray, np.ndarray]:
+def decode_refined(
+    scores: np.ndarray, votes: np.ndarray, segments: np.ndarray, color: np.ndarray, params: dict
+) -> tuple[np.ndarray, np.ndarray]:
     """Labels that may cross superpixel boundaries where the pixels' own votes say so.
 
     Unary = -(F of the pixel's superpixel + vote_weight * V of the pixel itself); the Potts term
@@ -121,13 +130,21 @@ def decode_refined(scores: np.ndarray, votes: np.ndarray, segments: np.ndarray, 
     pixel = votes[:, candidates].reshape(*segments.shape, len(candidates))
     evidence = (sub[segments] + weight * pixel) / (1.0 + weight)
     no_evidence_sp = sub.max(axis=1) <= 0
-    allowed = allowed_near_evidence([((sub[:, j] > 0) | no_evidence_sp)[segments] | (pixel[..., j] > 0) for j in range(len(candidates))],
-                                    int(params.get("band_px", 0)))
+    allowed = allowed_near_evidence(
+        [((sub[:, j] > 0) | no_evidence_sp)[segments] | (pixel[..., j] > 0) for j in range(len(candidates))],
+        int(params.get("band_px", 0)),
+    )
     start = np.argmax(evidence, axis=-1)
     if len(candidates) > 1:
         factors = contrast_factors(color) if refined["contrast"] else None
-        chosen = alpha_expansion(-evidence, float(params["potts"]), labels=start, allowed=allowed,
-                                 max_cycles=refined["max_cycles"], edge_weights=factors)
+        chosen = alpha_expansion(
+            -evidence,
+            float(params["potts"]),
+            labels=start,
+            allowed=allowed,
+            max_cycles=refined["max_cycles"],
+            edge_weights=factors,
+        )
     else:
         chosen = np.zeros(segments.shape, dtype=np.int32)
     confidence = np.take_along_axis(evidence, chosen[..., None], axis=-1)[..., 0]

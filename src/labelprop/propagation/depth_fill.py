@@ -23,7 +23,9 @@ def fill_depth_holes(depth_m: np.ndarray, scale: int = 4, radius: int = 3) -> np
     height, width = depth_m.shape
     size = (max(1, width // scale), max(1, height // scale))
     # in millimetres as uint16: OpenCV's Telea inpainting of float32 images returns noise
-    small = np.round(cv2.resize(depth_m, size, interpolation=cv2.INTER_NEAREST) * 1000.0).clip(0, 65535).astype(np.uint16)
+    small = (
+        np.round(cv2.resize(depth_m, size, interpolation=cv2.INTER_NEAREST) * 1000.0).clip(0, 65535).astype(np.uint16)
+    )
     filled = cv2.inpaint(small, (small == 0).astype(np.uint8), radius, cv2.INPAINT_TELEA).astype(np.float32) / 1000.0
     full = cv2.resize(filled, (width, height), interpolation=cv2.INTER_LINEAR)
     return np.where(holes, np.maximum(full, 0.0), depth_m).astype(np.float32)

@@ -38,8 +38,16 @@ def floor_source(frame_ids: list[str], propagate: list[str], frame_id: str, meth
     return floor_sources(frame_ids, propagate, method)[frame_id]
 
 
-def propagate_floor(store: FrameStore, propagate: list[str], method: str, palette, out_dir, targets: list[str],
-                    info: dict | None = None, progress: bool = True) -> dict:
+def propagate_floor(
+    store: FrameStore,
+    propagate: list[str],
+    method: str,
+    palette,
+    out_dir,
+    targets: list[str],
+    info: dict | None = None,
+    progress: bool = True,
+) -> dict:
     """Write `method`'s labels (a keyframe's annotation, confidence 1 where labelled) for `targets`."""
     sources = floor_sources(store.frame_ids, propagate, method, where=store.root / "sequence.json")
 

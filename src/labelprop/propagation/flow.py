@@ -11,7 +11,11 @@ import cv2
 import numpy as np
 
 FLOWS = ("dis", "farneback")
-DIS_PRESETS = {"ultrafast": cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST, "fast": cv2.DISOPTICAL_FLOW_PRESET_FAST, "medium": cv2.DISOPTICAL_FLOW_PRESET_MEDIUM}
+DIS_PRESETS = {
+    "ultrafast": cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST,
+    "fast": cv2.DISOPTICAL_FLOW_PRESET_FAST,
+    "medium": cv2.DISOPTICAL_FLOW_PRESET_MEDIUM,
+}
 
 
 def check_flow_params(params: dict) -> None:
@@ -19,7 +23,9 @@ def check_flow_params(params: dict) -> None:
     if params["flow"] not in FLOWS:
         raise ValueError(f"propagation.optical_flow.flow must be one of {FLOWS}, found {params['flow']!r}")
     if params["dis_preset"] not in DIS_PRESETS:
-        raise ValueError(f"propagation.optical_flow.dis_preset must be one of {tuple(DIS_PRESETS)}, found {params['dis_preset']!r}")
+        raise ValueError(
+            f"propagation.optical_flow.dis_preset must be one of {tuple(DIS_PRESETS)}, found {params['dis_preset']!r}"
+        )
 
 
 def to_gray(rgb: np.ndarray) -> np.ndarray:
@@ -36,8 +42,18 @@ def dense_flow(current: np.ndarray, previous: np.ndarray, params: dict) -> np.nd
         dis = cv2.DISOpticalFlow_create(DIS_PRESETS[params["dis_preset"]])
         return dis.calc(current, previous, None)
     fb = params["farneback"]
-    return cv2.calcOpticalFlowFarneback(current, previous, None, fb["pyr_scale"], fb["levels"], fb["winsize"],
-                                        fb["iterations"], fb["poly_n"], fb["poly_sigma"], 0)
+    return cv2.calcOpticalFlowFarneback(
+        current,
+        previous,
+        None,
+        fb["pyr_scale"],
+        fb["levels"],
+        fb["winsize"],
+        fb["iterations"],
+        fb["poly_n"],
+        fb["poly_sigma"],
+        0,
+    )
 
 
 def flow_targets(flow: np.ndarray) -> np.ndarray:

@@ -16,10 +16,15 @@ def propagation_sources(frame_ids: list[str], propagate: list[str], where=None) 
     order = {f: i for i, f in enumerate(frame_ids)}
     unknown = [k for k in propagate if k not in order]
     if unknown:
-        raise InputError(where, f"propagation keyframe {unknown[0]} is not a frame of the sequence; regenerate the split")
+        raise InputError(
+            where, f"propagation keyframe {unknown[0]} is not a frame of the sequence; regenerate the split"
+        )
     if not propagate:
         first = next(iter(frame_ids), "?")
-        raise InputError(where, f"no propagation keyframe: frame {first} (and every other) has no labelled keyframe to propagate from; the split needs at least one")
+        raise InputError(
+            where,
+            f"no propagation keyframe: frame {first} (and every other) has no labelled keyframe to propagate from; the split needs at least one",
+        )
     positions = sorted(order[k] for k in propagate)
     keyset = set(propagate)
     sources = {}

@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-
 from scipy.sparse import coo_matrix
 
 from labelprop.arrays import distinct
@@ -55,22 +54,39 @@ def flowed_candidates(segments: np.ndarray, segments_prev: np.ndarray, targets: 
     return Candidates(cur, prev, iou.astype(np.float64))
 
 
-def flow_scores(candidates: Candidates, hist: np.ndarray, hist_prev: np.ndarray, fractions_prev: np.ndarray, n_sp: int, combine: str = "sum") -> np.ndarray:
+def flow_scores(
+    candidates: Candidates,
+    hist: np.ndarray,
+    hist_prev: np.ndarray,
+    fractions_prev: np.ndarray,
+    n_sp: int,
+    combine: str = "sum",
+) -> np.ndarray:
     """F (n_sp, n_classes) of frame k from scored candidates; fractions_prev: f_l(c) of frame k-1."""
     if combine not in COMBINE:
         raise ValueError(f"propagation.optical_flow.combine must be one of {COMBINE}, found {combine!r}")
     score = chi2_similarity(hist[candidates.current], hist_prev[candidates.previous]) * candidates.iou
     n_classes = fractions_prev.shape[1]
     if combine == "sum":
-        weights = coo_matrix((score, (candidates.current, candidates.previous)), shape=(n_sp, len(fractions_prev))).tocsr()
+        weights = coo_matrix(
+            (score, (candidates.current, candidates.previous)), shape=(n_sp, len(fractions_prev))
+        ).tocsr()
         return np.asarray(weights @ fractions_prev)
     out = np.zeros((n_sp, n_classes))
     np.maximum.at(out, candidates.current, score[:, None] * fractions_prev[candidates.previous])
     return out
 
 
-def transfer_scores(flow: np.ndarray, segments: np.ndarray, segments_prev: np.ndarray, labels_prev: np.ndarray,
-                    hist: np.ndarray, hist_prev: np.ndarray, n_classes: int, combine: str = "sum") -> np.ndarray:
+def transfer_scores(
+    flow: np.ndarray,
+    segments: np.ndarray,
+    segments_prev: np.ndarray,
+    labels_prev: np.ndarray,
+    hist: np.ndarray,
+    hist_prev: np.ndarray,
+    n_classes: int,
+    combine: str = "sum",
+) -> np.ndarray:
     """Eq. 4 end to end: flow k -> k-1, superpixels of both frames, labels of k-1 -> F of frame k."""
     candidates = flowed_candidates(segments, segments_prev, flow_targets(flow))
     fractions = superpixel_fractions(segments_prev, np.arange(labels_prev.size), labels_prev.ravel(), n_classes)

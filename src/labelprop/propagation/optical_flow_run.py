@@ -19,8 +19,16 @@ from labelprop.propagation.run import keyframe_label
 log = logging.getLogger("labelprop")
 
 
-def propagate_optical_flow(store: FrameStore, propagate: list[str], superpixels, params: dict, palette, out_dir,
-                           info: dict | None = None, progress: bool = True) -> dict:
+def propagate_optical_flow(
+    store: FrameStore,
+    propagate: list[str],
+    superpixels,
+    params: dict,
+    palette,
+    out_dir,
+    info: dict | None = None,
+    progress: bool = True,
+) -> dict:
     """Propagate the `propagate` keyframes' labels frame by frame along the flow into every other frame.
 
     superpixels: frame id -> (H, W) ids (SuperpixelMaps); params: the propagation config (its
@@ -50,9 +58,16 @@ def propagate_optical_flow(store: FrameStore, propagate: list[str], superpixels,
             gray_prev, seg_prev, hist_prev, labels_prev = cache[previous]
             gray, segments, hist, _ = frame_state(frame_id, None)
             flow = dense_flow(gray, gray_prev, flow_params)
-            scores = transfer_scores(flow, segments, seg_prev, labels_prev, hist, hist_prev, n_classes, flow_params["combine"])
+            scores = transfer_scores(
+                flow, segments, seg_prev, labels_prev, hist, hist_prev, n_classes, flow_params["combine"]
+            )
             labels, confidence = decode_labels(scores, segments, params)
             cache = {previous: cache[previous], frame_id: (gray, segments, hist, labels)}
             writer.add(frame_id, labels, confidence, {"keyframes": [keyframe], "previous": previous}, started=start)
-    log.info("%s: %d frames propagated by optical flow, %.3f s per frame", store.name, len(writer.frames), writer.mean_seconds())
+    log.info(
+        "%s: %d frames propagated by optical flow, %.3f s per frame",
+        store.name,
+        len(writer.frames),
+        writer.mean_seconds(),
+    )
     return writer.frames

@@ -26,16 +26,27 @@ def superpixel_oracle(segments: np.ndarray, reference: np.ndarray, n_classes: in
     return majority[segments].astype(np.uint8)
 
 
-def propagate_oracle(store: FrameStore, superpixels, n_classes: int, palette, out_dir, targets: list[str],
-                     info: dict | None = None, progress: bool = True) -> dict:
+def propagate_oracle(
+    store: FrameStore,
+    superpixels,
+    n_classes: int,
+    palette,
+    out_dir,
+    targets: list[str],
+    info: dict | None = None,
+    progress: bool = True,
+) -> dict:
     """Write the oracle's labels for `targets` from the dense ground truth (annotations where the
     store has none: then only annotated frames can be targets)."""
     annotated = set(store.keyframes)
     if not store.meta.has_gt:
         missing = [f for f in targets if f not in annotated]
         if missing:
-            raise InputError(store.root / "sequence.json", f"the superpixel oracle needs ground truth: frame {missing[0]} "
-                             "has neither dense ground truth nor an annotation")
+            raise InputError(
+                store.root / "sequence.json",
+                f"the superpixel oracle needs ground truth: frame {missing[0]} "
+                "has neither dense ground truth nor an annotation",
+            )
 
     def label_of(frame_id):
         reference = store.gt(frame_id) if store.meta.has_gt else store.label(frame_id)

@@ -38,7 +38,9 @@ class PropagationWriter:
         (self._tmp / "confidence").mkdir()
         return self
 
-    def add(self, frame_id: str, labels: np.ndarray, confidence: np.ndarray, details: dict, started: float | None = None) -> None:
+    def add(
+        self, frame_id: str, labels: np.ndarray, confidence: np.ndarray, details: dict, started: float | None = None
+    ) -> None:
         """Write one frame; `details` go to the manifest, with the evidence coverage and, given
         the frame's `started` perf_counter, its seconds."""
         write_label(self._tmp / "labels" / f"{frame_id}.png", labels, self.palette)
@@ -67,7 +69,9 @@ class PropagatedLabels:
         self.root = Path(directory)
         path = self.root / "manifest.json"
         if not path.is_file():
-            raise InputError(path, "manifest is missing: this is not a finished propagation output; rerun the propagation stage")
+            raise InputError(
+                path, "manifest is missing: this is not a finished propagation output; rerun the propagation stage"
+            )
         self.manifest = json.loads(path.read_text())
         self.size = size
 
@@ -77,7 +81,9 @@ class PropagatedLabels:
 
     def labels(self, frame_id: str) -> np.ndarray:
         if frame_id not in self.manifest["frames"]:
-            raise InputError(self.root, f"frame {frame_id} was not propagated (it is a propagation keyframe or missing)")
+            raise InputError(
+                self.root, f"frame {frame_id} was not propagated (it is a propagation keyframe or missing)"
+            )
         return read_label(self.root / "labels" / f"{frame_id}.png", self.size)
 
     def confidence(self, frame_id: str) -> np.ndarray:

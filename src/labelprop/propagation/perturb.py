@@ -42,8 +42,9 @@ def noise_directions(sequence: str, frame_id: str, seed: int = NOISE_SEED) -> tu
     return direction / np.linalg.norm(direction), axis / np.linalg.norm(axis)
 
 
-def perturb_poses(poses: dict[str, np.ndarray], translation_cm: float, rotation_deg: float, sequence: str,
-                  seed: int = NOISE_SEED) -> dict[str, np.ndarray]:
+def perturb_poses(
+    poses: dict[str, np.ndarray], translation_cm: float, rotation_deg: float, sequence: str, seed: int = NOISE_SEED
+) -> dict[str, np.ndarray]:
     """frame id -> camera-to-world pose with independent noise per frame: the camera centre moves
     `translation_cm` (exactly, not a standard deviation) along a random world direction and the
     camera turns `rotation_deg` (exactly) about a random axis of its own frame, keeping its centre.

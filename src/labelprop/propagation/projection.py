@@ -26,13 +26,17 @@ class LabelledCloud:
     labels: np.ndarray  # (N,) uint8
 
 
-def keyframe_cloud(frame_id: str, depth_m: np.ndarray, labels: np.ndarray, pose: np.ndarray, intr: Intrinsics) -> LabelledCloud:
+def keyframe_cloud(
+    frame_id: str, depth_m: np.ndarray, labels: np.ndarray, pose: np.ndarray, intr: Intrinsics
+) -> LabelledCloud:
     valid = depth_m > 0
     points = backproject(depth_m, intr)[valid]
     return LabelledCloud(frame_id, transform_points(pose.astype(np.float32), points), labels[valid].astype(np.uint8))
 
 
-def project_votes(cloud: LabelledCloud, pose: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, params: dict) -> tuple[np.ndarray, np.ndarray, bool]:
+def project_votes(
+    cloud: LabelledCloud, pose: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, params: dict
+) -> tuple[np.ndarray, np.ndarray, bool]:
     """Pixels of frame k (flat indices) that receive a label from `cloud`, the labels, and
     whether a pixel may hold several votes (occlusion='none').
 
@@ -68,6 +72,14 @@ def votes_fractions(votes: tuple, segments: np.ndarray, n_classes: int) -> np.nd
     return superpixel_fractions(segments, pixels, labels, n_classes, unique=multiple)
 
 
-def keyframe_fractions(cloud: LabelledCloud, pose: np.ndarray, depth_m: np.ndarray, segments: np.ndarray, intr: Intrinsics, params: dict, n_classes: int) -> np.ndarray:
+def keyframe_fractions(
+    cloud: LabelledCloud,
+    pose: np.ndarray,
+    depth_m: np.ndarray,
+    segments: np.ndarray,
+    intr: Intrinsics,
+    params: dict,
+    n_classes: int,
+) -> np.ndarray:
     """f_l(c) of paper 1: per superpixel, the fraction of its pixels receiving class c from one keyframe."""
     return votes_fractions(project_votes(cloud, pose, depth_m, intr, params), segments, n_classes)

@@ -20,8 +20,8 @@ from tqdm import tqdm
 
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
-from labelprop.propagation.depth_fill import fill_depth_holes
 from labelprop.propagation.decode import decode_labels, decode_paper, decode_refined, labelling_energy
+from labelprop.propagation.depth_fill import fill_depth_holes
 from labelprop.propagation.keyframes import propagation_sources
 from labelprop.propagation.outputs import PropagationWriter
 from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
@@ -37,7 +37,10 @@ def keyframe_label(store: FrameStore, frame_id: str, n_classes: int) -> np.ndarr
     """A propagation keyframe's annotation, checked against the image size and the class set."""
     labels = store.label(frame_id)  # InputError names labels/<id>.png if its size differs from colour
     if labels.size and int(labels.max()) >= n_classes:
-        raise InputError(store.root / "labels" / f"{frame_id}.png", f"keyframe {frame_id}: class id {int(labels.max())} is outside the class set (0..{n_classes - 1})")
+        raise InputError(
+            store.root / "labels" / f"{frame_id}.png",
+            f"keyframe {frame_id}: class id {int(labels.max())} is outside the class set (0..{n_classes - 1})",
+        )
     return labels
 
 
@@ -71,7 +74,10 @@ def propagate_projection(
     for frame_id in needed:
         if frame_id not in poses:
             role = "keyframe" if frame_id in propagate else "frame"
-            raise InputError(poses_path, f"no pose for {role} {frame_id} of {store.name}; the trajectory must cover every frame (rerun the poses stage)")
+            raise InputError(
+                poses_path,
+                f"no pose for {role} {frame_id} of {store.name}; the trajectory must cover every frame (rerun the poses stage)",
+            )
     n_classes = len(palette)
     intr = store.intrinsics
     fill_holes = method == "projection_refined" and params["refined"]["fill_depth_holes"]

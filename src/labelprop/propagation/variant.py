@@ -22,8 +22,10 @@ from __future__ import annotations
 import math
 import re
 
-PATTERN = re.compile(r"^poses_(?P<poses>[A-Za-z0-9_]+)-sp_(?P<superpixels>[A-Za-z0-9_]+)-potts(?P<potts>[0-9.]+)-occ_(?P<occlusion>[a-z]+)"
-                     r"(?:-noise(?P<translation_cm>[0-9.]+)cm(?P<rotation_deg>[0-9.]+)deg)?(?:-shift(?P<shift_px>[0-9]+)px)?$")
+PATTERN = re.compile(
+    r"^poses_(?P<poses>[A-Za-z0-9_]+)-sp_(?P<superpixels>[A-Za-z0-9_]+)-potts(?P<potts>[0-9.]+)-occ_(?P<occlusion>[a-z]+)"
+    r"(?:-noise(?P<translation_cm>[0-9.]+)cm(?P<rotation_deg>[0-9.]+)deg)?(?:-shift(?P<shift_px>[0-9]+)px)?$"
+)
 # the perturbation fields and their values when a name leaves them out
 PERTURBATION_DEFAULTS = {"translation_cm": 0.0, "rotation_deg": 0.0, "shift_px": 0}
 
@@ -50,7 +52,9 @@ def parse_variant(variant: str) -> ProjectionFields:
     """The swept values of a variant name; ValueError if it does not follow the scheme."""
     match = PATTERN.match(split_keyframe_ratio(variant)[0])
     if not match:
-        raise ValueError(f"variant {variant!r} does not read poses_<m>-sp_<m>-potts<b>-occ_<mode>[-noise<t>cm<r>deg][-shift<px>px]")
+        raise ValueError(
+            f"variant {variant!r} does not read poses_<m>-sp_<m>-potts<b>-occ_<mode>[-noise<t>cm<r>deg][-shift<px>px]"
+        )
     values = ProjectionFields((k, v) for k, v in match.groupdict().items() if v is not None)
     values["potts"] = float(values["potts"])
     for key in ("translation_cm", "rotation_deg"):

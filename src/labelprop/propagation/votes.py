@@ -11,7 +11,9 @@ import numpy as np
 from labelprop.arrays import distinct
 
 
-def superpixel_fractions(segments: np.ndarray, pixels: np.ndarray, labels: np.ndarray, n_labels: int, unique: bool = False) -> np.ndarray:
+def superpixel_fractions(
+    segments: np.ndarray, pixels: np.ndarray, labels: np.ndarray, n_labels: int, unique: bool = False
+) -> np.ndarray:
     """(n_superpixels, n_labels) fraction of each superpixel's pixels that received each label.
 
     pixels: flat pixel indices that received a vote, labels: the voted class per entry.

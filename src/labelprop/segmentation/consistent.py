@@ -15,7 +15,6 @@ from dataclasses import dataclass
 from typing import Iterable, Iterator
 
 import numpy as np
-
 from tqdm import tqdm
 
 from labelprop.arrays import distinct
@@ -38,9 +37,13 @@ class _Ids:
     prev: np.ndarray | None = None
     next_free: int = 1
 
-    def step(self, labels: np.ndarray, correspondences: tuple[np.ndarray, np.ndarray] | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def step(
+        self, labels: np.ndarray, correspondences: tuple[np.ndarray, np.ndarray] | None
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         if self.match and correspondences is not None:
-            matched = match_segments(self.prev, labels, *correspondences, self.next_free, self.carry, self.min_carried_size)
+            matched = match_segments(
+                self.prev, labels, *correspondences, self.next_free, self.carry, self.min_carried_size
+            )
             self.next_free = matched.next_free_id
             result = (matched.ids, matched.segment_ids, matched.cases)
         else:
@@ -52,7 +55,9 @@ class _Ids:
         return result
 
 
-def segmentation_frames(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], intr: Intrinsics, params: dict) -> Iterator[dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]]:
+def segmentation_frames(
+    frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], intr: Intrinsics, params: dict
+) -> Iterator[dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]]:
     """frames: (color uint8 (H, W, 3), depth metres (H, W), camera-to-world pose 4x4) in order.
     Yields per frame {method: (ids (H, W) uint32, segment ids present, their cases)} for every
     method of SEGMENTATIONS, all from one Felzenszwalb segmentation of the frame."""
@@ -69,31 +74,46 @@ def segmentation_frames(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarra
         if prev is not None:
             prev_depth, prev_pose = prev
             correspondences = back_projection(
-                depth, prev_depth, relative_pose(pose, prev_pose), intr,
-                match["min_depth_m"], match["max_depth_m"], match["occlusion_tolerance"],
+                depth,
+                prev_depth,
+                relative_pose(pose, prev_pose),
+                intr,
+                match["min_depth_m"],
+                match["max_depth_m"],
+                match["occlusion_tolerance"],
             )
         prev = (depth, pose)
         yield {method: track.step(labels, correspondences) for method, track in tracks.items()}
 
 
-def consistent_frames(frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], intr: Intrinsics, params: dict) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+def consistent_frames(
+    frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], intr: Intrinsics, params: dict
+) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """The consistent segmentation alone of `segmentation_frames`."""
     for result in segmentation_frames(frames, intr, params):
         yield result["consistent"]
 
 
-def segment_sequences(store, poses: dict[str, np.ndarray], params: dict, progress: bool = True) -> dict[str, SegmentedSequence]:
+def segment_sequences(
+    store, poses: dict[str, np.ndarray], params: dict, progress: bool = True
+) -> dict[str, SegmentedSequence]:
     """Every segmentation of SEGMENTATIONS of a FrameStore, with camera-to-world `poses` per frame id."""
-    frames = ((store.color(f), store.depth_m(f), pose) for f, pose in zip(store.frame_ids, poses_in_order(store, poses)))
+    frames = (
+        (store.color(f), store.depth_m(f), pose) for f, pose in zip(store.frame_ids, poses_in_order(store, poses))
+    )
     labels = {method: [] for method in SEGMENTATIONS}
     origin = {method: [] for method in SEGMENTATIONS}
     stream = segmentation_frames(frames, store.intrinsics, params)
-    for index, results in enumerate(tqdm(stream, total=len(store.frame_ids), desc=f"segment {store.name}", disable=not progress)):
+    for index, results in enumerate(
+        tqdm(stream, total=len(store.frame_ids), desc=f"segment {store.name}", disable=not progress)
+    ):
         for method, (ids, present, cases) in results.items():
             labels[method].append(ids)
             origin[method].append(np.stack([np.full(len(present), index), present, cases], axis=1))
     return {
-        method: SegmentedSequence(method, list(store.frame_ids), np.stack(labels[method]), np.concatenate(origin[method]).astype(np.uint32))
+        method: SegmentedSequence(
+            method, list(store.frame_ids), np.stack(labels[method]), np.concatenate(origin[method]).astype(np.uint32)
+        )
         for method in SEGMENTATIONS
     }
 
@@ -107,7 +127,9 @@ def poses_in_order(store, poses: dict[str, np.ndarray]) -> list[np.ndarray]:
     """The pose of every frame of the store, in frame order."""
     missing = [f for f in store.frame_ids if f not in poses]
     if missing:
-        raise InputError(None, f"sequence {store.name}: no pose for frames {missing[:3]} (the pose file must cover every frame)")
+        raise InputError(
+            None, f"sequence {store.name}: no pose for frames {missing[:3]} (the pose file must cover every frame)"
+        )
     return [poses[f] for f in store.frame_ids]
 
 
@@ -117,7 +139,11 @@ def poses_for_store(store, path) -> dict[str, np.ndarray]:
 
     stamps, poses = read_tum_poses(path)
     if len(poses) != len(store.frame_ids):
-        raise InputError(path, f"{len(poses)} poses for the {len(store.frame_ids)} frames of {store.name}: re-run the poses rule")
+        raise InputError(
+            path, f"{len(poses)} poses for the {len(store.frame_ids)} frames of {store.name}: re-run the poses rule"
+        )
     if not np.allclose(stamps, store.meta.timestamps, atol=1e-4):
-        raise InputError(path, f"timestamps do not match the frames of {store.name}: the trajectory belongs to another sequence")
+        raise InputError(
+            path, f"timestamps do not match the frames of {store.name}: the trajectory belongs to another sequence"
+        )
     return dict(zip(store.frame_ids, poses))

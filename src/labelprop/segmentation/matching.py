@@ -59,8 +59,16 @@ def overlap_matrix(prev_compact: np.ndarray, next_compact: np.ndarray, n_prev: i
 
 def best_correspondences(weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(f, r): f[i] = best segment of t+1 for segment i of t, r[j] = best of t for j; -1 = NULL."""
-    forward = np.where(weights.max(axis=1) > 0, weights.argmax(axis=1), -1) if weights.shape[1] else np.full(weights.shape[0], -1)
-    reverse = np.where(weights.max(axis=0) > 0, weights.argmax(axis=0), -1) if weights.shape[0] else np.full(weights.shape[1], -1)
+    forward = (
+        np.where(weights.max(axis=1) > 0, weights.argmax(axis=1), -1)
+        if weights.shape[1]
+        else np.full(weights.shape[0], -1)
+    )
+    reverse = (
+        np.where(weights.max(axis=0) > 0, weights.argmax(axis=0), -1)
+        if weights.shape[0]
+        else np.full(weights.shape[1], -1)
+    )
     return forward, reverse
 
 

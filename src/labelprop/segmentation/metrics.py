@@ -30,7 +30,9 @@ def _indices(labels: np.ndarray, compact: bool) -> np.ndarray:
     return labels if compact else relabel_compact(labels)[0]
 
 
-def contingency(gt: np.ndarray, seg: np.ndarray, compact: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, int]:
+def contingency(
+    gt: np.ndarray, seg: np.ndarray, compact: bool = False
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, int, int]:
     """Non-empty cells of the overlap table: (g index, s index, voxel count, n_g, n_s)."""
     g, s = _indices(gt, compact), _indices(seg, compact)
     n_g, n_s = int(g.max()) + 1, int(s.max()) + 1
@@ -44,7 +46,9 @@ def contingency(gt: np.ndarray, seg: np.ndarray, compact: bool = False) -> tuple
     return keys // n_s, keys % n_s, counts, n_g, n_s
 
 
-def per_segment_ue_accuracy(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0, compact: bool = False) -> tuple[np.ndarray, np.ndarray]:
+def per_segment_ue_accuracy(
+    gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0, compact: bool = False
+) -> tuple[np.ndarray, np.ndarray]:
     """(UE, ACCU) of every ground-truth segment of at least `min_gt_size` voxels (and present)."""
     g, s, counts, n_g, n_s = contingency(gt, seg, compact)
     vol_g = np.bincount(g, weights=counts, minlength=n_g)
@@ -65,12 +69,16 @@ def _summary(gt: np.ndarray, seg: np.ndarray, min_gt_size: int, compact: bool) -
     return float(ue.mean()), float(np.median(ue)), float(accuracy.mean())
 
 
-def ue_accuracy_3d(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0, compact: bool = False) -> tuple[float, float, float]:
+def ue_accuracy_3d(
+    gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0, compact: bool = False
+) -> tuple[float, float, float]:
     """(3D UE mean, 3D UE median, 3D accuracy) over space-time volumes."""
     return _summary(gt, seg, min_gt_size, compact)
 
 
-def ue_accuracy_2d(gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0, compact: bool = False) -> tuple[float, float, float]:
+def ue_accuracy_2d(
+    gt: np.ndarray, seg: np.ndarray, min_gt_size: int = 0, compact: bool = False
+) -> tuple[float, float, float]:
     """(2D UE mean, 2D UE median, 2D accuracy): each frame on its own, then averaged over frames."""
     values = np.array([_summary(g, s, min_gt_size, compact) for g, s in zip(gt, seg)])
     return tuple(float(v) for v in np.nanmean(values, axis=0))
@@ -129,10 +137,22 @@ def explained_variation(seg: np.ndarray, values: np.ndarray, compact: bool = Fal
     return float(explained / total) if total > 0 else 1.0
 
 
-METRICS = ["ue_2d", "ue_2d_median", "ue_3d", "ue_3d_median", "accuracy_2d", "accuracy_3d", "boundary_2d", "boundary_3d", "explained_variation"]
+METRICS = [
+    "ue_2d",
+    "ue_2d_median",
+    "ue_3d",
+    "ue_3d_median",
+    "accuracy_2d",
+    "accuracy_3d",
+    "boundary_2d",
+    "boundary_3d",
+    "explained_variation",
+]
 
 
-def evaluate(gt: np.ndarray, seg: np.ndarray, color: np.ndarray, tolerance: int = 1, min_gt_size: int = 0) -> dict[str, float]:
+def evaluate(
+    gt: np.ndarray, seg: np.ndarray, color: np.ndarray, tolerance: int = 1, min_gt_size: int = 0
+) -> dict[str, float]:
     """Every Table 1 metric of segmentation `seg` against ground-truth segments `gt` (N, H, W)."""
     if gt.shape != seg.shape or color.shape[:3] != gt.shape:
         raise ValueError(f"shapes differ: gt {gt.shape}, segments {seg.shape}, colour {color.shape}")
@@ -140,8 +160,12 @@ def evaluate(gt: np.ndarray, seg: np.ndarray, color: np.ndarray, tolerance: int 
     ue_2d, ue_2d_median, acc_2d = ue_accuracy_2d(g, s, min_gt_size, compact=True)
     ue_3d, ue_3d_median, acc_3d = ue_accuracy_3d(g, s, min_gt_size, compact=True)
     return {
-        "ue_2d": ue_2d, "ue_2d_median": ue_2d_median, "ue_3d": ue_3d, "ue_3d_median": ue_3d_median,
-        "accuracy_2d": acc_2d, "accuracy_3d": acc_3d,
+        "ue_2d": ue_2d,
+        "ue_2d_median": ue_2d_median,
+        "ue_3d": ue_3d,
+        "ue_3d_median": ue_3d_median,
+        "accuracy_2d": acc_2d,
+        "accuracy_3d": acc_3d,
         "boundary_2d": boundary_recall(gt, seg, temporal=False, tolerance=tolerance),
         "boundary_3d": boundary_recall(gt, seg, temporal=True, tolerance=tolerance),
         "explained_variation": explained_variation(s, color, compact=True),

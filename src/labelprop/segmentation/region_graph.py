@@ -53,7 +53,9 @@ def normalise(histograms: np.ndarray, channels: int = 3) -> np.ndarray:
     return (per / np.maximum(sums, 1e-12)).reshape(n, width)
 
 
-def fh_merge(n: int, edges: np.ndarray, weights: np.ndarray, sizes: np.ndarray, tau: float, anchors: np.ndarray | None = None) -> np.ndarray:
+def fh_merge(
+    n: int, edges: np.ndarray, weights: np.ndarray, sizes: np.ndarray, tau: float, anchors: np.ndarray | None = None
+) -> np.ndarray:
     """Component root of each of n nodes after FH merging; `anchors` flags nodes that may not
     share a component with another anchor."""
     parent = list(range(n))

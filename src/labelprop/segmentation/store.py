@@ -1,13 +1,13 @@
 """On-disk form of a segmented sequence: one compressed .npz per sequence and method.
 
-    frame_ids   (N,) str      frame ids of the frame store, in order
-    labels      (N, H, W) uint32 segment id of every pixel; ids are consistent over time
-                (the same id in two frames is the same segment), 0 is never used
-    origin      (M, 3) uint32 one row per (frame index, segment id, case) present in a frame;
-                case 0 = new in this frame, 1 = matched to the previous frame's segment with
-                this id, 2 = carried from the previous frame through the 3D transform.
-                Cases 1 and 2 are the segments whose id "came from frame t" (semantic transfer).
-    method      () str        which segmentation made it
+frame_ids   (N,) str      frame ids of the frame store, in order
+labels      (N, H, W) uint32 segment id of every pixel; ids are consistent over time
+            (the same id in two frames is the same segment), 0 is never used
+origin      (M, 3) uint32 one row per (frame index, segment id, case) present in a frame;
+            case 0 = new in this frame, 1 = matched to the previous frame's segment with
+            this id, 2 = carried from the previous frame through the 3D transform.
+            Cases 1 and 2 are the segments whose id "came from frame t" (semantic transfer).
+method      () str        which segmentation made it
 """
 
 from __future__ import annotations
@@ -62,18 +62,29 @@ def origin_from_labels(labels: np.ndarray) -> np.ndarray:
 
 
 def write_segments(path: str | Path, sequence: SegmentedSequence) -> None:
-    atomic_savez(path, method=np.array(sequence.method), frame_ids=np.array(sequence.frame_ids),
-                 labels=sequence.labels.astype(np.uint32), origin=sequence.origin.astype(np.uint32))
+    atomic_savez(
+        path,
+        method=np.array(sequence.method),
+        frame_ids=np.array(sequence.frame_ids),
+        labels=sequence.labels.astype(np.uint32),
+        origin=sequence.origin.astype(np.uint32),
+    )
 
 
 def read_segments(path: str | Path) -> SegmentedSequence:
     with open_artifact(path, "segmentation file", "segmentation") as data:
         missing = {"method", "frame_ids", "labels", "origin"} - set(data.files)
         if missing:
-            raise InputError(path, f"not a segmentation file: arrays {sorted(missing)} are missing (re-run the segmentation rule)")
-        sequence = SegmentedSequence(str(data["method"]), [str(f) for f in data["frame_ids"]], data["labels"], data["origin"])
+            raise InputError(
+                path, f"not a segmentation file: arrays {sorted(missing)} are missing (re-run the segmentation rule)"
+            )
+        sequence = SegmentedSequence(
+            str(data["method"]), [str(f) for f in data["frame_ids"]], data["labels"], data["origin"]
+        )
     if sequence.labels.ndim != 3 or len(sequence.labels) != len(sequence.frame_ids):
-        raise InputError(path, f"labels of shape {sequence.labels.shape} do not match {len(sequence.frame_ids)} frame ids")
+        raise InputError(
+            path, f"labels of shape {sequence.labels.shape} do not match {len(sequence.frame_ids)} frame ids"
+        )
     if sequence.origin.ndim != 2 or sequence.origin.shape[1] != 3:
         raise InputError(path, f"origin table must have 3 columns, found shape {sequence.origin.shape}")
     return sequence

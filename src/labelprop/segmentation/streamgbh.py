@@ -144,17 +144,24 @@ class StreamGBH:
     def _store_level(self, level: int, win: _Window, base_ids: np.ndarray) -> None:
         for regions in win.regions:
             low, high = int(regions.min()), int(regions.max())
-            self.lookups[level].append(base_ids[low: high + 1].astype(np.uint32))
+            self.lookups[level].append(base_ids[low : high + 1].astype(np.uint32))
         last = win.regions[-1]
         low, high = int(last.min()), int(last.max())
-        by_id = group_sum(win.histograms[low: high + 1], base_ids[low: high + 1], int(base_ids.max()) + 1)
+        by_id = group_sum(win.histograms[low : high + 1], base_ids[low : high + 1], int(base_ids.max()) + 1)
         self._anchors[level] = (base_ids[last], by_id)
 
     def labels(self, level: int) -> np.ndarray:
         return np.stack([lookup[regions] for lookup, regions in zip(self.lookups[level], self.level0)])
 
     def segments_per_frame(self, level: int) -> float:
-        return float(np.mean([len(np.unique(lookup[np.unique(regions)])) for lookup, regions in zip(self.lookups[level], self.level0)]))
+        return float(
+            np.mean(
+                [
+                    len(np.unique(lookup[np.unique(regions)]))
+                    for lookup, regions in zip(self.lookups[level], self.level0)
+                ]
+            )
+        )
 
     def segments_total(self, level: int) -> int:
         """Distinct ids of a level over the whole video: its number of supervoxels."""
@@ -192,8 +199,9 @@ def level_sequence(store, segmenter: StreamGBH, level: int, method: str = "strea
     return SegmentedSequence(method, list(store.frame_ids), labels, origin_from_labels(labels))
 
 
-def streamgbh_sequences(store, params: dict, target_segments: float | None = None, target_total: int | None = None,
-                        progress: bool = True) -> tuple[dict[str, SegmentedSequence], dict]:
+def streamgbh_sequences(
+    store, params: dict, target_segments: float | None = None, target_total: int | None = None, progress: bool = True
+) -> tuple[dict[str, SegmentedSequence], dict]:
     """StreamGBH at the level matched on segments per frame ("streamgbh") and, given
     `target_total`, at the level matched on total supervoxels ("streamgbh_total"); and a summary."""
     if params["level"] < 0 and target_segments is None:
@@ -215,7 +223,9 @@ def streamgbh_sequences(store, params: dict, target_segments: float | None = Non
     return sequences, summary
 
 
-def streamgbh_sequence(store, params: dict, target_segments: float | None = None, progress: bool = True) -> tuple[SegmentedSequence, dict]:
+def streamgbh_sequence(
+    store, params: dict, target_segments: float | None = None, progress: bool = True
+) -> tuple[SegmentedSequence, dict]:
     """StreamGBH over a FrameStore's colour frames; returns the chosen level and a summary."""
     sequences, summary = streamgbh_sequences(store, params, target_segments, progress=progress)
     return sequences["streamgbh"], summary

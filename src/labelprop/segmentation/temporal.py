@@ -31,14 +31,23 @@ def mean_segment_frames(labels: np.ndarray) -> float:
     return float(len(ids) / len(np.unique(ids)))
 
 
-def correspondences(depths: Sequence[np.ndarray], poses: Sequence[np.ndarray], intr: Intrinsics, matching: dict) -> list[tuple[np.ndarray, np.ndarray]]:
+def correspondences(
+    depths: Sequence[np.ndarray], poses: Sequence[np.ndarray], intr: Intrinsics, matching: dict
+) -> list[tuple[np.ndarray, np.ndarray]]:
     """Pixel correspondences (next_index, prev_index) of every consecutive frame pair t+1 -> t;
     they depend on depth and poses only, so one list serves every segmentation of a sequence.
     depths in metres, poses camera-to-world; `matching` holds the segmentation config's depth
     range and occlusion tolerance."""
     return [
-        back_projection(depths[t + 1], depths[t], relative_pose(poses[t + 1], poses[t]), intr,
-                        matching["min_depth_m"], matching["max_depth_m"], matching["occlusion_tolerance"])
+        back_projection(
+            depths[t + 1],
+            depths[t],
+            relative_pose(poses[t + 1], poses[t]),
+            intr,
+            matching["min_depth_m"],
+            matching["max_depth_m"],
+            matching["occlusion_tolerance"],
+        )
         for t in range(len(depths) - 1)
     ]
 

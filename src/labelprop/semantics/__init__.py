@@ -5,6 +5,14 @@ from labelprop.semantics.features import N_FEATURES, feature_names, segment_feat
 from labelprop.semantics.transfer import transfer_frame, transfer_sequence
 
 __all__ = [
-    "N_FEATURES", "SegmentClassifier", "feature_names", "load_classifier", "save_classifier", "segment_features",
-    "segment_majority", "train_classifier", "transfer_frame", "transfer_sequence",
+    "N_FEATURES",
+    "SegmentClassifier",
+    "feature_names",
+    "load_classifier",
+    "save_classifier",
+    "segment_features",
+    "segment_majority",
+    "train_classifier",
+    "transfer_frame",
+    "transfer_sequence",
 ]

@@ -13,9 +13,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from sklearn.calibration import CalibratedClassifierCV
 from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
-from sklearn.calibration import CalibratedClassifierCV
 from sklearn.svm import SVC
 
 from labelprop.errors import InputError
@@ -48,7 +48,9 @@ def train_classifier(features: np.ndarray, labels: np.ndarray, n_labels: int, pa
     keep = (labels >= 1) & (labels <= n_labels) & np.all(np.isfinite(features), axis=1)
     features, labels = features[keep], labels[keep]
     if len(labels) == 0:
-        raise InputError(None, "no training segment has a known class: the training frames carry no labels of the class set")
+        raise InputError(
+            None, "no training segment has a known class: the training frames carry no labels of the class set"
+        )
     rng = np.random.default_rng(params["seed"])
     if len(labels) > params["max_train_segments"]:
         chosen = np.sort(rng.choice(len(labels), params["max_train_segments"], replace=False))
@@ -59,11 +61,20 @@ def train_classifier(features: np.ndarray, labels: np.ndarray, n_labels: int, pa
         features, labels = features[common], labels[common]
     classes = np.unique(labels)
     if len(classes) == 0:
-        raise InputError(None, f"no class has {folds} training segments: label more frames or lower mapping.classifier.calibration_folds")
+        raise InputError(
+            None,
+            f"no class has {folds} training segments: label more frames or lower mapping.classifier.calibration_folds",
+        )
     if len(classes) == 1:
         return SegmentClassifier(None, n_labels, classes)
-    svc = SVC(C=params["C"], kernel=params["kernel"], gamma=params["gamma"], class_weight=params["class_weight"],
-              random_state=params["seed"], cache_size=500)
+    svc = SVC(
+        C=params["C"],
+        kernel=params["kernel"],
+        gamma=params["gamma"],
+        class_weight=params["class_weight"],
+        random_state=params["seed"],
+        cache_size=500,
+    )
     model = make_pipeline(StandardScaler(), svc)
     if folds >= 2:
         model = CalibratedClassifierCV(model, method="sigmoid", cv=folds, ensemble=False)

@@ -18,10 +18,23 @@ import numpy as np
 from labelprop.geometry import Intrinsics, backproject, transform_points
 
 FEATURE_GROUPS = (
-    ("log_area_fraction", 1), ("valid_depth_fraction", 1), ("image_position", 4), ("depth", 4),
-    ("height", 4), ("extent", 3), ("planarity", 2), ("plane_normal_up", 1), ("normal_up", 2),
-    ("normal_up_histogram", 5), ("log_area_m2", 1), ("lab_mean", 3), ("lab_std", 3),
-    ("lab_histogram", 15), ("gradient", 2), ("orientation_histogram", 6), ("laplacian", 1),
+    ("log_area_fraction", 1),
+    ("valid_depth_fraction", 1),
+    ("image_position", 4),
+    ("depth", 4),
+    ("height", 4),
+    ("extent", 3),
+    ("planarity", 2),
+    ("plane_normal_up", 1),
+    ("normal_up", 2),
+    ("normal_up_histogram", 5),
+    ("log_area_m2", 1),
+    ("lab_mean", 3),
+    ("lab_std", 3),
+    ("lab_histogram", 15),
+    ("gradient", 2),
+    ("orientation_histogram", 6),
+    ("laplacian", 1),
 )
 """(name, width) of every feature group, in column order (the README's mapping section explains each)."""
 
@@ -41,12 +54,13 @@ def pixel_normals(points: np.ndarray, valid: np.ndarray, step: int = 3) -> np.nd
     k = step
     dx = np.zeros_like(points)
     dy = np.zeros_like(points)
-    dx[:, k:-k] = points[:, 2 * k:] - points[:, : -2 * k]
-    dy[k:-k] = points[2 * k:] - points[: -2 * k]
+    dx[:, k:-k] = points[:, 2 * k :] - points[:, : -2 * k]
+    dy[k:-k] = points[2 * k :] - points[: -2 * k]
     normal = np.cross(dx, dy)
     ok = np.zeros_like(valid)
-    ok[k:-k, k:-k] = (valid[k:-k, k:-k] & valid[k:-k, 2 * k:] & valid[k:-k, : -2 * k]
-                      & valid[2 * k:, k:-k] & valid[: -2 * k, k:-k])
+    ok[k:-k, k:-k] = (
+        valid[k:-k, k:-k] & valid[k:-k, 2 * k :] & valid[k:-k, : -2 * k] & valid[2 * k :, k:-k] & valid[: -2 * k, k:-k]
+    )
     length = np.linalg.norm(normal, axis=-1)
     ok &= length > 0
     normal = np.where(ok[..., None], normal / np.maximum(length, 1e-12)[..., None], 0.0)
@@ -80,8 +94,15 @@ def world_points(depth_m: np.ndarray, intr: Intrinsics, pose: np.ndarray, min_de
 
 
 def segment_features(
-    color: np.ndarray, depth_m: np.ndarray, segments: np.ndarray, intr: Intrinsics, pose: np.ndarray,
-    floor_height: float = 0.0, min_depth: float = 0.1, max_depth: float = 10.0, normal_step: int = 3,
+    color: np.ndarray,
+    depth_m: np.ndarray,
+    segments: np.ndarray,
+    intr: Intrinsics,
+    pose: np.ndarray,
+    floor_height: float = 0.0,
+    min_depth: float = 0.1,
+    max_depth: float = 10.0,
+    normal_step: int = 3,
     camera_normals: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Features of every segment of a frame.
@@ -104,7 +125,9 @@ def segment_features(
     def histogram(bins, n_bins, weights=None, mask=None):
         keep = np.ones(index.shape, bool) if mask is None else mask.reshape(-1)
         w = None if weights is None else weights.reshape(-1)[keep]
-        counts = np.bincount(index[keep] * n_bins + bins.reshape(-1)[keep], weights=w, minlength=n * n_bins).reshape(n, n_bins)
+        counts = np.bincount(index[keep] * n_bins + bins.reshape(-1)[keep], weights=w, minlength=n * n_bins).reshape(
+            n, n_bins
+        )
         return counts / np.maximum(counts.sum(axis=1, keepdims=True), 1e-12)
 
     def mean_std(values, count, mask=None):
@@ -130,11 +153,18 @@ def segment_features(
 
     depth = np.where(valid, depth_m, 0.0).astype(np.float64)
     d_mean, d_std = mean_std(depth, n_valid, valid)
-    columns.append(np.stack([d_mean, d_std, extreme(depth, valid, np.minimum, np.inf), extreme(depth, valid, np.maximum, -np.inf)], axis=1))
+    columns.append(
+        np.stack(
+            [d_mean, d_std, extreme(depth, valid, np.minimum, np.inf), extreme(depth, valid, np.maximum, -np.inf)],
+            axis=1,
+        )
+    )
 
     z = world[..., 2].astype(np.float64) - floor_height
     h_mean, h_std = mean_std(z, n_valid, valid)
-    columns.append(np.stack([h_mean, h_std, extreme(z, valid, np.minimum, np.inf), extreme(z, valid, np.maximum, -np.inf)], axis=1))
+    columns.append(
+        np.stack([h_mean, h_std, extreme(z, valid, np.minimum, np.inf), extreme(z, valid, np.maximum, -np.inf)], axis=1)
+    )
 
     # Planarity from the 3x3 scatter matrix of each segment's world points.
     p = world.astype(np.float64)
@@ -142,7 +172,9 @@ def segment_features(
     scatter = np.empty((n, 3, 3))
     for a in range(3):
         for b in range(a, 3):
-            scatter[:, a, b] = scatter[:, b, a] = total(p[..., a] * p[..., b], valid) / np.maximum(n_valid, 1) - mean[:, a] * mean[:, b]
+            scatter[:, a, b] = scatter[:, b, a] = (
+                total(p[..., a] * p[..., b], valid) / np.maximum(n_valid, 1) - mean[:, a] * mean[:, b]
+            )
     eigval, eigvec = np.linalg.eigh(scatter)  # ascending
     eigval = np.maximum(eigval, 0.0)
     enough = n_valid >= 3
@@ -156,7 +188,9 @@ def segment_features(
     normals = camera_normals @ np.asarray(pose, dtype=np.float32)[:3, :3].T  # world frame
     has_normal = np.any(normals != 0, axis=-1)
     n_normal = np.bincount(index, weights=has_normal.reshape(-1).astype(np.float64), minlength=n)
-    mean_normal = np.stack([total(normals[..., a], has_normal) for a in range(3)], axis=1) / np.maximum(n_normal, 1)[:, None]
+    mean_normal = (
+        np.stack([total(normals[..., a], has_normal) for a in range(3)], axis=1) / np.maximum(n_normal, 1)[:, None]
+    )
     columns.append(np.stack([mean_normal[:, 2], np.linalg.norm(mean_normal, axis=1)], axis=1))
     nz_bins = np.clip(((normals[..., 2] + 1.0) / 2.0 * HIST_BINS).astype(np.int64), 0, HIST_BINS - 1)
     columns.append(histogram(nz_bins, HIST_BINS, mask=has_normal))
@@ -197,7 +231,9 @@ def segment_class_counts(segments: np.ndarray, labels: np.ndarray, ids: np.ndarr
     return np.bincount(flat, minlength=len(ids) * n_classes).reshape(len(ids), n_classes)
 
 
-def segment_majority(segments: np.ndarray, labels: np.ndarray, ids: np.ndarray, n_classes: int) -> tuple[np.ndarray, np.ndarray]:
+def segment_majority(
+    segments: np.ndarray, labels: np.ndarray, ids: np.ndarray, n_classes: int
+) -> tuple[np.ndarray, np.ndarray]:
     """(majority class (S,), fraction of the segment's pixels with it) for the sorted `ids`."""
     counts = segment_class_counts(segments, labels, ids, n_classes)
     majority = counts.argmax(axis=1)

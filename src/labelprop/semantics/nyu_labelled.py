@@ -25,7 +25,12 @@ from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
 from labelprop.segmentation.graph_segments import segment_frame
 from labelprop.semantics.features import (
-    N_FEATURES, estimate_floor_height, pixel_normals, segment_class_counts, segment_features, world_points,
+    N_FEATURES,
+    estimate_floor_height,
+    pixel_normals,
+    segment_class_counts,
+    segment_features,
+    world_points,
 )
 from labelprop.semantics.gravity import gravity_aligned_pose, gravity_up
 
@@ -88,13 +93,30 @@ def image_segments(color, depth_m, labels, intr, n_classes: int, felzenszwalb: d
     pose = gravity_aligned_pose(gravity_up(normals[valid][::4]))
     heights = (camera[valid].astype(np.float64) @ pose[:3, :3].T)[:, 2]
     floor = estimate_floor_height(heights, params["floor_percentile"])
-    ids, features = segment_features(color, depth_m, segments, intr, pose, floor, params["min_depth_m"],
-                                     params["max_depth_m"], params["normal_step"], camera_normals=normals)
+    ids, features = segment_features(
+        color,
+        depth_m,
+        segments,
+        intr,
+        pose,
+        floor,
+        params["min_depth_m"],
+        params["max_depth_m"],
+        params["normal_step"],
+        camera_normals=normals,
+    )
     return features, segment_class_counts(segments, labels, ids, n_classes)
 
 
-def labelled_set_features(mat_path, splits_path, classes: ClassSet, felzenszwalb: dict, params: dict,
-                          image_stride: int = 1, progress: bool = True) -> LabelledSetFeatures:
+def labelled_set_features(
+    mat_path,
+    splits_path,
+    classes: ClassSet,
+    felzenszwalb: dict,
+    params: dict,
+    image_stride: int = 1,
+    progress: bool = True,
+) -> LabelledSetFeatures:
     """Segment every `image_stride`-th training and test image of the labelled set."""
     mat = LabeledMat(mat_path)
     train, test = read_splits(splits_path, len(mat.scenes))
@@ -106,13 +128,25 @@ def labelled_set_features(mat_path, splits_path, classes: ClassSet, felzenszwalb
     for split, indices in (("train", train[:: max(1, image_stride)]), ("test", test[:: max(1, image_stride)])):
         rows = []
         for i in tqdm(indices, desc=f"NYU {split} images", disable=not progress):
-            features, counts = image_segments(mat.image(int(i)), mat.depth_m(int(i)), mat.class_labels(int(i), table), intr, n_classes, felzenszwalb, params)
+            features, counts = image_segments(
+                mat.image(int(i)),
+                mat.depth_m(int(i)),
+                mat.class_labels(int(i), table),
+                intr,
+                n_classes,
+                felzenszwalb,
+                params,
+            )
             rows.append((features, counts, np.full(len(features), int(i))))
         features, counts, image = (np.concatenate(column) for column in zip(*rows))
         parts[split] = (features.astype(np.float32), counts.astype(np.int64), image.astype(np.int64))
     return LabelledSetFeatures(
-        parts["train"][0], parts["train"][1].argmax(axis=1), parts["train"][2],
-        parts["test"][0], parts["test"][1], parts["test"][2],
+        parts["train"][0],
+        parts["train"][1].argmax(axis=1),
+        parts["train"][2],
+        parts["test"][0],
+        parts["test"][1],
+        parts["test"][2],
     )
 
 
@@ -137,5 +171,8 @@ def read_labelled_set(path: str | Path) -> LabelledSetFeatures:
         data = LabelledSetFeatures(**{key: arrays[key] for key in LabelledSetFeatures.__dataclass_fields__})
     for name in ("train_features", "test_features"):
         if getattr(data, name).ndim != 2 or getattr(data, name).shape[1] != N_FEATURES:
-            raise InputError(path, f"{name} has shape {getattr(data, name).shape}, expected (*, {N_FEATURES}): re-run mapping_nyu_features")
+            raise InputError(
+                path,
+                f"{name} has shape {getattr(data, name).shape}, expected (*, {N_FEATURES}): re-run mapping_nyu_features",
+            )
     return data

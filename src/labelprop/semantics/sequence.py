@@ -21,7 +21,12 @@ from labelprop.io.atomic import atomic_savez
 from labelprop.segmentation.graph_segments import segment_frame
 from labelprop.segmentation.store import SegmentedSequence
 from labelprop.semantics.features import (
-    N_FEATURES, estimate_floor_height, segment_class_counts, segment_features, segment_majority, world_points,
+    N_FEATURES,
+    estimate_floor_height,
+    segment_class_counts,
+    segment_features,
+    segment_majority,
+    world_points,
 )
 
 SEGMENTATIONS = ("independent", "consistent")
@@ -52,36 +57,77 @@ def sequence_floor_height(store, poses, params: dict) -> float:
     """World floor height of a sequence from a subsample of every frame's points."""
     heights = []
     for frame_id in store.frame_ids[:: max(1, len(store.frame_ids) // 10)]:
-        _, world, valid = world_points(store.depth_m(frame_id), store.intrinsics, poses[frame_id], params["min_depth_m"], params["max_depth_m"])
+        _, world, valid = world_points(
+            store.depth_m(frame_id), store.intrinsics, poses[frame_id], params["min_depth_m"], params["max_depth_m"]
+        )
         heights.append(world[..., 2][valid][::16])
     return estimate_floor_height(np.concatenate(heights), params["floor_percentile"])
 
 
-def _segment_rows(store, poses: dict, index: int, frame_id: str, segments: np.ndarray, floor: float, p: dict,
-                  n_classes: int, color=None, depth=None, gt=None, key=None) -> tuple[np.ndarray, ...]:
+def _segment_rows(
+    store,
+    poses: dict,
+    index: int,
+    frame_id: str,
+    segments: np.ndarray,
+    floor: float,
+    p: dict,
+    n_classes: int,
+    color=None,
+    depth=None,
+    gt=None,
+    key=None,
+) -> tuple[np.ndarray, ...]:
     """(frame index, ids, features, majority gt, majority keyframe annotation) of one frame's segments."""
-    ids, feats = segment_features(color, depth, segments, store.intrinsics, poses[frame_id], floor,
-                                  p["min_depth_m"], p["max_depth_m"], p["normal_step"])
+    ids, feats = segment_features(
+        color,
+        depth,
+        segments,
+        store.intrinsics,
+        poses[frame_id],
+        floor,
+        p["min_depth_m"],
+        p["max_depth_m"],
+        p["normal_step"],
+    )
     gt_major = segment_majority(segments, gt, ids, n_classes)[0] if gt is not None else np.full(len(ids), -1)
     key_major = _annotated_majority(segments, key, ids, n_classes) if key is not None else np.full(len(ids), -1)
     return np.full(len(ids), index), ids, feats, gt_major, key_major
 
 
 def _frame_inputs(store, frame_id: str, keyframes: set) -> dict:
-    return {"color": store.color(frame_id), "depth": store.depth_m(frame_id),
-            "gt": store.gt(frame_id) if store.meta.has_gt else None,
-            "key": store.label(frame_id) if frame_id in keyframes else None}
+    return {
+        "color": store.color(frame_id),
+        "depth": store.depth_m(frame_id),
+        "gt": store.gt(frame_id) if store.meta.has_gt else None,
+        "key": store.label(frame_id) if frame_id in keyframes else None,
+    }
 
 
 def _as_table(parts: list[tuple[np.ndarray, ...]]) -> SegmentTable:
     frame, ids, feats, gt, key = (np.concatenate(column) for column in zip(*parts))
-    return SegmentTable(frame.astype(np.int64), ids.astype(np.int64), feats.astype(np.float32), gt.astype(np.int64), key.astype(np.int64))
+    return SegmentTable(
+        frame.astype(np.int64),
+        ids.astype(np.int64),
+        feats.astype(np.float32),
+        gt.astype(np.int64),
+        key.astype(np.int64),
+    )
 
 
-def sequence_features(store, poses: dict, consistent: SegmentedSequence, features_params: dict, felzenszwalb: dict,
-                      n_classes: int, progress: bool = True) -> SequenceFeatures:
+def sequence_features(
+    store,
+    poses: dict,
+    consistent: SegmentedSequence,
+    features_params: dict,
+    felzenszwalb: dict,
+    n_classes: int,
+    progress: bool = True,
+) -> SequenceFeatures:
     if consistent.frame_ids != store.frame_ids:
-        raise InputError(store.root, "the consistent segmentation covers other frames than the store: re-run segmentation_consistent")
+        raise InputError(
+            store.root, "the consistent segmentation covers other frames than the store: re-run segmentation_consistent"
+        )
     p = features_params
     floor = sequence_floor_height(store, poses, p) if p["floor_height"] is None else float(p["floor_height"])
     rows = {name: [] for name in SEGMENTATIONS}
@@ -89,7 +135,9 @@ def sequence_features(store, poses: dict, consistent: SegmentedSequence, feature
     keyframes = set(store.keyframes)
     for index, frame_id in enumerate(tqdm(store.frame_ids, desc=f"features {store.name}", disable=not progress)):
         inputs = _frame_inputs(store, frame_id, keyframes)
-        own = (segment_frame(inputs["color"], felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]) + 1).astype(np.uint32)
+        own = (
+            segment_frame(inputs["color"], felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]) + 1
+        ).astype(np.uint32)
         independent.append(own)
         for name, segments in (("independent", own), ("consistent", consistent.labels[index])):
             rows[name].append(_segment_rows(store, poses, index, frame_id, segments, floor, p, n_classes, **inputs))
@@ -97,8 +145,15 @@ def sequence_features(store, poses: dict, consistent: SegmentedSequence, feature
     return SequenceFeatures(tables, np.stack(independent), floor)
 
 
-def room_features(store, poses: dict, features_params: dict, felzenszwalb: dict, n_classes: int, frame_stride: int,
-                  progress: bool = True) -> SequenceFeatures:
+def room_features(
+    store,
+    poses: dict,
+    features_params: dict,
+    felzenszwalb: dict,
+    n_classes: int,
+    frame_stride: int,
+    progress: bool = True,
+) -> SequenceFeatures:
     """Independent-segment features of every `frame_stride`-th frame of a room that only trains
     the classifier (experiment.classifier_rooms): no consistent segmentation, no map, no segment
     maps kept; its world frame is its poses' (z up, floor at `floor_height` or estimated)."""
@@ -106,28 +161,61 @@ def room_features(store, poses: dict, features_params: dict, felzenszwalb: dict,
     floor = sequence_floor_height(store, poses, p) if p["floor_height"] is None else float(p["floor_height"])
     keyframes = set(store.keyframes)
     parts = []
-    for index in tqdm(range(0, len(store.frame_ids), max(1, frame_stride)), desc=f"features {store.name}", disable=not progress):
+    for index in tqdm(
+        range(0, len(store.frame_ids), max(1, frame_stride)), desc=f"features {store.name}", disable=not progress
+    ):
         frame_id = store.frame_ids[index]
         inputs = _frame_inputs(store, frame_id, keyframes)
-        own = (segment_frame(inputs["color"], felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]) + 1).astype(np.uint32)
+        own = (
+            segment_frame(inputs["color"], felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]) + 1
+        ).astype(np.uint32)
         parts.append(_segment_rows(store, poses, index, frame_id, own, floor, p, n_classes, **inputs))
     independent = _as_table(parts)
-    empty = SegmentTable(*(np.zeros(0, np.int64) for _ in range(2)), np.zeros((0, independent.features.shape[1]), np.float32),
-                         np.zeros(0, np.int64), np.zeros(0, np.int64))
+    empty = SegmentTable(
+        *(np.zeros(0, np.int64) for _ in range(2)),
+        np.zeros((0, independent.features.shape[1]), np.float32),
+        np.zeros(0, np.int64),
+        np.zeros(0, np.int64),
+    )
     height, width = store.meta.height, store.meta.width
-    return SequenceFeatures({"independent": independent, "consistent": empty}, np.zeros((0, height, width), np.uint32), floor)
+    return SequenceFeatures(
+        {"independent": independent, "consistent": empty}, np.zeros((0, height, width), np.uint32), floor
+    )
 
 
-def segmentation_table(store, poses: dict, segmented: SegmentedSequence, features_params: dict, floor: float,
-                       n_classes: int, progress: bool = True) -> SegmentTable:
+def segmentation_table(
+    store,
+    poses: dict,
+    segmented: SegmentedSequence,
+    features_params: dict,
+    floor: float,
+    n_classes: int,
+    progress: bool = True,
+) -> SegmentTable:
     """Features of one more segmentation of the sequence (an ablation's), on the floor height the
     sequence's own features used, so its rows compare with theirs."""
     if segmented.frame_ids != store.frame_ids:
-        raise InputError(store.root, f"the {segmented.method} segmentation covers other frames than the store: re-run the segmentation rules")
+        raise InputError(
+            store.root,
+            f"the {segmented.method} segmentation covers other frames than the store: re-run the segmentation rules",
+        )
     keyframes = set(store.keyframes)
-    parts = [_segment_rows(store, poses, index, frame_id, segmented.labels[index], floor, features_params, n_classes,
-                           **_frame_inputs(store, frame_id, keyframes))
-             for index, frame_id in enumerate(tqdm(store.frame_ids, desc=f"features {store.name} {segmented.method}", disable=not progress))]
+    parts = [
+        _segment_rows(
+            store,
+            poses,
+            index,
+            frame_id,
+            segmented.labels[index],
+            floor,
+            features_params,
+            n_classes,
+            **_frame_inputs(store, frame_id, keyframes),
+        )
+        for index, frame_id in enumerate(
+            tqdm(store.frame_ids, desc=f"features {store.name} {segmented.method}", disable=not progress)
+        )
+    ]
     return _as_table(parts)
 
 
@@ -141,8 +229,15 @@ def _annotated_majority(segments, labels, ids, n_classes) -> np.ndarray:
 def write_features(path: str | Path, data: SequenceFeatures) -> None:
     arrays = {"independent_labels": data.independent_labels, "floor_height": np.array(data.floor_height)}
     for name, table in data.tables.items():
-        arrays.update({f"{name}_frame": table.frame, f"{name}_id": table.segment_id, f"{name}_features": table.features,
-                       f"{name}_gt": table.gt, f"{name}_key": table.key})
+        arrays.update(
+            {
+                f"{name}_frame": table.frame,
+                f"{name}_id": table.segment_id,
+                f"{name}_features": table.features,
+                f"{name}_gt": table.gt,
+                f"{name}_key": table.key,
+            }
+        )
     atomic_savez(path, **arrays)
 
 
@@ -154,18 +249,30 @@ def read_segment_table(path: str | Path) -> SegmentTable:
     with open_artifact(path, "segment feature file", "mapping_features_segmentation") as data:
         table = SegmentTable(data["frame"], data["id"], data["features"], data["gt"], data["key"])
     if table.features.ndim != 2 or table.features.shape[1] != N_FEATURES:
-        raise InputError(path, f"features have shape {table.features.shape}, expected (*, {N_FEATURES}): re-run mapping_features_segmentation")
+        raise InputError(
+            path,
+            f"features have shape {table.features.shape}, expected (*, {N_FEATURES}): re-run mapping_features_segmentation",
+        )
     return table
 
 
 def read_features(path: str | Path) -> SequenceFeatures:
     with open_artifact(path, "segment feature file", "mapping_features") as data:
         tables = {
-            name: SegmentTable(data[f"{name}_frame"], data[f"{name}_id"], data[f"{name}_features"], data[f"{name}_gt"], data[f"{name}_key"])
+            name: SegmentTable(
+                data[f"{name}_frame"],
+                data[f"{name}_id"],
+                data[f"{name}_features"],
+                data[f"{name}_gt"],
+                data[f"{name}_key"],
+            )
             for name in SEGMENTATIONS
         }
         result = SequenceFeatures(tables, data["independent_labels"], float(data["floor_height"]))
     for name, table in result.tables.items():
         if table.features.ndim != 2 or table.features.shape[1] != N_FEATURES:
-            raise InputError(path, f"{name} features have shape {table.features.shape}, expected (*, {N_FEATURES}): re-run mapping_features")
+            raise InputError(
+                path,
+                f"{name} features have shape {table.features.shape}, expected (*, {N_FEATURES}): re-run mapping_features",
+            )
     return result

@@ -30,7 +30,9 @@ def effective_protocol(protocol: str, n_scenes: int) -> str:
     return "keyframes" if protocol == "leave_one_scene_out" and n_scenes < 2 else protocol
 
 
-def training_set(scenes: dict[str, SequenceFeatures], held_out: str, protocol: str, stride: int) -> tuple[np.ndarray, np.ndarray]:
+def training_set(
+    scenes: dict[str, SequenceFeatures], held_out: str, protocol: str, stride: int
+) -> tuple[np.ndarray, np.ndarray]:
     """(features, class labels) of the independent segments that train `held_out`'s classifier."""
     protocol = effective_protocol(protocol, len(scenes))
     features, labels = [], []

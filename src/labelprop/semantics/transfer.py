@@ -13,8 +13,9 @@ from __future__ import annotations
 import numpy as np
 
 
-def transfer_frame(ids: np.ndarray, scores: np.ndarray, prev_ids: np.ndarray, prev_scores: np.ndarray,
-                   inherited: np.ndarray, c: float) -> np.ndarray:
+def transfer_frame(
+    ids: np.ndarray, scores: np.ndarray, prev_ids: np.ndarray, prev_scores: np.ndarray, inherited: np.ndarray, c: float
+) -> np.ndarray:
     """Transferred scores (S, L) of one frame.
 
     ids (S,) sorted segment ids of frame t+1 with SVM scores (S, L); prev_ids (S',) sorted with
@@ -29,7 +30,9 @@ def transfer_frame(ids: np.ndarray, scores: np.ndarray, prev_ids: np.ndarray, pr
     return (out / np.where(total > 0, total, 1.0)).astype(np.float32)
 
 
-def transfer_sequence(frames: list[tuple[np.ndarray, np.ndarray]], inherited: list[np.ndarray], c: float) -> list[np.ndarray]:
+def transfer_sequence(
+    frames: list[tuple[np.ndarray, np.ndarray]], inherited: list[np.ndarray], c: float
+) -> list[np.ndarray]:
     """frames: per frame (sorted ids, SVM scores); inherited[k]: ids of frame k from frame k-1.
     Returns the transferred scores of every frame, in order."""
     out, prev_ids, prev = [], np.zeros(0, np.int64), np.zeros((0, 0), np.float32)

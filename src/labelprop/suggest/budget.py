@@ -76,13 +76,26 @@ def keyframe_choices(strategy: str, store: FrameStore, poses: dict, budgets: lis
     return {n: sorted(picks[:n], key=order.get) for n in budgets}
 
 
-def budget_points(store: FrameStore, strategy: str, budgets: list[int], poses: dict, superpixels, params: dict,
-                  palette, annotation: dict, class_names, every: int, seed: int = 0) -> list[dict]:
+def budget_points(
+    store: FrameStore,
+    strategy: str,
+    budgets: list[int],
+    poses: dict,
+    superpixels,
+    params: dict,
+    palette,
+    annotation: dict,
+    class_names,
+    every: int,
+    seed: int = 0,
+) -> list[dict]:
     """One {budget, keyframes, frames, confusions} per budget: per-frame (C, C) confusions of
     projection's propagated labels against the ground truth on the scored frames (a budget whose
     keyframes take every scored frame has no point)."""
     if not store.meta.has_gt:
-        raise InputError(store.root, "the annotation budget curve needs dense ground truth on every frame (synthetic data)")
+        raise InputError(
+            store.root, "the annotation budget curve needs dense ground truth on every frame (synthetic data)"
+        )
     n_classes = len(palette)
     points = []
     for budget, keyframes in keyframe_choices(strategy, store, poses, budgets).items():
@@ -92,7 +105,9 @@ def budget_points(store: FrameStore, strategy: str, budgets: list[int], poses: d
             continue  # the keyframes took every scored frame (a very short sequence): no point to score
         with tempfile.TemporaryDirectory(prefix="budget-") as tmp:
             out = Path(tmp) / "run"
-            propagate_projection(view, keyframes, poses, superpixels, params, palette, out, progress=False, targets=scored)
+            propagate_projection(
+                view, keyframes, poses, superpixels, params, palette, out, progress=False, targets=scored
+            )
             propagated = PropagatedLabels(out, store.size)
             confusions = [confusion_matrix(store.gt(f), propagated.labels(f), n_classes) for f in scored]
         points.append({"budget": budget, "keyframes": keyframes, "frames": scored, "confusions": np.stack(confusions)})

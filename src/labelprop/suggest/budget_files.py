@@ -1,6 +1,6 @@
 """The annotation budget rule's per-sequence file: each budget point's keyframes and per-frame confusions.
 
-    {"sequence": name, "strategy": uniform|suggested, "points": [{"budget", "keyframes", "frames", "confusions"}]}
+{"sequence": name, "strategy": uniform|suggested, "points": [{"budget", "keyframes", "frames", "confusions"}]}
 """
 
 from __future__ import annotations
@@ -15,8 +15,11 @@ from labelprop.io import atomic_write_text
 
 
 def write_points(path, sequence: str, strategy: str, points: list[dict]) -> None:
-    body = {"sequence": sequence, "strategy": strategy,
-            "points": [{**p, "confusions": np.asarray(p["confusions"]).tolist()} for p in points]}
+    body = {
+        "sequence": sequence,
+        "strategy": strategy,
+        "points": [{**p, "confusions": np.asarray(p["confusions"]).tolist()} for p in points],
+    }
     atomic_write_text(path, json.dumps(body) + "\n")
 
 
@@ -27,4 +30,6 @@ def read_points(path) -> list[dict]:
         points = json.loads(path.read_text())["points"]
         return [{**p, "confusions": np.asarray(p["confusions"], np.int64)} for p in points]
     except (OSError, ValueError, KeyError, TypeError) as exc:
-        raise InputError(path, f"not an annotation budget file ({exc}); rerun the annotation_budget_points rule") from exc
+        raise InputError(
+            path, f"not an annotation budget file ({exc}); rerun the annotation_budget_points rule"
+        ) from exc

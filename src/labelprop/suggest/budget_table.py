@@ -21,9 +21,18 @@ PARAMETER = "keyframes"
 
 def budget_records(points: dict[tuple[str, str], list[dict]]) -> list[dict]:
     """propagation_table records from (sequence, strategy) -> budget_points."""
-    return [{"sequence": sequence, "method": strategy, "variant": f"kf{p['budget']}", "protocol": "dense",
-             "confusions": p["confusions"], "keyframes_used": len(p["keyframes"])}
-            for (sequence, strategy), run in points.items() for p in run]
+    return [
+        {
+            "sequence": sequence,
+            "method": strategy,
+            "variant": f"kf{p['budget']}",
+            "protocol": "dense",
+            "confusions": p["confusions"],
+            "keyframes_used": len(p["keyframes"]),
+        }
+        for (sequence, strategy), run in points.items()
+        for p in run
+    ]
 
 
 def uniform_need(curve: pd.DataFrame, iou: float) -> float:
@@ -43,14 +52,23 @@ def budget_table(records: list[dict], class_names) -> pd.DataFrame:
     values = {(r["method"], r["variant"]): int(r["variant"][2:]) for r in records}
     summary = sweep_summary(table, values, PARAMETER).drop(columns=["protocol"]).rename(columns={"method": "strategy"})
     means = table[table["sequence"] == "mean"].set_index(["method", "variant"])
-    summary["mean_iou_ci_low"] = [means.loc[(s, v), "mean_iou_ci_low"] for s, v in zip(summary["strategy"], summary["variant"])]
-    summary["mean_iou_ci_high"] = [means.loc[(s, v), "mean_iou_ci_high"] for s, v in zip(summary["strategy"], summary["variant"])]
+    summary["mean_iou_ci_low"] = [
+        means.loc[(s, v), "mean_iou_ci_low"] for s, v in zip(summary["strategy"], summary["variant"])
+    ]
+    summary["mean_iou_ci_high"] = [
+        means.loc[(s, v), "mean_iou_ci_high"] for s, v in zip(summary["strategy"], summary["variant"])
+    ]
     used = pd.DataFrame(records).groupby(["method", "variant"])["keyframes_used"].mean()
     summary["keyframes_used"] = [float(used[(s, v)]) for s, v in zip(summary["strategy"], summary["variant"])]
     uniform = summary[summary["strategy"] == "uniform"]
-    need = [uniform_need(uniform, iou) if s == "suggested" else np.nan for s, iou in zip(summary["strategy"], summary["mean_iou"])]
+    need = [
+        uniform_need(uniform, iou) if s == "suggested" else np.nan
+        for s, iou in zip(summary["strategy"], summary["mean_iou"])
+    ]
     summary["uniform_keyframes_same_iou"] = need
-    summary["keyframes_saved_percent"] = [100 * (1 - u / n) if n == n else np.nan for u, n in zip(summary["keyframes_used"], need)]
+    summary["keyframes_saved_percent"] = [
+        100 * (1 - u / n) if n == n else np.nan for u, n in zip(summary["keyframes_used"], need)
+    ]
     return summary.drop(columns=["variant"])
 
 
@@ -66,14 +84,22 @@ def reading(summary: pd.DataFrame) -> str:
             saved = row["keyframes_saved_percent"]
             held += saved >= GOAL_SAVED
             fewer = f"{saved:.0f} % fewer keyframes" if saved >= 0 else f"{-saved:.0f} % more keyframes"
-            lines.append(f"- {n} suggested keyframe{'s' * (n != 1)}: mean IoU {row['mean_iou']:.1f} %, which uniform spacing "
-                         f"reaches with {row['uniform_keyframes_same_iou']:.2f}: {fewer}.")
+            lines.append(
+                f"- {n} suggested keyframe{'s' * (n != 1)}: mean IoU {row['mean_iou']:.1f} %, which uniform spacing "
+                f"reaches with {row['uniform_keyframes_same_iou']:.2f}: {fewer}."
+            )
         else:
-            lines.append(f"- {n} suggested keyframe{'s' * (n != 1)}: mean IoU {row['mean_iou']:.1f} %, outside uniform spacing's curve "
-                         f"({summary.loc[summary['strategy'] == 'uniform', 'mean_iou'].min():.1f}-"
-                         f"{summary.loc[summary['strategy'] == 'uniform', 'mean_iou'].max():.1f} % for up to {largest} keyframes): not compared.")
+            lines.append(
+                f"- {n} suggested keyframe{'s' * (n != 1)}: mean IoU {row['mean_iou']:.1f} %, outside uniform spacing's curve "
+                f"({summary.loc[summary['strategy'] == 'uniform', 'mean_iou'].min():.1f}-"
+                f"{summary.loc[summary['strategy'] == 'uniform', 'mean_iou'].max():.1f} % for up to {largest} keyframes): not compared."
+            )
     compared = int(suggested["uniform_keyframes_same_iou"].notna().sum())
-    verdict = ("holds" if compared and held == compared else "does not hold" if held == 0 and compared else "holds in part")
-    lines.append(f"Goal (the same mean IoU with at least {GOAL_SAVED:.0f} % fewer keyframes): {verdict} at {held} of {compared} "
-                 f"compared budgets (no interval is put on the saving).")
+    verdict = (
+        "holds" if compared and held == compared else "does not hold" if held == 0 and compared else "holds in part"
+    )
+    lines.append(
+        f"Goal (the same mean IoU with at least {GOAL_SAVED:.0f} % fewer keyframes): {verdict} at {held} of {compared} "
+        f"compared budgets (no interval is put on the saving)."
+    )
     return "\n".join(lines)

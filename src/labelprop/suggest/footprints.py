@@ -19,6 +19,7 @@ from labelprop.geometry import backproject, transform_points
 from labelprop.io import FrameStore
 from labelprop.mapping.fusion import pack_keys, voxel_keys
 
+
 @dataclass
 class Footprints:
     """Sampled frames and the voxels each sees, as CSR matrices (frames x voxels).
@@ -41,12 +42,21 @@ def sampled_frames(frame_ids: list[str], max_frames: int, always=()) -> tuple[li
     return [f for i, f in enumerate(frame_ids) if i % stride == 0 or f in keep], stride
 
 
-def footprints(store: FrameStore, poses: dict[str, np.ndarray], frames: list[str], stride: int,
-               need_of: Optional[Callable[[str], Optional[np.ndarray]]] = None,
-               voxel_m: float = 0.05, pixel_step: int = 8, progress: bool = False) -> Footprints:
+def footprints(
+    store: FrameStore,
+    poses: dict[str, np.ndarray],
+    frames: list[str],
+    stride: int,
+    need_of: Optional[Callable[[str], Optional[np.ndarray]]] = None,
+    voxel_m: float = 0.05,
+    pixel_step: int = 8,
+    progress: bool = False,
+) -> Footprints:
     """The voxel footprint of each of `frames` (each needs a pose and a depth map); need_of(frame)
     gives an (H, W) need in [0, 1] for a frame, or None for 1 everywhere."""
-    rays = backproject(np.ones((store.size[1], store.size[0]), np.float32), store.intrinsics)[::pixel_step, ::pixel_step]
+    rays = backproject(np.ones((store.size[1], store.size[0]), np.float32), store.intrinsics)[
+        ::pixel_step, ::pixel_step
+    ]
     keys, needs, counts = [], [], []
     for frame_id in tqdm(frames, desc=f"footprints {store.name}", unit="frame", disable=not progress):
         depth = store.depth_m(frame_id)[::pixel_step, ::pixel_step]
@@ -54,7 +64,9 @@ def footprints(store: FrameStore, poses: dict[str, np.ndarray], frames: list[str
         points = transform_points(poses[frame_id], (rays[valid] * depth[valid, None]).astype(np.float64))
         keys.append(pack_keys(voxel_keys(points, voxel_m)))
         need = need_of(frame_id) if need_of is not None else None
-        needs.append(np.ones(len(points)) if need is None else np.asarray(need, float)[::pixel_step, ::pixel_step][valid])
+        needs.append(
+            np.ones(len(points)) if need is None else np.asarray(need, float)[::pixel_step, ::pixel_step][valid]
+        )
         counts.append(len(points))
     every = np.concatenate(keys) if keys else np.zeros(0, np.int64)
     _, voxel = np.unique(every, return_inverse=True)

@@ -32,7 +32,7 @@ def _cover(prints: Footprints, need: np.ndarray, k: int, lo: int, hi: int) -> No
     """Zero the need of rows lo..hi-1 on the voxels row k sees (k becomes their source)."""
     seen = prints.seen
     mask = np.zeros(seen.shape[1], bool)
-    mask[seen.indices[seen.indptr[k]:seen.indptr[k + 1]]] = True
+    mask[seen.indices[seen.indptr[k] : seen.indptr[k + 1]]] = True
     start, stop = seen.indptr[lo], seen.indptr[hi]
     need[start:stop][mask[seen.indices[start:stop]]] = 0.0
 
@@ -43,7 +43,7 @@ def _interval_gains(prints: Footprints, need: np.ndarray, lo: int, hi: int) -> n
     start, stop = seen.indptr[lo], seen.indptr[hi]
     total = np.bincount(seen.indices[start:stop], weights=need[start:stop], minlength=seen.shape[1])
     hits = total[seen.indices[start:stop]]
-    rows = np.repeat(np.arange(hi - lo), np.diff(seen.indptr[lo:hi + 1]))
+    rows = np.repeat(np.arange(hi - lo), np.diff(seen.indptr[lo : hi + 1]))
     return np.bincount(rows, weights=hits, minlength=hi - lo)
 
 
@@ -71,7 +71,7 @@ def greedy_picks(prints: Footprints, annotated: list[str], budget: int, known_ne
         if not known_need:
             lo, hi = bounds([x for x in keys if x != k], k, n)
             _cover(prints, need, k, lo, hi)
-        need[prints.seen.indptr[k]:prints.seen.indptr[k + 1]] = 0.0
+        need[prints.seen.indptr[k] : prints.seen.indptr[k + 1]] = 0.0
     total_pixels = float(prints.seen.sum()) or 1.0
     # best candidate of each interval between keyframes: lo -> (gain, row, hi)
     best: dict[int, tuple[float, int, int]] = {}

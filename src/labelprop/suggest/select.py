@@ -12,9 +12,17 @@ from labelprop.suggest.footprints import footprints, sampled_frames
 from labelprop.suggest.greedy import Pick, greedy_picks
 
 
-def suggest_frames(store: FrameStore, poses: dict[str, np.ndarray], annotated: list[str], budget: int,
-                   confidence_of: Optional[Callable[[str], Optional[np.ndarray]]] = None,
-                   max_frames: int = 150, voxel_m: float = 0.05, pixel_step: int = 8, progress: bool = False) -> list[Pick]:
+def suggest_frames(
+    store: FrameStore,
+    poses: dict[str, np.ndarray],
+    annotated: list[str],
+    budget: int,
+    confidence_of: Optional[Callable[[str], Optional[np.ndarray]]] = None,
+    max_frames: int = 150,
+    voxel_m: float = 0.05,
+    pixel_step: int = 8,
+    progress: bool = False,
+) -> list[Pick]:
     """The `budget` frames (not annotated yet) that most raise the expected share of propagated
     pixels, best first. confidence_of(frame) is a propagation run's (H, W) confidence of a frame
     (None where it has none); without it, what the annotated keyframes see counts as labelled."""
@@ -22,7 +30,9 @@ def suggest_frames(store: FrameStore, poses: dict[str, np.ndarray], annotated: l
         raise ValueError(f"the budget must be at least one frame, found {budget}")
     missing = [f for f in store.frame_ids if f not in poses]
     if missing:
-        raise InputError(store.root, f"{len(missing)} frames have no camera pose (first {missing[0]}): estimate the poses first")
+        raise InputError(
+            store.root, f"{len(missing)} frames have no camera pose (first {missing[0]}): estimate the poses first"
+        )
     keyset = set(annotated)
     annotated = [f for f in store.frame_ids if f in keyset]
     frames, stride = sampled_frames(store.frame_ids, max_frames, always=annotated)

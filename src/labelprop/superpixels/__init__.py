@@ -17,7 +17,9 @@ from labelprop.superpixels.store import read_superpixels, write_superpixels
 METHODS = ("slic", "felzenszwalb", "planes")
 
 
-def compute_superpixels(color: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, params: dict, seed: int = 0) -> np.ndarray:
+def compute_superpixels(
+    color: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, params: dict, seed: int = 0
+) -> np.ndarray:
     """(H, W) int32 superpixel ids 0..n-1 of one RGB-D frame; `params` is the superpixels config."""
     method = params["method"]
     scale = float(params.get("work_scale", 1.0))
@@ -25,7 +27,13 @@ def compute_superpixels(color: np.ndarray, depth_m: np.ndarray, intr: Intrinsics
         segments, _ = plane_superpixels(color, depth_m, intr, params, scale, seed)
         return segments
     height, width = color.shape[:2]
-    work = color if scale == 1.0 else cv2.resize(color, (max(1, round(width * scale)), max(1, round(height * scale))), interpolation=cv2.INTER_AREA)
+    work = (
+        color
+        if scale == 1.0
+        else cv2.resize(
+            color, (max(1, round(width * scale)), max(1, round(height * scale))), interpolation=cv2.INTER_AREA
+        )
+    )
     if method == "slic":
         segments = slic_segments(work, params["slic"], scale)
     elif method == "felzenszwalb":

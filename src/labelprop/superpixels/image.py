@@ -25,8 +25,16 @@ def slic_segments(image: np.ndarray, params: dict, scale: float = 1.0) -> np.nda
     """SLIC on an (H, W, C) image (RGB uint8 is converted to Lab; other inputs are used as given)."""
     n = max(2, int(round(params["n_segments"] * scale * scale)))
     rgb = image.dtype == np.uint8 and image.shape[-1] == 3
-    out = slic(image, n_segments=n, compactness=params["compactness"], sigma=params["sigma"],
-               start_label=0, channel_axis=-1, convert2lab=rgb, enforce_connectivity=True)
+    out = slic(
+        image,
+        n_segments=n,
+        compactness=params["compactness"],
+        sigma=params["sigma"],
+        start_label=0,
+        channel_axis=-1,
+        convert2lab=rgb,
+        enforce_connectivity=True,
+    )
     return relabel(out)
 
 

@@ -56,7 +56,9 @@ def _best_direction(normals: np.ndarray, candidates: np.ndarray, cos_tol: float)
     return axis / np.linalg.norm(axis), int(support[best].sum())
 
 
-def manhattan_axes(normals: np.ndarray, angle_deg: float, rng: np.random.Generator, n_candidates: int = 200) -> np.ndarray:
+def manhattan_axes(
+    normals: np.ndarray, angle_deg: float, rng: np.random.Generator, n_candidates: int = 200
+) -> np.ndarray:
     """Three orthonormal dominant directions (rows) of a set of unit normals (N, 3)."""
     cos_tol = np.cos(np.radians(angle_deg))
     if len(normals) < 3:
@@ -88,7 +90,9 @@ def refit_plane(points: np.ndarray, plane: np.ndarray) -> np.ndarray:
     return np.append(normal, -normal @ centre)
 
 
-def ransac_planes(points: np.ndarray, normals: np.ndarray, axes: np.ndarray, params: dict, seed: int) -> list[np.ndarray]:
+def ransac_planes(
+    points: np.ndarray, normals: np.ndarray, axes: np.ndarray, params: dict, seed: int
+) -> list[np.ndarray]:
     """Manhattan-aligned planes (a, b, c, d), unit normal, found one at a time by Open3D RANSAC."""
     cos_tol = np.cos(np.radians(params["angle_deg"]))
     min_points = max(3, int(params["min_plane_fraction"] * len(points)))
@@ -116,7 +120,9 @@ def ransac_planes(points: np.ndarray, normals: np.ndarray, axes: np.ndarray, par
     return planes
 
 
-def plane_regions(points: np.ndarray, normals: np.ndarray, valid: np.ndarray, planes: list[np.ndarray], params: dict) -> np.ndarray:
+def plane_regions(
+    points: np.ndarray, normals: np.ndarray, valid: np.ndarray, planes: list[np.ndarray], params: dict
+) -> np.ndarray:
     """(H, W) int32 map of large connected plane regions (1..n), 0 off every dominant plane."""
     height, width = points.shape[:2]
     regions = np.zeros((height, width), dtype=np.int32)
@@ -183,7 +189,9 @@ def merge_on_planes(segments: np.ndarray, regions: np.ndarray, lab: np.ndarray, 
     return relabel(merged[segments])
 
 
-def plane_superpixels(color: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, params: dict, scale: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
+def plane_superpixels(
+    color: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, params: dict, scale: float, seed: int
+) -> tuple[np.ndarray, np.ndarray]:
     """Superpixels that never cross a dominant-plane boundary and are large on untextured planes.
 
     Returns (segments at full size, plane regions at the working size). Everything runs on the
@@ -202,7 +210,9 @@ def plane_superpixels(color: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, 
     small_regions = find_plane_regions(small_depth, small_intr, planes, seed)
     lab = rgb2lab(small_color).astype(np.float32)
     if planes["base"] == "felzenszwalb":
-        image = np.concatenate([small_color.astype(np.float32) / 255.0, (small_regions * 10.0).astype(np.float32)[..., None]], axis=-1)
+        image = np.concatenate(
+            [small_color.astype(np.float32) / 255.0, (small_regions * 10.0).astype(np.float32)[..., None]], axis=-1
+        )
         segments = felzenszwalb_segments(image, params["felzenszwalb"], scale)
     elif planes["base"] == "slic":
         image = np.concatenate([lab, (small_regions * 1000.0).astype(np.float32)[..., None]], axis=-1)

@@ -19,14 +19,26 @@ def segment_sequence(store: FrameStore, params: dict, out_dir, progress: bool = 
     segments, seconds = {}, []
     for index, frame_id in enumerate(tqdm(store.frame_ids, desc=f"superpixels {store.name}", disable=not progress)):
         start = time.perf_counter()
-        segments[frame_id] = compute_superpixels(store.color(frame_id), store.depth_m(frame_id), store.intrinsics, params, seed=params["seed"] + index)
+        segments[frame_id] = compute_superpixels(
+            store.color(frame_id), store.depth_m(frame_id), store.intrinsics, params, seed=params["seed"] + index
+        )
         seconds.append(time.perf_counter() - start)
     counts = [int(s.max()) + 1 for s in segments.values()]
     summary = {
-        "sequence": store.name, "method": params["method"], "params": params,
-        "width": store.size[0], "height": store.size[1],
-        "mean_superpixels": float(np.mean(counts)), "mean_seconds": float(np.mean(seconds)),
+        "sequence": store.name,
+        "method": params["method"],
+        "params": params,
+        "width": store.size[0],
+        "height": store.size[1],
+        "mean_superpixels": float(np.mean(counts)),
+        "mean_seconds": float(np.mean(seconds)),
     }
     write_superpixels(out_dir, segments, summary)
-    log.info("%s: %d frames, %.0f superpixels per frame, %.3f s per frame", store.name, len(counts), summary["mean_superpixels"], summary["mean_seconds"])
+    log.info(
+        "%s: %d frames, %.0f superpixels per frame, %.3f s per frame",
+        store.name,
+        len(counts),
+        summary["mean_superpixels"],
+        summary["mean_seconds"],
+    )
     return summary

@@ -42,7 +42,9 @@ class SuperpixelMaps:
         try:
             self._npz = np.load(self.path)
         except (OSError, ValueError, zipfile.BadZipFile) as exc:
-            raise InputError(self.path, f"cannot be read as an .npz archive ({exc}); delete it and rerun the superpixels stage") from exc
+            raise InputError(
+                self.path, f"cannot be read as an .npz archive ({exc}); delete it and rerun the superpixels stage"
+            ) from exc
         self.size = size
 
     @property
@@ -54,7 +56,10 @@ class SuperpixelMaps:
             raise InputError(self.path, f"no superpixels for frame {frame_id}; rerun the superpixels stage")
         seg = self._npz[frame_id]
         if self.size is not None and seg.shape != (self.size[1], self.size[0]):
-            raise InputError(self.path, f"frame {frame_id}: superpixels are {seg.shape[1]}x{seg.shape[0]}, frames are {self.size[0]}x{self.size[1]}")
+            raise InputError(
+                self.path,
+                f"frame {frame_id}: superpixels are {seg.shape[1]}x{seg.shape[0]}, frames are {self.size[0]}x{self.size[1]}",
+            )
         return seg.astype(np.int32)
 
 

@@ -38,29 +38,54 @@ def shrink(image: np.ndarray, size: tuple[int, int], nearest: bool) -> np.ndarra
     return cv2.resize(image, size, interpolation=cv2.INTER_NEAREST if nearest else cv2.INTER_AREA)
 
 
-def build_page(store: FrameStore, propagated: Optional[PropagatedLabels], classes: ClassSet, out_dir: str | Path,
-               max_frames: int = 600, width: int = 480, progress: bool = True) -> Path:
+def build_page(
+    store: FrameStore,
+    propagated: Optional[PropagatedLabels],
+    classes: ClassSet,
+    out_dir: str | Path,
+    max_frames: int = 600,
+    width: int = 480,
+    progress: bool = True,
+) -> Path:
     """Write <out_dir>/index.html for the store and (if given) a propagation run; returns its path.
     A long video shows every n-th frame (at most about max_frames), annotated frames always."""
     palette = np.array(classes.palette, dtype=np.uint8)
     scale = min(1.0, width / store.size[0])
     size = (max(1, round(store.size[0] * scale)), max(1, round(store.size[1] * scale)))
     frames = []
-    for frame_id in tqdm(sampled_frames(store.frame_ids, max_frames, always=store.keyframes)[0], desc=f"review page {store.name}", unit="frame", disable=not progress):
+    for frame_id in tqdm(
+        sampled_frames(store.frame_ids, max_frames, always=store.keyframes)[0],
+        desc=f"review page {store.name}",
+        unit="frame",
+        disable=not progress,
+    ):
         layers = frame_layers(store, propagated, frame_id)
-        entry = {"id": frame_id, "keyframe": layers.keyframe, "accuracy": layers.accuracy,
-                 "color": data_uri(shrink(store.color(frame_id), size, False), "jpeg")}
+        entry = {
+            "id": frame_id,
+            "keyframe": layers.keyframe,
+            "accuracy": layers.accuracy,
+            "color": data_uri(shrink(store.color(frame_id), size, False), "jpeg"),
+        }
         if layers.labels is not None:
             entry["labels"] = data_uri(palette[shrink(layers.labels, size, True)], "png")
-            entry["confidence"] = data_uri(shrink(np.round(layers.confidence * 255).astype(np.uint8), size, True), "png")
+            entry["confidence"] = data_uri(
+                shrink(np.round(layers.confidence * 255).astype(np.uint8), size, True), "png"
+            )
         if layers.truth is not None:
             entry["truth"] = data_uri(palette[shrink(layers.truth, size, True)], "png")
         frames.append(entry)
-    data = {"name": store.name, "width": size[0], "height": size[1], "frames": frames,
-            "method": propagated.manifest.get("method", "propagation") if propagated is not None else None,
-            "classes": [{"name": n, "color": "#%02x%02x%02x" % tuple(c)} for n, c in zip(classes.names, classes.colors)]}
+    data = {
+        "name": store.name,
+        "width": size[0],
+        "height": size[1],
+        "frames": frames,
+        "method": propagated.manifest.get("method", "propagation") if propagated is not None else None,
+        "classes": [{"name": n, "color": "#%02x%02x%02x" % tuple(c)} for n, c in zip(classes.names, classes.colors)],
+    }
     blob = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
     out = Path(out_dir) / "index.html"
     out.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write_text(out, PAGE.replace("__TITLE__", html.escape(f"labelprop review: {store.name}")).replace("__DATA__", blob))
+    atomic_write_text(
+        out, PAGE.replace("__TITLE__", html.escape(f"labelprop review: {store.name}")).replace("__DATA__", blob)
+    )
     return out

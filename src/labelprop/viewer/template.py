@@ -1,8 +1,8 @@
-'''The review page's HTML, style and script (one file: it must open from disk with no server).
+"""The review page's HTML, style and script (one file: it must open from disk with no server).
 
 The page reads its frames from the JSON in <script id="data">. URL hash: #frame=N opens frame N;
 #selftest moves the slider once the first frame is drawn and records in <body data-selftest>
-whether the frame and the canvas changed (tests drive headless Chromium with it).'''
+whether the frame and the canvas changed (tests drive headless Chromium with it)."""
 
 PAGE = r"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>__TITLE__</title>

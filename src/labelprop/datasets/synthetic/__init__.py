@@ -11,5 +11,10 @@ from labelprop.datasets.synthetic.scene import SyntheticScene, build_scene
 from labelprop.datasets.synthetic.settings import SyntheticSettings
 
 __all__ = [
-    "RAW_CLASS_NAMES", "SyntheticFrame", "SyntheticScene", "SyntheticSettings", "build_scene", "render_sequence",
+    "RAW_CLASS_NAMES",
+    "SyntheticFrame",
+    "SyntheticScene",
+    "SyntheticSettings",
+    "build_scene",
+    "render_sequence",
 ]

@@ -51,7 +51,7 @@ def motion_blur_kernel(motion_px: np.ndarray) -> np.ndarray | None:
     rows, cols = np.flatnonzero(kernel.sum(1) > 1e-7), np.flatnonzero(kernel.sum(0) > 1e-7)
     reach_y = max(half - rows[0], rows[-1] - half)
     reach_x = max(half - cols[0], cols[-1] - half)
-    kernel = kernel[half - reach_y:half + reach_y + 1, half - reach_x:half + reach_x + 1]
+    kernel = kernel[half - reach_y : half + reach_y + 1, half - reach_x : half + reach_x + 1]
     return kernel / kernel.sum()
 
 

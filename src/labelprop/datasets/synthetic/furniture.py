@@ -20,8 +20,15 @@ LocalObject = list[tuple[str, list[LocalBox]]]
 PALETTE = {
     "wall": [(0.88, 0.86, 0.80), (0.80, 0.84, 0.86), (0.90, 0.82, 0.70), (0.78, 0.82, 0.74), (0.92, 0.90, 0.88)],
     "wood": [(0.55, 0.36, 0.20), (0.70, 0.52, 0.32), (0.40, 0.26, 0.16), (0.80, 0.66, 0.46), (0.30, 0.22, 0.18)],
-    "fabric": [(0.72, 0.20, 0.18), (0.20, 0.34, 0.60), (0.82, 0.78, 0.66), (0.36, 0.52, 0.34), (0.55, 0.45, 0.65),
-               (0.90, 0.90, 0.92), (0.85, 0.62, 0.30)],
+    "fabric": [
+        (0.72, 0.20, 0.18),
+        (0.20, 0.34, 0.60),
+        (0.82, 0.78, 0.66),
+        (0.36, 0.52, 0.34),
+        (0.55, 0.45, 0.65),
+        (0.90, 0.90, 0.92),
+        (0.85, 0.62, 0.30),
+    ],
     "paint": [(0.92, 0.92, 0.90), (0.25, 0.25, 0.28), (0.60, 0.62, 0.66), (0.75, 0.25, 0.20), (0.30, 0.45, 0.55)],
     "metal": [(0.75, 0.76, 0.78), (0.55, 0.56, 0.58), (0.30, 0.30, 0.32), (0.72, 0.62, 0.42)],
     "glass": [(0.80, 0.88, 0.86), (0.70, 0.78, 0.80), (0.85, 0.86, 0.84)],
@@ -96,7 +103,9 @@ def bed(ws: Workshop, w: float, length: float) -> LocalObject:
     for i in range(n_pillows):
         x0 = 0.02 + i * slot + (slot - pillow_w) / 2
         y1, z1 = 0.12 + ws.uniform(0.3, 0.4), mattress_top + ws.uniform(0.1, 0.18)
-        parts.append(("pillow", [((x0, 0.12, mattress_top), (x0 + pillow_w, y1, z1), ws.material("fabric", "fabric", 0.4))]))
+        parts.append(
+            ("pillow", [((x0, 0.12, mattress_top), (x0 + pillow_w, y1, z1), ws.material("fabric", "fabric", 0.4))])
+        )
     if ws.chance(0.5):
         parts += small_object(ws, ws.uniform(0.1, w - 0.4), 1.2, blanket_top, 0.3, 0.4)
     return parts
@@ -121,7 +130,9 @@ def small_object(ws: Workshop, x0: float, y0: float, z0: float, max_w: float, ma
 def table(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
     """Table top on four legs, with a few books or boxes on it."""
     m = ws.material("wood", "wood", tile_m=0.8)
-    parts: LocalObject = [("table", [((0.0, 0.0, h - 0.04), (w, d, h), m)] + legs(0.03, 0.03, w - 0.03, d - 0.03, h - 0.04, 0.05, m))]
+    parts: LocalObject = [
+        ("table", [((0.0, 0.0, h - 0.04), (w, d, h), m)] + legs(0.03, 0.03, w - 0.03, d - 0.03, h - 0.04, 0.05, m))
+    ]
     n = int(ws.rng.integers(1, 4))
     slot = w / n
     for i in range(n):
@@ -143,7 +154,9 @@ def cabinet(ws: Workshop, w: float, d: float, h: float, with_tv: bool) -> LocalO
     """A cabinet with two handles; on top either a television on a stand or a small object."""
     m = ws.material(ws.choice(["wood", "plain"]), ws.choice(["wood", "paint"]), tile_m=0.8)
     handle_m = ws.material("plain", "paint", tile_m=1.0)
-    handles = [((x, d, h * 0.75), (x + 0.1, d + 0.02, h * 0.75 + 0.02), handle_m) for x in (w * 0.25 - 0.05, w * 0.75 - 0.05)]
+    handles = [
+        ((x, d, h * 0.75), (x + 0.1, d + 0.02, h * 0.75 + 0.02), handle_m) for x in (w * 0.25 - 0.05, w * 0.75 - 0.05)
+    ]
     parts: LocalObject = [("cabinet", [((0.0, 0.0, 0.0), (w, d, h), m)] + handles)]
     if not with_tv:
         return parts + small_object(ws, 0.05, 0.05, h, w - 0.1, d - 0.1)
@@ -161,8 +174,10 @@ def bookshelf(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
     board, plinth = 0.02, 0.05
     n_levels = int(np.clip(round(h / 0.38), 3, 5))
     level_h = (h - plinth - board) / n_levels
-    shelves = [((board, board, plinth + k * level_h), (w - board, d, plinth + k * level_h + board), m)
-               for k in range(1, n_levels + 1)]
+    shelves = [
+        ((board, board, plinth + k * level_h), (w - board, d, plinth + k * level_h + board), m)
+        for k in range(1, n_levels + 1)
+    ]
     frame = [
         ((0.0, 0.0, 0.0), (w, board, h), m),
         ((0.0, board, 0.0), (board, d, h), m),

@@ -135,7 +135,7 @@ def measure_depth(
         valid &= ~projector_shadow(z, settings)
     invalid_columns = int(round(settings.pixels(settings.depth_invalid_columns)))
     if invalid_columns > 0:
-        valid[:, z.shape[1] - invalid_columns:] = False
+        valid[:, z.shape[1] - invalid_columns :] = False
     if no_return is not None:
         valid &= ~no_return
     if glossy is not None and settings.specular_materials:
@@ -153,7 +153,9 @@ def measure_depth(
 
 
 def depth_camera_homography(
-    intrinsics: tuple[float, float, float, float], color_rotation: np.ndarray, depth_rotation: np.ndarray,
+    intrinsics: tuple[float, float, float, float],
+    color_rotation: np.ndarray,
+    depth_rotation: np.ndarray,
     shift_px: tuple[float, float],
 ) -> np.ndarray:
     """3x3 map from a depth-camera pixel to the colour-camera pixel that sees the same
@@ -175,6 +177,10 @@ def into_depth_camera(depth_mm: np.ndarray, homography: np.ndarray) -> np.ndarra
         return depth_mm
     height, width = depth_mm.shape
     return cv2.warpPerspective(
-        depth_mm, homography, (width, height), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
-        borderMode=cv2.BORDER_CONSTANT, borderValue=0,
+        depth_mm,
+        homography,
+        (width, height),
+        flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
+        borderMode=cv2.BORDER_CONSTANT,
+        borderValue=0,
     )

@@ -20,12 +20,33 @@ from labelprop.datasets.synthetic.meshes import Box, Part, Pose
 from labelprop.datasets.synthetic.textures import Material
 
 BOXES_CLASS_NAMES = (
-    "wall", "floor", "ceiling", "window", "blinds", "picture", "bed", "pillow",
-    "table", "chair", "cabinet", "bookshelf", "box", "book", "tv",
+    "wall",
+    "floor",
+    "ceiling",
+    "window",
+    "blinds",
+    "picture",
+    "bed",
+    "pillow",
+    "table",
+    "chair",
+    "cabinet",
+    "bookshelf",
+    "box",
+    "book",
+    "tv",
 )
 """Raw class names of the `boxes` room type."""
 RAW_CLASS_NAMES = BOXES_CLASS_NAMES + (
-    "door", "sofa", "cushion", "lamp", "plant", "monitor", "shelf", "counter", "vase",
+    "door",
+    "sofa",
+    "cushion",
+    "lamp",
+    "plant",
+    "monitor",
+    "shelf",
+    "counter",
+    "vase",
 )
 """Raw class name of every object instance; class sets map these names to class ids."""
 
@@ -197,9 +218,9 @@ class RoomBuilder:
     def add_posed(self, pose: Pose, parts: LocalObject) -> None:
         """Instances of local parts (solids, or (lo, hi, material) boxes) moved by `pose`."""
         for class_name, local in parts:
-            self.instances.append(Instance(class_name, [
-                (Box(*p) if isinstance(p, tuple) else p).placed(pose) for p in local
-            ]))
+            self.instances.append(
+                Instance(class_name, [(Box(*p) if isinstance(p, tuple) else p).placed(pose) for p in local])
+            )
 
     def fits(self, rect: Footprint, gap: float = FOOTPRINT_GAP) -> bool:
         lx, ly, _ = self.size
@@ -219,8 +240,9 @@ class RoomBuilder:
                 s = [float(along @ (np.array(corner) - origin)) for corner in (rect[:2], rect[2:])]
                 wall.spans.append((min(s), max(s), 0.0, height))
 
-    def against_wall(self, width: float, depth: float, height: float, build, tries: int = 60,
-                     shaped: bool = False) -> Frame2D | None:
+    def against_wall(
+        self, width: float, depth: float, height: float, build, tries: int = 60, shaped: bool = False
+    ) -> Frame2D | None:
         """Place a piece with a width x depth footprint with its back to a random wall;
         `build()` returns its instances in local coordinates, as boxes or (`shaped`) as any
         parts. The frame used, or None."""
@@ -254,8 +276,13 @@ class RoomBuilder:
         """Place a piece anywhere on the floor at any yaw; the pose used, or None."""
         lx, ly, _ = self.size
         for _ in range(tries):
-            pose = centred(self.rng.uniform(0.3, lx - 0.3), self.rng.uniform(0.3, ly - 0.3), width, depth,
-                           self.rng.uniform(0, 2 * np.pi))
+            pose = centred(
+                self.rng.uniform(0.3, lx - 0.3),
+                self.rng.uniform(0.3, ly - 0.3),
+                width,
+                depth,
+                self.rng.uniform(0, 2 * np.pi),
+            )
             if self.place_at(pose, width, depth, height, build):
                 return pose
         return None
@@ -296,8 +323,11 @@ class RoomBuilder:
             for side, sign in ((0, -1), (1, -1), (2, 1), (3, 1)):
                 trial = list(zone)
                 trial[side] += sign * step
-                within = min(trial[0], trial[1]) >= WALL_CLEARANCE and trial[2] <= lx - WALL_CLEARANCE \
+                within = (
+                    min(trial[0], trial[1]) >= WALL_CLEARANCE
+                    and trial[2] <= lx - WALL_CLEARANCE
                     and trial[3] <= ly - WALL_CLEARANCE
+                )
                 small = max(trial[2] - trial[0], trial[3] - trial[1]) <= CAMERA_ZONE_MAX
                 clear = not any(footprints_overlap(tuple(trial), f, FURNITURE_CLEARANCE) for f in self.footprints)
                 if within and small and clear:
@@ -312,8 +342,12 @@ class RoomBuilder:
             del wall.spans[n:]
 
     def mark(self) -> tuple:
-        return (len(self.instances), len(self.workshop.materials), len(self.footprints),
-                [len(wall.spans) for wall in self.walls])
+        return (
+            len(self.instances),
+            len(self.workshop.materials),
+            len(self.footprints),
+            [len(wall.spans) for wall in self.walls],
+        )
 
 
 def place_shell(b: RoomBuilder) -> None:
@@ -326,14 +360,17 @@ def place_shell(b: RoomBuilder) -> None:
     floor_kind = ws.choice(["planks", "checker", "fabric"])
     floor_m = ws.material(floor_kind, "fabric" if floor_kind == "fabric" else "wood", tile_m=1.6)
     ceiling_m = ws.material("plain", "wall", tile_m=3.0)
-    b.add(world, [
-        ("floor", [((-t, -t, -t), (lx + t, ly + t, 0.0), floor_m)]),
-        ("ceiling", [((-t, -t, h), (lx + t, ly + t, h + t), ceiling_m)]),
-        ("wall", [((-t, -t, 0.0), (lx + t, 0.0, h), wall_m)]),
-        ("wall", [((lx, 0.0, 0.0), (lx + t, ly, h), wall_m)]),
-        ("wall", [((-t, ly, 0.0), (lx + t, ly + t, h), wall_m)]),
-        ("wall", [((-t, 0.0, 0.0), (0.0, ly, h), wall_m)]),
-    ])
+    b.add(
+        world,
+        [
+            ("floor", [((-t, -t, -t), (lx + t, ly + t, 0.0), floor_m)]),
+            ("ceiling", [((-t, -t, h), (lx + t, ly + t, h + t), ceiling_m)]),
+            ("wall", [((-t, -t, 0.0), (lx + t, 0.0, h), wall_m)]),
+            ("wall", [((lx, 0.0, 0.0), (lx + t, ly, h), wall_m)]),
+            ("wall", [((-t, ly, 0.0), (lx + t, ly + t, h), wall_m)]),
+            ("wall", [((-t, 0.0, 0.0), (0.0, ly, h), wall_m)]),
+        ],
+    )
 
 
 def place_bed(b: RoomBuilder) -> Rect | None:
@@ -418,7 +455,10 @@ def place_pictures(b: RoomBuilder) -> None:
         z0 = ws.uniform(1.2, min(1.7, room_h - h - 0.2))
         frame = b.on_wall(w, z0, z0 + h, offset=0.005)
         if frame is not None:
-            b.add(frame, [("picture", [((0.0, 0.0, z0), (w, 0.025, z0 + h), ws.material("picture", "wood", tile_m=None))])])
+            b.add(
+                frame,
+                [("picture", [((0.0, 0.0, z0), (w, 0.025, z0 + h), ws.material("picture", "wood", tile_m=None))])],
+            )
 
 
 def make_layout(rng: np.random.Generator) -> RoomLayout:
@@ -435,5 +475,12 @@ def make_layout(rng: np.random.Generator) -> RoomLayout:
     lx, ly, h = b.size
     light = (float(rng.uniform(0.3, 0.7) * lx), float(rng.uniform(0.3, 0.7) * ly), h - 0.4)
     focus = ((bed[0] + bed[2]) / 2, (bed[1] + bed[3]) / 2)
-    return RoomLayout(b.size, b.instances, b.workshop.materials, b.camera_zone, focus, light,
-                      footprints=[polygon_of(f) for f in b.footprints])
+    return RoomLayout(
+        b.size,
+        b.instances,
+        b.workshop.materials,
+        b.camera_zone,
+        focus,
+        light,
+        footprints=[polygon_of(f) for f in b.footprints],
+    )

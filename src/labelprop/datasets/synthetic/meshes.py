@@ -171,10 +171,12 @@ class Cylinder:
         start = np.concatenate([[0.0], np.cumsum(chord)[:-1]])
         down = -np.cross(side_normals, along)
         slant = np.linalg.norm(top - bottom, axis=1).max()
-        side_maps = np.stack([
-            planar_map(origin_u - s * a, a, origin_v, d, chord.sum(), slant, material)
-            for origin_u, s, a, origin_v, d in zip(bottom, start, along, top, down)
-        ])
+        side_maps = np.stack(
+            [
+                planar_map(origin_u - s * a, a, origin_v, d, chord.sum(), slant, material)
+                for origin_u, s, a, origin_v, d in zip(bottom, start, along, top, down)
+            ]
+        )
         cap_top = _cap(top, 1.0, material)
         cap_bottom = _cap(bottom[::-1], -1.0, material)
         sides = FaceSet(side_corners, side_normals, side_maps)
@@ -222,7 +224,10 @@ class Blob:
         tris = [(0, ring(0, j), ring(0, j + 1)) for j in range(s)]
         for k in range(r - 2):
             for j in range(s):
-                tris += [(ring(k, j), ring(k + 1, j), ring(k + 1, j + 1)), (ring(k, j), ring(k + 1, j + 1), ring(k, j + 1))]
+                tris += [
+                    (ring(k, j), ring(k + 1, j), ring(k + 1, j + 1)),
+                    (ring(k, j), ring(k + 1, j + 1), ring(k, j + 1)),
+                ]
         south = self.vertex_count() - 1
         tris += [(ring(r - 2, j), south, ring(r - 2, j + 1)) for j in range(s)]
         return np.asarray(tris)

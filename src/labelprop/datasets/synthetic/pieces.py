@@ -20,14 +20,24 @@ THIN = 8
 """Sides of a thin round part (legs, poles)."""
 
 
-def column(x: float, y: float, z0: float, radius: float, height: float, material: int,
-           sides: int = THIN, taper: float = 1.0, ry: float | None = None) -> Cylinder:
+def column(
+    x: float,
+    y: float,
+    z0: float,
+    radius: float,
+    height: float,
+    material: int,
+    sides: int = THIN,
+    taper: float = 1.0,
+    ry: float | None = None,
+) -> Cylinder:
     """An upright round part standing at (x, y, z0)."""
     return Cylinder((radius, radius if ry is None else ry), height, sides, Pose(x, y, z0), material, taper)
 
 
-def blob(ws: Workshop, x: float, y: float, z: float, radii, material: int, lumpiness: float = 0.15,
-         yaw: float | None = None) -> Blob:
+def blob(
+    ws: Workshop, x: float, y: float, z: float, radii, material: int, lumpiness: float = 0.15, yaw: float | None = None
+) -> Blob:
     """A lumpy ellipsoid centred at (x, y, z), turned by `yaw` (random if None)."""
     bumps = ws.rng.uniform(1 - lumpiness, 1 + lumpiness, Blob.vertex_count())
     yaw = ws.uniform(0, 2 * np.pi) if yaw is None else yaw
@@ -43,7 +53,9 @@ def dining_chair(ws: Workshop, w: float, seat: float) -> LocalObject:
     m = ws.material(ws.choice(["wood", "fabric"]), ws.choice(["wood", "fabric"]), tile_m=0.5)
     leg_m = metal(ws) if ws.chance(0.5) else m
     r = 0.018
-    legs = [column(x, y, 0.0, r, seat - 0.05, leg_m) for x in (r + 0.01, w - r - 0.01) for y in (r + 0.01, w - r - 0.01)]
+    legs = [
+        column(x, y, 0.0, r, seat - 0.05, leg_m) for x in (r + 0.01, w - r - 0.01) for y in (r + 0.01, w - r - 0.01)
+    ]
     back_top = seat + ws.uniform(0.35, 0.5)
     back_z0 = seat + ws.uniform(0.12, 0.2)
     posts = [((x, 0.0, seat), (x + 0.035, 0.035, back_top), m) for x in (0.0, w - 0.035)]
@@ -56,11 +68,15 @@ def office_chair(ws: Workshop, w: float, seat: float) -> LocalObject:
     m, base_m = ws.material("fabric", "fabric", tile_m=0.4), metal(ws)
     c = w / 2
     spokes = [
-        turned_box(c + np.cos(a) * (c - 0.04) / 2, c + np.sin(a) * (c - 0.04) / 2, 0.04, c - 0.04, 0.045, 0.035, a, base_m)
+        turned_box(
+            c + np.cos(a) * (c - 0.04) / 2, c + np.sin(a) * (c - 0.04) / 2, 0.04, c - 0.04, 0.045, 0.035, a, base_m
+        )
         for a in 2 * np.pi * np.arange(5) / 5 + ws.uniform(0, 1)
     ]
-    casters = [column(c + np.cos(a) * (c - 0.05), c + np.sin(a) * (c - 0.05), 0.0, 0.025, 0.04, base_m, sides=6)
-               for a in [float(np.arctan2(s.pose.y - c, s.pose.x - c)) for s in spokes]]
+    casters = [
+        column(c + np.cos(a) * (c - 0.05), c + np.sin(a) * (c - 0.05), 0.0, 0.025, 0.04, base_m, sides=6)
+        for a in [float(np.arctan2(s.pose.y - c, s.pose.x - c)) for s in spokes]
+    ]
     col = column(c, c, 0.075, 0.025, seat - 0.155, base_m)
     cushion = column(c, c, seat - 0.08, w / 2 - 0.01, 0.08, m, sides=ROUND, ry=w / 2 - 0.03)
     back_top = seat + ws.uniform(0.4, 0.55)
@@ -71,7 +87,9 @@ def office_chair(ws: Workshop, w: float, seat: float) -> LocalObject:
 
 def turned_box(x, y, z0, length, width, height, yaw, material) -> Cuboid:
     """A box of `length` along direction `yaw`, centred at (x, y), standing on z0."""
-    return Cuboid((float(length), float(width), float(height)), Pose(float(x), float(y), float(z0), float(yaw)), material)
+    return Cuboid(
+        (float(length), float(width), float(height)), Pose(float(x), float(y), float(z0), float(yaw)), material
+    )
 
 
 def round_table(ws: Workshop, diameter: float, h: float) -> LocalObject:
@@ -128,7 +146,9 @@ def sofa(ws: Workshop, w: float, d: float, class_name: str = "sofa") -> LocalObj
     slot = (w - 2 * arm_w) / n
     for i in range(n):
         x0 = arm_w + i * slot
-        objects.append(("cushion", [((x0 + 0.005, back_d, seat - 0.12), (x0 + slot - 0.005, d - 0.01, seat), cushion_m)]))
+        objects.append(
+            ("cushion", [((x0 + 0.005, back_d, seat - 0.12), (x0 + slot - 0.005, d - 0.01, seat), cushion_m)])
+        )
         if class_name == "sofa" and ws.chance(0.6):
             pillow_m = ws.pooled(ws.choice(["fabric", "checker", "stripes"]), "fabric", tile_m=0.25)
             size = ws.uniform(0.16, 0.22)
@@ -160,7 +180,9 @@ def bed(ws: Workshop, w: float, length: float) -> LocalObject:
     for i in range(n_pillows):
         half_w = min(0.32, slot / 2 - 0.05)
         pillow_m = ws.pooled("fabric", "fabric", tile_m=0.4)
-        pillow = blob(ws, 0.02 + (i + 0.5) * slot, 0.3, mattress_top + 0.07, (half_w, 0.2, 0.08), pillow_m, 0.06, yaw=0.0)
+        pillow = blob(
+            ws, 0.02 + (i + 0.5) * slot, 0.3, mattress_top + 0.07, (half_w, 0.2, 0.08), pillow_m, 0.06, yaw=0.0
+        )
         objects.append(("pillow", [pillow]))
     return objects
 
@@ -170,11 +192,25 @@ def floor_lamp(ws: Workshop, w: float) -> LocalObject:
     stand_m, shade_m = metal(ws), ws.material("fabric", "fabric", tile_m=0.3)
     c, height = w / 2, ws.uniform(1.4, 1.75)
     shade_h = ws.uniform(0.25, 0.35)
-    return [("lamp", [
-        column(c, c, 0.0, w / 2 - 0.01, 0.025, stand_m, sides=ROUND),
-        column(c, c, 0.025, 0.014, height - shade_h * 0.5, stand_m),
-        column(c, c, height - shade_h * 0.5, w / 2 - 0.02, shade_h, shade_m, sides=ROUND, taper=ws.uniform(0.55, 0.8)),
-    ])]
+    return [
+        (
+            "lamp",
+            [
+                column(c, c, 0.0, w / 2 - 0.01, 0.025, stand_m, sides=ROUND),
+                column(c, c, 0.025, 0.014, height - shade_h * 0.5, stand_m),
+                column(
+                    c,
+                    c,
+                    height - shade_h * 0.5,
+                    w / 2 - 0.02,
+                    shade_h,
+                    shade_m,
+                    sides=ROUND,
+                    taper=ws.uniform(0.55, 0.8),
+                ),
+            ],
+        )
+    ]
 
 
 def desk_lamp(ws: Workshop, x: float, y: float, z0: float, yaw: float | None = None) -> LocalObject:
@@ -185,12 +221,26 @@ def desk_lamp(ws: Workshop, x: float, y: float, z0: float, yaw: float | None = N
     arm = ws.uniform(0.1, 0.18)
     yaw = ws.uniform(0, 2 * np.pi) if yaw is None else yaw
     tip_x, tip_y = x + arm * np.cos(yaw), y + arm * np.sin(yaw)
-    return [("lamp", [
-        column(x, y, z0, 0.07, 0.02, m, sides=12),
-        column(x, y, z0 + 0.02, 0.01, stem, m),
-        turned_box(x + arm / 2 * np.cos(yaw), y + arm / 2 * np.sin(yaw), z0 + 0.02 + stem - 0.02, arm + 0.02, 0.02, 0.02, yaw, m),
-        column(float(tip_x), float(tip_y), z0 + stem - 0.12, 0.08, 0.12, shade_m, sides=12, taper=0.35),
-    ])]
+    return [
+        (
+            "lamp",
+            [
+                column(x, y, z0, 0.07, 0.02, m, sides=12),
+                column(x, y, z0 + 0.02, 0.01, stem, m),
+                turned_box(
+                    x + arm / 2 * np.cos(yaw),
+                    y + arm / 2 * np.sin(yaw),
+                    z0 + 0.02 + stem - 0.02,
+                    arm + 0.02,
+                    0.02,
+                    0.02,
+                    yaw,
+                    m,
+                ),
+                column(float(tip_x), float(tip_y), z0 + stem - 0.12, 0.08, 0.12, shade_m, sides=12, taper=0.35),
+            ],
+        )
+    ]
 
 
 def plant(ws: Workshop, x: float, y: float, z0: float, reach: float, height: float) -> LocalObject:
@@ -226,11 +276,16 @@ def monitor(ws: Workshop, x: float, y: float, z0: float, width: float) -> LocalO
     m, screen_m = metal(ws), ws.material("screen", "screen", tile_m=None, color2=(0.05, 0.05, 0.06))
     height = width * ws.uniform(0.55, 0.65)
     lift = ws.uniform(0.08, 0.15)
-    return [("monitor", [
-        ((x - 0.1, y - 0.08, z0), (x + 0.1, y + 0.08, z0 + 0.015), m),
-        ((x - 0.025, y - 0.06, z0 + 0.015), (x + 0.025, y - 0.03, z0 + lift + 0.05), m),
-        ((x - width / 2, y - 0.03, z0 + lift), (x + width / 2, y, z0 + lift + height), screen_m),
-    ])]
+    return [
+        (
+            "monitor",
+            [
+                ((x - 0.1, y - 0.08, z0), (x + 0.1, y + 0.08, z0 + 0.015), m),
+                ((x - 0.025, y - 0.06, z0 + 0.015), (x + 0.025, y - 0.03, z0 + lift + 0.05), m),
+                ((x - width / 2, y - 0.03, z0 + lift), (x + width / 2, y, z0 + lift + height), screen_m),
+            ],
+        )
+    ]
 
 
 def desk(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
@@ -280,7 +335,9 @@ def open_shelf(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
         z0, room = 0.1 + k * level_h, level_h - 0.04
         x, end = post + 0.01, w - post - 0.01
         while x < end - 0.06:
-            items, width = _shelf_item(ws, ws.choice(["books", "books", "box", "vase", "plant"]), x, z0, room, d, covers)
+            items, width = _shelf_item(
+                ws, ws.choice(["books", "books", "box", "vase", "plant"]), x, z0, room, d, covers
+            )
             if x + width > end:
                 break
             objects += items
@@ -317,15 +374,23 @@ def glazed_cabinet(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
     n_levels = int(np.clip(round(h / 0.4), 2, 4))
     level_h = (h - 2 * board) / n_levels
     carcass = [
-        ((0.0, 0.0, 0.0), (w, board, h), m), ((0.0, board, 0.0), (board, d, h), m),
-        ((w - board, board, 0.0), (w, d, h), m), ((board, board, 0.0), (w - board, d, board), m),
+        ((0.0, 0.0, 0.0), (w, board, h), m),
+        ((0.0, board, 0.0), (board, d, h), m),
+        ((w - board, board, 0.0), (w, d, h), m),
+        ((board, board, 0.0), (w - board, d, board), m),
         ((board, board, h - board), (w - board, d, h), m),
     ]
-    shelves = [((board, board, board + k * level_h), (w - board, d - 0.03, 2 * board + k * level_h), m)
-               for k in range(1, n_levels)]
-    doors = [((x0, d - 0.01, board), (x1, d, h - board), glass_m)
-             for x0, x1 in ((board, w / 2 - 0.002), (w / 2 + 0.002, w - board))]
-    handles = [((x, d, h * 0.5), (x + 0.015, d + 0.02, h * 0.5 + 0.12), handle_m) for x in (w / 2 - 0.04, w / 2 + 0.025)]
+    shelves = [
+        ((board, board, board + k * level_h), (w - board, d - 0.03, 2 * board + k * level_h), m)
+        for k in range(1, n_levels)
+    ]
+    doors = [
+        ((x0, d - 0.01, board), (x1, d, h - board), glass_m)
+        for x0, x1 in ((board, w / 2 - 0.002), (w / 2 + 0.002, w - board))
+    ]
+    handles = [
+        ((x, d, h * 0.5), (x + 0.015, d + 0.02, h * 0.5 + 0.12), handle_m) for x in (w / 2 - 0.04, w / 2 + 0.025)
+    ]
     objects: LocalObject = [("cabinet", carcass + shelves + doors + handles)]
     for k in range(n_levels):
         z0 = board + k * level_h + (board if k else 0.0)
@@ -349,10 +414,20 @@ def counter(ws: Workshop, w: float, d: float) -> LocalObject:
     handle_m = metal(ws)
     h = ws.uniform(0.86, 0.92)
     n_doors = max(1, int(w / 0.5))
-    handles = [((w * (i + 0.5) / n_doors - 0.06, d - 0.03, h - 0.15), (w * (i + 0.5) / n_doors + 0.06, d - 0.01, h - 0.13), handle_m)
-               for i in range(n_doors)]
-    objects: LocalObject = [("counter", [((0.0, 0.0, 0.0), (w, d - 0.03, h - 0.04), base_m),
-                                         ((0.0, 0.0, h - 0.04), (w, d, h), top_m), *handles])]
+    handles = [
+        (
+            (w * (i + 0.5) / n_doors - 0.06, d - 0.03, h - 0.15),
+            (w * (i + 0.5) / n_doors + 0.06, d - 0.01, h - 0.13),
+            handle_m,
+        )
+        for i in range(n_doors)
+    ]
+    objects: LocalObject = [
+        (
+            "counter",
+            [((0.0, 0.0, 0.0), (w, d - 0.03, h - 0.04), base_m), ((0.0, 0.0, h - 0.04), (w, d, h), top_m), *handles],
+        )
+    ]
     objects += vase(ws, 0.15, d / 2, h)
     objects += furniture.small_object(ws, 0.35, 0.05, h, min(0.3, w - 0.5), d - 0.15)
     if w > 1.0:
@@ -363,6 +438,13 @@ def counter(ws: Workshop, w: float, d: float) -> LocalObject:
 def nightstand(ws: Workshop, w: float, d: float, h: float) -> LocalObject:
     """A small cabinet with a lamp on it."""
     m, handle_m = ws.material("wood", "wood", tile_m=0.6), metal(ws)
-    objects: LocalObject = [("cabinet", [((0.0, 0.0, 0.0), (w, d, h), m),
-                                         ((w / 2 - 0.05, d, h * 0.7), (w / 2 + 0.05, d + 0.02, h * 0.7 + 0.02), handle_m)])]
+    objects: LocalObject = [
+        (
+            "cabinet",
+            [
+                ((0.0, 0.0, 0.0), (w, d, h), m),
+                ((w / 2 - 0.05, d, h * 0.7), (w / 2 + 0.05, d + 0.02, h * 0.7 + 0.02), handle_m),
+            ],
+        )
+    ]
     return objects + desk_lamp(ws, w / 2, d / 2, h)

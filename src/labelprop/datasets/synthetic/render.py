@@ -82,8 +82,12 @@ def render_sequence(
     trajectory drawn from `seed`; same inputs, same bytes."""
     trajectory_seed, exposure_seed = np.random.SeedSequence([seed, 1]).spawn(2)
     trajectory = HandheldTrajectory(
-        scene.camera_zone, scene.focus, np.random.Generator(np.random.PCG64(trajectory_seed)),
-        glance_up_deg=settings.glance_up_deg, walk_pace=settings.walk_pace, look_pace=settings.look_pace,
+        scene.camera_zone,
+        scene.focus,
+        np.random.Generator(np.random.PCG64(trajectory_seed)),
+        glance_up_deg=settings.glance_up_deg,
+        walk_pace=settings.walk_pace,
+        look_pace=settings.look_pace,
     )
     exposure = SmoothSignal.random(np.random.Generator(np.random.PCG64(exposure_seed)), EXPOSURE_HZ)
     balance_rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, 3])))
@@ -96,14 +100,21 @@ def render_sequence(
         effects = FrameEffects(gain=1.0 + settings.exposure_drift * exposure(t))
         if settings.white_balance_drift > 0:
             effects.white_balance = np.float32(1.0) + np.float32(settings.white_balance_drift) * np.array(
-                [signal(t) for signal in balance], np.float32)
+                [signal(t) for signal in balance], np.float32
+            )
         if settings.motion_blur_s > 0:
             half = settings.motion_blur_s / 2
-            effects.blur_px = image_motion_px(intrinsics, trajectory.pose(t - half), trajectory.pose(t + half), BLUR_DEPTH_M)
+            effects.blur_px = image_motion_px(
+                intrinsics, trajectory.pose(t - half), trajectory.pose(t + half), BLUR_DEPTH_M
+            )
         if settings.depth_time_offset_s > 0 or any(settings.depth_registration_px):
             depth_rotation = trajectory.pose(t + settings.depth_time_offset_s)[:3, :3]
             effects.depth_homography = depth_camera_homography(
-                intrinsics, pose[:3, :3], depth_rotation, tuple(settings.pixels(d) for d in settings.depth_registration_px))
+                intrinsics,
+                pose[:3, :3],
+                depth_rotation,
+                tuple(settings.pixels(d) for d in settings.depth_registration_px),
+            )
         noise_rng = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, 2, index])))
         color, depth_mm, instances = renderer.render(pose, effects, noise_rng)
         yield SyntheticFrame(index, t, color, depth_mm, instances, pose)
@@ -123,9 +134,9 @@ class FrameRenderer:
         self.camera_rays = pixel_rays(settings)
         self.inverse_ray_length = 1.0 / np.sqrt((self.camera_rays**2).sum(0))
         # rows: normal x, y, z; texel u = row 3..5 . p + row 6; texel v = row 7..9 . p + row 10
-        self.triangle_table = np.ascontiguousarray(np.concatenate(
-            [scene.triangle_normals.T, scene.triangle_uv.reshape(-1, 8).T], axis=0
-        ), dtype=np.float32)
+        self.triangle_table = np.ascontiguousarray(
+            np.concatenate([scene.triangle_normals.T, scene.triangle_uv.reshape(-1, 8).T], axis=0), dtype=np.float32
+        )
         rgba = np.concatenate([scene.textures, np.zeros(scene.textures.shape[:3] + (1,), np.uint8)], axis=-1)
         self.packed_textures = rgba.reshape(-1, 4).view(np.uint32).ravel()
         # the 0.5 makes the final truncation to uint8 round to nearest
@@ -166,12 +177,17 @@ class FrameRenderer:
         if self.settings.white_balance_drift > 0:
             color *= effects.white_balance[None, :]
         if np.any(effects.blur_px) or self.settings.lens_blur_px > 0:
-            color = blur(color.reshape(self.shape + (3,)), effects.blur_px, self.settings.pixels(self.settings.lens_blur_px)).reshape(-1, 3)
+            color = blur(
+                color.reshape(self.shape + (3,)), effects.blur_px, self.settings.pixels(self.settings.lens_blur_px)
+            ).reshape(-1, 3)
         color += self.color_noise.sample(rng, color.size).reshape(color.shape)
         np.clip(color, 0, 255.5, out=color)
         cos_incidence = np.abs(normal_dot_ray) * self.inverse_ray_length
         depth_mm = measure_depth(
-            z.reshape(self.shape), cos_incidence.reshape(self.shape), rng, self.settings,
+            z.reshape(self.shape),
+            cos_incidence.reshape(self.shape),
+            rng,
+            self.settings,
             no_return=self._per_pixel(self.no_return, triangle),
             luminance=self._per_pixel(self.triangle_luminance, triangle) if self.settings.dark_dropout > 0 else None,
             glossy=self._per_pixel(self.glossy, triangle),

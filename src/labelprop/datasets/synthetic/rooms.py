@@ -151,8 +151,16 @@ def _finish(b: RoomBuilder, focus: tuple[float, float], room_type: str) -> RoomL
     b.grow_camera_zone()
     lx, ly, h = b.size
     light = (float(b.rng.uniform(0.3, 0.7) * lx), float(b.rng.uniform(0.3, 0.7) * ly), h - 0.4)
-    return RoomLayout(b.size, b.instances, b.workshop.materials, b.camera_zone, focus, light, room_type,
-                      [polygon_of(f) for f in b.footprints])
+    return RoomLayout(
+        b.size,
+        b.instances,
+        b.workshop.materials,
+        b.camera_zone,
+        focus,
+        light,
+        room_type,
+        [polygon_of(f) for f in b.footprints],
+    )
 
 
 def _centre(frame: Frame2D, w: float, d: float) -> tuple[float, float]:
@@ -178,10 +186,18 @@ def make_bedroom(rng: np.random.Generator) -> RoomLayout:
     w_w, w_d, w_h = ws.uniform(0.8, 1.4), ws.uniform(0.5, 0.6), ws.uniform(1.7, 2.1)
     b.against_wall(w_w, w_d, w_h, lambda: furniture.cabinet(ws, w_w, w_d, w_h, False), shaped=True)
     _desk_with_chair(b, against_wall=True)
-    _scatter(b, int(rng.integers(4, 8)), {
-        "plant": _plant, "lamp": _floor_lamp, "shelf": _shelf, "bookshelf": _bookshelf,
-        "armchair": _armchair, "boxes": _boxes,
-    })
+    _scatter(
+        b,
+        int(rng.integers(4, 8)),
+        {
+            "plant": _plant,
+            "lamp": _floor_lamp,
+            "shelf": _shelf,
+            "bookshelf": _bookshelf,
+            "armchair": _armchair,
+            "boxes": _boxes,
+        },
+    )
     _plant(b)
     _shelf(b)
     return _finish(b, _centre(bed, w, length), "bedroom")
@@ -200,14 +216,24 @@ def make_living_room(rng: np.random.Generator) -> RoomLayout:
 
     sofa, w, d = _main_piece(b, draw_sofa)
     tw, td, th = ws.uniform(0.7, 1.1), ws.uniform(0.45, 0.65), ws.uniform(0.38, 0.45)
-    coffee = (lambda: pieces.glass_table(ws, tw, td, th)) if ws.chance(0.5) else (lambda: furniture.table(ws, tw, td, th))
+    coffee = (
+        (lambda: pieces.glass_table(ws, tw, td, th)) if ws.chance(0.5) else (lambda: furniture.table(ws, tw, td, th))
+    )
     b.place_at(centred(w / 2, d + 0.4 + td / 2, tw, td, ws.uniform(-0.3, 0.3)).then(sofa.pose()), tw, td, th, coffee)
     _cabinet(b, tv=True)
     _dining_group(b)
-    _scatter(b, int(rng.integers(4, 8)), {
-        "plant": _plant, "lamp": _floor_lamp, "shelf": _shelf, "glazed": _glazed_cabinet,
-        "armchair": _armchair, "boxes": _boxes,
-    })
+    _scatter(
+        b,
+        int(rng.integers(4, 8)),
+        {
+            "plant": _plant,
+            "lamp": _floor_lamp,
+            "shelf": _shelf,
+            "glazed": _glazed_cabinet,
+            "armchair": _armchair,
+            "boxes": _boxes,
+        },
+    )
     _armchair(b)
     _plant(b)
     return _finish(b, _centre(sofa, w, d), "living_room")
@@ -231,10 +257,18 @@ def make_office(rng: np.random.Generator) -> RoomLayout:
     b.against_wall(cw, cd, 1.3, lambda: pieces.counter(ws, cw, cd), shaped=True)
     _shelf(b)
     _glazed_cabinet(b)
-    _scatter(b, int(rng.integers(4, 8)), {
-        "plant": _plant, "lamp": _floor_lamp, "shelf": _shelf, "bookshelf": _bookshelf,
-        "desk": lambda b: _desk_with_chair(b, against_wall=True), "boxes": _boxes,
-    })
+    _scatter(
+        b,
+        int(rng.integers(4, 8)),
+        {
+            "plant": _plant,
+            "lamp": _floor_lamp,
+            "shelf": _shelf,
+            "bookshelf": _bookshelf,
+            "desk": lambda b: _desk_with_chair(b, against_wall=True),
+            "boxes": _boxes,
+        },
+    )
     _plant(b)
     return _finish(b, _centre(desk, w, d), "office")
 

@@ -34,8 +34,14 @@ class SyntheticScene:
         self.textures = textures
         self.threads = threads
         mesh = _triangulate(layout)
-        (self.vertices, self.triangles, self.triangle_instance, self.triangle_normals,
-         self.triangle_texture, self.triangle_uv) = mesh
+        (
+            self.vertices,
+            self.triangles,
+            self.triangle_instance,
+            self.triangle_normals,
+            self.triangle_texture,
+            self.triangle_uv,
+        ) = mesh
         self._raycaster = o3d.t.geometry.RaycastingScene(nthreads=threads)
         self._raycaster.add_triangles(o3d.core.Tensor(self.vertices), o3d.core.Tensor(self.triangles))
 
@@ -104,5 +110,11 @@ def _fan(faces: FaceSet, first_vertex: int, instance_id: int, material: int):
     fan = np.stack([np.zeros(k - 2, int), np.arange(1, k - 1), np.arange(2, k)], axis=1)
     triangles = (first_vertex + k * np.arange(n)[:, None, None] + fan[None]).reshape(-1, 3)
     per_triangle = np.repeat(np.arange(n), k - 2)
-    return (faces.corners.reshape(-1, 3), triangles, np.full(len(triangles), instance_id),
-            faces.normals[per_triangle], np.full(len(triangles), material), faces.texel_maps[per_triangle])
+    return (
+        faces.corners.reshape(-1, 3),
+        triangles,
+        np.full(len(triangles), instance_id),
+        faces.normals[per_triangle],
+        np.full(len(triangles), material),
+        faces.texel_maps[per_triangle],
+    )

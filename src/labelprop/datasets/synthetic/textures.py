@@ -169,7 +169,7 @@ def metal(m: Material, rng: np.random.Generator, size: int) -> np.ndarray:
     _, v = _coords(size)
     brushed = np.repeat(periodic_noise(rng, size, 1.0)[:, :1], size, axis=1)
     from_band = (v - 0.35 + 0.5) % 1 - 0.5  # periodic, so the tile has no seam
-    sheen = 0.35 * np.exp(-from_band**2 / 0.02)
+    sheen = 0.35 * np.exp(-(from_band**2) / 0.02)
     return _tint(m.color, 0.85 + sheen + 0.05 * brushed)
 
 
@@ -180,9 +180,20 @@ def leaves(m: Material, rng: np.random.Generator, size: int) -> np.ndarray:
 
 
 PATTERNS = {
-    "plain": plain, "wood": wood, "planks": planks, "fabric": fabric, "stripes": stripes,
-    "checker": checker, "cardboard": cardboard, "picture": picture, "window": window,
-    "screen": screen, "book": book, "glass": glass, "metal": metal, "leaves": leaves,
+    "plain": plain,
+    "wood": wood,
+    "planks": planks,
+    "fabric": fabric,
+    "stripes": stripes,
+    "checker": checker,
+    "cardboard": cardboard,
+    "picture": picture,
+    "window": window,
+    "screen": screen,
+    "book": book,
+    "glass": glass,
+    "metal": metal,
+    "leaves": leaves,
 }
 """Texture kind -> pattern generator; a material's `kind` is one of these keys."""
 

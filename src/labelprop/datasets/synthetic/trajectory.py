@@ -70,8 +70,13 @@ class HandheldTrajectory:
     recording without changing where it goes."""
 
     def __init__(
-        self, zone: tuple[float, float, float, float], focus: tuple[float, float], rng: np.random.Generator,
-        glance_up_deg: float = GLANCE_UP_DEG, walk_pace: float = 1.0, look_pace: float = 1.0,
+        self,
+        zone: tuple[float, float, float, float],
+        focus: tuple[float, float],
+        rng: np.random.Generator,
+        glance_up_deg: float = GLANCE_UP_DEG,
+        walk_pace: float = 1.0,
+        look_pace: float = 1.0,
     ) -> None:
         self.walk_pace, self.look_pace = float(walk_pace), float(look_pace)
         self.center = np.array([(zone[0] + zone[2]) / 2, (zone[1] + zone[3]) / 2])
@@ -98,7 +103,11 @@ class HandheldTrajectory:
         shake = np.radians(HAND_SHAKE_DEG) * np.array([s(t) for s in self.shake[3:]])
         look_t = t * self.look_pace
         yaw = self.yaw0 + np.radians(YAW_SWING_DEG) * self.look[0](look_t) + shake[0]
-        pitch = np.radians(PITCH_DEG[0] + PITCH_DEG[1] * self.look[1](look_t)) + self.glance_up * self.glancing(look_t) + shake[1]
+        pitch = (
+            np.radians(PITCH_DEG[0] + PITCH_DEG[1] * self.look[1](look_t))
+            + self.glance_up * self.glancing(look_t)
+            + shake[1]
+        )
         roll = np.radians(ROLL_DEG) * self.look[2](look_t) + shake[2]
         return yaw, pitch, roll
 

@@ -58,10 +58,13 @@ def place_shell_with_openings(b: RoomBuilder) -> None:
     floor_m = ws.material(floor_kind, "fabric" if floor_kind == "fabric" else "wood", tile_m=1.6)
     ceiling_m = ws.material("plain", "wall", tile_m=3.0)
     world = Frame2D((0.0, 0.0), (1.0, 0.0), (0.0, 1.0))
-    b.add(world, [
-        ("floor", [((-t, -t, -t), (lx + t, ly + t, 0.0), floor_m)]),
-        ("ceiling", [((-t, -t, h), (lx + t, ly + t, h + t), ceiling_m)]),
-    ])
+    b.add(
+        world,
+        [
+            ("floor", [((-t, -t, -t), (lx + t, ly + t, 0.0), floor_m)]),
+            ("ceiling", [((-t, -t, h), (lx + t, ly + t, h + t), ceiling_m)]),
+        ],
+    )
     openings: list[list[Opening]] = [[] for _ in b.walls]
     door_wall = int(b.rng.integers(4))
     door = _place_door(b, door_wall, wall_m, floor_m, ceiling_m)
@@ -98,20 +101,32 @@ def _place_door(b: RoomBuilder, i: int, wall_m: int, floor_m: int, ceiling_m: in
     a, c = s0 - HALLWAY_SIDE, s1 + HALLWAY_SIDE
     back = -t - depth
     hall_wall_m = ws.material("plain", "wall", tile_m=3.0)
-    b.add(frame, [
-        ("wall", [((a - t, back - t, 0.0), (a, -t, h), hall_wall_m), ((c, back - t, 0.0), (c + t, -t, h), hall_wall_m),
-                  ((a, back - t, 0.0), (c, back, h), hall_wall_m)]),
-        ("floor", [((a - t, back - t, -t), (c + t, -t, 0.0), floor_m)]),
-        ("ceiling", [((a - t, back - t, h), (c + t, -t, h + t), ceiling_m)]),
-    ])
+    b.add(
+        frame,
+        [
+            (
+                "wall",
+                [
+                    ((a - t, back - t, 0.0), (a, -t, h), hall_wall_m),
+                    ((c, back - t, 0.0), (c + t, -t, h), hall_wall_m),
+                    ((a, back - t, 0.0), (c, back, h), hall_wall_m),
+                ],
+            ),
+            ("floor", [((a - t, back - t, -t), (c + t, -t, 0.0), floor_m)]),
+            ("ceiling", [((a - t, back - t, h), (c + t, -t, h + t), ceiling_m)]),
+        ],
+    )
     leaf_m = ws.material(ws.choice(["wood", "plain"]), ws.choice(["wood", "paint"]), tile_m=1.0)
     handle_m = ws.material("metal", "metal", tile_m=0.3)
     swing = np.radians(ws.uniform(55.0, 100.0))
     leaf_w = width - 0.04
     hinge = frame.pose(s0 + 0.03, -t - 0.025, yaw=-swing)
     casing_m = ws.material("plain", "paint", tile_m=1.0)
-    casing = [((s0 - 0.07, 0.0, 0.0), (s0, 0.015, height + 0.07)), ((s1, 0.0, 0.0), (s1 + 0.07, 0.015, height + 0.07)),
-              ((s0, 0.0, height), (s1, 0.015, height + 0.07))]
+    casing = [
+        ((s0 - 0.07, 0.0, 0.0), (s0, 0.015, height + 0.07)),
+        ((s1, 0.0, 0.0), (s1 + 0.07, 0.015, height + 0.07)),
+        ((s0, 0.0, height), (s1, 0.015, height + 0.07)),
+    ]
     b.add(frame, [("door", [(lo, hi, casing_m) for lo, hi in casing])])
     b.instances[-1].parts += [
         Box((0.0, -0.02, 0.01), (leaf_w, 0.02, height - 0.01), leaf_m).placed(hinge),
@@ -141,5 +156,8 @@ def _place_window(b: RoomBuilder, i: int) -> Opening | None:
     if ws.chance(0.6):
         slats_m = ws.material("stripes", "paint", tile_m=0.3)
         drop = h * ws.uniform(0.25, 1.0)
-        b.add(wall.frame, [("blinds", [((s0 - 0.03, 0.065, sill + h - drop), (s0 + w + 0.03, 0.08, sill + h + 0.05), slats_m)])])
+        b.add(
+            wall.frame,
+            [("blinds", [((s0 - 0.03, 0.065, sill + h - drop), (s0 + w + 0.03, 0.08, sill + h + 0.05), slats_m)])],
+        )
     return Opening(s0, s0 + w, sill, sill + h)
