@@ -92,7 +92,7 @@ smoke: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=smoke"]'
 
 # The clean synthetic world and the former default experiment (experiment=paper_clean), Table II
-# only, into results_clean/: the README's clean-vs-realistic block compares it with results/.
+# only, into results_clean/: docs/results.md's clean-vs-realistic block compares it with results/.
 reproduce-clean: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) results_clean/tables/propagation_table2.csv \
 	  --config 'overrides=["experiment=paper_clean","results=results_clean"]'
@@ -129,24 +129,47 @@ reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotati
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_potts"]'
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_keyframes"]'
 
-# --dist loadgroup: the tests sharing the smoke runs (xdist_group "smoke") stay on one worker.
+# Lint and format check (ruff, settings in pyproject.toml), then the suite; --dist loadgroup: the
+# tests sharing the smoke runs (xdist_group "smoke") stay on one worker. A passing suite leaves
+# its counts and time in build/test_suite.md, which make docs puts in the README.
 test: setup
-	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup -q
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+	@mkdir -p build
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup -q --junitxml=build/pytest.xml
+	@$(BIN)/python -c "$$SUITE_TIME_PY" build/pytest.xml $(JOBS) > build/test_suite.md
 
-# The README's results block (between <!-- results:begin --> and <!-- results:end -->) from the
-# run's results/summary.md, which every `snakemake all` writes (RESULTS=<folder> for another run);
-# its table2 and table3 blocks from the run's Table II and Table III readings; its worlds block from results_clean/ against it,
-# when make reproduce-clean has run; and the
+define SUITE_TIME_PY
+import sys
+import xml.etree.ElementTree as ET
+suite = ET.parse(sys.argv[1]).getroot()
+suite = suite if suite.tag == "testsuite" else suite.find("testsuite")
+n, skipped = int(suite.get("tests")), int(suite.get("skipped"))
+failed = int(suite.get("failures")) + int(suite.get("errors"))
+print(f"Measured on the last `make test` here: {n - skipped - failed} tests passed and {skipped} skipped "
+      f"(each names its reason) in {float(suite.get('time')) / 60:.1f} min on {sys.argv[2]} workers.")
+endef
+export SUITE_TIME_PY
+
+# Every generated block of the README and docs/ (between <!-- <name>:begin --> and <!-- <name>:end -->),
+# from the run in RESULTS (default results/): the README's headline block (labelprop.front_page),
+# docs/results.md from results/summary.md, the stage pages' readings of Table II and III, and, when
+# their runs exist, the clean-world, robustness, annotation-budget and paper-2 blocks; also the
 # configuration reference docs/config.md from the schemas.
 docs: setup
 	$(BIN)/python -m labelprop.config.describe --page > docs/config.md.tmp && mv docs/config.md.tmp docs/config.md
-	$(BIN)/python -m labelprop.docs_block --summary $(RESULTS)/summary.md --readme README.md
-	$(BIN)/python -m labelprop.docs_block --block table2 --summary $(RESULTS)/tables/propagation_table2_reading.md --readme README.md
-	$(BIN)/python -m labelprop.docs_block --block table3 --summary $(RESULTS)/tables/propagation_table3_reading.md --readme README.md
+	$(BIN)/python -m labelprop.front_page --results $(RESULTS) --out $(RESULTS)/front_page.md
+	$(BIN)/python -m labelprop.docs_block --block headline --summary $(RESULTS)/front_page.md --readme README.md
+	$(BIN)/python -m labelprop.docs_block --summary $(RESULTS)/summary.md --readme docs/results.md
+	$(BIN)/python -m labelprop.docs_block --block table2 --summary $(RESULTS)/tables/propagation_table2_reading.md --readme docs/propagation.md
+	$(BIN)/python -m labelprop.docs_block --block table3 --summary $(RESULTS)/tables/propagation_table3_reading.md --readme docs/segnet.md
+	@if [ -f build/test_suite.md ]; then \
+	  $(BIN)/python -m labelprop.docs_block --block test_time --summary build/test_suite.md --readme README.md; \
+	else echo "no build/test_suite.md yet: make test fills the README's test-time line"; fi
 	@if [ -f results_clean/tables/propagation_table2.csv ]; then \
 	  $(BIN)/python -m labelprop.world_comparison --clean results_clean --realistic $(RESULTS) --out $(RESULTS)/world_comparison.md \
-	  && $(BIN)/python -m labelprop.docs_block --block worlds --summary $(RESULTS)/world_comparison.md --readme README.md; \
-	else echo "no results_clean/ yet: make reproduce-clean fills the README's clean-vs-realistic block"; fi
+	  && $(BIN)/python -m labelprop.docs_block --block worlds --summary $(RESULTS)/world_comparison.md --readme docs/results.md; \
+	else echo "no results_clean/ yet: make reproduce-clean fills docs/results.md's clean-vs-realistic block"; fi
 	@if [ -f results_robustness/tables/robustness.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block robustness --summary results_robustness/tables/robustness.md --readme docs/robustness.md; \
 	else echo "no results_robustness/ yet: make reproduce-robustness fills docs/robustness.md's table"; fi
@@ -156,20 +179,20 @@ docs: setup
 	@if [ -f $(MAPPING_GT_POSES)/tables/mapping_table3.csv ] && [ -f $(MAPPING_CONSECUTIVE)/tables/mapping_table3.csv ]; then \
 	  $(BIN)/python -m labelprop.mapping_comparison --run "default=$(RESULTS)" --run "ground-truth poses=$(MAPPING_GT_POSES)" \
 	    --run "consecutive frames=$(MAPPING_CONSECUTIVE)" --out $(RESULTS)/mapping_comparison.md \
-	  && $(BIN)/python -m labelprop.docs_block --block mapping_runs --summary $(RESULTS)/mapping_comparison.md --readme README.md; \
-	else echo "no results_mapping_gt_poses/ or results_mapping_consecutive/ yet: make reproduce-mapping-conditions fills the README's paper-2 conditions block"; fi
+	  && $(BIN)/python -m labelprop.docs_block --block mapping_runs --summary $(RESULTS)/mapping_comparison.md --readme docs/mapping.md; \
+	else echo "no results_mapping_gt_poses/ or results_mapping_consecutive/ yet: make reproduce-mapping-conditions fills docs/mapping.md's paper-2 conditions block"; fi
 	@if [ -f $(RESULTS)/tables/mapping_table3_ablation_reading.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block mapping_ablation --summary $(RESULTS)/tables/mapping_table3_ablation_reading.md --readme docs/mapping_ablation.md \
 	  && $(BIN)/python -m labelprop.docs_block --block mapping_ablation_table --summary $(RESULTS)/tables/mapping_table3_ablation.md --readme docs/mapping_ablation.md \
-	  && $(BIN)/python -m labelprop.docs_block --block mapping_ablation --summary $(RESULTS)/tables/mapping_table3_ablation_reading.md --readme README.md; \
-	else echo "no $(RESULTS)/tables/mapping_table3_ablation_reading.md yet: make reproduce-mapping-ablation fills docs/mapping_ablation.md and the README's ablation block"; fi
+	  && $(BIN)/python -m labelprop.docs_block --block mapping_ablation --summary $(RESULTS)/tables/mapping_table3_ablation_reading.md --readme docs/mapping.md; \
+	else echo "no $(RESULTS)/tables/mapping_table3_ablation_reading.md yet: make reproduce-mapping-ablation fills docs/mapping_ablation.md and docs/mapping.md's ablation block"; fi
 	@if [ -f benchmarks/out/summary.md ]; then \
-	  $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme README.md \
-	  && $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme docs/speed.md; \
+	  $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme docs/speed.md; \
 	else echo "no benchmarks/out/summary.md yet: make bench fills the benchmark tables"; fi
 	@if [ -f $(RESULTS)/benchmarks/speed.md ]; then \
 	  $(BIN)/python -m labelprop.docs_block --block speed --summary $(RESULTS)/benchmarks/speed.md --readme docs/speed.md \
-	  && $(BIN)/python -m labelprop.docs_block --block runtime --summary $(RESULTS)/benchmarks/speed_summary.md --readme README.md; \
+	  && $(BIN)/python -m labelprop.docs_block --block runtime --summary $(RESULTS)/benchmarks/speed_summary.md --readme README.md \
+	  && $(BIN)/python -m labelprop.docs_block --block runtime --summary $(RESULTS)/benchmarks/speed_summary.md --readme docs/running.md; \
 	else echo "no $(RESULTS)/benchmarks/speed.md yet: make reproduce fills docs/speed.md's run table"; fi
 
 # Every stage's benchmark, then one summary of each against its peer library (benchmarks/out/summary.md).

@@ -245,9 +245,9 @@ def test_summary_holds_every_tables_headline_and_its_provenance(smoke_run):
 
 @pytest.mark.workflow
 @SMOKE_GROUP
-def test_make_docs_copies_the_summary_into_the_readme_block_only(smoke_run, tmp_path):
-    readme = tmp_path / "README.md"
-    shutil.copy(REPO / "README.md", readme)
+def test_make_docs_copies_the_summary_into_the_results_page_block_only(smoke_run, tmp_path):
+    readme = tmp_path / "results.md"
+    shutil.copy(REPO / "docs" / "results.md", readme)
     before = readme.read_text()
     summary = smoke_run / "results" / "summary.md"
     generate = [sys.executable, "-m", "labelprop.docs_block", "--summary", str(summary), "--readme", str(readme)]

@@ -154,7 +154,8 @@ def reading(table: pd.DataFrame, tests: pd.DataFrame, scenes: list[str]) -> str:
     )
     lines = [
         f"Mean voxel accuracy over the {len(scenes)} mapping scenes ({', '.join(scenes)}): the floor is {floor:.1f} %, "
-        f"paper 2's baseline {mean_of(PAPER_BASELINE):.1f} %, its method {mean_of(PAPER_OURS):.1f} %, and the best cell "
+        f"paper 2's baseline {mean_of(PAPER_BASELINE):.1f} %, its method {mean_of(PAPER_OURS):.1f} %, "
+        "and the best cell "
         f"({best.segments}, {best.scores} scores, {best.fusion}) {best['mean']:.1f} %. The segment oracles reach "
         + ", ".join(f"{r['mean']:.1f} % ({r.segments})" for _, r in ceilings.iterrows())
         + ": the segments are not what holds the maps back; the classifier's scores are."
@@ -165,13 +166,18 @@ def reading(table: pd.DataFrame, tests: pd.DataFrame, scenes: list[str]) -> str:
             else ""
         ),
         "",
-        f"Each claim, tested cell against cell on the same scenes ({TEST_NAME}, 95 % interval, a claim holds at p < 0.05; "
+        f"Each claim, tested cell against cell on the same scenes ({TEST_NAME}, 95 % interval, "
+        "a claim holds at p < 0.05; "
         f"with {len(scenes)} scenes only large, consistent gains can):",
         "",
     ]
-    for _, t in tests.iterrows():
-        lines.append(
-            f"- {t.claim}: {_signed(t.mean_gain)} points [{_signed(t.ci_low)}, {_signed(t.ci_high)}], "
-            f"p = {t.p_value:.2g}: **{t.verdict}**."
-        )
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines + claim_lines(tests)) + "\n"
+
+
+def claim_lines(tests: pd.DataFrame) -> list[str]:
+    """One line per claim: the mean gain over the scenes, its interval, p and the verdict."""
+    return [
+        f"- {t.claim}: {_signed(t.mean_gain)} points [{_signed(t.ci_low)}, {_signed(t.ci_high)}], "
+        f"p = {t.p_value:.2g}: **{t.verdict}**."
+        for _, t in tests.iterrows()
+    ]

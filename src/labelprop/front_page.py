@@ -1,0 +1,176 @@
+"""The README's headline block: each paper's tables in a few rows and which of its claims hold.
+
+    python -m labelprop.front_page --results results [--out results/front_page.md]
+
+A newcomer reads the main numbers and the verdicts without scrolling through every table; the
+full page of every table is `results/summary.md` (docs/results.md). Every number and verdict
+is copied from the run: paper 1's rows and verdicts from the reading pages the workflow writes
+(`tables/*_reading.md`, also on the stage pages), paper 2's cells as its CSV tables spell them,
+so the front page cannot drift from them.
+A table the run did not build (a smoke run, an experiment without the ablation) is left out.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from labelprop.docs_block import emit_section
+from labelprop.errors import InputError
+
+PROVENANCE = ("- experiment:", "- code:")
+"""The lines of the summary page that say which run and which commit the numbers come from."""
+
+PROTOCOL = "keyframes"  # Table II's protocol on the front page (paper 1's); docs/propagation.md has both
+
+
+def _read(path: Path) -> pd.DataFrame:
+    """The table's cells as the CSV spells them: the front page never re-rounds a number."""
+    try:
+        return pd.read_csv(path, dtype=str, keep_default_na=False)
+    except (OSError, ValueError) as exc:
+        raise InputError(path, f"unreadable table ({exc}); rerun the workflow (make reproduce)") from exc
+
+
+def _table(columns: list[str], rows: list[list[str]]) -> list[str]:
+    return [
+        "| " + " | ".join(columns) + " |",
+        "|" + "---|" * len(columns),
+        *("| " + " | ".join(r) + " |" for r in rows),
+    ]
+
+
+def _reading(path: Path, start: str | None = None, stop: str | None = None) -> list[str]:
+    """The table rows and claim lines of a reading page the workflow wrote, optionally only those
+    between the line starting with `start` and the next line starting with `stop`."""
+    lines = path.read_text().splitlines()
+    if start is not None:
+        first = next((k for k, line in enumerate(lines) if line.startswith(start)), None)
+        if first is None:
+            raise InputError(path, f"no line starting with {start!r}: rerun the workflow (make reproduce)")
+        after = next((k for k in range(first + 1, len(lines)) if stop and lines[k].startswith(stop)), len(lines))
+        lines = lines[first + 1 : after]
+    kept, previous = [], None
+    for line in lines:
+        kind = "table" if line.startswith("|") else "claim" if line.startswith("- ") else None
+        if kind is None:
+            continue
+        if previous is not None and kind != previous:
+            kept.append("")
+        kept.append(line)
+        previous = kind
+    return kept
+
+
+def provenance(results: Path) -> list[str]:
+    summary = results / "summary.md"
+    if not summary.is_file():
+        return []
+    return [line for line in summary.read_text().splitlines() if line.startswith(PROVENANCE)]
+
+
+def paper1_lines(tables: Path) -> list[str]:
+    lines = []
+    table2 = tables / "propagation_table2_reading.md"
+    if table2.is_file():
+        lines += [
+            f"**Paper 1, Table II**: label propagation, `{PROTOCOL}` protocol, mean over the sequences in %, "
+            "95 % bootstrap interval over sequences ([docs/propagation.md](docs/propagation.md)).",
+            "",
+            *_reading(table2, f"**Protocol `{PROTOCOL}`**", "**"),
+            "",
+        ]
+    table3 = tables / "propagation_table3_reading.md"
+    if table3.is_file():
+        lines += [
+            "**Paper 1, Table III**: SegNet trained on each set, mean ± standard deviation over seeds, in % "
+            "([docs/segnet.md](docs/segnet.md)).",
+            "",
+            *_reading(table3),
+            "",
+        ]
+    return lines
+
+
+def paper2_lines(tables: Path) -> list[str]:
+    lines = []
+    table1 = tables / "mapping_table1.csv"
+    if table1.is_file():
+        means = _read(table1)
+        columns = ["method", "ue_3d", "ue_3d_median", "mean_segment_frames", "switch_fraction", "segments_total"]
+        rows = means.loc[means["scene"] == "mean", columns].values.tolist()
+        lines += [
+            "**Paper 2, Table 1**: segmentations, mean over the scenes ([docs/segmentation.md](docs/segmentation.md)).",
+            "",
+            *_table(
+                ["method", "3D undersegmentation", "median", "frames a segment lives", "switch fraction", "segments"],
+                rows,
+            ),  # fmt: skip
+            "",
+        ]
+    table2 = tables / "mapping_table2.csv"
+    if table2.is_file():
+        scores = _read(table2)
+        rows = scores.loc[scores["class"].isin(["per-pixel", "per-class"]), ["class", "ours", "paper"]].values.tolist()
+        lines += [
+            "**Paper 2, Table 2**: the segment classifier, leave one scene out, in % "
+            "([docs/mapping.md](docs/mapping.md)).",
+            "",
+            *_table(["", "ours", "paper 2"], rows),
+            "",
+        ]
+    table3 = tables / "mapping_table3.csv"
+    if table3.is_file():
+        accuracy = _read(table3)
+        columns = ["baseline", "ours", "paper_baseline", "paper_ours"]
+        rows = accuracy.loc[accuracy["scene"] == "average", columns].values.tolist()
+        lines += [
+            "**Paper 2, Table 3**: voxel accuracy of the map, mean over the scenes, in %.",
+            "",
+            *_table(["majority vote", "dense CRF (ours)", "paper 2: vote", "paper 2: dense CRF"], rows),
+            "",
+        ]
+    ablation = tables / "mapping_table3_ablation_reading.md"
+    if ablation.is_file():
+        lines += [
+            "Paper 2's claims, cell against cell of Table 3 taken apart, paired over the scenes "
+            "([docs/mapping_ablation.md](docs/mapping_ablation.md)):",
+            "",
+            *_reading(ablation),
+            "",
+        ]
+    return lines
+
+
+def front_page(results: str | Path) -> str:
+    results = Path(results)
+    tables = results / "tables"
+    if not tables.is_dir():
+        raise InputError(tables, "no tables yet: run the workflow first (make reproduce)")
+    body = paper1_lines(tables) + paper2_lines(tables)
+    if not body:
+        raise InputError(tables, "none of the papers' tables is here: run the workflow first (make reproduce)")
+    lines = [
+        "Generated by `make docs` from the tables of the run in "
+        f"`{results.name}/`; every table in full: [docs/results.md](docs/results.md).",
+        "",
+        *provenance(results),
+        "",
+        *body,
+    ]
+    return "\n".join(lines).rstrip("\n") + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--results", default="results", help="the run's results folder")
+    parser.add_argument("--out", type=Path, help="write here (default: standard output)")
+    args = parser.parse_args(argv)
+    return emit_section(lambda: front_page(args.results), args.out, (InputError,))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
