@@ -17,7 +17,7 @@ keyframes). Keyframes are annotated from the ground truth in the dataset.annotat
 keyframes uniform spacing needs for the suggested point's mean IoU, interpolated on its curve (blank outside it);
 keyframes_saved_percent = 1 - keyframes_used / that. Goal: at least {goal:.0f} % saved.
 
-{reading}"""
+{reading}"""  # noqa: E501 (the note's lines as the table prints them)
 
 with log_to(snakemake.log[0]):
     classes = ClassSet.from_dict(snakemake.params.classes)

@@ -1,13 +1,12 @@
 """Rule mapping_frames_table: the frames paper 2 maps and its estimated world frame, per scene."""
 
-import json
-
 from labelprop.evaluation.mapping_frames import frames_table
+from labelprop.io.artifacts import read_json
 from labelprop.logs import log_to
 from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]):
-    reports = [json.loads(open(path).read()) for path in snakemake.input.reports]
+    reports = [read_json(path, "mapping-frames report", "mapping_frames") for path in snakemake.input.reports]
     write_table(
         frames_table(reports),
         snakemake.output[0],
@@ -15,8 +14,9 @@ with log_to(snakemake.log[0]):
         title="Frames paper 2 maps, and its world frame (paper 2, sections 3.1 and 4)",
         notes="frames: frames of the video; mapped: frames segmented, classified and fused (selection motion: each at "
         "least mapping.frames.min_translation_m or min_rotation_deg from the last, on the estimated trajectory, plus "
-        "the annotated keyframes; all: every frame). mean_translation_m / mean_rotation_deg: between consecutive mapped "
-        "frames. With gravity estimate the trajectory starts at the origin and the up direction and floor come from "
-        "the data; up_error_deg: angle between the estimated and the true up; height_error_cm: estimated minus true "
-        "height of the first camera above the floor (synthetic scenes only: their world is z up, floor at 0).",
+        "the annotated keyframes; all: every frame). mean_translation_m / mean_rotation_deg: between consecutive "
+        "mapped frames. With gravity estimate the trajectory starts at the origin and the up direction and floor "
+        "come from the data; up_error_deg: angle between the estimated and the true up; height_error_cm: estimated "
+        "minus true height of the first camera above the floor (synthetic scenes only: their world is z up, floor "
+        "at 0).",
     )

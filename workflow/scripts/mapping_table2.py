@@ -1,18 +1,18 @@
 """Rule mapping_table2: paper 2's Table 2 (segment classifier per-class precision)."""
 
-import json
-
 import numpy as np
 
 from labelprop.evaluation.mapping_table2 import table2
+from labelprop.io.artifacts import read_json
 from labelprop.logs import log_to
 from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]):
-    metrics = [json.loads(open(path).read()) for path in snakemake.input.metrics]
+    metrics = [read_json(path, "map metrics", "mapping_map") for path in snakemake.input.metrics]
     confusions = {scene: np.asarray(m["confusion"]) for scene, m in zip(snakemake.params.scenes, metrics)}
     names = [c["name"] for c in snakemake.params.classes["classes"]]
-    nyu = json.loads(open(snakemake.input.nyu_test[0]).read()) if snakemake.input.nyu_test else None
+    nyu_test = snakemake.input.nyu_test
+    nyu = read_json(nyu_test[0], "NYU test metrics", "mapping_nyu_classifier") if nyu_test else None
     if nyu:
         ours = f"ours = NYU v2's {nyu['test_images']} test images (SVM from its {nyu['train_images']} training images)"
     else:

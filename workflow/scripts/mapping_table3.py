@@ -1,15 +1,14 @@
 """Rule mapping_table3: paper 2's Table 3 (semantic map accuracy, majority vote vs dense CRF)."""
 
-import json
-
 from labelprop.evaluation.mapping_table3 import table3
+from labelprop.io.artifacts import read_json
 from labelprop.logs import log_to
 from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]) as log:
     rows = []
     for spec, path in zip(snakemake.params.specs, snakemake.input.metrics):
-        m = json.loads(open(path).read())
+        m = read_json(path, "map metrics", "mapping_map")
         rows.append({"scene": spec["name"], "paper_scene": spec.get("paper_name") or spec["name"], **m})
         log.info(
             "%s: dense CRF %.3f s for %d voxels (timings stay out of the table)",

@@ -1,10 +1,9 @@
 """Rule mapping_table3_ablation: paper 2's Table 3 taken apart, its claims tested, and their reading."""
 
-import json
-
 import numpy as np
 
 from labelprop.evaluation.mapping_ablation import ablation_table, claim_tests, reading
+from labelprop.io.artifacts import read_json
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
 from labelprop.mapping.ablation import cells
@@ -14,7 +13,7 @@ with log_to(snakemake.log[0]) as log:
     scenes, names = snakemake.params.scenes, snakemake.params.cells
     metrics = {}
     for path, (scene, name) in zip(snakemake.input.cells, [(s, n) for s in scenes for n in names]):
-        metrics[(name, scene)] = json.loads(open(path).read())
+        metrics[(name, scene)] = read_json(path, "ablation cell metrics", "mapping_cell")
     accuracy = {key: m["accuracy"] for key, m in metrics.items()}
     truth_counts = {s: np.asarray(metrics[(names[0], s)]["truth_counts"], dtype=np.int64) for s in scenes}
     table = ablation_table(cells(), scenes, accuracy, truth_counts)

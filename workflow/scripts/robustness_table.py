@@ -19,7 +19,7 @@ about a random axis through the camera centre (noise seeded by sequence and fram
 misregistration = every depth map shifted value pixels to the right of colour; keyframe spacing = the keyframe split of
 ratio `setting`, value = its mean seconds between propagation keyframes. Value 0 (and the default ratio) is the method's
 default run. reference = True: optical flow reads neither poses nor depth, so on that axis it is its single default run
-(no value; a flat line in the figure)."""
+(no value; a flat line in the figure)."""  # noqa: E501 (the note's lines as the table prints them)
 
 with log_to(snakemake.log[0]) as log:
     classes = ClassSet.from_dict(snakemake.params.classes)

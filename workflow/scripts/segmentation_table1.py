@@ -1,15 +1,14 @@
 """Rule mapping_table1: paper 2's Table 1 (StreamGBH against the consistent segmentation, with controls)."""
 
-import json
-
 from labelprop.evaluation.mapping_table1 import TABLE1_NOTES, table1
+from labelprop.io.artifacts import read_json
 from labelprop.logs import log_to
 from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]):
     rows = []
     for spec, path in zip(snakemake.params.specs, snakemake.input.metrics):
-        for method, scores in json.loads(open(path).read()).items():
+        for method, scores in read_json(path, "segmentation metrics", "segmentation_metrics").items():
             rows.append(
                 {
                     "scene": spec["name"],

@@ -1,17 +1,16 @@
 """Rule segnet_train: train SegNet on one training set with one seed (resumes from its checkpoint)."""
 
-import json
-
 import pandas as pd
 
 from labelprop.io import atomic_write_text
+from labelprop.io.artifacts import read_json
 from labelprop.logs import log_to
 from labelprop.nets.experiment import train_on
 from labelprop.nets.trainsets import trainset_from_json
 
 with log_to(snakemake.log[0]) as log:
     trainset = snakemake.wildcards.trainset
-    manifest = json.loads(open(snakemake.input.trainsets).read())
+    manifest = read_json(snakemake.input.trainsets, "training-set manifest", "splits")
     samples = trainset_from_json(manifest, trainset, snakemake.input.trainsets)
     settings = dict(snakemake.params.segnet, num_threads=snakemake.threads, seed=int(snakemake.wildcards.seed))
     n_classes = len(snakemake.params.classes["classes"])

@@ -28,7 +28,8 @@ with log_to(snakemake.log[0]) as log:
     notes = (
         f"Mean over the sequences {', '.join(snakemake.params.sequences)} of each run's scores (%), against "
         f"{snakemake.params.label}. protocol keyframes: evaluation keyframes of the run's own split; dense: every "
-        "propagation.frame_every-th frame and the evaluation keyframes against the dense ground truth (synthetic data). Variants name every swept value."
+        "propagation.frame_every-th frame and the evaluation keyframes against the dense ground truth "
+        "(synthetic data). Variants name every swept value."
     )
     write_table(
         summary,

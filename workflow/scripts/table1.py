@@ -26,6 +26,7 @@ with log_to(snakemake.log[0]):
         snakemake.output[0],
         snakemake.output[1],
         title="Table I: sequences and keyframes (paper 1)",
-        notes=f"KF-prop = ceil({ratio:g} x KF-all); the rest evaluate. extra_eval = annotated frames between the keyframes "
-        "that only evaluate (Table II scores them with the held-out keyframes). paper_* columns: paper 1's SUN3D sequences.",
+        notes=f"KF-prop = ceil({ratio:g} x KF-all); the rest evaluate. extra_eval = annotated frames between the "
+        "keyframes that only evaluate (Table II scores them with the held-out keyframes). paper_* columns: paper 1's "
+        "SUN3D sequences.",
     )

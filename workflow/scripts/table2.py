@@ -34,7 +34,7 @@ ERROR_METHODS = ("projection_paper", "projection", "projection_refined")
 ERROR_NOTES = """Each wrong pixel of the dense protocol's frames gets the first cause that applies (labelprop.evaluation.error_sources):
 unseen = no keyframe label projects within 8 px; superpixel boundary = the superpixel oracle is wrong there too;
 pose / projection = the keyframes' own votes at the pixel name a wrong class; CRF = the rest (votes right or absent,
-oracle right, the decode chose wrong). error = all wrong pixels; the causes add up to it."""
+oracle right, the decode chose wrong). error = all wrong pixels; the causes add up to it."""  # noqa: E501 (as printed)
 
 POSES = {
     "gt": "the frame store's ground-truth trajectory (for synthetic data: the renderer's exact poses)",

@@ -50,7 +50,8 @@ def evaluate_frames(
             raise InputError(
                 propagated.root,
                 f"frame {missing[0]} (one of {len(missing)} scored frames) has no propagated "
-                f"label: the run labelled fewer frames than the every {score_every}-th frame the table scores; rerun it",
+                f"label: the run labelled fewer frames than the every {score_every}-th frame "
+                "the table scores; rerun it",
             )
         result["dense"] = _stack(
             scored, lambda f: confusion_matrix(store.gt(f), propagated.labels(f), n_classes), n_classes

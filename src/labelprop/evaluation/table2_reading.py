@@ -32,7 +32,8 @@ def mean_rows_markdown(table: pd.DataFrame, protocol: str) -> list[str]:
     lines = ["| method | role | global | average per class | mean IoU |", "|---|---|---|---|---|"]
     for _, row in means.iterrows():
         lines.append(
-            f"| {row['method']} | {row['role']} | {_interval(row, 'global')} | {_interval(row, 'average_per_class')} | {_interval(row, 'mean_iou')} |"
+            f"| {row['method']} | {row['role']} | {_interval(row, 'global')} | "
+            f"{_interval(row, 'average_per_class')} | {_interval(row, 'mean_iou')} |"
         )
     return lines
 
@@ -45,7 +46,8 @@ def claim_lines(differences: pd.DataFrame, protocol: str) -> list[str]:
         if rows.empty:
             continue
         parts = [
-            f"{name} {rows.loc[metric, 'value']:+.1f} [{rows.loc[metric, 'ci_low']:+.1f}, {rows.loc[metric, 'ci_high']:+.1f}]"
+            f"{name} {rows.loc[metric, 'value']:+.1f} "
+            f"[{rows.loc[metric, 'ci_low']:+.1f}, {rows.loc[metric, 'ci_high']:+.1f}]"
             for metric, name in (("global", "global"), ("mean_iou", "IoU"))
             if metric in rows.index
         ]

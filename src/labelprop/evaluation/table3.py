@@ -212,3 +212,53 @@ def gain_over_gt(table: pd.DataFrame, runs: pd.DataFrame | None = None, name: st
             out[f"paired_{metric}"] = [float(v) for v in paired]
             out[f"wins_{metric}"] = int((paired > 0).sum())
     return out
+
+
+def trainset_sizes(manifest: dict, slugs) -> dict[str, dict]:
+    """Images per training set (all, ground-truth, propagated), keyed by the table's set name;
+    manifest: `results/segnet/trainsets.json`."""
+    sizes = {}
+    for slug in dict.fromkeys(slugs):
+        samples = manifest["sets"][slug]
+        sizes[TRAINSETS[slug]] = {
+            "images": len(samples),
+            "gt_images": sum(s["source"] == "gt" for s in samples),
+            "prop_images": sum(s["source"] == "prop" for s in samples),
+        }
+    return sizes
+
+
+def table_notes(
+    table: pd.DataFrame, runs: pd.DataFrame, segnet: dict, keyframes: int, test_sequences: list[str], floor_note: str
+) -> str:
+    """The notes under Table III: what was scored, how the networks were trained, the floor, and
+    GT+Prop-large's gain over GT seed by seed."""
+    p = segnet
+    seeds = sorted({int(s) for s in p["seeds"]})
+    notes = [
+        f"Global, average per-class and mean IoU accuracy (%) on all {keyframes} annotated keyframes of the test "
+        f"sequences ({', '.join(test_sequences)}); class 0 (unknown) ignored. paper_*: paper 1's Table III "
+        "(SUN3D); images_per_gt: the set's size over GT's.",
+        f"segnet={p['name']}: widths {p['widths']}, convs {p['convs']}, {p['width']}x{p['height']}, {p['optimizer']} "
+        f"lr {p['lr']:g} ({p['lr_schedule']} schedule), batch {p['batch_size']}, median-frequency balancing per "
+        f"training set, trained from scratch; mean over seeds {seeds} (the same for every set), *_std = their sample "
+        f"standard deviation. iterations: paper 1's schedule (the Prop-large sets train {p['iterations_large']} "
+        f"instead of {p['iterations_small']}, as 50k against 40k); equal_*: every set trains "
+        f"{p.get('equal_iterations')} iterations.",
+        floor_note,
+        "Claims of paper 1, tested seed against seed: propagation_table3_tests.csv.",
+    ]
+    if {"GT", "GT+Prop-large"} <= set(table.train_set):
+        gain = gain_over_gt(table, runs)
+        seed_by_seed = "; ".join(
+            f"{label} {gain[f'wins_{m}']} of {len(gain[f'paired_{m}'])} "
+            f"({', '.join(f'{v:+.1f}' for v in gain[f'paired_{m}'])})"
+            for m, label in (("global", "global"), ("per_class", "per-class"), ("iou", "IoU"))
+        )
+        notes.append(
+            f"GT+Prop-large - GT (paper's schedule): global {gain['global']:+.1f}, per-class "
+            f"{gain['per_class']:+.1f}, IoU {gain['iou']:+.1f} points (paper: {gain['paper_global']:+.1f}, "
+            f"{gain['paper_per_class']:+.1f}, {gain['paper_iou']:+.1f}). Seeds GT+Prop-large wins, same seed "
+            f"against same seed: {seed_by_seed}."
+        )
+    return "\n\n".join(n for n in notes if n)

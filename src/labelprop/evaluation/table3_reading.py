@@ -38,7 +38,10 @@ def table_lines(table: pd.DataFrame) -> list[str]:
             sizes = f"{row['images']} ({row['images_per_gt']:.1f}x)"
             paper = f"{row['paper_images']} ({row['paper_images_per_gt']:.1f}x)"
             iterations = f"{row['iterations']}"
-        line = f"| {row['train_set']} | {sizes} | {paper} | {iterations} | {_cell(row, '', 'global')} | {_cell(row, '', 'iou')} |"
+        line = (
+            f"| {row['train_set']} | {sizes} | {paper} | {iterations} | "
+            f"{_cell(row, '', 'global')} | {_cell(row, '', 'iou')} |"
+        )
         if has_equal:
             equal = "" if bound else f"{row['equal_iterations']}"
             line += f" {equal} | {_cell(row, 'equal_', 'global')} | {_cell(row, 'equal_', 'iou')} |"
@@ -77,7 +80,10 @@ def budget_line(tests: pd.DataFrame) -> str:
     """Whether each gain of GT+Prop-large over GT survives the equal budget: more data, or
     more training (one sentence per metric)."""
     if "equal" not in set(tests["schedule"]):
-        return "No equal-budget group in this run (segnet.equal_iterations is null): data and training length are not told apart."
+        return (
+            "No equal-budget group in this run (segnet.equal_iterations is null): "
+            "data and training length are not told apart."
+        )
     claim = CLAIMS[1][2]  # GT+Prop-large beats GT
     sentences = []
     for metric in METRICS:
@@ -90,7 +96,8 @@ def budget_line(tests: pd.DataFrame) -> str:
             )
         elif paper == "holds":
             sentences.append(
-                f"in {name} under paper 1's schedule only ({equal} with equal budgets): the gain cannot be told apart from the longer training"
+                f"in {name} under paper 1's schedule only ({equal} with equal budgets): "
+                "the gain cannot be told apart from the longer training"
             )
         elif equal == "holds":
             sentences.append(f"in {name} under the equal budget only (paper's schedule: {paper})")
@@ -119,7 +126,9 @@ def reading_markdown(table: pd.DataFrame, tests: pd.DataFrame, settings: dict) -
 
 BOUND_TEXT = {
     FLOOR: "predicting the training labels' most frequent class everywhere",
-    CEILING: "the test annotations themselves, shrunk to the network's resolution and grown back (reads the ground truth)",
+    CEILING: (
+        "the test annotations themselves, shrunk to the network's resolution and grown back (reads the ground truth)"
+    ),
 }
 
 

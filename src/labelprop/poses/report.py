@@ -10,6 +10,7 @@ import pandas as pd
 
 from labelprop.errors import InputError
 from labelprop.io import FrameStore, atomic_write_text, read_tum_poses
+from labelprop.io.artifacts import read_json
 from labelprop.poses.trajectory import trajectory_error
 from labelprop.tables import write_table
 
@@ -40,7 +41,7 @@ def sequence_errors(store: FrameStore, pose_files: dict, status_files: dict, del
                 f"{len(estimated)} poses for {len(store.frame_ids)} frames of {store.name}: re-run the poses stage",
             )
         trajectories[method] = estimated
-        status = json.loads(Path(status_files[method]).read_text())
+        status = read_json(status_files[method], "pose estimation status", "poses_estimate")
         counts = status["counts"]
         flagged = sum(counts.get(k, 0) for k in ("insufficient_depth", "identical_frame", "tracking_lost"))
         entry = {
@@ -62,7 +63,7 @@ def write_errors(errors: dict, path: str | Path) -> None:
 def poses_table(sequences: list[str], error_files: list[str | Path], csv_path, md_path) -> pd.DataFrame:
     rows = []
     for sequence, path in zip(sequences, error_files, strict=True):
-        for method, entry in json.loads(Path(path).read_text()).items():
+        for method, entry in read_json(path, "trajectory errors", "poses_error").items():
             row = {"sequence": sequence, "method": method}
             row.update({k: entry.get(k, np.nan) for k in SUMMARY_KEYS})
             row["guessed_frames"] = entry["guessed_frames"]
@@ -93,8 +94,8 @@ def poses_table(sequences: list[str], error_files: list[str | Path], csv_path, m
         "ATE: RMSE of camera positions after the least-squares rigid alignment (Umeyama, no scale) to ground truth; "
         "ate_percent_of_path relates it to the ground-truth path length ('all' row: summed ATE over summed path). "
         "RPE: RMSE of the relative motion error between consecutive frames. guessed_frames: frames whose pose is the "
-        "constant-velocity guess (too little depth, repeated frame, tracking lost); icp_frames: RANSAC failed, ICP took over. "
-        "Neither paper reports a trajectory error (paper 2 uses its poses without evaluating them)."
+        "constant-velocity guess (too little depth, repeated frame, tracking lost); icp_frames: RANSAC failed, ICP "
+        "took over. Neither paper reports a trajectory error (paper 2 uses its poses without evaluating them)."
     )
     write_table(frame, csv_path, md_path, title="Camera trajectory error against ground truth", notes=notes)
     return frame

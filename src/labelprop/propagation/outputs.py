@@ -18,6 +18,7 @@ from PIL import Image
 from tqdm import tqdm
 
 from labelprop.errors import InputError
+from labelprop.io.artifacts import read_json
 from labelprop.io.atomic import atomic_directory
 from labelprop.io.images import read_label, write_label
 
@@ -67,12 +68,7 @@ class PropagatedLabels:
 
     def __init__(self, directory: str | Path, size: tuple[int, int] | None = None):
         self.root = Path(directory)
-        path = self.root / "manifest.json"
-        if not path.is_file():
-            raise InputError(
-                path, "manifest is missing: this is not a finished propagation output; rerun the propagation stage"
-            )
-        self.manifest = json.loads(path.read_text())
+        self.manifest = read_json(self.root / "manifest.json", "propagated-label manifest", "propagation stage's")
         self.size = size
 
     @property

@@ -195,8 +195,9 @@ def plane_superpixels(
     """Superpixels that never cross a dominant-plane boundary and are large on untextured planes.
 
     Returns (segments at full size, plane regions at the working size). Everything runs on the
-    image resized by `scale` (normals and RANSAC on every planes.stride-th pixel of that). The plane-region id enters the graph-based segmentation
-    as an extra, strongly weighted channel: plane boundaries become contours no segment crosses.
+    image resized by `scale` (normals and RANSAC on every planes.stride-th pixel of that). The
+    plane-region id enters the graph-based segmentation as an extra, strongly weighted channel:
+    plane boundaries become contours no segment crosses.
     """
     planes = params["planes"]
     height, width = depth_m.shape

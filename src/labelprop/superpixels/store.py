@@ -58,7 +58,8 @@ class SuperpixelMaps:
         if self.size is not None and seg.shape != (self.size[1], self.size[0]):
             raise InputError(
                 self.path,
-                f"frame {frame_id}: superpixels are {seg.shape[1]}x{seg.shape[0]}, frames are {self.size[0]}x{self.size[1]}",
+                f"frame {frame_id}: superpixels are {seg.shape[1]}x{seg.shape[0]}, "
+                f"frames are {self.size[0]}x{self.size[1]}",
             )
         return seg.astype(np.int32)
 
