@@ -102,7 +102,8 @@ def crf_comparison(rows: list[dict]) -> dict:
     """The speed-summary row of the largest cloud."""
     row = max(rows, key=lambda r: r["voxels"])
     note = (
-        f"{row['voxels']} voxels in random order, CPU time on one core; label agreement {row['label_agreement_with_peer']:.5f}; "
+        f"{row['voxels']} voxels in random order, CPU time on one core; "
+        f"label agreement {row['label_agreement_with_peer']:.5f}; "
         f"the peer on the voxels in fusion's key order: {row['peer_key_order_seconds_per_million']:.2f} s per million"
     )
     return comparison(

@@ -192,7 +192,10 @@ def comparisons(rows: list[dict]) -> list[dict]:
         ours, peer = by_method.get("odometry"), by_method.get("rgbd_odometry")
         if ours is None:
             continue
-        peer_value = lambda key: None if peer is None else peer[key]
+
+        def peer_value(key, peer=peer):  # called only within this iteration
+            return None if peer is None else peer[key]
+
         for label, key, unit, target in (
             ("median", "median_cpu_ms_per_pair", "ms/frame pair", 20),
             ("p90", "p90_cpu_ms_per_pair", "ms/frame pair", 40),

@@ -1,6 +1,7 @@
 """SegNet speed and peak memory on CPU (one thread by default).
 
-    .venv/bin/python benchmarks/bench_segnet.py [--threads 1] [--iterations 60] [--repeat 2]   -> benchmarks/out/segnet.json
+    .venv/bin/python benchmarks/bench_segnet.py [--threads 1] [--iterations 60] [--repeat 2]
+        -> benchmarks/out/segnet.json
 
 Variants, each in a fresh process so its peak resident memory is its own:
 
@@ -374,7 +375,9 @@ def main() -> None:
                     ours=now["seconds_per_iteration"],
                     peer_name="same network, naive loop (before)",
                     peer=before["seconds_per_iteration"],
-                    note=f"{now['threads']} thread(s), {now['resolution']}, batch {now['batch']}; byte-identical weights",
+                    note=(
+                        f"{now['threads']} thread(s), {now['resolution']}, batch {now['batch']}; byte-identical weights"
+                    ),
                 ),
                 comparison(
                     stage="segnet evaluation",

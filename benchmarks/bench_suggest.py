@@ -99,7 +99,8 @@ def main():
         "picked_share": round(sum(p.share for p in picks), 4),
     }
     note = (
-        f"{BUDGET} frames chosen of {N_FRAMES} ({len(frames)} sampled); footprints {reading:.2f} s, greedy {greedy:.3f} s; "
+        f"{BUDGET} frames chosen of {N_FRAMES} ({len(frames)} sampled); "
+        f"footprints {reading:.2f} s, greedy {greedy:.3f} s; "
         f"uniform spacing reads nothing"
     )
     results["comparisons"] = [
@@ -116,7 +117,8 @@ def main():
     ]
     results["max_rss_mib"] = peak_rss_mib()
     print(
-        f"suggest: {total:.3f} s for {N_FRAMES} frames ({1000 * total / N_FRAMES:.2f} ms/frame; footprints {reading:.3f} s, "
+        f"suggest: {total:.3f} s for {N_FRAMES} frames ({1000 * total / N_FRAMES:.2f} ms/frame; "
+        f"footprints {reading:.3f} s, "
         f"greedy {greedy:.4f} s), peak {peak:.0f} MiB (numpy allocations)"
     )
     write_report("suggest", results)

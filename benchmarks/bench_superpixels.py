@@ -1,4 +1,5 @@
-"""Superpixels per frame (CPU seconds of this one-threaded process, robust to a busy machine) at 640x480 on one core, every method: seconds per frame and peak memory.
+"""Superpixels per frame (CPU seconds of this one-threaded process, robust to a busy machine) at 640x480 on one
+core, every method: seconds per frame and peak memory.
 
 Renders a short synthetic sequence (the default experiment's renderer) and writes
 benchmarks/out/superpixels.json. Its "comparisons" set our planes method against scikit-image's
@@ -90,7 +91,8 @@ def main():
             knob = {"slic": "n_segments", "felzenszwalb": "scale"}[peer]
             results["methods"][f"{peer}_matched"] = {**row, knob: params[peer][knob]}
             note = (
-                f"segments per frame: planes {ours['superpixels_per_frame']:.0f}, {peer} {row['superpixels_per_frame']:.0f} "
+                f"segments per frame: planes {ours['superpixels_per_frame']:.0f}, "
+                f"{peer} {row['superpixels_per_frame']:.0f} "
                 f"({knob}={params[peer][knob]}); work_scale {config['superpixels']['work_scale']}"
             )
             results["comparisons"].append(
@@ -106,7 +108,9 @@ def main():
             )
         for method, row in results["methods"].items():
             print(
-                f"{method:20s} {row['seconds_per_frame']:.3f} s/frame  {row['superpixels_per_frame']:.0f} superpixels  peak {row['peak_python_mib']:.0f} MiB (numpy allocations)"
+                f"{method:20s} {row['seconds_per_frame']:.3f} s/frame  "
+                f"{row['superpixels_per_frame']:.0f} superpixels  "
+                f"peak {row['peak_python_mib']:.0f} MiB (numpy allocations)"
             )
         results["max_rss_mib"] = peak_rss_mib()
         write_report("superpixels", results)

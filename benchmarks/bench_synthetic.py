@@ -145,7 +145,8 @@ def main() -> None:
         f"{result['frames_per_s']} frames/s, {result['ms_per_frame_median']} ms/frame median "
         f"(min {result['ms_per_frame_min']}, max {result['ms_per_frame_max']}) over {args.frames} frames, "
         f"{result['cpu_ms_per_frame_median']} ms CPU/frame ({result['world']} world; Open3D's ray cast alone "
-        f"{result['ray_cast_cpu_ms_median']} ms, shading and effects {result['effects_and_shading_cpu_ms_median']} ms); "
+        f"{result['ray_cast_cpu_ms_median']} ms, "
+        f"shading and effects {result['effects_and_shading_cpu_ms_median']} ms); "
         f"peak RSS {result['peak_rss_mib']} MiB, numpy peak {result['peak_traced_mib_per_frame']} MiB; "
         f"load average {result['load_average_1min']}"
     )

@@ -54,11 +54,14 @@ def markdown(rows: list[dict], missing: list[str]) -> str:
         peak = "" if r["peak_rss_mib"] is None else f"{r['peak_rss_mib']:.0f} MiB"
         stage = r["stage"] + (f" ({r['note']})" if r["note"] else "")
         lines.append(
-            f"| {stage} | {figure(r['ours'], r['unit'])} | {r['peer_name']} | {figure(r['peer'], r['unit'])} | {ratio} | {verdict(r)} | {peak} |"
+            f"| {stage} | {figure(r['ours'], r['unit'])} | {r['peer_name']} | "
+            f"{figure(r['peer'], r['unit'])} | {ratio} | {verdict(r)} | {peak} |"
         )
     text = (
         "\n".join(lines)
-        + "\n\nOne core, 640x480, CPU seconds of the benchmark process (`make bench`). Ratio: ours over the peer's time, or the peer's rate over ours for frames/s; below 1 is better than the peer.\n"
+        + "\n\nOne core, 640x480, CPU seconds of the benchmark process (`make bench`). "
+        + "Ratio: ours over the peer's time, or the peer's rate over ours for frames/s; "
+        + "below 1 is better than the peer.\n"
     )
     if missing:
         text += f"\nNot measured in this run (report missing): {', '.join(missing)}.\n"

@@ -2,6 +2,10 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -62,11 +66,6 @@ def format_samples() -> Path:
 # threads (tests/test_reproducible.py). Each is built once per session, also across pytest-xdist
 # workers (a file lock in the session's shared temporary folder); `make test` keeps the tests
 # that use them on one worker (`--dist loadgroup`, group "smoke") so the other worker is free.
-
-import os
-import subprocess
-import sys
-import time
 
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile")]
 WORKFLOW_PROFILE = ["--workflow-profile", str(REPO / "workflow" / "profiles" / "default")]

@@ -305,17 +305,22 @@ def configured_intrinsics_nan(tmp):
 def sequence_folder_missing(tmp):
     sun3d_source(tmp)
     dataset = {"name": "sun3d", "root": str(tmp), "association_tolerance": 0.05}
-    run = lambda: ingest_sequence(
-        dataset, {"name": "hotel_typo", "frames": 2}, TINY_CLASSES, tmp / "store", progress=False
-    )  # noqa: E731
+
+    def run():
+        return ingest_sequence(
+            dataset, {"name": "hotel_typo", "frames": 2}, TINY_CLASSES, tmp / "store", progress=False
+        )
+
     return Bad(run, tmp / "hotel_typo", ("'hotel_typo' has no folder", "it holds src", "sequence name"), tmp / "store")
 
 
 @case("dataset.root not set for a real dataset", "labelprop.datasets.ingest.source_of", new=False)
 def dataset_root_unset(tmp):
-    run = lambda: ingest_sequence(
-        {"name": "tum", "root": None}, {"name": "x"}, TINY_CLASSES, tmp / "store", progress=False
-    )  # noqa: E731
+    def run():
+        return ingest_sequence(
+            {"name": "tum", "root": None}, {"name": "x"}, TINY_CLASSES, tmp / "store", progress=False
+        )
+
     return Bad(run, "dataset.root", ("is not set", "dataset.root=/data/tum"), tmp / "store")
 
 
@@ -457,7 +462,8 @@ def table() -> str:
             message = message.replace(str(Path(tmp).resolve()), "TMP").replace(str(tmp), "TMP")
         message = message.replace(f"{REPO}/", "").replace("\n", "<br>")
         rows.append(
-            f"| {markdown_cell(entry.title)} | {'new' if entry.new else 'before'} | `{entry.reader}` | {markdown_cell(message)} |"
+            f"| {markdown_cell(entry.title)} | {'new' if entry.new else 'before'} | "
+            f"`{entry.reader}` | {markdown_cell(message)} |"
         )
     return "\n".join(
         [

@@ -118,7 +118,7 @@ def test_sevenscenes_through_the_workflow(redkitchen, tmp_path):
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     store = FrameStore(results / "data" / "sevenscenes" / "redkitchen")
     assert len(store.frame_ids) == 30 and store.keyframes == []
-    lines = [l for l in Path(targets[0]).read_text().splitlines() if not l.startswith("#")]
+    lines = [line for line in Path(targets[0]).read_text().splitlines() if not line.startswith("#")]
     assert len(lines) == 30
     image, panels = read_figure(targets[1])  # the frames figure shows the real colour and depth
     titles = {p.col: p.title for p in panels if p.row == 0}

@@ -48,7 +48,7 @@ def test_cuda_predictions_agree_with_the_cpu(tiny_images):  # noqa: F811
     weights = np.array([0.0, 1.0, 1.0])
     cpu = train_segnet(tiny_images, weights, dict(TINY, hflip=False), iterations=10, progress=False)
     gpu = train_segnet(tiny_images, weights, dict(TINY, hflip=False, device="cuda"), iterations=10, progress=False)
-    assert np.allclose([l for _, l in gpu.losses], [l for _, l in cpu.losses], rtol=1e-3, atol=1e-4)
+    assert np.allclose([loss for _, loss in gpu.losses], [loss for _, loss in cpu.losses], rtol=1e-3, atol=1e-4)
     frames = [tiny_images.arrays(i)[0] for i in range(len(tiny_images))]
     on_cpu = predict_labels(cpu.model.cpu(), frames, (24, 16), torch.device("cpu"), len(frames))
     on_gpu = predict_labels(cpu.model.to("cuda"), frames, (24, 16), torch.device("cuda"), len(frames))

@@ -15,7 +15,8 @@ def test_confusion_ignores_unknown_ground_truth():
 
 
 def test_scores_known_values():
-    # class 1: 3 of 4 right, 1 predicted as 2; class 2: 1 of 2 right, 1 predicted as 1; one more pixel of class 1 predicted 0
+    # class 1: 3 of 4 right, 1 predicted as 2; class 2: 1 of 2 right, 1 predicted as 1;
+    # one more pixel of class 1 predicted 0
     cm = np.zeros((3, 3), int)
     cm[1, 1], cm[1, 2], cm[1, 0] = 3, 1, 1
     cm[2, 2], cm[2, 1] = 1, 1

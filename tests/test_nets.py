@@ -120,7 +120,7 @@ def test_training_reduces_the_loss_and_predicts_the_pattern(tiny_images):
     weights = median_frequency_weights(pixels, totals)
     settings = dict(TINY, hflip=False, batch_size=4)
     result = train_segnet(tiny_images, weights, settings, iterations=25, progress=False)
-    losses = [l for _, l in result.losses]
+    losses = [loss for _, loss in result.losses]
     assert len(losses) == 25 and np.isfinite(losses).all()
     assert np.mean(losses[-3:]) < 0.7 * losses[0]
     rgb, label = tiny_images.arrays(0)

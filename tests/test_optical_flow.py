@@ -62,7 +62,7 @@ def test_iou_weighting_on_hand_made_superpixels():
     labels_prev = np.array([1, 2, 3])[previous]
     zero = np.zeros((4, 8, 2), np.float32)
     cand = flowed_candidates(segments, previous, flow_targets(zero))
-    iou = {(int(j), int(l)): v for j, l, v in zip(cand.current, cand.previous, cand.iou)}
+    iou = {(int(j), int(k)): v for j, k, v in zip(cand.current, cand.previous, cand.iou)}
     assert iou == pytest.approx({(0, 0): 8 / 16, (0, 1): 8 / 24, (1, 1): 8 / 24, (1, 2): 8 / 16})
     same = np.ones((3, 1)), np.ones((3, 1))
     f = transfer_scores(zero, segments, previous, labels_prev, np.ones((2, 1)), same[0], 4)
@@ -76,7 +76,7 @@ def test_iou_weighting_on_hand_made_superpixels():
     left = zero.copy()
     left[..., 0] = -2
     cand = flowed_candidates(segments, previous, flow_targets(left))
-    iou = {(int(j), int(l)): v for j, l, v in zip(cand.current, cand.previous, cand.iou)}
+    iou = {(int(j), int(k)): v for j, k, v in zip(cand.current, cand.previous, cand.iou)}
     assert iou == pytest.approx({(0, 0): 8 / 16, (1, 1): 16 / 16})
     # two candidates of one class: sum adds them, max keeps the best
     fractions = np.array([[0, 1.0], [0, 1.0], [0, 1.0]])

@@ -31,7 +31,7 @@ def test_config_docs_list_every_key():
 
 def test_describe_reads_defaults_and_comments():
     table = markdown_table(["experiment=smoke"])
-    line = next(l for l in table.splitlines() if l.startswith("| `propagation.potts` |"))
+    line = next(row for row in table.splitlines() if row.startswith("| `propagation.potts` |"))
     assert "`2.5`" in line and "Potts weight b" in line
     assert "| `experiment.name` | `smoke` |" in table
 

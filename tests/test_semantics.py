@@ -196,7 +196,10 @@ def table(frames, gt, key, offset=0.0):
 def scenes():
     a = table([0, 1, 2, 3], [1, 2, 1, 2], [1, -1, -1, 2], 1.0)
     b = table([0, 1], [3, 3], [-1, 3], 2.0)
-    make = lambda t: SequenceFeatures({"independent": t, "consistent": t}, np.ones((4, 2, 2), np.uint32), 0.0)
+
+    def make(t):
+        return SequenceFeatures({"independent": t, "consistent": t}, np.ones((4, 2, 2), np.uint32), 0.0)
+
     return {"a": make(a), "b": make(b)}
 
 

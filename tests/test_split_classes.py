@@ -10,7 +10,7 @@ from labelprop.split import propagation_count, split_keyframes
 
 
 def test_split_rule_reproduces_every_row_of_paper_table1():
-    for frames, kf_all, kf_prop, kf_eval in PAPER1_TABLE1.values():
+    for _frames, kf_all, kf_prop, kf_eval in PAPER1_TABLE1.values():
         assert propagation_count(kf_all, 0.75) == kf_prop
         assert kf_all - propagation_count(kf_all, 0.75) == kf_eval
 

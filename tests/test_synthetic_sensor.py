@@ -158,7 +158,6 @@ def test_depth_noise_scale_sets_the_noise_std():
 def test_motion_blur_kernel_is_a_normalised_line_of_the_motion_length():
     kernel = motion_blur_kernel(np.array([8.0, 0.0]))
     assert kernel.sum() == pytest.approx(1.0)
-    rows = np.flatnonzero(kernel.sum(1) > 1e-6)
     assert kernel.shape[0] == 1  # horizontal motion: one row, cropped to its support
     assert (kernel[0] > 1e-6).sum() in (8, 9)
     diagonal = motion_blur_kernel(np.array([3.0, 3.0]))

@@ -67,7 +67,8 @@ class ClassSet:
         if key not in self.raw_to_id:
             raise InputError(
                 where,
-                f"object name {raw!r} is not in class set {self.name!r}; add it to a class's raw list in config/classes/",
+                f"object name {raw!r} is not in class set {self.name!r}; "
+                "add it to a class's raw list in config/classes/",
             )
         return self.raw_to_id[key]
 

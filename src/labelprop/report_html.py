@@ -9,9 +9,12 @@ import pandas as pd
 
 from labelprop.io.atomic import atomic_write_text
 
-STYLE = """body{font-family:sans-serif;margin:1em} table{border-collapse:collapse;font-size:13px}
-th,td{border:1px solid #bbb;padding:3px 6px;text-align:right} th{background:#eee} td:first-child,th:first-child{text-align:left}
-tr:nth-child(even){background:#f7f7f7} p.notes{max-width:60em;color:#333}"""
+STYLE = (
+    "body{font-family:sans-serif;margin:1em} table{border-collapse:collapse;font-size:13px}\n"
+    "th,td{border:1px solid #bbb;padding:3px 6px;text-align:right} th{background:#eee} "
+    "td:first-child,th:first-child{text-align:left}\n"
+    "tr:nth-child(even){background:#f7f7f7} p.notes{max-width:60em;color:#333}"
+)
 
 
 def markdown_title_and_notes(markdown: str) -> tuple[str, str]:
@@ -27,7 +30,10 @@ def table_html(table: pd.DataFrame, title: str = "", notes: str = "") -> str:
     body = table.to_html(index=False, na_rep="", float_format=lambda v: f"{v:.4g}", border=0)
     head = f"<h2>{html.escape(title)}</h2>" if title else ""
     tail = "".join(f"<p class='notes'>{html.escape(p)}</p>" for p in notes.split("\n\n") if p.strip())
-    return f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title><style>{STYLE}</style></head><body>{head}{body}{tail}</body></html>\n"
+    return (
+        f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>"
+        f"<style>{STYLE}</style></head><body>{head}{body}{tail}</body></html>\n"
+    )
 
 
 def write_table_html(csv_path: str | Path, md_path: str | Path, html_path: str | Path) -> None:

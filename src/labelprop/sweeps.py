@@ -35,7 +35,8 @@ def sweep_runs(
     unknown = sorted(set(methods or []) - set(runs))
     if unknown:
         raise ValueError(
-            f"experiment.sweeps.methods names {unknown}, which are not propagation methods of this workflow {sorted(runs)}"
+            f"experiment.sweeps.methods names {unknown}, "
+            f"which are not propagation methods of this workflow {sorted(runs)}"
         )
     if len(set(values)) != len(values):
         raise ValueError(f"sweep values of {parameter} repeat: {values}")

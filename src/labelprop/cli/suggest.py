@@ -58,7 +58,8 @@ def run(args) -> None:
     paths = write_stubs(store, project.annotations, [p.frame_id for p in picks])
     weighting = "last run's confidence" if confidence else "3D coverage of the annotated frames"
     print(
-        f"{store.name}: {len(annotated)} frames annotated so far; {len(picks)} suggested in {seconds:.1f} s ({weighting}):"
+        f"{store.name}: {len(annotated)} frames annotated so far; "
+        f"{len(picks)} suggested in {seconds:.1f} s ({weighting}):"
     )
     for pick, path in zip(picks, paths):
         print(f"  {pick.frame_id}  +{100 * pick.share:5.1f} % of measured pixels   {path}")

@@ -12,7 +12,9 @@ class SequenceSpec:
     role: str = "train"  # train | test: paper 1's SegNet split (sequences 1-4 train, 5-8 test)
     frames: Optional[int] = None  # synthetic: frames to render (real data: all, or a limit)
     keyframes: Optional[int] = None  # synthetic: annotated keyframes (KF-all of Table I)
-    evaluation_frames: int = 0  # synthetic: extra annotated frames between the keyframes that only evaluate (Table II's confidence intervals)
+    # synthetic: extra annotated frames between the keyframes that only evaluate (Table II's
+    # confidence intervals)
+    evaluation_frames: int = 0
     seed: int = 0  # synthetic: the scene and trajectory seed
     labelled: bool = True  # false: no annotated keyframes (7-Scenes, TUM): no propagation, SegNet or tables
     paper_name: Optional[str] = None  # the paper's sequence this one stands for, for the tables

@@ -11,12 +11,19 @@ from typing import Optional
 class MappingFramesConfig:
     """Which frames paper 2 maps and in which world frame (labelprop.mapping.frames)."""
 
-    selection: str = "motion"  # motion: keyframes at least min_translation_m or min_rotation_deg apart on the estimated trajectory (the paper's regime) | all: every frame (the consecutive regime)
+    # motion: keyframes at least min_translation_m or min_rotation_deg apart on the estimated
+    # trajectory (the paper's regime) | all: every frame (the consecutive regime)
+    selection: str = "motion"
     min_translation_m: float = 0.10
     min_rotation_deg: float = 10.0
-    gravity: str = "estimate"  # estimate: first camera at the origin, up from the surface normals, floor at z = 0 (as the paper) | world: the trajectory's own frame (synthetic: z up, floor at 0)
+    # estimate: first camera at the origin, up from the surface normals, floor at z = 0 (as the
+    # paper) | world: the trajectory's own frame (synthetic: z up, floor at 0)
+    gravity: str = "estimate"
     gravity_frame_stride: int = 2  # the up direction and floor come from every n-th mapped frame
-    gravity_normal_step: int = 10  # pixel baseline (at 640 wide, scaled with the width) of the normals the up direction comes from: wider than the features' (noisy depth tilts short-baseline normals; 3 px gave 2.5-10 degrees of error on the default scenes, 10 px under 0.5)
+    # pixel baseline (at 640 wide, scaled with the width) of the normals the up direction comes
+    # from: wider than the features' (noisy depth tilts short-baseline normals; 3 px gave 2.5-10
+    # degrees of error on the default scenes, 10 px under 0.5)
+    gravity_normal_step: int = 10
 
 
 @dataclass
@@ -36,7 +43,10 @@ class MappingFeaturesConfig:
 class MappingClassifierConfig:
     """Probabilistic SVM over the 12 NYU classes (scikit-learn SVC, Platt probabilities)."""
 
-    protocol: str = "leave_one_scene_out"  # leave_one_scene_out: a scene's SVM trains on the other mapping scenes' dense gt | keyframes: on every scene's annotated keyframes | nyu_labelled: on NYU v2's 795 training images, Table 2 on its 654 test images
+    # leave_one_scene_out: a scene's SVM trains on the other mapping scenes' dense gt | keyframes:
+    # on every scene's annotated keyframes | nyu_labelled: on NYU v2's 795 training images, Table 2
+    # on its 654 test images
+    protocol: str = "leave_one_scene_out"
     nyu_labelled_mat: Optional[str] = None  # nyu_labelled: path of nyu_depth_v2_labeled.mat
     nyu_splits_mat: Optional[str] = None  # nyu_labelled: path of NYU's splits.mat (trainNdxs / testNdxs)
     nyu_image_stride: int = 1  # nyu_labelled: every n-th training and test image (1 = the full 795 / 654)

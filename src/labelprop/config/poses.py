@@ -21,7 +21,9 @@ class FeaturesConfig:
     descriptor_scale: float = 0.5  # detect keypoints on the image scaled by this (SIFT's first octave upsamples x2)
     ratio: float = 0.8  # Lowe's ratio test on the two nearest neighbours of the KD-tree (FLANN) search
     flann_checks: int = 32  # leaves visited per FLANN query (speed/accuracy of the approximate search)
-    keypoints: str = "fallback"  # fallback: match keypoints only when the tracked corners give too few inliers | always: on every frame (slower, docs/poses.md)
+    # fallback: match keypoints only when the tracked corners give too few inliers | always: on
+    # every frame (slower, docs/poses.md)
+    keypoints: str = "fallback"
 
 
 @dataclass
@@ -47,7 +49,9 @@ class IcpConfig:
 @dataclass
 class PosesConfig:
     method: str = "gt"  # trajectory later stages read: gt (frame store) | odometry (paper 2) | rgbd_odometry (Open3D)
-    anchor: str = "gt_first"  # gt_first: estimated trajectories start at the first ground-truth pose where it exists, else identity | identity
+    # gt_first: estimated trajectories start at the first ground-truth pose where it exists, else
+    # identity | identity
+    anchor: str = "gt_first"
     min_depth_m: float = 0.3  # depth outside [min, max] is treated as missing
     max_depth_m: float = 4.0  # (upper bound of the trusted depth range)
     min_valid_depth: float = 0.1  # frames with a smaller fraction of valid depth pixels are flagged, motion guessed

@@ -56,17 +56,25 @@ class RefinedConfig:
 class PropagationConfig:
     method: str = "projection"  # propagation method of the default run (projection: paper 1, III-B)
     potts: float = 2.5  # Potts weight b of the pairwise term (paper 1: 2.5)
-    occlusion: str = "depth"  # depth: z-buffer + depth-consistency test | zbuffer: nearest point only | none: every projected point votes (the paper)
+    # depth: z-buffer + depth-consistency test | zbuffer: nearest point only | none: every projected
+    # point votes (the paper)
+    occlusion: str = "depth"
     depth_tolerance_m: float = 0.05  # depth test: |z_projected - z_measured| allowed, metres ...
     depth_tolerance_rel: float = 0.03  # ... plus this fraction of the measured depth
     accept_missing_depth: bool = True  # depth test: a pixel without a depth measurement accepts the nearest point
     no_evidence: str = (
         "crf"  # pixels whose superpixel got no projected label: crf (the CRF's choice) | unknown (label 0)
     )
-    max_cycles: int = 1  # alpha-expansion passes over the labels (a second pass moves about 0.005 % of the pixels and costs as much as the first: docs/speed.md)
+    # alpha-expansion passes over the labels (a second pass moves about 0.005 % of the pixels and
+    # costs as much as the first: docs/speed.md)
+    max_cycles: int = 1
     band_px: int = 3  # a pixel may take a label only within this many pixels of a superpixel with evidence for it
-    frame_every: int = 5  # projection labels every n-th frame and every evaluation keyframe (1: every frame); Table II's dense protocol scores these frames for every method, SegNet's Prop sets draw from them
-    score_every: int = 30  # Table II's dense protocol scores every n-th frame (a multiple of frame_every) and every evaluation frame; its comparison rows label only those
+    # projection labels every n-th frame and every evaluation keyframe (1: every frame); Table II's
+    # dense protocol scores these frames for every method, SegNet's Prop sets draw from them
+    frame_every: int = 5
+    # Table II's dense protocol scores every n-th frame (a multiple of frame_every) and every
+    # evaluation frame; its comparison rows label only those
+    score_every: int = 30
     refined: RefinedConfig = field(default_factory=RefinedConfig)
     sweep: SweepConfig = field(default_factory=SweepConfig)
     optical_flow: OpticalFlowConfig = field(

@@ -83,7 +83,8 @@ def source_of(dataset: dict, spec: dict) -> Path:
     if not dataset.get("root"):
         raise InputError(
             None,
-            f"dataset.root is not set: point it at the {dataset['name']} folder, e.g. dataset.root=/data/{dataset['name']}",
+            f"dataset.root is not set: point it at the {dataset['name']} folder, "
+            f"e.g. dataset.root=/data/{dataset['name']}",
         )
     root = Path(dataset["root"])
     source = root / spec["name"]
@@ -100,7 +101,10 @@ def missing_sequence_message(root: Path, name: str) -> str:
     """Why the folder of sequence `name` is not found, with what dataset.root does hold, so a
     typo in the experiment's sequence name or a wrong root shows at once."""
     if not root.is_dir():
-        return f"the experiment's sequence {name!r} is not there: dataset.root={root} is not a folder; point dataset.root at the dataset"
+        return (
+            f"the experiment's sequence {name!r} is not there: dataset.root={root} is not a folder; "
+            "point dataset.root at the dataset"
+        )
     present = sorted(p.name for p in root.iterdir() if not p.name.startswith("."))
     listed = ", ".join(present[:10]) + (" ..." if len(present) > 10 else "") if present else "nothing"
     return (

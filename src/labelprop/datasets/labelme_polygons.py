@@ -43,7 +43,10 @@ def class_ids(names: Iterable[str], classes: ClassSet, policy: str = "warn", whe
             unknown.add(name)
     if unknown:
         listed = sorted(unknown)
-        text = f"{len(listed)} object names are not in class set {classes.name!r}: {listed[:30]}{' ...' if len(listed) > 30 else ''}"
+        text = (
+            f"{len(listed)} object names are not in class set {classes.name!r}: "
+            f"{listed[:30]}{' ...' if len(listed) > 30 else ''}"
+        )
         if policy == "error":
             raise InputError(
                 where, text + "; add them to a class's raw list in config/classes/ (or set dataset.unknown_names=warn)"
@@ -75,7 +78,8 @@ def rasterise(
         ):
             raise InputError(
                 where,
-                f"polygon {number} ({poly.name!r}) reaches ({x.min():.1f}..{x.max():.1f}, {y.min():.1f}..{y.max():.1f}), "
+                f"polygon {number} ({poly.name!r}) reaches "
+                f"({x.min():.1f}..{x.max():.1f}, {y.min():.1f}..{y.max():.1f}), "
                 f"outside the {width}x{height} image: the annotation belongs to another image size or is corrupt",
             )
         rows, cols = fill_polygon(y, x, shape=(height, width))

@@ -140,7 +140,8 @@ def _load_raw(depth_path: Path, color_path: Path, register: bool, label_of) -> L
     if color.shape[:2] != metres.shape:
         raise InputError(
             color_path,
-            f"colour is {color.shape[1]}x{color.shape[0]}, depth {depth_path.name} is {metres.shape[1]}x{metres.shape[0]}",
+            f"colour is {color.shape[1]}x{color.shape[0]}, "
+            f"depth {depth_path.name} is {metres.shape[1]}x{metres.shape[0]}",
         )
     if register:
         metres, color = register_depth(metres), undistort_color(color)
@@ -154,7 +155,7 @@ def list_raw(folder: Path) -> dict[str, list[tuple[float, Path]]]:
         match = RAW.match(path.name)
         if match:
             streams[match.group(1)].append((float(match.group(2)), path))
-    for kind, stream in streams.items():
+    for stream in streams.values():
         stream.sort()
         repeat = first_repeat([t for t, _ in stream])
         if repeat is not None:
@@ -313,7 +314,8 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     if options.nyu_register_depth and (width, height) != (640, 480):
         raise InputError(
             streams["r"][chosen[0][1]][1],
-            f"depth registration needs the Kinect's 640x480 frames, found {width}x{height} (set dataset.nyu_register_depth=false)",
+            f"depth registration needs the Kinect's 640x480 frames, found {width}x{height} "
+            "(set dataset.nyu_register_depth=false)",
         )
     fx, fy, cx, cy = camera_at(_zero_based(K_RGB if options.nyu_register_depth else K_DEPTH), width, height)
     meta = SequenceMeta(

@@ -49,7 +49,8 @@ class ReadOptions:
     def __post_init__(self):
         if self.frame_start < 0 or self.frame_stride < 1:
             raise ValueError(
-                f"frame range needs frame_start >= 0 and frame_stride >= 1, found {self.frame_start}, {self.frame_stride}"
+                "frame range needs frame_start >= 0 and frame_stride >= 1, "
+                f"found {self.frame_start}, {self.frame_stride}"
             )
         if self.frame_limit is not None and self.frame_limit < 1:
             raise ValueError(f"frame limit must be positive, found {self.frame_limit}")

@@ -441,8 +441,10 @@ def comparison_table(
         f"Real reference: {source['dataset']}; {source['frames']}; measured {source['date']} with "
         f"`{source['command']}`. seconds_between_keyframes: {source['keyframes']}.",
         f"synthetic: mean over the experiment's {len(synthetic)} propagation sequences "
-        f"({realism_config['sample_frames']} frames sampled from each); synthetic_clean: the same sequences rendered with "
-        f"the clean world (SyntheticSettings defaults at the experiment's size), at most {realism_config['clean_frames']} "
+        f"({realism_config['sample_frames']} frames sampled from each); "
+        "synthetic_clean: the same sequences rendered with "
+        "the clean world (SyntheticSettings defaults at the experiment's size), "
+        f"at most {realism_config['clean_frames']} "
         f"frames each. ratio = synthetic / real; within_tolerance: |ratio - 1| <= {tolerance:g}.",
     ]
     if size is not None and tuple(size) != REFERENCE_SIZE:
@@ -482,7 +484,10 @@ def reference_yaml(stats: SensorStatistics, command: str, date: str, dataset: st
         f"{stats.frames_sampled} of {stats.frames_total} frames sampled evenly for the image statistics; "
         f"all {stats.frames_total} poses for the motion"
     )
-    quote = lambda text: json.dumps(text)  # a JSON string is a valid YAML scalar
+
+    def quote(text):  # a JSON string is a valid YAML scalar
+        return json.dumps(text)
+
     lines = [
         "# Real-sensor reference of the synthetic frames (labelprop.datasets.realism, docs/realism.md).",
         "# Written by the command in source.command; the workflow's results/tables/sensor_realism.md",

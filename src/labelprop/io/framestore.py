@@ -223,7 +223,7 @@ class FrameStore:
                     f"{len(poses)} poses for {len(self.frame_ids)} frames: the file needs one pose per frame "
                     "of sequence.json; ingest the sequence again",
                 )
-            for stamp, pose in zip(stamps, poses):
+            for _stamp, pose in zip(stamps, poses):
                 check_rigid(pose, path)
             self._poses = dict(zip(self.frame_ids, poses))
         return self._poses
@@ -289,7 +289,8 @@ class FrameStoreWriter:
             if array is not None and array.shape[:2] != expected:
                 raise InputError(
                     None,
-                    f"frame {frame_id}: {what} is {array.shape[1]}x{array.shape[0]}, sequence is {self.meta.width}x{self.meta.height}",
+                    f"frame {frame_id}: {what} is {array.shape[1]}x{array.shape[0]}, "
+                    f"sequence is {self.meta.width}x{self.meta.height}",
                 )
         tmp = self._tmp
         write_color(tmp / "color" / f"{frame_id}.{self.meta.color_format}", color)

@@ -109,7 +109,8 @@ def read_fused(path: str | Path) -> tuple[FusedPixels, np.ndarray]:
     if len(truth) != fused.n_voxels or len(fused.voxel) != len(fused.frame):
         raise InputError(
             path,
-            f"arrays of mismatched shapes: {fused.n_voxels} voxels, {len(truth)} truths, {len(fused.voxel)} fused pixels",
+            f"arrays of mismatched shapes: {fused.n_voxels} voxels, {len(truth)} truths, "
+            f"{len(fused.voxel)} fused pixels",
         )
     return fused, truth
 
@@ -129,6 +130,7 @@ def read_evidence(path: str | Path) -> VoxelEvidence:
     if evidence.votes.shape != evidence.log_sum.shape or len(evidence.count) != len(evidence.votes):
         raise InputError(
             path,
-            f"arrays of mismatched shapes: votes {evidence.votes.shape}, log_sum {evidence.log_sum.shape}, count {evidence.count.shape}",
+            f"arrays of mismatched shapes: votes {evidence.votes.shape}, log_sum {evidence.log_sum.shape}, "
+            f"count {evidence.count.shape}",
         )
     return evidence

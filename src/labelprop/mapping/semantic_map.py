@@ -79,7 +79,8 @@ def build_maps(
     if consistent.frame_ids != store.frame_ids or len(features.independent_labels) != len(store.frame_ids):
         raise InputError(
             store.root,
-            "segments or features cover other frames than the store: re-run the segmentation and mapping_features rules",
+            "segments or features cover other frames than the store: "
+            "re-run the segmentation and mapping_features rules",
         )
     independent = table_scores(classifier, features.tables["independent"])
     svm_consistent = table_scores(classifier, features.tables["consistent"])

@@ -33,7 +33,8 @@ def trajectory_error(timestamps, estimated: np.ndarray, reference: np.ndarray, d
     if estimated.shape != reference.shape or estimated.ndim != 3 or len(estimated) != len(timestamps):
         raise InputError(
             None,
-            f"trajectories differ in length: {len(estimated)} estimated vs {len(reference)} reference poses (one per frame needed)",
+            f"trajectories differ in length: {len(estimated)} estimated vs "
+            f"{len(reference)} reference poses (one per frame needed)",
         )
     ref = _trajectory(timestamps, reference)
     est = _trajectory(timestamps, estimated)

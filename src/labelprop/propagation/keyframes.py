@@ -23,7 +23,8 @@ def propagation_sources(frame_ids: list[str], propagate: list[str], where=None) 
         first = next(iter(frame_ids), "?")
         raise InputError(
             where,
-            f"no propagation keyframe: frame {first} (and every other) has no labelled keyframe to propagate from; the split needs at least one",
+            f"no propagation keyframe: frame {first} (and every other) has no labelled keyframe to propagate from; "
+            "the split needs at least one",
         )
     positions = sorted(order[k] for k in propagate)
     keyset = set(propagate)

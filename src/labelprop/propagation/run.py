@@ -76,7 +76,8 @@ def propagate_projection(
             role = "keyframe" if frame_id in propagate else "frame"
             raise InputError(
                 poses_path,
-                f"no pose for {role} {frame_id} of {store.name}; the trajectory must cover every frame (rerun the poses stage)",
+                f"no pose for {role} {frame_id} of {store.name}; "
+                "the trajectory must cover every frame (rerun the poses stage)",
             )
     n_classes = len(palette)
     intr = store.intrinsics

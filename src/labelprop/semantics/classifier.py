@@ -2,8 +2,9 @@
 
 scikit-learn's SVC behind a StandardScaler, its decision values Platt-scaled (sigmoid) into
 probabilities by CalibratedClassifierCV on cross-validated predictions (ensemble=False: one SVM
-on all the data, as SVC(probability=True) did before its deprecation); training segments are subsampled to `max_train_segments`
-with the config seed so training stays a few seconds and two runs give the same model.
+on all the data, as SVC(probability=True) did before its deprecation); training segments are
+subsampled to `max_train_segments` with the config seed so training stays a few seconds and two
+runs give the same model.
 """
 
 from __future__ import annotations

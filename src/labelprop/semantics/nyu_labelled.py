@@ -173,6 +173,7 @@ def read_labelled_set(path: str | Path) -> LabelledSetFeatures:
         if getattr(data, name).ndim != 2 or getattr(data, name).shape[1] != N_FEATURES:
             raise InputError(
                 path,
-                f"{name} has shape {getattr(data, name).shape}, expected (*, {N_FEATURES}): re-run mapping_nyu_features",
+                f"{name} has shape {getattr(data, name).shape}, expected (*, {N_FEATURES}): "
+                "re-run mapping_nyu_features",
             )
     return data

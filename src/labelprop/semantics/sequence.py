@@ -251,7 +251,8 @@ def read_segment_table(path: str | Path) -> SegmentTable:
     if table.features.ndim != 2 or table.features.shape[1] != N_FEATURES:
         raise InputError(
             path,
-            f"features have shape {table.features.shape}, expected (*, {N_FEATURES}): re-run mapping_features_segmentation",
+            f"features have shape {table.features.shape}, expected (*, {N_FEATURES}): "
+            "re-run mapping_features_segmentation",
         )
     return table
 
@@ -273,6 +274,7 @@ def read_features(path: str | Path) -> SequenceFeatures:
         if table.features.ndim != 2 or table.features.shape[1] != N_FEATURES:
             raise InputError(
                 path,
-                f"{name} features have shape {table.features.shape}, expected (*, {N_FEATURES}): re-run mapping_features",
+                f"{name} features have shape {table.features.shape}, expected (*, {N_FEATURES}): "
+                "re-run mapping_features",
             )
     return result

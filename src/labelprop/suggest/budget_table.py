@@ -90,9 +90,11 @@ def reading(summary: pd.DataFrame) -> str:
             )
         else:
             lines.append(
-                f"- {n} suggested keyframe{'s' * (n != 1)}: mean IoU {row['mean_iou']:.1f} %, outside uniform spacing's curve "
+                f"- {n} suggested keyframe{'s' * (n != 1)}: mean IoU {row['mean_iou']:.1f} %, "
+                "outside uniform spacing's curve "
                 f"({summary.loc[summary['strategy'] == 'uniform', 'mean_iou'].min():.1f}-"
-                f"{summary.loc[summary['strategy'] == 'uniform', 'mean_iou'].max():.1f} % for up to {largest} keyframes): not compared."
+                f"{summary.loc[summary['strategy'] == 'uniform', 'mean_iou'].max():.1f} % "
+                f"for up to {largest} keyframes): not compared."
             )
     compared = int(suggested["uniform_keyframes_same_iou"].notna().sum())
     verdict = (

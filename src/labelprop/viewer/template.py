@@ -4,6 +4,7 @@ The page reads its frames from the JSON in <script id="data">. URL hash: #frame=
 #selftest moves the slider once the first frame is drawn and records in <body data-selftest>
 whether the frame and the canvas changed (tests drive headless Chromium with it)."""
 
+# The page is written out verbatim, so its long HTML and script lines stay whole (the noqa at the end).
 PAGE = r"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>__TITLE__</title>
 <style>
@@ -157,4 +158,4 @@ setMode("labels");
 show(start).then(() => { if (location.hash.includes("selftest")) selftest(); });
 window.addEventListener("resize", drawTimeline);
 </script></body></html>
-"""
+"""  # noqa: E501

@@ -1,10 +1,10 @@
 """Colour-camera effects of a hand-held consumer RGB-D sensor after the image is lit.
 
-The lens blurs by a small Gaussian point-spread function; motion blur smears the image along the camera's own motion during the exposure (one global
-direction and length a frame: hand-held blur is dominated by rotation, which moves every
-pixel about alike); auto white balance drifts each channel's gain slowly; recordings are
-JPEG-compressed. Each effect is a pure function of the image and a few numbers, so each has
-a known answer.
+The lens blurs by a small Gaussian point-spread function; motion blur smears the image along
+the camera's own motion during the exposure (one global direction and length a frame:
+hand-held blur is dominated by rotation, which moves every pixel about alike); auto white
+balance drifts each channel's gain slowly; recordings are JPEG-compressed. Each effect is a
+pure function of the image and a few numbers, so each has a known answer.
 """
 
 from __future__ import annotations

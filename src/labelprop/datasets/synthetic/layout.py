@@ -380,7 +380,10 @@ def place_bed(b: RoomBuilder) -> Rect | None:
     for _ in range(20):
         w, length = ws.uniform(1.0, 1.8), ws.uniform(1.9, 2.1)
         mark = b.mark()
-        if b.against_wall(w, length, 1.1, lambda: furniture.bed(ws, w, length)) and b.reserve_camera_zone():
+        if (
+            b.against_wall(w, length, 1.1, lambda w=w, length=length: furniture.bed(ws, w, length))
+            and b.reserve_camera_zone()
+        ):
             return b.footprints[-1]
         b.undo_to(mark)
     return None
@@ -411,7 +414,9 @@ def place_storage(b: RoomBuilder) -> None:
     for _ in range(int(b.rng.integers(1, 3))):
         w, d, h = ws.uniform(0.6, 1.2), ws.uniform(0.4, 0.55), ws.uniform(0.5, 0.9)
         tv = wants_tv
-        if b.against_wall(w, d, h + (0.8 if tv else 0.3), lambda: furniture.cabinet(ws, w, d, h, tv)):
+        if b.against_wall(
+            w, d, h + (0.8 if tv else 0.3), lambda w=w, d=d, h=h, tv=tv: furniture.cabinet(ws, w, d, h, tv)
+        ):
             wants_tv = False
     w, d, h = ws.uniform(0.6, 1.0), ws.uniform(0.28, 0.36), ws.uniform(1.4, 2.0)
     b.against_wall(w, d, h, lambda: furniture.bookshelf(ws, w, d, h))
@@ -419,7 +424,7 @@ def place_storage(b: RoomBuilder) -> None:
     b.against_wall(side, side, seat + 0.5, lambda: furniture.chair(ws, side, seat))
     for _ in range(int(b.rng.integers(1, 3))):
         w, d, h = ws.uniform(0.25, 0.5), ws.uniform(0.25, 0.45), ws.uniform(0.2, 0.45)
-        b.against_wall(w, d, h, lambda: furniture.floor_box(ws, w, d, h))
+        b.against_wall(w, d, h, lambda w=w, d=d, h=h: furniture.floor_box(ws, w, d, h))
 
 
 def place_hangings(b: RoomBuilder) -> None:

@@ -66,7 +66,7 @@ def _dining_group(b: RoomBuilder) -> None:
         x, y = w / 2 + reach * np.sin(angle), d / 2 - reach * np.cos(angle)
         side, seat = ws.uniform(0.42, 0.48), ws.uniform(0.44, 0.48)
         pose = centred(x, y, side, side, angle).then(table)
-        b.place_at(pose, side, side, seat + 0.55, lambda: pieces.dining_chair(ws, side, seat))
+        b.place_at(pose, side, side, seat + 0.55, lambda side=side, seat=seat: pieces.dining_chair(ws, side, seat))
 
 
 def _scatter(b: RoomBuilder, count: int, choices: dict) -> None:
@@ -182,7 +182,13 @@ def make_bedroom(rng: np.random.Generator) -> RoomLayout:
     bed, w, length = _main_piece(b, draw_bed)
     for x in (-0.5, w + 0.05):
         ns_w, ns_d, ns_h = ws.uniform(0.4, 0.45), ws.uniform(0.35, 0.42), ws.uniform(0.45, 0.6)
-        b.place_at(bed.pose(x, 0.0), ns_w, ns_d, ns_h + 0.45, lambda: pieces.nightstand(ws, ns_w, ns_d, ns_h))
+        b.place_at(
+            bed.pose(x, 0.0),
+            ns_w,
+            ns_d,
+            ns_h + 0.45,
+            lambda ns_w=ns_w, ns_d=ns_d, ns_h=ns_h: pieces.nightstand(ws, ns_w, ns_d, ns_h),
+        )
     w_w, w_d, w_h = ws.uniform(0.8, 1.4), ws.uniform(0.5, 0.6), ws.uniform(1.7, 2.1)
     b.against_wall(w_w, w_d, w_h, lambda: furniture.cabinet(ws, w_w, w_d, w_h, False), shaped=True)
     _desk_with_chair(b, against_wall=True)
