@@ -73,11 +73,11 @@ include: "workflow/rules/calibration.smk"  # reads TABLE2_ROWS: after propagatio
 include: "workflow/rules/annotation_budget.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/viewer.smk"
-include: "workflow/rules/summary.smk"  # it summarises every table the files above add
-include: "workflow/rules/speed.smk"  # last: it waits for every other target
+include: "workflow/rules/summary.smk"
+include: "workflow/rules/speed.smk"
 
 
 rule all:
     input:
-        ALL_TARGETS,
+        lambda w: all_targets(),  # common.smk
     default_target: True

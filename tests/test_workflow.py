@@ -7,6 +7,7 @@ tests/test_reproducible.py; tests here read it or dry-run against it, and copy i
 from __future__ import annotations
 
 import json
+import re
 import shutil
 from pathlib import Path
 
@@ -132,6 +133,21 @@ def test_changed_split_seed_reruns_only_what_depends_on_it(smoke_run):
     jobs = planned_jobs(result.stdout)
     assert jobs["split"] == 2 and "table1" in jobs
     assert "ingest" not in jobs and "superpixels" not in jobs and "poses_gt" not in jobs
+
+
+@pytest.mark.workflow
+def test_changed_split_ratio_reruns_only_that_ratios_jobs(smoke_run):
+    cached = sorted(smoke_run.glob("results/*/*/split/0.75.json"))
+    assert cached, "the smoke run splits at the default ratio 0.75"
+    targets = [str(p.relative_to(smoke_run)) for p in cached] + ["all"]
+    result = snakemake(smoke_run, *targets, "--config", 'overrides=["experiment=smoke","split.ratio=0.5"]', "--dry-run")
+    assert result.returncode == 0, result.stderr[-4000:]
+    jobs = planned_jobs(result.stdout)
+    assert jobs["split"] == len(cached)  # the new ratio's splits, one per sequence
+    planned = re.findall(r"^\s+output: (.+)$", result.stdout, re.M)
+    assert not [o for o in planned if "/split/0.75.json" in o], "the cached ratio's splits must stay"
+    assert all("/split/0.5.json" in o for o in planned if "/split/" in o)
+    assert "ingest" not in jobs and "superpixels" not in jobs
 
 
 @pytest.mark.workflow

@@ -52,7 +52,7 @@ rule annotation_budget:
         points=[budget_points_file(s, k) for s in PROP_SEQUENCES for k in BUDGET_STRATEGIES],
     output:
         table=table_files("annotation_budget"),
-        figure=report(f"{RESULTS}/figures/annotation_budget.png", caption="../report/annotation_budget.rst",
+        figure=report(figure_file("annotation_budget"), caption="../report/annotation_budget.rst",
                       category="Paper 1: label propagation", subcategory="Annotation budget"),
     params:
         runs=[{"sequence": s, "strategy": k} for s in PROP_SEQUENCES for k in BUDGET_STRATEGIES],
@@ -67,7 +67,3 @@ rule annotation_budget:
         runtime=10,
     script:
         "../scripts/annotation_budget_table.py"
-
-
-if EXPERIMENT["name"] == "annotation_budget" and PROP_SEQUENCES:
-    ALL_TARGETS += table_files("annotation_budget") + [f"{RESULTS}/figures/annotation_budget.png"]

@@ -54,7 +54,7 @@ rule calibration_table:
     output:
         table=table_files("confidence_calibration"),
         maps=f"{RESULTS}/tables/confidence_calibration_maps.csv",
-        figure=report(f"{RESULTS}/figures/confidence_calibration.png", caption="../report/confidence_calibration.rst",
+        figure=report(figure_file("confidence_calibration"), caption="../report/confidence_calibration.rst",
                       category="Paper 1: label propagation", subcategory="Confidence calibration"),
     params:
         methods={m: TABLE2_ROWS[m] for m in CALIBRATED_METHODS},
@@ -72,4 +72,3 @@ rule calibration_table:
 
 
 # (the maps come with the table; a tables/*.csv target would also want a report page and a .md)
-ALL_TARGETS += table_files("confidence_calibration") + [f"{RESULTS}/figures/confidence_calibration.png"] if PROP_SEQUENCES else []

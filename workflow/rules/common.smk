@@ -16,8 +16,6 @@ ROOM_SEQUENCES = list(ROOM_SPECS)
 SEQUENCES = [s for s in SPECS if s not in ROOM_SPECS]
 SPLIT_RATIO = f"{CFG['split']['ratio']:g}"
 
-ALL_TARGETS = []  # each stage file appends the artifacts `all` must build
-
 wildcard_constraints:
     sequence="[^/]+",
     dataset="[^/]+",
@@ -78,6 +76,39 @@ def table_files(stem):
     return [f"{RESULTS}/tables/{stem}.csv", f"{RESULTS}/tables/{stem}.md"]
 
 
+def figure_file(name):
+    """A figure under results/figures/ (`name` may hold a folder: mapping/{sequence})."""
+    return f"{RESULTS}/figures/{name}.png"
+
+
+def map_ply(sequence="{sequence}", baseline=False):
+    """Paper 2's labelled voxel map of a scene (its majority-vote baseline with baseline=True)."""
+    return f"{RESULTS}/maps/{sequence}{'-baseline' if baseline else ''}.ply"
+
+
+def viewer_page(sequence="{sequence}"):
+    return f"{RESULTS}/viewer/{sequence}/index.html"
+
+
+def report_table_page(stem="{stem}"):
+    """A table's HTML page for Snakemake's report, which shows HTML but only links CSV."""
+    return f"{RESULTS}/report/tables/{stem}.html"
+
+
+def summary_file():
+    return f"{RESULTS}/summary.md"
+
+
+def speed_files():
+    """Where the run's time went (rule speed_table): table, one-sentence summary, report page."""
+    return {
+        "csv": f"{RESULTS}/benchmarks/speed.csv",
+        "md": f"{RESULTS}/benchmarks/speed.md",
+        "sentence": f"{RESULTS}/benchmarks/speed_summary.md",
+        "html": f"{RESULTS}/report/speed.html",
+    }
+
+
 def superpixels_dir(sequence, method=None):
     return f"{seq_dir(sequence)}/superpixels/{method or CFG['superpixels']['method']}"
 
@@ -89,3 +120,65 @@ def propagated_dir(sequence, method, variant):
 def segments_file(sequence, method=None):
     """Segment-id maps of a sequence (labelprop.segmentation.store format)."""
     return f"{seq_dir(sequence)}/segments/{method or CFG['segmentation']['method']}.npz"
+
+
+# --- what `all` builds --------------------------------------------------------------------------
+# Functions, called when Snakemake builds the DAG (every rule file is read by then), so no rule
+# file depends on being included after another.
+
+
+def stage_targets():
+    """The tables, figures, maps and pages of every stage the experiment runs."""
+    targets = []
+    if CFG["poses"]["table"] and POSES_TABLE_METHODS:
+        targets += table_files("poses") + [trajectory_figure(s) for s in SEQUENCES]
+    targets += [propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES]
+    targets += [propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES]
+    targets += [figure_file(f"propagation/{s}") for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
+    if PROP_SEQUENCES:
+        targets += [figure_file("propagation_fig5")]
+        targets += table_files("propagation_table1")
+        targets += table_files("propagation_table2") + table_files("propagation_table2_errors")
+    if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES and SEGNET_SEEDS:
+        targets += table_files("propagation_table3") + [SEGNET_FIGURE]
+    if MAP_SEQUENCES:
+        targets += table_files("mapping_table2") + table_files("mapping_table3") + table_files("mapping_frames")
+    targets += [map_ply(s) for s in MAP_SEQUENCES]
+    targets += [figure_file(f"mapping/{s}") for s in MAP_SEQUENCES]
+    if MAP_SEQUENCES:
+        targets += table_files("mapping_table1")
+        if CFG["segmentation"]["level_curve"]:
+            targets += table_files("segmentation_level_curve") + [LEVEL_CURVE_FIGURE]
+    targets += [figure_file(f"segmentation/{s}") for s in MAP_SEQUENCES]
+    if MAPPING_ABLATION:
+        targets += ABLATION_TABLE + ABLATION_EXTRA[1:]  # the tests CSV comes with them, without a report page
+    targets += [f for p in SWEPT for f in [f"{RESULTS}/tables/sweep_{p}.csv", figure_file(f"sweeps/{p}")]]
+    if ROBUSTNESS_POINTS and PROP_SEQUENCES:
+        targets += table_files("robustness") + [figure_file("robustness")]
+    if DATASET == "synthetic" and REALISM_SEQUENCES:  # a mapping-only experiment has no sequences to compare
+        targets += table_files("sensor_realism")
+    if PROP_SEQUENCES:
+        targets += table_files("confidence_calibration") + [figure_file("confidence_calibration")]
+    if EXPERIMENT["name"] == "annotation_budget" and PROP_SEQUENCES:
+        targets += table_files("annotation_budget") + [figure_file("annotation_budget")]
+    targets += [figure_file(f"frames/{s}") for s in SEQUENCES]
+    targets += [viewer_page(s) for s in PROP_SEQUENCES]
+    return targets
+
+
+def table_stems(targets):
+    """Stems of the tables among `targets` (results/tables/<stem>.csv)."""
+    prefix = f"{RESULTS}/tables/"
+    return sorted({t[len(prefix) : -len(".csv")] for t in targets if t.startswith(prefix) and t.endswith(".csv")})
+
+
+def report_targets():
+    """Every stage target and an HTML page of each of their tables."""
+    targets = stage_targets()
+    return targets + [report_table_page(stem) for stem in table_stems(targets)]
+
+
+def all_targets():
+    """Everything `snakemake all` builds: the stages' artifacts, their report pages, the summary
+    page, and last the speed table, which reads the benchmark files of all the others."""
+    return report_targets() + [summary_file()] + list(speed_files().values())

@@ -27,7 +27,7 @@ rule split:
     output:
         f"{RESULTS}/{DATASET}/{{sequence}}/split/{{ratio}}.json",
     params:
-        split=stage_params("split"),
+        seed=CFG["split"]["seed"],  # not split.ratio: the ratio is the wildcard, so one ratio's edit reruns only it
     log:
         log_file("split", "{sequence}-{ratio}"),
     benchmark:

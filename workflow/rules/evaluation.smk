@@ -21,9 +21,6 @@ rule table1:
         "../scripts/table1.py"
 
 
-ALL_TARGETS += table_files("propagation_table1") if PROP_SEQUENCES else []
-
-
 def table2_inputs(runs):
     return [propagated_dir(s, m, v) for m, v in runs for s in PROP_SEQUENCES]
 
@@ -83,6 +80,3 @@ rule propagation_sweep:
         runtime=20,
     script:
         "../scripts/table2.py"
-
-
-ALL_TARGETS += table_files("propagation_table2") + table_files("propagation_table2_errors") if PROP_SEQUENCES else []

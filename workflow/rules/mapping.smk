@@ -182,8 +182,8 @@ rule mapping_map:
     output:
         arrays=f"{RESULTS}/{DATASET}/{{sequence}}/maps/map.npz",
         metrics=f"{RESULTS}/{DATASET}/{{sequence}}/maps/metrics.json",
-        ply=f"{RESULTS}/maps/{{sequence}}.ply",
-        baseline_ply=f"{RESULTS}/maps/{{sequence}}-baseline.ply",
+        ply=map_ply(),
+        baseline_ply=map_ply(baseline=True),
     params:
         mapping=stage_params("mapping"),
         n_scenes=len(MAP_SEQUENCES),
@@ -244,7 +244,7 @@ rule mapping_figure:
         poses=lambda w: mapping_poses_file(w.sequence),
         arrays=lambda w: f"{map_dir(w.sequence)}/map.npz",
     output:
-        report(f"{RESULTS}/figures/mapping/{{sequence}}.png", caption="../report/figure_mapping.rst",
+        report(figure_file("mapping/{sequence}"), caption="../report/figure_mapping.rst",
                category="Paper 2: semantic mapping", subcategory="Semantic maps (Tables 2, 3)"),
     params:
         mapping=stage_params("mapping"),
@@ -258,8 +258,3 @@ rule mapping_figure:
         runtime=5,
     script:
         "../scripts/mapping_figure.py"
-
-
-ALL_TARGETS += table_files("mapping_table2") + table_files("mapping_table3") + table_files("mapping_frames") if MAP_SEQUENCES else []
-ALL_TARGETS += [f"{RESULTS}/maps/{s}.ply" for s in MAP_SEQUENCES]
-ALL_TARGETS += [f"{RESULTS}/figures/mapping/{s}.png" for s in MAP_SEQUENCES]

@@ -162,6 +162,3 @@ rule mapping_ablation:
         ABLATION_TABLE + ABLATION_EXTRA,
         # and Table 1 over StreamGBH's levels when the experiment turns it on (segmentation.smk)
         table_files("segmentation_level_curve") + [LEVEL_CURVE_FIGURE] if CFG["segmentation"]["level_curve"] else [],
-
-
-ALL_TARGETS += ABLATION_TABLE + ABLATION_EXTRA[1:] if MAPPING_ABLATION else []  # the tests CSV comes with them, without a report page

@@ -12,7 +12,7 @@ def poses_estimation_params():
 
 
 def trajectory_figure(sequence):
-    return f"{RESULTS}/figures/trajectories/{sequence}.png"
+    return figure_file(f"trajectories/{sequence}")
 
 
 rule poses_gt:
@@ -92,7 +92,3 @@ rule poses_table:
         runtime=5,
     script:
         "../scripts/poses_table.py"
-
-
-if CFG["poses"]["table"] and POSES_TABLE_METHODS:
-    ALL_TARGETS += table_files("poses") + [trajectory_figure(s) for s in SEQUENCES]

@@ -77,9 +77,6 @@ rule propagate_projection:
         "../scripts/propagate_projection.py"
 
 
-ALL_TARGETS += [propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES]
-
-
 # Table II's floors: a frame copies one propagation keyframe's annotation (labelprop.propagation.floors).
 FLOOR_VARIANT = "annotations"
 
@@ -171,9 +168,6 @@ rule propagate_optical_flow:
         "../scripts/propagate_optical_flow.py"
 
 
-ALL_TARGETS += [propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES]
-
-
 # Table II's rows, in reading order: floors, the raw votes, the baseline, the paper's method as
 # written, ours, ours refined, and the superpixel oracle (a ceiling: it reads the ground truth).
 TABLE2_ROWS = {
@@ -193,7 +187,7 @@ rule figure_propagation:
         split=lambda w: split_file(w.sequence),
         runs=lambda w: [propagated_dir(w.sequence, m, v) for m, v in TABLE2_RUNS.items()],
     output:
-        report(f"{RESULTS}/figures/propagation/{{sequence}}.png", caption="../report/figure_propagation.rst",
+        report(figure_file("propagation/{sequence}"), caption="../report/figure_propagation.rst",
                category="Paper 1: label propagation", subcategory="Propagation accuracy (Table II)"),
     params:
         methods=lambda w: list(TABLE2_RUNS),
@@ -210,9 +204,6 @@ rule figure_propagation:
         "../scripts/figure_propagation.py"
 
 
-ALL_TARGETS += [f"{RESULTS}/figures/propagation/{s}.png" for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
-
-
 # Paper 1, Fig. 5: the event (an instance leaves the view and returns) is chosen over all sequences.
 rule figure_fig5:
     input:
@@ -221,7 +212,7 @@ rule figure_fig5:
         flow=[propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES],
         projection=[propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES],
     output:
-        report(f"{RESULTS}/figures/propagation_fig5.png", caption="../report/figure_fig5.rst",
+        report(figure_file("propagation_fig5"), caption="../report/figure_fig5.rst",
                category="Paper 1: label propagation", subcategory="Propagation accuracy (Table II)"),
     params:
         sequences=PROP_SEQUENCES,
@@ -235,6 +226,3 @@ rule figure_fig5:
         runtime=10,
     script:
         "../scripts/figure_fig5.py"
-
-
-ALL_TARGETS += [f"{RESULTS}/figures/propagation_fig5.png"] if PROP_SEQUENCES else []

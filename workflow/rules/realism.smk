@@ -63,7 +63,3 @@ rule realism_table:
         runtime=20,
     script:
         "../scripts/realism_table.py"
-
-
-if DATASET == "synthetic" and REALISM_SEQUENCES:  # a mapping-only experiment has no sequences to compare
-    ALL_TARGETS += table_files("sensor_realism")

@@ -1,7 +1,6 @@
 # report: figures a person looks at, HTML pages of every result table, and the captions that
 # `snakemake --report results/report.html` gathers (workflow/report/).
 
-import re as _re
 
 import yaml as _yaml
 
@@ -19,7 +18,7 @@ rule figure_frames:
     input:
         store=lambda w: store_dir(w.sequence),
     output:
-        report(f"{RESULTS}/figures/frames/{{sequence}}.png", caption="../report/figure_frames.rst",
+        report(figure_file("frames/{sequence}"), caption="../report/figure_frames.rst",
                category="Data", subcategory="Frames"),
     params:
         report=stage_params("report"),
@@ -35,15 +34,12 @@ rule figure_frames:
         "../scripts/figure_frames.py"
 
 
-ALL_TARGETS += [f"{RESULTS}/figures/frames/{s}.png" for s in SEQUENCES]
-
-
 rule report_table:
     input:
         csv=f"{RESULTS}/tables/{{stem}}.csv",
         md=f"{RESULTS}/tables/{{stem}}.md",
     output:
-        report(f"{RESULTS}/report/tables/{{stem}}.html", caption="../report/table.rst",
+        report(report_table_page(), caption="../report/table.rst",
                category=lambda w: table_entry(w.stem)["category"], subcategory=lambda w: table_entry(w.stem)["subcategory"]),
     params:
         description=lambda w: table_entry(w.stem)["description"],
@@ -59,7 +55,3 @@ rule report_table:
     script:
         "../scripts/report_table.py"
 
-
-# every table `all` builds also gets its HTML page (the report shows HTML, not CSV)
-_TABLE = _re.compile(_re.escape(f"{RESULTS}/tables/") + r"([^/]+)\.csv$")
-ALL_TARGETS += [f"{RESULTS}/report/tables/{m.group(1)}.html" for m in map(_TABLE.match, list(ALL_TARGETS)) if m]

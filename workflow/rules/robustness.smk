@@ -44,7 +44,7 @@ rule robustness_figure:
     input:
         f"{RESULTS}/tables/robustness.csv",
     output:
-        report(f"{RESULTS}/figures/robustness.png", caption="../report/figure_robustness.rst",
+        report(figure_file("robustness"), caption="../report/figure_robustness.rst",
                category="Paper 1: label propagation", subcategory="Robustness curves"),
     log:
         log_file("robustness", "figure"),
@@ -55,6 +55,3 @@ rule robustness_figure:
         runtime=5,
     script:
         "../scripts/robustness_figure.py"
-
-
-ALL_TARGETS += table_files("robustness") + [f"{RESULTS}/figures/robustness.png"] if ROBUSTNESS_POINTS and PROP_SEQUENCES else []

@@ -96,7 +96,7 @@ rule segmentation_figure:
         consistent=lambda w: segments_file(w.sequence, "consistent"),
         streamgbh=lambda w: segments_file(w.sequence, "streamgbh"),
     output:
-        report(f"{RESULTS}/figures/segmentation/{{sequence}}.png", caption="../report/figure_segmentation.rst",
+        report(figure_file("segmentation/{sequence}"), caption="../report/figure_segmentation.rst",
                category="Paper 2: semantic mapping", subcategory="Segmentation (Table 1)"),
     params:
         segmentation=segmentation_job_params(),
@@ -130,7 +130,7 @@ rule segmentation_levels:
         "../scripts/segmentation_levels.py"
 
 
-LEVEL_CURVE_FIGURE = f"{RESULTS}/figures/segmentation/level_curve.png"
+LEVEL_CURVE_FIGURE = figure_file("segmentation/level_curve")
 
 
 rule segmentation_level_curve:
@@ -154,7 +154,4 @@ rule segmentation_level_curve:
         "../scripts/segmentation_level_curve.py"
 
 
-ALL_TARGETS += table_files("mapping_table1") if MAP_SEQUENCES else []
 # the curve scores every StreamGBH level: about a minute per scene, so only when asked for
-ALL_TARGETS += table_files("segmentation_level_curve") + [LEVEL_CURVE_FIGURE] if MAP_SEQUENCES and CFG["segmentation"]["level_curve"] else []
-ALL_TARGETS += [f"{RESULTS}/figures/segmentation/{s}.png" for s in MAP_SEQUENCES]

@@ -39,7 +39,7 @@ def segnet_run_dir(trainset, iterations, seed):
 SEGNET_FIGURE_MODELS = [(r["trainset"], r["iterations"], r["seed"]) for r in SEGNET_RUNS
                         if r["schedule"] == "paper" and r["seed"] == SEGNET_SEEDS[0] and r["trainset"] in ("gt", "gt+prop-small", "gt+prop-large")]
 SEGNET_TRAINSETS_FILE = f"{RESULTS}/segnet/trainsets.json"
-SEGNET_FIGURE = f"{RESULTS}/figures/segnet_fig6.png"
+SEGNET_FIGURE = figure_file("segnet_fig6")
 
 
 wildcard_constraints:
@@ -162,7 +162,3 @@ rule figure_segnet:
         runtime=5,
     script:
         "../scripts/segnet_figure.py"
-
-
-if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES and SEGNET_SEEDS:
-    ALL_TARGETS += table_files("propagation_table3") + [SEGNET_FIGURE]

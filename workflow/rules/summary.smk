@@ -1,21 +1,22 @@
 # summary: the headline rows of every table `all` builds, with the config and git commit they
-# came from, in results/summary.md (`make docs` copies it into the README's results block).
-# Included last, so ALL_TARGETS already lists the tables of every other stage file.
-
-import re as _summary_re
+# came from, in results/summary.md (`make docs` copies it into docs/results.md).
 
 from labelprop.summary import key_settings as _key_settings
 
-_SUMMARY_TABLE = _summary_re.compile(_summary_re.escape(f"{RESULTS}/tables/") + r"([^/]+)\.csv$")
-SUMMARY_TABLES = sorted({m.group(1) for m in map(_SUMMARY_TABLE.match, ALL_TARGETS) if m})
+
+def summary_tables(kind):
+    """The .csv (or .md, where `all` builds one) of every table the stages build (common.smk)."""
+    targets = stage_targets()
+    paths = [f"{RESULTS}/tables/{stem}.{kind}" for stem in table_stems(targets)]
+    return paths if kind == "csv" else [p for p in paths if p in targets]
 
 
 rule summary:
     input:
-        csv=[f"{RESULTS}/tables/{stem}.csv" for stem in SUMMARY_TABLES],
-        md=[f"{RESULTS}/tables/{stem}.md" for stem in SUMMARY_TABLES if f"{RESULTS}/tables/{stem}.md" in ALL_TARGETS],
+        csv=lambda w: summary_tables("csv"),
+        md=lambda w: summary_tables("md"),
     output:
-        f"{RESULTS}/summary.md",
+        summary_file(),
     params:
         experiment=CFG["experiment"]["name"],
         overrides=OVERRIDES,
@@ -32,6 +33,3 @@ rule summary:
         runtime=5,
     script:
         "../scripts/summary.py"
-
-
-ALL_TARGETS += [f"{RESULTS}/summary.md"]

@@ -49,7 +49,7 @@ rule sweep_figure:
     input:
         f"{RESULTS}/tables/sweep_{{parameter}}.csv",
     output:
-        report(f"{RESULTS}/figures/sweeps/{{parameter}}.png", caption="../report/sweep_figure.rst",
+        report(figure_file("sweeps/{parameter}"), caption="../report/sweep_figure.rst",
                category="Paper 1: label propagation", subcategory="Parameter sweeps"),
     params:
         label=lambda w: PARAMETERS[w.parameter],
@@ -62,6 +62,3 @@ rule sweep_figure:
         runtime=5,
     script:
         "../scripts/sweep_figure.py"
-
-
-ALL_TARGETS += [f for p in SWEPT for f in [f"{RESULTS}/tables/sweep_{p}.csv", f"{RESULTS}/figures/sweeps/{p}.png"]]

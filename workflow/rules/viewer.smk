@@ -7,7 +7,7 @@ rule viewer:
         store=lambda w: store_dir(w.sequence),
         propagated=lambda w: propagated_dir(w.sequence, "projection", TABLE2_RUNS["projection"]),
     output:
-        report(f"{RESULTS}/viewer/{{sequence}}/index.html", category="Review", subcategory="Review pages",
+        report(viewer_page(), category="Review", subcategory="Review pages",
                labels={"sequence": "{sequence}"}),
     params:
         classes=lambda w: class_set_for(w.sequence),
@@ -20,6 +20,3 @@ rule viewer:
         runtime=10,
     script:
         "../scripts/viewer.py"
-
-
-ALL_TARGETS += [f"{RESULTS}/viewer/{s}/index.html" for s in PROP_SEQUENCES]

@@ -70,7 +70,7 @@ def decode_labels(scores: np.ndarray, segments: np.ndarray, params: dict) -> tup
     """
     if params["no_evidence"] not in NO_EVIDENCE:
         raise ValueError(f"propagation.no_evidence must be one of {NO_EVIDENCE}, found {params['no_evidence']!r}")
-    problem = grid_problem(scores, segments, int(params.get("band_px", 0)))
+    problem = grid_problem(scores, segments, int(params["band_px"]))
     if problem is None:
         return np.zeros(segments.shape, dtype=np.uint8), np.zeros(segments.shape, dtype=np.float32)
     if len(problem.candidates) > 1:
@@ -132,7 +132,7 @@ def decode_refined(
     no_evidence_sp = sub.max(axis=1) <= 0
     allowed = allowed_near_evidence(
         [((sub[:, j] > 0) | no_evidence_sp)[segments] | (pixel[..., j] > 0) for j in range(len(candidates))],
-        int(params.get("band_px", 0)),
+        int(params["band_px"]),
     )
     start = np.argmax(evidence, axis=-1)
     if len(candidates) > 1:

@@ -22,7 +22,7 @@ def compute_superpixels(
 ) -> np.ndarray:
     """(H, W) int32 superpixel ids 0..n-1 of one RGB-D frame; `params` is the superpixels config."""
     method = params["method"]
-    scale = float(params.get("work_scale", 1.0))
+    scale = float(params["work_scale"])
     if method == "planes":
         segments, _ = plane_superpixels(color, depth_m, intr, params, scale, seed)
         return segments
