@@ -131,7 +131,7 @@ def test_changed_split_seed_reruns_only_what_depends_on_it(smoke_run):
     result = snakemake(smoke_run, "all", "--config", 'overrides=["experiment=smoke","split.seed=7"]', "--dry-run")
     assert result.returncode == 0, result.stderr[-4000:]
     jobs = planned_jobs(result.stdout)
-    assert jobs["split"] == 2 and "table1" in jobs
+    assert jobs["split"] == 2 and "propagation_table1" in jobs
     assert "ingest" not in jobs and "superpixels" not in jobs and "poses_gt" not in jobs
 
 
@@ -158,8 +158,8 @@ def test_an_added_seed_trains_only_its_own_models(smoke_run):
     assert result.returncode == 0, result.stderr[-4000:]
     jobs = planned_jobs(result.stdout)
     # five sets; the smoke's two schedules train equally long, so one model serves both
-    assert jobs["segnet_train"] == 5 and jobs["segnet_evaluate"] == 5 and jobs["table3"] == 1
-    assert "splits" not in jobs and "figure_segnet" not in jobs
+    assert jobs["segnet_train"] == 5 and jobs["segnet_evaluate"] == 5 and jobs["propagation_table3"] == 1
+    assert "segnet_trainsets" not in jobs and "figure_segnet" not in jobs
     assert "results/segnet/gt/it20/seed2/model.pt" in result.stdout and "seed0/model.pt" not in result.stdout
 
 
@@ -172,7 +172,7 @@ def test_a_changed_equal_budget_trains_only_the_models_it_names(smoke_run):
     )
     assert result.returncode == 0, result.stderr[-4000:]
     jobs = planned_jobs(result.stdout)
-    assert jobs["segnet_train"] == 10 and jobs["table3"] == 1 and "figure_segnet" not in jobs
+    assert jobs["segnet_train"] == 10 and jobs["propagation_table3"] == 1 and "figure_segnet" not in jobs
     outputs = [line for line in result.stdout.splitlines() if line.strip().startswith("output:")]
     assert any("results/segnet/gt+prop-large/it30/seed1/model.pt" in line for line in outputs)
     assert not any("/it20/" in line for line in outputs)  # the paper's schedule's models are kept

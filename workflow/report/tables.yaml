@@ -3,25 +3,25 @@
 propagation_table1:
   category: "Paper 1: label propagation"
   subcategory: "Data (Table I)"
-  rule: table1
+  rule: propagation_table1
   groups: experiment, split
   description: "Table I: frames and annotated keyframes per sequence (KF-all), split into propagation (KF-prop) and evaluation keyframes (KF-eval), beside paper 1's counts."
 propagation_table2:
   category: "Paper 1: label propagation"
   subcategory: "Propagation accuracy (Table II)"
-  rule: table2
+  rule: propagation_table2
   groups: propagation, superpixels, poses, split
   description: "Table II: global, class-average and per-class accuracy and IoU of the propagated labels per sequence and method, with 95 % bootstrap intervals: floors (copy a keyframe), raw pixel votes, the optical-flow baseline, paper 1's method as written, ours, ours refined, and the superpixel oracle (a ceiling that reads the ground truth); on the evaluation frames and, for synthetic data, on the dense ground truth; paper 1's mean row beside ours. The notes give the paired differences that matter."
 propagation_table2_errors:
   category: "Paper 1: label propagation"
   subcategory: "Propagation accuracy (Table II)"
-  rule: table2
+  rule: propagation_table2
   groups: propagation, superpixels, poses, split
   description: "Where the remaining error of the projection methods comes from: regions no keyframe sees, superpixel boundaries (the oracle is wrong too), pose / projection error (the keyframes' own votes are wrong), and the CRF's choice, in % of the labelled pixels of the dense protocol."
 propagation_table3:
   category: "Paper 1: label propagation"
   subcategory: "SegNet (Table III)"
-  rule: table3
+  rule: propagation_table3
   groups: segnet, propagation
   description: "Table III: SegNet trained on ground-truth keyframes, propagated labels and their combinations, evaluated on the test sequences' keyframes (mean and standard deviation over the seeds of segnet.seeds), beside paper 1's numbers."
 propagation_sweep:

@@ -1,7 +1,7 @@
 # evaluation: the metric tables of both papers.
 
 
-rule table1:
+rule propagation_table1:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
@@ -11,14 +11,14 @@ rule table1:
         specs=[PROP_SPECS[s] for s in PROP_SEQUENCES],
         split=stage_params("split"),
     log:
-        log_file("evaluation", "table1"),
+        log_file("evaluation", "propagation_table1"),
     benchmark:
-        bench_file("evaluation", "table1")
+        bench_file("evaluation", "propagation_table1")
     resources:
         mem_mb=500,
         runtime=5,
     script:
-        "../scripts/table1.py"
+        "../scripts/propagation_table1.py"
 
 
 def table2_inputs(runs):
@@ -29,7 +29,7 @@ def table2_params(runs):
     return [{"method": m, "variant": v, "sequence": s} for m, v in runs for s in PROP_SEQUENCES]
 
 
-rule table2:
+rule propagation_table2:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
@@ -47,14 +47,14 @@ rule table2:
         poses=CFG["poses"]["method"],
         title="Table II: label propagation accuracy (%) per sequence (paper 1)",
     log:
-        log_file("evaluation", "table2"),
+        log_file("evaluation", "propagation_table2"),
     benchmark:
-        bench_file("evaluation", "table2")
+        bench_file("evaluation", "propagation_table2")
     resources:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/table2.py"
+        "../scripts/propagation_table2.py"
 
 
 # Not in `all`: snakemake -j2 propagation_sweep  (superpixel methods x occlusion modes x potts)
@@ -79,4 +79,4 @@ rule propagation_sweep:
         mem_mb=1000,
         runtime=20,
     script:
-        "../scripts/table2.py"
+        "../scripts/propagation_table2.py"

@@ -199,6 +199,25 @@ rule mapping_map:
         "../scripts/mapping_map.py"
 
 
+# paper 2's Table 1 scores the segmentations (segmentation.smk) against the ground truth
+rule mapping_table1:
+    input:
+        metrics=[f"{seq_dir(s)}/segments/metrics.json" for s in MAP_SEQUENCES],
+    output:
+        table_files("mapping_table1"),
+    params:
+        specs=[MAP_SPECS[s] for s in MAP_SEQUENCES],
+    log:
+        log_file("mapping", "mapping_table1"),
+    benchmark:
+        bench_file("mapping", "mapping_table1")
+    resources:
+        mem_mb=500,
+        runtime=5,
+    script:
+        "../scripts/mapping_table1.py"
+
+
 rule mapping_table2:
     input:
         metrics=[f"{map_dir(s)}/metrics.json" for s in MAP_SEQUENCES],
@@ -210,9 +229,9 @@ rule mapping_table2:
         classes=CFG["classes"]["mapping"],
         classifier=stage_params("mapping")["classifier"],
     log:
-        log_file("mapping", "table2"),
+        log_file("mapping", "mapping_table2"),
     benchmark:
-        bench_file("mapping", "table2")
+        bench_file("mapping", "mapping_table2")
     resources:
         mem_mb=500,
         runtime=5,
@@ -228,9 +247,9 @@ rule mapping_table3:
     params:
         specs=[MAP_SPECS[s] for s in MAP_SEQUENCES],
     log:
-        log_file("mapping", "table3"),
+        log_file("mapping", "mapping_table3"),
     benchmark:
-        bench_file("mapping", "table3")
+        bench_file("mapping", "mapping_table3")
     resources:
         mem_mb=500,
         runtime=5,

@@ -72,24 +72,6 @@ rule segmentation_metrics:
         "../scripts/segmentation_metrics.py"
 
 
-rule mapping_table1:
-    input:
-        metrics=[f"{seq_dir(s)}/segments/metrics.json" for s in MAP_SEQUENCES],
-    output:
-        table_files("mapping_table1"),
-    params:
-        specs=[MAP_SPECS[s] for s in MAP_SEQUENCES],
-    log:
-        log_file("segmentation", "mapping_table1"),
-    benchmark:
-        bench_file("segmentation", "mapping_table1")
-    resources:
-        mem_mb=500,
-        runtime=5,
-    script:
-        "../scripts/segmentation_table1.py"
-
-
 rule segmentation_figure:
     input:
         store=lambda w: mapping_store_dir(w.sequence),

@@ -20,7 +20,7 @@ SEGNET_MODELS = unique_models(SEGNET_RUNS)  # (set, iterations, seed), each trai
 SEGNET_TRAINING = {k: v for k, v in SEGNET.items() if k not in (
     "figure_frames", "eval_batch_size", "prop_small_seed", "prop_large_every", "trainsets", "seeds",
     "iterations_small", "iterations_large", "equal_iterations", "train_mem_mb", "train_runtime_min")}
-SEGNET_SETS = {k: SEGNET[k] for k in ("prop_small_seed", "prop_large_every")}  # what rule splits reads (it writes all five sets)
+SEGNET_SETS = {k: SEGNET[k] for k in ("prop_small_seed", "prop_large_every")}  # what rule segnet_trainsets reads (it writes all five sets)
 SEGNET_EVALUATION = {k: SEGNET[k] for k in ("device", "eval_batch_size", "num_threads")}  # and segnet_evaluate
 
 
@@ -48,7 +48,7 @@ wildcard_constraints:
     seed=r"\d+",
 
 
-rule splits:
+rule segnet_trainsets:
     input:
         stores=[store_dir(s) for s in SEGNET_TRAIN],
         splits=[split_file(s) for s in SEGNET_TRAIN],
@@ -58,9 +58,9 @@ rule splits:
     params:
         segnet=SEGNET_SETS,
     log:
-        log_file("segnet", "splits"),
+        log_file("segnet", "trainsets"),
     benchmark:
-        bench_file("segnet", "splits")
+        bench_file("segnet", "trainsets")
     resources:
         mem_mb=500,
         runtime=5,
@@ -115,7 +115,7 @@ rule segnet_evaluate:
         "../scripts/segnet_evaluate.py"
 
 
-rule table3:
+rule propagation_table3:
     input:
         trainsets=SEGNET_TRAINSETS_FILE,
         scores=[f"{segnet_run_dir(*model)}/scores.json" for model in SEGNET_MODELS],
@@ -132,14 +132,14 @@ rule table3:
         test_sequences=SEGNET_TEST,
         classes=CFG["classes"]["propagation"],
     log:
-        log_file("segnet", "table3"),
+        log_file("segnet", "propagation_table3"),
     benchmark:
-        bench_file("segnet", "table3")
+        bench_file("segnet", "propagation_table3")
     resources:
         mem_mb=500,
         runtime=5,
     script:
-        "../scripts/segnet_table3.py"
+        "../scripts/propagation_table3.py"
 
 
 rule figure_segnet:

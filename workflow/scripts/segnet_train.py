@@ -10,7 +10,7 @@ from labelprop.nets.trainsets import trainset_from_json
 
 with log_to(snakemake.log[0]) as log:
     trainset = snakemake.wildcards.trainset
-    manifest = read_json(snakemake.input.trainsets, "training-set manifest", "splits")
+    manifest = read_json(snakemake.input.trainsets, "training-set manifest", "segnet_trainsets")
     samples = trainset_from_json(manifest, trainset, snakemake.input.trainsets)
     settings = dict(snakemake.params.segnet, num_threads=snakemake.threads, seed=int(snakemake.wildcards.seed))
     n_classes = len(snakemake.params.classes["classes"])

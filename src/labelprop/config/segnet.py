@@ -37,7 +37,7 @@ class SegnetConfig:
     checkpoint_every: int = 50  # iterations between checkpoints (resume after interruption)
     cache_images: bool = True  # keep resized training images in memory
     eval_batch_size: int = 8  # images per forward pass when predicting test keyframes
-    # training sets (rule splits)
+    # training sets (rule segnet_trainsets)
     prop_small_seed: int = 0  # which frame of each propagation interval goes into Prop-small
     prop_large_every: int = 5  # Prop-large: every n-th frame (paper 1: 5)
     trainsets: List[str] = field(

@@ -1,5 +1,5 @@
-"""Rules table2 / propagation_sweep: paper 1's Table II from propagated labels, both protocols,
-with bootstrap intervals and (table2) the paired differences that matter."""
+"""Rules propagation_table2 / propagation_sweep: paper 1's Table II from propagated labels, both protocols,
+with bootstrap intervals and (propagation_table2) the paired differences that matter."""
 
 from labelprop.classes import ClassSet
 from labelprop.evaluation.error_sources import error_table, sequence_error_rows

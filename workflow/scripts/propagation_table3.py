@@ -1,4 +1,4 @@
-"""Rule table3: paper 1's Table III from every model's scores under both schedules, the paper's
+"""Rule propagation_table3: paper 1's Table III from every model's scores under both schedules, the paper's
 numbers beside, the paired test of each claim, and the reading docs/segnet.md shows."""
 
 import numpy as np
@@ -22,7 +22,7 @@ from labelprop.nets.trainsets import trainset_from_json
 from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]):
-    manifest = read_json(snakemake.input.trainsets, "training-set manifest", "splits")
+    manifest = read_json(snakemake.input.trainsets, "training-set manifest", "segnet_trainsets")
     model_scores = {
         tuple(model): read_json(path, "model scores", "segnet_evaluate")
         for model, path in zip(snakemake.params.models, snakemake.input.scores)

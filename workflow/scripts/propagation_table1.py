@@ -1,4 +1,4 @@
-"""Rule table1: paper 1's Table I (frames and keyframe split per sequence)."""
+"""Rule propagation_table1: paper 1's Table I (frames and keyframe split per sequence)."""
 
 from labelprop.evaluation.table1 import keyframe_table
 from labelprop.io import FrameStore
