@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from labelprop.propagation.variant import with_keyframe_ratio, with_potts
+from labelprop.propagation.variant import rewritten, with_keyframe_ratio, with_potts
 
 PARAMETERS = {
     "potts": "Potts weight b",
@@ -51,6 +51,17 @@ def sweep_runs(
                 variant = with_keyframe_ratio(runs[method], ratio)
             out.append({"method": method, "variant": variant, "value": float(value)})
     return out
+
+
+def grid_variants(base: str, grid: dict) -> list[str]:
+    """`base` rewritten to every superpixels x occlusion x potts of `grid` (experiment.sweeps.grid:
+    the propagation_sweep target), in that nesting order."""
+    return [
+        rewritten(base, superpixels=sp, occlusion=occ, potts=float(potts))
+        for sp in grid["superpixels"]
+        for occ in grid["occlusion"]
+        for potts in grid["potts"]
+    ]
 
 
 def sweep_summary(table: pd.DataFrame, values: dict[tuple[str, str], float], parameter: str) -> pd.DataFrame:

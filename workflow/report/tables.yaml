@@ -28,7 +28,7 @@ propagation_sweep:
   category: "Paper 1: label propagation"
   subcategory: "Parameter sweeps"
   rule: propagation_sweep
-  groups: propagation.sweep
+  groups: experiment.sweeps.grid
   description: "Projection propagation over superpixel methods x occlusion handling x Potts weight (the propagation_sweep target)."
 sweep_potts:
   category: "Paper 1: label propagation"

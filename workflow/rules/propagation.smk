@@ -2,6 +2,7 @@
 # propagated/<method>/<variant>/ (variant = swept values, labelprop.propagation.variant).
 
 from labelprop.propagation.variant import optical_flow_variant, parse_optical_flow_variant, parse_variant, projection_variant
+from labelprop.sweeps import grid_variants
 
 
 PROJECTION_METHODS = ("projection", "projection_paper", "projection_votes", "projection_refined")
@@ -27,9 +28,7 @@ TABLE2_RUNS = {"projection": default_projection_variant()}
 
 
 def sweep_projection_variants():
-    sweep = stage_params("propagation")["sweep"]
-    return [projection_variant(CFG["poses"]["method"], sp, potts, occ)
-            for sp in sweep["superpixels"] for occ in sweep["occlusion"] for potts in sweep["potts"]]
+    return grid_variants(TABLE2_RUNS["projection"], EXPERIMENT["sweeps"]["grid"])
 
 
 # Every projection method labels the frames Table II scores; the default one also every
@@ -42,8 +41,8 @@ NOT_READ_BY = {"projection": ("refined",), "projection_paper": ("refined", "band
 
 def projection_params(w):
     swept = parse_variant(w.variant)
-    # neither the OF knobs nor the sweep lists (which only name other variants) rerun projection
-    skip = ("optical_flow", "sweep", "frame_every", "score_every") + NOT_READ_BY[w.projection_method]
+    # the OF knobs do not rerun projection
+    skip = ("optical_flow", "frame_every", "score_every") + NOT_READ_BY[w.projection_method]
     p = stage_params("propagation")
     shared = {k: v for k, v in p.items() if k not in skip}
     every = p[LABELLED_EVERY.get(w.projection_method, "score_every")]

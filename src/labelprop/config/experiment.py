@@ -27,6 +27,16 @@ class SplitConfig:
 
 
 @dataclass
+class GridSweepConfig:
+    """The `propagation_sweep` target (tables/propagation_sweep.*, not in `all`): projection over
+    every superpixel method x occlusion mode x Potts weight listed here."""
+
+    superpixels: List[str] = field(default_factory=lambda: ["slic", "felzenszwalb", "planes"])
+    occlusion: List[str] = field(default_factory=lambda: ["depth", "zbuffer", "none"])
+    potts: List[float] = field(default_factory=lambda: [2.5])
+
+
+@dataclass
 class SweepsConfig:
     """Parameter sweeps in `all` (tables/sweep_<parameter>.*, figures/sweeps/<parameter>.png); empty = none."""
 
@@ -37,6 +47,7 @@ class SweepsConfig:
         default_factory=list
     )  # split ratios (fraction of keyframes that propagate; experiment=sweep_keyframes)
     methods: List[str] = field(default_factory=list)  # propagation methods swept (empty: every Table II method)
+    grid: GridSweepConfig = field(default_factory=GridSweepConfig)
 
 
 @dataclass

@@ -7,15 +7,6 @@ from typing import List
 
 
 @dataclass
-class SweepConfig:
-    """Variants built by the `propagation_sweep` target (tables/propagation_sweep.*), not by `all`."""
-
-    superpixels: List[str] = field(default_factory=lambda: ["slic", "felzenszwalb", "planes"])
-    occlusion: List[str] = field(default_factory=lambda: ["depth", "zbuffer", "none"])
-    potts: List[float] = field(default_factory=lambda: [2.5])
-
-
-@dataclass
 class FarnebackConfig:
     """cv2.calcOpticalFlowFarneback parameters (flow: farneback)."""
 
@@ -76,7 +67,6 @@ class PropagationConfig:
     # evaluation frame; its comparison rows label only those
     score_every: int = 30
     refined: RefinedConfig = field(default_factory=RefinedConfig)
-    sweep: SweepConfig = field(default_factory=SweepConfig)
     optical_flow: OpticalFlowConfig = field(
         default_factory=OpticalFlowConfig
     )  # the optical-flow baseline (Table II's OF rows)

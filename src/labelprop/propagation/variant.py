@@ -1,6 +1,9 @@
 """Variant names: the swept parameters of a propagation run, spelled into its output path.
 
-    poses_<method>-sp_<superpixels>-potts<b>-occ_<occlusion>     e.g. poses_gt-sp_planes-potts2.5-occ_depth
+One scheme per method, each a sequence of tokens joined by `-`:
+
+    projection     poses_<poses>-sp_<superpixels>-potts<potts>-occ_<occlusion>     poses_gt-sp_planes-potts2.5-occ_depth
+    optical_flow   flow_<flow>-sp_<superpixels>-potts<potts>                        flow_dis-sp_planes-potts2.5
 
 A projection variant may go on with perturbations of what the run reads (robustness curves,
 labelprop.propagation.perturb), in this order, each left out when it is zero:
@@ -10,9 +13,9 @@ labelprop.propagation.perturb), in this order, each left out when it is zero:
 
 so the unperturbed run keeps the name (and the cached folder) it always had. Any method's variant
 may end in `-kf<ratio>`: the run propagates from the keyframe split of that ratio
-(split/<ratio>.json) instead of split.ratio's (keyframe-ratio sweeps). `with_potts`,
-`with_keyframe_ratio`, `with_pose_noise` and `with_depth_shift` rewrite one value of a variant,
-so sweeps are generic.
+(split/<ratio>.json) instead of split.ratio's (keyframe-ratio sweeps). `variant_name` spells and
+`parse` reads every scheme; `rewritten` changes some values of any variant and keeps the rest,
+which is all a sweep or a robustness axis does (`with_potts`, `with_pose_noise`, ...).
 
 Everything else a run uses is in the rule's params, so editing it reruns the same variant.
 """
@@ -21,69 +24,165 @@ from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass, field
 
-PATTERN = re.compile(
-    r"^poses_(?P<poses>[A-Za-z0-9_]+)-sp_(?P<superpixels>[A-Za-z0-9_]+)-potts(?P<potts>[0-9.]+)-occ_(?P<occlusion>[a-z]+)"
-    r"(?:-noise(?P<translation_cm>[0-9.]+)cm(?P<rotation_deg>[0-9.]+)deg)?(?:-shift(?P<shift_px>[0-9]+)px)?$"
-)
-# the perturbation fields and their values when a name leaves them out
-PERTURBATION_DEFAULTS = {"translation_cm": 0.0, "rotation_deg": 0.0, "shift_px": 0}
+VALUE_PATTERNS = {str: r"[A-Za-z0-9_]+", float: r"[0-9.]+", int: r"[0-9]+"}
 
 
-class ProjectionFields(dict):
-    """The values a projection variant names. Perturbations it leaves out are not stored but read
-    as their defaults (no pose noise, no depth shift), so an unperturbed name parses to the very
-    dict it always did while `fields["shift_px"]` still answers 0."""
+@dataclass(frozen=True)
+class Token:
+    """One `-`-separated part of a name: a template such as `noise{translation_cm}cm{rotation_deg}deg`
+    with a type per value; an optional token is left out when its values equal their defaults."""
+
+    template: str
+    types: dict
+    defaults: dict = field(default_factory=dict)
+
+    @property
+    def optional(self) -> bool:
+        return bool(self.defaults)
+
+    def regex(self) -> str:
+        return re.sub(
+            r"\{(\w+)\}", lambda m: f"(?P<{m.group(1)}>{VALUE_PATTERNS[self.types[m.group(1)]]})", self.template
+        )
+
+    def spell(self, values: dict) -> str:
+        def value(name):
+            v = values[name]
+            return f"{v:g}" if self.types[name] is float else str(v)
+
+        return re.sub(r"\{(\w+)\}", lambda m: value(m.group(1)), self.template)
+
+    def usage(self) -> str:
+        return re.sub(r"\{(\w+)\}", lambda m: f"<{m.group(1)}>", self.template)
+
+
+SCHEMES = {
+    "projection": (
+        Token("poses_{poses}", {"poses": str}),
+        Token("sp_{superpixels}", {"superpixels": str}),
+        Token("potts{potts}", {"potts": float}),
+        Token("occ_{occlusion}", {"occlusion": str}),
+        Token(
+            "noise{translation_cm}cm{rotation_deg}deg",
+            {"translation_cm": float, "rotation_deg": float},
+            {"translation_cm": 0.0, "rotation_deg": 0.0},
+        ),  # fmt: skip
+        Token("shift{shift_px}px", {"shift_px": int}, {"shift_px": 0}),
+    ),
+    "optical_flow": (
+        Token("flow_{flow}", {"flow": str}),
+        Token("sp_{superpixels}", {"superpixels": str}),
+        Token("potts{potts}", {"potts": float}),
+    ),
+}
+
+
+class VariantFields(dict):
+    """The values a variant names. Optional values it leaves out are not stored but read as their
+    defaults (no pose noise, no depth shift), so an unperturbed name parses to the very dict it
+    always did while `fields["shift_px"]` still answers 0."""
+
+    defaults: dict = {}
 
     def __missing__(self, key):
-        if key in PERTURBATION_DEFAULTS:
-            return PERTURBATION_DEFAULTS[key]
+        if key in self.defaults:
+            return self.defaults[key]
         raise KeyError(key)
 
     def get(self, key, default=None):
-        return self[key] if key in self or key in PERTURBATION_DEFAULTS else default
+        return self[key] if key in self or key in self.defaults else default
 
 
-def projection_variant(poses: str, superpixels: str, potts: float, occlusion: str) -> str:
-    return f"poses_{poses}-sp_{superpixels}-potts{potts:g}-occ_{occlusion}"
+def _compiled(method: str) -> re.Pattern:
+    tokens = SCHEMES[method]
+    parts = "".join(
+        f"(?:-{t.regex()})?" if t.optional else ("-" if k else "") + t.regex() for k, t in enumerate(tokens)
+    )
+    return re.compile(f"^{parts}$")
 
 
-def parse_variant(variant: str) -> ProjectionFields:
-    """The swept values of a variant name; ValueError if it does not follow the scheme."""
-    match = PATTERN.match(split_keyframe_ratio(variant)[0])
+PATTERNS = {method: _compiled(method) for method in SCHEMES}
+
+
+def usage(method: str) -> str:
+    return "".join(
+        f"[-{t.usage()}]" if t.optional else ("-" if k else "") + t.usage() for k, t in enumerate(SCHEMES[method])
+    )
+
+
+def variant_name(method: str, values: dict) -> str:
+    """The name of `method`'s run with these values (optional tokens at their defaults left out)."""
+    parts = []
+    for token in SCHEMES[method]:
+        if token.optional and all(values.get(k, d) == d for k, d in token.defaults.items()):
+            continue
+        parts.append(token.spell({**token.defaults, **values}))
+    return "-".join(parts)
+
+
+def parse(method: str, variant: str) -> VariantFields:
+    """The values a `method` variant names (its -kf<ratio> suffix aside); ValueError if it does not
+    follow the scheme."""
+    match = PATTERNS[method].match(split_keyframe_ratio(variant)[0])
     if not match:
-        raise ValueError(
-            f"variant {variant!r} does not read poses_<m>-sp_<m>-potts<b>-occ_<mode>[-noise<t>cm<r>deg][-shift<px>px]"
-        )
-    values = ProjectionFields((k, v) for k, v in match.groupdict().items() if v is not None)
-    values["potts"] = float(values["potts"])
-    for key in ("translation_cm", "rotation_deg"):
-        if key in values:
-            values[key] = float(values[key])
-    if "shift_px" in values:
-        values["shift_px"] = int(values["shift_px"])
+        raise ValueError(f"variant {variant!r} does not read {usage(method)}")
+    types = {k: t for token in SCHEMES[method] for k, t in token.types.items()}
+    values = VariantFields((k, types[k](v)) for k, v in match.groupdict().items() if v is not None)
+    values.defaults = {k: d for token in SCHEMES[method] for k, d in token.defaults.items()}
     return values
 
 
-FLOW_PATTERN = re.compile(r"^flow_(?P<flow>[a-z]+)-sp_(?P<superpixels>[A-Za-z0-9_]+)-potts(?P<potts>[0-9.]+)$")
+def method_of(variant: str) -> str:
+    """The method whose scheme the variant follows."""
+    base = split_keyframe_ratio(variant)[0]
+    for method, pattern in PATTERNS.items():
+        if pattern.match(base):
+            return method
+    raise ValueError(f"variant {variant!r} follows no scheme: " + "; ".join(f"{m}: {usage(m)}" for m in SCHEMES))
+
+
+def rewritten(variant: str, **changes) -> str:
+    """The variant with `changes` written into its values (its keyframe ratio kept); ValueError
+    when its method's scheme has no such value, or the new name would not parse back."""
+    base, ratio = split_keyframe_ratio(variant)
+    method = method_of(base)
+    fields = parse(method, base)
+    unknown = sorted(set(changes) - {k for token in SCHEMES[method] for k in token.types})
+    if unknown:
+        raise ValueError(f"variant {variant!r} ({method}) has no {', '.join(unknown)} to change")
+    name = variant_name(method, {**fields, **changes})
+    try:
+        parsed = parse(method, name)
+    except ValueError:
+        parsed = None
+    if parsed is None or any(parsed[k] != v for k, v in changes.items()):  # e.g. 1e-05 cm
+        raise ValueError(f"{changes} cannot be spelled into a variant name ({name!r}); give plain decimals")
+    return with_keyframe_ratio(name, ratio)
+
+
+def projection_variant(poses: str, superpixels: str, potts: float, occlusion: str) -> str:
+    return variant_name(
+        "projection", {"poses": poses, "superpixels": superpixels, "potts": potts, "occlusion": occlusion}
+    )
+
+
+def parse_variant(variant: str) -> VariantFields:
+    """The values of a projection variant."""
+    return parse("projection", variant)
 
 
 def optical_flow_variant(flow: str, superpixels: str, potts: float) -> str:
     """Optical-flow baseline runs: flow_<dis|farneback>-sp_<superpixels>-potts<b>."""
-    return f"flow_{flow}-sp_{superpixels}-potts{potts:g}"
+    return variant_name("optical_flow", {"flow": flow, "superpixels": superpixels, "potts": potts})
 
 
-def parse_optical_flow_variant(variant: str) -> dict:
-    match = FLOW_PATTERN.match(split_keyframe_ratio(variant)[0])
-    if not match:
-        raise ValueError(f"variant {variant!r} does not read flow_<method>-sp_<m>-potts<b>")
-    values = match.groupdict()
-    values["potts"] = float(values["potts"])
-    return values
+def parse_optical_flow_variant(variant: str) -> VariantFields:
+    return parse("optical_flow", variant)
 
 
 RATIO_SUFFIX = re.compile(r"^(?P<base>.+)-kf(?P<ratio>[0-9]*\.?[0-9]+)$")
-POTTS_FIELD = re.compile(r"-potts[0-9.]+(?=-|$)")
 
 
 def split_keyframe_ratio(variant: str) -> tuple[str, float | None]:
@@ -103,10 +202,8 @@ def with_keyframe_ratio(variant: str, ratio: float | None) -> str:
 
 
 def with_potts(variant: str, potts: float) -> str:
-    """The variant with Potts weight b = `potts` (every method's scheme has a -potts<b> field)."""
-    if not POTTS_FIELD.search(variant):
-        raise ValueError(f"variant {variant!r} has no -potts<b> field to sweep")
-    return POTTS_FIELD.sub(f"-potts{potts:g}", variant, count=1)
+    """The variant with Potts weight b = `potts` (every method's scheme has a potts value)."""
+    return rewritten(variant, potts=float(potts))
 
 
 def with_pose_noise(variant: str, translation_cm: float, rotation_deg: float) -> str:
@@ -115,7 +212,7 @@ def with_pose_noise(variant: str, translation_cm: float, rotation_deg: float) ->
     for name, value in (("translation", translation_cm), ("rotation", rotation_deg)):
         if not (math.isfinite(value) and value >= 0):
             raise ValueError(f"pose noise {name} must be a finite magnitude >= 0, found {value}")
-    return _rewritten(variant, translation_cm=float(translation_cm), rotation_deg=float(rotation_deg))
+    return rewritten(variant, translation_cm=float(translation_cm), rotation_deg=float(rotation_deg))
 
 
 def with_depth_shift(variant: str, shift_px: int) -> str:
@@ -123,18 +220,4 @@ def with_depth_shift(variant: str, shift_px: int) -> str:
     colour (0: the unperturbed variant); its pose noise and keyframe ratio are kept."""
     if int(shift_px) != shift_px or shift_px < 0:
         raise ValueError(f"depth shift must be a whole number of pixels >= 0, found {shift_px}")
-    return _rewritten(variant, shift_px=int(shift_px))
-
-
-def _rewritten(variant: str, **changes) -> str:
-    base, ratio = split_keyframe_ratio(variant)
-    fields = parse_variant(base)  # ValueError for another method's scheme (optical flow reads neither poses nor depth)
-    fields.update(changes)
-    name = projection_variant(fields["poses"], fields["superpixels"], fields["potts"], fields["occlusion"])
-    if fields["translation_cm"] or fields["rotation_deg"]:
-        name += f"-noise{fields['translation_cm']:g}cm{fields['rotation_deg']:g}deg"
-    if fields["shift_px"]:
-        name += f"-shift{fields['shift_px']}px"
-    if not PATTERN.match(name):  # e.g. 1e-05 cm: the name would not parse back
-        raise ValueError(f"{changes} cannot be spelled into a variant name ({name!r}); give plain decimals")
-    return with_keyframe_ratio(name, ratio)
+    return rewritten(variant, shift_px=int(shift_px))
