@@ -59,7 +59,7 @@ def test_slurm_profile_dry_run_plans_jobs_with_site_resources(tmp_path):
     result = run(tmp_path, "--profile", str(PROFILE), "-n", "results/tables/propagation_table1.csv", "--config", SMOKE)
     assert result.returncode == 0, result.stderr[-3000:]
     out = result.stdout + result.stderr
-    assert re.search(r"^ingest\s+2$", out, re.M) and re.search(r"^table1\s+1$", out, re.M)
+    assert re.search(r"^ingest\s+2$", out, re.M) and re.search(r"^propagation_table1\s+1$", out, re.M)
     assert "slurm_partition=SITE_CPU" in out and "slurm_account=SITE_ACCOUNT" in out
     assert not (tmp_path / "results").exists()
 
@@ -94,7 +94,9 @@ def test_table1_runs_through_a_cluster_submit_script(tmp_path):
     )
     assert result.returncode == 0, result.stderr[-4000:] + "\n".join(p.read_text()[-2000:] for p in logs.glob("*.out"))
     submitted = list(logs.glob("fake*.out"))
-    assert len(submitted) == 5, f"ingest x2, split x2, table1 each in its own job: {[p.name for p in submitted]}"
+    assert len(submitted) == 5, (
+        f"ingest x2, split x2, propagation_table1 each in its own job: {[p.name for p in submitted]}"
+    )
     table = pd.read_csv(tmp_path / "results" / "tables" / "propagation_table1.csv").set_index("sequence")
     assert (table.loc["dorm", "kf_all"], table.loc["dorm", "kf_prop"], table.loc["dorm", "kf_eval"]) == (4, 3, 1)
     again = run(tmp_path, "-n", "results/tables/propagation_table1.csv", "--config", SMOKE)

@@ -13,10 +13,6 @@ wildcard_constraints:
     strategy="|".join(BUDGET_STRATEGIES),
 
 
-def budget_points_file(sequence, strategy):
-    return f"{seq_dir(sequence)}/annotation_budget/{strategy}.json"
-
-
 def budget_keyframes(sequence):
     """The budgets a sequence can take: fewer keyframes than it has frames."""
     frames = PROP_SPECS[sequence].get("frames")
@@ -29,7 +25,7 @@ rule annotation_budget_points:
         poses=lambda w: poses_file(w.sequence),
         superpixels=lambda w: superpixels_dir(w.sequence),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/annotation_budget/{{strategy}}.json",
+        budget_points_file("{sequence}", "{strategy}"),
     params:
         budgets=lambda w: budget_keyframes(w.sequence),
         propagation=projection_params(_BudgetNamespace(variant=TABLE2_RUNS["projection"], projection_method="projection")),

@@ -18,7 +18,6 @@ def calibration_methods():
     return methods
 
 
-HOLDOUT_FILE = f"{RESULTS}/{DATASET}/calibration/holdout.json"
 
 
 # One job for every sequence: each costs a few frames per method, less than starting a job.
@@ -29,7 +28,7 @@ rule calibration_holdout:
         poses=[poses_file(s, parse_variant(TABLE2_ROWS["projection"])["poses"]) for s in PROP_SEQUENCES],
         superpixels=[superpixels_dir(s) for s in PROP_SEQUENCES],
     output:
-        HOLDOUT_FILE,
+        calibration_holdout_file(),
     params:
         methods=calibration_methods(),
         sequences=PROP_SEQUENCES,
@@ -49,11 +48,11 @@ rule calibration_table:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
-        holdout=HOLDOUT_FILE,
+        holdout=calibration_holdout_file(),
         runs=table2_inputs([(m, TABLE2_ROWS[m]) for m in CALIBRATED_METHODS]),
     output:
         table=table_files("confidence_calibration"),
-        maps=f"{RESULTS}/tables/confidence_calibration_maps.csv",
+        maps=table_file("confidence_calibration_maps", "csv"),
         figure=report(figure_file("confidence_calibration"), caption="../report/confidence_calibration.rst",
                       category="Paper 1: label propagation", subcategory="Confidence calibration"),
     params:

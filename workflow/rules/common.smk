@@ -1,4 +1,6 @@
-# Path helpers only: every artifact's location, derived from the composed config CFG.
+# Every artifact's location, derived from the composed config CFG: each path pattern is spelled
+# once here, and rule outputs call the same helpers with wildcards ("{sequence}"). At the end,
+# all_targets(): what `snakemake all` builds.
 
 RESULTS = CFG["results"]
 DATASET = CFG["dataset"]["name"]
@@ -40,7 +42,9 @@ def seq_dir(sequence):
 
 
 def split_file(sequence, ratio=None):
-    return f"{seq_dir(sequence)}/split/{SPLIT_RATIO if ratio is None else format(ratio, 'g')}.json"
+    """The keyframe split of a ratio (a number, or the "{ratio}" wildcard; None: split.ratio's)."""
+    ratio = SPLIT_RATIO if ratio is None else ratio if isinstance(ratio, str) else format(ratio, "g")
+    return f"{seq_dir(sequence)}/split/{ratio}.json"
 
 
 def variant_split_file(sequence, variant):
@@ -50,8 +54,9 @@ def variant_split_file(sequence, variant):
     return split_file(sequence, split_keyframe_ratio(variant)[1])
 
 
-def poses_file(sequence, method=None):
-    return f"{seq_dir(sequence)}/poses/{method or CFG['poses']['method']}.txt"
+def poses_file(sequence, method=None, ext="txt"):
+    """A trajectory (.txt, TUM format) or its estimation status (.json); error.json: trajectory errors."""
+    return f"{seq_dir(sequence)}/poses/{method or CFG['poses']['method']}.{ext}"
 
 
 def mapping_store_dir(sequence):
@@ -59,9 +64,9 @@ def mapping_store_dir(sequence):
     return f"{seq_dir(sequence)}/mapping_frames"
 
 
-def mapping_poses_file(sequence):
-    """Their poses in the world frame paper 2 works in (mapping.frames.gravity)."""
-    return f"{seq_dir(sequence)}/poses/mapping.txt"
+def mapping_poses_file(sequence, ext="txt"):
+    """Their poses in the world frame paper 2 works in (mapping.frames.gravity); .json: the report."""
+    return poses_file(sequence, "mapping", ext)
 
 
 def log_file(stage, name):
@@ -72,8 +77,12 @@ def bench_file(stage, name):
     return f"{RESULTS}/benchmarks/{stage}/{name}.tsv"
 
 
+def table_file(stem, ext="csv"):
+    return f"{RESULTS}/tables/{stem}.{ext}"
+
+
 def table_files(stem):
-    return [f"{RESULTS}/tables/{stem}.csv", f"{RESULTS}/tables/{stem}.md"]
+    return [table_file(stem, "csv"), table_file(stem, "md")]
 
 
 def figure_file(name):
@@ -117,9 +126,50 @@ def propagated_dir(sequence, method, variant):
     return f"{seq_dir(sequence)}/propagated/{method}/{variant}"
 
 
-def segments_file(sequence, method=None):
-    """Segment-id maps of a sequence (labelprop.segmentation.store format)."""
-    return f"{seq_dir(sequence)}/segments/{method or CFG['segmentation']['method']}.npz"
+def segments_file(sequence, method=None, ext="npz"):
+    """Segment-id maps of a sequence (labelprop.segmentation.store format); .json: a summary or scores."""
+    return f"{seq_dir(sequence)}/segments/{method or CFG['segmentation']['method']}.{ext}"
+
+
+def semantics_file(sequence, name):
+    """Paper 2's segment features and classifier of a scene (or classifier room)."""
+    return f"{seq_dir(sequence)}/semantics/{name}"
+
+
+def map_file(sequence, name):
+    """A scene's voxel map, its metrics and the ablation's evidence and cells (maps/ablation/...)."""
+    return f"{seq_dir(sequence)}/maps/{name}"
+
+
+def nyu_file(name):
+    """Paper 2's NYU-labelled protocol: one classifier for every scene."""
+    return f"{RESULTS}/nyu_labelled/{name}"
+
+
+def budget_points_file(sequence, strategy):
+    return f"{seq_dir(sequence)}/annotation_budget/{strategy}.json"
+
+
+def calibration_holdout_file():
+    return f"{RESULTS}/{DATASET}/calibration/holdout.json"
+
+
+def clean_dir(sequence):
+    """The sequence rendered in the clean world, for the sensor-realism table."""
+    return f"{RESULTS}/realism/synthetic_clean/{sequence}"
+
+
+def segnet_run_dir(trainset, iterations, seed):
+    """One trained model: a training set, its length in iterations and a seed."""
+    return f"{RESULTS}/segnet/{trainset}/it{iterations}/seed{seed}"
+
+
+def segnet_checkpoint_dir(trainset, iterations, seed):
+    return f"{RESULTS}/segnet/checkpoints/{trainset}-it{iterations}-seed{seed}"
+
+
+def segnet_trainsets_file():
+    return f"{RESULTS}/segnet/trainsets.json"
 
 
 # --- what `all` builds --------------------------------------------------------------------------
@@ -152,7 +202,7 @@ def stage_targets():
     targets += [figure_file(f"segmentation/{s}") for s in MAP_SEQUENCES]
     if MAPPING_ABLATION:
         targets += ABLATION_TABLE + ABLATION_EXTRA[1:]  # the tests CSV comes with them, without a report page
-    targets += [f for p in SWEPT for f in [f"{RESULTS}/tables/sweep_{p}.csv", figure_file(f"sweeps/{p}")]]
+    targets += [f for p in SWEPT for f in [table_file(f"sweep_{p}"), figure_file(f"sweeps/{p}")]]
     if ROBUSTNESS_POINTS and PROP_SEQUENCES:
         targets += table_files("robustness") + [figure_file("robustness")]
     if DATASET == "synthetic" and REALISM_SEQUENCES:  # a mapping-only experiment has no sequences to compare
@@ -168,8 +218,8 @@ def stage_targets():
 
 def table_stems(targets):
     """Stems of the tables among `targets` (results/tables/<stem>.csv)."""
-    prefix = f"{RESULTS}/tables/"
-    return sorted({t[len(prefix) : -len(".csv")] for t in targets if t.startswith(prefix) and t.endswith(".csv")})
+    prefix, suffix = table_file("", "csv").split(".csv")[0], ".csv"
+    return sorted({t[len(prefix) : -len(suffix)] for t in targets if t.startswith(prefix) and t.endswith(suffix)})
 
 
 def report_targets():

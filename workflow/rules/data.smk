@@ -5,7 +5,7 @@ rule ingest:
     input:
         lambda w: source_input(w.sequence),  # download.smk: a missing public sequence is fetched first
     output:
-        directory(f"{RESULTS}/data/{DATASET}/{{sequence}}"),
+        directory(store_dir("{sequence}")),
     params:
         dataset=stage_params("dataset"),
         spec=lambda w: SPECS[w.sequence],
@@ -25,7 +25,7 @@ rule split:
     input:
         store=lambda w: store_dir(w.sequence),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/split/{{ratio}}.json",
+        split_file("{sequence}", "{ratio}"),
     params:
         seed=CFG["split"]["seed"],  # not split.ratio: the ratio is the wildcard, so one ratio's edit reruns only it
     log:

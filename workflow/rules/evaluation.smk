@@ -36,9 +36,9 @@ rule propagation_table2:
         runs=lambda w: table2_inputs(TABLE2_ROWS.items()),
     output:
         table_files("propagation_table2"),
-        differences=f"{RESULTS}/tables/propagation_table2_differences.csv",
+        differences=table_file("propagation_table2_differences", "csv"),
         errors=table_files("propagation_table2_errors"),
-        reading=f"{RESULTS}/tables/propagation_table2_reading.md",
+        reading=table_file("propagation_table2_reading", "md"),
     params:
         runs=lambda w: table2_params(TABLE2_ROWS.items()),
         sequences=PROP_SEQUENCES,

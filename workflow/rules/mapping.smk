@@ -2,24 +2,15 @@
 # majority vote (baseline) and the dense CRF (ours); paper 2's Tables 2-3 and Fig. 4.
 
 
-def semantics_dir(sequence):
-    return f"{seq_dir(sequence)}/semantics"
-
-
-def map_dir(sequence):
-    return f"{seq_dir(sequence)}/maps"
-
-
 MAPPING_CLASSIFIER = stage_params("mapping")["classifier"]
 # paper 2's protocol: one SVM from NYU v2's labelled training images labels every scene
 NYU_PROTOCOL = MAPPING_CLASSIFIER["protocol"] == "nyu_labelled"
-NYU_DIR = f"{RESULTS}/nyu_labelled"
 
 
 def scene_classifier(sequence):
     if NYU_PROTOCOL:
-        return f"{NYU_DIR}/classifier.pkl"
-    return f"{semantics_dir(sequence)}/classifier.pkl"
+        return nyu_file("classifier.pkl")
+    return semantics_file(sequence, "classifier.pkl")
 
 
 rule mapping_frames:
@@ -27,9 +18,9 @@ rule mapping_frames:
         store=lambda w: store_dir(w.sequence),
         poses=lambda w: poses_file(w.sequence),
     output:
-        store=directory(f"{RESULTS}/{DATASET}/{{sequence}}/mapping_frames"),
-        poses=f"{RESULTS}/{DATASET}/{{sequence}}/poses/mapping.txt",
-        report=f"{RESULTS}/{DATASET}/{{sequence}}/poses/mapping.json",
+        store=directory(mapping_store_dir("{sequence}")),
+        poses=mapping_poses_file("{sequence}"),
+        report=mapping_poses_file("{sequence}", "json"),
     params:
         frames=stage_params("mapping")["frames"],
         features=stage_params("mapping")["features"],
@@ -46,7 +37,7 @@ rule mapping_frames:
 
 rule mapping_frames_table:
     input:
-        reports=[f"{seq_dir(s)}/poses/mapping.json" for s in MAP_SEQUENCES],
+        reports=[mapping_poses_file(s, "json") for s in MAP_SEQUENCES],
     output:
         table_files("mapping_frames"),
     log:
@@ -66,7 +57,7 @@ rule mapping_features:
         poses=lambda w: mapping_poses_file(w.sequence),
         segments=lambda w: segments_file(w.sequence),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/semantics/features.npz",
+        semantics_file("{sequence}", "features.npz"),
     params:
         mapping=lambda w: {"features": stage_params("mapping")["features"]},
         felzenszwalb=stage_params("segmentation")["felzenszwalb"],
@@ -87,7 +78,7 @@ rule mapping_room_features:
         store=lambda w: store_dir(w.sequence),
         poses=lambda w: poses_file(w.sequence, "gt"),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/semantics/room_features.npz",
+        semantics_file("{sequence}", "room_features.npz"),
     params:
         features=stage_params("mapping")["features"],
         felzenszwalb=stage_params("segmentation")["felzenszwalb"],
@@ -106,15 +97,15 @@ rule mapping_room_features:
 
 def classifier_features():
     """Every mapping scene's features, then the training rooms' (experiment.classifier_rooms)."""
-    return ([f"{semantics_dir(s)}/features.npz" for s in MAP_SEQUENCES]
-            + [f"{semantics_dir(s)}/room_features.npz" for s in ROOM_SEQUENCES])
+    return ([semantics_file(s, "features.npz") for s in MAP_SEQUENCES]
+            + [semantics_file(s, "room_features.npz") for s in ROOM_SEQUENCES])
 
 
 rule mapping_classifier:
     input:
         features=classifier_features(),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/semantics/classifier.pkl",
+        semantics_file("{sequence}", "classifier.pkl"),
     params:
         scenes=MAP_SEQUENCES + ROOM_SEQUENCES,
         classifier=stage_params("mapping")["classifier"],
@@ -135,7 +126,7 @@ rule mapping_nyu_features:
         mat=MAPPING_CLASSIFIER["nyu_labelled_mat"] or [],
         splits=MAPPING_CLASSIFIER["nyu_splits_mat"] or [],
     output:
-        f"{NYU_DIR}/features.npz",
+        nyu_file("features.npz"),
     params:
         features=stage_params("mapping")["features"],
         felzenszwalb=stage_params("segmentation")["felzenszwalb"],
@@ -154,10 +145,10 @@ rule mapping_nyu_features:
 
 rule mapping_nyu_classifier:
     input:
-        features=f"{NYU_DIR}/features.npz",
+        features=nyu_file("features.npz"),
     output:
-        classifier=f"{NYU_DIR}/classifier.pkl",
-        metrics=f"{NYU_DIR}/test_metrics.json",
+        classifier=nyu_file("classifier.pkl"),
+        metrics=nyu_file("test_metrics.json"),
     params:
         classifier=MAPPING_CLASSIFIER,
         classes=CFG["classes"]["mapping"],
@@ -177,11 +168,11 @@ rule mapping_map:
         store=lambda w: mapping_store_dir(w.sequence),
         poses=lambda w: mapping_poses_file(w.sequence),
         segments=lambda w: segments_file(w.sequence),
-        features=lambda w: f"{semantics_dir(w.sequence)}/features.npz",
+        features=lambda w: semantics_file(w.sequence, "features.npz"),
         classifier=lambda w: scene_classifier(w.sequence),
     output:
-        arrays=f"{RESULTS}/{DATASET}/{{sequence}}/maps/map.npz",
-        metrics=f"{RESULTS}/{DATASET}/{{sequence}}/maps/metrics.json",
+        arrays=map_file("{sequence}", "map.npz"),
+        metrics=map_file("{sequence}", "metrics.json"),
         ply=map_ply(),
         baseline_ply=map_ply(baseline=True),
     params:
@@ -202,7 +193,7 @@ rule mapping_map:
 # paper 2's Table 1 scores the segmentations (segmentation.smk) against the ground truth
 rule mapping_table1:
     input:
-        metrics=[f"{seq_dir(s)}/segments/metrics.json" for s in MAP_SEQUENCES],
+        metrics=[segments_file(s, "metrics", "json") for s in MAP_SEQUENCES],
     output:
         table_files("mapping_table1"),
     params:
@@ -220,8 +211,8 @@ rule mapping_table1:
 
 rule mapping_table2:
     input:
-        metrics=[f"{map_dir(s)}/metrics.json" for s in MAP_SEQUENCES],
-        nyu_test=[f"{NYU_DIR}/test_metrics.json"] if NYU_PROTOCOL else [],
+        metrics=[map_file(s, "metrics.json") for s in MAP_SEQUENCES],
+        nyu_test=[nyu_file("test_metrics.json")] if NYU_PROTOCOL else [],
     output:
         table_files("mapping_table2"),
     params:
@@ -241,7 +232,7 @@ rule mapping_table2:
 
 rule mapping_table3:
     input:
-        metrics=[f"{map_dir(s)}/metrics.json" for s in MAP_SEQUENCES],
+        metrics=[map_file(s, "metrics.json") for s in MAP_SEQUENCES],
     output:
         table_files("mapping_table3"),
     params:
@@ -261,7 +252,7 @@ rule mapping_figure:
     input:
         store=lambda w: mapping_store_dir(w.sequence),
         poses=lambda w: mapping_poses_file(w.sequence),
-        arrays=lambda w: f"{map_dir(w.sequence)}/map.npz",
+        arrays=lambda w: map_file(w.sequence, "map.npz"),
     output:
         report(figure_file("mapping/{sequence}"), caption="../report/figure_mapping.rst",
                category="Paper 2: semantic mapping", subcategory="Semantic maps (Tables 2, 3)"),

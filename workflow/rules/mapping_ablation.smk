@@ -10,9 +10,6 @@ from labelprop.mapping.labelling import FUSIONS
 MAPPING_ABLATION = bool(EXPERIMENT.get("mapping_ablation")) and bool(MAP_SEQUENCES)
 
 
-def ablation_dir(sequence):
-    return f"{map_dir(sequence)}/ablation"
-
 
 def fusion_params():
     """What a scene's fusion depends on: voxel size, pixel stride and depth range."""
@@ -34,11 +31,11 @@ def evidence_params(scores):
 def evidence_inputs(w):
     """The segment maps and features of the asked segmentation (the independent segments live in
     features.npz itself); the classifier only when it scores them."""
-    inputs = {"fused": f"{ablation_dir(w.sequence)}/fused.npz", "features": f"{semantics_dir(w.sequence)}/features.npz"}
+    inputs = {"fused": map_file(w.sequence, "ablation/fused.npz"), "features": semantics_file(w.sequence, "features.npz")}
     if w.segments != "independent":
         inputs["segments"] = segments_file(w.sequence, w.segments)
     if w.segments == "consistent_nocarry":
-        inputs["table"] = f"{semantics_dir(w.sequence)}/features-{w.segments}.npz"
+        inputs["table"] = semantics_file(w.sequence, f"features-{w.segments}.npz")
     if w.scores != "oracle":
         inputs["classifier"] = scene_classifier(w.sequence)
     return inputs
@@ -52,9 +49,9 @@ rule mapping_features_segmentation:
         store=lambda w: mapping_store_dir(w.sequence),
         poses=lambda w: mapping_poses_file(w.sequence),
         segments=lambda w: segments_file(w.sequence, w.segmentation),
-        features=lambda w: f"{semantics_dir(w.sequence)}/features.npz",
+        features=lambda w: semantics_file(w.sequence, "features.npz"),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/semantics/features-{{segmentation}}.npz",
+        semantics_file("{sequence}", "features-{segmentation}.npz"),
     wildcard_constraints:
         segmentation="consistent_nocarry",
     params:
@@ -76,7 +73,7 @@ rule mapping_fused:
         store=lambda w: mapping_store_dir(w.sequence),
         poses=lambda w: mapping_poses_file(w.sequence),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/maps/ablation/fused.npz",
+        map_file("{sequence}", "ablation/fused.npz"),
     params:
         mapping=fusion_params(),
         classes=lambda w: class_set_for(w.sequence),
@@ -95,7 +92,7 @@ rule mapping_evidence:
     input:
         unpack(evidence_inputs),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/maps/ablation/evidence-{{segments}}-{{scores}}.npz",
+        map_file("{sequence}", "ablation/evidence-{segments}-{scores}.npz"),
     wildcard_constraints:
         segments=CELL_WILDCARDS["segments"],
         scores=CELL_WILDCARDS["scores"],
@@ -115,9 +112,9 @@ rule mapping_evidence:
 
 rule mapping_cell:
     input:
-        lambda w: f"{ablation_dir(w.sequence)}/evidence-{w.segments}-{w.scores}.npz",
+        lambda w: map_file(w.sequence, f"ablation/evidence-{w.segments}-{w.scores}.npz"),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/maps/ablation/{{segments}}-{{scores}}-{{fusion}}.json",
+        map_file("{sequence}", "ablation/{segments}-{scores}-{fusion}.json"),
     wildcard_constraints:
         **CELL_WILDCARDS,
     params:
@@ -134,12 +131,12 @@ rule mapping_cell:
 
 
 ABLATION_TABLE = table_files("mapping_table3_ablation")
-ABLATION_EXTRA = [f"{RESULTS}/tables/mapping_table3_ablation_tests.csv", f"{RESULTS}/tables/mapping_table3_ablation_reading.md"]
+ABLATION_EXTRA = [table_file("mapping_table3_ablation_tests", "csv"), table_file("mapping_table3_ablation_reading", "md")]
 
 
 rule mapping_table3_ablation:
     input:
-        cells=[f"{ablation_dir(s)}/{cell_name(*c)}.json" for s in MAP_SEQUENCES for c in cells()],
+        cells=[map_file(s, f"ablation/{cell_name(*c)}.json") for s in MAP_SEQUENCES for c in cells()],
     output:
         ABLATION_TABLE + ABLATION_EXTRA,
     params:

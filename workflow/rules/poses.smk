@@ -19,7 +19,7 @@ rule poses_gt:
     input:
         store=lambda w: store_dir(w.sequence),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/poses/gt.txt",
+        poses_file("{sequence}", "gt"),
     log:
         log_file("poses", "{sequence}-gt"),
     benchmark:
@@ -35,8 +35,8 @@ rule poses_estimate:
     input:
         store=lambda w: store_dir(w.sequence),
     output:
-        poses=f"{RESULTS}/{DATASET}/{{sequence}}/poses/{{method}}.txt",
-        status=f"{RESULTS}/{DATASET}/{{sequence}}/poses/{{method}}.json",
+        poses=poses_file("{sequence}", "{method}"),
+        status=poses_file("{sequence}", "{method}", "json"),
     wildcard_constraints:
         method=POSE_ESTIMATORS,
     params:
@@ -56,10 +56,10 @@ rule poses_estimate:
 rule poses_error:
     input:
         store=lambda w: store_dir(w.sequence),
-        poses=[f"{RESULTS}/{DATASET}/{{sequence}}/poses/{m}.txt" for m in POSES_TABLE_METHODS],
-        status=[f"{RESULTS}/{DATASET}/{{sequence}}/poses/{m}.json" for m in POSES_TABLE_METHODS],
+        poses=[poses_file("{sequence}", m) for m in POSES_TABLE_METHODS],
+        status=[poses_file("{sequence}", m, "json") for m in POSES_TABLE_METHODS],
     output:
-        error=f"{RESULTS}/{DATASET}/{{sequence}}/poses/error.json",
+        error=poses_file("{sequence}", "error", "json"),
         figure=report(trajectory_figure("{sequence}"), caption="../report/figure_trajectory.rst",
                       category="Both papers: camera poses", subcategory="Trajectory error"),
     params:
@@ -78,7 +78,7 @@ rule poses_error:
 
 rule poses_table:
     input:
-        [f"{seq_dir(s)}/poses/error.json" for s in SEQUENCES],
+        [poses_file(s, "error", "json") for s in SEQUENCES],
     output:
         table_files("poses"),
     params:

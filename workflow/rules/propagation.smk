@@ -61,7 +61,7 @@ rule propagate_projection:
         poses=lambda w: poses_file(w.sequence, parse_variant(w.variant)["poses"]),
         superpixels=projection_superpixels,
     output:
-        directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/{{projection_method}}/{{variant}}"),
+        directory(propagated_dir("{sequence}", "{projection_method}", "{variant}")),
     params:
         propagation=projection_params,
         classes=lambda w: class_set_for(w.sequence),
@@ -85,7 +85,7 @@ rule propagate_floor:
         store=lambda w: store_dir(w.sequence),
         split=lambda w: variant_split_file(w.sequence, w.variant),
     output:
-        directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/{{floor_method}}/{{variant}}"),
+        directory(propagated_dir("{sequence}", "{floor_method}", "{variant}")),
     params:
         score_every=stage_params("propagation")["score_every"],
         classes=lambda w: class_set_for(w.sequence),
@@ -111,7 +111,7 @@ rule propagate_superpixel_oracle:
         split=lambda w: split_file(w.sequence),
         superpixels=lambda w: superpixels_dir(w.sequence, w.superpixels),
     output:
-        directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/superpixel_oracle/sp_{{superpixels}}"),
+        directory(propagated_dir("{sequence}", "superpixel_oracle", "sp_{superpixels}")),
     params:
         score_every=stage_params("propagation")["score_every"],
         classes=lambda w: class_set_for(w.sequence),
@@ -152,7 +152,7 @@ rule propagate_optical_flow:
         split=lambda w: variant_split_file(w.sequence, w.variant),
         superpixels=lambda w: superpixels_dir(w.sequence, parse_optical_flow_variant(w.variant)["superpixels"]),
     output:
-        directory(f"{RESULTS}/{DATASET}/{{sequence}}/propagated/optical_flow/{{variant}}"),
+        directory(propagated_dir("{sequence}", "optical_flow", "{variant}")),
     params:
         propagation=optical_flow_params,
         classes=lambda w: class_set_for(w.sequence),

@@ -4,10 +4,6 @@
 REALISM_SEQUENCES = list(ALL_PROP_SPECS)
 
 
-def clean_dir(sequence):
-    return f"{RESULTS}/realism/synthetic_clean/{sequence}"
-
-
 def clean_dataset():
     """The clean world: SyntheticSettings' defaults, only the experiment's image size kept."""
     render = CFG["dataset"]["render"]
@@ -28,7 +24,7 @@ def clean_spec(sequence):
 
 rule render_clean:
     output:
-        directory(f"{RESULTS}/realism/synthetic_clean/{{sequence}}"),
+        directory(clean_dir("{sequence}")),
     params:
         dataset=lambda w: clean_dataset(),
         spec=lambda w: clean_spec(w.sequence),
@@ -49,8 +45,8 @@ rule realism_table:
         stores=[store_dir(s) for s in REALISM_SEQUENCES],
         clean=[clean_dir(s) for s in REALISM_SEQUENCES],
     output:
-        csv=f"{RESULTS}/tables/sensor_realism.csv",
-        md=f"{RESULTS}/tables/sensor_realism.md",
+        csv=table_file("sensor_realism", "csv"),
+        md=table_file("sensor_realism", "md"),
     params:
         realism=stage_params("realism"),
         sequences=REALISM_SEQUENCES,

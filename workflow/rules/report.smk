@@ -36,8 +36,8 @@ rule figure_frames:
 
 rule report_table:
     input:
-        csv=f"{RESULTS}/tables/{{stem}}.csv",
-        md=f"{RESULTS}/tables/{{stem}}.md",
+        csv=table_file("{stem}", "csv"),
+        md=table_file("{stem}", "md"),
     output:
         report(report_table_page(), caption="../report/table.rst",
                category=lambda w: table_entry(w.stem)["category"], subcategory=lambda w: table_entry(w.stem)["subcategory"]),

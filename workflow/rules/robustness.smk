@@ -20,8 +20,8 @@ rule robustness_table:
         splits=[variant_split_file(r["sequence"], r["variant"]) for r in ROBUSTNESS_RUNS],
         spacing_splits=[split_file(j["sequence"], j["setting"]) for j in ROBUSTNESS_SPACING],
     output:
-        csv=f"{RESULTS}/tables/robustness.csv",
-        md=f"{RESULTS}/tables/robustness.md",
+        csv=table_file("robustness", "csv"),
+        md=table_file("robustness", "md"),
     params:
         runs=ROBUSTNESS_RUNS,
         points=ROBUSTNESS_POINTS,
@@ -42,7 +42,7 @@ rule robustness_table:
 
 rule robustness_figure:
     input:
-        f"{RESULTS}/tables/robustness.csv",
+        table_file("robustness", "csv"),
     output:
         report(figure_file("robustness"), caption="../report/figure_robustness.rst",
                category="Paper 1: label propagation", subcategory="Robustness curves"),

@@ -15,9 +15,9 @@ rule segmentation_consistent:
         poses=lambda w: mapping_poses_file(w.sequence),
     output:
         # the controls come from the same per-frame segments; the mapping ablation reads them
-        consistent=f"{RESULTS}/{DATASET}/{{sequence}}/segments/consistent.npz",
-        consistent_nocarry=f"{RESULTS}/{DATASET}/{{sequence}}/segments/consistent_nocarry.npz",
-        independent=f"{RESULTS}/{DATASET}/{{sequence}}/segments/independent.npz",
+        consistent=segments_file("{sequence}", "consistent"),
+        consistent_nocarry=segments_file("{sequence}", "consistent_nocarry"),
+        independent=segments_file("{sequence}", "independent"),
     params:
         segmentation=segmentation_job_params(),
     log:
@@ -36,9 +36,9 @@ rule segmentation_streamgbh:
         store=lambda w: mapping_store_dir(w.sequence),
         consistent=lambda w: segments_file(w.sequence, "consistent"),
     output:
-        segments=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh.npz",
-        segments_total=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh_total.npz",  # level matched on total supervoxels
-        summary=f"{RESULTS}/{DATASET}/{{sequence}}/segments/streamgbh.json",
+        segments=segments_file("{sequence}", "streamgbh"),
+        segments_total=segments_file("{sequence}", "streamgbh_total"),  # level matched on total supervoxels
+        summary=segments_file("{sequence}", "streamgbh", "json"),
     params:
         segmentation=segmentation_job_params(),
     log:
@@ -58,7 +58,7 @@ rule segmentation_metrics:
         poses=lambda w: mapping_poses_file(w.sequence),  # the switch fraction follows 3D points between frames
         **{m: (lambda w, m=m: segments_file(w.sequence, m)) for m in SEGMENTATION_METHODS},
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/segments/metrics.json",
+        segments_file("{sequence}", "metrics", "json"),
     params:
         segmentation=segmentation_job_params(),
     log:
@@ -98,7 +98,7 @@ rule segmentation_levels:
         store=lambda w: mapping_store_dir(w.sequence),
         poses=lambda w: mapping_poses_file(w.sequence),
     output:
-        f"{RESULTS}/{DATASET}/{{sequence}}/segments/levels.json",
+        segments_file("{sequence}", "levels", "json"),
     params:
         segmentation=segmentation_job_params(),
     log:
@@ -117,8 +117,8 @@ LEVEL_CURVE_FIGURE = figure_file("segmentation/level_curve")
 
 rule segmentation_level_curve:
     input:
-        levels=[f"{seq_dir(s)}/segments/levels.json" for s in MAP_SEQUENCES],
-        metrics=[f"{seq_dir(s)}/segments/metrics.json" for s in MAP_SEQUENCES],
+        levels=[segments_file(s, "levels", "json") for s in MAP_SEQUENCES],
+        metrics=[segments_file(s, "metrics", "json") for s in MAP_SEQUENCES],
     output:
         csv=table_files("segmentation_level_curve")[0],
         md=table_files("segmentation_level_curve")[1],

@@ -30,15 +30,9 @@ def segnet_propagated_dir(sequence):
     return propagated_dir(sequence, "projection", default_projection_variant())
 
 
-def segnet_run_dir(trainset, iterations, seed):
-    """One trained model: a training set, its length in iterations and a seed."""
-    return f"{RESULTS}/segnet/{trainset}/it{iterations}/seed{seed}"
-
-
 # Fig. 6's models: GT, GT+Prop-small and GT+Prop-large under the paper's schedule, first seed
 SEGNET_FIGURE_MODELS = [(r["trainset"], r["iterations"], r["seed"]) for r in SEGNET_RUNS
                         if r["schedule"] == "paper" and r["seed"] == SEGNET_SEEDS[0] and r["trainset"] in ("gt", "gt+prop-small", "gt+prop-large")]
-SEGNET_TRAINSETS_FILE = f"{RESULTS}/segnet/trainsets.json"
 SEGNET_FIGURE = figure_file("segnet_fig6")
 
 
@@ -54,7 +48,7 @@ rule segnet_trainsets:
         splits=[split_file(s) for s in SEGNET_TRAIN],
         propagated=[segnet_propagated_dir(s) for s in SEGNET_TRAIN],
     output:
-        SEGNET_TRAINSETS_FILE,
+        segnet_trainsets_file(),
     params:
         segnet=SEGNET_SETS,
     log:
@@ -70,7 +64,7 @@ rule segnet_trainsets:
 
 rule segnet_train:
     input:
-        trainsets=SEGNET_TRAINSETS_FILE,
+        trainsets=segnet_trainsets_file(),
     output:
         model=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/model.pt",
         losses=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/losses.csv",
@@ -78,7 +72,7 @@ rule segnet_train:
         segnet=SEGNET_TRAINING,
         classes=CFG["classes"]["propagation"],
         # not an output: Snakemake would delete it before a rerun, and resuming needs it
-        checkpoints=lambda w: f"{RESULTS}/segnet/checkpoints/{w.trainset}-it{w.iterations}-seed{w.seed}",
+        checkpoints=lambda w: segnet_checkpoint_dir(w.trainset, w.iterations, w.seed),
     threads: SEGNET["num_threads"]
     log:
         log_file("segnet", "train-{trainset}-it{iterations}-seed{seed}"),
@@ -117,14 +111,14 @@ rule segnet_evaluate:
 
 rule propagation_table3:
     input:
-        trainsets=SEGNET_TRAINSETS_FILE,
+        trainsets=segnet_trainsets_file(),
         scores=[f"{segnet_run_dir(*model)}/scores.json" for model in SEGNET_MODELS],
         test_stores=[store_dir(s) for s in SEGNET_TEST],  # the ceiling row reads their annotations
     output:
         *table_files("propagation_table3"),
-        runs=f"{RESULTS}/tables/propagation_table3_runs.csv",
-        tests=f"{RESULTS}/tables/propagation_table3_tests.csv",
-        reading=f"{RESULTS}/tables/propagation_table3_reading.md",
+        runs=table_file("propagation_table3_runs", "csv"),
+        tests=table_file("propagation_table3_tests", "csv"),
+        reading=table_file("propagation_table3_reading", "md"),
     params:
         segnet=SEGNET,
         runs=SEGNET_RUNS,

@@ -7,7 +7,7 @@ from labelprop.summary import key_settings as _key_settings
 def summary_tables(kind):
     """The .csv (or .md, where `all` builds one) of every table the stages build (common.smk)."""
     targets = stage_targets()
-    paths = [f"{RESULTS}/tables/{stem}.{kind}" for stem in table_stems(targets)]
+    paths = [table_file(stem, kind) for stem in table_stems(targets)]
     return paths if kind == "csv" else [p for p in paths if p in targets]
 
 

@@ -5,7 +5,7 @@ rule superpixels:
     input:
         store=lambda w: store_dir(w.sequence),
     output:
-        directory(f"{RESULTS}/{DATASET}/{{sequence}}/superpixels/{{method}}"),
+        directory(superpixels_dir("{sequence}", "{method}")),
     wildcard_constraints:
         method="slic|felzenszwalb|planes",
     params:

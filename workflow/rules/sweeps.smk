@@ -26,8 +26,8 @@ rule sweep_table:
         runs=lambda w: [propagated_dir(j["sequence"], j["method"], j["variant"]) for j in sweep_jobs(w.parameter)],
         splits=lambda w: [variant_split_file(j["sequence"], j["variant"]) for j in sweep_jobs(w.parameter)],
     output:
-        csv=f"{RESULTS}/tables/sweep_{{parameter}}.csv",
-        md=f"{RESULTS}/tables/sweep_{{parameter}}.md",
+        csv=table_file("sweep_{parameter}", "csv"),
+        md=table_file("sweep_{parameter}", "md"),
     params:
         runs=lambda w: sweep_jobs(w.parameter),
         sequences=PROP_SEQUENCES,
@@ -47,7 +47,7 @@ rule sweep_table:
 
 rule sweep_figure:
     input:
-        f"{RESULTS}/tables/sweep_{{parameter}}.csv",
+        table_file("sweep_{parameter}", "csv"),
     output:
         report(figure_file("sweeps/{parameter}"), caption="../report/sweep_figure.rst",
                category="Paper 1: label propagation", subcategory="Parameter sweeps"),
