@@ -1,12 +1,11 @@
 """Rule figure_propagation: Fig. 4-style strip for one test sequence."""
 
-import json
-
 from labelprop.classes import ClassSet
 from labelprop.figures.propagation import propagation_figure
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
+from labelprop.split import read_split
 
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)
@@ -14,5 +13,5 @@ with log_to(snakemake.log[0]):
     runs = {
         name: PropagatedLabels(path, store.size) for name, path in zip(snakemake.params.methods, snakemake.input.runs)
     }
-    evaluate = json.loads(open(snakemake.input.split).read())["evaluate"]
+    evaluate = read_split(snakemake.input.split)["evaluate"]
     propagation_figure(store, classes, runs, evaluate, snakemake.params.frames, snakemake.output[0])
