@@ -1,4 +1,4 @@
-"""Copy the run's `results/summary.md` into the README's marked results block.
+"""Copy a generated page (the run's `results/summary.md`, a reading) into a marked docs block.
 
     python -m labelprop.docs_block [--summary results/summary.md] [--readme README.md] [--check]
 

@@ -5,7 +5,7 @@
 The default run maps 150-frame scenes at keyframes chosen by motion, on visual odometry with
 gravity and floor estimated from the data (the paper's regime); experiment=mapping_gt_poses
 replaces the poses and world frame by the truth, experiment=mapping_consecutive maps every
-frame of 40 consecutive ones. Writes a Markdown section (the README's generated `mapping_runs`
+frame of 40 consecutive ones. Writes a Markdown section (docs/mapping.md's generated `mapping_runs`
 block): one column per run, one row per headline number. Every number is read from the runs'
 CSV tables; a run whose tables are missing is named with the command that makes them.
 """

@@ -165,7 +165,7 @@ def write_speed_table(results: Path) -> Path:
 
 
 def run_sentence(table: pd.DataFrame, span: float, results_name: str) -> str:
-    """One line for the README: the run's wall time and its three largest costs."""
+    """One line for the README and docs/running.md: the run's wall time and its three largest costs."""
     top = ", ".join(f"{r.stage} {r.method} {r.seconds:.0f} s" for r in table.head(3).itertuples())
     return (
         f"Time of the run in `{results_name}/`, measured: {int(table['jobs'].sum())} jobs, "

@@ -2,7 +2,7 @@
 
     python -m labelprop.world_comparison --clean results_clean --realistic results [--out FILE]
 
-Writes a Markdown section (for the README's generated `worlds` block): Table II's mean rows of
+Writes a Markdown section (for docs/results.md's generated `worlds` block): Table II's mean rows of
 both runs side by side with the difference, and the realistic run's sensor realism table. Every
 number is read from the runs' CSV/Markdown tables; nothing is typed.
 """

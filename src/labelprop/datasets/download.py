@@ -33,7 +33,7 @@ def _open(url: str, timeout: float):
         reason = getattr(exc, "reason", exc)
         raise DownloadError(
             f"cannot download {url}: {reason}. Are you offline? Download the data by hand into dataset.root "
-            f"(see the README, Real datasets), or set dataset.download_url"
+            f"(see docs/data.md, Real datasets), or set dataset.download_url"
         ) from exc
 
 

@@ -1,6 +1,6 @@
 """Table II read aloud: the mean rows with their intervals, which claims hold, and where the
 remaining error is, as one short Markdown page (`tables/propagation_table2_reading.md`) that
-`make docs` copies into the README. Every number and every verdict is computed here from the
+`make docs` copies into docs/propagation.md. Every number and every verdict is computed here from the
 tables of the run, so the prose cannot drift from them.
 """
 

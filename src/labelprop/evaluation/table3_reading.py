@@ -1,6 +1,6 @@
 """Table III read aloud: the sets' sizes beside the paper's, the mean and spread over seeds under
 both schedules, and each claim of paper 1 with its paired test, as one short Markdown page
-(`tables/propagation_table3_reading.md`) that `make docs` copies into the README. Every number
+(`tables/propagation_table3_reading.md`) that `make docs` copies into docs/segnet.md. Every number
 and verdict is computed here from the run's tables, so the prose cannot drift from them.
 """
 

@@ -1,6 +1,6 @@
 """Chain frame-to-frame estimates into a trajectory, with the bad-input rule shared by every method.
 
-Rule for frames that cannot be tracked (documented in the README, Camera poses): a frame with too
+Rule for frames that cannot be tracked (documented in docs/poses.md): a frame with too
 little valid depth, a frame identical to the previous one (a repeated sensor frame), or a frame
 that neither the method nor its fallback can register (or whose motion is implausible at
 sensor rate) gets the constant-velocity guess, i.e. the previous frame's motion applied once

@@ -36,7 +36,7 @@ FEATURE_GROUPS = (
     ("orientation_histogram", 6),
     ("laplacian", 1),
 )
-"""(name, width) of every feature group, in column order (the README's mapping section explains each)."""
+"""(name, width) of every feature group, in column order (docs/mapping.md explains each)."""
 
 N_FEATURES = sum(width for _, width in FEATURE_GROUPS)
 HIST_BINS = 5  # bins of the normal and colour-channel histograms
