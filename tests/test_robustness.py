@@ -152,7 +152,7 @@ CONFIG = {"translation_cm": [0, 5], "rotation_deg": [0, 2], "shift_px": [0, 4], 
 
 
 def test_points_share_the_default_run_and_optical_flow_is_a_reference():
-    points = robustness_points(RUNS, CONFIG, default_ratio=0.75)
+    points = robustness_points(RUNS, CONFIG, split_ratio=0.75)
     by = {(p["axis"], p["method"], p["setting"]): p for p in points}
     assert by[("pose translation", "projection", 0)]["variant"] == BASE
     assert by[("pose rotation", "projection_refined", 2)]["variant"] == BASE + "-noise0cm2deg"
@@ -190,7 +190,7 @@ def _records(points: list[dict]) -> list[dict]:
 
 
 def test_table_means_sequences_with_intervals_per_point():
-    points = robustness_points(RUNS, {"translation_cm": [0, 5], "keyframe_ratio": [0.5, 0.75]}, default_ratio=0.75)
+    points = robustness_points(RUNS, {"translation_cm": [0, 5], "keyframe_ratio": [0.5, 0.75]}, split_ratio=0.75)
     table = robustness_table(_records(points), points, ["unknown", "wall", "floor"], {0.5: 1.5, 0.75: 0.75})
     projection = table[(table["axis"] == "pose translation") & (table["method"] == "projection")]
     assert projection["value"].tolist() == [0.0, 5.0]
@@ -220,7 +220,7 @@ def test_keyframe_spacing_is_the_mean_gap():
 
 
 def test_figure_has_one_panel_per_axis_and_protocol(tmp_path):
-    points = robustness_points(RUNS, CONFIG, default_ratio=0.75)
+    points = robustness_points(RUNS, CONFIG, split_ratio=0.75)
     records = _records(points)
     records += [{**r, "protocol": "dense"} for r in records]
     table = robustness_table(records, points, ["unknown", "wall", "floor"], {0.5: 1.5, 0.75: 0.75})

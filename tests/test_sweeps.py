@@ -51,7 +51,7 @@ def test_sweep_runs_cover_every_method_and_reuse_the_default_split():
     points = sweep_runs(RUNS, "potts", [0, 0.5, 1, 2.5, 5, 10])
     assert len(points) == 12 and {p["method"] for p in points} == set(RUNS)
     assert [p["variant"] for p in points if p["value"] == 2.5] == list(RUNS.values())
-    ratios = sweep_runs(RUNS, "keyframe_ratio", [0.25, 0.75], ["projection"], default_ratio=0.75)
+    ratios = sweep_runs(RUNS, "keyframe_ratio", [0.25, 0.75], ["projection"], split_ratio=0.75)
     assert [p["variant"] for p in ratios] == [RUNS["projection"] + "-kf0.25", RUNS["projection"]]
     with pytest.raises(ValueError, match="segnet"):
         sweep_runs(RUNS, "potts", [1], ["segnet"])

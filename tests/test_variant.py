@@ -12,6 +12,7 @@ from labelprop.propagation.variant import (
     variant_name,
     with_keyframe_ratio,
     with_potts,
+    with_split_ratio,
 )
 
 VALUES = {
@@ -52,3 +53,9 @@ def test_rewriting_changes_only_the_named_values_of_any_method():
         rewritten(flow, shift_px=2)
     with pytest.raises(ValueError, match="follows no scheme"):
         method_of("potts2.5")
+
+
+def test_the_split_ratio_itself_is_the_default_run():
+    base = variant_name("optical_flow", VALUES["optical_flow"])
+    assert with_split_ratio(base, 0.75, 0.75) == base
+    assert with_split_ratio(base, 0.5, 0.75) == base + "-kf0.5" == with_split_ratio(base, 0.5, None)

@@ -21,7 +21,7 @@ import numpy as np
 import pandas as pd
 
 from labelprop.evaluation.table2 import SUMMARY_METRICS, propagation_table
-from labelprop.propagation.variant import with_depth_shift, with_keyframe_ratio, with_pose_noise
+from labelprop.propagation.variant import with_depth_shift, with_pose_noise, with_split_ratio
 
 METHODS = ("projection", "projection_refined", "optical_flow")
 PROTOCOLS = ("keyframes", "dense")  # the paper's first, as Table II lists them
@@ -41,12 +41,12 @@ PERTURB = {
 }
 
 
-def robustness_points(runs: dict[str, str], config: dict, default_ratio: float | None = None) -> list[dict]:
+def robustness_points(runs: dict[str, str], config: dict, split_ratio: float | None = None) -> list[dict]:
     """One {axis, unit, setting, method, variant, reference} per method of METHODS and value of
     each non-empty list of `config` (experiment.robustness); `runs`: method -> default variant.
 
     setting is the configured value (a ratio on the keyframe axis, None for a reference run);
-    a keyframe ratio equal to `default_ratio` (split.ratio) is the default variant itself."""
+    a keyframe ratio equal to `split_ratio` (split.ratio) is the default variant itself."""
     missing = [m for m in METHODS if m not in runs]
     if missing:
         raise ValueError(
@@ -60,8 +60,8 @@ def robustness_points(runs: dict[str, str], config: dict, default_ratio: float |
         for method in METHODS if values else ():
             if key == "keyframe_ratio":
                 for value in values:
-                    ratio = None if default_ratio is not None and abs(value - default_ratio) < 1e-12 else float(value)
-                    points.append(_point(axis, unit, float(value), method, with_keyframe_ratio(runs[method], ratio)))
+                    variant = with_split_ratio(runs[method], float(value), split_ratio)
+                    points.append(_point(axis, unit, float(value), method, variant))
             elif method in READS_NEITHER_POSES_NOR_DEPTH:
                 points.append(_point(axis, unit, None, method, runs[method], reference=True))
             else:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import pandas as pd
 
-from labelprop.propagation.variant import rewritten, with_keyframe_ratio, with_potts
+from labelprop.propagation.variant import rewritten, with_potts, with_split_ratio
 
 PARAMETERS = {
     "potts": "Potts weight b",
@@ -24,11 +24,11 @@ def sweep_runs(
     parameter: str,
     values: list[float],
     methods: list[str] | None = None,
-    default_ratio: float | None = None,
+    split_ratio: float | None = None,
 ) -> list[dict]:
     """One {method, variant, value} per method of `runs` (method -> default variant) and value.
 
-    A keyframe ratio equal to `default_ratio` (split.ratio) is the method's default run itself,
+    A keyframe ratio equal to `split_ratio` (split.ratio) is the method's default run itself,
     so the sweep reuses it instead of computing it twice."""
     if parameter not in PARAMETERS:
         raise ValueError(f"unknown sweep parameter {parameter!r}; known: {sorted(PARAMETERS)}")
@@ -47,8 +47,7 @@ def sweep_runs(
             if parameter == "potts":
                 variant = with_potts(runs[method], float(value))
             else:
-                ratio = None if default_ratio is not None and abs(value - default_ratio) < 1e-12 else float(value)
-                variant = with_keyframe_ratio(runs[method], ratio)
+                variant = with_split_ratio(runs[method], float(value), split_ratio)
             out.append({"method": method, "variant": variant, "value": float(value)})
     return out
 

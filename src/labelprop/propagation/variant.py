@@ -201,6 +201,13 @@ def with_keyframe_ratio(variant: str, ratio: float | None) -> str:
     return f"{base}-kf{ratio:g}"
 
 
+def with_split_ratio(variant: str, ratio: float, split_ratio: float | None) -> str:
+    """The variant propagating from the split of `ratio`; at `split_ratio` (split.ratio) that is
+    the default run itself, without a -kf suffix, so sweeps and curves reuse it."""
+    same = split_ratio is not None and abs(ratio - split_ratio) < 1e-12
+    return with_keyframe_ratio(variant, None if same else float(ratio))
+
+
 def with_potts(variant: str, potts: float) -> str:
     """The variant with Potts weight b = `potts` (every method's scheme has a potts value)."""
     return rewritten(variant, potts=float(potts))
