@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from labelprop.config.mapping import MappingCrfConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.mapping_ablation import (
     CEILING,
@@ -29,15 +30,7 @@ from labelprop.mapping.fusion import FusedPixels
 from labelprop.mapping.labelling import FUSIONS, label_voxels, unary_energy, voxel_accuracy
 from labelprop.semantics.sequence import SegmentTable
 
-CRF = {
-    "iterations": 5,
-    "appearance_weight": 5.0,
-    "appearance_theta_m": 0.2,
-    "appearance_theta_color": 20.0,
-    "smoothness_weight": 3.0,
-    "smoothness_theta_m": 0.08,
-    "probability_floor": 1e-4,
-}
+CRF = vars(MappingCrfConfig())  # the schema's defaults
 
 
 def two_voxel_fusion() -> FusedPixels:

@@ -16,10 +16,9 @@ import argparse
 import sys
 from pathlib import Path
 
-import pandas as pd
-
 from labelprop.docs_block import emit_section
 from labelprop.errors import InputError
+from labelprop.summary import markdown_rows, read_csv_text
 
 PROVENANCE = ("- experiment:", "- code:")
 """The lines of the summary page that say which run and which commit the numbers come from."""
@@ -27,20 +26,15 @@ PROVENANCE = ("- experiment:", "- code:")
 PROTOCOL = "keyframes"  # Table II's protocol on the front page (paper 1's); docs/propagation.md has both
 
 
-def _read(path: Path) -> pd.DataFrame:
-    """The table's cells as the CSV spells them: the front page never re-rounds a number."""
+def _rows(path: Path, key: str, keep: tuple[str, ...], columns: list[str]) -> list[list[str]]:
+    """`columns` of the rows whose `key` column reads one of `keep`, as the CSV spells them: the
+    front page never re-rounds a number."""
     try:
-        return pd.read_csv(path, dtype=str, keep_default_na=False)
+        header, rows = read_csv_text(path)
+        at = [header.index(c) for c in [key, *columns]]
     except (OSError, ValueError) as exc:
         raise InputError(path, f"unreadable table ({exc}); rerun the workflow (make reproduce)") from exc
-
-
-def _table(columns: list[str], rows: list[list[str]]) -> list[str]:
-    return [
-        "| " + " | ".join(columns) + " |",
-        "|" + "---|" * len(columns),
-        *("| " + " | ".join(r) + " |" for r in rows),
-    ]
+    return [[row[k] for k in at[1:]] for row in rows if row[at[0]] in keep]
 
 
 def _reading(path: Path, start: str | None = None, stop: str | None = None) -> list[str]:
@@ -99,38 +93,34 @@ def paper2_lines(tables: Path) -> list[str]:
     lines = []
     table1 = tables / "mapping_table1.csv"
     if table1.is_file():
-        means = _read(table1)
         columns = ["method", "ue_3d", "ue_3d_median", "mean_segment_frames", "switch_fraction", "segments_total"]
-        rows = means.loc[means["scene"] == "mean", columns].values.tolist()
+        rows = _rows(table1, "scene", ("mean",), columns)
         lines += [
             "**Paper 2, Table 1**: segmentations, mean over the scenes ([docs/segmentation.md](docs/segmentation.md)).",
             "",
-            *_table(
+            *markdown_rows(
                 ["method", "3D undersegmentation", "median", "frames a segment lives", "switch fraction", "segments"],
                 rows,
-            ),  # fmt: skip
+            ),
             "",
         ]
     table2 = tables / "mapping_table2.csv"
     if table2.is_file():
-        scores = _read(table2)
-        rows = scores.loc[scores["class"].isin(["per-pixel", "per-class"]), ["class", "ours", "paper"]].values.tolist()
+        rows = _rows(table2, "class", ("per-pixel", "per-class"), ["class", "ours", "paper"])
         lines += [
             "**Paper 2, Table 2**: the segment classifier, leave one scene out, in % "
             "([docs/mapping.md](docs/mapping.md)).",
             "",
-            *_table(["", "ours", "paper 2"], rows),
+            *markdown_rows(["", "ours", "paper 2"], rows),
             "",
         ]
     table3 = tables / "mapping_table3.csv"
     if table3.is_file():
-        accuracy = _read(table3)
-        columns = ["baseline", "ours", "paper_baseline", "paper_ours"]
-        rows = accuracy.loc[accuracy["scene"] == "average", columns].values.tolist()
+        rows = _rows(table3, "scene", ("average",), ["baseline", "ours", "paper_baseline", "paper_ours"])
         lines += [
             "**Paper 2, Table 3**: voxel accuracy of the map, mean over the scenes, in %.",
             "",
-            *_table(["majority vote", "dense CRF (ours)", "paper 2: vote", "paper 2: dense CRF"], rows),
+            *markdown_rows(["majority vote", "dense CRF (ours)", "paper 2: vote", "paper 2: dense CRF"], rows),
             "",
         ]
     ablation = tables / "mapping_table3_ablation_reading.md"

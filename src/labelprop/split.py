@@ -15,11 +15,11 @@ from __future__ import annotations
 import json
 import math
 import zlib
-from pathlib import Path
 
 import numpy as np
 
 from labelprop.errors import InputError
+from labelprop.io.artifacts import read_json
 from labelprop.io.atomic import atomic_write_text
 
 
@@ -54,11 +54,7 @@ def write_split(path, split: dict) -> None:
 
 def read_split(path) -> dict:
     """A split file written by `write_split`; InputError naming the file when it is not one."""
-    path = Path(path)
-    try:
-        split = json.loads(path.read_text())
-    except (OSError, json.JSONDecodeError) as exc:
-        raise InputError(path, f"cannot read the keyframe split ({exc}); rerun the split rule") from exc
+    split = read_json(path, "keyframe split", "split")
     missing = [k for k in ("propagate", "evaluate") if k not in split]
     if missing:
         raise InputError(path, f"keyframe split lacks {missing}; rerun the split rule")

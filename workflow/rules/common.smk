@@ -218,8 +218,8 @@ def stage_targets():
 
 def table_stems(targets):
     """Stems of the tables among `targets` (results/tables/<stem>.csv)."""
-    prefix, suffix = table_file("", "csv").split(".csv")[0], ".csv"
-    return sorted({t[len(prefix) : -len(suffix)] for t in targets if t.startswith(prefix) and t.endswith(suffix)})
+    prefix = table_file("", "csv").removesuffix(".csv")
+    return sorted({t[len(prefix) : -len(".csv")] for t in targets if t.startswith(prefix) and t.endswith(".csv")})
 
 
 def report_targets():

@@ -8,7 +8,7 @@ def summary_tables(kind):
     """The .csv (or .md, where `all` builds one) of every table the stages build (common.smk)."""
     targets = stage_targets()
     paths = [table_file(stem, kind) for stem in table_stems(targets)]
-    return paths if kind == "csv" else [p for p in paths if p in targets]
+    return paths if kind == "csv" else sorted(set(paths) & set(targets))
 
 
 rule summary:

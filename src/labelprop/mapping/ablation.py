@@ -19,9 +19,9 @@ from __future__ import annotations
 import numpy as np
 
 from labelprop.mapping.evidence import EvidenceAccumulator, VoxelEvidence
-from labelprop.mapping.fusion import FusedPixels, fuse_frames
+from labelprop.mapping.fusion import FusedPixels
 from labelprop.mapping.labelling import FUSIONS
-from labelprop.mapping.semantic_map import table_scores, voxel_truth_votes
+from labelprop.mapping.semantic_map import fuse_scene, table_scores, voxel_truth_votes
 from labelprop.mapping.vote import majority_vote
 from labelprop.semantics.sequence import SegmentTable
 from labelprop.semantics.transfer import transfer_sequence
@@ -84,15 +84,7 @@ def segment_scores(
 def fuse_with_truth(store, poses: dict, params: dict, n_classes: int) -> tuple[FusedPixels, np.ndarray]:
     """The scene's fusion (as mapping_map does) and each voxel's truth: what every evidence file of
     the scene shares, so the frames are read once per scene, not once per evidence file."""
-    frames = ((store.color(f), store.depth_m(f), poses[f]) for f in store.frame_ids)
-    fused = fuse_frames(
-        frames,
-        store.intrinsics,
-        params["voxel_size"],
-        params["pixel_stride"],
-        params["features"]["min_depth_m"],
-        params["features"]["max_depth_m"],
-    )
+    fused = fuse_scene(store, poses, params)
     if not store.meta.has_gt:
         return fused, np.zeros(fused.n_voxels, np.int64)
     truth_votes = np.zeros((fused.n_voxels, n_classes), np.int64)

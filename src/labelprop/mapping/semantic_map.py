@@ -64,6 +64,19 @@ def voxel_truth_votes(fused: FusedPixels, index: int, gt: np.ndarray, n_classes:
     )
 
 
+def fuse_scene(store, poses: dict, params: dict) -> FusedPixels:
+    """Every frame of a scene fused into the map's voxels with the `mapping` config's voxel size,
+    pixel stride and depth range; the frames are read one at a time, never all held at once."""
+    return fuse_frames(
+        ((store.color(f), store.depth_m(f), poses[f]) for f in store.frame_ids),
+        store.intrinsics,
+        params["voxel_size"],
+        params["pixel_stride"],
+        params["features"]["min_depth_m"],
+        params["features"]["max_depth_m"],
+    )
+
+
 def build_maps(
     store,
     poses: dict,
@@ -90,15 +103,7 @@ def build_maps(
         params["transfer"]["c"],
     )
 
-    frames = [(store.color(f), store.depth_m(f), poses[f]) for f in store.frame_ids]
-    fused = fuse_frames(
-        frames,
-        store.intrinsics,
-        params["voxel_size"],
-        params["pixel_stride"],
-        params["features"]["min_depth_m"],
-        params["features"]["max_depth_m"],
-    )
+    fused = fuse_scene(store, poses, params)
     floor = params["crf"]["probability_floor"]
     baseline_evidence = EvidenceAccumulator(fused, n_labels, floor)
     ours_evidence = EvidenceAccumulator(fused, n_labels, floor)

@@ -68,7 +68,7 @@ SCHEMES = {
             "noise{translation_cm}cm{rotation_deg}deg",
             {"translation_cm": float, "rotation_deg": float},
             {"translation_cm": 0.0, "rotation_deg": 0.0},
-        ),  # fmt: skip
+        ),
         Token("shift{shift_px}px", {"shift_px": int}, {"shift_px": 0}),
     ),
     "optical_flow": (
@@ -95,21 +95,21 @@ class VariantFields(dict):
         return self[key] if key in self or key in self.defaults else default
 
 
-def _compiled(method: str) -> re.Pattern:
-    tokens = SCHEMES[method]
-    parts = "".join(
-        f"(?:-{t.regex()})?" if t.optional else ("-" if k else "") + t.regex() for k, t in enumerate(tokens)
+def _joined(method: str, part, optional: str) -> str:
+    """The scheme's tokens, each as `part(token)`, joined by `-`; an optional one wrapped in
+    `optional` (which brings its own `-`)."""
+    return "".join(
+        optional.format(part(t)) if t.optional else ("-" if k else "") + part(t) for k, t in enumerate(SCHEMES[method])
     )
-    return re.compile(f"^{parts}$")
 
 
-PATTERNS = {method: _compiled(method) for method in SCHEMES}
+PATTERNS = {method: re.compile("^" + _joined(method, Token.regex, "(?:-{})?") + "$") for method in SCHEMES}
+TYPES = {method: {k: t for token in tokens for k, t in token.types.items()} for method, tokens in SCHEMES.items()}
+DEFAULTS = {method: {k: d for token in tokens for k, d in token.defaults.items()} for method, tokens in SCHEMES.items()}
 
 
 def usage(method: str) -> str:
-    return "".join(
-        f"[-{t.usage()}]" if t.optional else ("-" if k else "") + t.usage() for k, t in enumerate(SCHEMES[method])
-    )
+    return _joined(method, Token.usage, "[-{}]")
 
 
 def variant_name(method: str, values: dict) -> str:
@@ -128,9 +128,8 @@ def parse(method: str, variant: str) -> VariantFields:
     match = PATTERNS[method].match(split_keyframe_ratio(variant)[0])
     if not match:
         raise ValueError(f"variant {variant!r} does not read {usage(method)}")
-    types = {k: t for token in SCHEMES[method] for k, t in token.types.items()}
-    values = VariantFields((k, types[k](v)) for k, v in match.groupdict().items() if v is not None)
-    values.defaults = {k: d for token in SCHEMES[method] for k, d in token.defaults.items()}
+    values = VariantFields((k, TYPES[method][k](v)) for k, v in match.groupdict().items() if v is not None)
+    values.defaults = DEFAULTS[method]
     return values
 
 
@@ -149,7 +148,7 @@ def rewritten(variant: str, **changes) -> str:
     base, ratio = split_keyframe_ratio(variant)
     method = method_of(base)
     fields = parse(method, base)
-    unknown = sorted(set(changes) - {k for token in SCHEMES[method] for k in token.types})
+    unknown = sorted(set(changes) - set(TYPES[method]))
     if unknown:
         raise ValueError(f"variant {variant!r} ({method}) has no {', '.join(unknown)} to change")
     name = variant_name(method, {**fields, **changes})

@@ -245,15 +245,20 @@ def write_segment_table(path: str | Path, table: SegmentTable) -> None:
     atomic_savez(path, frame=table.frame, id=table.segment_id, features=table.features, gt=table.gt, key=table.key)
 
 
-def read_segment_table(path: str | Path) -> SegmentTable:
-    with open_artifact(path, "segment feature file", "mapping_features_segmentation") as data:
-        table = SegmentTable(data["frame"], data["id"], data["features"], data["gt"], data["key"])
+def _check_width(path, table: SegmentTable, rule: str, name: str = "") -> None:
+    """InputError when a feature file holds another feature layout than this code's N_FEATURES."""
     if table.features.ndim != 2 or table.features.shape[1] != N_FEATURES:
         raise InputError(
             path,
-            f"features have shape {table.features.shape}, expected (*, {N_FEATURES}): "
-            "re-run mapping_features_segmentation",
+            f"{name + ' ' if name else ''}features have shape {table.features.shape}, expected (*, {N_FEATURES}): "
+            f"re-run {rule}",
         )
+
+
+def read_segment_table(path: str | Path) -> SegmentTable:
+    with open_artifact(path, "segment feature file", "mapping_features_segmentation") as data:
+        table = SegmentTable(data["frame"], data["id"], data["features"], data["gt"], data["key"])
+    _check_width(path, table, "mapping_features_segmentation")
     return table
 
 
@@ -271,10 +276,5 @@ def read_features(path: str | Path) -> SequenceFeatures:
         }
         result = SequenceFeatures(tables, data["independent_labels"], float(data["floor_height"]))
     for name, table in result.tables.items():
-        if table.features.ndim != 2 or table.features.shape[1] != N_FEATURES:
-            raise InputError(
-                path,
-                f"{name} features have shape {table.features.shape}, expected (*, {N_FEATURES}): "
-                "re-run mapping_features",
-            )
+        _check_width(path, table, "mapping_features", name)
     return result
