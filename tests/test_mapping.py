@@ -11,7 +11,7 @@ import pytest
 
 from labelprop.errors import InputError
 from labelprop.evaluation.mapping_table2 import class_precision, pixel_accuracy, table2
-from labelprop.evaluation.mapping_table3 import table3
+from labelprop.evaluation.mapping_table3 import claim, table3
 from labelprop.figures.maps import look_at, render_points
 from labelprop.geometry import Intrinsics
 from labelprop.mapping.dense_crf import _spread_bits, dense_crf, mean_field, morton_order
@@ -185,6 +185,24 @@ def test_table2_precision_by_hand():
     assert frame["class"].tolist() == ["wall", "floor", "per-pixel", "per-class"]
     assert frame.loc[0, "ours"] == pytest.approx(100 * 16 / (16 + 4 + 8 + 18))
     assert frame.loc[2, "paper"] == 73.45 and frame.loc[0, "paper"] == 73.69
+
+
+def test_table3_carries_floor_oracle_ceiling_interval_and_the_claim():
+    rows = [
+        {"scene": s, "paper_scene": s, "baseline": b, "ours": o, "oracle": 0.95, "truth_counts": counts, "voxels": 10}
+        for s, b, o, counts in (
+            ("scene1", 0.8, 0.9, [5, 6, 2, 2]),  # elsewhere class 2 leads (10 voxels): floor 2 / 10 known
+            ("scene2", 0.6, 0.7, [0, 1, 9, 0]),  # elsewhere class 3 leads (9): floor 0 / 10
+            ("scene3", 0.7, 0.8, [0, 2, 1, 7]),  # elsewhere class 2 leads (11): floor 1 / 10
+        )
+    ]
+    frame = table3(rows)
+    assert frame["floor"].tolist()[:3] == pytest.approx([20.0, 0.0, 10.0])
+    average = frame.iloc[-1]
+    assert average["ceiling_oracle"] == pytest.approx(95.0) and average["gain"] == pytest.approx(10.0)
+    assert average["ours_ci_low"] < average["ours"] < average["ours_ci_high"]
+    assert average["gain_ci_low"] == pytest.approx(10.0) and average["gain_ci_high"] == pytest.approx(10.0)  # one gain
+    assert "ours beats the baseline: +10.0 points" in claim(frame) and "**holds**" in claim(frame)
 
 
 def test_table3_average_row():

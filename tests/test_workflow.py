@@ -244,6 +244,9 @@ def test_mapping_ablation_cells_match_table3_and_each_switch_reruns_only_its_cel
         cells.loc[("consistent", "oracle", "vote"), "scene1"]
         >= cells["scene1"].drop(index=[c for c in cells.index if c[1] == "oracle"]).max()
     )
+    assert cells.loc[("consistent", "oracle", "vote"), "scene1"] == pytest.approx(
+        table3.loc["scene1", "ceiling_oracle"], abs=1e-3
+    )  # Table 3's ceiling is the ablation's oracle cell
     assert len(pd.read_csv(tables / "mapping_table3_ablation_tests.csv")) == 9
 
     crf = snakemake(

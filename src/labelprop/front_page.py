@@ -116,13 +116,26 @@ def paper2_lines(tables: Path) -> list[str]:
         ]
     table3 = tables / "mapping_table3.csv"
     if table3.is_file():
-        rows = _rows(table3, "scene", ("average",), ["baseline", "ours", "paper_baseline", "paper_ours"])
+        header = read_csv_text(table3)[0]
+        bounded = "ceiling_oracle" in header
+        columns = ["floor", "baseline", "ours", "ceiling_oracle"] if bounded else ["baseline", "ours"]
+        rows = _rows(table3, "scene", ("average",), columns + ["paper_baseline", "paper_ours"])
         lines += [
             "**Paper 2, Table 3**: voxel accuracy of the map, mean over the scenes, in %.",
             "",
-            *markdown_rows(["majority vote", "dense CRF (ours)", "paper 2: vote", "paper 2: dense CRF"], rows),
+            *markdown_rows(
+                (["floor"] if bounded else [])
+                + ["majority vote", "dense CRF (ours)"]
+                + (["ceiling (ORACLE: segments given their true class)"] if bounded else [])
+                + ["paper 2: vote", "paper 2: dense CRF"],
+                rows,
+            ),
             "",
         ]
+        markdown = table3.with_suffix(".md")
+        if markdown.is_file():
+            lines += [line for line in markdown.read_text().splitlines() if line.startswith("Paper 2's claim")]
+            lines += [""]
     ablation = tables / "mapping_table3_ablation_reading.md"
     if ablation.is_file():
         lines += [

@@ -1,6 +1,6 @@
 """Rule mapping_table3: paper 2's Table 3 (semantic map accuracy, majority vote vs dense CRF)."""
 
-from labelprop.evaluation.mapping_table3 import table3
+from labelprop.evaluation.mapping_table3 import claim, table3
 from labelprop.io.artifacts import read_json
 from labelprop.logs import log_to
 from labelprop.tables import write_table
@@ -16,8 +16,9 @@ with log_to(snakemake.log[0]) as log:
             m["crf_seconds"],
             m["voxels"],
         )
+    table = table3(rows)
     write_table(
-        table3(rows),
+        table,
         snakemake.output[0],
         snakemake.output[1],
         title="Table 3: semantic mapping accuracy in % (paper 2)",
@@ -25,5 +26,8 @@ with log_to(snakemake.log[0]) as log:
         "pixels fused into it; unknown voxels left out). baseline: independent segments + SVM, majority vote; "
         "ours: consistent segments + semantic transfer, dense CRF. The dense CRF's time per map is in the "
         "mapping_map log and benchmark, not here (tables of two identical runs are byte-identical). "
-        "paper_*: paper 2's NYU v2 scenes.",
+        "paper_*: paper 2's NYU v2 scenes. floor: every voxel labelled with the class most frequent among the "
+        "other scenes' voxels. ceiling_oracle (ORACLE, reads the ground truth): the consistent segments, each given "
+        "its true majority class, fused by majority vote. *_ci_low / *_ci_high: 95 % t-interval of the average over "
+        "the scenes.\n\n" + claim(table),
     )

@@ -1,6 +1,12 @@
 """Paper 2, Table 3: accuracy of the semantic map's voxel labels per scene, majority vote
 (baseline) against the dense CRF (ours), with an average row and paper 2's numbers.
 
+Beside them, when the maps' metrics carry them: a floor (every voxel labelled with the class most
+frequent among the other scenes' voxels) and a ceiling, an ORACLE that reads the ground truth
+(the consistent segments, each given its true majority class, fused by majority vote); the
+average row carries the 95 % t-interval of each mean over the scenes, and `claim` tests paper
+2's claim that ours beats the baseline, scene against scene.
+
 No timings: two runs of the same config give byte-identical tables, so the dense CRF's time
 stays in the mapping_map log, metrics.json and the rule's benchmark file."""
 
@@ -9,35 +15,62 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from labelprop.evaluation.mapping_ablation import floor_accuracies
+from labelprop.evaluation.paired import TEST_NAME, claim_verdict, paired_t
 from labelprop.paper_numbers import PAPER2_TABLE3, PAPER2_TABLE3_AVERAGE
+
+BOUNDS = ("floor", "ceiling_oracle")
+INTERVALS = ("floor", "baseline", "ours", "gain", "ceiling_oracle")
 
 
 def table3(rows: list[dict]) -> pd.DataFrame:
     """rows: {scene, paper_scene, baseline, ours, voxels} with accuracies in [0, 1] (other keys, such as
     metrics.json's crf_seconds, are left out of the table)."""
+    bounded = bool(rows) and all("oracle" in r and "truth_counts" in r for r in rows)
+    floors = floor_accuracies({r["scene"]: np.asarray(r["truth_counts"]) for r in rows}) if bounded else {}
     records = []
     for row in rows:
         paper = PAPER2_TABLE3.get(row["paper_scene"], (None, None))
+        bounds = {"floor": floors[row["scene"]], "ceiling_oracle": 100 * row["oracle"]} if bounded else {}
         records.append(
             {
                 "scene": row["scene"],
+                **({"floor": bounds["floor"]} if bounded else {}),
                 "baseline": 100 * row["baseline"],
                 "ours": 100 * row["ours"],
                 "gain": 100 * (row["ours"] - row["baseline"]),
+                **({"ceiling_oracle": bounds["ceiling_oracle"]} if bounded else {}),
                 "voxels": int(row["voxels"]),
                 "paper_baseline": paper[0],
                 "paper_ours": paper[1],
             }
         )
     if records:
-        mean = {key: float(np.mean([r[key] for r in records])) for key in ("baseline", "ours", "gain")}
-        records.append(
+        keys = [k for k in INTERVALS if k in records[0]]
+        average = {"scene": "average"}
+        for key in keys:
+            values = np.array([r[key] for r in records], dtype=np.float64)
+            interval = paired_t(values, np.zeros_like(values))
+            average[key] = float(values.mean())
+            if bounded:
+                average[f"{key}_ci_low"], average[f"{key}_ci_high"] = interval["ci_low"], interval["ci_high"]
+        average.update(
             {
-                "scene": "average",
-                **mean,
                 "voxels": int(round(np.mean([r["voxels"] for r in records]))),
                 "paper_baseline": PAPER2_TABLE3_AVERAGE[0],
                 "paper_ours": PAPER2_TABLE3_AVERAGE[1],
             }
         )
+        records.append(average)
     return pd.DataFrame.from_records(records)
+
+
+def claim(table: pd.DataFrame) -> str:
+    """Paper 2's claim on Table 3, tested scene against scene, as one sentence."""
+    scenes = table[table["scene"] != "average"]
+    test = paired_t(scenes["ours"].to_numpy(), scenes["baseline"].to_numpy())
+    return (
+        f"Paper 2's claim, ours beats the baseline: {test['mean_gain']:+.1f} points "
+        f"[{test['ci_low']:+.1f}, {test['ci_high']:+.1f}] over {test['n']} scenes, p = {test['p_value']:.2g} "
+        f"({TEST_NAME}): **{claim_verdict(test['mean_gain'], test['p_value'])}**."
+    )

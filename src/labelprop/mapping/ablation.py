@@ -21,7 +21,7 @@ import numpy as np
 from labelprop.mapping.evidence import EvidenceAccumulator, VoxelEvidence
 from labelprop.mapping.fusion import FusedPixels
 from labelprop.mapping.labelling import FUSIONS
-from labelprop.mapping.semantic_map import fuse_scene, table_scores, voxel_truth_votes
+from labelprop.mapping.semantic_map import fuse_scene, oracle_scores, table_scores, voxel_truth_votes
 from labelprop.mapping.vote import majority_vote
 from labelprop.semantics.sequence import SegmentTable
 from labelprop.semantics.transfer import transfer_sequence
@@ -50,18 +50,6 @@ def cells() -> list[tuple[str, str, str]]:
 
 def cell_name(segments: str, scores: str, fusion: str) -> str:
     return f"{segments}-{scores}-{fusion}"
-
-
-def oracle_scores(table: SegmentTable, n_labels: int) -> list[tuple[np.ndarray, np.ndarray]]:
-    """Per frame (ids, one-hot probabilities of each segment's majority ground-truth class);
-    segments without known ground truth get a uniform distribution (they then carry no vote
-    the truth could score)."""
-    probs = np.full((len(table.gt), n_labels), 1.0 / n_labels)
-    known = table.gt > 0
-    probs[known] = 0.0
-    probs[np.flatnonzero(known), table.gt[known] - 1] = 1.0
-    n_frames = int(table.frame.max()) + 1 if len(table.frame) else 0
-    return [(table.segment_id[rows], probs[rows]) for rows in (table.rows_of(k) for k in range(n_frames))]
 
 
 def segment_scores(

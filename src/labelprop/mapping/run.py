@@ -38,6 +38,8 @@ def map_sequence(
     metrics = {
         "baseline": maps.accuracy(maps.baseline),
         "ours": maps.accuracy(maps.ours),
+        "oracle": maps.accuracy(maps.oracle),
+        "truth_counts": np.bincount(maps.truth, minlength=len(classes)).tolist(),  # voxels per true class
         "voxels": fused.n_voxels,
         "voxels_with_truth": int(np.sum(maps.truth > 0)),
         "fused_pixels": int(len(fused.voxel)),

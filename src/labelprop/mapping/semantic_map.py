@@ -31,6 +31,7 @@ class SemanticMaps:
     baseline: np.ndarray  # (V,) class ids by majority vote
     ours: np.ndarray  # (V,) class ids by the dense CRF
     crf_seconds: float
+    oracle: np.ndarray  # (V,) class ids by majority vote of consistent segments given their true class (ORACLE)
 
     def accuracy(self, labels: np.ndarray) -> float:
         return voxel_accuracy(self.truth, labels)
@@ -39,6 +40,18 @@ class SemanticMaps:
 def table_scores(classifier: SegmentClassifier, table: SegmentTable) -> list[tuple[np.ndarray, np.ndarray]]:
     """Per frame (sorted segment ids, SVM probabilities (S, L))."""
     probs = classifier.predict_proba(table.features)
+    n_frames = int(table.frame.max()) + 1 if len(table.frame) else 0
+    return [(table.segment_id[rows], probs[rows]) for rows in (table.rows_of(k) for k in range(n_frames))]
+
+
+def oracle_scores(table: SegmentTable, n_labels: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per frame (ids, one-hot probabilities of each segment's majority ground-truth class);
+    segments without known ground truth get a uniform distribution (they then carry no vote
+    the truth could score)."""
+    probs = np.full((len(table.gt), n_labels), 1.0 / n_labels)
+    known = table.gt > 0
+    probs[known] = 0.0
+    probs[np.flatnonzero(known), table.gt[known] - 1] = 1.0
     n_frames = int(table.frame.max()) + 1 if len(table.frame) else 0
     return [(table.segment_id[rows], probs[rows]) for rows in (table.rows_of(k) for k in range(n_frames))]
 
@@ -107,12 +120,15 @@ def build_maps(
     floor = params["crf"]["probability_floor"]
     baseline_evidence = EvidenceAccumulator(fused, n_labels, floor)
     ours_evidence = EvidenceAccumulator(fused, n_labels, floor)
+    oracle_evidence = EvidenceAccumulator(fused, n_labels, floor)
+    oracle = oracle_scores(features.tables["consistent"], n_labels)
     truth_votes = np.zeros((fused.n_voxels, n_classes), np.int64)
     table2 = np.zeros((n_classes, n_classes), np.int64)
     for k, frame_id in enumerate(store.frame_ids):
         ids, probs = independent[k]
         baseline_evidence.add_frame(k, features.independent_labels[k], ids, probs, f"frame {frame_id}")
         ours_evidence.add_frame(k, consistent.labels[k], svm_consistent[k][0], transferred[k], f"frame {frame_id}")
+        oracle_evidence.add_frame(k, consistent.labels[k], *oracle[k], f"frame {frame_id}")
         if store.meta.has_gt:
             gt = store.gt(frame_id)
             truth_votes += voxel_truth_votes(fused, k, gt, n_classes)
@@ -121,4 +137,5 @@ def build_maps(
     truth = majority_vote(truth_votes) if store.meta.has_gt else np.zeros(fused.n_voxels, np.int64)
     baseline, _ = label_voxels(baseline_evidence.evidence(truth), "vote", params["crf"])
     ours, crf_seconds = label_voxels(ours_evidence.evidence(truth), "crf_geometric", params["crf"])
-    return SemanticMaps(fused, truth, baseline, ours, crf_seconds), table2
+    ceiling, _ = label_voxels(oracle_evidence.evidence(truth), "vote", params["crf"])
+    return SemanticMaps(fused, truth, baseline, ours, crf_seconds, ceiling), table2
