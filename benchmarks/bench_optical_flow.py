@@ -24,25 +24,26 @@ from labelprop.propagation.decode import decode_labels  # noqa: E402
 from labelprop.propagation.flow import dense_flow, to_gray  # noqa: E402
 from labelprop.propagation.histograms import superpixel_histograms  # noqa: E402
 from labelprop.propagation.optical_flow import transfer_scores  # noqa: E402
+from labelprop.propagation.settings import method_settings  # noqa: E402
 from labelprop.superpixels import compute_superpixels  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 8
 
 
-def step(frames, k, labels_prev, params, n_classes, timings):
+def step(frames, k, labels_prev, settings, n_classes, timings):
     (color_p, seg_p), (color, seg) = frames[k - 1], frames[k]
-    flow_params = params["optical_flow"]
+    flow_params = settings.optical_flow
     t0 = time.process_time()
     flow = dense_flow(to_gray(color), to_gray(color_p), flow_params)
     t1 = time.process_time()
     hist_p, hist = (
-        superpixel_histograms(color_p, seg_p, flow_params["hsv_bins"]),
-        superpixel_histograms(color, seg, flow_params["hsv_bins"]),
+        superpixel_histograms(color_p, seg_p, flow_params.hsv_bins),
+        superpixel_histograms(color, seg, flow_params.hsv_bins),
     )
-    scores = transfer_scores(flow, seg, seg_p, labels_prev, hist, hist_p, n_classes, flow_params["combine"])
+    scores = transfer_scores(flow, seg, seg_p, labels_prev, hist, hist_p, n_classes, flow_params.combine)
     t2 = time.process_time()
-    labels, _ = decode_labels(scores, seg, params)
+    labels, _ = decode_labels(scores, seg, settings.crf)
     t3 = time.process_time()
     if timings is not None:
         timings["flow"].append(t1 - t0)
@@ -54,7 +55,6 @@ def step(frames, k, labels_prev, params, n_classes, timings):
 def main():
     pipeline_allocator()
     config = compose_config([])
-    params = config["propagation"]
     n_classes = len(config["classes"]["propagation"]["classes"])
     with tempfile.TemporaryDirectory() as tmp:
         spec = dict(config["experiment"]["propagation_sequences"][0], frames=N_FRAMES, keyframes=2)
@@ -70,7 +70,7 @@ def main():
         start_labels = store.label(store.frame_ids[0])
         results = {"width": store.size[0], "height": store.size[1], "frames": len(frames) - 1}
         for method in ("dis", "farneback"):
-            p = {**params, "optical_flow": {**params["optical_flow"], "flow": method}}
+            p = method_settings(config, "optical_flow", {"flow": method})
             timings = {"flow": [], "unary": [], "crf": []}
             labels = start_labels
             for k in range(1, len(frames)):
@@ -90,7 +90,7 @@ def main():
             )
         ]
         tracemalloc.start()  # peak memory of one default step, measured apart (tracing slows numpy down)
-        step(frames, 1, start_labels, params, n_classes, None)
+        step(frames, 1, start_labels, method_settings(config, "optical_flow"), n_classes, None)
         results["peak_python_mib_per_frame"] = round(tracemalloc.get_traced_memory()[1] / 2**20, 1)
         tracemalloc.stop()
         results["max_rss_mib"] = peak_rss_mib()

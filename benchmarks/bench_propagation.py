@@ -34,6 +34,7 @@ from labelprop.propagation.projection import (  # noqa: E402
     votes_fractions,  # noqa: E402
 )
 from labelprop.propagation.run import PROJECTION_METHODS, decode_frame  # noqa: E402
+from labelprop.propagation.settings import method_settings  # noqa: E402
 from labelprop.propagation.votes import average_scores  # noqa: E402
 from labelprop.superpixels import compute_superpixels  # noqa: E402
 
@@ -43,33 +44,38 @@ N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 10
 OCCLUSION = {"projection_paper": "none"}
 
 
-def time_projection_method(method, store, sources, superpixels, clouds, poses, params, n_classes):
-    p = {**params, "occlusion": OCCLUSION.get(method, params["occlusion"])}
+def run_settings(config, method):
+    """The groups `method` reads, with the occlusion test Table II runs it with."""
+    return method_settings(config, method, {"occlusion": OCCLUSION.get(method, config["projection"]["occlusion"])})
+
+
+def time_projection_method(method, store, sources, superpixels, clouds, poses, settings, n_classes):
     project, decode = [], []
+    intrinsics = store.intrinsics
     for frame_id, keyframes in sources.items():
         depth = store.depth_m(frame_id)
         t0 = time.process_time()
-        votes = [project_votes(clouds[k], poses[frame_id], depth, store.intrinsics, p) for k in keyframes]
+        votes = [project_votes(clouds[k], poses[frame_id], depth, intrinsics, settings.projection) for k in keyframes]
         t1 = time.process_time()
-        decode_frame(method, votes, superpixels, store, frame_id, p, n_classes)
+        decode_frame(method, votes, superpixels, store, frame_id, settings, n_classes)
         project.append(t1 - t0)
         decode.append(time.process_time() - t1)
     return float(np.mean(project)), float(np.mean(decode))
 
 
-def crf_against_pymaxflow(store, sources, superpixels, clouds, poses, params, n_classes):
+def crf_against_pymaxflow(store, sources, superpixels, clouds, poses, settings, n_classes):
     """Our alpha-expansion against PyMaxflow's fastmin.aexpansion_grid on the default decode's
     CRF of every frame: same unaries, Potts weight, warm start and number of passes; the peer
     knows no label restriction, so a disallowed label costs it a prohibitive unary instead."""
     ours_s, peer_s, ours_e, peer_e = [], [], [], []
-    weight, cycles = float(params["potts"]), int(params["max_cycles"])
+    weight, cycles = float(settings.crf.potts), int(settings.crf.max_cycles)
     for frame_id, keyframes in sources.items():
         votes = [
-            project_votes(clouds[k], poses[frame_id], store.depth_m(frame_id), store.intrinsics, params)
+            project_votes(clouds[k], poses[frame_id], store.depth_m(frame_id), store.intrinsics, settings.projection)
             for k in keyframes
         ]
         scores = average_scores([votes_fractions(v, superpixels[frame_id], n_classes) for v in votes])
-        problem = grid_problem(scores, superpixels[frame_id], int(params["band_px"]))
+        problem = grid_problem(scores, superpixels[frame_id], int(settings.crf.band_px))
         t0 = time.process_time()
         ours = alpha_expansion(problem.unary, weight, labels=problem.start, allowed=problem.allowed, max_cycles=cycles)
         t1 = time.process_time()
@@ -89,7 +95,6 @@ def crf_against_pymaxflow(store, sources, superpixels, clouds, poses, params, n_
 def main():
     pipeline_allocator()
     config = compose_config([])
-    params = config["propagation"]
     with tempfile.TemporaryDirectory() as tmp:
         spec = dict(config["experiment"]["propagation_sequences"][0], frames=N_FRAMES, keyframes=2, evaluation_frames=0)
         ingest_sequence(config["dataset"], spec, config["classes"]["propagation"], Path(tmp) / "s", progress=False)
@@ -104,7 +109,7 @@ def main():
             "width": store.size[0],
             "height": store.size[1],
             "frames": len(sources),
-            "occlusion": params["occlusion"],
+            "occlusion": config["projection"]["occlusion"],
         }
         for method in FLOOR_METHODS:
             start = time.process_time()
@@ -118,7 +123,7 @@ def main():
         results["superpixel_oracle_seconds_per_frame"] = round((time.process_time() - start) / len(sources), 4)
         for method in PROJECTION_METHODS:
             project, decode = time_projection_method(
-                method, store, sources, superpixels, clouds, poses, params, n_classes
+                method, store, sources, superpixels, clouds, poses, run_settings(config, method), n_classes
             )
             results[f"{method}_seconds_per_frame"] = round(project + decode, 4)
             results[f"{method}_decode_seconds_per_frame"] = round(decode, 4)
@@ -128,9 +133,10 @@ def main():
         tracemalloc.start()  # peak memory of one frame of each method, measured apart (tracing slows numpy down)
         frame_id, keyframes = next(iter(sources.items()))
         for method in PROJECTION_METHODS:
-            p = {**params, "occlusion": OCCLUSION.get(method, params["occlusion"])}
-            votes = [project_votes(clouds[k], poses[frame_id], store.depth_m(frame_id), intr, p) for k in keyframes]
-            decode_frame(method, votes, superpixels, store, frame_id, p, n_classes)
+            settings = run_settings(config, method)
+            depth = store.depth_m(frame_id)
+            votes = [project_votes(clouds[k], poses[frame_id], depth, intr, settings.projection) for k in keyframes]
+            decode_frame(method, votes, superpixels, store, frame_id, settings, n_classes)
         peak = tracemalloc.get_traced_memory()[1] / 2**20
         tracemalloc.stop()
         cloud_start = time.process_time()
@@ -139,7 +145,7 @@ def main():
         )
         results["keyframe_cloud_seconds_once_per_keyframe"] = round(time.process_time() - cloud_start, 4)
         ours_s, peer_s, ours_e, peer_e = crf_against_pymaxflow(
-            store, sources, superpixels, clouds, poses, params, n_classes
+            store, sources, superpixels, clouds, poses, run_settings(config, "projection"), n_classes
         )
         results["alpha_expansion_seconds_per_frame"] = round(ours_s, 4)
         results["pymaxflow_aexpansion_grid_seconds_per_frame"] = round(peer_s, 4)

@@ -1,5 +1,5 @@
 # Root of the Hydra config tree. Pick options with overrides, e.g.
-#   snakemake -j2 all --config 'overrides=["experiment=smoke", "propagation.potts=5.0"]'
+#   snakemake -j2 all --config 'overrides=["experiment=smoke", "crf.potts=5.0"]'
 defaults:
   - labelprop_schema
   - _self_
@@ -9,6 +9,10 @@ defaults:
   - poses: gt
   - superpixels: default
   - propagation: default
+  - crf: default
+  - projection: default
+  - projection_refined: default
+  - optical_flow: default
   - segnet: cpu
   - segmentation: default
   - mapping: default

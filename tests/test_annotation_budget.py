@@ -10,6 +10,7 @@ import pytest
 
 from conftest import smoke_config
 from labelprop.classes import ClassSet
+from labelprop.propagation.settings import method_settings
 from labelprop.suggest.budget import AnnotatedFrames, budget_points, keyframe_choices, uniform_keyframes
 from labelprop.suggest.budget_files import read_points, write_points
 from labelprop.suggest.budget_table import budget_records, budget_table, reading, uniform_need
@@ -60,7 +61,7 @@ def test_budget_points_on_a_tiny_sequence(synthetic_store, tmp_path):
             [1, 3],
             synthetic_store.poses_gt(),
             superpixels,
-            config["propagation"],
+            method_settings(config, "projection"),
             classes.palette,
             config["dataset"]["annotation"],
             classes.names,

@@ -395,8 +395,8 @@ def class_name_repeats(tmp):
 @case("Hydra override of the wrong type", "labelprop.config.compose.compose_config")
 def override_wrong_type(tmp):
     return Bad(
-        lambda: compose_config(["propagation.potts=abc"]),
-        "propagation.potts",
+        lambda: compose_config(["crf.potts=abc"]),
+        "crf.potts",
         ("expected float", "found 'abc' (str)"),
         error=ConfigError,
     )
@@ -408,6 +408,16 @@ def unknown_config_key(tmp):
         lambda: compose_config(["dataset.sed=3"]),
         "dataset.sed",
         ("no such key", "did you mean dataset.seed?"),
+        error=ConfigError,
+    )
+
+
+@case("a key of the old propagation group (moved to crf)", "labelprop.config.compose.compose_config")
+def moved_config_key(tmp):
+    return Bad(
+        lambda: compose_config(["propagation.refined.contrast=false"]),
+        "propagation.refined.contrast",
+        ("moved to projection_refined.contrast", "write projection_refined.contrast instead"),
         error=ConfigError,
     )
 

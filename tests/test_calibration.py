@@ -22,6 +22,7 @@ from labelprop.calibration.table import MethodCounts, calibration_table
 from labelprop.classes import ClassSet
 from labelprop.figures.calibration import AFTER, BEFORE, reliability_figure
 from labelprop.figures.common import read_figure
+from labelprop.propagation.settings import method_settings
 from labelprop.split import split_keyframes
 
 
@@ -100,7 +101,14 @@ def test_the_fit_never_reads_or_propagates_an_evaluation_frame(synthetic_store):
     store = RecordingStore(synthetic_store)
     config = smoke_config()
     palette = ClassSet.from_dict(config["classes"]["propagation"]).palette
-    runner = method_runner("projection_votes", store, synthetic_store.poses_gt(), None, config["propagation"], palette)
+    runner = method_runner(
+        "projection_votes",
+        store,
+        synthetic_store.poses_gt(),
+        None,
+        method_settings(config, "projection_votes"),
+        palette,
+    )
     calls = []
 
     def recording(propagate, targets, out):

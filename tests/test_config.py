@@ -50,3 +50,50 @@ def test_mistyped_key_in_a_config_file_fails(tmp_path):
     path.write_text(path.read_text() + "anotation_boundary_px: 2\n")
     with pytest.raises(ConfigError, match="anotation_boundary_px"):
         compose_config([], config_dir=config_dir)
+
+
+def test_a_methods_groups_arrive_whole_frozen_and_with_its_variants_values():
+    """method_groups passes exactly the groups GROUPS_READ names, with the values a variant name
+    carries written into them; the library gets frozen schema dataclasses."""
+    import dataclasses
+
+    from labelprop.config.propagation import CrfConfig, OpticalFlowConfig
+    from labelprop.propagation.settings import GROUPS_READ, method_groups, method_settings
+
+    config = compose_config(["crf.band_px=7", "optical_flow.dis_preset=fast"])
+    groups = method_groups(config, "optical_flow", {"flow": "farneback", "potts": 4.0, "superpixels": "planes"})
+    assert set(groups) == set(GROUPS_READ["optical_flow"]) == {"crf", "optical_flow"}
+    assert groups["crf"] == {**config["crf"], "potts": 4.0} and groups["crf"]["band_px"] == 7
+    assert groups["optical_flow"]["flow"] == "farneback" and groups["optical_flow"]["dis_preset"] == "fast"
+    assert config["crf"]["potts"] == 2.5, "the composed config itself is not changed"
+    votes = method_settings(config, "projection_votes", {"potts": 0.0, "occlusion": "zbuffer"})
+    assert votes.crf is None and votes.projection.occlusion == "zbuffer"  # votes read no CRF
+    flow = method_settings(config, "optical_flow")
+    assert isinstance(flow.crf, CrfConfig) and isinstance(flow.optical_flow, OpticalFlowConfig)
+    assert flow.optical_flow.farneback.levels == config["optical_flow"]["farneback"]["levels"]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        flow.crf.potts = 1.0
+    assert flow.groups() == {"crf": config["crf"], "optical_flow": config["optical_flow"]}
+
+
+def test_a_group_dict_with_a_key_the_schema_lacks_is_refused():
+    from labelprop.config.propagation import CrfConfig
+    from labelprop.config.structured import StructuredConfigError, structured
+
+    assert structured(CrfConfig, {"potts": 1.0}) == CrfConfig(potts=1.0)
+    with pytest.raises(StructuredConfigError, match=r"crf: no such key\(s\) \['pots'\]"):
+        structured(CrfConfig, {"pots": 1.0}, "crf")
+
+
+@pytest.mark.parametrize(
+    "old, new",
+    [
+        ("propagation.potts", "crf.potts"),
+        ("propagation.occlusion", "projection.occlusion"),
+        ("propagation.refined.contrast", "projection_refined.contrast"),
+        ("propagation.optical_flow.farneback.levels", "optical_flow.farneback.levels"),
+    ],
+)
+def test_a_key_of_the_former_propagation_group_is_refused_with_its_new_name(old, new):
+    with pytest.raises(ConfigError, match=f"{old} moved to {new}; write {new} instead"):
+        compose_config([f"{old}=1"])

@@ -2,6 +2,7 @@
 transfer along a known translation, propagation order, bad input, a short synthetic run."""
 
 import json
+from dataclasses import replace
 
 import cv2
 import numpy as np
@@ -9,6 +10,7 @@ import pytest
 
 from labelprop.classes import ClassSet
 from labelprop.config import compose_config
+from labelprop.config.propagation import CrfConfig, OpticalFlowConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.table2 import evaluate_run
 from labelprop.propagation import (
@@ -21,18 +23,13 @@ from labelprop.propagation import (
 from labelprop.propagation.flow import dense_flow, flow_targets, to_gray
 from labelprop.propagation.histograms import chi2_distance, chi2_similarity, superpixel_histograms
 from labelprop.propagation.optical_flow import flow_order, flow_scores, flowed_candidates, transfer_scores
+from labelprop.propagation.settings import method_settings
 from labelprop.split import split_keyframes
 from labelprop.superpixels import read_superpixels, write_superpixels
 from labelprop.superpixels.run import segment_sequence
 
-FLOW = {
-    "flow": "dis",
-    "dis_preset": "medium",
-    "hsv_bins": [8, 4, 4],
-    "combine": "sum",
-    "farneback": {"pyr_scale": 0.5, "levels": 5, "winsize": 21, "iterations": 3, "poly_n": 7, "poly_sigma": 1.5},
-}
-CRF = {"potts": 2.5, "no_evidence": "crf", "max_cycles": 2, "band_px": 3}
+FLOW = OpticalFlowConfig(flow="dis", dis_preset="medium", hsv_bins=[8, 4, 4], combine="sum")
+CRF = CrfConfig(potts=2.5, no_evidence="crf", max_cycles=2, band_px=3)
 
 
 def test_chi2_distance_known_values_and_similarity():
@@ -117,8 +114,7 @@ def test_labels_follow_a_pure_translation(method):
     dx, dy = 5, 3
     rgb_prev, labels_prev = textured_scene()
     rgb, labels_true = shift(rgb_prev, dx, dy), shift(labels_prev, dx, dy)
-    params = {**FLOW, "flow": method}
-    flow = dense_flow(to_gray(rgb), to_gray(rgb_prev), params)
+    flow = dense_flow(to_gray(rgb), to_gray(rgb_prev), replace(FLOW, flow=method))
     interior = (slice(12, -12), slice(12, -12))
     np.testing.assert_allclose(np.median(flow[interior].reshape(-1, 2), axis=0), [-dx, -dy], atol=0.3)
     blocks_prev = (np.arange(96)[:, None] // 16) * 8 + np.arange(128)[None] // 16  # k-1 superpixels
@@ -172,7 +168,7 @@ def flow_run(synthetic_store, tmp_path_factory):
         synthetic_store,
         split["propagate"],
         superpixels,
-        config["propagation"],
+        method_settings(config, "optical_flow"),
         classes.palette,
         root / "out",
         info={"method": "optical_flow"},
@@ -197,13 +193,13 @@ def test_end_to_end_on_a_synthetic_store(synthetic_store, flow_run):
 
 def test_bad_input_names_the_problem_and_writes_nothing(synthetic_store, flow_run, tmp_path, tmp_path_factory):
     config, root, split, classes, superpixels = flow_run
-    params = config["propagation"]
+    params = method_settings(config, "optical_flow")
     with pytest.raises(ValueError, match="optical_flow.flow must be one of"):
         propagate_optical_flow(
             synthetic_store,
             split["propagate"],
             superpixels,
-            {**params, "optical_flow": {**params["optical_flow"], "flow": "tvl1"}},
+            replace(params, optical_flow=replace(params.optical_flow, flow="tvl1")),
             classes.palette,
             tmp_path / "a",
             progress=False,

@@ -2,6 +2,7 @@
 
 import json
 import shutil
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -9,6 +10,7 @@ from PIL import Image
 
 from labelprop.classes import ClassSet
 from labelprop.config import compose_config
+from labelprop.config.propagation import CrfConfig, ProjectionConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.table2 import evaluate_run, propagation_table
 from labelprop.geometry import Intrinsics
@@ -22,21 +24,14 @@ from labelprop.propagation import (
     propagation_sources,
 )
 from labelprop.propagation.projection import LabelledCloud, keyframe_cloud, keyframe_fractions, project_votes
+from labelprop.propagation.settings import method_settings
 from labelprop.split import split_keyframes
 from labelprop.superpixels import read_superpixels
 from labelprop.superpixels.run import segment_sequence
 
 INTR = Intrinsics(8, 6, 4.0, 4.0, 3.5, 2.5)
-PARAMS = {
-    "occlusion": "depth",
-    "depth_tolerance_m": 0.05,
-    "depth_tolerance_rel": 0.03,
-    "accept_missing_depth": True,
-    "potts": 2.5,
-    "no_evidence": "crf",
-    "max_cycles": 2,
-    "band_px": 1,
-}
+PROJECTION = ProjectionConfig(occlusion="depth", depth_tolerance_m=0.05, depth_tolerance_rel=0.03)
+CRF = CrfConfig(potts=2.5, no_evidence="crf", max_cycles=2, band_px=1)
 
 
 def pose_x(x):
@@ -56,11 +51,11 @@ def test_unary_known_answer_one_pixel_shift_and_two_keyframe_average():
     segments = (np.arange(8)[None, :] >= 4).repeat(6, 0).astype(np.int32)
     cloud = keyframe_cloud("kf", depth, halves(), np.eye(4), INTR)
     # camera moved by z / fx = 0.5 m to the right: the wall shifts one pixel to the left
-    shifted = keyframe_fractions(cloud, pose_x(0.5), depth, segments, INTR, PARAMS, 3)
+    shifted = keyframe_fractions(cloud, pose_x(0.5), depth, segments, INTR, PROJECTION, 3)
     np.testing.assert_allclose(shifted, [[0, 0.75, 0.25], [0, 0, 0.75]])
-    same = keyframe_fractions(cloud, np.eye(4), depth, segments, INTR, PARAMS, 3)
+    same = keyframe_fractions(cloud, np.eye(4), depth, segments, INTR, PROJECTION, 3)
     np.testing.assert_allclose(same, [[0, 1, 0], [0, 0, 1]])
-    labels, confidence = decode_labels((shifted + same) / 2, segments, PARAMS)
+    labels, confidence = decode_labels((shifted + same) / 2, segments, CRF)
     np.testing.assert_array_equal(labels, halves())
     np.testing.assert_allclose(confidence[:, :4], 0.875)
     np.testing.assert_allclose(confidence[:, 4:], 0.875)
@@ -71,7 +66,7 @@ def test_unlabelled_keyframe_pixels_do_not_vote():
     labels[:, :2] = 0
     cloud = keyframe_cloud("kf", np.full((6, 8), 2.0, np.float32), labels, np.eye(4), INTR)
     segments = np.zeros((6, 8), np.int32)
-    f = keyframe_fractions(cloud, np.eye(4), np.full((6, 8), 2.0, np.float32), segments, INTR, PARAMS, 3)
+    f = keyframe_fractions(cloud, np.eye(4), np.full((6, 8), 2.0, np.float32), segments, INTR, PROJECTION, 3)
     np.testing.assert_allclose(f, [[0, 2 / 8, 4 / 8]])
 
 
@@ -84,21 +79,25 @@ def test_zbuffer_keeps_the_nearest_point_and_the_paper_mode_keeps_both():
     depth = np.full((6, 8), 1.0, np.float32)
     centre = 3 * 8 + 4  # x = y = 0 lands on (cx, cy) = (3.5, 2.5), i.e. pixel (u=4, v=3)
     pixels, labels, multiple = project_votes(
-        occlusion_cloud(), np.eye(4), depth, INTR, {**PARAMS, "occlusion": "zbuffer"}
+        occlusion_cloud(), np.eye(4), depth, INTR, replace(PROJECTION, occlusion="zbuffer")
     )
     assert not multiple and pixels.tolist() == [centre] and labels.tolist() == [2]
-    pixels, labels, multiple = project_votes(occlusion_cloud(), np.eye(4), depth, INTR, {**PARAMS, "occlusion": "none"})
+    pixels, labels, multiple = project_votes(
+        occlusion_cloud(), np.eye(4), depth, INTR, replace(PROJECTION, occlusion="none")
+    )
     assert multiple and sorted(labels.tolist()) == [1, 2] and set(pixels.tolist()) == {centre}
     segments = np.zeros((6, 8), np.int32)
-    f = keyframe_fractions(occlusion_cloud(), np.eye(4), depth, segments, INTR, {**PARAMS, "occlusion": "none"}, 3)
+    f = keyframe_fractions(
+        occlusion_cloud(), np.eye(4), depth, segments, INTR, replace(PROJECTION, occlusion="none"), 3
+    )
     np.testing.assert_allclose(f, [[0, 1 / 48, 1 / 48]])
 
 
 def test_depth_test_drops_a_nearest_point_that_frame_depth_contradicts():
     depth = np.full((6, 8), 2.0, np.float32)  # frame k measures the wall: the near object has gone
-    pixels, labels, _ = project_votes(occlusion_cloud(), np.eye(4), depth, INTR, PARAMS)
+    pixels, labels, _ = project_votes(occlusion_cloud(), np.eye(4), depth, INTR, PROJECTION)
     assert len(pixels) == 0
-    pixels, labels, _ = project_votes(occlusion_cloud(), np.eye(4), np.full((6, 8), 1.02, np.float32), INTR, PARAMS)
+    pixels, labels, _ = project_votes(occlusion_cloud(), np.eye(4), np.full((6, 8), 1.02, np.float32), INTR, PROJECTION)
     assert labels.tolist() == [2]
 
 
@@ -107,10 +106,10 @@ def test_no_evidence_unknown_or_crf_choice():
     segments[:, 6:] = 1
     scores = np.array([[0, 0.9, 0], [0, 0, 0]])
     for mode, expected in (("unknown", 0), ("crf", 1)):
-        labels, confidence = decode_labels(scores, segments, {**PARAMS, "no_evidence": mode, "band_px": 0})
+        labels, confidence = decode_labels(scores, segments, replace(CRF, no_evidence=mode, band_px=0))
         assert np.all(labels[:, :6] == 1) and np.all(labels[:, 6:] == expected)
         assert np.all(confidence[:, 6:] == 0)
-    labels, confidence = decode_labels(np.zeros((2, 3)), segments, PARAMS)
+    labels, confidence = decode_labels(np.zeros((2, 3)), segments, CRF)
     assert labels.max() == 0 and confidence.max() == 0
 
 
@@ -143,7 +142,7 @@ def propagated(synthetic_store, tmp_path_factory):
         split["propagate"],
         synthetic_store.poses_gt(),
         read_superpixels(root / "sp", synthetic_store.size),
-        config["propagation"],
+        method_settings(config, "projection"),
         classes.palette,
         root / "out",
         progress=False,
@@ -161,7 +160,8 @@ def test_the_fast_crf_labels_the_smoke_frames_as_the_plain_one(
     from plain_potts import plain_alpha_expansion
 
     root, split, classes, config = propagated
-    params = {**config["propagation"], "max_cycles": max_cycles}
+    settings = method_settings(config, "projection")
+    params = replace(settings, crf=replace(settings.crf, max_cycles=max_cycles))
     superpixels = read_superpixels(root / "sp", synthetic_store.size)
     runs = {}
     for name, solver in (("fast", decode.alpha_expansion), ("plain", plain_alpha_expansion)):
@@ -216,7 +216,7 @@ def test_bad_input_label_size_and_missing_pose(synthetic_store, propagated, tmp_
             split["propagate"],
             poses,
             sp,
-            config["propagation"],
+            method_settings(config, "projection"),
             classes.palette,
             tmp_path / "a",
             progress=False,
@@ -232,7 +232,7 @@ def test_bad_input_label_size_and_missing_pose(synthetic_store, propagated, tmp_
             split["propagate"],
             synthetic_store.poses_gt(),
             sp,
-            config["propagation"],
+            method_settings(config, "projection"),
             classes.palette,
             tmp_path / "b",
             progress=False,
@@ -244,7 +244,7 @@ def test_bad_input_label_size_and_missing_pose(synthetic_store, propagated, tmp_
             [],
             synthetic_store.poses_gt(),
             sp,
-            config["propagation"],
+            method_settings(config, "projection"),
             classes.palette,
             tmp_path / "c",
             progress=False,
@@ -267,7 +267,7 @@ def test_projection_labels_only_the_scored_frames_and_table_ii_scores_the_same_f
         split["propagate"],
         synthetic_store.poses_gt(),
         sp,
-        config["propagation"],
+        method_settings(config, "projection"),
         classes.palette,
         tmp_path / "every3",
         progress=False,

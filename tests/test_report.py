@@ -24,14 +24,14 @@ SMOKE = 'overrides=["experiment=smoke"]'
 def test_config_docs_list_every_key():
     documented = (REPO / "docs" / "config.md").read_text()
     keys = [key for key, _, _ in rows(Config, "", {})]
-    assert len(keys) > 100 and "propagation.potts" in keys and "experiment.sweeps.potts" in keys
+    assert len(keys) > 100 and "crf.potts" in keys and "experiment.sweeps.potts" in keys
     missing = [k for k in keys if f"| `{k}` |" not in documented]
     assert not missing, f"docs/config.md lacks {missing}: regenerate it with make docs"
 
 
 def test_describe_reads_defaults_and_comments():
     table = markdown_table(["experiment=smoke"])
-    line = next(row for row in table.splitlines() if row.startswith("| `propagation.potts` |"))
+    line = next(row for row in table.splitlines() if row.startswith("| `crf.potts` |"))
     assert "`2.5`" in line and "Potts weight b" in line
     assert "| `experiment.name` | `smoke` |" in table
 

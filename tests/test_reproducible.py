@@ -101,22 +101,23 @@ def test_opencv_optical_flow_does_not_depend_on_its_thread_count(synthetic_store
     threads, so scripts may follow LABELPROP_THREADS for OpenCV without changing a label."""
     import cv2
 
+    from labelprop.config.propagation import FarnebackConfig, OpticalFlowConfig
     from labelprop.propagation.flow import dense_flow, to_gray
 
     ids = synthetic_store.frame_ids
     current, previous = to_gray(synthetic_store.color(ids[1])), to_gray(synthetic_store.color(ids[0]))
-    farneback = {"pyr_scale": 0.5, "levels": 3, "winsize": 15, "iterations": 3, "poly_n": 5, "poly_sigma": 1.2}
+    farneback = FarnebackConfig(pyr_scale=0.5, levels=3, winsize=15, iterations=3, poly_n=5, poly_sigma=1.2)
     before = cv2.getNumThreads()
     try:
         for params in (
-            {"flow": "dis", "dis_preset": "medium"},
-            {"flow": "farneback", "dis_preset": "medium", "farneback": farneback},
+            OpticalFlowConfig(flow="dis", dis_preset="medium"),
+            OpticalFlowConfig(flow="farneback", dis_preset="medium", farneback=farneback),
         ):
             flows = []
             for threads in (1, 4):
                 cv2.setNumThreads(threads)
                 flows.append(dense_flow(current, previous, params))
-            assert flows[0].tobytes() == flows[1].tobytes(), params["flow"]
+            assert flows[0].tobytes() == flows[1].tobytes(), params.flow
     finally:
         cv2.setNumThreads(before)
 

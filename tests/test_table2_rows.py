@@ -1,10 +1,13 @@
 """Table II's new rows on hand-made cases: floors, the superpixel oracle, pixel votes, the paper's
 decode, the refined decode that cuts a superpixel, and the bootstrap intervals."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from labelprop.bootstrap import frame_intervals, mean_interval, percentile_interval, verdict
+from labelprop.config.propagation import CrfConfig, RefinedConfig
 from labelprop.crf import potts_energy
 from labelprop.evaluation.table2 import paired_differences, propagation_table
 from labelprop.metrics import batch_scores, confusion_matrix, scores
@@ -15,7 +18,8 @@ from labelprop.propagation.outputs import PropagatedLabels
 from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
 
 FRAMES = [f"{i:02d}" for i in range(10)]
-REFINED = {"potts": 1.0, "band_px": 2, "refined": {"vote_weight": 1.0, "contrast": True, "max_cycles": 2}}
+CRF = CrfConfig(potts=1.0, band_px=2, no_evidence="crf", max_cycles=2)
+REFINED = RefinedConfig(vote_weight=1.0, contrast=True, max_cycles=2)
 
 
 def test_floors_copy_the_previous_or_the_nearest_keyframe():
@@ -95,14 +99,12 @@ def cut_superpixel_case():
 
 def test_refined_decode_recovers_a_boundary_that_cuts_a_superpixel():
     color, truth, segments, votes, scores_sp = cut_superpixel_case()
-    ours, _ = decode_labels(scores_sp, segments, {"potts": 1.0, "band_px": 2, "no_evidence": "crf", "max_cycles": 2})
+    ours, _ = decode_labels(scores_sp, segments, CRF)
     assert (ours == 1).all()  # superpixel-constant: the whole right side is wrong
-    refined, confidence = decode_refined(scores_sp, votes, segments, color, REFINED)
+    refined, confidence = decode_refined(scores_sp, votes, segments, color, CRF, REFINED)
     assert np.array_equal(refined, truth)  # the holes follow the colour edge
     assert confidence.min() > 0
-    without_contrast = decode_refined(
-        scores_sp, votes, segments, color, {**REFINED, "refined": {**REFINED["refined"], "contrast": False}}
-    )[0]
+    without_contrast = decode_refined(scores_sp, votes, segments, color, CRF, replace(REFINED, contrast=False))[0]
     assert (without_contrast != truth).sum() > 0  # a plain Potts cut does not know where the edge is
 
 
@@ -111,7 +113,7 @@ def test_paper_decode_reaches_at_most_the_energy_of_ours():
     segments = rng.integers(0, 6, (10, 12)).astype(np.int32)
     fractions = rng.random((6, 5)).astype(np.float32)
     fractions[:, 3:] = 0  # two classes without evidence: ours never considers them
-    ours, _ = decode_labels(fractions, segments, {"potts": 0.3, "band_px": 0, "no_evidence": "crf", "max_cycles": 2})
+    ours, _ = decode_labels(fractions, segments, replace(CRF, potts=0.3, band_px=0))
     paper, _ = decode_paper(fractions, segments, 0.3)
     assert labelling_energy(fractions, segments, paper, 0.3) <= labelling_energy(fractions, segments, ours, 0.3) + 1e-9
     independent, _ = decode_paper(fractions, segments, 0.0)

@@ -151,6 +151,30 @@ def test_changed_split_ratio_reruns_only_that_ratios_jobs(smoke_run):
 
 
 @pytest.mark.workflow
+@pytest.mark.parametrize(
+    "override, methods",
+    [
+        ("optical_flow.dis_preset=fast", {"optical_flow"}),
+        ("projection_refined.vote_weight=0.5", {"projection_refined"}),
+        (
+            "projection.depth_tolerance_m=0.1",
+            {"projection", "projection_paper", "projection_votes", "projection_refined"},
+        ),
+        ("crf.band_px=2", {"projection", "projection_paper", "projection_refined", "optical_flow"}),
+    ],
+)
+def test_an_edited_propagation_group_reruns_only_the_methods_that_read_it(smoke_run, override, methods):
+    """Rules pass whole groups (labelprop.propagation.settings.GROUPS_READ): the methods that read
+    the edited group rerun, under the same variant names; the floors and the oracle read none."""
+    result = snakemake(smoke_run, "all", "--config", f'overrides=["experiment=smoke","{override}"]', "--dry-run")
+    assert result.returncode == 0, result.stderr[-4000:]
+    planned = re.findall(r"^\s+output: (.+)$", result.stdout, re.M)
+    rerun = {o.split("/propagated/")[1].split("/")[0] for o in planned if "/propagated/" in o}
+    assert rerun == methods
+    assert "ingest" not in planned_jobs(result.stdout) and "superpixels" not in planned_jobs(result.stdout)
+
+
+@pytest.mark.workflow
 def test_an_added_seed_trains_only_its_own_models(smoke_run):
     result = snakemake(
         smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.seeds=[0,1,2]"]', "--dry-run"

@@ -1,7 +1,7 @@
 # annotation budget: accuracy of the labelled video against the number of annotated keyframes,
 # uniform spacing against `labelprop suggest` (labelprop.suggest.budget), on synthetic data.
 #   snakemake -j2 annotation_budget --config 'overrides=["experiment=annotation_budget"]'
-# Include after propagation.smk (it reads TABLE2_RUNS and projection_params). In `all` only
+# Include after propagation.smk (it reads TABLE2_RUNS and projection_groups). In `all` only
 # under experiment=annotation_budget (its own results folder, results_annotation_budget/).
 
 from types import SimpleNamespace as _BudgetNamespace
@@ -28,7 +28,7 @@ rule annotation_budget_points:
         budget_points_file("{sequence}", "{strategy}"),
     params:
         budgets=lambda w: budget_keyframes(w.sequence),
-        propagation=projection_params(_BudgetNamespace(variant=TABLE2_RUNS["projection"], projection_method="projection")),
+        groups=projection_groups(_BudgetNamespace(variant=TABLE2_RUNS["projection"], projection_method="projection")),
         annotation=CFG["dataset"]["annotation"],
         every=stage_params("propagation")["score_every"],
         classes=lambda w: class_set_for(w.sequence),

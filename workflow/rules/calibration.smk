@@ -9,12 +9,12 @@ CALIBRATED_METHODS = [m for m in TABLE2_ROWS if m in (*FLOOR_METHODS, *PROJECTIO
 
 
 def calibration_methods():
-    """method -> its Table II variant and the params its propagation rule gets."""
+    """method -> its Table II variant and the config groups its propagation rule gets (None: a floor)."""
     methods = {}
     for method in CALIBRATED_METHODS:
         variant = TABLE2_ROWS[method]
-        params = projection_params(_Namespace(variant=variant, projection_method=method)) if method in PROJECTION_METHODS else {}
-        methods[method] = {"variant": variant, "params": params}
+        groups = projection_groups(_Namespace(variant=variant, projection_method=method)) if method in PROJECTION_METHODS else None
+        methods[method] = {"variant": variant, "groups": groups}
     return methods
 
 

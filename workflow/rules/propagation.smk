@@ -1,6 +1,7 @@
 # propagation: labels of every non-propagation frame, per sequence, under
 # propagated/<method>/<variant>/ (variant = swept values, labelprop.propagation.variant).
 
+from labelprop.propagation.settings import method_groups
 from labelprop.propagation.variant import optical_flow_variant, parse_optical_flow_variant, parse_variant, projection_variant
 from labelprop.sweeps import grid_variants
 
@@ -16,10 +17,9 @@ wildcard_constraints:
 def default_projection_variant(method="projection"):
     """The variant Table II runs for a projection method (labelprop.propagation.run): the paper's
     decode goes without the occlusion test, as the paper does; pixel votes use no superpixels."""
-    p = stage_params("propagation")
     superpixels = "none" if method == "projection_votes" else CFG["superpixels"]["method"]
-    potts = 0.0 if method == "projection_votes" else p["potts"]
-    occlusion = "none" if method == "projection_paper" else p["occlusion"]
+    potts = 0.0 if method == "projection_votes" else CFG["crf"]["potts"]
+    occlusion = "none" if method == "projection_paper" else CFG["projection"]["occlusion"]
     return projection_variant(CFG["poses"]["method"], superpixels, potts, occlusion)
 
 
@@ -34,19 +34,16 @@ def sweep_projection_variants():
 # Every projection method labels the frames Table II scores; the default one also every
 # frame_every-th frame, which SegNet's Prop sets train on.
 LABELLED_EVERY = {"projection": "frame_every"}
-# Keys of the propagation group a method's result does not depend on, so editing them reruns nothing of it.
-NOT_READ_BY = {"projection": ("refined",), "projection_paper": ("refined", "band_px", "max_cycles", "no_evidence"),
-               "projection_votes": ("refined", "band_px", "max_cycles", "no_evidence", "potts"), "projection_refined": ()}
 
 
-def projection_params(w):
-    swept = parse_variant(w.variant)
-    # the OF knobs do not rerun projection
-    skip = ("optical_flow", "frame_every", "score_every") + NOT_READ_BY[w.projection_method]
-    p = stage_params("propagation")
-    shared = {k: v for k, v in p.items() if k not in skip}
-    every = p[LABELLED_EVERY.get(w.projection_method, "score_every")]
-    return {**shared, "potts": swept["potts"], "occlusion": swept["occlusion"], "label_every": every}
+def projection_groups(w):
+    """The config groups the method reads, whole (labelprop.propagation.settings.GROUPS_READ),
+    with the potts weight and occlusion test its variant names."""
+    return method_groups(CFG, w.projection_method, parse_variant(w.variant))
+
+
+def labelled_every(w):
+    return stage_params("propagation")[LABELLED_EVERY.get(w.projection_method, "score_every")]
 
 
 def projection_superpixels(w):
@@ -63,7 +60,8 @@ rule propagate_projection:
     output:
         directory(propagated_dir("{sequence}", "{projection_method}", "{variant}")),
     params:
-        propagation=projection_params,
+        groups=projection_groups,
+        label_every=labelled_every,
         classes=lambda w: class_set_for(w.sequence),
     log:
         log_file("propagation", "{sequence}-{projection_method}-{variant}"),
@@ -128,22 +126,15 @@ rule propagate_superpixel_oracle:
 
 # Optical-flow baseline (paper 1, IV-A): labels pass frame to frame along the flow k -> k-1.
 def default_optical_flow_variant():
-    p = stage_params("propagation")
-    return optical_flow_variant(p["optical_flow"]["flow"], CFG["superpixels"]["method"], p["potts"])
+    return optical_flow_variant(CFG["optical_flow"]["flow"], CFG["superpixels"]["method"], CFG["crf"]["potts"])
 
 
 TABLE2_RUNS["optical_flow"] = default_optical_flow_variant()
 
 
-# The CRF settings optical flow shares with projection (labelprop.propagation.decode).
-OPTICAL_FLOW_SHARED_KEYS = ("no_evidence", "band_px", "max_cycles")
-
-
-def optical_flow_params(w):
-    swept = parse_optical_flow_variant(w.variant)
-    p = stage_params("propagation")
-    shared = {k: p[k] for k in OPTICAL_FLOW_SHARED_KEYS}  # projection-only knobs do not rerun OF
-    return {**shared, "potts": swept["potts"], "optical_flow": {**p["optical_flow"], "flow": swept["flow"]}}
+def optical_flow_groups(w):
+    """The crf and optical_flow groups, whole, with the flow and potts weight its variant names."""
+    return method_groups(CFG, "optical_flow", parse_optical_flow_variant(w.variant))
 
 
 rule propagate_optical_flow:
@@ -154,7 +145,7 @@ rule propagate_optical_flow:
     output:
         directory(propagated_dir("{sequence}", "optical_flow", "{variant}")),
     params:
-        propagation=optical_flow_params,
+        groups=optical_flow_groups,
         classes=lambda w: class_set_for(w.sequence),
     log:
         log_file("propagation", "{sequence}-optical_flow-{variant}"),

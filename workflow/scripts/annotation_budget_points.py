@@ -6,6 +6,7 @@ from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation.poses import poses_by_frame
+from labelprop.propagation.settings import PropagationSettings
 from labelprop.suggest.budget import budget_points
 from labelprop.suggest.budget_files import write_points
 from labelprop.superpixels import read_superpixels
@@ -21,7 +22,7 @@ with log_to(snakemake.log[0]) as log:
         list(snakemake.params.budgets),
         poses_by_frame(snakemake.input.poses, store),
         read_superpixels(snakemake.input.superpixels, store.size),
-        snakemake.params.propagation,
+        PropagationSettings.from_groups(snakemake.params.groups),
         classes.palette,
         snakemake.params.annotation,
         classes.names,

@@ -11,6 +11,7 @@ from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation.poses import poses_by_frame
+from labelprop.propagation.settings import PropagationSettings
 from labelprop.split import read_split
 from labelprop.superpixels import read_superpixels
 
@@ -28,7 +29,8 @@ with log_to(snakemake.log[0]) as log:
         superpixels = read_superpixels(superpixels_path, store.size)
         methods = {}
         for method, run in snakemake.params.methods.items():
-            runner = method_runner(method, store, poses, superpixels, run["params"], classes.palette)
+            settings = PropagationSettings.from_groups(run["groups"]) if run["groups"] is not None else None
+            runner = method_runner(method, store, poses, superpixels, settings, classes.palette)
             counts, held = holdout_counts(store, propagate, runner)
             methods[method] = {"variant": run["variant"], "keyframes": held, "counts": counts}
             log.info("%s %s: %d keyframes held out, %d pixels", name, method, len(held), int(counts.sum()))

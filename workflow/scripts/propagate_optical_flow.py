@@ -6,6 +6,7 @@ from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation import propagate_optical_flow
+from labelprop.propagation.settings import PropagationSettings
 from labelprop.split import read_split
 from labelprop.superpixels import read_superpixels
 
@@ -18,7 +19,7 @@ with log_to(snakemake.log[0]):
         store,
         split["propagate"],
         read_superpixels(snakemake.input.superpixels, store.size),
-        snakemake.params.propagation,
+        PropagationSettings.from_groups(snakemake.params.groups),
         classes.palette,
         snakemake.output[0],
         info={"method": "optical_flow", "variant": snakemake.wildcards.variant, "classes": classes.name},

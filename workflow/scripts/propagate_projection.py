@@ -12,6 +12,7 @@ from labelprop.propagation import parse_variant, propagate_projection
 from labelprop.propagation.keyframes import scored_frames
 from labelprop.propagation.perturb import misregistered, perturb_poses
 from labelprop.propagation.poses import poses_by_frame
+from labelprop.propagation.settings import PropagationSettings
 from labelprop.split import read_split
 from labelprop.superpixels import read_superpixels
 
@@ -22,9 +23,8 @@ with log_to(snakemake.log[0]) as log:
     store = misregistered(FrameStore(snakemake.input.store), fields["shift_px"])
     split = read_split(snakemake.input.split)
     classes = ClassSet.from_dict(snakemake.params.classes)
-    params = snakemake.params.propagation
     method = snakemake.wildcards.projection_method
-    targets = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], params["label_every"])
+    targets = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], snakemake.params.label_every)
     superpixels = read_superpixels(snakemake.input.superpixels, store.size) if snakemake.input.superpixels else None
     poses = perturb_poses(
         poses_by_frame(snakemake.input.poses, store), fields["translation_cm"], fields["rotation_deg"], store.name
@@ -39,7 +39,7 @@ with log_to(snakemake.log[0]) as log:
         split["propagate"],
         poses,
         superpixels,
-        params,
+        PropagationSettings.from_groups(snakemake.params.groups),
         classes.palette,
         snakemake.output[0],
         poses_path=snakemake.input.poses,

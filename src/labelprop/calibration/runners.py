@@ -13,19 +13,23 @@ from labelprop.calibration.holdout import Runner
 from labelprop.io import FrameStore
 from labelprop.propagation.floors import FLOOR_METHODS, propagate_floor
 from labelprop.propagation.run import PROJECTION_METHODS, propagate_projection
+from labelprop.propagation.settings import PropagationSettings
 
 CALIBRATED_METHODS = (*FLOOR_METHODS, *PROJECTION_METHODS)
 
 
-def method_runner(method: str, store: FrameStore, poses, superpixels, params: dict, palette) -> Runner:
+def method_runner(
+    method: str, store: FrameStore, poses, superpixels, settings: PropagationSettings | None, palette
+) -> Runner:
     """run(propagate, targets, out_dir) for `method` with the params and inputs of its Table II run
-    (superpixels: None for projection_votes and the floors, which use none)."""
+    (superpixels: None for projection_votes and the floors, which use none; settings: None for the
+    floors, which read no config group)."""
     if method in FLOOR_METHODS:
         return lambda propagate, targets, out: propagate_floor(
             store, propagate, method, palette, out, targets, progress=False
         )
     if method in PROJECTION_METHODS:
         return lambda propagate, targets, out: propagate_projection(
-            store, propagate, poses, superpixels, params, palette, out, progress=False, targets=targets, method=method
+            store, propagate, poses, superpixels, settings, palette, out, progress=False, targets=targets, method=method
         )
     raise ValueError(f"confidence calibration covers {', '.join(CALIBRATED_METHODS)}; not {method!r}")

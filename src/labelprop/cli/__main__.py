@@ -34,7 +34,7 @@ def parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     p = parser()
     args, extra = p.parse_known_args(argv)
-    # Hydra overrides (key=value) may come after options: `labelprop run NAME -j 1 propagation.potts=5`
+    # Hydra overrides (key=value) may come after options: `labelprop run NAME -j 1 crf.potts=5`
     if (
         extra
         and getattr(args, "overrides", None) is not None

@@ -94,8 +94,10 @@ class Project:
 
     def propagated(self, config: dict) -> Path:
         """The default projection run of the workflow (propagation.smk's default_projection_variant)."""
-        p = config["propagation"]
         variant = projection_variant(
-            config["poses"]["method"], config["superpixels"]["method"], p["potts"], p["occlusion"]
+            config["poses"]["method"],
+            config["superpixels"]["method"],
+            config["crf"]["potts"],
+            config["projection"]["occlusion"],
         )
         return self.sequence_outputs(config) / "propagated" / "projection" / variant

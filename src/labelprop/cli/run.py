@@ -14,7 +14,7 @@ from labelprop.suggest.labelme_files import changed_annotations
 
 HELP = """Import the LabelMe files saved in results/annotations/NAME/ as keyframes (only new or changed
 ones), then run the workflow (the same rules and cache as snakemake) to propagate labels to every
-frame, then build the review page. Any Hydra override is accepted, e.g. propagation.potts=5.0."""
+frame, then build the review page. Any Hydra override is accepted, e.g. crf.potts=5.0."""
 
 
 def add_parser(sub) -> None:

@@ -17,6 +17,7 @@ from omegaconf.errors import ConfigAttributeError, ConfigKeyError, OmegaConfBase
 
 from labelprop.classes import ClassSet
 from labelprop.config.schema import Config
+from labelprop.config.structured import writable_schema
 from labelprop.errors import InputError
 
 
@@ -31,16 +32,40 @@ def default_config_dir() -> Path:
 
 SCHEMA_NAME = "labelprop_schema"  # config.yaml's defaults list starts from it
 
+MOVED_KEYS = {
+    **{f"propagation.{key}": f"crf.{key}" for key in ("potts", "no_evidence", "max_cycles", "band_px")},
+    **{
+        f"propagation.{key}": f"projection.{key}"
+        for key in ("occlusion", "depth_tolerance_m", "depth_tolerance_rel", "accept_missing_depth")
+    },
+    "propagation.refined": "projection_refined",
+    "propagation.optical_flow": "optical_flow",
+}
+"""Keys the one `propagation` group used to hold -> the group that holds them now, so an old
+override or experiment file is told where its key went."""
+
+
+def moved_key(key: str) -> str | None:
+    """Where `key` lives now, if it is one of MOVED_KEYS or under one of them."""
+    for old, new in MOVED_KEYS.items():
+        if key == old or key.startswith(old + "."):
+            return new + key[len(old) :]
+    return None
+
 
 def register_schema() -> None:
     """Make the structured schema the base of the defaults list, so every key it defines exists
     in the composed config (an override can set any of them) and every file is checked against it."""
-    ConfigStore.instance().store(name=SCHEMA_NAME, node=Config)
+    ConfigStore.instance().store(name=SCHEMA_NAME, node=writable_schema(Config))
 
 
 def compose_config(overrides: Sequence[str] = (), config_dir: str | Path | None = None) -> dict:
     """Return the validated configuration as a plain, resolved dict."""
     config_dir = Path(config_dir or default_config_dir()).resolve()
+    for override in overrides:
+        key = override.split("=", 1)[0].lstrip("+~")
+        if moved_key(key):
+            raise ConfigError(f"override {override!r}: {key} moved to {moved_key(key)}; write {moved_key(key)} instead")
     register_schema()
     try:
         with initialize_config_dir(config_dir=str(config_dir), version_base="1.3", job_name="labelprop"):
@@ -48,7 +73,7 @@ def compose_config(overrides: Sequence[str] = (), config_dir: str | Path | None 
         # re-check as plain data: a `+key` override may add a key the schema does not have
         data = OmegaConf.to_container(composed, resolve=False)
         choices = data.pop("hydra")["runtime"]["choices"]
-        merged = OmegaConf.merge(OmegaConf.structured(Config), OmegaConf.create(data))
+        merged = OmegaConf.merge(writable_schema(Config), OmegaConf.create(data))
         config = OmegaConf.to_container(merged, resolve=True, throw_on_missing=True)
     except (HydraException, OmegaConfBaseException) as exc:
         reason = explain(exc)
@@ -94,6 +119,8 @@ def explain(exc: BaseException) -> str | None:
             f"{exc.full_key}: expected {expected}, found {exc.value!r} ({type(exc.value).__name__}); "
             f"give {exc.full_key} a value of type {expected}"
         )
+    if isinstance(exc, (ConfigKeyError, ConfigAttributeError)) and moved_key(exc.full_key):
+        return f"{exc.full_key}: the key moved to {moved_key(exc.full_key)}; write {moved_key(exc.full_key)} instead"
     if isinstance(exc, (ConfigKeyError, ConfigAttributeError)) and dataclasses.is_dataclass(exc.object_type):
         fields = [f.name for f in dataclasses.fields(exc.object_type)]
         parent = exc.full_key.rpartition(".")[0]

@@ -9,7 +9,13 @@ from labelprop.config.dataset import DatasetConfig
 from labelprop.config.experiment import ExperimentConfig, SplitConfig
 from labelprop.config.mapping import MappingConfig
 from labelprop.config.poses import PosesConfig
-from labelprop.config.propagation import PropagationConfig
+from labelprop.config.propagation import (
+    CrfConfig,
+    OpticalFlowConfig,
+    ProjectionConfig,
+    PropagationConfig,
+    RefinedConfig,
+)
 from labelprop.config.realism import RealismConfig
 from labelprop.config.report import ReportConfig
 from labelprop.config.segmentation import SegmentationConfig
@@ -27,6 +33,10 @@ class Config:
     poses: PosesConfig = field(default_factory=PosesConfig)
     superpixels: SuperpixelsConfig = field(default_factory=SuperpixelsConfig)
     propagation: PropagationConfig = field(default_factory=PropagationConfig)
+    crf: CrfConfig = field(default_factory=CrfConfig)
+    projection: ProjectionConfig = field(default_factory=ProjectionConfig)
+    projection_refined: RefinedConfig = field(default_factory=RefinedConfig)
+    optical_flow: OpticalFlowConfig = field(default_factory=OpticalFlowConfig)
     segnet: SegnetConfig = field(default_factory=SegnetConfig)
     segmentation: SegmentationConfig = field(default_factory=SegmentationConfig)
     mapping: MappingConfig = field(default_factory=MappingConfig)

@@ -13,6 +13,7 @@ import cv2
 import numpy as np
 from maxflow import fastmin
 
+from labelprop.config.propagation import CrfConfig, RefinedConfig
 from labelprop.crf import alpha_expansion
 from labelprop.crf.contrast import contrast_factors
 from labelprop.crf.potts import cut_pairs
@@ -61,31 +62,31 @@ def grid_problem(scores: np.ndarray, segments: np.ndarray, band_px: int) -> Grid
     return GridProblem(candidates, sub, -sub[segments], allowed, np.argmax(sub, axis=1)[segments])
 
 
-def decode_labels(scores: np.ndarray, segments: np.ndarray, params: dict) -> tuple[np.ndarray, np.ndarray]:
+def decode_labels(scores: np.ndarray, segments: np.ndarray, crf: CrfConfig) -> tuple[np.ndarray, np.ndarray]:
     """(labels uint8 (H, W), confidence float32 (H, W)) from superpixel scores F (n_sp, n_classes).
 
-    Unary = -F of the pixel's superpixel; Potts weight params['potts']; labels restricted to
-    params['band_px'] of their evidence (grid_problem). Confidence is F of the chosen label
+    Unary = -F of the pixel's superpixel; Potts weight crf.potts; labels restricted to
+    crf.band_px of their evidence (grid_problem). Confidence is F of the chosen label
     (0 without evidence).
     """
-    if params["no_evidence"] not in NO_EVIDENCE:
-        raise ValueError(f"propagation.no_evidence must be one of {NO_EVIDENCE}, found {params['no_evidence']!r}")
-    problem = grid_problem(scores, segments, int(params["band_px"]))
+    if crf.no_evidence not in NO_EVIDENCE:
+        raise ValueError(f"crf.no_evidence must be one of {NO_EVIDENCE}, found {crf.no_evidence!r}")
+    problem = grid_problem(scores, segments, int(crf.band_px))
     if problem is None:
         return np.zeros(segments.shape, dtype=np.uint8), np.zeros(segments.shape, dtype=np.float32)
     if len(problem.candidates) > 1:
         chosen = alpha_expansion(
             problem.unary,
-            float(params["potts"]),
+            float(crf.potts),
             labels=problem.start,
             allowed=problem.allowed,
-            max_cycles=params["max_cycles"],
+            max_cycles=crf.max_cycles,
         )
     else:
         chosen = np.zeros(segments.shape, dtype=np.int32)
     labels_out = problem.candidates[chosen].astype(np.uint8)
     confidence = problem.scores[segments, chosen]
-    if params["no_evidence"] == "unknown":
+    if crf.no_evidence == "unknown":
         labels_out[(problem.scores.max(axis=1) <= 0)[segments]] = 0
     return labels_out, confidence.astype(np.float32)
 
@@ -111,7 +112,12 @@ def decode_paper(scores: np.ndarray, segments: np.ndarray, potts: float) -> tupl
 
 
 def decode_refined(
-    scores: np.ndarray, votes: np.ndarray, segments: np.ndarray, color: np.ndarray, params: dict
+    scores: np.ndarray,
+    votes: np.ndarray,
+    segments: np.ndarray,
+    color: np.ndarray,
+    crf: CrfConfig,
+    refined: RefinedConfig,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Labels that may cross superpixel boundaries where the pixels' own votes say so.
 
@@ -120,8 +126,7 @@ def decode_refined(
     across it. A pixel may take a label within band_px of evidence for it (superpixel or vote).
     votes: (H*W, n_classes) pixel vote fractions V (labelprop.propagation.pixel_votes).
     """
-    refined = params["refined"]
-    weight = float(refined["vote_weight"])
+    weight = float(refined.vote_weight)
     vote_classes = np.flatnonzero(votes[:, 1:].max(axis=0) > 0) + 1
     candidates = np.union1d(candidate_labels(scores), vote_classes)
     if len(candidates) == 0:
@@ -132,17 +137,17 @@ def decode_refined(
     no_evidence_sp = sub.max(axis=1) <= 0
     allowed = allowed_near_evidence(
         [((sub[:, j] > 0) | no_evidence_sp)[segments] | (pixel[..., j] > 0) for j in range(len(candidates))],
-        int(params["band_px"]),
+        int(crf.band_px),
     )
     start = np.argmax(evidence, axis=-1)
     if len(candidates) > 1:
-        factors = contrast_factors(color) if refined["contrast"] else None
+        factors = contrast_factors(color) if refined.contrast else None
         chosen = alpha_expansion(
             -evidence,
-            float(params["potts"]),
+            float(crf.potts),
             labels=start,
             allowed=allowed,
-            max_cycles=refined["max_cycles"],
+            max_cycles=refined.max_cycles,
             edge_weights=factors,
         )
     else:

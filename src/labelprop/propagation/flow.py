@@ -10,6 +10,8 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from labelprop.config.propagation import OpticalFlowConfig
+
 FLOWS = ("dis", "farneback")
 DIS_PRESETS = {
     "ultrafast": cv2.DISOPTICAL_FLOW_PRESET_ULTRAFAST,
@@ -18,41 +20,30 @@ DIS_PRESETS = {
 }
 
 
-def check_flow_params(params: dict) -> None:
+def check_flow_params(flow: OpticalFlowConfig) -> None:
     """ValueError naming the key when the flow method or DIS preset is unknown (before any work)."""
-    if params["flow"] not in FLOWS:
-        raise ValueError(f"propagation.optical_flow.flow must be one of {FLOWS}, found {params['flow']!r}")
-    if params["dis_preset"] not in DIS_PRESETS:
-        raise ValueError(
-            f"propagation.optical_flow.dis_preset must be one of {tuple(DIS_PRESETS)}, found {params['dis_preset']!r}"
-        )
+    if flow.flow not in FLOWS:
+        raise ValueError(f"optical_flow.flow must be one of {FLOWS}, found {flow.flow!r}")
+    if flow.dis_preset not in DIS_PRESETS:
+        raise ValueError(f"optical_flow.dis_preset must be one of {tuple(DIS_PRESETS)}, found {flow.dis_preset!r}")
 
 
 def to_gray(rgb: np.ndarray) -> np.ndarray:
     return cv2.cvtColor(np.ascontiguousarray(rgb), cv2.COLOR_RGB2GRAY)
 
 
-def dense_flow(current: np.ndarray, previous: np.ndarray, params: dict) -> np.ndarray:
+def dense_flow(current: np.ndarray, previous: np.ndarray, flow: OpticalFlowConfig) -> np.ndarray:
     """(H, W, 2) float32 flow: pixel (x, y) of `current` sits at (x + u, y + v) in `previous`.
 
-    current, previous: (H, W) uint8 grey images; params: the propagation.optical_flow config.
+    current, previous: (H, W) uint8 grey images; flow: the optical_flow group.
     """
-    check_flow_params(params)
-    if params["flow"] == "dis":
-        dis = cv2.DISOpticalFlow_create(DIS_PRESETS[params["dis_preset"]])
+    check_flow_params(flow)
+    if flow.flow == "dis":
+        dis = cv2.DISOpticalFlow_create(DIS_PRESETS[flow.dis_preset])
         return dis.calc(current, previous, None)
-    fb = params["farneback"]
+    fb = flow.farneback
     return cv2.calcOpticalFlowFarneback(
-        current,
-        previous,
-        None,
-        fb["pyr_scale"],
-        fb["levels"],
-        fb["winsize"],
-        fb["iterations"],
-        fb["poly_n"],
-        fb["poly_sigma"],
-        0,
+        current, previous, None, fb.pyr_scale, fb.levels, fb.winsize, fb.iterations, fb.poly_n, fb.poly_sigma, 0
     )
 
 

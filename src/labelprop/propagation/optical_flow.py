@@ -64,7 +64,7 @@ def flow_scores(
 ) -> np.ndarray:
     """F (n_sp, n_classes) of frame k from scored candidates; fractions_prev: f_l(c) of frame k-1."""
     if combine not in COMBINE:
-        raise ValueError(f"propagation.optical_flow.combine must be one of {COMBINE}, found {combine!r}")
+        raise ValueError(f"optical_flow.combine must be one of {COMBINE}, found {combine!r}")
     score = chi2_similarity(hist[candidates.current], hist_prev[candidates.previous]) * candidates.iou
     n_classes = fractions_prev.shape[1]
     if combine == "sum":

@@ -15,6 +15,7 @@ from labelprop.propagation.histograms import superpixel_histograms
 from labelprop.propagation.optical_flow import COMBINE, flow_order, transfer_scores
 from labelprop.propagation.outputs import PropagationWriter
 from labelprop.propagation.run import keyframe_label
+from labelprop.propagation.settings import PropagationSettings
 
 log = logging.getLogger("labelprop")
 
@@ -23,7 +24,7 @@ def propagate_optical_flow(
     store: FrameStore,
     propagate: list[str],
     superpixels,
-    params: dict,
+    settings: PropagationSettings,
     palette,
     out_dir,
     info: dict | None = None,
@@ -31,24 +32,29 @@ def propagate_optical_flow(
 ) -> dict:
     """Propagate the `propagate` keyframes' labels frame by frame along the flow into every other frame.
 
-    superpixels: frame id -> (H, W) ids (SuperpixelMaps); params: the propagation config (its
-    potts / band_px / max_cycles / no_evidence drive the same CRF as projection, its
-    optical_flow block the flow and unary). Returns the manifest's per-frame details.
+    superpixels: frame id -> (H, W) ids (SuperpixelMaps); settings: the crf group (the same CRF
+    as projection) and the optical_flow group (the flow and unary). Returns the manifest's
+    per-frame details.
     """
-    flow_params = params["optical_flow"]
+    flow_params = settings.optical_flow
     check_flow_params(flow_params)
-    if flow_params["combine"] not in COMBINE:
-        raise ValueError(f"propagation.optical_flow.combine must be one of {COMBINE}, found {flow_params['combine']!r}")
+    if flow_params.combine not in COMBINE:
+        raise ValueError(f"optical_flow.combine must be one of {COMBINE}, found {flow_params.combine!r}")
     order = flow_order(store.frame_ids, propagate, where=store.root / "sequence.json")
     n_classes = len(palette)
-    bins = flow_params["hsv_bins"]
+    bins = flow_params.hsv_bins
     cache: dict[str, tuple] = {}  # frame id -> (grey, segments, histograms, labels); the last two steps only
 
     def frame_state(frame_id: str, labels: np.ndarray | None) -> tuple:
         color, segments = store.color(frame_id), superpixels[frame_id]
         return to_gray(color), segments, superpixel_histograms(color, segments, bins), labels
 
-    info = {**(info or {}), "sequence": store.name, "propagation_keyframes": list(propagate), "params": params}
+    info = {
+        **(info or {}),
+        "sequence": store.name,
+        "propagation_keyframes": list(propagate),
+        "params": settings.groups(),
+    }
     with PropagationWriter(out_dir, info, palette) as writer:
         for frame_id, previous, keyframe in tqdm(order, desc=f"optical flow {store.name}", disable=not progress):
             start = time.perf_counter()
@@ -59,9 +65,9 @@ def propagate_optical_flow(
             gray, segments, hist, _ = frame_state(frame_id, None)
             flow = dense_flow(gray, gray_prev, flow_params)
             scores = transfer_scores(
-                flow, segments, seg_prev, labels_prev, hist, hist_prev, n_classes, flow_params["combine"]
+                flow, segments, seg_prev, labels_prev, hist, hist_prev, n_classes, flow_params.combine
             )
-            labels, confidence = decode_labels(scores, segments, params)
+            labels, confidence = decode_labels(scores, segments, settings.crf)
             cache = {previous: cache[previous], frame_id: (gray, segments, hist, labels)}
             writer.add(frame_id, labels, confidence, {"keyframes": [keyframe], "previous": previous}, started=start)
     log.info(

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from labelprop.config.propagation import ProjectionConfig
 from labelprop.geometry import Intrinsics, backproject, invert_rigid, project, transform_points, zbuffer
 from labelprop.propagation.votes import superpixel_fractions
 
@@ -35,16 +36,16 @@ def keyframe_cloud(
 
 
 def project_votes(
-    cloud: LabelledCloud, pose: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, params: dict
+    cloud: LabelledCloud, pose: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, projection: ProjectionConfig
 ) -> tuple[np.ndarray, np.ndarray, bool]:
     """Pixels of frame k (flat indices) that receive a label from `cloud`, the labels, and
     whether a pixel may hold several votes (occlusion='none').
 
     Unlabelled keyframe points (label 0) still occlude but never vote.
     """
-    mode = params["occlusion"]
+    mode = projection.occlusion
     if mode not in OCCLUSION:
-        raise ValueError(f"propagation.occlusion must be one of {OCCLUSION}, found {mode!r}")
+        raise ValueError(f"projection.occlusion must be one of {OCCLUSION}, found {mode!r}")
     camera = transform_points(invert_rigid(pose).astype(np.float32), cloud.points)
     index, u, v, z = project(camera, intr)
     if mode == "none":
@@ -58,9 +59,9 @@ def project_votes(
     if mode == "depth":
         measured = depth_m.ravel()[pixels]
         projected = nearest.ravel()[pixels]
-        tolerance = params["depth_tolerance_m"] + params["depth_tolerance_rel"] * measured
+        tolerance = projection.depth_tolerance_m + projection.depth_tolerance_rel * measured
         consistent = np.abs(projected - measured) <= tolerance
-        if params["accept_missing_depth"]:
+        if projection.accept_missing_depth:
             consistent |= measured <= 0
         keep &= consistent
     return pixels[keep], labels[keep], False
@@ -78,8 +79,8 @@ def keyframe_fractions(
     depth_m: np.ndarray,
     segments: np.ndarray,
     intr: Intrinsics,
-    params: dict,
+    projection: ProjectionConfig,
     n_classes: int,
 ) -> np.ndarray:
     """f_l(c) of paper 1: per superpixel, the fraction of its pixels receiving class c from one keyframe."""
-    return votes_fractions(project_votes(cloud, pose, depth_m, intr, params), segments, n_classes)
+    return votes_fractions(project_votes(cloud, pose, depth_m, intr, projection), segments, n_classes)

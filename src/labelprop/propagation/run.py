@@ -26,6 +26,7 @@ from labelprop.propagation.keyframes import propagation_sources
 from labelprop.propagation.outputs import PropagationWriter
 from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
 from labelprop.propagation.projection import keyframe_cloud, project_votes, votes_fractions
+from labelprop.propagation.settings import PropagationSettings
 from labelprop.propagation.votes import average_scores
 
 log = logging.getLogger("labelprop")
@@ -49,7 +50,7 @@ def propagate_projection(
     propagate: list[str],
     poses: dict[str, np.ndarray],
     superpixels,
-    params: dict,
+    settings: PropagationSettings,
     palette,
     out_dir,
     info: dict | None = None,
@@ -62,7 +63,8 @@ def propagate_projection(
     into `targets` (`keyframes.scored_frames`), by one of PROJECTION_METHODS.
 
     poses: frame id -> camera-to-world; superpixels: frame id -> (H, W) ids (SuperpixelMaps;
-    None for projection_votes). Returns the manifest's per-frame details.
+    None for projection_votes); settings: the groups `method` reads (settings.GROUPS_READ).
+    Returns the manifest's per-frame details.
     """
     if method not in PROJECTION_METHODS:
         raise ValueError(f"projection method must be one of {PROJECTION_METHODS}, found {method!r}")
@@ -81,10 +83,15 @@ def propagate_projection(
             )
     n_classes = len(palette)
     intr = store.intrinsics
-    fill_holes = method == "projection_refined" and params["refined"]["fill_depth_holes"]
+    fill_holes = method == "projection_refined" and settings.projection_refined.fill_depth_holes
     position = {f: i for i, f in enumerate(store.frame_ids)}
     clouds: dict[str, object] = {}
-    info = {**(info or {}), "sequence": store.name, "propagation_keyframes": list(propagate), "params": params}
+    info = {
+        **(info or {}),
+        "sequence": store.name,
+        "propagation_keyframes": list(propagate),
+        "params": settings.groups(),
+    }
     with PropagationWriter(out_dir, info, palette) as writer:
         for frame_id, keyframes in tqdm(sources.items(), desc=f"propagate {store.name}", disable=not progress):
             start = time.perf_counter()
@@ -98,14 +105,24 @@ def propagate_projection(
                     clouds[kf] = keyframe_cloud(kf, depth, keyframe_label(store, kf, n_classes), poses[kf], intr)
             depth = store.depth_m(frame_id)
             nearest_first = sorted(keyframes, key=lambda kf: abs(position[kf] - position[frame_id]))
-            votes = [project_votes(clouds[kf], poses[frame_id], depth, intr, params) for kf in nearest_first]
-            labels, confidence, details = decode_frame(method, votes, superpixels, store, frame_id, params, n_classes)
+            votes = [
+                project_votes(clouds[kf], poses[frame_id], depth, intr, settings.projection) for kf in nearest_first
+            ]
+            labels, confidence, details = decode_frame(method, votes, superpixels, store, frame_id, settings, n_classes)
             writer.add(frame_id, labels, confidence, {"keyframes": keyframes, **details}, started=start)
     log.info("%s: %d frames propagated, %.3f s per frame", store.name, len(writer.frames), writer.mean_seconds())
     return writer.frames
 
 
-def decode_frame(method: str, votes: list, superpixels, store: FrameStore, frame_id: str, params: dict, n_classes: int):
+def decode_frame(
+    method: str,
+    votes: list,
+    superpixels,
+    store: FrameStore,
+    frame_id: str,
+    settings: PropagationSettings,
+    n_classes: int,
+):
     """(labels, confidence, manifest details) of one frame from its keyframes' projected votes,
     nearest keyframe first (it wins ties of projection_votes)."""
     height, width = store.size[1], store.size[0]
@@ -119,10 +136,12 @@ def decode_frame(method: str, votes: list, superpixels, store: FrameStore, frame
     scores = average_scores([votes_fractions(v, segments, n_classes) for v in votes])
     if method == "projection_refined":
         fractions = pixel_vote_fractions(votes, height * width, n_classes)
-        labels, confidence = decode_refined(scores, fractions, segments, store.color(frame_id), params)
+        labels, confidence = decode_refined(
+            scores, fractions, segments, store.color(frame_id), settings.crf, settings.projection_refined
+        )
         return labels, confidence, {}
     if method == "projection_paper":
-        labels, confidence = decode_paper(scores, segments, params["potts"])
+        labels, confidence = decode_paper(scores, segments, settings.crf.potts)
     else:
-        labels, confidence = decode_labels(scores, segments, params)
-    return labels, confidence, {"energy": round(labelling_energy(scores, segments, labels, params["potts"]), 6)}
+        labels, confidence = decode_labels(scores, segments, settings.crf)
+    return labels, confidence, {"energy": round(labelling_energy(scores, segments, labels, settings.crf.potts), 6)}

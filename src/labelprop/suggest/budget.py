@@ -27,6 +27,7 @@ from labelprop.metrics import confusion_matrix
 from labelprop.propagation.keyframes import scored_frames
 from labelprop.propagation.outputs import PropagatedLabels
 from labelprop.propagation.run import propagate_projection
+from labelprop.propagation.settings import PropagationSettings
 from labelprop.suggest.select import suggest_frames
 
 STRATEGIES = ("uniform", "suggested")
@@ -82,7 +83,7 @@ def budget_points(
     budgets: list[int],
     poses: dict,
     superpixels,
-    params: dict,
+    settings: PropagationSettings,
     palette,
     annotation: dict,
     class_names,
@@ -106,7 +107,7 @@ def budget_points(
         with tempfile.TemporaryDirectory(prefix="budget-") as tmp:
             out = Path(tmp) / "run"
             propagate_projection(
-                view, keyframes, poses, superpixels, params, palette, out, progress=False, targets=scored
+                view, keyframes, poses, superpixels, settings, palette, out, progress=False, targets=scored
             )
             propagated = PropagatedLabels(out, store.size)
             confusions = [confusion_matrix(store.gt(f), propagated.labels(f), n_classes) for f in scored]

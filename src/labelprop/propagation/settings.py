@@ -1,0 +1,73 @@
+"""The config groups a propagation method reads, handed to it as one frozen value.
+
+Each method declares its groups once (GROUPS_READ); the workflow's rules pass exactly those
+groups, whole, so editing a key reruns the methods that read its group and no other, and the
+library sees a group it was not passed as None rather than a silent default.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Mapping
+
+from labelprop.config.propagation import CrfConfig, OpticalFlowConfig, ProjectionConfig, RefinedConfig
+from labelprop.config.structured import plain, structured
+
+GROUPS_READ = {
+    "projection": ("crf", "projection"),
+    "projection_paper": ("crf", "projection"),  # the paper's decode reads crf.potts only
+    "projection_votes": ("projection",),  # no CRF: each pixel keeps its own votes
+    "projection_refined": ("crf", "projection", "projection_refined"),
+    "optical_flow": ("crf", "optical_flow"),
+}
+"""method -> the config groups its labels depend on."""
+
+SCHEMAS = {
+    "crf": CrfConfig,
+    "projection": ProjectionConfig,
+    "projection_refined": RefinedConfig,
+    "optical_flow": OpticalFlowConfig,
+}
+
+VARIANT_KEYS = {"potts": "crf", "occlusion": "projection", "flow": "optical_flow"}
+"""Keys a variant name carries (labelprop.propagation.variant) -> the group each overrides."""
+
+
+@dataclass(frozen=True)
+class PropagationSettings:
+    """One run's settings: the groups its method reads; the others are None."""
+
+    crf: CrfConfig | None = None
+    projection: ProjectionConfig | None = None
+    projection_refined: RefinedConfig | None = None
+    optical_flow: OpticalFlowConfig | None = None
+
+    @classmethod
+    def from_groups(cls, groups: Mapping[str, Mapping]) -> "PropagationSettings":
+        """From the composed config's plain group dicts (a rule's params)."""
+        unknown = sorted(set(groups) - set(SCHEMAS))
+        if unknown:
+            raise ValueError(f"propagation settings take the groups {sorted(SCHEMAS)}, not {unknown}")
+        return cls(**{name: structured(SCHEMAS[name], value, name) for name, value in groups.items()})
+
+    def groups(self) -> dict:
+        """The groups present as plain dicts (what a propagated folder's manifest records)."""
+        return {name: plain(getattr(self, name)) for name in SCHEMAS if getattr(self, name) is not None}
+
+
+def method_groups(config: Mapping, method: str, swept: Mapping | None = None) -> dict:
+    """{group: plain dict} of what `method` reads in the composed `config`, with the values a
+    variant name carries (`swept`: potts, occlusion, flow) written into their groups."""
+    if method not in GROUPS_READ:
+        raise ValueError(f"propagation method must be one of {tuple(GROUPS_READ)}, found {method!r}")
+    groups = {name: dict(config[name]) for name in GROUPS_READ[method]}
+    for key, value in (swept or {}).items():
+        group = VARIANT_KEYS.get(key)
+        if group in groups:
+            groups[group][key] = value
+    return groups
+
+
+def method_settings(config: Mapping, method: str, swept: Mapping | None = None) -> PropagationSettings:
+    """`method_groups` as the frozen value the library takes."""
+    return PropagationSettings.from_groups(method_groups(config, method, swept))
