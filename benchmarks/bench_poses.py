@@ -24,7 +24,8 @@ import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 import open3d as o3d  # noqa: E402
 
-from labelprop.config.poses import PosesConfig  # noqa: E402
+from labelprop.config.poses import OdometryConfig  # noqa: E402
+from labelprop.config.structured import plain, structured  # noqa: E402
 from labelprop.datasets.sevenscenes import read_depth, read_pose  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.io import read_color  # noqa: E402
@@ -38,12 +39,6 @@ from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report 
 
 ROOT = Path(__file__).resolve().parents[1]
 SEVEN_SCENES = shared_data_root().joinpath(*REDKITCHEN)
-
-
-def default_cfg() -> dict:
-    from omegaconf import OmegaConf
-
-    return OmegaConf.to_container(OmegaConf.structured(PosesConfig))
 
 
 def load_sevenscenes(root: Path = SEVEN_SCENES, limit: int | None = None):
@@ -89,7 +84,7 @@ class Timed:
 
 
 def run(method, cfg, intr, frames, stamps, gt, label):
-    frame_objs = (make_frame(f, c, d, cfg["min_depth_m"], cfg["max_depth_m"]) for f, c, d in frames())
+    frame_objs = (make_frame(f, c, d, cfg.min_depth_m, cfg.max_depth_m) for f, c, d in frames())
     timed = Timed(make_estimator(method, intr, cfg))
     poses, statuses = chain_trajectory(frame_objs, timed, cfg, total=len(gt))
     poses = anchor_trajectory(poses, gt[0])
@@ -137,24 +132,32 @@ def synthetic_sequence(n_frames: int):
     return (intr, stamps, gt, frames), ""
 
 
+def odometry_settings(overrides: list[str]) -> OdometryConfig:
+    """The schema's odometry group with `key=value` overrides (dotted keys inside the group)."""
+    values = plain(OdometryConfig())
+    for item in overrides:
+        key, value = item.split("=", 1)
+        node = values
+        *path, last = key.split(".")
+        for p in path:
+            node = node[p]
+        node[last] = type(node[last])(value) if not isinstance(node[last], bool) else value.lower() == "true"
+    return structured(OdometryConfig, values, "odometry")
+
+
 def main() -> None:
     pipeline_allocator()
     parser = argparse.ArgumentParser()
     parser.add_argument("--frames", type=int, default=None, help="7-Scenes frames to use (default all 1000)")
     parser.add_argument("--synthetic-frames", type=int, default=120)
     parser.add_argument("--methods", nargs="+", default=["odometry", "rgbd_odometry"])
-    parser.add_argument("--set", nargs="*", default=[], help="config overrides key=value, e.g. icp.refine=true")
+    parser.add_argument(
+        "--set", nargs="*", default=[], help="odometry group overrides key=value, e.g. icp.refine=true rgbd.scale=1"
+    )
     args = parser.parse_args()
     cv2.setNumThreads(1)
     o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
-    cfg = default_cfg()
-    for item in args.set:
-        key, value = item.split("=", 1)
-        node = cfg
-        *path, last = key.split(".")
-        for p in path:
-            node = node[p]
-        node[last] = type(node[last])(value) if not isinstance(node[last], bool) else value.lower() == "true"
+    cfg = odometry_settings(args.set)
     rows, notes = [], []
     try:
         intr, ids, stamps, gt, frames = load_sevenscenes(find_shared_data(*REDKITCHEN), limit=args.frames)

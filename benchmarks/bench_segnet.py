@@ -135,14 +135,14 @@ def use_previous_implementation() -> None:
     predict.predict_labels = predict_labels
 
 
-def training_speed(data, weights, settings, iterations: int) -> dict:
+def training_speed(data, weights, run, iterations: int) -> dict:
     """train_segnet itself for `iterations` steps, checkpoints included."""
     from labelprop.nets.training import train_segnet
 
-    train_segnet(data, weights, settings, 2, progress=False)  # builds oneDNN's kernels once, as a long run does
+    train_segnet(data, weights, run, 2, progress=False)  # builds oneDNN's kernels once, as a long run does
     with tempfile.TemporaryDirectory() as checkpoints:
         start = time.process_time()
-        train_segnet(data, weights, settings, iterations, checkpoints, progress=False)
+        train_segnet(data, weights, run, iterations, checkpoints, progress=False)
         seconds = time.process_time() - start
     return {
         "iterations_timed": iterations,
@@ -151,7 +151,7 @@ def training_speed(data, weights, settings, iterations: int) -> dict:
     }
 
 
-def step_phases(data, weights, settings, iterations: int) -> dict:
+def step_phases(data, weights, run, iterations: int) -> dict:
     """Milliseconds per step of each part of the training loop (same calls as _train)."""
     import torch
 
@@ -166,18 +166,17 @@ def step_phases(data, weights, settings, iterations: int) -> dict:
         phases[name] = phases.get(name, 0.0) + now - since
         return now
 
-    with deterministic(0, settings["num_threads"], select_device("cpu")), tempfile.TemporaryDirectory() as folder:
-        model = build_segnet(data.n_classes, settings["widths"], settings["convs"]).train()
-        optimizer = make_optimizer(model, settings)
+    training = run.training
+    with deterministic(0, run.compute.num_threads, select_device("cpu")), tempfile.TemporaryDirectory() as folder:
+        model = build_segnet(data.n_classes, run.network.widths, run.network.convs).train()
+        optimizer = make_optimizer(model, training)
         class_weights = torch.as_tensor(weights, dtype=torch.float32)
         for iteration in range(iterations):
             t = time.process_time()
-            images, targets = data.batch(
-                *batch_plan(0, iteration, len(data), settings["batch_size"], settings["hflip"])
-            )
+            images, targets = data.batch(*batch_plan(0, iteration, len(data), training.batch_size, training.hflip))
             t = lap("batch assembly", t)
             for group in optimizer.param_groups:
-                group["lr"] = learning_rate(settings, iteration, iterations)
+                group["lr"] = learning_rate(training, iteration, iterations)
             optimizer.zero_grad(set_to_none=True)
             logits = model(images)
             t = lap("forward", t)
@@ -190,11 +189,11 @@ def step_phases(data, weights, settings, iterations: int) -> dict:
             float(loss.detach())
             save_checkpoint(Path(folder) / "checkpoint.pt", "bench", iteration, model, optimizer, [])
             lap("checkpoint (amortised over checkpoint_every)", t)
-    phases["checkpoint (amortised over checkpoint_every)"] /= settings["checkpoint_every"]
+    phases["checkpoint (amortised over checkpoint_every)"] /= training.checkpoint_every
     return {name: round(1000 * seconds / iterations, 2) for name, seconds in phases.items()}
 
 
-def step_operators(data, weights, settings, iterations: int = 5) -> dict:
+def step_operators(data, weights, run, iterations: int = 5) -> dict:
     """Milliseconds per step by operator group (torch.profiler self CPU time)."""
     import torch
     from torch.profiler import ProfilerActivity, profile
@@ -203,15 +202,14 @@ def step_operators(data, weights, settings, iterations: int = 5) -> dict:
     from labelprop.nets.segnet import build_segnet
     from labelprop.nets.training import batch_plan, make_optimizer, weighted_loss
 
-    with deterministic(0, settings["num_threads"], select_device("cpu")):
-        model = build_segnet(data.n_classes, settings["widths"], settings["convs"]).train()
-        optimizer = make_optimizer(model, settings)
+    training = run.training
+    with deterministic(0, run.compute.num_threads, select_device("cpu")):
+        model = build_segnet(data.n_classes, run.network.widths, run.network.convs).train()
+        optimizer = make_optimizer(model, training)
         class_weights = torch.as_tensor(weights, dtype=torch.float32)
 
         def step(iteration: int) -> None:
-            images, targets = data.batch(
-                *batch_plan(0, iteration, len(data), settings["batch_size"], settings["hflip"])
-            )
+            images, targets = data.batch(*batch_plan(0, iteration, len(data), training.batch_size, training.hflip))
             optimizer.zero_grad(set_to_none=True)
             weighted_loss(model(images), targets, class_weights).backward()
             optimizer.step()
@@ -228,18 +226,18 @@ def step_operators(data, weights, settings, iterations: int = 5) -> dict:
     return {g: round(ms, 2) for g, ms in sorted(groups.items(), key=lambda kv: -kv[1])}
 
 
-def evaluation_speed(model, settings) -> dict:
-    """predict_labels on EVAL_FRAMES random 640x480 frames, eval_batch_size at a time."""
+def evaluation_speed(model, network, batch_size: int) -> dict:
+    """predict_labels on EVAL_FRAMES random 640x480 frames, segnet.evaluation.batch_size at a time."""
     import numpy as np
 
     from labelprop.nets import predict
 
     rng = np.random.default_rng(1)
     frames = [rng.integers(0, 256, (*FRAME, 3), dtype=np.uint8) for _ in range(EVAL_FRAMES)]
-    size = (settings["width"], settings["height"])
-    predict.predict_labels(model, frames[: settings["eval_batch_size"]], size, batch_size=settings["eval_batch_size"])
+    size = (network.width, network.height)
+    predict.predict_labels(model, frames[:batch_size], size, batch_size=batch_size)
     start = time.process_time()
-    predict.predict_labels(model, frames, size, batch_size=settings["eval_batch_size"])
+    predict.predict_labels(model, frames, size, batch_size=batch_size)
     return {
         "eval_frames": EVAL_FRAMES,
         "eval_frame_size": f"{FRAME[1]}x{FRAME[0]}",
@@ -251,38 +249,41 @@ def measure_cpu(threads: int, iterations: int, before: bool) -> dict:
     if before:
         use_previous_implementation()
     from labelprop.config import compose_config
+    from labelprop.config.segnet import ScheduleConfig
+    from labelprop.config.structured import structured
     from labelprop.nets.data import LabelledImages
     from labelprop.nets.experiment import class_weights, planned_runs, unique_models
     from labelprop.nets.segnet import build_segnet
+    from labelprop.nets.training import TrainRun
 
-    settings = dict(compose_config(["segnet=cpu"])["segnet"], seed=0, num_threads=threads, device="cpu")
+    segnet = compose_config(["segnet=cpu"])["segnet"]
+    run = TrainRun.from_groups({**segnet, "compute": {"device": "cpu", "num_threads": threads}}, seed=0)
+    network, training = run.network, run.training
     with tempfile.TemporaryDirectory() as folder:
         data = LabelledImages(
-            write_samples(Path(folder), 48),
-            (settings["width"], settings["height"]),
-            N_CLASSES,
-            cache=settings["cache_images"],
+            write_samples(Path(folder), 48), (network.width, network.height), N_CLASSES, cache=training.cache_images
         )
         start = time.process_time()
-        weights = class_weights(data, settings["class_balancing"])  # decodes and caches every sample
+        weights = class_weights(data, training.class_balancing)  # decodes and caches every sample
         load = time.process_time() - start
-        result = training_speed(data, weights, settings, iterations)
-        model = build_segnet(N_CLASSES, settings["widths"], settings["convs"])
+        result = training_speed(data, weights, run, iterations)
+        model = build_segnet(N_CLASSES, network.widths, network.convs)
         report = {
             "variant": "cpu-before" if before else "cpu",
             "device": "cpu",
             "threads": threads,
-            "resolution": f"{settings['width']}x{settings['height']}",
-            "batch": settings["batch_size"],
+            "resolution": f"{network.width}x{network.height}",
+            "batch": training.batch_size,
             "parameters": sum(p.numel() for p in model.parameters()),
             **result,
             "decode_and_class_weights_ms_per_image": round(1000 * load / len(data), 2),
-            **evaluation_speed(model, settings),
+            **evaluation_speed(model, network, segnet["evaluation"]["batch_size"]),
         }
         if not before:
-            report["step_ms_by_phase"] = step_phases(data, weights, settings, min(iterations, 30))
-            report["step_ms_by_operator"] = step_operators(data, weights, settings)
-    models = unique_models(planned_runs(settings))  # Table III's models under both schedules
+            report["step_ms_by_phase"] = step_phases(data, weights, run, min(iterations, 30))
+            report["step_ms_by_operator"] = step_operators(data, weights, run)
+    schedule = structured(ScheduleConfig, segnet["schedule"], "segnet.schedule")
+    models = unique_models(planned_runs(schedule))  # Table III's models under both schedules
     iterations_all = sum(length for _, length, _ in models)
     report["peak_rss_mb"] = peak_rss_mib()
     report["iterations_per_second"] = round(1.0 / result["seconds_per_iteration"], 2)
@@ -297,16 +298,19 @@ def measure_paper(threads: int, iterations: int) -> dict:
     import torch
 
     from labelprop.config import compose_config
+    from labelprop.config.segnet import NetworkConfig, TrainingConfig
+    from labelprop.config.structured import structured
     from labelprop.memory import keep_freed_memory
     from labelprop.nets.device import deterministic, select_device
     from labelprop.nets.segnet import build_segnet
     from labelprop.nets.training import make_optimizer, weighted_loss
 
-    settings = compose_config(["segnet=paper"])["segnet"]
+    segnet = compose_config(["segnet=paper"])["segnet"]
+    network = structured(NetworkConfig, segnet["network"], "segnet.network")
     keep_freed_memory()
     with deterministic(0, threads, select_device("cpu")):
-        model = build_segnet(N_CLASSES, settings["widths"], settings["convs"]).train()
-        optimizer = make_optimizer(model, settings)
+        model = build_segnet(N_CLASSES, network.widths, network.convs).train()
+        optimizer = make_optimizer(model, structured(TrainingConfig, segnet["training"], "segnet.training"))
         weights = torch.ones(N_CLASSES)
         images, targets = torch.randn(1, 3, *FRAME), torch.randint(0, N_CLASSES, (1, *FRAME))
         times = []

@@ -7,6 +7,7 @@ defaults:
   - classes@classes.propagation: paper1
   - classes@classes.mapping: nyu12
   - poses: gt
+  - odometry: default
   - superpixels: default
   - propagation: default
   - crf: default

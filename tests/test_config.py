@@ -92,6 +92,10 @@ def test_a_group_dict_with_a_key_the_schema_lacks_is_refused():
         ("propagation.occlusion", "projection.occlusion"),
         ("propagation.refined.contrast", "projection_refined.contrast"),
         ("propagation.optical_flow.farneback.levels", "optical_flow.farneback.levels"),
+        ("segnet.seeds", "segnet.schedule.seeds"),
+        ("segnet.eval_batch_size", "segnet.evaluation.batch_size"),
+        ("poses.icp.method", "odometry.icp.method"),
+        ("poses.rgbd_scale", "odometry.rgbd.scale"),
     ],
 )
 def test_a_key_of_the_former_propagation_group_is_refused_with_its_new_name(old, new):

@@ -2,15 +2,22 @@
 the CPU's. Marked `gpu`; skipped where torch sees no CUDA device (`pytest -m gpu` on a GPU
 machine runs them). The loss formulation the GPU uses is checked on every machine."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import torch
 
 from labelprop.nets import predict_labels, train_segnet
 from labelprop.nets.training import _one_hot_weighted_loss, weighted_loss
-from test_nets import TINY, tiny_images  # noqa: F401  (fixture)
+from test_nets import TINY, tiny, tiny_images  # noqa: F401  (fixture)
 
 needs_cuda = pytest.mark.skipif(not torch.cuda.is_available(), reason="no CUDA device")
+
+
+def on_cuda(run):
+    """The same training run on the first CUDA device."""
+    return replace(run, compute=replace(run.compute, device="cuda"))
 
 
 def test_the_gpu_loss_equals_weighted_cross_entropy():
@@ -31,7 +38,7 @@ def test_the_gpu_loss_equals_weighted_cross_entropy():
 @pytest.mark.gpu
 @needs_cuda
 def test_cuda_training_twice_gives_equal_losses_and_weights(tiny_images):  # noqa: F811
-    settings = dict(TINY, device="cuda")
+    settings = on_cuda(TINY)
     weights = np.array([0.0, 1.0, 1.0])
     a = train_segnet(tiny_images, weights, settings, iterations=5, progress=False)
     b = train_segnet(tiny_images, weights, settings, iterations=5, progress=False)
@@ -46,8 +53,8 @@ def test_cuda_predictions_agree_with_the_cpu(tiny_images):  # noqa: F811
     """The same weights predict the same labels on both devices, and CUDA training follows the
     CPU's losses within rounding."""
     weights = np.array([0.0, 1.0, 1.0])
-    cpu = train_segnet(tiny_images, weights, dict(TINY, hflip=False), iterations=10, progress=False)
-    gpu = train_segnet(tiny_images, weights, dict(TINY, hflip=False, device="cuda"), iterations=10, progress=False)
+    cpu = train_segnet(tiny_images, weights, tiny(hflip=False), iterations=10, progress=False)
+    gpu = train_segnet(tiny_images, weights, on_cuda(tiny(hflip=False)), iterations=10, progress=False)
     assert np.allclose([loss for _, loss in gpu.losses], [loss for _, loss in cpu.losses], rtol=1e-3, atol=1e-4)
     frames = [tiny_images.arrays(i)[0] for i in range(len(tiny_images))]
     on_cpu = predict_labels(cpu.model.cpu(), frames, (24, 16), torch.device("cpu"), len(frames))

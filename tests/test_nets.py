@@ -1,9 +1,12 @@
 """SegNet, median-frequency weights, training loop and checkpoint resume (tiny CPU cases)."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import torch
 
+from labelprop.config.segnet import ComputeConfig, NetworkConfig, TrainingConfig
 from labelprop.io.images import write_color, write_label
 from labelprop.nets import (
     LabelledImages,
@@ -16,24 +19,21 @@ from labelprop.nets import (
 )
 from labelprop.nets.data import MEAN, STD
 from labelprop.nets.segnet import DecoderStage, EncoderStage, max_unpool2x2
-from labelprop.nets.training import load_model, save_model, weighted_loss
+from labelprop.nets.training import TrainRun, load_model, save_model, weighted_loss
 
-TINY = {
-    "widths": [4, 8],
-    "convs": [1, 1],
-    "batch_size": 2,
-    "optimizer": "adam",
-    "lr": 0.01,
-    "lr_schedule": "constant",
-    "lr_power": 0.9,
-    "momentum": 0.9,
-    "weight_decay": 0.0,
-    "hflip": True,
-    "seed": 0,
-    "device": "cpu",
-    "num_threads": 1,
-    "checkpoint_every": 3,
-}
+TINY = TrainRun(
+    NetworkConfig(widths=[4, 8], convs=[1, 1]),
+    TrainingConfig(
+        batch_size=2, optimizer="adam", lr=0.01, lr_schedule="constant", weight_decay=0.0, checkpoint_every=3
+    ),
+    ComputeConfig(device="cpu", num_threads=1),
+    seed=0,
+)
+
+
+def tiny(**training) -> TrainRun:
+    """TINY with some of its training settings changed."""
+    return replace(TINY, training=replace(TINY.training, **training))
 
 
 def test_pooling_indices_unpool_back_to_the_encoder_size():
@@ -118,8 +118,7 @@ def tiny_images(tmp_path):
 def test_training_reduces_the_loss_and_predicts_the_pattern(tiny_images):
     pixels, totals = class_pixel_counts(tiny_images.labels(), 3)
     weights = median_frequency_weights(pixels, totals)
-    settings = dict(TINY, hflip=False, batch_size=4)
-    result = train_segnet(tiny_images, weights, settings, iterations=25, progress=False)
+    result = train_segnet(tiny_images, weights, tiny(hflip=False, batch_size=4), iterations=25, progress=False)
     losses = [loss for _, loss in result.losses]
     assert len(losses) == 25 and np.isfinite(losses).all()
     assert np.mean(losses[-3:]) < 0.7 * losses[0]
@@ -143,7 +142,7 @@ def test_training_is_deterministic_and_restores_torch_settings(tiny_images):
 
 def test_resume_after_interruption_gives_the_same_weights(tiny_images, tmp_path):
     weights = np.array([0.0, 1.0, 1.5])
-    decaying = dict(TINY, lr_schedule="poly")  # the step size depends on the iteration: resuming must keep it
+    decaying = tiny(lr_schedule="poly")  # the step size depends on the iteration: resuming must keep it
     straight = train_segnet(tiny_images, weights, decaying, iterations=6, progress=False)
     ckpt = tmp_path / "ckpt"
     first = train_segnet(
@@ -157,20 +156,20 @@ def test_resume_after_interruption_gives_the_same_weights(tiny_images, tmp_path)
         assert torch.equal(p, q)
     # a checkpoint written for other settings is not resumed
     other = train_segnet(
-        tiny_images, weights, dict(TINY, lr=0.02), iterations=6, checkpoint_dir=ckpt, progress=False, stop_after=1
+        tiny_images, weights, tiny(lr=0.02), iterations=6, checkpoint_dir=ckpt, progress=False, stop_after=1
     )
     assert other.resumed_from == 0
 
 
 def test_saved_model_round_trip(tiny_images, tmp_path):
     result = train_segnet(tiny_images, np.array([0.0, 1.0, 1.0]), TINY, iterations=1, progress=False)
-    save_model(tmp_path / "m.pt", result.model, TINY, np.array([0.0, 1.0, 1.0]), (24, 16))
+    save_model(tmp_path / "m.pt", result.model, TINY.network, np.array([0.0, 1.0, 1.0]), (24, 16))
     model, meta = load_model(tmp_path / "m.pt")
     assert meta["size"] == [24, 16] and meta["widths"] == [4, 8]
     x = torch.randn(1, 3, 16, 24)
     assert torch.equal(model(x), result.model(x))
     # the same weights saved again give the same bytes (no temporary name inside the archive)
-    save_model(tmp_path / "again.pt", result.model, TINY, np.array([0.0, 1.0, 1.0]), (24, 16))
+    save_model(tmp_path / "again.pt", result.model, TINY.network, np.array([0.0, 1.0, 1.0]), (24, 16))
     assert (tmp_path / "again.pt").read_bytes() == (tmp_path / "m.pt").read_bytes()
 
 
@@ -213,11 +212,13 @@ def test_bad_label_file_names_the_file(tmp_path):
 def test_learning_rate_schedules_known_values():
     from labelprop.nets.training import learning_rate
 
-    settings = {"lr": 0.01, "lr_power": 0.9}
-    assert learning_rate({**settings, "lr_schedule": "constant"}, 70, 100) == 0.01
-    assert learning_rate({**settings, "lr_schedule": "poly"}, 0, 100) == pytest.approx(0.01)
-    assert learning_rate({**settings, "lr_schedule": "poly"}, 50, 100) == pytest.approx(0.01 * 0.5**0.9)
-    assert learning_rate({**settings, "lr_schedule": "cosine"}, 50, 100) == pytest.approx(0.005)
-    assert learning_rate({**settings, "lr_schedule": "cosine"}, 100, 100) == pytest.approx(0.0, abs=1e-12)
+    def schedule(name):
+        return TrainingConfig(lr=0.01, lr_power=0.9, lr_schedule=name)
+
+    assert learning_rate(schedule("constant"), 70, 100) == 0.01
+    assert learning_rate(schedule("poly"), 0, 100) == pytest.approx(0.01)
+    assert learning_rate(schedule("poly"), 50, 100) == pytest.approx(0.01 * 0.5**0.9)
+    assert learning_rate(schedule("cosine"), 50, 100) == pytest.approx(0.005)
+    assert learning_rate(schedule("cosine"), 100, 100) == pytest.approx(0.0, abs=1e-12)
     with pytest.raises(ValueError, match="lr_schedule"):
-        learning_rate({**settings, "lr_schedule": "step"}, 1, 100)
+        learning_rate(schedule("step"), 1, 100)

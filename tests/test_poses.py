@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
-from omegaconf import OmegaConf
 from scipy.spatial.transform import Rotation
 
-from labelprop.config import compose_config
-from labelprop.config.poses import PosesConfig
+from labelprop.config import ConfigError, compose_config
+from labelprop.config.poses import OdometryConfig, PosesConfig
+from labelprop.config.structured import plain, structured
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, invert_rigid, transform_points
 from labelprop.poses import chain_trajectory, estimate_frames, kabsch, make_frame, ransac_rigid, trajectory_error
@@ -18,15 +20,16 @@ from labelprop.poses.icp import icp, icp_image, icp_size
 INTR = Intrinsics(320, 240, 290.0, 290.0, 159.5, 119.5)
 
 
-def cfg(**changes) -> dict:
-    config = OmegaConf.to_container(OmegaConf.structured(PosesConfig))
+def cfg(**changes) -> OdometryConfig:
+    """The schema's odometry settings with `changes` (nested keys joined by __, e.g. icp__scale)."""
+    config = plain(OdometryConfig())
     for key, value in changes.items():
         node = config
         *path, last = key.split("__")
         for p in path:
             node = node[p]
         node[last] = value
-    return config
+    return structured(OdometryConfig, config, "odometry")
 
 
 def motion(rot_deg=(1.0, -2.0, 1.5), t=(0.02, -0.01, 0.015)) -> np.ndarray:
@@ -118,17 +121,19 @@ def test_icp_recovers_motion_from_identity():
     truth = motion((0.5, 1.0, -0.5), (0.02, 0.01, -0.015))
     color0, depth0 = room_view(np.eye(4))
     color1, depth1 = room_view(invert_rigid(truth))  # camera 1 sees camera-0 points at truth @ p
-    config = cfg()["icp"]
+    config = cfg().icp
     size = icp_size(INTR, 0.5)
     images = icp_image(depth0, color0, size), icp_image(depth1, color1, size)
     result = icp(*images, INTR.scaled(*size), np.eye(4), config)
     assert result.fitness > 0.8
     assert_close_motion(result.transform, truth, 0.003, 0.2)
-    colored = icp(*images, INTR.scaled(*size), np.eye(4), {**config, "method": "colored"})
+    colored = icp(*images, INTR.scaled(*size), np.eye(4), dataclasses.replace(config, method="colored"))
     assert_close_motion(colored.transform, truth, 0.015, 0.5)  # the photometric term converges less far from identity
     flat = np.full_like(depth0, 2.0)  # a wall facing the camera leaves sliding along it unconstrained
     lost = icp(icp_image(flat, color0, size), icp_image(flat, color1, size), INTR.scaled(*size), np.eye(4), config)
     assert np.isfinite(lost.transform).all()
+    with pytest.raises(ValueError, match="odometry.icp.method"):
+        icp(*images, INTR.scaled(*size), np.eye(4), dataclasses.replace(config, method="gicp"))
 
 
 # --- odometry on known motions ----------------------------------------------------------------
@@ -165,7 +170,7 @@ def test_keypoints_on_every_frame_join_the_tracked_corners():
     assert all(a.correspondences > f.correspondences for a, f in zip(always, fallback))
     for estimate, truth in zip(runs["always"][0], gt):
         assert_close_motion(estimate, truth, 0.003, 0.15)
-    with pytest.raises(ValueError, match="poses.features.keypoints"):
+    with pytest.raises(ValueError, match="odometry.features.keypoints"):
         estimate_frames(room_frames(gt), INTR, "odometry", cfg(features__keypoints="sometimes"))
 
 
@@ -261,18 +266,23 @@ def test_ate_and_rpe_on_known_perturbed_trajectory():
 
 
 # --- config -------------------------------------------------------------------------------------
-def test_estimation_yaml_mirrors_schema_defaults():
-    composed = compose_config(["experiment=smoke"])["poses"]
-    schema = OmegaConf.to_container(OmegaConf.structured(PosesConfig))
-    assert composed == schema
+def test_odometry_group_yaml_mirrors_schema_defaults():
+    composed = compose_config(["experiment=smoke"])
+    assert composed["odometry"] == plain(OdometryConfig())
+    assert composed["poses"] == plain(PosesConfig())
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        cfg().icp.scale = 1.0
 
 
 def test_config_switches_method_for_every_stage():
     assert compose_config(["experiment=smoke"])["poses"]["method"] == "gt"
     assert compose_config(["experiment=smoke", "poses=odometry"])["poses"]["method"] == "odometry"
-    config = compose_config(["experiment=smoke", "poses=rgbd_odometry", "poses.features.descriptor=orb"])
-    assert config["poses"]["features"]["descriptor"] == "orb"
-    with pytest.raises(ValueError, match="descriptor"):
+    config = compose_config(["experiment=smoke", "poses=rgbd_odometry", "odometry.features.descriptor=orb"])
+    assert config["poses"]["method"] == "rgbd_odometry" and config["odometry"]["features"]["descriptor"] == "orb"
+    assert structured(OdometryConfig, config["odometry"], "odometry").features.descriptor == "orb"
+    with pytest.raises(ConfigError, match="poses.features"):  # the estimation knobs left the poses group
+        compose_config(["experiment=smoke", "poses.features.descriptor=orb"])
+    with pytest.raises(ValueError, match="odometry.features.descriptor"):
         estimate_frames(room_frames(circle_poses(2)), INTR, "odometry", cfg(features__descriptor="surf"))
     with pytest.raises(ValueError, match="method"):
         estimate_frames([], INTR, "slam", cfg())

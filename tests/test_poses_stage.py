@@ -2,15 +2,15 @@
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.util
 import json
 from pathlib import Path
 
 import numpy as np
 import pytest
-from omegaconf import OmegaConf
 
-from labelprop.config.poses import PosesConfig
+from labelprop.config.poses import OdometryConfig
 from labelprop.errors import InputError
 from labelprop.io import read_tum_poses, write_tum_poses
 from labelprop.poses import estimate_frames, estimate_store, trajectory_error, write_result
@@ -19,16 +19,12 @@ from labelprop.poses.report import poses_table, sequence_errors, write_errors
 REPO = Path(__file__).resolve().parents[1]
 
 
-def default_cfg() -> dict:
-    return OmegaConf.to_container(OmegaConf.structured(PosesConfig))
-
-
 @pytest.fixture(scope="module")
 def estimated(synthetic_store, tmp_path_factory):
     out = tmp_path_factory.mktemp("poses")
     files = {}
     for method in ("odometry", "rgbd_odometry"):
-        result = estimate_store(synthetic_store, method, default_cfg())
+        result = estimate_store(synthetic_store, method, OdometryConfig())
         files[method] = (out / f"{method}.txt", out / f"{method}.json")
         write_result(result, *files[method])
     return out, files
@@ -52,12 +48,12 @@ def test_both_methods_track_the_synthetic_store(synthetic_store, estimated):
 
 
 def test_identity_anchor_without_ground_truth(synthetic_store):
-    config = {**default_cfg(), "anchor": "identity"}
+    config = OdometryConfig(anchor="identity")
     frames = [(f, synthetic_store.color(f), synthetic_store.depth_m(f)) for f in synthetic_store.frame_ids[:3]]
     poses, _ = estimate_frames(frames, synthetic_store.intrinsics, "odometry", config)
     np.testing.assert_allclose(poses[0], np.eye(4))
-    with pytest.raises(ValueError, match="anchor"):
-        estimate_store(synthetic_store, "odometry", {**default_cfg(), "anchor": "origin"})
+    with pytest.raises(ValueError, match="odometry.anchor"):
+        estimate_store(synthetic_store, "odometry", dataclasses.replace(config, anchor="origin"))
 
 
 def test_error_json_and_table(synthetic_store, estimated, tmp_path):
@@ -88,7 +84,7 @@ def test_short_run_on_real_7scenes_frames(redkitchen):
     bench = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(bench)
     intr, ids, stamps, gt, frames = bench.load_sevenscenes(redkitchen, limit=30)
-    poses, statuses = estimate_frames(frames(), intr, "odometry", default_cfg(), gt[0])
+    poses, statuses = estimate_frames(frames(), intr, "odometry", OdometryConfig(), gt[0])
     assert all(s.status in ("anchor", "tracked") or s.flag == "identical_frame" for s in statuses)
     err = trajectory_error(stamps, poses, gt)
     # 30 frames, about 0.2 m of hand-held motion: a few millimetres against KinectFusion

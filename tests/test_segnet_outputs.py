@@ -2,11 +2,13 @@
 tests/test_figures_content.py)."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pandas as pd
 import pytest
 
+from labelprop.config.segnet import ScheduleConfig
 from labelprop.evaluation.paired import claim_verdict, paired_t
 from labelprop.evaluation.table3 import (
     CEILING,
@@ -58,13 +60,13 @@ def _scores(g, i):
     return {"global": g, "per_class": 0.5, "iou": i}
 
 
-SETTINGS = {
-    "seeds": [0, 1, 2],
-    "trainsets": ["gt", "prop-small", "gt+prop-large"],
-    "iterations_small": 40,
-    "iterations_large": 50,
-    "equal_iterations": 40,
-}
+SETTINGS = ScheduleConfig(
+    seeds=[0, 1, 2],
+    trainsets=["gt", "prop-small", "gt+prop-large"],
+    iterations_small=40,
+    iterations_large=50,
+    equal_iterations=40,
+)
 
 
 def test_planned_runs_share_the_models_both_schedules_train_alike():
@@ -73,8 +75,8 @@ def test_planned_runs_share_the_models_both_schedules_train_alike():
     models = unique_models(runs)
     # GT and Prop-small train 40 iterations under both schedules: one model each per seed
     assert len(models) == 3 * 3 + 3 and ("gt+prop-large", 40, 2) in models and ("gt+prop-large", 50, 2) in models
-    assert planned_runs(dict(SETTINGS, equal_iterations=None))[-1]["schedule"] == "paper"
-    assert len(unique_models(planned_runs(dict(SETTINGS, equal_iterations=None)))) == 9
+    assert planned_runs(replace(SETTINGS, equal_iterations=None))[-1]["schedule"] == "paper"
+    assert len(unique_models(planned_runs(replace(SETTINGS, equal_iterations=None)))) == 9
 
 
 def example_runs():
@@ -179,7 +181,7 @@ def test_reading_states_every_claim_with_its_verdict():
 
 
 def test_iterations_follow_the_paper_split_between_small_and_large_sets():
-    settings = {"iterations_small": 40000, "iterations_large": 50000, "equal_iterations": 40000}
+    settings = ScheduleConfig(iterations_small=40000, iterations_large=50000, equal_iterations=40000)
     assert [
         iterations_for(t, settings) for t in ("gt", "prop-small", "gt+prop-small", "prop-large", "gt+prop-large")
     ] == [40000] * 3 + [50000] * 2

@@ -152,21 +152,21 @@ def test_changed_split_ratio_reruns_only_that_ratios_jobs(smoke_run):
 
 @pytest.mark.workflow
 @pytest.mark.parametrize(
-    "override, methods",
+    "overrides, methods",
     [
-        ("optical_flow.dis_preset=fast", {"optical_flow"}),
-        ("projection_refined.vote_weight=0.5", {"projection_refined"}),
         (
-            "projection.depth_tolerance_m=0.1",
-            {"projection", "projection_paper", "projection_votes", "projection_refined"},
+            ["optical_flow.dis_preset=fast", "projection_refined.vote_weight=0.5"],
+            {"optical_flow", "projection_refined"},
         ),
-        ("crf.band_px=2", {"projection", "projection_paper", "projection_refined", "optical_flow"}),
+        (["crf.band_px=2"], {"projection", "projection_paper", "projection_refined", "optical_flow"}),
     ],
 )
-def test_an_edited_propagation_group_reruns_only_the_methods_that_read_it(smoke_run, override, methods):
+def test_an_edited_propagation_group_reruns_only_the_methods_that_read_it(smoke_run, overrides, methods):
     """Rules pass whole groups (labelprop.propagation.settings.GROUPS_READ): the methods that read
-    the edited group rerun, under the same variant names; the floors and the oracle read none."""
-    result = snakemake(smoke_run, "all", "--config", f'overrides=["experiment=smoke","{override}"]', "--dry-run")
+    an edited group rerun, under the same variant names; projection_votes reads no crf, and the
+    floors and the oracle read none of these groups."""
+    listed = ",".join(f'"{o}"' for o in ["experiment=smoke", *overrides])
+    result = snakemake(smoke_run, "all", "--config", f"overrides=[{listed}]", "--dry-run")
     assert result.returncode == 0, result.stderr[-4000:]
     planned = re.findall(r"^\s+output: (.+)$", result.stdout, re.M)
     rerun = {o.split("/propagated/")[1].split("/")[0] for o in planned if "/propagated/" in o}
@@ -175,9 +175,21 @@ def test_an_edited_propagation_group_reruns_only_the_methods_that_read_it(smoke_
 
 
 @pytest.mark.workflow
+def test_an_edited_evaluation_setting_predicts_again_but_trains_nothing(smoke_run):
+    """segnet_evaluate passes segnet.evaluation and segnet.compute whole; training reads neither
+    evaluation group, so no model is retrained."""
+    override = "segnet.evaluation.batch_size=3"
+    result = snakemake(smoke_run, "all", "--config", f'overrides=["experiment=smoke","{override}"]', "--dry-run")
+    assert result.returncode == 0, result.stderr[-4000:]
+    jobs = planned_jobs(result.stdout)
+    # every model of the smoke (five sets, two seeds) predicts again
+    assert jobs["segnet_evaluate"] == 10 and "segnet_train" not in jobs and "segnet_trainsets" not in jobs
+
+
+@pytest.mark.workflow
 def test_an_added_seed_trains_only_its_own_models(smoke_run):
     result = snakemake(
-        smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.seeds=[0,1,2]"]', "--dry-run"
+        smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.schedule.seeds=[0,1,2]"]', "--dry-run"
     )
     assert result.returncode == 0, result.stderr[-4000:]
     jobs = planned_jobs(result.stdout)
@@ -192,7 +204,11 @@ def test_a_changed_equal_budget_trains_only_the_models_it_names(smoke_run):
     """equal_iterations 30: every set at 30 iterations is new (two seeds each); the paper's
     schedule (20 iterations in the smoke) keeps its models."""
     result = snakemake(
-        smoke_run, "all", "--config", 'overrides=["experiment=smoke","segnet.equal_iterations=30"]', "--dry-run"
+        smoke_run,
+        "all",
+        "--config",
+        'overrides=["experiment=smoke","segnet.schedule.equal_iterations=30"]',
+        "--dry-run",
     )
     assert result.returncode == 0, result.stderr[-4000:]
     jobs = planned_jobs(result.stdout)

@@ -52,4 +52,5 @@ propagation:
   frame_every: 15
   score_every: 15
 segnet:
-  prop_large_every: 15  # must be a multiple of frame_every; no SegNet runs here
+  sets:
+    prop_large_every: 15  # must be a multiple of frame_every; no SegNet runs here

@@ -19,12 +19,15 @@ propagation:
 # equal length (so each model serves both column groups); every 2nd frame so Prop-large is not
 # empty; two seeds, the fewest a paired test takes.
 segnet:
-  widths: [8, 16]
-  convs: [1, 1]
-  width: 64
-  height: 48
-  iterations_small: 20
-  iterations_large: 20
-  equal_iterations: 20
-  prop_large_every: 2
-  seeds: [0, 1]
+  network:
+    widths: [8, 16]
+    convs: [1, 1]
+    width: 64
+    height: 48
+  schedule:
+    iterations_small: 20
+    iterations_large: 20
+    equal_iterations: 20
+    seeds: [0, 1]
+  sets:
+    prop_large_every: 2

@@ -23,7 +23,7 @@ propagation_table3:
   subcategory: "SegNet (Table III)"
   rule: propagation_table3
   groups: segnet, propagation
-  description: "Table III: SegNet trained on ground-truth keyframes, propagated labels and their combinations, evaluated on the test sequences' keyframes (mean and standard deviation over the seeds of segnet.seeds), beside paper 1's numbers."
+  description: "Table III: SegNet trained on ground-truth keyframes, propagated labels and their combinations, evaluated on the test sequences' keyframes (mean and standard deviation over the seeds of segnet.schedule.seeds), beside paper 1's numbers."
 propagation_sweep:
   category: "Paper 1: label propagation"
   subcategory: "Parameter sweeps"

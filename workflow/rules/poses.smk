@@ -1,14 +1,11 @@
 # poses: camera-to-world trajectory per sequence, under poses/<method>.txt; poses_file(seq) in
 # common.smk picks the one later stages read (poses.method: gt | odometry | rgbd_odometry).
 # tables/poses.* compares poses.table_methods against ground truth on every experiment sequence.
+# poses_estimate reads the whole odometry group and nothing of poses, so choosing poses.method or
+# the table re-estimates nothing.
 
 POSE_ESTIMATORS = "odometry|rgbd_odometry"
 POSES_TABLE_METHODS = list(CFG["poses"]["table_methods"])
-
-
-def poses_estimation_params():
-    """The estimation knobs only: choosing which trajectory later stages read re-runs nothing here."""
-    return {k: v for k, v in stage_params("poses").items() if k not in ("method", "table", "table_methods")}
 
 
 def trajectory_figure(sequence):
@@ -40,7 +37,7 @@ rule poses_estimate:
     wildcard_constraints:
         method=POSE_ESTIMATORS,
     params:
-        poses=poses_estimation_params(),
+        odometry=stage_params("odometry"),
     log:
         log_file("poses", "{sequence}-{method}"),
     benchmark:

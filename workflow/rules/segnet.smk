@@ -1,27 +1,26 @@
 # segnet: paper 1's SegNet experiment (Sec. IV-B, Table III): five training sets over the
 # training sequences, one model per set, seed and training length, scored on every annotated
 # keyframe of the test sequences. Table III compares the sets under paper 1's schedule and, when
-# segnet.equal_iterations is set, under one equal budget.
+# segnet.schedule.equal_iterations is set, under one equal budget. Each rule passes the segnet
+# sub-groups it reads, whole (labelprop.config.segnet).
 
 import re as _re
 
+from labelprop.config.segnet import ScheduleConfig
+from labelprop.config.structured import structured
 from labelprop.nets.experiment import planned_runs, unique_models
 
 SEGNET = stage_params("segnet")
 SEGNET_TRAIN = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "train"]
 SEGNET_TEST = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
-TRAINSET_NAMES = list(SEGNET["trainsets"])
-SEGNET_SEEDS = list(dict.fromkeys(int(s) for s in SEGNET["seeds"]))
-SEGNET_RUNS = planned_runs(SEGNET)  # Table III's cells: schedule, set, iterations, seed
+SEGNET_SCHEDULE = structured(ScheduleConfig, SEGNET["schedule"], "segnet.schedule")
+TRAINSET_NAMES = list(SEGNET_SCHEDULE.trainsets)
+SEGNET_SEEDS = list(dict.fromkeys(int(s) for s in SEGNET_SCHEDULE.seeds))
+SEGNET_RUNS = planned_runs(SEGNET_SCHEDULE)  # Table III's cells: schedule, set, iterations, seed
 SEGNET_MODELS = unique_models(SEGNET_RUNS)  # (set, iterations, seed), each trained once
-# what training depends on: the iterations are in the model's path, so editing the figure,
-# evaluation or set-construction keys, a schedule, or adding a seed retrains no model already
-# trained (each job gets its own seed and length)
-SEGNET_TRAINING = {k: v for k, v in SEGNET.items() if k not in (
-    "figure_frames", "eval_batch_size", "prop_small_seed", "prop_large_every", "trainsets", "seeds",
-    "iterations_small", "iterations_large", "equal_iterations", "train_mem_mb", "train_runtime_min")}
-SEGNET_SETS = {k: SEGNET[k] for k in ("prop_small_seed", "prop_large_every")}  # what rule segnet_trainsets reads (it writes all five sets)
-SEGNET_EVALUATION = {k: SEGNET[k] for k in ("device", "eval_batch_size", "num_threads")}  # and segnet_evaluate
+# A model's seed and iterations are in its path and training reads the network, training and
+# compute groups, so editing the schedule, the sets, the evaluation or the figure retrains no
+# model already trained.
 
 
 def segnet_propagated_dir(sequence):
@@ -50,7 +49,7 @@ rule segnet_trainsets:
     output:
         segnet_trainsets_file(),
     params:
-        segnet=SEGNET_SETS,
+        sets=SEGNET["sets"],
     log:
         log_file("segnet", "trainsets"),
     benchmark:
@@ -69,19 +68,21 @@ rule segnet_train:
         model=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/model.pt",
         losses=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/losses.csv",
     params:
-        segnet=SEGNET_TRAINING,
+        network=SEGNET["network"],
+        training=SEGNET["training"],
+        compute=SEGNET["compute"],
         classes=CFG["classes"]["propagation"],
         # not an output: Snakemake would delete it before a rerun, and resuming needs it
         checkpoints=lambda w: segnet_checkpoint_dir(w.trainset, w.iterations, w.seed),
-    threads: SEGNET["num_threads"]
+    threads: SEGNET["compute"]["num_threads"]
     log:
         log_file("segnet", "train-{trainset}-it{iterations}-seed{seed}"),
     benchmark:
         bench_file("segnet", "train-{trainset}-it{iterations}-seed{seed}")
     resources:
         gpu=1,
-        mem_mb=SEGNET["train_mem_mb"],
-        runtime=SEGNET["train_runtime_min"],
+        mem_mb=SEGNET["resources"]["train_mem_mb"],
+        runtime=SEGNET["resources"]["train_runtime_min"],
     script:
         "../scripts/segnet_train.py"
 
@@ -94,9 +95,10 @@ rule segnet_evaluate:
         predictions=directory(segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/predictions"),
         scores=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/scores.json",
     params:
-        segnet=SEGNET_EVALUATION,
+        evaluation=SEGNET["evaluation"],
+        compute=SEGNET["compute"],
         classes=CFG["classes"]["propagation"],
-    threads: SEGNET["num_threads"]
+    threads: SEGNET["compute"]["num_threads"]
     log:
         log_file("segnet", "evaluate-{trainset}-it{iterations}-seed{seed}"),
     benchmark:

@@ -3,6 +3,8 @@ numbers beside, the paired test of each claim, and the reading docs/segnet.md sh
 
 import numpy as np
 
+from labelprop.config.segnet import SegnetConfig
+from labelprop.config.structured import structured
 from labelprop.evaluation.table3 import (
     claim_tests,
     majority_floor,
@@ -33,15 +35,15 @@ with log_to(snakemake.log[0]):
     gt_labels = (read_label(s.label) for s in trainset_from_json(manifest, "gt", snakemake.input.trainsets))
     train_counts, _ = class_pixel_counts(gt_labels, n_classes)
     test_truth = np.asarray(next(iter(model_scores.values()))["confusion"]).sum(axis=1)
-    p = snakemake.params.segnet
+    segnet = structured(SegnetConfig, snakemake.params.segnet, "segnet")
     test_annotations = (
         store.label(k) for store in map(FrameStore, snakemake.input.test_stores) for k in store.keyframes
     )
-    ceiling = resolution_ceiling(test_annotations, (p["width"], p["height"]), n_classes)
+    ceiling = resolution_ceiling(test_annotations, (segnet.network.width, segnet.network.height), n_classes)
     table = segnet_table(runs, sizes, majority_floor(train_counts, test_truth), ceiling)
     tests = claim_tests(runs)
     keyframes = next(iter(model_scores.values()))["keyframes"]
-    notes = table_notes(table, runs, p, keyframes, list(snakemake.params.test_sequences), floor_note(table))
+    notes = table_notes(table, runs, segnet, keyframes, list(snakemake.params.test_sequences), floor_note(table))
     write_table(
         table,
         snakemake.output[0],
@@ -51,4 +53,4 @@ with log_to(snakemake.log[0]):
     )
     atomic_write_text(snakemake.output.runs, runs.to_csv(index=False, float_format="%.2f"))
     atomic_write_text(snakemake.output.tests, tests.to_csv(index=False, float_format="%.4g"))
-    atomic_write_text(snakemake.output.reading, reading_markdown(table, tests, p))
+    atomic_write_text(snakemake.output.reading, reading_markdown(table, tests, segnet.schedule))

@@ -6,17 +6,21 @@ from labelprop.io import atomic_write_text
 from labelprop.io.artifacts import read_json
 from labelprop.logs import log_to
 from labelprop.nets.experiment import train_on
+from labelprop.nets.training import TrainRun
 from labelprop.nets.trainsets import trainset_from_json
 
 with log_to(snakemake.log[0]) as log:
     trainset = snakemake.wildcards.trainset
     manifest = read_json(snakemake.input.trainsets, "training-set manifest", "segnet_trainsets")
     samples = trainset_from_json(manifest, trainset, snakemake.input.trainsets)
-    settings = dict(snakemake.params.segnet, num_threads=snakemake.threads, seed=int(snakemake.wildcards.seed))
+    groups = {"network": snakemake.params.network, "training": snakemake.params.training}
+    run = TrainRun.from_groups(
+        {**groups, "compute": snakemake.params.compute}, int(snakemake.wildcards.seed), num_threads=snakemake.threads
+    )
     n_classes = len(snakemake.params.classes["classes"])
     iterations = int(snakemake.wildcards.iterations)
     result = train_on(
-        samples, trainset, n_classes, settings, iterations, snakemake.output.model, snakemake.params.checkpoints
+        samples, trainset, n_classes, run, iterations, snakemake.output.model, snakemake.params.checkpoints
     )
     losses = pd.DataFrame(result.losses, columns=["iteration", "loss"])
     atomic_write_text(snakemake.output.losses, losses.to_csv(index=False, float_format="%.6g"))

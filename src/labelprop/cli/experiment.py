@@ -38,7 +38,7 @@ def write_experiment(
         "dataset": {"root": str(project.source_link.parent), **dataset_options},
         "split": {"ratio": 0.999},
         "propagation": {"frame_every": 1, "score_every": 1},
-        "segnet": {"prop_large_every": 1},
+        "segnet": {"sets": {"prop_large_every": 1}},
     }
     text = HEADER.format(name=project.name, config_dir=project.config_dir) + yaml.safe_dump(body, sort_keys=False)
     project.experiment_file.parent.mkdir(parents=True, exist_ok=True)

@@ -40,9 +40,36 @@ MOVED_KEYS = {
     },
     "propagation.refined": "projection_refined",
     "propagation.optical_flow": "optical_flow",
+    **{
+        f"segnet.{key}": f"segnet.{group}.{key}"
+        for group, keys in {
+            "network": ("widths", "convs", "width", "height"),
+            "training": (
+                *("batch_size", "optimizer", "lr", "lr_schedule", "lr_power", "momentum", "weight_decay"),
+                *("hflip", "class_balancing", "checkpoint_every", "cache_images"),
+            ),
+            "schedule": ("iterations_small", "iterations_large", "equal_iterations", "seeds", "trainsets"),
+            "sets": ("prop_small_seed", "prop_large_every"),
+            "compute": ("device", "num_threads"),
+            "resources": ("train_mem_mb", "train_runtime_min"),
+        }.items()
+        for key in keys
+    },
+    "segnet.eval_batch_size": "segnet.evaluation.batch_size",
+    **{
+        f"poses.{key}": f"odometry.{key}"
+        for key in (
+            *("anchor", "min_depth_m", "max_depth_m", "min_valid_depth", "identical_threshold"),
+            *("max_translation_m", "max_rotation_deg", "keyframe_min_inliers", "keyframe_max_gap"),
+            *("features", "ransac", "icp"),
+        )
+    },
+    "poses.rgbd_max_depth_diff_m": "odometry.rgbd.max_depth_diff_m",
+    "poses.rgbd_scale": "odometry.rgbd.scale",
 }
-"""Keys the one `propagation` group used to hold -> the group that holds them now, so an old
-override or experiment file is told where its key went."""
+"""Keys that moved when the groups were split by the jobs that read them (the one `propagation`
+group; segnet's flat keys; the pose estimation knobs of `poses`) -> where they live now, so an
+old override or experiment file is told where its key went."""
 
 
 def moved_key(key: str) -> str | None:
@@ -152,12 +179,12 @@ def check_config(config: dict) -> None:
             raise ConfigError(f"experiment sequence {spec['name']}: role must be train or test, found {spec['role']!r}")
     if not 0.0 < config["split"]["ratio"] < 1.0:
         raise ConfigError(f"split.ratio must lie strictly between 0 and 1, found {config['split']['ratio']}")
-    if config["segnet"]["trainsets"] and not config["segnet"]["seeds"]:
-        raise ConfigError("segnet.seeds is empty: Table III needs at least one seed per training set")
-    every, large = config["propagation"]["frame_every"], config["segnet"]["prop_large_every"]
+    if config["segnet"]["schedule"]["trainsets"] and not config["segnet"]["schedule"]["seeds"]:
+        raise ConfigError("segnet.schedule.seeds is empty: Table III needs at least one seed per training set")
+    every, large = config["propagation"]["frame_every"], config["segnet"]["sets"]["prop_large_every"]
     if every < 1 or large % every:
         raise ConfigError(
-            f"propagation.frame_every={every} must be >= 1 and divide segnet.prop_large_every={large}: "
+            f"propagation.frame_every={every} must be >= 1 and divide segnet.sets.prop_large_every={large}: "
             "Prop-large trains on every prop_large_every-th frame, which projection must have labelled"
         )
     score = config["propagation"]["score_every"]

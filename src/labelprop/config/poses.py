@@ -1,4 +1,12 @@
-"""Schema of the `poses` config group: which trajectory later stages use, and how it is estimated."""
+"""Schemas of the poses stage's config groups, one per job that reads them:
+
+    poses     which trajectory later stages read, and the trajectory-error table (poses_error, poses_table)
+    odometry  how a trajectory is estimated (poses_estimate passes it whole)
+
+So choosing `poses.method` or the table re-estimates nothing, and an estimation knob reruns only
+the estimates. Frozen: the library receives them as values (labelprop.config.structured builds
+them from the composed dicts).
+"""
 
 from __future__ import annotations
 
@@ -6,7 +14,7 @@ from dataclasses import dataclass, field
 from typing import List
 
 
-@dataclass
+@dataclass(frozen=True)
 class FeaturesConfig:
     """Paper 2, section 3.1: Shi-Tomasi corners tracked by pyramidal Lucas-Kanade plus keypoint matches."""
 
@@ -26,7 +34,7 @@ class FeaturesConfig:
     keypoints: str = "fallback"
 
 
-@dataclass
+@dataclass(frozen=True)
 class RansacConfig:
     iterations: int = 300  # rigid-transform hypotheses, each from 3 random 3D correspondences
     threshold_m: float = 0.02  # 3D distance under which a correspondence is an inlier, metres
@@ -36,7 +44,7 @@ class RansacConfig:
     seed: int = 0  # random generator seed: runs are reproducible
 
 
-@dataclass
+@dataclass(frozen=True)
 class IcpConfig:
     method: str = "point_to_plane"  # point_to_plane | colored (projective ICP of Open3D's tensor RGB-D odometry)
     scale: float = 0.25  # ICP runs on the depth and colour images resized by this (0.25: 640x480 -> 160x120)
@@ -46,9 +54,18 @@ class IcpConfig:
     refine: bool = False  # also polish every RANSAC result with ICP (off = the paper: ICP only as fallback)
 
 
-@dataclass
-class PosesConfig:
-    method: str = "gt"  # trajectory later stages read: gt (frame store) | odometry (paper 2) | rgbd_odometry (Open3D)
+@dataclass(frozen=True)
+class RgbdConfig:
+    """Open3D's dense RGB-D odometry (the rgbd_odometry trajectory)."""
+
+    max_depth_diff_m: float = 0.07  # Open3D RGB-D odometry: depth difference for a valid correspondence
+    scale: float = 0.5  # Open3D RGB-D odometry runs on images scaled by this (full 640x480 costs ~0.4 s a frame)
+
+
+@dataclass(frozen=True)
+class OdometryConfig:
+    """How the estimated trajectories (odometry, rgbd_odometry) are computed from a frame store."""
+
     # gt_first: estimated trajectories start at the first ground-truth pose where it exists, else
     # identity | identity
     anchor: str = "gt_first"
@@ -65,8 +82,14 @@ class PosesConfig:
     features: FeaturesConfig = field(default_factory=FeaturesConfig)
     ransac: RansacConfig = field(default_factory=RansacConfig)
     icp: IcpConfig = field(default_factory=IcpConfig)
-    rgbd_max_depth_diff_m: float = 0.07  # Open3D RGB-D odometry: depth difference for a valid correspondence
-    rgbd_scale: float = 0.5  # Open3D RGB-D odometry runs on images scaled by this (full 640x480 costs ~0.4 s a frame)
+    rgbd: RgbdConfig = field(default_factory=RgbdConfig)
+
+
+@dataclass(frozen=True)
+class PosesConfig:
+    """Which trajectory later stages read, and the table comparing the estimated ones with gt."""
+
+    method: str = "gt"  # trajectory later stages read: gt (frame store) | odometry (paper 2) | rgbd_odometry (Open3D)
     table_methods: List[str] = field(
         default_factory=lambda: ["odometry", "rgbd_odometry"]
     )  # compared with gt in tables/poses.*

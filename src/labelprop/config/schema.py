@@ -8,7 +8,7 @@ from labelprop.config.classes import ClassesConfig
 from labelprop.config.dataset import DatasetConfig
 from labelprop.config.experiment import ExperimentConfig, SplitConfig
 from labelprop.config.mapping import MappingConfig
-from labelprop.config.poses import PosesConfig
+from labelprop.config.poses import OdometryConfig, PosesConfig
 from labelprop.config.propagation import (
     CrfConfig,
     OpticalFlowConfig,
@@ -31,6 +31,7 @@ class Config:
     experiment: ExperimentConfig = field(default_factory=ExperimentConfig)
     split: SplitConfig = field(default_factory=SplitConfig)
     poses: PosesConfig = field(default_factory=PosesConfig)
+    odometry: OdometryConfig = field(default_factory=OdometryConfig)
     superpixels: SuperpixelsConfig = field(default_factory=SuperpixelsConfig)
     propagation: PropagationConfig = field(default_factory=PropagationConfig)
     crf: CrfConfig = field(default_factory=CrfConfig)

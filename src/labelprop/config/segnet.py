@@ -1,4 +1,17 @@
-"""Schema of the `segnet` config group: paper 1's SegNet experiment (Sec. IV-B, Table III)."""
+"""Schema of the `segnet` config group: paper 1's SegNet experiment (Sec. IV-B, Table III).
+
+Its sub-groups follow the jobs that read them, so each rule passes whole groups:
+
+    sets        segnet_trainsets   which propagated frames make the Prop training sets
+    network     segnet_train       the architecture and the resolution it trains and predicts at
+    training    segnet_train       the optimisation of one model
+    compute     train, evaluate    where a job runs (results do not depend on it on CPU)
+    evaluation  segnet_evaluate    how the test keyframes are predicted
+    schedule    the DAG, Table III which models: training sets, seeds and iterations
+    resources   SLURM              what a training job asks the cluster for
+
+Frozen: the library receives them as values (labelprop.config.structured builds them).
+"""
 
 from __future__ import annotations
 
@@ -6,20 +19,20 @@ from dataclasses import dataclass, field
 from typing import List, Optional
 
 
-@dataclass
-class SegnetConfig:
-    name: str = "cpu"  # the option's name (cpu | paper), shown in Table III
-    # network: encoder stage widths and 3x3 convolutions per stage (VGG16: 64..512 / 2,2,3,3,3)
-    widths: List[int] = field(default_factory=lambda: [12, 24, 48, 96])
+@dataclass(frozen=True)
+class NetworkConfig:
+    """SegNet's encoder (VGG16: widths 64..512, convolutions 2,2,3,3,3) and its input size."""
+
+    widths: List[int] = field(default_factory=lambda: [12, 24, 48, 96])  # encoder stage widths
     convs: List[int] = field(default_factory=lambda: [2, 2, 2, 2])  # 3x3 convolutions per encoder stage
     width: int = 96  # training / inference resolution (frames are resized; predictions upsampled back)
     height: int = 64  # (training / inference height)
-    # optimisation: iterations as in paper 1 (40k for GT, Prop-small, GT+Prop-small; 50k for the Prop-large sets)
-    iterations_small: int = 300  # GT, Prop-small, GT+Prop-small
-    iterations_large: int = 375  # Prop-large, GT+Prop-large
-    # Table III's second column group: every set trains this many iterations, so a gain is not
-    # just longer training; null: the paper's schedule only
-    equal_iterations: Optional[int] = 300
+
+
+@dataclass(frozen=True)
+class TrainingConfig:
+    """How one model is optimised (paper 1: SGD, lr 0.001, median-frequency class balancing)."""
+
     batch_size: int = 4  # images per iteration
     optimizer: str = "adam"  # sgd (SegNet's Caffe solver) | adam
     lr: float = 0.001  # paper 1: 0.001
@@ -29,20 +42,67 @@ class SegnetConfig:
     weight_decay: float = 0.0005  # L2 penalty on the weights
     hflip: bool = True  # random horizontal mirroring (seeded per iteration)
     class_balancing: str = "median_frequency"  # median_frequency (paper 1, SegNet) | none
+    checkpoint_every: int = 50  # iterations between checkpoints (resume after interruption)
+    cache_images: bool = True  # keep resized training images in memory
+
+
+@dataclass(frozen=True)
+class ScheduleConfig:
+    """Which models Table III trains: the training sets, the seeds and each set's iterations."""
+
+    # iterations as in paper 1 (40k for GT, Prop-small, GT+Prop-small; 50k for the Prop-large sets)
+    iterations_small: int = 300  # GT, Prop-small, GT+Prop-small
+    iterations_large: int = 375  # Prop-large, GT+Prop-large
+    # Table III's second column group: every set trains this many iterations, so a gain is not
+    # just longer training; null: the paper's schedule only
+    equal_iterations: Optional[int] = 300
     seeds: List[int] = field(
         default_factory=lambda: [0, 1, 2, 3, 4]
     )  # one model per seed (initial weights, batch order) and training set; Table III gives their mean and spread
-    device: str = "auto"  # auto (GPU if present) | cpu | cuda | cuda:N
-    num_threads: int = 1  # torch CPU threads (also the rule's threads); parallel jobs each get one core
-    checkpoint_every: int = 50  # iterations between checkpoints (resume after interruption)
-    cache_images: bool = True  # keep resized training images in memory
-    eval_batch_size: int = 8  # images per forward pass when predicting test keyframes
-    # training sets (rule segnet_trainsets)
-    prop_small_seed: int = 0  # which frame of each propagation interval goes into Prop-small
-    prop_large_every: int = 5  # Prop-large: every n-th frame (paper 1: 5)
     trainsets: List[str] = field(
         default_factory=lambda: ["gt", "prop-small", "prop-large", "gt+prop-small", "gt+prop-large"]
     )  # which of the five models to train
-    figure_frames: int = 3  # test keyframes shown in the Fig. 6 style figure
-    train_mem_mb: int = 3000  # SLURM resources of a training job
+
+
+@dataclass(frozen=True)
+class TrainsetsConfig:
+    """Paper 1's Prop training sets, drawn from the default projection run's labels (rule segnet_trainsets)."""
+
+    prop_small_seed: int = 0  # which frame of each propagation interval goes into Prop-small
+    prop_large_every: int = 5  # Prop-large: every n-th frame (paper 1: 5)
+
+
+@dataclass(frozen=True)
+class ComputeConfig:
+    """Where training and prediction run; on CPU the models do not depend on it (bit-reproducible)."""
+
+    device: str = "auto"  # auto (GPU if present) | cpu | cuda | cuda:N
+    num_threads: int = 1  # torch CPU threads (also the rule's threads); parallel jobs each get one core
+
+
+@dataclass(frozen=True)
+class EvaluationConfig:
+    """Prediction of the test keyframes (rule segnet_evaluate)."""
+
+    batch_size: int = 8  # images per forward pass when predicting test keyframes
+
+
+@dataclass(frozen=True)
+class ResourcesConfig:
+    """SLURM resources of a training job (Snakemake's executor plugins read them)."""
+
+    train_mem_mb: int = 3000  # memory of a training job
     train_runtime_min: int = 30  # (minutes)
+
+
+@dataclass(frozen=True)
+class SegnetConfig:
+    name: str = "cpu"  # the option's name (cpu | paper), shown in Table III
+    network: NetworkConfig = field(default_factory=NetworkConfig)
+    training: TrainingConfig = field(default_factory=TrainingConfig)
+    schedule: ScheduleConfig = field(default_factory=ScheduleConfig)
+    sets: TrainsetsConfig = field(default_factory=TrainsetsConfig)
+    compute: ComputeConfig = field(default_factory=ComputeConfig)
+    evaluation: EvaluationConfig = field(default_factory=EvaluationConfig)
+    resources: ResourcesConfig = field(default_factory=ResourcesConfig)
+    figure_frames: int = 3  # test keyframes shown in the Fig. 6 style figure

@@ -2,7 +2,7 @@
 ours beside the paper's (global, average per-class and mean IoU accuracy, %).
 
 A short training run from scratch ends wherever its seed leads it, so every training set is
-trained with each of `segnet.seeds` (the same seeds for every set: same initial weights), and
+trained with each of `segnet.schedule.seeds` (the same seeds for every set: same initial weights), and
 the table gives the mean over seeds and their sample standard deviation (`*_std`). Two column
 groups: paper 1's schedule, where the Prop-large sets train longer, and an equal budget where
 every set trains `equal_iterations` (`equal_*`), so a gain can be told apart from longer
@@ -18,6 +18,7 @@ import cv2
 import numpy as np
 import pandas as pd
 
+from labelprop.config.segnet import SegnetConfig
 from labelprop.evaluation.paired import TEST_NAME, claim_verdict, paired_t
 from labelprop.metrics import confusion_matrix, scores
 from labelprop.nets.trainsets import TRAINSETS
@@ -229,22 +230,27 @@ def trainset_sizes(manifest: dict, slugs) -> dict[str, dict]:
 
 
 def table_notes(
-    table: pd.DataFrame, runs: pd.DataFrame, segnet: dict, keyframes: int, test_sequences: list[str], floor_note: str
+    table: pd.DataFrame,
+    runs: pd.DataFrame,
+    segnet: SegnetConfig,
+    keyframes: int,
+    test_sequences: list[str],
+    floor_note: str,
 ) -> str:
     """The notes under Table III: what was scored, how the networks were trained, the floor, and
     GT+Prop-large's gain over GT seed by seed."""
-    p = segnet
-    seeds = sorted({int(s) for s in p["seeds"]})
+    network, training, schedule = segnet.network, segnet.training, segnet.schedule
+    seeds = sorted({int(s) for s in schedule.seeds})
     notes = [
         f"Global, average per-class and mean IoU accuracy (%) on all {keyframes} annotated keyframes of the test "
         f"sequences ({', '.join(test_sequences)}); class 0 (unknown) ignored. paper_*: paper 1's Table III "
         "(SUN3D); images_per_gt: the set's size over GT's.",
-        f"segnet={p['name']}: widths {p['widths']}, convs {p['convs']}, {p['width']}x{p['height']}, {p['optimizer']} "
-        f"lr {p['lr']:g} ({p['lr_schedule']} schedule), batch {p['batch_size']}, median-frequency balancing per "
-        f"training set, trained from scratch; mean over seeds {seeds} (the same for every set), *_std = their sample "
-        f"standard deviation. iterations: paper 1's schedule (the Prop-large sets train {p['iterations_large']} "
-        f"instead of {p['iterations_small']}, as 50k against 40k); equal_*: every set trains "
-        f"{p.get('equal_iterations')} iterations.",
+        f"segnet={segnet.name}: widths {list(network.widths)}, convs {list(network.convs)}, "
+        f"{network.width}x{network.height}, {training.optimizer} lr {training.lr:g} ({training.lr_schedule} schedule), "
+        f"batch {training.batch_size}, median-frequency balancing per training set, trained from scratch; mean over "
+        f"seeds {seeds} (the same for every set), *_std = their sample standard deviation. iterations: paper 1's "
+        f"schedule (the Prop-large sets train {schedule.iterations_large} instead of {schedule.iterations_small}, as "
+        f"50k against 40k); equal_*: every set trains {schedule.equal_iterations} iterations.",
         floor_note,
         "Claims of paper 1, tested seed against seed: propagation_table3_tests.csv.",
     ]

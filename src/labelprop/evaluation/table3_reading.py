@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from labelprop.config.segnet import ScheduleConfig
 from labelprop.evaluation.paired import TEST_NAME
 from labelprop.evaluation.table3 import CEILING, CLAIMS, FLOOR, METRIC_NAMES, METRICS
 
@@ -81,7 +82,7 @@ def budget_line(tests: pd.DataFrame) -> str:
     more training (one sentence per metric)."""
     if "equal" not in set(tests["schedule"]):
         return (
-            "No equal-budget group in this run (segnet.equal_iterations is null): "
+            "No equal-budget group in this run (segnet.schedule.equal_iterations is null): "
             "data and training length are not told apart."
         )
     claim = CLAIMS[1][2]  # GT+Prop-large beats GT
@@ -106,8 +107,8 @@ def budget_line(tests: pd.DataFrame) -> str:
     return f"{claim} " + "; ".join(sentences) + "."
 
 
-def reading_markdown(table: pd.DataFrame, tests: pd.DataFrame, settings: dict) -> str:
-    seeds = sorted({int(s) for s in settings["seeds"]})
+def reading_markdown(table: pd.DataFrame, tests: pd.DataFrame, schedule: ScheduleConfig) -> str:
+    seeds = sorted({int(s) for s in schedule.seeds})
     lines = [
         f"**Table III of the run**: mean ± standard deviation over {len(seeds)} seeds ({', '.join(map(str, seeds))}; "
         f"the same seeds for every set), test keyframes of the test sequences, in %.",

@@ -14,7 +14,7 @@ def select_device(name: str = "auto") -> torch.device:
     if name == "auto":
         return torch.device("cuda" if torch.cuda.is_available() else "cpu")
     if name.startswith("cuda") and not torch.cuda.is_available():
-        raise ValueError(f"segnet.device={name} but no CUDA GPU is available; use device=auto or cpu")
+        raise ValueError(f"segnet.compute.device={name} but no CUDA GPU is available; use device=auto or cpu")
     return torch.device(name)
 
 

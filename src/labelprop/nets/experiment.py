@@ -10,6 +10,7 @@ import numpy as np
 from tqdm import tqdm
 
 from labelprop.classes import ClassSet
+from labelprop.config.segnet import ComputeConfig, EvaluationConfig, ScheduleConfig
 from labelprop.io.atomic import atomic_directory
 from labelprop.io.framestore import FrameStore
 from labelprop.io.images import write_label
@@ -17,7 +18,7 @@ from labelprop.nets.class_weights import class_pixel_counts, median_frequency_we
 from labelprop.nets.data import LabelledImages, Sample
 from labelprop.nets.device import select_device
 from labelprop.nets.predict import predict_labels
-from labelprop.nets.training import TrainResult, load_model, save_model, train_segnet
+from labelprop.nets.training import TrainResult, TrainRun, load_model, save_model, train_segnet
 from labelprop.nets.trainsets import TRAINSETS
 
 log = logging.getLogger("labelprop")
@@ -27,37 +28,37 @@ LARGE_SETS = ("prop-large", "gt+prop-large")  # paper 1 trains these longer (50k
 SCHEDULES = {"paper": "paper 1's schedule (the Prop-large sets train longer)", "equal": "every set trains equally long"}
 
 
-def iterations_for(trainset: str, settings: dict, schedule: str = "paper") -> int:
+def iterations_for(trainset: str, schedule_config: ScheduleConfig, schedule: str = "paper") -> int:
     """Training iterations of a set: paper 1's split between small and large sets, or under the
     equal budget `equal_iterations` for every set."""
     if trainset not in TRAINSETS:
         raise ValueError(f"unknown training set {trainset!r}; choose from {list(TRAINSETS)}")
     if schedule == "equal":
-        return int(settings["equal_iterations"])
+        return int(schedule_config.equal_iterations)
     if schedule != "paper":
         raise ValueError(f"unknown training schedule {schedule!r}; choose from {list(SCHEDULES)}")
-    return settings["iterations_large"] if trainset in LARGE_SETS else settings["iterations_small"]
+    return schedule_config.iterations_large if trainset in LARGE_SETS else schedule_config.iterations_small
 
 
-def schedules(settings: dict) -> list[str]:
+def schedules(schedule_config: ScheduleConfig) -> list[str]:
     """The schedules Table III compares: the paper's, and the equal budget when one is set."""
-    return ["paper"] + (["equal"] if settings.get("equal_iterations") else [])
+    return ["paper"] + (["equal"] if schedule_config.equal_iterations else [])
 
 
-def planned_runs(settings: dict) -> list[dict]:
+def planned_runs(schedule_config: ScheduleConfig) -> list[dict]:
     """Every (schedule, training set, seed) cell of Table III with the iterations it trains. Cells
     with the same set, iterations and seed are one model (GT under both schedules when the equal
     budget is the small sets' iterations), so `unique_models` trains it once."""
-    seeds = list(dict.fromkeys(int(s) for s in settings["seeds"]))
+    seeds = list(dict.fromkeys(int(s) for s in schedule_config.seeds))
     return [
         {
             "schedule": schedule,
             "trainset": trainset,
-            "iterations": iterations_for(trainset, settings, schedule),
+            "iterations": iterations_for(trainset, schedule_config, schedule),
             "seed": seed,
         }
-        for schedule in schedules(settings)
-        for trainset in settings["trainsets"]
+        for schedule in schedules(schedule_config)
+        for trainset in schedule_config.trainsets
         for seed in seeds
     ]
 
@@ -74,14 +75,14 @@ def class_weights(data: LabelledImages, balancing: str) -> np.ndarray:
         return median_frequency_weights(pixels, image_pixels)
     if balancing == "none":
         return (pixels > 0).astype(np.float64)
-    raise ValueError(f"segnet.class_balancing must be median_frequency or none, found {balancing!r}")
+    raise ValueError(f"segnet.training.class_balancing must be median_frequency or none, found {balancing!r}")
 
 
 def train_on(
     samples: list[Sample],
     trainset: str,
     n_classes: int,
-    settings: dict,
+    run: TrainRun,
     iterations: int,
     model_path,
     checkpoint_dir=None,
@@ -90,30 +91,36 @@ def train_on(
     """Train on one training set for `iterations` and save the model (with its class weights) to `model_path`."""
     if not samples:
         raise ValueError(f"training set {trainset} is empty: check the training sequences and their propagated labels")
-    size = (settings["width"], settings["height"])
-    data = LabelledImages(samples, size, n_classes, cache=settings["cache_images"])
-    weights = class_weights(data, settings["class_balancing"])
+    size = (run.network.width, run.network.height)
+    data = LabelledImages(samples, size, n_classes, cache=run.training.cache_images)
+    weights = class_weights(data, run.training.class_balancing)
     log.info("%s: %d images, class weights %s", trainset, len(data), np.round(weights, 3).tolist())
-    result = train_segnet(data, weights, settings, iterations, checkpoint_dir, progress)
-    save_model(model_path, result.model, settings, weights, size)
+    result = train_segnet(data, weights, run, iterations, checkpoint_dir, progress)
+    save_model(model_path, result.model, run.network, weights, size)
     return result
 
 
 def predict_test_keyframes(
-    model_path, stores: list[FrameStore], out_dir, classes: ClassSet, settings: dict, progress=True
+    model_path,
+    stores: list[FrameStore],
+    out_dir,
+    classes: ClassSet,
+    evaluation: EvaluationConfig,
+    compute: ComputeConfig,
+    progress=True,
 ) -> list[tuple[np.ndarray, np.ndarray]]:
     """Predict every annotated keyframe of the test stores, write them as indexed PNGs under
     out_dir/<sequence>/<frame_id>.png, and return (annotation, prediction) pairs."""
-    device = select_device(settings["device"])
+    device = select_device(compute.device)
     model, meta = load_model(model_path, device)
     pairs = []
     with atomic_directory(out_dir) as tmp:
         for store in stores:
             frames = store.keyframes
             for start in tqdm(
-                range(0, len(frames), settings["eval_batch_size"]), desc=f"predict {store.name}", disable=not progress
+                range(0, len(frames), evaluation.batch_size), desc=f"predict {store.name}", disable=not progress
             ):
-                chunk = frames[start : start + settings["eval_batch_size"]]
+                chunk = frames[start : start + evaluation.batch_size]
                 predicted = predict_labels(
                     model, [store.color(f) for f in chunk], tuple(meta["size"]), device, len(chunk)
                 )

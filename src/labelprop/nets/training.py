@@ -13,14 +13,17 @@ import hashlib
 import io
 import json
 import logging
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Mapping
 
 import numpy as np
 import torch
 from torch import nn
 from tqdm import tqdm
 
+from labelprop.config.segnet import ComputeConfig, NetworkConfig, TrainingConfig
+from labelprop.config.structured import structured
 from labelprop.io.atomic import atomic_path
 from labelprop.memory import keep_freed_memory
 from labelprop.nets.data import LabelledImages
@@ -31,6 +34,28 @@ log = logging.getLogger("labelprop")
 CHECKPOINT = "checkpoint.pt"
 
 
+@dataclass(frozen=True)
+class TrainRun:
+    """What one model's training reads: rule segnet_train's groups and the job's seed."""
+
+    network: NetworkConfig
+    training: TrainingConfig
+    compute: ComputeConfig
+    seed: int
+
+    @classmethod
+    def from_groups(cls, segnet: Mapping, seed: int, num_threads: int | None = None) -> "TrainRun":
+        """From the composed `segnet` group's plain dicts (network, training, compute); the job's
+        thread count, where given, replaces compute.num_threads."""
+        compute = dict(segnet["compute"], **({} if num_threads is None else {"num_threads": int(num_threads)}))
+        return cls(
+            structured(NetworkConfig, segnet["network"], "segnet.network"),
+            structured(TrainingConfig, segnet["training"], "segnet.training"),
+            structured(ComputeConfig, compute, "segnet.compute"),
+            int(seed),
+        )
+
+
 @dataclass
 class TrainResult:
     model: SegNet
@@ -38,32 +63,32 @@ class TrainResult:
     resumed_from: int = 0
 
 
-def make_optimizer(model: nn.Module, settings: dict) -> torch.optim.Optimizer:
-    if settings["optimizer"] == "sgd":
+def make_optimizer(model: nn.Module, training: TrainingConfig) -> torch.optim.Optimizer:
+    if training.optimizer == "sgd":
         return torch.optim.SGD(
-            model.parameters(), lr=settings["lr"], momentum=settings["momentum"], weight_decay=settings["weight_decay"]
+            model.parameters(), lr=training.lr, momentum=training.momentum, weight_decay=training.weight_decay
         )
-    if settings["optimizer"] == "adam":
-        return torch.optim.Adam(model.parameters(), lr=settings["lr"], weight_decay=settings["weight_decay"])
-    raise ValueError(f"segnet.optimizer must be sgd or adam, found {settings['optimizer']!r}")
+    if training.optimizer == "adam":
+        return torch.optim.Adam(model.parameters(), lr=training.lr, weight_decay=training.weight_decay)
+    raise ValueError(f"segnet.training.optimizer must be sgd or adam, found {training.optimizer!r}")
 
 
 LR_SCHEDULES = ("constant", "poly", "cosine")
 
 
-def learning_rate(settings: dict, iteration: int, iterations: int) -> float:
+def learning_rate(training: TrainingConfig, iteration: int, iterations: int) -> float:
     """Step size of `iteration` (0-based) of `iterations`: constant (paper 1's solver), poly
     (base * (1 - t)^power, as DeepLab) or cosine, t the fraction of training done. A function
     of the iteration alone, so a resumed run takes the same steps."""
-    base, schedule = settings["lr"], settings["lr_schedule"]
+    base, schedule = training.lr, training.lr_schedule
     done = iteration / max(1, iterations)
     if schedule == "constant":
         return base
     if schedule == "poly":
-        return base * (1.0 - done) ** settings["lr_power"]
+        return base * (1.0 - done) ** training.lr_power
     if schedule == "cosine":
         return base * 0.5 * (1.0 + np.cos(np.pi * done))
-    raise ValueError(f"segnet.lr_schedule must be one of {LR_SCHEDULES}, found {schedule!r}")
+    raise ValueError(f"segnet.training.lr_schedule must be one of {LR_SCHEDULES}, found {schedule!r}")
 
 
 def weighted_loss(logits: torch.Tensor, target: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
@@ -92,10 +117,10 @@ def batch_plan(seed: int, iteration: int, n_samples: int, batch_size: int, hflip
     return indices, flips
 
 
-def run_key(settings: dict, data: LabelledImages, weights: np.ndarray, iterations: int) -> str:
+def run_key(run: TrainRun, data: LabelledImages, weights: np.ndarray, iterations: int) -> str:
     blob = json.dumps(
         {
-            "settings": settings,
+            "settings": asdict(run),
             "samples": [s.to_dict() for s in data.samples],
             "weights": [round(float(w), 9) for w in weights],
             "iterations": iterations,
@@ -130,24 +155,25 @@ def save_checkpoint(path: Path, key: str, iteration: int, model, optimizer, loss
 def train_segnet(
     data: LabelledImages,
     weights: np.ndarray,
-    settings: dict,
+    run: TrainRun,
     iterations: int,
     checkpoint_dir: str | Path | None = None,
     progress: bool = True,
     stop_after: int | None = None,
 ) -> TrainResult:
     """Train for `iterations`; `stop_after` ends early (as an interruption would, for tests)."""
-    device = select_device(settings["device"])
+    device = select_device(run.compute.device)
     keep_freed_memory()
-    with deterministic(settings["seed"], settings["num_threads"], device):
-        return _train(data, weights, settings, iterations, device, checkpoint_dir, progress, stop_after)
+    with deterministic(run.seed, run.compute.num_threads, device):
+        return _train(data, weights, run, iterations, device, checkpoint_dir, progress, stop_after)
 
 
-def _train(data, weights, settings, iterations, device, checkpoint_dir, progress, stop_after) -> TrainResult:
-    model = build_segnet(data.n_classes, settings["widths"], settings["convs"]).to(device)
-    optimizer = make_optimizer(model, settings)
+def _train(data, weights, run: TrainRun, iterations, device, checkpoint_dir, progress, stop_after) -> TrainResult:
+    training = run.training
+    model = build_segnet(data.n_classes, run.network.widths, run.network.convs).to(device)
+    optimizer = make_optimizer(model, training)
     class_weights = torch.as_tensor(weights, dtype=torch.float32, device=device)
-    key = run_key(settings, data, weights, iterations)
+    key = run_key(run, data, weights, iterations)
     start, losses = 0, []
     checkpoint = Path(checkpoint_dir) / CHECKPOINT if checkpoint_dir else None
     if checkpoint is not None and checkpoint.is_file():
@@ -163,11 +189,11 @@ def _train(data, weights, settings, iterations, device, checkpoint_dir, progress
     end = iterations if stop_after is None else min(iterations, stop_after)
     bar = tqdm(range(start, end), initial=start, total=iterations, desc="segnet", disable=not progress, mininterval=2.0)
     for iteration in bar:
-        indices, flips = batch_plan(settings["seed"], iteration, len(data), settings["batch_size"], settings["hflip"])
+        indices, flips = batch_plan(run.seed, iteration, len(data), training.batch_size, training.hflip)
         images, targets = data.batch(indices, flips)
         images, targets = images.to(device), targets.to(device)
         for group in optimizer.param_groups:
-            group["lr"] = learning_rate(settings, iteration, iterations)
+            group["lr"] = learning_rate(training, iteration, iterations)
         optimizer.zero_grad(set_to_none=True)
         loss = weighted_loss(model(images), targets, class_weights)
         loss.backward()
@@ -175,18 +201,20 @@ def _train(data, weights, settings, iterations, device, checkpoint_dir, progress
         losses.append((iteration + 1, float(loss.detach())))
         bar.set_postfix(loss=f"{losses[-1][1]:.3f}", refresh=False)
         done = iteration + 1
-        if checkpoint is not None and (done % settings["checkpoint_every"] == 0 or done == end):
+        if checkpoint is not None and (done % training.checkpoint_every == 0 or done == end):
             save_checkpoint(checkpoint, key, done, model, optimizer, losses)
     bar.close()
     return TrainResult(model.eval(), losses, start)
 
 
-def save_model(path: str | Path, model: SegNet, settings: dict, weights: np.ndarray, size: tuple[int, int]) -> None:
+def save_model(
+    path: str | Path, model: SegNet, network: NetworkConfig, weights: np.ndarray, size: tuple[int, int]
+) -> None:
     """Weights plus what is needed to rebuild the network and read images for it."""
     meta = {
         "n_classes": model.n_classes,
-        "widths": list(settings["widths"]),
-        "convs": list(settings["convs"]),
+        "widths": list(network.widths),
+        "convs": list(network.convs),
         "size": list(size),
         "class_weights": [float(w) for w in weights],
     }

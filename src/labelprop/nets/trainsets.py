@@ -54,7 +54,7 @@ def _propagated(seq: TrainingSequence, frame_id: str) -> Sample:
         raise InputError(
             path,
             f"propagated label of frame {frame_id} of {seq.store.name} is missing; run the propagation "
-            "stage for this sequence (propagation.frame_every must divide segnet.prop_large_every)",
+            "stage for this sequence (propagation.frame_every must divide segnet.sets.prop_large_every)",
         )
     return Sample(str(seq.store.color_path(frame_id)), str(path), seq.store.name, frame_id, "prop")
 

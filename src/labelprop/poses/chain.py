@@ -17,6 +17,7 @@ import cv2
 import numpy as np
 from tqdm import tqdm
 
+from labelprop.config.poses import OdometryConfig
 from labelprop.geometry import invert_rigid
 from labelprop.poses.rigid import nearest_rigid
 
@@ -75,16 +76,14 @@ def rotation_deg(transform: np.ndarray) -> float:
     return float(np.degrees(np.arccos(np.clip(cos, -1.0, 1.0))))
 
 
-def plausible(motion: np.ndarray, cfg: dict) -> bool:
+def plausible(motion: np.ndarray, cfg: OdometryConfig) -> bool:
     """Finite, and within the per-frame translation and rotation a hand-held sensor can make."""
     if not np.all(np.isfinite(motion)) or not np.allclose(motion[:3, :3].T @ motion[:3, :3], np.eye(3), atol=1e-4):
         return False
-    return bool(
-        np.linalg.norm(motion[:3, 3]) <= cfg["max_translation_m"] and rotation_deg(motion) <= cfg["max_rotation_deg"]
-    )
+    return bool(np.linalg.norm(motion[:3, 3]) <= cfg.max_translation_m and rotation_deg(motion) <= cfg.max_rotation_deg)
 
 
-def chain_trajectory(frames: Iterable[Frame], estimator: Estimator, cfg: dict, total: int | None = None):
+def chain_trajectory(frames: Iterable[Frame], estimator: Estimator, cfg: OdometryConfig, total: int | None = None):
     """Run `estimator` over the frames; returns (poses (N, 4, 4) relative to the first, statuses)."""
     poses, statuses = [], []
     velocity = np.eye(4)
@@ -93,9 +92,9 @@ def chain_trajectory(frames: Iterable[Frame], estimator: Estimator, cfg: dict, t
         status = FrameStatus(frame.frame_id)
         guess = poses[-1] @ velocity if poses else np.eye(4)
         pose = None
-        if frame.valid_fraction < cfg["min_valid_depth"]:
+        if frame.valid_fraction < cfg.min_valid_depth:
             status.flag = "insufficient_depth"
-        elif previous is not None and _identical(previous, frame, cfg["identical_threshold"]):
+        elif previous is not None and _identical(previous, frame, cfg.identical_threshold):
             status.flag = "identical_frame"
         elif not estimator.has_reference:
             pose = guess

@@ -8,20 +8,22 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from labelprop.config.poses import FeaturesConfig
+
 
 def to_gray(color: np.ndarray) -> np.ndarray:
     return color if color.ndim == 2 else cv2.cvtColor(color, cv2.COLOR_RGB2GRAY)
 
 
-def detect_corners(gray: np.ndarray, cfg: dict, mask: np.ndarray | None = None) -> np.ndarray:
+def detect_corners(gray: np.ndarray, cfg: FeaturesConfig, mask: np.ndarray | None = None) -> np.ndarray:
     """Shi-Tomasi corners (N, 2) float32, optionally only where `mask` is non-zero (valid depth)."""
-    corners = cv2.goodFeaturesToTrack(
-        gray, cfg["max_corners"], cfg["corner_quality"], cfg["corner_min_distance"], mask=mask
-    )
+    corners = cv2.goodFeaturesToTrack(gray, cfg.max_corners, cfg.corner_quality, cfg.corner_min_distance, mask=mask)
     return np.empty((0, 2), np.float32) if corners is None else corners.reshape(-1, 2)
 
 
-def track_lk(prev_gray: np.ndarray, gray: np.ndarray, points: np.ndarray, cfg: dict) -> tuple[np.ndarray, np.ndarray]:
+def track_lk(
+    prev_gray: np.ndarray, gray: np.ndarray, points: np.ndarray, cfg: FeaturesConfig
+) -> tuple[np.ndarray, np.ndarray]:
     """Track points with pyramidal Lucas-Kanade; returns (new positions, ok mask).
 
     A track is kept only if tracking back from the new position lands within lk_max_error_px of
@@ -30,8 +32,8 @@ def track_lk(prev_gray: np.ndarray, gray: np.ndarray, points: np.ndarray, cfg: d
     if len(points) == 0:
         return points.copy(), np.zeros(0, bool)
     params = dict(
-        winSize=(cfg["lk_window"], cfg["lk_window"]),
-        maxLevel=cfg["lk_levels"],
+        winSize=(cfg.lk_window, cfg.lk_window),
+        maxLevel=cfg.lk_levels,
         criteria=(cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 20, 0.03),
     )
     p0 = points.reshape(-1, 1, 2).astype(np.float32)
@@ -41,7 +43,7 @@ def track_lk(prev_gray: np.ndarray, gray: np.ndarray, points: np.ndarray, cfg: d
     p1 = p1.reshape(-1, 2)
     h, w = gray.shape[:2]
     inside = (p1[:, 0] >= 0) & (p1[:, 0] <= w - 1) & (p1[:, 1] >= 0) & (p1[:, 1] <= h - 1)
-    ok = ok1.ravel().astype(bool) & ok2.ravel().astype(bool) & (fb < cfg["lk_max_error_px"]) & inside
+    ok = ok1.ravel().astype(bool) & ok2.ravel().astype(bool) & (fb < cfg.lk_max_error_px) & inside
     return p1, ok
 
 
@@ -58,22 +60,22 @@ class DescriptorMatcher:
     descriptors cannot live in a KD-tree, so FLANN's LSH index is used for them.
     """
 
-    def __init__(self, cfg: dict):
-        self.kind = cfg["descriptor"]
-        self.scale = float(cfg["descriptor_scale"])
-        self.ratio = float(cfg["ratio"])
+    def __init__(self, cfg: FeaturesConfig):
+        self.kind = cfg.descriptor
+        self.scale = float(cfg.descriptor_scale)
+        self.ratio = float(cfg.ratio)
         if self.kind == "sift":
-            self.detector = cv2.SIFT_create(nfeatures=cfg["max_keypoints"])
+            self.detector = cv2.SIFT_create(nfeatures=cfg.max_keypoints)
             index = dict(algorithm=1, trees=4)  # FLANN_INDEX_KDTREE
         elif self.kind == "orb":
-            self.detector = cv2.ORB_create(nfeatures=cfg["max_keypoints"])
+            self.detector = cv2.ORB_create(nfeatures=cfg.max_keypoints)
             index = dict(algorithm=6, table_number=6, key_size=12, multi_probe_level=1)  # FLANN_INDEX_LSH
         elif self.kind == "none":
             self.detector = None
             return
         else:
-            raise ValueError(f"poses.features.descriptor must be sift, orb or none, found {self.kind!r}")
-        self.matcher = cv2.FlannBasedMatcher(index, dict(checks=cfg["flann_checks"]))
+            raise ValueError(f"odometry.features.descriptor must be sift, orb or none, found {self.kind!r}")
+        self.matcher = cv2.FlannBasedMatcher(index, dict(checks=cfg.flann_checks))
 
     def describe(self, gray: np.ndarray, mask: np.ndarray | None = None) -> Keypoints:
         if self.detector is None:

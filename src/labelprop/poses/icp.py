@@ -15,6 +15,7 @@ import cv2
 import numpy as np
 import open3d as o3d
 
+from labelprop.config.poses import IcpConfig
 from labelprop.geometry import Intrinsics
 from labelprop.open3d_threads import single_threaded
 
@@ -46,17 +47,21 @@ class IcpResult:
 
 
 def icp(
-    source: o3d.t.geometry.RGBDImage, target: o3d.t.geometry.RGBDImage, intr: Intrinsics, init: np.ndarray, cfg: dict
+    source: o3d.t.geometry.RGBDImage,
+    target: o3d.t.geometry.RGBDImage,
+    intr: Intrinsics,
+    init: np.ndarray,
+    cfg: IcpConfig,
 ) -> IcpResult:
     """Point-to-plane or coloured projective ICP from `init`; `intr` is that of the resized images."""
-    if cfg["method"] not in LOSSES:
-        raise ValueError(f"poses.icp.method must be point_to_plane or colored, found {cfg['method']!r}")
+    if cfg.method not in LOSSES:
+        raise ValueError(f"odometry.icp.method must be point_to_plane or colored, found {cfg.method!r}")
     single_threaded()  # Open3D's own thread pool makes results depend on scheduling
     k = o3d.core.Tensor(np.array([[intr.fx, 0, intr.cx], [0, intr.fy, intr.cy], [0, 0, 1]], dtype=np.float64))
-    iterations = int(cfg["iterations"])
+    iterations = int(cfg.iterations)
     criteria = [ODO.OdometryConvergenceCriteria(max(1, iterations // d)) for d in (1, 2, 4)]  # coarse to fine
     loss = ODO.OdometryLossParams(
-        depth_outlier_trunc=cfg["max_distance_m"], depth_huber_delta=0.99 * cfg["max_distance_m"]
+        depth_outlier_trunc=cfg.max_distance_m, depth_huber_delta=0.99 * cfg.max_distance_m
     )  # squared loss inside (Open3D warns when equal)
     try:
         result = ODO.rgbd_odometry_multi_scale(
@@ -67,7 +72,7 @@ def icp(
             1.0,
             1e3,
             criteria,
-            LOSSES[cfg["method"]],
+            LOSSES[cfg.method],
             loss,
         )
     except RuntimeError:  # a singular system: too little structure to constrain the motion

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from labelprop.config.poses import OdometryConfig
 from labelprop.geometry import Intrinsics, invert_rigid
 from labelprop.poses.chain import Frame, FrameStatus
 from labelprop.poses.features import DescriptorMatcher, Keypoints, detect_corners, track_lk
@@ -113,16 +114,16 @@ class _Pairs:
 class FeatureOdometry:
     """Estimator for chain_trajectory (see labelprop.poses.chain)."""
 
-    def __init__(self, intr: Intrinsics, cfg: dict):
+    def __init__(self, intr: Intrinsics, cfg: OdometryConfig):
         self.intr, self.cfg = intr, cfg
-        self.fcfg, self.rcfg, self.icfg = cfg["features"], cfg["ransac"], cfg["icp"]
-        if self.fcfg["keypoints"] not in KEYPOINT_USE:
+        self.fcfg, self.rcfg, self.icfg = cfg.features, cfg.ransac, cfg.icp
+        if self.fcfg.keypoints not in KEYPOINT_USE:
             raise ValueError(
-                f"poses.features.keypoints must be one of {KEYPOINT_USE}, found {self.fcfg['keypoints']!r}"
+                f"odometry.features.keypoints must be one of {KEYPOINT_USE}, found {self.fcfg.keypoints!r}"
             )
         self.matcher = DescriptorMatcher(self.fcfg)
-        self.rng = np.random.default_rng(self.rcfg["seed"])
-        self.icp_size = icp_size(intr, float(self.icfg["scale"]))
+        self.rng = np.random.default_rng(self.rcfg.seed)
+        self.icp_size = icp_size(intr, float(self.icfg.scale))
         self.icp_intr = intr.scaled(*self.icp_size)
         self.ref: _Reference | None = None
         self.prev_gray = None
@@ -141,35 +142,33 @@ class FeatureOdometry:
         xyz, valid = lift(tracked[ok], frame.depth_m, self.intr)
         pairs = _Pairs(ref.corners_xyz[ok][valid], xyz[valid])
         fit = self._fit(pairs)
-        always = self.fcfg["keypoints"] == "always"
+        always = self.fcfg.keypoints == "always"
         if (always or not self._enough(fit, pairs)) and self.matcher.detector is not None:
             pairs = pairs.add(*self._keypoint_pairs(data))
             fit = self._fit(pairs)
         status.correspondences = len(pairs.src)
         status.inliers = 0 if fit is None else fit.n_inliers
         enough = self._enough(fit, pairs)
-        if enough and not self.icfg["refine"]:
+        if enough and not self.icfg.refine:
             status.status = "tracked"
             return ref.pose @ invert_rigid(fit.transform)
         # ICP: the RANSAC motion when it is good, else the constant-velocity guess (paper: previous motion)
         init = fit.transform if enough else invert_rigid(guess) @ ref.pose
         result = icp(ref.data.icp_image(self.icp_size), data.icp_image(self.icp_size), self.icp_intr, init, self.icfg)
         status.icp_fitness = result.fitness
-        if result.fitness < self.icfg["min_fitness"]:
+        if result.fitness < self.icfg.min_fitness:
             return None if not enough else ref.pose @ invert_rigid(fit.transform)
         status.status = "tracked" if enough else "icp"
         return ref.pose @ invert_rigid(result.transform)
 
     def _fit(self, pairs: _Pairs) -> RigidFit | None:
         r = self.rcfg
-        return ransac_rigid(pairs.src, pairs.dst, r["threshold_m"], r["iterations"], r["refine_rounds"], self.rng)
+        return ransac_rigid(pairs.src, pairs.dst, r.threshold_m, r.iterations, r.refine_rounds, self.rng)
 
     def _enough(self, fit: RigidFit | None, pairs: _Pairs) -> bool:
         r = self.rcfg
         return (
-            fit is not None
-            and fit.n_inliers >= r["min_inliers"]
-            and fit.n_inliers >= r["min_inlier_ratio"] * len(pairs.src)
+            fit is not None and fit.n_inliers >= r.min_inliers and fit.n_inliers >= r.min_inlier_ratio * len(pairs.src)
         )
 
     def _keypoint_pairs(self, data: _FrameData) -> tuple[np.ndarray, np.ndarray]:
@@ -189,8 +188,8 @@ class FeatureOdometry:
             ref.age += 1
             reset = (
                 status.status != "tracked"
-                or status.inliers < self.cfg["keyframe_min_inliers"]
-                or ref.age >= self.cfg["keyframe_max_gap"]
+                or status.inliers < self.cfg.keyframe_min_inliers
+                or ref.age >= self.cfg.keyframe_max_gap
             )
             if not reset:
                 ref.tracks, ref.alive = tracked, ok

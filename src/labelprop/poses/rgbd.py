@@ -1,8 +1,8 @@
 """Open3D's dense RGB-D odometry (photometric + geometric hybrid term), for comparison.
 
-Frame to frame on images scaled by `rgbd_scale` (cost grows with the pixel count), initialised
-with the constant-velocity guess; a failed or implausible solve is
-handled by the shared rule in labelprop.poses.chain.
+Frame to frame on images scaled by `odometry.rgbd.scale` (cost grows with the pixel count),
+initialised with the constant-velocity guess; a failed or implausible solve is handled by the
+shared rule in labelprop.poses.chain.
 """
 
 from __future__ import annotations
@@ -11,6 +11,7 @@ import cv2
 import numpy as np
 import open3d as o3d
 
+from labelprop.config.poses import OdometryConfig
 from labelprop.geometry import Intrinsics, invert_rigid
 from labelprop.open3d_threads import single_threaded
 from labelprop.poses.chain import Frame, FrameStatus
@@ -19,9 +20,9 @@ ODO = o3d.pipelines.odometry
 
 
 class RgbdOdometry:
-    def __init__(self, intr: Intrinsics, cfg: dict):
+    def __init__(self, intr: Intrinsics, cfg: OdometryConfig):
         single_threaded()  # Open3D's own thread pool makes results depend on scheduling
-        self.scale = float(cfg["rgbd_scale"])
+        self.scale = float(cfg.rgbd.scale)
         small = intr.scaled(max(1, round(intr.width * self.scale)), max(1, round(intr.height * self.scale)))
         self.size = (small.width, small.height)
         self.intrinsic = o3d.camera.PinholeCameraIntrinsic(
@@ -29,9 +30,9 @@ class RgbdOdometry:
         )
         self.option = ODO.OdometryOption(
             iteration_number_per_pyramid_level=o3d.utility.IntVector([20, 10, 5]),
-            depth_diff_max=cfg["rgbd_max_depth_diff_m"],
-            depth_min=cfg["min_depth_m"],
-            depth_max=cfg["max_depth_m"],
+            depth_diff_max=cfg.rgbd.max_depth_diff_m,
+            depth_min=cfg.min_depth_m,
+            depth_max=cfg.max_depth_m,
         )
         self.prev = None
         self.prev_pose = None

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from labelprop.config.poses import OdometryConfig
 from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStore, atomic_write_text, write_tum_poses
 from labelprop.poses.chain import FrameStatus, anchor_trajectory, chain_trajectory, make_frame
@@ -41,7 +42,7 @@ class PoseResult:
         }
 
 
-def make_estimator(method: str, intr: Intrinsics, cfg: dict):
+def make_estimator(method: str, intr: Intrinsics, cfg: OdometryConfig):
     if method == "odometry":
         return FeatureOdometry(intr, cfg)
     if method == "rgbd_odometry":
@@ -49,19 +50,21 @@ def make_estimator(method: str, intr: Intrinsics, cfg: dict):
     raise ValueError(f"poses method must be one of {ESTIMATED} to estimate, found {method!r}")
 
 
-def estimate_frames(frames, intr: Intrinsics, method: str, cfg: dict, anchor: np.ndarray | None = None, total=None):
+def estimate_frames(
+    frames, intr: Intrinsics, method: str, cfg: OdometryConfig, anchor: np.ndarray | None = None, total=None
+):
     """(frame_id, color, depth_m) triples -> (camera-to-world poses, statuses)."""
-    made = (make_frame(f, c, d, cfg["min_depth_m"], cfg["max_depth_m"]) for f, c, d in frames)
+    made = (make_frame(f, c, d, cfg.min_depth_m, cfg.max_depth_m) for f, c, d in frames)
     poses, statuses = chain_trajectory(made, make_estimator(method, intr, cfg), cfg, total=total)
     return anchor_trajectory(poses, anchor), statuses
 
 
-def estimate_store(store: FrameStore, method: str, cfg: dict) -> PoseResult:
+def estimate_store(store: FrameStore, method: str, cfg: OdometryConfig) -> PoseResult:
     """Estimate the trajectory of a frame store; anchored at its first gt pose when it has one (cfg.anchor)."""
-    if cfg["anchor"] not in ("gt_first", "identity"):
-        raise ValueError(f"poses.anchor must be gt_first or identity, found {cfg['anchor']!r}")
+    if cfg.anchor not in ("gt_first", "identity"):
+        raise ValueError(f"odometry.anchor must be gt_first or identity, found {cfg.anchor!r}")
     anchor = None
-    if cfg["anchor"] == "gt_first" and store.meta.has_poses:
+    if cfg.anchor == "gt_first" and store.meta.has_poses:
         anchor = store.poses_gt()[store.frame_ids[0]]
     frames = ((f, store.color(f), store.depth_m(f)) for f in store.frame_ids)
     poses, statuses = estimate_frames(frames, store.intrinsics, method, cfg, anchor, total=len(store.frame_ids))

@@ -1,6 +1,7 @@
-# Estimation knobs shared by every poses option (gt, odometry, rgbd_odometry); each key is
-# documented in src/labelprop/config/poses.py. Override any of them, e.g.
-#   poses=odometry poses.features.descriptor=orb poses.icp.method=colored
+# How the estimated trajectories (poses/odometry, poses/rgbd_odometry) are computed; poses.method
+# picks which one later stages read. Every key: labelprop.config.poses.OdometryConfig.
+# Override any of them, e.g.
+#   poses=odometry odometry.features.descriptor=orb odometry.icp.method=colored
 anchor: gt_first
 min_depth_m: 0.3
 max_depth_m: 4.0
@@ -37,10 +38,6 @@ icp:
   iterations: 10
   min_fitness: 0.3
   refine: false
-rgbd_max_depth_diff_m: 0.07
-rgbd_scale: 0.5
-table_methods:
-- odometry
-- rgbd_odometry
-table: true
-rpe_delta_frames: 1
+rgbd:
+  max_depth_diff_m: 0.07
+  scale: 0.5
