@@ -27,7 +27,7 @@ import numpy as np  # noqa: E402
 import pydensecrf.densecrf as dcrf  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
-from labelprop.config.mapping import MappingConfig  # noqa: E402
+from labelprop.config.mapping import MappingConfig, MappingCrfConfig  # noqa: E402
 from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.mapping.dense_crf import crf_features, dense_crf  # noqa: E402
@@ -60,15 +60,15 @@ def room_cloud(n: int, rng: np.random.Generator, labels: int = 12):
     return -np.log(prob), points, colors, truth
 
 
-def plain_dense_crf(unary, points, colors, params) -> np.ndarray:
+def plain_dense_crf(unary, points, colors, crf: MappingCrfConfig) -> np.ndarray:
     """The peer: pydensecrf's general DenseCRF on the same features, weights and iterations."""
     n, n_labels = unary.shape
-    crf = dcrf.DenseCRF(n, n_labels)
-    crf.setUnaryEnergy(np.ascontiguousarray(unary.T, dtype=np.float32))
-    appearance, smoothness = crf_features(points, colors, params)
-    crf.addPairwiseEnergy(appearance, compat=float(params["appearance_weight"]))
-    crf.addPairwiseEnergy(smoothness, compat=float(params["smoothness_weight"]))
-    q = np.asarray(crf.inference(int(params["iterations"]))).reshape(n_labels, n)
+    model = dcrf.DenseCRF(n, n_labels)
+    model.setUnaryEnergy(np.ascontiguousarray(unary.T, dtype=np.float32))
+    appearance, smoothness = crf_features(points, colors, crf)
+    model.addPairwiseEnergy(appearance, compat=float(crf.appearance_weight))
+    model.addPairwiseEnergy(smoothness, compat=float(crf.smoothness_weight))
+    q = np.asarray(model.inference(int(crf.iterations))).reshape(n_labels, n)
     return q.argmax(axis=0)
 
 
@@ -78,7 +78,7 @@ def cpu_timed(function, *args):
     return result, time.process_time() - start
 
 
-def bench_crf(n: int, params: dict, rng) -> dict:
+def bench_crf(n: int, params: MappingCrfConfig, rng) -> dict:
     unary, points, colors, truth = room_cloud(n, rng)
     (labels, _), seconds = cpu_timed(dense_crf, unary, points, colors, params)
     peer, peer_seconds = cpu_timed(plain_dense_crf, unary, points, colors, params)
@@ -148,29 +148,28 @@ def main() -> None:
     args = parser.parse_args()
     cv2.setNumThreads(1)
     config = MappingConfig()
-    crf_params = vars(config.crf)
     rng = np.random.default_rng(0)
-    crf = [bench_crf(n, crf_params, rng) for n in args.voxels]
+    crf = [bench_crf(n, config.crf, rng) for n in args.voxels]
 
     tracemalloc.start()
     data = list(frames(args.frames, rng))
     start = time.perf_counter()
-    fused = fuse_frames(data, INTR, config.voxel_size, config.pixel_stride)
+    fused = fuse_frames(data, INTR, config.voxel_size, config.pixel_stride, config.features)
     fusion = (time.perf_counter() - start) / args.frames
     segments = (np.arange(480)[:, None] // 48) * 10 + np.arange(640)[None, :] // 64  # 10 x 10 grid
     start = time.perf_counter()
     for color, depth, pose in data:
-        segment_features(color, depth, segments, INTR, pose)
+        segment_features(color, depth, segments, INTR, pose, config.features.floor_height, config.features)
     features = (time.perf_counter() - start) / args.frames
     frame_ids = [str(k) for k in range(len(data))]
     start = time.perf_counter()
-    points = sample_points(FramesOf(data), frame_ids, vars(config.features))
+    points = sample_points(FramesOf(data), frame_ids, config.features)
     estimate_up(points, {f: pose for f, (_, _, pose) in zip(frame_ids, data)}, config.frames.gravity_normal_step)
     gravity = (time.perf_counter() - start) / args.frames
-    felzenszwalb = vars(SegmentationConfig().felzenszwalb)
+    felzenszwalb = SegmentationConfig().felzenszwalb
     start = time.perf_counter()
     for color, depth, _ in data:
-        image_segments(color, depth, np.zeros(depth.shape, np.uint8), INTR, 13, felzenszwalb, vars(config.features))
+        image_segments(color, depth, np.zeros(depth.shape, np.uint8), INTR, 13, felzenszwalb, config.features)
     labelled_image = (time.perf_counter() - start) / args.frames
     peak = tracemalloc.get_traced_memory()[1] / 2**20
     tracemalloc.stop()

@@ -21,7 +21,6 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import cv2  # noqa: E402
 import yaml  # noqa: E402
-from omegaconf import OmegaConf  # noqa: E402
 
 from benchlib import peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
@@ -64,7 +63,7 @@ def main() -> None:
     parser.add_argument("--store", type=Path, default=None)
     args = parser.parse_args()
     cv2.setNumThreads(1)
-    params = OmegaConf.to_container(OmegaConf.structured(SegmentationConfig()))
+    params = SegmentationConfig()
     with tempfile.TemporaryDirectory() as tmp:
         store = FrameStore(args.store) if args.store else render_store(Path(tmp) / "scene1", args.frames)
         n = len(store.frame_ids)
@@ -72,7 +71,7 @@ def main() -> None:
             store.color(f), store.depth_mm(f)
         ours, t_ours, m_ours = timed(lambda: segment_sequence(store, store.poses_gt(), params, progress=False))
         (baseline, summary), t_base, m_base = timed(
-            lambda: streamgbh_sequence(store, params["streamgbh"], ours.mean_segments_per_frame(), progress=False)
+            lambda: streamgbh_sequence(store, params.streamgbh, ours.mean_segments_per_frame(), progress=False)
         )
         scores = score_sequences(store, {"consistent": ours, "streamgbh": baseline}, params, store.poses_gt())
         report = {

@@ -7,6 +7,7 @@ SLIC and Felzenszwalb run in the same process on the same frames, each tuned (n_
 scale) until its mean segment count matches planes'; both counts are in the rows.
 """
 
+import dataclasses
 import os
 import sys
 import tempfile
@@ -21,6 +22,8 @@ import open3d as o3d  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.config import compose_config  # noqa: E402
+from labelprop.config.structured import structured  # noqa: E402
+from labelprop.config.superpixels import SuperpixelsConfig  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
 from labelprop.superpixels import METHODS, compute_superpixels  # noqa: E402
@@ -28,13 +31,15 @@ from labelprop.superpixels import METHODS, compute_superpixels  # noqa: E402
 cv2.setNumThreads(1)
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 6
+KNOBS = {"slic": "n_segments", "felzenszwalb": "scale"}  # each peer's knob tuned to match planes' count
 
 
-def bench_store(root: Path) -> FrameStore:
+def bench_store(root: Path) -> tuple[FrameStore, SuperpixelsConfig]:
+    """The default experiment's first sequence, rendered short, and the superpixels group."""
     config = compose_config([])
     spec = dict(config["experiment"]["propagation_sequences"][0], frames=N_FRAMES, keyframes=2)
     ingest_sequence(config["dataset"], spec, config["classes"]["propagation"], root / spec["name"], progress=False)
-    return FrameStore(root / spec["name"]), config
+    return FrameStore(root / spec["name"]), structured(SuperpixelsConfig, config["superpixels"], "superpixels")
 
 
 def timed(frames, intr, params) -> dict:
@@ -58,42 +63,45 @@ def mean_count(frames, intr, params) -> float:
     return float(np.mean([int(compute_superpixels(c, d, intr, params).max()) + 1 for c, d in frames]))
 
 
-def matched(frames, intr, config, method: str, target: float, rounds: int = 4) -> dict:
+def matched(frames, intr, settings: SuperpixelsConfig, method: str, target: float, rounds: int = 4):
     """The peer's params with its knob (SLIC n_segments, Felzenszwalb scale) rescaled until its
     mean segment count is within 5 % of `target`: SLIC's count grows with n_segments, Felzenszwalb's
     shrinks roughly as 1/scale."""
-    knob = {"slic": "n_segments", "felzenszwalb": "scale"}[method]
-    own = dict(config["superpixels"][method])
-    params = {**config["superpixels"], "method": method, method: own}
+    knob = KNOBS[method]
+    params = dataclasses.replace(settings, method=method)
     for _ in range(rounds):
         count = mean_count(frames, intr, params)
         if abs(count - target) <= 0.05 * target:
             break
         ratio = target / count if method == "slic" else count / target
-        own[knob] = type(own[knob])(max(1, round(own[knob] * ratio, 1)))
+        own = getattr(params, method)
+        value = getattr(own, knob)
+        tuned = dataclasses.replace(own, **{knob: type(value)(max(1, round(value * ratio, 1)))})
+        params = dataclasses.replace(params, **{method: tuned})
     return params
 
 
 def main():
     pipeline_allocator()
     with tempfile.TemporaryDirectory() as tmp:
-        store, config = bench_store(Path(tmp))
+        store, settings = bench_store(Path(tmp))
         frames = [(store.color(f), store.depth_m(f)) for f in store.frame_ids]
         intr = store.intrinsics
         results = {"width": store.size[0], "height": store.size[1], "frames": len(frames), "methods": {}}
         for method in METHODS:
-            results["methods"][method] = timed(frames, intr, {**config["superpixels"], "method": method})
+            results["methods"][method] = timed(frames, intr, dataclasses.replace(settings, method=method))
         ours = results["methods"]["planes"]
         results["comparisons"] = []
         for peer, name in (("slic", "scikit-image SLIC"), ("felzenszwalb", "scikit-image Felzenszwalb")):
-            params = matched(frames, intr, config, peer, ours["superpixels_per_frame"])
+            params = matched(frames, intr, settings, peer, ours["superpixels_per_frame"])
             row = timed(frames, intr, params)
-            knob = {"slic": "n_segments", "felzenszwalb": "scale"}[peer]
-            results["methods"][f"{peer}_matched"] = {**row, knob: params[peer][knob]}
+            knob = KNOBS[peer]
+            value = getattr(getattr(params, peer), knob)
+            results["methods"][f"{peer}_matched"] = {**row, knob: value}
             note = (
                 f"segments per frame: planes {ours['superpixels_per_frame']:.0f}, "
                 f"{peer} {row['superpixels_per_frame']:.0f} "
-                f"({knob}={params[peer][knob]}); work_scale {config['superpixels']['work_scale']}"
+                f"({knob}={value}); work_scale {settings.work_scale}"
             )
             results["comparisons"].append(
                 comparison(

@@ -96,6 +96,7 @@ def test_a_group_dict_with_a_key_the_schema_lacks_is_refused():
         ("segnet.eval_batch_size", "segnet.evaluation.batch_size"),
         ("poses.icp.method", "odometry.icp.method"),
         ("poses.rgbd_scale", "odometry.rgbd.scale"),
+        ("segmentation.level_curve", "experiment.level_curve"),
     ],
 )
 def test_a_key_of_the_former_propagation_group_is_refused_with_its_new_name(old, new):

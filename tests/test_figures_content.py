@@ -15,6 +15,7 @@ import pandas as pd
 import pytest
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingConfig, MappingFigureConfig
 from labelprop.figures.common import read_figure
 from labelprop.figures.fig5 import Reappearance, fig5_strip
 from labelprop.figures.frames import instance_colors
@@ -246,7 +247,9 @@ def test_map_figure_renders_each_labelling_in_its_class_colours(tmp_path):
         "ours": truth,
     }
     poses = {f: look_at(np.array([0.0, 0.0, 1.0]), np.array([3.0, 0.0, 1.0])) for f in ("a", "b", "c")}
-    params = {"voxel_size": 0.04, "figure": {"back_off_m": 1.0, "raise_m": 0.5, "width": 96, "height": 72}}
+    params = MappingConfig(
+        voxel_size=0.04, figure=MappingFigureConfig(width=96, height=72, back_off_m=1.0, raise_m=0.5)
+    )
     map_figure(
         arrays,
         poses,

@@ -4,11 +4,14 @@ rendering, and one short run on the shared synthetic store."""
 from __future__ import annotations
 
 from collections import Counter
+from dataclasses import replace
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
+from labelprop.config.mapping import MappingConfig, MappingCrfConfig, MappingFeaturesConfig
+from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.evaluation.mapping_table2 import class_precision, pixel_accuracy, table2
 from labelprop.evaluation.mapping_table3 import claim, table3
@@ -19,15 +22,8 @@ from labelprop.mapping.export import read_labelled_ply, read_map_arrays, write_l
 from labelprop.mapping.fusion import FusedPixels, fuse_frames, pack_keys, unpack_keys
 from labelprop.mapping.vote import geometric_mean_unary, majority_vote, safe_log
 
-CRF = {
-    "iterations": 10,
-    "appearance_weight": 5.0,
-    "appearance_theta_m": 0.2,
-    "appearance_theta_color": 20.0,
-    "smoothness_weight": 3.0,
-    "smoothness_theta_m": 0.08,
-    "probability_floor": 1e-4,
-}
+CRF = MappingCrfConfig(iterations=10)
+DEPTH_RANGE = MappingFeaturesConfig()  # fusion reads its depth range
 
 
 def fused_from(voxel: np.ndarray) -> FusedPixels:
@@ -82,7 +78,7 @@ def test_dense_crf_removes_isolated_mislabelled_voxel():
     assert np.all(labels == 0)
     assert q.shape == (len(points), 2)
     np.testing.assert_allclose(q.sum(axis=1), 1.0, rtol=1e-4)
-    alone, _ = dense_crf(unary, points, colors, dict(CRF, appearance_weight=0.0, smoothness_weight=0.0))
+    alone, _ = dense_crf(unary, points, colors, replace(CRF, appearance_weight=0.0, smoothness_weight=0.0))
     assert alone[centre] == 1 and np.sum(alone == 1) == 1  # without the pairwise terms it stays
 
 
@@ -132,14 +128,14 @@ def test_fusion_two_views_share_voxels():
     shifted = np.eye(4)
     shifted[2, 3] = -0.5  # half a metre back: the same plane at depth 1.5
     frames = [(color, depth, np.eye(4)), (color, np.full((6, 8), 1.5, np.float32), shifted)]
-    fused = fuse_frames(frames, intr, voxel_size=0.5)
+    fused = fuse_frames(frames, intr, 0.5, 1, DEPTH_RANGE)
     assert len(fused.voxel) == 96 and fused.count.sum() == 96
     assert np.all(fused.keys[:, 2] == 2)  # every point lies at world z = 1.0, the voxel [1.0, 1.5)
     np.testing.assert_allclose(fused.centroid[:, 2], 1.0, atol=1e-6)
     np.testing.assert_allclose(fused.color, [[200, 0, 0]] * fused.n_voxels)
     centre = int(np.flatnonzero(np.all(fused.keys == [0, 0, 2], axis=1))[0])
     assert set(fused.frame[fused.voxel == centre].tolist()) == {0, 1}  # both frames fused into the same voxel
-    strided = fuse_frames(frames, intr, voxel_size=0.5, pixel_stride=2)
+    strided = fuse_frames(frames, intr, 0.5, 2, DEPTH_RANGE)
     assert len(strided.voxel) == 2 * 3 * 4
     flat, voxel = strided.pixels_of(1)
     assert flat.tolist() == [r * 8 + c for r in range(0, 6, 2) for c in range(0, 8, 2)]
@@ -240,13 +236,13 @@ def test_short_run_on_synthetic_store(synthetic_store, tmp_path):
     config = compose_config(["experiment=smoke"])
     classes = ClassSet.from_dict(config["classes"]["propagation"])
     store, poses = synthetic_store, synthetic_store.poses_gt()
-    params = config["mapping"]
+    params = structured(MappingConfig, config["mapping"], "mapping")
     segments = segment_sequence(store, poses, config["segmentation"], progress=False)
     features = sequence_features(
-        store, poses, segments, params["features"], config["segmentation"]["felzenszwalb"], len(classes), progress=False
+        store, poses, segments, params.features, config["segmentation"]["felzenszwalb"], len(classes), progress=False
     )
     x, y = training_set({store.name: features}, store.name, "leave_one_scene_out", 1)  # one scene: keyframes
-    classifier = train_classifier(x, y, len(classes) - 1, params["classifier"])
+    classifier = train_classifier(x, y, len(classes) - 1, params.classifier)
     outputs = SimpleNamespace(
         arrays=tmp_path / "map.npz",
         metrics=tmp_path / "m.json",

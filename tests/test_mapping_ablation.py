@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from labelprop.config.mapping import MappingCrfConfig
+from labelprop.config.mapping import MappingCrfConfig, MappingTransferConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.mapping_ablation import (
     CEILING,
@@ -30,7 +30,7 @@ from labelprop.mapping.fusion import FusedPixels
 from labelprop.mapping.labelling import FUSIONS, label_voxels, unary_energy, voxel_accuracy
 from labelprop.semantics.sequence import SegmentTable
 
-CRF = vars(MappingCrfConfig())  # the schema's defaults
+CRF = MappingCrfConfig()  # the schema's defaults
 
 
 def two_voxel_fusion() -> FusedPixels:
@@ -99,7 +99,7 @@ def test_vote_fusion_is_the_majority_and_crf_cells_label_every_voxel():
     ev = evidence(
         [[3, 1], [0, 2], [1, 4]], [[3, 1], [0, 2], [1, 4]], np.log([[0.7, 0.3], [0.1, 0.9], [0.2, 0.8]]), [1, 2, 0]
     )
-    labels, seconds = label_voxels(ev, "vote", {})
+    labels, seconds = label_voxels(ev, "vote", None)
     np.testing.assert_array_equal(labels, [1, 2, 2])
     assert seconds == 0.0
     assert voxel_accuracy(ev.truth, labels) == 1.0  # the unknown voxel is left out
@@ -140,7 +140,7 @@ def test_oracle_scores_are_one_hot_on_the_true_class():
     np.testing.assert_array_equal(frames[0][1], [[0, 1, 0], [1 / 3, 1 / 3, 1 / 3]])
     np.testing.assert_array_equal(frames[1][1], [[1, 0, 0]])
     with pytest.raises(ValueError, match="carry over"):
-        segment_scores("transferred", table, SvmStandIn(), None, 0.5, 3)
+        segment_scores("transferred", table, SvmStandIn(), None, MappingTransferConfig(), 3)
 
 
 class SvmStandIn:

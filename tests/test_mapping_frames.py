@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import cv2
 import numpy as np
 import pytest
 
+from labelprop.config.mapping import MappingFeaturesConfig, MappingFramesConfig
 from labelprop.evaluation.mapping_frames import frames_table
 from labelprop.io import FrameStore
 from labelprop.mapping.frames import (
@@ -17,12 +20,8 @@ from labelprop.mapping.frames import (
     write_frame_subset,
 )
 
-FEATURES = {
-    "min_depth_m": 0.1,
-    "max_depth_m": 10.0,
-    "normal_step": scaled_step(10, 160),
-    "floor_percentile": 1.0,
-}  # the 160x120 store
+FEATURES = MappingFeaturesConfig(min_depth_m=0.1, max_depth_m=10.0, floor_percentile=1.0)
+NORMAL_STEP = scaled_step(10, 160)  # the 160x120 store
 
 
 def pose(x: float = 0.0, yaw_deg: float = 0.0) -> np.ndarray:
@@ -56,7 +55,7 @@ def test_gravity_frame_recovers_up_and_floor_from_a_tilted_trajectory(synthetic_
     poses = tilted(store.poses_gt(), 25.0)
     for p in poses.values():
         p[:3, 3] += [3.0, -1.0, 2.0]
-    aligned, report = gravity_frame(store, store.frame_ids, store.frame_ids, poses, FEATURES)
+    aligned, report = gravity_frame(store, store.frame_ids, store.frame_ids, poses, FEATURES, NORMAL_STEP)
     assert report["up_error_deg"] < 2.0
     assert abs(report["height_error_m"]) < 0.05
     truth = store.poses_gt()[store.frame_ids[0]]
@@ -81,14 +80,14 @@ def test_frame_subset_is_a_store_of_just_those_frames(synthetic_store, tmp_path)
 def test_mapped_frames_keeps_the_annotated_keyframes_and_rejects_unknown_settings(synthetic_store):
     store = synthetic_store
     poses = store.poses_gt()
-    settings = {"selection": "motion", "min_translation_m": 100.0, "min_rotation_deg": 180.0, "gravity": "estimate"}
+    settings = MappingFramesConfig(selection="motion", min_translation_m=100.0, min_rotation_deg=180.0)
     kept, motion = mapped_frames(store, poses, settings)
     assert kept == sorted(set([store.frame_ids[0], *store.keyframes]), key=store.frame_ids.index)
     assert motion["mean_translation_m"] > 0
-    everything, _ = mapped_frames(store, poses, {**settings, "selection": "all"})
+    everything, _ = mapped_frames(store, poses, replace(settings, selection="all"))
     assert everything == store.frame_ids
     with pytest.raises(ValueError, match="selection"):
-        mapped_frames(store, poses, {**settings, "selection": "every_other"})
+        mapped_frames(store, poses, replace(settings, selection="every_other"))
 
 
 def test_frames_table_has_a_mean_row():

@@ -3,11 +3,15 @@ Table 2 confusion on held-out images, on rendered rooms written in NYU's real fi
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
 from labelprop.classes import ClassSet
 from labelprop.config import compose_config
+from labelprop.config.mapping import MappingClassifierConfig, MappingFeaturesConfig
+from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.evaluation.mapping_table2 import pixel_accuracy
 from labelprop.segmentation.graph_segments import segment_frame
@@ -82,7 +86,9 @@ def room_set(tmp_path_factory):
     config = compose_config([])
     classes = ClassSet.from_dict(config["classes"]["mapping"])
     felzenszwalb = config["segmentation"]["felzenszwalb"]
-    data = labelled_set_features(mat, splits, classes, felzenszwalb, config["mapping"]["features"], progress=False)
+    features = structured(MappingFeaturesConfig, config["mapping"]["features"], "mapping.features")
+    stride = config["mapping"]["classifier"]["nyu_image_stride"]
+    data = labelled_set_features(mat, splits, classes, felzenszwalb, features, stride, progress=False)
     return folder, classes, felzenszwalb, config, data
 
 
@@ -108,7 +114,8 @@ def test_labelled_set_features_follow_the_splits(room_set, tmp_path):
 
 def test_held_out_confusion_counts_every_test_pixel_once(room_set):
     folder, classes, felzenszwalb, config, data = room_set
-    params = dict(config["mapping"]["classifier"], calibration_folds=2)
+    classifier = structured(MappingClassifierConfig, config["mapping"]["classifier"], "mapping.classifier")
+    params = replace(classifier, calibration_folds=2)
     classifier = train_classifier(data.train_features, data.train_labels, len(classes) - 1, params)
     confusion = held_out_confusion(classifier, data)
     # brute force: paint each test image with its segments' predictions and count pixels

@@ -55,16 +55,16 @@ def test_boundary_recall_tolerance():
     shifted = vol([[0, 0, 0, 1]])  # boundary at column 2
     assert boundary_recall(gt, shifted, temporal=False, tolerance=0) == 0.0
     assert boundary_recall(gt, shifted, temporal=False, tolerance=1) == 1.0
-    assert boundary_recall(gt, vol([[3, 3, 3, 3]]), temporal=False) == 0.0
+    assert boundary_recall(gt, vol([[3, 3, 3, 3]]), temporal=False, tolerance=1) == 0.0
 
 
 def test_boundary_recall_between_frames():
     gt = vol([[0, 0]], [[1, 1]])  # no boundary inside a frame, one between the frames
     constant = vol([[5, 5]], [[5, 5]])
     changing = vol([[5, 5]], [[6, 6]])
-    assert boundary_recall(gt, constant, temporal=True) == 0.0
-    assert boundary_recall(gt, changing, temporal=True) == 1.0
-    assert boundary_recall(gt, constant, temporal=False) == 1.0  # no within-frame ground-truth boundary
+    assert boundary_recall(gt, constant, temporal=True, tolerance=1) == 0.0
+    assert boundary_recall(gt, changing, temporal=True, tolerance=1) == 1.0
+    assert boundary_recall(gt, constant, temporal=False, tolerance=1) == 1.0  # no within-frame ground-truth boundary
 
 
 def test_explained_variation_known_answer():
@@ -77,4 +77,4 @@ def test_explained_variation_known_answer():
 
 def test_evaluate_rejects_mismatched_shapes():
     with pytest.raises(ValueError, match="shapes differ"):
-        evaluate(vol([[0, 1]]), vol([[0, 1, 2]]), np.zeros((1, 1, 2, 3)))
+        evaluate(vol([[0, 1]]), vol([[0, 1, 2]]), np.zeros((1, 1, 2, 3)), tolerance=1)

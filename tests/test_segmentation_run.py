@@ -1,11 +1,11 @@
 """StreamGBH baseline, the segment file format, bad input, and a short run on a synthetic store."""
 
+import dataclasses
 import hashlib
 
 import numpy as np
 import pytest
 import yaml
-from omegaconf import OmegaConf
 
 from labelprop.classes import ClassSet
 from labelprop.config.segmentation import SegmentationConfig
@@ -30,7 +30,7 @@ from labelprop.segmentation.streamgbh import (
     streamgbh_sequences,
 )
 
-PARAMS = OmegaConf.to_container(OmegaConf.structured(SegmentationConfig()))
+PARAMS = SegmentationConfig()
 
 
 @pytest.fixture(scope="module")
@@ -72,24 +72,24 @@ def two_halves(n_frames=6, size=(40, 60)):
 
 
 def test_streamgbh_carries_ids_across_windows():
-    params = {**PARAMS["streamgbh"], "window": 2, "levels": 6, "base_min_size": 20000}
+    params = dataclasses.replace(PARAMS.streamgbh, window=2, levels=6, base_min_size=20000)
     segmenter = StreamGBH(params, (40, 60))
     for frame in two_halves():
         segmenter.add(frame)
     segmenter.finish()
-    labels = segmenter.labels(params["levels"] - 1)
+    labels = segmenter.labels(params.levels - 1)
     assert labels.shape == (6, 40, 60)
     assert len(np.unique(labels[:, :, :30])) == 1  # the left half is one supervoxel over all windows
     assert not set(np.unique(labels[:, :, :30]).tolist()) & set(np.unique(labels[:, :, 30:]).tolist())
-    counts = [segmenter.segments_per_frame(k) for k in range(params["levels"])]
+    counts = [segmenter.segments_per_frame(k) for k in range(params.levels)]
     assert counts == sorted(counts, reverse=True)  # coarser with every level
     assert choose_level(segmenter, target=counts[1]) == counts.index(counts[1])
-    assert choose_level(segmenter, target=None, level=99) == params["levels"] - 1
+    assert choose_level(segmenter, target=None, level=99) == params.levels - 1
 
 
 def test_level_matched_on_total_supervoxels():
     """Two levels with the same segments per frame: only the total count tells them apart."""
-    params = {**PARAMS["streamgbh"], "levels": 2}
+    params = dataclasses.replace(PARAMS.streamgbh, levels=2)
     segmenter = StreamGBH(params, (1, 2))
     segmenter.level0 = [np.array([[0, 1]], dtype=np.int32)] * 4
     # level 0 renames both segments every frame (8 supervoxels), level 1 keeps them (2)
@@ -142,7 +142,7 @@ def test_short_run_on_a_synthetic_store(store, tmp_path):
     for k in range(1, 6):
         assert len(ours.inherited(k)) >= 0.5 * len(ours.segments(k)[0])
     baselines, summary = streamgbh_sequences(
-        store, PARAMS["streamgbh"], ours.mean_segments_per_frame(), ours.segments_total(), progress=False
+        store, PARAMS.streamgbh, ours.mean_segments_per_frame(), ours.segments_total(), progress=False
     )
     baseline = baselines["streamgbh"]
     assert baseline.labels.shape == ours.labels.shape

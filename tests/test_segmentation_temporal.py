@@ -3,13 +3,14 @@
 import numpy as np
 import pytest
 
+from labelprop.config.segmentation import MatchingConfig
 from labelprop.evaluation.mapping_table1 import COLUMNS, table1
 from labelprop.geometry import Intrinsics
 from labelprop.segmentation.metrics import ue_accuracy_2d, ue_accuracy_3d
 from labelprop.segmentation.temporal import correspondences, mean_segment_frames, switch_fraction, temporal_scores
 
 INTR = Intrinsics(4, 4, 4.0, 4.0, 1.5, 1.5)
-MATCHING = {"min_depth_m": 0.1, "max_depth_m": 10.0, "occlusion_tolerance": 0.05}
+MATCHING = MatchingConfig(min_depth_m=0.1, max_depth_m=10.0, occlusion_tolerance=0.05)
 
 
 def two_frames():

@@ -2,9 +2,12 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
+from labelprop.config.mapping import MappingClassifierConfig, MappingFeaturesConfig
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
 from labelprop.semantics import (
@@ -23,6 +26,7 @@ from labelprop.semantics.training import effective_protocol, training_set
 from labelprop.semantics.training import test_frames as scored_frames
 
 INTR = Intrinsics(80, 60, 60.0, 60.0, 39.5, 29.5)
+FEATURES = MappingFeaturesConfig()  # the schema's depth range and normal step
 NAMES = feature_names()
 
 
@@ -54,7 +58,9 @@ def floor_pose(height: float = 2.0) -> np.ndarray:
 
 def test_feature_shapes_and_names():
     color = np.full((60, 80, 3), 128, np.uint8)
-    ids, features = segment_features(color, np.full((60, 80), 2.0, np.float32), halves(), INTR, wall_pose())
+    ids, features = segment_features(
+        color, np.full((60, 80), 2.0, np.float32), halves(), INTR, wall_pose(), 0.0, FEATURES
+    )
     assert ids.tolist() == [1, 2]
     assert features.shape == (2, N_FEATURES) and len(NAMES) == N_FEATURES
     assert np.all(np.isfinite(features))
@@ -64,9 +70,7 @@ def test_feature_shapes_and_names():
 def test_wall_features_known_values():
     color = np.zeros((60, 80, 3), np.uint8)
     color[:, :40] = (255, 255, 255)
-    ids, f = segment_features(
-        color, np.full((60, 80), 2.0, np.float32), halves(), INTR, wall_pose(1.5), floor_height=0.0
-    )
+    ids, f = segment_features(color, np.full((60, 80), 2.0, np.float32), halves(), INTR, wall_pose(1.5), 0.0, FEATURES)
     np.testing.assert_allclose(f[:, column("log_area_fraction")], np.log(0.5), atol=1e-6)
     np.testing.assert_allclose(f[:, column("valid_depth_fraction")], 1.0)
     np.testing.assert_allclose(f[:, column("depth[0]")], 2.0, atol=1e-5)  # mean depth
@@ -82,7 +86,13 @@ def test_wall_features_known_values():
 
 def test_floor_faces_up_at_floor_height():
     ids, f = segment_features(
-        np.full((60, 80, 3), 90, np.uint8), np.full((60, 80), 2.0, np.float32), halves(), INTR, floor_pose(2.0)
+        np.full((60, 80, 3), 90, np.uint8),
+        np.full((60, 80), 2.0, np.float32),
+        halves(),
+        INTR,
+        floor_pose(2.0),
+        0.0,
+        FEATURES,
     )
     np.testing.assert_allclose(f[:, column("normal_up[0]")], 1.0, atol=1e-3)  # oriented to the camera: up
     np.testing.assert_allclose(f[:, column("plane_normal_up")], 1.0, atol=1e-3)
@@ -93,7 +103,7 @@ def test_floor_faces_up_at_floor_height():
 def test_missing_depth_gives_zero_geometry():
     depth = np.full((60, 80), 2.0, np.float32)
     depth[:, 40:] = 0.0
-    _, f = segment_features(np.full((60, 80, 3), 90, np.uint8), depth, halves(), INTR, wall_pose())
+    _, f = segment_features(np.full((60, 80, 3), 90, np.uint8), depth, halves(), INTR, wall_pose(), 0.0, FEATURES)
     assert f[1, column("valid_depth_fraction")] == 0.0
     assert f[1, column("depth[0]")] == 0.0 and f[1, column("extent[0]")] == 0.0
 
@@ -115,15 +125,7 @@ def blobs(n_per_class=40, seed=0):
     return x.astype(np.float32), y
 
 
-PARAMS = {
-    "kernel": "rbf",
-    "C": 10.0,
-    "gamma": "scale",
-    "class_weight": None,
-    "seed": 0,
-    "max_train_segments": 1000,
-    "calibration_folds": 3,
-}
+PARAMS = MappingClassifierConfig(max_train_segments=1000)
 
 
 def test_classifier_probabilities(tmp_path):
@@ -144,8 +146,8 @@ def test_classifier_probabilities(tmp_path):
 
 def test_classifier_is_deterministic():
     x, y = blobs(seed=3)
-    a = train_classifier(x, y, 4, dict(PARAMS, max_train_segments=60)).predict_proba(x)
-    b = train_classifier(x, y, 4, dict(PARAMS, max_train_segments=60)).predict_proba(x)
+    a = train_classifier(x, y, 4, replace(PARAMS, max_train_segments=60)).predict_proba(x)
+    b = train_classifier(x, y, 4, replace(PARAMS, max_train_segments=60)).predict_proba(x)
     np.testing.assert_array_equal(a, b)
 
 
@@ -237,7 +239,7 @@ def test_room_features_train_only_on_every_strided_frame_and_round_trip(syntheti
     from labelprop.semantics.sequence import room_features
 
     store = synthetic_store
-    params = {"min_depth_m": 0.1, "max_depth_m": 10.0, "normal_step": 3, "floor_height": 0.0, "floor_percentile": 1.0}
+    params = MappingFeaturesConfig(min_depth_m=0.1, max_depth_m=10.0, normal_step=3, floor_height=0.0)
     felzenszwalb = {"scale": 300.0, "sigma": 0.8, "min_size": 100}
     data = room_features(store, store.poses_gt(), params, felzenszwalb, 8, frame_stride=3, progress=False)
     table = data.tables["independent"]

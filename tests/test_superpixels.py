@@ -1,32 +1,40 @@
 """Superpixels: plane regions on a known room corner, boundaries respected, file format round trip."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
+from labelprop.config.structured import structured
+from labelprop.config.superpixels import SuperpixelsConfig
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
 from labelprop.superpixels import METHODS, compute_superpixels, read_superpixels, relabel, write_superpixels
 from labelprop.superpixels.planes import find_plane_regions, manhattan_axes, plane_superpixels
 
 INTR = Intrinsics(120, 90, 100.0, 100.0, 59.5, 44.5)
-CONFIG = {
-    "method": "planes",
-    "work_scale": 1.0,
-    "seed": 0,
-    "slic": {"n_segments": 80, "compactness": 10.0, "sigma": 1.0},
-    "felzenszwalb": {"scale": 200.0, "sigma": 0.8, "min_size": 20},
-    "planes": {
-        "base": "felzenszwalb",
-        "stride": 2,
-        "angle_deg": 12.0,
-        "distance_m": 0.03,
-        "ransac_iterations": 200,
-        "max_planes": 6,
-        "min_plane_fraction": 0.03,
-        "merge_color": 12.0,
-        "max_depth_jump": 0.03,
+CONFIG = structured(
+    SuperpixelsConfig,
+    {
+        "method": "planes",
+        "work_scale": 1.0,
+        "seed": 0,
+        "slic": {"n_segments": 80, "compactness": 10.0, "sigma": 1.0},
+        "felzenszwalb": {"scale": 200.0, "sigma": 0.8, "min_size": 20},
+        "planes": {
+            "base": "felzenszwalb",
+            "stride": 2,
+            "angle_deg": 12.0,
+            "distance_m": 0.03,
+            "ransac_iterations": 200,
+            "max_planes": 6,
+            "min_plane_fraction": 0.03,
+            "merge_color": 12.0,
+            "max_depth_jump": 0.03,
+        },
     },
-}
+    "superpixels",
+)
 
 
 def corner_room():
@@ -58,7 +66,7 @@ def test_manhattan_axes_of_three_orthogonal_families():
 
 def test_plane_regions_recover_the_three_surfaces():
     depth, surface = corner_room()
-    regions = find_plane_regions(depth, INTR, CONFIG["planes"], seed=0)
+    regions = find_plane_regions(depth, INTR, CONFIG.planes, seed=0)
     assert len(np.unique(regions[regions > 0])) == 3
     for s in (1, 2, 3):  # each region lies on one surface, each surface is mostly covered by one region
         covered = regions[surface == s]
@@ -79,7 +87,7 @@ def test_plane_superpixels_never_cross_plane_boundaries_and_merge_flat_walls():
     # the walls are split by the plane boundary although their colour is the same
     back, left = np.bincount(segments[surface == 1]).argmax(), np.bincount(segments[surface == 2]).argmax()
     assert back != left
-    colour_only = compute_superpixels(color, depth, INTR, {**CONFIG, "method": "felzenszwalb"})
+    colour_only = compute_superpixels(color, depth, INTR, dataclasses.replace(CONFIG, method="felzenszwalb"))
     assert np.bincount(colour_only[surface == 1]).argmax() == np.bincount(colour_only[surface == 2]).argmax()
 
 
@@ -89,11 +97,11 @@ def test_every_method_gives_consecutive_ids(method):
     rng = np.random.default_rng(1)
     color = np.clip(rng.normal(120, 20, depth.shape + (3,)), 0, 255).astype(np.uint8)
     for scale in (1.0, 0.5):
-        seg = compute_superpixels(color, depth, INTR, {**CONFIG, "method": method, "work_scale": scale})
+        seg = compute_superpixels(color, depth, INTR, dataclasses.replace(CONFIG, method=method, work_scale=scale))
         assert seg.shape == depth.shape and seg.dtype == np.int32
         assert seg.min() == 0 and seg.max() + 1 == len(np.unique(seg)) > 1
     with pytest.raises(ValueError, match="superpixels.method"):
-        compute_superpixels(color, depth, INTR, {**CONFIG, "method": "mcg"})
+        compute_superpixels(color, depth, INTR, dataclasses.replace(CONFIG, method="mcg"))
 
 
 def test_relabel_and_store_round_trip(tmp_path):

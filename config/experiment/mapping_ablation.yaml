@@ -1,7 +1,7 @@
 # @package _global_
 # The default (paper) experiment plus paper 2's Table 3 taken apart (workflow/rules/mapping_ablation.smk):
 # segments x scores x fusion on every mapping scene, tables/mapping_table3_ablation.{csv,md}, its
-# claim tests and reading, and Table 1 over StreamGBH's hierarchy levels (segmentation.level_curve).
+# claim tests and reading, and Table 1 over StreamGBH's hierarchy levels (experiment.level_curve).
 # It shares the default run's results/ folder and cache, so after
 # `make reproduce` only the ablation's own jobs run:
 #   snakemake -j2 all --config 'overrides=["experiment=mapping_ablation"]'
@@ -12,5 +12,4 @@ defaults:
 experiment:
   name: mapping_ablation
   mapping_ablation: true
-segmentation:
   level_curve: true

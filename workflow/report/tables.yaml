@@ -59,7 +59,7 @@ segmentation_level_curve:
   subcategory: "Segmentation (Table 1)"
   rule: segmentation_level_curve
   groups: segmentation
-  description: "Table 1 over every StreamGBH hierarchy level (segmentation.level_curve): total supervoxels against each metric, with ours and the two controls as single points; the figure is figures/segmentation/level_curve.png."
+  description: "Table 1 over every StreamGBH hierarchy level (experiment.level_curve): total supervoxels against each metric, with ours and the two controls as single points; the figure is figures/segmentation/level_curve.png."
 mapping_table2:
   category: "Paper 2: semantic mapping"
   subcategory: "Semantic maps (Tables 2, 3)"

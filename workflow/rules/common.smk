@@ -197,7 +197,7 @@ def stage_targets():
     targets += [figure_file(f"mapping/{s}") for s in MAP_SEQUENCES]
     if MAP_SEQUENCES:
         targets += table_files("mapping_table1")
-        if CFG["segmentation"]["level_curve"]:
+        if CFG["experiment"]["level_curve"]:
             targets += table_files("segmentation_level_curve") + [LEVEL_CURVE_FIGURE]
     targets += [figure_file(f"segmentation/{s}") for s in MAP_SEQUENCES]
     if MAPPING_ABLATION:

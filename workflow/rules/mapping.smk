@@ -59,7 +59,7 @@ rule mapping_features:
     output:
         semantics_file("{sequence}", "features.npz"),
     params:
-        mapping=lambda w: {"features": stage_params("mapping")["features"]},
+        features=stage_params("mapping")["features"],
         felzenszwalb=stage_params("segmentation")["felzenszwalb"],
         classes=lambda w: class_set_for(w.sequence),
     log:
@@ -82,6 +82,7 @@ rule mapping_room_features:
     params:
         features=stage_params("mapping")["features"],
         felzenszwalb=stage_params("segmentation")["felzenszwalb"],
+        # the one classifier key feature extraction reads: the whole group would re-extract on an SVM edit
         frame_stride=MAPPING_CLASSIFIER["train_frame_stride"],
         classes=lambda w: class_set_for(w.sequence),
     log:
@@ -130,6 +131,7 @@ rule mapping_nyu_features:
     params:
         features=stage_params("mapping")["features"],
         felzenszwalb=stage_params("segmentation")["felzenszwalb"],
+        # the one classifier key feature extraction reads: the whole group would re-extract on an SVM edit
         image_stride=MAPPING_CLASSIFIER["nyu_image_stride"],
         classes=CFG["classes"]["mapping"],
     log:

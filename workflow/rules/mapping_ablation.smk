@@ -1,31 +1,15 @@
 # mapping ablation: paper 2's Table 3 taken apart (labelprop.mapping.ablation): segments x
 # scores x fusion, each cell its own cached job on one scene's cached voxel evidence. In `all`
 # when experiment.mapping_ablation is true (experiment=mapping_ablation, which reuses the default
-# run's cache; the target `mapping_ablation` builds it alone). A cell's params hold only the switches it reads, so changing one (the CRF's
-# weights, transfer's c) reruns only the cells that use it.
+# run's cache; the target `mapping_ablation` builds it alone). A job's params hold only the groups it
+# reads, so changing one (the CRF's weights, transfer's c) reruns only the cells that use it; the
+# fusion and the evidence read single top-level or crf keys, which no group of their own holds yet.
 
 from labelprop.mapping.ablation import SCORES, SEGMENTS, cell_name, cells
 from labelprop.mapping.labelling import FUSIONS
 
 MAPPING_ABLATION = bool(EXPERIMENT.get("mapping_ablation")) and bool(MAP_SEQUENCES)
 
-
-
-def fusion_params():
-    """What a scene's fusion depends on: voxel size, pixel stride and depth range."""
-    m = stage_params("mapping")
-    return {"voxel_size": m["voxel_size"], "pixel_stride": m["pixel_stride"],
-            "features": {k: m["features"][k] for k in ("min_depth_m", "max_depth_m")}}
-
-
-def evidence_params(scores):
-    """What one evidence file depends on beyond the fusion: the probability floor of the logs,
-    and transfer's c only for transferred scores."""
-    m = stage_params("mapping")
-    params = {"crf": {"probability_floor": m["crf"]["probability_floor"]}}
-    if scores == "transferred":
-        params["transfer"] = m["transfer"]
-    return params
 
 
 def evidence_inputs(w):
@@ -75,7 +59,9 @@ rule mapping_fused:
     output:
         map_file("{sequence}", "ablation/fused.npz"),
     params:
-        mapping=fusion_params(),
+        voxel_size=stage_params("mapping")["voxel_size"],
+        pixel_stride=stage_params("mapping")["pixel_stride"],
+        features=stage_params("mapping")["features"],
         classes=lambda w: class_set_for(w.sequence),
     log:
         log_file("mapping", "{sequence}-fused"),
@@ -97,7 +83,9 @@ rule mapping_evidence:
         segments=CELL_WILDCARDS["segments"],
         scores=CELL_WILDCARDS["scores"],
     params:
-        mapping=lambda w: evidence_params(w.scores),
+        # the logs' floor alone: the rest of mapping.crf is the cells' (mapping_cell)
+        probability_floor=stage_params("mapping")["crf"]["probability_floor"],
+        transfer=lambda w: stage_params("mapping")["transfer"] if w.scores == "transferred" else {},
         classes=lambda w: class_set_for(w.sequence),
     log:
         log_file("mapping", "{sequence}-evidence-{segments}-{scores}"),
@@ -158,4 +146,4 @@ rule mapping_ablation:
     input:
         ABLATION_TABLE + ABLATION_EXTRA,
         # and Table 1 over StreamGBH's levels when the experiment turns it on (segmentation.smk)
-        table_files("segmentation_level_curve") + [LEVEL_CURVE_FIGURE] if CFG["segmentation"]["level_curve"] else [],
+        table_files("segmentation_level_curve") + [LEVEL_CURVE_FIGURE] if CFG["experiment"]["level_curve"] else [],

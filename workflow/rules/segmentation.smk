@@ -3,12 +3,6 @@
 from labelprop.evaluation.mapping_table1 import METHODS as SEGMENTATION_METHODS  # Table 1's rows
 
 
-def segmentation_job_params():
-    """The segmentation config less `level_curve`: that key only picks targets, so turning the
-    curve on (experiment mapping_ablation) must not rerun the segmentation jobs."""
-    return {k: v for k, v in stage_params("segmentation").items() if k != "level_curve"}
-
-
 rule segmentation_consistent:
     input:
         store=lambda w: mapping_store_dir(w.sequence),
@@ -19,7 +13,7 @@ rule segmentation_consistent:
         consistent_nocarry=segments_file("{sequence}", "consistent_nocarry"),
         independent=segments_file("{sequence}", "independent"),
     params:
-        segmentation=segmentation_job_params(),
+        segmentation=stage_params("segmentation"),
     log:
         log_file("segmentation", "{sequence}-consistent"),
     benchmark:
@@ -40,7 +34,7 @@ rule segmentation_streamgbh:
         segments_total=segments_file("{sequence}", "streamgbh_total"),  # level matched on total supervoxels
         summary=segments_file("{sequence}", "streamgbh", "json"),
     params:
-        segmentation=segmentation_job_params(),
+        segmentation=stage_params("segmentation"),
     log:
         log_file("segmentation", "{sequence}-streamgbh"),
     benchmark:
@@ -60,7 +54,7 @@ rule segmentation_metrics:
     output:
         segments_file("{sequence}", "metrics", "json"),
     params:
-        segmentation=segmentation_job_params(),
+        segmentation=stage_params("segmentation"),
     log:
         log_file("segmentation", "{sequence}-metrics"),
     benchmark:
@@ -81,7 +75,7 @@ rule segmentation_figure:
         report(figure_file("segmentation/{sequence}"), caption="../report/figure_segmentation.rst",
                category="Paper 2: semantic mapping", subcategory="Segmentation (Table 1)"),
     params:
-        segmentation=segmentation_job_params(),
+        segmentation=stage_params("segmentation"),
     log:
         log_file("segmentation", "figure-{sequence}"),
     benchmark:
@@ -100,7 +94,7 @@ rule segmentation_levels:
     output:
         segments_file("{sequence}", "levels", "json"),
     params:
-        segmentation=segmentation_job_params(),
+        segmentation=stage_params("segmentation"),
     log:
         log_file("segmentation", "{sequence}-levels"),
     benchmark:

@@ -4,14 +4,18 @@ import json
 
 import numpy as np
 
+from labelprop.config.mapping import MappingCrfConfig
+from labelprop.config.structured import structured
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
 from labelprop.mapping.evidence import read_evidence
 from labelprop.mapping.labelling import label_voxels, voxel_accuracy
 
 with log_to(snakemake.log[0]) as log:
+    fusion = snakemake.wildcards.fusion
+    crf = None if fusion == "vote" else structured(MappingCrfConfig, snakemake.params.crf, "mapping.crf")
     evidence = read_evidence(snakemake.input[0])
-    labels, seconds = label_voxels(evidence, snakemake.wildcards.fusion, snakemake.params.crf)
+    labels, seconds = label_voxels(evidence, fusion, crf)
     metrics = {
         "accuracy": voxel_accuracy(evidence.truth, labels),
         "voxels": int(len(labels)),

@@ -3,6 +3,8 @@
 import numpy as np
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingTransferConfig
+from labelprop.config.structured import structured
 from labelprop.logs import log_to
 from labelprop.mapping.ablation import segment_scores, variant_evidence
 from labelprop.mapping.evidence import read_fused, write_evidence
@@ -12,7 +14,11 @@ from labelprop.semantics.sequence import read_features, read_segment_table
 
 with log_to(snakemake.log[0]) as log:
     segments, scores = snakemake.wildcards.segments, snakemake.wildcards.scores
-    params = snakemake.params.mapping
+    transfer = (
+        structured(MappingTransferConfig, snakemake.params.transfer, "mapping.transfer")
+        if scores == "transferred"
+        else None
+    )
     n_labels = len(ClassSet.from_dict(snakemake.params.classes)) - 1
     features = read_features(snakemake.input.features)
     if segments == "independent":
@@ -27,12 +33,10 @@ with log_to(snakemake.log[0]) as log:
         raise ValueError(
             f"{snakemake.input.classifier}: a classifier of {classifier.n_labels} classes for a class set of {n_labels}"
         )
-    frame_scores = segment_scores(
-        scores, table, classifier, inherited, params.get("transfer", {}).get("c", 0.0), n_labels
-    )
+    frame_scores = segment_scores(scores, table, classifier, inherited, transfer, n_labels)
     fused, truth = read_fused(snakemake.input.fused)
     if len(frame_scores) != len(labels) or int(fused.frame.max(initial=-1)) >= len(labels):
         raise ValueError(f"{snakemake.input.fused}: fused from other frames than the segments; re-run mapping_fused")
-    evidence = variant_evidence(fused, truth, labels, frame_scores, n_labels, params["crf"]["probability_floor"])
+    evidence = variant_evidence(fused, truth, labels, frame_scores, n_labels, snakemake.params.probability_floor)
     log.info("%s %s-%s: %d voxels", snakemake.wildcards.sequence, segments, scores, len(evidence.count))
     write_evidence(snakemake.output[0], evidence)

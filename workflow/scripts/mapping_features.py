@@ -1,6 +1,8 @@
 """Rule mapping_features: features of the independent and the consistent segments of a sequence."""
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingFeaturesConfig
+from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.segmentation import poses_for_store, read_segments
@@ -13,7 +15,7 @@ with log_to(snakemake.log[0]) as log:
         store,
         poses_for_store(store, snakemake.input.poses),
         read_segments(snakemake.input.segments),
-        snakemake.params.mapping["features"],
+        structured(MappingFeaturesConfig, snakemake.params.features, "mapping.features"),
         snakemake.params.felzenszwalb,
         len(classes),
     )

@@ -2,6 +2,8 @@
 (the ablation's), on the floor height of the sequence's own features."""
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingFeaturesConfig
+from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.segmentation import poses_for_store, read_segments
@@ -14,7 +16,7 @@ with log_to(snakemake.log[0]) as log:
         store,
         poses_for_store(store, snakemake.input.poses),
         read_segments(snakemake.input.segments),
-        snakemake.params.features,
+        structured(MappingFeaturesConfig, snakemake.params.features, "mapping.features"),
         floor,
         len(ClassSet.from_dict(snakemake.params.classes)),
     )

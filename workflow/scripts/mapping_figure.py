@@ -1,6 +1,8 @@
 """Rule mapping_figure: Fig. 4, rendered views of the baseline and dense-CRF maps of a scene."""
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingConfig
+from labelprop.config.structured import structured
 from labelprop.figures.maps import map_figure
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
@@ -14,7 +16,7 @@ with log_to(snakemake.log[0]):
         poses_for_store(store, snakemake.input.poses),
         store.frame_ids,
         ClassSet.from_dict(snakemake.params.classes),
-        snakemake.params.mapping,
+        structured(MappingConfig, snakemake.params.mapping, "mapping"),
         store.intrinsics,
         snakemake.output[0],
         store.name,

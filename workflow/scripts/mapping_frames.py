@@ -2,6 +2,8 @@
 
 import json
 
+from labelprop.config.mapping import MappingFeaturesConfig, MappingFramesConfig
+from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
 from labelprop.io.poses import write_tum_poses
@@ -11,20 +13,21 @@ from labelprop.segmentation import poses_for_store
 
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
-    frames, features = snakemake.params.frames, snakemake.params.features
+    frames = structured(MappingFramesConfig, snakemake.params.frames, "mapping.frames")
+    features = structured(MappingFeaturesConfig, snakemake.params.features, "mapping.features")
     poses = poses_for_store(store, snakemake.input.poses)
     kept, motion = mapped_frames(store, poses, frames)
-    if frames["gravity"] == "estimate":
-        estimation = {**features, "normal_step": scaled_step(frames["gravity_normal_step"], store.meta.width)}
-        aligned, gravity = gravity_frame(store, kept[:: frames["gravity_frame_stride"]], kept, poses, estimation)
+    if frames.gravity == "estimate":
+        step = scaled_step(frames.gravity_normal_step, store.meta.width)
+        aligned, gravity = gravity_frame(store, kept[:: frames.gravity_frame_stride], kept, poses, features, step)
     else:
         aligned, gravity = world_frame(kept, poses)
     write_frame_subset(store, kept, snakemake.output.store)
     write_tum_poses(snakemake.output.poses, [store.timestamp(f) for f in kept], [aligned[f] for f in kept])
     report = {
         "sequence": store.name,
-        "selection": frames["selection"],
-        "gravity": frames["gravity"],
+        "selection": frames.selection,
+        "gravity": frames.gravity,
         "frames": len(store.frame_ids),
         "mapped": len(kept),
         "mapped_ids": kept,

@@ -1,6 +1,8 @@
 """Rule mapping_fused: a scene's voxel fusion and its voxels' truth, which all its evidence files share."""
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingFeaturesConfig
+from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.mapping.ablation import fuse_with_truth
@@ -12,7 +14,9 @@ with log_to(snakemake.log[0]) as log:
     fused, truth = fuse_with_truth(
         store,
         poses_for_store(store, snakemake.input.poses),
-        snakemake.params.mapping,
+        snakemake.params.voxel_size,
+        snakemake.params.pixel_stride,
+        structured(MappingFeaturesConfig, snakemake.params.features, "mapping.features"),
         len(ClassSet.from_dict(snakemake.params.classes)),
     )
     log.info("%s: %d voxels from %d fused pixels", store.name, fused.n_voxels, len(fused.voxel))

@@ -1,6 +1,8 @@
 """Rule mapping_map: the baseline and dense-CRF semantic maps of a sequence, PLY exports, metrics."""
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingConfig
+from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.mapping.run import map_sequence
@@ -16,7 +18,7 @@ with log_to(snakemake.log[0]) as log:
         read_features(snakemake.input.features),
         read_segments(snakemake.input.segments),
         load_classifier(snakemake.input.classifier),
-        snakemake.params.mapping,
+        structured(MappingConfig, snakemake.params.mapping, "mapping"),
         ClassSet.from_dict(snakemake.params.classes),
         snakemake.params.n_scenes,
         snakemake.output,

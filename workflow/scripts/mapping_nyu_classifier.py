@@ -3,6 +3,8 @@
 import json
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingClassifierConfig
+from labelprop.config.structured import structured
 from labelprop.evaluation.mapping_table2 import pixel_accuracy
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
@@ -12,7 +14,8 @@ from labelprop.semantics.nyu_labelled import held_out_confusion, read_labelled_s
 with log_to(snakemake.log[0]) as log:
     data = read_labelled_set(snakemake.input.features)
     n_labels = len(ClassSet.from_dict(snakemake.params.classes)) - 1
-    classifier = train_classifier(data.train_features, data.train_labels, n_labels, snakemake.params.classifier)
+    params = structured(MappingClassifierConfig, snakemake.params.classifier, "mapping.classifier")
+    classifier = train_classifier(data.train_features, data.train_labels, n_labels, params)
     confusion = held_out_confusion(classifier, data)
     metrics = {
         "protocol": "nyu_labelled",

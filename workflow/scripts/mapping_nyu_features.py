@@ -1,6 +1,8 @@
 """Rule mapping_nyu_features: segments and features of NYU v2's labelled training and test images."""
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingFeaturesConfig
+from labelprop.config.structured import structured
 from labelprop.logs import log_to
 from labelprop.semantics.nyu_labelled import labelled_set_features, write_labelled_set
 
@@ -10,7 +12,7 @@ with log_to(snakemake.log[0]) as log:
         snakemake.input.splits,
         ClassSet.from_dict(snakemake.params.classes),
         snakemake.params.felzenszwalb,
-        snakemake.params.features,
+        structured(MappingFeaturesConfig, snakemake.params.features, "mapping.features"),
         snakemake.params.image_stride,
     )
     log.info(

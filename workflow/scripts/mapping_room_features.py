@@ -1,6 +1,8 @@
 """Rule mapping_room_features: independent-segment features of a room that only trains the classifier."""
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingFeaturesConfig
+from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.segmentation import poses_for_store
@@ -12,7 +14,7 @@ with log_to(snakemake.log[0]) as log:
     data = room_features(
         store,
         poses_for_store(store, snakemake.input.poses),
-        snakemake.params.features,
+        structured(MappingFeaturesConfig, snakemake.params.features, "mapping.features"),
         snakemake.params.felzenszwalb,
         len(classes),
         snakemake.params.frame_stride,

@@ -2,6 +2,8 @@
 
 import json
 
+from labelprop.config.segmentation import SegmentationConfig
+from labelprop.config.structured import structured
 from labelprop.evaluation.level_curve import level_scores
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
@@ -10,5 +12,6 @@ from labelprop.segmentation import poses_for_store
 
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)
-    rows = level_scores(store, snakemake.params.segmentation, poses_for_store(store, snakemake.input.poses))
+    settings = structured(SegmentationConfig, snakemake.params.segmentation, "segmentation")
+    rows = level_scores(store, settings, poses_for_store(store, snakemake.input.poses))
     atomic_write_text(snakemake.output[0], json.dumps(rows, indent=1) + "\n")

@@ -9,6 +9,8 @@ from tqdm import tqdm
 
 from labelprop.classes import ClassSet
 from labelprop.cli.project import Project
+from labelprop.config.mapping import MappingFeaturesConfig
+from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.io import FrameStore, atomic_directory, write_label
 from labelprop.labelme import export_propagated
@@ -51,8 +53,16 @@ def export_png(store: FrameStore, propagated: PropagatedLabels, classes: ClassSe
 
 
 def export_ply(
-    store: FrameStore, propagated: PropagatedLabels, classes: ClassSet, poses: dict, out, voxel: float, step: int
+    store: FrameStore,
+    propagated: PropagatedLabels,
+    classes: ClassSet,
+    poses: dict,
+    out,
+    voxel: float,
+    step: int,
+    depth_range: MappingFeaturesConfig,
 ) -> int:
+    """Every pixel of every `step`-th labelled frame, within the depth range of mapping.features."""
     frames = [frame_layers(store, propagated, f) for f in store.frame_ids[::step]]
     frames = [f for f in frames if f.labels is not None and f.frame_id in poses]
     if not frames:
@@ -64,6 +74,8 @@ def export_ply(
         ),
         store.intrinsics,
         voxel,
+        1,
+        depth_range,
     )
     stacked = np.stack([f.labels.reshape(-1) for f in frames])
     per_pixel = stacked[fused.frame, fused.flat]
@@ -92,7 +104,7 @@ def run(args) -> None:
         print(f"{store.name}: {len(ids)} LabelMe files in {out} (open with: labelme {out})")
     else:
         path = project.exports / f"{store.name}.ply"
-        voxels = export_ply(
-            store, propagated, classes, sequence_poses(project, config, store), path, args.voxel, args.frame_step
-        )
+        features = structured(MappingFeaturesConfig, config["mapping"]["features"], "mapping.features")
+        poses = sequence_poses(project, config, store)
+        voxels = export_ply(store, propagated, classes, poses, path, args.voxel, args.frame_step, features)
         print(f"{store.name}: {voxels} labelled points in {path}")

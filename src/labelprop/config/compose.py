@@ -66,10 +66,11 @@ MOVED_KEYS = {
     },
     "poses.rgbd_max_depth_diff_m": "odometry.rgbd.max_depth_diff_m",
     "poses.rgbd_scale": "odometry.rgbd.scale",
+    "segmentation.level_curve": "experiment.level_curve",
 }
 """Keys that moved when the groups were split by the jobs that read them (the one `propagation`
-group; segnet's flat keys; the pose estimation knobs of `poses`) -> where they live now, so an
-old override or experiment file is told where its key went."""
+group; segnet's flat keys; the pose estimation knobs of `poses`; a target switch) -> where they
+live now, so an old override or experiment file is told where its key went."""
 
 
 def moved_key(key: str) -> str | None:

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 from typing import Any, Dict, List, Optional
 
 
-@dataclass
+@dataclass(frozen=True)
 class AnnotationConfig:
     """How synthetic keyframes are annotated: as a person with LabelMe would (labelprop.datasets.annotation)."""
 

@@ -83,3 +83,7 @@ class ExperimentConfig:
     mapping_ablation: bool = (
         False  # paper 2's Table 3 taken apart, every cell a cached job (experiment=mapping_ablation)
     )
+    # Table 1 over every StreamGBH hierarchy level (total supervoxels against 3D UE, accuracy,
+    # boundary recall, switch fraction; ours and the controls as points): about a minute per
+    # scene, so off in the default run (experiment mapping_ablation turns it on)
+    level_curve: bool = False

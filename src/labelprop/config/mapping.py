@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 
-@dataclass
+@dataclass(frozen=True)
 class MappingFramesConfig:
     """Which frames paper 2 maps and in which world frame (labelprop.mapping.frames)."""
 
@@ -26,7 +26,7 @@ class MappingFramesConfig:
     gravity_normal_step: int = 10
 
 
-@dataclass
+@dataclass(frozen=True)
 class MappingFeaturesConfig:
     """Per-segment geometry and appearance features (labelprop.semantics.features)."""
 
@@ -39,7 +39,7 @@ class MappingFeaturesConfig:
     floor_percentile: float = 1.0  # the estimate: this percentile of the sequence's world z
 
 
-@dataclass
+@dataclass(frozen=True)
 class MappingClassifierConfig:
     """Probabilistic SVM over the 12 NYU classes (scikit-learn SVC, Platt probabilities)."""
 
@@ -60,12 +60,12 @@ class MappingClassifierConfig:
     seed: int = 0
 
 
-@dataclass
+@dataclass(frozen=True)
 class MappingTransferConfig:
     c: float = 0.5  # equation 2: y(t+1) += c * y(t) for segments whose id comes from frame t
 
 
-@dataclass
+@dataclass(frozen=True)
 class MappingCrfConfig:
     """Fully connected CRF over voxels (equations 5-7), pydensecrf2 mean field."""
 
@@ -78,7 +78,7 @@ class MappingCrfConfig:
     probability_floor: float = 1e-4  # probabilities are clipped here before the log of equation 4
 
 
-@dataclass
+@dataclass(frozen=True)
 class MappingFigureConfig:
     """Rendered views of the maps (Fig. 4): voxels splatted into a virtual pinhole camera."""
 
@@ -88,7 +88,7 @@ class MappingFigureConfig:
     raise_m: float = 0.5  # and this far above it, looking at the same point
 
 
-@dataclass
+@dataclass(frozen=True)
 class MappingConfig:
     frames: MappingFramesConfig = field(default_factory=MappingFramesConfig)
     voxel_size: float = 0.05  # edge of the map's voxels, metres

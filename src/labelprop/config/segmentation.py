@@ -6,7 +6,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 
-@dataclass
+@dataclass(frozen=True)
 class FelzenszwalbConfig:
     """Per-frame graph-based segmentation (Felzenszwalb & Huttenlocher, skimage)."""
 
@@ -15,7 +15,7 @@ class FelzenszwalbConfig:
     min_size: int = 600  # smallest segment in pixels at 640x480 (scaled with the image area)
 
 
-@dataclass
+@dataclass(frozen=True)
 class MatchingConfig:
     """Graph matching of frame t+1's segments to frame t's through the 3D transform (3.2-3.3)."""
 
@@ -30,7 +30,7 @@ class MatchingConfig:
     )
 
 
-@dataclass
+@dataclass(frozen=True)
 class StreamGBHConfig:
     """Streaming hierarchical graph-based video segmentation baseline (Xu, Xiong, Corso 2012)."""
 
@@ -44,7 +44,7 @@ class StreamGBHConfig:
     level: int = -1  # hierarchy level written out; -1 = the level whose mean segments per frame is closest to ours
 
 
-@dataclass
+@dataclass(frozen=True)
 class MetricsConfig:
     """Xu & Corso's supervoxel benchmark metrics against ground-truth segments (object instances)."""
 
@@ -54,7 +54,7 @@ class MetricsConfig:
     )
 
 
-@dataclass
+@dataclass(frozen=True)
 class SegmentationConfig:
     method: str = "consistent"  # segmentation later stages (semantic transfer) read: consistent | streamgbh
     felzenszwalb: FelzenszwalbConfig = field(default_factory=FelzenszwalbConfig)
@@ -62,7 +62,3 @@ class SegmentationConfig:
     streamgbh: StreamGBHConfig = field(default_factory=StreamGBHConfig)
     metrics: MetricsConfig = field(default_factory=MetricsConfig)
     figure_frames: int = 4  # frames shown in the Fig. 3-like figure, spread over the sequence
-    # Table 1 over every StreamGBH hierarchy level (total supervoxels against 3D UE, accuracy,
-    # boundary recall, switch fraction; ours and the controls as points): about a minute per
-    # scene, so off in the default run (experiment mapping_ablation turns it on)
-    level_curve: bool = False

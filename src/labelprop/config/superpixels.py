@@ -5,21 +5,21 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 
-@dataclass
+@dataclass(frozen=True)
 class SlicConfig:
     n_segments: int = 600  # target number of superpixels per frame (at full resolution; scaled with work_scale^2)
     compactness: float = 10.0  # colour vs space trade-off of SLIC (higher = more regular)
     sigma: float = 1.0  # Gaussian pre-smoothing, pixels
 
 
-@dataclass
+@dataclass(frozen=True)
 class FelzenszwalbConfig:
     scale: float = 200.0  # Felzenszwalb-Huttenlocher k: larger = larger segments
     sigma: float = 0.8  # Gaussian pre-smoothing, pixels
     min_size: int = 60  # segments smaller than this (pixels, at full resolution) are merged away
 
 
-@dataclass
+@dataclass(frozen=True)
 class PlanesConfig:
     """Dominant-plane boundaries from depth (the MCG + planes replacement of paper 1, III-A)."""
 
@@ -40,7 +40,7 @@ class PlanesConfig:
     )
 
 
-@dataclass
+@dataclass(frozen=True)
 class SuperpixelsConfig:
     method: str = "planes"  # slic | felzenszwalb | planes (ours: graph-based segments + dominant-plane boundaries)
     work_scale: float = (

@@ -10,9 +10,13 @@ method starts from carry the annotator's errors.
 
 from __future__ import annotations
 
+from typing import Mapping
+
 import numpy as np
 from scipy import ndimage
 
+from labelprop.config.dataset import AnnotationConfig
+from labelprop.config.structured import structured
 from labelprop.datasets.labelme_polygons import Polygon, rasterise
 from labelprop.labelme.trace import trace_shapes
 
@@ -62,18 +66,21 @@ def skip_small_objects(
     return labels
 
 
-def annotate(gt: np.ndarray, config: dict, class_names, rng: np.random.Generator) -> np.ndarray:
+def annotate(
+    gt: np.ndarray, annotation: AnnotationConfig | Mapping, class_names, rng: np.random.Generator
+) -> np.ndarray:
     """A keyframe annotation of the (H, W) ground-truth map `gt` under the `dataset.annotation`
-    settings (0 = unlabelled)."""
-    style = config.get("style", "exact")
+    settings (0 = unlabelled); keys a plain dict leaves out take the schema's defaults."""
+    annotation = structured(AnnotationConfig, annotation, "dataset.annotation")
+    style = annotation.style
     if style not in STYLES:
         raise ValueError(f"dataset.annotation.style {style!r} is unknown; choose one of {', '.join(STYLES)}")
     if style == "polygons":
-        labels = polygon_annotation(gt, class_names, config.get("tolerance_px", 2.0), config.get("min_area_px", 40))
+        labels = polygon_annotation(gt, class_names, annotation.tolerance_px, annotation.min_area_px)
     else:
         labels = gt.copy()
-    labels = skip_small_objects(labels, gt, config.get("small_object_px", 1500), config.get("skip_small", 0.0), rng)
-    boundary_px = int(config.get("boundary_px", 0))
+    labels = skip_small_objects(labels, gt, annotation.small_object_px, annotation.skip_small, rng)
+    boundary_px = int(annotation.boundary_px)
     if boundary_px > 0:
         band = (
             ndimage.binary_dilation(class_borders(gt), iterations=max(boundary_px - 1, 0))

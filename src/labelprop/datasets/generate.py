@@ -8,6 +8,8 @@ import numpy as np
 from tqdm import tqdm
 
 from labelprop.classes import ClassSet
+from labelprop.config.dataset import AnnotationConfig
+from labelprop.config.structured import structured
 from labelprop.datasets.annotation import annotate
 from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence
 from labelprop.io import FrameStoreWriter, SequenceMeta
@@ -78,12 +80,10 @@ def write_synthetic_sequence(out_dir, spec: dict, dataset: dict, classes: ClassS
         extra={"seed": seed, "instance_classes": {str(k): v for k, v in scene.instance_classes.items()}},
     )
     frames = render_sequence(scene, spec["frames"], seed, settings)
-    annotation = dict(dataset.get("annotation") or {})
-    annotator = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, annotation.get("seed", 0), 7])))
+    annotation = structured(AnnotationConfig, dataset.get("annotation") or {}, "dataset.annotation")
+    annotator = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, annotation.seed, 7])))
     # a separate stream, so adding evaluation frames leaves the keyframes' annotations as they were
-    held_out_annotator = np.random.Generator(
-        np.random.PCG64(np.random.SeedSequence([seed, annotation.get("seed", 0), 8]))
-    )
+    held_out_annotator = np.random.Generator(np.random.PCG64(np.random.SeedSequence([seed, annotation.seed, 8])))
     with FrameStoreWriter(Path(out_dir), meta, classes.palette) as writer:
         for frame in tqdm(frames, total=spec["frames"], desc=f"render {spec['name']}", disable=not progress):
             gt = class_of_instance[frame.instances]

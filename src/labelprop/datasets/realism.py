@@ -430,11 +430,7 @@ def comparison_table(
                 f"- {name} ({DESCRIPTIONS[name]}): synthetic {format_value(ours[name])} is {format_value(ratio)}x "
                 f"the real {format_value(real)}, {direction} the +/-{tolerance:.0%} tolerance "
                 f"(clean world: {format_value(theirs[name])})."
-                + (
-                    f" Why: {realism_config['known_gaps'][name]}"
-                    if name in realism_config.get("known_gaps", {})
-                    else ""
-                )
+                + (f" Why: {realism_config['known_gaps'][name]}" if name in realism_config["known_gaps"] else "")
             )
     source = realism_config["source"]
     notes = [

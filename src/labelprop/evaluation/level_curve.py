@@ -4,9 +4,13 @@ against its total supervoxels, with ours and the two controls as points on the s
 
 from __future__ import annotations
 
+from typing import Mapping
+
 import numpy as np
 import pandas as pd
 
+from labelprop.config.segmentation import SegmentationConfig
+from labelprop.config.structured import structured
 from labelprop.evaluation.mapping_table1 import COLUMNS, score_sequences
 from labelprop.segmentation.streamgbh import level_sequence, run_streamgbh
 
@@ -14,10 +18,13 @@ CURVE_METRICS = ["ue_3d_median", "accuracy_3d", "boundary_3d", "switch_fraction"
 POINTS = ["consistent", "consistent_nocarry", "independent"]  # methods drawn as single points
 
 
-def level_scores(store, params: dict, poses: dict[str, np.ndarray], progress: bool = False) -> list[dict]:
-    """Table 1 metrics of every StreamGBH level of one sequence; `params` is the segmentation config."""
-    segmenter = run_streamgbh(store, params["streamgbh"], progress)
-    levels = range(params["streamgbh"]["levels"])
+def level_scores(
+    store, params: SegmentationConfig | Mapping, poses: dict[str, np.ndarray], progress: bool = False
+) -> list[dict]:
+    """Table 1 metrics of every StreamGBH level of one sequence; `params` is the segmentation group."""
+    params = structured(SegmentationConfig, params, "segmentation")
+    segmenter = run_streamgbh(store, params.streamgbh, progress)
+    levels = range(params.streamgbh.levels)
     scores = score_sequences(store, ((f"level{k}", level_sequence(store, segmenter, k)) for k in levels), params, poses)
     return [{"level": k, **scores[f"level{k}"]} for k in levels]
 

@@ -4,11 +4,13 @@ segments, StreamGBH at matched total supervoxels, and temporal-consistency colum
 
 from __future__ import annotations
 
-from typing import Iterable
+from typing import Iterable, Mapping
 
 import numpy as np
 import pandas as pd
 
+from labelprop.config.segmentation import SegmentationConfig
+from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.paper_numbers import PAPER2_TABLE1, PAPER2_TABLE1_METRICS
 from labelprop.segmentation.consistent import poses_in_order
@@ -42,21 +44,22 @@ with segments_total and the temporal columns. paper_*: paper 2's NYU v2 scenes, 
 def score_sequences(
     store,
     sequences: dict[str, SegmentedSequence] | Iterable[tuple[str, SegmentedSequence]],
-    params: dict,
+    params: SegmentationConfig | Mapping,
     poses: dict[str, np.ndarray],
 ) -> dict[str, dict[str, float]]:
     """Every Table 1 metric of each segmented sequence against the store's object instances;
-    `params` is the segmentation config, `poses` camera-to-world per frame id. `sequences` may be
+    `params` is the segmentation group (or its composed dict), `poses` camera-to-world per frame id. `sequences` may be
     (name, sequence) pairs made one at a time, so only one is in memory."""
     if not store.meta.has_instances:
         raise InputError(
             store.root, "the frame store has no instances/: Table 1 needs ground-truth segments (object instance ids)"
         )
+    params = structured(SegmentationConfig, params, "segmentation")
     ordered = poses_in_order(store, poses)
     gt = np.stack([store.instances(f) for f in store.frame_ids])
     color = np.stack([store.color(f) for f in store.frame_ids])
-    pairs = correspondences([store.depth_m(f) for f in store.frame_ids], ordered, store.intrinsics, params["matching"])
-    metrics = params["metrics"]
+    pairs = correspondences([store.depth_m(f) for f in store.frame_ids], ordered, store.intrinsics, params.matching)
+    metrics = params.metrics
     scores = {}
     for method, sequence in sequences.items() if isinstance(sequences, dict) else sequences:
         if sequence.frame_ids != store.frame_ids:
@@ -72,8 +75,8 @@ def score_sequences(
             gt,
             sequence.labels,
             color,
-            metrics["boundary_tolerance_px"],
-            scaled_min_size(metrics["min_gt_size"], gt.shape[1:]),
+            metrics.boundary_tolerance_px,
+            scaled_min_size(metrics.min_gt_size, gt.shape[1:]),
         )
         scores[method].update(temporal_scores(sequence.labels, pairs))
         scores[method]["segments_per_frame"] = sequence.mean_segments_per_frame()

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from labelprop.config.mapping import MappingConfig
 from labelprop.geometry import Intrinsics, invert_rigid, project, transform_points, zbuffer
 
 
@@ -62,17 +63,17 @@ def render_points(
 
 
 def map_figure(
-    arrays: dict, poses: dict, frame_ids: list[str], classes, params: dict, intr: Intrinsics, path, title: str
+    arrays: dict, poses: dict, frame_ids: list[str], classes, mapping: MappingConfig, intr: Intrinsics, path, title: str
 ) -> None:
     """One row: the map in its colours, ground truth, majority vote (baseline), dense CRF (ours)."""
     from labelprop.figures.common import image_grid
 
-    fig = params["figure"]
+    fig, voxel = mapping.figure, mapping.voxel_size
     middle = poses[frame_ids[len(frame_ids) // 2]]
     centroid = arrays["centroid"]
     target = np.median(centroid, axis=0) if len(centroid) else middle[:3, 3]
-    view = overview_pose(middle, target, fig["back_off_m"], fig["raise_m"])
-    camera = intr.scaled(fig["width"], fig["height"])
+    view = overview_pose(middle, target, fig.back_off_m, fig.raise_m)
+    camera = intr.scaled(fig.width, fig.height)
     palette = np.asarray(classes.colors, np.uint8)
     known = arrays["truth"] > 0
     accuracy = {
@@ -80,10 +81,10 @@ def map_figure(
         for k in ("baseline", "ours")
     }
     images = [
-        render_points(centroid, np.clip(arrays["color"], 0, 255).astype(np.uint8), view, camera, params["voxel_size"]),
-        render_points(centroid, palette[arrays["truth"]], view, camera, params["voxel_size"]),
-        render_points(centroid, palette[arrays["baseline"]], view, camera, params["voxel_size"]),
-        render_points(centroid, palette[arrays["ours"]], view, camera, params["voxel_size"]),
+        render_points(centroid, np.clip(arrays["color"], 0, 255).astype(np.uint8), view, camera, voxel),
+        render_points(centroid, palette[arrays["truth"]], view, camera, voxel),
+        render_points(centroid, palette[arrays["baseline"]], view, camera, voxel),
+        render_points(centroid, palette[arrays["ours"]], view, camera, voxel),
     ]
     titles = [
         "colour",

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from labelprop.config.mapping import MappingFeaturesConfig, MappingTransferConfig
 from labelprop.mapping.evidence import EvidenceAccumulator, VoxelEvidence
 from labelprop.mapping.fusion import FusedPixels
 from labelprop.mapping.labelling import FUSIONS
@@ -53,10 +54,15 @@ def cell_name(segments: str, scores: str, fusion: str) -> str:
 
 
 def segment_scores(
-    scores: str, table: SegmentTable, classifier, inherited: list[np.ndarray] | None, c: float, n_labels: int
+    scores: str,
+    table: SegmentTable,
+    classifier,
+    inherited: list[np.ndarray] | None,
+    transfer: MappingTransferConfig | None,
+    n_labels: int,
 ) -> list[tuple[np.ndarray, np.ndarray]]:
     """Per frame (sorted segment ids, (S, L) class probabilities) under one choice of scores
-    (the oracle needs no classifier)."""
+    (the oracle needs no classifier; only transferred scores read `transfer`, None otherwise)."""
     if scores == "oracle":
         return oracle_scores(table, n_labels)
     svm = table_scores(classifier, table)
@@ -65,14 +71,18 @@ def segment_scores(
     if scores == "transferred":
         if inherited is None:
             raise ValueError("transferred scores need a segmentation whose ids carry over between frames")
-        return list(zip([ids for ids, _ in svm], transfer_sequence(svm, inherited, c)))
+        if transfer is None:
+            raise ValueError("transferred scores need the mapping.transfer settings")
+        return list(zip([ids for ids, _ in svm], transfer_sequence(svm, inherited, transfer.c)))
     raise ValueError(f"unknown scores {scores!r}: expected one of {SCORES}")
 
 
-def fuse_with_truth(store, poses: dict, params: dict, n_classes: int) -> tuple[FusedPixels, np.ndarray]:
+def fuse_with_truth(
+    store, poses: dict, voxel_size: float, pixel_stride: int, features: MappingFeaturesConfig, n_classes: int
+) -> tuple[FusedPixels, np.ndarray]:
     """The scene's fusion (as mapping_map does) and each voxel's truth: what every evidence file of
     the scene shares, so the frames are read once per scene, not once per evidence file."""
-    fused = fuse_scene(store, poses, params)
+    fused = fuse_scene(store, poses, voxel_size, pixel_stride, features)
     if not store.meta.has_gt:
         return fused, np.zeros(fused.n_voxels, np.int64)
     truth_votes = np.zeros((fused.n_voxels, n_classes), np.int64)

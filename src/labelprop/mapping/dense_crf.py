@@ -17,19 +17,21 @@ from __future__ import annotations
 import numpy as np
 import pydensecrf.densecrf as dcrf
 
+from labelprop.config.mapping import MappingCrfConfig
+
 MORTON_BITS = 21
 """Bits per axis of the Morton code: 3 * 21 fit one uint64."""
 
 
-def crf_features(positions: np.ndarray, colors: np.ndarray, params: dict) -> tuple[np.ndarray, np.ndarray]:
+def crf_features(positions: np.ndarray, colors: np.ndarray, crf: MappingCrfConfig) -> tuple[np.ndarray, np.ndarray]:
     """(appearance (6, V), smoothness (3, V)) float32 feature rows scaled by the kernel widths,
     so the Gaussian in feature space has unit width."""
     pos = np.asarray(positions, dtype=np.float64)
     pos = pos - pos.mean(axis=0) if len(pos) else pos  # float32 keeps precision near the origin
     appearance = np.concatenate(
-        [pos / params["appearance_theta_m"], np.asarray(colors, np.float64) / params["appearance_theta_color"]], axis=1
+        [pos / crf.appearance_theta_m, np.asarray(colors, np.float64) / crf.appearance_theta_color], axis=1
     )
-    smoothness = pos / params["smoothness_theta_m"]
+    smoothness = pos / crf.smoothness_theta_m
     return np.ascontiguousarray(appearance.T, dtype=np.float32), np.ascontiguousarray(smoothness.T, dtype=np.float32)
 
 
@@ -59,21 +61,21 @@ def morton_order(positions: np.ndarray, cell: float) -> np.ndarray:
     return np.argsort(code, kind="stable")
 
 
-def mean_field(unary: np.ndarray, positions: np.ndarray, colors: np.ndarray, params: dict) -> np.ndarray:
+def mean_field(unary: np.ndarray, positions: np.ndarray, colors: np.ndarray, crf: MappingCrfConfig) -> np.ndarray:
     """(V, L) float32 mean-field marginals Q of pydensecrf's DenseCRF, points in the given order."""
     n, n_labels = unary.shape
-    crf = dcrf.DenseCRF(n, n_labels)
-    crf.setUnaryEnergy(np.ascontiguousarray(unary.T, dtype=np.float32))
-    appearance, smoothness = crf_features(positions, colors, params)
-    if params["appearance_weight"] > 0:
-        crf.addPairwiseEnergy(appearance, compat=float(params["appearance_weight"]))
-    if params["smoothness_weight"] > 0:
-        crf.addPairwiseEnergy(smoothness, compat=float(params["smoothness_weight"]))
-    return np.asarray(crf.inference(int(params["iterations"])), dtype=np.float32).reshape(n_labels, n).T
+    model = dcrf.DenseCRF(n, n_labels)
+    model.setUnaryEnergy(np.ascontiguousarray(unary.T, dtype=np.float32))
+    appearance, smoothness = crf_features(positions, colors, crf)
+    if crf.appearance_weight > 0:
+        model.addPairwiseEnergy(appearance, compat=float(crf.appearance_weight))
+    if crf.smoothness_weight > 0:
+        model.addPairwiseEnergy(smoothness, compat=float(crf.smoothness_weight))
+    return np.asarray(model.inference(int(crf.iterations)), dtype=np.float32).reshape(n_labels, n).T
 
 
 def dense_crf(
-    unary: np.ndarray, positions: np.ndarray, colors: np.ndarray, params: dict
+    unary: np.ndarray, positions: np.ndarray, colors: np.ndarray, crf: MappingCrfConfig
 ) -> tuple[np.ndarray, np.ndarray]:
     """unary (V, L) energies (e.g. equation 4), positions (V, 3), colors (V, 3) ->
     (labels (V,) in 0..L-1 = argmax of Q, Q (V, L) mean-field marginals), in the input order."""
@@ -81,7 +83,7 @@ def dense_crf(
     if n == 0:
         return np.zeros(0, np.int64), np.zeros((0, n_labels), np.float32)
     positions = np.asarray(positions, dtype=np.float64)
-    order = morton_order(positions, float(params["smoothness_theta_m"]))
+    order = morton_order(positions, float(crf.smoothness_theta_m))
     q = np.empty((n, n_labels), np.float32)
-    q[order] = mean_field(np.asarray(unary)[order], positions[order], np.asarray(colors)[order], params)
+    q[order] = mean_field(np.asarray(unary)[order], positions[order], np.asarray(colors)[order], crf)
     return q.argmax(axis=1), q

@@ -25,6 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
+from labelprop.config.mapping import MappingFeaturesConfig, MappingFramesConfig
 from labelprop.geometry import invert_rigid
 from labelprop.io.atomic import atomic_directory
 from labelprop.io.poses import write_tum_poses
@@ -68,11 +69,13 @@ def _even(n: int, count: int) -> np.ndarray:
     return np.linspace(0, n - 1, min(n, count)).astype(np.int64) if n else np.zeros(0, np.int64)
 
 
-def sample_points(store, frame_ids: list[str], features: dict) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+def sample_points(
+    store, frame_ids: list[str], features: MappingFeaturesConfig
+) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """Camera points and validity of each frame, its depth read once for both the up direction
     and the floor."""
     return {
-        f: camera_points(store.depth_m(f), store.intrinsics, features["min_depth_m"], features["max_depth_m"])
+        f: camera_points(store.depth_m(f), store.intrinsics, features.min_depth_m, features.max_depth_m)
         for f in frame_ids
     }
 
@@ -102,18 +105,18 @@ def floor_height(
     return estimate_floor_height(np.concatenate(heights), percentile)
 
 
-def mapped_frames(store, poses: dict[str, np.ndarray], frames: dict) -> tuple[list[str], dict]:
+def mapped_frames(store, poses: dict[str, np.ndarray], frames: MappingFramesConfig) -> tuple[list[str], dict]:
     """(frame ids paper 2 maps under mapping.frames, the mean motion between consecutive ones)."""
-    if frames["selection"] not in SELECTIONS:
-        raise ValueError(f"mapping.frames.selection must be one of {SELECTIONS}, found {frames['selection']!r}")
-    if frames["gravity"] not in GRAVITY:
-        raise ValueError(f"mapping.frames.gravity must be one of {GRAVITY}, found {frames['gravity']!r}")
+    if frames.selection not in SELECTIONS:
+        raise ValueError(f"mapping.frames.selection must be one of {SELECTIONS}, found {frames.selection!r}")
+    if frames.gravity not in GRAVITY:
+        raise ValueError(f"mapping.frames.gravity must be one of {GRAVITY}, found {frames.gravity!r}")
     trajectory = [poses[f] for f in store.frame_ids]
-    if frames["selection"] == "all":
+    if frames.selection == "all":
         kept = list(range(len(trajectory)))
     else:
         annotated = {store.frame_ids.index(k) for k in store.keyframes}
-        kept = motion_keyframes(trajectory, frames["min_translation_m"], frames["min_rotation_deg"], annotated)
+        kept = motion_keyframes(trajectory, frames.min_translation_m, frames.min_rotation_deg, annotated)
     steps = list(zip(kept[:-1], kept[1:]))
     motion = {
         "mean_translation_m": float(
@@ -129,18 +132,24 @@ def mapped_frames(store, poses: dict[str, np.ndarray], frames: dict) -> tuple[li
 
 
 def gravity_frame(
-    store, sample_ids: list[str], frame_ids: list[str], poses: dict[str, np.ndarray], features: dict
+    store,
+    sample_ids: list[str],
+    frame_ids: list[str],
+    poses: dict[str, np.ndarray],
+    features: MappingFeaturesConfig,
+    normal_step: int,
 ) -> tuple[dict[str, np.ndarray], dict]:
     """(poses of `frame_ids` in the estimated gravity frame, what was estimated from the frames
-    `sample_ids`). With ground-truth poses of the synthetic world (z up, floor at z = 0) in the
-    store, the report holds the errors against them."""
+    `sample_ids`: the up direction from normals `normal_step` pixels wide, the floor from the
+    features' depth range and floor percentile). With ground-truth poses of the synthetic world
+    (z up, floor at z = 0) in the store, the report holds the errors against them."""
     first = invert_rigid(poses[frame_ids[0]])
     anchored = {f: first @ poses[f] for f in frame_ids}
     points = sample_points(store, sample_ids, features)
-    up = estimate_up(points, anchored, features["normal_step"])
+    up = estimate_up(points, anchored, normal_step)
     turn = gravity_aligned_pose(up)
     turned = {f: turn @ anchored[f] for f in frame_ids}
-    floor = floor_height(points, turned, features["floor_percentile"])
+    floor = floor_height(points, turned, features.floor_percentile)
     shift = np.eye(4)
     shift[2, 3] = -floor
     aligned = {f: shift @ turned[f] for f in frame_ids}

@@ -13,6 +13,7 @@ from typing import Iterable
 
 import numpy as np
 
+from labelprop.config.mapping import MappingFeaturesConfig
 from labelprop.geometry import Intrinsics, backproject, transform_points
 
 _OFFSET = 1 << 20  # voxel coordinates are packed into one int64 key, 21 bits per axis
@@ -78,17 +79,16 @@ def fuse_frames(
     frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]],
     intr: Intrinsics,
     voxel_size: float,
-    pixel_stride: int = 1,
-    min_depth: float = 0.1,
-    max_depth: float = 10.0,
+    pixel_stride: int,
+    features: MappingFeaturesConfig,
 ) -> FusedPixels:
     """frames: (color (H, W, 3) uint8, depth metres (H, W), camera-to-world pose) in order.
-    Every `pixel_stride`-th pixel along rows and columns with valid depth is fused."""
+    Every `pixel_stride`-th pixel along rows and columns with depth in the features' range is fused."""
     sample = np.zeros((intr.height, intr.width), dtype=bool)
     sample[::pixel_stride, ::pixel_stride] = True
     frame_of, flat_of, packed, points, colors = [], [], [], [], []
     for index, (color, depth, pose) in enumerate(frames):
-        valid = sample & (depth >= min_depth) & (depth <= max_depth)
+        valid = sample & (depth >= features.min_depth_m) & (depth <= features.max_depth_m)
         flat = np.flatnonzero(valid)
         world = transform_points(
             np.asarray(pose, dtype=np.float64), backproject(depth, intr).reshape(-1, 3)[flat].astype(np.float64)

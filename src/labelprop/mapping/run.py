@@ -7,6 +7,7 @@ import json
 import numpy as np
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingConfig
 from labelprop.io.atomic import atomic_write_text
 from labelprop.mapping.export import write_labelled_ply, write_map_arrays
 from labelprop.mapping.semantic_map import build_maps
@@ -14,13 +15,13 @@ from labelprop.semantics.training import effective_protocol, test_frames
 
 
 def map_sequence(
-    store, poses, features, segments, classifier, params: dict, classes: ClassSet, n_scenes: int, outputs
+    store, poses, features, segments, classifier, mapping: MappingConfig, classes: ClassSet, n_scenes: int, outputs
 ) -> dict:
     """outputs: .arrays (npz), .metrics (json), .ply (ours), .baseline_ply. Returns the metrics."""
-    protocol = params["classifier"]["protocol"]
+    protocol = mapping.classifier.protocol
     keyframes = [store.frame_ids.index(k) for k in store.keyframes]
     tests = test_frames(len(store.frame_ids), keyframes, protocol, n_scenes)
-    maps, confusion = build_maps(store, poses, features, segments, classifier, params, tests)
+    maps, confusion = build_maps(store, poses, features, segments, classifier, mapping, tests)
     fused = maps.fused
     write_map_arrays(
         outputs.arrays,

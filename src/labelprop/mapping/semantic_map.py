@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from labelprop.config.mapping import MappingConfig, MappingFeaturesConfig
 from labelprop.errors import InputError
 from labelprop.mapping.evidence import EvidenceAccumulator, pixel_rows
 from labelprop.mapping.fusion import FusedPixels, fuse_frames
@@ -77,16 +78,17 @@ def voxel_truth_votes(fused: FusedPixels, index: int, gt: np.ndarray, n_classes:
     )
 
 
-def fuse_scene(store, poses: dict, params: dict) -> FusedPixels:
-    """Every frame of a scene fused into the map's voxels with the `mapping` config's voxel size,
-    pixel stride and depth range; the frames are read one at a time, never all held at once."""
+def fuse_scene(
+    store, poses: dict, voxel_size: float, pixel_stride: int, features: MappingFeaturesConfig
+) -> FusedPixels:
+    """Every frame of a scene fused into the map's voxels (mapping.voxel_size, mapping.pixel_stride
+    and the depth range of mapping.features); the frames are read one at a time, never all held at once."""
     return fuse_frames(
         ((store.color(f), store.depth_m(f), poses[f]) for f in store.frame_ids),
         store.intrinsics,
-        params["voxel_size"],
-        params["pixel_stride"],
-        params["features"]["min_depth_m"],
-        params["features"]["max_depth_m"],
+        voxel_size,
+        pixel_stride,
+        features,
     )
 
 
@@ -96,7 +98,7 @@ def build_maps(
     features: SequenceFeatures,
     consistent: SegmentedSequence,
     classifier: SegmentClassifier,
-    params: dict,
+    mapping: MappingConfig,
     test_frames: list[int],
     progress: bool = True,
 ) -> tuple[SemanticMaps, np.ndarray]:
@@ -113,11 +115,11 @@ def build_maps(
     transferred = transfer_sequence(
         svm_consistent,
         [consistent.inherited(k).astype(np.int64) for k in range(len(store.frame_ids))],
-        params["transfer"]["c"],
+        mapping.transfer.c,
     )
 
-    fused = fuse_scene(store, poses, params)
-    floor = params["crf"]["probability_floor"]
+    fused = fuse_scene(store, poses, mapping.voxel_size, mapping.pixel_stride, mapping.features)
+    floor = mapping.crf.probability_floor
     baseline_evidence = EvidenceAccumulator(fused, n_labels, floor)
     ours_evidence = EvidenceAccumulator(fused, n_labels, floor)
     oracle_evidence = EvidenceAccumulator(fused, n_labels, floor)
@@ -135,7 +137,7 @@ def build_maps(
             if k in test_frames:
                 table2 += confusion(gt, frame_predictions(features.independent_labels[k], ids, probs), n_classes)
     truth = majority_vote(truth_votes) if store.meta.has_gt else np.zeros(fused.n_voxels, np.int64)
-    baseline, _ = label_voxels(baseline_evidence.evidence(truth), "vote", params["crf"])
-    ours, crf_seconds = label_voxels(ours_evidence.evidence(truth), "crf_geometric", params["crf"])
-    ceiling, _ = label_voxels(oracle_evidence.evidence(truth), "vote", params["crf"])
+    baseline, _ = label_voxels(baseline_evidence.evidence(truth), "vote", None)
+    ours, crf_seconds = label_voxels(ours_evidence.evidence(truth), "crf_geometric", mapping.crf)
+    ceiling, _ = label_voxels(oracle_evidence.evidence(truth), "vote", None)
     return SemanticMaps(fused, truth, baseline, ours, crf_seconds, ceiling), table2

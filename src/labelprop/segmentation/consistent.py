@@ -12,12 +12,14 @@ segments, switched off) and "independent" (fresh ids every frame: no temporal co
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterable, Iterator
+from typing import Iterable, Iterator, Mapping
 
 import numpy as np
 from tqdm import tqdm
 
 from labelprop.arrays import distinct
+from labelprop.config.segmentation import SegmentationConfig
+from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, relative_pose
 from labelprop.segmentation.graph_segments import segment_frame
@@ -56,20 +58,22 @@ class _Ids:
 
 
 def segmentation_frames(
-    frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], intr: Intrinsics, params: dict
+    frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], intr: Intrinsics, params: SegmentationConfig | Mapping
 ) -> Iterator[dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]]:
     """frames: (color uint8 (H, W, 3), depth metres (H, W), camera-to-world pose 4x4) in order.
     Yields per frame {method: (ids (H, W) uint32, segment ids present, their cases)} for every
-    method of SEGMENTATIONS, all from one Felzenszwalb segmentation of the frame."""
-    fh, match = params["felzenszwalb"], params["matching"]
+    method of SEGMENTATIONS, all from one Felzenszwalb segmentation of the frame. `params` is the
+    segmentation group (its composed dict is accepted too, for callers holding the plain config)."""
+    params = structured(SegmentationConfig, params, "segmentation")
+    fh, match = params.felzenszwalb, params.matching
     tracks = {
-        "consistent": _Ids(True, match["carry_disappearing"], match["min_carried_size"]),
-        "consistent_nocarry": _Ids(True, False, match["min_carried_size"]),
+        "consistent": _Ids(True, match.carry_disappearing, match.min_carried_size),
+        "consistent_nocarry": _Ids(True, False, match.min_carried_size),
         "independent": _Ids(False),
     }
     prev = None
     for color, depth, pose in frames:
-        labels = segment_frame(color, fh["scale"], fh["sigma"], fh["min_size"])
+        labels = segment_frame(color, fh.scale, fh.sigma, fh.min_size)
         correspondences = None
         if prev is not None:
             prev_depth, prev_pose = prev
@@ -78,16 +82,16 @@ def segmentation_frames(
                 prev_depth,
                 relative_pose(pose, prev_pose),
                 intr,
-                match["min_depth_m"],
-                match["max_depth_m"],
-                match["occlusion_tolerance"],
+                match.min_depth_m,
+                match.max_depth_m,
+                match.occlusion_tolerance,
             )
         prev = (depth, pose)
         yield {method: track.step(labels, correspondences) for method, track in tracks.items()}
 
 
 def consistent_frames(
-    frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], intr: Intrinsics, params: dict
+    frames: Iterable[tuple[np.ndarray, np.ndarray, np.ndarray]], intr: Intrinsics, params: SegmentationConfig | Mapping
 ) -> Iterator[tuple[np.ndarray, np.ndarray, np.ndarray]]:
     """The consistent segmentation alone of `segmentation_frames`."""
     for result in segmentation_frames(frames, intr, params):
@@ -95,7 +99,7 @@ def consistent_frames(
 
 
 def segment_sequences(
-    store, poses: dict[str, np.ndarray], params: dict, progress: bool = True
+    store, poses: dict[str, np.ndarray], params: SegmentationConfig | Mapping, progress: bool = True
 ) -> dict[str, SegmentedSequence]:
     """Every segmentation of SEGMENTATIONS of a FrameStore, with camera-to-world `poses` per frame id."""
     frames = (
@@ -118,7 +122,9 @@ def segment_sequences(
     }
 
 
-def segment_sequence(store, poses: dict[str, np.ndarray], params: dict, progress: bool = True) -> SegmentedSequence:
+def segment_sequence(
+    store, poses: dict[str, np.ndarray], params: SegmentationConfig | Mapping, progress: bool = True
+) -> SegmentedSequence:
     """Consistent segmentation of every frame of a FrameStore, with camera-to-world `poses` per frame id."""
     return segment_sequences(store, poses, params, progress)["consistent"]
 

@@ -30,9 +30,9 @@ def back_projection(
     depth_prev: np.ndarray,
     next_to_prev: np.ndarray,
     intr: Intrinsics,
-    min_depth: float = 0.1,
-    max_depth: float = 10.0,
-    occlusion_tolerance: float = 0.05,
+    min_depth: float,
+    max_depth: float,
+    occlusion_tolerance: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Pixel correspondences t+1 -> t: flat indices (next_index, prev_index).
 
@@ -86,13 +86,13 @@ def match_segments(
     next_index: np.ndarray,
     prev_index: np.ndarray,
     next_free_id: int,
-    carry_disappearing: bool = True,
-    min_carried_size: int = 0,
+    carry_disappearing: bool,
+    min_carried_size: int,
 ) -> MatchResult:
     """Consistent ids for frame t+1 from t's ids, t+1's independent segments and correspondences.
 
-    `min_carried_size` (pixels at 640x480) drops carried fragments too small to be more than
-    registration noise at segment borders; their pixels keep the id of their own segment.
+    `min_carried_size` (pixels at 640x480; 0 keeps all) drops carried fragments too small to be more
+    than registration noise at segment borders; their pixels keep the id of their own segment.
     """
     prev_compact, prev_values = relabel_compact(prev_ids)
     next_compact, _ = relabel_compact(next_labels)

@@ -106,7 +106,7 @@ def boundaries(volume: np.ndarray, temporal: bool) -> np.ndarray:
     return edge
 
 
-def boundary_recall(gt: np.ndarray, seg: np.ndarray, temporal: bool, tolerance: int = 1) -> float:
+def boundary_recall(gt: np.ndarray, seg: np.ndarray, temporal: bool, tolerance: int) -> float:
     """Fraction of ground-truth boundary voxels with a segment boundary within `tolerance`
     pixels in the same frame (1.0 when the ground truth has no boundary)."""
     truth = boundaries(gt, temporal)
@@ -151,7 +151,7 @@ METRICS = [
 
 
 def evaluate(
-    gt: np.ndarray, seg: np.ndarray, color: np.ndarray, tolerance: int = 1, min_gt_size: int = 0
+    gt: np.ndarray, seg: np.ndarray, color: np.ndarray, tolerance: int, min_gt_size: int = 0
 ) -> dict[str, float]:
     """Every Table 1 metric of segmentation `seg` against ground-truth segments `gt` (N, H, W)."""
     if gt.shape != seg.shape or color.shape[:3] != gt.shape:

@@ -17,6 +17,7 @@ import cv2
 import numpy as np
 from tqdm import tqdm
 
+from labelprop.config.segmentation import StreamGBHConfig
 from labelprop.segmentation.graph_segments import segment_frame
 from labelprop.segmentation.region_graph import adjacency_pairs, chi_squared, fh_merge, normalise, overlap_pairs
 from labelprop.segmentation.store import SegmentedSequence, origin_from_labels
@@ -53,7 +54,7 @@ class _Window:
 class StreamGBH:
     """Feed frames in order with `add`; `finish` returns every level's segment ids."""
 
-    params: dict
+    params: StreamGBHConfig
     shape: tuple[int, int]
     level0: list[np.ndarray] = field(default_factory=list)  # per frame (H, W) int32 local regions
     lookups: list[list[np.ndarray]] = field(default_factory=list)  # [level][frame] id per local region
@@ -62,18 +63,18 @@ class StreamGBH:
     _next_id: list = field(default_factory=list)
 
     def __post_init__(self):
-        levels = self.params["levels"]
+        levels = self.params.levels
         self.lookups = [[] for _ in range(levels)]
         self._anchors = [None] * levels
         self._next_id = [1] * levels
 
     def add(self, color: np.ndarray) -> None:
         p = self.params
-        regions = segment_frame(color, p["base_scale"], 0.8, p["base_min_size"])
-        codes = lab_codes(color, p["histogram_bins"])
+        regions = segment_frame(color, p.base_scale, 0.8, p.base_min_size)
+        codes = lab_codes(color, p.histogram_bins)
         n = int(regions.max()) + 1
-        self._pending.append((regions, region_histograms(regions, codes, n, p["histogram_bins"])))
-        if len(self._pending) == p["window"]:
+        self._pending.append((regions, region_histograms(regions, codes, n, p.histogram_bins)))
+        if len(self._pending) == p.window:
             self._flush()
 
     def finish(self) -> None:
@@ -92,7 +93,7 @@ class StreamGBH:
             previous = shifted
             offset += len(hist)
         histograms = np.concatenate(hists)
-        sizes = histograms[:, : self.params["histogram_bins"]].sum(axis=1)
+        sizes = histograms[:, : self.params.histogram_bins].sum(axis=1)
         return _Window(maps, histograms, sizes, np.concatenate(edges), maps[0])
 
     def _flush(self) -> None:
@@ -100,7 +101,7 @@ class StreamGBH:
         win = self._window()
         area = self.shape[0] * self.shape[1] / 100.0  # sizes in percent of a frame
         node_of_base = np.arange(len(win.sizes))
-        for level in range(p["levels"]):
+        for level in range(p.levels):
             n = int(node_of_base.max()) + 1
             hist = group_sum(win.histograms, node_of_base, n)
             sizes = group_sum(win.sizes.astype(float), node_of_base, n)
@@ -121,7 +122,7 @@ class StreamGBH:
             flags[n:] = True
             normal = normalise(hist)
             weights = chi_squared(normal[edges[:, 0]], normal[edges[:, 1]]) if len(edges) else np.zeros(0)
-            tau = p["level_scale"] * p["level_growth"] ** level
+            tau = p.level_scale * p.level_growth**level
             roots = fh_merge(total, edges, weights, sizes / area, tau, flags)
             # a component keeps its anchor's id, otherwise gets a new one
             root_id = {}
@@ -175,17 +176,17 @@ def _closest(counts: list[float], target: float) -> int:
 def choose_level(segmenter: StreamGBH, target: float | None, level: int = -1) -> int:
     """The configured level, or the one whose mean segments per frame is closest to `target`."""
     if level >= 0:
-        return min(level, segmenter.params["levels"] - 1)
-    return _closest([segmenter.segments_per_frame(k) for k in range(segmenter.params["levels"])], target)
+        return min(level, segmenter.params.levels - 1)
+    return _closest([segmenter.segments_per_frame(k) for k in range(segmenter.params.levels)], target)
 
 
 def choose_level_total(segmenter: StreamGBH, target_total: int) -> int:
     """The level whose total number of supervoxels over the video is closest to `target_total`:
     matching segments per frame alone lets a method that renames segments often look coarse."""
-    return _closest([segmenter.segments_total(k) for k in range(segmenter.params["levels"])], target_total)
+    return _closest([segmenter.segments_total(k) for k in range(segmenter.params.levels)], target_total)
 
 
-def run_streamgbh(store, params: dict, progress: bool = True) -> StreamGBH:
+def run_streamgbh(store, params: StreamGBHConfig, progress: bool = True) -> StreamGBH:
     """StreamGBH over a FrameStore's colour frames, every level kept."""
     segmenter = StreamGBH(params, (store.meta.height, store.meta.width))
     for frame_id in tqdm(store.frame_ids, desc=f"streamgbh {store.name}", disable=not progress):
@@ -200,15 +201,21 @@ def level_sequence(store, segmenter: StreamGBH, level: int, method: str = "strea
 
 
 def streamgbh_sequences(
-    store, params: dict, target_segments: float | None = None, target_total: int | None = None, progress: bool = True
+    store,
+    params: StreamGBHConfig,
+    target_segments: float | None = None,
+    target_total: int | None = None,
+    progress: bool = True,
 ) -> tuple[dict[str, SegmentedSequence], dict]:
     """StreamGBH at the level matched on segments per frame ("streamgbh") and, given
     `target_total`, at the level matched on total supervoxels ("streamgbh_total"); and a summary."""
-    if params["level"] < 0 and target_segments is None:
-        raise ValueError("streamgbh.level = -1 needs the consistent segmentation's segment count as target")
+    if params.level < 0 and target_segments is None:
+        raise ValueError(
+            "segmentation.streamgbh.level = -1 needs the consistent segmentation's segment count as target"
+        )
     segmenter = run_streamgbh(store, params, progress)
-    levels = range(params["levels"])
-    level = choose_level(segmenter, target_segments, params["level"])
+    levels = range(params.levels)
+    level = choose_level(segmenter, target_segments, params.level)
     sequences = {"streamgbh": level_sequence(store, segmenter, level)}
     summary = {
         "level": level,
@@ -224,7 +231,7 @@ def streamgbh_sequences(
 
 
 def streamgbh_sequence(
-    store, params: dict, target_segments: float | None = None, progress: bool = True
+    store, params: StreamGBHConfig, target_segments: float | None = None, progress: bool = True
 ) -> tuple[SegmentedSequence, dict]:
     """StreamGBH over a FrameStore's colour frames; returns the chosen level and a summary."""
     sequences, summary = streamgbh_sequences(store, params, target_segments, progress=progress)

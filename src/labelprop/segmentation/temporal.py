@@ -21,6 +21,7 @@ from typing import Sequence
 import numpy as np
 
 from labelprop.arrays import distinct
+from labelprop.config.segmentation import MatchingConfig
 from labelprop.geometry import Intrinsics, relative_pose
 from labelprop.segmentation.matching import back_projection
 
@@ -32,11 +33,11 @@ def mean_segment_frames(labels: np.ndarray) -> float:
 
 
 def correspondences(
-    depths: Sequence[np.ndarray], poses: Sequence[np.ndarray], intr: Intrinsics, matching: dict
+    depths: Sequence[np.ndarray], poses: Sequence[np.ndarray], intr: Intrinsics, matching: MatchingConfig
 ) -> list[tuple[np.ndarray, np.ndarray]]:
     """Pixel correspondences (next_index, prev_index) of every consecutive frame pair t+1 -> t;
     they depend on depth and poses only, so one list serves every segmentation of a sequence.
-    depths in metres, poses camera-to-world; `matching` holds the segmentation config's depth
+    depths in metres, poses camera-to-world; `matching` (segmentation.matching) holds the depth
     range and occlusion tolerance."""
     return [
         back_projection(
@@ -44,9 +45,9 @@ def correspondences(
             depths[t],
             relative_pose(poses[t + 1], poses[t]),
             intr,
-            matching["min_depth_m"],
-            matching["max_depth_m"],
-            matching["occlusion_tolerance"],
+            matching.min_depth_m,
+            matching.max_depth_m,
+            matching.occlusion_tolerance,
         )
         for t in range(len(depths) - 1)
     ]

@@ -19,6 +19,7 @@ from sklearn.pipeline import make_pipeline
 from sklearn.preprocessing import StandardScaler
 from sklearn.svm import SVC
 
+from labelprop.config.mapping import MappingClassifierConfig
 from labelprop.errors import InputError
 from labelprop.io.atomic import atomic_path
 
@@ -44,7 +45,9 @@ class SegmentClassifier:
         return out / out.sum(axis=1, keepdims=True)
 
 
-def train_classifier(features: np.ndarray, labels: np.ndarray, n_labels: int, params: dict) -> SegmentClassifier:
+def train_classifier(
+    features: np.ndarray, labels: np.ndarray, n_labels: int, params: MappingClassifierConfig
+) -> SegmentClassifier:
     """Fit on segments with a known class (labels 1..n_labels; 0 and negatives are skipped)."""
     keep = (labels >= 1) & (labels <= n_labels) & np.all(np.isfinite(features), axis=1)
     features, labels = features[keep], labels[keep]
@@ -52,11 +55,11 @@ def train_classifier(features: np.ndarray, labels: np.ndarray, n_labels: int, pa
         raise InputError(
             None, "no training segment has a known class: the training frames carry no labels of the class set"
         )
-    rng = np.random.default_rng(params["seed"])
-    if len(labels) > params["max_train_segments"]:
-        chosen = np.sort(rng.choice(len(labels), params["max_train_segments"], replace=False))
+    rng = np.random.default_rng(params.seed)
+    if len(labels) > params.max_train_segments:
+        chosen = np.sort(rng.choice(len(labels), params.max_train_segments, replace=False))
         features, labels = features[chosen], labels[chosen]
-    folds = int(params["calibration_folds"])
+    folds = int(params.calibration_folds)
     if folds >= 2:  # every class needs a member in each calibration fold: drop rarer ones
         common = np.bincount(labels)[labels] >= folds
         features, labels = features[common], labels[common]
@@ -69,11 +72,11 @@ def train_classifier(features: np.ndarray, labels: np.ndarray, n_labels: int, pa
     if len(classes) == 1:
         return SegmentClassifier(None, n_labels, classes)
     svc = SVC(
-        C=params["C"],
-        kernel=params["kernel"],
-        gamma=params["gamma"],
-        class_weight=params["class_weight"],
-        random_state=params["seed"],
+        C=params.C,
+        kernel=params.kernel,
+        gamma=params.gamma,
+        class_weight=params.class_weight,
+        random_state=params.seed,
         cache_size=500,
     )
     model = make_pipeline(StandardScaler(), svc)

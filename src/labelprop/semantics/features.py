@@ -15,6 +15,7 @@ from __future__ import annotations
 import cv2
 import numpy as np
 
+from labelprop.config.mapping import MappingFeaturesConfig
 from labelprop.geometry import Intrinsics, backproject, transform_points
 
 FEATURE_GROUPS = (
@@ -47,7 +48,7 @@ def feature_names() -> list[str]:
     return [f"{name}[{i}]" if width > 1 else name for name, width in FEATURE_GROUPS for i in range(width)]
 
 
-def pixel_normals(points: np.ndarray, valid: np.ndarray, step: int = 3) -> np.ndarray:
+def pixel_normals(points: np.ndarray, valid: np.ndarray, step: int) -> np.ndarray:
     """Unit normals (H, W, 3) of camera-frame points from central differences `step` pixels
     apart (a wider baseline than adjacent pixels averages out depth noise), oriented to face the
     camera; zero where a neighbour has no depth or near the border."""
@@ -99,23 +100,22 @@ def segment_features(
     segments: np.ndarray,
     intr: Intrinsics,
     pose: np.ndarray,
-    floor_height: float = 0.0,
-    min_depth: float = 0.1,
-    max_depth: float = 10.0,
-    normal_step: int = 3,
+    floor_height: float,
+    params: MappingFeaturesConfig,
     camera_normals: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Features of every segment of a frame.
 
     color (H, W, 3) uint8 RGB, depth_m (H, W) metres (0 = missing), segments (H, W) integer ids,
-    pose camera-to-world 4x4 with world z up; camera_normals: `pixel_normals` of this frame if the
-    caller already has them (they are computed otherwise). Returns (segment ids (S,), features (S, N_FEATURES)
-    float32), ids sorted ascending.
+    pose camera-to-world 4x4 with world z up; floor_height: the floor's world z (the sequence's, set
+    or estimated); params: depth range and normal step; camera_normals: `pixel_normals` of this frame
+    if the caller already has them (they are computed otherwise). Returns (segment ids (S,), features
+    (S, N_FEATURES) float32), ids sorted ascending.
     """
     height, width = segments.shape
     ids, index = np.unique(segments.reshape(-1), return_inverse=True)
     n = len(ids)
-    camera, world, valid = world_points(depth_m, intr, pose, min_depth, max_depth)
+    camera, world, valid = world_points(depth_m, intr, pose, params.min_depth_m, params.max_depth_m)
     valid_flat = valid.reshape(-1)
 
     def total(values, mask=None):
@@ -184,7 +184,7 @@ def segment_features(
     columns.append(np.where(enough, np.abs(eigvec[:, 2, 0]), 0.0)[:, None])  # z of the smallest-variance axis
 
     if camera_normals is None:
-        camera_normals = pixel_normals(camera, valid, normal_step)
+        camera_normals = pixel_normals(camera, valid, params.normal_step)
     normals = camera_normals @ np.asarray(pose, dtype=np.float32)[:3, :3].T  # world frame
     has_normal = np.any(normals != 0, axis=-1)
     n_normal = np.bincount(index, weights=has_normal.reshape(-1).astype(np.float64), minlength=n)

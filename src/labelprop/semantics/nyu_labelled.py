@@ -18,12 +18,12 @@ import numpy as np
 from tqdm import tqdm
 
 from labelprop.classes import ClassSet
+from labelprop.config.mapping import MappingFeaturesConfig
 from labelprop.datasets.labelme_polygons import class_ids
 from labelprop.datasets.nyu import LabeledMat, color_intrinsics
 from labelprop.errors import InputError
 from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
-from labelprop.segmentation.graph_segments import segment_frame
 from labelprop.semantics.features import (
     N_FEATURES,
     estimate_floor_height,
@@ -33,6 +33,7 @@ from labelprop.semantics.features import (
     world_points,
 )
 from labelprop.semantics.gravity import gravity_aligned_pose, gravity_up
+from labelprop.semantics.sequence import frame_segments
 
 SPLIT_KEYS = ("trainNdxs", "testNdxs")
 
@@ -85,26 +86,15 @@ class LabelledSetFeatures:
     test_image: np.ndarray  # (K,)
 
 
-def image_segments(color, depth_m, labels, intr, n_classes: int, felzenszwalb: dict, params: dict):
+def image_segments(color, depth_m, labels, intr, n_classes: int, felzenszwalb, params: MappingFeaturesConfig):
     """(features (S, F), class pixel counts (S, C)) of one labelled image's segments."""
-    segments = segment_frame(color, felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"])
-    camera, _, valid = world_points(depth_m, intr, np.eye(4), params["min_depth_m"], params["max_depth_m"])
-    normals = pixel_normals(camera, valid, params["normal_step"])
+    segments = frame_segments(color, felzenszwalb)
+    camera, _, valid = world_points(depth_m, intr, np.eye(4), params.min_depth_m, params.max_depth_m)
+    normals = pixel_normals(camera, valid, params.normal_step)
     pose = gravity_aligned_pose(gravity_up(normals[valid][::4]))
     heights = (camera[valid].astype(np.float64) @ pose[:3, :3].T)[:, 2]
-    floor = estimate_floor_height(heights, params["floor_percentile"])
-    ids, features = segment_features(
-        color,
-        depth_m,
-        segments,
-        intr,
-        pose,
-        floor,
-        params["min_depth_m"],
-        params["max_depth_m"],
-        params["normal_step"],
-        camera_normals=normals,
-    )
+    floor = estimate_floor_height(heights, params.floor_percentile)
+    ids, features = segment_features(color, depth_m, segments, intr, pose, floor, params, camera_normals=normals)
     return features, segment_class_counts(segments, labels, ids, n_classes)
 
 
@@ -112,9 +102,9 @@ def labelled_set_features(
     mat_path,
     splits_path,
     classes: ClassSet,
-    felzenszwalb: dict,
-    params: dict,
-    image_stride: int = 1,
+    felzenszwalb,
+    params: MappingFeaturesConfig,
+    image_stride: int,
     progress: bool = True,
 ) -> LabelledSetFeatures:
     """Segment every `image_stride`-th training and test image of the labelled set."""

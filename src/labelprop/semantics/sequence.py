@@ -15,6 +15,9 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
+from labelprop.config.mapping import MappingFeaturesConfig
+from labelprop.config.segmentation import FelzenszwalbConfig
+from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
@@ -53,15 +56,27 @@ class SequenceFeatures:
     floor_height: float
 
 
-def sequence_floor_height(store, poses, params: dict) -> float:
+def frame_segments(color: np.ndarray, felzenszwalb) -> np.ndarray:
+    """Per-frame Felzenszwalb segments (the baseline's) under segmentation.felzenszwalb, given as the
+    composed config's dict or the schema's dataclass."""
+    settings = structured(FelzenszwalbConfig, felzenszwalb, "segmentation.felzenszwalb")
+    return segment_frame(color, settings.scale, settings.sigma, settings.min_size)
+
+
+def sequence_floor_height(store, poses, params: MappingFeaturesConfig) -> float:
     """World floor height of a sequence from a subsample of every frame's points."""
     heights = []
     for frame_id in store.frame_ids[:: max(1, len(store.frame_ids) // 10)]:
         _, world, valid = world_points(
-            store.depth_m(frame_id), store.intrinsics, poses[frame_id], params["min_depth_m"], params["max_depth_m"]
+            store.depth_m(frame_id), store.intrinsics, poses[frame_id], params.min_depth_m, params.max_depth_m
         )
         heights.append(world[..., 2][valid][::16])
-    return estimate_floor_height(np.concatenate(heights), params["floor_percentile"])
+    return estimate_floor_height(np.concatenate(heights), params.floor_percentile)
+
+
+def floor_of(store, poses, params: MappingFeaturesConfig) -> float:
+    """mapping.features.floor_height, or the sequence's estimate where it is null."""
+    return sequence_floor_height(store, poses, params) if params.floor_height is None else float(params.floor_height)
 
 
 def _segment_rows(
@@ -71,7 +86,7 @@ def _segment_rows(
     frame_id: str,
     segments: np.ndarray,
     floor: float,
-    p: dict,
+    p: MappingFeaturesConfig,
     n_classes: int,
     color=None,
     depth=None,
@@ -79,17 +94,7 @@ def _segment_rows(
     key=None,
 ) -> tuple[np.ndarray, ...]:
     """(frame index, ids, features, majority gt, majority keyframe annotation) of one frame's segments."""
-    ids, feats = segment_features(
-        color,
-        depth,
-        segments,
-        store.intrinsics,
-        poses[frame_id],
-        floor,
-        p["min_depth_m"],
-        p["max_depth_m"],
-        p["normal_step"],
-    )
+    ids, feats = segment_features(color, depth, segments, store.intrinsics, poses[frame_id], floor, p)
     gt_major = segment_majority(segments, gt, ids, n_classes)[0] if gt is not None else np.full(len(ids), -1)
     key_major = _annotated_majority(segments, key, ids, n_classes) if key is not None else np.full(len(ids), -1)
     return np.full(len(ids), index), ids, feats, gt_major, key_major
@@ -119,8 +124,8 @@ def sequence_features(
     store,
     poses: dict,
     consistent: SegmentedSequence,
-    features_params: dict,
-    felzenszwalb: dict,
+    features_params: MappingFeaturesConfig,
+    felzenszwalb,
     n_classes: int,
     progress: bool = True,
 ) -> SequenceFeatures:
@@ -129,15 +134,13 @@ def sequence_features(
             store.root, "the consistent segmentation covers other frames than the store: re-run segmentation_consistent"
         )
     p = features_params
-    floor = sequence_floor_height(store, poses, p) if p["floor_height"] is None else float(p["floor_height"])
+    floor = floor_of(store, poses, p)
     rows = {name: [] for name in SEGMENTATIONS}
     independent = []
     keyframes = set(store.keyframes)
     for index, frame_id in enumerate(tqdm(store.frame_ids, desc=f"features {store.name}", disable=not progress)):
         inputs = _frame_inputs(store, frame_id, keyframes)
-        own = (
-            segment_frame(inputs["color"], felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]) + 1
-        ).astype(np.uint32)
+        own = (frame_segments(inputs["color"], felzenszwalb) + 1).astype(np.uint32)
         independent.append(own)
         for name, segments in (("independent", own), ("consistent", consistent.labels[index])):
             rows[name].append(_segment_rows(store, poses, index, frame_id, segments, floor, p, n_classes, **inputs))
@@ -148,8 +151,8 @@ def sequence_features(
 def room_features(
     store,
     poses: dict,
-    features_params: dict,
-    felzenszwalb: dict,
+    features_params: MappingFeaturesConfig,
+    felzenszwalb,
     n_classes: int,
     frame_stride: int,
     progress: bool = True,
@@ -158,7 +161,7 @@ def room_features(
     the classifier (experiment.classifier_rooms): no consistent segmentation, no map, no segment
     maps kept; its world frame is its poses' (z up, floor at `floor_height` or estimated)."""
     p = features_params
-    floor = sequence_floor_height(store, poses, p) if p["floor_height"] is None else float(p["floor_height"])
+    floor = floor_of(store, poses, p)
     keyframes = set(store.keyframes)
     parts = []
     for index in tqdm(
@@ -166,9 +169,7 @@ def room_features(
     ):
         frame_id = store.frame_ids[index]
         inputs = _frame_inputs(store, frame_id, keyframes)
-        own = (
-            segment_frame(inputs["color"], felzenszwalb["scale"], felzenszwalb["sigma"], felzenszwalb["min_size"]) + 1
-        ).astype(np.uint32)
+        own = (frame_segments(inputs["color"], felzenszwalb) + 1).astype(np.uint32)
         parts.append(_segment_rows(store, poses, index, frame_id, own, floor, p, n_classes, **inputs))
     independent = _as_table(parts)
     empty = SegmentTable(
@@ -187,7 +188,7 @@ def segmentation_table(
     store,
     poses: dict,
     segmented: SegmentedSequence,
-    features_params: dict,
+    features_params: MappingFeaturesConfig,
     floor: float,
     n_classes: int,
     progress: bool = True,

@@ -8,6 +8,8 @@ import numpy as np
 import pandas as pd
 from skimage.segmentation import felzenszwalb, slic
 
+from labelprop.config.superpixels import FelzenszwalbConfig, SlicConfig
+
 
 def relabel(segments: np.ndarray) -> np.ndarray:
     """Consecutive ids 0..n-1 (int32), in order of first appearance in raster order.
@@ -21,15 +23,15 @@ def relabel(segments: np.ndarray) -> np.ndarray:
     return lookup[flat - first.min()].reshape(segments.shape)
 
 
-def slic_segments(image: np.ndarray, params: dict, scale: float = 1.0) -> np.ndarray:
+def slic_segments(image: np.ndarray, params: SlicConfig, scale: float = 1.0) -> np.ndarray:
     """SLIC on an (H, W, C) image (RGB uint8 is converted to Lab; other inputs are used as given)."""
-    n = max(2, int(round(params["n_segments"] * scale * scale)))
+    n = max(2, int(round(params.n_segments * scale * scale)))
     rgb = image.dtype == np.uint8 and image.shape[-1] == 3
     out = slic(
         image,
         n_segments=n,
-        compactness=params["compactness"],
-        sigma=params["sigma"],
+        compactness=params.compactness,
+        sigma=params.sigma,
         start_label=0,
         channel_axis=-1,
         convert2lab=rgb,
@@ -38,10 +40,10 @@ def slic_segments(image: np.ndarray, params: dict, scale: float = 1.0) -> np.nda
     return relabel(out)
 
 
-def felzenszwalb_segments(image: np.ndarray, params: dict, scale: float = 1.0) -> np.ndarray:
+def felzenszwalb_segments(image: np.ndarray, params: FelzenszwalbConfig, scale: float = 1.0) -> np.ndarray:
     """Graph-based segmentation; channels (uint8 RGB or floats ~[0, 1]) enter one joint Euclidean distance."""
-    min_size = max(1, int(round(params["min_size"] * scale * scale)))
+    min_size = max(1, int(round(params.min_size * scale * scale)))
     with warnings.catch_warnings():  # a plane channel makes 4 channels, which is intended
         warnings.simplefilter("ignore", RuntimeWarning)
-        out = felzenszwalb(image, scale=params["scale"], sigma=params["sigma"], min_size=min_size, channel_axis=-1)
+        out = felzenszwalb(image, scale=params.scale, sigma=params.sigma, min_size=min_size, channel_axis=-1)
     return relabel(out)

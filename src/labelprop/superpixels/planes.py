@@ -15,6 +15,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 from skimage.color import rgb2lab
 
+from labelprop.config.superpixels import PlanesConfig, SuperpixelsConfig
 from labelprop.geometry import Intrinsics, backproject
 from labelprop.open3d_threads import single_threaded
 from labelprop.superpixels.image import felzenszwalb_segments, relabel, slic_segments
@@ -91,20 +92,20 @@ def refit_plane(points: np.ndarray, plane: np.ndarray) -> np.ndarray:
 
 
 def ransac_planes(
-    points: np.ndarray, normals: np.ndarray, axes: np.ndarray, params: dict, seed: int
+    points: np.ndarray, normals: np.ndarray, axes: np.ndarray, params: PlanesConfig, seed: int
 ) -> list[np.ndarray]:
     """Manhattan-aligned planes (a, b, c, d), unit normal, found one at a time by Open3D RANSAC."""
-    cos_tol = np.cos(np.radians(params["angle_deg"]))
-    min_points = max(3, int(params["min_plane_fraction"] * len(points)))
+    cos_tol = np.cos(np.radians(params.angle_deg))
+    min_points = max(3, int(params.min_plane_fraction * len(points)))
     single_threaded()  # RANSAC on several threads draws in scheduling order: not reproducible
     o3d.utility.random.seed(int(seed))
     remaining = np.arange(len(points))
     planes = []
-    for _ in range(2 * params["max_planes"]):
-        if len(planes) >= params["max_planes"] or len(remaining) < min_points:
+    for _ in range(2 * params.max_planes):
+        if len(planes) >= params.max_planes or len(remaining) < min_points:
             break
         cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points[remaining].astype(np.float64)))
-        model, inliers = cloud.segment_plane(params["distance_m"], 3, params["ransac_iterations"])
+        model, inliers = cloud.segment_plane(params.distance_m, 3, params.ransac_iterations)
         inliers = np.asarray(inliers, dtype=np.int64)
         if len(inliers) < min_points:
             break
@@ -121,7 +122,7 @@ def ransac_planes(
 
 
 def plane_regions(
-    points: np.ndarray, normals: np.ndarray, valid: np.ndarray, planes: list[np.ndarray], params: dict
+    points: np.ndarray, normals: np.ndarray, valid: np.ndarray, planes: list[np.ndarray], params: PlanesConfig
 ) -> np.ndarray:
     """(H, W) int32 map of large connected plane regions (1..n), 0 off every dominant plane."""
     height, width = points.shape[:2]
@@ -130,12 +131,12 @@ def plane_regions(
         return regions
     model = np.stack(planes)
     distance = np.abs(points @ model[:, :3].T + model[:, 3])
-    agree = np.abs(normals @ model[:, :3].T) > np.cos(np.radians(params["angle_deg"]))
-    member = (distance < params["distance_m"]) & agree & valid[..., None]
+    agree = np.abs(normals @ model[:, :3].T) > np.cos(np.radians(params.angle_deg))
+    member = (distance < params.distance_m) & agree & valid[..., None]
     distance[~member] = np.inf
     nearest = np.argmin(distance, axis=-1)
     on_plane = member.any(axis=-1)
-    min_area = params["min_plane_fraction"] * height * width
+    min_area = params.min_plane_fraction * height * width
     next_id = 1
     for index in range(len(planes)):
         mask = (on_plane & (nearest == index)).astype(np.uint8)
@@ -148,15 +149,15 @@ def plane_regions(
     return regions
 
 
-def find_plane_regions(depth_m: np.ndarray, intr: Intrinsics, params: dict, seed: int) -> np.ndarray:
+def find_plane_regions(depth_m: np.ndarray, intr: Intrinsics, params: PlanesConfig, seed: int) -> np.ndarray:
     """Full-resolution plane-region map of one depth frame (normals and RANSAC at `stride`)."""
-    stride = max(1, int(params["stride"]))
+    stride = max(1, int(params.stride))
     points = backproject(depth_m, intr)
     small = cv2.blur(points[::stride, ::stride], (3, 3)) if stride > 1 else points
     small[depth_m[::stride, ::stride] <= 0] = 0
-    normals, valid = depth_normals(small, params["max_depth_jump"] * stride)
+    normals, valid = depth_normals(small, params.max_depth_jump * stride)
     rng = np.random.default_rng(seed)
-    axes = manhattan_axes(normals[valid], params["angle_deg"], rng)
+    axes = manhattan_axes(normals[valid], params.angle_deg, rng)
     planes = ransac_planes(small[valid], normals[valid], axes, params, seed)
     height, width = depth_m.shape
     up = lambda a: cv2.resize(a, (width, height), interpolation=cv2.INTER_NEAREST)  # noqa: E731
@@ -190,7 +191,7 @@ def merge_on_planes(segments: np.ndarray, regions: np.ndarray, lab: np.ndarray, 
 
 
 def plane_superpixels(
-    color: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, params: dict, scale: float, seed: int
+    color: np.ndarray, depth_m: np.ndarray, intr: Intrinsics, params: SuperpixelsConfig, scale: float, seed: int
 ) -> tuple[np.ndarray, np.ndarray]:
     """Superpixels that never cross a dominant-plane boundary and are large on untextured planes.
 
@@ -199,7 +200,7 @@ def plane_superpixels(
     plane-region id enters the graph-based segmentation as an extra, strongly weighted channel:
     plane boundaries become contours no segment crosses.
     """
-    planes = params["planes"]
+    planes = params.planes
     height, width = depth_m.shape
     work = (max(1, round(width * scale)), max(1, round(height * scale)))
     if scale != 1.0:
@@ -210,17 +211,17 @@ def plane_superpixels(
         small_color, small_depth, small_intr = color, depth_m, intr
     small_regions = find_plane_regions(small_depth, small_intr, planes, seed)
     lab = rgb2lab(small_color).astype(np.float32)
-    if planes["base"] == "felzenszwalb":
+    if planes.base == "felzenszwalb":
         image = np.concatenate(
             [small_color.astype(np.float32) / 255.0, (small_regions * 10.0).astype(np.float32)[..., None]], axis=-1
         )
-        segments = felzenszwalb_segments(image, params["felzenszwalb"], scale)
-    elif planes["base"] == "slic":
+        segments = felzenszwalb_segments(image, params.felzenszwalb, scale)
+    elif planes.base == "slic":
         image = np.concatenate([lab, (small_regions * 1000.0).astype(np.float32)[..., None]], axis=-1)
-        segments = slic_segments(image, params["slic"], scale)
+        segments = slic_segments(image, params.slic, scale)
     else:
-        raise ValueError(f"superpixels.planes.base must be felzenszwalb or slic, found {planes['base']!r}")
-    segments = merge_on_planes(segments, small_regions, lab, planes["merge_color"])
+        raise ValueError(f"superpixels.planes.base must be felzenszwalb or slic, found {planes.base!r}")
+    segments = merge_on_planes(segments, small_regions, lab, planes.merge_color)
     if scale != 1.0:
         segments = relabel(cv2.resize(segments, (width, height), interpolation=cv2.INTER_NEAREST))
     return segments, small_regions

@@ -4,30 +4,35 @@ from __future__ import annotations
 
 import logging
 import time
+from typing import Mapping
 
 import numpy as np
 from tqdm import tqdm
 
+from labelprop.config.structured import plain, structured
+from labelprop.config.superpixels import SuperpixelsConfig
 from labelprop.io import FrameStore
 from labelprop.superpixels import compute_superpixels, write_superpixels
 
 log = logging.getLogger("labelprop")
 
 
-def segment_sequence(store: FrameStore, params: dict, out_dir, progress: bool = True) -> dict:
-    """Superpixels of every frame of `store`, written to `out_dir`; returns the summary."""
+def segment_sequence(store: FrameStore, params: SuperpixelsConfig | Mapping, out_dir, progress: bool = True) -> dict:
+    """Superpixels of every frame of `store`, written to `out_dir`; returns the summary (which
+    records the settings as the plain dict the composed config holds)."""
+    params = structured(SuperpixelsConfig, params, "superpixels")
     segments, seconds = {}, []
     for index, frame_id in enumerate(tqdm(store.frame_ids, desc=f"superpixels {store.name}", disable=not progress)):
         start = time.perf_counter()
         segments[frame_id] = compute_superpixels(
-            store.color(frame_id), store.depth_m(frame_id), store.intrinsics, params, seed=params["seed"] + index
+            store.color(frame_id), store.depth_m(frame_id), store.intrinsics, params, seed=params.seed + index
         )
         seconds.append(time.perf_counter() - start)
     counts = [int(s.max()) + 1 for s in segments.values()]
     summary = {
         "sequence": store.name,
-        "method": params["method"],
-        "params": params,
+        "method": params.method,
+        "params": plain(params),
         "width": store.size[0],
         "height": store.size[1],
         "mean_superpixels": float(np.mean(counts)),
