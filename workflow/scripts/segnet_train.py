@@ -13,10 +13,9 @@ with log_to(snakemake.log[0]) as log:
     trainset = snakemake.wildcards.trainset
     manifest = read_json(snakemake.input.trainsets, "training-set manifest", "segnet_trainsets")
     samples = trainset_from_json(manifest, trainset, snakemake.input.trainsets)
-    groups = {"network": snakemake.params.network, "training": snakemake.params.training}
-    run = TrainRun.from_groups(
-        {**groups, "compute": snakemake.params.compute}, int(snakemake.wildcards.seed), num_threads=snakemake.threads
-    )
+    params = snakemake.params
+    groups = {"network": params.network, "training": params.training, "compute": params.compute}
+    run = TrainRun.from_groups(groups, int(snakemake.wildcards.seed), num_threads=snakemake.threads)
     n_classes = len(snakemake.params.classes["classes"])
     iterations = int(snakemake.wildcards.iterations)
     result = train_on(

@@ -81,6 +81,12 @@ def moved_key(key: str) -> str | None:
     return None
 
 
+def moved_message(key: str) -> str | None:
+    """'<key> moved to <new>; write <new> instead' for a moved key, else None."""
+    new = moved_key(key)
+    return f"{key} moved to {new}; write {new} instead" if new else None
+
+
 def register_schema() -> None:
     """Make the structured schema the base of the defaults list, so every key it defines exists
     in the composed config (an override can set any of them) and every file is checked against it."""
@@ -93,7 +99,7 @@ def compose_config(overrides: Sequence[str] = (), config_dir: str | Path | None 
     for override in overrides:
         key = override.split("=", 1)[0].lstrip("+~")
         if moved_key(key):
-            raise ConfigError(f"override {override!r}: {key} moved to {moved_key(key)}; write {moved_key(key)} instead")
+            raise ConfigError(f"override {override!r}: {moved_message(key)}")
     register_schema()
     try:
         with initialize_config_dir(config_dir=str(config_dir), version_base="1.3", job_name="labelprop"):
@@ -148,7 +154,7 @@ def explain(exc: BaseException) -> str | None:
             f"give {exc.full_key} a value of type {expected}"
         )
     if isinstance(exc, (ConfigKeyError, ConfigAttributeError)) and moved_key(exc.full_key):
-        return f"{exc.full_key}: the key moved to {moved_key(exc.full_key)}; write {moved_key(exc.full_key)} instead"
+        return moved_message(exc.full_key)
     if isinstance(exc, (ConfigKeyError, ConfigAttributeError)) and dataclasses.is_dataclass(exc.object_type):
         fields = [f.name for f in dataclasses.fields(exc.object_type)]
         parent = exc.full_key.rpartition(".")[0]

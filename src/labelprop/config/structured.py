@@ -42,11 +42,6 @@ def structured(cls: type[T], data: Mapping, where: str = "") -> T:
     return cls(**values)
 
 
-def plain(value) -> dict:
-    """A schema dataclass as the plain dict the composed config holds (manifests record it)."""
-    return dataclasses.asdict(value)
-
-
 def writable_schema(cls: type) -> DictConfig:
     """OmegaConf node of `cls` with the read-only flag of its frozen groups lifted."""
     node = OmegaConf.structured(cls)

@@ -5,9 +5,20 @@ from __future__ import annotations
 import contextlib
 import os
 import random
+from typing import Mapping
 
 import numpy as np
 import torch
+
+from labelprop.config.segnet import ComputeConfig
+from labelprop.config.structured import structured
+
+
+def job_compute(compute: Mapping, num_threads: int | None = None) -> ComputeConfig:
+    """segnet.compute as a job runs it: the rule's thread count, where given, replaces
+    compute.num_threads (Snakemake may scale a job's threads down to the cores it has)."""
+    threads = {} if num_threads is None else {"num_threads": int(num_threads)}
+    return structured(ComputeConfig, {**compute, **threads}, "segnet.compute")
 
 
 def select_device(name: str = "auto") -> torch.device:

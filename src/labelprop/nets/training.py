@@ -27,7 +27,7 @@ from labelprop.config.structured import structured
 from labelprop.io.atomic import atomic_path
 from labelprop.memory import keep_freed_memory
 from labelprop.nets.data import LabelledImages
-from labelprop.nets.device import deterministic, select_device
+from labelprop.nets.device import deterministic, job_compute, select_device
 from labelprop.nets.segnet import SegNet, build_segnet
 
 log = logging.getLogger("labelprop")
@@ -46,12 +46,11 @@ class TrainRun:
     @classmethod
     def from_groups(cls, segnet: Mapping, seed: int, num_threads: int | None = None) -> "TrainRun":
         """From the composed `segnet` group's plain dicts (network, training, compute); the job's
-        thread count, where given, replaces compute.num_threads."""
-        compute = dict(segnet["compute"], **({} if num_threads is None else {"num_threads": int(num_threads)}))
+        thread count, where given, replaces compute.num_threads (device.job_compute)."""
         return cls(
             structured(NetworkConfig, segnet["network"], "segnet.network"),
             structured(TrainingConfig, segnet["training"], "segnet.training"),
-            structured(ComputeConfig, compute, "segnet.compute"),
+            job_compute(segnet["compute"], num_threads),
             int(seed),
         )
 

@@ -7,11 +7,11 @@ library sees a group it was not passed as None rather than a silent default.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from typing import Mapping
 
 from labelprop.config.propagation import CrfConfig, OpticalFlowConfig, ProjectionConfig, RefinedConfig
-from labelprop.config.structured import plain, structured
+from labelprop.config.structured import structured
 
 GROUPS_READ = {
     "projection": ("crf", "projection"),
@@ -52,7 +52,7 @@ class PropagationSettings:
 
     def groups(self) -> dict:
         """The groups present as plain dicts (what a propagated folder's manifest records)."""
-        return {name: plain(getattr(self, name)) for name in SCHEMAS if getattr(self, name) is not None}
+        return {name: asdict(getattr(self, name)) for name in SCHEMAS if getattr(self, name) is not None}
 
 
 def method_groups(config: Mapping, method: str, swept: Mapping | None = None) -> dict:

@@ -33,7 +33,7 @@ from labelprop.semantics.features import (
     world_points,
 )
 from labelprop.semantics.gravity import gravity_aligned_pose, gravity_up
-from labelprop.semantics.sequence import frame_segments
+from labelprop.semantics.sequence import felzenszwalb_settings, frame_segments
 
 SPLIT_KEYS = ("trainNdxs", "testNdxs")
 
@@ -88,7 +88,7 @@ class LabelledSetFeatures:
 
 def image_segments(color, depth_m, labels, intr, n_classes: int, felzenszwalb, params: MappingFeaturesConfig):
     """(features (S, F), class pixel counts (S, C)) of one labelled image's segments."""
-    segments = frame_segments(color, felzenszwalb)
+    segments = frame_segments(color, felzenszwalb_settings(felzenszwalb))
     camera, _, valid = world_points(depth_m, intr, np.eye(4), params.min_depth_m, params.max_depth_m)
     normals = pixel_normals(camera, valid, params.normal_step)
     pose = gravity_aligned_pose(gravity_up(normals[valid][::4]))
@@ -108,6 +108,7 @@ def labelled_set_features(
     progress: bool = True,
 ) -> LabelledSetFeatures:
     """Segment every `image_stride`-th training and test image of the labelled set."""
+    felzenszwalb = felzenszwalb_settings(felzenszwalb)
     mat = LabeledMat(mat_path)
     train, test = read_splits(splits_path, len(mat.scenes))
     table = mat.class_table(class_ids(mat.names, classes, "warn", mat.path))

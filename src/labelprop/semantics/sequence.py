@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Mapping
 
 import numpy as np
 from tqdm import tqdm
@@ -56,11 +57,15 @@ class SequenceFeatures:
     floor_height: float
 
 
-def frame_segments(color: np.ndarray, felzenszwalb) -> np.ndarray:
-    """Per-frame Felzenszwalb segments (the baseline's) under segmentation.felzenszwalb, given as the
-    composed config's dict or the schema's dataclass."""
-    settings = structured(FelzenszwalbConfig, felzenszwalb, "segmentation.felzenszwalb")
-    return segment_frame(color, settings.scale, settings.sigma, settings.min_size)
+def felzenszwalb_settings(felzenszwalb: FelzenszwalbConfig | Mapping) -> FelzenszwalbConfig:
+    """segmentation.felzenszwalb as the schema's dataclass (its composed dict is accepted too);
+    built once per sequence, outside the frame loop."""
+    return structured(FelzenszwalbConfig, felzenszwalb, "segmentation.felzenszwalb")
+
+
+def frame_segments(color: np.ndarray, felzenszwalb: FelzenszwalbConfig) -> np.ndarray:
+    """Per-frame Felzenszwalb segments (the baseline's) under segmentation.felzenszwalb."""
+    return segment_frame(color, felzenszwalb.scale, felzenszwalb.sigma, felzenszwalb.min_size)
 
 
 def sequence_floor_height(store, poses, params: MappingFeaturesConfig) -> float:
@@ -133,7 +138,7 @@ def sequence_features(
         raise InputError(
             store.root, "the consistent segmentation covers other frames than the store: re-run segmentation_consistent"
         )
-    p = features_params
+    p, felzenszwalb = features_params, felzenszwalb_settings(felzenszwalb)
     floor = floor_of(store, poses, p)
     rows = {name: [] for name in SEGMENTATIONS}
     independent = []
@@ -160,7 +165,7 @@ def room_features(
     """Independent-segment features of every `frame_stride`-th frame of a room that only trains
     the classifier (experiment.classifier_rooms): no consistent segmentation, no map, no segment
     maps kept; its world frame is its poses' (z up, floor at `floor_height` or estimated)."""
-    p = features_params
+    p, felzenszwalb = features_params, felzenszwalb_settings(felzenszwalb)
     floor = floor_of(store, poses, p)
     keyframes = set(store.keyframes)
     parts = []

@@ -17,9 +17,12 @@ from __future__ import annotations
 import tempfile
 import zlib
 from pathlib import Path
+from typing import Mapping
 
 import numpy as np
 
+from labelprop.config.dataset import AnnotationConfig
+from labelprop.config.structured import structured
 from labelprop.datasets.annotation import annotate
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
@@ -44,10 +47,10 @@ class AnnotatedFrames:
     """The store, with annotations of `keyframes` made from its ground truth (what propagation
     reads through .label); every other attribute is the store's own."""
 
-    def __init__(self, store: FrameStore, keyframes: list[str], annotation: dict, class_names, seed: int):
+    def __init__(self, store: FrameStore, keyframes: list[str], annotation: Mapping, class_names, seed: int):
         self._store = store
         self._keyframes = set(keyframes)
-        self._annotation = annotation
+        self._annotation = structured(AnnotationConfig, annotation, "dataset.annotation")
         self._names = list(class_names)
         self._seed = [int(seed), zlib.crc32(store.name.encode())]
         self._labels: dict[str, np.ndarray] = {}

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import logging
 import time
+from dataclasses import asdict
 from typing import Mapping
 
 import numpy as np
 from tqdm import tqdm
 
-from labelprop.config.structured import plain, structured
+from labelprop.config.structured import structured
 from labelprop.config.superpixels import SuperpixelsConfig
 from labelprop.io import FrameStore
 from labelprop.superpixels import compute_superpixels, write_superpixels
@@ -32,7 +33,7 @@ def segment_sequence(store: FrameStore, params: SuperpixelsConfig | Mapping, out
     summary = {
         "sequence": store.name,
         "method": params.method,
-        "params": plain(params),
+        "params": asdict(params),
         "width": store.size[0],
         "height": store.size[1],
         "mean_superpixels": float(np.mean(counts)),
