@@ -16,6 +16,7 @@ import json
 import os
 import sys
 import time
+from dataclasses import asdict
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -25,7 +26,7 @@ import numpy as np  # noqa: E402
 import open3d as o3d  # noqa: E402
 
 from labelprop.config.poses import OdometryConfig  # noqa: E402
-from labelprop.config.structured import plain, structured  # noqa: E402
+from labelprop.config.structured import structured  # noqa: E402
 from labelprop.datasets.sevenscenes import read_depth, read_pose  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.io import read_color  # noqa: E402
@@ -134,7 +135,7 @@ def synthetic_sequence(n_frames: int):
 
 def odometry_settings(overrides: list[str]) -> OdometryConfig:
     """The schema's odometry group with `key=value` overrides (dotted keys inside the group)."""
-    values = plain(OdometryConfig())
+    values = asdict(OdometryConfig())
     for item in overrides:
         key, value = item.split("=", 1)
         node = values

@@ -10,7 +10,7 @@ from scipy.spatial.transform import Rotation
 
 from labelprop.config import ConfigError, compose_config
 from labelprop.config.poses import OdometryConfig, PosesConfig
-from labelprop.config.structured import plain, structured
+from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, invert_rigid, transform_points
 from labelprop.poses import chain_trajectory, estimate_frames, kabsch, make_frame, ransac_rigid, trajectory_error
@@ -22,7 +22,7 @@ INTR = Intrinsics(320, 240, 290.0, 290.0, 159.5, 119.5)
 
 def cfg(**changes) -> OdometryConfig:
     """The schema's odometry settings with `changes` (nested keys joined by __, e.g. icp__scale)."""
-    config = plain(OdometryConfig())
+    config = dataclasses.asdict(OdometryConfig())
     for key, value in changes.items():
         node = config
         *path, last = key.split("__")
@@ -268,8 +268,8 @@ def test_ate_and_rpe_on_known_perturbed_trajectory():
 # --- config -------------------------------------------------------------------------------------
 def test_odometry_group_yaml_mirrors_schema_defaults():
     composed = compose_config(["experiment=smoke"])
-    assert composed["odometry"] == plain(OdometryConfig())
-    assert composed["poses"] == plain(PosesConfig())
+    assert composed["odometry"] == dataclasses.asdict(OdometryConfig())
+    assert composed["poses"] == dataclasses.asdict(PosesConfig())
     with pytest.raises(dataclasses.FrozenInstanceError):
         cfg().icp.scale = 1.0
 
