@@ -18,6 +18,8 @@ import numpy as np  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.config import compose_config  # noqa: E402
+from labelprop.config.structured import structured  # noqa: E402
+from labelprop.config.superpixels import SuperpixelsConfig  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
 from labelprop.propagation.decode import decode_labels  # noqa: E402
@@ -60,10 +62,11 @@ def main():
         spec = dict(config["experiment"]["propagation_sequences"][0], frames=N_FRAMES, keyframes=2)
         ingest_sequence(config["dataset"], spec, config["classes"]["propagation"], Path(tmp) / "s", progress=False)
         store = FrameStore(Path(tmp) / "s")
+        superpixel_settings = structured(SuperpixelsConfig, config["superpixels"], "superpixels")
         frames = [
             (
                 store.color(f),
-                compute_superpixels(store.color(f), store.depth_m(f), store.intrinsics, config["superpixels"]),
+                compute_superpixels(store.color(f), store.depth_m(f), store.intrinsics, superpixel_settings),
             )
             for f in store.frame_ids
         ]

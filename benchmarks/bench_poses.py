@@ -12,7 +12,9 @@ generator is installed. Writes benchmarks/out/poses.json (benchlib.write_report)
 from __future__ import annotations
 
 import argparse
+import functools
 import json
+import operator
 import os
 import sys
 import time
@@ -26,7 +28,7 @@ import numpy as np  # noqa: E402
 import open3d as o3d  # noqa: E402
 
 from labelprop.config.poses import OdometryConfig  # noqa: E402
-from labelprop.config.structured import structured  # noqa: E402
+from labelprop.config.structured import with_values  # noqa: E402
 from labelprop.datasets.sevenscenes import read_depth, read_pose  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.io import read_color  # noqa: E402
@@ -135,15 +137,13 @@ def synthetic_sequence(n_frames: int):
 
 def odometry_settings(overrides: list[str]) -> OdometryConfig:
     """The schema's odometry group with `key=value` overrides (dotted keys inside the group)."""
-    values = asdict(OdometryConfig())
+    defaults = asdict(OdometryConfig())
+    values = {}
     for item in overrides:
-        key, value = item.split("=", 1)
-        node = values
-        *path, last = key.split(".")
-        for p in path:
-            node = node[p]
-        node[last] = type(node[last])(value) if not isinstance(node[last], bool) else value.lower() == "true"
-    return structured(OdometryConfig, values, "odometry")
+        key, text = item.split("=", 1)
+        default = functools.reduce(operator.getitem, key.split("."), defaults)
+        values[key] = text.lower() == "true" if isinstance(default, bool) else type(default)(text)
+    return with_values(OdometryConfig, values, "odometry")
 
 
 def main() -> None:

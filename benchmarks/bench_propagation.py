@@ -21,6 +21,8 @@ from maxflow import fastmin  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.config import compose_config  # noqa: E402
+from labelprop.config.structured import structured  # noqa: E402
+from labelprop.config.superpixels import SuperpixelsConfig  # noqa: E402
 from labelprop.crf import alpha_expansion, potts_energy  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
@@ -101,8 +103,9 @@ def main():
         store = FrameStore(Path(tmp) / "s")
         intr, poses, n_classes = store.intrinsics, store.poses_gt(), len(config["classes"]["propagation"]["classes"])
         sources = propagation_sources(store.frame_ids, store.keyframes)
+        superpixel_settings = structured(SuperpixelsConfig, config["superpixels"], "superpixels")
         superpixels = {
-            f: compute_superpixels(store.color(f), store.depth_m(f), intr, config["superpixels"]) for f in sources
+            f: compute_superpixels(store.color(f), store.depth_m(f), intr, superpixel_settings) for f in sources
         }
         clouds = {k: keyframe_cloud(k, store.depth_m(k), store.label(k), poses[k], intr) for k in store.keyframes}
         results = {

@@ -5,9 +5,10 @@
 
 Variants, each in a fresh process so its peak resident memory is its own:
 
-- cpu: segnet=cpu as the pipeline runs it. Training is train_segnet itself (128x96, batch as
-  configured, checkpoints every checkpoint_every) on random 640x480 PNGs read from disk;
-  evaluation is predict_labels on 640x480 frames, eval_batch_size at a time. Then where a
+- cpu: segnet=cpu as the pipeline runs it. Training is train_segnet itself (at segnet=cpu's
+  network size, batch as configured, checkpoints every checkpoint_every) on random 640x480 PNGs
+  read from disk; evaluation is predict_labels on 640x480 frames, segnet.evaluation.batch_size
+  at a time. Then where a
   step's time goes: by phase (timers around each part of the loop) and by operator
   (torch.profiler over a few steps).
 - cpu-before: the same with the previous implementation (per-image batch assembly, unpooling
@@ -249,7 +250,7 @@ def measure_cpu(threads: int, iterations: int, before: bool) -> dict:
     if before:
         use_previous_implementation()
     from labelprop.config import compose_config
-    from labelprop.config.segnet import ScheduleConfig
+    from labelprop.config.segnet import SegnetConfig
     from labelprop.config.structured import structured
     from labelprop.nets.data import LabelledImages
     from labelprop.nets.experiment import class_weights, planned_runs, unique_models
@@ -257,6 +258,7 @@ def measure_cpu(threads: int, iterations: int, before: bool) -> dict:
     from labelprop.nets.training import TrainRun
 
     segnet = compose_config(["segnet=cpu"])["segnet"]
+    settings = structured(SegnetConfig, segnet, "segnet")
     run = TrainRun.from_groups({**segnet, "compute": {"device": "cpu", "num_threads": threads}}, seed=0)
     network, training = run.network, run.training
     with tempfile.TemporaryDirectory() as folder:
@@ -277,13 +279,12 @@ def measure_cpu(threads: int, iterations: int, before: bool) -> dict:
             "parameters": sum(p.numel() for p in model.parameters()),
             **result,
             "decode_and_class_weights_ms_per_image": round(1000 * load / len(data), 2),
-            **evaluation_speed(model, network, segnet["evaluation"]["batch_size"]),
+            **evaluation_speed(model, network, settings.evaluation.batch_size),
         }
         if not before:
             report["step_ms_by_phase"] = step_phases(data, weights, run, min(iterations, 30))
             report["step_ms_by_operator"] = step_operators(data, weights, run)
-    schedule = structured(ScheduleConfig, segnet["schedule"], "segnet.schedule")
-    models = unique_models(planned_runs(schedule))  # Table III's models under both schedules
+    models = unique_models(planned_runs(settings.schedule))  # Table III's models under both schedules
     iterations_all = sum(length for _, length, _ in models)
     report["peak_rss_mb"] = peak_rss_mib()
     report["iterations_per_second"] = round(1.0 / result["seconds_per_iteration"], 2)
@@ -298,19 +299,17 @@ def measure_paper(threads: int, iterations: int) -> dict:
     import torch
 
     from labelprop.config import compose_config
-    from labelprop.config.segnet import NetworkConfig, TrainingConfig
-    from labelprop.config.structured import structured
     from labelprop.memory import keep_freed_memory
     from labelprop.nets.device import deterministic, select_device
     from labelprop.nets.segnet import build_segnet
-    from labelprop.nets.training import make_optimizer, weighted_loss
+    from labelprop.nets.training import TrainRun, make_optimizer, weighted_loss
 
-    segnet = compose_config(["segnet=paper"])["segnet"]
-    network = structured(NetworkConfig, segnet["network"], "segnet.network")
+    run = TrainRun.from_groups(compose_config(["segnet=paper"])["segnet"], seed=0)
+    network = run.network
     keep_freed_memory()
     with deterministic(0, threads, select_device("cpu")):
         model = build_segnet(N_CLASSES, network.widths, network.convs).train()
-        optimizer = make_optimizer(model, structured(TrainingConfig, segnet["training"], "segnet.training"))
+        optimizer = make_optimizer(model, run.training)
         weights = torch.ones(N_CLASSES)
         images, targets = torch.randn(1, 3, *FRAME), torch.randint(0, N_CLASSES, (1, *FRAME))
         times = []

@@ -412,7 +412,7 @@ def unknown_config_key(tmp):
     )
 
 
-@case("a key of the old propagation group (moved to crf)", "labelprop.config.compose.compose_config")
+@case("a key of the old propagation group (moved to its own group)", "labelprop.config.compose.compose_config")
 def moved_config_key(tmp):
     return Bad(
         lambda: compose_config(["propagation.refined.contrast=false"]),

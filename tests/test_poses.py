@@ -10,7 +10,7 @@ from scipy.spatial.transform import Rotation
 
 from labelprop.config import ConfigError, compose_config
 from labelprop.config.poses import OdometryConfig, PosesConfig
-from labelprop.config.structured import structured
+from labelprop.config.structured import structured, with_values
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, invert_rigid, transform_points
 from labelprop.poses import chain_trajectory, estimate_frames, kabsch, make_frame, ransac_rigid, trajectory_error
@@ -22,14 +22,7 @@ INTR = Intrinsics(320, 240, 290.0, 290.0, 159.5, 119.5)
 
 def cfg(**changes) -> OdometryConfig:
     """The schema's odometry settings with `changes` (nested keys joined by __, e.g. icp__scale)."""
-    config = dataclasses.asdict(OdometryConfig())
-    for key, value in changes.items():
-        node = config
-        *path, last = key.split("__")
-        for p in path:
-            node = node[p]
-        node[last] = value
-    return structured(OdometryConfig, config, "odometry")
+    return with_values(OdometryConfig, {key.replace("__", "."): value for key, value in changes.items()}, "odometry")
 
 
 def motion(rot_deg=(1.0, -2.0, 1.5), t=(0.02, -0.01, 0.015)) -> np.ndarray:

@@ -26,13 +26,23 @@ PROVENANCE = ("- experiment:", "- code:")
 PROTOCOL = "keyframes"  # Table II's protocol on the front page (paper 1's); docs/propagation.md has both
 
 
-def _rows(path: Path, key: str, keep: tuple[str, ...], columns: list[str]) -> list[list[str]]:
-    """`columns` of the rows whose `key` column reads one of `keep`, as the CSV spells them: the
-    front page never re-rounds a number."""
+def _table(path: Path) -> tuple[list[str], list[list[str]]]:
+    """(header, rows) of a table the workflow wrote, as the CSV spells them."""
     try:
-        header, rows = read_csv_text(path)
-        at = [header.index(c) for c in [key, *columns]]
+        return read_csv_text(path)
     except (OSError, ValueError) as exc:
+        raise InputError(path, f"unreadable table ({exc}); rerun the workflow (make reproduce)") from exc
+
+
+def _rows(
+    path: Path, key: str, keep: tuple[str, ...], columns: list[str], table: tuple[list[str], list] | None = None
+) -> list[list[str]]:
+    """`columns` of the rows whose `key` column reads one of `keep`, as the CSV spells them: the
+    front page never re-rounds a number. `table`: the file's (header, rows) where already read."""
+    header, rows = table or _table(path)
+    try:
+        at = [header.index(c) for c in [key, *columns]]
+    except ValueError as exc:
         raise InputError(path, f"unreadable table ({exc}); rerun the workflow (make reproduce)") from exc
     return [[row[k] for k in at[1:]] for row in rows if row[at[0]] in keep]
 
@@ -116,10 +126,10 @@ def paper2_lines(tables: Path) -> list[str]:
         ]
     table3 = tables / "mapping_table3.csv"
     if table3.is_file():
-        header = read_csv_text(table3)[0]
-        bounded = "ceiling_oracle" in header
+        table = _table(table3)
+        bounded = "ceiling_oracle" in table[0]
         columns = ["floor", "baseline", "ours", "ceiling_oracle"] if bounded else ["baseline", "ours"]
-        rows = _rows(table3, "scene", ("average",), columns + ["paper_baseline", "paper_ours"])
+        rows = _rows(table3, "scene", ("average",), columns + ["paper_baseline", "paper_ours"], table)
         lines += [
             "**Paper 2, Table 3**: voxel accuracy of the map, mean over the scenes, in %.",
             "",

@@ -1,10 +1,8 @@
 # annotation budget: accuracy of the labelled video against the number of annotated keyframes,
 # uniform spacing against `labelprop suggest` (labelprop.suggest.budget), on synthetic data.
 #   snakemake -j2 annotation_budget --config 'overrides=["experiment=annotation_budget"]'
-# Include after propagation.smk (it reads TABLE2_RUNS and projection_groups). In `all` only
+# Include after propagation.smk (it reads TABLE2_RUNS and method_groups). In `all` only
 # under experiment=annotation_budget (its own results folder, results_annotation_budget/).
-
-from types import SimpleNamespace as _BudgetNamespace
 
 BUDGET_STRATEGIES = ("uniform", "suggested")
 BUDGET_KEYFRAMES = (1, 2, 3, 4, 5, 6, 8)  # annotated keyframes per sequence (the paper experiment has 4)
@@ -28,7 +26,7 @@ rule annotation_budget_points:
         budget_points_file("{sequence}", "{strategy}"),
     params:
         budgets=lambda w: budget_keyframes(w.sequence),
-        groups=projection_groups(_BudgetNamespace(variant=TABLE2_RUNS["projection"], projection_method="projection")),
+        groups=method_groups(CFG, "projection", parse_variant(TABLE2_RUNS["projection"])),
         annotation=CFG["dataset"]["annotation"],
         every=stage_params("propagation")["score_every"],
         classes=lambda w: class_set_for(w.sequence),

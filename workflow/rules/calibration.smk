@@ -2,8 +2,6 @@
 # (each propagated from the others), measured on the evaluation frames (labelprop.calibration).
 # Include after propagation.smk and evaluation.smk (it reads TABLE2_ROWS), before report.smk.
 
-from types import SimpleNamespace as _Namespace
-
 # Table II's methods whose held-out labels cost one frame each (labelprop.calibration.runners)
 CALIBRATED_METHODS = [m for m in TABLE2_ROWS if m in (*FLOOR_METHODS, *PROJECTION_METHODS)]
 
@@ -13,7 +11,7 @@ def calibration_methods():
     methods = {}
     for method in CALIBRATED_METHODS:
         variant = TABLE2_ROWS[method]
-        groups = projection_groups(_Namespace(variant=variant, projection_method=method)) if method in PROJECTION_METHODS else None
+        groups = method_groups(CFG, method, parse_variant(variant)) if method in PROJECTION_METHODS else None
         methods[method] = {"variant": variant, "groups": groups}
     return methods
 

@@ -1,8 +1,9 @@
 # segnet: paper 1's SegNet experiment (Sec. IV-B, Table III): five training sets over the
 # training sequences, one model per set, seed and training length, scored on every annotated
 # keyframe of the test sequences. Table III compares the sets under paper 1's schedule and, when
-# segnet.schedule.equal_iterations is set, under one equal budget. Each rule passes the segnet
-# sub-groups it reads, whole (labelprop.config.segnet).
+# segnet.schedule.equal_iterations is set, under one equal budget. Each job rule passes the
+# segnet sub-groups it reads, whole (labelprop.config.segnet); Table III's rule, whose notes
+# describe the whole experiment, takes the whole group.
 
 import re as _re
 

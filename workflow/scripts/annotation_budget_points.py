@@ -27,7 +27,6 @@ with log_to(snakemake.log[0]) as log:
         snakemake.params.annotation,
         classes.names,
         snakemake.params.every,
-        seed=snakemake.params.annotation["seed"],
     )
     for point in points:
         log.info("%s %s %d: keyframes %s", store.name, strategy, point["budget"], " ".join(point["keyframes"]))

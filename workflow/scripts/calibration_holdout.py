@@ -19,6 +19,10 @@ cv2.setNumThreads(1)
 with log_to(snakemake.log[0]) as log:
     classes = ClassSet.from_dict(snakemake.params.classes)
     inputs = snakemake.input
+    settings = {  # the same groups for every sequence; None for the floors, which read none
+        method: PropagationSettings.from_groups(run["groups"]) if run["groups"] is not None else None
+        for method, run in snakemake.params.methods.items()
+    }
     sequences = {}
     for name, store_path, split_path, poses_path, superpixels_path in zip(
         snakemake.params.sequences, inputs.stores, inputs.splits, inputs.poses, inputs.superpixels
@@ -29,8 +33,7 @@ with log_to(snakemake.log[0]) as log:
         superpixels = read_superpixels(superpixels_path, store.size)
         methods = {}
         for method, run in snakemake.params.methods.items():
-            settings = PropagationSettings.from_groups(run["groups"]) if run["groups"] is not None else None
-            runner = method_runner(method, store, poses, superpixels, settings, classes.palette)
+            runner = method_runner(method, store, poses, superpixels, settings[method], classes.palette)
             counts, held = holdout_counts(store, propagate, runner)
             methods[method] = {"variant": run["variant"], "keyframes": held, "counts": counts}
             log.info("%s %s: %d keyframes held out, %d pixels", name, method, len(held), int(counts.sum()))

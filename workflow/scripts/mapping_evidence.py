@@ -6,8 +6,8 @@ from labelprop.classes import ClassSet
 from labelprop.config.mapping import MappingTransferConfig
 from labelprop.config.structured import structured
 from labelprop.logs import log_to
-from labelprop.mapping.ablation import segment_scores, variant_evidence
-from labelprop.mapping.evidence import read_fused, write_evidence
+from labelprop.mapping.ablation import segment_scores
+from labelprop.mapping.evidence import read_fused, variant_evidence, write_evidence
 from labelprop.segmentation import read_segments
 from labelprop.semantics import load_classifier
 from labelprop.semantics.sequence import read_features, read_segment_table

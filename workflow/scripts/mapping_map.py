@@ -1,4 +1,4 @@
-"""Rule mapping_map: the baseline and dense-CRF semantic maps of a sequence, PLY exports, metrics."""
+"""Rule mapping_map: the baseline, dense-CRF and ORACLE semantic maps of a sequence, PLY exports, metrics."""
 
 from labelprop.classes import ClassSet
 from labelprop.config.mapping import MappingConfig

@@ -17,6 +17,13 @@ with log_to(snakemake.log[0]) as log:
             m["voxels"],
         )
     table = table3(rows)
+    bounds = (
+        " floor: every voxel labelled with the class most frequent among the other scenes' voxels. ceiling_oracle "
+        "(ORACLE, reads the ground truth): the consistent segments, each given its true majority class, fused by "
+        "majority vote. *_ci_low / *_ci_high: 95 % t-interval of the average over the scenes."
+        if "ceiling_oracle" in table.columns
+        else ""
+    )
     write_table(
         table,
         snakemake.output[0],
@@ -26,8 +33,5 @@ with log_to(snakemake.log[0]) as log:
         "pixels fused into it; unknown voxels left out). baseline: independent segments + SVM, majority vote; "
         "ours: consistent segments + semantic transfer, dense CRF. The dense CRF's time per map is in the "
         "mapping_map log and benchmark, not here (tables of two identical runs are byte-identical). "
-        "paper_*: paper 2's NYU v2 scenes. floor: every voxel labelled with the class most frequent among the "
-        "other scenes' voxels. ceiling_oracle (ORACLE, reads the ground truth): the consistent segments, each given "
-        "its true majority class, fused by majority vote. *_ci_low / *_ci_high: 95 % t-interval of the average over "
-        "the scenes.\n\n" + claim(table),
+        "paper_*: paper 2's NYU v2 scenes." + bounds + "\n\n" + claim(table),
     )

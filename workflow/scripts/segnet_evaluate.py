@@ -5,18 +5,17 @@ import json
 import numpy as np
 
 from labelprop.classes import ClassSet
-from labelprop.config.segnet import EvaluationConfig
+from labelprop.config.segnet import ComputeConfig, EvaluationConfig
 from labelprop.config.structured import structured
 from labelprop.io import FrameStore, atomic_write_text
 from labelprop.logs import log_to
 from labelprop.metrics import confusion_matrix, scores
-from labelprop.nets.device import job_compute
 from labelprop.nets.experiment import predict_test_keyframes
 
 with log_to(snakemake.log[0]) as log:
     classes = ClassSet.from_dict(snakemake.params.classes)
     evaluation = structured(EvaluationConfig, snakemake.params.evaluation, "segnet.evaluation")
-    compute = job_compute(snakemake.params.compute, snakemake.threads)
+    compute = structured(ComputeConfig, snakemake.params.compute, "segnet.compute")  # inference reads the device
     stores = [FrameStore(s) for s in snakemake.input.stores]
     pairs = predict_test_keyframes(
         snakemake.input.model, stores, snakemake.output.predictions, classes, evaluation, compute

@@ -1,5 +1,6 @@
 """Rule segnet_trainsets: paper 1's five SegNet training sets over the training sequences, as file lists."""
 
+import dataclasses
 import json
 
 from labelprop.config.segnet import TrainsetsConfig
@@ -18,9 +19,5 @@ with log_to(snakemake.log[0]) as log:
     sets = build_training_sets(sequences, params.prop_small_seed, params.prop_large_every)
     for name, samples in sets.items():
         log.info("%s: %d images", name, len(samples))
-    settings = {
-        "prop_small_seed": params.prop_small_seed,
-        "prop_large_every": params.prop_large_every,
-        "sequences": [s.store.name for s in sequences],
-    }
+    settings = {**dataclasses.asdict(params), "sequences": [s.store.name for s in sequences]}
     atomic_write_text(snakemake.output[0], json.dumps(trainsets_to_json(sets, settings), indent=1) + "\n")

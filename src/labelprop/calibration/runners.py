@@ -21,7 +21,7 @@ CALIBRATED_METHODS = (*FLOOR_METHODS, *PROJECTION_METHODS)
 def method_runner(
     method: str, store: FrameStore, poses, superpixels, settings: PropagationSettings | None, palette
 ) -> Runner:
-    """run(propagate, targets, out_dir) for `method` with the params and inputs of its Table II run
+    """run(propagate, targets, out_dir) for `method` with the settings and inputs of its Table II run
     (superpixels: None for projection_votes and the floors, which use none; settings: None for the
     floors, which read no config group)."""
     if method in FLOOR_METHODS:

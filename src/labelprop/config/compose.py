@@ -98,8 +98,8 @@ def compose_config(overrides: Sequence[str] = (), config_dir: str | Path | None 
     config_dir = Path(config_dir or default_config_dir()).resolve()
     for override in overrides:
         key = override.split("=", 1)[0].lstrip("+~")
-        if moved_key(key):
-            raise ConfigError(f"override {override!r}: {moved_message(key)}")
+        if message := moved_message(key):
+            raise ConfigError(f"override {override!r}: {message}")
     register_schema()
     try:
         with initialize_config_dir(config_dir=str(config_dir), version_base="1.3", job_name="labelprop"):
@@ -138,10 +138,11 @@ def _schema_type(owner, key) -> str | None:
 
 
 def explain(exc: BaseException) -> str | None:
-    """One line naming the key for the two mistakes an override makes most: a value of the
-    wrong type ('propagation.potts: expected float, found 'abc' (str)') and a misspelt key
-    (with the schema's nearest keys). Hydra itself reports 'Error merging override' or
-    suggests appending the key; what is wrong sits in the OmegaConf error it wraps."""
+    """One line naming the key for the mistakes an override makes most: a value of the wrong
+    type ('crf.potts: expected float, found 'abc' (str)'), a key that moved to another group
+    (with its new name) and a misspelt key (with the schema's nearest keys). Hydra itself
+    reports 'Error merging override' or suggests appending the key; what is wrong sits in the
+    OmegaConf error it wraps."""
     while exc is not None and not getattr(exc, "full_key", None):
         exc = exc.__cause__ or exc.__context__
     if isinstance(exc, ValidationError):
@@ -153,8 +154,8 @@ def explain(exc: BaseException) -> str | None:
             f"{exc.full_key}: expected {expected}, found {exc.value!r} ({type(exc.value).__name__}); "
             f"give {exc.full_key} a value of type {expected}"
         )
-    if isinstance(exc, (ConfigKeyError, ConfigAttributeError)) and moved_key(exc.full_key):
-        return moved_message(exc.full_key)
+    if isinstance(exc, (ConfigKeyError, ConfigAttributeError)) and (message := moved_message(exc.full_key)):
+        return message
     if isinstance(exc, (ConfigKeyError, ConfigAttributeError)) and dataclasses.is_dataclass(exc.object_type):
         fields = [f.name for f in dataclasses.fields(exc.object_type)]
         parent = exc.full_key.rpartition(".")[0]

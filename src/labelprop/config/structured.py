@@ -42,6 +42,19 @@ def structured(cls: type[T], data: Mapping, where: str = "") -> T:
     return cls(**values)
 
 
+def with_values(cls: type[T], values: Mapping[str, object], where: str = "") -> T:
+    """`cls` at the schema's defaults with the given dotted keys (inside the group, e.g.
+    "icp.scale") set; for tests and benchmarks that vary one setting."""
+    data = dataclasses.asdict(cls())
+    for key, value in values.items():
+        node = data
+        *path, last = key.split(".")
+        for part in path:
+            node = node[part]
+        node[last] = value
+    return structured(cls, data, where)
+
+
 def writable_schema(cls: type) -> DictConfig:
     """OmegaConf node of `cls` with the read-only flag of its frozen groups lifted."""
     node = OmegaConf.structured(cls)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from labelprop.evaluation.paired import TEST_NAME, claim_verdict, paired_t
+from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, paired_t
 from labelprop.mapping.ablation import PAPER_BASELINE, PAPER_OURS, cell_name
 from labelprop.mapping.labelling import FUSIONS
 
@@ -99,9 +99,8 @@ def ablation_table(
 def _with_mean(values: dict[str, float]) -> dict[str, float]:
     """The scenes' values, their mean and its 95 % t-interval over the scenes (the claims' test,
     of the values against zero)."""
-    scores = np.array(list(values.values()), dtype=np.float64)
-    interval = paired_t(scores, np.zeros_like(scores))
-    return {**values, "mean": float(scores.mean()), "ci_low": interval["ci_low"], "ci_high": interval["ci_high"]}
+    mean, low, high = mean_interval(list(values.values()))
+    return {**values, "mean": mean, "ci_low": low, "ci_high": high}
 
 
 def claim_tests(table: pd.DataFrame, scenes: list[str]) -> pd.DataFrame:

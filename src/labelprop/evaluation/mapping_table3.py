@@ -16,30 +16,30 @@ import numpy as np
 import pandas as pd
 
 from labelprop.evaluation.mapping_ablation import floor_accuracies
-from labelprop.evaluation.paired import TEST_NAME, claim_verdict, paired_t
+from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, paired_t
 from labelprop.paper_numbers import PAPER2_TABLE3, PAPER2_TABLE3_AVERAGE
 
-BOUNDS = ("floor", "ceiling_oracle")
 INTERVALS = ("floor", "baseline", "ours", "gain", "ceiling_oracle")
 
 
 def table3(rows: list[dict]) -> pd.DataFrame:
-    """rows: {scene, paper_scene, baseline, ours, voxels} with accuracies in [0, 1] (other keys, such as
-    metrics.json's crf_seconds, are left out of the table)."""
+    """rows: {scene, paper_scene, baseline, ours, voxels} with accuracies in [0, 1], and where
+    every row has them, `oracle` (an accuracy) and `truth_counts` (voxels per true class), which
+    add the floor, the ORACLE ceiling and the average row's intervals. Other keys, such as
+    metrics.json's crf_seconds, are left out of the table."""
     bounded = bool(rows) and all("oracle" in r and "truth_counts" in r for r in rows)
     floors = floor_accuracies({r["scene"]: np.asarray(r["truth_counts"]) for r in rows}) if bounded else {}
     records = []
     for row in rows:
         paper = PAPER2_TABLE3.get(row["paper_scene"], (None, None))
-        bounds = {"floor": floors[row["scene"]], "ceiling_oracle": 100 * row["oracle"]} if bounded else {}
         records.append(
             {
                 "scene": row["scene"],
-                **({"floor": bounds["floor"]} if bounded else {}),
+                **({"floor": floors[row["scene"]]} if bounded else {}),
                 "baseline": 100 * row["baseline"],
                 "ours": 100 * row["ours"],
                 "gain": 100 * (row["ours"] - row["baseline"]),
-                **({"ceiling_oracle": bounds["ceiling_oracle"]} if bounded else {}),
+                **({"ceiling_oracle": 100 * row["oracle"]} if bounded else {}),
                 "voxels": int(row["voxels"]),
                 "paper_baseline": paper[0],
                 "paper_ours": paper[1],
@@ -49,11 +49,10 @@ def table3(rows: list[dict]) -> pd.DataFrame:
         keys = [k for k in INTERVALS if k in records[0]]
         average = {"scene": "average"}
         for key in keys:
-            values = np.array([r[key] for r in records], dtype=np.float64)
-            interval = paired_t(values, np.zeros_like(values))
-            average[key] = float(values.mean())
+            mean, low, high = mean_interval([r[key] for r in records])
+            average[key] = mean
             if bounded:
-                average[f"{key}_ci_low"], average[f"{key}_ci_high"] = interval["ci_low"], interval["ci_high"]
+                average[f"{key}_ci_low"], average[f"{key}_ci_high"] = low, high
         average.update(
             {
                 "voxels": int(round(np.mean([r["voxels"] for r in records]))),

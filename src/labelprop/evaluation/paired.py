@@ -44,6 +44,14 @@ def paired_t(better: np.ndarray, worse: np.ndarray) -> dict:
     return {**out, "ci_low": out["mean_gain"] - half, "ci_high": out["mean_gain"] + half, "t": float(t), "p_value": p}
 
 
+def mean_interval(values) -> tuple[float, float, float]:
+    """(mean, ci_low, ci_high): the values' mean and its 95 % t-interval (the test of the values
+    against zero)."""
+    values = np.asarray(values, dtype=np.float64)
+    interval = paired_t(values, np.zeros_like(values))
+    return float(values.mean()), interval["ci_low"], interval["ci_high"]
+
+
 def claim_verdict(mean_gain: float, p_value: float) -> str:
     """holds: the gain is positive at p < 0.05; does not hold: it is negative at p < 0.05;
     undecided otherwise (the data cannot tell)."""

@@ -19,7 +19,6 @@ from __future__ import annotations
 import numpy as np
 
 from labelprop.config.mapping import MappingFeaturesConfig, MappingTransferConfig
-from labelprop.mapping.evidence import EvidenceAccumulator, VoxelEvidence
 from labelprop.mapping.fusion import FusedPixels
 from labelprop.mapping.labelling import FUSIONS
 from labelprop.mapping.semantic_map import fuse_scene, oracle_scores, table_scores, voxel_truth_votes
@@ -89,20 +88,3 @@ def fuse_with_truth(
     for k, frame_id in enumerate(store.frame_ids):
         truth_votes += voxel_truth_votes(fused, k, store.gt(frame_id), n_classes)
     return fused, majority_vote(truth_votes)
-
-
-def variant_evidence(
-    fused: FusedPixels,
-    truth: np.ndarray,
-    labels: np.ndarray,
-    frame_scores: list[tuple[np.ndarray, np.ndarray]],
-    n_labels: int,
-    probability_floor: float,
-) -> VoxelEvidence:
-    """One segmentation's scores summed into the voxels of the scene's fusion.
-
-    labels (N, H, W) segment ids of every frame; frame_scores per frame (ids, probabilities)."""
-    accumulator = EvidenceAccumulator(fused, n_labels, probability_floor)
-    for k, (ids, probs) in enumerate(frame_scores):
-        accumulator.add_frame(k, labels[k], ids, probs, f"frame {k}")
-    return accumulator.evidence(truth)

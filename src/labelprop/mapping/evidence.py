@@ -84,6 +84,26 @@ class EvidenceAccumulator:
         return VoxelEvidence(self.votes, self.log_sum, self.prob_sum, f.count, truth, f.centroid, f.color)
 
 
+def variant_evidence(
+    fused: FusedPixels,
+    truth: np.ndarray,
+    labels: np.ndarray,
+    frame_scores: list[tuple[np.ndarray, np.ndarray]],
+    n_labels: int,
+    probability_floor: float,
+    frame_ids: list[str] | None = None,
+) -> VoxelEvidence:
+    """One segmentation's scores summed into the voxels of the scene's fusion (the map's and the
+    ablation's evidence alike).
+
+    labels (N, H, W) segment ids of every frame; frame_scores per frame (ids, probabilities);
+    frame_ids name the frames in errors (their index where not given)."""
+    accumulator = EvidenceAccumulator(fused, n_labels, probability_floor)
+    for k, (ids, probs) in enumerate(frame_scores):
+        accumulator.add_frame(k, labels[k], ids, probs, f"frame {frame_ids[k] if frame_ids else k}")
+    return accumulator.evidence(truth)
+
+
 FUSED_ARRAYS = ("frame", "flat", "voxel", "keys", "centroid", "color", "count")
 
 

@@ -1,9 +1,11 @@
-"""The two semantic maps of a sequence (paper 2, section 4 and 5.3).
+"""The semantic maps of a sequence (paper 2, section 4 and 5.3): the baseline, ours and an
+ORACLE ceiling.
 
 Baseline: independent per-frame segments classified by the SVM, every fused pixel votes for
 its segment's most probable class, a voxel takes the majority. Ours: consistent segments with
 transferred scores (equation 2), unary = geometric-mean unary of the fused pixels (equation 4),
-dense CRF over the voxels (equations 5-7). Ground truth of a voxel: the majority ground-truth
+dense CRF over the voxels (equations 5-7). ORACLE: the consistent segments, each given its true
+majority class, fused by majority vote (the ablation's oracle cell). Ground truth of a voxel: the majority ground-truth
 class of the pixels fused into it (0 = unknown, excluded from the accuracy).
 """
 
@@ -15,7 +17,7 @@ import numpy as np
 
 from labelprop.config.mapping import MappingConfig, MappingFeaturesConfig
 from labelprop.errors import InputError
-from labelprop.mapping.evidence import EvidenceAccumulator, pixel_rows
+from labelprop.mapping.evidence import pixel_rows, variant_evidence
 from labelprop.mapping.fusion import FusedPixels, fuse_frames
 from labelprop.mapping.labelling import label_voxels, voxel_accuracy
 from labelprop.mapping.vote import majority_vote
@@ -102,7 +104,7 @@ def build_maps(
     test_frames: list[int],
     progress: bool = True,
 ) -> tuple[SemanticMaps, np.ndarray]:
-    """Both maps of a sequence and the classifier's Table 2 confusion on its test frames."""
+    """The three maps of a sequence and the classifier's Table 2 confusion on its test frames."""
     n_labels, n_classes = classifier.n_labels, classifier.n_labels + 1
     if consistent.frame_ids != store.frame_ids or len(features.independent_labels) != len(store.frame_ids):
         raise InputError(
@@ -119,25 +121,25 @@ def build_maps(
     )
 
     fused = fuse_scene(store, poses, mapping.voxel_size, mapping.pixel_stride, mapping.features)
-    floor = mapping.crf.probability_floor
-    baseline_evidence = EvidenceAccumulator(fused, n_labels, floor)
-    ours_evidence = EvidenceAccumulator(fused, n_labels, floor)
-    oracle_evidence = EvidenceAccumulator(fused, n_labels, floor)
-    oracle = oracle_scores(features.tables["consistent"], n_labels)
     truth_votes = np.zeros((fused.n_voxels, n_classes), np.int64)
     table2 = np.zeros((n_classes, n_classes), np.int64)
-    for k, frame_id in enumerate(store.frame_ids):
-        ids, probs = independent[k]
-        baseline_evidence.add_frame(k, features.independent_labels[k], ids, probs, f"frame {frame_id}")
-        ours_evidence.add_frame(k, consistent.labels[k], svm_consistent[k][0], transferred[k], f"frame {frame_id}")
-        oracle_evidence.add_frame(k, consistent.labels[k], *oracle[k], f"frame {frame_id}")
-        if store.meta.has_gt:
+    if store.meta.has_gt:
+        for k, frame_id in enumerate(store.frame_ids):
             gt = store.gt(frame_id)
             truth_votes += voxel_truth_votes(fused, k, gt, n_classes)
             if k in test_frames:
+                ids, probs = independent[k]
                 table2 += confusion(gt, frame_predictions(features.independent_labels[k], ids, probs), n_classes)
     truth = majority_vote(truth_votes) if store.meta.has_gt else np.zeros(fused.n_voxels, np.int64)
-    baseline, _ = label_voxels(baseline_evidence.evidence(truth), "vote", None)
-    ours, crf_seconds = label_voxels(ours_evidence.evidence(truth), "crf_geometric", mapping.crf)
-    ceiling, _ = label_voxels(oracle_evidence.evidence(truth), "vote", None)
+
+    def evidence(labels, frame_scores):
+        return variant_evidence(
+            fused, truth, labels, frame_scores, n_labels, mapping.crf.probability_floor, store.frame_ids
+        )
+
+    ours_scores = [(ids, probs) for (ids, _), probs in zip(svm_consistent, transferred)]
+    oracle = oracle_scores(features.tables["consistent"], n_labels)
+    baseline, _ = label_voxels(evidence(features.independent_labels, independent), "vote", None)
+    ours, crf_seconds = label_voxels(evidence(consistent.labels, ours_scores), "crf_geometric", mapping.crf)
+    ceiling, _ = label_voxels(evidence(consistent.labels, oracle), "vote", None)
     return SemanticMaps(fused, truth, baseline, ours, crf_seconds, ceiling), table2

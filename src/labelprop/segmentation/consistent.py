@@ -22,7 +22,7 @@ from labelprop.config.segmentation import SegmentationConfig
 from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, relative_pose
-from labelprop.segmentation.graph_segments import segment_frame
+from labelprop.segmentation.graph_segments import felzenszwalb_segments
 from labelprop.segmentation.matching import NEW, back_projection, match_segments
 from labelprop.segmentation.store import SegmentedSequence
 
@@ -73,7 +73,7 @@ def segmentation_frames(
     }
     prev = None
     for color, depth, pose in frames:
-        labels = segment_frame(color, fh.scale, fh.sigma, fh.min_size)
+        labels = felzenszwalb_segments(color, fh)
         correspondences = None
         if prev is not None:
             prev_depth, prev_pose = prev

@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 from skimage.segmentation import felzenszwalb
 
+from labelprop.config.segmentation import FelzenszwalbConfig
+
 REFERENCE_AREA = 640 * 480  # min_size values in the config are given at this resolution
 
 
@@ -17,6 +19,11 @@ def segment_frame(color: np.ndarray, scale: float, sigma: float, min_size: int) 
     """(H, W, 3) uint8 RGB -> (H, W) int32 segment labels 0..n-1 (min_size at 640x480)."""
     labels = felzenszwalb(color, scale=scale, sigma=sigma, min_size=scaled_min_size(min_size, color.shape[:2]))
     return labels.astype(np.int32, copy=False)
+
+
+def felzenszwalb_segments(color: np.ndarray, settings: FelzenszwalbConfig) -> np.ndarray:
+    """Per-frame segments under segmentation.felzenszwalb (the baseline's, and the start of ours)."""
+    return segment_frame(color, settings.scale, settings.sigma, settings.min_size)
 
 
 def relabel_compact(labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

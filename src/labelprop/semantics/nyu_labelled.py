@@ -24,6 +24,7 @@ from labelprop.datasets.nyu import LabeledMat, color_intrinsics
 from labelprop.errors import InputError
 from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
+from labelprop.segmentation.graph_segments import felzenszwalb_segments
 from labelprop.semantics.features import (
     N_FEATURES,
     estimate_floor_height,
@@ -33,7 +34,7 @@ from labelprop.semantics.features import (
     world_points,
 )
 from labelprop.semantics.gravity import gravity_aligned_pose, gravity_up
-from labelprop.semantics.sequence import felzenszwalb_settings, frame_segments
+from labelprop.semantics.sequence import felzenszwalb_settings
 
 SPLIT_KEYS = ("trainNdxs", "testNdxs")
 
@@ -88,7 +89,7 @@ class LabelledSetFeatures:
 
 def image_segments(color, depth_m, labels, intr, n_classes: int, felzenszwalb, params: MappingFeaturesConfig):
     """(features (S, F), class pixel counts (S, C)) of one labelled image's segments."""
-    segments = frame_segments(color, felzenszwalb_settings(felzenszwalb))
+    segments = felzenszwalb_segments(color, felzenszwalb_settings(felzenszwalb))
     camera, _, valid = world_points(depth_m, intr, np.eye(4), params.min_depth_m, params.max_depth_m)
     normals = pixel_normals(camera, valid, params.normal_step)
     pose = gravity_aligned_pose(gravity_up(normals[valid][::4]))

@@ -22,7 +22,7 @@ from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
-from labelprop.segmentation.graph_segments import segment_frame
+from labelprop.segmentation.graph_segments import felzenszwalb_segments
 from labelprop.segmentation.store import SegmentedSequence
 from labelprop.semantics.features import (
     N_FEATURES,
@@ -61,11 +61,6 @@ def felzenszwalb_settings(felzenszwalb: FelzenszwalbConfig | Mapping) -> Felzens
     """segmentation.felzenszwalb as the schema's dataclass (its composed dict is accepted too);
     built once per sequence, outside the frame loop."""
     return structured(FelzenszwalbConfig, felzenszwalb, "segmentation.felzenszwalb")
-
-
-def frame_segments(color: np.ndarray, felzenszwalb: FelzenszwalbConfig) -> np.ndarray:
-    """Per-frame Felzenszwalb segments (the baseline's) under segmentation.felzenszwalb."""
-    return segment_frame(color, felzenszwalb.scale, felzenszwalb.sigma, felzenszwalb.min_size)
 
 
 def sequence_floor_height(store, poses, params: MappingFeaturesConfig) -> float:
@@ -145,7 +140,7 @@ def sequence_features(
     keyframes = set(store.keyframes)
     for index, frame_id in enumerate(tqdm(store.frame_ids, desc=f"features {store.name}", disable=not progress)):
         inputs = _frame_inputs(store, frame_id, keyframes)
-        own = (frame_segments(inputs["color"], felzenszwalb) + 1).astype(np.uint32)
+        own = (felzenszwalb_segments(inputs["color"], felzenszwalb) + 1).astype(np.uint32)
         independent.append(own)
         for name, segments in (("independent", own), ("consistent", consistent.labels[index])):
             rows[name].append(_segment_rows(store, poses, index, frame_id, segments, floor, p, n_classes, **inputs))
@@ -174,7 +169,7 @@ def room_features(
     ):
         frame_id = store.frame_ids[index]
         inputs = _frame_inputs(store, frame_id, keyframes)
-        own = (frame_segments(inputs["color"], felzenszwalb) + 1).astype(np.uint32)
+        own = (felzenszwalb_segments(inputs["color"], felzenszwalb) + 1).astype(np.uint32)
         parts.append(_segment_rows(store, poses, index, frame_id, own, floor, p, n_classes, **inputs))
     independent = _as_table(parts)
     empty = SegmentTable(

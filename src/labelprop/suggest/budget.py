@@ -47,7 +47,9 @@ class AnnotatedFrames:
     """The store, with annotations of `keyframes` made from its ground truth (what propagation
     reads through .label); every other attribute is the store's own."""
 
-    def __init__(self, store: FrameStore, keyframes: list[str], annotation: Mapping, class_names, seed: int):
+    def __init__(
+        self, store: FrameStore, keyframes: list[str], annotation: AnnotationConfig | Mapping, class_names, seed: int
+    ):
         self._store = store
         self._keyframes = set(keyframes)
         self._annotation = structured(AnnotationConfig, annotation, "dataset.annotation")
@@ -88,22 +90,23 @@ def budget_points(
     superpixels,
     settings: PropagationSettings,
     palette,
-    annotation: dict,
+    annotation: AnnotationConfig | Mapping,
     class_names,
     every: int,
-    seed: int = 0,
 ) -> list[dict]:
     """One {budget, keyframes, frames, confusions} per budget: per-frame (C, C) confusions of
     projection's propagated labels against the ground truth on the scored frames (a budget whose
-    keyframes take every scored frame has no point)."""
+    keyframes take every scored frame has no point). The keyframes are annotated from the ground
+    truth in the style of `annotation`, drawn with its seed."""
     if not store.meta.has_gt:
         raise InputError(
             store.root, "the annotation budget curve needs dense ground truth on every frame (synthetic data)"
         )
+    annotation = structured(AnnotationConfig, annotation, "dataset.annotation")
     n_classes = len(palette)
     points = []
     for budget, keyframes in keyframe_choices(strategy, store, poses, budgets).items():
-        view = AnnotatedFrames(store, keyframes, annotation, class_names, seed)
+        view = AnnotatedFrames(store, keyframes, annotation, class_names, annotation.seed)
         scored = scored_frames(store.frame_ids, keyframes, [], every)
         if not scored:
             continue  # the keyframes took every scored frame (a very short sequence): no point to score
