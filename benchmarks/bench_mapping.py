@@ -1,6 +1,7 @@
-"""Benchmark of the mapping stage on one core: dense CRF time per map and per million voxels
-(paper 2 quotes 0.2-0.7 s per map) against pydensecrf's plain DenseCRF on the same points in
-the same run (CPU time, with the label agreement of the two), voxel fusion and segment features per 640x480 frame, the
+"""Benchmark of the mapping stage: dense CRF time per map and per million voxels (paper 2 quotes
+0.2-0.7 s per map), wall time on all cores and on one, against pydensecrf's DenseCRF on the same
+points in the same run (one core, with the label agreement of the two), then on one core voxel
+fusion and segment features per 640x480 frame, the
 whole treatment of one NYU labelled image (Felzenszwalb, gravity, features), the normals a
 sequence's up direction comes from (mapping.frames, per frame), and peak memory.
 
@@ -23,14 +24,14 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 
 import cv2  # noqa: E402
+import numba  # noqa: E402
 import numpy as np  # noqa: E402
-import pydensecrf.densecrf as dcrf  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.config.mapping import MappingConfig, MappingCrfConfig  # noqa: E402
 from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
-from labelprop.mapping.dense_crf import crf_features, dense_crf  # noqa: E402
+from labelprop.mapping.dense_crf import dense_crf, pydensecrf_mean_field  # noqa: E402
 from labelprop.mapping.frames import estimate_up, sample_points  # noqa: E402
 from labelprop.mapping.fusion import fuse_frames  # noqa: E402
 from labelprop.semantics.features import segment_features  # noqa: E402
@@ -61,15 +62,8 @@ def room_cloud(n: int, rng: np.random.Generator, labels: int = 12):
 
 
 def plain_dense_crf(unary, points, colors, crf: MappingCrfConfig) -> np.ndarray:
-    """The peer: pydensecrf's general DenseCRF on the same features, weights and iterations."""
-    n, n_labels = unary.shape
-    model = dcrf.DenseCRF(n, n_labels)
-    model.setUnaryEnergy(np.ascontiguousarray(unary.T, dtype=np.float32))
-    appearance, smoothness = crf_features(points, colors, crf)
-    model.addPairwiseEnergy(appearance, compat=float(crf.appearance_weight))
-    model.addPairwiseEnergy(smoothness, compat=float(crf.smoothness_weight))
-    q = np.asarray(model.inference(int(crf.iterations))).reshape(n_labels, n)
-    return q.argmax(axis=0)
+    """The peer: pydensecrf's DenseCRF on the same features, weights and iterations."""
+    return pydensecrf_mean_field(unary, points, colors, crf).argmax(axis=1)
 
 
 def cpu_timed(function, *args):
@@ -78,16 +72,30 @@ def cpu_timed(function, *args):
     return result, time.process_time() - start
 
 
+def wall_timed(function, *args):
+    start, cpu = time.perf_counter(), time.process_time()
+    result = function(*args)
+    return result, time.perf_counter() - start, time.process_time() - cpu
+
+
 def bench_crf(n: int, params: MappingCrfConfig, rng) -> dict:
     unary, points, colors, truth = room_cloud(n, rng)
-    (labels, _), seconds = cpu_timed(dense_crf, unary, points, colors, params)
+    cores = numba.get_num_threads()
+    (labels, _), seconds, cpu_seconds = wall_timed(dense_crf, unary, points, colors, params)
+    numba.set_num_threads(1)
+    (one_core, _), one_core_seconds, _ = wall_timed(dense_crf, unary, points, colors, params)
+    numba.set_num_threads(cores)
     peer, peer_seconds = cpu_timed(plain_dense_crf, unary, points, colors, params)
     key_order = np.lexsort(np.floor(points / 0.05).T[::-1])
     _, peer_key_seconds = cpu_timed(plain_dense_crf, unary[key_order], points[key_order], colors[key_order], params)
     return {
         "voxels": n,
+        "threads": cores,
         "seconds": seconds,
         "seconds_per_million": seconds / n * 1e6,
+        "cpu_seconds_per_million": cpu_seconds / n * 1e6,
+        "one_core_seconds_per_million": one_core_seconds / n * 1e6,
+        "same_labels_on_one_core": bool(np.array_equal(labels, one_core)),
         "peer_seconds": peer_seconds,
         "peer_seconds_per_million": peer_seconds / n * 1e6,
         "peer_key_order_seconds_per_million": peer_key_seconds / n * 1e6,
@@ -102,7 +110,8 @@ def crf_comparison(rows: list[dict]) -> dict:
     """The speed-summary row of the largest cloud."""
     row = max(rows, key=lambda r: r["voxels"])
     note = (
-        f"{row['voxels']} voxels in random order, CPU time on one core; "
+        f"{row['voxels']} voxels in random order, wall time on {row['threads']} cores "
+        f"({row['one_core_seconds_per_million']:.2f} s per million on one), the peer's on one core; "
         f"label agreement {row['label_agreement_with_peer']:.5f}; "
         f"the peer on the voxels in fusion's key order: {row['peer_key_order_seconds_per_million']:.2f} s per million"
     )
@@ -149,6 +158,8 @@ def main() -> None:
     cv2.setNumThreads(1)
     config = MappingConfig()
     rng = np.random.default_rng(0)
+    warm = room_cloud(1000, np.random.default_rng(1))
+    dense_crf(*warm[:3], config.crf)  # compiled code loads once per process (numba's cache), not timed
     crf = [bench_crf(n, config.crf, rng) for n in args.voxels]
 
     tracemalloc.start()
@@ -175,7 +186,7 @@ def main() -> None:
     tracemalloc.stop()
     report = {
         "resolution": "640x480",
-        "threads": 1,
+        "threads": 1,  # every figure below the dense CRF
         "crf_iterations": config.crf.iterations,
         "dense_crf": crf,
         "fusion_seconds_per_frame": fusion,

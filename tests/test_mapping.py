@@ -17,7 +17,7 @@ from labelprop.evaluation.mapping_table2 import class_precision, pixel_accuracy,
 from labelprop.evaluation.mapping_table3 import claim, table3
 from labelprop.figures.maps import look_at, render_points
 from labelprop.geometry import Intrinsics
-from labelprop.mapping.dense_crf import _spread_bits, dense_crf, mean_field, morton_order
+from labelprop.mapping.dense_crf import _spread_bits, dense_crf, morton_order, pydensecrf_mean_field
 from labelprop.mapping.export import read_labelled_ply, read_map_arrays, write_labelled_ply, write_map_arrays
 from labelprop.mapping.fusion import FusedPixels, fuse_frames, pack_keys, unpack_keys
 from labelprop.mapping.vote import geometric_mean_unary, majority_vote, safe_log
@@ -101,7 +101,7 @@ def test_morton_bits_match_a_bit_by_bit_spread():
 
 
 def test_dense_crf_in_morton_order_matches_pydensecrf_in_input_order():
-    """Reordering the voxels only changes the float32 summation order of the lattice filter."""
+    """Our lattice and the reordering of the voxels only change the float32 summation order."""
     rng = np.random.default_rng(1)
     points = rng.uniform(0, 2, (3000, 3))
     labels_true = (points[:, 0] > 1).astype(int) + 2 * (points[:, 2] > 1)
@@ -115,7 +115,7 @@ def test_dense_crf_in_morton_order_matches_pydensecrf_in_input_order():
     logits[np.arange(3000), labels_true] += 1.0
     unary = -np.log(np.exp(logits) / np.exp(logits).sum(axis=1, keepdims=True))
     labels, q = dense_crf(unary, points, colors, CRF)
-    plain = mean_field(unary, points, colors, CRF)
+    plain = pydensecrf_mean_field(unary, points, colors, CRF)
     assert np.abs(q - plain).max() < 1e-4
     assert np.mean(labels == plain.argmax(axis=1)) >= 0.999
 
