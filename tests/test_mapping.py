@@ -95,7 +95,7 @@ def test_dense_crf_keeps_a_region_of_another_colour():
 def test_morton_bits_match_a_bit_by_bit_spread():
     values = np.random.default_rng(0).integers(0, 1 << 21, 200)
     slow = np.array([sum(((int(v) >> b) & 1) << (3 * b) for b in range(21)) for v in values], dtype=np.uint64)
-    np.testing.assert_array_equal(_spread_bits(values), slow)
+    np.testing.assert_array_equal([_spread_bits(int(v)) for v in values], slow)
     order = morton_order(np.array([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0], [0.1, 0.0, 0.0], [0.0, 0.1, 0.0]]), 0.1)
     np.testing.assert_array_equal(order, [0, 2, 3, 1])
 

@@ -42,10 +42,10 @@ def test_filter_of_a_single_point_is_its_own_weight_and_spreads_to_near_points_o
     features = np.array([[0.0, 0.0], [0.3, 0.0], [40.0, 40.0]], np.float32)
     lattice = build_lattice(features)
     values = np.array([[1.0], [0.0], [0.0]], np.float32)
-    out = gaussian_filter(lattice, values, np.empty_like(values), FilterBuffers([lattice], 1))
+    out = gaussian_filter(lattice, values, np.empty_like(values), FilterBuffers(lattice, 1))
     assert out[0, 0] > out[1, 0] > 0.0 == out[2, 0]
     moved = build_lattice(features + np.float32(7.25))
-    out_moved = gaussian_filter(moved, values, np.empty_like(values), FilterBuffers([moved], 1))
+    out_moved = gaussian_filter(moved, values, np.empty_like(values), FilterBuffers(moved, 1))
     assert out_moved[0, 0] == pytest.approx(out[0, 0], rel=0.2)
 
 

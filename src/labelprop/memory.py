@@ -1,4 +1,5 @@
-"""Freed memory kept for reuse: the allocator setting every job and benchmark runs with.
+"""Freed memory kept for reuse: the allocator setting every job and benchmark runs with; and
+large arrays kept off huge pages where touching them first is slow.
 
 Per-frame stages allocate and free the same large arrays frame after frame (a CRF move's pair
 arrays, SegNet's activations). glibc hands blocks above its mmap threshold back to the kernel on
@@ -12,6 +13,14 @@ from __future__ import annotations
 
 import ctypes
 import ctypes.util
+from contextlib import contextmanager
+
+try:
+    from numpy._core.multiarray import _set_madvise_hugepage
+except ImportError:  # a numpy without the switch: nothing to turn off
+
+    def _set_madvise_hugepage(enabled: bool) -> bool:
+        return False
 
 KEEP_BYTES = 1 << 30
 # the same setting as glibc tunables, for child processes (the Snakefile's jobs)
@@ -35,3 +44,19 @@ def keep_freed_memory(limit: int = KEEP_BYTES) -> bool:
         return bool(libc.mallopt(m_mmap_threshold, limit)) and bool(libc.mallopt(m_trim_threshold, limit))
     except (OSError, AttributeError):
         return False
+
+
+@contextmanager
+def without_huge_page_advice():
+    """numpy arrays allocated inside are not advised into transparent huge pages.
+
+    numpy asks the kernel for huge pages on every array of 4 MiB or more. Where the kernel
+    grants them only on that advice and compacts memory to find them (THP `madvise` with
+    `defrag` on `madvise`, a common default), the first write to a fresh 400 MB array took 3.2 s
+    instead of 0.13 s on the benchmark machine: more than the dense CRF's whole mean field.
+    Values are unaffected."""
+    previous = _set_madvise_hugepage(False)
+    try:
+        yield
+    finally:
+        _set_madvise_hugepage(previous)

@@ -399,33 +399,61 @@ def _blur_axis(new, old, first, second):
             new[i, c] = old[i, c] + half * (old[a, c] + old[b, c])
 
 
+@njit(cache=True, nogil=True, inline="always")
+def corner_sum(acc, grid, offset, barycentric, alpha, p):
+    """acc = the alpha-weighted sum of point p's d+1 corner rows of the blurred grid."""
+    acc[:] = 0
+    for r in range(offset.shape[1]):
+        w = barycentric[p, r] * alpha
+        o = offset[p, r]
+        for c in range(acc.shape[0]):
+            acc[c] += w * grid[o, c]
+
+
 @njit(parallel=True, cache=True, nogil=True)
 def _slice(out, grid, offset, barycentric, alpha, scale, factor, base):
-    """out[point] = base[point] + factor * scale[point] * (alpha-weighted sum of its corners)."""
-    n, dp1 = offset.shape
+    """out[point] = base[point] - factor * scale[point] * (alpha-weighted sum of its corners)."""
+    n = offset.shape[0]
     width = out.shape[1]
     for chunk in prange((n + CHUNK - 1) // CHUNK):
         acc = np.empty(width, np.float32)
         for p in range(chunk * CHUNK, min(n, (chunk + 1) * CHUNK)):
-            acc[:] = 0
-            for r in range(dp1):
-                w = barycentric[p, r] * alpha
-                o = offset[p, r]
-                for c in range(width):
-                    acc[c] += w * grid[o, c]
+            corner_sum(acc, grid, offset, barycentric, alpha, p)
             g = scale[p]
             for c in range(width):
                 out[p, c] = base[p, c] - factor * (acc[c] * g)
 
 
 class FilterBuffers:
-    """The two lattice-sized value buffers a filter ping-pongs between, allocated once and shared
-    by every kernel and width of one mean field (fresh memory is slow to touch)."""
+    """The two vertex-value buffers one lattice's blur ping-pongs between, allocated once for a
+    whole mean field (fresh memory is slow to touch), for values up to `width` wide."""
 
-    def __init__(self, lattices: list[Lattice], width: int):
-        size = max((lat.n_vertices + 1 for lat in lattices), default=1) * width
+    def __init__(self, lattice: Lattice, width: int):
+        size = (lattice.n_vertices + 1) * width
         self.first = np.empty(size, np.float32)
         self.second = np.empty(size, np.float32)
+
+
+def slice_alpha(lattice: Lattice) -> np.float32:
+    """The slice's correction for the blur's gain: 1 / (1 + 2^-d)."""
+    return np.float32(1.0 / (1.0 + 2.0 ** (-lattice.d)))
+
+
+def splat_and_blur(lattice: Lattice, values: np.ndarray, buffers: FilterBuffers, scale: np.ndarray) -> np.ndarray:
+    """The blurred vertex values ((M + 1, width) view into the buffers, the last row zero) of
+    scale * values (N, width) float32: splat onto the vertices, then blur along each axis with
+    weights (1/2, 1, 1/2)."""
+    width = values.shape[1]
+    rows = lattice.n_vertices + 1  # the last row stays zero: the absent neighbour
+    grid = buffers.first[: rows * width].reshape(rows, width)
+    other = buffers.second[: rows * width].reshape(rows, width)
+    grid[-1] = 0
+    other[-1] = 0
+    _splat(grid, values, scale, lattice.entry_point, lattice.entry_weight, lattice.vertex_starts)
+    for axis in range(lattice.d + 1):
+        _blur_axis(other, grid, lattice.neighbours[axis, 0], lattice.neighbours[axis, 1])
+        grid, other = other, grid
+    return grid
 
 
 def gaussian_filter(
@@ -438,24 +466,13 @@ def gaussian_filter(
     base: np.ndarray | None = None,
 ) -> np.ndarray:
     """out (N, width) = base - factor * scale * K(scale * values) for float32 values (N, width),
-    K the lattice's Gaussian blur (splat onto the vertices, blur along each axis with weights
-    (1/2, 1, 1/2), slice back scaled by alpha). With the defaults out = K values; the mean field
-    passes its normalisation as scale and its energy as base and out, folding three passes into
-    the splat and the slice."""
-    n, width = values.shape
+    K the lattice's Gaussian (splat, blur, then slice scaled by alpha). With the defaults
+    out = K values."""
+    n = values.shape[0]
     scale = np.ones(n, np.float32) if scale is None else scale
     base = np.zeros_like(out) if base is None else base
-    rows = lattice.n_vertices + 1  # the last row stays zero: the absent neighbour
-    grid = buffers.first[: rows * width].reshape(rows, width)
-    other = buffers.second[: rows * width].reshape(rows, width)
-    grid[-1] = 0
-    other[-1] = 0
-    _splat(grid, values, scale, lattice.entry_point, lattice.entry_weight, lattice.vertex_starts)
-    for axis in range(lattice.d + 1):
-        _blur_axis(other, grid, lattice.neighbours[axis, 0], lattice.neighbours[axis, 1])
-        grid, other = other, grid
-    alpha = np.float32(1.0 / (1.0 + 2.0 ** (-lattice.d)))
-    _slice(out, grid, lattice.offset, lattice.barycentric, alpha, scale, np.float32(factor), base)
+    grid = splat_and_blur(lattice, values, buffers, scale)
+    _slice(out, grid, lattice.offset, lattice.barycentric, slice_alpha(lattice), scale, np.float32(factor), base)
     return out
 
 
