@@ -153,7 +153,9 @@ def _softmax(q, energy):
 
 
 @njit(parallel=True, cache=True, nogil=True)
-def _potts_update(q, base, kernels, grid0, offset0, bary0, alpha0, norm0, factor0, grid1, offset1, bary1, alpha1, norm1, factor1):
+def _potts_update(
+    q, base, kernels, grid0, offset0, bary0, alpha0, norm0, factor0, grid1, offset1, bary1, alpha1, norm1, factor1
+):
     """One mean-field step after the filtering, per point: energy = base (-unary) minus each
     kernel's message factor * norm * (alpha-weighted sum of its corners), in kernel order, then
     q = softmax(energy). The second kernel's arrays are read only when kernels == 2."""
@@ -201,7 +203,9 @@ def _lattice_mean_field(unary: np.ndarray, pairs: list[tuple[np.ndarray, float]]
             for lattice, norm, (_, weight) in zip(lattices, norms, pairs)
         ]
         for _ in range(iterations):
-            grids = [splat_and_blur(lattice, q, buffer, norm) for lattice, buffer, norm in zip(lattices, buffers, norms)]
+            grids = [
+                splat_and_blur(lattice, q, buffer, norm) for lattice, buffer, norm in zip(lattices, buffers, norms)
+            ]
             first = (grids[0], *slicing[0])
             second = (grids[-1], *slicing[-1])  # the first again where there is one kernel, unread
             _potts_update(q, unary_negated, len(lattices), *first, *second)

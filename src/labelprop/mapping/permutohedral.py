@@ -227,29 +227,125 @@ def _distinct(sorted_keys):
     return distinct, starts[: m + 1].copy()
 
 
+def radix_argsort(keys: np.ndarray) -> np.ndarray:
+    """Stable argsort (int32) of non-negative int64 keys, as np.argsort(kind="stable") gives."""
+    if len(keys) == 0:
+        return np.zeros(0, np.int32)
+    order, _ = _radix_argsort(keys, max(1, int(keys.max()).bit_length()))
+    return order
+
+
+LOCAL_BITS = 14
+"""Slots of the per-chunk table that catches a vertex seen again by nearby points (2^14)."""
+
+DEDUPE_CHUNK = 8192
+"""Points per task of the first de-duplication (a fixed split: results do not depend on threads)."""
+
+
 @njit(parallel=True, cache=True, nogil=True)
-def _entries(order, starts, barycentric):
-    """Contribution tables in vertex order (point, weight) and each point's corner vertices."""
-    n, dp1 = barycentric.shape
-    flat = barycentric.reshape(-1)
-    entry_point = np.empty(order.shape[0], np.int32)
-    entry_weight = np.empty(order.shape[0], np.float32)
-    offset = np.empty(n * dp1, np.int32)
-    for i in prange(starts.shape[0] - 1):
+def _first_sightings(keys, dp1):
+    """For each corner entry, an earlier entry of the same key found by a small table of the keys
+    nearby points reached (itself if none): (seen (E,) int32, sightings per chunk). Points come
+    in spatial order, so most corners are caught here and only a few entries per vertex go on to
+    the global sort. A key may still be sighted more than once (table collisions, chunk borders)."""
+    entries = keys.shape[0]
+    per_chunk = DEDUPE_CHUNK * dp1
+    chunks = (entries + per_chunk - 1) // per_chunk
+    seen = np.empty(entries, np.int32)
+    counts = np.zeros(chunks, np.int64)
+    slots = 1 << LOCAL_BITS
+    shift = np.uint64(64 - LOCAL_BITS)
+    for chunk in prange(chunks):
+        slot_key = np.full(slots, -1, np.int64)
+        slot_entry = np.empty(slots, np.int32)
+        found = 0
+        for e in range(chunk * per_chunk, min(entries, (chunk + 1) * per_chunk)):
+            key = keys[e]
+            h = (np.uint64(key) * np.uint64(0x9E3779B97F4A7C15)) >> shift
+            if slot_key[h] == key:
+                seen[e] = slot_entry[h]
+            else:
+                slot_key[h] = key
+                slot_entry[h] = e
+                seen[e] = e
+                found += 1
+        counts[chunk] = found
+    return seen, counts
+
+
+@njit(parallel=True, cache=True, nogil=True)
+def _sightings(seen, counts, dp1):
+    """The entries that were their own sighting, ascending."""
+    per_chunk = DEDUPE_CHUNK * dp1
+    starts = np.zeros(counts.shape[0] + 1, np.int64)
+    for c in range(counts.shape[0]):
+        starts[c + 1] = starts[c] + counts[c]
+    out = np.empty(starts[-1], np.int32)
+    for chunk in prange(counts.shape[0]):
+        k = starts[chunk]
+        for e in range(chunk * per_chunk, min(seen.shape[0], (chunk + 1) * per_chunk)):
+            if seen[e] == e:
+                out[k] = e
+                k += 1
+    return out
+
+
+@njit(parallel=True, cache=True, nogil=True)
+def _gather_keys(keys, idx):
+    out = np.empty(idx.shape[0], np.int64)
+    for i in prange(idx.shape[0]):
+        out[i] = keys[idx[i]]
+    return out
+
+
+@njit(parallel=True, cache=True, nogil=True)
+def _vertex_ids(sorted_sightings, starts, by_first, entries):
+    """new_id of each distinct key (first-seen order), and that id at every sighting entry."""
+    m = by_first.shape[0]
+    new_id = np.empty(m, np.int32)
+    for j in prange(m):
+        new_id[by_first[j]] = j
+    at_entry = np.empty(entries, np.int32)
+    for i in prange(m):
         for s in range(starts[i], starts[i + 1]):
-            e = order[s]
-            entry_point[s] = e // dp1
-            entry_weight[s] = flat[e]
-            offset[e] = i
-    return entry_point, entry_weight, offset.reshape(n, dp1)
+            at_entry[sorted_sightings[s]] = new_id[i]
+    return new_id, at_entry
 
 
 @njit(parallel=True, cache=True, nogil=True)
-def _blur_neighbours(distinct, d, field_bits):
-    """Index of each vertex's two neighbours along each of the d+1 lattice axes (M if absent).
-    Neighbour 1 is the vertex plus (d, -1, ..., -1) with d on the axis, remainder r-1; neighbour 2
-    its mirror, remainder r+1. Within one remainder class that is a constant key offset, so the
-    targets ascend and one forward walk finds them all."""
+def _offsets(seen, at_entry):
+    out = np.empty(seen.shape[0], np.int32)
+    for e in prange(seen.shape[0]):
+        out[e] = at_entry[seen[e]]
+    return out
+
+
+@njit(cache=True, nogil=True)
+def _contributions(offset, barycentric, m):
+    """Each vertex's contributions (point, weight), vertices in id order and each vertex's in point
+    order: a counting sort of the corner entries by vertex."""
+    entries = offset.shape[0]
+    dp1 = barycentric.shape[1]
+    flat = barycentric.reshape(-1)
+    starts = np.zeros(m + 1, np.int64)
+    for e in range(entries):
+        starts[offset[e] + 1] += 1
+    for i in range(m):
+        starts[i + 1] += starts[i]
+    cursor = starts[:-1].copy()
+    entry_point = np.empty(entries, np.int32)
+    entry_weight = np.empty(entries, np.float32)
+    for e in range(entries):
+        v = offset[e]
+        s = cursor[v]
+        entry_point[s] = e // dp1
+        entry_weight[s] = flat[e]
+        cursor[v] = s + 1
+    return starts, entry_point, entry_weight
+
+
+@njit(parallel=True, cache=True, nogil=True)
+def _blur_neighbours(distinct, d, field_bits, new_id):
     m = distinct.shape[0]
     out = np.empty((d + 1, 2, m), np.int32)
     top = np.int64(d * field_bits)
@@ -267,7 +363,7 @@ def _blur_neighbours(distinct, d, field_bits):
                 target = key - (np.int64(1) << top) + unit if r > 0 else key + (np.int64(d) << top) - (ones - unit)
             else:
                 target = key + (np.int64(1) << top) - unit if r < d else key - (np.int64(d) << top) + (ones - unit)
-            if i == 0 or (distinct[i - 1] >> top) != r:  # a new remainder class: binary search
+            if i == 0 or (distinct[i - 1] >> top) != r:
                 lo, hi = 0, m
                 while lo < hi:
                     mid = (lo + hi) // 2
@@ -279,96 +375,40 @@ def _blur_neighbours(distinct, d, field_bits):
             else:
                 while pointer < m and distinct[pointer] < target:
                     pointer += 1
-            out[axis, side, i] = pointer if pointer < m and distinct[pointer] == target else m
+            out[axis, side, new_id[i]] = new_id[pointer] if pointer < m and distinct[pointer] == target else m
     return out
 
 
-@njit(parallel=True, cache=True, nogil=True)
-def _first_entries(order, starts):
-    """Each vertex's first contribution, its smallest entry index."""
-    m = starts.shape[0] - 1
-    first = np.empty(m, np.int64)
-    for i in prange(m):
-        first[i] = order[starts[i]]
-    return first
-
-
-def radix_argsort(keys: np.ndarray) -> np.ndarray:
-    """Stable argsort (int32) of non-negative int64 keys, as np.argsort(kind="stable") gives."""
-    if len(keys) == 0:
-        return np.zeros(0, np.int32)
-    order, _ = _radix_argsort(keys, max(1, int(keys.max()).bit_length()))
-    return order
-
-
-def _first_seen_order(order: np.ndarray, starts: np.ndarray) -> np.ndarray:
-    """Vertex ids in the order points first reach them (the order pydensecrf's hash table
-    numbers them in)."""
-    return radix_argsort(_first_entries(order, starts))
-
-
-@njit(parallel=True, cache=True, nogil=True)
-def _renumber(by_first, starts, entry_point, entry_weight, offset, neighbours):
-    """The lattice tables with vertex by_first[j] renamed j."""
-    m = by_first.shape[0]
-    new_id = np.empty(m + 1, np.int32)
-    for j in prange(m):
-        new_id[by_first[j]] = j
-    new_id[m] = m
-    sizes = np.empty(m + 1, np.int64)
-    sizes[0] = 0
-    for j in range(m):
-        sizes[j + 1] = starts[by_first[j] + 1] - starts[by_first[j]]
-    new_starts = np.cumsum(sizes)
-    new_point = np.empty_like(entry_point)
-    new_weight = np.empty_like(entry_weight)
-    for j in prange(m):
-        old = by_first[j]
-        for k in range(new_starts[j + 1] - new_starts[j]):
-            new_point[new_starts[j] + k] = entry_point[starts[old] + k]
-            new_weight[new_starts[j] + k] = entry_weight[starts[old] + k]
-    new_offset = np.empty_like(offset)
-    for p in prange(offset.shape[0]):
-        for r in range(offset.shape[1]):
-            new_offset[p, r] = new_id[offset[p, r]]
-    new_neighbours = np.empty_like(neighbours)
-    for a in range(neighbours.shape[0]):
-        for side in range(2):
-            for j in prange(m):
-                new_neighbours[a, side, j] = new_id[neighbours[a, side, by_first[j]]]
-    return new_starts, new_point, new_weight, new_offset, new_neighbours
-
-
 def build_lattice(features: np.ndarray) -> Lattice | None:
-    """Lattice of (N, d) float32 features already divided by the kernel widths; None when the
-    packed keys would not fit 63 bits."""
     features = np.ascontiguousarray(features, dtype=np.float32)
     n, d = features.shape
     q0, rank, barycentric = _embed(features)
-    low = int(q0[:, :d].min()) - 2 if n else 0  # margins keep a neighbour's field in range
+    low = int(q0[:, :d].min()) - 2 if n else 0
     span = int(q0[:, :d].max()) + 2 - low if n else 1
     field_bits = max(1, span.bit_length())
     total_bits = d * field_bits + max(1, int(d).bit_length())
     if total_bits > KEY_BITS:
         return None
     keys = _corner_keys(q0, rank, low, field_bits)
-    order, sorted_keys = _radix_argsort(keys, total_bits)
+    del q0, rank
+    seen, counts = _first_sightings(keys, d + 1)
+    sightings = _sightings(seen, counts, d + 1)
+    order, sorted_keys = _radix_argsort(_gather_keys(keys, sightings), total_bits)
     del keys
     distinct, starts = _distinct(sorted_keys)
-    del sorted_keys
-    entry_point, entry_weight, offset = _entries(order, starts, barycentric)
-    neighbours = _blur_neighbours(distinct, d, field_bits)
-    # sorted by key, a vertex's contributions come from points all over the map; numbered in the
-    # order points first reach them, nearby vertices serve nearby points and the passes run from cache
-    starts, entry_point, entry_weight, offset, neighbours = _renumber(
-        _first_seen_order(order, starts), starts, entry_point, entry_weight, offset, neighbours
-    )
+    sorted_sightings = sightings[order]
+    first = sorted_sightings[starts[:-1]]
+    by_first = radix_argsort(first.astype(np.int64))
+    new_id, at_entry = _vertex_ids(sorted_sightings, starts, by_first, seen.shape[0])
+    offset = _offsets(seen, at_entry)
+    vertex_starts, entry_point, entry_weight = _contributions(offset, barycentric, len(distinct))
+    neighbours = _blur_neighbours(distinct, d, field_bits, new_id)
     return Lattice(
         d=d,
-        vertex_starts=starts,
+        vertex_starts=vertex_starts,
         entry_point=entry_point,
         entry_weight=entry_weight,
-        offset=offset,
+        offset=offset.reshape(n, d + 1),
         barycentric=barycentric,
         neighbours=neighbours,
     )
