@@ -57,6 +57,8 @@ $(STAMP): environment.lock pyproject.toml $(TORCH_STAMP) | system-deps
 	$(BIN)/pip install -q --no-deps --no-build-isolation -e .
 	@$(MAKE) -s --no-print-directory torch-check TORCH_BUILD=$(TORCH_BUILD) BIN=$(BIN)
 	$(BIN)/pip check
+	@echo "compiling the dense CRF's lattice passes (numba, cached beside the sources)"
+	$(BIN)/python -c "from labelprop.mapping.dense_crf import compile_kernels; compile_kernels()"
 	rm -f $(VENV)/.torch-build-cuda
 	$(if $(filter cuda,$(TORCH_BUILD)),touch $(VENV)/.torch-build-cuda)
 	touch $(STAMP)

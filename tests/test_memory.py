@@ -38,3 +38,39 @@ def test_users_tunables_are_kept_and_ours_added():
 def test_freed_arrays_are_reused_instead_of_faulted_in_again():
     default, kept = page_faults(None), page_faults(MALLOC_TUNABLES)
     assert kept < default / 3
+
+
+def huge_page_kib(array) -> int:
+    """AnonHugePages of the mapping holding the array's data, from /proc/self/smaps."""
+    address, found = array.ctypes.data, None
+    with open("/proc/self/smaps") as smaps:
+        for line in smaps:
+            head = line.split()[0]
+            if "-" in head and all(c in "0123456789abcdef-" for c in head):
+                low, high = (int(x, 16) for x in head.split("-"))
+                found = low <= address < high
+            elif found and line.startswith("AnonHugePages:"):
+                return int(line.split()[1])
+    raise AssertionError("the array's mapping is not in smaps")
+
+
+def test_arrays_made_without_huge_page_advice_get_small_pages_and_the_setting_comes_back():
+    import numpy as np
+    from numpy._core.multiarray import _set_madvise_hugepage
+
+    from labelprop.memory import without_huge_page_advice
+
+    before = _set_madvise_hugepage(True)
+    try:
+        with without_huge_page_advice():
+            assert _set_madvise_hugepage(False) is False  # off inside
+            plain = np.ones(64 << 17)  # 64 MiB, touched
+        assert _set_madvise_hugepage(True) is True  # on again after
+        try:
+            mode = open("/sys/kernel/mm/transparent_hugepage/enabled").read()
+        except OSError:
+            mode = ""
+        if "[madvise]" in mode:  # huge pages come only on advice
+            assert huge_page_kib(plain) == 0
+    finally:
+        _set_madvise_hugepage(before)

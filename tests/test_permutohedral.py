@@ -10,7 +10,7 @@ import pytest
 
 from labelprop.config.mapping import MappingCrfConfig
 from labelprop.mapping.dense_crf import crf_features, mean_field, pydensecrf_mean_field
-from labelprop.mapping.permutohedral import FilterBuffers, build_lattice, gaussian_filter, radix_argsort
+from labelprop.mapping.permutohedral import DEDUPE_CHUNK, FilterBuffers, build_lattice, gaussian_filter, radix_argsort
 
 CRF = MappingCrfConfig()
 
@@ -26,7 +26,7 @@ def cloud(n=2000, labels=5, seed=0):
 
 
 def test_mean_field_matches_pydensecrf_to_float32_rounding():
-    unary, points, colors = cloud()
+    unary, points, colors = cloud(3 * DEDUPE_CHUNK + 100)  # several chunks of the first de-duplication
     ours = mean_field(unary, points, colors, CRF)
     theirs = pydensecrf_mean_field(unary, points, colors, CRF)
     assert np.abs(ours - theirs).max() < 1e-5
@@ -77,3 +77,28 @@ def test_a_map_too_wide_for_packed_keys_falls_back_to_pydensecrf():
     assert build_lattice(appearance) is None
     ours = mean_field(unary, points, colors, CRF)
     np.testing.assert_array_equal(ours, pydensecrf_mean_field(unary, points, colors, CRF))
+
+
+def test_every_vertex_is_found_once_whatever_order_the_points_come_in():
+    """Points in random order defeat the per-chunk table (most corners are sighted again and
+    again): the lattice must still hold each vertex once, numbered by first sighting, with each
+    entry's vertex and the splat's tables consistent."""
+    unary, points, colors = cloud(2 * DEDUPE_CHUNK, seed=5)
+    appearance, _ = crf_features(points, colors, CRF)
+    lattice = build_lattice(appearance)
+    n, dp1 = lattice.offset.shape
+    starts, entries = lattice.vertex_starts, lattice.entry_point
+    assert starts[-1] == n * dp1 and np.all(np.diff(starts) > 0)
+    # first sightings in entry order number the vertices 0, 1, 2, ...
+    flat = lattice.offset.reshape(-1)
+    _, first = np.unique(flat, return_index=True)
+    np.testing.assert_array_equal(np.argsort(first, kind="stable"), np.arange(lattice.n_vertices))
+    # the splat's table lists, for each vertex, exactly the points whose corner it is, in order
+    for vertex in (0, lattice.n_vertices // 2, lattice.n_vertices - 1):
+        listed = entries[starts[vertex] : starts[vertex + 1]]
+        np.testing.assert_array_equal(listed, np.flatnonzero((lattice.offset == vertex).any(axis=1)))
+    # neighbours are symmetric: b is a's first neighbour along an axis exactly when a is b's second
+    for axis in range(dp1):
+        first_side, second_side = lattice.neighbours[axis]
+        linked = np.flatnonzero(first_side < lattice.n_vertices)
+        np.testing.assert_array_equal(second_side[first_side[linked]], linked)

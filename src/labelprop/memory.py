@@ -22,6 +22,7 @@ except ImportError:  # a numpy without the switch: nothing to turn off
     def _set_madvise_hugepage(enabled: bool) -> bool:
         return False
 
+
 KEEP_BYTES = 1 << 30
 # the same setting as glibc tunables, for child processes (the Snakefile's jobs)
 MALLOC_TUNABLES = f"glibc.malloc.mmap_threshold={KEEP_BYTES}:glibc.malloc.trim_threshold={KEEP_BYTES}"

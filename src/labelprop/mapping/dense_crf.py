@@ -222,14 +222,14 @@ def dense_crf(
         return np.zeros(0, np.int64), np.zeros((0, n_labels), np.float32)
     order = morton_order(positions, float(crf.smoothness_theta_m))
     pairs = _weighted(sorted_features(positions, colors, order, crf), crf)
-    q_sorted = _lattice_mean_field(_gather_float32(np.asarray(unary), order), pairs, int(crf.iterations))
+    q_sorted = _lattice_mean_field(_gather_float32(np.asarray(unary, np.float64), order), pairs, int(crf.iterations))
     q = _scatter(q_sorted, order)
     return q.argmax(axis=1), q
 
 
 @njit(parallel=True, cache=True, nogil=True)
 def _gather_float32(values, order):
-    """values[order] as float32, in one pass."""
+    """values[order] (float64) as float32, in one pass."""
     out = np.empty((order.shape[0], values.shape[1]), np.float32)
     for i in prange(order.shape[0]):
         for c in range(values.shape[1]):
@@ -244,3 +244,11 @@ def _scatter(values, order):
     for i in prange(order.shape[0]):
         out[order[i]] = values[i]
     return out
+
+
+def compile_kernels() -> None:
+    """Run the CRF once on a tiny map, so numba compiles the lattice passes (about 20 s) and
+    caches them beside the sources: set-up does it once, instead of the first job or test."""
+    rng = np.random.default_rng(0)
+    positions, colors = rng.uniform(0, 1, (64, 3)), rng.uniform(0, 255, (64, 3))
+    dense_crf(rng.uniform(0, 1, (64, 3)), positions, colors, MappingCrfConfig())

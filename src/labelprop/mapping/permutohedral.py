@@ -2,15 +2,18 @@
 dense CRF's mean field, with the arithmetic of Kraehenbuehl's densecrf code (pydensecrf) and a
 different build.
 
-pydensecrf finds lattice vertices and their blur neighbours through a hash table, one random
-memory access per lookup, and runs every pass on one thread. Here each vertex key is packed into
-one int64 (remainder class in the top field, then the d reduced coordinates), the keys are
-sorted by a parallel radix sort, and since a neighbour's key is the vertex key plus a constant
-within a remainder class, each axis's neighbours come from one linear merge of sorted arrays.
-Splat, blur and slice then run in parallel over lattice vertices or points, each writing only
-its own rows: the result does not depend on the thread count. Splatting sums each vertex's
-contributions in point order, as pydensecrf does; marginals agree with pydensecrf's to float32
-rounding (tests/test_mapping.py).
+pydensecrf finds lattice vertices and their blur neighbours through one global hash table, a
+random memory access per lookup, and runs every pass on one thread. Here each vertex key is
+packed into one int64 (remainder class in the top field, then the d reduced coordinates). The
+points arrive in spatial order, so nearby points reach the same vertices: a small table per chunk
+of points catches most repeats, and only each vertex's first few sightings go to a parallel radix
+sort. Vertices are numbered in the order points first reach them (pydensecrf's order, and the one
+that keeps each pass's memory accesses close together). Since a neighbour's key is the vertex key
+plus a constant within a remainder class, each axis's neighbours come from one linear merge of the
+sorted keys. Splat, blur and slice then run in parallel over lattice vertices or points, each
+writing only its own rows: the result does not depend on the thread count. Splatting sums each
+vertex's contributions in point order, as pydensecrf does; marginals agree with pydensecrf's to
+float32 rounding (tests/test_permutohedral.py).
 
 Keys must fit 63 bits: d fields wide enough for the lattice's extent. A kernel too wide for that
 (e.g. positions over kilometres at a 20 cm width) returns None from `build_lattice`, and the
@@ -39,6 +42,12 @@ CHUNK = 4096
 
 KEY_BITS = 63
 """Usable bits of a packed vertex key (int64, sign bit unused)."""
+
+LOCAL_BITS = 14
+"""Slots of the per-chunk table that catches a vertex seen again by nearby points (2^14)."""
+
+DEDUPE_CHUNK = 8192
+"""Points per task of the first de-duplication (a fixed split: results do not depend on threads)."""
 
 
 @dataclass(frozen=True)
@@ -235,13 +244,6 @@ def radix_argsort(keys: np.ndarray) -> np.ndarray:
     return order
 
 
-LOCAL_BITS = 14
-"""Slots of the per-chunk table that catches a vertex seen again by nearby points (2^14)."""
-
-DEDUPE_CHUNK = 8192
-"""Points per task of the first de-duplication (a fixed split: results do not depend on threads)."""
-
-
 @njit(parallel=True, cache=True, nogil=True)
 def _first_sightings(keys, dp1):
     """For each corner entry, an earlier entry of the same key found by a small table of the keys
@@ -292,6 +294,7 @@ def _sightings(seen, counts, dp1):
 
 @njit(parallel=True, cache=True, nogil=True)
 def _gather_keys(keys, idx):
+    """keys[idx], in parallel."""
     out = np.empty(idx.shape[0], np.int64)
     for i in prange(idx.shape[0]):
         out[i] = keys[idx[i]]
@@ -300,7 +303,8 @@ def _gather_keys(keys, idx):
 
 @njit(parallel=True, cache=True, nogil=True)
 def _vertex_ids(sorted_sightings, starts, by_first, entries):
-    """new_id of each distinct key (first-seen order), and that id at every sighting entry."""
+    """The id of each distinct key (by_first: distinct keys in first-seen order), and that id at
+    each of its sighting entries."""
     m = by_first.shape[0]
     new_id = np.empty(m, np.int32)
     for j in prange(m):
@@ -314,38 +318,51 @@ def _vertex_ids(sorted_sightings, starts, by_first, entries):
 
 @njit(parallel=True, cache=True, nogil=True)
 def _offsets(seen, at_entry):
+    """Every entry's vertex id: the id at the sighting it was matched to."""
     out = np.empty(seen.shape[0], np.int32)
     for e in prange(seen.shape[0]):
         out[e] = at_entry[seen[e]]
     return out
 
 
-@njit(cache=True, nogil=True)
-def _contributions(offset, barycentric, m):
+@njit(parallel=True, cache=True, nogil=True)
+def _contributions(offset, barycentric, m, parts):
     """Each vertex's contributions (point, weight), vertices in id order and each vertex's in point
-    order: a counting sort of the corner entries by vertex."""
+    order: a counting sort of the corner entries by vertex. Each task owns a range of vertex ids
+    and scans every entry for its own, so any split gives the same tables."""
     entries = offset.shape[0]
     dp1 = barycentric.shape[1]
     flat = barycentric.reshape(-1)
     starts = np.zeros(m + 1, np.int64)
-    for e in range(entries):
-        starts[offset[e] + 1] += 1
+    for part in prange(parts):
+        lo, hi = part * m // parts, (part + 1) * m // parts
+        for e in range(entries):
+            v = offset[e]
+            if lo <= v < hi:
+                starts[v + 1] += 1
     for i in range(m):
         starts[i + 1] += starts[i]
-    cursor = starts[:-1].copy()
     entry_point = np.empty(entries, np.int32)
     entry_weight = np.empty(entries, np.float32)
-    for e in range(entries):
-        v = offset[e]
-        s = cursor[v]
-        entry_point[s] = e // dp1
-        entry_weight[s] = flat[e]
-        cursor[v] = s + 1
+    cursor = starts[:-1].copy()
+    for part in prange(parts):
+        lo, hi = part * m // parts, (part + 1) * m // parts
+        for e in range(entries):
+            v = offset[e]
+            if lo <= v < hi:
+                s = cursor[v]
+                entry_point[s] = e // dp1
+                entry_weight[s] = flat[e]
+                cursor[v] = s + 1
     return starts, entry_point, entry_weight
 
 
 @njit(parallel=True, cache=True, nogil=True)
 def _blur_neighbours(distinct, d, field_bits, new_id):
+    """Id of each vertex's two neighbours along each of the d+1 lattice axes (M if absent), rows
+    by vertex id. Neighbour 1 is the vertex plus (d, -1, ..., -1) with d on the axis, remainder
+    r-1; neighbour 2 its mirror, remainder r+1. Within one remainder class that is a constant key
+    offset, so over the sorted distinct keys the targets ascend and one forward walk finds them."""
     m = distinct.shape[0]
     out = np.empty((d + 1, 2, m), np.int32)
     top = np.int64(d * field_bits)
@@ -363,7 +380,7 @@ def _blur_neighbours(distinct, d, field_bits, new_id):
                 target = key - (np.int64(1) << top) + unit if r > 0 else key + (np.int64(d) << top) - (ones - unit)
             else:
                 target = key + (np.int64(1) << top) - unit if r < d else key - (np.int64(d) << top) + (ones - unit)
-            if i == 0 or (distinct[i - 1] >> top) != r:
+            if i == 0 or (distinct[i - 1] >> top) != r:  # a new remainder class: binary search
                 lo, hi = 0, m
                 while lo < hi:
                     mid = (lo + hi) // 2
@@ -380,10 +397,15 @@ def _blur_neighbours(distinct, d, field_bits, new_id):
 
 
 def build_lattice(features: np.ndarray) -> Lattice | None:
+    """Lattice of (N, d) float32 features already divided by the kernel widths, best in spatial
+    order (the dense CRF passes them in Morton order); None when the packed keys would not fit 63
+    bits or the corner entries int32."""
     features = np.ascontiguousarray(features, dtype=np.float32)
     n, d = features.shape
+    if n * (d + 1) > np.iinfo(np.int32).max:  # entries are numbered in int32
+        return None
     q0, rank, barycentric = _embed(features)
-    low = int(q0[:, :d].min()) - 2 if n else 0
+    low = int(q0[:, :d].min()) - 2 if n else 0  # margins keep a neighbour's field in range
     span = int(q0[:, :d].max()) + 2 - low if n else 1
     field_bits = max(1, span.bit_length())
     total_bits = d * field_bits + max(1, int(d).bit_length())
@@ -397,11 +419,13 @@ def build_lattice(features: np.ndarray) -> Lattice | None:
     del keys
     distinct, starts = _distinct(sorted_keys)
     sorted_sightings = sightings[order]
-    first = sorted_sightings[starts[:-1]]
-    by_first = radix_argsort(first.astype(np.int64))
+    # the sort is stable and sightings ascend, so a key's first sighting is its first entry
+    by_first = radix_argsort(sorted_sightings[starts[:-1]].astype(np.int64))
     new_id, at_entry = _vertex_ids(sorted_sightings, starts, by_first, seen.shape[0])
     offset = _offsets(seen, at_entry)
-    vertex_starts, entry_point, entry_weight = _contributions(offset, barycentric, len(distinct))
+    vertex_starts, entry_point, entry_weight = _contributions(
+        offset, barycentric, len(distinct), numba.get_num_threads()
+    )
     neighbours = _blur_neighbours(distinct, d, field_bits, new_id)
     return Lattice(
         d=d,
