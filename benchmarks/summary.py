@@ -59,7 +59,8 @@ def markdown(rows: list[dict], missing: list[str]) -> str:
         )
     text = (
         "\n".join(lines)
-        + "\n\nOne core, 640x480, CPU seconds of the benchmark process (`make bench`). "
+        + "\n\nOne core, 640x480, CPU seconds of the benchmark process (`make bench`), unless a row's note "
+        + "says otherwise. "
         + "Ratio: ours over the peer's time, or the peer's rate over ours for frames/s; "
         + "below 1 is better than the peer.\n"
     )

@@ -1,9 +1,9 @@
 """Fully connected CRF over the map's voxels (paper 2, equations 3, 5-7), Kraehenbuehl & Koltun's
 mean-field inference with permutohedral filtering: the model and arithmetic of pydensecrf's
 DenseCRF (Potts compatibility, symmetric normalisation), the filtering from
-`labelprop.mapping.permutohedral`, which builds its lattice by sorting and runs on every core.
-pydensecrf itself stays the reference the tests and the benchmark compare against, and the
-fallback for a map too large for packed lattice keys.
+`labelprop.mapping.permutohedral`, which runs on every core. pydensecrf itself stays the
+reference the tests and the benchmark compare against, and the fallback for a map too large for
+packed lattice keys.
 
 Pairwise = Potts compatibility times
     w1 exp(-|p_i - p_j|^2 / 2 theta_alpha^2 - |I_i - I_j|^2 / 2 theta_beta^2)   appearance
@@ -11,8 +11,9 @@ Pairwise = Potts compatibility times
 with p the voxel's 3D position (metres) and I its RGB colour (0..255).
 
 The voxels are filtered in Morton (Z-curve) order of their position: nearby points then share
-nearby memory, and splatting and slicing run from cache. The model is unchanged; only the
-float32 summation order of the filtering differs.
+nearby memory, the lattice's per-chunk table catches the vertices they share, and splatting and
+slicing run from cache. The model is unchanged; only the float32 summation order of the
+filtering differs.
 """
 
 from __future__ import annotations
@@ -57,6 +58,7 @@ def sorted_features(
 
 @njit(parallel=True, cache=True, nogil=True)
 def _scaled_features(positions, colors, order, centre, widths):
+    """See `sorted_features`; widths = (appearance position, appearance colour, smoothness position)."""
     n = order.shape[0]
     appearance = np.empty((n, 6), np.float32)
     smoothness = np.empty((n, 3), np.float32)
@@ -83,6 +85,7 @@ def _spread_bits(value):
 
 @njit(parallel=True, cache=True, nogil=True)
 def _morton_codes(positions, low, cell):
+    """Each point's Morton code over cubes of edge `cell` from the corner `low`."""
     n = positions.shape[0]
     top = (1 << MORTON_BITS) - 1
     codes = np.empty(n, np.int64)
@@ -113,6 +116,7 @@ def kernels(positions: np.ndarray, colors: np.ndarray, crf: MappingCrfConfig) ->
 
 
 def _weighted(features: tuple[np.ndarray, np.ndarray], crf: MappingCrfConfig) -> list[tuple[np.ndarray, float]]:
+    """(appearance, smoothness) features paired with their weights, those of weight 0 left out."""
     return [(f, weight) for f, weight in zip(features, kernel_weights(crf)) if weight > 0]
 
 
@@ -124,6 +128,7 @@ def pydensecrf_mean_field(
 
 
 def _pydensecrf(unary: np.ndarray, pairs: list[tuple[np.ndarray, float]], iterations: int) -> np.ndarray:
+    """pydensecrf's mean field on given kernels ((V, d) features, weight)."""
     n, n_labels = unary.shape
     model = dcrf.DenseCRF(n, n_labels)
     model.setUnaryEnergy(np.ascontiguousarray(unary.T, dtype=np.float32))
@@ -148,6 +153,7 @@ def _softmax_row(q, energy):
 
 @njit(parallel=True, cache=True, nogil=True)
 def _softmax(q, energy):
+    """Row-wise softmax of an (N, L) energy into q."""
     for p in prange(energy.shape[0]):
         _softmax_row(q[p], energy[p])
 
@@ -181,6 +187,7 @@ def mean_field(unary: np.ndarray, positions: np.ndarray, colors: np.ndarray, crf
 
 
 def _lattice_mean_field(unary: np.ndarray, pairs: list[tuple[np.ndarray, float]], iterations: int) -> np.ndarray:
+    """The mean field on our lattices (pydensecrf where a kernel has none); see `mean_field`."""
     n, n_labels = unary.shape
     with without_huge_page_advice():
         lattices = [build_lattice(features) for features, _ in pairs]
