@@ -9,7 +9,7 @@ from pathlib import Path
 
 # Jobs run side by side, one core each unless a rule declares more threads: keep numerical
 # libraries from starting a thread per core in every job. LABELPROP_THREADS=N gives every job N
-# OpenMP, BLAS (OpenBLAS, MKL) and OpenCV threads instead; tables do not depend on it
+# OpenMP, BLAS (OpenBLAS, MKL), OpenCV and numba (the dense CRF's lattice) threads instead; tables do not depend on it
 # (tests/test_reproducible.py). Values inherited from the shell are replaced, not kept. torch's
 # thread count is segnet.num_threads (a config key, in SegNet's params): SegNet's weights depend
 # on it, so it belongs to the experiment, not to the machine. Open3D sizes its own (oneTBB)
@@ -17,7 +17,7 @@ from pathlib import Path
 THREADS = os.environ.get("LABELPROP_THREADS", "").strip()
 if THREADS and not (THREADS.isdigit() and int(THREADS) > 0):
     raise ValueError(f"LABELPROP_THREADS must be a positive whole number of threads, found {THREADS!r}")
-for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OPENCV_FOR_THREADS_NUM"):
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OPENCV_FOR_THREADS_NUM", "NUMBA_NUM_THREADS"):
     os.environ[_var] = THREADS or "1"
 
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))

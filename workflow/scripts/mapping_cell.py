@@ -10,10 +10,8 @@ from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
 from labelprop.mapping.evidence import read_evidence
 from labelprop.mapping.labelling import label_voxels, voxel_accuracy
-from labelprop.mapping.permutohedral import set_threads
 
 with log_to(snakemake.log[0]) as log:
-    set_threads(snakemake.threads)  # the dense CRF's lattice passes; results do not depend on it
     fusion = snakemake.wildcards.fusion
     crf = None if fusion == "vote" else structured(MappingCrfConfig, snakemake.params.crf, "mapping.crf")
     evidence = read_evidence(snakemake.input[0])

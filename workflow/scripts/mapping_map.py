@@ -5,14 +5,12 @@ from labelprop.config.mapping import MappingConfig
 from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.mapping.permutohedral import set_threads
 from labelprop.mapping.run import map_sequence
 from labelprop.segmentation import poses_for_store, read_segments
 from labelprop.semantics import load_classifier
 from labelprop.semantics.sequence import read_features
 
 with log_to(snakemake.log[0]) as log:
-    set_threads(snakemake.threads)  # the dense CRF's lattice passes; results do not depend on it
     store = FrameStore(snakemake.input.store)
     metrics = map_sequence(
         store,

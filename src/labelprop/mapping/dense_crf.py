@@ -18,6 +18,8 @@ filtering differs.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import pydensecrf.densecrf as dcrf
 from numba import njit, prange
@@ -253,9 +255,12 @@ def _scatter(values, order):
     return out
 
 
+@functools.cache
 def compile_kernels() -> None:
-    """Run the CRF once on a tiny map, so numba compiles the lattice passes (about 20 s) and
-    caches them beside the sources: set-up does it once, instead of the first job or test."""
+    """Run the CRF once on a tiny map, once per process. Without numba's cache this compiles the
+    lattice passes (tens of seconds; set-up does it, and the machine code is cached beside the
+    sources); with it, it loads them, numba's start-up in a fresh process (under a second), which
+    `label_voxels` thus keeps out of the seconds it reports for the CRF."""
     rng = np.random.default_rng(0)
     positions, colors = rng.uniform(0, 1, (64, 3)), rng.uniform(0, 255, (64, 3))
     dense_crf(rng.uniform(0, 1, (64, 3)), positions, colors, MappingCrfConfig())

@@ -10,7 +10,7 @@ import time
 import numpy as np
 
 from labelprop.config.mapping import MappingCrfConfig
-from labelprop.mapping.dense_crf import dense_crf
+from labelprop.mapping.dense_crf import compile_kernels, dense_crf
 from labelprop.mapping.evidence import VoxelEvidence
 from labelprop.mapping.vote import geometric_mean_unary, majority_vote, safe_log
 
@@ -31,8 +31,8 @@ def unary_energy(evidence: VoxelEvidence, unary: str, probability_floor: float) 
 
 
 def label_voxels(evidence: VoxelEvidence, fusion: str, crf: MappingCrfConfig | None) -> tuple[np.ndarray, float]:
-    """(class ids (V,) = label + 1, seconds the dense CRF took; 0 for the vote, which reads no
-    `crf` settings and takes None)."""
+    """(class ids (V,) = label + 1, seconds the dense CRF took, numba's start-up in this process
+    left out; 0 for the vote, which reads no `crf` settings and takes None)."""
     if fusion == "vote":
         return majority_vote(evidence.votes) + 1, 0.0
     if not fusion.startswith("crf_"):
@@ -40,6 +40,7 @@ def label_voxels(evidence: VoxelEvidence, fusion: str, crf: MappingCrfConfig | N
     if crf is None:
         raise ValueError(f"fusion {fusion!r} needs the mapping.crf settings")
     unary = unary_energy(evidence, fusion[len("crf_") :], crf.probability_floor)
+    compile_kernels()
     start = time.perf_counter()
     labels, _ = dense_crf(unary, evidence.centroid, evidence.color, crf)
     return labels + 1, time.perf_counter() - start

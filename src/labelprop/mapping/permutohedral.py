@@ -538,8 +538,3 @@ def gaussian_filter(
     grid = splat_and_blur(lattice, values, buffers, scale)
     _slice(out, grid, lattice.offset, lattice.barycentric, slice_alpha(lattice), scale, np.float32(factor), base)
     return out
-
-
-def set_threads(threads: int) -> None:
-    """Threads the lattice passes use (at most the machine's cores); results do not depend on it."""
-    numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
