@@ -106,11 +106,6 @@ def morton_order(positions: np.ndarray, cell: float) -> np.ndarray:
     return radix_argsort(_morton_codes(positions, positions.min(axis=0), float(cell)))
 
 
-def kernel_weights(crf: MappingCrfConfig) -> list[float]:
-    """Potts weights of the appearance and smoothness kernels, pydensecrf's order."""
-    return [float(crf.appearance_weight), float(crf.smoothness_weight)]
-
-
 def kernels(positions: np.ndarray, colors: np.ndarray, crf: MappingCrfConfig) -> list[tuple[np.ndarray, float]]:
     """The pairwise kernels in pydensecrf's order, ((V, d) scaled features, Potts weight), those
     of weight 0 left out."""
@@ -118,8 +113,9 @@ def kernels(positions: np.ndarray, colors: np.ndarray, crf: MappingCrfConfig) ->
 
 
 def _weighted(features: tuple[np.ndarray, np.ndarray], crf: MappingCrfConfig) -> list[tuple[np.ndarray, float]]:
-    """(appearance, smoothness) features paired with their weights, those of weight 0 left out."""
-    return [(f, weight) for f, weight in zip(features, kernel_weights(crf)) if weight > 0]
+    """(appearance, smoothness) features paired with their Potts weights, those of weight 0 left out."""
+    weights = (float(crf.appearance_weight), float(crf.smoothness_weight))
+    return [(f, weight) for f, weight in zip(features, weights) if weight > 0]
 
 
 def pydensecrf_mean_field(

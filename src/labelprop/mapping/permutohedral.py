@@ -293,11 +293,11 @@ def _sightings(seen, counts, dp1):
 
 
 @njit(parallel=True, cache=True, nogil=True)
-def _gather_keys(keys, idx):
-    """keys[idx], in parallel."""
-    out = np.empty(idx.shape[0], np.int64)
-    for i in prange(idx.shape[0]):
-        out[i] = keys[idx[i]]
+def _gather(values, index):
+    """values[index] for 1-D arrays, in parallel."""
+    out = np.empty(index.shape[0], values.dtype)
+    for i in prange(index.shape[0]):
+        out[i] = values[index[i]]
     return out
 
 
@@ -314,15 +314,6 @@ def _vertex_ids(sorted_sightings, starts, by_first, entries):
         for s in range(starts[i], starts[i + 1]):
             at_entry[sorted_sightings[s]] = new_id[i]
     return new_id, at_entry
-
-
-@njit(parallel=True, cache=True, nogil=True)
-def _offsets(seen, at_entry):
-    """Every entry's vertex id: the id at the sighting it was matched to."""
-    out = np.empty(seen.shape[0], np.int32)
-    for e in prange(seen.shape[0]):
-        out[e] = at_entry[seen[e]]
-    return out
 
 
 @njit(parallel=True, cache=True, nogil=True)
@@ -415,14 +406,14 @@ def build_lattice(features: np.ndarray) -> Lattice | None:
     del q0, rank
     seen, counts = _first_sightings(keys, d + 1)
     sightings = _sightings(seen, counts, d + 1)
-    order, sorted_keys = _radix_argsort(_gather_keys(keys, sightings), total_bits)
+    order, sorted_keys = _radix_argsort(_gather(keys, sightings), total_bits)
     del keys
     distinct, starts = _distinct(sorted_keys)
     sorted_sightings = sightings[order]
     # the sort is stable and sightings ascend, so a key's first sighting is its first entry
     by_first = radix_argsort(sorted_sightings[starts[:-1]].astype(np.int64))
     new_id, at_entry = _vertex_ids(sorted_sightings, starts, by_first, seen.shape[0])
-    offset = _offsets(seen, at_entry)
+    offset = _gather(at_entry, seen)  # every entry's id: the id at the sighting it was matched to
     vertex_starts, entry_point, entry_weight = _contributions(
         offset, barycentric, len(distinct), numba.get_num_threads()
     )
@@ -475,17 +466,10 @@ def corner_sum(acc, grid, offset, barycentric, alpha, p):
 
 
 @njit(parallel=True, cache=True, nogil=True)
-def _slice(out, grid, offset, barycentric, alpha, scale, factor, base):
-    """out[point] = base[point] - factor * scale[point] * (alpha-weighted sum of its corners)."""
-    n = offset.shape[0]
-    width = out.shape[1]
-    for chunk in prange((n + CHUNK - 1) // CHUNK):
-        acc = np.empty(width, np.float32)
-        for p in range(chunk * CHUNK, min(n, (chunk + 1) * CHUNK)):
-            corner_sum(acc, grid, offset, barycentric, alpha, p)
-            g = scale[p]
-            for c in range(width):
-                out[p, c] = base[p, c] - factor * (acc[c] * g)
+def _slice(out, grid, offset, barycentric, alpha):
+    """out[point] = the alpha-weighted sum of its corners' blurred values."""
+    for p in prange(offset.shape[0]):
+        corner_sum(out[p], grid, offset, barycentric, alpha, p)
 
 
 class FilterBuffers:
@@ -520,21 +504,11 @@ def splat_and_blur(lattice: Lattice, values: np.ndarray, buffers: FilterBuffers,
     return grid
 
 
-def gaussian_filter(
-    lattice: Lattice,
-    values: np.ndarray,
-    out: np.ndarray,
-    buffers: FilterBuffers,
-    scale: np.ndarray | None = None,
-    factor: float = -1.0,
-    base: np.ndarray | None = None,
-) -> np.ndarray:
-    """out (N, width) = base - factor * scale * K(scale * values) for float32 values (N, width),
-    K the lattice's Gaussian (splat, blur, then slice scaled by alpha). With the defaults
-    out = K values."""
-    n = values.shape[0]
-    scale = np.ones(n, np.float32) if scale is None else scale
-    base = np.zeros_like(out) if base is None else base
-    grid = splat_and_blur(lattice, values, buffers, scale)
-    _slice(out, grid, lattice.offset, lattice.barycentric, slice_alpha(lattice), scale, np.float32(factor), base)
+def gaussian_filter(lattice: Lattice, values: np.ndarray, out: np.ndarray, buffers: FilterBuffers) -> np.ndarray:
+    """out (N, width) = K values for float32 values (N, width), K the lattice's Gaussian (splat,
+    blur, then slice scaled by alpha). The mean field folds its normalisation into the splat and
+    its slices into its update (labelprop.mapping.dense_crf); this plain form gives the
+    normalisation itself."""
+    grid = splat_and_blur(lattice, values, buffers, np.ones(values.shape[0], np.float32))
+    _slice(out, grid, lattice.offset, lattice.barycentric, slice_alpha(lattice))
     return out
