@@ -58,7 +58,7 @@ $(STAMP): environment.lock pyproject.toml $(TORCH_STAMP) | system-deps
 	@$(MAKE) -s --no-print-directory torch-check TORCH_BUILD=$(TORCH_BUILD) BIN=$(BIN)
 	$(BIN)/pip check
 	@echo "compiling the dense CRF's lattice passes (numba, cached beside the sources)"
-	$(BIN)/python -c "from labelprop.mapping.dense_crf import compile_kernels; compile_kernels()"
+	$(BIN)/python -c "from labelprop.crf.dense_crf import compile_kernels; compile_kernels()"
 	rm -f $(VENV)/.torch-build-cuda
 	$(if $(filter cuda,$(TORCH_BUILD)),touch $(VENV)/.torch-build-cuda)
 	touch $(STAMP)
@@ -119,7 +119,7 @@ reproduce-mapping-ablation: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) mapping_ablation --config 'overrides=["experiment=mapping_ablation"]'
 
 # Paper 2 on ground-truth poses and in the consecutive-frame regime, each in its own folder;
-# make docs sets them beside the default run (labelprop.mapping_comparison).
+# make docs sets them beside the default run (labelprop.studies.mapping_comparison).
 .PHONY: reproduce-mapping-conditions
 reproduce-mapping-conditions: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=mapping_gt_poses"]'
@@ -154,47 +154,47 @@ endef
 export SUITE_TIME_PY
 
 # Every generated block of the README and docs/ (between <!-- <name>:begin --> and <!-- <name>:end -->),
-# from the run in RESULTS (default results/): the README's headline block (labelprop.front_page),
+# from the run in RESULTS (default results/): the README's headline block (labelprop.reporting.front_page),
 # docs/results.md from results/summary.md, the stage pages' readings of Table II and III, and, when
 # their runs exist, the clean-world, robustness, annotation-budget and paper-2 blocks; also the
 # configuration reference docs/config.md from the schemas.
 docs: setup
 	$(BIN)/python -m labelprop.config.describe --page > docs/config.md.tmp && mv docs/config.md.tmp docs/config.md
-	$(BIN)/python -m labelprop.front_page --results $(RESULTS) --out $(RESULTS)/front_page.md
-	$(BIN)/python -m labelprop.docs_block --block headline --summary $(RESULTS)/front_page.md --readme README.md
-	$(BIN)/python -m labelprop.docs_block --summary $(RESULTS)/summary.md --readme docs/results.md
-	$(BIN)/python -m labelprop.docs_block --block table2 --summary $(RESULTS)/tables/propagation_table2_reading.md --readme docs/propagation.md
-	$(BIN)/python -m labelprop.docs_block --block table3 --summary $(RESULTS)/tables/propagation_table3_reading.md --readme docs/segnet.md
+	$(BIN)/python -m labelprop.reporting.front_page --results $(RESULTS) --out $(RESULTS)/front_page.md
+	$(BIN)/python -m labelprop.reporting.docs_block --block headline --summary $(RESULTS)/front_page.md --readme README.md
+	$(BIN)/python -m labelprop.reporting.docs_block --summary $(RESULTS)/summary.md --readme docs/results.md
+	$(BIN)/python -m labelprop.reporting.docs_block --block table2 --summary $(RESULTS)/tables/propagation_table2_reading.md --readme docs/propagation.md
+	$(BIN)/python -m labelprop.reporting.docs_block --block table3 --summary $(RESULTS)/tables/propagation_table3_reading.md --readme docs/segnet.md
 	@if [ -f build/test_suite.md ]; then \
-	  $(BIN)/python -m labelprop.docs_block --block test_time --summary build/test_suite.md --readme README.md; \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block test_time --summary build/test_suite.md --readme README.md; \
 	else echo "no build/test_suite.md yet: make test fills the README's test-time line"; fi
 	@if [ -f results_clean/tables/propagation_table2.csv ]; then \
-	  $(BIN)/python -m labelprop.world_comparison --clean results_clean --realistic $(RESULTS) --out $(RESULTS)/world_comparison.md \
-	  && $(BIN)/python -m labelprop.docs_block --block worlds --summary $(RESULTS)/world_comparison.md --readme docs/results.md; \
+	  $(BIN)/python -m labelprop.studies.world_comparison --clean results_clean --realistic $(RESULTS) --out $(RESULTS)/world_comparison.md \
+	  && $(BIN)/python -m labelprop.reporting.docs_block --block worlds --summary $(RESULTS)/world_comparison.md --readme docs/results.md; \
 	else echo "no results_clean/ yet: make reproduce-clean fills docs/results.md's clean-vs-realistic block"; fi
 	@if [ -f results_robustness/tables/robustness.md ]; then \
-	  $(BIN)/python -m labelprop.docs_block --block robustness --summary results_robustness/tables/robustness.md --readme docs/robustness.md; \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block robustness --summary results_robustness/tables/robustness.md --readme docs/robustness.md; \
 	else echo "no results_robustness/ yet: make reproduce-robustness fills docs/robustness.md's table"; fi
 	@if [ -f results_annotation_budget/tables/annotation_budget.md ]; then \
-	  $(BIN)/python -m labelprop.docs_block --block annotation_budget --summary results_annotation_budget/tables/annotation_budget.md --readme docs/annotation_budget.md; \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block annotation_budget --summary results_annotation_budget/tables/annotation_budget.md --readme docs/annotation_budget.md; \
 	else echo "no results_annotation_budget/ yet: make reproduce-annotation-budget fills docs/annotation_budget.md's table"; fi
 	@if [ -f $(MAPPING_GT_POSES)/tables/mapping_table3.csv ] && [ -f $(MAPPING_CONSECUTIVE)/tables/mapping_table3.csv ]; then \
-	  $(BIN)/python -m labelprop.mapping_comparison --run "default=$(RESULTS)" --run "ground-truth poses=$(MAPPING_GT_POSES)" \
+	  $(BIN)/python -m labelprop.studies.mapping_comparison --run "default=$(RESULTS)" --run "ground-truth poses=$(MAPPING_GT_POSES)" \
 	    --run "consecutive frames=$(MAPPING_CONSECUTIVE)" --out $(RESULTS)/mapping_comparison.md \
-	  && $(BIN)/python -m labelprop.docs_block --block mapping_runs --summary $(RESULTS)/mapping_comparison.md --readme docs/mapping.md; \
+	  && $(BIN)/python -m labelprop.reporting.docs_block --block mapping_runs --summary $(RESULTS)/mapping_comparison.md --readme docs/mapping.md; \
 	else echo "no results_mapping_gt_poses/ or results_mapping_consecutive/ yet: make reproduce-mapping-conditions fills docs/mapping.md's paper-2 conditions block"; fi
 	@if [ -f $(RESULTS)/tables/mapping_table3_ablation_reading.md ]; then \
-	  $(BIN)/python -m labelprop.docs_block --block mapping_ablation --summary $(RESULTS)/tables/mapping_table3_ablation_reading.md --readme docs/mapping_ablation.md \
-	  && $(BIN)/python -m labelprop.docs_block --block mapping_ablation_table --summary $(RESULTS)/tables/mapping_table3_ablation.md --readme docs/mapping_ablation.md \
-	  && $(BIN)/python -m labelprop.docs_block --block mapping_ablation --summary $(RESULTS)/tables/mapping_table3_ablation_reading.md --readme docs/mapping.md; \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block mapping_ablation --summary $(RESULTS)/tables/mapping_table3_ablation_reading.md --readme docs/mapping_ablation.md \
+	  && $(BIN)/python -m labelprop.reporting.docs_block --block mapping_ablation_table --summary $(RESULTS)/tables/mapping_table3_ablation.md --readme docs/mapping_ablation.md \
+	  && $(BIN)/python -m labelprop.reporting.docs_block --block mapping_ablation --summary $(RESULTS)/tables/mapping_table3_ablation_reading.md --readme docs/mapping.md; \
 	else echo "no $(RESULTS)/tables/mapping_table3_ablation_reading.md yet: make reproduce-mapping-ablation fills docs/mapping_ablation.md and docs/mapping.md's ablation block"; fi
 	@if [ -f benchmarks/out/summary.md ]; then \
-	  $(BIN)/python -m labelprop.docs_block --block bench --summary benchmarks/out/summary.md --readme docs/speed.md; \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block bench --summary benchmarks/out/summary.md --readme docs/speed.md; \
 	else echo "no benchmarks/out/summary.md yet: make bench fills the benchmark tables"; fi
 	@if [ -f $(RESULTS)/benchmarks/speed.md ]; then \
-	  $(BIN)/python -m labelprop.docs_block --block speed --summary $(RESULTS)/benchmarks/speed.md --readme docs/speed.md \
-	  && $(BIN)/python -m labelprop.docs_block --block runtime --summary $(RESULTS)/benchmarks/speed_summary.md --readme README.md \
-	  && $(BIN)/python -m labelprop.docs_block --block runtime --summary $(RESULTS)/benchmarks/speed_summary.md --readme docs/running.md; \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block speed --summary $(RESULTS)/benchmarks/speed.md --readme docs/speed.md \
+	  && $(BIN)/python -m labelprop.reporting.docs_block --block runtime --summary $(RESULTS)/benchmarks/speed_summary.md --readme README.md \
+	  && $(BIN)/python -m labelprop.reporting.docs_block --block runtime --summary $(RESULTS)/benchmarks/speed_summary.md --readme docs/running.md; \
 	else echo "no $(RESULTS)/benchmarks/speed.md yet: make reproduce fills docs/speed.md's run table"; fi
 
 # Every stage's benchmark, then one summary of each against its peer library (benchmarks/out/summary.md).

@@ -23,6 +23,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "OPEN
 sys.path.insert(0, str(Path(workflow.basedir) / "src"))
 
 from labelprop.config import compose_config
+from labelprop.datasets.synthetic.settings import check_synthetic_config
 from labelprop.memory import with_malloc_tunables
 
 # Every job keeps freed memory for reuse instead of page-faulting its per-frame arrays in afresh
@@ -53,6 +54,7 @@ check_command_line_config(config)
 _overrides = config.get("overrides", [])
 OVERRIDES = [_overrides] if isinstance(_overrides, str) else list(_overrides)
 CFG = compose_config(OVERRIDES, config_dir=Path(workflow.basedir) / "config")
+check_synthetic_config(CFG)  # the renderer's settings, before any job
 
 
 include: "workflow/rules/common.smk"

@@ -30,8 +30,8 @@ import numpy as np  # noqa: E402
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.config.mapping import MappingConfig, MappingCrfConfig  # noqa: E402
 from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
+from labelprop.crf.dense_crf import dense_crf, pydensecrf_mean_field  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
-from labelprop.mapping.dense_crf import dense_crf, pydensecrf_mean_field  # noqa: E402
 from labelprop.mapping.frames import estimate_up, sample_points  # noqa: E402
 from labelprop.mapping.fusion import fuse_frames  # noqa: E402
 from labelprop.semantics.features import segment_features  # noqa: E402

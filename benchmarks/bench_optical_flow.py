@@ -22,11 +22,11 @@ from labelprop.config.structured import structured  # noqa: E402
 from labelprop.config.superpixels import SuperpixelsConfig  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
+from labelprop.propagation.config_groups import method_settings  # noqa: E402
 from labelprop.propagation.decode import decode_labels  # noqa: E402
 from labelprop.propagation.flow import dense_flow, to_gray  # noqa: E402
 from labelprop.propagation.histograms import superpixel_histograms  # noqa: E402
 from labelprop.propagation.optical_flow import transfer_scores  # noqa: E402
-from labelprop.propagation.settings import method_settings  # noqa: E402
 from labelprop.superpixels import compute_superpixels  # noqa: E402
 
 cv2.setNumThreads(1)

@@ -33,8 +33,8 @@ from labelprop.datasets.sevenscenes import read_depth, read_pose  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.io import read_color  # noqa: E402
 from labelprop.poses.chain import anchor_trajectory, chain_trajectory, make_frame  # noqa: E402
-from labelprop.poses.stage import make_estimator  # noqa: E402
-from labelprop.poses.trajectory import trajectory_error  # noqa: E402
+from labelprop.poses.estimate import make_estimator  # noqa: E402
+from labelprop.poses.trajectory_error import trajectory_error  # noqa: E402
 from labelprop.shared_data import REDKITCHEN, SharedDataMissing, find_shared_data, shared_data_root  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))

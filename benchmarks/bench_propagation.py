@@ -26,6 +26,7 @@ from labelprop.config.superpixels import SuperpixelsConfig  # noqa: E402
 from labelprop.crf import alpha_expansion, potts_energy  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
+from labelprop.propagation.config_groups import method_settings  # noqa: E402
 from labelprop.propagation.decode import grid_problem  # noqa: E402
 from labelprop.propagation.floors import FLOOR_METHODS, floor_sources  # noqa: E402
 from labelprop.propagation.keyframes import propagation_sources  # noqa: E402
@@ -35,8 +36,7 @@ from labelprop.propagation.projection import (  # noqa: E402
     project_votes,
     votes_fractions,  # noqa: E402
 )
-from labelprop.propagation.run import PROJECTION_METHODS, decode_frame  # noqa: E402
-from labelprop.propagation.settings import method_settings  # noqa: E402
+from labelprop.propagation.propagate import PROJECTION_METHODS, decode_frame  # noqa: E402
 from labelprop.propagation.votes import average_scores  # noqa: E402
 from labelprop.superpixels import compute_superpixels  # noqa: E402
 

@@ -1,4 +1,4 @@
-"""The annotation budget curve (labelprop.suggest.budget, budget_table): keyframe choices, the
+"""The annotation budget curve (labelprop.studies.annotation_budget, budget_table): keyframe choices, the
 scoring of the labelled video on a tiny synthetic sequence, and the table's reading of how
 many keyframes uniform spacing needs for the same mean IoU."""
 
@@ -10,12 +10,12 @@ import pytest
 
 from conftest import smoke_config
 from labelprop.classes import ClassSet
-from labelprop.propagation.settings import method_settings
-from labelprop.suggest.budget import AnnotatedFrames, budget_points, keyframe_choices, uniform_keyframes
-from labelprop.suggest.budget_files import read_points, write_points
-from labelprop.suggest.budget_table import budget_records, budget_table, reading, uniform_need
+from labelprop.propagation.config_groups import method_settings
+from labelprop.studies.annotation_budget import AnnotatedFrames, budget_points, keyframe_choices, uniform_keyframes
+from labelprop.studies.annotation_budget_files import read_points, write_points
+from labelprop.studies.annotation_budget_table import budget_records, budget_table, reading, uniform_need
 from labelprop.superpixels import read_superpixels
-from labelprop.superpixels.run import segment_sequence
+from labelprop.superpixels.segment_sequence import segment_sequence
 
 
 def test_uniform_keyframes_sit_in_the_middle_of_equal_shares():

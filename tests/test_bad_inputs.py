@@ -192,7 +192,7 @@ def store_fewer_poses(tmp):
     return Bad(FrameStore(tmp / "seq").poses_gt, poses, ("2 poses for 3 frames",))
 
 
-@case("repeated timestamp in a pose file (TUM groundtruth.txt)", "labelprop.io.poses.read_tum_poses")
+@case("repeated timestamp in a pose file (TUM groundtruth.txt)", "labelprop.io.tum_trajectory.read_tum_poses")
 def pose_timestamp_repeats(tmp):
     source = tum_source(tmp)
     gt = source / "groundtruth.txt"
@@ -232,7 +232,7 @@ def store_timestamps_repeat(tmp):
     return Bad(lambda: FrameStore(tmp / "seq"), meta, ("increase strictly",))
 
 
-@case("NaN in a pose file", "labelprop.io.poses.read_tum_poses", new=False)
+@case("NaN in a pose file", "labelprop.io.tum_trajectory.read_tum_poses", new=False)
 def pose_nan(tmp):
     write_store(tmp / "seq")
     poses = tmp / "seq" / "poses_gt.txt"
@@ -345,7 +345,7 @@ def labelme_polygon_two_points(tmp):
     )
 
 
-@case("LabelMe polygon outside the image", "labelprop.datasets.labelme_polygons.rasterise", new=False)
+@case("LabelMe polygon outside the image", "labelprop.labelme.polygons.rasterise", new=False)
 def labelme_polygon_outside(tmp):
     path = write_json(tmp / "000001.json", [{"label": "wall", "points": [[0, 0], [500, 0], [5, 5]]}])
     return Bad(lambda: read_labelme(path, PAPER1, (160, 120)), path, ("outside the 160x120 image",))
@@ -359,7 +359,7 @@ def labelme_other_size(tmp):
 
 @case(
     "unknown object name (SUN3D annotation, unknown_names=error)",
-    "labelprop.datasets.labelme_polygons.class_ids",
+    "labelprop.labelme.polygons.class_ids",
     new=False,
 )
 def unknown_object_name(tmp):

@@ -22,7 +22,7 @@ from labelprop.calibration.table import MethodCounts, calibration_table
 from labelprop.classes import ClassSet
 from labelprop.figures.calibration import AFTER, BEFORE, reliability_figure
 from labelprop.figures.common import read_figure
-from labelprop.propagation.settings import method_settings
+from labelprop.propagation.config_groups import method_settings
 from labelprop.split import split_keyframes
 
 

@@ -9,8 +9,8 @@ import shutil
 import numpy as np
 import pytest
 
+from labelprop.classes import load_class_set
 from labelprop.cli.__main__ import main, parser
-from labelprop.datasets.__main__ import load_class_set
 from labelprop.io import FrameStore
 from labelprop.labelme import read_labelme
 from test_folder_format import folder_from_sample, folder_from_sevenscenes, shared
@@ -96,7 +96,7 @@ def test_reingest_keeps_imported_annotations(redkitchen, tmp_path):
     from labelprop.cli.project import Project
     from labelprop.cli.run import import_annotations
     from labelprop.datasets.ingest import ingest_sequence
-    from labelprop.suggest.labelme_files import write_stubs
+    from labelprop.labelme.annotation_folder import write_stubs
 
     source = folder_from_sevenscenes(redkitchen, tmp_path / "rec", 4)
     assert main(["-C", str(tmp_path), "ingest", "folder", str(source), "kitchen"]) == 0
@@ -119,7 +119,7 @@ def test_reingest_keeps_imported_annotations(redkitchen, tmp_path):
 def test_run_gives_a_project_ingested_as_one_link_its_annotations_folder(redkitchen, tmp_path):
     from labelprop.cli.project import Project
     from labelprop.cli.run import import_annotations
-    from labelprop.suggest.labelme_files import write_stubs
+    from labelprop.labelme.annotation_folder import write_stubs
 
     source = folder_from_sevenscenes(redkitchen, tmp_path / "rec", 3)
     assert main(["-C", str(tmp_path), "ingest", "folder", str(source), "kitchen"]) == 0

@@ -58,7 +58,7 @@ def test_a_methods_groups_arrive_whole_frozen_and_with_its_variants_values():
     import dataclasses
 
     from labelprop.config.propagation import CrfConfig, OpticalFlowConfig
-    from labelprop.propagation.settings import GROUPS_READ, method_groups, method_settings
+    from labelprop.propagation.config_groups import GROUPS_READ, method_groups, method_settings
 
     config = compose_config(["crf.band_px=7", "optical_flow.dis_preset=fast"])
     groups = method_groups(config, "optical_flow", {"flow": "farneback", "potts": 4.0, "superpixels": "planes"})

@@ -14,7 +14,7 @@ from labelprop.datasets.ingest import convert, ingest_sequence
 from labelprop.datasets.real import ReadOptions
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
-from labelprop.io.poses import pose_to_tum
+from labelprop.io.tum_trajectory import pose_to_tum
 from nyu_files import write_labeled_mat
 
 W, H, N = 32, 24, 4

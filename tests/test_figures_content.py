@@ -18,7 +18,7 @@ from labelprop.classes import ClassSet
 from labelprop.config.mapping import MappingConfig, MappingFigureConfig
 from labelprop.figures.common import read_figure
 from labelprop.figures.fig5 import Reappearance, fig5_strip
-from labelprop.figures.frames import instance_colors
+from labelprop.figures.input_frames import instance_colors
 from labelprop.figures.maps import look_at, map_figure
 from labelprop.figures.propagation import propagation_figure
 from labelprop.figures.segmentation import segmentation_figure

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from labelprop.datasets.__main__ import load_class_set
+from labelprop.classes import load_class_set
 from labelprop.datasets.ingest import convert
 from labelprop.datasets.real import ReadOptions
 from labelprop.datasets.sevenscenes import read_pose

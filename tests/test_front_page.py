@@ -10,8 +10,8 @@ import sys
 import pytest
 
 from conftest import REPO
-from labelprop import docs_block, front_page
 from labelprop.errors import InputError
+from labelprop.reporting import docs_block, front_page
 
 README_MAX_LINES = 200
 LINK = re.compile(r"\]\(([^)\s]+)\)")
@@ -75,6 +75,8 @@ def test_front_page_says_what_is_missing(tmp_path):
     with pytest.raises(InputError, match="none of the papers' tables"):
         front_page.front_page(tmp_path)
     result = subprocess.run(
-        [sys.executable, "-m", "labelprop.front_page", "--results", str(tmp_path)], capture_output=True, text=True
+        [sys.executable, "-m", "labelprop.reporting.front_page", "--results", str(tmp_path)],
+        capture_output=True,
+        text=True,
     )
     assert result.returncode == 2 and "none of the papers' tables" in result.stderr

@@ -55,7 +55,7 @@ def test_without_simplification_the_round_trip_is_exact():
     labels = synthetic_frame()
     labels[100:102, 150:152] = CLASSES.id_of("wall")
     shapes = trace_shapes(labels, CLASSES.names, min_area_px=1, tolerance_px=0)
-    from labelprop.datasets.labelme_polygons import Polygon, class_ids, rasterise
+    from labelprop.labelme.polygons import Polygon, class_ids, rasterise
 
     polygons = [Polygon(s["label"], np.array(s["points"])) for s in shapes]
     back = rasterise(polygons, class_ids([p.name for p in polygons], CLASSES), 160, 120)

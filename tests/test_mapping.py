@@ -12,14 +12,14 @@ import pytest
 
 from labelprop.config.mapping import MappingConfig, MappingCrfConfig, MappingFeaturesConfig
 from labelprop.config.structured import structured
+from labelprop.crf.dense_crf import _spread_bits, dense_crf, morton_order, pydensecrf_mean_field
 from labelprop.errors import InputError
 from labelprop.evaluation.mapping_table2 import class_precision, pixel_accuracy, table2
 from labelprop.evaluation.mapping_table3 import claim, table3
 from labelprop.figures.maps import look_at, render_points
 from labelprop.geometry import Intrinsics
-from labelprop.mapping.dense_crf import _spread_bits, dense_crf, morton_order, pydensecrf_mean_field
-from labelprop.mapping.export import read_labelled_ply, read_map_arrays, write_labelled_ply, write_map_arrays
 from labelprop.mapping.fusion import FusedPixels, fuse_frames, pack_keys, unpack_keys
+from labelprop.mapping.map_files import read_labelled_ply, read_map_arrays, write_labelled_ply, write_map_arrays
 from labelprop.mapping.vote import geometric_mean_unary, majority_vote, safe_log
 
 CRF = MappingCrfConfig(iterations=10)
@@ -227,11 +227,11 @@ def test_short_run_on_synthetic_store(synthetic_store, tmp_path):
     """Segmentation -> features -> keyframe SVM -> both maps, on the shared 10-frame store."""
     from labelprop.classes import ClassSet
     from labelprop.config import compose_config
-    from labelprop.mapping.run import map_sequence
+    from labelprop.mapping.map_scene import map_sequence
     from labelprop.segmentation import segment_sequence
     from labelprop.semantics import train_classifier
     from labelprop.semantics.sequence import sequence_features
-    from labelprop.semantics.training import training_set
+    from labelprop.semantics.training_sets import training_set
 
     config = compose_config(["experiment=smoke"])
     classes = ClassSet.from_dict(config["classes"]["propagation"])

@@ -5,8 +5,8 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from labelprop.mapping_comparison import comparison_frame, comparison_markdown, main
-from labelprop.world_comparison import ComparisonError
+from labelprop.studies.mapping_comparison import comparison_frame, comparison_markdown, main
+from labelprop.studies.world_comparison import ComparisonError
 
 
 def write_run(root, ours: float, mapped: float):

@@ -119,8 +119,8 @@ def test_held_out_confusion_counts_every_test_pixel_once(room_set):
     classifier = train_classifier(data.train_features, data.train_labels, len(classes) - 1, params)
     confusion = held_out_confusion(classifier, data)
     # brute force: paint each test image with its segments' predictions and count pixels
-    from labelprop.datasets.labelme_polygons import class_ids
     from labelprop.datasets.nyu import LabeledMat
+    from labelprop.labelme.polygons import class_ids
 
     mat = LabeledMat(folder / "nyu_depth_v2_labeled.mat")
     table = mat.class_table(class_ids(mat.names, classes))

@@ -20,13 +20,13 @@ from labelprop.propagation import (
     parse_optical_flow_variant,
     propagate_optical_flow,
 )
+from labelprop.propagation.config_groups import method_settings
 from labelprop.propagation.flow import dense_flow, flow_targets, to_gray
 from labelprop.propagation.histograms import chi2_distance, chi2_similarity, superpixel_histograms
 from labelprop.propagation.optical_flow import flow_order, flow_scores, flowed_candidates, transfer_scores
-from labelprop.propagation.settings import method_settings
 from labelprop.split import split_keyframes
 from labelprop.superpixels import read_superpixels, write_superpixels
-from labelprop.superpixels.run import segment_sequence
+from labelprop.superpixels.segment_sequence import segment_sequence
 
 FLOW = OpticalFlowConfig(flow="dis", dis_preset="medium", hsv_bins=[8, 4, 4], combine="sum")
 CRF = CrfConfig(potts=2.5, no_evidence="crf", max_cycles=2, band_px=3)

@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from labelprop.config.mapping import MappingCrfConfig
-from labelprop.mapping.dense_crf import crf_features, mean_field, pydensecrf_mean_field
-from labelprop.mapping.permutohedral import DEDUPE_CHUNK, FilterBuffers, build_lattice, gaussian_filter, radix_argsort
+from labelprop.crf.dense_crf import crf_features, mean_field, pydensecrf_mean_field
+from labelprop.crf.permutohedral import DEDUPE_CHUNK, FilterBuffers, build_lattice, gaussian_filter, radix_argsort
 
 CRF = MappingCrfConfig()
 

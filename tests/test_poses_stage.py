@@ -14,7 +14,7 @@ from labelprop.config.poses import OdometryConfig
 from labelprop.errors import InputError
 from labelprop.io import read_tum_poses, write_tum_poses
 from labelprop.poses import estimate_frames, estimate_store, trajectory_error, write_result
-from labelprop.poses.report import poses_table, sequence_errors, write_errors
+from labelprop.poses.error_table import poses_table, sequence_errors, write_errors
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -23,11 +23,11 @@ from labelprop.propagation import (
     propagate_projection,
     propagation_sources,
 )
+from labelprop.propagation.config_groups import method_settings
 from labelprop.propagation.projection import LabelledCloud, keyframe_cloud, keyframe_fractions, project_votes
-from labelprop.propagation.settings import method_settings
 from labelprop.split import split_keyframes
 from labelprop.superpixels import read_superpixels
-from labelprop.superpixels.run import segment_sequence
+from labelprop.superpixels.segment_sequence import segment_sequence
 
 INTR = Intrinsics(8, 6, 4.0, 4.0, 3.5, 2.5)
 PROJECTION = ProjectionConfig(occlusion="depth", depth_tolerance_m=0.05, depth_tolerance_rel=0.03)

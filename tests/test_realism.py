@@ -1,4 +1,4 @@
-"""Sensor statistics (labelprop.datasets.realism): known answers on tiny stores built here, the
+"""Sensor statistics (labelprop.realism.statistics): known answers on tiny stores built here, the
 real 7-Scenes reference in config/realism/, and the frames figure beside real frames."""
 
 from __future__ import annotations
@@ -13,9 +13,11 @@ import pytest
 import yaml
 
 from labelprop.classes import ClassSet
-from labelprop.datasets import realism
 from labelprop.errors import InputError
 from labelprop.io import FrameStoreWriter, SequenceMeta
+from labelprop.realism import __main__ as realism_cli
+from labelprop.realism import comparison
+from labelprop.realism import statistics as realism
 
 REPO = Path(__file__).resolve().parents[1]
 REFERENCE = REPO / "config" / "realism" / "reference.yaml"
@@ -154,7 +156,7 @@ def test_store_without_depth_stops_naming_it_and_writes_nothing(tmp_path, blank,
     with pytest.raises(InputError, match=re.escape(str(bad))):
         realism.measure_path(bad)
     out = tmp_path / "stats.json"
-    assert realism.main([str(good), str(bad), "--json", str(out)]) == 2
+    assert realism_cli.main([str(good), str(bad), "--json", str(out)]) == 2
     assert not out.exists()
     captured = capsys.readouterr()
     assert str(bad) in captured.err and captured.out == ""
@@ -163,7 +165,7 @@ def test_store_without_depth_stops_naming_it_and_writes_nothing(tmp_path, blank,
 def test_command_prints_a_table_and_writes_json(tmp_path, capsys):
     store = write_store(tmp_path / "one", [np.full((H, W), 2000)] * 3)
     out = tmp_path / "stats.json"
-    assert realism.main([str(store), "--frames", "2", "--json", str(out)]) == 0
+    assert realism_cli.main([str(store), "--frames", "2", "--json", str(out)]) == 0
     printed = capsys.readouterr().out
     assert all(name in printed for name in realism.STATISTICS)
     record = yaml.safe_load(out.read_text())[0]
@@ -220,7 +222,7 @@ def test_real_sevenscenes_statistics_match_the_reference(shared_data):
 
 
 def test_frames_figure_panels_show_the_data_and_class_colours(tmp_path, synthetic_store, monkeypatch):
-    from labelprop.figures.frames import frame_panels, frames_figure
+    from labelprop.figures.input_frames import frame_panels, frames_figure
 
     monkeypatch.setenv("LABELPROP_SHARED_DATA", str(tmp_path / "nowhere"))
     config = yaml.safe_load((REPO / "config" / "classes" / "paper1.yaml").read_text())
@@ -241,7 +243,7 @@ def test_frames_figure_panels_show_the_data_and_class_colours(tmp_path, syntheti
 
 
 def test_frames_figure_puts_real_frames_beside_synthetic_ones(shared_data, synthetic_store, monkeypatch):
-    from labelprop.figures.frames import frame_panels
+    from labelprop.figures.input_frames import frame_panels
 
     if not (shared_data / "7scenes-redkitchen" / "data").is_dir():
         pytest.skip("real 7-Scenes frames not found")
@@ -257,7 +259,7 @@ def test_frames_figure_puts_real_frames_beside_synthetic_ones(shared_data, synth
 
 def test_comparison_table_verdicts_notes_and_identical_bytes(tmp_path):
     from labelprop.config import compose_config
-    from labelprop.tables import write_table
+    from labelprop.io.tables import write_table
 
     config = compose_config(["experiment=smoke"])["realism"]
     reference = config["reference"]
@@ -269,7 +271,7 @@ def test_comparison_table_verdicts_notes_and_identical_bytes(tmp_path):
         return realism.SensorStatistics(name, name, 3, 3, values, reasons or {})
 
     synthetic = [stats("a", 1.1), stats("b", 1.3, {"seconds_between_keyframes": "1 annotated keyframes (need two)"})]
-    table, notes = realism.comparison_table(synthetic, [stats("clean", 2.0)], config, (160, 120))
+    table, notes = comparison.comparison_table(synthetic, [stats("clean", 2.0)], config, (160, 120))
     assert list(table.columns) == [
         "statistic",
         "real_reference",
@@ -282,14 +284,14 @@ def test_comparison_table_verdicts_notes_and_identical_bytes(tmp_path):
     assert row["ratio"] == pytest.approx(1.2) and row["within_tolerance"] == "yes"
     assert table.set_index("statistic").loc["seconds_between_keyframes", "ratio"] == pytest.approx(1.1)
     assert "Outside tolerance" not in notes and "is NaN (1 annotated keyframes" in notes and "160x120" in notes
-    _, far_notes = realism.comparison_table([stats("a", 1.5)], [stats("clean", 1.0)], config)
+    _, far_notes = comparison.comparison_table([stats("a", 1.5)], [stats("clean", 1.0)], config)
     assert far_notes.count("above the +/-25% tolerance") == len(realism.STATISTICS)
     # a statistic outside tolerance carries its known reason from the config, the others none
     assert far_notes.count("Why: ") == len(config["known_gaps"]) > 0
     assert f"Why: {config['known_gaps']['color_sharpness']}" in far_notes
     outputs = []
     for run in ("1", "2"):
-        table, notes = realism.comparison_table(synthetic, [stats("clean", 2.0)], config, (160, 120))
+        table, notes = comparison.comparison_table(synthetic, [stats("clean", 2.0)], config, (160, 120))
         write_table(table, tmp_path / f"{run}.csv", tmp_path / f"{run}.md", title="t", notes=notes)
         outputs.append(((tmp_path / f"{run}.csv").read_bytes(), (tmp_path / f"{run}.md").read_bytes()))
     assert outputs[0] == outputs[1]
@@ -299,6 +301,6 @@ def test_docs_show_the_reference_as_the_config_holds_it():
     docs = (REPO / "docs" / "realism.md").read_text()
     reference = yaml.safe_load(REFERENCE.read_text())["reference"]
     for name in realism.STATISTICS:
-        assert f"| `{name}` | {realism.format_value(reference[name])} |" in docs, (
+        assert f"| `{name}` | {comparison.format_value(reference[name])} |" in docs, (
             f"docs/realism.md: {name} differs from {REFERENCE}"
         )

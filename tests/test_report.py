@@ -13,8 +13,8 @@ import pytest
 
 from labelprop.config.describe import markdown_table, rows
 from labelprop.config.schema import Config
-from labelprop.report_html import markdown_title_and_notes, table_html, write_table_html
-from labelprop.tables import write_table
+from labelprop.io.tables import write_table
+from labelprop.reporting.report_html import markdown_title_and_notes, table_html, write_table_html
 
 REPO = Path(__file__).resolve().parents[1]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile")]

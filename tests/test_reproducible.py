@@ -23,8 +23,8 @@ import pandas as pd
 import pytest
 
 from conftest import REPO, SMOKE_CONFIG, SNAKEMAKE, WORKFLOW_PROFILE, run_snakemake
-from labelprop import docs_block
-from labelprop.summary import headline
+from labelprop.reporting import docs_block
+from labelprop.reporting.summary import headline
 
 SMOKE_GROUP = pytest.mark.xdist_group("smoke")  # the tests that share the smoke runs, on one worker
 
@@ -225,7 +225,7 @@ def test_summary_holds_every_tables_headline_and_its_provenance(smoke_run):
         item = headline(csv_path, csv_path.with_suffix(".md"))
         for row in item.rows:
             assert "| " + " | ".join(row) + " |" in summary, (csv_path.stem, row)
-    # read independently of labelprop.summary: Table II's sequence-mean rows, as the CSV spells them
+    # read independently of labelprop.reporting.summary: Table II's sequence-mean rows, as the CSV spells them
     raw = pd.read_csv(results / "tables" / "propagation_table2.csv", dtype=str, keep_default_na=False)
     means = raw[raw["sequence"] == "mean"]
     assert len(means) >= 2
@@ -251,7 +251,15 @@ def test_make_docs_copies_the_summary_into_the_results_page_block_only(smoke_run
     shutil.copy(REPO / "docs" / "results.md", readme)
     before = readme.read_text()
     summary = smoke_run / "results" / "summary.md"
-    generate = [sys.executable, "-m", "labelprop.docs_block", "--summary", str(summary), "--readme", str(readme)]
+    generate = [
+        sys.executable,
+        "-m",
+        "labelprop.reporting.docs_block",
+        "--summary",
+        str(summary),
+        "--readme",
+        str(readme),
+    ]
     result = subprocess.run(generate, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     after = readme.read_text()

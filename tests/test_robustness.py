@@ -27,7 +27,7 @@ from labelprop.propagation.variant import (
     with_keyframe_ratio,
     with_pose_noise,
 )
-from labelprop.robustness import keyframe_spacing_s, robustness_points, robustness_table, unique_runs
+from labelprop.studies.robustness import keyframe_spacing_s, robustness_points, robustness_table, unique_runs
 
 REPO = Path(__file__).resolve().parents[1]
 BASE = projection_variant("gt", "planes", 2.5, "depth")

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from labelprop.segmentation.metrics import (
+from labelprop.segmentation.supervoxel_metrics import (
     boundary_recall,
     evaluate,
     explained_variation,

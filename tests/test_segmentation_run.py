@@ -22,7 +22,7 @@ from labelprop.segmentation import (
 )
 from labelprop.segmentation.matching import CARRIED, NEW
 from labelprop.segmentation.region_graph import adjacency_pairs, fh_merge
-from labelprop.segmentation.store import origin_from_labels
+from labelprop.segmentation.segment_files import origin_from_labels
 from labelprop.segmentation.streamgbh import (
     StreamGBH,
     choose_level,

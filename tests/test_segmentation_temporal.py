@@ -6,7 +6,7 @@ import pytest
 from labelprop.config.segmentation import MatchingConfig
 from labelprop.evaluation.mapping_table1 import COLUMNS, table1
 from labelprop.geometry import Intrinsics
-from labelprop.segmentation.metrics import ue_accuracy_2d, ue_accuracy_3d
+from labelprop.segmentation.supervoxel_metrics import ue_accuracy_2d, ue_accuracy_3d
 from labelprop.segmentation.temporal import correspondences, mean_segment_frames, switch_fraction, temporal_scores
 
 INTR = Intrinsics(4, 4, 4.0, 4.0, 1.5, 1.5)

@@ -22,8 +22,8 @@ from labelprop.semantics import (
     transfer_sequence,
 )
 from labelprop.semantics.sequence import SegmentTable, SequenceFeatures, read_features, write_features
-from labelprop.semantics.training import effective_protocol, training_set
-from labelprop.semantics.training import test_frames as scored_frames
+from labelprop.semantics.training_sets import effective_protocol, training_set
+from labelprop.semantics.training_sets import test_frames as scored_frames
 
 INTR = Intrinsics(80, 60, 60.0, 60.0, 39.5, 29.5)
 FEATURES = MappingFeaturesConfig()  # the schema's depth range and normal step

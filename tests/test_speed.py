@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from labelprop.errors import InputError
-from labelprop.speed import run_span_seconds, speed_table, split_name, write_speed_table
+from labelprop.studies.speed import run_span_seconds, speed_table, split_name, write_speed_table
 
 HEADER = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
 

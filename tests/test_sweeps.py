@@ -22,7 +22,7 @@ from labelprop.propagation.variant import (
     with_keyframe_ratio,
     with_potts,
 )
-from labelprop.sweeps import sweep_runs, sweep_summary
+from labelprop.studies.sweeps import sweep_runs, sweep_summary
 
 REPO = Path(__file__).resolve().parents[1]
 RUNS = {

@@ -15,6 +15,7 @@ from labelprop.datasets.synthetic.camera import (
     jpeg_roundtrip,
     motion_blur_kernel,
 )
+from labelprop.datasets.synthetic.camera_path import camera_rotation
 from labelprop.datasets.synthetic.kinect import (
     correlated_noise,
     depth_camera_homography,
@@ -23,7 +24,6 @@ from labelprop.datasets.synthetic.kinect import (
     measure_depth,
 )
 from labelprop.datasets.synthetic.render import FrameRenderer
-from labelprop.datasets.synthetic.trajectory import camera_rotation
 
 SMALL = dict(width=160, height=120)
 

@@ -10,11 +10,11 @@ from labelprop.bootstrap import frame_intervals, mean_interval, percentile_inter
 from labelprop.config.propagation import CrfConfig, RefinedConfig
 from labelprop.crf import potts_energy
 from labelprop.evaluation.table2 import paired_differences, propagation_table
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.metrics import batch_scores, confusion_matrix, scores
 from labelprop.propagation.decode import decode_labels, decode_paper, decode_refined, labelling_energy
 from labelprop.propagation.floors import floor_source, propagate_floor
 from labelprop.propagation.oracle import superpixel_oracle
-from labelprop.propagation.outputs import PropagatedLabels
 from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
 
 FRAMES = [f"{i:02d}" for i in range(10)]

@@ -162,7 +162,7 @@ def test_changed_split_ratio_reruns_only_that_ratios_jobs(smoke_run):
     ],
 )
 def test_an_edited_propagation_group_reruns_only_the_methods_that_read_it(smoke_run, overrides, methods):
-    """Rules pass whole groups (labelprop.propagation.settings.GROUPS_READ): the methods that read
+    """Rules pass whole groups (labelprop.propagation.config_groups.GROUPS_READ): the methods that read
     an edited group rerun, under the same variant names; projection_votes reads no crf, and the
     floors and the oracle read none of these groups."""
     listed = ",".join(f'"{o}"' for o in ["experiment=smoke", *overrides])

@@ -3,7 +3,7 @@
 import pandas as pd
 import pytest
 
-from labelprop.world_comparison import ComparisonError, comparison_markdown, side_by_side, table2_means
+from labelprop.studies.world_comparison import ComparisonError, comparison_markdown, side_by_side, table2_means
 
 
 def write_run(root, global_value, variant):
@@ -55,7 +55,7 @@ def test_a_missing_run_names_the_table_and_the_command(tmp_path):
 
 
 def test_the_worlds_block_is_replaced_and_the_results_block_kept(tmp_path):
-    from labelprop import docs_block
+    from labelprop.reporting import docs_block
 
     readme = tmp_path / "README.md"
     readme.write_text(
@@ -71,7 +71,7 @@ def test_the_worlds_block_is_replaced_and_the_results_block_kept(tmp_path):
 
 
 def test_projection_gain_interval_and_verdict(tmp_path):
-    from labelprop.world_comparison import projection_gain
+    from labelprop.studies.world_comparison import projection_gain
 
     rows = []
     for i, (proj, flow) in enumerate([(90, 80), (85, 80), (88, 86), (92, 81)]):

@@ -1,7 +1,7 @@
 # @package _global_
 # Paper 2's tables in the consecutive-frame regime the project used before: the first 40 frames
 # (1.3 s, 1-3 cm apart) of each mapping scene, every frame segmented, classified and fused. Its
-# own results folder, no propagation sequences; labelprop.mapping_comparison sets it beside the
+# own results folder, no propagation sequences; labelprop.studies.mapping_comparison sets it beside the
 # default (the paper's regime: 150 frames mapped at keyframes chosen by motion):
 #   snakemake -j2 all --config 'overrides=["experiment=mapping_consecutive"]'
 defaults:

@@ -2,7 +2,7 @@
 # Paper 2's tables on ground-truth poses in the synthetic world's own frame (z up, floor at 0):
 # what the default's odometry and estimated gravity cost. The same scenes and keyframe rule as
 # the default, chosen on the true trajectory. Its own results folder, no propagation sequences;
-# labelprop.mapping_comparison sets it beside the default:
+# labelprop.studies.mapping_comparison sets it beside the default:
 #   snakemake -j2 all --config 'overrides=["experiment=mapping_gt_poses"]'
 defaults:
   - paper

@@ -1,4 +1,4 @@
-# Real-sensor reference of the synthetic frames (labelprop.datasets.realism, docs/realism.md).
+# Real-sensor reference of the synthetic frames (labelprop.realism.statistics, docs/realism.md).
 # Written by the command in source.command; the workflow's results/tables/sensor_realism.md
 # compares every synthetic sequence with these numbers.
 tolerance: 0.25  # relative: |synthetic / real - 1| <= tolerance matches

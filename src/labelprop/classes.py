@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
+import yaml
 
 from labelprop.errors import InputError
 
+CLASS_SET_DIR = Path(__file__).resolve().parents[2] / "config" / "classes"  # of the checkout
 INSTANCE_SUFFIX = re.compile(r"[\s_:#-]*\d+$")
 
 
@@ -81,3 +84,13 @@ class ClassSet:
 
     def colorize(self, labels: np.ndarray) -> np.ndarray:
         return np.asarray(self.colors, dtype=np.uint8)[labels]
+
+
+def load_class_set(value: str) -> ClassSet:
+    """A class set by name (config/classes/<name>.yaml) or by path to such a YAML file."""
+    path = Path(value)
+    if not path.is_file():
+        path = CLASS_SET_DIR / f"{value}.yaml"
+    if not path.is_file():
+        raise InputError(path, f"class set {value!r} not found (give a name in config/classes/ or a YAML path)")
+    return ClassSet.from_dict(yaml.safe_load(path.read_text()))

@@ -1,5 +1,5 @@
 # annotation budget: accuracy of the labelled video against the number of annotated keyframes,
-# uniform spacing against `labelprop suggest` (labelprop.suggest.budget), on synthetic data.
+# uniform spacing against `labelprop suggest` (labelprop.studies.annotation_budget), on synthetic data.
 #   snakemake -j2 annotation_budget --config 'overrides=["experiment=annotation_budget"]'
 # Include after propagation.smk (it reads TABLE2_RUNS and method_groups). In `all` only
 # under experiment=annotation_budget (its own results folder, results_annotation_budget/).

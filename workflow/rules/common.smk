@@ -127,7 +127,7 @@ def propagated_dir(sequence, method, variant):
 
 
 def segments_file(sequence, method=None, ext="npz"):
-    """Segment-id maps of a sequence (labelprop.segmentation.store format); .json: a summary or scores."""
+    """Segment-id maps of a sequence (labelprop.segmentation.segment_files format); .json: a summary or scores."""
     return f"{seq_dir(sequence)}/segments/{method or CFG['segmentation']['method']}.{ext}"
 
 

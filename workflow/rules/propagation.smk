@@ -1,9 +1,9 @@
 # propagation: labels of every non-propagation frame, per sequence, under
 # propagated/<method>/<variant>/ (variant = swept values, labelprop.propagation.variant).
 
-from labelprop.propagation.settings import method_groups
+from labelprop.propagation.config_groups import method_groups
 from labelprop.propagation.variant import optical_flow_variant, parse_optical_flow_variant, parse_variant, projection_variant
-from labelprop.sweeps import grid_variants
+from labelprop.studies.sweeps import grid_variants
 
 
 PROJECTION_METHODS = ("projection", "projection_paper", "projection_votes", "projection_refined")
@@ -15,7 +15,7 @@ wildcard_constraints:
 
 
 def default_projection_variant(method="projection"):
-    """The variant Table II runs for a projection method (labelprop.propagation.run): the paper's
+    """The variant Table II runs for a projection method (labelprop.propagation.propagate): the paper's
     decode goes without the occlusion test, as the paper does; pixel votes use no superpixels."""
     superpixels = "none" if method == "projection_votes" else CFG["superpixels"]["method"]
     potts = 0.0 if method == "projection_votes" else CFG["crf"]["potts"]
@@ -23,7 +23,7 @@ def default_projection_variant(method="projection"):
     return projection_variant(CFG["poses"]["method"], superpixels, potts, occlusion)
 
 
-# Runs that sweeps vary (labelprop.sweeps): method -> variant. Other propagation methods add their entry.
+# Runs that sweeps vary (labelprop.studies.sweeps): method -> variant. Other propagation methods add their entry.
 TABLE2_RUNS = {"projection": default_projection_variant()}
 
 
@@ -37,7 +37,7 @@ LABELLED_EVERY = {"projection": "frame_every"}
 
 
 def projection_groups(w):
-    """The config groups the method reads, whole (labelprop.propagation.settings.GROUPS_READ),
+    """The config groups the method reads, whole (labelprop.propagation.config_groups.GROUPS_READ),
     with the potts weight and occlusion test its variant names."""
     return method_groups(CFG, w.projection_method, parse_variant(w.variant))
 

@@ -1,5 +1,5 @@
 # realism: sensor statistics of the synthetic sequences beside a real Kinect's
-# (labelprop.datasets.realism; reference in config/realism/reference.yaml, docs/realism.md).
+# (labelprop.realism.statistics; reference in config/realism/reference.yaml, docs/realism.md).
 
 REALISM_SEQUENCES = list(ALL_PROP_SPECS)
 

@@ -1,9 +1,9 @@
 # robustness: Table II accuracy against pose noise, depth-to-colour misregistration and keyframe
-# spacing (labelprop.robustness, docs/robustness.md). experiment.robustness lists expand into one
+# spacing (labelprop.studies.robustness, docs/robustness.md). experiment.robustness lists expand into one
 # propagation variant per value and method, each cached under propagated/<method>/<variant>/
 # (the zero point is the default variant); tables/robustness.{csv,md}, figures/robustness.png.
 
-from labelprop.robustness import METHODS as ROBUSTNESS_METHODS, robustness_points, unique_runs
+from labelprop.studies.robustness import METHODS as ROBUSTNESS_METHODS, robustness_points, unique_runs
 
 ROBUSTNESS = EXPERIMENT["robustness"]
 ROBUSTNESS_POINTS = robustness_points({m: TABLE2_ROWS[m] for m in ROBUSTNESS_METHODS}, ROBUSTNESS, CFG["split"]["ratio"])

@@ -9,7 +9,7 @@ import re as _re
 
 from labelprop.config.segnet import ScheduleConfig
 from labelprop.config.structured import structured
-from labelprop.nets.experiment import planned_runs, unique_models
+from labelprop.nets.train_predict import planned_runs, unique_models
 
 SEGNET = stage_params("segnet")
 SEGNET_TRAIN = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "train"]

@@ -1,4 +1,4 @@
-# speed: where the run's time went, from every job's benchmark file (labelprop.speed), in
+# speed: where the run's time went, from every job's benchmark file (labelprop.studies.speed), in
 # results/benchmarks/speed.{csv,md} and the report. It waits for every other target of `all`,
 # so it reads the benchmark files of the whole run. Timings vary from run to run, so this table
 # stays out of results/tables/ (whose tables two runs reproduce byte for byte).

@@ -1,7 +1,7 @@
 # summary: the headline rows of every table `all` builds, with the config and git commit they
 # came from, in results/summary.md (`make docs` copies it into docs/results.md).
 
-from labelprop.summary import key_settings as _key_settings
+from labelprop.reporting.summary import key_settings as _key_settings
 
 
 def summary_tables(kind):

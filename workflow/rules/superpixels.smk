@@ -1,4 +1,4 @@
-# superpixels: one .npz of uint16 id maps per sequence and method (labelprop.superpixels.store).
+# superpixels: one .npz of uint16 id maps per sequence and method (labelprop.superpixels.superpixel_files).
 
 
 rule superpixels:

@@ -1,8 +1,8 @@
 # sweeps: experiment.sweeps.<parameter> lists expand into one propagation variant per value and
-# Table II method (labelprop.sweeps), each cached under propagated/<method>/<variant>/ and
+# Table II method (labelprop.studies.sweeps), each cached under propagated/<method>/<variant>/ and
 # evaluated on its own keyframe split; tables/sweep_<parameter>.* and figures/sweeps/<parameter>.png.
 
-from labelprop.sweeps import PARAMETERS, sweep_runs
+from labelprop.studies.sweeps import PARAMETERS, sweep_runs
 
 SWEEPS = EXPERIMENT["sweeps"]
 SWEPT = [p for p in PARAMETERS if SWEEPS.get(p)]

@@ -5,10 +5,10 @@ import cv2
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.propagation.poses import poses_by_frame
-from labelprop.propagation.settings import PropagationSettings
-from labelprop.suggest.budget import budget_points
-from labelprop.suggest.budget_files import write_points
+from labelprop.propagation.config_groups import PropagationSettings
+from labelprop.propagation.frame_poses import poses_by_frame
+from labelprop.studies.annotation_budget import budget_points
+from labelprop.studies.annotation_budget_files import write_points
 from labelprop.superpixels import read_superpixels
 
 cv2.setNumThreads(1)

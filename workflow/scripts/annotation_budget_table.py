@@ -2,10 +2,10 @@
 
 from labelprop.classes import ClassSet
 from labelprop.figures.sweep import sweep_figure
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.suggest.budget_files import read_points
-from labelprop.suggest.budget_table import GOAL_SAVED, PARAMETER, budget_records, budget_table, reading
-from labelprop.tables import write_table
+from labelprop.studies.annotation_budget_files import read_points
+from labelprop.studies.annotation_budget_table import GOAL_SAVED, PARAMETER, budget_records, budget_table, reading
 
 NOTES = """Mean over the sequences (%), 95 % bootstrap interval over them, of projection's propagated labels (the default
 variant) from each point's keyframes, scored as Table II's dense protocol: every propagation.score_every-th frame of

@@ -10,8 +10,8 @@ from labelprop.calibration.runners import method_runner
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.propagation.poses import poses_by_frame
-from labelprop.propagation.settings import PropagationSettings
+from labelprop.propagation.config_groups import PropagationSettings
+from labelprop.propagation.frame_poses import poses_by_frame
 from labelprop.split import read_split
 from labelprop.superpixels import read_superpixels
 

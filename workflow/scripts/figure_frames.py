@@ -3,7 +3,7 @@ synthetic sequence beside real 7-Scenes frames when they are on this machine
 ($LABELPROP_SHARED_DATA, else <project>/../shared/data)."""
 
 from labelprop.classes import ClassSet
-from labelprop.figures.frames import frames_figure
+from labelprop.figures.input_frames import frames_figure
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 

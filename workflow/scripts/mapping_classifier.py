@@ -6,7 +6,7 @@ from labelprop.config.structured import structured
 from labelprop.logs import log_to
 from labelprop.semantics import save_classifier, train_classifier
 from labelprop.semantics.sequence import read_features
-from labelprop.semantics.training import effective_protocol, training_set
+from labelprop.semantics.training_sets import effective_protocol, training_set
 
 with log_to(snakemake.log[0]) as log:
     params = structured(MappingClassifierConfig, snakemake.params.classifier, "mapping.classifier")

@@ -6,7 +6,7 @@ from labelprop.config.structured import structured
 from labelprop.figures.maps import map_figure
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.mapping.export import read_map_arrays
+from labelprop.mapping.map_files import read_map_arrays
 from labelprop.segmentation import poses_for_store
 
 with log_to(snakemake.log[0]):

@@ -6,7 +6,7 @@ from labelprop.config.mapping import MappingFeaturesConfig, MappingFramesConfig
 from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
-from labelprop.io.poses import write_tum_poses
+from labelprop.io.tum_trajectory import write_tum_poses
 from labelprop.logs import log_to
 from labelprop.mapping.frames import gravity_frame, mapped_frames, scaled_step, world_frame, write_frame_subset
 from labelprop.segmentation import poses_for_store

@@ -5,7 +5,7 @@ from labelprop.config.mapping import MappingConfig
 from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.mapping.run import map_sequence
+from labelprop.mapping.map_scene import map_sequence
 from labelprop.segmentation import poses_for_store, read_segments
 from labelprop.semantics import load_classifier
 from labelprop.semantics.sequence import read_features

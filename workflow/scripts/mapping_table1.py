@@ -2,8 +2,8 @@
 
 from labelprop.evaluation.mapping_table1 import TABLE1_NOTES, table1
 from labelprop.io.artifacts import read_json
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]):
     rows = []

@@ -4,8 +4,8 @@ import numpy as np
 
 from labelprop.evaluation.mapping_table2 import table2
 from labelprop.io.artifacts import read_json
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]):
     metrics = [read_json(path, "map metrics", "mapping_map") for path in snakemake.input.metrics]

@@ -5,9 +5,9 @@ import numpy as np
 from labelprop.evaluation.mapping_ablation import ablation_table, claim_tests, reading
 from labelprop.io.artifacts import read_json
 from labelprop.io.atomic import atomic_write_text
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
 from labelprop.mapping.ablation import cells
-from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]) as log:
     scenes, names = snakemake.params.scenes, snakemake.params.cells

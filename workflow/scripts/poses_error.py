@@ -3,7 +3,7 @@
 from labelprop.figures.trajectory import plot_trajectories
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.poses.report import sequence_errors, write_errors
+from labelprop.poses.error_table import sequence_errors, write_errors
 
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)

@@ -1,4 +1,4 @@
-"""Rule propagate_projection: one projection method (labelprop.propagation.run) of one sequence, one variant.
+"""Rule propagate_projection: one projection method (labelprop.propagation.propagate) of one sequence, one variant.
 
 A variant naming pose noise or a depth shift (robustness curves) propagates from perturbed poses
 and depth maps (labelprop.propagation.perturb); an unperturbed variant reads them as they are."""
@@ -9,10 +9,10 @@ from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.propagation import parse_variant, propagate_projection
+from labelprop.propagation.config_groups import PropagationSettings
+from labelprop.propagation.frame_poses import poses_by_frame
 from labelprop.propagation.keyframes import scored_frames
 from labelprop.propagation.perturb import misregistered, perturb_poses
-from labelprop.propagation.poses import poses_by_frame
-from labelprop.propagation.settings import PropagationSettings
 from labelprop.split import read_split
 from labelprop.superpixels import read_superpixels
 

@@ -2,9 +2,9 @@
 
 from labelprop.evaluation.table1 import keyframe_table
 from labelprop.io import FrameStore
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
 from labelprop.split import read_split
-from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]):
     rows = []

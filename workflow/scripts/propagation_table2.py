@@ -13,10 +13,10 @@ from labelprop.evaluation.table2 import (
 from labelprop.evaluation.table2_reading import reading_markdown
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
 from labelprop.split import read_split
-from labelprop.tables import write_table
 
 NOTES = """protocol keyframes = the paper's (evaluation frames against their annotations: the held-out keyframes and the
 annotated frames between keyframes that only evaluate); dense = every propagation.score_every-th frame and every

@@ -18,10 +18,10 @@ from labelprop.evaluation.table3_reading import floor_note, reading_markdown
 from labelprop.io import FrameStore, atomic_write_text
 from labelprop.io.artifacts import read_json
 from labelprop.io.images import read_label
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
 from labelprop.nets.class_weights import class_pixel_counts
 from labelprop.nets.trainsets import trainset_from_json
-from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]):
     manifest = read_json(snakemake.input.trainsets, "training-set manifest", "segnet_trainsets")

@@ -3,10 +3,11 @@ beside the real Kinect reference (config/realism/reference.yaml)."""
 
 import cv2
 
-from labelprop.datasets.realism import comparison_table, measure_path
 from labelprop.io import FrameStore
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.tables import write_table
+from labelprop.realism.comparison import comparison_table
+from labelprop.realism.statistics import measure_path
 
 cv2.setNumThreads(1)  # one core per job, as the other rules
 

@@ -1,14 +1,14 @@
 """Rule robustness_table: evaluate every robustness run once (Table II's two protocols), then
-one row per axis point and protocol with its interval over sequences (labelprop.robustness)."""
+one row per axis point and protocol with its interval over sequences (labelprop.studies.robustness)."""
 
 from labelprop.classes import ClassSet
 from labelprop.evaluation.table2 import evaluate_frames
 from labelprop.io import FrameStore
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
-from labelprop.robustness import keyframe_spacing_s, robustness_table
 from labelprop.split import read_split
-from labelprop.tables import write_table
+from labelprop.studies.robustness import keyframe_spacing_s, robustness_table
 
 NOTES = """Mean over the sequences {sequences} of each run's Table II scores (%), with a 95 % bootstrap interval over the
 sequences (*_ci_low / *_ci_high, 2000 seeded resamples; none with one sequence). protocol keyframes: the evaluation frames

@@ -3,8 +3,8 @@
 from labelprop.evaluation.level_curve import curve_points
 from labelprop.figures.level_curve import level_curve_figure
 from labelprop.io.artifacts import read_json
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.tables import write_table
 
 with log_to(snakemake.log[0]):
     points = curve_points(

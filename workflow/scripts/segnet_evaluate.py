@@ -10,7 +10,7 @@ from labelprop.config.structured import structured
 from labelprop.io import FrameStore, atomic_write_text
 from labelprop.logs import log_to
 from labelprop.metrics import confusion_matrix, scores
-from labelprop.nets.experiment import predict_test_keyframes
+from labelprop.nets.train_predict import predict_test_keyframes
 
 with log_to(snakemake.log[0]) as log:
     classes = ClassSet.from_dict(snakemake.params.classes)

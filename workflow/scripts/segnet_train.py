@@ -5,7 +5,7 @@ import pandas as pd
 from labelprop.io import atomic_write_text
 from labelprop.io.artifacts import read_json
 from labelprop.logs import log_to
-from labelprop.nets.experiment import train_on
+from labelprop.nets.train_predict import train_on
 from labelprop.nets.training import TrainRun
 from labelprop.nets.trainsets import trainset_from_json
 

@@ -4,7 +4,7 @@ from pathlib import Path
 
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
-from labelprop.summary import git_state, summary_markdown
+from labelprop.reporting.summary import git_state, summary_markdown
 
 with log_to(snakemake.log[0]) as log:
     repo = Path(snakemake.scriptdir).resolve().parents[1]  # workflow/scripts -> the checkout

@@ -6,7 +6,7 @@ from labelprop.config.structured import structured
 from labelprop.config.superpixels import SuperpixelsConfig
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.superpixels.run import segment_sequence
+from labelprop.superpixels.segment_sequence import segment_sequence
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]):

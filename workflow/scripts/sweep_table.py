@@ -3,11 +3,11 @@
 from labelprop.classes import ClassSet
 from labelprop.evaluation.table2 import evaluate_run, propagation_table
 from labelprop.io import FrameStore
+from labelprop.io.tables import write_table
 from labelprop.logs import log_to
 from labelprop.propagation import PropagatedLabels
 from labelprop.split import read_split
-from labelprop.sweeps import sweep_summary
-from labelprop.tables import write_table
+from labelprop.studies.sweeps import sweep_summary
 
 parameter = snakemake.wildcards.parameter
 with log_to(snakemake.log[0]) as log:

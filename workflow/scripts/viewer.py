@@ -4,8 +4,8 @@ from pathlib import Path
 
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.logs import log_to
-from labelprop.propagation.outputs import PropagatedLabels
 from labelprop.viewer import build_page
 
 with log_to(snakemake.log[0]) as log:

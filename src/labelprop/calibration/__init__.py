@@ -1,5 +1,5 @@
 """Calibrated per-pixel confidence: does a propagated label with confidence 0.8 turn out right
-80 % of the time? Confidence maps are uint8 (labelprop.propagation.outputs), so every question
+80 % of the time? Confidence maps are uint8 (labelprop.io.propagated), so every question
 about them is answered from one histogram per method: pixels per confidence value, right and
 wrong (labelprop.calibration.counts). The held-out data to fit on come from the propagation
 keyframes alone, each propagated from the others (labelprop.calibration.holdout); a monotone

@@ -1,6 +1,6 @@
 """Right and wrong pixels per confidence value: the sufficient statistic of calibration.
 
-A propagation output stores confidence as round(255 * F) (labelprop.propagation.outputs), so a
+A propagation output stores confidence as round(255 * F) (labelprop.io.propagated), so a
 (256, 2) table of pixel counts, wrong in column 0 and right in column 1, holds everything a
 reliability diagram, an expected calibration error or a monotone fit needs, for any number of
 frames, in a few kilobytes. Pixels whose true class is 0 (unknown) are left out, as Table II
@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from labelprop.io import FrameStore
-from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.io.propagated import PropagatedLabels
 
 LEVELS = 256  # uint8 confidence values 0..255 = 0..1
 

@@ -21,7 +21,7 @@ import numpy as np
 
 from labelprop.calibration.counts import LEVELS, run_counts
 from labelprop.io import FrameStore
-from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.io.propagated import PropagatedLabels
 
 # run(propagate, targets, out_dir): one method's propagation output of `targets` from `propagate`
 Runner = Callable[[list[str], list[str], Path], object]

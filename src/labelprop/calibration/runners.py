@@ -11,9 +11,9 @@ from __future__ import annotations
 
 from labelprop.calibration.holdout import Runner
 from labelprop.io import FrameStore
+from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.floors import FLOOR_METHODS, propagate_floor
-from labelprop.propagation.run import PROJECTION_METHODS, propagate_projection
-from labelprop.propagation.settings import PropagationSettings
+from labelprop.propagation.propagate import PROJECTION_METHODS, propagate_projection
 
 CALIBRATED_METHODS = (*FLOOR_METHODS, *PROJECTION_METHODS)
 

@@ -13,11 +13,11 @@ from labelprop.config.mapping import MappingFeaturesConfig
 from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.io import FrameStore, atomic_directory, write_label
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.labelme import export_propagated
-from labelprop.mapping.export import write_labelled_ply
 from labelprop.mapping.fusion import fuse_frames
+from labelprop.mapping.map_files import write_labelled_ply
 from labelprop.mapping.vote import majority_vote
-from labelprop.propagation.outputs import PropagatedLabels
 from labelprop.viewer.layers import frame_layers
 
 HELP = """Write the labels of every frame (annotations on keyframes, propagated labels elsewhere) to

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from labelprop.cli.experiment import write_experiment
+from labelprop.cli.experiment_file import write_experiment
 from labelprop.cli.project import Project
 from labelprop.datasets.ingest import ANNOTATIONS, READERS, ingest_sequence
 from labelprop.errors import InputError

@@ -7,7 +7,7 @@ import numpy as np
 from labelprop.cli.project import Project
 from labelprop.cli.workflow import run_workflow
 from labelprop.io import FrameStore
-from labelprop.propagation.poses import poses_by_frame
+from labelprop.propagation.frame_poses import poses_by_frame
 
 
 def sequence_poses(project: Project, config: dict, store: FrameStore, cores: int = 2) -> dict[str, np.ndarray]:

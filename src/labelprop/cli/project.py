@@ -20,6 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from labelprop.config import compose_config
+from labelprop.datasets.synthetic.settings import check_synthetic_config
 from labelprop.errors import InputError
 from labelprop.propagation.variant import projection_variant
 
@@ -80,7 +81,9 @@ class Project:
 
     def config(self, extra=()) -> dict:
         self.require()
-        return compose_config(self.overrides(extra))
+        config = compose_config(self.overrides(extra))
+        check_synthetic_config(config)
+        return config
 
     # --- the workflow's outputs for this sequence, under the composed config ---------------
     def store(self, config: dict) -> Path:

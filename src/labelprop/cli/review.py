@@ -8,7 +8,7 @@ from pathlib import Path
 from labelprop.classes import ClassSet
 from labelprop.cli.project import Project
 from labelprop.io import FrameStore
-from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.viewer import build_page
 
 HELP = """Write results/viewer/NAME/index.html (one file, opens without a server) and open it in the

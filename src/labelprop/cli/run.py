@@ -10,7 +10,7 @@ from labelprop.cli.workflow import run_workflow
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
 from labelprop.labelme import import_keyframes
-from labelprop.suggest.labelme_files import changed_annotations
+from labelprop.labelme.annotation_folder import changed_annotations
 
 HELP = """Import the LabelMe files saved in results/annotations/NAME/ as keyframes (only new or changed
 ones), then run the workflow (the same rules and cache as snakemake) to propagate labels to every

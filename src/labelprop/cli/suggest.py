@@ -7,9 +7,9 @@ import time
 from labelprop.cli.poses import sequence_poses
 from labelprop.cli.project import Project
 from labelprop.io import FrameStore
-from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.io.propagated import PropagatedLabels
+from labelprop.labelme.annotation_folder import annotated_files, write_stubs
 from labelprop.suggest import suggest_frames
-from labelprop.suggest.labelme_files import annotated_files, write_stubs
 
 HELP = """Choose the N frames whose annotation most raises the share of pixels propagation can label:
 greedy 3D coverage of what the frames annotated so far do not see, under the way propagation

@@ -212,13 +212,3 @@ def check_config(config: dict) -> None:
     for which, class_set in config["classes"].items():
         if len(class_set["classes"]) < 2:
             raise ConfigError(f"classes.{which} ({class_set['name']}) needs unknown plus at least one class")
-    if config["dataset"]["name"] == "synthetic":
-        from labelprop.datasets.synthetic import SyntheticSettings
-
-        try:
-            SyntheticSettings.from_dict(config["dataset"]["render"])
-        except ValueError as exc:
-            raise ConfigError(f"dataset.render: {exc}") from exc
-        for spec in experiment["propagation_sequences"] + experiment["mapping_sequences"]:
-            if not spec["frames"] or not spec["keyframes"] or spec["keyframes"] > spec["frames"]:
-                raise ConfigError(f"synthetic sequence {spec['name']}: needs frames and 1 <= keyframes <= frames")

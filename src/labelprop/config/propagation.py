@@ -6,7 +6,7 @@
     projection_refined  what projection_refined adds (pixel votes, contrast, filled depth)
     optical_flow        the optical-flow baseline's flow and unary
 
-A rule passes whole groups (labelprop.propagation.settings.GROUPS_READ says which a method
+A rule passes whole groups (labelprop.propagation.config_groups.GROUPS_READ says which a method
 reads), so editing a key reruns exactly the methods that read its group. Frozen: the library
 receives them as values (labelprop.config.structured builds them from the composed dicts).
 """

@@ -9,7 +9,7 @@ from typing import Dict
 
 @dataclass
 class RealismValues:
-    """Reference sensor statistics (labelprop.datasets.realism; NaN = not measured)."""
+    """Reference sensor statistics (labelprop.realism.statistics; NaN = not measured)."""
 
     depth_missing_fraction: float = math.nan  # fraction of pixels with depth 0
     depth_noise_std_mm_at_2m: float = math.nan  # median residual std (mm) of 7x7 plane fits on depth 1.5-2.5 m

@@ -10,23 +10,10 @@ import logging
 import sys
 from pathlib import Path
 
-import yaml
-
-from labelprop.classes import ClassSet
-from labelprop.config.compose import default_config_dir
+from labelprop.classes import load_class_set
 from labelprop.datasets.ingest import READERS, convert
 from labelprop.datasets.real import ReadOptions
 from labelprop.errors import InputError
-
-
-def load_class_set(value: str) -> ClassSet:
-    """A class set by name (config/classes/<name>.yaml) or by path to such a YAML file."""
-    path = Path(value)
-    if not path.is_file():
-        path = default_config_dir() / "classes" / f"{value}.yaml"
-    if not path.is_file():
-        raise InputError(path, f"class set {value!r} not found (give a name in config/classes/ or a YAML path)")
-    return ClassSet.from_dict(yaml.safe_load(path.read_text()))
 
 
 def parser() -> argparse.ArgumentParser:

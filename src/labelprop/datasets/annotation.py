@@ -17,7 +17,7 @@ from scipy import ndimage
 
 from labelprop.config.dataset import AnnotationConfig
 from labelprop.config.structured import structured
-from labelprop.datasets.labelme_polygons import Polygon, rasterise
+from labelprop.labelme.polygons import Polygon, rasterise
 from labelprop.labelme.trace import trace_shapes
 
 STYLES = ("exact", "polygons")

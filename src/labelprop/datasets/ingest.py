@@ -56,7 +56,7 @@ def with_annotations(plan, folder: Path, classes: ClassSet, options):
     that file's labels (over any label the dataset has for it). Every file is read and checked
     before a frame is written; files without shapes (suggested, not yet drawn) are skipped."""
     from labelprop.labelme import read_labelme
-    from labelprop.suggest.labelme_files import annotated_files
+    from labelprop.labelme.annotation_folder import annotated_files
 
     files = annotated_files(folder)
     if not files:

@@ -27,7 +27,6 @@ import numpy as np
 
 from labelprop.classes import ClassSet
 from labelprop.datasets.associate import associate, first_repeat
-from labelprop.datasets.labelme_polygons import class_ids
 from labelprop.datasets.real import (
     LoadedFrame,
     Plan,
@@ -41,6 +40,7 @@ from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, project, zbuffer
 from labelprop.io import SequenceMeta, read_color
 from labelprop.io.images import check_depth_measured
+from labelprop.labelme.polygons import class_ids
 
 RAW = re.compile(r"^([adr])-(\d+(?:\.\d+)?)-(\d+)\.(pgm|ppm|dump)$")
 DISPARITY_A, DISPARITY_B = 351.3, 1092.5  # metres = A / (B - raw)

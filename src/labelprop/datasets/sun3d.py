@@ -22,11 +22,11 @@ import numpy as np
 from labelprop.classes import ClassSet
 from labelprop.datasets.associate import associate, first_repeat
 from labelprop.datasets.camera_files import nearest_rigid, read_intrinsic_matrix, read_numbers
-from labelprop.datasets.labelme_polygons import Polygon, class_ids, rasterise
 from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, color_format_for, select_frames
 from labelprop.errors import InputError
 from labelprop.io import SequenceMeta, read_color, read_uint16
 from labelprop.io.images import check_depth_measured
+from labelprop.labelme.polygons import Polygon, class_ids, rasterise
 
 NAME = re.compile(r"^(\d+)-(\d+)\.(jpg|png)$")
 TIMESTAMP_UNIT = 1e-6  # file-name timestamps are microseconds

@@ -30,7 +30,7 @@ from labelprop.datasets.real import (
 from labelprop.errors import InputError
 from labelprop.io import SequenceMeta, read_color, read_uint16
 from labelprop.io.images import check_depth_measured
-from labelprop.io.poses import read_tum_poses
+from labelprop.io.tum_trajectory import read_tum_poses
 
 COUNTS_PER_METRE = 5000.0
 # Factory calibration of the three Kinects, from the TUM RGB-D file-format page (colour camera).

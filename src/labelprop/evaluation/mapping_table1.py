@@ -15,8 +15,8 @@ from labelprop.errors import InputError
 from labelprop.paper_numbers import PAPER2_TABLE1, PAPER2_TABLE1_METRICS
 from labelprop.segmentation.consistent import poses_in_order
 from labelprop.segmentation.graph_segments import scaled_min_size
-from labelprop.segmentation.metrics import METRICS, evaluate
-from labelprop.segmentation.store import SegmentedSequence
+from labelprop.segmentation.segment_files import SegmentedSequence
+from labelprop.segmentation.supervoxel_metrics import METRICS, evaluate
 from labelprop.segmentation.temporal import TEMPORAL_METRICS, correspondences, temporal_scores
 
 # rows in table order: the paper's two methods, then the controls

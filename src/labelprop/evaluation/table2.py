@@ -20,10 +20,10 @@ from labelprop.bootstrap import (
 )
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.metrics import batch_scores, confusion_matrix, scores
 from labelprop.paper_numbers import PAPER1_TABLE2_MEAN
 from labelprop.propagation.keyframes import scored_frames
-from labelprop.propagation.outputs import PropagatedLabels
 
 
 def evaluate_frames(

@@ -43,7 +43,7 @@ def _spread(values) -> float:
 
 def runs_table(runs: list[dict], model_scores: dict[tuple[str, int, int], dict]) -> pd.DataFrame:
     """Every Table III cell's model, one row per (schedule, training set, seed), scores in %.
-    runs: `labelprop.nets.experiment.planned_runs`; model_scores: (set, iterations, seed) ->
+    runs: `labelprop.nets.train_predict.planned_runs`; model_scores: (set, iterations, seed) ->
     the model's scores.json (global, per_class, iou in [0, 1])."""
     records = []
     for run in runs:

@@ -17,7 +17,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from labelprop.figures.common import save_figure  # noqa: E402
-from labelprop.robustness import AXES, KEYFRAME_AXIS, METHODS  # noqa: E402
+from labelprop.studies.robustness import AXES, KEYFRAME_AXIS, METHODS  # noqa: E402
 
 METRICS = {"global": "global accuracy (%)", "average_per_class": "average per class (%)", "mean_iou": "mean IoU (%)"}
 X_LABELS = {KEYFRAME_AXIS: "mean seconds between propagation keyframes (s)"}

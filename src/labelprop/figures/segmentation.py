@@ -6,8 +6,8 @@ from __future__ import annotations
 import numpy as np
 
 from labelprop.figures.common import image_grid
-from labelprop.figures.frames import instance_colors
-from labelprop.segmentation.store import SegmentedSequence
+from labelprop.figures.input_frames import instance_colors
+from labelprop.segmentation.segment_files import SegmentedSequence
 
 
 def segmentation_figure(store, methods: dict[str, SegmentedSequence], n_frames: int, path) -> None:

@@ -12,7 +12,7 @@ from labelprop.io.images import (
     write_label,
     write_uint16,
 )
-from labelprop.io.poses import read_tum_poses, write_tum_poses
+from labelprop.io.tum_trajectory import read_tum_poses, write_tum_poses
 
 __all__ = [
     "FrameStore",

@@ -33,7 +33,7 @@ from labelprop.io.images import (
     write_label,
     write_uint16,
 )
-from labelprop.io.poses import check_rigid, read_tum_poses, write_tum_poses
+from labelprop.io.tum_trajectory import check_rigid, read_tum_poses, write_tum_poses
 
 FRAME_ID = re.compile(r"^[A-Za-z0-9_.-]+$")
 DEPTH_UNIT = 0.001  # metres per count: depth is always stored in millimetres

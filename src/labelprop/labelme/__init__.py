@@ -3,6 +3,10 @@
 - `read`: LabelMe JSON (polygon / rectangle shapes with class names) -> label map of a frame.
 - `trace`: label map -> LabelMe shapes (contours traced with OpenCV, holes kept, specks dropped,
   polygons simplified within a tolerance).
+- `polygons`: LabelMe shapes (polygons, rectangles) rasterised into a label map, shared by the
+  readers of datasets whose annotations are LabelMe polygons (SUN3D, NYU's raw names).
+- `annotation_folder`: the folder of LabelMe files a user annotates (`labelprop suggest` writes
+  empty ones; a file with shapes is an annotation).
 - `exchange`: export a propagation output as one JSON per frame; import (corrected) JSON files
   into a frame store as annotated keyframes.
 CLI: `python -m labelprop.labelme export|import ...`.

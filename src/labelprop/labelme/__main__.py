@@ -16,11 +16,11 @@ import logging
 import sys
 from pathlib import Path
 
-from labelprop.datasets.__main__ import load_class_set
+from labelprop.classes import load_class_set
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.labelme.exchange import export_propagated, import_keyframes
-from labelprop.propagation.outputs import PropagatedLabels
 
 
 def parser() -> argparse.ArgumentParser:

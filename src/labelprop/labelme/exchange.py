@@ -14,9 +14,9 @@ from labelprop.errors import InputError
 from labelprop.io import FrameStore, atomic_write_text
 from labelprop.io.atomic import atomic_directory
 from labelprop.io.images import write_label
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.labelme.read import labelme_document, read_labelme
 from labelprop.labelme.trace import trace_shapes
-from labelprop.propagation.outputs import PropagatedLabels
 
 
 def export_propagated(

@@ -8,8 +8,8 @@ from pathlib import Path, PurePosixPath, PureWindowsPath
 import numpy as np
 
 from labelprop.classes import ClassSet
-from labelprop.datasets.labelme_polygons import Polygon, class_ids, rasterise
 from labelprop.errors import InputError
+from labelprop.labelme.polygons import Polygon, class_ids, rasterise
 
 LABELME_VERSION = "5.2.1"  # the JSON layout written (LabelMe 4.x and 5.x read it)
 

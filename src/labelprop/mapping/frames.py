@@ -28,7 +28,7 @@ import numpy as np
 from labelprop.config.mapping import MappingFeaturesConfig, MappingFramesConfig
 from labelprop.geometry import invert_rigid
 from labelprop.io.atomic import atomic_directory
-from labelprop.io.poses import write_tum_poses
+from labelprop.io.tum_trajectory import write_tum_poses
 from labelprop.semantics.features import camera_points, estimate_floor_height, pixel_normals, to_world
 from labelprop.semantics.gravity import CAMERA_UP, gravity_aligned_pose, gravity_up
 

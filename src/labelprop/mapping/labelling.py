@@ -10,7 +10,7 @@ import time
 import numpy as np
 
 from labelprop.config.mapping import MappingCrfConfig
-from labelprop.mapping.dense_crf import compile_kernels, dense_crf
+from labelprop.crf.dense_crf import compile_kernels, dense_crf
 from labelprop.mapping.evidence import VoxelEvidence
 from labelprop.mapping.vote import geometric_mean_unary, majority_vote, safe_log
 

@@ -21,7 +21,7 @@ from labelprop.mapping.evidence import pixel_rows, variant_evidence
 from labelprop.mapping.fusion import FusedPixels, fuse_frames
 from labelprop.mapping.labelling import label_voxels, voxel_accuracy
 from labelprop.mapping.vote import majority_vote
-from labelprop.segmentation.store import SegmentedSequence
+from labelprop.segmentation.segment_files import SegmentedSequence
 from labelprop.semantics.classifier import SegmentClassifier
 from labelprop.semantics.sequence import SegmentTable, SequenceFeatures
 from labelprop.semantics.transfer import transfer_sequence

@@ -37,7 +37,7 @@ TRAINSETS = {
 class TrainingSequence:
     store: FrameStore
     propagate: list[str]  # propagation keyframes of the split
-    propagated_dir: Path  # a propagation output folder: labels/<frame_id>.png (labelprop.propagation.outputs)
+    propagated_dir: Path  # a propagation output folder: labels/<frame_id>.png (labelprop.io.propagated)
 
 
 def propagation_intervals(frame_ids: list[str], keyframes: list[str]) -> list[list[str]]:

@@ -1,9 +1,9 @@
 """Camera poses: feature visual odometry (paper 2), dense RGB-D odometry, ICP, trajectory error."""
 
 from labelprop.poses.chain import FLAGS, Frame, FrameStatus, chain_trajectory, make_frame
+from labelprop.poses.estimate import ESTIMATED, METHODS, PoseResult, estimate_frames, estimate_store, write_result
 from labelprop.poses.rigid import RigidFit, kabsch, ransac_rigid
-from labelprop.poses.stage import ESTIMATED, METHODS, PoseResult, estimate_frames, estimate_store, write_result
-from labelprop.poses.trajectory import path_length, trajectory_error
+from labelprop.poses.trajectory_error import path_length, trajectory_error
 
 __all__ = [
     "ESTIMATED",

@@ -19,7 +19,7 @@ import numpy as np
 from labelprop.config.poses import OdometryConfig
 from labelprop.geometry import Intrinsics, invert_rigid
 from labelprop.poses.chain import Frame, FrameStatus
-from labelprop.poses.features import DescriptorMatcher, Keypoints, detect_corners, track_lk
+from labelprop.poses.correspondences import DescriptorMatcher, Keypoints, detect_corners, track_lk
 from labelprop.poses.icp import icp, icp_image, icp_size
 from labelprop.poses.rigid import RigidFit, ransac_rigid
 

@@ -7,11 +7,11 @@ Methods: `projection` (3D back-projection through camera poses; `run.propagate_p
 the `optical_flow` baseline (flow k -> k-1, eq. 4; `optical_flow_run.propagate_optical_flow`).
 """
 
+from labelprop.io.propagated import PropagatedLabels, PropagationWriter
 from labelprop.propagation.decode import decode_labels
 from labelprop.propagation.keyframes import propagation_sources
 from labelprop.propagation.optical_flow_run import propagate_optical_flow
-from labelprop.propagation.outputs import PropagatedLabels, PropagationWriter
-from labelprop.propagation.run import propagate_projection
+from labelprop.propagation.propagate import propagate_projection
 from labelprop.propagation.variant import (
     optical_flow_variant,
     parse_optical_flow_variant,

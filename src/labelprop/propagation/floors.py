@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 
 from labelprop.io import FrameStore
+from labelprop.io.propagated import write_run
 from labelprop.propagation.keyframes import propagation_sources
-from labelprop.propagation.outputs import write_run
 
 FLOOR_METHODS = ("copy_previous_keyframe", "copy_nearest_keyframe")
 

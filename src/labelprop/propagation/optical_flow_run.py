@@ -9,13 +9,13 @@ import numpy as np
 from tqdm import tqdm
 
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagationWriter
+from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.decode import decode_labels
 from labelprop.propagation.flow import check_flow_params, dense_flow, to_gray
 from labelprop.propagation.histograms import superpixel_histograms
 from labelprop.propagation.optical_flow import COMBINE, flow_order, transfer_scores
-from labelprop.propagation.outputs import PropagationWriter
-from labelprop.propagation.run import keyframe_label
-from labelprop.propagation.settings import PropagationSettings
+from labelprop.propagation.propagate import keyframe_label
 
 log = logging.getLogger("labelprop")
 

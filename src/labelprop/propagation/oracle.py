@@ -10,7 +10,7 @@ import numpy as np
 
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
-from labelprop.propagation.outputs import write_run
+from labelprop.io.propagated import write_run
 
 
 def superpixel_oracle(segments: np.ndarray, reference: np.ndarray, n_classes: int) -> np.ndarray:

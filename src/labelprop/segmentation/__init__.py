@@ -8,7 +8,7 @@ from labelprop.segmentation.consistent import (
     segment_sequence,
     segment_sequences,
 )
-from labelprop.segmentation.store import SegmentedSequence, read_segments, write_segments
+from labelprop.segmentation.segment_files import SegmentedSequence, read_segments, write_segments
 
 __all__ = [
     "SEGMENTATIONS",

@@ -24,7 +24,7 @@ from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, relative_pose
 from labelprop.segmentation.graph_segments import felzenszwalb_segments
 from labelprop.segmentation.matching import NEW, back_projection, match_segments
-from labelprop.segmentation.store import SegmentedSequence
+from labelprop.segmentation.segment_files import SegmentedSequence
 
 SEGMENTATIONS = ("consistent", "consistent_nocarry", "independent")  # method names, one file each
 
@@ -141,7 +141,7 @@ def poses_in_order(store, poses: dict[str, np.ndarray]) -> list[np.ndarray]:
 
 def poses_for_store(store, path) -> dict[str, np.ndarray]:
     """Camera-to-world pose per frame id from a TUM trajectory with one pose per frame, in order."""
-    from labelprop.io.poses import read_tum_poses
+    from labelprop.io.tum_trajectory import read_tum_poses
 
     stamps, poses = read_tum_poses(path)
     if len(poses) != len(store.frame_ids):

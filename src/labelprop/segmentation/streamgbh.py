@@ -20,7 +20,7 @@ from tqdm import tqdm
 from labelprop.config.segmentation import StreamGBHConfig
 from labelprop.segmentation.graph_segments import segment_frame
 from labelprop.segmentation.region_graph import adjacency_pairs, chi_squared, fh_merge, normalise, overlap_pairs
-from labelprop.segmentation.store import SegmentedSequence, origin_from_labels
+from labelprop.segmentation.segment_files import SegmentedSequence, origin_from_labels
 
 
 def lab_codes(color: np.ndarray, bins: int) -> np.ndarray:

@@ -19,11 +19,11 @@ from tqdm import tqdm
 
 from labelprop.classes import ClassSet
 from labelprop.config.mapping import MappingFeaturesConfig
-from labelprop.datasets.labelme_polygons import class_ids
 from labelprop.datasets.nyu import LabeledMat, color_intrinsics
 from labelprop.errors import InputError
 from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
+from labelprop.labelme.polygons import class_ids
 from labelprop.segmentation.graph_segments import felzenszwalb_segments
 from labelprop.semantics.features import (
     N_FEATURES,

@@ -23,7 +23,7 @@ from labelprop.errors import InputError
 from labelprop.io.artifacts import open_artifact
 from labelprop.io.atomic import atomic_savez
 from labelprop.segmentation.graph_segments import felzenszwalb_segments
-from labelprop.segmentation.store import SegmentedSequence
+from labelprop.segmentation.segment_files import SegmentedSequence
 from labelprop.semantics.features import (
     N_FEATURES,
     estimate_floor_height,

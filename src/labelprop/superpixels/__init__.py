@@ -16,7 +16,7 @@ from labelprop.config.superpixels import SuperpixelsConfig
 from labelprop.geometry import Intrinsics
 from labelprop.superpixels.image import felzenszwalb_segments, relabel, slic_segments
 from labelprop.superpixels.planes import find_plane_regions, plane_superpixels
-from labelprop.superpixels.store import read_superpixels, write_superpixels
+from labelprop.superpixels.superpixel_files import read_superpixels, write_superpixels
 
 METHODS = ("slic", "felzenszwalb", "planes")
 

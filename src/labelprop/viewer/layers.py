@@ -9,7 +9,7 @@ from typing import Optional
 import numpy as np
 
 from labelprop.io import FrameStore
-from labelprop.propagation.outputs import PropagatedLabels
+from labelprop.io.propagated import PropagatedLabels
 
 
 @dataclass

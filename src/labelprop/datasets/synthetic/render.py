@@ -18,12 +18,12 @@ import cv2
 import numpy as np
 
 from labelprop.datasets.synthetic.camera import blur, image_motion_px, jpeg_roundtrip
+from labelprop.datasets.synthetic.camera_path import HandheldTrajectory, SmoothSignal
 from labelprop.datasets.synthetic.kinect import depth_camera_homography, into_depth_camera, measure_depth
 from labelprop.datasets.synthetic.noise import Gaussian
 from labelprop.datasets.synthetic.scene import SyntheticScene
 from labelprop.datasets.synthetic.settings import SyntheticSettings
 from labelprop.datasets.synthetic.textures import TEXTURE_SIZE, known_material_kinds
-from labelprop.datasets.synthetic.trajectory import HandheldTrajectory, SmoothSignal
 
 AMBIENT = 0.35
 """Light reaching every surface regardless of orientation (indirect light)."""

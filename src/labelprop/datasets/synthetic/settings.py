@@ -57,7 +57,7 @@ class SyntheticSettings:
     room_types: list = field(default_factory=lambda: ["boxes"])
     """Room types a sequence's room is drawn from (by its seed); `boxes` is the axis-aligned
     world of earlier versions, kept byte for byte."""
-    # --- camera path (labelprop.datasets.synthetic.trajectory) ---
+    # --- camera path (labelprop.datasets.synthetic.camera_path) ---
     glance_up_deg: float = 0.0
     """Largest extra upward pitch when the person now and then glances at the ceiling
     (0 = never: the clean world's path)."""
@@ -170,3 +170,22 @@ class SyntheticSettings:
     def grazing_cos(self) -> float:
         """Cosine of `grazing_deg`: smaller |cos(ray, normal)| gives no depth."""
         return math.cos(math.radians(self.grazing_deg))
+
+
+def check_synthetic_config(config: dict) -> None:
+    """Stop a composed config whose synthetic world cannot be rendered, naming the key: the
+    renderer's settings (dataset.render) and each sequence's frame and keyframe counts. The
+    workflow and the `labelprop` command call it right after composing, before any job runs;
+    configs of real datasets pass untouched."""
+    from labelprop.config.compose import ConfigError
+
+    if config["dataset"]["name"] != "synthetic":
+        return
+    try:
+        SyntheticSettings.from_dict(config["dataset"]["render"])
+    except ValueError as exc:
+        raise ConfigError(f"dataset.render: {exc}") from exc
+    experiment = config["experiment"]
+    for spec in experiment["propagation_sequences"] + experiment["mapping_sequences"]:
+        if not spec["frames"] or not spec["keyframes"] or spec["keyframes"] > spec["frames"]:
+            raise ConfigError(f"synthetic sequence {spec['name']}: needs frames and 1 <= keyframes <= frames")

@@ -1,6 +1,6 @@
 """Copy a generated page (the run's `results/summary.md`, a reading) into a marked docs block.
 
-    python -m labelprop.docs_block [--summary results/summary.md] [--readme README.md] [--check]
+    python -m labelprop.reporting.docs_block [--summary results/summary.md] [--readme README.md] [--check]
 
 Numbers in the docs come from the run, never typed: the block between the two markers is
 replaced by the summary page (written by the workflow's `summary` rule), everything outside it
@@ -93,7 +93,9 @@ def emit_section(build, out: Path | None, expected: tuple[type[Exception], ...])
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m labelprop.docs_block", description=__doc__.split("\n\n")[0])
+    parser = argparse.ArgumentParser(
+        prog="python -m labelprop.reporting.docs_block", description=__doc__.split("\n\n")[0]
+    )
     parser.add_argument("--summary", default="results/summary.md", help="the run's summary page")
     parser.add_argument("--readme", default="README.md", help="the file with the marked block")
     parser.add_argument("--check", action="store_true", help="exit 1 when the block differs from the summary")

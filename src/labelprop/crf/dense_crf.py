@@ -1,7 +1,7 @@
 """Fully connected CRF over the map's voxels (paper 2, equations 3, 5-7), Kraehenbuehl & Koltun's
 mean-field inference with permutohedral filtering: the model and arithmetic of pydensecrf's
 DenseCRF (Potts compatibility, symmetric normalisation), the filtering from
-`labelprop.mapping.permutohedral`, which runs on every core. pydensecrf itself stays the
+`labelprop.crf.permutohedral`, which runs on every core. pydensecrf itself stays the
 reference the tests and the benchmark compare against, and the fallback for a map too large for
 packed lattice keys.
 
@@ -25,7 +25,7 @@ import pydensecrf.densecrf as dcrf
 from numba import njit, prange
 
 from labelprop.config.mapping import MappingCrfConfig
-from labelprop.mapping.permutohedral import (
+from labelprop.crf.permutohedral import (
     CHUNK,
     FilterBuffers,
     build_lattice,

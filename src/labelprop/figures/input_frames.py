@@ -3,7 +3,7 @@
 A synthetic sequence is shown beside real Kinect frames (7-Scenes redkitchen, colour and depth
 with its holes) when those are on this machine, so a reader judges the renderer against a real
 sensor at a glance; the sensor statistics behind that judgement are in
-results/tables/sensor_realism.* (labelprop.datasets.realism).
+results/tables/sensor_realism.* (labelprop.realism.statistics).
 """
 
 from __future__ import annotations
@@ -56,7 +56,7 @@ def _fit(image: np.ndarray, size: tuple[int, int], nearest: bool) -> np.ndarray:
 def frame_panels(store: FrameStore, classes: ClassSet, n_frames: int, real_dir: Path | None | str = "auto") -> Panels:
     """Panels of `n_frames` frames spread over the sequence; for a synthetic sequence, real frames
     from `real_dir` ("auto": real_frames_dir(); None: none) in extra columns when they exist."""
-    from labelprop.datasets.realism import open_source, sample_ids
+    from labelprop.realism.statistics import open_source, sample_ids
 
     ids = store.frame_ids
     picks = sample_ids(ids, max(1, n_frames))

@@ -1,6 +1,6 @@
 """The README's headline block: each paper's tables in a few rows and which of its claims hold.
 
-    python -m labelprop.front_page --results results [--out results/front_page.md]
+    python -m labelprop.reporting.front_page --results results [--out results/front_page.md]
 
 A newcomer reads the main numbers and the verdicts without scrolling through every table; the
 full page of every table is `results/summary.md` (docs/results.md). Every number and verdict
@@ -16,9 +16,9 @@ import argparse
 import sys
 from pathlib import Path
 
-from labelprop.docs_block import emit_section
 from labelprop.errors import InputError
-from labelprop.summary import markdown_rows, read_csv_text
+from labelprop.reporting.docs_block import emit_section
+from labelprop.reporting.summary import markdown_rows, read_csv_text
 
 PROVENANCE = ("- experiment:", "- code:")
 """The lines of the summary page that say which run and which commit the numbers come from."""

@@ -6,7 +6,7 @@ frames the job handled: the frame store's count, or the frames a propagation run
 Timings vary from run to run, so this table sits with the benchmark files, not with the
 byte-identical result tables.
 
-    python -m labelprop.speed results     -> results/benchmarks/speed.{csv,md}
+    python -m labelprop.studies.speed results     -> results/benchmarks/speed.{csv,md}
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ import pandas as pd
 
 from labelprop.errors import InputError
 from labelprop.io.atomic import atomic_write_text
-from labelprop.propagation.outputs import PropagatedLabels
-from labelprop.tables import write_table
+from labelprop.io.propagated import PropagatedLabels
+from labelprop.io.tables import write_table
 
 # stages whose jobs each handle one sequence (and are named after it)
 PER_SEQUENCE = ("ingest", "poses", "superpixels", "propagation", "realism", "split")

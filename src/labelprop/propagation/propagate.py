@@ -20,13 +20,13 @@ from tqdm import tqdm
 
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagationWriter
+from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.decode import decode_labels, decode_paper, decode_refined, labelling_energy
 from labelprop.propagation.depth_fill import fill_depth_holes
 from labelprop.propagation.keyframes import propagation_sources
-from labelprop.propagation.outputs import PropagationWriter
 from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
 from labelprop.propagation.projection import keyframe_cloud, project_votes, votes_fractions
-from labelprop.propagation.settings import PropagationSettings
 from labelprop.propagation.votes import average_scores
 
 log = logging.getLogger("labelprop")

@@ -507,7 +507,7 @@ def splat_and_blur(lattice: Lattice, values: np.ndarray, buffers: FilterBuffers,
 def gaussian_filter(lattice: Lattice, values: np.ndarray, out: np.ndarray, buffers: FilterBuffers) -> np.ndarray:
     """out (N, width) = K values for float32 values (N, width), K the lattice's Gaussian (splat,
     blur, then slice scaled by alpha). The mean field folds its normalisation into the splat and
-    its slices into its update (labelprop.mapping.dense_crf); this plain form gives the
+    its slices into its update (labelprop.crf.dense_crf); this plain form gives the
     normalisation itself."""
     grid = splat_and_blur(lattice, values, buffers, np.ones(values.shape[0], np.float32))
     _slice(out, grid, lattice.offset, lattice.barycentric, slice_alpha(lattice))

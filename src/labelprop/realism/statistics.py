@@ -3,24 +3,17 @@
 Synthetic data is only as good as its match to a real sensor, so the renderer is calibrated
 against numbers that these functions measure on real Kinect frames (config/realism/) and the
 workflow prints them beside the same numbers measured on the rendered frame stores
-(results/tables/sensor_realism.*). Every statistic is computed by one function on arrays, and
-both a frame store and a raw 7-Scenes folder are read through one `FrameSource`, so a real and
-a synthetic number can never differ because they were measured differently.
-
-    python -m labelprop.datasets.realism STORE [STORE ...] [--frames N] [--json OUT]
-
-A STORE is a frame store folder (sequence.json) or a 7-Scenes sequence folder
-(frame-NNNNNN.color.jpg|png, .depth.png, .pose.txt), read with the project's 7-Scenes reader.
+(results/tables/sensor_realism.*, labelprop.realism.comparison). Every statistic is computed by
+one function on arrays, and both a frame store and a raw 7-Scenes folder are read through one
+`FrameSource`, so a real and a synthetic number can never differ because they were measured
+differently. The command that measures stores is `python -m labelprop.realism`.
 """
 
 from __future__ import annotations
 
-import argparse
 import functools
-import json
 import logging
 import math
-import sys
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Callable, Optional, Sequence
@@ -30,7 +23,6 @@ import numpy as np
 
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
-from labelprop.io.atomic import atomic_write_text
 from labelprop.propagation.flow import to_gray
 
 log = logging.getLogger("labelprop.realism")
@@ -381,206 +373,3 @@ def keyframe_spacing_from_table(table: dict, frame_rate: float = 30.0) -> float:
     """Mean over sequences of frames / KF-all / frame_rate: the seconds between annotated
     keyframes of a dataset known only from its published table (paper 1's Table I, SUN3D)."""
     return float(np.mean([row[0] / row[1] / frame_rate for row in table.values()]))
-
-
-REFERENCE_SIZE = (640, 480)  # the Kinect frames the reference was measured on (7-Scenes)
-PER_PIXEL = ("depth_color_edge_offset_px", "color_sharpness")  # statistics that change with the image size
-
-
-def within_tolerance(synthetic: float, real: float, tolerance: float) -> str:
-    """'yes' when synthetic lies within `tolerance` (relative) of real, 'no' when not, 'n/a'
-    when either is unknown."""
-    if math.isnan(synthetic) or math.isnan(real) or real == 0:
-        return "n/a"
-    return "yes" if abs(synthetic / real - 1.0) <= tolerance + 1e-12 else "no"
-
-
-def comparison_table(
-    synthetic: Sequence[SensorStatistics],
-    clean: Sequence[SensorStatistics],
-    realism_config: dict,
-    size: tuple[int, int] | None = None,
-):
-    """The sensor realism table: per statistic the real reference, the mean over the synthetic
-    sequences, the same on the clean world, their ratio and whether it is within tolerance;
-    and the notes (source of the reference, every statistic outside tolerance, NaN reasons).
-    Returns (DataFrame, notes). Values are not rounded here: the table writers format them."""
-    import pandas as pd
-
-    reference, tolerance = realism_config["reference"], float(realism_config["tolerance"])
-    ours, theirs = mean_over(synthetic), mean_over(clean)
-    rows, outside = [], []
-    for name in STATISTICS:
-        real = float(reference[name]) if reference[name] is not None else math.nan
-        ratio = ours[name] / real if not (math.isnan(real) or real == 0) else math.nan
-        verdict = within_tolerance(ours[name], real, tolerance)
-        rows.append(
-            {
-                "statistic": name,
-                "real_reference": real,
-                "synthetic": ours[name],
-                "synthetic_clean": theirs[name],
-                "ratio": ratio,
-                "within_tolerance": verdict,
-            }
-        )
-        if verdict == "no":
-            direction = "above" if ratio > 1 else "below"
-            outside.append(
-                f"- {name} ({DESCRIPTIONS[name]}): synthetic {format_value(ours[name])} is {format_value(ratio)}x "
-                f"the real {format_value(real)}, {direction} the +/-{tolerance:.0%} tolerance "
-                f"(clean world: {format_value(theirs[name])})."
-                + (f" Why: {realism_config['known_gaps'][name]}" if name in realism_config["known_gaps"] else "")
-            )
-    source = realism_config["source"]
-    notes = [
-        f"Real reference: {source['dataset']}; {source['frames']}; measured {source['date']} with "
-        f"`{source['command']}`. seconds_between_keyframes: {source['keyframes']}.",
-        f"synthetic: mean over the experiment's {len(synthetic)} propagation sequences "
-        f"({realism_config['sample_frames']} frames sampled from each); "
-        "synthetic_clean: the same sequences rendered with "
-        "the clean world (SyntheticSettings defaults at the experiment's size), "
-        f"at most {realism_config['clean_frames']} "
-        f"frames each. ratio = synthetic / real; within_tolerance: |ratio - 1| <= {tolerance:g}.",
-    ]
-    if size is not None and tuple(size) != REFERENCE_SIZE:
-        notes.append(
-            f"The synthetic frames are {size[0]}x{size[1]}, the reference's {REFERENCE_SIZE[0]}x{REFERENCE_SIZE[1]}: "
-            f"{' and '.join(PER_PIXEL)} are per pixel and change with the image size."
-        )
-    if outside:
-        notes.append("Outside tolerance:\n" + "\n".join(outside))
-    reasons = []
-    for label, group in (("synthetic", synthetic), ("synthetic_clean", clean)):
-        for stats in group:
-            reasons += [f"- {label} {stats.name}: {name} is NaN ({why})" for name, why in sorted(stats.reasons.items())]
-    if reasons:
-        notes.append("Not computed:\n" + "\n".join(reasons))
-    return pd.DataFrame(rows), "\n\n".join(notes)
-
-
-def reference_yaml(stats: SensorStatistics, command: str, date: str, dataset: str) -> str:
-    """The text of config/realism/reference.yaml: the statistics of one real recording, with
-    where they came from. A recording without annotations (7-Scenes) takes the keyframe spacing
-    from paper 1's Table I (SUN3D, annotated at 30 Hz), and says so."""
-    from labelprop.config.realism import RealismConfig
-    from labelprop.paper_numbers import PAPER1_TABLE1
-
-    values = dict(stats.values)
-    keyframes = f"measured on {dataset}"
-    if math.isnan(values["seconds_between_keyframes"]):
-        values["seconds_between_keyframes"] = keyframe_spacing_from_table(PAPER1_TABLE1)
-        rows = ", ".join(f"{name} {frames}/{kf}" for name, (frames, kf, *_rest) in PAPER1_TABLE1.items())
-        keyframes = (
-            "not in the recording (it has no annotations): paper 1 Table I (SUN3D), mean over its 8 sequences of "
-            f"frames / KF-all / 30 Hz ({rows})"
-        )
-    defaults = RealismConfig()
-    frames = (
-        f"{stats.frames_sampled} of {stats.frames_total} frames sampled evenly for the image statistics; "
-        f"all {stats.frames_total} poses for the motion"
-    )
-
-    def quote(text):  # a JSON string is a valid YAML scalar
-        return json.dumps(text)
-
-    lines = [
-        "# Real-sensor reference of the synthetic frames (labelprop.datasets.realism, docs/realism.md).",
-        "# Written by the command in source.command; the workflow's results/tables/sensor_realism.md",
-        "# compares every synthetic sequence with these numbers.",
-        f"tolerance: {defaults.tolerance}  # relative: |synthetic / real - 1| <= tolerance matches",
-        f"sample_frames: {defaults.sample_frames}  # frames sampled per synthetic sequence for the image statistics",
-        f"clean_frames: {defaults.clean_frames}  # frames rendered per sequence for the clean-world column",
-        "reference:",
-        *[f"  {name}: {values[name]:.6g}  # {DESCRIPTIONS[name]}" for name in STATISTICS],
-        "source:",
-        f"  dataset: {quote(dataset)}",
-        f"  frames: {quote(frames)}",
-        f"  date: {quote(date)}",
-        f"  command: {quote(command)}",
-        f"  keyframes: {quote(keyframes)}",
-    ]
-    return "\n".join(lines) + "\n"
-
-
-# =========================================================================================
-# Command line
-# =========================================================================================
-
-
-def format_value(value: float) -> str:
-    """Fixed formatting (4 significant digits) so tables are byte-identical run to run."""
-    return "nan" if value is None or math.isnan(value) else f"{value:.4g}"
-
-
-def table_text(stats: Sequence[SensorStatistics]) -> str:
-    names = [s.name for s in stats]
-    header = [
-        "statistic",
-        *(names if len(set(names)) == len(names) else [s.where for s in stats]),
-    ]  # columns must be told apart
-    rows = [[name, *[format_value(s.values[name]) for s in stats]] for name in STATISTICS]
-    widths = [max(len(str(r[i])) for r in [header, *rows]) for i in range(len(header))]
-    lines = ["  ".join(str(c).ljust(w) for c, w in zip(r, widths)).rstrip() for r in [header, *rows]]
-    return "\n".join(lines) + "\n"
-
-
-def parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
-        prog="python -m labelprop.datasets.realism",
-        description=__doc__,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
-    )
-    p.add_argument(
-        "stores", nargs="+", type=Path, metavar="STORE", help="frame store folder or 7-Scenes sequence folder"
-    )
-    p.add_argument(
-        "--frames",
-        type=int,
-        default=DEFAULT_FRAMES,
-        help=f"frames sampled evenly per store for the image statistics (default {DEFAULT_FRAMES})",
-    )
-    p.add_argument(
-        "--json", type=Path, default=None, metavar="OUT", help="also write every value and NaN reason as JSON"
-    )
-    p.add_argument(
-        "--reference",
-        type=Path,
-        default=None,
-        metavar="YAML",
-        help="write the one STORE's statistics as the real reference (config/realism/reference.yaml)",
-    )
-    p.add_argument("--dataset", default=None, help="with --reference: the recording's name and origin, for the record")
-    return p
-
-
-def main(argv=None) -> int:
-    args = parser().parse_args(argv)
-    logging.basicConfig(level=logging.INFO, format="%(levelname)s %(message)s")
-    try:
-        if args.frames < 1:
-            raise InputError(None, f"--frames must be at least 1, got {args.frames}")
-        stats = [measure_path(path, args.frames) for path in args.stores]  # all measured before anything is written
-    except InputError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
-    print(table_text(stats), end="")
-    if args.json is not None:
-        atomic_write_text(args.json, json.dumps([s.to_dict() for s in stats], indent=1, sort_keys=True) + "\n")
-    if args.reference is not None:
-        if len(stats) != 1:
-            print("error: --reference takes exactly one STORE (the real recording)", file=sys.stderr)
-            return 2
-        import datetime
-        import shlex
-
-        command = "python -m labelprop.datasets.realism " + " ".join(
-            shlex.quote(a) for a in (sys.argv[1:] if argv is None else argv)
-        )
-        date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d")
-        atomic_write_text(args.reference, reference_yaml(stats[0], command, date, args.dataset or str(args.stores[0])))
-    return 0
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -9,9 +9,9 @@ import numpy as np
 from labelprop.classes import ClassSet
 from labelprop.config.mapping import MappingConfig
 from labelprop.io.atomic import atomic_write_text
-from labelprop.mapping.export import write_labelled_ply, write_map_arrays
+from labelprop.mapping.map_files import write_labelled_ply, write_map_arrays
 from labelprop.mapping.semantic_map import build_maps
-from labelprop.semantics.training import effective_protocol, test_frames
+from labelprop.semantics.training_sets import effective_protocol, test_frames
 
 
 def map_sequence(

@@ -26,11 +26,11 @@ from labelprop.config.structured import structured
 from labelprop.datasets.annotation import annotate
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.metrics import confusion_matrix
+from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.keyframes import scored_frames
-from labelprop.propagation.outputs import PropagatedLabels
-from labelprop.propagation.run import propagate_projection
-from labelprop.propagation.settings import PropagationSettings
+from labelprop.propagation.propagate import propagate_projection
 from labelprop.suggest.select import suggest_frames
 
 STRATEGIES = ("uniform", "suggested")

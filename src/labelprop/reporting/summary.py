@@ -6,7 +6,7 @@ it has none, so a table a stage adds later shows up without touching this module
 copied as the CSV spells them (never re-rounded), so the page says exactly what the tables say.
 The page also records where the numbers came from: experiment, Hydra overrides, key settings,
 thread count and the git commit (and whether the working tree had uncommitted changes).
-`labelprop.docs_block` copies the page into docs/results.md.
+`labelprop.reporting.docs_block` copies the page into docs/results.md.
 """
 
 from __future__ import annotations

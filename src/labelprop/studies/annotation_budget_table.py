@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from labelprop.evaluation.table2 import propagation_table
-from labelprop.sweeps import sweep_summary
+from labelprop.studies.sweeps import sweep_summary
 
 GOAL_SAVED = 30.0  # the goal: the same mean IoU with at least 30 % fewer keyframes
 PARAMETER = "keyframes"

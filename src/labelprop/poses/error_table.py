@@ -11,8 +11,8 @@ import pandas as pd
 from labelprop.errors import InputError
 from labelprop.io import FrameStore, atomic_write_text, read_tum_poses
 from labelprop.io.artifacts import read_json
-from labelprop.poses.trajectory import trajectory_error
-from labelprop.tables import write_table
+from labelprop.io.tables import write_table
+from labelprop.poses.trajectory_error import trajectory_error
 
 SUMMARY_KEYS = (
     "frames",
