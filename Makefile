@@ -157,9 +157,10 @@ export SUITE_TIME_PY
 # from the run in RESULTS (default results/): the README's headline block (labelprop.reporting.front_page),
 # docs/results.md from results/summary.md, the stage pages' readings of Table II and III, and, when
 # their runs exist, the clean-world, robustness, annotation-budget and paper-2 blocks; also the
-# configuration reference docs/config.md from the schemas.
+# configuration reference docs/config.md from the schemas and the code map of docs/development.md.
 docs: setup
 	$(BIN)/python -m labelprop.config.describe --page > docs/config.md.tmp && mv docs/config.md.tmp docs/config.md
+	$(BIN)/python -m labelprop.reporting.code_map --write docs/development.md
 	$(BIN)/python -m labelprop.reporting.front_page --results $(RESULTS) --out $(RESULTS)/front_page.md
 	$(BIN)/python -m labelprop.reporting.docs_block --block headline --summary $(RESULTS)/front_page.md --readme README.md
 	$(BIN)/python -m labelprop.reporting.docs_block --summary $(RESULTS)/summary.md --readme docs/results.md
