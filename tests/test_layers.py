@@ -99,3 +99,21 @@ def test_a_sideways_import_within_a_layer_is_caught(tmp_path):
 def test_a_module_outside_every_layer_is_named():
     with pytest.raises(KeyError, match="'newstage'"):
         layer_of("labelprop.newstage.run")
+
+
+CONVENTION_FOLDERS = ("config", "figures", "cli")  # settings, figure and command of a concept
+
+
+def test_modules_share_a_name_only_as_one_concept_at_two_layers():
+    """Two modules of one name are the settings, figure or command of the third (config/,
+    figures/, cli/, each package docstring says so), never two different things."""
+    places: dict[str, list[str]] = {}
+    for path in PACKAGE.rglob("*.py"):
+        if path.name not in ("__init__.py", "__main__.py"):
+            places.setdefault(path.name, []).append(path.parent.relative_to(PACKAGE).as_posix())
+    clashes = {
+        name: folders
+        for name, folders in places.items()
+        if len([f for f in folders if f not in CONVENTION_FOLDERS]) > 1 or len(folders) != len(set(folders))
+    }
+    assert clashes == {}

@@ -6,6 +6,7 @@
     labelprop review kitchen                  # the review page in the browser
     labelprop export kitchen --format png     # png | labelme | ply
 
-One module per subcommand; `project` says where each sequence's files live and `workflow`
+One module per subcommand, named after it (cli.ingest drives datasets.ingest, cli.poses the poses
+stage: the same concept one layer up); `project` says where each sequence's files live and `workflow`
 runs the Snakemake workflow for them.
 """

@@ -18,7 +18,7 @@ from labelprop.labelme import export_propagated
 from labelprop.mapping.fusion import fuse_frames
 from labelprop.mapping.map_files import write_labelled_ply
 from labelprop.mapping.vote import majority_vote
-from labelprop.viewer.layers import frame_layers
+from labelprop.viewer.overlays import frame_layers
 
 HELP = """Write the labels of every frame (annotations on keyframes, propagated labels elsewhere) to
 results/export/NAME/<format>: png (labels/<id>.png indexed with the class colours, confidence/<id>.png

@@ -18,7 +18,7 @@ from labelprop.classes import ClassSet
 from labelprop.io import FrameStore, atomic_write_text
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.suggest.footprints import sampled_frames
-from labelprop.viewer.layers import frame_layers
+from labelprop.viewer.overlays import frame_layers
 from labelprop.viewer.template import PAGE
 
 
