@@ -75,7 +75,7 @@ def main() -> None:
         )
         scores = score_sequences(store, {"consistent": ours, "streamgbh": baseline}, params, store.poses_gt())
         report = {
-            "resolution": f"{store.meta.width}x{store.meta.height}",
+            "resolution": f"{store.intrinsics.width}x{store.intrinsics.height}",
             "frames": n,
             "threads": 1,
             "consistent": {

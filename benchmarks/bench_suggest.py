@@ -20,6 +20,7 @@ import numpy as np  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
 from labelprop.datasets.sevenscenes import read_pose  # noqa: E402
+from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.io import FrameStore, SequenceMeta, write_tum_poses  # noqa: E402
 from labelprop.shared_data import REDKITCHEN, find_shared_data  # noqa: E402
 from labelprop.suggest import suggest_frames  # noqa: E402
@@ -42,12 +43,7 @@ def kitchen_store(redkitchen: Path, root: Path) -> FrameStore:
     meta = SequenceMeta(
         "redkitchen",
         "sevenscenes",
-        640,
-        480,
-        585.0,
-        585.0,
-        320.0,
-        240.0,
+        Intrinsics(640, 480, 585.0, 585.0, 320.0, 240.0),
         "paper1",
         ids,
         times,

@@ -45,7 +45,7 @@ def test_sample_with_open3d_intrinsics_ingests_and_writes_its_experiment(tmp_pat
     assert main(["-C", str(tmp_path), "ingest", "folder", str(source), "living"]) == 0
     experiment = (tmp_path / "results" / "config" / "experiment" / "living.yaml").read_text()
     assert "override /poses: odometry" in experiment  # no poses.txt: the workflow estimates them
-    assert FrameStore(tmp_path / "results" / "data" / "folder" / "living").meta.fx == 525.0
+    assert FrameStore(tmp_path / "results" / "data" / "folder" / "living").intrinsics.fx == 525.0
 
 
 def annotate(path, classes=("wall", "table")) -> None:

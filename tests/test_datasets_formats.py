@@ -85,7 +85,8 @@ def test_sevenscenes_round_trip(tmp_path, missing):
     convert("sevenscenes", tmp_path / "src", tmp_path / "store", "seq", classes(), ReadOptions(), progress=False)
     store = FrameStore(tmp_path / "store")
     check_store(store, colors, depth, poses)
-    assert (store.meta.fx, store.meta.fy, store.meta.cx, store.meta.cy) == (30.0, 31.0, 15.5, 11.5)
+    intr = store.intrinsics
+    assert (intr.fx, intr.fy, intr.cx, intr.cy) == (30.0, 31.0, 15.5, 11.5)
     assert store.keyframes == [] and store.meta.has_poses
 
 
@@ -96,7 +97,8 @@ def test_sevenscenes_default_intrinsics_and_range(tmp_path):
     convert("sevenscenes", tmp_path / "src", tmp_path / "store", "seq", classes(), options, progress=False)
     store = FrameStore(tmp_path / "store")
     assert store.frame_ids == ["000001", "000003"]
-    assert store.meta.fx == pytest.approx(585.0 * W / 640) and store.meta.cx == pytest.approx(320.5 * W / 640 - 0.5)
+    intr = store.intrinsics
+    assert intr.fx == pytest.approx(585.0 * W / 640) and intr.cx == pytest.approx(320.5 * W / 640 - 0.5)
 
 
 def test_sevenscenes_bad_pose_and_empty(tmp_path):
@@ -139,7 +141,7 @@ def test_tum_round_trip(tmp_path):
     store = FrameStore(tmp_path / "store")
     check_store(store, colors, depth, poses)
     np.testing.assert_allclose(store.meta.timestamps, stamps, atol=1e-6)
-    assert store.meta.fx == pytest.approx(535.4 * W / 640)  # freiburg3 calibration, at this size
+    assert store.intrinsics.fx == pytest.approx(535.4 * W / 640)  # freiburg3 calibration, at this size
 
 
 def test_tum_count_mismatch(tmp_path):

@@ -112,12 +112,7 @@ def write_tiny_store(root, keyframes=("000000", "000003")) -> FrameStore:
     meta = SequenceMeta(
         name=root.name,
         dataset="test",
-        width=W,
-        height=H,
-        fx=20.0,
-        fy=20.0,
-        cx=7.5,
-        cy=5.5,
+        intrinsics=Intrinsics(W, H, 20.0, 20.0, 7.5, 5.5),
         class_set=CLASSES.name,
         keyframes=list(keyframes),
     )

@@ -58,7 +58,7 @@ def test_sevenscenes_frames_as_a_folder(redkitchen, tmp_path):
     source = folder_from_sevenscenes(redkitchen, tmp_path / "kitchen", 6)
     store = ingest(source, tmp_path / "store")
     assert store.frame_ids == [f"{n:06d}" for n in range(6)] and store.meta.dataset == "folder"
-    assert (store.meta.fx, store.meta.cx) == (585.0, 320.0) and store.meta.has_poses
+    assert (store.intrinsics.fx, store.intrinsics.cx) == (585.0, 320.0) and store.meta.has_poses
     assert np.array_equal(store.depth_mm("000003"), read_uint16(source / "depth" / "000003.png"))
     assert np.allclose(store.poses_gt()["000005"], read_pose(redkitchen / "frame-000005.pose.txt"), atol=1e-6)
 
@@ -66,7 +66,8 @@ def test_sevenscenes_frames_as_a_folder(redkitchen, tmp_path):
 def test_sample_with_open3d_json_intrinsics_and_no_poses(tmp_path):
     source = folder_from_sample(shared("format-samples", "rgbd"), tmp_path / "living")
     store = ingest(source, tmp_path / "store")
-    assert (store.meta.fx, store.meta.fy, store.meta.cx, store.meta.cy) == (525.0, 525.0, 319.5, 239.5)
+    intr = store.intrinsics
+    assert (intr.fx, intr.fy, intr.cx, intr.cy) == (525.0, 525.0, 319.5, 239.5)
     assert len(store.frame_ids) == 5 and not store.meta.has_poses and store.meta.color_format == "jpg"
 
 

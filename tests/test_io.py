@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from labelprop.errors import InputError
+from labelprop.geometry import Intrinsics
 from labelprop.io import (
     FrameStore,
     FrameStoreWriter,
@@ -28,12 +29,7 @@ def make_meta(**changes):
     meta = dict(
         name="seq",
         dataset="test",
-        width=W,
-        height=H,
-        fx=20.0,
-        fy=20.0,
-        cx=7.5,
-        cy=5.5,
+        intrinsics=Intrinsics(W, H, 20.0, 20.0, 7.5, 5.5),
         class_set="paper1",
         keyframes=["000000", "000002"],
     )
@@ -90,6 +86,34 @@ def test_frame_store_round_trip(tmp_path):
         np.testing.assert_allclose(store.poses_gt()[fid], pose_at(i), atol=1e-8)
     np.testing.assert_array_equal(store.label("000002"), frames[2][2])
     assert store.timestamp("000001") == 0.5
+
+
+def test_sequence_json_is_unchanged_by_reading_and_writing_again(tmp_path):
+    """The camera is stored as flat keys after name and dataset, whatever SequenceMeta holds it
+    as: a store read and written again is the same file, byte for byte."""
+    write_store(tmp_path / "first")
+    written = (tmp_path / "first" / "sequence.json").read_text()
+    keys = list(json.loads(written))
+    assert keys[:9] == ["name", "dataset", "width", "height", "fx", "fy", "cx", "cy", "class_set"]
+    store = FrameStore(tmp_path / "first")
+    assert store.intrinsics == Intrinsics(W, H, 20.0, 20.0, 7.5, 5.5) and store.size == (W, H)
+    frame_ids, keyframes = list(store.frame_ids), set(store.keyframes)
+    stamps, poses = [store.timestamp(f) for f in frame_ids], store.poses_gt()
+    frames = [(store.color(f), store.depth_mm(f), store.gt(f), store.instances(f)) for f in frame_ids]
+    with FrameStoreWriter(tmp_path / "again", store.meta, palette=[(i, i, i) for i in range(11)]) as writer:
+        for fid, stamp, (color, depth, gt, instances) in zip(frame_ids, stamps, frames):
+            label = gt if fid in keyframes else None
+            writer.add_frame(fid, stamp, color, depth, label=label, gt=gt, instances=instances, pose=poses[fid])
+    assert (tmp_path / "again" / "sequence.json").read_text() == written
+
+
+def test_sequence_json_numbers_are_written_back_as_they_were_read(tmp_path):
+    write_store(tmp_path / "seq")
+    path = tmp_path / "seq" / "sequence.json"
+    data = json.loads(path.read_text())
+    data.update(fx=20, fy=20.25, cx=7)  # whole numbers, as a hand-written calibration may hold them
+    path.write_text(json.dumps(data, indent=1) + "\n")
+    assert FrameStore(tmp_path / "seq").meta.to_json() == path.read_text()
 
 
 def test_failed_write_leaves_nothing_behind(tmp_path):

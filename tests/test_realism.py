@@ -14,6 +14,7 @@ import yaml
 
 from labelprop.classes import ClassSet
 from labelprop.errors import InputError
+from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStoreWriter, SequenceMeta
 from labelprop.realism import __main__ as realism_cli
 from labelprop.realism import comparison
@@ -31,12 +32,7 @@ def write_store(path: Path, depths, colors=None, poses=None, keyframes=(), times
     meta = SequenceMeta(
         name=path.name,
         dataset="test",
-        width=width,
-        height=height,
-        fx=150.0,
-        fy=150.0,
-        cx=(width - 1) / 2,
-        cy=(height - 1) / 2,
+        intrinsics=Intrinsics(width, height, 150.0, 150.0, (width - 1) / 2, (height - 1) / 2),
         class_set="paper1",
         keyframes=[f"{k:06d}" for k in keyframes],
     )

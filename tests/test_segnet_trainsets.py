@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from labelprop.errors import InputError
+from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStore, FrameStoreWriter, SequenceMeta
 from labelprop.io.images import write_label
 from labelprop.nets.trainsets import (
@@ -20,12 +21,7 @@ def make_store(root, name, n_frames, keyframes):
     meta = SequenceMeta(
         name=name,
         dataset="synthetic",
-        width=8,
-        height=6,
-        fx=5,
-        fy=5,
-        cx=4,
-        cy=3,
+        intrinsics=Intrinsics(8, 6, 5, 5, 4, 3),
         class_set="paper1",
         keyframes=[ids[k] for k in keyframes],
     )

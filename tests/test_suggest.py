@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 from scipy import sparse
 
+from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStore, SequenceMeta
 from labelprop.io.framestore import FrameStoreWriter
 from labelprop.suggest import suggest_frames
@@ -55,7 +56,7 @@ def test_low_confidence_draws_the_next_frame():
 def two_places_store(root) -> FrameStore:
     """Four 32x24 frames facing a wall 2 m away: frames 0 and 1 from one place, frames 2 and 3
     from another 10 m away, so each pair sees voxels the other pair never sees."""
-    meta = SequenceMeta("two_places", "folder", 32, 24, 30.0, 30.0, 16.0, 12.0, "paper1")
+    meta = SequenceMeta("two_places", "folder", Intrinsics(32, 24, 30.0, 30.0, 16.0, 12.0), "paper1")
     depth = np.full((24, 32), 2000, np.uint16)
     with FrameStoreWriter(root, meta) as writer:
         for n, x in enumerate([0.0, 0.0, 10.0, 10.0]):

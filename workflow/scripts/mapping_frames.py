@@ -18,7 +18,7 @@ with log_to(snakemake.log[0]) as log:
     poses = poses_for_store(store, snakemake.input.poses)
     kept, motion = mapped_frames(store, poses, frames)
     if frames.gravity == "estimate":
-        step = scaled_step(frames.gravity_normal_step, store.meta.width)
+        step = scaled_step(frames.gravity_normal_step, store.intrinsics.width)
         aligned, gravity = gravity_frame(store, kept[:: frames.gravity_frame_stride], kept, poses, features, step)
     else:
         aligned, gravity = world_frame(kept, poses)

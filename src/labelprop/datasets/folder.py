@@ -23,10 +23,10 @@ import numpy as np
 
 from labelprop.classes import ClassSet
 from labelprop.datasets.camera_files import read_intrinsic_matrix, read_numbers
-from labelprop.datasets.real import Plan, ReadOptions, SourceFrame, color_format_for, select_frames
+from labelprop.datasets.real import Plan, ReadOptions, SourceFrame, color_format_for, select_frames, sequence_meta
 from labelprop.datasets.tum import _load as load_frame  # colour, and depth in counts per metre, as TUM reads them
 from labelprop.errors import InputError
-from labelprop.io import SequenceMeta, read_color, read_tum_poses
+from labelprop.io import read_color, read_tum_poses
 from labelprop.io.framestore import FRAME_ID
 
 COLOR_SUFFIXES = (".png", ".jpg", ".jpeg")
@@ -134,20 +134,9 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         raise InputError(source, f"depth scale must be positive counts per metre, found {counts}")
     poses_file = source / "poses.txt"
     poses = read_poses(poses_file, len(colors)) if poses_file.is_file() else None
-    fx, fy, cx, cy = camera
-    meta = SequenceMeta(
-        name=name,
-        dataset="folder",
-        width=width,
-        height=height,
-        fx=fx,
-        fy=fy,
-        cx=cx,
-        cy=cy,
-        class_set=classes.name,
-        color_format=color_format_for(colors[0].suffix.replace(".jpeg", ".jpg"), options),
-        extra={"source": str(source), "depth_counts_per_metre": counts},
-    )
+    color_format = color_format_for(colors[0].suffix.replace(".jpeg", ".jpg"), options)
+    size = (width, height)
+    meta = sequence_meta(name, "folder", source, size, camera, classes, color_format, depth_counts_per_metre=counts)
     frames = []
     for index in select_frames(len(colors), options):
         color_path = colors[index]

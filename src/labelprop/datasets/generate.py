@@ -12,6 +12,7 @@ from labelprop.config.dataset import AnnotationConfig
 from labelprop.config.structured import structured
 from labelprop.datasets.annotation import annotate
 from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence
+from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStoreWriter, SequenceMeta
 
 
@@ -64,16 +65,10 @@ def write_synthetic_sequence(out_dir, spec: dict, dataset: dict, classes: ClassS
     class_of_instance = classes.lookup_table(scene.instance_classes, where=f"synthetic scene {spec['name']}")
     keyframes = keyframe_indices(spec["frames"], spec["keyframes"])
     held_out = evaluation_frame_indices(spec["frames"], keyframes, int(spec.get("evaluation_frames") or 0), seed)
-    fx, fy, cx, cy = settings.intrinsics()
     meta = SequenceMeta(
         name=spec["name"],
         dataset="synthetic",
-        width=settings.width,
-        height=settings.height,
-        fx=fx,
-        fy=fy,
-        cx=cx,
-        cy=cy,
+        intrinsics=Intrinsics(settings.width, settings.height, *settings.intrinsics()),
         class_set=classes.name,
         keyframes=[frame_id(k) for k in sorted(keyframes + held_out)],
         evaluation_only=[frame_id(k) for k in held_out],

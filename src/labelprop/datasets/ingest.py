@@ -62,7 +62,7 @@ def with_annotations(plan, folder: Path, classes: ClassSet, options):
     if not files:
         return plan
     frames = {f.frame_id: f for f in plan.frames}
-    size = (plan.meta.width, plan.meta.height)
+    size = plan.meta.size
     for path in files.values():
         frame_id, labels = read_labelme(path, classes, size, options.unknown_names, options.polygon_margin_px)
         if frame_id not in frames:

@@ -35,10 +35,11 @@ from labelprop.datasets.real import (
     camera_at,
     depth_to_mm,
     select_frames,
+    sequence_meta,
 )
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, project, zbuffer
-from labelprop.io import SequenceMeta, read_color
+from labelprop.io import read_color
 from labelprop.io.images import check_depth_measured
 from labelprop.labelme.polygons import class_ids
 
@@ -254,20 +255,9 @@ def plan_labeled(path: Path, name: str, classes: ClassSet, options: ReadOptions)
     indices = [indices[k] for k in select_frames(len(indices), options)]
     table = mat.class_table(class_ids(mat.label_names(indices), classes, options.unknown_names, path))
     height, width = mat.image_size
-    fx, fy, cx, cy = camera_at(_zero_based(K_RGB), width, height)
-    meta = SequenceMeta(
-        name=name,
-        dataset="nyu",
-        width=width,
-        height=height,
-        fx=fx,
-        fy=fy,
-        cx=cx,
-        cy=cy,
-        class_set=classes.name,
-        color_format=options.color_format or "png",
-        extra={"source": str(path), "labeled_indices": indices},
-    )
+    camera = camera_at(_zero_based(K_RGB), width, height)
+    color_format = options.color_format or "png"
+    meta = sequence_meta(name, "nyu", path, (width, height), camera, classes, color_format, labeled_indices=indices)
     frames = []
     for i in indices:
         stamp = _stamp_of(mat.raw_depth_files[i], float(i)) if mat.raw_depth_files else float(i)
@@ -317,20 +307,10 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
             f"depth registration needs the Kinect's 640x480 frames, found {width}x{height} "
             "(set dataset.nyu_register_depth=false)",
         )
-    fx, fy, cx, cy = camera_at(_zero_based(K_RGB if options.nyu_register_depth else K_DEPTH), width, height)
-    meta = SequenceMeta(
-        name=name,
-        dataset="nyu",
-        width=width,
-        height=height,
-        fx=fx,
-        fy=fy,
-        cx=cx,
-        cy=cy,
-        class_set=classes.name,
-        color_format=options.color_format or "png",
-        extra={"source": str(source), "registered": bool(options.nyu_register_depth)},
-    )
+    camera = camera_at(_zero_based(K_RGB if options.nyu_register_depth else K_DEPTH), width, height)
+    registered = bool(options.nyu_register_depth)
+    color_format = options.color_format or "png"
+    meta = sequence_meta(name, "nyu", source, (width, height), camera, classes, color_format, registered=registered)
     frames = []
     for i, j in chosen:
         depth_path = streams["d"][i][1]

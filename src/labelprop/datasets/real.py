@@ -14,6 +14,7 @@ from typing import Callable, Optional, Sequence
 import numpy as np
 from tqdm import tqdm
 
+from labelprop.classes import ClassSet
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStoreWriter, SequenceMeta
@@ -97,6 +98,34 @@ class SourceFrame:
 class Plan:
     meta: SequenceMeta
     frames: list[SourceFrame] = field(default_factory=list)
+
+
+def sequence_meta(
+    name: str,
+    dataset: str,
+    source: str | Path,
+    size: tuple[int, int],
+    camera: Sequence[float],
+    classes: ClassSet,
+    color_format: str,
+    **extra,
+) -> SequenceMeta:
+    """The metadata of a sequence read from `source`: (width, height) images seen by the camera
+    (fx, fy, cx, cy), stored as `color_format`.
+
+    Every reader builds its record here, so all store the camera alike (plain floats, whatever
+    the calibration held) and record where the frames came from; `extra` adds what is particular
+    to one dataset."""
+    width, height = size
+    fx, fy, cx, cy = (float(v) for v in camera)
+    return SequenceMeta(
+        name,
+        dataset,
+        Intrinsics(width, height, fx, fy, cx, cy),
+        classes.name,
+        color_format=color_format,
+        extra={"source": str(source), **extra},
+    )
 
 
 def depth_to_mm(metres: np.ndarray, valid: np.ndarray | None = None) -> np.ndarray:

@@ -23,9 +23,10 @@ from labelprop.datasets.real import (
     camera_at,
     color_format_for,
     select_frames,
+    sequence_meta,
 )
 from labelprop.errors import InputError
-from labelprop.io import SequenceMeta, read_color, read_uint16
+from labelprop.io import read_color, read_uint16
 from labelprop.io.images import check_depth_measured
 
 FRAME = re.compile(r"^frame-(\d+)\.color\.(png|jpg)$")
@@ -60,29 +61,16 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         raise InputError(source, "no frame-NNNNNN.color.png|jpg files: not a 7-Scenes sequence folder (empty sequence)")
     intrinsics_file = source / "camera-intrinsics.txt"
     if options.intrinsics is not None:
-        fx, fy, cx, cy = (float(v) for v in options.intrinsics)
+        camera = options.intrinsics
     elif intrinsics_file.is_file():
-        fx, fy, cx, cy = read_intrinsic_matrix(intrinsics_file)
-    else:
-        fx, fy, cx, cy = DEFAULT_INTRINSICS
+        camera = read_intrinsic_matrix(intrinsics_file)
     first = read_color(colors[0][1])
     height, width = first.shape[:2]
     if options.intrinsics is None and not intrinsics_file.is_file():
-        fx, fy, cx, cy = camera_at(DEFAULT_INTRINSICS, width, height)  # the default is for 640x480
+        camera = camera_at(DEFAULT_INTRINSICS, width, height)  # the default is for 640x480
     size = (width, height)
-    meta = SequenceMeta(
-        name=name,
-        dataset="sevenscenes",
-        width=width,
-        height=height,
-        fx=fx,
-        fy=fy,
-        cx=cx,
-        cy=cy,
-        class_set=classes.name,
-        color_format=color_format_for(colors[0][1].suffix, options),
-        extra={"source": str(source)},
-    )
+    color_format = color_format_for(colors[0][1].suffix, options)
+    meta = sequence_meta(name, "sevenscenes", source, size, camera, classes, color_format)
     frames = []
     for index in select_frames(len(colors), options):
         number, color_path = colors[index]

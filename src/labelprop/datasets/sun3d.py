@@ -22,9 +22,17 @@ import numpy as np
 from labelprop.classes import ClassSet
 from labelprop.datasets.associate import associate, first_repeat
 from labelprop.datasets.camera_files import nearest_rigid, read_intrinsic_matrix, read_numbers
-from labelprop.datasets.real import LoadedFrame, Plan, ReadOptions, SourceFrame, color_format_for, select_frames
+from labelprop.datasets.real import (
+    LoadedFrame,
+    Plan,
+    ReadOptions,
+    SourceFrame,
+    color_format_for,
+    select_frames,
+    sequence_meta,
+)
 from labelprop.errors import InputError
-from labelprop.io import SequenceMeta, read_color, read_uint16
+from labelprop.io import read_color, read_uint16
 from labelprop.io.images import check_depth_measured
 from labelprop.labelme.polygons import Polygon, class_ids, rasterise
 
@@ -128,7 +136,7 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     source = Path(source)
     if not source.is_dir():
         raise InputError(source, "SUN3D sequence folder is missing")
-    fx, fy, cx, cy = read_intrinsic_matrix(source / "intrinsics.txt")
+    camera = read_intrinsic_matrix(source / "intrinsics.txt")
     images, image_stamps, image_numbers = list_frames(source / "image", "jpg")
     depths, depth_stamps, _ = list_frames(source / "depth", "png")
     pairs = dict(
@@ -151,19 +159,7 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     names = [p.name for i in chosen if i in annotated for p in annotated[i]]
     mapping = class_ids(names, classes, options.unknown_names, annotation_path)
     height, width = read_color(images[0]).shape[:2]
-    meta = SequenceMeta(
-        name=name,
-        dataset="sun3d",
-        width=width,
-        height=height,
-        fx=fx,
-        fy=fy,
-        cx=cx,
-        cy=cy,
-        class_set=classes.name,
-        color_format=color_format_for(".jpg", options),
-        extra={"source": str(source)},
-    )
+    meta = sequence_meta(name, "sun3d", source, (width, height), camera, classes, color_format_for(".jpg", options))
     frames = []
     for i in chosen:
         polygons = annotated.get(i)

@@ -26,9 +26,10 @@ from labelprop.datasets.real import (
     color_format_for,
     depth_to_mm,
     select_frames,
+    sequence_meta,
 )
 from labelprop.errors import InputError
-from labelprop.io import SequenceMeta, read_color, read_uint16
+from labelprop.io import read_color, read_uint16
 from labelprop.io.images import check_depth_measured
 from labelprop.io.tum_trajectory import read_tum_poses
 
@@ -136,23 +137,13 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
     first = read_color(source / rgb_names[pairs[0][0]])
     height, width = first.shape[:2]
     if options.intrinsics is not None:
-        fx, fy, cx, cy = options.intrinsics
+        camera = options.intrinsics
     else:
-        fx, fy, cx, cy = camera_at(intrinsics_for(name + " " + source.name), width, height)
+        camera = camera_at(intrinsics_for(name + " " + source.name), width, height)
     counts = float(options.depth_scale or COUNTS_PER_METRE)
-    meta = SequenceMeta(
-        name=name,
-        dataset="tum",
-        width=width,
-        height=height,
-        fx=float(fx),
-        fy=float(fy),
-        cx=float(cx),
-        cy=float(cy),
-        class_set=classes.name,
-        color_format=color_format_for(Path(rgb_names[0]).suffix, options),
-        extra={"source": str(source), "depth_counts_per_metre": counts},
-    )
+    color_format = color_format_for(Path(rgb_names[0]).suffix, options)
+    size = (width, height)
+    meta = sequence_meta(name, "tum", source, size, camera, classes, color_format, depth_counts_per_metre=counts)
     frames = []
     for k in select_frames(len(pairs), options):
         i, j = pairs[k]

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import json
 import re
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
@@ -46,16 +46,14 @@ def _is_finite_number(value) -> bool:
         return False
 
 
+CAMERA_KEYS = tuple(f.name for f in fields(Intrinsics))  # sequence.json holds the camera as these flat keys
+
+
 @dataclass
 class SequenceMeta:
     name: str
     dataset: str
-    width: int
-    height: int
-    fx: float
-    fy: float
-    cx: float
-    cy: float
+    intrinsics: Intrinsics
     class_set: str
     frame_ids: list[str] = field(default_factory=list)
     timestamps: list[float] = field(default_factory=list)
@@ -71,12 +69,14 @@ class SequenceMeta:
     extra: dict = field(default_factory=dict)
 
     @property
-    def intrinsics(self) -> Intrinsics:
-        return Intrinsics(self.width, self.height, self.fx, self.fy, self.cx, self.cy)
+    def size(self) -> tuple[int, int]:
+        """(width, height) of every image of the sequence."""
+        return (self.intrinsics.width, self.intrinsics.height)
 
     def validate(self, where: Path | str | None = None) -> None:
         """Raise InputError on inconsistent metadata (ids, timestamps, intrinsics, keyframes)."""
-        camera = {"fx": self.fx, "fy": self.fy, "cx": self.cx, "cy": self.cy}
+        intr = self.intrinsics
+        camera = {"fx": intr.fx, "fy": intr.fy, "cx": intr.cx, "cy": intr.cy}
         not_finite = {k: v for k, v in camera.items() if not _is_finite_number(v)}
         if not_finite:
             raise InputError(
@@ -84,13 +84,13 @@ class SequenceMeta:
                 f"intrinsics must be finite numbers, found {not_finite}: write the camera's calibration "
                 "(fx fy cx cy in pixels) or re-ingest the sequence",
             )
-        if self.width <= 0 or self.height <= 0:
-            raise InputError(where, f"image size {self.width}x{self.height} is not positive")
-        if not (self.fx > 0 and self.fy > 0):
-            raise InputError(where, f"focal lengths must be positive, found fx={self.fx} fy={self.fy}")
-        if not (0 <= self.cx < self.width and 0 <= self.cy < self.height):
+        if intr.width <= 0 or intr.height <= 0:
+            raise InputError(where, f"image size {intr.width}x{intr.height} is not positive")
+        if not (intr.fx > 0 and intr.fy > 0):
+            raise InputError(where, f"focal lengths must be positive, found fx={intr.fx} fy={intr.fy}")
+        if not (0 <= intr.cx < intr.width and 0 <= intr.cy < intr.height):
             raise InputError(
-                where, f"principal point ({self.cx}, {self.cy}) lies outside the {self.width}x{self.height} image"
+                where, f"principal point ({intr.cx}, {intr.cy}) lies outside the {intr.width}x{intr.height} image"
             )
         if not self.frame_ids:
             raise InputError(where, "sequence has no frames")
@@ -127,24 +127,31 @@ class SequenceMeta:
             data = json.loads(path.read_text())
         except json.JSONDecodeError as exc:
             raise InputError(path, f"not valid JSON ({exc})") from exc
-        known = set(cls.__dataclass_fields__)
+        known = (set(cls.__dataclass_fields__) - {"intrinsics"}) | set(CAMERA_KEYS)
         unknown = sorted(set(data) - known)
         if unknown:
             raise InputError(path, f"unknown keys {unknown}")
-        missing = sorted(
-            k for k in ("name", "dataset", "width", "height", "fx", "fy", "cx", "cy", "class_set") if k not in data
-        )
+        missing = sorted(k for k in ("name", "dataset", *CAMERA_KEYS, "class_set") if k not in data)
         if missing:
             raise InputError(path, f"missing keys {missing}")
         data["frame_ids"] = [str(f) for f in data.get("frame_ids", [])]
         data["keyframes"] = [str(f) for f in data.get("keyframes", [])]
         data["evaluation_only"] = [str(f) for f in data.get("evaluation_only", [])]
-        meta = cls(**data)
+        camera = Intrinsics(**{k: data.pop(k) for k in CAMERA_KEYS})
+        meta = cls(intrinsics=camera, **data)
         meta.validate(path)
         return meta
 
     def to_json(self) -> str:
-        return json.dumps(asdict(self), indent=1) + "\n"
+        """The record with the camera's keys flat in the place of `intrinsics`: the sequence.json
+        layout that every frame store has, so reading and re-writing a store changes no byte."""
+        data = {}
+        for key, value in asdict(self).items():
+            if key == "intrinsics":
+                data.update(value)
+            else:
+                data[key] = value
+        return json.dumps(data, indent=1) + "\n"
 
 
 class FrameStore:
@@ -174,7 +181,7 @@ class FrameStore:
 
     @property
     def size(self) -> tuple[int, int]:
-        return (self.meta.width, self.meta.height)
+        return self.meta.size
 
     def timestamp(self, frame_id: str) -> float:
         return self.meta.timestamps[self.meta.frame_ids.index(frame_id)]
@@ -278,7 +285,7 @@ class FrameStoreWriter:
         instances: np.ndarray | None = None,
         pose: np.ndarray | None = None,
     ) -> None:
-        expected = (self.meta.height, self.meta.width)
+        width, height = self.meta.size
         for what, array in (
             ("color", color),
             ("depth", depth_mm),
@@ -286,11 +293,10 @@ class FrameStoreWriter:
             ("gt", gt),
             ("instances", instances),
         ):
-            if array is not None and array.shape[:2] != expected:
+            if array is not None and array.shape[:2] != (height, width):
                 raise InputError(
                     None,
-                    f"frame {frame_id}: {what} is {array.shape[1]}x{array.shape[0]}, "
-                    f"sequence is {self.meta.width}x{self.meta.height}",
+                    f"frame {frame_id}: {what} is {array.shape[1]}x{array.shape[0]}, sequence is {width}x{height}",
                 )
         tmp = self._tmp
         write_color(tmp / "color" / f"{frame_id}.{self.meta.color_format}", color)

@@ -188,7 +188,8 @@ def choose_level_total(segmenter: StreamGBH, target_total: int) -> int:
 
 def run_streamgbh(store, params: StreamGBHConfig, progress: bool = True) -> StreamGBH:
     """StreamGBH over a FrameStore's colour frames, every level kept."""
-    segmenter = StreamGBH(params, (store.meta.height, store.meta.width))
+    width, height = store.size
+    segmenter = StreamGBH(params, (height, width))
     for frame_id in tqdm(store.frame_ids, desc=f"streamgbh {store.name}", disable=not progress):
         segmenter.add(store.color(frame_id))
     segmenter.finish()

@@ -178,7 +178,7 @@ def room_features(
         np.zeros(0, np.int64),
         np.zeros(0, np.int64),
     )
-    height, width = store.meta.height, store.meta.width
+    width, height = store.size
     return SequenceFeatures(
         {"independent": independent, "consistent": empty}, np.zeros((0, height, width), np.uint32), floor
     )
