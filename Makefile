@@ -126,7 +126,7 @@ reproduce-mapping-conditions: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=mapping_consecutive"]'
 
 # Every study: the default run, the clean world, the robustness curves, and the Potts and
-# keyframe-ratio sweeps (each sweep reuses the default run's cache and adds its own points).
+# split-ratio sweeps (each sweep reuses the default run's cache and adds its own points).
 reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation reproduce-mapping-conditions
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_potts"]'
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_keyframes"]'

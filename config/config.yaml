@@ -21,16 +21,7 @@ defaults:
   - realism: reference
   - experiment: paper
 
-results: results
-
-# Keyframe split (paper 1, Table I): ceil(ratio * KF-all) keyframes propagate, the rest evaluate.
-split:
-  ratio: 0.75
-  seed: 0
-
-# Parameter sweeps (labelprop.config.experiment.SweepsConfig); experiment=sweep_potts / sweep_keyframes set them.
-experiment:
-  sweeps:
-    potts: []
-    keyframe_ratio: []
-    methods: []
+# Every key's default is in the schema dataclasses (src/labelprop/config/, listed in docs/config.md):
+# a file here sets only what its option changes. `results`, the keyframe split (`split`: paper 1,
+# Table I) and the sweeps (`experiment.sweeps`, set by experiment=sweep_potts / sweep_keyframes)
+# have no file of their own: override them, e.g. split.ratio=0.5.

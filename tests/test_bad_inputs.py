@@ -422,6 +422,26 @@ def moved_config_key(tmp):
     )
 
 
+@case("a number outside its allowed range (a negative Potts weight)", "labelprop.config.compose.compose_config")
+def config_value_out_of_range(tmp):
+    return Bad(
+        lambda: compose_config(["crf.potts=-1"]),
+        "crf.potts",
+        ("must be >= 0", "found -1.0"),
+        error=ConfigError,
+    )
+
+
+@case("a renamed key (keyframe_ratio, now split_ratio)", "labelprop.config.compose.compose_config")
+def renamed_config_key(tmp):
+    return Bad(
+        lambda: compose_config(["experiment.sweeps.keyframe_ratio=[0.5]"]),
+        "experiment.sweeps.keyframe_ratio",
+        ("moved to experiment.sweeps.split_ratio", "write experiment.sweeps.split_ratio instead"),
+        error=ConfigError,
+    )
+
+
 # --- the tests -------------------------------------------------------------------------
 def refusal(name: str, tmp: Path) -> tuple[Bad, str]:
     """Build case `name` in `tmp`, run it, and return it with the message it raised."""

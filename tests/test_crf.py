@@ -131,3 +131,18 @@ def test_reduction_to_free_pixels_gives_the_plain_algorithms_labels(seed, contra
     plain = reference_alpha_expansion(unary, weight, start, allowed, 3, factors)
     assert np.array_equal(ours, plain)
     assert np.all(ours[:4, :5] == 0)  # fixed pixels keep their only label
+
+
+@pytest.mark.parametrize("weight", [-1.0, -1e-9, float("nan"), float("inf")])
+def test_a_negative_or_non_finite_potts_weight_is_refused(weight):
+    unary = np.zeros((3, 3, 2))
+    with pytest.raises(ValueError, match="Potts weight must be a finite number >= 0"):
+        alpha_expansion(unary, weight)
+
+
+def test_a_negative_edge_factor_is_refused():
+    unary = np.zeros((3, 3, 2))
+    factors = np.ones(12)
+    factors[5] = -0.5
+    with pytest.raises(ValueError, match="edge weights must be >= 0"):
+        alpha_expansion(unary, 1.0, edge_weights=factors)

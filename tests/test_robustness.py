@@ -22,10 +22,10 @@ from labelprop.propagation.variant import (
     optical_flow_variant,
     parse_variant,
     projection_variant,
-    split_keyframe_ratio,
+    split_ratio_suffix,
     with_depth_shift,
-    with_keyframe_ratio,
     with_pose_noise,
+    with_split_ratio_suffix,
 )
 from labelprop.studies.robustness import keyframe_spacing_s, robustness_points, robustness_table, unique_runs
 
@@ -40,11 +40,11 @@ RUNS = {"projection": BASE, "projection_refined": BASE, "optical_flow": optical_
 def test_perturbed_variants_round_trip_and_keep_the_keyframe_suffix_last():
     noisy = with_pose_noise(BASE, 2, 0.5)
     assert noisy == BASE + "-noise2cm0.5deg"
-    both = with_depth_shift(with_keyframe_ratio(noisy, 0.25), 4)
+    both = with_depth_shift(with_split_ratio_suffix(noisy, 0.25), 4)
     assert both == BASE + "-noise2cm0.5deg-shift4px-kf0.25"
     fields = parse_variant(both)
     assert (fields["translation_cm"], fields["rotation_deg"], fields["shift_px"], fields["potts"]) == (2.0, 0.5, 4, 2.5)
-    assert split_keyframe_ratio(both) == (BASE + "-noise2cm0.5deg-shift4px", 0.25)
+    assert split_ratio_suffix(both) == (BASE + "-noise2cm0.5deg-shift4px", 0.25)
     # rewriting one perturbation keeps the other; zero removes the field again
     assert with_pose_noise(both, 0, 0) == BASE + "-shift4px-kf0.25"
     assert with_depth_shift(with_pose_noise(both, 0, 0), 0) == BASE + "-kf0.25"
@@ -66,8 +66,7 @@ def test_bad_perturbations_are_refused():
         with_pose_noise(RUNS["optical_flow"], 1, 0)  # optical flow reads no poses
     with pytest.raises(ValueError):
         with_pose_noise(BASE, -1, 0)
-    with pytest.raises(ValueError):
-        with_pose_noise(BASE, 1e-7, 0)  # would not spell into a name that parses back
+    assert parse_variant(with_pose_noise(BASE, 1e-7, 0))["translation_cm"] == 1e-7  # tiny values spell exactly
     with pytest.raises(ValueError):
         with_depth_shift(BASE, 2.5)
     with pytest.raises(ValueError):
@@ -148,7 +147,7 @@ def test_shifted_store_shifts_only_depth(synthetic_store):
 
 # --- points, table, figure ---------------------------------------------------------------------
 
-CONFIG = {"translation_cm": [0, 5], "rotation_deg": [0, 2], "shift_px": [0, 4], "keyframe_ratio": [0.5, 0.75]}
+CONFIG = {"translation_cm": [0, 5], "rotation_deg": [0, 2], "shift_px": [0, 4], "split_ratio": [0.5, 0.75]}
 
 
 def test_points_share_the_default_run_and_optical_flow_is_a_reference():
@@ -190,7 +189,7 @@ def _records(points: list[dict]) -> list[dict]:
 
 
 def test_table_means_sequences_with_intervals_per_point():
-    points = robustness_points(RUNS, {"translation_cm": [0, 5], "keyframe_ratio": [0.5, 0.75]}, split_ratio=0.75)
+    points = robustness_points(RUNS, {"translation_cm": [0, 5], "split_ratio": [0.5, 0.75]}, split_ratio=0.75)
     table = robustness_table(_records(points), points, ["unknown", "wall", "floor"], {0.5: 1.5, 0.75: 0.75})
     projection = table[(table["axis"] == "pose translation") & (table["method"] == "projection")]
     assert projection["value"].tolist() == [0.0, 5.0]
@@ -245,7 +244,7 @@ def snakemake_dry(workdir: Path, translation: str, *flags: str) -> str:
     overrides = (
         'overrides=["experiment=smoke",'
         f'"experiment.robustness.translation_cm={translation}","experiment.robustness.shift_px=[0,4]",'
-        '"experiment.robustness.keyframe_ratio=[0.5,0.75]"]'
+        '"experiment.robustness.split_ratio=[0.5,0.75]"]'
     )
     result = subprocess.run(
         [*SNAKEMAKE, "--directory", str(workdir), *(flags or ["-n"]), *TARGETS, "--config", overrides],

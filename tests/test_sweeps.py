@@ -18,9 +18,9 @@ from labelprop.propagation.variant import (
     parse_optical_flow_variant,
     parse_variant,
     projection_variant,
-    split_keyframe_ratio,
-    with_keyframe_ratio,
+    split_ratio_suffix,
     with_potts,
+    with_split_ratio_suffix,
 )
 from labelprop.studies.sweeps import sweep_runs, sweep_summary
 
@@ -32,17 +32,17 @@ RUNS = {
 
 
 def test_variant_rewrites_keep_the_schemes_parseable():
-    name = with_keyframe_ratio(with_potts(RUNS["projection"], 10), 0.25)
+    name = with_split_ratio_suffix(with_potts(RUNS["projection"], 10), 0.25)
     assert name == "poses_gt-sp_planes-potts10-occ_depth-kf0.25"
     assert parse_variant(name) == {"poses": "gt", "superpixels": "planes", "potts": 10.0, "occlusion": "depth"}
-    assert split_keyframe_ratio(name) == ("poses_gt-sp_planes-potts10-occ_depth", 0.25)
-    flow = with_potts(with_keyframe_ratio(RUNS["optical_flow"], 0.5), 0)
+    assert split_ratio_suffix(name) == ("poses_gt-sp_planes-potts10-occ_depth", 0.25)
+    flow = with_potts(with_split_ratio_suffix(RUNS["optical_flow"], 0.5), 0)
     assert flow == "flow_dis-sp_planes-potts0-kf0.5"
     assert parse_optical_flow_variant(flow)["potts"] == 0.0
-    assert split_keyframe_ratio(RUNS["projection"]) == (RUNS["projection"], None)
-    assert with_keyframe_ratio(name, None) == "poses_gt-sp_planes-potts10-occ_depth"
+    assert split_ratio_suffix(RUNS["projection"]) == (RUNS["projection"], None)
+    assert with_split_ratio_suffix(name, None) == "poses_gt-sp_planes-potts10-occ_depth"
     with pytest.raises(ValueError):
-        with_keyframe_ratio(name, 1.0)
+        with_split_ratio_suffix(name, 1.0)
     with pytest.raises(ValueError):
         with_potts("flow_dis-sp_planes", 1.0)
 
@@ -51,7 +51,7 @@ def test_sweep_runs_cover_every_method_and_reuse_the_default_split():
     points = sweep_runs(RUNS, "potts", [0, 0.5, 1, 2.5, 5, 10])
     assert len(points) == 12 and {p["method"] for p in points} == set(RUNS)
     assert [p["variant"] for p in points if p["value"] == 2.5] == list(RUNS.values())
-    ratios = sweep_runs(RUNS, "keyframe_ratio", [0.25, 0.75], ["projection"], split_ratio=0.75)
+    ratios = sweep_runs(RUNS, "split_ratio", [0.25, 0.75], ["projection"], split_ratio=0.75)
     assert [p["variant"] for p in ratios] == [RUNS["projection"] + "-kf0.25", RUNS["projection"]]
     with pytest.raises(ValueError, match="segnet"):
         sweep_runs(RUNS, "potts", [1], ["segnet"])
@@ -94,7 +94,7 @@ TARGET = "results/figures/sweeps/potts.png"
 
 def dry_run(workdir: Path, potts: str, ratios: str = "[]", *flags: str) -> str:
     overrides = (
-        f'overrides=["experiment=smoke","experiment.sweeps.potts={potts}","experiment.sweeps.keyframe_ratio={ratios}"]'
+        f'overrides=["experiment=smoke","experiment.sweeps.potts={potts}","experiment.sweeps.split_ratio={ratios}"]'
     )
     result = subprocess.run(
         [*SNAKEMAKE, "--directory", str(workdir), *(flags or ["-n"]), TARGET, "--config", overrides],

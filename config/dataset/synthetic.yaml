@@ -3,9 +3,6 @@
 # camera and annotation effects below are calibrated against real Kinect frames (7-Scenes
 # redkitchen, config/realism/reference.yaml; results/tables/sensor_realism.md compares them).
 # dataset=synthetic_clean is the clean world of earlier versions.
-name: synthetic
-root: null
-seed: 0
 # Renderer (labelprop.datasets.synthetic.SyntheticSettings; an unknown key is an error).
 render:
   width: 640
@@ -47,8 +44,4 @@ render:
 annotation:
   style: polygons      # exact | polygons
   boundary_px: 2       # unlabelled pixels either side of class borders
-  tolerance_px: 2.0    # polygon outlines simplified within this many pixels
-  min_area_px: 40      # specks smaller than this get no polygon
-  small_object_px: 1500  # regions smaller than this are small objects...
-  skip_small: 0.3      # ...left out with this chance
-  seed: 0
+  skip_small: 0.3      # chance a small object (dataset.annotation.small_object_px) is left out

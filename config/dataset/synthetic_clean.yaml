@@ -1,10 +1,9 @@
 # The clean synthetic world of earlier versions: axis-aligned boxes, a mild depth model,
 # exact poses and pixel-perfect keyframe labels. Kept to compare with the realistic default
 # (dataset=synthetic): `snakemake -j2 all --config 'overrides=["dataset=synthetic_clean"]'`.
-# Every effect off is SyntheticSettings' defaults; the keys are spelled out to be read.
-name: synthetic
-root: null
-seed: 0
+# Its annotation is the schema's default (exact labels, no unlabelled border). Every render
+# effect is off, as in SyntheticSettings' defaults; the render keys are spelled out to be read
+# (dataset.render is a free dict the render jobs receive whole, so it lists what they get).
 render:
   width: 640
   height: 480
@@ -22,6 +21,3 @@ render:
   exposure_drift: 0.15
   threads: 1
   room_types: [boxes]
-annotation:
-  style: exact
-  boundary_px: 0

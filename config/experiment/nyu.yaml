@@ -3,7 +3,6 @@
 # these are examples of the raw-scene folder names). Set dataset.nyu_labeled_mat for keyframes.
 experiment:
   name: nyu
-  propagation_sequences: []
   mapping_sequences:
     - {name: bedroom_0001, role: train, frames: 300}
     - {name: kitchen_0003, role: train, frames: 300}

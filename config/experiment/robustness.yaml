@@ -9,14 +9,14 @@
 # the renderer's exact poses, so 0 cm / 0 deg / 0 px is an error-free start and each axis adds
 # only the error it names. Four sequences of 161 frames (5.3 s at 30 Hz) at 640x480, 9 grid
 # keyframes every 20 frames (0.67 s) and 6 annotated evaluation-only frames between them; the
-# splits of ratios 0.25 / 0.5 / 0.75 propagate from 3 / 5 / 7 keyframes (2.67 / 1.33 / 0.89 s
+# splits of the three ratios below (split_ratio) propagate from 3 / 5 / 7 keyframes (2.67 / 1.33 / 0.89 s
 # apart on average). Table II's dense protocol scores every 15th frame and every evaluation frame
 # (projection labels only these); all sequences are test sequences, so no SegNet.
 #
 # Cost (one core, 640x480: render+ingest 0.15 s/frame, superpixels 0.12, projection 0.45 and
 # projection_refined 0.6 per labelled frame, optical flow 0.35 over every frame), per sequence:
 #   render + superpixels        161 x (0.15 + 0.12)                                    =  43 s
-#   projection runs             12 at ratio 0.75 x 16 frames + 20 (0.25) + 18 (0.5)
+#   projection runs             12 at split.ratio x 16 frames + 20 (0.25) + 18 (0.5)
 #                               = 230 labelled frames x (0.45 + 0.6)                   = 242 s
 #   Table II's other rows       projection_paper, projection_votes: 2 x 16 x 0.45      =  14 s
 #   optical flow                3 splits x 161 x 0.35                                  = 169 s
@@ -37,12 +37,11 @@ experiment:
     - {name: robust-2, role: test, frames: 161, keyframes: 9, seed: 22, evaluation_frames: 6}
     - {name: robust-3, role: test, frames: 161, keyframes: 9, seed: 23, evaluation_frames: 6}
     - {name: robust-4, role: test, frames: 161, keyframes: 9, seed: 24, evaluation_frames: 6}
-  mapping_sequences: []
   robustness:
     translation_cm: [0, 1, 2, 5, 10]  # pose noise: exact distance, random direction per frame
     rotation_deg: [0, 0.5, 1, 2]      # pose noise: exact angle, random axis per frame
     shift_px: [0, 2, 4, 6, 8]         # depth moved right of colour (the built-in default is 8 px)
-    keyframe_ratio: [0.25, 0.5, 0.75]
+    split_ratio: [0.25, 0.5, 0.75]    # split.ratio's kind; x = the split's mean seconds between propagation keyframes
 dataset:
   render:
     depth_registration_px: [0.0, 0.0]

@@ -6,4 +6,3 @@ experiment:
   name: sevenscenes
   propagation_sequences:
     - {name: redkitchen, role: train, frames: 30, labelled: false}
-  mapping_sequences: []

@@ -12,4 +12,3 @@ experiment:
     - {name: harvard_c6__hv_c6_1, role: test, paper_name: hv-c6}
     - {name: harvard_c8__hv_c8_3, role: test, paper_name: hv-c8}
     - {name: mit_lab_hj__lab_hj_tea_nov_2_2012_scan1_erika, role: test, paper_name: mit-lab}
-  mapping_sequences: []

@@ -1,7 +1,8 @@
 # @package _global_
-# The default (paper) experiment plus a sweep of the keyframe ratio (fraction of each sequence's
-# annotated keyframes that propagate; the rest evaluate): one split and one propagation run per
-# ratio and method, tables/sweep_keyframe_ratio.{csv,md,html}, figures/sweeps/keyframe_ratio.png.
+# The default (paper) experiment plus a sweep of the split ratio (split.ratio's kind: fraction of
+# each sequence's annotated keyframes that propagate; the rest evaluate): one split and one
+# propagation run per ratio and method, tables/sweep_split_ratio.{csv,md,html},
+# figures/sweeps/split_ratio.png.
 #   snakemake -j2 all --config 'overrides=["experiment=sweep_keyframes"]'
 defaults:
   - paper
@@ -10,4 +11,4 @@ defaults:
 experiment:
   name: sweep_keyframes
   sweeps:
-    keyframe_ratio: [0.25, 0.375, 0.5, 0.625, 0.75]
+    split_ratio: [0.25, 0.375, 0.5, 0.625, 0.75]

@@ -4,4 +4,3 @@ experiment:
   name: tum
   propagation_sequences:
     - {name: rgbd_dataset_freiburg1_desk, role: train, frames: 100}
-  mapping_sequences: []

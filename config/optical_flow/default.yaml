@@ -1,6 +1,3 @@
 # Optical-flow baseline (paper 1, IV-A): flow k -> k-1, eq. 4 unary, the `crf` group's CRF.
-# Every key: labelprop.config.propagation.OpticalFlowConfig.
-flow: dis
-dis_preset: medium
-hsv_bins: [8, 4, 4]
-combine: sum
+# Every key and its default: labelprop.config.propagation.OpticalFlowConfig (docs/config.md);
+# this option changes none of them.

@@ -1,9 +1,7 @@
 # Real-sensor reference of the synthetic frames (labelprop.realism.statistics, docs/realism.md).
 # Written by the command in source.command; the workflow's results/tables/sensor_realism.md
-# compares every synthetic sequence with these numbers.
-tolerance: 0.25  # relative: |synthetic / real - 1| <= tolerance matches
-sample_frames: 30  # frames sampled per synthetic sequence for the image statistics
-clean_frames: 30  # frames rendered per sequence for the clean-world column
+# compares every synthetic sequence with these numbers (a synthetic statistic matches within
+# realism.tolerance, relative: |synthetic / real - 1| <= tolerance).
 reference:
   depth_missing_fraction: 0.109104  # fraction of pixels without depth (depth 0)
   depth_noise_std_mm_at_2m: 4.09051  # median residual std (mm) of 7x7 plane fits on depth 1.5-2.5 m

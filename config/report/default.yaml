@@ -1,1 +1,2 @@
-figure_frames: 4
+# Every key and its default: labelprop.config.report.ReportConfig (docs/config.md); this option
+# changes none of them.

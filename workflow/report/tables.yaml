@@ -36,12 +36,12 @@ sweep_potts:
   rule: sweep_table
   groups: experiment.sweeps.potts, propagation
   description: "Sequence-mean global accuracy, class-average accuracy and mean IoU against the Potts weight b, per propagation method and evaluation protocol."
-sweep_keyframe_ratio:
+sweep_split_ratio:
   category: "Paper 1: label propagation"
   subcategory: "Parameter sweeps"
   rule: sweep_table
-  groups: experiment.sweeps.keyframe_ratio, split, propagation
-  description: "Sequence-mean global accuracy, class-average accuracy and mean IoU against the keyframe ratio (fraction of annotated keyframes that propagate; each run is evaluated on its own held-out keyframes)."
+  groups: experiment.sweeps.split_ratio, split, propagation
+  description: "Sequence-mean global accuracy, class-average accuracy and mean IoU against the split ratio (fraction of annotated keyframes that propagate; each run is evaluated on its own held-out keyframes)."
 poses:
   category: "Both papers: camera poses"
   subcategory: "Trajectory error"

@@ -5,11 +5,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import List
 
+from labelprop.config.bounds import bounded
+
 
 @dataclass
 class ClassEntry:
     name: str = "???"
-    color: List[int] = field(default_factory=lambda: [0, 0, 0])
+    color: List[int] = bounded(default_factory=lambda: [0, 0, 0], ge=0, le=255)
     raw: List[str] = field(default_factory=list)  # dataset object names that map to this class
 
 

@@ -16,6 +16,7 @@ from omegaconf import OmegaConf
 from omegaconf.errors import ConfigAttributeError, ConfigKeyError, OmegaConfBaseException, ValidationError
 
 from labelprop.classes import ClassSet
+from labelprop.config.bounds import violations
 from labelprop.config.schema import Config
 from labelprop.config.structured import writable_schema
 from labelprop.errors import InputError
@@ -67,10 +68,13 @@ MOVED_KEYS = {
     "poses.rgbd_max_depth_diff_m": "odometry.rgbd.max_depth_diff_m",
     "poses.rgbd_scale": "odometry.rgbd.scale",
     "segmentation.level_curve": "experiment.level_curve",
+    "experiment.sweeps.keyframe_ratio": "experiment.sweeps.split_ratio",
+    "experiment.robustness.keyframe_ratio": "experiment.robustness.split_ratio",
 }
 """Keys that moved when the groups were split by the jobs that read them (the one `propagation`
-group; segnet's flat keys; the pose estimation knobs of `poses`; a target switch) -> where they
-live now, so an old override or experiment file is told where its key went."""
+group; segnet's flat keys; the pose estimation knobs of `poses`; a target switch) or were renamed
+to the one name of their concept (a sweep or curve of split ratios is `split_ratio`, as split.ratio)
+-> where they live now, so an old override or experiment file is told where its key went."""
 
 
 def moved_key(key: str) -> str | None:
@@ -115,6 +119,7 @@ def compose_config(overrides: Sequence[str] = (), config_dir: str | Path | None 
         raise ConfigError(
             f"invalid configuration (config dir {config_dir}, overrides {list(overrides)}):\n{detail}"
         ) from exc
+    check_ranges(config)
     check_config(config)
     check_class_sets(
         config,
@@ -175,8 +180,18 @@ def check_class_sets(config: dict, files: dict) -> None:
             raise ConfigError(f"classes.{which}: {exc}") from exc
 
 
+def check_ranges(config: dict) -> None:
+    """Every number within the range its schema field declares (labelprop.config.bounds)."""
+    found = list(violations(Config, config))
+    if len(found) == 1:
+        raise ConfigError(found[0])
+    if found:
+        raise ConfigError(f"{len(found)} values out of range:\n" + "\n".join(found))
+
+
 def check_config(config: dict) -> None:
-    """Checks the schema cannot express: unique names, sane ranges, known class sets."""
+    """Checks across keys that the schema's per-field ranges cannot express: unique names,
+    divisible frame strides, paths a protocol needs."""
     experiment = config["experiment"]
     names = [s["name"] for s in experiment["propagation_sequences"] + experiment["mapping_sequences"]]
     duplicates = sorted({n for n in names if names.count(n) > 1})
@@ -185,18 +200,16 @@ def check_config(config: dict) -> None:
     for spec in experiment["propagation_sequences"]:
         if spec["role"] not in ("train", "test"):
             raise ConfigError(f"experiment sequence {spec['name']}: role must be train or test, found {spec['role']!r}")
-    if not 0.0 < config["split"]["ratio"] < 1.0:
-        raise ConfigError(f"split.ratio must lie strictly between 0 and 1, found {config['split']['ratio']}")
     if config["segnet"]["schedule"]["trainsets"] and not config["segnet"]["schedule"]["seeds"]:
         raise ConfigError("segnet.schedule.seeds is empty: Table III needs at least one seed per training set")
     every, large = config["propagation"]["frame_every"], config["segnet"]["sets"]["prop_large_every"]
-    if every < 1 or large % every:
+    if large % every:
         raise ConfigError(
-            f"propagation.frame_every={every} must be >= 1 and divide segnet.sets.prop_large_every={large}: "
+            f"propagation.frame_every={every} must divide segnet.sets.prop_large_every={large}: "
             "Prop-large trains on every prop_large_every-th frame, which projection must have labelled"
         )
     score = config["propagation"]["score_every"]
-    if score < 1 or score % every:
+    if score % every:
         raise ConfigError(
             f"propagation.score_every={score} must be a multiple of propagation.frame_every={every}: "
             "Table II scores every method on frames the default projection run has labelled"

@@ -5,47 +5,49 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import List, Optional
 
+from labelprop.config.bounds import bounded
+from labelprop.config.propagation import CrfConfig
+
 
 @dataclass
 class SequenceSpec:
     name: str = "???"
-    role: str = "train"  # train | test: paper 1's SegNet split (sequences 1-4 train, 5-8 test)
-    frames: Optional[int] = None  # synthetic: frames to render (real data: all, or a limit)
-    keyframes: Optional[int] = None  # synthetic: annotated keyframes (KF-all of Table I)
+    role: str = "???"  # train | test: paper 1's SegNet split (sequences 1-4 train, 5-8 test); no default
+    frames: Optional[int] = bounded(None, ge=1)  # synthetic: frames to render (real data: all, or a limit)
+    keyframes: Optional[int] = bounded(None, ge=1)  # synthetic: annotated keyframes (KF-all of Table I)
     # synthetic: extra annotated frames between the keyframes that only evaluate (Table II's
     # confidence intervals)
-    evaluation_frames: int = 0
-    seed: int = 0  # synthetic: the scene and trajectory seed
+    evaluation_frames: int = bounded(0, ge=0)
+    seed: int = bounded(0, ge=0)  # synthetic: the scene and trajectory seed
     labelled: bool = True  # false: no annotated keyframes (7-Scenes, TUM): no propagation, SegNet or tables
     paper_name: Optional[str] = None  # the paper's sequence this one stands for, for the tables
 
 
 @dataclass
 class SplitConfig:
-    ratio: float = 0.75  # fraction of keyframes used to propagate; the rest evaluate (paper 1: 75 %)
-    seed: int = 0  # with the sequence name, seeds which interior keyframes evaluate
+    # fraction of keyframes that propagate, ceil(ratio x KF-all); the rest evaluate (default: paper 1's Table I split)
+    ratio: float = bounded(0.75, gt=0.0, lt=1.0)
+    seed: int = bounded(0, ge=0)  # with the sequence name, seeds which interior keyframes evaluate
 
 
 @dataclass
 class GridSweepConfig:
     """The `propagation_sweep` target (tables/propagation_sweep.*, not in `all`): projection over
-    every superpixel method x occlusion mode x Potts weight listed here."""
+    every superpixel method x occlusion mode x Potts weight listed here (by default crf.potts's)."""
 
     superpixels: List[str] = field(default_factory=lambda: ["slic", "felzenszwalb", "planes"])
     occlusion: List[str] = field(default_factory=lambda: ["depth", "zbuffer", "none"])
-    potts: List[float] = field(default_factory=lambda: [2.5])
+    potts: List[float] = bounded(default_factory=lambda: [CrfConfig.potts], ge=0.0)
 
 
 @dataclass
 class SweepsConfig:
     """Parameter sweeps in `all` (tables/sweep_<parameter>.*, figures/sweeps/<parameter>.png); empty = none."""
 
-    potts: List[float] = field(
-        default_factory=list
-    )  # Potts weights b: one propagation run per value and method (experiment=sweep_potts)
-    keyframe_ratio: List[float] = field(
-        default_factory=list
-    )  # split ratios (fraction of keyframes that propagate; experiment=sweep_keyframes)
+    # Potts weights b: one propagation run per value and method (experiment=sweep_potts)
+    potts: List[float] = bounded(default_factory=list, ge=0.0)
+    # split ratios (split.ratio's kind: fraction of keyframes that propagate; experiment=sweep_keyframes)
+    split_ratio: List[float] = bounded(default_factory=list, gt=0.0, lt=1.0)
     methods: List[str] = field(default_factory=list)  # propagation methods swept (empty: every Table II method)
     grid: GridSweepConfig = field(default_factory=GridSweepConfig)
 
@@ -54,18 +56,14 @@ class SweepsConfig:
 class RobustnessConfig:
     """Robustness curves in `all` (tables/robustness.*, figures/robustness.png; experiment=robustness); empty = none."""
 
-    translation_cm: List[float] = field(
-        default_factory=list
-    )  # pose noise: every camera pose moved this far (cm) in a random direction, no rotation
-    rotation_deg: List[float] = field(
-        default_factory=list
-    )  # pose noise: every camera pose turned this far (degrees) about a random axis, no translation
-    shift_px: List[int] = field(
-        default_factory=list
-    )  # depth-to-colour misregistration: every depth map shifted this many pixels to the right
-    keyframe_ratio: List[float] = field(
-        default_factory=list
-    )  # keyframe splits (fraction of keyframes that propagate); x = their mean seconds between propagation keyframes
+    # pose noise: every camera pose moved this far (cm) in a random direction, no rotation
+    translation_cm: List[float] = bounded(default_factory=list, ge=0.0)
+    # pose noise: every camera pose turned this far (degrees) about a random axis, no translation
+    rotation_deg: List[float] = bounded(default_factory=list, ge=0.0)
+    # depth-to-colour misregistration: every depth map shifted this many pixels to the right
+    shift_px: List[int] = bounded(default_factory=list, ge=0)
+    # split ratios (split.ratio's kind); x = the mean seconds between propagation keyframes of each one's split
+    split_ratio: List[float] = bounded(default_factory=list, gt=0.0, lt=1.0)
 
 
 @dataclass

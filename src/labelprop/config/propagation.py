@@ -16,17 +16,19 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import List
 
+from labelprop.config.bounds import bounded
+
 
 @dataclass(frozen=True)
 class FarnebackConfig:
     """cv2.calcOpticalFlowFarneback parameters (flow: farneback)."""
 
-    pyr_scale: float = 0.5  # image scale between pyramid levels
-    levels: int = 5  # pyramid levels
-    winsize: int = 21  # averaging window, pixels
-    iterations: int = 3  # iterations per level
-    poly_n: int = 7  # neighbourhood of the polynomial expansion
-    poly_sigma: float = 1.5  # Gaussian sigma of the polynomial expansion
+    pyr_scale: float = bounded(0.5, gt=0.0, lt=1.0)  # image scale between pyramid levels
+    levels: int = bounded(5, ge=1)  # pyramid levels
+    winsize: int = bounded(21, ge=1)  # averaging window, pixels
+    iterations: int = bounded(3, ge=1)  # iterations per level
+    poly_n: int = bounded(7, ge=1)  # neighbourhood of the polynomial expansion
+    poly_sigma: float = bounded(1.5, gt=0.0)  # Gaussian sigma of the polynomial expansion
 
 
 @dataclass(frozen=True)
@@ -36,9 +38,8 @@ class OpticalFlowConfig:
     flow: str = "dis"  # dense flow k -> k-1: dis (OpenCV DIS) | farneback (paper 1: LDOF; TV-L1 needs opencv-contrib)
     dis_preset: str = "medium"  # DIS preset: ultrafast | fast | medium
     farneback: FarnebackConfig = field(default_factory=FarnebackConfig)
-    hsv_bins: List[int] = field(
-        default_factory=lambda: [8, 4, 4]
-    )  # joint HSV histogram bins (hue, saturation, value) for phi = 1 - chi2
+    # joint HSV histogram bins (hue, saturation, value) for phi = 1 - chi2
+    hsv_bins: List[int] = bounded(default_factory=lambda: [8, 4, 4], ge=1)
     combine: str = "sum"  # candidates of one class: sum their scores G | max: keep the best one
 
 
@@ -46,14 +47,15 @@ class OpticalFlowConfig:
 class CrfConfig:
     """Potts CRF over a frame's pixels (paper 1, eq. 1) by alpha-expansion; projection and optical flow read it."""
 
-    potts: float = 2.5  # Potts weight b of the pairwise term (paper 1: 2.5)
+    potts: float = bounded(2.5, ge=0.0)  # Potts weight b of the pairwise term (default: paper 1's)
     no_evidence: str = (
         "crf"  # pixels whose superpixel got no projected label: crf (the CRF's choice) | unknown (label 0)
     )
     # alpha-expansion passes over the labels (a second pass moves about 0.005 % of the pixels and
     # costs as much as the first: docs/speed.md)
-    max_cycles: int = 1
-    band_px: int = 3  # a pixel may take a label only within this many pixels of a superpixel with evidence for it
+    max_cycles: int = bounded(1, ge=1)
+    # a pixel may take a label only within this many pixels of a superpixel with evidence for it
+    band_px: int = bounded(3, ge=0)
 
 
 @dataclass(frozen=True)
@@ -63,8 +65,8 @@ class ProjectionConfig:
     # depth: z-buffer + depth-consistency test | zbuffer: nearest point only | none: every projected
     # point votes (the paper)
     occlusion: str = "depth"
-    depth_tolerance_m: float = 0.05  # depth test: |z_projected - z_measured| allowed, metres ...
-    depth_tolerance_rel: float = 0.03  # ... plus this fraction of the measured depth
+    depth_tolerance_m: float = bounded(0.05, ge=0.0)  # depth test: |z_projected - z_measured| allowed, metres ...
+    depth_tolerance_rel: float = bounded(0.03, ge=0.0)  # ... plus this fraction of the measured depth
     accept_missing_depth: bool = True  # depth test: a pixel without a depth measurement accepts the nearest point
 
 
@@ -72,9 +74,10 @@ class ProjectionConfig:
 class RefinedConfig:
     """projection_refined (beyond the paper): the pixels' own votes and image edges may cut a superpixel."""
 
-    vote_weight: float = 1.0  # unary = -(F of the superpixel + vote_weight x the pixel's vote fraction V)
+    # unary = -(F of the superpixel + vote_weight x the pixel's vote fraction V)
+    vote_weight: float = bounded(1.0, ge=0.0)
     contrast: bool = True  # contrast-sensitive Potts: exp(-||dLab||^2 / 2<||dLab||^2>) times potts per pair
-    max_cycles: int = 1  # alpha-expansion passes (a second one changed no score on the default scenes)
+    max_cycles: int = bounded(1, ge=1)  # alpha-expansion passes (a second one changed no score on the default scenes)
     fill_depth_holes: bool = (
         True  # inpaint the keyframes' depth holes (windows, screens, dark patches) so their labels project too
     )
@@ -86,7 +89,7 @@ class PropagationConfig:
 
     # projection labels every n-th frame and every evaluation keyframe (1: every frame); Table II's
     # dense protocol scores these frames for every method, SegNet's Prop sets draw from them
-    frame_every: int = 5
+    frame_every: int = bounded(5, ge=1)
     # Table II's dense protocol scores every n-th frame (a multiple of frame_every) and every
     # evaluation frame; its comparison rows label only those
-    score_every: int = 30
+    score_every: int = bounded(30, ge=1)

@@ -6,6 +6,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Dict
 
+from labelprop.config.bounds import bounded
+
 
 @dataclass
 class RealismValues:
@@ -35,9 +37,12 @@ class RealismSource:
 
 @dataclass
 class RealismConfig:
-    tolerance: float = 0.25  # relative: a synthetic statistic within this fraction of the real one matches
-    sample_frames: int = 30  # frames sampled evenly per sequence for the image statistics of the realism table
-    clean_frames: int = 30  # frames rendered per sequence for the clean-world column (at most the sequence's frames)
+    # relative: a synthetic statistic within this fraction of the real one matches
+    tolerance: float = bounded(0.25, ge=0.0)
+    # frames sampled evenly per sequence for the image statistics of the realism table
+    sample_frames: int = bounded(30, ge=1)
+    # frames rendered per sequence for the clean-world column (at most the sequence's frames)
+    clean_frames: int = bounded(30, ge=1)
     reference: RealismValues = field(
         default_factory=RealismValues
     )  # real-sensor values (config/realism/reference.yaml)

@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from labelprop.config.bounds import bounded
+
 
 @dataclass
 class ReportConfig:
-    figure_frames: int = 4  # frames shown per sequence in data figures
+    figure_frames: int = bounded(4, ge=1)  # frames shown per sequence in data figures

@@ -4,19 +4,22 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from labelprop.config.bounds import bounded
+
 
 @dataclass(frozen=True)
 class SlicConfig:
-    n_segments: int = 600  # target number of superpixels per frame (at full resolution; scaled with work_scale^2)
-    compactness: float = 10.0  # colour vs space trade-off of SLIC (higher = more regular)
-    sigma: float = 1.0  # Gaussian pre-smoothing, pixels
+    # target number of superpixels per frame (at full resolution; scaled with work_scale^2)
+    n_segments: int = bounded(600, ge=1)
+    compactness: float = bounded(10.0, gt=0.0)  # colour vs space trade-off of SLIC (higher = more regular)
+    sigma: float = bounded(1.0, ge=0.0)  # Gaussian pre-smoothing, pixels
 
 
 @dataclass(frozen=True)
 class FelzenszwalbConfig:
-    scale: float = 200.0  # Felzenszwalb-Huttenlocher k: larger = larger segments
-    sigma: float = 0.8  # Gaussian pre-smoothing, pixels
-    min_size: int = 60  # segments smaller than this (pixels, at full resolution) are merged away
+    scale: float = bounded(200.0, gt=0.0)  # Felzenszwalb-Huttenlocher k: larger = larger segments
+    sigma: float = bounded(0.8, ge=0.0)  # Gaussian pre-smoothing, pixels
+    min_size: int = bounded(60, ge=0)  # segments smaller than this (pixels, at full resolution) are merged away
 
 
 @dataclass(frozen=True)
@@ -24,29 +27,26 @@ class PlanesConfig:
     """Dominant-plane boundaries from depth (the MCG + planes replacement of paper 1, III-A)."""
 
     base: str = "felzenszwalb"  # over-segmentation whose boundaries are augmented: felzenszwalb | slic
-    stride: int = 4  # normals, Manhattan axes and RANSAC run on every stride-th pixel
-    angle_deg: float = 12.0  # normal-to-axis tolerance for Manhattan alignment and plane membership
-    distance_m: float = 0.03  # RANSAC inlier distance to a plane, metres
-    ransac_iterations: int = 200  # Open3D segment_plane iterations per plane
-    max_planes: int = 8  # planes extracted per frame at most
-    min_plane_fraction: float = (
-        0.03  # a plane (and each of its connected regions) covers at least this fraction of the image
-    )
-    merge_color: float = (
-        12.0  # adjacent superpixels on the same plane merge when their mean CIE-Lab colours differ less
-    )
-    max_depth_jump: float = (
-        0.03  # depth edge (no normal) where neighbours differ by more than this x z^2 x stride, metres
-    )
+    stride: int = bounded(4, ge=1)  # normals, Manhattan axes and RANSAC run on every stride-th pixel
+    # normal-to-axis tolerance for Manhattan alignment and plane membership
+    angle_deg: float = bounded(12.0, gt=0.0, le=90.0)
+    distance_m: float = bounded(0.03, gt=0.0)  # RANSAC inlier distance to a plane, metres
+    ransac_iterations: int = bounded(200, ge=1)  # Open3D segment_plane iterations per plane
+    max_planes: int = bounded(8, ge=0)  # planes extracted per frame at most
+    # a plane (and each of its connected regions) covers at least this fraction of the image
+    min_plane_fraction: float = bounded(0.03, ge=0.0, le=1.0)
+    # adjacent superpixels on the same plane merge when their mean CIE-Lab colours differ less
+    merge_color: float = bounded(12.0, ge=0.0)
+    # depth edge (no normal) where neighbours differ by more than this x z^2 x stride, metres
+    max_depth_jump: float = bounded(0.03, gt=0.0)
 
 
 @dataclass(frozen=True)
 class SuperpixelsConfig:
     method: str = "planes"  # slic | felzenszwalb | planes (ours: graph-based segments + dominant-plane boundaries)
-    work_scale: float = (
-        0.5  # segment the frame resized by this factor, ids upsampled back (0.5: 640x480 -> 320x240; speed)
-    )
-    seed: int = 0  # seeds RANSAC, so runs are reproducible
+    # segment the frame resized by this factor, ids upsampled back (0.5: 640x480 -> 320x240; speed)
+    work_scale: float = bounded(0.5, gt=0.0)
+    seed: int = bounded(0, ge=0)  # seeds RANSAC, so runs are reproducible
     slic: SlicConfig = field(default_factory=SlicConfig)
     felzenszwalb: FelzenszwalbConfig = field(default_factory=FelzenszwalbConfig)
     planes: PlanesConfig = field(default_factory=PlanesConfig)

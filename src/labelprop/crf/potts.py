@@ -158,7 +158,14 @@ def alpha_expansion(
     must be allowed). max_cycles: passes over all labels (each stops early when nothing moves).
     edge_weights: optional per-pair factors on `weight`, in `grid_pairs` order (right pairs, then
     down pairs): a contrast-sensitive Potts term.
+
+    The weight (and every edge factor) must be finite and >= 0: an expansion move is a min-cut only
+    for a metric pairwise term, and a negative one would be minimised wrongly without a word.
     """
+    if not (np.isfinite(weight) and weight >= 0):
+        raise ValueError(f"Potts weight must be a finite number >= 0 (crf.potts), found {weight}")
+    if edge_weights is not None and np.size(edge_weights) and not (np.min(edge_weights) >= 0):
+        raise ValueError("Potts edge weights must be >= 0 (a contrast term's factors), found a negative or NaN one")
     height, width, n_labels = unary.shape
     flat_unary = unary.reshape(-1, n_labels)
     if labels is None:

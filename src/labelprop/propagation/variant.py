@@ -12,10 +12,15 @@ labelprop.propagation.perturb), in this order, each left out when it is zero:
     -shift<px>px        every depth map shifted px pixels to the right      -shift4px
 
 so the unperturbed run keeps the name (and the cached folder) it always had. Any method's variant
-may end in `-kf<ratio>`: the run propagates from the keyframe split of that ratio
-(split/<ratio>.json) instead of split.ratio's (keyframe-ratio sweeps). `variant_name` spells and
-`parse` reads every scheme; `rewritten` changes some values of any variant and keeps the rest,
-which is all a sweep or a robustness axis does (`with_potts`, `with_pose_noise`, ...).
+may end in `-kf<ratio>`: the run propagates from the keyframe split of that split ratio
+(split/<ratio>.json) instead of split.ratio's (split-ratio sweeps and curves). `variant_name`
+spells and `parse` reads every scheme; `rewritten` changes some values of any variant and keeps
+the rest, which is all a sweep or a robustness axis does (`with_potts`, `with_pose_noise`, ...).
+
+A float is written as `{:g}` writes it where that is a plain decimal reading back as the same
+float (every value a config has held so far: `2.5`, `0`, `0.375`); any other finite float gets
+its shortest exact form with `m` for the minus sign, since `-` separates tokens (`1em5` is
+1e-05, `m1` is -1, `1000000000` is 1e9), so every float has one name and reads back unchanged.
 
 Everything else a run uses is in the rule's params, so editing it reruns the same variant.
 """
@@ -26,7 +31,35 @@ import math
 import re
 from dataclasses import dataclass, field
 
-VALUE_PATTERNS = {str: r"[A-Za-z0-9_]+", float: r"[0-9.]+", int: r"[0-9]+"}
+FLOAT_PATTERN = r"m?[0-9]+(?:\.[0-9]+)?(?:em?[0-9]+)?"
+VALUE_PATTERNS = {str: r"[A-Za-z0-9_]+", float: FLOAT_PATTERN, int: r"[0-9]+"}
+PLAIN_DECIMAL = re.compile(r"[0-9]+(?:\.[0-9]+)?")
+
+
+def spell_float(value: float) -> str:
+    """`value` as a variant name writes it (see the module docstring); ValueError if not finite."""
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"a variant name holds finite numbers only, found {value}")
+    if value == 0:
+        return "0"  # -0.0 too: one run
+    short = f"{value:g}"
+    if PLAIN_DECIMAL.fullmatch(short) and float(short) == value:
+        return short
+    mantissa, _, exponent = repr(value).partition("e")
+    mantissa = mantissa.removesuffix(".0")
+    exponent = f"e{int(exponent)}" if exponent else ""
+    return (mantissa + exponent).replace("-", "m")
+
+
+def read_float(text: str) -> float:
+    """The float `spell_float` wrote as `text`; ValueError if `text` is not such a spelling."""
+    if not re.fullmatch(FLOAT_PATTERN, text):
+        raise ValueError(f"{text!r} is not a number as variant names write them (e.g. 2.5, m1, 1em5)")
+    return float(text.replace("m", "-"))
+
+
+READERS = {str: str, float: read_float, int: int}
 
 
 @dataclass(frozen=True)
@@ -50,7 +83,7 @@ class Token:
     def spell(self, values: dict) -> str:
         def value(name):
             v = values[name]
-            return f"{v:g}" if self.types[name] is float else str(v)
+            return spell_float(v) if self.types[name] is float else str(v)
 
         return re.sub(r"\{(\w+)\}", lambda m: value(m.group(1)), self.template)
 
@@ -125,17 +158,17 @@ def variant_name(method: str, values: dict) -> str:
 def parse(method: str, variant: str) -> VariantFields:
     """The values a `method` variant names (its -kf<ratio> suffix aside); ValueError if it does not
     follow the scheme."""
-    match = PATTERNS[method].match(split_keyframe_ratio(variant)[0])
+    match = PATTERNS[method].match(split_ratio_suffix(variant)[0])
     if not match:
         raise ValueError(f"variant {variant!r} does not read {usage(method)}")
-    values = VariantFields((k, TYPES[method][k](v)) for k, v in match.groupdict().items() if v is not None)
+    values = VariantFields((k, READERS[TYPES[method][k]](v)) for k, v in match.groupdict().items() if v is not None)
     values.defaults = DEFAULTS[method]
     return values
 
 
 def method_of(variant: str) -> str:
     """The method whose scheme the variant follows."""
-    base = split_keyframe_ratio(variant)[0]
+    base = split_ratio_suffix(variant)[0]
     for method, pattern in PATTERNS.items():
         if pattern.match(base):
             return method
@@ -143,9 +176,9 @@ def method_of(variant: str) -> str:
 
 
 def rewritten(variant: str, **changes) -> str:
-    """The variant with `changes` written into its values (its keyframe ratio kept); ValueError
+    """The variant with `changes` written into its values (its split ratio kept); ValueError
     when its method's scheme has no such value, or the new name would not parse back."""
-    base, ratio = split_keyframe_ratio(variant)
+    base, ratio = split_ratio_suffix(variant)
     method = method_of(base)
     fields = parse(method, base)
     unknown = sorted(set(changes) - set(TYPES[method]))
@@ -156,9 +189,9 @@ def rewritten(variant: str, **changes) -> str:
         parsed = parse(method, name)
     except ValueError:
         parsed = None
-    if parsed is None or any(parsed[k] != v for k, v in changes.items()):  # e.g. 1e-05 cm
-        raise ValueError(f"{changes} cannot be spelled into a variant name ({name!r}); give plain decimals")
-    return with_keyframe_ratio(name, ratio)
+    if parsed is None or any(parsed[k] != v for k, v in changes.items()):  # e.g. a string with a '-'
+        raise ValueError(f"{changes} cannot be spelled into a variant name ({name!r})")
+    return with_split_ratio_suffix(name, ratio)
 
 
 def projection_variant(poses: str, superpixels: str, potts: float, occlusion: str) -> str:
@@ -181,30 +214,30 @@ def parse_optical_flow_variant(variant: str) -> VariantFields:
     return parse("optical_flow", variant)
 
 
-RATIO_SUFFIX = re.compile(r"^(?P<base>.+)-kf(?P<ratio>[0-9]*\.?[0-9]+)$")
+RATIO_SUFFIX = re.compile(rf"^(?P<base>.+)-kf(?P<ratio>{FLOAT_PATTERN})$")
 
 
-def split_keyframe_ratio(variant: str) -> tuple[str, float | None]:
-    """(variant without its -kf<ratio> suffix, the ratio or None when the run uses split.ratio)."""
+def split_ratio_suffix(variant: str) -> tuple[str, float | None]:
+    """(variant without its -kf<ratio> suffix, that split ratio or None when the run uses split.ratio)."""
     match = RATIO_SUFFIX.match(variant)
-    return (match.group("base"), float(match.group("ratio"))) if match else (variant, None)
+    return (match.group("base"), read_float(match.group("ratio"))) if match else (variant, None)
 
 
-def with_keyframe_ratio(variant: str, ratio: float | None) -> str:
+def with_split_ratio_suffix(variant: str, ratio: float | None) -> str:
     """The variant propagating from the keyframe split of `ratio` (None: split.ratio's, no suffix)."""
-    base, _ = split_keyframe_ratio(variant)
+    base, _ = split_ratio_suffix(variant)
     if ratio is None:
         return base
     if not 0.0 < ratio < 1.0:
-        raise ValueError(f"keyframe ratio must lie strictly between 0 and 1, found {ratio}")
-    return f"{base}-kf{ratio:g}"
+        raise ValueError(f"a split ratio must lie strictly between 0 and 1, found {ratio}")
+    return f"{base}-kf{spell_float(ratio)}"
 
 
 def with_split_ratio(variant: str, ratio: float, split_ratio: float | None) -> str:
     """The variant propagating from the split of `ratio`; at `split_ratio` (split.ratio) that is
     the default run itself, without a -kf suffix, so sweeps and curves reuse it."""
     same = split_ratio is not None and abs(ratio - split_ratio) < 1e-12
-    return with_keyframe_ratio(variant, None if same else float(ratio))
+    return with_split_ratio_suffix(variant, None if same else float(ratio))
 
 
 def with_potts(variant: str, potts: float) -> str:
@@ -214,7 +247,7 @@ def with_potts(variant: str, potts: float) -> str:
 
 def with_pose_noise(variant: str, translation_cm: float, rotation_deg: float) -> str:
     """The projection variant whose camera poses get `translation_cm` / `rotation_deg` of noise
-    (both 0: the unperturbed variant); its depth shift and keyframe ratio are kept."""
+    (both 0: the unperturbed variant); its depth shift and split ratio are kept."""
     for name, value in (("translation", translation_cm), ("rotation", rotation_deg)):
         if not (math.isfinite(value) and value >= 0):
             raise ValueError(f"pose noise {name} must be a finite magnitude >= 0, found {value}")
@@ -223,7 +256,7 @@ def with_pose_noise(variant: str, translation_cm: float, rotation_deg: float) ->
 
 def with_depth_shift(variant: str, shift_px: int) -> str:
     """The projection variant whose depth maps are shifted `shift_px` whole pixels to the right of
-    colour (0: the unperturbed variant); its pose noise and keyframe ratio are kept."""
+    colour (0: the unperturbed variant); its pose noise and split ratio are kept."""
     if int(shift_px) != shift_px or shift_px < 0:
         raise ValueError(f"depth shift must be a whole number of pixels >= 0, found {shift_px}")
     return rewritten(variant, shift_px=int(shift_px))

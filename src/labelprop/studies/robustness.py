@@ -31,9 +31,9 @@ AXES = {
     "translation_cm": ("pose translation", "cm"),
     "rotation_deg": ("pose rotation", "deg"),
     "shift_px": ("misregistration", "px"),
-    "keyframe_ratio": ("keyframe spacing", "s"),
+    "split_ratio": ("keyframe spacing", "s"),
 }
-KEYFRAME_AXIS = AXES["keyframe_ratio"][0]
+KEYFRAME_AXIS = AXES["split_ratio"][0]
 PERTURB = {
     "translation_cm": lambda variant, value: with_pose_noise(variant, value, 0.0),
     "rotation_deg": lambda variant, value: with_pose_noise(variant, 0.0, value),
@@ -46,7 +46,7 @@ def robustness_points(runs: dict[str, str], config: dict, split_ratio: float | N
     each non-empty list of `config` (experiment.robustness); `runs`: method -> default variant.
 
     setting is the configured value (a ratio on the keyframe axis, None for a reference run);
-    a keyframe ratio equal to `split_ratio` (split.ratio) is the default variant itself."""
+    a ratio equal to `split_ratio` (split.ratio) is the default variant itself."""
     missing = [m for m in METHODS if m not in runs]
     if missing:
         raise ValueError(
@@ -58,7 +58,7 @@ def robustness_points(runs: dict[str, str], config: dict, split_ratio: float | N
         if len(set(values)) != len(values):
             raise ValueError(f"experiment.robustness.{key} repeats a value: {values}")
         for method in METHODS if values else ():
-            if key == "keyframe_ratio":
+            if key == "split_ratio":
                 for value in values:
                     variant = with_split_ratio(runs[method], float(value), split_ratio)
                     points.append(_point(axis, unit, float(value), method, variant))
@@ -100,7 +100,7 @@ def robustness_table(
 
     records: {sequence, method, variant, protocol, confusion or confusions}, each run once (as
     labelprop.evaluation.table2.propagation_table reads them; a run listed twice would count its
-    sequences twice in the interval); spacing_s: keyframe ratio -> mean seconds between
+    sequences twice in the interval); spacing_s: split ratio -> mean seconds between
     propagation keyframes, the x value of the keyframe spacing axis."""
     keys = [(r["sequence"], r["method"], r["variant"], r["protocol"]) for r in records]
     repeated = sorted({k for k in keys if keys.count(k) > 1})

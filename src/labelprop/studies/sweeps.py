@@ -14,7 +14,7 @@ from labelprop.propagation.variant import rewritten, with_potts, with_split_rati
 
 PARAMETERS = {
     "potts": "Potts weight b",
-    "keyframe_ratio": "keyframe ratio (fraction of keyframes that propagate)",
+    "split_ratio": "split ratio (fraction of keyframes that propagate)",
 }
 SUMMARY_METRICS = ("global", "average_per_class", "mean_iou")
 
@@ -28,7 +28,7 @@ def sweep_runs(
 ) -> list[dict]:
     """One {method, variant, value} per method of `runs` (method -> default variant) and value.
 
-    A keyframe ratio equal to `split_ratio` (split.ratio) is the method's default run itself,
+    A split ratio equal to `split_ratio` (split.ratio) is the method's default run itself,
     so the sweep reuses it instead of computing it twice."""
     if parameter not in PARAMETERS:
         raise ValueError(f"unknown sweep parameter {parameter!r}; known: {sorted(PARAMETERS)}")
