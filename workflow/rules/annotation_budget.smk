@@ -1,11 +1,11 @@
 # annotation budget: accuracy of the labelled video against the number of annotated keyframes,
 # uniform spacing against `labelprop suggest` (labelprop.studies.annotation_budget), on synthetic data.
 #   snakemake -j2 annotation_budget --config 'overrides=["experiment=annotation_budget"]'
-# Include after propagation.smk (it reads TABLE2_RUNS and method_groups). In `all` only
-# under experiment=annotation_budget (its own results folder, results_annotation_budget/).
+# In `all` only under experiment=annotation_budget (its own results folder,
+# results_annotation_budget/).
 
-BUDGET_STRATEGIES = ("uniform", "suggested")
-BUDGET_KEYFRAMES = (1, 2, 3, 4, 5, 6, 8)  # annotated keyframes per sequence (the paper experiment has 4)
+from labelprop.propagation.config_groups import method_groups
+from labelprop.propagation.variant import parse_variant
 
 wildcard_constraints:
     strategy="|".join(BUDGET_STRATEGIES),
@@ -45,8 +45,8 @@ rule annotation_budget:
     input:
         points=[budget_points_file(s, k) for s in PROP_SEQUENCES for k in BUDGET_STRATEGIES],
     output:
-        table=table_files("annotation_budget"),
-        figure=report(figure_file("annotation_budget"), caption="../report/annotation_budget.rst",
+        table=budget_files()["table"],
+        figure=report(budget_files()["figure"], caption="../report/annotation_budget.rst",
                       category="Paper 1: label propagation", subcategory="Annotation budget"),
     params:
         runs=[{"sequence": s, "strategy": k} for s in PROP_SEQUENCES for k in BUDGET_STRATEGIES],

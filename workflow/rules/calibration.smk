@@ -1,21 +1,23 @@
 # calibration: is the propagated confidence a probability? Fit on the propagation keyframes
 # (each propagated from the others), measured on the evaluation frames (labelprop.calibration).
-# Include after propagation.smk and evaluation.smk (it reads TABLE2_ROWS), before report.smk.
 
-# Table II's methods whose held-out labels cost one frame each (labelprop.calibration.runners)
-CALIBRATED_METHODS = [m for m in TABLE2_ROWS if m in (*FLOOR_METHODS, *PROJECTION_METHODS)]
+from labelprop.propagation.config_groups import method_groups
+from labelprop.propagation.variant import parse_variant
+
+
+def calibrated_methods():
+    """Table II's methods whose held-out labels cost one frame each (labelprop.calibration.runners)."""
+    return [m for m in TABLE2_ROWS if m in (*FLOOR_METHODS, *PROJECTION_METHODS)]
 
 
 def calibration_methods():
     """method -> its Table II variant and the config groups its propagation rule gets (None: a floor)."""
     methods = {}
-    for method in CALIBRATED_METHODS:
+    for method in calibrated_methods():
         variant = TABLE2_ROWS[method]
         groups = method_groups(CFG, method, parse_variant(variant)) if method in PROJECTION_METHODS else None
         methods[method] = {"variant": variant, "groups": groups}
     return methods
-
-
 
 
 # One job for every sequence: each costs a few frames per method, less than starting a job.
@@ -26,7 +28,7 @@ rule calibration_holdout:
         poses=[poses_file(s, parse_variant(TABLE2_ROWS["projection"])["poses"]) for s in PROP_SEQUENCES],
         superpixels=[superpixels_dir(s) for s in PROP_SEQUENCES],
     output:
-        calibration_holdout_file(),
+        calibration_files()["holdout"],
     params:
         methods=calibration_methods(),
         sequences=PROP_SEQUENCES,
@@ -46,17 +48,17 @@ rule calibration_table:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
-        holdout=calibration_holdout_file(),
-        runs=table2_inputs([(m, TABLE2_ROWS[m]) for m in CALIBRATED_METHODS]),
+        holdout=calibration_files()["holdout"],
+        runs=table2_inputs([(m, TABLE2_ROWS[m]) for m in calibrated_methods()]),
     output:
-        table=table_files("confidence_calibration"),
-        maps=table_file("confidence_calibration_maps", "csv"),
-        figure=report(figure_file("confidence_calibration"), caption="../report/confidence_calibration.rst",
+        table=calibration_files()["table"],
+        maps=calibration_files()["maps"],
+        figure=report(calibration_files()["figure"], caption="../report/confidence_calibration.rst",
                       category="Paper 1: label propagation", subcategory="Confidence calibration"),
     params:
-        methods={m: TABLE2_ROWS[m] for m in CALIBRATED_METHODS},
+        methods={m: TABLE2_ROWS[m] for m in calibrated_methods()},
         sequences=PROP_SEQUENCES,
-        runs=table2_params([(m, TABLE2_ROWS[m]) for m in CALIBRATED_METHODS]),
+        runs=table2_params([(m, TABLE2_ROWS[m]) for m in calibrated_methods()]),
     log:
         log_file("calibration", "table"),
     benchmark:

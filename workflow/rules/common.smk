@@ -1,6 +1,16 @@
-# Every artifact's location, derived from the composed config CFG: each path pattern is spelled
-# once here, and rule outputs call the same helpers with wildcards ("{sequence}"). At the end,
-# all_targets(): what `snakemake all` builds.
+# What the experiment runs and where every artifact lives, derived from the composed config CFG.
+# Every global and helper that more than one file reads is defined here, and each artifact's file
+# name is spelled once, in a helper that rule outputs call with wildcards ("{sequence}") and
+# all_targets() (at the end: what `snakemake all` builds) with values. The Snakefile includes this
+# file first; the rule files may come in any order (tests/test_workflow_includes.py).
+
+from labelprop.config.segnet import ScheduleConfig
+from labelprop.config.structured import structured
+from labelprop.mapping.ablation import cell_name
+from labelprop.nets.train_predict import planned_runs, unique_models
+from labelprop.propagation.table2_runs import FLOOR_METHODS, PROJECTION_METHODS, default_runs
+from labelprop.studies.robustness import METHODS as ROBUSTNESS_METHODS, robustness_points
+from labelprop.studies.sweeps import PARAMETERS as SWEEP_PARAMETERS
 
 RESULTS = CFG["results"]
 DATASET = CFG["dataset"]["name"]
@@ -17,10 +27,49 @@ MAP_SEQUENCES = list(MAP_SPECS)
 ROOM_SEQUENCES = list(ROOM_SPECS)
 SEQUENCES = [s for s in SPECS if s not in ROOM_SPECS]
 SPLIT_RATIO = f"{CFG['split']['ratio']:g}"
+DATASET_ROOT = CFG["dataset"].get("root")  # where a real dataset's sequences are, or are downloaded to
+POSES_TABLE_METHODS = list(CFG["poses"]["table_methods"])  # tables/poses.*: these against ground truth
+
+# Table II (labelprop.propagation.table2_runs): method -> variant of the runs that sweeps vary and
+# the figures draw, and of its rows in reading order; robustness, calibration, SegNet's Prop sets
+# and the review pages start from these variants.
+TABLE2_RUNS, TABLE2_ROWS = default_runs(CFG)
+SWEEPS = EXPERIMENT["sweeps"]
+SWEPT = [p for p in SWEEP_PARAMETERS if SWEEPS.get(p)]  # tables/sweep_<parameter>.* in `all`
+ROBUSTNESS_POINTS = robustness_points(
+    {m: TABLE2_ROWS[m] for m in ROBUSTNESS_METHODS}, EXPERIMENT["robustness"], CFG["split"]["ratio"]
+)
+REALISM_SEQUENCES = list(ALL_PROP_SPECS)  # the sensor-realism table: every sequence rendered
+BUDGET_STRATEGIES = ("uniform", "suggested")  # the annotation budget's ways to choose keyframes
+BUDGET_KEYFRAMES = (1, 2, 3, 4, 5, 6, 8)  # annotated keyframes per sequence (the paper experiment has 4)
+
+# SegNet (paper 1, Table III): sequences 1-4 train, 5-8 test; the schedule's cells (schedule, set,
+# iterations, seed) and the models they need, (set, iterations, seed), each trained once. A model's
+# seed and iterations are in its path and training reads the network, training and compute
+# groups, so editing the schedule, the sets, the evaluation or the figure retrains no model
+# already trained.
+SEGNET_TRAIN = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "train"]
+SEGNET_TEST = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
+SEGNET_SCHEDULE = structured(ScheduleConfig, CFG["segnet"]["schedule"], "segnet.schedule")
+TRAINSET_NAMES = list(SEGNET_SCHEDULE.trainsets)
+SEGNET_SEEDS = list(dict.fromkeys(int(s) for s in SEGNET_SCHEDULE.seeds))
+SEGNET_RUNS = planned_runs(SEGNET_SCHEDULE)
+SEGNET_MODELS = unique_models(SEGNET_RUNS)
+# Fig. 6's models: GT, GT+Prop-small and GT+Prop-large under the paper's schedule, first seed
+SEGNET_FIGURE_MODELS = [(r["trainset"], r["iterations"], r["seed"]) for r in SEGNET_RUNS
+                        if r["schedule"] == "paper" and r["seed"] == SEGNET_SEEDS[0] and r["trainset"] in ("gt", "gt+prop-small", "gt+prop-large")]
+
+# Paper 2: under its NYU protocol one SVM from NYU v2's labelled training images labels every
+# scene. The ablation of Table 3 runs when the experiment asks for it and has scenes.
+NYU_PROTOCOL = CFG["mapping"]["classifier"]["protocol"] == "nyu_labelled"
+MAPPING_ABLATION = bool(EXPERIMENT.get("mapping_ablation")) and bool(MAP_SEQUENCES)
 
 wildcard_constraints:
     sequence="[^/]+",
     dataset="[^/]+",
+
+
+# --- config and paths ---------------------------------------------------------------------------
 
 
 def stage_params(name):
@@ -49,9 +98,9 @@ def split_file(sequence, ratio=None):
 
 def variant_split_file(sequence, variant):
     """The keyframe split a propagation variant uses: its -kf<ratio> suffix, else split.ratio's."""
-    from labelprop.propagation.variant import split_keyframe_ratio
+    from labelprop.propagation.variant import split_ratio_suffix
 
-    return split_file(sequence, split_keyframe_ratio(variant)[1])
+    return split_file(sequence, split_ratio_suffix(variant)[1])
 
 
 def poses_file(sequence, method=None, ext="txt"):
@@ -67,6 +116,30 @@ def mapping_store_dir(sequence):
 def mapping_poses_file(sequence, ext="txt"):
     """Their poses in the world frame paper 2 works in (mapping.frames.gravity); .json: the report."""
     return poses_file(sequence, "mapping", ext)
+
+
+def poses_error_file(sequence="{sequence}"):
+    """The trajectory errors of poses.table_methods against ground truth."""
+    return poses_file(sequence, "error", "json")
+
+
+def download_dir(sequence="{sequence}"):
+    """A public sequence fetched into dataset.root (SUN3D's place__scan folders)."""
+    return f"{DATASET_ROOT}/{sequence}"
+
+
+def source_input(sequence):
+    """Input of ingest for real datasets that can be downloaded (else nothing): a missing public
+    sequence is fetched first (download.smk)."""
+    if DATASET not in ("sun3d", "nyu") or not DATASET_ROOT:
+        return []
+    if DATASET == "nyu":
+        mat = CFG["dataset"].get("nyu_labeled_mat")
+        return [mat] if mat else []
+    from pathlib import Path as _Path
+
+    nested = _Path(DATASET_ROOT) / sequence.replace("__", "/")
+    return [] if nested.exists() else [download_dir(sequence)]
 
 
 def log_file(stage, name):
@@ -88,11 +161,6 @@ def table_files(stem):
 def figure_file(name):
     """A figure under results/figures/ (`name` may hold a folder: mapping/{sequence})."""
     return f"{RESULTS}/figures/{name}.png"
-
-
-def map_ply(sequence="{sequence}", baseline=False):
-    """Paper 2's labelled voxel map of a scene (its majority-vote baseline with baseline=True)."""
-    return f"{RESULTS}/maps/{sequence}{'-baseline' if baseline else ''}.ply"
 
 
 def viewer_page(sequence="{sequence}"):
@@ -150,18 +218,21 @@ def budget_points_file(sequence, strategy):
     return f"{seq_dir(sequence)}/annotation_budget/{strategy}.json"
 
 
-def calibration_holdout_file():
-    return f"{RESULTS}/{DATASET}/calibration/holdout.json"
-
-
 def clean_dir(sequence):
     """The sequence rendered in the clean world, for the sensor-realism table."""
     return f"{RESULTS}/realism/synthetic_clean/{sequence}"
 
 
-def segnet_run_dir(trainset, iterations, seed):
-    """One trained model: a training set, its length in iterations and a seed."""
-    return f"{RESULTS}/segnet/{trainset}/it{iterations}/seed{seed}"
+def segnet_run_files(trainset="{trainset}", iterations="{iterations}", seed="{seed}"):
+    """One trained model (a training set, its length in iterations and a seed): its weights,
+    losses, test predictions and scores."""
+    run = f"{RESULTS}/segnet/{trainset}/it{iterations}/seed{seed}"
+    return {
+        "model": f"{run}/model.pt",
+        "losses": f"{run}/losses.csv",
+        "predictions": f"{run}/predictions",
+        "scores": f"{run}/scores.json",
+    }
 
 
 def segnet_checkpoint_dir(trainset, iterations, seed):
@@ -172,46 +243,244 @@ def segnet_trainsets_file():
     return f"{RESULTS}/segnet/trainsets.json"
 
 
+# --- each stage's artifacts: poses, propagation and paper 1's tables and figures ---
+
+
+def trajectory_figure_file(sequence="{sequence}"):
+    return figure_file(f"trajectories/{sequence}")
+
+
+def poses_table_files():
+    return table_files("poses")
+
+
+def frames_figure_file(sequence="{sequence}"):
+    return figure_file(f"frames/{sequence}")
+
+
+def propagation_figure_file(sequence="{sequence}"):
+    """Paper 1's Fig. 4 for a test sequence: RGB, ground truth, each run of TABLE2_RUNS."""
+    return figure_file(f"propagation/{sequence}")
+
+
+def fig5_file():
+    return figure_file("propagation_fig5")
+
+
+def table1_files():
+    return table_files("propagation_table1")
+
+
+def table2_files():
+    """Table II: the table, its paired differences, where the error is, and its reading."""
+    return {
+        "table": table_files("propagation_table2"),
+        "differences": table_file("propagation_table2_differences", "csv"),
+        "errors": table_files("propagation_table2_errors"),
+        "reading": table_file("propagation_table2_reading", "md"),
+    }
+
+
+def propagation_sweep_files():
+    return table_files("propagation_sweep")
+
+
+def table2_inputs(runs):
+    """Every propagation sequence's output of each (method, variant) run a table scores."""
+    return [propagated_dir(s, m, v) for m, v in runs for s in PROP_SEQUENCES]
+
+
+def table2_params(runs):
+    return [{"method": m, "variant": v, "sequence": s} for m, v in runs for s in PROP_SEQUENCES]
+
+
+def table3_files():
+    """Table III: the table, every run's scores, the claims' tests and their reading."""
+    return {
+        "table": table_files("propagation_table3"),
+        "runs": table_file("propagation_table3_runs", "csv"),
+        "tests": table_file("propagation_table3_tests", "csv"),
+        "reading": table_file("propagation_table3_reading", "md"),
+    }
+
+
+def segnet_figure_file():
+    """Paper 1's Fig. 6: SegNet's predictions on the test sequences."""
+    return figure_file("segnet_fig6")
+
+
+def sweep_files(parameter="{parameter}"):
+    """A sweep of one parameter (experiment.sweeps): its table and figure."""
+    csv, md = table_files(f"sweep_{parameter}")
+    return {"csv": csv, "md": md, "figure": figure_file(f"sweeps/{parameter}")}
+
+
+def robustness_files():
+    csv, md = table_files("robustness")
+    return {"csv": csv, "md": md, "figure": figure_file("robustness")}
+
+
+def realism_files():
+    csv, md = table_files("sensor_realism")
+    return {"csv": csv, "md": md}
+
+
+def calibration_files():
+    """The calibration's held-out confidences, its table, reliability maps and figure."""
+    return {
+        "holdout": f"{RESULTS}/{DATASET}/calibration/holdout.json",
+        "table": table_files("confidence_calibration"),
+        "maps": table_file("confidence_calibration_maps", "csv"),
+        "figure": figure_file("confidence_calibration"),
+    }
+
+
+def budget_files():
+    return {"table": table_files("annotation_budget"), "figure": figure_file("annotation_budget")}
+
+
+# --- paper 2's artifacts: segments, features, classifiers, maps, the ablation ---
+
+
+def segmentation_metrics_file(sequence="{sequence}"):
+    """Table 1's scores of every segmentation of a scene."""
+    return segments_file(sequence, "metrics", "json")
+
+
+def segmentation_levels_file(sequence="{sequence}"):
+    """The scores of every StreamGBH level (the level curve)."""
+    return segments_file(sequence, "levels", "json")
+
+
+def segmentation_figure_file(sequence="{sequence}"):
+    return figure_file(f"segmentation/{sequence}")
+
+
+def level_curve_files():
+    """Table 1 over every StreamGBH level (experiment.level_curve) and its figure."""
+    csv, md = table_files("segmentation_level_curve")
+    return {"csv": csv, "md": md, "figure": figure_file("segmentation/level_curve")}
+
+
+def features_file(sequence="{sequence}", segmentation=None):
+    """A scene's segment features; with `segmentation`, those of that segmentation's segments."""
+    return semantics_file(sequence, "features.npz" if segmentation is None else f"features-{segmentation}.npz")
+
+
+def room_features_file(sequence="{sequence}"):
+    """A classifier room's features (experiment.classifier_rooms): they only train the classifier."""
+    return semantics_file(sequence, "room_features.npz")
+
+
+def classifier_file(sequence="{sequence}"):
+    return semantics_file(sequence, "classifier.pkl")
+
+
+def nyu_files():
+    """Paper 2's NYU-labelled protocol: the training images' features, the one classifier for
+    every scene, and its scores on NYU's test images."""
+    return {
+        "features": nyu_file("features.npz"),
+        "classifier": nyu_file("classifier.pkl"),
+        "test_metrics": nyu_file("test_metrics.json"),
+    }
+
+
+def scene_classifier(sequence):
+    """The classifier that scores a scene's segments: the NYU-trained one under that protocol."""
+    return nyu_files()["classifier"] if NYU_PROTOCOL else classifier_file(sequence)
+
+
+def map_files(sequence="{sequence}"):
+    """A scene's voxel map (arrays), its metrics, and the labelled map and its majority-vote
+    baseline as PLY files."""
+    return {
+        "arrays": map_file(sequence, "map.npz"),
+        "metrics": map_file(sequence, "metrics.json"),
+        "ply": f"{RESULTS}/maps/{sequence}.ply",
+        "baseline_ply": f"{RESULTS}/maps/{sequence}-baseline.ply",
+    }
+
+
+def map_figure_file(sequence="{sequence}"):
+    return figure_file(f"mapping/{sequence}")
+
+
+def mapping_tables():
+    """Paper 2's Tables 1-3 and the table of the frames it maps."""
+    return {
+        "table1": table_files("mapping_table1"),
+        "table2": table_files("mapping_table2"),
+        "table3": table_files("mapping_table3"),
+        "frames": table_files("mapping_frames"),
+    }
+
+
+def ablation_fused_file(sequence="{sequence}"):
+    """The mapping ablation's fused voxel evidence of a scene, shared by every cell."""
+    return map_file(sequence, "ablation/fused.npz")
+
+
+def ablation_evidence_file(sequence="{sequence}", segments="{segments}", scores="{scores}"):
+    return map_file(sequence, f"ablation/evidence-{segments}-{scores}.npz")
+
+
+def ablation_cell_file(sequence="{sequence}", segments="{segments}", scores="{scores}", fusion="{fusion}"):
+    """One cell of the ablation's grid (labelprop.mapping.ablation.cells) on a scene."""
+    return map_file(sequence, f"ablation/{cell_name(segments, scores, fusion)}.json")
+
+
+def ablation_table_files():
+    """The ablation's table (csv, md), its tests and its reading, in the order its script writes."""
+    csv, md = table_files("mapping_table3_ablation")
+    return {
+        "csv": csv,
+        "md": md,
+        "tests": table_file("mapping_table3_ablation_tests", "csv"),
+        "reading": table_file("mapping_table3_ablation_reading", "md"),
+    }
+
+
 # --- what `all` builds --------------------------------------------------------------------------
-# Functions, called when Snakemake builds the DAG (every rule file is read by then), so no rule
-# file depends on being included after another.
+# Functions, called when Snakemake builds the DAG.
 
 
 def stage_targets():
     """The tables, figures, maps and pages of every stage the experiment runs."""
     targets = []
     if CFG["poses"]["table"] and POSES_TABLE_METHODS:
-        targets += table_files("poses") + [trajectory_figure(s) for s in SEQUENCES]
+        targets += poses_table_files() + [trajectory_figure_file(s) for s in SEQUENCES]
     targets += [propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES]
     targets += [propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES]
-    targets += [figure_file(f"propagation/{s}") for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
+    targets += [propagation_figure_file(s) for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
     if PROP_SEQUENCES:
-        targets += [figure_file("propagation_fig5")]
-        targets += table_files("propagation_table1")
-        targets += table_files("propagation_table2") + table_files("propagation_table2_errors")
+        targets += [fig5_file()]
+        targets += table1_files()
+        targets += table2_files()["table"] + table2_files()["errors"]
     if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES and SEGNET_SEEDS:
-        targets += table_files("propagation_table3") + [SEGNET_FIGURE]
+        targets += table3_files()["table"] + [segnet_figure_file()]
     if MAP_SEQUENCES:
-        targets += table_files("mapping_table2") + table_files("mapping_table3") + table_files("mapping_frames")
-    targets += [map_ply(s) for s in MAP_SEQUENCES]
-    targets += [figure_file(f"mapping/{s}") for s in MAP_SEQUENCES]
+        targets += mapping_tables()["table2"] + mapping_tables()["table3"] + mapping_tables()["frames"]
+    targets += [map_files(s)["ply"] for s in MAP_SEQUENCES]
+    targets += [map_figure_file(s) for s in MAP_SEQUENCES]
     if MAP_SEQUENCES:
-        targets += table_files("mapping_table1")
+        targets += mapping_tables()["table1"]
         if CFG["experiment"]["level_curve"]:
-            targets += table_files("segmentation_level_curve") + [LEVEL_CURVE_FIGURE]
-    targets += [figure_file(f"segmentation/{s}") for s in MAP_SEQUENCES]
+            targets += list(level_curve_files().values())
+    targets += [segmentation_figure_file(s) for s in MAP_SEQUENCES]
     if MAPPING_ABLATION:
-        targets += ABLATION_TABLE + ABLATION_EXTRA[1:]  # the tests CSV comes with them, without a report page
-    targets += [f for p in SWEPT for f in [table_file(f"sweep_{p}"), figure_file(f"sweeps/{p}")]]
+        ablation = ablation_table_files()
+        targets += [ablation["csv"], ablation["md"], ablation["reading"]]  # the tests CSV comes with them, without a report page
+    targets += [f for p in SWEPT for f in [sweep_files(p)["csv"], sweep_files(p)["figure"]]]
     if ROBUSTNESS_POINTS and PROP_SEQUENCES:
-        targets += table_files("robustness") + [figure_file("robustness")]
+        targets += list(robustness_files().values())
     if DATASET == "synthetic" and REALISM_SEQUENCES:  # a mapping-only experiment has no sequences to compare
-        targets += table_files("sensor_realism")
+        targets += list(realism_files().values())
     if PROP_SEQUENCES:
-        targets += table_files("confidence_calibration") + [figure_file("confidence_calibration")]
+        targets += calibration_files()["table"] + [calibration_files()["figure"]]
     if EXPERIMENT["name"] == "annotation_budget" and PROP_SEQUENCES:
-        targets += table_files("annotation_budget") + [figure_file("annotation_budget")]
-    targets += [figure_file(f"frames/{s}") for s in SEQUENCES]
+        targets += budget_files()["table"] + [budget_files()["figure"]]
+    targets += [frames_figure_file(s) for s in SEQUENCES]
     targets += [viewer_page(s) for s in PROP_SEQUENCES]
     return targets
 

@@ -3,7 +3,7 @@
 
 rule ingest:
     input:
-        lambda w: source_input(w.sequence),  # download.smk: a missing public sequence is fetched first
+        lambda w: source_input(w.sequence),  # a missing public sequence is fetched first (download.smk)
     output:
         directory(store_dir("{sequence}")),
     params:

@@ -3,27 +3,12 @@
 # names; ingest asks for its source through source_input(), so a missing SUN3D sequence is
 # fetched first. NYU raw scenes come in multi-scene archives: download those by hand.
 
-DATASET_ROOT = CFG["dataset"].get("root")
-
-
-def source_input(sequence):
-    """Input of ingest for real datasets that can be downloaded (else nothing)."""
-    if DATASET not in ("sun3d", "nyu") or not DATASET_ROOT:
-        return []
-    if DATASET == "nyu":
-        mat = CFG["dataset"].get("nyu_labeled_mat")
-        return [mat] if mat else []
-    from pathlib import Path as _Path
-
-    nested = _Path(DATASET_ROOT) / sequence.replace("__", "/")
-    return [] if nested.exists() else [f"{DATASET_ROOT}/{sequence}"]
-
 
 if DATASET == "sun3d" and DATASET_ROOT:
 
     rule fetch_sun3d:
         output:
-            directory(f"{DATASET_ROOT}/{{sequence}}"),
+            directory(download_dir()),
         params:
             dataset=stage_params("dataset"),
             what="sun3d",

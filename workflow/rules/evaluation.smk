@@ -1,12 +1,14 @@
 # evaluation: the metric tables of both papers.
 
+from labelprop.studies.sweeps import grid_variants
+
 
 rule propagation_table1:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
     output:
-        table_files("propagation_table1"),
+        table1_files(),
     params:
         specs=[PROP_SPECS[s] for s in PROP_SEQUENCES],
         split=stage_params("split"),
@@ -21,24 +23,16 @@ rule propagation_table1:
         "../scripts/propagation_table1.py"
 
 
-def table2_inputs(runs):
-    return [propagated_dir(s, m, v) for m, v in runs for s in PROP_SEQUENCES]
-
-
-def table2_params(runs):
-    return [{"method": m, "variant": v, "sequence": s} for m, v in runs for s in PROP_SEQUENCES]
-
-
 rule propagation_table2:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
         runs=lambda w: table2_inputs(TABLE2_ROWS.items()),
     output:
-        table_files("propagation_table2"),
-        differences=table_file("propagation_table2_differences", "csv"),
-        errors=table_files("propagation_table2_errors"),
-        reading=table_file("propagation_table2_reading", "md"),
+        table2_files()["table"],
+        differences=table2_files()["differences"],
+        errors=table2_files()["errors"],
+        reading=table2_files()["reading"],
     params:
         runs=lambda w: table2_params(TABLE2_ROWS.items()),
         sequences=PROP_SEQUENCES,
@@ -57,6 +51,11 @@ rule propagation_table2:
         "../scripts/propagation_table2.py"
 
 
+def sweep_projection_variants():
+    """The default projection run over experiment.sweeps.grid (labelprop.studies.sweeps)."""
+    return grid_variants(TABLE2_RUNS["projection"], EXPERIMENT["sweeps"]["grid"])
+
+
 # Not in `all`: snakemake -j2 propagation_sweep  (superpixel methods x occlusion modes x potts)
 rule propagation_sweep:
     input:
@@ -64,7 +63,7 @@ rule propagation_sweep:
         splits=[split_file(s) for s in PROP_SEQUENCES],
         runs=table2_inputs([("projection", v) for v in sweep_projection_variants()]),
     output:
-        table_files("propagation_sweep"),
+        propagation_sweep_files(),
     params:
         runs=table2_params([("projection", v) for v in sweep_projection_variants()]),
         sequences=PROP_SEQUENCES,

@@ -2,17 +2,6 @@
 # majority vote (baseline) and the dense CRF (ours); paper 2's Tables 2-3 and Fig. 4.
 
 
-MAPPING_CLASSIFIER = stage_params("mapping")["classifier"]
-# paper 2's protocol: one SVM from NYU v2's labelled training images labels every scene
-NYU_PROTOCOL = MAPPING_CLASSIFIER["protocol"] == "nyu_labelled"
-
-
-def scene_classifier(sequence):
-    if NYU_PROTOCOL:
-        return nyu_file("classifier.pkl")
-    return semantics_file(sequence, "classifier.pkl")
-
-
 rule mapping_frames:
     input:
         store=lambda w: store_dir(w.sequence),
@@ -39,7 +28,7 @@ rule mapping_frames_table:
     input:
         reports=[mapping_poses_file(s, "json") for s in MAP_SEQUENCES],
     output:
-        table_files("mapping_frames"),
+        mapping_tables()["frames"],
     log:
         log_file("mapping", "frames_table"),
     benchmark:
@@ -57,7 +46,7 @@ rule mapping_features:
         poses=lambda w: mapping_poses_file(w.sequence),
         segments=lambda w: segments_file(w.sequence),
     output:
-        semantics_file("{sequence}", "features.npz"),
+        features_file(),
     params:
         features=stage_params("mapping")["features"],
         felzenszwalb=stage_params("segmentation")["felzenszwalb"],
@@ -78,12 +67,12 @@ rule mapping_room_features:
         store=lambda w: store_dir(w.sequence),
         poses=lambda w: poses_file(w.sequence, "gt"),
     output:
-        semantics_file("{sequence}", "room_features.npz"),
+        room_features_file(),
     params:
         features=stage_params("mapping")["features"],
         felzenszwalb=stage_params("segmentation")["felzenszwalb"],
         # the one classifier key feature extraction reads: the whole group would re-extract on an SVM edit
-        frame_stride=MAPPING_CLASSIFIER["train_frame_stride"],
+        frame_stride=stage_params("mapping")["classifier"]["train_frame_stride"],
         classes=lambda w: class_set_for(w.sequence),
     log:
         log_file("mapping", "{sequence}-room-features"),
@@ -98,15 +87,14 @@ rule mapping_room_features:
 
 def classifier_features():
     """Every mapping scene's features, then the training rooms' (experiment.classifier_rooms)."""
-    return ([semantics_file(s, "features.npz") for s in MAP_SEQUENCES]
-            + [semantics_file(s, "room_features.npz") for s in ROOM_SEQUENCES])
+    return [features_file(s) for s in MAP_SEQUENCES] + [room_features_file(s) for s in ROOM_SEQUENCES]
 
 
 rule mapping_classifier:
     input:
         features=classifier_features(),
     output:
-        semantics_file("{sequence}", "classifier.pkl"),
+        classifier_file(),
     params:
         scenes=MAP_SEQUENCES + ROOM_SEQUENCES,
         classifier=stage_params("mapping")["classifier"],
@@ -124,15 +112,15 @@ rule mapping_classifier:
 
 rule mapping_nyu_features:
     input:
-        mat=MAPPING_CLASSIFIER["nyu_labelled_mat"] or [],
-        splits=MAPPING_CLASSIFIER["nyu_splits_mat"] or [],
+        mat=stage_params("mapping")["classifier"]["nyu_labelled_mat"] or [],
+        splits=stage_params("mapping")["classifier"]["nyu_splits_mat"] or [],
     output:
-        nyu_file("features.npz"),
+        nyu_files()["features"],
     params:
         features=stage_params("mapping")["features"],
         felzenszwalb=stage_params("segmentation")["felzenszwalb"],
         # the one classifier key feature extraction reads: the whole group would re-extract on an SVM edit
-        image_stride=MAPPING_CLASSIFIER["nyu_image_stride"],
+        image_stride=stage_params("mapping")["classifier"]["nyu_image_stride"],
         classes=CFG["classes"]["mapping"],
     log:
         log_file("mapping", "nyu-features"),
@@ -147,12 +135,12 @@ rule mapping_nyu_features:
 
 rule mapping_nyu_classifier:
     input:
-        features=nyu_file("features.npz"),
+        features=nyu_files()["features"],
     output:
-        classifier=nyu_file("classifier.pkl"),
-        metrics=nyu_file("test_metrics.json"),
+        classifier=nyu_files()["classifier"],
+        metrics=nyu_files()["test_metrics"],
     params:
-        classifier=MAPPING_CLASSIFIER,
+        classifier=stage_params("mapping")["classifier"],
         classes=CFG["classes"]["mapping"],
     log:
         log_file("mapping", "nyu-classifier"),
@@ -170,13 +158,10 @@ rule mapping_map:
         store=lambda w: mapping_store_dir(w.sequence),
         poses=lambda w: mapping_poses_file(w.sequence),
         segments=lambda w: segments_file(w.sequence),
-        features=lambda w: semantics_file(w.sequence, "features.npz"),
+        features=lambda w: features_file(w.sequence),
         classifier=lambda w: scene_classifier(w.sequence),
     output:
-        arrays=map_file("{sequence}", "map.npz"),
-        metrics=map_file("{sequence}", "metrics.json"),
-        ply=map_ply(),
-        baseline_ply=map_ply(baseline=True),
+        **map_files(),
     params:
         mapping=stage_params("mapping"),
         n_scenes=len(MAP_SEQUENCES),
@@ -195,9 +180,9 @@ rule mapping_map:
 # paper 2's Table 1 scores the segmentations (segmentation.smk) against the ground truth
 rule mapping_table1:
     input:
-        metrics=[segments_file(s, "metrics", "json") for s in MAP_SEQUENCES],
+        metrics=[segmentation_metrics_file(s) for s in MAP_SEQUENCES],
     output:
-        table_files("mapping_table1"),
+        mapping_tables()["table1"],
     params:
         specs=[MAP_SPECS[s] for s in MAP_SEQUENCES],
     log:
@@ -213,10 +198,10 @@ rule mapping_table1:
 
 rule mapping_table2:
     input:
-        metrics=[map_file(s, "metrics.json") for s in MAP_SEQUENCES],
-        nyu_test=[nyu_file("test_metrics.json")] if NYU_PROTOCOL else [],
+        metrics=[map_files(s)["metrics"] for s in MAP_SEQUENCES],
+        nyu_test=[nyu_files()["test_metrics"]] if NYU_PROTOCOL else [],
     output:
-        table_files("mapping_table2"),
+        mapping_tables()["table2"],
     params:
         scenes=MAP_SEQUENCES,
         classes=CFG["classes"]["mapping"],
@@ -234,9 +219,9 @@ rule mapping_table2:
 
 rule mapping_table3:
     input:
-        metrics=[map_file(s, "metrics.json") for s in MAP_SEQUENCES],
+        metrics=[map_files(s)["metrics"] for s in MAP_SEQUENCES],
     output:
-        table_files("mapping_table3"),
+        mapping_tables()["table3"],
     params:
         specs=[MAP_SPECS[s] for s in MAP_SEQUENCES],
     log:
@@ -254,9 +239,9 @@ rule mapping_figure:
     input:
         store=lambda w: mapping_store_dir(w.sequence),
         poses=lambda w: mapping_poses_file(w.sequence),
-        arrays=lambda w: map_file(w.sequence, "map.npz"),
+        arrays=lambda w: map_files(w.sequence)["arrays"],
     output:
-        report(figure_file("mapping/{sequence}"), caption="../report/figure_mapping.rst",
+        report(map_figure_file(), caption="../report/figure_mapping.rst",
                category="Paper 2: semantic mapping", subcategory="Semantic maps (Tables 2, 3)"),
     params:
         mapping=stage_params("mapping"),

@@ -8,24 +8,23 @@
 from labelprop.mapping.ablation import SCORES, SEGMENTS, cell_name, cells
 from labelprop.mapping.labelling import FUSIONS
 
-MAPPING_ABLATION = bool(EXPERIMENT.get("mapping_ablation")) and bool(MAP_SEQUENCES)
-
-
 
 def evidence_inputs(w):
     """The segment maps and features of the asked segmentation (the independent segments live in
     features.npz itself); the classifier only when it scores them."""
-    inputs = {"fused": map_file(w.sequence, "ablation/fused.npz"), "features": semantics_file(w.sequence, "features.npz")}
+    inputs = {"fused": ablation_fused_file(w.sequence), "features": features_file(w.sequence)}
     if w.segments != "independent":
         inputs["segments"] = segments_file(w.sequence, w.segments)
     if w.segments == "consistent_nocarry":
-        inputs["table"] = semantics_file(w.sequence, f"features-{w.segments}.npz")
+        inputs["table"] = features_file(w.sequence, w.segments)
     if w.scores != "oracle":
         inputs["classifier"] = scene_classifier(w.sequence)
     return inputs
 
 
-CELL_WILDCARDS = {"segments": "|".join(SEGMENTS), "scores": "|".join(SCORES), "fusion": "|".join(FUSIONS)}
+def cell_wildcards():
+    """The values each wildcard of an ablation cell takes."""
+    return {"segments": "|".join(SEGMENTS), "scores": "|".join(SCORES), "fusion": "|".join(FUSIONS)}
 
 
 rule mapping_features_segmentation:
@@ -33,9 +32,9 @@ rule mapping_features_segmentation:
         store=lambda w: mapping_store_dir(w.sequence),
         poses=lambda w: mapping_poses_file(w.sequence),
         segments=lambda w: segments_file(w.sequence, w.segmentation),
-        features=lambda w: semantics_file(w.sequence, "features.npz"),
+        features=lambda w: features_file(w.sequence),
     output:
-        semantics_file("{sequence}", "features-{segmentation}.npz"),
+        features_file("{sequence}", "{segmentation}"),
     wildcard_constraints:
         segmentation="consistent_nocarry",
     params:
@@ -57,7 +56,7 @@ rule mapping_fused:
         store=lambda w: mapping_store_dir(w.sequence),
         poses=lambda w: mapping_poses_file(w.sequence),
     output:
-        map_file("{sequence}", "ablation/fused.npz"),
+        ablation_fused_file(),
     params:
         voxel_size=stage_params("mapping")["voxel_size"],
         pixel_stride=stage_params("mapping")["pixel_stride"],
@@ -78,10 +77,10 @@ rule mapping_evidence:
     input:
         unpack(evidence_inputs),
     output:
-        map_file("{sequence}", "ablation/evidence-{segments}-{scores}.npz"),
+        ablation_evidence_file(),
     wildcard_constraints:
-        segments=CELL_WILDCARDS["segments"],
-        scores=CELL_WILDCARDS["scores"],
+        segments=cell_wildcards()["segments"],
+        scores=cell_wildcards()["scores"],
     params:
         # the logs' floor alone: the rest of mapping.crf is the cells' (mapping_cell)
         probability_floor=stage_params("mapping")["crf"]["probability_floor"],
@@ -100,11 +99,11 @@ rule mapping_evidence:
 
 rule mapping_cell:
     input:
-        lambda w: map_file(w.sequence, f"ablation/evidence-{w.segments}-{w.scores}.npz"),
+        lambda w: ablation_evidence_file(w.sequence, w.segments, w.scores),
     output:
-        map_file("{sequence}", "ablation/{segments}-{scores}-{fusion}.json"),
+        ablation_cell_file(),
     wildcard_constraints:
-        **CELL_WILDCARDS,
+        **cell_wildcards(),
     params:
         crf=lambda w: stage_params("mapping")["crf"] if w.fusion != "vote" else {},
     log:
@@ -118,15 +117,11 @@ rule mapping_cell:
         "../scripts/mapping_cell.py"
 
 
-ABLATION_TABLE = table_files("mapping_table3_ablation")
-ABLATION_EXTRA = [table_file("mapping_table3_ablation_tests", "csv"), table_file("mapping_table3_ablation_reading", "md")]
-
-
 rule mapping_table3_ablation:
     input:
-        cells=[map_file(s, f"ablation/{cell_name(*c)}.json") for s in MAP_SEQUENCES for c in cells()],
+        cells=[ablation_cell_file(s, *c) for s in MAP_SEQUENCES for c in cells()],
     output:
-        ABLATION_TABLE + ABLATION_EXTRA,
+        list(ablation_table_files().values()),
     params:
         scenes=MAP_SEQUENCES,
         cells=[cell_name(*c) for c in cells()],
@@ -144,6 +139,6 @@ rule mapping_table3_ablation:
 rule mapping_ablation:
     """The ablation alone: snakemake -j2 mapping_ablation --config 'overrides=["experiment=mapping_ablation"]'."""
     input:
-        ABLATION_TABLE + ABLATION_EXTRA,
+        list(ablation_table_files().values()),
         # and Table 1 over StreamGBH's levels when the experiment turns it on (segmentation.smk)
-        table_files("segmentation_level_curve") + [LEVEL_CURVE_FIGURE] if CFG["experiment"]["level_curve"] else [],
+        list(level_curve_files().values()) if CFG["experiment"]["level_curve"] else [],

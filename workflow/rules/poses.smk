@@ -4,13 +4,6 @@
 # poses_estimate reads the whole odometry group and nothing of poses, so choosing poses.method or
 # the table re-estimates nothing.
 
-POSE_ESTIMATORS = "odometry|rgbd_odometry"
-POSES_TABLE_METHODS = list(CFG["poses"]["table_methods"])
-
-
-def trajectory_figure(sequence):
-    return figure_file(f"trajectories/{sequence}")
-
 
 rule poses_gt:
     input:
@@ -35,7 +28,7 @@ rule poses_estimate:
         poses=poses_file("{sequence}", "{method}"),
         status=poses_file("{sequence}", "{method}", "json"),
     wildcard_constraints:
-        method=POSE_ESTIMATORS,
+        method="odometry|rgbd_odometry",
     params:
         odometry=stage_params("odometry"),
     log:
@@ -56,8 +49,8 @@ rule poses_error:
         poses=[poses_file("{sequence}", m) for m in POSES_TABLE_METHODS],
         status=[poses_file("{sequence}", m, "json") for m in POSES_TABLE_METHODS],
     output:
-        error=poses_file("{sequence}", "error", "json"),
-        figure=report(trajectory_figure("{sequence}"), caption="../report/figure_trajectory.rst",
+        error=poses_error_file(),
+        figure=report(trajectory_figure_file(), caption="../report/figure_trajectory.rst",
                       category="Both papers: camera poses", subcategory="Trajectory error"),
     params:
         methods=POSES_TABLE_METHODS,
@@ -75,9 +68,9 @@ rule poses_error:
 
 rule poses_table:
     input:
-        [poses_file(s, "error", "json") for s in SEQUENCES],
+        [poses_error_file(s) for s in SEQUENCES],
     output:
-        table_files("poses"),
+        poses_table_files(),
     params:
         sequences=SEQUENCES,
     log:

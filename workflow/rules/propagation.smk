@@ -1,39 +1,15 @@
 # propagation: labels of every non-propagation frame, per sequence, under
 # propagated/<method>/<variant>/ (variant = swept values, labelprop.propagation.variant).
 
+# Table II's runs and rows (TABLE2_RUNS, TABLE2_ROWS) come from labelprop.propagation.table2_runs,
+# through common.smk; a new method joins them there.
+
 from labelprop.propagation.config_groups import method_groups
-from labelprop.propagation.variant import optical_flow_variant, parse_optical_flow_variant, parse_variant, projection_variant
-from labelprop.studies.sweeps import grid_variants
-
-
-PROJECTION_METHODS = ("projection", "projection_paper", "projection_votes", "projection_refined")
-FLOOR_METHODS = ("copy_previous_keyframe", "copy_nearest_keyframe")
+from labelprop.propagation.variant import parse_optical_flow_variant, parse_variant
 
 wildcard_constraints:
     projection_method="|".join(PROJECTION_METHODS),
     floor_method="|".join(FLOOR_METHODS),
-
-
-def default_projection_variant(method="projection"):
-    """The variant Table II runs for a projection method (labelprop.propagation.propagate): the paper's
-    decode goes without the occlusion test, as the paper does; pixel votes use no superpixels."""
-    superpixels = "none" if method == "projection_votes" else CFG["superpixels"]["method"]
-    potts = 0.0 if method == "projection_votes" else CFG["crf"]["potts"]
-    occlusion = "none" if method == "projection_paper" else CFG["projection"]["occlusion"]
-    return projection_variant(CFG["poses"]["method"], superpixels, potts, occlusion)
-
-
-# Runs that sweeps vary (labelprop.studies.sweeps): method -> variant. Other propagation methods add their entry.
-TABLE2_RUNS = {"projection": default_projection_variant()}
-
-
-def sweep_projection_variants():
-    return grid_variants(TABLE2_RUNS["projection"], EXPERIMENT["sweeps"]["grid"])
-
-
-# Every projection method labels the frames Table II scores; the default one also every
-# frame_every-th frame, which SegNet's Prop sets train on.
-LABELLED_EVERY = {"projection": "frame_every"}
 
 
 def projection_groups(w):
@@ -43,7 +19,9 @@ def projection_groups(w):
 
 
 def labelled_every(w):
-    return stage_params("propagation")[LABELLED_EVERY.get(w.projection_method, "score_every")]
+    """Every projection method labels the frames Table II scores; the default one also every
+    frame_every-th frame, which SegNet's Prop sets train on."""
+    return stage_params("propagation")["frame_every" if w.projection_method == "projection" else "score_every"]
 
 
 def projection_superpixels(w):
@@ -75,9 +53,6 @@ rule propagate_projection:
 
 
 # Table II's floors: a frame copies one propagation keyframe's annotation (labelprop.propagation.floors).
-FLOOR_VARIANT = "annotations"
-
-
 rule propagate_floor:
     input:
         store=lambda w: store_dir(w.sequence),
@@ -99,10 +74,6 @@ rule propagate_floor:
 
 
 # Table II's ceiling: every superpixel takes its majority true class (labelprop.propagation.oracle).
-def oracle_variant():
-    return f"sp_{CFG['superpixels']['method']}"
-
-
 rule propagate_superpixel_oracle:
     input:
         store=lambda w: store_dir(w.sequence),
@@ -125,13 +96,6 @@ rule propagate_superpixel_oracle:
 
 
 # Optical-flow baseline (paper 1, IV-A): labels pass frame to frame along the flow k -> k-1.
-def default_optical_flow_variant():
-    return optical_flow_variant(CFG["optical_flow"]["flow"], CFG["superpixels"]["method"], CFG["crf"]["potts"])
-
-
-TABLE2_RUNS["optical_flow"] = default_optical_flow_variant()
-
-
 def optical_flow_groups(w):
     """The crf and optical_flow groups, whole, with the flow and potts weight its variant names."""
     return method_groups(CFG, "optical_flow", parse_optical_flow_variant(w.variant))
@@ -158,26 +122,13 @@ rule propagate_optical_flow:
         "../scripts/propagate_optical_flow.py"
 
 
-# Table II's rows, in reading order: floors, the raw votes, the baseline, the paper's method as
-# written, ours, ours refined, and the superpixel oracle (a ceiling: it reads the ground truth).
-TABLE2_ROWS = {
-    **{m: FLOOR_VARIANT for m in FLOOR_METHODS},
-    "projection_votes": default_projection_variant("projection_votes"),
-    "optical_flow": TABLE2_RUNS["optical_flow"],
-    "projection_paper": default_projection_variant("projection_paper"),
-    "projection": TABLE2_RUNS["projection"],
-    "projection_refined": default_projection_variant("projection_refined"),
-    "superpixel_oracle": oracle_variant(),
-}
-
-
 rule figure_propagation:
     input:
         store=lambda w: store_dir(w.sequence),
         split=lambda w: split_file(w.sequence),
         runs=lambda w: [propagated_dir(w.sequence, m, v) for m, v in TABLE2_RUNS.items()],
     output:
-        report(figure_file("propagation/{sequence}"), caption="../report/figure_propagation.rst",
+        report(propagation_figure_file(), caption="../report/figure_propagation.rst",
                category="Paper 1: label propagation", subcategory="Propagation accuracy (Table II)"),
     params:
         methods=lambda w: list(TABLE2_RUNS),
@@ -202,7 +153,7 @@ rule figure_fig5:
         flow=[propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES],
         projection=[propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES],
     output:
-        report(figure_file("propagation_fig5"), caption="../report/figure_fig5.rst",
+        report(fig5_file(), caption="../report/figure_fig5.rst",
                category="Paper 1: label propagation", subcategory="Propagation accuracy (Table II)"),
     params:
         sequences=PROP_SEQUENCES,

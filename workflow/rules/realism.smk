@@ -1,8 +1,6 @@
 # realism: sensor statistics of the synthetic sequences beside a real Kinect's
 # (labelprop.realism.statistics; reference in config/realism/reference.yaml, docs/realism.md).
 
-REALISM_SEQUENCES = list(ALL_PROP_SPECS)
-
 
 def clean_dataset():
     """The clean world: SyntheticSettings' defaults, only the experiment's image size kept."""
@@ -45,8 +43,7 @@ rule realism_table:
         stores=[store_dir(s) for s in REALISM_SEQUENCES],
         clean=[clean_dir(s) for s in REALISM_SEQUENCES],
     output:
-        csv=table_file("sensor_realism", "csv"),
-        md=table_file("sensor_realism", "md"),
+        **realism_files(),
     params:
         realism=stage_params("realism"),
         sequences=REALISM_SEQUENCES,

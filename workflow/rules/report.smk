@@ -2,23 +2,31 @@
 # `snakemake --report results/report.html` gathers (workflow/report/).
 
 
+from functools import cache as _cache
+from pathlib import Path as _Path
+
 import yaml as _yaml
 
 report: "../report/workflow.rst"
 
-REPORT_TABLES = _yaml.safe_load(open(Path(workflow.basedir) / "workflow" / "report" / "tables.yaml"))
-OTHER_TABLE = {"category": "Other tables", "subcategory": "Tables", "rule": "see the log", "groups": "see the log", "description": "A result table."}
+
+@_cache
+def report_tables():
+    """Each result table's report category, rule, config groups and description (workflow/report/tables.yaml)."""
+    with open(_Path(workflow.basedir) / "workflow" / "report" / "tables.yaml") as f:
+        return _yaml.safe_load(f)
 
 
 def table_entry(stem):
-    return REPORT_TABLES.get(stem, {**OTHER_TABLE, "description": f"Result table {stem}."})
+    other = {"category": "Other tables", "subcategory": "Tables", "rule": "see the log", "groups": "see the log"}
+    return report_tables().get(stem, {**other, "description": f"Result table {stem}."})
 
 
 rule figure_frames:
     input:
         store=lambda w: store_dir(w.sequence),
     output:
-        report(figure_file("frames/{sequence}"), caption="../report/figure_frames.rst",
+        report(frames_figure_file(), caption="../report/figure_frames.rst",
                category="Data", subcategory="Frames"),
     params:
         report=stage_params("report"),

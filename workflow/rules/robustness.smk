@@ -3,14 +3,13 @@
 # propagation variant per value and method, each cached under propagated/<method>/<variant>/
 # (the zero point is the default variant); tables/robustness.{csv,md}, figures/robustness.png.
 
-from labelprop.studies.robustness import METHODS as ROBUSTNESS_METHODS, robustness_points, unique_runs
+from labelprop.studies.robustness import unique_runs
 
 ROBUSTNESS = EXPERIMENT["robustness"]
-ROBUSTNESS_POINTS = robustness_points({m: TABLE2_ROWS[m] for m in ROBUSTNESS_METHODS}, ROBUSTNESS, CFG["split"]["ratio"])
 # every distinct run once per sequence: the axes share their zero point and optical flow's reference
 ROBUSTNESS_RUNS = [{**run, "sequence": s} for run in unique_runs(ROBUSTNESS_POINTS) for s in PROP_SEQUENCES]
 # the keyframe axis' x value: each ratio's split, per sequence
-ROBUSTNESS_SPACING = [{"setting": r, "sequence": s} for r in ROBUSTNESS["keyframe_ratio"] for s in PROP_SEQUENCES]
+ROBUSTNESS_SPACING = [{"setting": r, "sequence": s} for r in ROBUSTNESS["split_ratio"] for s in PROP_SEQUENCES]
 
 
 rule robustness_table:
@@ -20,8 +19,8 @@ rule robustness_table:
         splits=[variant_split_file(r["sequence"], r["variant"]) for r in ROBUSTNESS_RUNS],
         spacing_splits=[split_file(j["sequence"], j["setting"]) for j in ROBUSTNESS_SPACING],
     output:
-        csv=table_file("robustness", "csv"),
-        md=table_file("robustness", "md"),
+        csv=robustness_files()["csv"],
+        md=robustness_files()["md"],
     params:
         runs=ROBUSTNESS_RUNS,
         points=ROBUSTNESS_POINTS,
@@ -42,9 +41,9 @@ rule robustness_table:
 
 rule robustness_figure:
     input:
-        table_file("robustness", "csv"),
+        robustness_files()["csv"],
     output:
-        report(figure_file("robustness"), caption="../report/figure_robustness.rst",
+        report(robustness_files()["figure"], caption="../report/figure_robustness.rst",
                category="Paper 1: label propagation", subcategory="Robustness curves"),
     log:
         log_file("robustness", "figure"),

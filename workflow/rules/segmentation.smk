@@ -52,7 +52,7 @@ rule segmentation_metrics:
         poses=lambda w: mapping_poses_file(w.sequence),  # the switch fraction follows 3D points between frames
         **{m: (lambda w, m=m: segments_file(w.sequence, m)) for m in SEGMENTATION_METHODS},
     output:
-        segments_file("{sequence}", "metrics", "json"),
+        segmentation_metrics_file(),
     params:
         segmentation=stage_params("segmentation"),
     log:
@@ -72,7 +72,7 @@ rule segmentation_figure:
         consistent=lambda w: segments_file(w.sequence, "consistent"),
         streamgbh=lambda w: segments_file(w.sequence, "streamgbh"),
     output:
-        report(figure_file("segmentation/{sequence}"), caption="../report/figure_segmentation.rst",
+        report(segmentation_figure_file(), caption="../report/figure_segmentation.rst",
                category="Paper 2: semantic mapping", subcategory="Segmentation (Table 1)"),
     params:
         segmentation=stage_params("segmentation"),
@@ -92,7 +92,7 @@ rule segmentation_levels:
         store=lambda w: mapping_store_dir(w.sequence),
         poses=lambda w: mapping_poses_file(w.sequence),
     output:
-        segments_file("{sequence}", "levels", "json"),
+        segmentation_levels_file(),
     params:
         segmentation=stage_params("segmentation"),
     log:
@@ -106,17 +106,12 @@ rule segmentation_levels:
         "../scripts/segmentation_levels.py"
 
 
-LEVEL_CURVE_FIGURE = figure_file("segmentation/level_curve")
-
-
 rule segmentation_level_curve:
     input:
-        levels=[segments_file(s, "levels", "json") for s in MAP_SEQUENCES],
-        metrics=[segments_file(s, "metrics", "json") for s in MAP_SEQUENCES],
+        levels=[segmentation_levels_file(s) for s in MAP_SEQUENCES],
+        metrics=[segmentation_metrics_file(s) for s in MAP_SEQUENCES],
     output:
-        csv=table_files("segmentation_level_curve")[0],
-        md=table_files("segmentation_level_curve")[1],
-        figure=LEVEL_CURVE_FIGURE,
+        **level_curve_files(),
     params:
         specs=[MAP_SPECS[s] for s in MAP_SEQUENCES],
     log:

@@ -7,33 +7,11 @@
 
 import re as _re
 
-from labelprop.config.segnet import ScheduleConfig
-from labelprop.config.structured import structured
-from labelprop.nets.train_predict import planned_runs, unique_models
-
-SEGNET = stage_params("segnet")
-SEGNET_TRAIN = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "train"]
-SEGNET_TEST = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
-SEGNET_SCHEDULE = structured(ScheduleConfig, SEGNET["schedule"], "segnet.schedule")
-TRAINSET_NAMES = list(SEGNET_SCHEDULE.trainsets)
-SEGNET_SEEDS = list(dict.fromkeys(int(s) for s in SEGNET_SCHEDULE.seeds))
-SEGNET_RUNS = planned_runs(SEGNET_SCHEDULE)  # Table III's cells: schedule, set, iterations, seed
-SEGNET_MODELS = unique_models(SEGNET_RUNS)  # (set, iterations, seed), each trained once
-# A model's seed and iterations are in its path and training reads the network, training and
-# compute groups, so editing the schedule, the sets, the evaluation or the figure retrains no
-# model already trained.
-
 
 def segnet_propagated_dir(sequence):
     """The projection-propagation output (the default variant, as Table II uses) whose labels
-    the Prop training sets read; path helpers of common.smk / propagation.smk."""
-    return propagated_dir(sequence, "projection", default_projection_variant())
-
-
-# Fig. 6's models: GT, GT+Prop-small and GT+Prop-large under the paper's schedule, first seed
-SEGNET_FIGURE_MODELS = [(r["trainset"], r["iterations"], r["seed"]) for r in SEGNET_RUNS
-                        if r["schedule"] == "paper" and r["seed"] == SEGNET_SEEDS[0] and r["trainset"] in ("gt", "gt+prop-small", "gt+prop-large")]
-SEGNET_FIGURE = figure_file("segnet_fig6")
+    the Prop training sets read."""
+    return propagated_dir(sequence, "projection", TABLE2_RUNS["projection"])
 
 
 wildcard_constraints:
@@ -50,7 +28,7 @@ rule segnet_trainsets:
     output:
         segnet_trainsets_file(),
     params:
-        sets=SEGNET["sets"],
+        sets=stage_params("segnet")["sets"],
     log:
         log_file("segnet", "trainsets"),
     benchmark:
@@ -66,40 +44,40 @@ rule segnet_train:
     input:
         trainsets=segnet_trainsets_file(),
     output:
-        model=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/model.pt",
-        losses=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/losses.csv",
+        model=segnet_run_files()["model"],
+        losses=segnet_run_files()["losses"],
     params:
-        network=SEGNET["network"],
-        training=SEGNET["training"],
-        compute=SEGNET["compute"],
+        network=stage_params("segnet")["network"],
+        training=stage_params("segnet")["training"],
+        compute=stage_params("segnet")["compute"],
         classes=CFG["classes"]["propagation"],
         # not an output: Snakemake would delete it before a rerun, and resuming needs it
         checkpoints=lambda w: segnet_checkpoint_dir(w.trainset, w.iterations, w.seed),
-    threads: SEGNET["compute"]["num_threads"]
+    threads: stage_params("segnet")["compute"]["num_threads"]
     log:
         log_file("segnet", "train-{trainset}-it{iterations}-seed{seed}"),
     benchmark:
         bench_file("segnet", "train-{trainset}-it{iterations}-seed{seed}")
     resources:
         gpu=1,
-        mem_mb=SEGNET["resources"]["train_mem_mb"],
-        runtime=SEGNET["resources"]["train_runtime_min"],
+        mem_mb=stage_params("segnet")["resources"]["train_mem_mb"],
+        runtime=stage_params("segnet")["resources"]["train_runtime_min"],
     script:
         "../scripts/segnet_train.py"
 
 
 rule segnet_evaluate:
     input:
-        model=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/model.pt",
+        model=segnet_run_files()["model"],
         stores=[store_dir(s) for s in SEGNET_TEST],
     output:
-        predictions=directory(segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/predictions"),
-        scores=segnet_run_dir("{trainset}", "{iterations}", "{seed}") + "/scores.json",
+        predictions=directory(segnet_run_files()["predictions"]),
+        scores=segnet_run_files()["scores"],
     params:
-        evaluation=SEGNET["evaluation"],
-        compute=SEGNET["compute"],
+        evaluation=stage_params("segnet")["evaluation"],
+        compute=stage_params("segnet")["compute"],
         classes=CFG["classes"]["propagation"],
-    threads: SEGNET["compute"]["num_threads"]
+    threads: stage_params("segnet")["compute"]["num_threads"]
     log:
         log_file("segnet", "evaluate-{trainset}-it{iterations}-seed{seed}"),
     benchmark:
@@ -115,15 +93,15 @@ rule segnet_evaluate:
 rule propagation_table3:
     input:
         trainsets=segnet_trainsets_file(),
-        scores=[f"{segnet_run_dir(*model)}/scores.json" for model in SEGNET_MODELS],
+        scores=[segnet_run_files(*model)["scores"] for model in SEGNET_MODELS],
         test_stores=[store_dir(s) for s in SEGNET_TEST],  # the ceiling row reads their annotations
     output:
-        *table_files("propagation_table3"),
-        runs=table_file("propagation_table3_runs", "csv"),
-        tests=table_file("propagation_table3_tests", "csv"),
-        reading=table_file("propagation_table3_reading", "md"),
+        *table3_files()["table"],
+        runs=table3_files()["runs"],
+        tests=table3_files()["tests"],
+        reading=table3_files()["reading"],
     params:
-        segnet=SEGNET,
+        segnet=stage_params("segnet"),
         runs=SEGNET_RUNS,
         models=SEGNET_MODELS,
         test_sequences=SEGNET_TEST,
@@ -143,11 +121,11 @@ rule figure_segnet:
     input:
         stores=[store_dir(s) for s in SEGNET_TEST],
         # the first seed's models
-        predictions=[f"{segnet_run_dir(*model)}/predictions" for model in SEGNET_FIGURE_MODELS],
+        predictions=[segnet_run_files(*model)["predictions"] for model in SEGNET_FIGURE_MODELS],
     output:
-        report(SEGNET_FIGURE, caption="../report/figure_segnet.rst", category="Paper 1: label propagation", subcategory="SegNet (Table III)"),
+        report(segnet_figure_file(), caption="../report/figure_segnet.rst", category="Paper 1: label propagation", subcategory="SegNet (Table III)"),
     params:
-        figure_frames=SEGNET["figure_frames"],
+        figure_frames=stage_params("segnet")["figure_frames"],
         classes=CFG["classes"]["propagation"],
         models=[model[0] for model in SEGNET_FIGURE_MODELS],
     log:

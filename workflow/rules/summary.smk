@@ -1,6 +1,8 @@
 # summary: the headline rows of every table `all` builds, with the config and git commit they
 # came from, in results/summary.md (`make docs` copies it into docs/results.md).
 
+from labelprop.config.command_line import command_line_overrides
+from labelprop.job_environment import job_threads
 from labelprop.reporting.summary import key_settings as _key_settings
 
 
@@ -19,9 +21,9 @@ rule summary:
         summary_file(),
     params:
         experiment=CFG["experiment"]["name"],
-        overrides=OVERRIDES,
+        overrides=command_line_overrides(config),
         sequences=SEQUENCES,
-        threads=THREADS or None,
+        threads=job_threads() or None,  # LABELPROP_THREADS (labelprop.job_environment)
         # only the settings the page prints: the whole config would rerun it on every edit
         settings=_key_settings(CFG),
     log:

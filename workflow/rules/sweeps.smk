@@ -4,9 +4,6 @@
 
 from labelprop.studies.sweeps import PARAMETERS, sweep_runs
 
-SWEEPS = EXPERIMENT["sweeps"]
-SWEPT = [p for p in PARAMETERS if SWEEPS.get(p)]
-
 wildcard_constraints:
     parameter="|".join(PARAMETERS),
 
@@ -26,8 +23,8 @@ rule sweep_table:
         runs=lambda w: [propagated_dir(j["sequence"], j["method"], j["variant"]) for j in sweep_jobs(w.parameter)],
         splits=lambda w: [variant_split_file(j["sequence"], j["variant"]) for j in sweep_jobs(w.parameter)],
     output:
-        csv=table_file("sweep_{parameter}", "csv"),
-        md=table_file("sweep_{parameter}", "md"),
+        csv=sweep_files()["csv"],
+        md=sweep_files()["md"],
     params:
         runs=lambda w: sweep_jobs(w.parameter),
         sequences=PROP_SEQUENCES,
@@ -47,9 +44,9 @@ rule sweep_table:
 
 rule sweep_figure:
     input:
-        table_file("sweep_{parameter}", "csv"),
+        sweep_files()["csv"],
     output:
-        report(figure_file("sweeps/{parameter}"), caption="../report/sweep_figure.rst",
+        report(sweep_files()["figure"], caption="../report/sweep_figure.rst",
                category="Paper 1: label propagation", subcategory="Parameter sweeps"),
     params:
         label=lambda w: PARAMETERS[w.parameter],

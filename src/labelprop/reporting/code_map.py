@@ -7,8 +7,10 @@ packages they call and the config groups the rules read, found in the sources th
 Read from the code, not typed, so it cannot drift: a stage is a rule file of workflow/rules/,
 its scripts are the `script:` entries of its rules, its packages the labelprop packages those
 scripts import (the foundation layers every stage stands on left out), and its config groups the
-groups its rules read through `CFG[...]` or `stage_params(...)`, directly or through a helper of
-common.smk. tests/test_code_map.py fails when the committed block differs from this.
+groups its rules read through `CFG[...]` or `stage_params(...)`, directly or through a helper or
+global of common.smk, and those a propagation method's groups come from (`method_groups(CFG,
+method, ...)`: labelprop.propagation.config_groups.GROUPS_READ, every method's where the method is
+not spelled out). tests/test_code_map.py fails when the committed block differs from this.
 """
 
 from __future__ import annotations
@@ -27,6 +29,8 @@ from labelprop.reporting.docs_block import with_block
 SCRIPT = re.compile(r"""script:\s*\n?\s*["']\.\./scripts/(\w+)\.py["']""")
 GROUP = re.compile(r"""CFG\[\s*["'](\w+)["']\s*\]|stage_params\(\s*["'](\w+)["']\s*\)""")
 DEFINITION = re.compile(r"^def (\w+)\(", re.MULTILINE)
+GLOBAL = re.compile(r"^([A-Z_][A-Z0-9_]*(?:\s*,\s*[A-Z_][A-Z0-9_]*)*)\s*=(?!=)(.*(?:\n[ \t)\]}].*)*)", re.MULTILINE)
+METHOD_GROUPS = re.compile(r"""\bmethod_groups\(\s*CFG\s*,\s*(?:["'](\w+)["']|[^,)]+)""")
 FOUNDATION = {name for layer in LAYERS[: LAYERS.index(("io",)) + 1] for name in layer}
 COMMON = "common.smk"
 
@@ -51,6 +55,31 @@ def helper_groups(common: str) -> dict[str, set[str]]:
     for (start, name), (end, _) in zip(starts, [*starts[1:], (len(common), "")]):
         bodies[name] = common[start:end]
     return {name: groups_read(body) for name, body in bodies.items()}
+
+
+def global_groups(common: str) -> dict[str, set[str]]:
+    """name -> config groups read, for each upper-case global common.smk assigns."""
+    found = {}
+    for match in GLOBAL.finditer(common):
+        for name in match.group(1).split(","):
+            found[name.strip()] = groups_read(match.group(2))
+    return found
+
+
+def method_groups_read(root: Path, text: str) -> set[str]:
+    """The groups of the propagation methods a rule file passes through method_groups()."""
+    calls = METHOD_GROUPS.findall(text)
+    source = root / "src" / "labelprop" / "propagation" / "config_groups.py"
+    if not calls or not source.exists():
+        return set()
+    tree = ast.parse(source.read_text(), str(source))
+    table = next(
+        ast.literal_eval(node.value)
+        for node in tree.body
+        if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "GROUPS_READ" for t in node.targets)
+    )
+    methods = set().union(*({m} if m else set(table) for m in calls))
+    return {group for method in methods for group in table[method]}
 
 
 def summary_of(text: str) -> str:
@@ -78,7 +107,8 @@ def imported_packages(script: Path) -> set[str]:
 
 def stages(root: Path) -> list[Stage]:
     rules = root / "workflow" / "rules"
-    helpers = helper_groups((rules / COMMON).read_text())
+    common = (rules / COMMON).read_text()
+    helpers, constants = helper_groups(common), global_groups(common)
     result = []
     for path in sorted(rules.glob("*.smk")):
         if path.name == COMMON:
@@ -87,7 +117,9 @@ def stages(root: Path) -> list[Stage]:
         scripts = tuple(sorted(set(SCRIPT.findall(text))))
         packages = set().union(*(imported_packages(root / "workflow" / "scripts" / f"{s}.py") for s in scripts))
         groups = groups_read(text).union(
-            *(found for name, found in helpers.items() if re.search(rf"\b{name}\(", text))
+            *(found for name, found in helpers.items() if re.search(rf"\b{name}\(", text)),
+            *(found for name, found in constants.items() if re.search(rf"\b{name}\b", text)),
+            method_groups_read(root, text),
         )
         result.append(Stage(path.stem, summary_of(text), scripts, tuple(sorted(packages)), tuple(sorted(groups))))
     return result

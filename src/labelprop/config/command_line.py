@@ -1,0 +1,45 @@
+"""The workflow's command line: `--config 'overrides=[...]'` (Hydra overrides) is its only way in.
+
+Snakemake hands every `--config key=value` to the workflow as a plain dict; this module checks
+that dict and turns it into the composed configuration every rule reads.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from labelprop.config.compose import ConfigError, compose_config
+
+
+def check_command_line_config(config: dict) -> None:
+    """Hydra overrides are the only way in: `--config experiment=smoke` would otherwise be
+    ignored without a word (the run would use the default experiment)."""
+    unknown = [key for key in config if key != "overrides"]
+    if unknown:
+        given = config.get("overrides", [])
+        given = [given] if isinstance(given, str) else list(given) if isinstance(given, list) else []
+        suggestion = ",".join(f'"{o}"' for o in [*given, *(f"{key}={config[key]}" for key in unknown)])
+        names = ", ".join(repr(key) for key in unknown)
+        raise ConfigError(
+            f"unknown --config key{'s' if len(unknown) > 1 else ''} {names}; pass Hydra overrides as "
+            f"--config 'overrides=[{suggestion}]' (the only --config key this workflow reads)"
+        )
+    overrides = config.get("overrides", [])
+    listed = [overrides] if isinstance(overrides, str) else overrides
+    if not isinstance(overrides, (str, list)) or not all(isinstance(o, str) for o in listed):
+        raise ConfigError(
+            "--config overrides must be a list of Hydra overrides such as "
+            f"'overrides=[\"experiment=smoke\"]', found {overrides!r}"
+        )
+
+
+def command_line_overrides(config: dict) -> list[str]:
+    """The Hydra overrides of a checked command line (one override may come as a plain string)."""
+    overrides = config.get("overrides", [])
+    return [overrides] if isinstance(overrides, str) else list(overrides)
+
+
+def compose_command_line_config(config: dict, config_dir: str | Path) -> dict:
+    """The composed, validated configuration (a plain dict) of Snakemake's `--config` dict."""
+    check_command_line_config(config)
+    return compose_config(command_line_overrides(config), config_dir=config_dir)
