@@ -1,6 +1,8 @@
 """Table II's new rows on hand-made cases: floors, the superpixel oracle, pixel votes, the paper's
 decode, the refined decode that cuts a superpixel, and the bootstrap intervals."""
 
+import json
+import shutil
 from dataclasses import replace
 
 import numpy as np
@@ -9,12 +11,13 @@ import pytest
 from labelprop.bootstrap import frame_intervals, mean_interval, percentile_interval, verdict
 from labelprop.config.propagation import CrfConfig, RefinedConfig
 from labelprop.crf import potts_energy
-from labelprop.evaluation.table2 import paired_differences, propagation_table
+from labelprop.evaluation.table2 import dense_protocol_note, evaluate_frames, paired_differences, propagation_table
+from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.metrics import batch_scores, confusion_matrix, scores
 from labelprop.propagation.decode import decode_labels, decode_paper, decode_refined, labelling_energy
 from labelprop.propagation.floors import floor_source, propagate_floor
-from labelprop.propagation.oracle import superpixel_oracle
+from labelprop.propagation.oracle import oracle_frames, propagate_oracle, superpixel_oracle
 from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
 
 FRAMES = [f"{i:02d}" for i in range(10)]
@@ -210,3 +213,44 @@ def test_keyframe_depth_holes_are_filled_from_the_surface_around_them():
     assert np.array_equal(filled[depth > 0], depth[depth > 0])
     assert (filled > 0).all() and np.abs(filled - plane)[16:32, 20:40].max() < 0.1
     assert np.array_equal(fill_depth_holes(np.zeros((8, 8), np.float32)), np.zeros((8, 8), np.float32))
+
+
+def keyframes_only(store: FrameStore, folder) -> FrameStore:
+    """A copy of `store` without its dense ground truth and instance ids, as real data is."""
+    shutil.copytree(store.root, folder)
+    shutil.rmtree(folder / "gt")
+    shutil.rmtree(folder / "instances")
+    meta = json.loads((folder / "sequence.json").read_text())
+    (folder / "sequence.json").write_text(json.dumps({**meta, "has_gt": False, "has_instances": False}))
+    return FrameStore(folder)
+
+
+def test_without_dense_ground_truth_the_oracle_and_the_error_breakdown_use_the_evaluation_annotations(
+    synthetic_store, tmp_path
+):
+    from labelprop.evaluation.error_sources import breakdown_protocol, sequence_error_rows
+
+    store = keyframes_only(synthetic_store, tmp_path / "real")
+    propagate, evaluate = store.keyframes[::2], store.keyframes[1::2]
+    split = {"propagate": propagate, "evaluate": evaluate}
+    targets = [f for f in store.frame_ids if f not in propagate]
+    superpixels = {f: np.arange(store.size[0] * store.size[1]).reshape(store.size[::-1]) // 40 for f in targets}
+    assert oracle_frames(synthetic_store, targets) == targets and oracle_frames(store, targets) == evaluate
+    propagate_oracle(store, superpixels, 12, [(0, 0, 0)] * 12, tmp_path / "oracle", targets, progress=False)
+    oracle = PropagatedLabels(tmp_path / "oracle", store.size)
+    assert oracle.frames == evaluate and oracle.manifest["reference"].startswith("annotations")
+    propagate_oracle(synthetic_store, superpixels, 12, [(0, 0, 0)] * 12, tmp_path / "dense", targets, progress=False)
+    dense = PropagatedLabels(tmp_path / "dense", store.size)
+    assert dense.frames == targets and "reference" not in dense.manifest
+    assert "dense" not in evaluate_frames(store, oracle, split, 12)
+    assert "dense" in evaluate_frames(synthetic_store, dense, split, 12)
+    stores = {"real": store, "synthetic": synthetic_store}
+    assert breakdown_protocol(stores) == "keyframes" and breakdown_protocol({"synthetic": synthetic_store}) == "dense"
+    assert dense_protocol_note({"synthetic": synthetic_store}) == ""
+    assert dense_protocol_note(stores).startswith("No dense protocol: real has no dense ground truth")
+    assert "no sequence has dense ground truth" in dense_protocol_note({"real": store})
+    runs = {(m, "real"): oracle for m in ("projection", "projection_votes", "superpixel_oracle")}
+    rows = sequence_error_rows({"real": store}, {"real": split}, runs, ["projection"], 1, "keyframes")
+    # the oracle scored as a method: every pixel it gets wrong is a superpixel boundary error
+    assert len(rows) == len(evaluate) and all(r["wrong"] == r["superpixel boundary"] > 0 for r in rows)
+    assert sequence_error_rows({"real": store}, {"real": split}, runs, ["projection"], 1, "dense") == []

@@ -2,8 +2,9 @@
 with bootstrap intervals and (propagation_table2) the paired differences that matter."""
 
 from labelprop.classes import ClassSet
-from labelprop.evaluation.error_sources import error_table, sequence_error_rows
+from labelprop.evaluation.error_sources import breakdown_protocol, error_table, sequence_error_rows
 from labelprop.evaluation.table2 import (
+    dense_protocol_note,
     difference_notes,
     evaluate_frames,
     paired_differences,
@@ -31,10 +32,13 @@ Variant: poses_<trajectory>-sp_<superpixels>-potts<b>-occ_<depth|zbuffer|none>; 
 baseline): flow_<dis|farneback>-sp_<superpixels>-potts<b>."""
 
 ERROR_METHODS = ("projection_paper", "projection", "projection_refined")
-ERROR_NOTES = """Each wrong pixel of the dense protocol's frames gets the first cause that applies (labelprop.evaluation.error_sources):
+ERROR_NOTES = """Each wrong pixel of the {protocol} protocol's frames gets the first cause that applies (labelprop.evaluation.error_sources):
 unseen = no keyframe label projects within 8 px; superpixel boundary = the superpixel oracle is wrong there too;
 pose / projection = the keyframes' own votes at the pixel name a wrong class; CRF = the rest (votes right or absent,
 oracle right, the decode chose wrong). error = all wrong pixels; the causes add up to it."""  # noqa: E501 (as printed)
+ERROR_KEYFRAMES_NOTE = """
+No dense ground truth (the data annotates keyframes only): the frames are the evaluation frames, the truth their
+annotations, and the oracle takes its classes from the same annotations."""
 
 POSES = {
     "gt": "the frame store's ground-truth trajectory (for synthetic data: the renderer's exact poses)",
@@ -65,6 +69,9 @@ with log_to(snakemake.log[0]):
     table = propagation_table(records, classes.names)
     poses = snakemake.params.get("poses")
     notes = NOTES if poses is None else NOTES + f"\nPoses used to propagate: {poses} = {POSES.get(poses, poses)}."
+    absent = dense_protocol_note(stores)
+    if absent:
+        notes += "\n" + absent
     differences, errors = None, None
     if "differences" in snakemake.output.keys():
         differences = paired_differences(records)
@@ -75,14 +82,16 @@ with log_to(snakemake.log[0]):
             + difference_notes(differences)
         )
     write_table(table, snakemake.output[0], snakemake.output[1], title=snakemake.params.title, notes=notes)
+    protocol = breakdown_protocol(stores)
     if "errors" in snakemake.output.keys():
-        errors = error_table(sequence_error_rows(stores, splits, runs, ERROR_METHODS, snakemake.params.score_every))
+        rows = sequence_error_rows(stores, splits, runs, ERROR_METHODS, snakemake.params.score_every, protocol)
+        errors = error_table(rows)
         write_table(
             errors,
             snakemake.output.errors[0],
             snakemake.output.errors[1],
-            title="Where Table II's remaining error comes from (dense protocol, % of labelled pixels)",
-            notes=ERROR_NOTES,
+            title=f"Where Table II's remaining error comes from ({protocol} protocol, % of labelled pixels)",
+            notes=ERROR_NOTES.format(protocol=protocol) + ("" if protocol == "dense" else ERROR_KEYFRAMES_NOTE),
         )
     if "reading" in snakemake.output.keys():
-        atomic_write_text(snakemake.output.reading, reading_markdown(table, differences, errors))
+        atomic_write_text(snakemake.output.reading, reading_markdown(table, differences, errors, protocol, absent))

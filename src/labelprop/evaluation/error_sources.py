@@ -41,21 +41,34 @@ def error_causes(
     return {"labelled": int(labelled.sum()), "wrong": int(wrong.sum()), **dict(zip(CAUSES, counts))}
 
 
-def sequence_error_rows(stores: dict, splits: dict, runs: dict, methods, score_every: int) -> list[dict]:
-    """`error_causes` of every dense-protocol frame, for each of `methods` whose run, and the
-    projection_votes and superpixel_oracle runs of the same sequence, are in `runs`
-    ((method, sequence) -> PropagatedLabels). Stores without dense ground truth give no rows."""
+def breakdown_protocol(stores: dict) -> str:
+    """The protocol whose frames the breakdown reads: `dense` where every store has dense ground
+    truth, else `keyframes` (evaluation frames against their annotations), so data annotated on
+    keyframes only still gets one, on the frames its Table II scores."""
+    return "dense" if all(store.meta.has_gt for store in stores.values()) else "keyframes"
+
+
+def sequence_error_rows(stores: dict, splits: dict, runs: dict, methods, score_every: int, protocol="dense") -> list:
+    """`error_causes` of every frame `protocol` scores (`dense`: against the dense ground truth,
+    `keyframes`: the evaluation frames against their annotations), for each of `methods` whose
+    run, and the projection_votes and superpixel_oracle runs of the same sequence, are in `runs`
+    ((method, sequence) -> PropagatedLabels). Under `dense`, stores without it give no rows."""
     rows = []
     for method in methods:
         for sequence, store in stores.items():
             needed = [runs.get((m, sequence)) for m in (method, "projection_votes", "superpixel_oracle")]
-            if None in needed or not store.meta.has_gt:
+            if None in needed or (protocol == "dense" and not store.meta.has_gt):
                 continue
             ours, votes, oracle = needed
             split = splits[sequence]
-            for frame_id in scored_frames(store.frame_ids, split["propagate"], split["evaluate"], score_every):
+            if protocol == "dense":
+                frames = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], score_every)
+                truth_of = store.gt
+            else:
+                frames, truth_of = split["evaluate"], store.label
+            for frame_id in frames:
                 causes = error_causes(
-                    store.gt(frame_id), ours.labels(frame_id), votes.labels(frame_id), oracle.labels(frame_id)
+                    truth_of(frame_id), ours.labels(frame_id), votes.labels(frame_id), oracle.labels(frame_id)
                 )
                 rows.append({"method": method, "sequence": sequence, **causes})
     return rows

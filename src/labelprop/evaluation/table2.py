@@ -1,7 +1,8 @@
 """Paper 1, Table II: propagation accuracy per sequence and method, both protocols, paper beside ours.
 
 Protocols: `keyframes` (the paper's: propagated labels of the evaluation keyframes against their
-annotations) and `dense` (synthetic data: every propagated frame against the dense ground truth).
+annotations) and `dense` (synthetic data: every propagated frame against the dense ground truth;
+a store without dense ground truth has no dense rows, and `dense_protocol_note` says so).
 Any number of methods (projection, optical-flow baseline, sweep variants) become rows.
 """
 
@@ -57,6 +58,23 @@ def evaluate_frames(
             scored, lambda f: confusion_matrix(store.gt(f), propagated.labels(f), n_classes), n_classes
         )
     return result
+
+
+def dense_protocol_note(stores: dict[str, FrameStore]) -> str:
+    """Why Table II lacks dense rows, for its notes: the sequences without dense ground truth
+    (real data annotated on keyframes only); "" when every store has it."""
+    without = [name for name, store in stores.items() if not store.meta.has_gt]
+    if not without:
+        return ""
+    if len(without) == len(stores):
+        which, rows = "no sequence has", "every row is"
+    else:
+        which, rows = f"{', '.join(without)} {'has' if len(without) == 1 else 'have'} no", "their rows are"
+    return (
+        f"No dense protocol: {which} dense ground truth (the data annotates keyframes only), so {rows} "
+        "scored on the keyframes protocol alone; there superpixel_oracle takes each superpixel's majority "
+        "class from the annotation, so it labels, and is scored on, the annotated evaluation frames."
+    )
 
 
 def _stack(frames: list[str], confusion_of, n_classes: int) -> dict:

@@ -75,9 +75,17 @@ def error_lines(errors: pd.DataFrame) -> list[str]:
     return lines
 
 
-def reading_markdown(table: pd.DataFrame, differences: pd.DataFrame, errors: pd.DataFrame | None) -> str:
+def reading_markdown(
+    table: pd.DataFrame,
+    differences: pd.DataFrame,
+    errors: pd.DataFrame | None,
+    errors_protocol: str = "dense",
+    note: str = "",
+) -> str:
+    """The page; `note` (e.g. why there is no dense protocol) comes first, `errors_protocol` names
+    the frames the error breakdown read."""
     protocols = list(dict.fromkeys(table["protocol"]))
-    parts = []
+    parts = [note, ""] if note else []
     for protocol in protocols:
         parts += [
             f"**Protocol `{protocol}`**: mean over the sequences, 95 % bootstrap interval over sequences.",
@@ -89,7 +97,7 @@ def reading_markdown(table: pd.DataFrame, differences: pd.DataFrame, errors: pd.
         ]
     if errors is not None and not errors.empty:
         parts += [
-            "**Where the remaining error is** (dense protocol, % of labelled pixels; "
+            f"**Where the remaining error is** ({errors_protocol} protocol, % of labelled pixels; "
             "`tables/propagation_table2_errors.md`):",
             "",
             *error_lines(errors),

@@ -1,7 +1,8 @@
 """Paper 1, Fig. 5: an object leaves the view and comes back; optical flow loses its label, projection does not.
 
 The segment is chosen from the synthetic ground-truth instances (`find_reappearance`): an
-instance visible in frame a, gone for a run of frames, and visible again in frame b.
+instance visible in frame a, gone for a run of frames, and visible again in frame b. Real data
+has no instance ids: the strip then shows `pick_event`'s evenly spaced frames, nothing outlined.
 """
 
 from __future__ import annotations
@@ -98,7 +99,10 @@ def snap_to_labelled(event: Reappearance, frame_ids: list[str], labelled: set[st
 
 
 def instance_accuracy(store: FrameStore, instance: int, frame_id: str, labels: np.ndarray) -> float:
-    """Fraction of the instance's pixels whose label equals the dense ground truth."""
+    """Fraction of the instance's pixels whose label equals the dense ground truth (NaN without
+    instance ids or dense ground truth: real data has neither)."""
+    if not (store.meta.has_instances and store.meta.has_gt):
+        return float("nan")
     mask = store.instances(frame_id) == instance
     return float(np.mean(labels[mask] == store.gt(frame_id)[mask])) if mask.any() else float("nan")
 
@@ -111,9 +115,10 @@ def fig5_strip(store: FrameStore, classes: ClassSet, event: Reappearance, runs: 
     rgb_row = []
     for frame_id in event.frames:
         rgb = store.color(frame_id).copy()
-        mask = (store.instances(frame_id) == event.instance).astype(np.uint8)
-        contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
-        cv2.drawContours(rgb, contours, -1, (255, 255, 0), max(1, store.size[0] // 160))
+        if store.meta.has_instances:  # else pick_event's fallback: instance 0, nothing to outline
+            mask = (store.instances(frame_id) == event.instance).astype(np.uint8)
+            contours, _ = cv2.findContours(mask, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+            cv2.drawContours(rgb, contours, -1, (255, 255, 0), max(1, store.size[0] // 160))
         rgb_row.append(rgb)
     rows, accuracy = [rgb_row], {}
     for name, run in runs.items():

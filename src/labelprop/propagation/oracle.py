@@ -1,14 +1,15 @@
 """The superpixel oracle of Table II: every superpixel takes the majority true class of its pixels.
 
 It reads the ground truth, so it is a ceiling, not a method: the best any labelling that is
-constant on each superpixel can score (paper 1's projection is such a labelling).
+constant on each superpixel can score (paper 1's projection is such a labelling). Without dense
+ground truth (real data annotated on keyframes only) it reads the annotations, so it labels only
+the annotated frames, which are the frames Table II's keyframes protocol scores.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from labelprop.errors import InputError
 from labelprop.io import FrameStore
 from labelprop.io.propagated import write_run
 
@@ -26,6 +27,15 @@ def superpixel_oracle(segments: np.ndarray, reference: np.ndarray, n_classes: in
     return majority[segments].astype(np.uint8)
 
 
+def oracle_frames(store: FrameStore, targets: list[str]) -> list[str]:
+    """The targets the oracle can label: every one where the store has dense ground truth, else
+    the annotated ones (Table II's evaluation frames; SUN3D-style data annotates keyframes only)."""
+    if store.meta.has_gt:
+        return list(targets)
+    annotated = set(store.keyframes)
+    return [f for f in targets if f in annotated]
+
+
 def propagate_oracle(
     store: FrameStore,
     superpixels,
@@ -36,17 +46,9 @@ def propagate_oracle(
     info: dict | None = None,
     progress: bool = True,
 ) -> dict:
-    """Write the oracle's labels for `targets` from the dense ground truth (annotations where the
-    store has none: then only annotated frames can be targets)."""
-    annotated = set(store.keyframes)
-    if not store.meta.has_gt:
-        missing = [f for f in targets if f not in annotated]
-        if missing:
-            raise InputError(
-                store.root / "sequence.json",
-                f"the superpixel oracle needs ground truth: frame {missing[0]} "
-                "has neither dense ground truth nor an annotation",
-            )
+    """Write the oracle's labels for `oracle_frames(store, targets)` from the dense ground truth,
+    or from the annotations where the store has none (its manifest then says so)."""
+    frames = oracle_frames(store, targets)
 
     def label_of(frame_id):
         reference = store.gt(frame_id) if store.meta.has_gt else store.label(frame_id)
@@ -54,4 +56,9 @@ def propagate_oracle(
         return labels, (labels > 0).astype(np.float32), {}
 
     info = {**(info or {}), "sequence": store.name, "method": "superpixel_oracle", "oracle": True}
-    return write_run(out_dir, info, palette, targets, label_of, progress, desc=f"oracle {store.name}")
+    if not store.meta.has_gt:
+        info["reference"] = (
+            f"annotations: no dense ground truth, so {len(frames)} of the {len(targets)} target frames "
+            "(the annotated ones) are labelled"
+        )
+    return write_run(out_dir, info, palette, frames, label_of, progress, desc=f"oracle {store.name}")
