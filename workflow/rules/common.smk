@@ -9,6 +9,7 @@ from labelprop.config.structured import structured
 from labelprop.mapping.ablation import cell_name
 from labelprop.nets.train_predict import planned_runs, unique_models
 from labelprop.propagation.table2_runs import FLOOR_METHODS, PROJECTION_METHODS, default_runs
+from labelprop.propagation.variant import spell_float
 from labelprop.studies.robustness import METHODS as ROBUSTNESS_METHODS, robustness_points
 from labelprop.studies.sweeps import PARAMETERS as SWEEP_PARAMETERS
 
@@ -26,7 +27,7 @@ PROP_SEQUENCES = list(PROP_SPECS)
 MAP_SEQUENCES = list(MAP_SPECS)
 ROOM_SEQUENCES = list(ROOM_SPECS)
 SEQUENCES = [s for s in SPECS if s not in ROOM_SPECS]
-SPLIT_RATIO = f"{CFG['split']['ratio']:g}"
+SPLIT_RATIO = spell_float(CFG["split"]["ratio"])  # as -kf<ratio> names it
 DATASET_ROOT = CFG["dataset"].get("root")  # where a real dataset's sequences are, or are downloaded to
 POSES_TABLE_METHODS = list(CFG["poses"]["table_methods"])  # tables/poses.*: these against ground truth
 
@@ -92,7 +93,7 @@ def seq_dir(sequence):
 
 def split_file(sequence, ratio=None):
     """The keyframe split of a ratio (a number, or the "{ratio}" wildcard; None: split.ratio's)."""
-    ratio = SPLIT_RATIO if ratio is None else ratio if isinstance(ratio, str) else format(ratio, "g")
+    ratio = SPLIT_RATIO if ratio is None else ratio if isinstance(ratio, str) else spell_float(ratio)
     return f"{seq_dir(sequence)}/split/{ratio}.json"
 
 
