@@ -4,8 +4,9 @@ A LabelMe annotator draws a simplified polygon around each object, leaves a sliv
 unlabelled pixels along boundaries, skips specks and now and then a small object. The
 annotation is traced from the ground truth into LabelMe shapes (the same tracer that exports
 propagated labels to LabelMe), rasterised back the way LabelMe's readers fill polygons, and
-then thinned. Scoring always uses the exact ground truth; only the keyframes a propagation
-method starts from carry the annotator's errors.
+then thinned. These annotations are what the keyframes carry: a propagation method starts from
+them, and Table II's keyframes protocol scores the evaluation keyframes against them, as paper 1
+does; the dense protocol scores against the exact ground truth.
 """
 
 from __future__ import annotations
