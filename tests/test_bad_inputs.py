@@ -373,6 +373,24 @@ def unknown_object_name(tmp):
     )
 
 
+@case("LabelMe label outside the class set (a misspelling, unknown_names=error)", "labelprop.labelme.read_labelme")
+def labelme_misspelt_label(tmp):
+    path = write_json(tmp / "000001.json", [{"label": "cabnet", "points": [[0, 0], [50, 0], [50, 40]]}])
+    return Bad(
+        lambda: read_labelme(path, PAPER1, (160, 120), unknown_names="error"),
+        path,
+        ("shape 0 'cabnet'", "did you mean cabinet (furniture)", "--classes", "dataset.unknown_names=ignore"),
+    )
+
+
+@case("folder recording without intrinsics", "labelprop.datasets.folder.read_camera")
+def folder_without_intrinsics(tmp):
+    colors, depth, _ = arrays(1)
+    png(tmp / "src" / "color" / "000000.png", colors[0])
+    png(tmp / "src" / "depth" / "000000.png", depth[0])
+    return Bad(ingest("folder", tmp / "src", tmp / "store"), tmp / "src", ("--intrinsics FX FY CX CY",), tmp / "store")
+
+
 # --- configuration ---------------------------------------------------------------------
 def config_copy(tmp: Path) -> Path:
     shutil.copytree(default_config_dir(), tmp / "config")

@@ -8,6 +8,7 @@ import shutil
 
 import numpy as np
 import pytest
+from plyfile import PlyData
 
 from labelprop.classes import load_class_set
 from labelprop.cli.__main__ import main, parser
@@ -85,9 +86,15 @@ def test_own_video_from_ingest_to_export(redkitchen, tmp_path, capsys):
         assert main([*cli, "export", "kitchen", "--format", kind]) == 0
     export = tmp_path / "results" / "export" / "kitchen"
     assert len(list((export / "png" / "labels").glob("*.png"))) == len(store.frame_ids)
+    assert [c["name"] for c in json.loads((export / "png" / "classes.json").read_text())["classes"]] == list(
+        load_class_set("paper1").names
+    )
     frame_id, labels = read_labelme(export / "labelme" / f"{store.frame_ids[-1]}.json", load_class_set("paper1"))
     assert frame_id == store.frame_ids[-1] and np.count_nonzero(labels) > 0
-    assert (export / "kitchen.ply").stat().st_size > 1000
+    document = json.loads((export / "labelme" / f"{frame_id}.json").read_text())
+    assert (folder / document["imagePath"]).resolve() == store.color_path(frame_id).resolve()  # where they go
+    vertex = PlyData.read(str(export / "kitchen.ply"))["vertex"]
+    assert len(vertex) > 100 and 0 < vertex["label"].max() < len(load_class_set("paper1"))
 
 
 def test_reingest_keeps_imported_annotations(redkitchen, tmp_path):
@@ -130,3 +137,52 @@ def test_run_gives_a_project_ingested_as_one_link_its_annotations_folder(redkitc
     annotate(write_stubs(FrameStore(project.store(config)), project.annotations, ["000001"])[0])
     import_annotations(project, config)
     assert (project.source_link / "annotations" / "000001.json").is_file() and not project.source_link.is_symlink()
+
+
+def test_png_and_ply_exports_say_which_id_is_which_class(synthetic_store, tmp_path):
+    """classes.json and the PNGs' palette give every id its name and colour, an annotation outranks
+    a run's labels of its frame, and the PLY carries each voxel's class id beside its class colour."""
+    from PIL import Image
+
+    from labelprop.cli.export import export_ply, export_png
+    from labelprop.config.mapping import MappingFeaturesConfig
+    from labelprop.io.propagated import PropagatedLabels, write_run
+    from test_labelme import CLASSES as classes
+
+    store = synthetic_store
+    held_out = store.keyframes[0]  # in the run too, labelled there with a class the scene does not have
+    absent = max(set(range(1, len(classes))) - {int(c) for f in store.frame_ids for c in np.unique(store.gt(f))})
+    frames = [f for f in store.frame_ids if f not in store.keyframes[1:]]
+    write_run(
+        tmp_path / "run",
+        {},
+        classes.palette,
+        frames,
+        lambda f: (np.full_like(store.gt(f), absent) if f == held_out else store.gt(f), np.ones(store.size[::-1]), {}),
+        False,
+    )
+    propagated = PropagatedLabels(tmp_path / "run", store.size)
+    assert export_png(store, propagated, classes, tmp_path / "png") == len(store.frame_ids)
+    table = json.loads((tmp_path / "png" / "classes.json").read_text())
+    assert table["class_set"] == classes.name
+    assert [(c["id"], c["name"], tuple(c["color"])) for c in table["classes"]] == [
+        (i, name, color) for i, (name, color) in enumerate(zip(classes.names, classes.colors))
+    ]
+    colours = [channel for c in table["classes"] for channel in c["color"]]
+    for frame_id in store.frame_ids:
+        image = Image.open(tmp_path / "png" / "labels" / f"{frame_id}.png")
+        assert image.mode == "P" and image.getpalette()[: len(colours)] == colours
+        expected = store.label(frame_id) if frame_id in store.keyframes else store.gt(frame_id)
+        assert np.array_equal(np.asarray(image), expected)
+    assert sorted(p.stem for p in (tmp_path / "png" / "confidence").iterdir()) == sorted(
+        f for f in frames if f != held_out
+    )
+    ply = tmp_path / "x.ply"
+    voxels = export_ply(store, propagated, classes, store.poses_gt(), ply, 0.05, 1, MappingFeaturesConfig())
+    data = PlyData.read(str(ply))
+    vertex = data["vertex"]
+    assert len(vertex) == voxels > 100 and vertex["label"].max() < len(classes)
+    assert absent not in vertex["label"]  # the held-out keyframe fuses its annotation, not the run's labels
+    rgb = np.stack([vertex[c] for c in ("red", "green", "blue")], 1)
+    np.testing.assert_array_equal(rgb, np.asarray(classes.colors, np.uint8)[vertex["label"]])
+    assert data.comments == [f"label {i} {name}" for i, name in enumerate(classes.names)]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import base64
 import json
 import shutil
 
@@ -12,6 +13,7 @@ from labelprop.classes import ClassSet
 from labelprop.config import compose_config
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels, write_run
 from labelprop.labelme import export_propagated, import_keyframes, labelme_document, read_labelme, trace_shapes
 from labelprop.labelme.__main__ import main as cli
 
@@ -150,3 +152,46 @@ def test_import_rejects_foreign_frames_and_leaves_the_store_alone(synthetic_stor
         import_keyframes(store_dir, [good, foreign], CLASSES)
     assert (store_dir / "sequence.json").read_text() == before
     assert cli(["import", str(store_dir), str(foreign)]) == 2
+
+
+def propagated_gt(store: FrameStore, out) -> PropagatedLabels:
+    """A propagation output that labels every non-keyframe with its ground truth."""
+    frames = [f for f in store.frame_ids if f not in store.keyframes]
+    write_run(out, {}, CLASSES.palette, frames, lambda f: (store.gt(f), np.ones(store.gt(f).shape), {}), False)
+    return PropagatedLabels(out, store.size)
+
+
+def test_export_import_export_gives_the_same_files(synthetic_store, tmp_path):
+    """The files open in LabelMe from the annotation folder they are meant for (imagePath) and from
+    anywhere else (imageData); imported as annotations and exported again they come back unchanged."""
+    store_dir = tmp_path / "store"
+    shutil.copytree(synthetic_store.root, store_dir)
+    store = FrameStore(store_dir)
+    propagated = propagated_gt(store, tmp_path / "run")
+    annotations = tmp_path / "results" / "annotations" / store.name
+    first = tmp_path / "results" / "export" / store.name / "labelme"
+    ids = export_propagated(store, propagated, CLASSES, first, progress=False, annotation_folder=annotations)
+    assert ids == store.frame_ids
+    for frame_id in ids:
+        document = json.loads((first / f"{frame_id}.json").read_text())
+        assert (annotations / document["imagePath"]).resolve() == store.color_path(frame_id).resolve()
+        assert base64.b64decode(document["imageData"]) == store.color_path(frame_id).read_bytes()
+    annotations.mkdir(parents=True)
+    for path in first.glob("*.json"):
+        shutil.copy(path, annotations)
+    import_keyframes(store_dir, sorted(annotations.glob("*.json")), CLASSES)
+    store = FrameStore(store_dir)
+    assert store.keyframes == store.frame_ids  # every frame now takes its labels from its LabelMe file
+    second = tmp_path / "again"
+    export_propagated(store, propagated, CLASSES, second, progress=False, annotation_folder=annotations)
+    assert sorted(p.name for p in second.iterdir()) == sorted(p.name for p in first.iterdir())
+    for path in first.iterdir():
+        assert (second / path.name).read_bytes() == path.read_bytes(), path.name
+    # a file edited after its import no longer paints the keyframe: the keyframe is traced instead
+    edited = annotations / f"{ids[0]}.json"
+    document = json.loads(edited.read_text())
+    document["shapes"] = document["shapes"][1:]
+    edited.write_text(json.dumps(document))
+    export_propagated(store, propagated, CLASSES, second, progress=False, annotation_folder=annotations)
+    shapes = json.loads((second / f"{ids[0]}.json").read_text())["shapes"]
+    assert shapes == trace_shapes(store.label(ids[0]), CLASSES.names) != document["shapes"]

@@ -148,16 +148,41 @@ def test_voxel_key_packing_round_trip():
         pack_keys(np.array([[1 << 22, 0, 0]]))
 
 
+def test_labelled_ply_reads_in_open3d_and_plyfile(tmp_path):
+    """Open3D gets the points and class colours, plyfile the `label` vertex property beside them
+    (ScanNet's labelled-mesh layout) and the class names in the header comments."""
+    import open3d as o3d
+    from plyfile import PlyData
+
+    rng = np.random.default_rng(0)
+    palette = rng.integers(0, 256, (11, 3)).astype(np.uint8)
+    points = rng.normal(size=(500, 3))
+    labels = rng.integers(0, 11, 500)
+    names = [f"class{i}" for i in range(11)]
+    write_labelled_ply(tmp_path / "m.ply", points, labels, palette, names)
+    cloud = o3d.io.read_point_cloud(str(tmp_path / "m.ply"))
+    np.testing.assert_allclose(np.asarray(cloud.points), points, atol=1e-6)  # float32 on disk
+    np.testing.assert_array_equal(np.round(np.asarray(cloud.colors) * 255).astype(np.uint8), palette[labels])
+    ply = PlyData.read(str(tmp_path / "m.ply"))
+    vertex = ply["vertex"]
+    assert [p.name for p in vertex.properties] == ["x", "y", "z", "red", "green", "blue", "label"]
+    assert vertex["label"].dtype == np.uint16 and vertex["label"].tolist() == labels.tolist()
+    np.testing.assert_array_equal(np.stack([vertex[c] for c in ("red", "green", "blue")], 1), palette[labels])
+    assert ply.comments == [f"label {i} class{i}" for i in range(11)]
+
+
 def test_ply_and_map_round_trip(tmp_path):
     palette = np.array([[0, 0, 0], [255, 0, 0], [0, 255, 0]], np.uint8)
     points = np.array([[0.0, 0.0, 0.0], [1.0, 2.0, 3.0], [0.5, 0.5, 0.5]])
     labels = np.array([1, 2, 1])
     write_labelled_ply(tmp_path / "m.ply", points, labels, palette)
-    back_points, back_labels = read_labelled_ply(tmp_path / "m.ply", palette)
+    back_points, back_colors, back_labels = read_labelled_ply(tmp_path / "m.ply")
     np.testing.assert_allclose(back_points, points)
     np.testing.assert_array_equal(back_labels, labels)
-    with pytest.raises(InputError, match="class colours"):
-        read_labelled_ply(tmp_path / "m.ply", palette[:2])
+    np.testing.assert_array_equal(back_colors, palette[labels])
+    (tmp_path / "cut.ply").write_bytes((tmp_path / "m.ply").read_bytes()[:-1])
+    with pytest.raises(InputError, match="truncated"):
+        read_labelled_ply(tmp_path / "cut.ply")
     arrays = {
         "centroid": points.astype(np.float32),
         "color": np.zeros((3, 3), np.float32),
@@ -254,5 +279,5 @@ def test_short_run_on_synthetic_store(synthetic_store, tmp_path):
     assert metrics["voxels"] > 100 and 0.3 < metrics["baseline"] <= 1 and 0.3 < metrics["ours"] <= 1
     arrays = read_map_arrays(outputs.arrays)
     assert len(arrays["ours"]) == metrics["voxels"] and arrays["ours"].min() >= 1
-    assert read_labelled_ply(outputs.ply, np.asarray(classes.colors))[1].tolist() == arrays["ours"].tolist()
+    assert read_labelled_ply(outputs.ply)[2].tolist() == arrays["ours"].tolist()
     assert np.asarray(metrics["confusion"]).sum() > 0

@@ -7,6 +7,7 @@
     labelprop export kitchen --format png     # png | labelme | ply
 
 One module per subcommand, named after it (cli.ingest drives datasets.ingest, cli.poses the poses
-stage: the same concept one layer up); `project` says where each sequence's files live and `workflow`
-runs the Snakemake workflow for them.
+stage: the same concept one layer up); `project` says where each sequence's files live, `workflow`
+runs the Snakemake workflow for them, and `rollback` puts the working folder back as it was when
+an ingest fails.
 """

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import shutil
 
 import numpy as np
@@ -18,12 +19,13 @@ from labelprop.labelme import export_propagated
 from labelprop.mapping.fusion import fuse_frames
 from labelprop.mapping.map_files import write_labelled_ply
 from labelprop.mapping.vote import majority_vote
-from labelprop.viewer.overlays import frame_layers
 
 HELP = """Write the labels of every frame (annotations on keyframes, propagated labels elsewhere) to
-results/export/NAME/<format>: png (labels/<id>.png indexed with the class colours, confidence/<id>.png
-0-255), labelme (one LabelMe JSON per frame, to correct and feed back with `labelprop run`), or ply
-(a point cloud of the fused frames coloured by class, by majority vote per voxel)."""
+results/export/NAME/: png/ (labels/<id>.png indexed with the class colours, confidence/<id>.png
+0-255, classes.json: id, name and colour of every class), labelme/ (one LabelMe JSON per frame
+carrying its image; copy those you correct into results/annotations/NAME/ and `labelprop run`), or
+NAME.ply (the fused frames, one point per voxel, coloured by class, with a `label` property: the
+majority vote of the voxel's pixels)."""
 
 
 def add_parser(sub) -> None:
@@ -35,17 +37,32 @@ def add_parser(sub) -> None:
     p.set_defaults(run=run)
 
 
+def class_table(classes: ClassSet) -> dict:
+    """What a label id means, for tools that read the PNGs without this project's class sets."""
+    return {
+        "class_set": classes.name,
+        "classes": [
+            {"id": class_id, "name": name, "color": list(color)}
+            for class_id, (name, color) in enumerate(zip(classes.names, classes.colors))
+        ],
+    }
+
+
 def export_png(store: FrameStore, propagated: PropagatedLabels, classes: ClassSet, out) -> int:
+    """labels/<id>.png of every labelled frame (an annotated keyframe's annotation, else the
+    propagated labels), confidence/<id>.png of the propagated ones, classes.json."""
+    annotated = set(store.keyframes)
     with atomic_directory(out) as tmp:
         (tmp / "labels").mkdir()
         (tmp / "confidence").mkdir()
+        (tmp / "classes.json").write_text(json.dumps(class_table(classes), indent=1) + "\n")
         count = 0
         for frame_id in tqdm(store.frame_ids, desc=f"export png {store.name}", unit="frame"):
-            if frame_id in propagated.manifest["frames"]:
+            if frame_id in annotated:
+                write_label(tmp / "labels" / f"{frame_id}.png", store.label(frame_id), classes.palette)
+            elif frame_id in propagated.manifest["frames"]:
                 shutil.copy(propagated.root / "labels" / f"{frame_id}.png", tmp / "labels")
                 shutil.copy(propagated.root / "confidence" / f"{frame_id}.png", tmp / "confidence")
-            elif frame_id in store.keyframes:
-                write_label(tmp / "labels" / f"{frame_id}.png", store.label(frame_id), classes.palette)
             else:
                 continue
             count += 1
@@ -62,25 +79,24 @@ def export_ply(
     step: int,
     depth_range: MappingFeaturesConfig,
 ) -> int:
-    """Every pixel of every `step`-th labelled frame, within the depth range of mapping.features."""
-    frames = [frame_layers(store, propagated, f) for f in store.frame_ids[::step]]
-    frames = [f for f in frames if f.labels is not None and f.frame_id in poses]
+    """Every pixel of every `step`-th labelled frame (an annotated keyframe's annotation, else the
+    propagated labels), within the depth range of mapping.features, fused into one point per voxel
+    labelled by majority vote."""
+    annotated, in_run = set(store.keyframes), set(propagated.frames)
+    frames = [f for f in store.frame_ids[::step] if (f in annotated or f in in_run) and f in poses]
     if not frames:
         raise InputError(propagated.root, "no labelled frame with a pose to fuse: run `labelprop run` first")
     fused = fuse_frames(
-        (
-            (store.color(f.frame_id), store.depth_m(f.frame_id), poses[f.frame_id])
-            for f in tqdm(frames, desc=f"fuse {store.name}")
-        ),
+        ((store.color(f), store.depth_m(f), poses[f]) for f in tqdm(frames, desc=f"fuse {store.name}")),
         store.intrinsics,
         voxel,
         1,
         depth_range,
     )
-    stacked = np.stack([f.labels.reshape(-1) for f in frames])
+    stacked = np.stack([(store.label(f) if f in annotated else propagated.labels(f)).reshape(-1) for f in frames])
     per_pixel = stacked[fused.frame, fused.flat]
     votes = fused.votes(per_pixel, len(classes))
-    write_labelled_ply(out, fused.centroid, majority_vote(votes), np.array(classes.palette))
+    write_labelled_ply(out, fused.centroid, majority_vote(votes), np.array(classes.palette), classes.names)
     return fused.n_voxels
 
 
@@ -100,8 +116,12 @@ def run(args) -> None:
         count = export_png(store, propagated, classes, out)
         print(f"{store.name}: {count} label maps (and confidence) in {out}")
     elif args.format == "labelme":
-        ids = export_propagated(store, propagated, classes, out)
-        print(f"{store.name}: {len(ids)} LabelMe files in {out} (open with: labelme {out})")
+        ids = export_propagated(store, propagated, classes, out, annotation_folder=project.annotations)
+        print(
+            f"{store.name}: {len(ids)} LabelMe files in {out} (open one with: labelme {out}/<frame id>.json);\n"
+            f"  to correct frames, copy their files into {project.annotations}, fix them in LabelMe, "
+            f"then: labelprop run {store.name}"
+        )
     else:
         path = project.exports / f"{store.name}.ply"
         features = structured(MappingFeaturesConfig, config["mapping"]["features"], "mapping.features")

@@ -3,6 +3,7 @@
     results/sources/<name>/              links to the recording's entries, and annotations/ -> the
                                          LabelMe folder below (dataset.root is results/sources)
     results/config/experiment/<name>.yaml  the experiment `ingest` writes (a Hydra search path)
+    results/config/classes/<set>.yaml     a class set of the user's own (`ingest --classes FILE`)
     results/data/<dataset>/<name>/        the frame store, as the workflow's ingest rule writes it
     results/annotations/<name>/<id>.json  LabelMe files: suggested frames, then annotated ones; the
                                          one record of the annotations (every ingest reads them)
@@ -50,6 +51,9 @@ class Project:
     @property
     def experiment_file(self) -> Path:
         return self.config_dir / "experiment" / f"{self.name}.yaml"
+
+    def class_set_file(self, name: str) -> Path:
+        return self.config_dir / "classes" / f"{name}.yaml"
 
     @property
     def source_link(self) -> Path:

@@ -3,18 +3,29 @@ propagation for the sequence, and build the review page."""
 
 from __future__ import annotations
 
+import logging
+from pathlib import Path
+
 from labelprop.classes import ClassSet
 from labelprop.cli.ingest import link_source
 from labelprop.cli.project import Project
-from labelprop.cli.workflow import run_workflow
+from labelprop.cli.workflow import planned_jobs, run_workflow
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
-from labelprop.labelme import import_keyframes
-from labelprop.labelme.annotation_folder import changed_annotations
+from labelprop.labelme import import_keyframes, read_labelme
+from labelprop.labelme.annotation_folder import annotated_files, changed_annotations
+from labelprop.labelme.read import read_document, shape_labels, unknown_names_message, unknown_shapes
+
+log = logging.getLogger("labelprop")
 
 HELP = """Import the LabelMe files saved in results/annotations/NAME/ as keyframes (only new or changed
 ones), then run the workflow (the same rules and cache as snakemake) to propagate labels to every
-frame, then build the review page. Any Hydra override is accepted, e.g. crf.potts=5.0."""
+frame, then build the review page. Any Hydra override is accepted, e.g. crf.potts=5.0.
+
+Every shape's label must name a class of the sequence's class set (or a raw name listed under
+one): a name outside it stops the run before anything is imported, naming the file, the shape and
+the nearest class names. dataset.unknown_names=ignore leaves such shapes unlabelled on purpose.
+With -n nothing is imported or run: it lists the files it would import and the jobs that would run."""
 
 
 def add_parser(sub) -> None:
@@ -22,32 +33,102 @@ def add_parser(sub) -> None:
     p.add_argument("name", metavar="NAME")
     p.add_argument("overrides", nargs="*", metavar="OVERRIDE", help="Hydra overrides (key=value)")
     p.add_argument("--cores", "-j", type=int, default=2, help="jobs side by side (default 2)")
-    p.add_argument("--dry-run", "-n", action="store_true", help="list the jobs without running them")
+    p.add_argument(
+        "--dry-run", "-n", action="store_true", help="list the annotations to import and the jobs, change nothing"
+    )
     p.set_defaults(run=run)
 
 
-def import_annotations(project: Project, config: dict, dry_run: bool = False) -> FrameStore:
-    """The changed LabelMe files into the store now (the workflow's ingest reads them too, should
-    it write the store again)."""
-    source = project.source_link
-    if source.is_symlink() and source.resolve().is_dir() and not dry_run:
-        link_source(project, source.resolve())  # a project ingested as one link: its ingest gets the annotations too
+def check_class_names(files, classes: ClassSet, policy: str) -> None:
+    """Every shape label of the annotation files names a class after the raw-name mapping, checked
+    before anything is imported or run: a misspelt name would silently leave its shape unlabelled.
+    dataset.unknown_names says what an unknown name does: error (stop), warn, or ignore."""
+    if policy == "ignore":
+        return
+    found = {path: shapes for path in files if (shapes := unknown_shapes(path, classes))}
+    if not found:
+        return
+    message = unknown_names_message(found, classes)
+    if policy == "error":
+        raise InputError(None, f"{message}\nnothing was imported or run")
+    log.warning("%s\nthose shapes are left unlabelled (0)", message)
+
+
+def planned_imports(store: FrameStore, files, classes: ClassSet, margin_px: float) -> list[tuple[str, Path, list]]:
+    """(frame id, file, shape labels) of each file as the import would take it, every file read
+    and checked as the import reads it, nothing written."""
+    planned = []
+    for path in files:
+        frame_id, _ = read_labelme(path, classes, store.size, "ignore", margin_px)
+        if frame_id not in store.frame_ids:
+            raise InputError(path, f"imagePath names frame {frame_id!r}, which is not a frame of {store.name}")
+        planned.append((frame_id, path, shape_labels(read_document(path), path)))
+    return planned
+
+
+def pending_annotations(project: Project, config: dict) -> tuple[FrameStore, list[Path], ClassSet]:
+    """The store, the LabelMe files to import into it (new or changed) and the class set, once
+    every annotation's class names are checked."""
+    classes = ClassSet.from_dict(config["classes"]["propagation"])
+    check_class_names(annotated_files(project.annotations).values(), classes, config["dataset"]["unknown_names"])
     store = FrameStore(project.store(config))
-    changed = changed_annotations(store, project.annotations)
-    if changed and dry_run:
-        print(f"{store.name}: would import {len(changed)} annotated frames: {', '.join(p.stem for p in changed)}")
-    elif changed:
-        classes = ClassSet.from_dict(config["classes"]["propagation"])
-        ids = import_keyframes(store.root, changed, classes)
-        print(f"{store.name}: imported {len(ids)} annotated frames: {', '.join(ids)}")
-        store = FrameStore(store.root)
-    if not store.keyframes and not (dry_run and changed):
+    return store, changed_annotations(store, project.annotations), classes
+
+
+def require_keyframes(project: Project, store: FrameStore, pending) -> None:
+    if not store.keyframes and not pending:
         raise InputError(
             project.annotations,
             f"no annotated frame yet: run `labelprop suggest {project.name} --budget 5`, "
             "draw polygons in the LabelMe files it writes, save them, and run again",
         )
+
+
+def import_annotations(project: Project, config: dict) -> FrameStore:
+    """The changed LabelMe files into the store now (the workflow's ingest reads them too, should
+    it write the store again)."""
+    store, changed, classes = pending_annotations(project, config)
+    source = project.source_link
+    if source.is_symlink() and source.resolve().is_dir():
+        link_source(project, source.resolve())  # a project ingested as one link: its ingest gets the annotations too
+    if changed:
+        # the names were checked above, so the import maps them without a second report
+        ids = import_keyframes(store.root, changed, classes, "ignore", config["dataset"]["polygon_margin_px"])
+        print(f"{store.name}: imported {len(ids)} annotated frames: {', '.join(ids)}")
+        stamp = store.root / ".snakemake_timestamp"
+        if stamp.is_file():
+            stamp.touch()  # a store the workflow wrote is as new as this file says: its readers must rerun
+        store = FrameStore(store.root)
+    require_keyframes(project, store, [])
     return store
+
+
+def dry_run(project: Project, config: dict, overrides) -> None:
+    """What `run` would do, with nothing imported, run or written: the files it would import
+    and the jobs that would run, planned against the store as the import would leave it."""
+    store, changed, classes = pending_annotations(project, config)
+    require_keyframes(project, store, changed)
+    if changed:
+        planned = planned_imports(store, changed, classes, config["dataset"]["polygon_margin_px"])
+        print(f"{store.name}: would import {len(planned)} annotated frames (a dry run imports nothing):")
+        for frame_id, path, labels in planned:
+            print(f"  {frame_id}  {path}  ({len(labels)} shapes: {', '.join(sorted(set(labels)))})")
+    else:
+        print(f"{store.name}: no new or changed annotation to import ({len(store.keyframes)} keyframes)")
+    jobs = planned_jobs(project, [project.propagated(config)], overrides, [store.root] if changed else [])
+    print_plan(project, store, jobs, bool(changed))
+
+
+def print_plan(project: Project, store: FrameStore, jobs, imported: bool) -> None:
+    if not jobs:
+        print(f"{store.name}: no job to run, the propagated labels are up to date")
+        return
+    why = " (they read the frame store, which the import rewrites)" if imported else ""
+    print(f"{store.name}: the workflow would run {len(jobs)} jobs{why}:")
+    width = max(len(rule) for rule, _ in jobs)
+    for rule, outputs in jobs:
+        print(f"  {rule:<{width}}  {', '.join(outputs)}")
+    print(f"then the review page {project.viewer / 'index.html'} would be built")
 
 
 def run(args) -> None:
@@ -55,13 +136,15 @@ def run(args) -> None:
 
     project = Project(args.name, args.directory)
     config = project.config(args.overrides)
-    store = import_annotations(project, config, args.dry_run)
+    if args.dry_run:
+        dry_run(project, config, args.overrides)
+        return
+    store = import_annotations(project, config)
     target = project.propagated(config)
-    run_workflow(project, [target], args.overrides, args.cores, ["--dry-run"] if args.dry_run else [])
-    if not args.dry_run:
-        page = build_review(project, config, store)
-        print(
-            f"{store.name}: {len(store.keyframes)} keyframes propagated to {len(store.frame_ids)} frames\n"
-            f"  labels   {target}\n  review   {page}\nnext: labelprop review {store.name}   or   "
-            f"labelprop export {store.name} --format png"
-        )
+    run_workflow(project, [target], args.overrides, args.cores)
+    page = build_review(project, config, store)
+    print(
+        f"{store.name}: {len(store.keyframes)} keyframes propagated to {len(store.frame_ids)} frames\n"
+        f"  labels   {target}\n  review   {page}\nnext: labelprop review {store.name}   or   "
+        f"labelprop export {store.name} --format png"
+    )

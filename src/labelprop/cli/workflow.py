@@ -40,13 +40,47 @@ def snakemake_command(project: Project, targets, overrides=(), cores: int = 2, e
     ]
 
 
+def workflow_stopped(project: Project) -> InputError:
+    return InputError(
+        project.results / "logs",
+        "the workflow stopped (its message is above; each rule's log is in this folder): "
+        "fix the input it names and run the same command again",
+    )
+
+
 def run_workflow(project: Project, targets, overrides=(), cores: int = 2, extra=()) -> None:
     """Build `targets` (paths); the workflow's own output streams to the terminal. A failed run is
     an InputError pointing at the logs, since the failing rule's log names the cause."""
     command = snakemake_command(project, targets, overrides, cores, extra)
     if subprocess.run(command).returncode != 0:
-        raise InputError(
-            project.results / "logs",
-            "the workflow stopped (its message is above; each rule's log is in this folder): "
-            "fix the input it names and run the same command again",
-        )
+        raise workflow_stopped(project)
+
+
+def planned_jobs(project: Project, targets, overrides=(), rewritten=()) -> list[tuple[str, list[str]]]:
+    """(rule, outputs) of every job that building `targets` would run, from Snakemake's summary of
+    the DAG (nothing is run or written); a job's outputs are consecutive rows of its rule that
+    share its log (a job that never ran has none: its rule's consecutive rows).
+
+    `rewritten` are outputs of the workflow that the command itself rewrites before it runs the
+    workflow (the frame store, when annotations are imported): they are planned as just changed,
+    so every job that reads them is listed and the rule that makes them is not (it does not run)."""
+    rewritten = [os.path.relpath(p, project.workdir) for p in rewritten]
+    extra = ["--summary", *(["--forcerun", *rewritten] if rewritten else [])]
+    result = subprocess.run(snakemake_command(project, targets, overrides, 1, extra), capture_output=True, text=True)
+    if result.returncode != 0:
+        print(result.stdout + result.stderr, file=sys.stderr, end="")
+        raise workflow_stopped(project)
+    lines = result.stdout.splitlines()
+    header = next((n for n, line in enumerate(lines) if line.startswith("output_file\t")), len(lines))
+    jobs, last = [], None
+    for row in (line.split("\t") for line in lines[header + 1 :]):
+        if len(row) != 6 or row[5] != "update pending" or row[0] in rewritten:
+            last = None
+            continue
+        output, _, rule, log = row[:4]
+        if last == (rule, log):
+            jobs[-1][1].append(output)
+        else:
+            jobs.append((rule, [output]))
+        last = (rule, log)
+    return jobs

@@ -23,7 +23,7 @@ class AnnotationConfig:
 
 @dataclass
 class DatasetConfig:
-    name: str = "synthetic"  # synthetic | sun3d | nyu | tum | sevenscenes
+    name: str = "synthetic"  # synthetic | sun3d | nyu | tum | sevenscenes | folder | rosbag | scannet
     root: Optional[str] = (
         None  # folder holding the real dataset: sequence <name> is <root>/<name> (unused for synthetic)
     )
@@ -40,14 +40,18 @@ class DatasetConfig:
     association_tolerance: float = bounded(0.02, ge=0.0)
     # fraction of primary frames allowed without a partner before it is an error
     max_unpaired: float = bounded(0.05, ge=0.0, le=1.0)
-    unknown_names: str = "warn"  # warn | error: annotation object names missing from the class set
+    unknown_names: str = "warn"  # warn | error | ignore: annotation object names missing from the class set
     # polygon vertices this far outside the image are clipped; further is an error
     polygon_margin_px: float = bounded(2.0, ge=0.0)
     color_format: Optional[str] = None  # png | jpg for the store's colour (null: jpg for JPEG sources, else png)
     frame_rate: float = bounded(30.0, gt=0.0)  # Hz, timestamps of datasets without them (7-Scenes)
     intrinsics: Optional[List[float]] = None  # [fx, fy, cx, cy] overriding the dataset's own (or default) calibration
-    depth_scale: Optional[float] = bounded(None, gt=0.0)  # TUM: depth counts per metre (null: 5000)
+    # depth counts per metre (null: TUM 5000; folder and ROS bag 1000; ScanNet the file's depth shift)
+    depth_scale: Optional[float] = bounded(None, gt=0.0)
     nyu_labeled_mat: Optional[str] = None  # NYU: nyu_depth_v2_labeled.mat whose frames become the raw scenes' keyframes
     nyu_register_depth: bool = True  # NYU raw: map depth into the undistorted colour camera (toolbox calibration)
+    color_topic: Optional[str] = None  # ROS bag: colour image topic (null: picked from the bag's topics)
+    depth_topic: Optional[str] = None  # ROS bag: depth topic aligned to colour (null: picked from the bag's topics)
+    camera_info_topic: Optional[str] = None  # ROS bag: the colour camera's CameraInfo topic (null: picked)
     download_url: Optional[str] = None  # download rule: base URL of the public sequences (SUN3D, NYU)
     download_timeout_s: float = bounded(20.0, gt=0.0)  # download rule: seconds before an unreachable server is an error

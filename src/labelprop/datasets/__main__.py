@@ -1,6 +1,6 @@
 """Convert a real RGB-D sequence to a frame store by hand:
 
-python -m labelprop.datasets <sun3d|nyu|tum|sevenscenes> <source> <frame store> [options]
+python -m labelprop.datasets <sun3d|nyu|tum|sevenscenes|folder|rosbag|scannet> <source> <frame store> [options]
 """
 
 from __future__ import annotations
@@ -21,7 +21,11 @@ def parser() -> argparse.ArgumentParser:
         prog="python -m labelprop.datasets", description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     p.add_argument("dataset", choices=sorted(READERS))
-    p.add_argument("source", type=Path, help="sequence folder (NYU: raw scene folder or nyu_depth_v2_labeled.mat)")
+    p.add_argument(
+        "source",
+        type=Path,
+        help="sequence folder (NYU: raw scene folder or nyu_depth_v2_labeled.mat; a ROS bag, a .sens)",
+    )
     p.add_argument("store", type=Path, help="frame store folder to write (replaced whole on success)")
     p.add_argument("--sequence", help="sequence name (default: the source folder's name; NYU .mat: the scene to take)")
     p.add_argument(
@@ -36,6 +40,8 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--color-format", choices=["png", "jpg"], default=None)
     p.add_argument("--labeled-mat", default=None, help="NYU: labelled .mat whose frames become keyframes")
     p.add_argument("--no-register", action="store_true", help="NYU: keep depth in the depth camera")
+    for topic in ("color", "depth", "camera-info"):
+        p.add_argument(f"--{topic}-topic", default=None, help=f"rosbag: the {topic.replace('-', '_')} topic")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     return p
 
@@ -54,8 +60,11 @@ def main(argv=None) -> int:
         color_format=args.color_format,
         nyu_labeled_mat=args.labeled_mat,
         nyu_register_depth=not args.no_register,
+        color_topic=args.color_topic,
+        depth_topic=args.depth_topic,
+        camera_info_topic=args.camera_info_topic,
     )
-    name = args.sequence or (args.source.stem if args.source.suffix == ".mat" else args.source.resolve().name)
+    name = args.sequence or (args.source.stem if args.source.is_file() else args.source.resolve().name)
     try:
         convert(
             args.dataset, args.source, args.store, name, load_class_set(args.classes), options, progress=not args.quiet

@@ -79,7 +79,7 @@ def read_camera(
     raise InputError(
         source,
         "no intrinsics.json or intrinsics.txt: write the colour camera's calibration there "
-        "(Open3D JSON, 'fx fy cx cy', or a 3x3 matrix) or pass the intrinsics as an option (fx fy cx cy)",
+        "(Open3D JSON, 'fx fy cx cy', or a 3x3 matrix) or give it as --intrinsics FX FY CX CY (dataset.intrinsics)",
     )
 
 
@@ -127,11 +127,15 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         raise InputError(
             camera_file,
             f"calibrates a {camera_size[0]}x{camera_size[1]} camera but the frames are {width}x{height}: "
-            "use the calibration of the stream the frames come from",
+            "use the calibration of the stream the frames come from, or give it as --intrinsics FX FY CX CY "
+            "(dataset.intrinsics)",
         )
     counts = float(options.depth_scale or MM_PER_METRE)
     if counts <= 0:
-        raise InputError(source, f"depth scale must be positive counts per metre, found {counts}")
+        raise InputError(
+            source,
+            f"depth scale must be positive counts per metre, found {counts}: give --depth-scale (dataset.depth_scale)",
+        )
     poses_file = source / "poses.txt"
     poses = read_poses(poses_file, len(colors)) if poses_file.is_file() else None
     color_format = color_format_for(colors[0].suffix.replace(".jpeg", ".jpg"), options)

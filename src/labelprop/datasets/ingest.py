@@ -17,6 +17,8 @@ READERS = {
     "tum": "labelprop.datasets.tum",
     "sevenscenes": "labelprop.datasets.sevenscenes",
     "folder": "labelprop.datasets.folder",
+    "rosbag": "labelprop.datasets.rosbag",
+    "scannet": "labelprop.datasets.scannet",
 }
 
 # <source>/annotations/<frame>.json: LabelMe files (`labelprop suggest`, then LabelMe) that make
@@ -69,7 +71,8 @@ def with_annotations(plan, folder: Path, classes: ClassSet, options):
             raise InputError(
                 path,
                 f"annotates frame {frame_id!r}, which is not among the {len(frames)} ingested frames of "
-                f"{plan.meta.name}: ingest with the frame range it was annotated in, or remove the file",
+                f"{plan.meta.name}: ingest with the frame range it was annotated in (--start, --stride, --limit; "
+                "dataset.frame_start, frame_stride), or remove the file",
             )
         frame = frames[frame_id]
         frame.keyframe = True

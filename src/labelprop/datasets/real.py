@@ -38,6 +38,9 @@ class ReadOptions:
     depth_scale: Optional[float] = None
     nyu_labeled_mat: Optional[str] = None
     nyu_register_depth: bool = True
+    color_topic: Optional[str] = None
+    depth_topic: Optional[str] = None
+    camera_info_topic: Optional[str] = None
 
     @classmethod
     def from_config(cls, dataset: dict, spec: dict | None = None) -> "ReadOptions":
@@ -137,6 +140,37 @@ def depth_to_mm(metres: np.ndarray, valid: np.ndarray | None = None) -> np.ndarr
     mm = np.zeros(metres.shape, dtype=np.uint16)
     mm[good] = np.round(metres[good] * 1000.0).astype(np.uint16)
     return mm
+
+
+def counts_to_mm(raw: np.ndarray, counts_per_metre: float) -> np.ndarray:
+    """uint16 depth in `counts_per_metre` -> uint16 millimetres, 0 staying missing (1000 counts
+    per metre are millimetres already, returned as they are)."""
+    if counts_per_metre == 1000.0:
+        return raw
+    return depth_to_mm(raw.astype(np.float64) / counts_per_metre, valid=raw > 0)
+
+
+def recording_files(source: Path, suffixes: Sequence[str], what: str, parts: Sequence[str] = ()) -> list[Path]:
+    """The file of a recording held in one file: `source` itself, or the one file with one of
+    `suffixes` in the folder `source`; several only when all have a suffix of `parts` (the parts
+    of one split recording, sorted). Resolved, since the suffix says the format and `labelprop
+    ingest` reaches the recording through a link of another name."""
+    if source.is_file():
+        if source.resolve().suffix.lower() not in suffixes:
+            raise InputError(source, f"is not a {what} (expected a {' or '.join(suffixes)} file)")
+        return [source.resolve()]
+    if not source.is_dir():
+        raise InputError(source, f"{what} is missing")
+    found = sorted(p.resolve() for p in source.iterdir() if p.resolve().suffix.lower() in suffixes and p.is_file())
+    if not found:
+        held = sorted(p.name for p in source.iterdir() if not p.name.startswith("."))
+        listed = ", ".join(held[:10]) + (" ..." if len(held) > 10 else "") if held else "nothing"
+        raise InputError(source, f"holds no {' or '.join(suffixes)} file (it holds {listed}): give the {what} itself")
+    if len(found) > 1 and not all(p.suffix.lower() in parts for p in found):
+        raise InputError(
+            source, f"holds several recordings ({', '.join(p.name for p in found)}): give the one to ingest"
+        )
+    return found
 
 
 def write_plan(plan: Plan, out_dir: str | Path, palette=None, progress: bool = True, desc: str = "ingest") -> None:

@@ -24,7 +24,7 @@ from labelprop.datasets.real import (
     SourceFrame,
     camera_at,
     color_format_for,
-    depth_to_mm,
+    counts_to_mm,
     select_frames,
     sequence_meta,
 )
@@ -83,9 +83,7 @@ def read_list(path: Path) -> tuple[np.ndarray, list[str]]:
 def read_depth(path: Path, size, counts_per_metre: float) -> np.ndarray:
     raw = read_uint16(path, size)
     check_depth_measured(path, raw)
-    if counts_per_metre == 1000.0:
-        return raw
-    return depth_to_mm(raw.astype(np.float64) / counts_per_metre, valid=raw > 0)
+    return counts_to_mm(raw, counts_per_metre)
 
 
 def _load(color_path: Path, depth_path: Path, size, counts: float) -> LoadedFrame:

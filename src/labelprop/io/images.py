@@ -50,31 +50,44 @@ def _check_jpeg_complete(path: Path, data: np.ndarray) -> None:
         ) from exc
 
 
+def _decode(where: Path, data: np.ndarray, flags: int) -> np.ndarray:
+    _check_jpeg_complete(where, data)
+    image = cv2.imdecode(data, flags) if data.size else None
+    if image is None:
+        raise InputError(where, "cannot be decoded as an image (corrupt or truncated file?)")
+    return image
+
+
 def _imread(path: Path, flags: int) -> np.ndarray:
     if not path.is_file():
         raise InputError(path, "file is missing")
-    data = np.fromfile(path, dtype=np.uint8)
-    _check_jpeg_complete(path, data)
-    image = cv2.imdecode(data, flags) if data.size else None
-    if image is None:
-        raise InputError(path, "cannot be decoded as an image (corrupt or truncated file?)")
-    return image
+    return _decode(path, np.fromfile(path, dtype=np.uint8), flags)
+
+
+def _as_rgb(where: Path, image: np.ndarray) -> np.ndarray:
+    if image.dtype != np.uint8:
+        raise InputError(where, f"colour image must be 8-bit, found {image.dtype}")
+    if image.ndim == 2:
+        return np.repeat(image[:, :, None], 3, axis=2)
+    if image.shape[2] == 4:
+        return cv2.cvtColor(image, cv2.COLOR_BGRA2RGB)
+    return cv2.cvtColor(image, cv2.COLOR_BGR2RGB)
 
 
 def read_color(path: str | Path, size: tuple[int, int] | None = None) -> np.ndarray:
     """Read an 8-bit colour image as (H, W, 3) RGB; `size` is (width, height) to enforce."""
     path = Path(path)
-    image = _imread(path, cv2.IMREAD_UNCHANGED)
-    if image.dtype != np.uint8:
-        raise InputError(path, f"colour image must be 8-bit, found {image.dtype}")
-    if image.ndim == 2:
-        image = np.repeat(image[:, :, None], 3, axis=2)
-    elif image.shape[2] == 4:
-        image = cv2.cvtColor(image, cv2.COLOR_BGRA2RGB)
-    else:
-        image = cv2.cvtColor(image, cv2.COLOR_BGR2RGB)
+    image = _as_rgb(path, _imread(path, cv2.IMREAD_UNCHANGED))
     _check_size(path, image, size)
     return image
+
+
+def decode_color(data: bytes, where: str | Path) -> np.ndarray:
+    """An encoded (JPEG, PNG) 8-bit colour image held in memory as (H, W, 3) RGB, checked as
+    read_color checks a file: recordings (ROS bags, ScanNet .sens) hold their frames inside one
+    file, named by `where`."""
+    where = Path(where)
+    return _as_rgb(where, _decode(where, np.frombuffer(data, dtype=np.uint8), cv2.IMREAD_UNCHANGED))
 
 
 def write_color(path: str | Path, rgb: np.ndarray, jpeg_quality: int = 95) -> None:

@@ -4,9 +4,10 @@
     python -m labelprop.labelme import <frame store> <file.json | folder> ...
 
 export writes one LabelMe JSON per frame (the keyframes' annotations and, with --propagated, every
-propagated frame) whose imagePath points at the store's colour image: open the folder in LabelMe
-(`labelme <out folder>`), correct the polygons, save. import makes the saved frames annotated
-keyframes of the store; the workflow then re-splits and re-propagates what depends on them.
+propagated frame) that carries the frame's colour image (imageData) and points at the store's
+colour image from the out folder (imagePath): open it in LabelMe (`labelme <out folder>/<id>.json`),
+correct the polygons, save. import makes the saved frames annotated keyframes of the store; the
+workflow then re-splits and re-propagates what depends on them.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from labelprop.errors import InputError
 from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.labelme.exchange import export_propagated, import_keyframes
+from labelprop.labelme.polygons import UNKNOWN_POLICIES
 
 
 def parser() -> argparse.ArgumentParser:
@@ -48,7 +50,7 @@ def parser() -> argparse.ArgumentParser:
     im.add_argument("store", type=Path)
     im.add_argument("files", type=Path, nargs="+", help="LabelMe JSON files or folders of them")
     im.add_argument(
-        "--unknown-names", choices=["warn", "error"], default="warn", help="object names not in the class set"
+        "--unknown-names", choices=UNKNOWN_POLICIES, default="warn", help="object names not in the class set"
     )
     return p
 

@@ -11,8 +11,7 @@ import os
 from pathlib import Path
 
 from labelprop.io import FrameStore, atomic_write_text
-from labelprop.labelme import labelme_document
-from labelprop.labelme.read import frame_id_of
+from labelprop.labelme.read import frame_id_of, labelme_document
 
 
 def image_path(store: FrameStore, frame_id: str, folder: Path) -> str:

@@ -1,12 +1,19 @@
-"""Frame store <-> LabelMe files: export propagated labels for review, import corrections as keyframes."""
+"""Frame store <-> LabelMe files: export propagated labels for review, import corrections as keyframes.
+
+LabelMe opens a file from its imageData when there is one, else from imagePath resolved against
+the file's own folder; opening a folder, it lists the images in it and finds each one's JSON by
+name. An exported file therefore carries its image, so it opens wherever it is copied, and an
+imagePath that is right in the annotation folder it is meant for, so it still opens there once
+LabelMe saves it without the image."""
 
 from __future__ import annotations
 
+import base64
 import json
-import os
 from pathlib import Path
 from typing import Iterable
 
+import numpy as np
 from tqdm import tqdm
 
 from labelprop.classes import ClassSet
@@ -15,8 +22,19 @@ from labelprop.io import FrameStore, atomic_write_text
 from labelprop.io.atomic import atomic_directory
 from labelprop.io.images import write_label
 from labelprop.io.propagated import PropagatedLabels
+from labelprop.labelme.annotation_folder import annotated_files, image_path
 from labelprop.labelme.read import labelme_document, read_labelme
 from labelprop.labelme.trace import trace_shapes
+
+
+def _shapes_that_paint(path: Path, labels: np.ndarray, classes: ClassSet, size) -> list[dict] | None:
+    """The shapes of a LabelMe file when they paint exactly `labels` (else None): a keyframe's own
+    polygons, exported as drawn instead of traced again from their raster."""
+    try:
+        _, painted = read_labelme(path, classes, size)
+        return json.loads(path.read_text())["shapes"] if np.array_equal(painted, labels) else None
+    except InputError:
+        return None
 
 
 def export_propagated(
@@ -28,23 +46,35 @@ def export_propagated(
     min_area_px: int = 10,
     tolerance_px: float = 0.5,
     progress: bool = True,
+    annotation_folder: str | Path | None = None,
 ) -> list[str]:
-    """Write <out_dir>/<frame id>.json for every propagated frame (and the annotated keyframes,
-    unless `keyframes` is false); imagePath points at the store's colour image, relative to the
-    JSON, so LabelMe opens the frame with its labels. The folder is replaced whole. Returns the ids."""
+    """Write <out_dir>/<frame id>.json for every annotated keyframe (unless `keyframes` is false)
+    and every other frame of the propagation; the folder is replaced whole. Returns the ids.
+
+    `annotation_folder` is where the files are meant to go (results/annotations/NAME/; default
+    out_dir): imagePath is relative to it, and a keyframe whose file there paints its label map
+    keeps that file's shapes, so export, import and export again give the same files."""
     out_dir = Path(out_dir)
+    folder = Path(annotation_folder) if annotation_folder is not None else out_dir
     sources = {}
-    if keyframes:
-        sources.update({f: store.label for f in store.keyframes})
     if propagated is not None:
         sources.update({f: propagated.labels for f in propagated.frames})
+    if keyframes:  # an annotation is the truth of its frame, also where a run held it out to score
+        sources.update({f: store.label for f in store.keyframes})
+    drawn = annotated_files(folder) if keyframes and annotation_folder is not None else {}
+    annotated = set(store.keyframes)
     order = [f for f in store.frame_ids if f in sources]
     width, height = store.size
     with atomic_directory(out_dir) as tmp:
         for frame_id in tqdm(order, desc=f"labelme export {store.name}", disable=not progress):
-            shapes = trace_shapes(sources[frame_id](frame_id), classes.names, min_area_px, tolerance_px)
-            image_path = os.path.relpath(store.color_path(frame_id).resolve(), out_dir.resolve()).replace(os.sep, "/")
-            document = labelme_document(shapes, image_path, width, height)
+            labels = sources[frame_id](frame_id)
+            shapes = None
+            if frame_id in drawn and frame_id in annotated:
+                shapes = _shapes_that_paint(drawn[frame_id], labels, classes, store.size)
+            if shapes is None:
+                shapes = trace_shapes(labels, classes.names, min_area_px, tolerance_px)
+            document = labelme_document(shapes, image_path(store, frame_id, folder), width, height)
+            document["imageData"] = base64.b64encode(store.color_path(frame_id).read_bytes()).decode("ascii")
             (tmp / f"{frame_id}.json").write_text(json.dumps(document, indent=1) + "\n")
     return order
 

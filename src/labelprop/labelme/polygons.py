@@ -7,6 +7,7 @@ given (later ones paint over earlier ones, as in the annotation tools), 0 stays 
 
 from __future__ import annotations
 
+import difflib
 import logging
 from dataclasses import dataclass
 from typing import Iterable
@@ -14,12 +15,12 @@ from typing import Iterable
 import numpy as np
 from skimage.draw import polygon as fill_polygon
 
-from labelprop.classes import ClassSet
+from labelprop.classes import ClassSet, normalise_name
 from labelprop.errors import InputError
 
 log = logging.getLogger("labelprop")
 
-UNKNOWN_POLICIES = ("warn", "error")
+UNKNOWN_POLICIES = ("warn", "error", "ignore")  # ignore: unknown names are left unlabelled, unreported
 
 
 @dataclass(frozen=True)
@@ -28,8 +29,25 @@ class Polygon:
     points: np.ndarray  # (N, 2) float x, y in pixels (0 = centre of the first column / row)
 
 
+def closest_names(name: str, classes: ClassSet, n: int = 3) -> list[str]:
+    """The class and raw names of `classes` nearest to an unknown `name` (a misspelling's
+    intended name, 'cabnet' -> 'cabinet'), nearest first."""
+    return difflib.get_close_matches(normalise_name(name), list(classes.raw_to_id), n=n, cutoff=0.6)
+
+
+def did_you_mean(name: str, classes: ClassSet) -> str:
+    """' (did you mean cabinet?)' naming the class a raw name maps to where it is not its own
+    class name, '' when no name is near."""
+    close = [
+        raw if classes.names[classes.raw_to_id[raw]] == raw else f"{raw} ({classes.names[classes.raw_to_id[raw]]})"
+        for raw in closest_names(name, classes)
+    ]
+    return f" (did you mean {' or '.join(close)}?)" if close else ""
+
+
 def class_ids(names: Iterable[str], classes: ClassSet, policy: str = "warn", where=None) -> dict[str, int]:
-    """Class id of every raw object name; unknown names map to 0 (warned) or stop (policy 'error')."""
+    """Class id of every raw object name; unknown names map to 0 (warned, or silently under
+    policy 'ignore') or stop (policy 'error')."""
     if policy not in UNKNOWN_POLICIES:
         raise ValueError(f"unknown-name policy must be one of {UNKNOWN_POLICIES}, found {policy!r}")
     mapping, unknown = {}, set()
@@ -49,9 +67,12 @@ def class_ids(names: Iterable[str], classes: ClassSet, policy: str = "warn", whe
         )
         if policy == "error":
             raise InputError(
-                where, text + "; add them to a class's raw list in config/classes/ (or set dataset.unknown_names=warn)"
+                where,
+                text + "; add them to a class's raw list in config/classes/ "
+                "(or set dataset.unknown_names=warn or ignore to leave them unlabelled)",
             )
-        log.warning("%s: %s; they are left unlabelled (0)", where, text)
+        if policy == "warn":
+            log.warning("%s: %s; they are left unlabelled (0)", where, text)
     return mapping
 
 

@@ -7,9 +7,9 @@ from pathlib import Path, PurePosixPath, PureWindowsPath
 
 import numpy as np
 
-from labelprop.classes import ClassSet
+from labelprop.classes import ClassSet, normalise_name
 from labelprop.errors import InputError
-from labelprop.labelme.polygons import Polygon, class_ids, rasterise
+from labelprop.labelme.polygons import Polygon, class_ids, did_you_mean, rasterise
 
 LABELME_VERSION = "5.2.1"  # the JSON layout written (LabelMe 4.x and 5.x read it)
 
@@ -47,6 +47,64 @@ def frame_id_of(document: dict, path: Path) -> str:
     return name.rsplit(".", 1)[0]
 
 
+def read_document(path: Path) -> dict:
+    """The JSON document of a LabelMe file, checked to hold a list of shapes."""
+    try:
+        document = json.loads(path.read_text())
+    except FileNotFoundError:
+        raise InputError(path, "LabelMe file is missing") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise InputError(path, f"not a LabelMe JSON file ({exc})") from exc
+    if not isinstance(document, dict) or not isinstance(document.get("shapes"), list):
+        raise InputError(path, "not a LabelMe JSON file: it has no 'shapes' list")
+    return document
+
+
+def shape_labels(document: dict, path: Path) -> list[str]:
+    """The class name of every shape, in order; a shape without one is an error."""
+    labels = []
+    for number, shape in enumerate(document["shapes"]):
+        label = shape.get("label") if isinstance(shape, dict) else None
+        if not isinstance(label, str) or not label.strip():
+            raise InputError(path, f"shape {number} has no label: give it a class name")
+        labels.append(label)
+    return labels
+
+
+def unknown_labels(labels: list[str], classes: ClassSet) -> list[tuple[int, str]]:
+    """(shape number, label) of every label that is no name of `classes` after its raw-name
+    mapping: a misspelling, or a class of another set."""
+    return [(number, label) for number, label in enumerate(labels) if normalise_name(label) not in classes.raw_to_id]
+
+
+def unknown_shapes(path: str | Path, classes: ClassSet) -> list[tuple[int, str]]:
+    """unknown_labels of a LabelMe file's shapes."""
+    path = Path(path)
+    return unknown_labels(shape_labels(read_document(path), path), classes)
+
+
+def unknown_names_message(found: dict, classes: ClassSet, name_files: bool = True) -> str:
+    """What is wrong with the shapes `found` ({file: [(shape number, label)]}) and how to fix
+    it: one line per shape with its file (unless the error names it), number, label and the
+    nearest names of the class set."""
+    count = sum(len(shapes) for shapes in found.values())
+    lines = [
+        f"  {f'{path}: ' if name_files else ''}shape {number} {label!r}{did_you_mean(label, classes)}"
+        for path, shapes in found.items()
+        for number, label in shapes
+    ]
+    return "\n".join(
+        [
+            f"{count} shape label(s) name no class of class set {classes.name!r}:",
+            *lines,
+            "correct the label in LabelMe, add the name to a class's raw list in your own class set "
+            "(labelprop ingest ... --classes my_classes.yaml), or leave such shapes unlabelled on "
+            "purpose with dataset.unknown_names=ignore (an override of `labelprop run`, or "
+            "`labelprop ingest ... --unknown-names ignore`)",
+        ]
+    )
+
+
 def read_labelme(
     path: str | Path,
     classes: ClassSet,
@@ -58,14 +116,7 @@ def read_labelme(
 
     `size` (width, height) is the frame store's image size: a file made for another size is an error."""
     path = Path(path)
-    try:
-        document = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise InputError(path, "LabelMe file is missing") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise InputError(path, f"not a LabelMe JSON file ({exc})") from exc
-    if not isinstance(document, dict) or not isinstance(document.get("shapes"), list):
-        raise InputError(path, "not a LabelMe JSON file: it has no 'shapes' list")
+    document = read_document(path)
     try:
         width, height = int(document["imageWidth"]), int(document["imageHeight"])
     except (KeyError, TypeError, ValueError):
@@ -78,13 +129,15 @@ def read_labelme(
             f"annotates a {width}x{height} image but the sequence's frames are {size[0]}x{size[1]}: "
             "annotate the frame store's colour image (see imagePath)",
         )
-    polygons = []
-    for number, shape in enumerate(document["shapes"]):
-        label = shape.get("label")
-        if not isinstance(label, str) or not label.strip():
-            raise InputError(path, f"shape {number} has no label: give it a class name")
-        polygons.append(Polygon(label, _shape_points(shape, number, path)))
-    mapping = class_ids([p.name for p in polygons], classes, unknown_names, where=path)
+    labels = shape_labels(document, path)
+    unknown = unknown_labels(labels, classes) if unknown_names == "error" else []
+    if unknown:
+        raise InputError(path, unknown_names_message({path: unknown}, classes, name_files=False))
+    polygons = [
+        Polygon(label, _shape_points(shape, n, path))
+        for n, (shape, label) in enumerate(zip(document["shapes"], labels))
+    ]
+    mapping = class_ids(labels, classes, unknown_names, where=path)
     return frame_id_of(document, path), rasterise(polygons, mapping, width, height, where=path, margin_px=margin_px)
 
 

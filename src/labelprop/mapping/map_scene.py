@@ -34,8 +34,8 @@ def map_sequence(
             "ours": maps.ours,
         },
     )
-    write_labelled_ply(outputs.ply, fused.centroid, maps.ours, classes.colors)
-    write_labelled_ply(outputs.baseline_ply, fused.centroid, maps.baseline, classes.colors)
+    write_labelled_ply(outputs.ply, fused.centroid, maps.ours, classes.colors, classes.names)
+    write_labelled_ply(outputs.baseline_ply, fused.centroid, maps.baseline, classes.colors, classes.names)
     metrics = {
         "baseline": maps.accuracy(maps.baseline),
         "ours": maps.accuracy(maps.ours),

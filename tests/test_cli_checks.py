@@ -1,0 +1,202 @@
+"""What `labelprop` checks before it changes anything, on real 7-Scenes frames: class names
+before `run` imports or runs anything, a dry run that lists the imports and the jobs they
+trigger and writes nothing, and an ingest that fails leaving the working folder as it was."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+
+import pytest
+import yaml
+
+from labelprop.classes import ClassSet, load_class_set
+from labelprop.cli.__main__ import main
+from labelprop.cli.project import Project
+from labelprop.cli.run import import_annotations
+from labelprop.cli.workflow import planned_jobs
+from labelprop.config import default_config_dir
+from labelprop.io import FrameStore
+from labelprop.labelme.annotation_folder import write_stubs
+from labelprop.labelme.polygons import did_you_mean
+from test_cli import annotate
+from test_folder_format import folder_from_sevenscenes
+
+FAST = ["superpixels.work_scale=0.25"]  # a few seconds of superpixels per frame less
+PAPER1 = load_class_set("paper1")
+
+
+def ingested(redkitchen, tmp_path, frames: int = 3, *options: str) -> Project:
+    source = folder_from_sevenscenes(redkitchen, tmp_path / "rec", frames)
+    assert main(["-C", str(tmp_path), "ingest", "folder", str(source), "kitchen", *options]) == 0
+    return Project("kitchen", tmp_path)
+
+
+def snapshot(folder) -> dict:
+    """Every file under `folder` with its bytes' digest and time, and the folder's own time (what
+    Snakemake reads of a store it did not write)."""
+    files = {
+        str(p.relative_to(folder)): (hashlib.md5(p.read_bytes()).hexdigest(), p.stat().st_mtime_ns)
+        for p in sorted(folder.rglob("*"))
+        if p.is_file()
+    }
+    return {"files": files, "mtime": folder.stat().st_mtime_ns}
+
+
+def test_nearest_names_of_a_misspelling():
+    assert did_you_mean("cabnet", PAPER1).startswith(" (did you mean cabinet (furniture)")
+    assert did_you_mean("flor", PAPER1).startswith(" (did you mean floor ")
+    assert did_you_mean("Chiar:2", PAPER1) == " (did you mean chair?)"
+    assert did_you_mean("spaceship", PAPER1) == ""
+
+
+def test_a_misspelt_class_name_stops_run_before_anything(redkitchen, tmp_path, capsys):
+    project = ingested(redkitchen, tmp_path)
+    store = FrameStore(project.store(project.config()))
+    misspelt, fine = write_stubs(store, project.annotations, ["000000", "000002"])
+    annotate(misspelt, ("cabnet", "flor"))
+    annotate(fine)
+    before = snapshot(store.root)
+    capsys.readouterr()
+    assert main(["-C", str(tmp_path), "run", "kitchen"]) == 2
+    error = capsys.readouterr().err
+    assert error.startswith("labelprop run: error: 2 shape label(s) name no class of class set 'paper1'")
+    assert f"{misspelt}: shape 0 'cabnet' (did you mean cabinet" in error
+    assert f"{misspelt}: shape 1 'flor' (did you mean floor" in error
+    assert str(fine) not in error and "dataset.unknown_names=ignore" in error and "--classes" in error
+    assert snapshot(store.root) == before  # nothing imported, not even the well-named file
+    assert not (tmp_path / ".snakemake").exists() and not (tmp_path / "results" / "logs").exists()  # no job
+
+
+def test_unknown_names_pass_when_left_out_on_purpose(redkitchen, tmp_path):
+    """dataset.unknown_names=ignore, or a class set of one's own that lists the names, lets a name
+    outside the shipped class set through; the ignored shapes are unlabelled (0)."""
+    project = ingested(redkitchen, tmp_path)
+    config = project.config(["dataset.unknown_names=ignore"])
+    annotate(write_stubs(FrameStore(project.store(config)), project.annotations, ["000001"])[0], ("cabnet", "wall"))
+    store = import_annotations(project, config)
+    labels = store.label("000001")
+    assert store.keyframes == ["000001"] and labels[0, 0] == 0 and labels[-1, 0] == PAPER1.id_of("wall")
+
+    own = yaml.safe_load((default_config_dir() / "classes" / "paper1.yaml").read_text())
+    own["name"] = "kitchen_classes"
+    own["classes"][5]["raw"].append("cabnet")  # furniture
+    (tmp_path / "kitchen_classes.yaml").write_text(yaml.safe_dump(own))
+    ingest = ["-C", str(tmp_path), "ingest", "folder", str(tmp_path / "rec"), "kitchen"]
+    assert main([*ingest, "--classes", str(tmp_path / "kitchen_classes.yaml")]) == 0
+    assert project.class_set_file("kitchen_classes").is_file()
+    again = FrameStore(project.store(project.config()))  # the ingest read the annotation under the new names
+    assert again.meta.class_set == "kitchen_classes"
+    assert again.label("000001")[0, 0] == ClassSet.from_dict(own).id_of("cabinet")
+
+
+@pytest.mark.workflow
+def test_dry_run_lists_the_imports_and_the_jobs_they_trigger_and_changes_nothing(redkitchen, tmp_path, capsys):
+    """The dry run's jobs are the ones Snakemake plans once the import is really done: it plans
+    against the store as the import would leave it, while the store itself stays as it was."""
+    project = ingested(redkitchen, tmp_path, 3)
+    cli = ["-C", str(tmp_path)]
+    config = project.config(FAST)
+    store = FrameStore(project.store(config))
+    first, second = write_stubs(store, project.annotations, ["000000", "000002"])
+    annotate(first)
+    assert main([*cli, "run", "kitchen", "-j", "1", *FAST]) == 0
+    annotate(second)
+    before = snapshot(store.root)
+    capsys.readouterr()
+    assert main([*cli, "run", "kitchen", "-n", *FAST]) == 0
+    out = capsys.readouterr().out
+    assert "would import 1 annotated frames" in out and f"000002  {second}  (2 shapes: table, wall)" in out
+    assert str(first) not in out
+    lines = out.splitlines()
+    start = next(n for n, line in enumerate(lines) if "the workflow would run" in line)
+    listed = {line.split()[0] for line in lines[start + 1 :] if line.startswith("  ")}
+    assert listed == {"split", "poses_gt", "superpixels", "propagate_projection"}  # not ingest: the store stays
+    assert snapshot(store.root) == before and FrameStore(store.root).keyframes == ["000000"]
+    import_annotations(project, config)
+    planned = planned_jobs(project, [project.propagated(config)], FAST)
+    assert {rule for rule, _ in planned} == listed  # Snakemake's own plan after the import
+
+
+def test_an_import_into_a_store_the_workflow_wrote_makes_its_readers_rerun(redkitchen, tmp_path):
+    """Snakemake takes the time of a folder it wrote from its .snakemake_timestamp, so the import
+    renews that file, else the run would keep the labels of the old keyframes."""
+    project = ingested(redkitchen, tmp_path, 2)
+    config = project.config()
+    store = FrameStore(project.store(config))
+    stamp = store.root / ".snakemake_timestamp"
+    stamp.touch()
+    os.utime(stamp, (1e9, 1e9))  # as the workflow's ingest rule left it, long ago
+    annotate(write_stubs(store, project.annotations, ["000001"])[0])
+    import_annotations(project, config)
+    assert stamp.stat().st_mtime >= (store.root / "labels" / "000001.png").stat().st_mtime
+
+
+@pytest.mark.parametrize("broken", ["intrinsics", "depth file"])
+def test_a_failed_ingest_leaves_nothing_and_names_the_users_file_and_option(redkitchen, tmp_path, capsys, broken):
+    source = folder_from_sevenscenes(redkitchen, tmp_path / "rec", 3)
+    if broken == "intrinsics":
+        (source / "intrinsics.txt").unlink()
+        named, words = source, "--intrinsics FX FY CX CY"
+    else:
+        (source / "depth" / "000001.png").write_bytes(b"not a png")
+        named, words = source / "depth" / "000001.png", "cannot be decoded"
+    work = tmp_path / "work"
+    assert main(["-C", str(work), "ingest", "folder", str(source), "kitchen"]) == 2
+    error = capsys.readouterr().err.strip().splitlines()[-1]
+    assert error.startswith(f"labelprop ingest: error: {named}: ") and words in error and "sources" not in error
+    assert not work.exists()  # no experiment, no sources/ links, no annotations/ folder, no store
+
+
+def test_a_failed_reingest_leaves_the_project_as_it_was(redkitchen, tmp_path, capsys):
+    project = ingested(redkitchen, tmp_path, 3)
+    annotate(write_stubs(FrameStore(project.store(project.config())), project.annotations, ["000001"])[0])
+    broken = folder_from_sevenscenes(redkitchen, tmp_path / "broken", 3)
+    (broken / "depth" / "000002.png").unlink()
+    before = tree(project.results)
+    assert main(["-C", str(tmp_path), "ingest", "folder", str(broken), "kitchen", "--stride", "2"]) == 2
+    assert f"error: {broken / 'depth' / '000002.png'}: depth frame is missing" in capsys.readouterr().err
+    assert tree(project.results) == before  # the experiment, the links to the first recording, the store
+
+
+def tree(folder) -> dict:
+    """Every file's bytes and every link's target under `folder`."""
+    return {
+        p: p.readlink() if p.is_symlink() else p.read_bytes()
+        for p in sorted(folder.rglob("*"))
+        if p.is_symlink() or p.is_file()
+    }
+
+
+def test_class_set_and_numbers_are_checked_before_anything_is_written(redkitchen, tmp_path, capsys):
+    source = folder_from_sevenscenes(redkitchen, tmp_path / "rec", 2)
+    work = tmp_path / "work"
+    assert main(["-C", str(work), "ingest", "folder", str(source), "kitchen", "--classes", "paper2"]) == 2
+    assert "--classes paper2: no class set of that name (nyu12, paper1)" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["-C", str(work), "ingest", "folder", str(source), "kitchen", "--depth-scale", "0"])
+    assert "argument --depth-scale: must be > 0" in capsys.readouterr().err
+    (tmp_path / "mine.yaml").write_text(json.dumps({"name": "paper1", "classes": []}))
+    assert (
+        main(["-C", str(work), "ingest", "folder", str(source), "kitchen", "--classes", str(tmp_path / "mine.yaml")])
+        == 2
+    )
+    assert "is one the project ships" in capsys.readouterr().err
+    assert not work.exists()
+
+
+def test_unknown_names_stop_the_workflows_ingest_too(redkitchen, tmp_path):
+    """The experiment `labelprop ingest` writes sets dataset.unknown_names=error, so the workflow's
+    ingest rule (which reads the annotations whenever it writes the store again) stops as `run` does."""
+    from labelprop.datasets.ingest import ingest_sequence
+    from labelprop.errors import InputError
+
+    project = ingested(redkitchen, tmp_path, 2)
+    config = project.config()
+    assert config["dataset"]["unknown_names"] == "error"
+    annotate(write_stubs(FrameStore(project.store(config)), project.annotations, ["000001"])[0], ("wal", "table"))
+    spec = config["experiment"]["propagation_sequences"][0]
+    with pytest.raises(InputError, match="shape 0 'wal' \\(did you mean wall\\?\\)"):
+        ingest_sequence(config["dataset"], spec, config["classes"]["propagation"], tmp_path / "store", progress=False)
+    assert not (tmp_path / "store").exists() and FrameStore(project.store(config)).keyframes == []
