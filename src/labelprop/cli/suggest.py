@@ -65,4 +65,8 @@ def run(args) -> None:
         print(f"  {pick.frame_id}  +{100 * pick.share:5.1f} % of measured pixels   {path}")
     if len(picks) < args.budget:
         print(f"  (only {len(picks)}: the other frames add nothing the annotated ones do not already cover)")
-    print(f"next: labelme {project.annotations}   (draw polygons, save), then: labelprop run {store.name}")
+    # LabelMe lists the images of the folder it opens and finds each one's JSON in --output
+    print(
+        f"next: labelme {store.root / 'color'} --output {project.annotations}   (draw polygons, save), "
+        f"then: labelprop run {store.name}"
+    )
