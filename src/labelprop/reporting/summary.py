@@ -17,6 +17,8 @@ import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
+from labelprop.reporting.machine import machine_markdown
+
 SUMMARY_LABEL = re.compile(r"^(mean|average|overall|total|all|all \(.*\)|per-pixel|per-class)$", re.IGNORECASE)
 MAX_ROWS = 8  # a table without summary rows shows at most this many of its rows
 MAX_COLUMNS = 12  # wider tables show their first columns; the full table is one link away
@@ -205,8 +207,10 @@ def summary_markdown(
     threads: str | None,
     git: dict,
     sequences: list[str],
+    machine: dict | None = None,
 ) -> str:
-    """The whole page; `tables` holds (csv, md) pairs, shown sorted by stem."""
+    """The whole page; `tables` holds (csv, md) pairs, shown sorted by stem; `machine`
+    (labelprop.reporting.machine) says where the numbers were computed."""
     lines = [
         f"## Headline results: experiment `{experiment}`",
         "",
@@ -214,6 +218,7 @@ def summary_markdown(
         "every number is copied from `results/tables/`.",
         "",
         *provenance_markdown(experiment, overrides, settings, threads, git, sequences),
+        *(machine_markdown(machine) if machine else []),
         "",
     ]
     for csv_path, md_path in sorted(tables, key=lambda pair: Path(pair[0]).stem):
