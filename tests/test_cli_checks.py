@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
+import re
 
 import pytest
 import yaml
@@ -15,7 +15,6 @@ from labelprop.classes import ClassSet, load_class_set
 from labelprop.cli.__main__ import main
 from labelprop.cli.project import Project
 from labelprop.cli.run import import_annotations
-from labelprop.cli.workflow import planned_jobs
 from labelprop.config import default_config_dir
 from labelprop.io import FrameStore
 from labelprop.labelme.annotation_folder import write_stubs
@@ -91,46 +90,58 @@ def test_unknown_names_pass_when_left_out_on_purpose(redkitchen, tmp_path):
     assert again.label("000001")[0, 0] == ClassSet.from_dict(own).id_of("cabinet")
 
 
+def rules_run(output: str) -> set[str]:
+    """The rules of the jobs Snakemake ran, from its job announcements ("rule split:")."""
+    return set(re.findall(r"^(?:local)?rule (\w+):$", output, re.MULTILINE))
+
+
 @pytest.mark.workflow
-def test_dry_run_lists_the_imports_and_the_jobs_they_trigger_and_changes_nothing(redkitchen, tmp_path, capsys):
-    """The dry run's jobs are the ones Snakemake plans once the import is really done: it plans
-    against the store as the import would leave it, while the store itself stays as it was."""
-    project = ingested(redkitchen, tmp_path, 3)
+def test_one_more_annotation_plans_and_reruns_only_the_jobs_that_read_labels(redkitchen, tmp_path, capfd):
+    """Annotations are their own input: after a new LabelMe file the dry run lists the split and
+    the propagation, changing nothing, and the run runs exactly those, never the ingest,
+    superpixels or poses, which read the frames only."""
+    project = ingested(redkitchen, tmp_path, 60)
     cli = ["-C", str(tmp_path)]
     config = project.config(FAST)
     store = FrameStore(project.store(config))
-    first, second = write_stubs(store, project.annotations, ["000000", "000002"])
+    first, second = write_stubs(store, project.annotations, ["000010", "000040"])
     annotate(first)
-    assert main([*cli, "run", "kitchen", "-j", "1", *FAST]) == 0
+    assert main([*cli, "run", "kitchen", "-j", "2", *FAST]) == 0
+    assert {"split", "propagate_projection", "superpixels", "poses_gt"} <= rules_run(capfd.readouterr().err)
     annotate(second)
-    before = snapshot(store.root)
-    capsys.readouterr()
+    before = snapshot(store.root), project.keyframe_record(config).read_text()
     assert main([*cli, "run", "kitchen", "-n", *FAST]) == 0
-    out = capsys.readouterr().out
-    assert "would import 1 annotated frames" in out and f"000002  {second}  (2 shapes: table, wall)" in out
+    out = capfd.readouterr().out
+    assert "would import 1 annotated frames" in out and f"000040  {second}  (2 shapes: table, wall)" in out
     assert str(first) not in out
     lines = out.splitlines()
     start = next(n for n, line in enumerate(lines) if "the workflow would run" in line)
     listed = {line.split()[0] for line in lines[start + 1 :] if line.startswith("  ")}
-    assert listed == {"split", "poses_gt", "superpixels", "propagate_projection"}  # not ingest: the store stays
-    assert snapshot(store.root) == before and FrameStore(store.root).keyframes == ["000000"]
-    import_annotations(project, config)
-    planned = planned_jobs(project, [project.propagated(config)], FAST)
-    assert {rule for rule, _ in planned} == listed  # Snakemake's own plan after the import
+    assert listed == {"split", "propagate_projection"}
+    assert (snapshot(store.root), project.keyframe_record(config).read_text()) == before
+    assert main([*cli, "run", "kitchen", "-j", "2", *FAST]) == 0
+    assert rules_run(capfd.readouterr().err) == listed  # Snakemake's own job list
+    assert FrameStore(store.root).keyframes == ["000010", "000040"]
 
 
-def test_an_import_into_a_store_the_workflow_wrote_makes_its_readers_rerun(redkitchen, tmp_path):
-    """Snakemake takes the time of a folder it wrote from its .snakemake_timestamp, so the import
-    renews that file, else the run would keep the labels of the old keyframes."""
-    project = ingested(redkitchen, tmp_path, 2)
+def test_a_deleted_labelme_file_removes_its_keyframe_and_renews_the_record(redkitchen, tmp_path):
+    project = ingested(redkitchen, tmp_path, 3)
     config = project.config()
     store = FrameStore(project.store(config))
-    stamp = store.root / ".snakemake_timestamp"
-    stamp.touch()
-    os.utime(stamp, (1e9, 1e9))  # as the workflow's ingest rule left it, long ago
-    annotate(write_stubs(store, project.annotations, ["000001"])[0])
+    files = write_stubs(store, project.annotations, ["000000", "000002"])
+    for path in files:
+        annotate(path)
     import_annotations(project, config)
-    assert stamp.stat().st_mtime >= (store.root / "labels" / "000001.png").stat().st_mtime
+    record = project.keyframe_record(config)
+    written = record.read_text()
+    assert list(json.loads(written)["keyframes"]) == ["000000", "000002"]
+    stamp = record.stat().st_mtime_ns
+    import_annotations(project, config)
+    assert record.stat().st_mtime_ns == stamp  # nothing changed: its readers stay up to date
+    files[1].unlink()
+    again = import_annotations(project, config)
+    assert again.keyframes == ["000000"] and not (store.root / "labels" / "000002.png").exists()
+    assert list(json.loads(record.read_text())["keyframes"]) == ["000000"]
 
 
 @pytest.mark.parametrize("broken", ["intrinsics", "depth file"])

@@ -4,8 +4,11 @@
 # all_targets() (at the end: what `snakemake all` builds) with values. The Snakefile includes this
 # file first; the rule files may come in any order (tests/test_workflow_includes.py).
 
+import os
+
 from labelprop.config.segnet import ScheduleConfig
 from labelprop.config.structured import structured
+from labelprop.labelme.annotation_folder import KEYFRAME_RECORD
 from labelprop.mapping.ablation import cell_name
 from labelprop.nets.train_predict import planned_runs, unique_models
 from labelprop.propagation.table2_runs import FLOOR_METHODS, PROJECTION_METHODS, default_runs
@@ -89,6 +92,14 @@ def store_dir(sequence):
 
 def seq_dir(sequence):
     return f"{RESULTS}/{DATASET}/{sequence}"
+
+
+def keyframe_record(sequence):
+    """Input of the jobs that read labels, where `labelprop run` keeps one for the sequence (its
+    keyframe ids and label digests, labelprop.labelme.annotation_folder): importing annotations
+    rewrites it and not the frame store's time, so they rerun and superpixels and poses do not."""
+    path = f"{seq_dir(sequence)}/{KEYFRAME_RECORD}"
+    return path if os.path.isfile(path) else []
 
 
 def split_file(sequence, ratio=None):

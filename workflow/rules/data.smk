@@ -24,6 +24,7 @@ rule ingest:
 rule split:
     input:
         store=lambda w: store_dir(w.sequence),
+        keyframes=lambda w: keyframe_record(w.sequence),
     output:
         split_file("{sequence}", "{ratio}"),
     params:

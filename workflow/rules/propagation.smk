@@ -32,6 +32,7 @@ def projection_superpixels(w):
 rule propagate_projection:
     input:
         store=lambda w: store_dir(w.sequence),
+        keyframes=lambda w: keyframe_record(w.sequence),
         split=lambda w: variant_split_file(w.sequence, w.variant),  # -kf<ratio> variants: that split
         poses=lambda w: poses_file(w.sequence, parse_variant(w.variant)["poses"]),
         superpixels=projection_superpixels,

@@ -7,6 +7,8 @@
     results/data/<dataset>/<name>/        the frame store, as the workflow's ingest rule writes it
     results/annotations/<name>/<id>.json  LabelMe files: suggested frames, then annotated ones; the
                                          one record of the annotations (every ingest reads them)
+    results/<dataset>/<name>/annotations.json  the keyframe record: keyframe ids and a digest of
+                                         each label map, the input of the jobs that read labels
     results/viewer/<name>/index.html      the review page
     results/export/<name>/                exports
 
@@ -23,6 +25,7 @@ from pathlib import Path
 from labelprop.config import compose_config
 from labelprop.datasets.synthetic.settings import check_synthetic_config
 from labelprop.errors import InputError
+from labelprop.labelme.annotation_folder import KEYFRAME_RECORD
 from labelprop.propagation.variant import projection_variant
 
 NAME = re.compile(r"^[A-Za-z0-9_-]+$")
@@ -95,6 +98,10 @@ class Project:
 
     def sequence_outputs(self, config: dict) -> Path:
         return self.workdir / config["results"] / config["dataset"]["name"] / self.name
+
+    def keyframe_record(self, config: dict) -> Path:
+        """What the workflow's label readers take as input (common.smk's keyframe_record)."""
+        return self.sequence_outputs(config) / KEYFRAME_RECORD
 
     def poses(self, config: dict) -> Path:
         return self.sequence_outputs(config) / "poses" / f"{config['poses']['method']}.txt"

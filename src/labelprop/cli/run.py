@@ -4,6 +4,8 @@ propagation for the sequence, and build the review page."""
 from __future__ import annotations
 
 import logging
+import os
+from contextlib import contextmanager
 from pathlib import Path
 
 from labelprop.classes import ClassSet
@@ -12,8 +14,13 @@ from labelprop.cli.project import Project
 from labelprop.cli.workflow import planned_jobs, run_workflow
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
-from labelprop.labelme import import_keyframes, read_labelme
-from labelprop.labelme.annotation_folder import annotated_files, changed_annotations
+from labelprop.labelme import drop_keyframes, import_keyframes, read_labelme
+from labelprop.labelme.annotation_folder import (
+    annotated_files,
+    changed_annotations,
+    removed_keyframes,
+    write_keyframe_record,
+)
 from labelprop.labelme.read import read_document, shape_labels, unknown_names_message, unknown_shapes
 
 log = logging.getLogger("labelprop")
@@ -66,17 +73,18 @@ def planned_imports(store: FrameStore, files, classes: ClassSet, margin_px: floa
     return planned
 
 
-def pending_annotations(project: Project, config: dict) -> tuple[FrameStore, list[Path], ClassSet]:
-    """The store, the LabelMe files to import into it (new or changed) and the class set, once
-    every annotation's class names are checked."""
+def pending_annotations(project: Project, config: dict) -> tuple[FrameStore, list[Path], list[str], ClassSet]:
+    """The store, the LabelMe files to import into it (new or changed), the keyframes whose file
+    was deleted and the class set, once every annotation's class names are checked."""
     classes = ClassSet.from_dict(config["classes"]["propagation"])
     check_class_names(annotated_files(project.annotations).values(), classes, config["dataset"]["unknown_names"])
     store = FrameStore(project.store(config))
-    return store, changed_annotations(store, project.annotations), classes
+    changed = changed_annotations(store, project.annotations)
+    return store, changed, removed_keyframes(store, project.annotations), classes
 
 
-def require_keyframes(project: Project, store: FrameStore, pending) -> None:
-    if not store.keyframes and not pending:
+def require_keyframes(project: Project, keyframes, pending) -> None:
+    if not keyframes and not pending:
         raise InputError(
             project.annotations,
             f"no annotated frame yet: run `labelprop suggest {project.name} --budget 5`, "
@@ -84,30 +92,49 @@ def require_keyframes(project: Project, store: FrameStore, pending) -> None:
         )
 
 
+@contextmanager
+def store_time_kept(root: Path):
+    """The store's time as Snakemake reads it (its .snakemake_timestamp, else the folder's own
+    time, which renaming sequence.json into place renews) is the same after the block as before."""
+    if (root / ".snakemake_timestamp").is_file():
+        yield  # the import writes inside the store, never that file
+        return
+    before = os.stat(root)
+    try:
+        yield
+    finally:
+        os.utime(root, ns=(before.st_atime_ns, before.st_mtime_ns))
+
+
 def import_annotations(project: Project, config: dict) -> FrameStore:
-    """The changed LabelMe files into the store now (the workflow's ingest reads them too, should
-    it write the store again)."""
-    store, changed, classes = pending_annotations(project, config)
+    """The changed LabelMe files into the store now, keyframes whose file was deleted out of it
+    (the workflow's ingest reads the files too, should it write the store again), then the keyframe
+    record. The store's own time stays as the workflow left it, so the jobs that read frames only
+    (superpixels, poses) do not rerun; the record is newer when the keyframes changed, so the jobs
+    that read labels do."""
+    store, changed, removed, classes = pending_annotations(project, config)
     source = project.source_link
     if source.is_symlink() and source.resolve().is_dir():
         link_source(project, source.resolve())  # a project ingested as one link: its ingest gets the annotations too
-    if changed:
-        # the names were checked above, so the import maps them without a second report
-        ids = import_keyframes(store.root, changed, classes, "ignore", config["dataset"]["polygon_margin_px"])
-        print(f"{store.name}: imported {len(ids)} annotated frames: {', '.join(ids)}")
-        stamp = store.root / ".snakemake_timestamp"
-        if stamp.is_file():
-            stamp.touch()  # a store the workflow wrote is as new as this file says: its readers must rerun
-        store = FrameStore(store.root)
-    require_keyframes(project, store, [])
+    with store_time_kept(store.root):
+        if changed:
+            # the names were checked above, so the import maps them without a second report
+            ids = import_keyframes(store.root, changed, classes, "ignore", config["dataset"]["polygon_margin_px"])
+            print(f"{store.name}: imported {len(ids)} annotated frames: {', '.join(ids)}")
+        if removed:
+            drop_keyframes(store.root, removed)
+            print(f"{store.name}: dropped {len(removed)} keyframes whose LabelMe file is gone: {', '.join(removed)}")
+    store = FrameStore(store.root)
+    require_keyframes(project, store.keyframes, [])
+    write_keyframe_record(store, project.keyframe_record(config))
     return store
 
 
 def dry_run(project: Project, config: dict, overrides) -> None:
     """What `run` would do, with nothing imported, run or written: the files it would import
     and the jobs that would run, planned against the store as the import would leave it."""
-    store, changed, classes = pending_annotations(project, config)
-    require_keyframes(project, store, changed)
+    store, changed, removed, classes = pending_annotations(project, config)
+    require_keyframes(project, [f for f in store.keyframes if f not in removed], changed)
     if changed:
         planned = planned_imports(store, changed, classes, config["dataset"]["polygon_margin_px"])
         print(f"{store.name}: would import {len(planned)} annotated frames (a dry run imports nothing):")
@@ -115,15 +142,19 @@ def dry_run(project: Project, config: dict, overrides) -> None:
             print(f"  {frame_id}  {path}  ({len(labels)} shapes: {', '.join(sorted(set(labels)))})")
     else:
         print(f"{store.name}: no new or changed annotation to import ({len(store.keyframes)} keyframes)")
-    jobs = planned_jobs(project, [project.propagated(config)], overrides, [store.root] if changed else [])
-    print_plan(project, store, jobs, bool(changed))
+    if removed:
+        print(f"{store.name}: would drop {len(removed)} keyframes whose LabelMe file is gone: {', '.join(removed)}")
+    # every job that reads labels reads the split too, so planning the splits as rerun plans them all
+    forced = ["split"] if changed or removed else []
+    jobs = planned_jobs(project, [project.propagated(config)], overrides, forced)
+    print_plan(project, store, jobs, bool(changed or removed))
 
 
 def print_plan(project: Project, store: FrameStore, jobs, imported: bool) -> None:
     if not jobs:
         print(f"{store.name}: no job to run, the propagated labels are up to date")
         return
-    why = " (they read the frame store, which the import rewrites)" if imported else ""
+    why = " (they read the keyframes, which the import changes)" if imported else ""
     print(f"{store.name}: the workflow would run {len(jobs)} jobs{why}:")
     width = max(len(rule) for rule, _ in jobs)
     for rule, outputs in jobs:

@@ -56,16 +56,15 @@ def run_workflow(project: Project, targets, overrides=(), cores: int = 2, extra=
         raise workflow_stopped(project)
 
 
-def planned_jobs(project: Project, targets, overrides=(), rewritten=()) -> list[tuple[str, list[str]]]:
+def planned_jobs(project: Project, targets, overrides=(), forced=()) -> list[tuple[str, list[str]]]:
     """(rule, outputs) of every job that building `targets` would run, from Snakemake's summary of
     the DAG (nothing is run or written); a job's outputs are consecutive rows of its rule that
     share its log (a job that never ran has none: its rule's consecutive rows).
 
-    `rewritten` are outputs of the workflow that the command itself rewrites before it runs the
-    workflow (the frame store, when annotations are imported): they are planned as just changed,
-    so every job that reads them is listed and the rule that makes them is not (it does not run)."""
-    rewritten = [os.path.relpath(p, project.workdir) for p in rewritten]
-    extra = ["--summary", *(["--forcerun", *rewritten] if rewritten else [])]
+    `forced` are rules whose jobs are planned as rerun, with every job downstream of them: those
+    that read an input the command itself changes before it runs the workflow (the keyframe
+    record, when annotations are imported), which Snakemake cannot see changed yet."""
+    extra = ["--summary", *(["--forcerun", *forced] if forced else [])]
     result = subprocess.run(snakemake_command(project, targets, overrides, 1, extra), capture_output=True, text=True)
     if result.returncode != 0:
         print(result.stdout + result.stderr, file=sys.stderr, end="")
@@ -74,7 +73,7 @@ def planned_jobs(project: Project, targets, overrides=(), rewritten=()) -> list[
     header = next((n for n, line in enumerate(lines) if line.startswith("output_file\t")), len(lines))
     jobs, last = [], None
     for row in (line.split("\t") for line in lines[header + 1 :]):
-        if len(row) != 6 or row[5] != "update pending" or row[0] in rewritten:
+        if len(row) != 6 or row[5] != "update pending":
             last = None
             continue
         output, _, rule, log = row[:4]

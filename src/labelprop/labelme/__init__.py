@@ -6,14 +6,22 @@
 - `polygons`: LabelMe shapes (polygons, rectangles) rasterised into a label map, shared by the
   readers of datasets whose annotations are LabelMe polygons (SUN3D, NYU's raw names).
 - `annotation_folder`: the folder of LabelMe files a user annotates (`labelprop suggest` writes
-  empty ones; a file with shapes is an annotation).
+  empty ones; a file with shapes is an annotation), and the keyframe record the workflow's label
+  readers take as input.
 - `exchange`: export a propagation output as one JSON per frame; import (corrected) JSON files
-  into a frame store as annotated keyframes.
+  into a frame store as annotated keyframes, or drop the keyframes whose file was deleted.
 CLI: `python -m labelprop.labelme export|import ...`.
 """
 
-from labelprop.labelme.exchange import export_propagated, import_keyframes
+from labelprop.labelme.exchange import drop_keyframes, export_propagated, import_keyframes
 from labelprop.labelme.read import labelme_document, read_labelme
 from labelprop.labelme.trace import trace_shapes
 
-__all__ = ["export_propagated", "import_keyframes", "labelme_document", "read_labelme", "trace_shapes"]
+__all__ = [
+    "drop_keyframes",
+    "export_propagated",
+    "import_keyframes",
+    "labelme_document",
+    "read_labelme",
+    "trace_shapes",
+]

@@ -2,10 +2,16 @@
 
 Suggested frames get an empty LabelMe document whose imagePath points at the store's colour
 image, so `labelme <folder>` opens them ready to draw. A file with at least one shape is an
-annotation; files already there are never overwritten (annotations are kept)."""
+annotation; files already there are never overwritten (annotations are kept).
+
+The keyframe record (KEYFRAME_RECORD, beside the sequence's workflow outputs) is what the jobs that
+read labels take as input instead of the whole frame store: it changes exactly when the keyframes
+or their label maps do, so a new, changed or deleted annotation reruns those jobs and never the
+ones that read frames only (superpixels, poses)."""
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 from pathlib import Path
@@ -56,3 +62,31 @@ def changed_annotations(store: FrameStore, folder: Path) -> list[Path]:
         if frame_id not in store.keyframes or not label.is_file() or path.stat().st_mtime > label.stat().st_mtime:
             changed.append(path)
     return changed
+
+
+KEYFRAME_RECORD = "annotations.json"
+
+
+def removed_keyframes(store: FrameStore, folder: Path) -> list[str]:
+    """Keyframes whose LabelMe file is gone (or has no shape left): the folder is the one record
+    of a project's annotations, so they stop being keyframes."""
+    drawn = annotated_files(folder)
+    return [f for f in store.keyframes if f not in drawn]
+
+
+def keyframe_record(store: FrameStore) -> str:
+    """The keyframe ids and a digest of each label map, as JSON text."""
+    labels = store.root / "labels"
+    digests = {f: hashlib.sha256((labels / f"{f}.png").read_bytes()).hexdigest() for f in store.keyframes}
+    return json.dumps({"sequence": store.name, "keyframes": digests}, indent=1) + "\n"
+
+
+def write_keyframe_record(store: FrameStore, path: Path) -> bool:
+    """Write the record where its content differs (only then do its readers rerun); True if written."""
+    path = Path(path)
+    text = keyframe_record(store)
+    if path.is_file() and path.read_text() == text:
+        return False
+    path.parent.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(path, text)
+    return True

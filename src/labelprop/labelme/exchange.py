@@ -116,3 +116,19 @@ def import_keyframes(
     meta.keyframes = [f for f in meta.frame_ids if f in wanted]
     atomic_write_text(store.root / "sequence.json", meta.to_json())
     return [f for f in meta.frame_ids if f in imported]
+
+
+def drop_keyframes(store_root: str | Path, frame_ids: Iterable[str]) -> list[str]:
+    """Make these frames plain frames again (their LabelMe files were deleted): label maps removed,
+    sequence.json's keyframes without them. Returns the frame ids dropped."""
+    store = FrameStore(store_root)
+    dropped = [f for f in store.keyframes if f in set(frame_ids)]
+    if not dropped:
+        return []
+    meta = store.meta
+    meta.keyframes = [f for f in meta.keyframes if f not in dropped]
+    meta.evaluation_only = [f for f in meta.evaluation_only if f not in dropped]
+    atomic_write_text(store.root / "sequence.json", meta.to_json())
+    for frame_id in dropped:
+        (store.root / "labels" / f"{frame_id}.png").unlink(missing_ok=True)
+    return dropped
