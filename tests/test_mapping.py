@@ -223,7 +223,9 @@ def test_table3_carries_floor_oracle_ceiling_interval_and_the_claim():
     assert average["ceiling_oracle"] == pytest.approx(95.0) and average["gain"] == pytest.approx(10.0)
     assert average["ours_ci_low"] < average["ours"] < average["ours_ci_high"]
     assert average["gain_ci_low"] == pytest.approx(10.0) and average["gain_ci_high"] == pytest.approx(10.0)  # one gain
-    assert "ours beats the baseline: +10.0 points" in claim(frame) and "**holds**" in claim(frame)
+    # the same +10 on each of 3 scenes has no spread to test against: undecided, not holds
+    assert "ours beats the baseline: +10.0 points" in claim(frame) and "**undecided**" in claim(frame)
+    assert "no p-value" in claim(frame)
 
 
 def test_table3_average_row():

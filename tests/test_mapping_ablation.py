@@ -192,3 +192,13 @@ def test_each_row_has_a_mean_and_its_interval_over_the_scenes():
     half = 4.302652729911275 * 10.0 / np.sqrt(3)  # t(0.975, 2) * sd / sqrt(n)
     assert (row.ci_low, row.ci_high) == pytest.approx((60.0 - half, 60.0 + half))
     assert table.iloc[0].ci_low == table.iloc[0].ci_high == pytest.approx(60.0)  # the floor: the same on every scene
+
+
+def test_the_reading_names_what_holds_the_maps_back_from_the_ceilings():
+    from labelprop.evaluation.mapping_ablation import limiting_part
+
+    # scores lose 97.5 - 77.5 = 20 points, segments 2.5: the scores hold the maps back
+    assert limiting_part(77.5, 97.5) == ": the segments are not what holds the maps back; the classifier's scores are."
+    # scores lose 2, segments 20: the segments do
+    assert limiting_part(78.0, 80.0) == ": the classifier's scores are not what holds the maps back; the segments are."
+    assert limiting_part(78.0, float("nan")) == "."

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from labelprop.config.segnet import ScheduleConfig
-from labelprop.evaluation.paired import claim_verdict, paired_t
+from labelprop.evaluation.paired import claim_verdict, p_text, paired_t
 from labelprop.evaluation.table3 import (
     CEILING,
     FLOOR,
@@ -47,8 +47,12 @@ def test_paired_t_verdicts_and_degenerate_cases():
         and worse["p_value"] < 0.05
         and claim_verdict(worse["mean_gain"], worse["p_value"]) == "does not hold"
     )
+    # equal gains have no spread: with few seeds they decide nothing, from five on they hold
     same = paired_t([3, 3, 3], [1, 1, 1])
-    assert same["p_value"] == 0.0 and same["ci_low"] == same["ci_high"] == 2.0
+    assert math.isnan(same["p_value"]) and same["ci_low"] == same["ci_high"] == 2.0
+    assert claim_verdict(same["mean_gain"], same["p_value"]) == "undecided"
+    assert paired_t([3] * 5, [1] * 5)["p_value"] == 0.0
+    assert p_text(same["p_value"]).startswith("no p-value") and p_text(0.0356) == "p = 0.036"
     assert paired_t([1, 2], [1, 2])["p_value"] == 1.0
     one = paired_t([1.0], [0.0])
     assert (
@@ -80,13 +84,13 @@ def test_planned_runs_share_the_models_both_schedules_train_alike():
 
 
 def example_runs():
-    """GT+Prop-large gains 10, -4, 12 global and 2, 2, 2 IoU under the paper's schedule; under
+    """GT+Prop-large gains 10, -4, 12 global and 2, 2.5, 2 IoU under the paper's schedule; under
     the equal budget its IoU gains are 0, 1, -1."""
     scores = {}
     for seed, (g, i) in enumerate(((0.60, 0.30), (0.64, 0.30), (0.62, 0.33))):
         scores[("gt", 40, seed)] = _scores(g, i)
         scores[("prop-small", 40, seed)] = _scores(0.6, 0.3)
-    for seed, (g, i) in enumerate(((0.70, 0.32), (0.60, 0.32), (0.74, 0.35))):
+    for seed, (g, i) in enumerate(((0.70, 0.32), (0.60, 0.325), (0.74, 0.35))):
         scores[("gt+prop-large", 50, seed)] = _scores(g, i)
     for seed, (g, i) in enumerate(((0.61, 0.30), (0.64, 0.31), (0.62, 0.32))):
         scores[("gt+prop-large", 40, seed)] = _scores(g, i)
@@ -108,7 +112,7 @@ def test_table3_puts_both_schedules_and_the_paper_beside_ours():
     assert table.loc[0, "global"] == pytest.approx(62.0) and table.loc[0, "global_std"] == pytest.approx(2.0)
     assert table.loc[1, "per_class_std"] == pytest.approx(0.0)
     assert list(table.iterations) == [40, 40, 50] and list(table.equal_iterations) == [40, 40, 40]
-    assert table.loc[2, "equal_iou"] == pytest.approx(31.0) and table.loc[2, "iou"] == pytest.approx(33.0)
+    assert table.loc[2, "equal_iou"] == pytest.approx(31.0) and table.loc[2, "iou"] == pytest.approx(33.5 - 1 / 3)
     assert table.loc[2, "images_per_gt"] == pytest.approx(9.0) and table.loc[2, "paper_images_per_gt"] == pytest.approx(
         2687 / 199
     )
@@ -118,10 +122,10 @@ def test_table3_puts_both_schedules_and_the_paper_beside_ours():
         and table.loc[2, "paper_images"] == 2687
     )
     gain = gain_over_gt(table, runs)
-    assert gain["global"] == pytest.approx(6.0) and gain["iou"] == pytest.approx(2.0)
+    assert gain["global"] == pytest.approx(6.0) and gain["iou"] == pytest.approx(6.5 / 3)
     assert gain["paired_global"] == pytest.approx([10.0, -4.0, 12.0]) and gain["wins_global"] == 2
     assert (
-        gain["paired_iou"] == pytest.approx([2.0, 2.0, 2.0]) and gain["wins_iou"] == 3 and gain["wins_per_class"] == 0
+        gain["paired_iou"] == pytest.approx([2.0, 2.5, 2.0]) and gain["wins_iou"] == 3 and gain["wins_per_class"] == 0
     )
     assert gain["paper_global"] == pytest.approx(5.7) and gain["paper_iou"] == pytest.approx(5.3)
 
@@ -132,7 +136,9 @@ def test_claim_tests_pair_seeds_within_each_schedule():
     assert len(tests) == 2 * 1 * 3
     paper_iou = tests.loc[("paper", "GT+Prop-large beats GT", "iou")]
     assert (
-        paper_iou["mean_gain"] == pytest.approx(2.0) and paper_iou["p_value"] == 0.0 and paper_iou["verdict"] == "holds"
+        paper_iou["mean_gain"] == pytest.approx(6.5 / 3)
+        and paper_iou["p_value"] < 0.05
+        and paper_iou["verdict"] == "holds"
     )
     assert paper_iou["paper_gain"] == pytest.approx(41.7 - 36.4) and paper_iou["seeds"] == 3
     equal_iou = tests.loc[("equal", "GT+Prop-large beats GT", "iou")]
@@ -175,7 +181,7 @@ def test_reading_states_every_claim_with_its_verdict():
     assert "3 seeds (0, 1, 2" in text and "| GT+Prop-large | 90 (9.0x) | 2687 (13.5x) | 50 |" in text
     assert "GT+Prop-large beats GT (paper 1's schedule, 3 seeds): global +6.0" in text
     assert (
-        "mean IoU +2.0 [+2.0, +2.0], p = 0.000" in text
+        "mean IoU +2.2 [+1.4, +2.9], p = 0.006" in text
         and "**holds**" not in text.split("equal budget, 3 seeds")[1].split("\n")[0]
     )
 

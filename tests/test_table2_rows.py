@@ -254,3 +254,12 @@ def test_without_dense_ground_truth_the_oracle_and_the_error_breakdown_use_the_e
     # the oracle scored as a method: every pixel it gets wrong is a superpixel boundary error
     assert len(rows) == len(evaluate) and all(r["wrong"] == r["superpixel boundary"] > 0 for r in rows)
     assert sequence_error_rows({"real": store}, {"real": split}, runs, ["projection"], 1, "dense") == []
+
+
+def test_a_claims_verdicts_on_two_metrics_read_as_one_phrase():
+    from labelprop.evaluation.table2_reading import combined_verdict
+
+    assert combined_verdict({"global": "holds", "IoU": "holds"}) == "holds"
+    assert combined_verdict({"global": "holds", "IoU": "undecided"}) == "holds for one metric only"
+    assert combined_verdict({"global": "undecided", "IoU": "does not hold"}) == "does not hold for one metric only"
+    assert combined_verdict({"global": "holds", "IoU": "does not hold"}) == "holds for global, does not hold for IoU"

@@ -86,3 +86,10 @@ def test_projection_gain_interval_and_verdict(tmp_path):
     assert gain["gain"] == pytest.approx(7.0) and gain["sequences"] == 4
     assert 2.0 <= gain["low"] < 7.0 < gain["high"] <= 11.0 and gain["verdict"] == "holds"
     assert projection_gain(path) == gain  # seeded: the same interval every run
+
+
+def test_the_papers_gain_is_computed_from_its_table():
+    from labelprop.studies.world_comparison import paper_projection_gain
+
+    assert f"{paper_projection_gain():+.1f}" == "+2.2"  # 96.1 - 93.9, paper 1's Table II means
+    assert paper_projection_gain("mean_iou") == pytest.approx(66.2 - 52.7)

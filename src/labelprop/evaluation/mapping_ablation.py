@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, paired_t
+from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, p_text, paired_t
 from labelprop.mapping.ablation import PAPER_BASELINE, PAPER_OURS, cell_name
 from labelprop.mapping.labelling import FUSIONS
 
@@ -134,6 +134,17 @@ def _signed(value: float) -> str:
     return f"{value:+.1f}"
 
 
+def limiting_part(best_cell: float, best_ceiling: float) -> str:
+    """What holds the maps back, read off the ceilings: given each segment its true class, the
+    maps reach `best_ceiling`, so the classifier's scores cost best_ceiling - best_cell points and
+    the segments themselves 100 - best_ceiling; the larger loss is named."""
+    if not (np.isfinite(best_cell) and np.isfinite(best_ceiling)):
+        return "."
+    if best_ceiling - best_cell > 100.0 - best_ceiling:
+        return ": the segments are not what holds the maps back; the classifier's scores are."
+    return ": the classifier's scores are not what holds the maps back; the segments are."
+
+
 def reading(table: pd.DataFrame, tests: pd.DataFrame, scenes: list[str]) -> str:
     """Markdown paragraph and list stating which of paper 2's claims the ablation supports."""
 
@@ -157,7 +168,7 @@ def reading(table: pd.DataFrame, tests: pd.DataFrame, scenes: list[str]) -> str:
         "and the best cell "
         f"({best.segments}, {best.scores} scores, {best.fusion}) {best['mean']:.1f} %. The segment oracles reach "
         + ", ".join(f"{r['mean']:.1f} % ({r.segments})" for _, r in ceilings.iterrows())
-        + ": the segments are not what holds the maps back; the classifier's scores are."
+        + limiting_part(best["mean"], ceilings["mean"].max())
         + (
             " Without carried segments the consistent segmentation is the per-frame one with its ids renamed: with SVM "
             "scores its cells equal the independent ones on every scene, so all it adds is semantic transfer."
@@ -177,6 +188,6 @@ def claim_lines(tests: pd.DataFrame) -> list[str]:
     """One line per claim: the mean gain over the scenes, its interval, p and the verdict."""
     return [
         f"- {t.claim}: {_signed(t.mean_gain)} points [{_signed(t.ci_low)}, {_signed(t.ci_high)}], "
-        f"p = {t.p_value:.2g}: **{t.verdict}**."
+        f"{p_text(t.p_value, '.2g')}: **{t.verdict}**."
         for _, t in tests.iterrows()
     ]

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from labelprop.evaluation.mapping_ablation import floor_accuracies
-from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, paired_t
+from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, p_text, paired_t
 from labelprop.paper_numbers import PAPER2_TABLE3, PAPER2_TABLE3_AVERAGE
 
 INTERVALS = ("floor", "baseline", "ours", "gain", "ceiling_oracle")
@@ -70,6 +70,6 @@ def claim(table: pd.DataFrame) -> str:
     test = paired_t(scenes["ours"].to_numpy(), scenes["baseline"].to_numpy())
     return (
         f"Paper 2's claim, ours beats the baseline: {test['mean_gain']:+.1f} points "
-        f"[{test['ci_low']:+.1f}, {test['ci_high']:+.1f}] over {test['n']} scenes, p = {test['p_value']:.2g} "
+        f"[{test['ci_low']:+.1f}, {test['ci_high']:+.1f}] over {test['n']} scenes, {p_text(test['p_value'], '.2g')} "
         f"({TEST_NAME}): **{claim_verdict(test['mean_gain'], test['p_value'])}**."
     )

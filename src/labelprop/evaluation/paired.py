@@ -14,13 +14,17 @@ from scipy import stats
 
 LEVEL = 0.95
 ALPHA = 1.0 - LEVEL
+# Gains that are all equal have no spread to test against; with fewer units than this, equal
+# gains say more about how coarse the measurement is than about an effect, so they decide nothing.
+MIN_UNITS_WITHOUT_SPREAD = 5
 TEST_NAME = "paired t-test (two-sided)"
 
 
 def paired_t(better: np.ndarray, worse: np.ndarray) -> dict:
     """Gains better - worse, paired by position: n, mean gain, the t-distribution's 95 % interval
     of the mean, t and the two-sided p-value (NaN with fewer than 2 pairs). Gains that are all
-    equal have no spread: p is 0 when they are not zero, 1 when they are."""
+    equal have no spread: p is 1 when they are zero; when they are not, p is 0 from
+    MIN_UNITS_WITHOUT_SPREAD pairs on and NaN (undecided) below."""
     gains = np.asarray(better, dtype=np.float64) - np.asarray(worse, dtype=np.float64)
     gains = gains[np.isfinite(gains)]
     n = len(gains)
@@ -35,7 +39,7 @@ def paired_t(better: np.ndarray, worse: np.ndarray) -> dict:
             "ci_low": mean,
             "ci_high": mean,
             "t": float("nan") if mean == 0 else float(np.sign(mean) * np.inf),
-            "p_value": 1.0 if mean == 0 else 0.0,
+            "p_value": 1.0 if mean == 0 else (0.0 if n >= MIN_UNITS_WITHOUT_SPREAD else float("nan")),
         }
     se = sd / np.sqrt(n)
     half = float(stats.t.ppf(1.0 - ALPHA / 2, n - 1)) * se
@@ -50,6 +54,14 @@ def mean_interval(values) -> tuple[float, float, float]:
     values = np.asarray(values, dtype=np.float64)
     interval = paired_t(values, np.zeros_like(values))
     return float(values.mean()), interval["ci_low"], interval["ci_high"]
+
+
+def p_text(p_value: float, spec: str = ".3f") -> str:
+    """'p = 0.355' for a tested gain; a gain without a p-value (fewer than 2 units, or equal gains
+    on too few) says so instead of printing nan."""
+    if np.isfinite(p_value):
+        return f"p = {p_value:{spec}}"
+    return "no p-value (too few units, or equal gains on too few to test)"
 
 
 def claim_verdict(mean_gain: float, p_value: float) -> str:

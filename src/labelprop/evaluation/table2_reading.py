@@ -38,6 +38,22 @@ def mean_rows_markdown(table: pd.DataFrame, protocol: str) -> list[str]:
     return lines
 
 
+METRIC_NAMES = (("global", "global"), ("mean_iou", "IoU"))
+
+
+def combined_verdict(verdicts: dict[str, str]) -> str:
+    """One word for a claim tested on two metrics: theirs when they agree; "holds for one metric
+    only" when one holds and the other cannot tell; otherwise each metric's verdict by name."""
+    words = set(verdicts.values())
+    if len(words) == 1:
+        return words.pop()
+    if words == {"holds", "undecided"}:
+        return "holds for one metric only"
+    if words == {"does not hold", "undecided"}:
+        return "does not hold for one metric only"
+    return ", ".join(f"{word} for {name}" for name, word in verdicts.items())
+
+
 def claim_lines(differences: pd.DataFrame, protocol: str) -> list[str]:
     means = differences[(differences["protocol"] == protocol) & (differences["sequence"] == "mean")]
     lines = []
@@ -51,8 +67,7 @@ def claim_lines(differences: pd.DataFrame, protocol: str) -> list[str]:
             for metric, name in (("global", "global"), ("mean_iou", "IoU"))
             if metric in rows.index
         ]
-        verdicts = {rows.loc[m, "verdict"] for m in ("global", "mean_iou") if m in rows.index}
-        verdict = verdicts.pop() if len(verdicts) == 1 else "holds for one metric only"
+        verdict = combined_verdict({name: rows.loc[m, "verdict"] for m, name in METRIC_NAMES if m in rows.index})
         lines.append(f"- {claim}: {'; '.join(parts)} points: **{verdict}**.")
     return lines
 

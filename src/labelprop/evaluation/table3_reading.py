@@ -9,7 +9,7 @@ from __future__ import annotations
 import pandas as pd
 
 from labelprop.config.segnet import ScheduleConfig
-from labelprop.evaluation.paired import TEST_NAME
+from labelprop.evaluation.paired import TEST_NAME, p_text
 from labelprop.evaluation.table3 import CEILING, CLAIMS, FLOOR, METRIC_NAMES, METRICS
 
 SCHEDULE_TITLES = {"paper": "paper 1's schedule", "equal": "equal budget"}
@@ -51,7 +51,7 @@ def table_lines(table: pd.DataFrame) -> list[str]:
 
 
 def _gain(row) -> str:
-    return f"{row['mean_gain']:+.1f} [{row['ci_low']:+.1f}, {row['ci_high']:+.1f}], p = {row['p_value']:.3f}"
+    return f"{row['mean_gain']:+.1f} [{row['ci_low']:+.1f}, {row['ci_high']:+.1f}], {p_text(row['p_value'])}"
 
 
 def claim_lines(tests: pd.DataFrame) -> list[str]:

@@ -15,6 +15,7 @@ from pathlib import Path
 import pandas as pd
 
 from labelprop.bootstrap import mean_interval, verdict
+from labelprop.paper_numbers import PAPER1_TABLE2_MEAN
 from labelprop.reporting.docs_block import emit_section
 
 METRICS = ("global", "average_per_class", "mean_iou")
@@ -80,6 +81,11 @@ def projection_gain(path: Path, protocol: str = "keyframes") -> dict:
     }
 
 
+def paper_projection_gain(metric: str = "global") -> float:
+    """Paper 1's Table II mean: projection minus optical flow, in points."""
+    return PAPER1_TABLE2_MEAN["projection"][metric] - PAPER1_TABLE2_MEAN["optical_flow"][metric]
+
+
 def claim_line(world: str, gain: dict) -> str:
     return (
         f"- {world}: projection - optical flow = {gain['gain']:+.1f} points global, 95 % bootstrap interval over "
@@ -105,8 +111,8 @@ def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
         "",
         frame.to_markdown(index=False, floatfmt=".4g"),
         "",
-        "Paper 1's claim, projection beats the optical-flow baseline (paper: +2.2 points global on SUN3D), on the "
-        "keyframe protocol:",
+        "Paper 1's claim, projection beats the optical-flow baseline (paper: "
+        f"{paper_projection_gain():+.1f} points global on SUN3D), on the keyframe protocol:",
         "",
         claim_line("clean world", projection_gain(clean_path)),
         claim_line("realistic scenes", projection_gain(realistic_path)),
