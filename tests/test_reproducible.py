@@ -218,6 +218,7 @@ def test_overrides_must_be_a_list_of_strings(tmp_path, value):
 def test_summary_holds_every_tables_headline_and_its_provenance(smoke_run):
     results = smoke_run / "results"
     summary = (results / "summary.md").read_text()
+    assert "\n- machine: " in summary and "\n- libraries: numpy " in summary  # where the numbers came from
     tables = sorted(p for p in (results / "tables").glob("*.csv") if p.with_suffix(".md").exists())
     assert len(tables) >= 5
     for csv_path in tables:

@@ -4,6 +4,7 @@ from pathlib import Path
 
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
+from labelprop.reporting.machine import machine_description
 from labelprop.reporting.summary import git_state, summary_markdown
 
 with log_to(snakemake.log[0]) as log:
@@ -18,6 +19,7 @@ with log_to(snakemake.log[0]) as log:
         snakemake.params.threads,
         git,
         list(snakemake.params.sequences),
+        machine_description(),
     )
     atomic_write_text(snakemake.output[0], text)
     log.info("%d tables summarised; commit %s, dirty %s", len(snakemake.input.csv), git["commit"], git["dirty"])
