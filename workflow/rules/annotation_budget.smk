@@ -7,6 +7,9 @@
 from labelprop.propagation.config_groups import method_groups
 from labelprop.propagation.variant import parse_variant
 
+BUDGET_STRATEGIES = ("uniform", "suggested")  # the ways to choose keyframes
+BUDGET_KEYFRAMES = (1, 2, 3, 4, 5, 6, 8)  # annotated keyframes per sequence (the paper experiment has 4)
+
 wildcard_constraints:
     strategy="|".join(BUDGET_STRATEGIES),
 

@@ -5,15 +5,14 @@ from labelprop.propagation.config_groups import method_groups
 from labelprop.propagation.variant import parse_variant
 
 
-def calibrated_methods():
-    """Table II's methods whose held-out labels cost one frame each (labelprop.calibration.runners)."""
-    return [m for m in TABLE2_ROWS if m in (*FLOOR_METHODS, *PROJECTION_METHODS)]
+# Table II's methods whose held-out labels cost one frame each (labelprop.calibration.runners)
+CALIBRATED_METHODS = [m for m in TABLE2_ROWS if m in (*FLOOR_METHODS, *PROJECTION_METHODS)]
 
 
 def calibration_methods():
     """method -> its Table II variant and the config groups its propagation rule gets (None: a floor)."""
     methods = {}
-    for method in calibrated_methods():
+    for method in CALIBRATED_METHODS:
         variant = TABLE2_ROWS[method]
         groups = method_groups(CFG, method, parse_variant(variant)) if method in PROJECTION_METHODS else None
         methods[method] = {"variant": variant, "groups": groups}
@@ -49,16 +48,16 @@ rule calibration_table:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
         holdout=calibration_files()["holdout"],
-        runs=table2_inputs([(m, TABLE2_ROWS[m]) for m in calibrated_methods()]),
+        runs=table2_inputs([(m, TABLE2_ROWS[m]) for m in CALIBRATED_METHODS]),
     output:
         table=calibration_files()["table"],
         maps=calibration_files()["maps"],
         figure=report(calibration_files()["figure"], caption="../report/confidence_calibration.rst",
                       category="Paper 1: label propagation", subcategory="Confidence calibration"),
     params:
-        methods={m: TABLE2_ROWS[m] for m in calibrated_methods()},
+        methods={m: TABLE2_ROWS[m] for m in CALIBRATED_METHODS},
         sequences=PROP_SEQUENCES,
-        runs=table2_params([(m, TABLE2_ROWS[m]) for m in calibrated_methods()]),
+        runs=table2_params([(m, TABLE2_ROWS[m]) for m in CALIBRATED_METHODS]),
     log:
         log_file("calibration", "table"),
     benchmark:

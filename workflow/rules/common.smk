@@ -10,7 +10,7 @@ from labelprop.config.segnet import ScheduleConfig
 from labelprop.config.structured import structured
 from labelprop.labelme.annotation_folder import KEYFRAME_RECORD
 from labelprop.mapping.ablation import cell_name
-from labelprop.nets.train_predict import planned_runs, unique_models
+from labelprop.nets.train_predict import planned_runs
 from labelprop.propagation.table2_runs import FLOOR_METHODS, PROJECTION_METHODS, default_runs
 from labelprop.propagation.variant import spell_float
 from labelprop.studies.robustness import METHODS as ROBUSTNESS_METHODS, robustness_points
@@ -44,8 +44,6 @@ ROBUSTNESS_POINTS = robustness_points(
     {m: TABLE2_ROWS[m] for m in ROBUSTNESS_METHODS}, EXPERIMENT["robustness"], CFG["split"]["ratio"]
 )
 REALISM_SEQUENCES = list(ALL_PROP_SPECS)  # the sensor-realism table: every sequence rendered
-BUDGET_STRATEGIES = ("uniform", "suggested")  # the annotation budget's ways to choose keyframes
-BUDGET_KEYFRAMES = (1, 2, 3, 4, 5, 6, 8)  # annotated keyframes per sequence (the paper experiment has 4)
 
 # SegNet (paper 1, Table III): sequences 1-4 train, 5-8 test; the schedule's cells (schedule, set,
 # iterations, seed) and the models they need, (set, iterations, seed), each trained once. A model's
@@ -58,10 +56,6 @@ SEGNET_SCHEDULE = structured(ScheduleConfig, CFG["segnet"]["schedule"], "segnet.
 TRAINSET_NAMES = list(SEGNET_SCHEDULE.trainsets)
 SEGNET_SEEDS = list(dict.fromkeys(int(s) for s in SEGNET_SCHEDULE.seeds))
 SEGNET_RUNS = planned_runs(SEGNET_SCHEDULE)
-SEGNET_MODELS = unique_models(SEGNET_RUNS)
-# Fig. 6's models: GT, GT+Prop-small and GT+Prop-large under the paper's schedule, first seed
-SEGNET_FIGURE_MODELS = [(r["trainset"], r["iterations"], r["seed"]) for r in SEGNET_RUNS
-                        if r["schedule"] == "paper" and r["seed"] == SEGNET_SEEDS[0] and r["trainset"] in ("gt", "gt+prop-small", "gt+prop-large")]
 
 # Paper 2: under its NYU protocol one SVM from NYU v2's labelled training images labels every
 # scene. The ablation of Table 3 runs when the experiment asks for it and has scenes.
@@ -468,30 +462,34 @@ def stage_targets():
     if PROP_SEQUENCES:
         targets += [fig5_file()]
         targets += table1_files()
-        targets += table2_files()["table"] + table2_files()["errors"]
+        table2 = table2_files()
+        targets += table2["table"] + table2["errors"]
     if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES and SEGNET_SEEDS:
         targets += table3_files()["table"] + [segnet_figure_file()]
+    mapping = mapping_tables()
     if MAP_SEQUENCES:
-        targets += mapping_tables()["table2"] + mapping_tables()["table3"] + mapping_tables()["frames"]
+        targets += mapping["table2"] + mapping["table3"] + mapping["frames"]
     targets += [map_files(s)["ply"] for s in MAP_SEQUENCES]
     targets += [map_figure_file(s) for s in MAP_SEQUENCES]
     if MAP_SEQUENCES:
-        targets += mapping_tables()["table1"]
+        targets += mapping["table1"]
         if CFG["experiment"]["level_curve"]:
             targets += list(level_curve_files().values())
     targets += [segmentation_figure_file(s) for s in MAP_SEQUENCES]
     if MAPPING_ABLATION:
         ablation = ablation_table_files()
         targets += [ablation["csv"], ablation["md"], ablation["reading"]]  # the tests CSV comes with them, without a report page
-    targets += [f for p in SWEPT for f in [sweep_files(p)["csv"], sweep_files(p)["figure"]]]
+    targets += [f for sweep in map(sweep_files, SWEPT) for f in (sweep["csv"], sweep["figure"])]
     if ROBUSTNESS_POINTS and PROP_SEQUENCES:
         targets += list(robustness_files().values())
     if DATASET == "synthetic" and REALISM_SEQUENCES:  # a mapping-only experiment has no sequences to compare
         targets += list(realism_files().values())
     if PROP_SEQUENCES:
-        targets += calibration_files()["table"] + [calibration_files()["figure"]]
+        calibration = calibration_files()
+        targets += calibration["table"] + [calibration["figure"]]
     if EXPERIMENT["name"] == "annotation_budget" and PROP_SEQUENCES:
-        targets += budget_files()["table"] + [budget_files()["figure"]]
+        budget = budget_files()
+        targets += budget["table"] + [budget["figure"]]
     targets += [frames_figure_file(s) for s in SEQUENCES]
     targets += [viewer_page(s) for s in PROP_SEQUENCES]
     return targets

@@ -22,9 +22,7 @@ def evidence_inputs(w):
     return inputs
 
 
-def cell_wildcards():
-    """The values each wildcard of an ablation cell takes."""
-    return {"segments": "|".join(SEGMENTS), "scores": "|".join(SCORES), "fusion": "|".join(FUSIONS)}
+CELL_WILDCARDS = {"segments": "|".join(SEGMENTS), "scores": "|".join(SCORES), "fusion": "|".join(FUSIONS)}
 
 
 rule mapping_features_segmentation:
@@ -79,8 +77,8 @@ rule mapping_evidence:
     output:
         ablation_evidence_file(),
     wildcard_constraints:
-        segments=cell_wildcards()["segments"],
-        scores=cell_wildcards()["scores"],
+        segments=CELL_WILDCARDS["segments"],
+        scores=CELL_WILDCARDS["scores"],
     params:
         # the logs' floor alone: the rest of mapping.crf is the cells' (mapping_cell)
         probability_floor=stage_params("mapping")["crf"]["probability_floor"],
@@ -103,7 +101,7 @@ rule mapping_cell:
     output:
         ablation_cell_file(),
     wildcard_constraints:
-        **cell_wildcards(),
+        **CELL_WILDCARDS,
     params:
         crf=lambda w: stage_params("mapping")["crf"] if w.fusion != "vote" else {},
     log:

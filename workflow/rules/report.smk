@@ -2,7 +2,6 @@
 # `snakemake --report results/report.html` gathers (workflow/report/).
 
 
-from functools import cache as _cache
 from pathlib import Path as _Path
 
 import yaml as _yaml
@@ -10,16 +9,14 @@ import yaml as _yaml
 report: "../report/workflow.rst"
 
 
-@_cache
-def report_tables():
-    """Each result table's report category, rule, config groups and description (workflow/report/tables.yaml)."""
-    with open(_Path(workflow.basedir) / "workflow" / "report" / "tables.yaml") as f:
-        return _yaml.safe_load(f)
+# Each result table's report category, rule, config groups and description; other tables share one entry.
+with open(_Path(workflow.basedir) / "workflow" / "report" / "tables.yaml") as _tables:
+    REPORT_TABLES = _yaml.safe_load(_tables)
+OTHER_TABLE = {"category": "Other tables", "subcategory": "Tables", "rule": "see the log", "groups": "see the log"}
 
 
 def table_entry(stem):
-    other = {"category": "Other tables", "subcategory": "Tables", "rule": "see the log", "groups": "see the log"}
-    return report_tables().get(stem, {**other, "description": f"Result table {stem}."})
+    return REPORT_TABLES.get(stem, {**OTHER_TABLE, "description": f"Result table {stem}."})
 
 
 rule figure_frames:

@@ -7,6 +7,16 @@
 
 import re as _re
 
+from labelprop.nets.train_predict import unique_models
+
+SEGNET_MODELS = unique_models(SEGNET_RUNS)  # (set, iterations, seed), each trained once
+# Fig. 6's models: GT, GT+Prop-small and GT+Prop-large under the paper's schedule, first seed
+SEGNET_FIGURE_MODELS = [
+    (r["trainset"], r["iterations"], r["seed"])
+    for r in SEGNET_RUNS
+    if r["schedule"] == "paper" and r["seed"] == SEGNET_SEEDS[0] and r["trainset"] in ("gt", "gt+prop-small", "gt+prop-large")
+]
+
 
 def segnet_propagated_dir(sequence):
     """The projection-propagation output (the default variant, as Table II uses) whose labels

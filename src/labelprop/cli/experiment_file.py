@@ -58,7 +58,6 @@ def write_experiment(
         "segnet": {"sets": {"prop_large_every": 1}},
     }
     text = HEADER.format(name=project.name, config_dir=project.config_dir) + yaml.safe_dump(body, sort_keys=False)
-    project.experiment_file.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_text(project.experiment_file, text)
 
 
@@ -104,5 +103,4 @@ def class_set_choice(project: Project, value: str) -> tuple[str, dict | None]:
 
 def write_class_set(project: Project, data: dict, origin: Path) -> None:
     path = project.class_set_file(data["name"])
-    path.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_text(path, CLASS_SET_HEADER.format(origin=origin) + yaml.safe_dump(data, sort_keys=False))

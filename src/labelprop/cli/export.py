@@ -16,6 +16,7 @@ from labelprop.errors import InputError
 from labelprop.io import FrameStore, atomic_directory, write_label
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.labelme import export_propagated
+from labelprop.labelme.exchange import exported_labels
 from labelprop.mapping.fusion import fuse_frames
 from labelprop.mapping.map_files import write_labelled_ply
 from labelprop.mapping.vote import majority_vote
@@ -51,20 +52,21 @@ def class_table(classes: ClassSet) -> dict:
 def export_png(store: FrameStore, propagated: PropagatedLabels, classes: ClassSet, out) -> int:
     """labels/<id>.png of every labelled frame (an annotated keyframe's annotation, else the
     propagated labels), confidence/<id>.png of the propagated ones, classes.json."""
-    annotated = set(store.keyframes)
+    sources = exported_labels(store, propagated)
     with atomic_directory(out) as tmp:
         (tmp / "labels").mkdir()
         (tmp / "confidence").mkdir()
         (tmp / "classes.json").write_text(json.dumps(class_table(classes), indent=1) + "\n")
         count = 0
         for frame_id in tqdm(store.frame_ids, desc=f"export png {store.name}", unit="frame"):
-            if frame_id in annotated:
-                write_label(tmp / "labels" / f"{frame_id}.png", store.label(frame_id), classes.palette)
-            elif frame_id in propagated.manifest["frames"]:
+            source = sources.get(frame_id)
+            if source is None:
+                continue
+            if source == propagated.labels:  # copied as written, with its confidence
                 shutil.copy(propagated.root / "labels" / f"{frame_id}.png", tmp / "labels")
                 shutil.copy(propagated.root / "confidence" / f"{frame_id}.png", tmp / "confidence")
             else:
-                continue
+                write_label(tmp / "labels" / f"{frame_id}.png", source(frame_id), classes.palette)
             count += 1
     return count
 
@@ -82,8 +84,8 @@ def export_ply(
     """Every pixel of every `step`-th labelled frame (an annotated keyframe's annotation, else the
     propagated labels), within the depth range of mapping.features, fused into one point per voxel
     labelled by majority vote."""
-    annotated, in_run = set(store.keyframes), set(propagated.frames)
-    frames = [f for f in store.frame_ids[::step] if (f in annotated or f in in_run) and f in poses]
+    sources = exported_labels(store, propagated)
+    frames = [f for f in store.frame_ids[::step] if f in sources and f in poses]
     if not frames:
         raise InputError(propagated.root, "no labelled frame with a pose to fuse: run `labelprop run` first")
     fused = fuse_frames(
@@ -93,7 +95,7 @@ def export_ply(
         1,
         depth_range,
     )
-    stacked = np.stack([(store.label(f) if f in annotated else propagated.labels(f)).reshape(-1) for f in frames])
+    stacked = np.stack([sources[f](f).reshape(-1) for f in frames])
     per_pixel = stacked[fused.frame, fused.flat]
     votes = fused.votes(per_pixel, len(classes))
     write_labelled_ply(out, fused.centroid, majority_vote(votes), np.array(classes.palette), classes.names)

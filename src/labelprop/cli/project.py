@@ -26,7 +26,7 @@ from labelprop.config import compose_config
 from labelprop.datasets.synthetic.settings import check_synthetic_config
 from labelprop.errors import InputError
 from labelprop.labelme.annotation_folder import KEYFRAME_RECORD
-from labelprop.propagation.variant import projection_variant
+from labelprop.propagation.table2_runs import projection_run
 
 NAME = re.compile(r"^[A-Za-z0-9_-]+$")
 
@@ -107,11 +107,5 @@ class Project:
         return self.sequence_outputs(config) / "poses" / f"{config['poses']['method']}.txt"
 
     def propagated(self, config: dict) -> Path:
-        """The default projection run of the workflow (propagation.smk's default_projection_variant)."""
-        variant = projection_variant(
-            config["poses"]["method"],
-            config["superpixels"]["method"],
-            config["crf"]["potts"],
-            config["projection"]["occlusion"],
-        )
-        return self.sequence_outputs(config) / "propagated" / "projection" / variant
+        """The default projection run of the workflow (labelprop.propagation.table2_runs)."""
+        return self.sequence_outputs(config) / "propagated" / "projection" / projection_run(config)

@@ -17,6 +17,7 @@ from pathlib import Path
 from labelprop.cli.project import Project
 from labelprop.datasets.ingest import ANNOTATIONS
 from labelprop.errors import InputError
+from labelprop.io.atomic import atomic_write_text
 
 
 class Rollback:
@@ -49,7 +50,7 @@ class Rollback:
     def restore(self) -> None:
         for path, text in self.files.items():
             if text is not None:
-                path.write_text(text)
+                atomic_write_text(path, text)
             elif path.is_file() or path.is_symlink():
                 path.unlink()
         _relink(self.project.source_link, self.links)

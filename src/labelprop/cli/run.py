@@ -14,14 +14,20 @@ from labelprop.cli.project import Project
 from labelprop.cli.workflow import planned_jobs, run_workflow
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
-from labelprop.labelme import drop_keyframes, import_keyframes, read_labelme
+from labelprop.labelme import drop_keyframes, import_keyframes
 from labelprop.labelme.annotation_folder import (
     annotated_files,
     changed_annotations,
     removed_keyframes,
     write_keyframe_record,
 )
-from labelprop.labelme.read import read_document, shape_labels, unknown_names_message, unknown_shapes
+from labelprop.labelme.read import (
+    document_labels,
+    read_document,
+    shape_labels,
+    unknown_names_message,
+    unknown_shapes,
+)
 
 log = logging.getLogger("labelprop")
 
@@ -66,10 +72,11 @@ def planned_imports(store: FrameStore, files, classes: ClassSet, margin_px: floa
     and checked as the import reads it, nothing written."""
     planned = []
     for path in files:
-        frame_id, _ = read_labelme(path, classes, store.size, "ignore", margin_px)
+        document = read_document(path)
+        frame_id, _ = document_labels(document, path, classes, store.size, "ignore", margin_px)
         if frame_id not in store.frame_ids:
             raise InputError(path, f"imagePath names frame {frame_id!r}, which is not a frame of {store.name}")
-        planned.append((frame_id, path, shape_labels(read_document(path), path)))
+        planned.append((frame_id, path, shape_labels(document, path)))
     return planned
 
 
@@ -77,10 +84,10 @@ def pending_annotations(project: Project, config: dict) -> tuple[FrameStore, lis
     """The store, the LabelMe files to import into it (new or changed), the keyframes whose file
     was deleted and the class set, once every annotation's class names are checked."""
     classes = ClassSet.from_dict(config["classes"]["propagation"])
-    check_class_names(annotated_files(project.annotations).values(), classes, config["dataset"]["unknown_names"])
+    drawn = annotated_files(project.annotations)
+    check_class_names(drawn.values(), classes, config["dataset"]["unknown_names"])
     store = FrameStore(project.store(config))
-    changed = changed_annotations(store, project.annotations)
-    return store, changed, removed_keyframes(store, project.annotations), classes
+    return store, changed_annotations(store, drawn), removed_keyframes(store, drawn), classes
 
 
 def require_keyframes(project: Project, keyframes, pending) -> None:

@@ -14,19 +14,17 @@ from labelprop.config.compose import ConfigError, compose_config
 def check_command_line_config(config: dict) -> None:
     """Hydra overrides are the only way in: `--config experiment=smoke` would otherwise be
     ignored without a word (the run would use the default experiment)."""
+    overrides = config.get("overrides", [])
+    listed = [overrides] if isinstance(overrides, str) else overrides if isinstance(overrides, list) else None
     unknown = [key for key in config if key != "overrides"]
     if unknown:
-        given = config.get("overrides", [])
-        given = [given] if isinstance(given, str) else list(given) if isinstance(given, list) else []
-        suggestion = ",".join(f'"{o}"' for o in [*given, *(f"{key}={config[key]}" for key in unknown)])
+        suggestion = ",".join(f'"{o}"' for o in [*(listed or []), *(f"{key}={config[key]}" for key in unknown)])
         names = ", ".join(repr(key) for key in unknown)
         raise ConfigError(
             f"unknown --config key{'s' if len(unknown) > 1 else ''} {names}; pass Hydra overrides as "
             f"--config 'overrides=[{suggestion}]' (the only --config key this workflow reads)"
         )
-    overrides = config.get("overrides", [])
-    listed = [overrides] if isinstance(overrides, str) else overrides
-    if not isinstance(overrides, (str, list)) or not all(isinstance(o, str) for o in listed):
+    if listed is None or not all(isinstance(o, str) for o in listed):
         raise ConfigError(
             "--config overrides must be a list of Hydra overrides such as "
             f"'overrides=[\"experiment=smoke\"]', found {overrides!r}"

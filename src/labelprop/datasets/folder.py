@@ -23,14 +23,21 @@ import numpy as np
 
 from labelprop.classes import ClassSet
 from labelprop.datasets.camera_files import read_intrinsic_matrix, read_numbers
-from labelprop.datasets.real import Plan, ReadOptions, SourceFrame, color_format_for, select_frames, sequence_meta
+from labelprop.datasets.real import (
+    MM_PER_METRE,
+    Plan,
+    ReadOptions,
+    SourceFrame,
+    color_format_for,
+    select_frames,
+    sequence_meta,
+)
 from labelprop.datasets.tum import _load as load_frame  # colour, and depth in counts per metre, as TUM reads them
 from labelprop.errors import InputError
 from labelprop.io import read_color, read_tum_poses
 from labelprop.io.framestore import FRAME_ID
 
 COLOR_SUFFIXES = (".png", ".jpg", ".jpeg")
-MM_PER_METRE = 1000.0
 INTRINSICS_FILES = ("intrinsics.json", "intrinsics.txt")
 
 

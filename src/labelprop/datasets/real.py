@@ -19,6 +19,8 @@ from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStoreWriter, SequenceMeta
 
+MM_PER_METRE = 1000.0  # depth counts per metre of millimetres, the store's unit
+
 
 @dataclass
 class ReadOptions:
@@ -134,18 +136,18 @@ def sequence_meta(
 def depth_to_mm(metres: np.ndarray, valid: np.ndarray | None = None) -> np.ndarray:
     """Float metres -> uint16 millimetres (rounded); invalid, non-finite or out-of-range -> 0."""
     metres = np.asarray(metres, dtype=np.float64)
-    good = np.isfinite(metres) & (metres > 0) & (metres * 1000.0 < 65535.5)
+    good = np.isfinite(metres) & (metres > 0) & (metres * MM_PER_METRE < 65535.5)
     if valid is not None:
         good &= valid
     mm = np.zeros(metres.shape, dtype=np.uint16)
-    mm[good] = np.round(metres[good] * 1000.0).astype(np.uint16)
+    mm[good] = np.round(metres[good] * MM_PER_METRE).astype(np.uint16)
     return mm
 
 
 def counts_to_mm(raw: np.ndarray, counts_per_metre: float) -> np.ndarray:
     """uint16 depth in `counts_per_metre` -> uint16 millimetres, 0 staying missing (1000 counts
     per metre are millimetres already, returned as they are)."""
-    if counts_per_metre == 1000.0:
+    if counts_per_metre == MM_PER_METRE:
         return raw
     return depth_to_mm(raw.astype(np.float64) / counts_per_metre, valid=raw > 0)
 
@@ -156,12 +158,13 @@ def recording_files(source: Path, suffixes: Sequence[str], what: str, parts: Seq
     of one split recording, sorted). Resolved, since the suffix says the format and `labelprop
     ingest` reaches the recording through a link of another name."""
     if source.is_file():
-        if source.resolve().suffix.lower() not in suffixes:
+        resolved = source.resolve()
+        if resolved.suffix.lower() not in suffixes:
             raise InputError(source, f"is not a {what} (expected a {' or '.join(suffixes)} file)")
-        return [source.resolve()]
+        return [resolved]
     if not source.is_dir():
         raise InputError(source, f"{what} is missing")
-    found = sorted(p.resolve() for p in source.iterdir() if p.resolve().suffix.lower() in suffixes and p.is_file())
+    found = sorted(r for p in source.iterdir() if (r := p.resolve()).suffix.lower() in suffixes and p.is_file())
     if not found:
         held = sorted(p.name for p in source.iterdir() if not p.name.startswith("."))
         listed = ", ".join(held[:10]) + (" ..." if len(held) > 10 else "") if held else "nothing"

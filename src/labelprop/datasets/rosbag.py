@@ -28,6 +28,7 @@ import numpy as np
 from labelprop.classes import ClassSet
 from labelprop.datasets.associate import associate, first_repeat
 from labelprop.datasets.real import (
+    MM_PER_METRE,
     LoadedFrame,
     Plan,
     ReadOptions,
@@ -40,13 +41,12 @@ from labelprop.datasets.real import (
     sequence_meta,
 )
 from labelprop.errors import InputError
-from labelprop.io.images import decode_color
+from labelprop.io.images import check_depth_measured, decode_color
 
 IMAGE = "sensor_msgs/msg/Image"
 COMPRESSED = "sensor_msgs/msg/CompressedImage"
 CAMERA_INFO = "sensor_msgs/msg/CameraInfo"
 BAG_SUFFIXES = (".bag", ".db3", ".mcap")
-MM_PER_METRE = 1000.0
 # Words in the names of image topics that are not the colour stream.
 NOT_COLOUR = ("depth", "infra", "confidence", "fisheye", "disparity")
 # Words naming depth already mapped into the colour camera (realsense-ros, openni).
@@ -247,10 +247,7 @@ def _encoding(message, known: dict, stream: str, where: Path, what: str) -> str:
 def color_of(message, kind: str, where: Path, what: str) -> np.ndarray:
     """(H, W, 3) uint8 RGB of a colour Image or CompressedImage."""
     if kind == COMPRESSED:
-        try:
-            return decode_color(bytes(message.data), where)
-        except InputError as error:
-            raise InputError(where, f"{what}: {error.problem}") from error
+        return decode_color(bytes(message.data), where, prefix=f"{what}: ")
     channels, to_rgb = COLOR_ENCODINGS[_encoding(message, COLOR_ENCODINGS, "color", where, what)]
     return np.ascontiguousarray(to_rgb(_pixels(message, np.uint8, channels, where, what)))
 
@@ -271,11 +268,15 @@ class Bag:
     def __init__(self, paths: list[Path], where: Path):
         self.paths, self.where = paths, where
         self._reader = None
+        self._connections: dict[str, list] = {}  # topic -> its connections, of the open reader
 
     def message(self, topic: str, bag_time: int):
         if self._reader is None:
             self._reader = open_reader(self.paths, self.where)
-        connections = [c for c in self._reader.connections if c.topic == topic]
+            self._connections = {}
+            for connection in self._reader.connections:
+                self._connections.setdefault(connection.topic, []).append(connection)
+        connections = self._connections.get(topic, [])
         with damaged(self.where):
             for connection, _, raw in self._reader.messages(connections=connections, start=bag_time, stop=bag_time + 1):
                 return self._reader.deserialize(raw, connection.msgtype)
@@ -314,12 +315,12 @@ def _load(bag: Bag, topics: Topics, color_kind: str, frame: FrameMessages, size,
                 f"frame {width}x{height}: the stream changed size during the recording; ingest the part of one "
                 "size (dataset.frame_start / frame_stop)",
             )
-    if not depth.any():
-        raise InputError(
-            bag.where,
-            f"frame {frame.frame_id}: depth holds no measurement (every pixel is 0): leave this frame out "
-            "of the sequence (dataset.frame_start / frame_stop; labelprop ingest --start)",
-        )
+    check_depth_measured(
+        bag.where,
+        depth,
+        what=f"frame {frame.frame_id}: depth",
+        fix="leave this frame out of the sequence (dataset.frame_start / frame_stop; labelprop ingest --start)",
+    )
     return LoadedFrame(color, depth)
 
 

@@ -43,7 +43,7 @@ from labelprop.datasets.real import (
     sequence_meta,
 )
 from labelprop.errors import InputError
-from labelprop.io.images import decode_color
+from labelprop.io.images import check_depth_measured, decode_color
 
 VERSION = 4
 COLOR_COMPRESSION = {0: "raw", 1: "png", 2: "jpeg"}
@@ -162,10 +162,7 @@ def decode_frame_color(data: bytes, header: Header, path: Path, index: int) -> n
         if len(data) != 3 * width * height:
             raise InputError(path, f"frame {index}: colour holds {len(data)} bytes, not a {width}x{height} RGB image")
         return np.frombuffer(data, dtype=np.uint8).reshape(height, width, 3).copy()
-    try:
-        color = decode_color(data, path)
-    except InputError as error:
-        raise InputError(path, f"frame {index}: colour {error.problem}") from error
+    color = decode_color(data, path, prefix=f"frame {index}: colour ")
     if color.shape[:2] != (height, width):
         raise InputError(
             path, f"frame {index}: colour is {color.shape[1]}x{color.shape[0]}, the header says {width}x{height}"
@@ -182,12 +179,12 @@ def _load(path: Path, header: Header, frame: Frame, counts: float) -> LoadedFram
     if header.color_size != header.depth_size:
         color = cv2.resize(color, header.depth_size, interpolation=cv2.INTER_AREA)
     depth = counts_to_mm(decode_depth(depth_data, header, path, frame.index), counts)
-    if not depth.any():
-        raise InputError(
-            path,
-            f"frame {frame.index}: depth holds no measurement (every pixel is 0): leave this frame out of the "
-            "sequence (dataset.frame_start / frame_stop)",
-        )
+    check_depth_measured(
+        path,
+        depth,
+        what=f"frame {frame.index}: depth",
+        fix="leave this frame out of the sequence (dataset.frame_start / frame_stop)",
+    )
     return LoadedFrame(color, depth)
 
 

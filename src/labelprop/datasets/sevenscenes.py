@@ -64,9 +64,11 @@ def plan(source: str | Path, name: str, classes: ClassSet, options: ReadOptions)
         camera = options.intrinsics
     elif intrinsics_file.is_file():
         camera = read_intrinsic_matrix(intrinsics_file)
+    else:
+        camera = None  # the default, scaled to the colour frames' size once the first is read
     first = read_color(colors[0][1])
     height, width = first.shape[:2]
-    if options.intrinsics is None and not intrinsics_file.is_file():
+    if camera is None:
         camera = camera_at(DEFAULT_INTRINSICS, width, height)  # the default is for 640x480
     size = (width, height)
     color_format = color_format_for(colors[0][1].suffix, options)

@@ -15,7 +15,7 @@ import cv2
 import numpy as np
 import pandas as pd
 
-from labelprop.propagation.keyframes import scored_frames
+from labelprop.evaluation.table2 import protocol_frames
 
 CAUSES = ("unseen", "superpixel boundary", "pose / projection", "CRF")
 
@@ -52,26 +52,31 @@ def sequence_error_rows(stores: dict, splits: dict, runs: dict, methods, score_e
     """`error_causes` of every frame `protocol` scores (`dense`: against the dense ground truth,
     `keyframes`: the evaluation frames against their annotations), for each of `methods` whose
     run, and the projection_votes and superpixel_oracle runs of the same sequence, are in `runs`
-    ((method, sequence) -> PropagatedLabels). Under `dense`, stores without it give no rows."""
-    rows = []
-    for method in methods:
-        for sequence, store in stores.items():
-            needed = [runs.get((m, sequence)) for m in (method, "projection_votes", "superpixel_oracle")]
-            if None in needed or (protocol == "dense" and not store.meta.has_gt):
-                continue
-            ours, votes, oracle = needed
-            split = splits[sequence]
-            if protocol == "dense":
-                frames = scored_frames(store.frame_ids, split["propagate"], split["evaluate"], score_every)
-                truth_of = store.gt
-            else:
-                frames, truth_of = split["evaluate"], store.label
-            for frame_id in frames:
-                causes = error_causes(
-                    truth_of(frame_id), ours.labels(frame_id), votes.labels(frame_id), oracle.labels(frame_id)
-                )
-                rows.append({"method": method, "sequence": sequence, **causes})
-    return rows
+    ((method, sequence) -> PropagatedLabels). Under `dense`, stores without it give no rows.
+    Rows run method by method, then sequence by sequence, then frame by frame; a frame's truth,
+    votes and oracle labels are read once for all methods."""
+    methods = list(methods)
+    rows_of = [[] for _ in methods]  # per method (in the order given), its rows
+    for sequence, store in stores.items():
+        if protocol == "dense" and not store.meta.has_gt:
+            continue
+        votes, oracle = runs.get(("projection_votes", sequence)), runs.get(("superpixel_oracle", sequence))
+        scored = [(i, method, runs.get((method, sequence))) for i, method in enumerate(methods)]
+        scored = [(i, method, ours) for i, method, ours in scored if ours is not None]
+        if votes is None or oracle is None or not scored:
+            continue
+        frames, truth_of = protocol_frames(store, splits[sequence], protocol, score_every)
+        for frame_id in frames:
+            read = None  # (truth, votes, oracle) of this frame, read for the first method
+            for i, method, ours in scored:
+                if read is None:  # in the order error_causes takes them, this method's labels second
+                    truth, predicted = truth_of(frame_id), ours.labels(frame_id)
+                    read = truth, votes.labels(frame_id), oracle.labels(frame_id)
+                else:
+                    predicted = ours.labels(frame_id)
+                causes = error_causes(read[0], predicted, read[1], read[2])
+                rows_of[i].append({"method": method, "sequence": sequence, **causes})
+    return [row for rows in rows_of for row in rows]
 
 
 def error_table(rows: list[dict]) -> pd.DataFrame:

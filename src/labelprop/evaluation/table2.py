@@ -8,6 +8,8 @@ Any number of methods (projection, optical-flow baseline, sweep variants) become
 
 from __future__ import annotations
 
+from typing import Callable
+
 import numpy as np
 import pandas as pd
 
@@ -27,6 +29,15 @@ from labelprop.paper_numbers import PAPER1_TABLE2_MEAN
 from labelprop.propagation.keyframes import scored_frames
 
 
+def protocol_frames(store: FrameStore, split: dict, protocol: str, score_every: int = 1) -> tuple[list, Callable]:
+    """(frames, truth_of) a protocol scores: `keyframes`, the split's evaluation frames against
+    their annotations (store.label); `dense`, the frames `scored_frames` names for `score_every`
+    against the dense ground truth (store.gt)."""
+    if protocol == "dense":
+        return scored_frames(store.frame_ids, split["propagate"], split["evaluate"], score_every), store.gt
+    return list(split["evaluate"]), store.label
+
+
 def evaluate_frames(
     store: FrameStore, propagated: PropagatedLabels, split: dict, n_classes: int, score_every: int = 1
 ) -> dict[str, dict]:
@@ -37,14 +48,14 @@ def evaluate_frames(
     dense: the frames `scored_frames` names for `score_every` (the same for every method, so
     methods that label more frames are not scored on more) against the dense ground truth.
     """
-    evaluate = list(split["evaluate"])
+    evaluate, label_of = protocol_frames(store, split, "keyframes")
     result = {
         "keyframes": _stack(
-            evaluate, lambda f: confusion_matrix(store.label(f), propagated.labels(f), n_classes), n_classes
+            evaluate, lambda f: confusion_matrix(label_of(f), propagated.labels(f), n_classes), n_classes
         )
     }
     if store.meta.has_gt:
-        scored = scored_frames(store.frame_ids, split["propagate"], evaluate, score_every)
+        scored, gt_of = protocol_frames(store, split, "dense", score_every)
         labelled = set(propagated.frames)
         missing = [f for f in scored if f not in labelled]
         if missing:
@@ -55,7 +66,7 @@ def evaluate_frames(
                 "the table scores; rerun it",
             )
         result["dense"] = _stack(
-            scored, lambda f: confusion_matrix(store.gt(f), propagated.labels(f), n_classes), n_classes
+            scored, lambda f: confusion_matrix(gt_of(f), propagated.labels(f), n_classes), n_classes
         )
     return result
 

@@ -64,7 +64,7 @@ def claim_lines(differences: pd.DataFrame, protocol: str) -> list[str]:
         parts = [
             f"{name} {rows.loc[metric, 'value']:+.1f} "
             f"[{rows.loc[metric, 'ci_low']:+.1f}, {rows.loc[metric, 'ci_high']:+.1f}]"
-            for metric, name in (("global", "global"), ("mean_iou", "IoU"))
+            for metric, name in METRIC_NAMES
             if metric in rows.index
         ]
         verdict = combined_verdict({name: rows.loc[m, "verdict"] for m, name in METRIC_NAMES if m in rows.index})

@@ -190,6 +190,10 @@ class FrameStore:
     def color_path(self, frame_id: str) -> Path:
         return self.root / "color" / f"{frame_id}.{self.meta.color_format}"
 
+    def label_path(self, frame_id: str) -> Path:
+        """labels/<id>.png: a keyframe's annotated label map."""
+        return self.root / "labels" / f"{frame_id}.png"
+
     def color(self, frame_id: str) -> np.ndarray:
         return read_color(self.color_path(frame_id), self.size)
 
@@ -204,7 +208,7 @@ class FrameStore:
         """Annotated class ids of a keyframe."""
         if frame_id not in self.meta.keyframes:
             raise KeyError(f"{frame_id} is not an annotated keyframe of {self.name}")
-        return read_label(self.root / "labels" / f"{frame_id}.png", self.size)
+        return read_label(self.label_path(frame_id), self.size)
 
     def gt(self, frame_id: str) -> np.ndarray:
         """Dense ground-truth class ids (datasets that have them)."""

@@ -82,12 +82,17 @@ def read_color(path: str | Path, size: tuple[int, int] | None = None) -> np.ndar
     return image
 
 
-def decode_color(data: bytes, where: str | Path) -> np.ndarray:
+def decode_color(data: bytes, where: str | Path, prefix: str = "") -> np.ndarray:
     """An encoded (JPEG, PNG) 8-bit colour image held in memory as (H, W, 3) RGB, checked as
     read_color checks a file: recordings (ROS bags, ScanNet .sens) hold their frames inside one
-    file, named by `where`."""
+    file, named by `where`; `prefix` (which frame, say) leads the problem of an InputError."""
     where = Path(where)
-    return _as_rgb(where, _decode(where, np.frombuffer(data, dtype=np.uint8), cv2.IMREAD_UNCHANGED))
+    try:
+        return _as_rgb(where, _decode(where, np.frombuffer(data, dtype=np.uint8), cv2.IMREAD_UNCHANGED))
+    except InputError as error:
+        if not prefix:
+            raise
+        raise InputError(where, f"{prefix}{error.problem}") from error
 
 
 def write_color(path: str | Path, rgb: np.ndarray, jpeg_quality: int = 95) -> None:
@@ -122,16 +127,20 @@ def write_uint16(path: str | Path, image: np.ndarray) -> None:
         encoded.tofile(tmp)
 
 
-def check_depth_measured(path: str | Path, depth: np.ndarray) -> None:
+DEPTH_UNMEASURED_FIX = (
+    "the sensor recorded nothing or the file was blanked; replace the file, or leave this frame out of "
+    "the sequence (dataset.frame_start / frame_stop)"
+)
+
+
+def check_depth_measured(
+    path: str | Path, depth: np.ndarray, what: str = "depth frame", fix: str = DEPTH_UNMEASURED_FIX
+) -> None:
     """Refuse a depth frame without a single measurement: every later stage (poses, projection,
-    mapping) would silently drop the frame or fail far from the cause."""
+    mapping) would silently drop the frame or fail far from the cause. `what` names the depth
+    (a recording names its frame: "frame 12: depth"), `fix` says what to do."""
     if not np.any(depth):
-        raise InputError(
-            path,
-            "depth frame holds no measurement (every pixel is 0): the sensor recorded nothing or "
-            "the file was blanked; replace the file, or leave this frame out of the sequence "
-            "(dataset.frame_start / frame_stop)",
-        )
+        raise InputError(path, f"{what} holds no measurement (every pixel is 0): {fix}")
 
 
 def read_depth_mm(path: str | Path, size: tuple[int, int] | None = None) -> np.ndarray:

@@ -54,11 +54,12 @@ def write_stubs(store: FrameStore, folder: Path, frame_ids) -> list[Path]:
     return paths
 
 
-def changed_annotations(store: FrameStore, folder: Path) -> list[Path]:
-    """Annotated files whose frame is not a keyframe yet or was saved after its label map."""
+def changed_annotations(store: FrameStore, drawn: dict[str, Path]) -> list[Path]:
+    """Annotated files (`drawn`, annotated_files of the folder) whose frame is not a keyframe yet
+    or was saved after its label map."""
     changed = []
-    for frame_id, path in annotated_files(folder).items():
-        label = store.root / "labels" / f"{frame_id}.png"
+    for frame_id, path in drawn.items():
+        label = store.label_path(frame_id)
         if frame_id not in store.keyframes or not label.is_file() or path.stat().st_mtime > label.stat().st_mtime:
             changed.append(path)
     return changed
@@ -67,17 +68,16 @@ def changed_annotations(store: FrameStore, folder: Path) -> list[Path]:
 KEYFRAME_RECORD = "annotations.json"
 
 
-def removed_keyframes(store: FrameStore, folder: Path) -> list[str]:
-    """Keyframes whose LabelMe file is gone (or has no shape left): the folder is the one record
-    of a project's annotations, so they stop being keyframes."""
-    drawn = annotated_files(folder)
+def removed_keyframes(store: FrameStore, drawn: dict[str, Path]) -> list[str]:
+    """Keyframes whose LabelMe file is gone (or has no shape left) from `drawn` (annotated_files
+    of the folder): the folder is the one record of a project's annotations, so they stop being
+    keyframes."""
     return [f for f in store.keyframes if f not in drawn]
 
 
 def keyframe_record(store: FrameStore) -> str:
     """The keyframe ids and a digest of each label map, as JSON text."""
-    labels = store.root / "labels"
-    digests = {f: hashlib.sha256((labels / f"{f}.png").read_bytes()).hexdigest() for f in store.keyframes}
+    digests = {f: hashlib.sha256(store.label_path(f).read_bytes()).hexdigest() for f in store.keyframes}
     return json.dumps({"sequence": store.name, "keyframes": digests}, indent=1) + "\n"
 
 
@@ -87,6 +87,5 @@ def write_keyframe_record(store: FrameStore, path: Path) -> bool:
     text = keyframe_record(store)
     if path.is_file() and path.read_text() == text:
         return False
-    path.parent.mkdir(parents=True, exist_ok=True)
     atomic_write_text(path, text)
     return True

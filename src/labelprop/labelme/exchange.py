@@ -11,7 +11,7 @@ from __future__ import annotations
 import base64
 import json
 from pathlib import Path
-from typing import Iterable
+from typing import Callable, Iterable
 
 import numpy as np
 from tqdm import tqdm
@@ -23,7 +23,7 @@ from labelprop.io.atomic import atomic_directory
 from labelprop.io.images import write_label
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.labelme.annotation_folder import annotated_files, image_path
-from labelprop.labelme.read import labelme_document, read_labelme
+from labelprop.labelme.read import document_labels, labelme_document, read_document, read_labelme
 from labelprop.labelme.trace import trace_shapes
 
 
@@ -31,10 +31,24 @@ def _shapes_that_paint(path: Path, labels: np.ndarray, classes: ClassSet, size) 
     """The shapes of a LabelMe file when they paint exactly `labels` (else None): a keyframe's own
     polygons, exported as drawn instead of traced again from their raster."""
     try:
-        _, painted = read_labelme(path, classes, size)
-        return json.loads(path.read_text())["shapes"] if np.array_equal(painted, labels) else None
+        document = read_document(path)
+        _, painted = document_labels(document, path, classes, size)
     except InputError:
         return None
+    return document["shapes"] if np.array_equal(painted, labels) else None
+
+
+def exported_labels(
+    store: FrameStore, propagated: PropagatedLabels | None, keyframes: bool = True
+) -> dict[str, Callable[[str], np.ndarray]]:
+    """frame id -> the reader of the labels an export gives it: an annotated keyframe's annotation
+    (unless `keyframes` is false), else the propagation's labels (`propagated`, when there is one)."""
+    sources: dict[str, Callable[[str], np.ndarray]] = {}
+    if propagated is not None:
+        sources.update({f: propagated.labels for f in propagated.frames})
+    if keyframes:  # an annotation is the truth of its frame, also where a run held it out to score
+        sources.update({f: store.label for f in store.keyframes})
+    return sources
 
 
 def export_propagated(
@@ -56,11 +70,7 @@ def export_propagated(
     keeps that file's shapes, so export, import and export again give the same files."""
     out_dir = Path(out_dir)
     folder = Path(annotation_folder) if annotation_folder is not None else out_dir
-    sources = {}
-    if propagated is not None:
-        sources.update({f: propagated.labels for f in propagated.frames})
-    if keyframes:  # an annotation is the truth of its frame, also where a run held it out to score
-        sources.update({f: store.label for f in store.keyframes})
+    sources = exported_labels(store, propagated, keyframes)
     drawn = annotated_files(folder) if keyframes and annotation_folder is not None else {}
     annotated = set(store.keyframes)
     order = [f for f in store.frame_ids if f in sources]
@@ -110,7 +120,7 @@ def import_keyframes(
     if not imported:
         raise InputError(store.root, "no LabelMe files given to import")
     for frame_id, labels in imported.items():
-        write_label(store.root / "labels" / f"{frame_id}.png", labels, classes.palette)
+        write_label(store.label_path(frame_id), labels, classes.palette)
     meta = store.meta
     wanted = set(meta.keyframes) | set(imported)
     meta.keyframes = [f for f in meta.frame_ids if f in wanted]
@@ -122,7 +132,8 @@ def drop_keyframes(store_root: str | Path, frame_ids: Iterable[str]) -> list[str
     """Make these frames plain frames again (their LabelMe files were deleted): label maps removed,
     sequence.json's keyframes without them. Returns the frame ids dropped."""
     store = FrameStore(store_root)
-    dropped = [f for f in store.keyframes if f in set(frame_ids)]
+    wanted = set(frame_ids)
+    dropped = [f for f in store.keyframes if f in wanted]
     if not dropped:
         return []
     meta = store.meta
@@ -130,5 +141,5 @@ def drop_keyframes(store_root: str | Path, frame_ids: Iterable[str]) -> list[str
     meta.evaluation_only = [f for f in meta.evaluation_only if f not in dropped]
     atomic_write_text(store.root / "sequence.json", meta.to_json())
     for frame_id in dropped:
-        (store.root / "labels" / f"{frame_id}.png").unlink(missing_ok=True)
+        store.label_path(frame_id).unlink(missing_ok=True)
     return dropped

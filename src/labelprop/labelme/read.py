@@ -116,7 +116,18 @@ def read_labelme(
 
     `size` (width, height) is the frame store's image size: a file made for another size is an error."""
     path = Path(path)
-    document = read_document(path)
+    return document_labels(read_document(path), path, classes, size, unknown_names, margin_px)
+
+
+def document_labels(
+    document: dict,
+    path: Path,
+    classes: ClassSet,
+    size: tuple[int, int] | None = None,
+    unknown_names: str = "warn",
+    margin_px: float = 2.0,
+) -> tuple[str, np.ndarray]:
+    """read_labelme of a document read_document has read from `path` already."""
     try:
         width, height = int(document["imageWidth"]), int(document["imageHeight"])
     except (KeyError, TypeError, ValueError):

@@ -22,9 +22,8 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from labelprop.io.atomic import atomic_write_text
 from labelprop.layers import LAYER_LIST, LAYERS
-from labelprop.reporting.docs_block import with_block
+from labelprop.reporting.docs_block import replace_block
 
 SCRIPT = re.compile(r"""script:\s*\n?\s*["']\.\./scripts/(\w+)\.py["']""")
 GROUP = re.compile(r"""CFG\[\s*["'](\w+)["']\s*\]|stage_params\(\s*["'](\w+)["']\s*\)""")
@@ -66,18 +65,25 @@ def global_groups(common: str) -> dict[str, set[str]]:
     return found
 
 
-def method_groups_read(root: Path, text: str) -> set[str]:
-    """The groups of the propagation methods a rule file passes through method_groups()."""
-    calls = METHOD_GROUPS.findall(text)
+def groups_read_table(root: Path) -> dict[str, tuple[str, ...]]:
+    """labelprop.propagation.config_groups.GROUPS_READ, read from its source: the code map sits
+    below propagation in the layers, so it reads the table instead of importing it."""
     source = root / "src" / "labelprop" / "propagation" / "config_groups.py"
-    if not calls or not source.exists():
-        return set()
+    if not source.exists():
+        return {}
     tree = ast.parse(source.read_text(), str(source))
-    table = next(
+    return next(
         ast.literal_eval(node.value)
         for node in tree.body
         if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "GROUPS_READ" for t in node.targets)
     )
+
+
+def method_groups_read(table: dict[str, tuple[str, ...]], text: str) -> set[str]:
+    """The groups of the propagation methods a rule file passes through method_groups()."""
+    calls = METHOD_GROUPS.findall(text)
+    if not calls or not table:
+        return set()
     methods = set().union(*({m} if m else set(table) for m in calls))
     return {group for method in methods for group in table[method]}
 
@@ -108,7 +114,7 @@ def imported_packages(script: Path) -> set[str]:
 def stages(root: Path) -> list[Stage]:
     rules = root / "workflow" / "rules"
     common = (rules / COMMON).read_text()
-    helpers, constants = helper_groups(common), global_groups(common)
+    helpers, constants, methods = helper_groups(common), global_groups(common), groups_read_table(root)
     result = []
     for path in sorted(rules.glob("*.smk")):
         if path.name == COMMON:
@@ -119,7 +125,7 @@ def stages(root: Path) -> list[Stage]:
         groups = groups_read(text).union(
             *(found for name, found in helpers.items() if re.search(rf"\b{name}\(", text)),
             *(found for name, found in constants.items() if re.search(rf"\b{name}\b", text)),
-            method_groups_read(root, text),
+            method_groups_read(methods, text),
         )
         result.append(Stage(path.stem, summary_of(text), scripts, tuple(sorted(packages)), tuple(sorted(groups))))
     return result
@@ -163,8 +169,7 @@ def main(argv=None) -> int:
     if args.write is None:
         sys.stdout.write(table)
     else:
-        text = args.write.read_text()
-        atomic_write_text(args.write, with_block(text, table, args.write, "code_map"))
+        replace_block(args.write, table, "code_map")
     return 0
 
 

@@ -66,14 +66,20 @@ def read_summary(path: str | Path) -> str:
     return path.read_text()
 
 
+def replace_block(page: str | Path, content: str, block: str = "results", check: bool = False) -> bool:
+    """Write `content` into `page`'s named block; True when the block changed (or, with check,
+    would change)."""
+    text = Path(page).read_text()
+    new = with_block(text, content, page, block)
+    if new != text and not check:
+        atomic_write_text(page, new)
+    return new != text
+
+
 def update_readme(summary: str | Path, readme: str | Path, check: bool = False, block: str = "results") -> bool:
     """Write the summary (or another generated page) into `readme`'s named block; True when the
     block changed (or, with check, would change)."""
-    text = Path(readme).read_text()
-    new = with_block(text, read_summary(summary), readme, block)
-    if new != text and not check:
-        atomic_write_text(readme, new)
-    return new != text
+    return replace_block(readme, read_summary(summary), block, check)
 
 
 def emit_section(build, out: Path | None, expected: tuple[type[Exception], ...]) -> int:
