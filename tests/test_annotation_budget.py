@@ -11,6 +11,7 @@ import pytest
 from conftest import smoke_config
 from labelprop.classes import ClassSet
 from labelprop.propagation.config_groups import method_settings
+from labelprop.propagation.table2_runs import OURS
 from labelprop.studies.annotation_budget import AnnotatedFrames, budget_points, keyframe_choices, uniform_keyframes
 from labelprop.studies.annotation_budget_files import read_points, write_points
 from labelprop.studies.annotation_budget_table import budget_records, budget_table, reading, uniform_need
@@ -61,7 +62,7 @@ def test_budget_points_on_a_tiny_sequence(synthetic_store, tmp_path):
             [1, 3],
             synthetic_store.poses_gt(),
             superpixels,
-            method_settings(config, "projection"),
+            method_settings(config, OURS),
             classes.palette,
             config["dataset"]["annotation"],
             classes.names,

@@ -224,7 +224,7 @@ def test_table3_carries_floor_oracle_ceiling_interval_and_the_claim():
     assert average["ours_ci_low"] < average["ours"] < average["ours_ci_high"]
     assert average["gain_ci_low"] == pytest.approx(10.0) and average["gain_ci_high"] == pytest.approx(10.0)  # one gain
     # the same +10 on each of 3 scenes has no spread to test against: undecided, not holds
-    assert "ours beats the baseline: +10.0 points" in claim(frame) and "**undecided**" in claim(frame)
+    assert "one test): +10.0 points [+10.0, +10.0]" in claim(frame) and "**undecided**" in claim(frame)
     assert "no p-value" in claim(frame)
 
 

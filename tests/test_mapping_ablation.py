@@ -178,8 +178,14 @@ def test_table_and_claims_from_cell_scores():
     assert tests.loc["ours beats the baseline (Table 3)", "mean_gain"] == pytest.approx(10.0)
     assert tests.loc["ours beats the baseline (Table 3)", "verdict"] == "holds"
     assert tests.loc["consistent segments beat independent ones (SVM scores, vote)", "verdict"] == "undecided"
+    # +10 points on 3 scenes: p = 0.016 alone, but Holm's correction over the 9 claims leaves it undecided
+    assert tests.loc["ours beats the baseline (Table 3)", "family_tests"] == 9
+    assert tests.loc["ours beats the baseline (Table 3)", "p_holm"] == pytest.approx(
+        9 * tests.loc["ours beats the baseline (Table 3)", "p_value"]
+    )
     text = reading(table, claim_tests(table, scenes), scenes)
-    assert "**holds**" in text and "95.0 % (independent)" in text
+    assert "uncorrected: holds" in text and "95.0 % (independent)" in text
+    assert "Family of claims: 9 tests" in text and "largest of 20 cells' means" in text
 
 
 def test_each_row_has_a_mean_and_its_interval_over_the_scenes():

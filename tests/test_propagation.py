@@ -192,7 +192,13 @@ def test_end_to_end_on_a_synthetic_store(synthetic_store, propagated):
     confusions = evaluate_run(synthetic_store, out, split, len(classes))
     table = propagation_table(
         [
-            {"sequence": synthetic_store.name, "method": "projection", "variant": "v", "protocol": p, "confusion": c}
+            {
+                "sequence": synthetic_store.name,
+                "method": "projection_paper",
+                "variant": "v",
+                "protocol": p,
+                "confusion": c,
+            }
             for p, c in confusions.items()
         ],
         classes.names,

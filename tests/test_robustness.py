@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from labelprop.bootstrap import mean_interval
+from labelprop.evaluation.paired import mean_interval
 from labelprop.figures.common import read_figure
 from labelprop.figures.robustness import robustness_figure
 from labelprop.propagation.perturb import ShiftedDepthStore, misregistered, perturb_poses, shift_depth
@@ -198,7 +198,7 @@ def test_table_means_sequences_with_intervals_per_point():
     assert projection["global"].tolist() == pytest.approx([97.5, 82.5])
     for (_, row), value in zip(projection.iterrows(), (0.0, 5.0)):
         assert (row["global_ci_low"], row["global_ci_high"]) == pytest.approx(
-            mean_interval(np.array(per_sequence[value]))
+            mean_interval(np.array(per_sequence[value]))[1:]
         )
         assert row["sequences"] == 2
     # the default run is the zero point of the pose axis and split.ratio's point of the keyframe axis

@@ -181,7 +181,7 @@ def test_reading_states_every_claim_with_its_verdict():
     assert "3 seeds (0, 1, 2" in text and "| GT+Prop-large | 90 (9.0x) | 2687 (13.5x) | 50 |" in text
     assert "GT+Prop-large beats GT (paper 1's schedule, 3 seeds): global +6.0" in text
     assert (
-        "mean IoU +2.2 [+1.4, +2.9], p = 0.006" in text
+        "mean IoU +2.2 [+1.4, +2.9] (p = 0.0059, Holm p = 0.035; detectable 2.3, paper +5.3)" in text
         and "**holds**" not in text.split("equal budget, 3 seeds")[1].split("\n")[0]
     )
 

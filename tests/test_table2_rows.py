@@ -6,11 +6,21 @@ import shutil
 from dataclasses import replace
 
 import numpy as np
+import pandas as pd
 import pytest
 
-from labelprop.bootstrap import frame_intervals, mean_interval, percentile_interval, verdict
+from labelprop.bootstrap import (
+    block_weights,
+    bootstrap_p,
+    frame_intervals,
+    percentile_interval,
+    resampling_weights,
+    usable_block,
+)
 from labelprop.config.propagation import CrfConfig, RefinedConfig
 from labelprop.crf import potts_energy
+from labelprop.evaluation.paired import mean_interval, paired_t
+from labelprop.evaluation.power import detectable_gain_normal
 from labelprop.evaluation.table2 import dense_protocol_note, evaluate_frames, paired_differences, propagation_table
 from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels
@@ -137,23 +147,66 @@ def test_batch_scores_match_scores():
 
 
 def test_bootstrap_intervals_on_known_cases():
-    # the mean of two values resampled: 0, 1/2 or 1 with chances 1/4, 1/2, 1/4 -> the interval is [0, 1]
-    assert mean_interval(np.array([0.0, 1.0])) == (0.0, 1.0)
-    assert mean_interval(np.array([3.0, 3.0, 3.0])) == (3.0, 3.0)
-    assert np.isnan(mean_interval(np.array([5.0]))[0])
-    # a large sample: close to the normal interval mean +- 1.96 sd / sqrt(n)
-    values = np.random.default_rng(2).normal(10.0, 2.0, 400)
-    low, high = mean_interval(values)
-    half = 1.96 * values.std() / np.sqrt(len(values))
-    assert low == pytest.approx(values.mean() - half, abs=0.05) and high == pytest.approx(
-        values.mean() + half, abs=0.05
-    )
-    # frames with identical confusions: no spread at all
+    # frames with identical confusions: no spread at all, whatever the block
     frame = np.array([[0, 0, 0], [0, 8, 2], [0, 0, 10]])
-    intervals = frame_intervals(np.stack([frame] * 4))
-    assert intervals["global"] == pytest.approx((90.0, 90.0))
+    for block in (1, 2):
+        assert frame_intervals(np.stack([frame] * 4), block)["global"] == pytest.approx((90.0, 90.0))
+    assert np.isnan(frame_intervals(frame[None])["global"][0])  # one frame: no interval
     assert percentile_interval(np.array([np.nan])) != percentile_interval(np.array([np.nan]))  # NaN, NaN
-    assert (verdict(0.1, 2.0), verdict(-2.0, -0.1), verdict(-1.0, 1.0)) == ("holds", "does not hold", "undecided")
+    # p of the samples against zero: all above -> (0 + 1) / 2001 on the near side, doubled; all zero -> 1
+    assert bootstrap_p(np.ones(2000)) == pytest.approx(2 / 2001) and bootstrap_p(np.zeros(10)) == 1.0
+    assert bootstrap_p(np.array([-1.0, 1.0, 2.0, 3.0])) == pytest.approx(2 * 2 / 5)
+    assert np.isnan(bootstrap_p(np.array([np.nan])))
+
+
+def test_block_weights_draw_whole_blocks_and_reduce_to_the_plain_bootstrap():
+    weights = block_weights(10, 3, draws=500)
+    assert weights.shape == (500, 10) and (weights.sum(axis=1) == 10).all()
+    assert np.array_equal(block_weights(10, 3, draws=500), weights)  # seeded
+    assert np.array_equal(block_weights(10, 1, draws=50), resampling_weights(10, draws=50))
+    # circular: every frame, the ends included, is drawn equally often on average
+    assert np.allclose(block_weights(10, 3, draws=4000).mean(axis=0), 1.0, atol=0.08)
+    # a block never exceeds half the series, so a resample joins at least two blocks
+    assert (usable_block(10, 3), usable_block(5, 4), usable_block(1, 5)) == (3, 2, 1)
+
+
+def test_block_bootstrap_is_wider_than_the_iid_one_on_an_autocorrelated_series():
+    """AR(1) with phi = 0.9: the variance of the mean is about (1 + phi) / (1 - phi) = 19 times the
+    iid bootstrap's, so blocks of 20 give an interval several times wider than frame-by-frame
+    resampling, and closer to the truth measured by simulating the series itself."""
+    rng = np.random.default_rng(3)
+    phi, n = 0.9, 400
+
+    def series(rng):
+        x = np.zeros(n)
+        for k in range(1, n):
+            x[k] = phi * x[k - 1] + rng.normal()
+        return x
+
+    x = series(rng)
+
+    def width(block):
+        means = block_weights(n, block) @ x / n
+        low, high = percentile_interval(means)
+        return high - low
+
+    iid, blocked = width(1), width(20)
+    assert blocked > 2.5 * iid
+    true_sd = np.std([series(rng).mean() for _ in range(300)])
+    assert abs(blocked - 2 * 1.96 * true_sd) < abs(iid - 2 * 1.96 * true_sd)
+
+
+def _frames(rights, total=20):
+    """A (frames, 3, 3) stack: class 1 only, `right` of `total` pixels right in each frame."""
+    return np.array([[[0, 0, 0], [0, r, total - r], [0, 0, 0]] for r in rights])
+
+
+def _records(methods: dict[str, dict[str, list[int]]], protocol: str = "keyframes") -> list[dict]:
+    return [
+        {"protocol": protocol, "method": m, "variant": "v", "sequence": s, "confusions": _frames(rights)}
+        for m, by_sequence in methods.items()
+        for s, rights in by_sequence.items()
+    ]
 
 
 def test_paired_differences_and_table_intervals():
@@ -166,13 +219,70 @@ def test_paired_differences_and_table_intervals():
     ]
     differences = paired_differences(records, pairs=(("projection", "optical_flow"), ("projection", "projection")))
     gain = differences[(differences.difference == "projection - optical_flow") & (differences.metric == "global")]
-    assert (gain["verdict"] == "holds").all() and (gain["value"] > 0).all()
+    # +20 points on every frame of 3 and on both sequences: no spread on too few units decides nothing
+    assert gain["value"].to_numpy() == pytest.approx([20.0] * 3)
+    assert (gain["verdict"] == "undecided").all() and gain["p_value"].isna().all()
+    iou = differences[(differences.difference == "projection - optical_flow") & (differences.metric == "mean_iou")]
+    assert (iou.loc[iou.sequence != "mean", "verdict"] == "holds").all()  # the IoU gain varies over frames
     same = differences[differences.difference == "projection - projection"]
     assert (same["value"] == 0).all() and (same["verdict"] == "undecided").all()
     table = propagation_table(records, ["unknown", "wall", "floor"])
     row = table[(table.method == "projection") & (table.sequence == "a")].iloc[0]
     assert row["global_ci_low"] == row["global"] == row["global_ci_high"] == 95.0 and row["frames"] == 3
-    assert table[table.method == "projection"]["role"].iloc[0] == "ours (default)"
+    assert table[table.method == "projection"]["role"].iloc[0] == "ablation: ours without the refinement"
+
+
+def test_mean_rows_use_the_t_interval_over_sequences_and_the_claims_their_family():
+    gains = {"a": [16, 17, 18, 16], "b": [15, 15, 16, 17], "c": [18, 19, 18, 19]}
+    records = _records(
+        {"projection_paper": gains, "optical_flow": {s: [12, 12, 13, 13] for s in gains}, "projection": gains}
+    )
+    table = propagation_table(records, ["unknown", "wall"])
+    paper = table[(table.method == "projection_paper")].set_index("sequence")
+    expected = mean_interval(paper.loc[["a", "b", "c"], "global"].to_numpy())
+    assert (paper.loc["mean", "global_ci_low"], paper.loc["mean", "global_ci_high"]) == pytest.approx(expected[1:])
+    assert paper.loc["mean", "paper_global"] == 96.1  # paper 1's own method sits beside projection_paper
+    pairs = (("projection_paper", "optical_flow"), ("projection", "projection_paper"))
+    differences = paired_differences(records, pairs=pairs).set_index(["difference", "sequence", "metric"])
+    claim = differences.loc[("projection_paper - optical_flow", "mean", "global")]
+    per_sequence = [differences.loc[("projection_paper - optical_flow", s, "global"), "value"] for s in gains]
+    test = paired_t(np.array(per_sequence), np.zeros(3))
+    assert (claim["ci_low"], claim["ci_high"], claim["p_value"]) == pytest.approx(
+        (test["ci_low"], test["ci_high"], test["p_value"])
+    )
+    assert claim["test"] == "paired t-test (two-sided) over sequences" and claim["paper_gain"] == pytest.approx(2.2)
+    # the family: 2 claims x 2 metrics on one protocol; average per class is reported outside it
+    assert claim["family_tests"] == 4 and pd.isna(
+        differences.loc[(pairs[0][0] + " - optical_flow", "mean", "average_per_class"), "p_holm"]
+    )
+    assert claim["p_holm"] >= claim["p_value"] and claim["detectable_gain"] > 0
+    nothing = differences.loc[("projection - projection_paper", "mean", "global")]
+    assert nothing["value"] == 0 and nothing["p_value"] == 1.0 and nothing["reading"] == "undecided"
+
+
+def test_one_sequence_claims_use_its_block_bootstrap():
+    rights = [10, 12, 11, 15, 16, 17, 14, 13, 18, 19]
+    records = _records(
+        {"projection_paper": {"a": rights}, "optical_flow": {"a": [r - 1 - k % 3 for k, r in enumerate(rights)]}},
+        protocol="dense",
+    )
+    differences = paired_differences(records, pairs=(("projection_paper", "optical_flow"),), block=3)
+    rows = differences[differences.metric == "global"].set_index("sequence")
+    assert (rows.loc["mean", "ci_low"], rows.loc["mean", "ci_high"]) == (
+        rows.loc["a", "ci_low"],
+        rows.loc["a", "ci_high"],
+    )
+    assert rows.loc["mean", "test"].startswith("block bootstrap") and rows.loc["mean", "units"] == 10
+    assert rows.loc["mean", "standard_error"] > 0 and rows.loc["mean", "p_value"] < 0.05
+    # its detectable gain is the normal form from the bootstrap's standard error at 0.05 / 2
+    assert rows.loc["mean", "detectable_gain"] == pytest.approx(
+        detectable_gain_normal(rows.loc["mean", "standard_error"], 0.05 / 2)
+    )
+    table = propagation_table(records, ["unknown", "wall"], block=3)
+    mean = table[(table.method == "projection_paper") & (table.sequence == "mean")].iloc[0]
+    one = table[(table.method == "projection_paper") & (table.sequence == "a")].iloc[0]
+    assert (mean["global_ci_low"], mean["global_ci_high"]) == (one["global_ci_low"], one["global_ci_high"])
+    assert np.isfinite(mean["global_ci_low"]) and mean["global_ci_low"] < mean["global"] < mean["global_ci_high"]
 
 
 def test_reading_page_states_claims_and_the_largest_error_source_from_the_tables():
@@ -184,7 +294,7 @@ def test_reading_page_states_claims_and_the_largest_error_source_from_the_tables
     records = [
         {"protocol": "dense", "method": m, "variant": "v", "sequence": s, "confusions": c}
         for s in ("a", "b", "c")
-        for m, c in (("projection", good), ("optical_flow", worse))
+        for m, c in (("projection_paper", good), ("optical_flow", worse))
     ]
     table = propagation_table(records, ["unknown", "wall", "floor"])
     truth = np.ones((4, 4), np.uint8)
@@ -197,7 +307,12 @@ def test_reading_page_states_claims_and_the_largest_error_source_from_the_tables
     assert (causes["wrong"], causes["CRF"], causes["superpixel boundary"], causes["unseen"]) == (4, 3, 1, 0)
     errors = error_table([{"method": "projection", "sequence": "a", **causes}])
     page = reading_markdown(table, paired_differences(records), errors)
-    assert "projection beats the optical-flow baseline (paper 1's claim)" in page and "**holds**" in page
+    claim = next(line for line in page.splitlines() if line.startswith("- paper 1's claim: its method as written"))
+    # the same gains on all 3 sequences: no spread on too few units, so the claim is not decided
+    assert "**undecided** (IoU, the primary metric, after Holm's correction; uncorrected: undecided" in claim
+    assert "paper +2.2" in claim and "paper +13.5" in claim
+    assert "Family of claims: 2 tests (1 claim x 2 metrics (global, IoU) x 1 protocol)" in page
+    assert "mean over the 3 sequences, 95 % t interval over them" in page
     assert "the largest share is *CRF* (18.75 points), then *superpixel boundary* (6.25)" in page
     assert error_table([]).empty
 
@@ -254,12 +369,3 @@ def test_without_dense_ground_truth_the_oracle_and_the_error_breakdown_use_the_e
     # the oracle scored as a method: every pixel it gets wrong is a superpixel boundary error
     assert len(rows) == len(evaluate) and all(r["wrong"] == r["superpixel boundary"] > 0 for r in rows)
     assert sequence_error_rows({"real": store}, {"real": split}, runs, ["projection"], 1, "dense") == []
-
-
-def test_a_claims_verdicts_on_two_metrics_read_as_one_phrase():
-    from labelprop.evaluation.table2_reading import combined_verdict
-
-    assert combined_verdict({"global": "holds", "IoU": "holds"}) == "holds"
-    assert combined_verdict({"global": "holds", "IoU": "undecided"}) == "holds for one metric only"
-    assert combined_verdict({"global": "undecided", "IoU": "does not hold"}) == "does not hold for one metric only"
-    assert combined_verdict({"global": "holds", "IoU": "does not hold"}) == "holds for global, does not hold for IoU"

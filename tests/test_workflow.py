@@ -69,7 +69,11 @@ def test_smoke_run_writes_table2_with_floors_the_oracle_intervals_and_error_sour
     energy = table[table.method.isin(["projection", "projection_paper"])]["energy"]
     assert energy.notna().all() and (energy < 0).all()
     differences = pd.read_csv(tables / "propagation_table2_differences.csv")
-    assert {"projection - optical_flow", "projection_refined - superpixel_oracle"} <= set(differences["difference"])
+    assert {"projection_paper - optical_flow", "projection_refined - superpixel_oracle"} <= set(
+        differences["difference"]
+    )
+    claims = differences[differences["family_tests"].notna()]
+    assert (claims["sequence"] == "mean").all() and (claims["family_tests"] == len(claims)).all()
     assert "Differences of the mean rows" in (tables / "propagation_table2.md").read_text()
     errors = pd.read_csv(tables / "propagation_table2_errors.csv")
     causes = [c for c in errors.columns if c.endswith("(%)")]

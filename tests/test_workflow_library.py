@@ -9,7 +9,7 @@ from labelprop.config import ConfigError
 from labelprop.config.command_line import check_command_line_config, command_line_overrides
 from labelprop.job_environment import THREAD_VARIABLES, set_job_environment
 from labelprop.memory import MALLOC_TUNABLES
-from labelprop.propagation.table2_runs import default_runs
+from labelprop.propagation.table2_runs import OURS, default_runs
 
 CFG = {
     "poses": {"method": "gt"},
@@ -22,8 +22,9 @@ CFG = {
 
 def test_table2_rows_in_reading_order_with_each_methods_variant():
     runs, rows = default_runs(CFG)
+    assert OURS == "projection_refined"  # the best non-oracle row of Table II: what every consumer reads
     assert runs == {
-        "projection": "poses_gt-sp_planes-potts2.5-occ_depth",
+        OURS: "poses_gt-sp_planes-potts2.5-occ_depth",
         "optical_flow": "flow_dis-sp_planes-potts2.5",
     }
     assert rows == {
@@ -32,12 +33,12 @@ def test_table2_rows_in_reading_order_with_each_methods_variant():
         "projection_votes": "poses_gt-sp_none-potts0-occ_depth",
         "optical_flow": runs["optical_flow"],
         "projection_paper": "poses_gt-sp_planes-potts2.5-occ_none",
-        "projection": runs["projection"],
-        "projection_refined": runs["projection"],
+        "projection": runs[OURS],
+        "projection_refined": runs[OURS],
         "superpixel_oracle": "sp_planes",
     }
     assert list(rows) == list(default_runs({**CFG, "crf": {"potts": 5.0}}).rows)
-    assert default_runs({**CFG, "crf": {"potts": 5.0}}).runs["projection"].endswith("potts5-occ_depth")
+    assert default_runs({**CFG, "crf": {"potts": 5.0}}).runs[OURS].endswith("potts5-occ_depth")
 
 
 def test_only_hydra_overrides_pass_the_command_line():

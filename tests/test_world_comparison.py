@@ -1,7 +1,9 @@
 """The clean-vs-realistic section is read from both runs' tables."""
 
+import numpy as np
 import pandas as pd
 import pytest
+from scipy import stats
 
 from labelprop.studies.world_comparison import ComparisonError, comparison_markdown, side_by_side, table2_means
 
@@ -23,6 +25,7 @@ def write_run(root, global_value, variant):
                 }
             )
     pd.DataFrame(rows).to_csv(root / "tables" / "propagation_table2.csv", index=False)
+    write_differences(root / "tables" / "propagation_table2_differences.csv", [(90, 80), (85, 80), (88, 86), (92, 81)])
     (root / "tables" / "sensor_realism.md").write_text(
         "# Sensor realism\n\n| statistic | real |\n|---|---|\n| x | 1 |\n"
     )
@@ -70,22 +73,45 @@ def test_the_worlds_block_is_replaced_and_the_results_block_kept(tmp_path):
     assert not docs_block.update_readme(page, readme, check=True, block="worlds")
 
 
-def test_projection_gain_interval_and_verdict(tmp_path):
-    from labelprop.studies.world_comparison import projection_gain
+def write_differences(path, pairs):
+    """A Table II differences table of paper 1's method against optical flow, one sequence per
+    (projection_paper, optical_flow) global accuracy pair, written as the workflow writes it."""
+    from labelprop.evaluation.table2 import paired_differences
 
-    rows = []
-    for i, (proj, flow) in enumerate([(90, 80), (85, 80), (88, 86), (92, 81)]):
-        rows += [
-            {"protocol": "keyframes", "method": "projection", "sequence": f"s{i}", "global": proj},
-            {"protocol": "keyframes", "method": "optical_flow", "sequence": f"s{i}", "global": flow},
-        ]
-    rows.append({"protocol": "keyframes", "method": "projection", "sequence": "mean", "global": 0})
-    path = tmp_path / "t.csv"
-    pd.DataFrame(rows).to_csv(path, index=False)
-    gain = projection_gain(path)
-    assert gain["gain"] == pytest.approx(7.0) and gain["sequences"] == 4
-    assert 2.0 <= gain["low"] < 7.0 < gain["high"] <= 11.0 and gain["verdict"] == "holds"
-    assert projection_gain(path) == gain  # seeded: the same interval every run
+    records = []
+    for i, (paper, flow) in enumerate(pairs):
+        for method, right in (("projection_paper", paper), ("optical_flow", flow)):
+            confusion = np.array([[[0, 0, 0], [0, right, 100 - right], [0, 0, 0]]] * 2)
+            records.append(
+                {
+                    "protocol": "keyframes",
+                    "method": method,
+                    "variant": "v",
+                    "sequence": f"s{i}",
+                    "confusions": confusion,
+                }
+            )
+    differences = paired_differences(records, pairs=[("projection_paper", "optical_flow")])
+    differences.to_csv(path, index=False, float_format="%.4g")
+
+
+def test_paper_claim_is_read_from_the_differences_and_corrected_over_the_worlds(tmp_path):
+    from labelprop.studies.world_comparison import claim_lines, paper_claim
+
+    path = tmp_path / "d.csv"
+    write_differences(path, [(90, 80), (85, 80), (88, 86), (92, 81)])
+    claim = paper_claim(path)
+    assert claim["value"] == pytest.approx(7.0) and claim["units"] == 4
+    gains = np.array([10.0, 5.0, 2.0, 11.0])
+    half = stats.t.ppf(0.975, 3) * gains.std(ddof=1) / 2  # the t interval over the 4 sequences
+    assert (claim["ci_low"], claim["ci_high"]) == pytest.approx((7.0 - half, 7.0 + half), abs=1e-3)
+    assert claim["p_value"] < 0.05 and claim["verdict"] == "holds"
+    lines = claim_lines({"clean world": claim, "realistic scenes": claim})
+    # the same p in both worlds: Holm doubles both, above 0.05, and paper 1's +2.2 is below what 4 sequences detect
+    assert f"Holm p = {2 * claim['p_value']:.2g}" in lines[0] and "over 4 sequences" in lines[0]
+    assert "paper +2.2" in lines[0] and "uncorrected: holds" in lines[1]
+    assert "**run too small to test the paper's effect**" in lines[1]
+    assert paper_claim(tmp_path / "d.csv", protocol="dense")["units"] == 0  # no such protocol: untested
 
 
 def test_the_papers_gain_is_computed_from_its_table():

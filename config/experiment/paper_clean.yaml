@@ -26,8 +26,8 @@ experiment:
     - {name: scene2, role: train, frames: 40, keyframes: 4, seed: 102}
     - {name: scene3, role: train, frames: 40, keyframes: 4, seed: 103}
     - {name: scene4, role: train, frames: 40, keyframes: 4, seed: 104}
-# projection labelled every frame then; Table II's other rows score every 5th frame (and every
-# evaluation keyframe), which keeps the paper's decode (2.4 s a frame) within the budget
+# ours (projection_refined) labels every frame then; Table II's other rows score every 5th frame
+# (and every evaluation keyframe), which keeps the paper's decode (2.4 s a frame) within the budget
 propagation:
   frame_every: 1
   score_every: 5

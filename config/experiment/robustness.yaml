@@ -1,7 +1,8 @@
 # @package _global_
-# Robustness curves (docs/robustness.md): Table II's accuracy of projection, projection_refined
-# and optical flow against pose noise, depth-to-colour misregistration and keyframe spacing,
-# tables/robustness.{csv,md,html} and figures/robustness.png. Its own world, so its own folder:
+# Robustness curves (docs/robustness.md): Table II's accuracy of ours (projection_refined), its
+# ablation projection and optical flow against pose noise, depth-to-colour misregistration and
+# keyframe spacing, tables/robustness.{csv,md,html} and figures/robustness.png. Its own world, so
+# its own folder:
 #   snakemake -j2 all --config 'overrides=["experiment=robustness"]'     (make reproduce-robustness)
 # Every point is a cached propagation variant; adding a value to a list runs only that point.
 #
@@ -11,12 +12,12 @@
 # keyframes every 20 frames (0.67 s) and 6 annotated evaluation-only frames between them; the
 # splits of the three ratios below (split_ratio) propagate from 3 / 5 / 7 keyframes (2.67 / 1.33 / 0.89 s
 # apart on average). Table II's dense protocol scores every 15th frame and every evaluation frame
-# (projection labels only these); all sequences are test sequences, so no SegNet.
+# (ours labels only these: frame_every = score_every); all sequences are test sequences, so no SegNet.
 #
 # Cost (one core, 640x480: render+ingest 0.15 s/frame, superpixels 0.12, projection 0.45 and
 # projection_refined 0.6 per labelled frame, optical flow 0.35 over every frame), per sequence:
 #   render + superpixels        161 x (0.15 + 0.12)                                    =  43 s
-#   projection runs             12 at split.ratio x 16 frames + 20 (0.25) + 18 (0.5)
+#   both projection methods     12 at split.ratio x 16 frames + 20 (0.25) + 18 (0.5)
 #                               = 230 labelled frames x (0.45 + 0.6)                   = 242 s
 #   Table II's other rows       projection_paper, projection_votes: 2 x 16 x 0.45      =  14 s
 #   optical flow                3 splits x 161 x 0.35                                  = 169 s

@@ -11,7 +11,7 @@ dataset:
   render:
     width: 160
     height: 120
-# Eight frames: projection labels every one of them (Prop-large takes every 2nd).
+# Eight frames: ours (projection_refined) labels every one of them (Prop-large takes every 2nd).
 propagation:
   frame_every: 1
   score_every: 2

@@ -11,7 +11,7 @@ propagation_table2:
   subcategory: "Propagation accuracy (Table II)"
   rule: propagation_table2
   groups: propagation, superpixels, poses, split
-  description: "Table II: global, class-average and per-class accuracy and IoU of the propagated labels per sequence and method, with 95 % bootstrap intervals: floors (copy a keyframe), raw pixel votes, the optical-flow baseline, paper 1's method as written, ours, ours refined, and the superpixel oracle (a ceiling that reads the ground truth); on the evaluation frames and, for synthetic data, on the dense ground truth; paper 1's mean row beside ours. The notes give the paired differences that matter."
+  description: "Table II: global, class-average and per-class accuracy and IoU of the propagated labels per sequence and method, with 95 % intervals (a sequence: block bootstrap over its frames; the mean: t interval over the sequences): floors (copy a keyframe), raw pixel votes, the optical-flow baseline, paper 1's method as written, ours without the refinement, ours (projection_refined), and the superpixel oracle (a ceiling that reads the ground truth); on the evaluation frames and, for synthetic data, on the dense ground truth; paper 1's mean row beside its method. The notes declare the family of claims and give each claim's p before and after Holm's correction and the smallest gain the run could detect."
 propagation_table2_errors:
   category: "Paper 1: label propagation"
   subcategory: "Propagation accuracy (Table II)"
@@ -23,7 +23,7 @@ propagation_table3:
   subcategory: "SegNet (Table III)"
   rule: propagation_table3
   groups: segnet, propagation
-  description: "Table III: SegNet trained on ground-truth keyframes, propagated labels and their combinations, evaluated on the test sequences' keyframes (mean and standard deviation over the seeds of segnet.schedule.seeds), beside paper 1's numbers."
+  description: "Table III: SegNet trained on ground-truth keyframes, propagated labels and their combinations, evaluated on the test sequences' keyframes (mean and standard deviation over the seeds of segnet.schedule.seeds), beside paper 1's numbers; propagation_table3_tests.csv tests each claim seed against seed, before and after Holm's correction over the family, with the smallest gain the seeds could detect."
 propagation_sweep:
   category: "Paper 1: label propagation"
   subcategory: "Parameter sweeps"
@@ -71,19 +71,19 @@ mapping_table3:
   subcategory: "Semantic maps (Tables 2, 3)"
   rule: mapping_table3
   groups: mapping, segmentation
-  description: "Table 3: accuracy of the semantic transfer variants, beside paper 2's numbers."
+  description: "Table 3: accuracy of the semantic transfer variants, beside paper 2's numbers; the notes test paper 2's claim scene against scene (its family is that one test) with the smallest gain the scenes could detect beside paper 2's."
 mapping_table3_ablation:
   category: "Paper 2: semantic mapping"
   subcategory: "Semantic maps (Tables 2, 3)"
   rule: mapping_table3_ablation
   groups: mapping, segmentation, experiment.mapping_ablation
-  description: "Table 3 taken apart: map accuracy per scene for segments (independent, consistent, consistent without carried segments) x scores (SVM, transferred, the segment oracle as a ceiling) x fusion (vote, dense CRF over three unaries), with a floor; the claims' paired tests are in mapping_table3_ablation_tests.csv."
+  description: "Table 3 taken apart: map accuracy per scene for segments (independent, consistent, consistent without carried segments) x scores (SVM, transferred, the segment oracle as a ceiling) x fusion (vote, dense CRF over three unaries), with a floor; the claims' paired tests, before and after Holm's correction over the family, with the smallest detectable gain, are in mapping_table3_ablation_tests.csv."
 robustness:
   category: "Paper 1: label propagation"
   subcategory: "Robustness curves"
   rule: robustness_table
   groups: experiment.robustness, propagation, poses, split
-  description: "Accuracy (global, average per class, mean IoU, with 95 % bootstrap intervals over sequences) of projection, projection_refined and optical flow against pose noise, depth-to-colour misregistration and keyframe spacing (experiment=robustness); optical flow's single run is the reference on the axes it does not depend on."
+  description: "Accuracy (global, average per class, mean IoU, with 95 % t intervals over sequences) of ours (projection_refined), projection (without the refined terms) and optical flow against pose noise, depth-to-colour misregistration and keyframe spacing (experiment=robustness); optical flow's single run is the reference on the axes it does not depend on."
 confidence_calibration:
   category: "Paper 1: label propagation"
   subcategory: "Confidence calibration"

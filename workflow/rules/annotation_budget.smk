@@ -29,7 +29,8 @@ rule annotation_budget_points:
         budget_points_file("{sequence}", "{strategy}"),
     params:
         budgets=lambda w: budget_keyframes(w.sequence),
-        groups=method_groups(CFG, "projection", parse_variant(TABLE2_RUNS["projection"])),
+        method=OURS,
+        groups=method_groups(CFG, OURS, parse_variant(TABLE2_RUNS[OURS])),
         annotation=CFG["dataset"]["annotation"],
         every=stage_params("propagation")["score_every"],
         classes=lambda w: class_set_for(w.sequence),

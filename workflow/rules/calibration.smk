@@ -24,7 +24,7 @@ rule calibration_holdout:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
-        poses=[poses_file(s, parse_variant(TABLE2_ROWS["projection"])["poses"]) for s in PROP_SEQUENCES],
+        poses=[poses_file(s, parse_variant(TABLE2_RUNS[OURS])["poses"]) for s in PROP_SEQUENCES],
         superpixels=[superpixels_dir(s) for s in PROP_SEQUENCES],
     output:
         calibration_files()["holdout"],

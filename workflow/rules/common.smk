@@ -11,7 +11,7 @@ from labelprop.config.structured import structured
 from labelprop.labelme.annotation_folder import KEYFRAME_RECORD
 from labelprop.mapping.ablation import cell_name
 from labelprop.nets.train_predict import planned_runs
-from labelprop.propagation.table2_runs import FLOOR_METHODS, PROJECTION_METHODS, default_runs
+from labelprop.propagation.table2_runs import FLOOR_METHODS, OURS, PROJECTION_METHODS, default_runs
 from labelprop.propagation.variant import spell_float
 from labelprop.studies.robustness import METHODS as ROBUSTNESS_METHODS, robustness_points
 from labelprop.studies.sweeps import PARAMETERS as SWEEP_PARAMETERS
@@ -36,7 +36,7 @@ POSES_TABLE_METHODS = list(CFG["poses"]["table_methods"])  # tables/poses.*: the
 
 # Table II (labelprop.propagation.table2_runs): method -> variant of the runs that sweeps vary and
 # the figures draw, and of its rows in reading order; robustness, calibration, SegNet's Prop sets
-# and the review pages start from these variants.
+# and the review pages start from these variants. OURS names "the" propagated labels (ours_dir).
 TABLE2_RUNS, TABLE2_ROWS = default_runs(CFG)
 SWEEPS = EXPERIMENT["sweeps"]
 SWEPT = [p for p in SWEEP_PARAMETERS if SWEEPS.get(p)]  # tables/sweep_<parameter>.* in `all`
@@ -198,6 +198,11 @@ def superpixels_dir(sequence, method=None):
 
 def propagated_dir(sequence, method, variant):
     return f"{seq_dir(sequence)}/propagated/{method}/{variant}"
+
+
+def ours_dir(sequence):
+    """The propagated labels every consumer takes as "the" labels: ours (OURS), default variant."""
+    return propagated_dir(sequence, OURS, TABLE2_RUNS[OURS])
 
 
 def segments_file(sequence, method=None, ext="npz"):
@@ -456,7 +461,7 @@ def stage_targets():
     targets = []
     if CFG["poses"]["table"] and POSES_TABLE_METHODS:
         targets += poses_table_files() + [trajectory_figure_file(s) for s in SEQUENCES]
-    targets += [propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES]
+    targets += [ours_dir(s) for s in PROP_SEQUENCES]
     targets += [propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES]
     targets += [propagation_figure_file(s) for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
     if PROP_SEQUENCES:

@@ -38,6 +38,7 @@ rule propagation_table2:
         sequences=PROP_SEQUENCES,
         classes=CFG["classes"]["propagation"],
         score_every=stage_params("propagation")["score_every"],
+        interval_block=stage_params("propagation")["interval_block"],
         poses=CFG["poses"]["method"],
         title="Table II: label propagation accuracy (%) per sequence (paper 1)",
     log:
@@ -51,9 +52,9 @@ rule propagation_table2:
         "../scripts/propagation_table2.py"
 
 
-def sweep_projection_variants():
-    """The default projection run over experiment.sweeps.grid (labelprop.studies.sweeps)."""
-    return grid_variants(TABLE2_RUNS["projection"], EXPERIMENT["sweeps"]["grid"])
+def sweep_grid_runs():
+    """(OURS, variant) of ours' default run over experiment.sweeps.grid (labelprop.studies.sweeps)."""
+    return [(OURS, v) for v in grid_variants(TABLE2_RUNS[OURS], EXPERIMENT["sweeps"]["grid"])]
 
 
 # Not in `all`: snakemake -j2 propagation_sweep  (superpixel methods x occlusion modes x potts)
@@ -61,15 +62,16 @@ rule propagation_sweep:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
-        runs=table2_inputs([("projection", v) for v in sweep_projection_variants()]),
+        runs=table2_inputs(sweep_grid_runs()),
     output:
         propagation_sweep_files(),
     params:
-        runs=table2_params([("projection", v) for v in sweep_projection_variants()]),
+        runs=table2_params(sweep_grid_runs()),
         sequences=PROP_SEQUENCES,
         classes=CFG["classes"]["propagation"],
         score_every=stage_params("propagation")["frame_every"],
-        title="Projection propagation sweep: superpixels x occlusion handling x Potts weight (%)",
+        interval_block=stage_params("propagation")["interval_block"],
+        title=f"Propagation sweep of ours ({OURS}): superpixels x occlusion handling x Potts weight (%)",
     log:
         log_file("evaluation", "propagation_sweep"),
     benchmark:

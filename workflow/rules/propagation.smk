@@ -19,9 +19,9 @@ def projection_groups(w):
 
 
 def labelled_every(w):
-    """Every projection method labels the frames Table II scores; the default one also every
-    frame_every-th frame, which SegNet's Prop sets train on."""
-    return stage_params("propagation")["frame_every" if w.projection_method == "projection" else "score_every"]
+    """Every projection method labels the frames Table II scores; ours (OURS) also every
+    frame_every-th frame, which SegNet's Prop sets train on and the sweeps score."""
+    return stage_params("propagation")["frame_every" if w.projection_method == OURS else "score_every"]
 
 
 def projection_superpixels(w):
@@ -152,7 +152,7 @@ rule figure_fig5:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
         flow=[propagated_dir(s, "optical_flow", TABLE2_RUNS["optical_flow"]) for s in PROP_SEQUENCES],
-        projection=[propagated_dir(s, "projection", TABLE2_RUNS["projection"]) for s in PROP_SEQUENCES],
+        ours=[ours_dir(s) for s in PROP_SEQUENCES],
     output:
         report(fig5_file(), caption="../report/figure_fig5.rst",
                category="Paper 1: label propagation", subcategory="Propagation accuracy (Table II)"),

@@ -18,12 +18,6 @@ SEGNET_FIGURE_MODELS = [
 ]
 
 
-def segnet_propagated_dir(sequence):
-    """The projection-propagation output (the default variant, as Table II uses) whose labels
-    the Prop training sets read."""
-    return propagated_dir(sequence, "projection", TABLE2_RUNS["projection"])
-
-
 wildcard_constraints:
     trainset="|".join(_re.escape(t) for t in TRAINSET_NAMES) or "none",
     iterations=r"\d+",
@@ -34,7 +28,7 @@ rule segnet_trainsets:
     input:
         stores=[store_dir(s) for s in SEGNET_TRAIN],
         splits=[split_file(s) for s in SEGNET_TRAIN],
-        propagated=[segnet_propagated_dir(s) for s in SEGNET_TRAIN],
+        propagated=[ours_dir(s) for s in SEGNET_TRAIN],  # the Prop sets train on ours
     output:
         segnet_trainsets_file(),
     params:

@@ -5,7 +5,7 @@
 rule viewer:
     input:
         store=lambda w: store_dir(w.sequence),
-        propagated=lambda w: propagated_dir(w.sequence, "projection", TABLE2_RUNS["projection"]),
+        propagated=lambda w: ours_dir(w.sequence),
     output:
         report(viewer_page(), category="Review", subcategory="Review pages",
                labels={"sequence": "{sequence}"}),

@@ -27,6 +27,7 @@ with log_to(snakemake.log[0]) as log:
         snakemake.params.annotation,
         classes.names,
         snakemake.params.every,
+        method=snakemake.params.method,
     )
     for point in points:
         log.info("%s %s %d: keyframes %s", store.name, strategy, point["budget"], " ".join(point["keyframes"]))

@@ -4,11 +4,12 @@ from labelprop.classes import ClassSet
 from labelprop.figures.sweep import sweep_figure
 from labelprop.io.tables import write_table
 from labelprop.logs import log_to
+from labelprop.propagation.table2_runs import OURS
 from labelprop.studies.annotation_budget_files import read_points
 from labelprop.studies.annotation_budget_table import GOAL_SAVED, PARAMETER, budget_records, budget_table, reading
 
-NOTES = """Mean over the sequences (%), 95 % bootstrap interval over them, of projection's propagated labels (the default
-variant) from each point's keyframes, scored as Table II's dense protocol: every propagation.score_every-th frame of
+NOTES = """Mean over the sequences (%), 95 % t interval over them, of ours' propagated labels ({method}, its
+default variant) from each point's keyframes, scored as Table II's dense protocol: every propagation.score_every-th frame of
 each sequence that is not one of the point's keyframes, against the dense ground truth (a sequence whose keyframes
 take every scored frame has no point at that budget). keyframes = annotated keyframes per sequence (keyframes_used: the mean actually chosen; suggest stops early
 where nothing more is worth annotating). uniform: evenly spaced, each in the middle of its share of the sequence;
@@ -30,7 +31,7 @@ with log_to(snakemake.log[0]):
         snakemake.output.table[0],
         snakemake.output.table[1],
         title="Annotation budget: accuracy against annotated keyframes, uniform spacing against suggested",
-        notes=NOTES.format(goal=GOAL_SAVED, reading=reading(summary)),
+        notes=NOTES.format(method=OURS, goal=GOAL_SAVED, reading=reading(summary)),
     )
     curve = summary.rename(columns={"strategy": "method"}).assign(protocol="dense")
     sweep_figure(curve, PARAMETER, "annotated keyframes per sequence", snakemake.output.figure)

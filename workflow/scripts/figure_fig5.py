@@ -18,7 +18,7 @@ with log_to(snakemake.log[0]):
     at = sequences.index(event.sequence)
     runs = {
         "OF": PropagatedLabels(snakemake.input.flow[at], store.size),
-        "Ours": PropagatedLabels(snakemake.input.projection[at], store.size),
+        "Ours": PropagatedLabels(snakemake.input.ours[at], store.size),
     }
     labelled = set.intersection(*(set(run.frames) for run in runs.values()))
     event = snap_to_labelled(event, store.frame_ids, labelled)

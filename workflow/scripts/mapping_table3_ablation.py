@@ -29,7 +29,8 @@ with log_to(snakemake.log[0]) as log:
         "ceiling, not a method). fusion: vote (majority of the pixels' most probable classes) or the dense CRF over "
         "the geometric mean of equation 4, the arithmetic mean, or the vote fractions. Accuracy over the voxels with "
         "known ground truth; mean = mean over the scenes, ci_low / ci_high its 95 % t-interval over the scenes. "
-        "Claims (paired by scene, which holds): mapping_table3_ablation_tests.csv and its reading.",
+        "Claims (paired by scene; p before and after Holm's correction over the family of claims, the smallest gain "
+        "the scenes could detect, and which holds): mapping_table3_ablation_tests.csv and its reading.",
     )
     atomic_write_text(tests_csv, tests.to_csv(index=False, float_format="%.4g"))
     atomic_write_text(reading_md, reading(table, tests, scenes))

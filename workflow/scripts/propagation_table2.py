@@ -1,5 +1,5 @@
 """Rules propagation_table2 / propagation_sweep: paper 1's Table II from propagated labels, both protocols,
-with bootstrap intervals and (propagation_table2) the paired differences that matter."""
+with intervals and (propagation_table2) the family of claims, tested with Holm's correction."""
 
 from labelprop.classes import ClassSet
 from labelprop.evaluation.error_sources import breakdown_protocol, error_table, sequence_error_rows
@@ -11,7 +11,7 @@ from labelprop.evaluation.table2 import (
     propagation_table,
     run_energy,
 )
-from labelprop.evaluation.table2_reading import reading_markdown
+from labelprop.evaluation.table2_reading import family_line, reading_markdown
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
 from labelprop.io.tables import write_table
@@ -23,13 +23,20 @@ NOTES = """protocol keyframes = the paper's (evaluation frames against their ann
 annotated frames between keyframes that only evaluate); dense = every propagation.score_every-th frame and every
 evaluation frame, the same frames for every method, against the dense ground truth (synthetic data). Class 0
 (unknown) is ignored in the ground truth; a pixel a method leaves at 0 counts as wrong; means average over the
-classes present. *_ci_low / *_ci_high: 95 % bootstrap interval (2000 seeded resamples) over the frames of a
-sequence, over the sequences for the mean row. role: floors copy a keyframe's annotation; superpixel_oracle
-gives every superpixel its true majority class, it reads the ground truth and is a ceiling, not a method.
-energy: mean per-pixel energy of paper 1's eq. 1 of the run's own labelling (projection_paper: no occlusion
-test, so its own unary). paper_* = paper 1's Table II mean row (SUN3D).
+classes present. *_ci_low / *_ci_high: 95 % interval. A sequence's row: a seeded bootstrap (2000 resamples) of its
+frames, on the dense protocol in blocks of {block} consecutive scored frames (propagation.interval_block, a circular
+block bootstrap, as neighbouring frames are alike; at most half the frames a block), on the keyframes protocol frame by
+frame (the evaluation frames are far apart). The mean row: the t interval over the sequences (with one sequence, that
+sequence's interval). role: floors copy a keyframe's annotation; superpixel_oracle gives every superpixel its true
+majority class, it reads the ground truth and is a ceiling, not a method. energy: mean per-pixel energy of paper 1's
+eq. 1 of the run's own labelling (projection_paper: no occlusion test, so its own unary). paper_* = paper 1's Table II
+mean row (SUN3D), beside projection_paper (paper 1's method as written) and optical_flow.
 Variant: poses_<trajectory>-sp_<superpixels>-potts<b>-occ_<depth|zbuffer|none>; optical_flow (paper 1's OF
 baseline): flow_<dis|farneback>-sp_<superpixels>-potts<b>."""
+
+DIFFERENCES_NOTE = """Differences of the mean rows in points, paired t-test over the sequences (with one sequence,
+the paired bootstrap of its frames): 95 % interval, p before and after Holm's correction, the detectable gain, the
+reading after the correction (tables/propagation_table2_differences.csv has every sequence, paired over frames):"""
 
 ERROR_METHODS = ("projection_paper", "projection", "projection_refined")
 ERROR_NOTES = """Each wrong pixel of the {protocol} protocol's frames gets the first cause that applies (labelprop.evaluation.error_sources):
@@ -66,21 +73,20 @@ with log_to(snakemake.log[0]):
                     "energy": run_energy(propagated, frames["frames"]),
                 }
             )
-    table = propagation_table(records, classes.names)
+    block = snakemake.params.interval_block
+    table = propagation_table(records, classes.names, block)
     poses = snakemake.params.get("poses")
-    notes = NOTES if poses is None else NOTES + f"\nPoses used to propagate: {poses} = {POSES.get(poses, poses)}."
+    notes = NOTES.format(block=block)
+    if poses is not None:
+        notes += f"\nPoses used to propagate: {poses} = {POSES.get(poses, poses)}."
     absent = dense_protocol_note(stores)
     if absent:
         notes += "\n" + absent
     differences, errors = None, None
     if "differences" in snakemake.output.keys():
-        differences = paired_differences(records)
+        differences = paired_differences(records, block=block)
         atomic_write_text(snakemake.output.differences, differences.to_csv(index=False, float_format="%.4g"))
-        notes += (
-            "\n\nDifferences of the mean rows in points, paired 95 % bootstrap interval over sequences "
-            "(tables/propagation_table2_differences.csv has every sequence, paired over frames):\n"
-            + difference_notes(differences)
-        )
+        notes += f"\n\n{family_line(differences)}\n{DIFFERENCES_NOTE}\n{difference_notes(differences)}"
     write_table(table, snakemake.output[0], snakemake.output[1], title=snakemake.params.title, notes=notes)
     protocol = breakdown_protocol(stores)
     if "errors" in snakemake.output.keys():
@@ -94,4 +100,6 @@ with log_to(snakemake.log[0]):
             notes=ERROR_NOTES.format(protocol=protocol) + ("" if protocol == "dense" else ERROR_KEYFRAMES_NOTE),
         )
     if "reading" in snakemake.output.keys():
-        atomic_write_text(snakemake.output.reading, reading_markdown(table, differences, errors, protocol, absent))
+        atomic_write_text(
+            snakemake.output.reading, reading_markdown(table, differences, errors, protocol, absent, block)
+        )

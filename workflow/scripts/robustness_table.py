@@ -10,8 +10,8 @@ from labelprop.propagation import PropagatedLabels
 from labelprop.split import read_split
 from labelprop.studies.robustness import keyframe_spacing_s, robustness_table
 
-NOTES = """Mean over the sequences {sequences} of each run's Table II scores (%), with a 95 % bootstrap interval over the
-sequences (*_ci_low / *_ci_high, 2000 seeded resamples; none with one sequence). protocol keyframes: the evaluation frames
+NOTES = """Mean over the sequences {sequences} of each run's Table II scores (%), with a 95 % t interval over the
+sequences (*_ci_low / *_ci_high; with one sequence, a bootstrap of its frames). protocol keyframes: the evaluation frames
 of the run's own split against their annotations; dense: every propagation.score_every-th frame and every evaluation frame
 against the dense ground truth (synthetic data). Axes (docs/robustness.md): pose translation = every camera pose the run
 reads (keyframes and targets) moved exactly value cm in a random direction; pose rotation = turned exactly value degrees

@@ -1,4 +1,4 @@
-"""Rule viewer: the review page of one sequence's default projection run."""
+"""Rule viewer: the review page of one sequence's propagated labels, ours (OURS) in its default variant."""
 
 from pathlib import Path
 

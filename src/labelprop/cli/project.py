@@ -26,7 +26,7 @@ from labelprop.config import compose_config
 from labelprop.datasets.synthetic.settings import check_synthetic_config
 from labelprop.errors import InputError
 from labelprop.labelme.annotation_folder import KEYFRAME_RECORD
-from labelprop.propagation.table2_runs import projection_run
+from labelprop.propagation.table2_runs import OURS, projection_run
 
 NAME = re.compile(r"^[A-Za-z0-9_-]+$")
 
@@ -107,5 +107,6 @@ class Project:
         return self.sequence_outputs(config) / "poses" / f"{config['poses']['method']}.txt"
 
     def propagated(self, config: dict) -> Path:
-        """The default projection run of the workflow (labelprop.propagation.table2_runs)."""
-        return self.sequence_outputs(config) / "propagated" / "projection" / projection_run(config)
+        """Ours' default run (labelprop.propagation.table2_runs.OURS): what run, review, export and
+        suggest read, the same folder as the workflow's."""
+        return self.sequence_outputs(config) / "propagated" / OURS / projection_run(config, OURS)

@@ -93,3 +93,6 @@ class PropagationConfig:
     # Table II's dense protocol scores every n-th frame (a multiple of frame_every) and every
     # evaluation frame; its comparison rows label only those
     score_every: int = bounded(30, ge=1)
+    # Table II's intervals within a sequence on the dense protocol: a block bootstrap over runs of
+    # this many consecutive scored frames, as neighbouring frames are alike (keyframes protocol: 1)
+    interval_block: int = bounded(5, ge=1)

@@ -1,6 +1,6 @@
 """Paper 2's Table 3 ablation: map accuracy of every cell of the grid (labelprop.mapping.ablation)
 per scene, with a floor and the segment oracles as ceilings, and paper 2's claims tested cell
-against cell, paired by scene.
+against cell, paired by scene, as one family with Holm's correction (labelprop.evaluation.family).
 
 No timings: the dense CRF's seconds stay in each cell's JSON, so two runs give the same table."""
 
@@ -9,9 +9,12 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, p_text, paired_t
+from labelprop.evaluation.family import family_columns, family_sentence, gain_text
+from labelprop.evaluation.multiple_testing import CORRECTION
+from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, paired_t
 from labelprop.mapping.ablation import PAPER_BASELINE, PAPER_OURS, cell_name
 from labelprop.mapping.labelling import FUSIONS
+from labelprop.paper_numbers import PAPER2_TABLE3_AVERAGE
 
 FLOOR = "floor: most frequent class of the other scenes"
 CEILING = "ceiling (ORACLE): segments given their true majority class"
@@ -104,10 +107,13 @@ def _with_mean(values: dict[str, float]) -> dict[str, float]:
 
 
 def claim_tests(table: pd.DataFrame, scenes: list[str]) -> pd.DataFrame:
-    """Each claim's mean gain over the scenes (points of accuracy), 95 % interval, p and verdict."""
+    """Each claim's mean gain over the scenes (points of accuracy), 95 % interval, p and verdict,
+    then the family's columns: Holm's correction over the claims, the detectable gain, and paper
+    2's own gain where its Table 3 gives one (ours against the baseline)."""
     records = []
     for claim, better, worse in CLAIMS:
         test = paired_t(_scenes_of(table, better, scenes), _scenes_of(table, worse, scenes))
+        paper = (better, worse) == (PAPER_OURS, PAPER_BASELINE)
         records.append(
             {
                 "claim": claim,
@@ -115,23 +121,22 @@ def claim_tests(table: pd.DataFrame, scenes: list[str]) -> pd.DataFrame:
                 "worse": cell_name(*worse),
                 "scenes": test["n"],
                 "mean_gain": test["mean_gain"],
+                "sd": test["sd"],
                 "ci_low": test["ci_low"],
                 "ci_high": test["ci_high"],
                 "p_value": test["p_value"],
                 "verdict": claim_verdict(test["mean_gain"], test["p_value"]),
                 "test": TEST_NAME,
+                "paper_gain": PAPER2_TABLE3_AVERAGE[1] - PAPER2_TABLE3_AVERAGE[0] if paper else float("nan"),
             }
         )
-    return pd.DataFrame.from_records(records)
+    tests = pd.DataFrame.from_records(records)
+    return family_columns(tests, units="scenes", hypotheses=zip(tests["better"], tests["worse"]))
 
 
 def _scenes_of(table: pd.DataFrame, cell: tuple[str, str, str], scenes: list[str]) -> np.ndarray:
     match = table[(table.segments == cell[0]) & (table.scores == cell[1]) & (table.fusion == cell[2])]
     return match[scenes].to_numpy(dtype=np.float64)[0]
-
-
-def _signed(value: float) -> str:
-    return f"{value:+.1f}"
 
 
 def limiting_part(best_cell: float, best_ceiling: float) -> str:
@@ -153,8 +158,8 @@ def reading(table: pd.DataFrame, tests: pd.DataFrame, scenes: list[str]) -> str:
 
     floor = float(table.loc[table.role == FLOOR, "mean"].iloc[0])
     ceilings = table[table.role == CEILING]
-    best = table[table.role != FLOOR].sort_values("mean", ascending=False, kind="stable")
-    best = best[best.role != CEILING].iloc[0]
+    best_of = table[(table.role != FLOOR) & (table.role != CEILING)]
+    best = best_of.sort_values("mean", ascending=False, kind="stable").iloc[0]
     same = all(
         np.array_equal(
             _scenes_of(table, ("consistent_nocarry", "svm", f), scenes),
@@ -176,18 +181,24 @@ def reading(table: pd.DataFrame, tests: pd.DataFrame, scenes: list[str]) -> str:
             else ""
         ),
         "",
+        f"The best cell is the largest of {len(best_of)} cells' means, picked after the fact and not tested: the "
+        "largest of many noisy means overstates its cell.",
+        "",
         f"Each claim, tested cell against cell on the same scenes ({TEST_NAME}, 95 % interval, "
-        "a claim holds at p < 0.05; "
+        f"a claim holds at p < 0.05 before the correction and at {CORRECTION}-adjusted p < 0.05 after it; "
         f"with {len(scenes)} scenes only large, consistent gains can):",
+        "",
+        family_sentence(tests, f"{len(tests)} claims of one metric, voxel accuracy"),
         "",
     ]
     return "\n".join(lines + claim_lines(tests)) + "\n"
 
 
 def claim_lines(tests: pd.DataFrame) -> list[str]:
-    """One line per claim: the mean gain over the scenes, its interval, p and the verdict."""
+    """One line per claim: the mean gain over the scenes, its interval, p before and after the
+    correction, the detectable gain, and the verdict after the correction."""
     return [
-        f"- {t.claim}: {_signed(t.mean_gain)} points [{_signed(t.ci_low)}, {_signed(t.ci_high)}], "
-        f"{p_text(t.p_value, '.2g')}: **{t.verdict}**."
+        f"- {t.claim}: {gain_text(t, unit=' points')}: **{t.reading}** (after {CORRECTION}'s correction; "
+        f"uncorrected: {t.verdict})."
         for _, t in tests.iterrows()
     ]

@@ -5,7 +5,9 @@ Beside them, when the maps' metrics carry them: a floor (every voxel labelled wi
 frequent among the other scenes' voxels) and a ceiling, an ORACLE that reads the ground truth
 (the consistent segments, each given its true majority class, fused by majority vote); the
 average row carries the 95 % t-interval of each mean over the scenes, and `claim` tests paper
-2's claim that ours beats the baseline, scene against scene.
+2's claim that ours beats the baseline, scene against scene: the table's family is that one
+test (Holm's correction leaves it as it is), with the smallest gain the scenes could detect
+beside paper 2's own.
 
 No timings: two runs of the same config give byte-identical tables, so the dense CRF's time
 stays in the mapping_map log, metrics.json and the rule's benchmark file."""
@@ -15,8 +17,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from labelprop.evaluation.family import family_columns, gain_text
 from labelprop.evaluation.mapping_ablation import floor_accuracies
-from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, p_text, paired_t
+from labelprop.evaluation.multiple_testing import CORRECTION
+from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, paired_t
 from labelprop.paper_numbers import PAPER2_TABLE3, PAPER2_TABLE3_AVERAGE
 
 INTERVALS = ("floor", "baseline", "ours", "gain", "ceiling_oracle")
@@ -64,12 +68,26 @@ def table3(rows: list[dict]) -> pd.DataFrame:
     return pd.DataFrame.from_records(records)
 
 
-def claim(table: pd.DataFrame) -> str:
-    """Paper 2's claim on Table 3, tested scene against scene, as one sentence."""
+def claim_test(table: pd.DataFrame) -> pd.DataFrame:
+    """Paper 2's claim on Table 3, ours against the baseline scene against scene: one row with
+    the paired t-test, paper 2's gain and the family's columns (a family of this one test)."""
     scenes = table[table["scene"] != "average"]
     test = paired_t(scenes["ours"].to_numpy(), scenes["baseline"].to_numpy())
+    row = {
+        "claim": "ours beats the baseline",
+        **test,
+        "test": TEST_NAME,
+        "verdict": claim_verdict(test["mean_gain"], test["p_value"]),
+        "paper_gain": PAPER2_TABLE3_AVERAGE[1] - PAPER2_TABLE3_AVERAGE[0],
+    }
+    return family_columns(pd.DataFrame([row]))
+
+
+def claim(table: pd.DataFrame) -> str:
+    """Paper 2's claim on Table 3, tested scene against scene, as one sentence."""
+    test = claim_test(table).iloc[0]
     return (
-        f"Paper 2's claim, ours beats the baseline: {test['mean_gain']:+.1f} points "
-        f"[{test['ci_low']:+.1f}, {test['ci_high']:+.1f}] over {test['n']} scenes, {p_text(test['p_value'], '.2g')} "
-        f"({TEST_NAME}): **{claim_verdict(test['mean_gain'], test['p_value'])}**."
+        f"Paper 2's claim, ours beats the baseline, over {test['n']} scenes ({TEST_NAME}; the table's family is this "
+        f"one test): {gain_text(test, unit=' points')}: **{test['reading']}** (after {CORRECTION}'s correction; "
+        f"uncorrected: {test['verdict']})."
     )

@@ -21,8 +21,9 @@ TEST_NAME = "paired t-test (two-sided)"
 
 
 def paired_t(better: np.ndarray, worse: np.ndarray) -> dict:
-    """Gains better - worse, paired by position: n, mean gain, the t-distribution's 95 % interval
-    of the mean, t and the two-sided p-value (NaN with fewer than 2 pairs). Gains that are all
+    """Gains better - worse, paired by position: n, mean gain, their sample standard deviation
+    `sd`, the t-distribution's 95 % interval of the mean, t and the two-sided p-value (NaN with
+    fewer than 2 pairs). Gains that are all
     equal have no spread: p is 1 when they are zero; when they are not, p is 0 from
     MIN_UNITS_WITHOUT_SPREAD pairs on and NaN (undecided) below."""
     gains = np.asarray(better, dtype=np.float64) - np.asarray(worse, dtype=np.float64)
@@ -30,8 +31,10 @@ def paired_t(better: np.ndarray, worse: np.ndarray) -> dict:
     n = len(gains)
     out = {"n": n, "mean_gain": float(gains.mean()) if n else float("nan")}
     if n < 2:
-        return {**out, "ci_low": float("nan"), "ci_high": float("nan"), "t": float("nan"), "p_value": float("nan")}
+        nan = float("nan")
+        return {**out, "sd": nan, "ci_low": nan, "ci_high": nan, "t": nan, "p_value": nan}
     sd = float(gains.std(ddof=1))
+    out["sd"] = sd
     if sd == 0.0:
         mean = out["mean_gain"]
         return {

@@ -9,18 +9,23 @@ from __future__ import annotations
 import pandas as pd
 
 from labelprop.evaluation.error_sources import CAUSES
+from labelprop.evaluation.family import counted, family_sentence, gain_text, verdict_phrase
+from labelprop.evaluation.table2 import FAMILY_METRICS, PRIMARY_METRIC, protocol_block
+from labelprop.propagation.table2_runs import OURS
 
 # (difference as spelled in the differences table, what it claims)
 CLAIMS = (
-    ("projection - optical_flow", "projection beats the optical-flow baseline (paper 1's claim)"),
-    ("projection - projection_paper", "our decode and occlusion test beat paper 1's method as written"),
-    ("projection_refined - projection", "the refined decode beats ours"),
-    ("projection_refined - projection_votes", "the refined decode beats the raw pixel votes"),
+    ("projection_paper - optical_flow", "paper 1's claim: its method as written beats the optical-flow baseline"),
+    (f"{OURS} - projection_paper", "ours beats paper 1's method as written"),
+    (f"{OURS} - optical_flow", "ours beats the optical-flow baseline"),
+    (f"{OURS} - projection", "the refinement helps: ours beats ours without it"),
+    (f"{OURS} - projection_votes", "ours beats the raw pixel votes"),
     (
-        "projection_refined - superpixel_oracle",
-        "the refined decode beats the superpixel oracle (the ceiling of superpixel-constant labels)",
+        f"{OURS} - superpixel_oracle",
+        "ours beats the superpixel oracle (the ceiling of superpixel-constant labels)",
     ),
 )
+METRIC_NAMES = {"global": "global", "mean_iou": "IoU"}
 
 
 def _interval(row, metric: str) -> str:
@@ -38,38 +43,40 @@ def mean_rows_markdown(table: pd.DataFrame, protocol: str) -> list[str]:
     return lines
 
 
-METRIC_NAMES = (("global", "global"), ("mean_iou", "IoU"))
-
-
-def combined_verdict(verdicts: dict[str, str]) -> str:
-    """One word for a claim tested on two metrics: theirs when they agree; "holds for one metric
-    only" when one holds and the other cannot tell; otherwise each metric's verdict by name."""
-    words = set(verdicts.values())
-    if len(words) == 1:
-        return words.pop()
-    if words == {"holds", "undecided"}:
-        return "holds for one metric only"
-    if words == {"does not hold", "undecided"}:
-        return "does not hold for one metric only"
-    return ", ".join(f"{word} for {name}" for name, word in verdicts.items())
+def interval_text(table: pd.DataFrame, protocol: str, block: int) -> str:
+    """What the protocol's intervals are: a t interval over its sequences, or with one sequence
+    the block bootstrap over that sequence's frames."""
+    sequences = [s for s in dict.fromkeys(table.loc[table["protocol"] == protocol, "sequence"]) if s != "mean"]
+    if len(sequences) == 1:
+        frames = protocol_block(protocol, block)
+        blocks = f"in blocks of {frames} consecutive frames" if frames > 1 else "frame by frame"
+        return f"one sequence ({sequences[0]}), 95 % bootstrap interval over its frames, {blocks}"
+    return f"mean over the {len(sequences)} sequences, 95 % t interval over them"
 
 
 def claim_lines(differences: pd.DataFrame, protocol: str) -> list[str]:
     means = differences[(differences["protocol"] == protocol) & (differences["sequence"] == "mean")]
     lines = []
     for difference, claim in CLAIMS:
-        rows = means[means["difference"] == difference].set_index("metric")
+        rows = means[(means["difference"] == difference) & means["metric"].isin(FAMILY_METRICS)].set_index("metric")
         if rows.empty:
             continue
-        parts = [
-            f"{name} {rows.loc[metric, 'value']:+.1f} "
-            f"[{rows.loc[metric, 'ci_low']:+.1f}, {rows.loc[metric, 'ci_high']:+.1f}]"
-            for metric, name in METRIC_NAMES
-            if metric in rows.index
-        ]
-        verdict = combined_verdict({name: rows.loc[m, "verdict"] for m, name in METRIC_NAMES if m in rows.index})
-        lines.append(f"- {claim}: {'; '.join(parts)} points: **{verdict}**.")
+        parts = [gain_text(rows.loc[m], "value", METRIC_NAMES[m]) for m in FAMILY_METRICS if m in rows.index]
+        lines.append(f"- {claim}: {'; '.join(parts)} points: {verdict_phrase(rows, METRIC_NAMES, PRIMARY_METRIC)}.")
     return lines
+
+
+def family_line(differences: pd.DataFrame) -> str:
+    """The sentence declaring Table II's family of claims."""
+    means = differences[differences["sequence"] == "mean"].dropna(subset=["family_tests"])
+    claims = means["difference"].nunique()
+    protocols = means["protocol"].nunique()
+    metrics = ", ".join(METRIC_NAMES[m] for m in FAMILY_METRICS)
+    what = (
+        f"{counted(claims, 'claim')} x {counted(len(FAMILY_METRICS), 'metric')} ({metrics}) x "
+        f"{counted(protocols, 'protocol')}"
+    )
+    return family_sentence(means, what, METRIC_NAMES[PRIMARY_METRIC])
 
 
 def error_lines(errors: pd.DataFrame) -> list[str]:
@@ -96,18 +103,22 @@ def reading_markdown(
     errors: pd.DataFrame | None,
     errors_protocol: str = "dense",
     note: str = "",
+    block: int = 1,
 ) -> str:
-    """The page; `note` (e.g. why there is no dense protocol) comes first, `errors_protocol` names
-    the frames the error breakdown read."""
+    """The page; `note` (e.g. why there is no dense protocol) comes first, then the family of
+    claims; `errors_protocol` names the frames the error breakdown read, `block` the dense
+    protocol's bootstrap block (propagation.interval_block)."""
     protocols = list(dict.fromkeys(table["protocol"]))
     parts = [note, ""] if note else []
+    if differences is not None:
+        parts += [family_line(differences), ""]
     for protocol in protocols:
         parts += [
-            f"**Protocol `{protocol}`**: mean over the sequences, 95 % bootstrap interval over sequences.",
+            f"**Protocol `{protocol}`**: {interval_text(table, protocol, block)}.",
             "",
             *mean_rows_markdown(table, protocol),
             "",
-            *claim_lines(differences, protocol),
+            *(claim_lines(differences, protocol) if differences is not None else []),
             "",
         ]
     if errors is not None and not errors.empty:

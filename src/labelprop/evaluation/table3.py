@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from labelprop.config.segnet import SegnetConfig
+from labelprop.evaluation.family import family_columns
 from labelprop.evaluation.paired import TEST_NAME, claim_verdict, paired_t
 from labelprop.metrics import confusion_matrix, scores
 from labelprop.nets.trainsets import TRAINSETS
@@ -26,6 +27,7 @@ from labelprop.paper_numbers import PAPER1_TABLE3, PAPER1_TABLE3_SIZES
 
 METRICS = ("global", "per_class", "iou")
 METRIC_NAMES = {"global": "global", "per_class": "average per class", "iou": "mean IoU"}
+PRIMARY_METRIC = "iou"  # a claim's headline verdict: IoU cannot be gained by predicting frequent classes alone
 # paper 1's claims about its training sets: (better, worse, the claim)
 CLAIMS = (
     ("Prop-large", "Prop-small", "Prop-large beats Prop-small"),
@@ -164,11 +166,14 @@ def segnet_table(
 
 def claim_tests(runs: pd.DataFrame) -> pd.DataFrame:
     """Each claim of paper 1, per schedule and metric: the gain seed against seed (only seeds
-    both sets trained), its mean, 95 % interval, the paired t-test and the verdict at p < 0.05,
-    and the paper's own gain."""
-    records = []
+    both sets trained), its mean, sd, 95 % interval, the paired t-test and the verdict at
+    p < 0.05, the paper's own gain, and the family's columns (`labelprop.evaluation.family`):
+    Holm's correction over every claim, schedule and metric, where a test of the same two models
+    under both schedules (sets the equal budget trains as long as paper 1's schedule) counts once."""
+    records, hypotheses = [], []
     for schedule in dict.fromkeys(runs["schedule"]):
         of_schedule = runs[runs["schedule"] == schedule]
+        iterations = of_schedule.groupby("train_set")["iterations"].first()
         for better, worse, claim in CLAIMS:
             if not {better, worse} <= set(of_schedule["train_set"]):
                 continue
@@ -176,6 +181,9 @@ def claim_tests(runs: pd.DataFrame) -> pd.DataFrame:
                 by_seed = of_schedule.pivot(index="seed", columns="train_set", values=metric)[[better, worse]].dropna()
                 test = paired_t(by_seed[better].to_numpy(), by_seed[worse].to_numpy())
                 index = METRICS.index(metric)
+                hypotheses.append(
+                    (better, int(iterations[better]), worse, int(iterations[worse]), metric, tuple(by_seed.index))
+                )
                 records.append(
                     {
                         "schedule": schedule,
@@ -183,8 +191,10 @@ def claim_tests(runs: pd.DataFrame) -> pd.DataFrame:
                         "better": better,
                         "worse": worse,
                         "metric": metric,
+                        "primary": metric == PRIMARY_METRIC,
                         "seeds": test["n"],
                         "mean_gain": test["mean_gain"],
+                        "sd": test["sd"],
                         "ci_low": test["ci_low"],
                         "ci_high": test["ci_high"],
                         "test": TEST_NAME,
@@ -194,7 +204,8 @@ def claim_tests(runs: pd.DataFrame) -> pd.DataFrame:
                         "paper_gain": PAPER1_TABLE3[better][index] - PAPER1_TABLE3[worse][index],
                     }
                 )
-    return pd.DataFrame.from_records(records)
+    tests = pd.DataFrame.from_records(records)
+    return family_columns(tests, units="seeds", hypotheses=hypotheses) if records else tests
 
 
 def gain_over_gt(table: pd.DataFrame, runs: pd.DataFrame | None = None, name: str = "GT+Prop-large") -> dict:
@@ -252,7 +263,9 @@ def table_notes(
         f"schedule (the Prop-large sets train {schedule.iterations_large} instead of {schedule.iterations_small}, as "
         f"50k against 40k); equal_*: every set trains {schedule.equal_iterations} iterations.",
         floor_note,
-        "Claims of paper 1, tested seed against seed: propagation_table3_tests.csv.",
+        "Claims of paper 1, tested seed against seed, one family with Holm's correction (p before and after it, the "
+        "smallest gain the seeds could detect at 80 % power, and the reading after the correction): "
+        "propagation_table3_tests.csv.",
     ]
     if {"GT", "GT+Prop-large"} <= set(table.train_set):
         gain = gain_over_gt(table, runs)

@@ -9,8 +9,10 @@ from __future__ import annotations
 import pandas as pd
 
 from labelprop.config.segnet import ScheduleConfig
-from labelprop.evaluation.paired import TEST_NAME, p_text
-from labelprop.evaluation.table3 import CEILING, CLAIMS, FLOOR, METRIC_NAMES, METRICS
+from labelprop.evaluation.family import counted, family_sentence, gain_text, verdict_phrase
+from labelprop.evaluation.multiple_testing import CORRECTION
+from labelprop.evaluation.paired import TEST_NAME
+from labelprop.evaluation.table3 import CEILING, CLAIMS, FLOOR, METRIC_NAMES, METRICS, PRIMARY_METRIC
 
 SCHEDULE_TITLES = {"paper": "paper 1's schedule", "equal": "equal budget"}
 
@@ -50,36 +52,36 @@ def table_lines(table: pd.DataFrame) -> list[str]:
     return lines
 
 
-def _gain(row) -> str:
-    return f"{row['mean_gain']:+.1f} [{row['ci_low']:+.1f}, {row['ci_high']:+.1f}], {p_text(row['p_value'])}"
-
-
 def claim_lines(tests: pd.DataFrame) -> list[str]:
-    """One line per claim and schedule: the gain per metric and the verdict."""
+    """One line per claim and schedule: the gain per metric, p before and after the correction,
+    the detectable and the paper's gain, and the verdict."""
     lines = []
     for schedule in dict.fromkeys(tests["schedule"]):
         for _, _, claim in CLAIMS:
             rows = tests[(tests["schedule"] == schedule) & (tests["claim"] == claim)].set_index("metric")
             if rows.empty:
                 continue
-            parts = "; ".join(f"{METRIC_NAMES[m]} {_gain(rows.loc[m])}" for m in METRICS if m in rows.index)
-            verdicts = list(dict.fromkeys(rows["verdict"]))
-            verdict = (
-                verdicts[0]
-                if len(verdicts) == 1
-                else ", ".join(f"{METRIC_NAMES[m]}: {rows.loc[m, 'verdict']}" for m in METRICS if m in rows.index)
-            )
-            paper = ", ".join(f"{rows.loc[m, 'paper_gain']:+.1f}" for m in METRICS if m in rows.index)
+            parts = "; ".join(gain_text(rows.loc[m], name=METRIC_NAMES[m]) for m in METRICS if m in rows.index)
             lines.append(
-                f"- {claim} ({SCHEDULE_TITLES.get(schedule, schedule)}, {int(rows['seeds'].iloc[0])} seeds): {parts} "
-                f"(paper: {paper}): **{verdict}**."
+                f"- {claim} ({SCHEDULE_TITLES.get(schedule, schedule)}, {int(rows['seeds'].iloc[0])} seeds): {parts}: "
+                f"{verdict_phrase(rows, METRIC_NAMES, PRIMARY_METRIC)}."
             )
     return lines
 
 
+def family_line(tests: pd.DataFrame) -> str:
+    """The sentence declaring Table III's family of claims."""
+    what = (
+        f"{counted(tests['claim'].nunique(), 'claim')} x {counted(tests['metric'].nunique(), 'metric')} x "
+        f"{counted(tests['schedule'].nunique(), 'schedule')}, a test of the same two models under both schedules "
+        "counted once"
+    )
+    return family_sentence(tests, what, METRIC_NAMES[PRIMARY_METRIC])
+
+
 def budget_line(tests: pd.DataFrame) -> str:
     """Whether each gain of GT+Prop-large over GT survives the equal budget: more data, or
-    more training (one sentence per metric)."""
+    more training (one sentence per metric, on the verdicts after Holm's correction)."""
     if "equal" not in set(tests["schedule"]):
         return (
             "No equal-budget group in this run (segnet.schedule.equal_iterations is null): "
@@ -88,7 +90,8 @@ def budget_line(tests: pd.DataFrame) -> str:
     claim = CLAIMS[1][2]  # GT+Prop-large beats GT
     sentences = []
     for metric in METRICS:
-        verdicts = tests[(tests["claim"] == claim) & (tests["metric"] == metric)].set_index("schedule")["verdict"]
+        of_claim = tests[(tests["claim"] == claim) & (tests["metric"] == metric)].set_index("schedule")
+        verdicts = of_claim["verdict_holm"]
         paper, equal = verdicts.get("paper"), verdicts.get("equal")
         name = METRIC_NAMES[metric]
         if paper == "holds" and equal == "holds":
@@ -104,7 +107,7 @@ def budget_line(tests: pd.DataFrame) -> str:
             sentences.append(f"in {name} under the equal budget only (paper's schedule: {paper})")
         else:
             sentences.append(f"in {name} under neither schedule (paper's: {paper}, equal budget: {equal})")
-    return f"{claim} " + "; ".join(sentences) + "."
+    return f"After {CORRECTION}'s correction, {claim} " + "; ".join(sentences) + "."
 
 
 def reading_markdown(table: pd.DataFrame, tests: pd.DataFrame, schedule: ScheduleConfig) -> str:
@@ -116,7 +119,10 @@ def reading_markdown(table: pd.DataFrame, tests: pd.DataFrame, schedule: Schedul
         *table_lines(table),
         "",
         f"Paper 1's claims, gain seed against seed in points, 95 % interval of the mean gain and {TEST_NAME} p-value; "
-        "a claim holds or does not hold at p < 0.05, otherwise the seeds cannot tell:",
+        f"a claim holds or does not hold at p < 0.05 before the correction, and at {CORRECTION}-adjusted p < 0.05 "
+        "after it; otherwise the seeds cannot tell.",
+        "",
+        family_line(tests),
         "",
         *claim_lines(tests),
         "",

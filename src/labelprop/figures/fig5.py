@@ -83,7 +83,7 @@ def find_reappearance(
 
 def snap_to_labelled(event: Reappearance, frame_ids: list[str], labelled: set[str]) -> Reappearance:
     """The event with every shown frame moved to the nearest frame every run labelled
-    (projection labels every propagation.frame_every-th frame), order kept, duplicates dropped."""
+    (ours labels every propagation.frame_every-th frame), order kept, duplicates dropped."""
     if not labelled:
         return event
     positions = sorted(frame_ids.index(f) for f in labelled)

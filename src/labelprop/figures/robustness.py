@@ -1,6 +1,6 @@
 """Robustness figure: accuracy against each degradation, one panel per axis, one line per method.
 
-Error bars are the table's 95 % bootstrap intervals over sequences. A method that reads neither
+Error bars are the table's 95 % t intervals over sequences. A method that reads neither
 poses nor depth (optical flow) has one run on those axes: a flat line with its interval shaded,
 so the projection curves can be read against the baseline they must beat.
 """

@@ -16,18 +16,23 @@ from labelprop.propagation.variant import optical_flow_variant, projection_varia
 # A floor copies a keyframe's annotation: nothing of the config is swept into its folder name.
 FLOOR_VARIANT = "annotations"
 
-__all__ = ["FLOOR_METHODS", "FLOOR_VARIANT", "PROJECTION_METHODS", "Table2Runs", "default_runs"]
+# Ours, "the" propagated labels every consumer reads (labelprop run/review/export, SegNet's Prop
+# sets, calibration, the budget and robustness curves, the sweeps): the refined decode, the best
+# non-oracle row of Table II (docs/propagation.md); `projection` stays as its ablation row.
+OURS = "projection_refined"
+
+__all__ = ["FLOOR_METHODS", "FLOOR_VARIANT", "OURS", "PROJECTION_METHODS", "Table2Runs", "default_runs"]
 
 
 class Table2Runs(NamedTuple):
-    """`runs`: method -> variant of the runs that sweeps vary and the figures draw (projection,
-    then optical flow); `rows`: Table II's rows in reading order, method -> variant."""
+    """`runs`: method -> variant of the runs that sweeps vary and the figures draw (ours under
+    OURS, then optical flow); `rows`: Table II's rows in reading order, method -> variant."""
 
     runs: dict[str, str]
     rows: dict[str, str]
 
 
-def projection_run(cfg: dict, method: str = "projection") -> str:
+def projection_run(cfg: dict, method: str) -> str:
     """A projection method's variant (labelprop.propagation.propagate): the paper's decode goes
     without the occlusion test, as the paper does; pixel votes use no superpixels and no CRF."""
     superpixels = "none" if method == "projection_votes" else cfg["superpixels"]["method"]
@@ -48,15 +53,15 @@ def oracle_run(cfg: dict) -> str:
 
 def default_runs(cfg: dict) -> Table2Runs:
     """Table II's runs and rows of a composed config (a plain dict). Rows: the floors, the raw
-    votes, the baseline, the paper's method as written, ours, ours refined, and the superpixel
-    oracle (a ceiling: it reads the ground truth)."""
-    runs = {"projection": projection_run(cfg), "optical_flow": optical_flow_run(cfg)}
+    votes, the baseline, the paper's method as written, the decode without the refined terms (an
+    ablation), ours (OURS), and the superpixel oracle (a ceiling: it reads the ground truth)."""
+    runs = {OURS: projection_run(cfg, OURS), "optical_flow": optical_flow_run(cfg)}
     rows = {
         **{method: FLOOR_VARIANT for method in FLOOR_METHODS},
         "projection_votes": projection_run(cfg, "projection_votes"),
         "optical_flow": runs["optical_flow"],
         "projection_paper": projection_run(cfg, "projection_paper"),
-        "projection": runs["projection"],
+        "projection": projection_run(cfg, "projection"),
         "projection_refined": projection_run(cfg, "projection_refined"),
         "superpixel_oracle": oracle_run(cfg),
     }

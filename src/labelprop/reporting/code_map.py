@@ -29,7 +29,7 @@ SCRIPT = re.compile(r"""script:\s*\n?\s*["']\.\./scripts/(\w+)\.py["']""")
 GROUP = re.compile(r"""CFG\[\s*["'](\w+)["']\s*\]|stage_params\(\s*["'](\w+)["']\s*\)""")
 DEFINITION = re.compile(r"^def (\w+)\(", re.MULTILINE)
 GLOBAL = re.compile(r"^([A-Z_][A-Z0-9_]*(?:\s*,\s*[A-Z_][A-Z0-9_]*)*)\s*=(?!=)(.*(?:\n[ \t)\]}].*)*)", re.MULTILINE)
-METHOD_GROUPS = re.compile(r"""\bmethod_groups\(\s*CFG\s*,\s*(?:["'](\w+)["']|[^,)]+)""")
+METHOD_GROUPS = re.compile(r"""\bmethod_groups\(\s*CFG\s*,\s*(?:["'](\w+)["']|(OURS)\b|[^,)]+)""")
 FOUNDATION = {name for layer in LAYERS[: LAYERS.index(("io",)) + 1] for name in layer}
 COMMON = "common.smk"
 
@@ -65,23 +65,31 @@ def global_groups(common: str) -> dict[str, set[str]]:
     return found
 
 
-def groups_read_table(root: Path) -> dict[str, tuple[str, ...]]:
-    """labelprop.propagation.config_groups.GROUPS_READ, read from its source: the code map sits
-    below propagation in the layers, so it reads the table instead of importing it."""
-    source = root / "src" / "labelprop" / "propagation" / "config_groups.py"
+def propagation_constant(root: Path, module: str, name: str):
+    """A constant of labelprop.propagation.<module>, read from its source: the code map sits below
+    propagation in the layers, so it reads the value instead of importing it (None: no such file)."""
+    source = root / "src" / "labelprop" / "propagation" / f"{module}.py"
     if not source.exists():
-        return {}
+        return None
     tree = ast.parse(source.read_text(), str(source))
     return next(
         ast.literal_eval(node.value)
         for node in tree.body
-        if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "GROUPS_READ" for t in node.targets)
+        if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == name for t in node.targets)
     )
+
+
+def groups_read_table(root: Path) -> dict[str, tuple[str, ...]]:
+    """labelprop.propagation.config_groups.GROUPS_READ, with OURS (table2_runs: the method every
+    consumer reads) standing for its method's groups."""
+    table = propagation_constant(root, "config_groups", "GROUPS_READ") or {}
+    ours = propagation_constant(root, "table2_runs", "OURS")
+    return {**table, "OURS": table[ours]} if ours in table else table
 
 
 def method_groups_read(table: dict[str, tuple[str, ...]], text: str) -> set[str]:
     """The groups of the propagation methods a rule file passes through method_groups()."""
-    calls = METHOD_GROUPS.findall(text)
+    calls = [named or ours for named, ours in METHOD_GROUPS.findall(text)]
     if not calls or not table:
         return set()
     methods = set().union(*({m} if m else set(table) for m in calls))

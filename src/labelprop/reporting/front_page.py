@@ -24,6 +24,9 @@ PROVENANCE = ("- experiment:", "- code:")
 """The lines of the summary page that say which run and which commit the numbers come from."""
 
 PROTOCOL = "keyframes"  # Table II's protocol on the front page (paper 1's); docs/propagation.md has both
+FAMILY_LINE = "Family of claims"
+"""How a reading page's sentence declaring its family of claims starts (labelprop.evaluation.family's
+FAMILY_PREFIX; this layer cannot import it): the front page keeps that sentence with the claims."""
 
 
 def _table(path: Path) -> tuple[list[str], list[list[str]]]:
@@ -49,8 +52,10 @@ def _rows(
 
 def _reading(path: Path, start: str | None = None, stop: str | None = None) -> list[str]:
     """The table rows and claim lines of a reading page the workflow wrote, optionally only those
-    between the line starting with `start` and the next line starting with `stop`."""
+    between the line starting with `start` and the next line starting with `stop`, with the
+    page's sentence declaring its family of claims (wherever it stands) before the claims."""
     lines = path.read_text().splitlines()
+    family = [line for line in lines if line.startswith(FAMILY_LINE)][:1]
     if start is not None:
         first = next((k for k, line in enumerate(lines) if line.startswith(start)), None)
         if first is None:
@@ -62,6 +67,9 @@ def _reading(path: Path, start: str | None = None, stop: str | None = None) -> l
         kind = "table" if line.startswith("|") else "claim" if line.startswith("- ") else None
         if kind is None:
             continue
+        if kind == "claim" and previous != "claim" and family:
+            kept += ([""] if kept else []) + [family.pop()]
+            previous = "family"
         if previous is not None and kind != previous:
             kept.append("")
         kept.append(line)
@@ -82,7 +90,9 @@ def paper1_lines(tables: Path) -> list[str]:
     if table2.is_file():
         lines += [
             f"**Paper 1, Table II**: label propagation, `{PROTOCOL}` protocol, mean over the sequences in %, "
-            "95 % bootstrap interval over sequences ([docs/propagation.md](docs/propagation.md)).",
+            "95 % t interval over the sequences; each claim before and after Holm's correction, with the smallest "
+            "gain the run could detect ([docs/propagation.md](docs/propagation.md), "
+            "[docs/statistics.md](docs/statistics.md)).",
             "",
             *_reading(table2, f"**Protocol `{PROTOCOL}`**", "**"),
             "",

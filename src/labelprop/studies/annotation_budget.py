@@ -31,6 +31,7 @@ from labelprop.metrics import confusion_matrix
 from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.keyframes import scored_frames
 from labelprop.propagation.propagate import propagate_projection
+from labelprop.propagation.table2_runs import OURS
 from labelprop.suggest.select import suggest_frames
 
 STRATEGIES = ("uniform", "suggested")
@@ -93,11 +94,13 @@ def budget_points(
     annotation: AnnotationConfig | Mapping,
     class_names,
     every: int,
+    method: str = OURS,
 ) -> list[dict]:
     """One {budget, keyframes, frames, confusions} per budget: per-frame (C, C) confusions of
-    projection's propagated labels against the ground truth on the scored frames (a budget whose
-    keyframes take every scored frame has no point). The keyframes are annotated from the ground
-    truth in the style of `annotation`, drawn with its seed."""
+    `method`'s propagated labels (ours by default; `settings`: the groups it reads) against the
+    ground truth on the scored frames (a budget whose keyframes take every scored frame has no
+    point). The keyframes are annotated from the ground truth in the style of `annotation`, drawn
+    with its seed."""
     if not store.meta.has_gt:
         raise InputError(
             store.root, "the annotation budget curve needs dense ground truth on every frame (synthetic data)"
@@ -113,7 +116,16 @@ def budget_points(
         with tempfile.TemporaryDirectory(prefix="budget-") as tmp:
             out = Path(tmp) / "run"
             propagate_projection(
-                view, keyframes, poses, superpixels, settings, palette, out, progress=False, targets=scored
+                view,
+                keyframes,
+                poses,
+                superpixels,
+                settings,
+                palette,
+                out,
+                progress=False,
+                targets=scored,
+                method=method,
             )
             propagated = PropagatedLabels(out, store.size)
             confusions = [confusion_matrix(store.gt(f), propagated.labels(f), n_classes) for f in scored]

@@ -2,7 +2,7 @@
 many keyframes uniform spacing needs for the mean IoU the suggested keyframes reach.
 
 Rows are Table II's mean rows (labelprop.evaluation.table2.propagation_table: the mean over the
-sequences, a 95 % bootstrap interval over them), one per strategy and budget (keyframes per
+sequences, a 95 % t interval over them), one per strategy and budget (keyframes per
 sequence). Uniform spacing's need at a suggested point is read off its own curve by linear
 interpolation between budgets; outside the budgets measured it is not extrapolated.
 """

@@ -21,9 +21,11 @@ import numpy as np
 import pandas as pd
 
 from labelprop.evaluation.table2 import SUMMARY_METRICS, propagation_table
+from labelprop.propagation.table2_runs import OURS
 from labelprop.propagation.variant import with_depth_shift, with_pose_noise, with_split_ratio
 
-METHODS = ("projection", "projection_refined", "optical_flow")
+# ours first, then its ablation without the refined terms, then the baseline it must beat
+METHODS = (OURS, "projection", "optical_flow")
 PROTOCOLS = ("keyframes", "dense")  # the paper's first, as Table II lists them
 READS_NEITHER_POSES_NOR_DEPTH = ("optical_flow",)
 # experiment.robustness key -> (axis, unit of its x value)
@@ -95,7 +97,7 @@ def keyframe_spacing_s(timestamps: list[float]) -> float:
 def robustness_table(
     records: list[dict], points: list[dict], class_names, spacing_s: dict[float, float] | None = None
 ) -> pd.DataFrame:
-    """Sequence-mean scores (%) with 95 % bootstrap intervals over sequences, one row per point
+    """Sequence-mean scores (%) with 95 % t intervals over sequences, one row per point
     and protocol, in axis order (AXES), then protocol (PROTOCOLS), method (METHODS) and value.
 
     records: {sequence, method, variant, protocol, confusion or confusions}, each run once (as

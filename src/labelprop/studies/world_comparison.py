@@ -3,8 +3,9 @@
     python -m labelprop.studies.world_comparison --clean results_clean --realistic results [--out FILE]
 
 Writes a Markdown section (for docs/results.md's generated `worlds` block): Table II's mean rows of
-both runs side by side with the difference, and the realistic run's sensor realism table. Every
-number is read from the runs' CSV/Markdown tables; nothing is typed.
+both runs side by side with the difference, paper 1's claim in each world (read from each run's
+Table II differences, Holm's correction over the two worlds), and the realistic run's sensor
+realism table. Every number is read from the runs' CSV/Markdown tables; nothing is typed.
 """
 
 from __future__ import annotations
@@ -14,8 +15,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from labelprop.bootstrap import mean_interval, verdict
-from labelprop.paper_numbers import PAPER1_TABLE2_MEAN
+from labelprop.evaluation.family import family_columns, gain_text
+from labelprop.evaluation.multiple_testing import CORRECTION
+from labelprop.evaluation.table2 import DIFFERENCE_COLUMNS, paper_gain
 from labelprop.reporting.docs_block import emit_section
 
 METRICS = ("global", "average_per_class", "mean_iou")
@@ -55,42 +57,42 @@ def side_by_side(clean: pd.DataFrame, realistic: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(columns)
 
 
-def projection_gain(path: Path, protocol: str = "keyframes") -> dict:
-    """Paper 1's claim on one run: projection's global accuracy minus optical flow's, mean over
-    the sequences, with a 95 % bootstrap interval over sequences (seeded, so reruns agree)."""
-    table = pd.read_csv(path)
-    rows = table[(table["protocol"] == protocol) & (table["sequence"] != "mean")]
-    by = {m: rows[rows["method"] == m].set_index("sequence")["global"] for m in ("projection", "optical_flow")}
-    gains = (by["projection"] - by["optical_flow"]).dropna().to_numpy()
-    if len(gains) == 0:
-        return {
-            "gain": float("nan"),
-            "low": float("nan"),
-            "high": float("nan"),
-            "sequences": 0,
-            "verdict": "is undecided (no sequence has both methods)",
-        }
-    low, high = mean_interval(gains)
-    said = {"holds": "holds", "does not hold": "does not hold", "undecided": "is undecided"}[verdict(low, high)]
-    return {
-        "gain": float(gains.mean()),
-        "low": float(low),
-        "high": float(high),
-        "sequences": len(gains),
-        "verdict": said,
-    }
+PAPER_CLAIM = ("projection_paper", "optical_flow")
+"""Paper 1's claim: its method as written beats the optical-flow baseline (Table II's first difference)."""
+
+
+def paper_claim(differences: Path, protocol: str = "keyframes", metric: str = "global") -> dict:
+    """Paper 1's claim on one run, as its Table II differences table tested it (the paired t-test
+    over the sequences; with one sequence, the block bootstrap of its frames), uncorrected."""
+    table = pd.read_csv(differences)
+    rows = table[
+        (table["difference"] == " - ".join(PAPER_CLAIM))
+        & (table["sequence"] == "mean")
+        & (table["protocol"] == protocol)
+        & (table["metric"] == metric)
+    ]
+    if rows.empty:
+        return {**{c: float("nan") for c in DIFFERENCE_COLUMNS}, "units": 0, "test": "", "verdict": "undecided"}
+    return {c: rows.iloc[0][c] for c in DIFFERENCE_COLUMNS}
 
 
 def paper_projection_gain(metric: str = "global") -> float:
-    """Paper 1's Table II mean: projection minus optical flow, in points."""
-    return PAPER1_TABLE2_MEAN["projection"][metric] - PAPER1_TABLE2_MEAN["optical_flow"][metric]
+    """Paper 1's Table II mean: its method minus optical flow, in points."""
+    return paper_gain(*PAPER_CLAIM, metric)
 
 
-def claim_line(world: str, gain: dict) -> str:
-    return (
-        f"- {world}: projection - optical flow = {gain['gain']:+.1f} points global, 95 % bootstrap interval over "
-        f"{gain['sequences']} sequences [{gain['low']:+.1f}, {gain['high']:+.1f}]: the claim {gain['verdict']}."
-    )
+def claim_lines(claims: dict[str, dict], metric: str = "global") -> list[str]:
+    """One line per world: paper 1's claim before and after Holm's correction over the worlds."""
+    frame = pd.DataFrame(list(claims.values()))
+    frame["paper_gain"] = paper_gain(*PAPER_CLAIM, metric)
+    frame = family_columns(frame, gain="value", units="units")
+    return [
+        f"- {world}: {' - '.join(PAPER_CLAIM)} = {gain_text(row, 'value', unit=' points')} {metric}, over "
+        f"{int(row['units'])} {'sequences' if row['test'].endswith('sequences') else 'frames'}: "
+        f"**{row['reading']}** (after {CORRECTION}'s correction over the {len(frame)} worlds; "
+        f"uncorrected: {row['verdict']})."
+        for world, (_, row) in zip(claims, frame.iterrows())
+    ]
 
 
 def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
@@ -100,6 +102,12 @@ def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
     realistic_path = _table(realistic_results, "propagation_table2.csv", "run the default experiment: make reproduce")
     realistic = table2_means(realistic_path)
     realism = _table(realistic_results, "sensor_realism.md", "run the default experiment: make reproduce")
+    clean_differences = _table(
+        clean_results, "propagation_table2_differences.csv", "run the clean world first: make reproduce-clean"
+    )
+    differences = _table(
+        realistic_results, "propagation_table2_differences.csv", "run the default experiment: make reproduce"
+    )
     frame = side_by_side(clean, realistic)
     lines = [
         "## Clean world against realistic scenes",
@@ -111,11 +119,11 @@ def comparison_markdown(clean_results: Path, realistic_results: Path) -> str:
         "",
         frame.to_markdown(index=False, floatfmt=".4g"),
         "",
-        "Paper 1's claim, projection beats the optical-flow baseline (paper: "
-        f"{paper_projection_gain():+.1f} points global on SUN3D), on the keyframe protocol:",
+        "Paper 1's claim, its method as written beats the optical-flow baseline (paper: "
+        f"{paper_projection_gain():+.1f} points global on SUN3D), on the keyframe protocol, as each run's "
+        "`propagation_table2_differences.csv` tests it:",
         "",
-        claim_line("clean world", projection_gain(clean_path)),
-        claim_line("realistic scenes", projection_gain(realistic_path)),
+        *claim_lines({"clean world": paper_claim(clean_differences), "realistic scenes": paper_claim(differences)}),
         "",
         "Rows compared (Table II methods present in both runs): "
         + ", ".join(f"`{m}`" for m in dict.fromkeys(frame["method"]))
