@@ -14,6 +14,7 @@ defaults:
   - projection: default
   - projection_refined: default
   - optical_flow: default
+  - evidence: default
   - segnet: cpu
   - segmentation: default
   - mapping: default

@@ -72,7 +72,7 @@ def test_a_methods_groups_arrive_whole_frozen_and_with_its_variants_values():
 
     config = compose_config(["crf.band_px=7", "optical_flow.dis_preset=fast"])
     groups = method_groups(config, "optical_flow", {"flow": "farneback", "potts": 4.0, "superpixels": "planes"})
-    assert set(groups) == set(GROUPS_READ["optical_flow"]) == {"crf", "optical_flow"}
+    assert set(groups) == set(GROUPS_READ["optical_flow"]) == {"crf", "optical_flow", "evidence"}
     assert groups["crf"] == {**config["crf"], "potts": 4.0} and groups["crf"]["band_px"] == 7
     assert groups["optical_flow"]["flow"] == "farneback" and groups["optical_flow"]["dis_preset"] == "fast"
     assert config["crf"]["potts"] == 2.5, "the composed config itself is not changed"
@@ -83,7 +83,11 @@ def test_a_methods_groups_arrive_whole_frozen_and_with_its_variants_values():
     assert flow.optical_flow.farneback.levels == config["optical_flow"]["farneback"]["levels"]
     with pytest.raises(dataclasses.FrozenInstanceError):
         flow.crf.potts = 1.0
-    assert flow.groups() == {"crf": config["crf"], "optical_flow": config["optical_flow"]}
+    assert flow.groups() == {
+        "crf": config["crf"],
+        "optical_flow": config["optical_flow"],
+        "evidence": config["evidence"],
+    }
 
 
 def test_a_group_dict_with_a_key_the_schema_lacks_is_refused():

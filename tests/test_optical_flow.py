@@ -231,3 +231,13 @@ def test_bad_input_names_the_problem_and_writes_nothing(synthetic_store, flow_ru
             progress=False,
         )
     assert not any(tmp_path.iterdir())
+
+
+def test_the_flow_chain_gives_each_frame_its_evidence_mask(synthetic_store, flow_run):
+    """Pixels whose flow chain reaches an annotated keyframe pixel have evidence; the manifest
+    gives each frame's unlabelled share."""
+    _, root, _, _, _ = flow_run
+    out = PropagatedLabels(root / "out", synthetic_store.size)
+    shares = [out.unlabelled(f) for f in out.frames]
+    assert all(0.0 <= share < 0.5 for share in shares)
+    assert float(np.mean(out.evidence(out.frames[0]))) == pytest.approx(1.0 - shares[0], abs=1e-4)

@@ -293,3 +293,12 @@ def test_projection_labels_only_the_scored_frames_and_table_ii_scores_the_same_f
         evaluate_run(synthetic_store, subset, split, len(classes), 1)
     with pytest.raises(ValueError, match="frame_every"):
         scored_frames(ids, split["propagate"], split["evaluate"], 0)
+
+
+def test_every_projected_frame_has_its_evidence_mask(synthetic_store, propagated):
+    root, _, _, _ = propagated
+    out = PropagatedLabels(root / "out", synthetic_store.size)
+    for frame_id in out.frames:
+        evidence = out.evidence(frame_id)
+        assert evidence.shape == synthetic_store.size[::-1]
+        assert float(np.mean(evidence)) == pytest.approx(1.0 - out.unlabelled(frame_id), abs=1e-4)

@@ -18,6 +18,12 @@ propagation_table2_errors:
   rule: propagation_table2
   groups: propagation, superpixels, poses, split
   description: "Where the remaining error of the projection methods comes from: regions no keyframe sees, superpixel boundaries (the oracle is wrong too), pose / projection error (the keyframes' own votes are wrong), and the CRF's choice, in % of the labelled pixels of the dense protocol."
+propagation_coverage:
+  category: "Paper 1: label propagation"
+  subcategory: "Propagation accuracy (Table II)"
+  rule: propagation_coverage
+  groups: evidence, propagation, superpixels, poses, split
+  description: "No label without evidence: per method and sequence, the share of the labelled pixels of Table II's frames that a keyframe label reaches (what a user gets labelled by default), the accuracy of those, the accuracy the filled labels have on the rest, and how many times as often a filled pixel is wrong."
 propagation_table3:
   category: "Paper 1: label propagation"
   subcategory: "SegNet (Table III)"

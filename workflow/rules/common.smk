@@ -292,6 +292,11 @@ def table2_files():
     }
 
 
+def coverage_files():
+    """Coverage of the evidence masks and accuracy kept against filled (rule propagation_coverage)."""
+    return table_files("propagation_coverage")
+
+
 def propagation_sweep_files():
     return table_files("propagation_sweep")
 
@@ -468,7 +473,7 @@ def stage_targets():
         targets += [fig5_file()]
         targets += table1_files()
         table2 = table2_files()
-        targets += table2["table"] + table2["errors"]
+        targets += table2["table"] + table2["errors"] + coverage_files()
     if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES and SEGNET_SEEDS:
         targets += table3_files()["table"] + [segnet_figure_file()]
     mapping = mapping_tables()

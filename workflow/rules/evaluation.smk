@@ -52,6 +52,30 @@ rule propagation_table2:
         "../scripts/propagation_table2.py"
 
 
+# Leaving the pixels without keyframe evidence unlabelled: coverage, and how often the filled ones
+# are wrong against the kept ones (labelprop.evaluation.coverage), on the runs Table II reads.
+rule propagation_coverage:
+    input:
+        stores=[store_dir(s) for s in PROP_SEQUENCES],
+        splits=[split_file(s) for s in PROP_SEQUENCES],
+        runs=lambda w: table2_inputs(TABLE2_ROWS.items()),
+    output:
+        coverage_files(),
+    params:
+        runs=lambda w: table2_params(TABLE2_ROWS.items()),
+        sequences=PROP_SEQUENCES,
+        score_every=stage_params("propagation")["score_every"],
+    log:
+        log_file("evaluation", "propagation_coverage"),
+    benchmark:
+        bench_file("evaluation", "propagation_coverage")
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/propagation_coverage.py"
+
+
 def sweep_grid_runs():
     """(OURS, variant) of ours' default run over experiment.sweeps.grid (labelprop.studies.sweeps)."""
     return [(OURS, v) for v in grid_variants(TABLE2_RUNS[OURS], EXPERIMENT["sweeps"]["grid"])]

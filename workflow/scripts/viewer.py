@@ -11,5 +11,7 @@ from labelprop.viewer import build_page
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)
     propagated = PropagatedLabels(snakemake.input.propagated, store.size)
-    page = build_page(store, propagated, ClassSet.from_dict(snakemake.params.classes), Path(snakemake.output[0]).parent)
+    classes = ClassSet.from_dict(snakemake.params.classes)
+    out_dir = Path(snakemake.output[0]).parent
+    page = build_page(store, propagated, classes, out_dir, unseen=snakemake.params.unseen)
     log.info("%s: review page %s", store.name, page)

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import shutil
 
 import numpy as np
 from tqdm import tqdm
@@ -14,19 +13,20 @@ from labelprop.config.mapping import MappingFeaturesConfig
 from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.io import FrameStore, atomic_directory, write_label
-from labelprop.io.propagated import PropagatedLabels
+from labelprop.io.propagated import PropagatedLabels, write_confidence
 from labelprop.labelme import export_propagated
 from labelprop.labelme.exchange import exported_labels
 from labelprop.mapping.fusion import fuse_frames
 from labelprop.mapping.map_files import write_labelled_ply
 from labelprop.mapping.vote import majority_vote
 
-HELP = """Write the labels of every frame (annotations on keyframes, propagated labels elsewhere) to
-results/export/NAME/: png/ (labels/<id>.png indexed with the class colours, confidence/<id>.png
-0-255, classes.json: id, name and colour of every class), labelme/ (one LabelMe JSON per frame
-carrying its image; copy those you correct into results/annotations/NAME/ and `labelprop run`), or
-NAME.ply (the fused frames, one point per voxel, coloured by class, with a `label` property: the
-majority vote of the voxel's pixels)."""
+HELP = """Write the labels of every frame (annotations on keyframes, propagated labels elsewhere:
+0 where no keyframe's labels reach the pixel, unless evidence.unseen=fill) to results/export/NAME/:
+png/ (labels/<id>.png indexed with the class colours, confidence/<id>.png 0-255, classes.json: id,
+name and colour of every class), labelme/ (one LabelMe JSON per frame carrying its image; copy those
+you correct into results/annotations/NAME/ and `labelprop run`), or NAME.ply (the fused frames, one
+point per voxel, coloured by class, with a `label` property: the majority vote of the voxel's
+pixels)."""
 
 
 def add_parser(sub) -> None:
@@ -49,10 +49,13 @@ def class_table(classes: ClassSet) -> dict:
     }
 
 
-def export_png(store: FrameStore, propagated: PropagatedLabels, classes: ClassSet, out) -> int:
+def export_png(
+    store: FrameStore, propagated: PropagatedLabels, classes: ClassSet, out, unseen: str = "unlabelled"
+) -> int:
     """labels/<id>.png of every labelled frame (an annotated keyframe's annotation, else the
-    propagated labels), confidence/<id>.png of the propagated ones, classes.json."""
-    sources = exported_labels(store, propagated)
+    propagated labels under `evidence.unseen`: 0 where no keyframe evidence reaches, by default),
+    confidence/<id>.png of the propagated ones (0 where unlabelled), classes.json."""
+    sources = exported_labels(store, propagated, unseen=unseen)
     with atomic_directory(out) as tmp:
         (tmp / "labels").mkdir()
         (tmp / "confidence").mkdir()
@@ -62,11 +65,11 @@ def export_png(store: FrameStore, propagated: PropagatedLabels, classes: ClassSe
             source = sources.get(frame_id)
             if source is None:
                 continue
-            if source == propagated.labels:  # copied as written, with its confidence
-                shutil.copy(propagated.root / "labels" / f"{frame_id}.png", tmp / "labels")
-                shutil.copy(propagated.root / "confidence" / f"{frame_id}.png", tmp / "confidence")
-            else:
-                write_label(tmp / "labels" / f"{frame_id}.png", source(frame_id), classes.palette)
+            labels = source(frame_id)
+            write_label(tmp / "labels" / f"{frame_id}.png", labels, classes.palette)
+            if source != store.label:  # propagated: its confidence, none where it is left unlabelled
+                confidence = np.where(labels > 0, propagated.confidence(frame_id), 0.0)
+                write_confidence(tmp / "confidence" / f"{frame_id}.png", confidence)
             count += 1
     return count
 
@@ -80,11 +83,12 @@ def export_ply(
     voxel: float,
     step: int,
     depth_range: MappingFeaturesConfig,
+    unseen: str = "unlabelled",
 ) -> int:
     """Every pixel of every `step`-th labelled frame (an annotated keyframe's annotation, else the
-    propagated labels), within the depth range of mapping.features, fused into one point per voxel
-    labelled by majority vote."""
-    sources = exported_labels(store, propagated)
+    propagated labels under `evidence.unseen`), within the depth range of mapping.features, fused
+    into one point per voxel labelled by majority vote."""
+    sources = exported_labels(store, propagated, unseen=unseen)
     frames = [f for f in store.frame_ids[::step] if f in sources and f in poses]
     if not frames:
         raise InputError(propagated.root, "no labelled frame with a pose to fuse: run `labelprop run` first")
@@ -114,11 +118,12 @@ def run(args) -> None:
     propagated = PropagatedLabels(run_dir, store.size)
     classes = ClassSet.from_dict(config["classes"]["propagation"])
     out = project.exports / args.format
+    unseen = config["evidence"]["unseen"]
     if args.format == "png":
-        count = export_png(store, propagated, classes, out)
+        count = export_png(store, propagated, classes, out, unseen)
         print(f"{store.name}: {count} label maps (and confidence) in {out}")
     elif args.format == "labelme":
-        ids = export_propagated(store, propagated, classes, out, annotation_folder=project.annotations)
+        ids = export_propagated(store, propagated, classes, out, annotation_folder=project.annotations, unseen=unseen)
         print(
             f"{store.name}: {len(ids)} LabelMe files in {out} (open one with: labelme {out}/<frame id>.json);\n"
             f"  to correct frames, copy their files into {project.annotations}, fix them in LabelMe, "
@@ -128,5 +133,5 @@ def run(args) -> None:
         path = project.exports / f"{store.name}.ply"
         features = structured(MappingFeaturesConfig, config["mapping"]["features"], "mapping.features")
         poses = sequence_poses(project, config, store)
-        voxels = export_ply(store, propagated, classes, poses, path, args.voxel, args.frame_step, features)
+        voxels = export_ply(store, propagated, classes, poses, path, args.voxel, args.frame_step, features, unseen)
         print(f"{store.name}: {voxels} labelled points in {path}")

@@ -30,7 +30,8 @@ def build_review(project: Project, config: dict, store: FrameStore, max_frames: 
     run_dir = project.propagated(config)
     propagated = PropagatedLabels(run_dir, store.size) if (run_dir / "manifest.json").is_file() else None
     classes = ClassSet.from_dict(config["classes"]["propagation"])
-    return build_page(store, propagated, classes, project.viewer, max_frames, width)
+    unseen = config["evidence"]["unseen"]
+    return build_page(store, propagated, classes, project.viewer, max_frames, width, unseen=unseen)
 
 
 def run(args) -> None:

@@ -5,6 +5,7 @@
     projection          how keyframe points reach frame k (occlusion test)
     projection_refined  what projection_refined adds (pixel votes, contrast, filled depth)
     optical_flow        the optical-flow baseline's flow and unary
+    evidence            which pixels a keyframe's labels reach, and what a user gets elsewhere
 
 A rule passes whole groups (labelprop.propagation.config_groups.GROUPS_READ says which a method
 reads), so editing a key reruns exactly the methods that read its group. Frozen: the library
@@ -81,6 +82,17 @@ class RefinedConfig:
     fill_depth_holes: bool = (
         True  # inpaint the keyframes' depth holes (windows, screens, dark patches) so their labels project too
     )
+
+
+@dataclass(frozen=True)
+class EvidenceConfig:
+    """Which pixels have keyframe evidence (labelprop.propagation.evidence_mask); every method reads it.
+    The stored labels stay filled (Table II scores every pixel); `unseen` is what a user gets."""
+
+    reach_px: int = bounded(8, ge=0)  # a pixel within this many pixels of a projected keyframe label has evidence
+    # every pixel of a superpixel whose pixels receive projected labels to at least this share has evidence
+    min_superpixel_share: float = bounded(0.5, ge=0.0, le=1.0)
+    unseen: str = "unlabelled"  # pixels without evidence: unlabelled (class 0) | fill (the method's guess)
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ from labelprop.config.mapping import MappingConfig
 from labelprop.config.poses import OdometryConfig, PosesConfig
 from labelprop.config.propagation import (
     CrfConfig,
+    EvidenceConfig,
     OpticalFlowConfig,
     ProjectionConfig,
     PropagationConfig,
@@ -38,6 +39,7 @@ class Config:
     projection: ProjectionConfig = field(default_factory=ProjectionConfig)
     projection_refined: RefinedConfig = field(default_factory=RefinedConfig)
     optical_flow: OpticalFlowConfig = field(default_factory=OpticalFlowConfig)
+    evidence: EvidenceConfig = field(default_factory=EvidenceConfig)
     segnet: SegnetConfig = field(default_factory=SegnetConfig)
     segmentation: SegmentationConfig = field(default_factory=SegmentationConfig)
     mapping: MappingConfig = field(default_factory=MappingConfig)

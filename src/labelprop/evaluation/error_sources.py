@@ -11,16 +11,18 @@ Every wrong labelled pixel of a scored frame gets the first cause that applies:
 
 from __future__ import annotations
 
-import cv2
 import numpy as np
 import pandas as pd
 
+from labelprop.config.propagation import EvidenceConfig
 from labelprop.evaluation.table2 import protocol_frames
+from labelprop.propagation.evidence_mask import within_reach
 
 CAUSES = ("unseen", "superpixel boundary", "pose / projection", "CRF")
 
 
-UNSEEN_PX = 8  # a pixel this far from every projected label counts as unseen
+# a pixel this far from every projected label counts as unseen: the evidence mask's default reach
+UNSEEN_PX = EvidenceConfig().reach_px
 
 
 def error_causes(
@@ -30,10 +32,7 @@ def error_causes(
     votes: projection_votes' labels (0 = no vote); oracle: the superpixel oracle's labels."""
     labelled = truth > 0
     wrong = labelled & (predicted != truth)
-    voted = (votes > 0).astype(np.uint8)
-    if unseen_px > 0:
-        voted = cv2.dilate(voted, np.ones((2 * unseen_px + 1, 2 * unseen_px + 1), np.uint8))
-    unseen = wrong & (voted == 0)
+    unseen = wrong & ~within_reach(votes > 0, unseen_px)
     boundary = wrong & ~unseen & (oracle != truth)
     projection = wrong & ~unseen & ~boundary & (votes > 0) & (votes != truth)
     crf = wrong & ~unseen & ~boundary & ~projection

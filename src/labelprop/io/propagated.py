@@ -2,7 +2,14 @@
 
     <dir>/labels/<id>.png      indexed PNG of class ids with the class palette (opens in any viewer / LabelMe tools)
     <dir>/confidence/<id>.png  uint8, round(255 * F(chosen label)); 0 = no evidence
-    <dir>/manifest.json        method, variant, params, frames -> source keyframes and evidence coverage
+    <dir>/evidence/<id>.png    uint8, 255 where a keyframe label reaches the pixel, 0 where the label is a fill
+                               (labelprop.propagation.evidence_mask); only for methods that record one
+    <dir>/manifest.json        method, variant, params, frames -> source keyframes, evidence coverage and
+                               `unlabelled`, the share of the frame without evidence
+
+labels/ holds every pixel's label (Table II scores the filled labels, as the papers do);
+`PropagatedLabels.user_labels` gives them as a user gets them, 0 where there is no evidence under
+`evidence.unseen: unlabelled`.
 
 The folder is written under a temporary name and renamed when every frame is done.
 """
@@ -22,6 +29,24 @@ from labelprop.io.artifacts import read_json
 from labelprop.io.atomic import atomic_directory
 from labelprop.io.images import read_label, write_label
 
+UNSEEN = ("unlabelled", "fill")  # evidence.unseen: what a user gets where a pixel has no evidence
+
+
+def masked_labels(labels: np.ndarray, evidence: np.ndarray | None, unseen: str) -> np.ndarray:
+    """The labels as a user gets them: 0 where there is no evidence under `unseen: unlabelled`
+    (evidence None: the method records none, every pixel keeps its label)."""
+    if unseen not in UNSEEN:
+        raise ValueError(f"evidence.unseen must be one of {UNSEEN}, found {unseen!r}")
+    if evidence is None or unseen == "fill":
+        return labels
+    return np.where(evidence, labels, 0).astype(labels.dtype)
+
+
+def write_confidence(path: str | Path, confidence: np.ndarray) -> None:
+    """A confidence map in [0, 1] as the format stores it: 8-bit grey, round(255 * confidence)."""
+    conf = np.clip(np.round(confidence * 255.0), 0, 255).astype(np.uint8)
+    Image.fromarray(conf, mode="L").save(path)
+
 
 class PropagationWriter:
     """with PropagationWriter(out_dir, info, palette) as out: out.add(frame_id, labels, confidence, details)"""
@@ -40,14 +65,25 @@ class PropagationWriter:
         return self
 
     def add(
-        self, frame_id: str, labels: np.ndarray, confidence: np.ndarray, details: dict, started: float | None = None
+        self,
+        frame_id: str,
+        labels: np.ndarray,
+        confidence: np.ndarray,
+        details: dict,
+        started: float | None = None,
+        evidence: np.ndarray | None = None,
     ) -> None:
-        """Write one frame; `details` go to the manifest, with the evidence coverage and, given
-        the frame's `started` perf_counter, its seconds."""
+        """Write one frame; `details` go to the manifest, with the evidence coverage, given the
+        (H, W) bool `evidence` mask the share of the frame without it, and given the frame's
+        `started` perf_counter, its seconds."""
         write_label(self._tmp / "labels" / f"{frame_id}.png", labels, self.palette)
-        conf = np.clip(np.round(confidence * 255.0), 0, 255).astype(np.uint8)
-        Image.fromarray(conf, mode="L").save(self._tmp / "confidence" / f"{frame_id}.png")
+        write_confidence(self._tmp / "confidence" / f"{frame_id}.png", confidence)
         details = {**details, "evidence": round(float(np.mean(confidence > 0)), 4)}
+        if evidence is not None:
+            (self._tmp / "evidence").mkdir(exist_ok=True)
+            mask = np.where(evidence, 255, 0).astype(np.uint8)
+            Image.fromarray(mask, mode="L").save(self._tmp / "evidence" / f"{frame_id}.png")
+            details["unlabelled"] = round(1.0 - float(np.mean(evidence)), 4)
         if started is not None:
             details["seconds"] = round(time.perf_counter() - started, 4)
         self.frames[frame_id] = details
@@ -64,7 +100,8 @@ class PropagationWriter:
 
 
 class PropagatedLabels:
-    """Read a propagation output folder: .frames, .labels(frame_id), .confidence(frame_id)."""
+    """Read a propagation output folder: .frames, .labels(frame_id) (filled), .confidence(frame_id),
+    .evidence(frame_id) and .user_labels(frame_id, unseen) (0 where there is no evidence)."""
 
     def __init__(self, directory: str | Path, size: tuple[int, int] | None = None):
         self.root = Path(directory)
@@ -84,6 +121,24 @@ class PropagatedLabels:
 
     def confidence(self, frame_id: str) -> np.ndarray:
         return read_label(self.root / "confidence" / f"{frame_id}.png", self.size).astype(np.float32) / 255.0
+
+    def evidence(self, frame_id: str) -> np.ndarray | None:
+        """(H, W) bool: the pixels with keyframe evidence; None where the method records none."""
+        if "unlabelled" not in self.manifest["frames"].get(frame_id, {}):
+            return None
+        path = self.root / "evidence" / f"{frame_id}.png"
+        mask = read_label(path, self.size)
+        if not np.isin(mask, (0, 255)).all():
+            raise InputError(path, "an evidence mask holds 0 and 255 only: rerun the propagation stage")
+        return mask > 0
+
+    def unlabelled(self, frame_id: str) -> float | None:
+        """The share of the frame without evidence (None where the method records no mask)."""
+        return self.manifest["frames"].get(frame_id, {}).get("unlabelled")
+
+    def user_labels(self, frame_id: str, unseen: str = "unlabelled") -> np.ndarray:
+        """The labels as a user gets them under `evidence.unseen` (`masked_labels`)."""
+        return masked_labels(self.labels(frame_id), self.evidence(frame_id), unseen)
 
 
 def write_run(out_dir, info: dict, palette, frames: list[str], label_of, progress: bool = True, desc: str = "") -> dict:

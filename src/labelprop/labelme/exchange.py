@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import base64
 import json
+from functools import partial
 from pathlib import Path
 from typing import Callable, Iterable
 
@@ -39,16 +40,22 @@ def _shapes_that_paint(path: Path, labels: np.ndarray, classes: ClassSet, size) 
 
 
 def exported_labels(
-    store: FrameStore, propagated: PropagatedLabels | None, keyframes: bool = True
+    store: FrameStore, propagated: PropagatedLabels | None, keyframes: bool = True, unseen: str = "unlabelled"
 ) -> dict[str, Callable[[str], np.ndarray]]:
     """frame id -> the reader of the labels an export gives it: an annotated keyframe's annotation
-    (unless `keyframes` is false), else the propagation's labels (`propagated`, when there is one)."""
+    (unless `keyframes` is false), else the propagation's labels (`propagated`, when there is one)
+    as a user gets them under `evidence.unseen` (PropagatedLabels.user_labels)."""
     sources: dict[str, Callable[[str], np.ndarray]] = {}
     if propagated is not None:
-        sources.update({f: propagated.labels for f in propagated.frames})
+        user_labels = partial(_user_labels, propagated, unseen)
+        sources.update({f: user_labels for f in propagated.frames})
     if keyframes:  # an annotation is the truth of its frame, also where a run held it out to score
         sources.update({f: store.label for f in store.keyframes})
     return sources
+
+
+def _user_labels(propagated: PropagatedLabels, unseen: str, frame_id: str) -> np.ndarray:
+    return propagated.user_labels(frame_id, unseen)
 
 
 def export_propagated(
@@ -61,6 +68,7 @@ def export_propagated(
     tolerance_px: float = 0.5,
     progress: bool = True,
     annotation_folder: str | Path | None = None,
+    unseen: str = "unlabelled",
 ) -> list[str]:
     """Write <out_dir>/<frame id>.json for every annotated keyframe (unless `keyframes` is false)
     and every other frame of the propagation; the folder is replaced whole. Returns the ids.
@@ -70,7 +78,7 @@ def export_propagated(
     keeps that file's shapes, so export, import and export again give the same files."""
     out_dir = Path(out_dir)
     folder = Path(annotation_folder) if annotation_folder is not None else out_dir
-    sources = exported_labels(store, propagated, keyframes)
+    sources = exported_labels(store, propagated, keyframes, unseen)
     drawn = annotated_files(folder) if keyframes and annotation_folder is not None else {}
     annotated = set(store.keyframes)
     order = [f for f in store.frame_ids if f in sources]

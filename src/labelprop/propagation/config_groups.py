@@ -10,15 +10,21 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Mapping
 
-from labelprop.config.propagation import CrfConfig, OpticalFlowConfig, ProjectionConfig, RefinedConfig
+from labelprop.config.propagation import (
+    CrfConfig,
+    EvidenceConfig,
+    OpticalFlowConfig,
+    ProjectionConfig,
+    RefinedConfig,
+)
 from labelprop.config.structured import structured
 
 GROUPS_READ = {
-    "projection": ("crf", "projection"),
-    "projection_paper": ("crf", "projection"),  # the paper's decode reads crf.potts only
-    "projection_votes": ("projection",),  # no CRF: each pixel keeps its own votes
-    "projection_refined": ("crf", "projection", "projection_refined"),
-    "optical_flow": ("crf", "optical_flow"),
+    "projection": ("crf", "projection", "evidence"),
+    "projection_paper": ("crf", "projection", "evidence"),  # the paper's decode reads crf.potts only
+    "projection_votes": ("projection", "evidence"),  # no CRF: each pixel keeps its own votes
+    "projection_refined": ("crf", "projection", "projection_refined", "evidence"),
+    "optical_flow": ("crf", "optical_flow", "evidence"),
 }
 """method -> the config groups its labels depend on."""
 
@@ -27,6 +33,7 @@ SCHEMAS = {
     "projection": ProjectionConfig,
     "projection_refined": RefinedConfig,
     "optical_flow": OpticalFlowConfig,
+    "evidence": EvidenceConfig,
 }
 
 VARIANT_KEYS = {"potts": "crf", "occlusion": "projection", "flow": "optical_flow"}
@@ -41,6 +48,7 @@ class PropagationSettings:
     projection: ProjectionConfig | None = None
     projection_refined: RefinedConfig | None = None
     optical_flow: OpticalFlowConfig | None = None
+    evidence: EvidenceConfig | None = None
 
     @classmethod
     def from_groups(cls, groups: Mapping[str, Mapping]) -> "PropagationSettings":

@@ -1,4 +1,9 @@
-"""Optical-flow propagation of a whole sequence (paper 1's baseline), written as propagated labels."""
+"""Optical-flow propagation of a whole sequence (paper 1's baseline), written as propagated labels.
+
+Its evidence mask follows the flow chain: a pixel is reached when its flow lands inside the
+previous frame on a reached pixel (on the keyframe: an annotated one), so content that enters the
+view, or that the chain lost, has no evidence (labelprop.propagation.evidence_mask).
+"""
 
 from __future__ import annotations
 
@@ -12,7 +17,8 @@ from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagationWriter
 from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.decode import decode_labels
-from labelprop.propagation.flow import check_flow_params, dense_flow, to_gray
+from labelprop.propagation.evidence_mask import evidence_mask
+from labelprop.propagation.flow import check_flow_params, dense_flow, flow_targets, to_gray
 from labelprop.propagation.histograms import superpixel_histograms
 from labelprop.propagation.optical_flow import COMBINE, flow_order, transfer_scores
 from labelprop.propagation.propagate import keyframe_label
@@ -43,11 +49,12 @@ def propagate_optical_flow(
     order = flow_order(store.frame_ids, propagate, where=store.root / "sequence.json")
     n_classes = len(palette)
     bins = flow_params.hsv_bins
-    cache: dict[str, tuple] = {}  # frame id -> (grey, segments, histograms, labels); the last two steps only
+    # frame id -> (grey, segments, histograms, labels, reached pixels); the last two steps only
+    cache: dict[str, tuple] = {}
 
-    def frame_state(frame_id: str, labels: np.ndarray | None) -> tuple:
+    def frame_state(frame_id: str, labels: np.ndarray | None, reached: np.ndarray | None = None) -> tuple:
         color, segments = store.color(frame_id), superpixels[frame_id]
-        return to_gray(color), segments, superpixel_histograms(color, segments, bins), labels
+        return to_gray(color), segments, superpixel_histograms(color, segments, bins), labels, reached
 
     info = {
         **(info or {}),
@@ -60,16 +67,26 @@ def propagate_optical_flow(
             start = time.perf_counter()
             if previous not in cache:  # a keyframe starts a chain
                 cache.clear()
-                cache[previous] = frame_state(previous, keyframe_label(store, previous, n_classes))
-            gray_prev, seg_prev, hist_prev, labels_prev = cache[previous]
-            gray, segments, hist, _ = frame_state(frame_id, None)
+                annotation = keyframe_label(store, previous, n_classes)
+                cache[previous] = frame_state(previous, annotation, annotation > 0)
+            gray_prev, seg_prev, hist_prev, labels_prev, reached_prev = cache[previous]
+            gray, segments, hist, *_ = frame_state(frame_id, None)
             flow = dense_flow(gray, gray_prev, flow_params)
             scores = transfer_scores(
                 flow, segments, seg_prev, labels_prev, hist, hist_prev, n_classes, flow_params.combine
             )
             labels, confidence = decode_labels(scores, segments, settings.crf)
-            cache = {previous: cache[previous], frame_id: (gray, segments, hist, labels)}
-            writer.add(frame_id, labels, confidence, {"keyframes": [keyframe], "previous": previous}, started=start)
+            targets = flow_targets(flow)
+            reached = np.where(targets >= 0, reached_prev.ravel()[np.maximum(targets, 0)], False).reshape(labels.shape)
+            cache = {previous: cache[previous], frame_id: (gray, segments, hist, labels, reached)}
+            writer.add(
+                frame_id,
+                labels,
+                confidence,
+                {"keyframes": [keyframe], "previous": previous},
+                started=start,
+                evidence=evidence_mask(reached, segments, settings.evidence),
+            )
     log.info(
         "%s: %d frames propagated by optical flow, %.3f s per frame",
         store.name,

@@ -24,6 +24,7 @@ from labelprop.io.propagated import PropagationWriter
 from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.decode import decode_labels, decode_paper, decode_refined, labelling_energy
 from labelprop.propagation.depth_fill import fill_depth_holes
+from labelprop.propagation.evidence_mask import evidence_mask, reached_pixels
 from labelprop.propagation.keyframes import propagation_sources
 from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
 from labelprop.propagation.projection import keyframe_cloud, project_votes, votes_fractions
@@ -108,8 +109,12 @@ def propagate_projection(
             votes = [
                 project_votes(clouds[kf], poses[frame_id], depth, intr, settings.projection) for kf in nearest_first
             ]
-            labels, confidence, details = decode_frame(method, votes, superpixels, store, frame_id, settings, n_classes)
-            writer.add(frame_id, labels, confidence, {"keyframes": keyframes, **details}, started=start)
+            labels, confidence, evidence, details = decode_frame(
+                method, votes, superpixels, store, frame_id, settings, n_classes
+            )
+            writer.add(
+                frame_id, labels, confidence, {"keyframes": keyframes, **details}, started=start, evidence=evidence
+            )
     log.info("%s: %d frames propagated, %.3f s per frame", store.name, len(writer.frames), writer.mean_seconds())
     return writer.frames
 
@@ -123,25 +128,35 @@ def decode_frame(
     settings: PropagationSettings,
     n_classes: int,
 ):
-    """(labels, confidence, manifest details) of one frame from its keyframes' projected votes,
-    nearest keyframe first (it wins ties of projection_votes)."""
+    """(labels, confidence, evidence mask, manifest details) of one frame from its keyframes'
+    projected votes, nearest keyframe first (it wins ties of projection_votes). The mask: the
+    pixels the votes reach (labelprop.propagation.evidence_mask), by the superpixels where the method has them."""
     height, width = store.size[1], store.size[0]
+    reached = reached_pixels(votes, (height, width))
     if method == "projection_votes":
         fractions = pixel_vote_fractions(votes, height * width, n_classes)
         nearest = pixel_vote_fractions(votes[:1], height * width, n_classes) if len(votes) > 1 else None
         labels = winning_votes(fractions, nearest)
         confidence = np.take_along_axis(fractions, labels[:, None], axis=1)[:, 0] * (labels > 0)
-        return labels.reshape(height, width).astype(np.uint8), confidence.reshape(height, width).astype(np.float32), {}
+        evidence = evidence_mask(reached, None, settings.evidence)
+        return (
+            labels.reshape(height, width).astype(np.uint8),
+            confidence.reshape(height, width).astype(np.float32),
+            evidence,
+            {},
+        )
     segments = superpixels[frame_id]
+    evidence = evidence_mask(reached, segments, settings.evidence)
     scores = average_scores([votes_fractions(v, segments, n_classes) for v in votes])
     if method == "projection_refined":
         fractions = pixel_vote_fractions(votes, height * width, n_classes)
         labels, confidence = decode_refined(
             scores, fractions, segments, store.color(frame_id), settings.crf, settings.projection_refined
         )
-        return labels, confidence, {}
+        return labels, confidence, evidence, {}
     if method == "projection_paper":
         labels, confidence = decode_paper(scores, segments, settings.crf.potts)
     else:
         labels, confidence = decode_labels(scores, segments, settings.crf)
-    return labels, confidence, {"energy": round(labelling_energy(scores, segments, labels, settings.crf.potts), 6)}
+    energy = round(labelling_energy(scores, segments, labels, settings.crf.potts), 6)
+    return labels, confidence, evidence, {"energy": energy}

@@ -1,5 +1,7 @@
 """What the review page shows of each frame: the labels of the run (a keyframe's own annotation,
-else its propagated labels), their confidence, and ground truth where there is any."""
+else its propagated labels as a user gets them: 0 where no keyframe evidence reaches, under
+`evidence.unseen: unlabelled`), their confidence, the share left unlabelled, and ground truth where
+there is any."""
 
 from __future__ import annotations
 
@@ -19,6 +21,7 @@ class Layers:
     labels: Optional[np.ndarray]  # (H, W) class ids, None where the run has none
     confidence: Optional[np.ndarray]  # (H, W) in [0, 1]
     truth: Optional[np.ndarray]  # (H, W) class ids, 0 = unknown; dense gt, or a held-out annotation
+    unlabelled: Optional[float] = None  # share of the frame without keyframe evidence (propagated frames)
 
     @property
     def accuracy(self) -> Optional[float]:
@@ -29,14 +32,18 @@ class Layers:
         return float(np.mean(self.labels[known] == self.truth[known]))
 
 
-def frame_layers(store: FrameStore, propagated: Optional[PropagatedLabels], frame_id: str) -> Layers:
-    """A frame a run propagated takes its labels from the run (an annotated one among them is
-    held out: its annotation is the truth); a propagation keyframe shows its annotation."""
+def frame_layers(
+    store: FrameStore, propagated: Optional[PropagatedLabels], frame_id: str, unseen: str = "unlabelled"
+) -> Layers:
+    """A frame a run propagated takes its labels from the run, under `unseen` (an annotated one
+    among them is held out: its annotation is the truth); a propagation keyframe shows its annotation."""
     in_run = propagated is not None and frame_id in propagated.manifest["frames"]
     annotated = frame_id in store.keyframes
-    labels = confidence = truth = None
+    labels = confidence = truth = unlabelled = None
     if in_run:
-        labels, confidence = propagated.labels(frame_id), propagated.confidence(frame_id)
+        labels, confidence = propagated.user_labels(frame_id, unseen), propagated.confidence(frame_id)
+        confidence = np.where(labels > 0, confidence, 0.0).astype(np.float32)
+        unlabelled = propagated.unlabelled(frame_id)
         if annotated:
             truth = store.label(frame_id)
     elif annotated:
@@ -44,4 +51,4 @@ def frame_layers(store: FrameStore, propagated: Optional[PropagatedLabels], fram
         confidence = (labels > 0).astype(np.float32)
     if store.meta.has_gt:
         truth = store.gt(frame_id)
-    return Layers(frame_id, annotated and not in_run, labels, confidence, truth)
+    return Layers(frame_id, annotated and not in_run, labels, confidence, truth, unlabelled)

@@ -19,7 +19,7 @@ from labelprop.io import FrameStore, atomic_write_text
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.suggest.footprints import sampled_frames
 from labelprop.viewer.overlays import frame_layers
-from labelprop.viewer.template import PAGE
+from labelprop.viewer.template import PAGE, TRUTH_BUTTON
 
 
 def data_uri(image: np.ndarray, kind: str) -> str:
@@ -46,9 +46,11 @@ def build_page(
     max_frames: int = 600,
     width: int = 480,
     progress: bool = True,
+    unseen: str = "unlabelled",
 ) -> Path:
-    """Write <out_dir>/index.html for the store and (if given) a propagation run; returns its path.
-    A long video shows every n-th frame (at most about max_frames), annotated frames always."""
+    """Write <out_dir>/index.html for the store and (if given) a propagation run, its labels under
+    `evidence.unseen`; returns its path. A long video shows every n-th frame (at most about
+    max_frames), annotated frames always. The ground-truth view is offered only where a frame has one."""
     palette = np.array(classes.palette, dtype=np.uint8)
     scale = min(1.0, width / store.size[0])
     size = (max(1, round(store.size[0] * scale)), max(1, round(store.size[1] * scale)))
@@ -59,11 +61,12 @@ def build_page(
         unit="frame",
         disable=not progress,
     ):
-        layers = frame_layers(store, propagated, frame_id)
+        layers = frame_layers(store, propagated, frame_id, unseen)
         entry = {
             "id": frame_id,
             "keyframe": layers.keyframe,
             "accuracy": layers.accuracy,
+            "unlabelled": layers.unlabelled,
             "color": data_uri(shrink(store.color(frame_id), size, False), "jpeg"),
         }
         if layers.labels is not None:
@@ -79,13 +82,15 @@ def build_page(
         "width": size[0],
         "height": size[1],
         "frames": frames,
+        "has_truth": any("truth" in entry for entry in frames),
         "method": propagated.manifest.get("method", "propagation") if propagated is not None else None,
         "classes": [{"name": n, "color": "#%02x%02x%02x" % tuple(c)} for n, c in zip(classes.names, classes.colors)],
     }
     blob = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
     out = Path(out_dir) / "index.html"
     out.parent.mkdir(parents=True, exist_ok=True)
+    page = PAGE.replace("__TRUTH_BUTTON__", TRUTH_BUTTON if data["has_truth"] else "")
     atomic_write_text(
-        out, PAGE.replace("__TITLE__", html.escape(f"labelprop review: {store.name}")).replace("__DATA__", blob)
+        out, page.replace("__TITLE__", html.escape(f"labelprop review: {store.name}")).replace("__DATA__", blob)
     )
     return out

@@ -38,7 +38,7 @@ kbd{background:#333;border:1px solid #555;border-radius:3px;padding:0 4px;font-s
  <div class="row">
   <span>overlay</span>
   <button data-mode="labels" title="l">labels</button><button data-mode="confidence" title="c">confidence</button>
-  <button data-mode="truth" title="g">ground truth</button><button data-mode="unsure" title="u">low confidence</button>
+  __TRUTH_BUTTON__<button data-mode="unsure" title="u">low confidence</button>
   <button data-mode="none" title="o">none</button></div>
  <div class="row"><label>opacity <input id="opacity" type="range" min="0" max="100" value="60"></label>
   <label>low-confidence threshold <input id="threshold" type="range" min="0" max="100" value="50"> <span id="threshold-value"></span></label>
@@ -95,6 +95,7 @@ async function render(i) {
     ctx.globalAlpha = 1;
   } else if (mode !== "none") info += `, no ${mode === "truth" ? "ground truth" : mode} layer`;
   if (f.accuracy !== null && f.accuracy !== undefined) info += `, accuracy ${(100 * f.accuracy).toFixed(1)} %`;
+  if (f.unlabelled !== null && f.unlabelled !== undefined) info += `, ${(100 * f.unlabelled).toFixed(1)} % unlabelled (no keyframe evidence)`;
   document.getElementById("frame-id").textContent = `frame ${f.id}`;
   document.getElementById("frame-info").textContent = info;
   document.getElementById("counter").textContent = `${i + 1} / ${n}`;
@@ -137,7 +138,7 @@ document.addEventListener("keydown", e => {
   else if (e.key === " ") play(!timer); else if (e.key === "Home") show(0); else if (e.key === "End") show(n - 1);
   else if (e.key === "k") keyframe(1); else if (e.key === "j") keyframe(-1);
   else if (e.key === "[" || e.key === "]") { opacity.value = Number(opacity.value) + (e.key === "]" ? 10 : -10); render(current); }
-  else if (keys[e.key]) setMode(keys[e.key]); else return;
+  else if (keys[e.key] && (keys[e.key] !== "truth" || D.has_truth)) setMode(keys[e.key]); else return;
   e.preventDefault();
 });
 document.getElementById("legend").innerHTML = D.classes.map(c => `<div><span class="sw" style="background:${c.color}"></span>${c.name.replace(/[<&]/g, "")}</div>`).join("");
@@ -159,3 +160,6 @@ show(start).then(() => { if (location.hash.includes("selftest")) selftest(); });
 window.addEventListener("resize", drawTimeline);
 </script></body></html>
 """  # noqa: E501
+
+TRUTH_BUTTON = '<button data-mode="truth" title="g">ground truth</button>'
+"""The ground-truth view's button, on the page only where a frame has ground truth."""
