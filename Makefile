@@ -133,12 +133,13 @@ reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotati
 
 # Lint and format check (ruff, settings in pyproject.toml), then the suite; --dist loadgroup: the
 # tests sharing the smoke runs (xdist_group "smoke") stay on one worker. A passing suite leaves
-# its counts and time in build/test_suite.md, which make docs puts in the README.
+# its counts and time in build/test_suite.md, which make docs puts in the README; --durations lists
+# the 25 slowest tests, so every run shows where the time goes.
 test: setup
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 	@mkdir -p build
-	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup -q --junitxml=build/pytest.xml
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadgroup -q --durations=25 --junitxml=build/pytest.xml
 	@$(BIN)/python -c "$$SUITE_TIME_PY" build/pytest.xml $(JOBS) > build/test_suite.md
 
 define SUITE_TIME_PY

@@ -118,7 +118,9 @@ def run(method, cfg, intr, frames, stamps, gt, label):
 
 def synthetic_sequence(n_frames: int):
     try:
-        from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence
+        from labelprop.datasets.synthetic.render import render_sequence
+        from labelprop.datasets.synthetic.scene import build_scene
+        from labelprop.datasets.synthetic.settings import SyntheticSettings
     except ImportError as exc:
         return None, f"synthetic generator not available ({exc})"
     settings = SyntheticSettings.from_dict({"width": 640, "height": 480})

@@ -253,8 +253,9 @@ def measure_cpu(threads: int, iterations: int, before: bool) -> dict:
     from labelprop.config.segnet import SegnetConfig
     from labelprop.config.structured import structured
     from labelprop.nets.data import LabelledImages
+    from labelprop.nets.planned import planned_runs, unique_models
     from labelprop.nets.segnet import build_segnet
-    from labelprop.nets.train_predict import class_weights, planned_runs, unique_models
+    from labelprop.nets.train_predict import class_weights
     from labelprop.nets.training import TrainRun
 
     segnet = compose_config(["segnet=cpu"])["segnet"]

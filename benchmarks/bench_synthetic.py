@@ -28,8 +28,9 @@ import open3d as o3d  # noqa: E402
 import yaml  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
-from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence  # noqa: E402
-from labelprop.datasets.synthetic.render import FrameRenderer  # noqa: E402
+from labelprop.datasets.synthetic.render import FrameRenderer, render_sequence  # noqa: E402
+from labelprop.datasets.synthetic.scene import build_scene  # noqa: E402
+from labelprop.datasets.synthetic.settings import SyntheticSettings  # noqa: E402
 from labelprop.open3d_threads import single_threaded  # noqa: E402
 
 REALISTIC = Path(__file__).resolve().parents[1] / "config" / "dataset" / "synthetic.yaml"

@@ -61,11 +61,12 @@ def format_samples() -> Path:
 
 
 # --- Whole-workflow runs of the smoke experiment, shared by every test that needs one ----------
-# A smoke run takes one to two minutes on two cores, so the suite makes as few as it can: one
-# uninterrupted run (tests/test_workflow.py, tests/test_reproducible.py) and one with two
-# threads (tests/test_reproducible.py). Each is built once per session, also across pytest-xdist
-# workers (a file lock in the session's shared temporary folder); `make test` keeps the tests
-# that use them on one worker (`--dist loadgroup`, group "smoke") so the other worker is free.
+# A smoke run takes two to three minutes on two cores, so the suite makes as few as it can: one
+# uninterrupted run with one thread a job (tests/test_workflow.py, tests/test_reproducible.py),
+# built once per session, also across pytest-xdist workers (a file lock in the session's shared
+# temporary folder), and one killed mid-way and resumed with two threads a job, which
+# tests/test_reproducible.py compares with it. `make test` keeps the tests that use them on one
+# worker (`--dist loadgroup`, group "smoke") so the other worker is free.
 
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile")]
 WORKFLOW_PROFILE = ["--workflow-profile", str(REPO / "workflow" / "profiles" / "default")]
@@ -88,7 +89,7 @@ def run_snakemake(
     )
 
 
-def shared_smoke_run(tmp_path_factory, worker_id: str, name: str, threads: str | None = None) -> Path:
+def shared_smoke_run(tmp_path_factory, worker_id: str, name: str) -> Path:
     """The smoke experiment run to completion in <session temp>/<name>, once per session."""
     from filelock import FileLock
 
@@ -102,7 +103,7 @@ def shared_smoke_run(tmp_path_factory, worker_id: str, name: str, threads: str |
         if not done.exists():
             workdir.mkdir(exist_ok=True)
             start = time.monotonic()
-            result = run_snakemake(workdir, "all", *SMOKE_CONFIG, threads=threads)
+            result = run_snakemake(workdir, "all", *SMOKE_CONFIG)
             if result.returncode != 0:
                 failed.write_text(f"smoke run {name} failed:\n{result.stdout[-3000:]}\n{result.stderr[-4000:]}")
                 pytest.fail(failed.read_text())
@@ -115,8 +116,3 @@ def smoke_run(tmp_path_factory, worker_id) -> Path:
     """Working directory of an uninterrupted smoke run (one thread per job); read-only for tests."""
     return shared_smoke_run(tmp_path_factory, worker_id, "smoke-1thread")
 
-
-@pytest.fixture(scope="session")
-def smoke_run_two_threads(tmp_path_factory, worker_id) -> Path:
-    """The same run with LABELPROP_THREADS=2 (two OpenMP, BLAS and OpenCV threads in every job)."""
-    return shared_smoke_run(tmp_path_factory, worker_id, "smoke-2threads", threads="2")

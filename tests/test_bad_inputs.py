@@ -31,7 +31,7 @@ from labelprop.datasets.ingest import convert, ingest_sequence
 from labelprop.datasets.real import ReadOptions
 from labelprop.errors import InputError
 from labelprop.io import FrameStore, read_label, write_label, write_uint16
-from labelprop.labelme import read_labelme
+from labelprop.labelme.read import read_labelme
 from test_datasets_formats import CLASSES as TINY_CLASSES
 from test_datasets_formats import annotation, arrays, png, write_sevenscenes, write_sun3d, write_tum
 from test_io import write_store

@@ -13,7 +13,7 @@ from plyfile import PlyData
 from labelprop.classes import load_class_set
 from labelprop.cli.__main__ import main, parser
 from labelprop.io import FrameStore
-from labelprop.labelme import read_labelme
+from labelprop.labelme.read import read_labelme
 from test_folder_format import folder_from_sample, folder_from_sevenscenes, shared
 
 COMMANDS = ["ingest", "suggest", "run", "review", "export"]

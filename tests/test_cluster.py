@@ -83,6 +83,8 @@ def test_table1_runs_through_a_cluster_submit_script(tmp_path):
             "10",
             "--max-status-checks-per-second",
             "5",
+            "--seconds-between-status-checks",  # each of the three rounds waits 10 s by default
+            "1",
             "results/tables/propagation_table1.csv",
             "--config",
             SMOKE,

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import torch
 
-from labelprop.nets import predict_labels, train_segnet
-from labelprop.nets.training import _one_hot_weighted_loss, weighted_loss
+from labelprop.nets.predict import predict_labels
+from labelprop.nets.training import _one_hot_weighted_loss, train_segnet, weighted_loss
 from test_nets import TINY, tiny, tiny_images  # noqa: F401  (fixture)
 
 needs_cuda = pytest.mark.skipif(not torch.cuda.is_available(), reason="no CUDA device")

@@ -14,8 +14,10 @@ from labelprop.config import compose_config
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels, write_run
-from labelprop.labelme import export_propagated, import_keyframes, labelme_document, read_labelme, trace_shapes
 from labelprop.labelme.__main__ import main as cli
+from labelprop.labelme.exchange import export_propagated, import_keyframes
+from labelprop.labelme.read import labelme_document, read_labelme
+from labelprop.labelme.trace import trace_shapes
 
 CLASSES = ClassSet.from_dict(compose_config(["experiment=smoke"])["classes"]["propagation"])
 

@@ -16,18 +16,11 @@ from labelprop.evaluation.mapping_ablation import (
     floor_accuracies,
     reading,
 )
-from labelprop.mapping.ablation import (
-    PAPER_BASELINE,
-    PAPER_OURS,
-    cell_name,
-    cells,
-    evidence_variants,
-    oracle_scores,
-    segment_scores,
-)
+from labelprop.mapping.ablation import oracle_scores, segment_scores
+from labelprop.mapping.cells import FUSIONS, PAPER_BASELINE, PAPER_OURS, cell_name, cells, evidence_variants
 from labelprop.mapping.evidence import EvidenceAccumulator, VoxelEvidence, read_evidence, write_evidence
 from labelprop.mapping.fusion import FusedPixels
-from labelprop.mapping.labelling import FUSIONS, label_voxels, unary_energy, voxel_accuracy
+from labelprop.mapping.labelling import label_voxels, unary_energy, voxel_accuracy
 from labelprop.semantics.sequence import SegmentTable
 
 CRF = MappingCrfConfig()  # the schema's defaults

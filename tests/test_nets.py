@@ -8,18 +8,11 @@ import torch
 
 from labelprop.config.segnet import ComputeConfig, NetworkConfig, TrainingConfig
 from labelprop.io.images import write_color, write_label
-from labelprop.nets import (
-    LabelledImages,
-    Sample,
-    SegNet,
-    class_pixel_counts,
-    median_frequency_weights,
-    predict_labels,
-    train_segnet,
-)
-from labelprop.nets.data import MEAN, STD
-from labelprop.nets.segnet import DecoderStage, EncoderStage, max_unpool2x2
-from labelprop.nets.training import TrainRun, load_model, save_model, weighted_loss
+from labelprop.nets.class_weights import class_pixel_counts, median_frequency_weights
+from labelprop.nets.data import MEAN, STD, LabelledImages, Sample
+from labelprop.nets.predict import predict_labels
+from labelprop.nets.segnet import DecoderStage, EncoderStage, SegNet, max_unpool2x2
+from labelprop.nets.training import TrainRun, load_model, save_model, train_segnet, weighted_loss
 
 TINY = TrainRun(
     NetworkConfig(widths=[4, 8], convs=[1, 1]),

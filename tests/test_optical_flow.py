@@ -13,17 +13,14 @@ from labelprop.config import compose_config
 from labelprop.config.propagation import CrfConfig, OpticalFlowConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.table2 import evaluate_run
-from labelprop.propagation import (
-    PropagatedLabels,
-    decode_labels,
-    optical_flow_variant,
-    parse_optical_flow_variant,
-    propagate_optical_flow,
-)
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.propagation.config_groups import method_settings
+from labelprop.propagation.decode import decode_labels
 from labelprop.propagation.flow import dense_flow, flow_targets, to_gray
 from labelprop.propagation.histograms import chi2_distance, chi2_similarity, superpixel_histograms
 from labelprop.propagation.optical_flow import flow_order, flow_scores, flowed_candidates, transfer_scores
+from labelprop.propagation.optical_flow_run import propagate_optical_flow
+from labelprop.propagation.variant import optical_flow_variant, parse_optical_flow_variant
 from labelprop.split import split_keyframes
 from labelprop.superpixels import read_superpixels, write_superpixels
 from labelprop.superpixels.segment_sequence import segment_sequence

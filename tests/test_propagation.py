@@ -15,16 +15,13 @@ from labelprop.errors import InputError
 from labelprop.evaluation.table2 import evaluate_run, propagation_table
 from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStore
-from labelprop.propagation import (
-    PropagatedLabels,
-    decode_labels,
-    parse_variant,
-    projection_variant,
-    propagate_projection,
-    propagation_sources,
-)
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.propagation.config_groups import method_settings
+from labelprop.propagation.decode import decode_labels
+from labelprop.propagation.keyframes import propagation_sources
 from labelprop.propagation.projection import LabelledCloud, keyframe_cloud, keyframe_fractions, project_votes
+from labelprop.propagation.propagate import propagate_projection
+from labelprop.propagation.variant import parse_variant, projection_variant
 from labelprop.split import split_keyframes
 from labelprop.superpixels import read_superpixels
 from labelprop.superpixels.segment_sequence import segment_sequence

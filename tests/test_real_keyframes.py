@@ -16,7 +16,7 @@ from conftest import run_snakemake
 from labelprop.classes import load_class_set
 from labelprop.evaluation.table2 import METHOD_ROLES
 from labelprop.io import FrameStore
-from labelprop.propagation import PropagatedLabels
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.propagation.oracle import superpixel_oracle
 from labelprop.split import read_split
 from labelprop.superpixels import read_superpixels

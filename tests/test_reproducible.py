@@ -77,15 +77,6 @@ def assert_same_outputs(run: Path, reference: Path) -> None:
 
 @pytest.mark.workflow
 @SMOKE_GROUP
-def test_two_threads_write_the_same_tables_and_labels_as_one(smoke_run, smoke_run_two_threads):
-    """LABELPROP_THREADS=2 (two OpenMP, BLAS and OpenCV threads a job) against one: every
-    table CSV and label PNG is byte-identical, so no table holds a timing or a thread-dependent sum."""
-    assert_same_outputs(smoke_run_two_threads, smoke_run)
-    assert "LABELPROP_THREADS=2" in (smoke_run_two_threads / "results" / "summary.md").read_text()
-
-
-@pytest.mark.workflow
-@SMOKE_GROUP
 def test_no_table_has_a_time_column(smoke_run):
     """Timings live in logs/ and benchmarks/; a seconds column would make reruns differ."""
     for path in sorted((smoke_run / "results" / "tables").glob("*.csv")):
@@ -122,7 +113,11 @@ def test_opencv_optical_flow_does_not_depend_on_its_thread_count(synthetic_store
         cv2.setNumThreads(before)
 
 
-# --- 2. kill and resume --------------------------------------------------------------------------
+# --- 2. kill and resume, with two threads a job ------------------------------------------------
+# One run checks two things the same way, by comparing its bytes with the uninterrupted
+# one-thread run: a kill mid-way loses nothing but the jobs it stopped, and LABELPROP_THREADS=2
+# (two OpenMP, BLAS and OpenCV threads a job) changes no table, label or model. A third smoke
+# run for either alone would add minutes to the suite and check nothing more.
 
 
 def started_work(workdir: Path) -> bool:
@@ -137,12 +132,14 @@ def started_work(workdir: Path) -> bool:
 
 @pytest.mark.workflow
 @SMOKE_GROUP
-def test_a_killed_run_resumes_to_the_tables_of_an_uninterrupted_one(smoke_run, tmp_path):
+def test_a_killed_two_thread_run_resumes_to_the_bytes_of_an_uninterrupted_one_thread_run(smoke_run, tmp_path):
     """SIGKILL to the whole process group (Snakemake and its jobs) mid-run, then `--unlock` and the
-    same command again: the rerun finishes, keeps what was complete and ends with the same bytes."""
+    same command again, all with LABELPROP_THREADS=2: the rerun finishes, keeps what was complete
+    and ends with the same tables, labels and models as one thread a job, so no table holds a
+    timing or a thread-dependent sum."""
     workdir = tmp_path / "killed"
     workdir.mkdir()
-    env = {k: v for k, v in os.environ.items() if k != "LABELPROP_THREADS"}
+    env = {**{k: v for k, v in os.environ.items() if k != "LABELPROP_THREADS"}, "LABELPROP_THREADS": "2"}
     with open(tmp_path / "first.log", "w") as log:
         process = subprocess.Popen(
             [*SNAKEMAKE, *WORKFLOW_PROFILE, "--directory", str(workdir), "-j2", "all", *SMOKE_CONFIG],
@@ -164,14 +161,15 @@ def test_a_killed_run_resumes_to_the_tables_of_an_uninterrupted_one(smoke_run, t
     assert stores, "the kill came before any sequence was ingested"
     ingested = {path: path.stat().st_mtime_ns for path in stores}
 
-    locked = run_snakemake(workdir, "all", *SMOKE_CONFIG)
+    locked = run_snakemake(workdir, "all", *SMOKE_CONFIG, threads="2")
     assert locked.returncode != 0 and "--unlock" in locked.stdout + locked.stderr  # the kill left the lock
-    unlock = run_snakemake(workdir, "--unlock", *SMOKE_CONFIG)
+    unlock = run_snakemake(workdir, "--unlock", *SMOKE_CONFIG, threads="2")
     assert unlock.returncode == 0, unlock.stderr[-3000:]
-    rerun = run_snakemake(workdir, "all", *SMOKE_CONFIG)
+    rerun = run_snakemake(workdir, "all", *SMOKE_CONFIG, threads="2")
     assert rerun.returncode == 0, rerun.stderr[-4000:]
     assert {path: path.stat().st_mtime_ns for path in stores} == ingested, "the rerun redid finished ingests"
     assert_same_outputs(workdir, smoke_run)
+    assert "LABELPROP_THREADS=2" in (workdir / "results" / "summary.md").read_text()
 
 
 # --- 3. strict command line ---------------------------------------------------------------------

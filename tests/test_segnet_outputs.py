@@ -21,7 +21,7 @@ from labelprop.evaluation.table3 import (
     segnet_table,
 )
 from labelprop.evaluation.table3_reading import budget_line, reading_markdown
-from labelprop.nets.train_predict import iterations_for, planned_runs, unique_models
+from labelprop.nets.planned import iterations_for, planned_runs, unique_models
 
 
 def test_paired_t_matches_the_hand_computed_case():

@@ -10,16 +10,11 @@ import numpy as np
 import pytest
 import yaml
 
-from labelprop.datasets.synthetic import (
-    RAW_CLASS_NAMES,
-    SyntheticScene,
-    SyntheticSettings,
-    build_scene,
-    render_sequence,
-)
 from labelprop.datasets.synthetic.kinect import axial_noise_std
-from labelprop.datasets.synthetic.layout import BOXES_CLASS_NAMES
-from labelprop.datasets.synthetic.render import FrameRenderer
+from labelprop.datasets.synthetic.layout import BOXES_CLASS_NAMES, RAW_CLASS_NAMES
+from labelprop.datasets.synthetic.render import FrameRenderer, render_sequence
+from labelprop.datasets.synthetic.scene import SyntheticScene, build_scene
+from labelprop.datasets.synthetic.settings import SyntheticSettings
 
 REALISTIC_CONFIG = Path(__file__).resolve().parents[1] / "config" / "dataset" / "synthetic.yaml"
 SMALL = dict(width=160, height=120)

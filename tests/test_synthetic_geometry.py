@@ -10,11 +10,13 @@ import pytest
 import yaml
 
 from labelprop.classes import ClassSet
-from labelprop.datasets.synthetic import RAW_CLASS_NAMES, SyntheticSettings, build_scene, render_sequence
 from labelprop.datasets.synthetic.camera_path import GLANCE_UP_DEG, HandheldTrajectory
-from labelprop.datasets.synthetic.layout import BOXES_CLASS_NAMES
+from labelprop.datasets.synthetic.layout import BOXES_CLASS_NAMES, RAW_CLASS_NAMES
 from labelprop.datasets.synthetic.meshes import Blob, Box, Cuboid, Cylinder, Pose
+from labelprop.datasets.synthetic.render import render_sequence
 from labelprop.datasets.synthetic.rooms import ROOM_TYPES, room_type_of
+from labelprop.datasets.synthetic.scene import build_scene
+from labelprop.datasets.synthetic.settings import SyntheticSettings
 from labelprop.datasets.synthetic.textures import PATTERNS, TEXTURE_SIZE, Material, known_material_kinds
 
 NEW_ROOM_TYPES = ("bedroom", "living_room", "office")

@@ -8,7 +8,6 @@ import pytest
 from scipy import ndimage
 
 from labelprop.datasets.annotation import annotate, class_borders
-from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence
 from labelprop.datasets.synthetic.camera import (
     blur,
     image_motion_px,
@@ -23,7 +22,9 @@ from labelprop.datasets.synthetic.kinect import (
     into_depth_camera,
     measure_depth,
 )
-from labelprop.datasets.synthetic.render import FrameRenderer
+from labelprop.datasets.synthetic.render import FrameRenderer, render_sequence
+from labelprop.datasets.synthetic.scene import build_scene
+from labelprop.datasets.synthetic.settings import SyntheticSettings
 
 SMALL = dict(width=160, height=120)
 

@@ -138,3 +138,30 @@ def test_the_snakefile_defines_only_the_composed_config():
     global comes from common.smk."""
     text = code((REPO / "Snakefile").read_text())
     assert top_level_names(text)[0] == {"CFG"} and not re.search(r"^def ", text, re.M)
+
+
+# Planning is what every `snakemake` call does first, dry run or not; the libraries only a job
+# needs (torch for SegNet, Open3D for rendering and maps, scikit-learn, numba) would add seconds
+# to each call, and each cluster job plans the workflow again before it starts.
+JOB_ONLY_LIBRARIES = ("torch", "open3d", "sklearn", "numba", "matplotlib")
+LOADED_AT_EXIT = (
+    "import atexit, sys\n"
+    "atexit.register(lambda: print('LOADED', sorted({m.split('.')[0] for m in sys.modules})))\n"
+    "from snakemake.cli import main\n"
+    "main()\n"
+)
+
+
+@pytest.mark.parametrize("experiment", ["smoke", "paper"])
+def test_planning_the_workflow_loads_no_library_that_only_jobs_need(tmp_path, experiment):
+    result = subprocess.run(
+        [sys.executable, "-c", LOADED_AT_EXIT, "-s", str(REPO / "Snakefile"), "--directory", str(tmp_path)]
+        + ["-n", "-j1", "all", "--config", f'overrides=["experiment={experiment}"]'],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert result.returncode == 0, result.stderr[-3000:]
+    loaded = set(re.search(r"^LOADED (.*)$", result.stdout, re.M).group(1).strip("[]").replace("'", "").split(", "))
+    assert "labelprop" in loaded and "snakemake" in loaded
+    assert not loaded & set(JOB_ONLY_LIBRARIES), sorted(loaded & set(JOB_ONLY_LIBRARIES))

@@ -9,8 +9,8 @@ import os
 from labelprop.config.segnet import ScheduleConfig
 from labelprop.config.structured import structured
 from labelprop.labelme.annotation_folder import KEYFRAME_RECORD
-from labelprop.mapping.ablation import cell_name
-from labelprop.nets.train_predict import planned_runs
+from labelprop.mapping.cells import cell_name
+from labelprop.nets.planned import planned_runs
 from labelprop.propagation.table2_runs import FLOOR_METHODS, PROJECTION_METHODS, default_runs
 from labelprop.propagation.variant import spell_float
 from labelprop.studies.robustness import METHODS as ROBUSTNESS_METHODS, robustness_points

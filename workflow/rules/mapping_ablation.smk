@@ -5,8 +5,7 @@
 # reads, so changing one (the CRF's weights, transfer's c) reruns only the cells that use it; the
 # fusion and the evidence read single top-level or crf keys, which no group of their own holds yet.
 
-from labelprop.mapping.ablation import SCORES, SEGMENTS, cell_name, cells
-from labelprop.mapping.labelling import FUSIONS
+from labelprop.mapping.cells import FUSIONS, SCORES, SEGMENTS, cell_name, cells
 
 
 def evidence_inputs(w):

@@ -7,7 +7,7 @@
 
 import re as _re
 
-from labelprop.nets.train_predict import unique_models
+from labelprop.nets.planned import unique_models
 
 SEGNET_MODELS = unique_models(SEGNET_RUNS)  # (set, iterations, seed), each trained once
 # Fig. 6's models: GT, GT+Prop-small and GT+Prop-large under the paper's schedule, first seed

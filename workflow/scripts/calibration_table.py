@@ -9,9 +9,9 @@ from labelprop.calibration.table import MethodCounts, calibration_table, maps_ta
 from labelprop.figures.calibration import reliability_figure
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.propagation import PropagatedLabels
 from labelprop.split import read_split
 
 NOTES = """Confidence = the propagated confidence maps (confidence/<id>.png, the share F of the chosen label). fit: each

@@ -5,8 +5,8 @@ import logging
 from labelprop.classes import ClassSet
 from labelprop.figures.fig5 import fig5_strip, pick_event, snap_to_labelled
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.logs import log_to
-from labelprop.propagation import PropagatedLabels
 from labelprop.split import read_split
 
 with log_to(snakemake.log[0]):

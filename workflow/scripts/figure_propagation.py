@@ -3,8 +3,8 @@
 from labelprop.classes import ClassSet
 from labelprop.figures.propagation import propagation_figure
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.logs import log_to
-from labelprop.propagation import PropagatedLabels
 from labelprop.split import read_split
 
 with log_to(snakemake.log[0]):

@@ -7,7 +7,7 @@ from labelprop.io.artifacts import read_json
 from labelprop.io.atomic import atomic_write_text
 from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.mapping.ablation import cells
+from labelprop.mapping.cells import cells
 
 with log_to(snakemake.log[0]) as log:
     scenes, names = snakemake.params.scenes, snakemake.params.cells

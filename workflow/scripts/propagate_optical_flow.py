@@ -5,8 +5,8 @@ import cv2
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.propagation import propagate_optical_flow
 from labelprop.propagation.config_groups import PropagationSettings
+from labelprop.propagation.optical_flow_run import propagate_optical_flow
 from labelprop.split import read_split
 from labelprop.superpixels import read_superpixels
 

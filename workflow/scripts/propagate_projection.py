@@ -8,11 +8,12 @@ import cv2
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.propagation import parse_variant, propagate_projection
 from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.frame_poses import poses_by_frame
 from labelprop.propagation.keyframes import scored_frames
 from labelprop.propagation.perturb import misregistered, perturb_poses
+from labelprop.propagation.propagate import propagate_projection
+from labelprop.propagation.variant import parse_variant
 from labelprop.split import read_split
 from labelprop.superpixels import read_superpixels
 

@@ -14,9 +14,9 @@ from labelprop.evaluation.table2 import (
 from labelprop.evaluation.table2_reading import reading_markdown
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.propagation import PropagatedLabels
 from labelprop.split import read_split
 
 NOTES = """protocol keyframes = the paper's (evaluation frames against their annotations: the held-out keyframes and the

@@ -4,9 +4,9 @@ one row per axis point and protocol with its interval over sequences (labelprop.
 from labelprop.classes import ClassSet
 from labelprop.evaluation.table2 import evaluate_frames
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.propagation import PropagatedLabels
 from labelprop.split import read_split
 from labelprop.studies.robustness import keyframe_spacing_s, robustness_table
 

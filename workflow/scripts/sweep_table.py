@@ -3,9 +3,9 @@
 from labelprop.classes import ClassSet
 from labelprop.evaluation.table2 import evaluate_run, propagation_table
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.propagation import PropagatedLabels
 from labelprop.split import read_split
 from labelprop.studies.sweeps import sweep_summary
 

@@ -15,8 +15,7 @@ from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.io import FrameStore, atomic_directory, write_label
 from labelprop.io.propagated import PropagatedLabels
-from labelprop.labelme import export_propagated
-from labelprop.labelme.exchange import exported_labels
+from labelprop.labelme.exchange import export_propagated, exported_labels
 from labelprop.mapping.fusion import fuse_frames
 from labelprop.mapping.map_files import write_labelled_ply
 from labelprop.mapping.vote import majority_vote

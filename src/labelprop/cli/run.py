@@ -14,13 +14,13 @@ from labelprop.cli.project import Project
 from labelprop.cli.workflow import planned_jobs, run_workflow
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
-from labelprop.labelme import drop_keyframes, import_keyframes
 from labelprop.labelme.annotation_folder import (
     annotated_files,
     changed_annotations,
     removed_keyframes,
     write_keyframe_record,
 )
+from labelprop.labelme.exchange import drop_keyframes, import_keyframes
 from labelprop.labelme.read import (
     document_labels,
     read_document,

@@ -11,7 +11,9 @@ from labelprop.classes import ClassSet
 from labelprop.config.dataset import AnnotationConfig
 from labelprop.config.structured import structured
 from labelprop.datasets.annotation import annotate
-from labelprop.datasets.synthetic import SyntheticSettings, build_scene, render_sequence
+from labelprop.datasets.synthetic.render import render_sequence
+from labelprop.datasets.synthetic.scene import build_scene
+from labelprop.datasets.synthetic.settings import SyntheticSettings
 from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStoreWriter, SequenceMeta
 

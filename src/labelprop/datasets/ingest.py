@@ -57,8 +57,8 @@ def with_annotations(plan, folder: Path, classes: ClassSet, options):
     """The plan with the frame of each annotated LabelMe file in `folder` as a keyframe holding
     that file's labels (over any label the dataset has for it). Every file is read and checked
     before a frame is written; files without shapes (suggested, not yet drawn) are skipped."""
-    from labelprop.labelme import read_labelme
     from labelprop.labelme.annotation_folder import annotated_files
+    from labelprop.labelme.read import read_labelme
 
     files = annotated_files(folder)
     if not files:

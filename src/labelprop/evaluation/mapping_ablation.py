@@ -10,8 +10,7 @@ import numpy as np
 import pandas as pd
 
 from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, p_text, paired_t
-from labelprop.mapping.ablation import PAPER_BASELINE, PAPER_OURS, cell_name
-from labelprop.mapping.labelling import FUSIONS
+from labelprop.mapping.cells import FUSIONS, PAPER_BASELINE, PAPER_OURS, cell_name
 
 FLOOR = "floor: most frequent class of the other scenes"
 CEILING = "ceiling (ORACLE): segments given their true majority class"

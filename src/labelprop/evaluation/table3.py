@@ -21,7 +21,7 @@ import pandas as pd
 from labelprop.config.segnet import SegnetConfig
 from labelprop.evaluation.paired import TEST_NAME, claim_verdict, paired_t
 from labelprop.metrics import confusion_matrix, scores
-from labelprop.nets.trainsets import TRAINSETS
+from labelprop.nets.planned import TRAINSETS
 from labelprop.paper_numbers import PAPER1_TABLE3, PAPER1_TABLE3_SIZES
 
 METRICS = ("global", "per_class", "iou")

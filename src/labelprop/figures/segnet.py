@@ -11,7 +11,7 @@ from labelprop.classes import ClassSet
 from labelprop.figures.common import image_grid
 from labelprop.io.framestore import FrameStore
 from labelprop.io.images import read_label
-from labelprop.nets.trainsets import TRAINSETS
+from labelprop.nets.planned import TRAINSETS
 
 FIG6_MODELS = ("gt", "gt+prop-small", "gt+prop-large")
 

@@ -11,17 +11,7 @@
 - `exchange`: export a propagation output as one JSON per frame; import (corrected) JSON files
   into a frame store as annotated keyframes, or drop the keyframes whose file was deleted.
 CLI: `python -m labelprop.labelme export|import ...`.
+
+The package itself imports nothing, so the workflow reads the keyframe record
+(`annotation_folder`) without loading scikit-image: import each name from its module.
 """
-
-from labelprop.labelme.exchange import drop_keyframes, export_propagated, import_keyframes
-from labelprop.labelme.read import labelme_document, read_labelme
-from labelprop.labelme.trace import trace_shapes
-
-__all__ = [
-    "drop_keyframes",
-    "export_propagated",
-    "import_keyframes",
-    "labelme_document",
-    "read_labelme",
-    "trace_shapes",
-]

@@ -1,7 +1,8 @@
 """Paper 2's Table 3 taken apart: which segments, which per-segment scores, which fusion.
 
 Table 3 compares two recipes that differ in three switches at once (the segments, semantic
-transfer, the dense CRF). The ablation crosses them, each cell a cached variant:
+transfer, the dense CRF). The ablation crosses them, each cell a cached variant
+(labelprop.mapping.cells names them):
 
   segments  independent (per-frame Felzenszwalb, the baseline's), consistent (ours),
             consistent_nocarry (ours without carried segments, case 3 off)
@@ -19,37 +20,12 @@ from __future__ import annotations
 import numpy as np
 
 from labelprop.config.mapping import MappingFeaturesConfig, MappingTransferConfig
+from labelprop.mapping.cells import SCORES
 from labelprop.mapping.fusion import FusedPixels
-from labelprop.mapping.labelling import FUSIONS
 from labelprop.mapping.semantic_map import fuse_scene, oracle_scores, table_scores, voxel_truth_votes
 from labelprop.mapping.vote import majority_vote
 from labelprop.semantics.sequence import SegmentTable
 from labelprop.semantics.transfer import transfer_sequence
-
-SEGMENTS = ("independent", "consistent", "consistent_nocarry")
-SCORES = ("svm", "transferred", "oracle")
-PAPER_BASELINE = ("independent", "svm", "vote")
-PAPER_OURS = ("consistent", "transferred", "crf_geometric")
-
-
-def evidence_variants() -> list[tuple[str, str]]:
-    """(segments, scores) pairs with evidence of their own."""
-    return [
-        (seg, scores) for seg in SEGMENTS for scores in SCORES if not (seg == "independent" and scores == "transferred")
-    ]
-
-
-def cells() -> list[tuple[str, str, str]]:
-    """Every (segments, scores, fusion) of the grid, in table order."""
-    return [
-        (seg, scores, fusion)
-        for seg, scores in evidence_variants()
-        for fusion in (("vote",) if scores == "oracle" else FUSIONS)
-    ]
-
-
-def cell_name(segments: str, scores: str, fusion: str) -> str:
-    return f"{segments}-{scores}-{fusion}"
 
 
 def segment_scores(

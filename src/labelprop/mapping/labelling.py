@@ -11,11 +11,9 @@ import numpy as np
 
 from labelprop.config.mapping import MappingCrfConfig
 from labelprop.crf.dense_crf import compile_kernels, dense_crf
+from labelprop.mapping.cells import FUSIONS, UNARIES
 from labelprop.mapping.evidence import VoxelEvidence
 from labelprop.mapping.vote import geometric_mean_unary, majority_vote, safe_log
-
-UNARIES = ("geometric", "arithmetic", "votes")
-FUSIONS = ("vote",) + tuple(f"crf_{u}" for u in UNARIES)
 
 
 def unary_energy(evidence: VoxelEvidence, unary: str, probability_floor: float) -> np.ndarray:

@@ -10,7 +10,7 @@ import numpy as np
 from tqdm import tqdm
 
 from labelprop.classes import ClassSet
-from labelprop.config.segnet import ComputeConfig, EvaluationConfig, ScheduleConfig
+from labelprop.config.segnet import ComputeConfig, EvaluationConfig
 from labelprop.io.atomic import atomic_directory
 from labelprop.io.framestore import FrameStore
 from labelprop.io.images import write_label
@@ -19,53 +19,8 @@ from labelprop.nets.data import LabelledImages, Sample
 from labelprop.nets.device import select_device
 from labelprop.nets.predict import predict_labels
 from labelprop.nets.training import TrainResult, TrainRun, load_model, save_model, train_segnet
-from labelprop.nets.trainsets import TRAINSETS
 
 log = logging.getLogger("labelprop")
-LARGE_SETS = ("prop-large", "gt+prop-large")  # paper 1 trains these longer (50k vs 40k iterations)
-
-
-SCHEDULES = {"paper": "paper 1's schedule (the Prop-large sets train longer)", "equal": "every set trains equally long"}
-
-
-def iterations_for(trainset: str, schedule_config: ScheduleConfig, schedule: str = "paper") -> int:
-    """Training iterations of a set: paper 1's split between small and large sets, or under the
-    equal budget `equal_iterations` for every set."""
-    if trainset not in TRAINSETS:
-        raise ValueError(f"unknown training set {trainset!r}; choose from {list(TRAINSETS)}")
-    if schedule == "equal":
-        return int(schedule_config.equal_iterations)
-    if schedule != "paper":
-        raise ValueError(f"unknown training schedule {schedule!r}; choose from {list(SCHEDULES)}")
-    return schedule_config.iterations_large if trainset in LARGE_SETS else schedule_config.iterations_small
-
-
-def schedules(schedule_config: ScheduleConfig) -> list[str]:
-    """The schedules Table III compares: the paper's, and the equal budget when one is set."""
-    return ["paper"] + (["equal"] if schedule_config.equal_iterations else [])
-
-
-def planned_runs(schedule_config: ScheduleConfig) -> list[dict]:
-    """Every (schedule, training set, seed) cell of Table III with the iterations it trains. Cells
-    with the same set, iterations and seed are one model (GT under both schedules when the equal
-    budget is the small sets' iterations), so `unique_models` trains it once."""
-    seeds = list(dict.fromkeys(int(s) for s in schedule_config.seeds))
-    return [
-        {
-            "schedule": schedule,
-            "trainset": trainset,
-            "iterations": iterations_for(trainset, schedule_config, schedule),
-            "seed": seed,
-        }
-        for schedule in schedules(schedule_config)
-        for trainset in schedule_config.trainsets
-        for seed in seeds
-    ]
-
-
-def unique_models(runs: list[dict]) -> list[tuple[str, int, int]]:
-    """(training set, iterations, seed) of each model the runs need, in first-use order."""
-    return list(dict.fromkeys((r["trainset"], r["iterations"], r["seed"]) for r in runs))
 
 
 def class_weights(data: LabelledImages, balancing: str) -> np.ndarray:

@@ -23,15 +23,6 @@ from labelprop.errors import InputError
 from labelprop.io.framestore import FrameStore
 from labelprop.nets.data import Sample
 
-# slug (used in paths) -> the paper's name
-TRAINSETS = {
-    "gt": "GT",
-    "prop-small": "Prop-small",
-    "prop-large": "Prop-large",
-    "gt+prop-small": "GT+Prop-small",
-    "gt+prop-large": "GT+Prop-large",
-}
-
 
 @dataclass
 class TrainingSequence:
