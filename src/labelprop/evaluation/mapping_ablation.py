@@ -12,8 +12,7 @@ import pandas as pd
 from labelprop.evaluation.family import family_columns, family_sentence, gain_text
 from labelprop.evaluation.multiple_testing import CORRECTION
 from labelprop.evaluation.paired import TEST_NAME, claim_verdict, mean_interval, paired_t
-from labelprop.mapping.ablation import PAPER_BASELINE, PAPER_OURS, cell_name
-from labelprop.mapping.labelling import FUSIONS
+from labelprop.mapping.cells import FUSIONS, PAPER_BASELINE, PAPER_OURS, cell_name
 from labelprop.paper_numbers import PAPER2_TABLE3_AVERAGE
 
 FLOOR = "floor: most frequent class of the other scenes"
