@@ -4,9 +4,9 @@ saves, per method and sequence, on the frames Table II scores (labelprop.evaluat
 from labelprop.evaluation.coverage import coverage_rows, coverage_table
 from labelprop.evaluation.error_sources import breakdown_protocol
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.io.tables import write_table
 from labelprop.logs import log_to
-from labelprop.propagation import PropagatedLabels
 from labelprop.split import read_split
 
 NOTES = """The labelled ground-truth pixels of the {protocol} protocol's frames, split by each method's evidence
