@@ -17,7 +17,7 @@ import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
-from labelprop.config import compose_config  # noqa: E402
+from labelprop.config.compose import compose_config  # noqa: E402
 from labelprop.config.structured import structured  # noqa: E402
 from labelprop.config.superpixels import SuperpixelsConfig  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
@@ -27,7 +27,7 @@ from labelprop.propagation.decode import decode_labels  # noqa: E402
 from labelprop.propagation.flow import dense_flow, to_gray  # noqa: E402
 from labelprop.propagation.histograms import superpixel_histograms  # noqa: E402
 from labelprop.propagation.optical_flow import transfer_scores  # noqa: E402
-from labelprop.superpixels import compute_superpixels  # noqa: E402
+from labelprop.superpixels.compute import compute_superpixels  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 8

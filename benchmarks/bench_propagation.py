@@ -20,10 +20,10 @@ import numpy as np  # noqa: E402
 from maxflow import fastmin  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
-from labelprop.config import compose_config  # noqa: E402
+from labelprop.config.compose import compose_config  # noqa: E402
 from labelprop.config.structured import structured  # noqa: E402
 from labelprop.config.superpixels import SuperpixelsConfig  # noqa: E402
-from labelprop.crf import alpha_expansion, potts_energy  # noqa: E402
+from labelprop.crf.potts import alpha_expansion, potts_energy  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
 from labelprop.propagation.config_groups import method_settings  # noqa: E402
@@ -38,7 +38,7 @@ from labelprop.propagation.projection import (  # noqa: E402
 )
 from labelprop.propagation.propagate import PROJECTION_METHODS, decode_frame  # noqa: E402
 from labelprop.propagation.votes import average_scores  # noqa: E402
-from labelprop.superpixels import compute_superpixels  # noqa: E402
+from labelprop.superpixels.compute import compute_superpixels  # noqa: E402
 
 cv2.setNumThreads(1)
 N_FRAMES = int(sys.argv[1]) if len(sys.argv) > 1 else 10

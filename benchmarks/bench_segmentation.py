@@ -26,7 +26,7 @@ from benchlib import peak_rss_mib, pipeline_allocator, write_report  # noqa: E40
 from labelprop.config.segmentation import SegmentationConfig  # noqa: E402
 from labelprop.evaluation.mapping_table1 import score_sequences  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
-from labelprop.segmentation import segment_sequence  # noqa: E402
+from labelprop.segmentation.consistent import segment_sequence  # noqa: E402
 from labelprop.segmentation.streamgbh import streamgbh_sequence  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]

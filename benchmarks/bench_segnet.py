@@ -249,7 +249,7 @@ def evaluation_speed(model, network, batch_size: int) -> dict:
 def measure_cpu(threads: int, iterations: int, before: bool) -> dict:
     if before:
         use_previous_implementation()
-    from labelprop.config import compose_config
+    from labelprop.config.compose import compose_config
     from labelprop.config.segnet import SegnetConfig
     from labelprop.config.structured import structured
     from labelprop.nets.data import LabelledImages
@@ -299,7 +299,7 @@ def measure_paper(threads: int, iterations: int) -> dict:
     """A full-size (VGG16 widths) training step at 640x480, batch 1."""
     import torch
 
-    from labelprop.config import compose_config
+    from labelprop.config.compose import compose_config
     from labelprop.memory import keep_freed_memory
     from labelprop.nets.device import deterministic, select_device
     from labelprop.nets.segnet import build_segnet

@@ -23,9 +23,9 @@ from labelprop.datasets.sevenscenes import read_pose  # noqa: E402
 from labelprop.geometry import Intrinsics  # noqa: E402
 from labelprop.io import FrameStore, SequenceMeta, write_tum_poses  # noqa: E402
 from labelprop.shared_data import REDKITCHEN, find_shared_data  # noqa: E402
-from labelprop.suggest import suggest_frames  # noqa: E402
 from labelprop.suggest.footprints import footprints, sampled_frames  # noqa: E402
 from labelprop.suggest.greedy import greedy_picks  # noqa: E402
+from labelprop.suggest.select import suggest_frames  # noqa: E402
 
 BUDGET = int(sys.argv[1]) if len(sys.argv) > 1 else 10
 N_FRAMES = 1000

@@ -21,12 +21,12 @@ import numpy as np  # noqa: E402
 import open3d as o3d  # noqa: E402
 
 from benchlib import comparison, peak_rss_mib, pipeline_allocator, write_report  # noqa: E402
-from labelprop.config import compose_config  # noqa: E402
+from labelprop.config.compose import compose_config  # noqa: E402
 from labelprop.config.structured import structured  # noqa: E402
 from labelprop.config.superpixels import SuperpixelsConfig  # noqa: E402
 from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
-from labelprop.superpixels import METHODS, compute_superpixels  # noqa: E402
+from labelprop.superpixels.compute import METHODS, compute_superpixels  # noqa: E402
 
 cv2.setNumThreads(1)
 o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)

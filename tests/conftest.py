@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from labelprop.config import compose_config
+from labelprop.config.compose import compose_config
 from labelprop.datasets.ingest import ingest_sequence
 from labelprop.io import FrameStore
 from labelprop.shared_data import FORMAT_SAMPLES, REDKITCHEN, SharedDataMissing, find_shared_data

@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 
 from labelprop.classes import ClassSet
-from labelprop.config import ConfigError, compose_config, default_config_dir
+from labelprop.config.compose import ConfigError, compose_config, default_config_dir
 from labelprop.datasets.ingest import convert, ingest_sequence
 from labelprop.datasets.real import ReadOptions
 from labelprop.errors import InputError

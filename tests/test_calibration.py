@@ -8,15 +8,10 @@ import numpy as np
 import pytest
 
 from conftest import smoke_config
-from labelprop.calibration import (
-    LEVELS,
-    expected_calibration_error,
-    fit_isotonic,
-    frame_counts,
-    holdout_counts,
-    holdout_keyframes,
-)
-from labelprop.calibration.ece import RAW
+from labelprop.calibration.counts import LEVELS, frame_counts
+from labelprop.calibration.ece import RAW, expected_calibration_error
+from labelprop.calibration.fit import fit_isotonic
+from labelprop.calibration.holdout import holdout_counts, holdout_keyframes
 from labelprop.calibration.runners import method_runner
 from labelprop.calibration.table import MethodCounts, calibration_table
 from labelprop.classes import ClassSet

@@ -15,7 +15,7 @@ from labelprop.classes import ClassSet, load_class_set
 from labelprop.cli.__main__ import main
 from labelprop.cli.project import Project
 from labelprop.cli.run import import_annotations
-from labelprop.config import default_config_dir
+from labelprop.config.compose import default_config_dir
 from labelprop.io import FrameStore
 from labelprop.labelme.annotation_folder import write_stubs
 from labelprop.labelme.polygons import did_you_mean

@@ -2,7 +2,7 @@
 
 import pytest
 
-from labelprop.config import ConfigError, compose_config
+from labelprop.config.compose import ConfigError, compose_config
 
 
 def test_default_config_is_paper_experiment():
@@ -52,7 +52,7 @@ def test_a_mistyped_render_setting_fails_before_any_job_naming_it():
 def test_mistyped_key_in_a_config_file_fails(tmp_path):
     import shutil
 
-    from labelprop.config import default_config_dir
+    from labelprop.config.compose import default_config_dir
 
     config_dir = tmp_path / "config"
     shutil.copytree(default_config_dir(), config_dir)
@@ -123,7 +123,7 @@ def test_a_key_of_the_former_propagation_group_is_refused_with_its_new_name(old,
 def test_a_renamed_key_in_an_experiment_file_is_refused_with_its_new_name(tmp_path):
     import shutil
 
-    from labelprop.config import default_config_dir
+    from labelprop.config.compose import default_config_dir
 
     config_dir = tmp_path / "config"
     shutil.copytree(default_config_dir(), config_dir)
@@ -174,7 +174,7 @@ def test_a_config_file_sets_only_what_its_option_changes():
 
     import yaml
 
-    from labelprop.config import default_config_dir
+    from labelprop.config.compose import default_config_dir
     from labelprop.config.schema import Config
 
     defaults = dataclasses.asdict(Config())

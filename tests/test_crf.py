@@ -5,7 +5,7 @@ import itertools
 import numpy as np
 import pytest
 
-from labelprop.crf import alpha_expansion, potts_energy
+from labelprop.crf.potts import alpha_expansion, potts_energy
 
 
 def brute_force(unary, weight):

@@ -140,8 +140,8 @@ def test_the_review_page_shows_the_masked_labels_their_unlabelled_share_and_trut
 ):
     import dataclasses
 
-    from labelprop.viewer import build_page
     from labelprop.viewer.overlays import frame_layers
+    from labelprop.viewer.page import build_page
     from labelprop.viewer.template import TRUTH_BUTTON
     from test_viewer import embedded
 

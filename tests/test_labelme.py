@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from labelprop.classes import ClassSet
-from labelprop.config import compose_config
+from labelprop.config.compose import compose_config
 from labelprop.errors import InputError
 from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels, write_run

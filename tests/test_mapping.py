@@ -253,10 +253,10 @@ def test_render_points_splats_the_nearest_point():
 def test_short_run_on_synthetic_store(synthetic_store, tmp_path):
     """Segmentation -> features -> keyframe SVM -> both maps, on the shared 10-frame store."""
     from labelprop.classes import ClassSet
-    from labelprop.config import compose_config
+    from labelprop.config.compose import compose_config
     from labelprop.mapping.map_scene import map_sequence
-    from labelprop.segmentation import segment_sequence
-    from labelprop.semantics import train_classifier
+    from labelprop.segmentation.consistent import segment_sequence
+    from labelprop.semantics.classifier import train_classifier
     from labelprop.semantics.sequence import sequence_features
     from labelprop.semantics.training_sets import training_set
 

@@ -9,13 +9,14 @@ import numpy as np
 import pytest
 
 from labelprop.classes import ClassSet
-from labelprop.config import compose_config
+from labelprop.config.compose import compose_config
 from labelprop.config.mapping import MappingClassifierConfig, MappingFeaturesConfig
 from labelprop.config.structured import structured
 from labelprop.errors import InputError
 from labelprop.evaluation.mapping_table2 import pixel_accuracy
 from labelprop.segmentation.graph_segments import segment_frame
-from labelprop.semantics import feature_names, train_classifier
+from labelprop.semantics.classifier import train_classifier
+from labelprop.semantics.features import feature_names
 from labelprop.semantics.gravity import CAMERA_UP, gravity_aligned_pose, gravity_up
 from labelprop.semantics.nyu_labelled import (
     held_out_confusion,

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from labelprop.classes import ClassSet
-from labelprop.config import compose_config
+from labelprop.config.compose import compose_config
 from labelprop.config.propagation import CrfConfig, OpticalFlowConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.table2 import evaluate_run
@@ -22,8 +22,8 @@ from labelprop.propagation.optical_flow import flow_order, flow_scores, flowed_c
 from labelprop.propagation.optical_flow_run import propagate_optical_flow
 from labelprop.propagation.variant import optical_flow_variant, parse_optical_flow_variant
 from labelprop.split import split_keyframes
-from labelprop.superpixels import read_superpixels, write_superpixels
 from labelprop.superpixels.segment_sequence import segment_sequence
+from labelprop.superpixels.superpixel_files import read_superpixels, write_superpixels
 
 FLOW = OpticalFlowConfig(flow="dis", dis_preset="medium", hsv_bins=[8, 4, 4], combine="sum")
 CRF = CrfConfig(potts=2.5, no_evidence="crf", max_cycles=2, band_px=3)

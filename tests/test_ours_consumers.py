@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from labelprop.cli.project import Project
-from labelprop.config import compose_config
+from labelprop.config.compose import compose_config
 from labelprop.propagation.config_groups import GROUPS_READ, method_groups
 from labelprop.propagation.table2_runs import OURS, default_runs
 from labelprop.propagation.variant import parse_variant, with_potts

@@ -8,14 +8,16 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from labelprop.config import ConfigError, compose_config
+from labelprop.config.compose import ConfigError, compose_config
 from labelprop.config.poses import OdometryConfig, PosesConfig
 from labelprop.config.structured import structured, with_values
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics, invert_rigid, transform_points
-from labelprop.poses import chain_trajectory, estimate_frames, kabsch, make_frame, ransac_rigid, trajectory_error
-from labelprop.poses.chain import anchor_trajectory
+from labelprop.poses.chain import anchor_trajectory, chain_trajectory, make_frame
+from labelprop.poses.estimate import estimate_frames
 from labelprop.poses.icp import icp, icp_image, icp_size
+from labelprop.poses.rigid import kabsch, ransac_rigid
+from labelprop.poses.trajectory_error import trajectory_error
 
 INTR = Intrinsics(320, 240, 290.0, 290.0, 159.5, 119.5)
 

@@ -13,8 +13,9 @@ import pytest
 from labelprop.config.poses import OdometryConfig
 from labelprop.errors import InputError
 from labelprop.io import read_tum_poses, write_tum_poses
-from labelprop.poses import estimate_frames, estimate_store, trajectory_error, write_result
 from labelprop.poses.error_table import poses_table, sequence_errors, write_errors
+from labelprop.poses.estimate import estimate_frames, estimate_store, write_result
+from labelprop.poses.trajectory_error import trajectory_error
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -9,7 +9,7 @@ import pytest
 from PIL import Image
 
 from labelprop.classes import ClassSet
-from labelprop.config import compose_config
+from labelprop.config.compose import compose_config
 from labelprop.config.propagation import CrfConfig, ProjectionConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.table2 import evaluate_run, propagation_table
@@ -23,8 +23,8 @@ from labelprop.propagation.projection import LabelledCloud, keyframe_cloud, keyf
 from labelprop.propagation.propagate import propagate_projection
 from labelprop.propagation.variant import parse_variant, projection_variant
 from labelprop.split import split_keyframes
-from labelprop.superpixels import read_superpixels
 from labelprop.superpixels.segment_sequence import segment_sequence
+from labelprop.superpixels.superpixel_files import read_superpixels
 
 INTR = Intrinsics(8, 6, 4.0, 4.0, 3.5, 2.5)
 PROJECTION = ProjectionConfig(occlusion="depth", depth_tolerance_m=0.05, depth_tolerance_rel=0.03)

@@ -19,7 +19,7 @@ from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.propagation.oracle import superpixel_oracle
 from labelprop.split import read_split
-from labelprop.superpixels import read_superpixels
+from labelprop.superpixels.superpixel_files import read_superpixels
 from sun3d_kitchen import write_sun3d_kitchen
 
 pytestmark = pytest.mark.workflow

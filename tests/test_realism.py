@@ -192,7 +192,7 @@ def test_table_one_keyframe_spacing():
 
 
 def test_reference_is_in_the_composed_config():
-    from labelprop.config import compose_config
+    from labelprop.config.compose import compose_config
 
     config = compose_config(["experiment=smoke"])["realism"]
     assert config["tolerance"] == 0.25
@@ -254,7 +254,7 @@ def test_frames_figure_puts_real_frames_beside_synthetic_ones(shared_data, synth
 
 
 def test_comparison_table_verdicts_notes_and_identical_bytes(tmp_path):
-    from labelprop.config import compose_config
+    from labelprop.config.compose import compose_config
     from labelprop.io.tables import write_table
 
     config = compose_config(["experiment=smoke"])["realism"]

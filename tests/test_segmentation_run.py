@@ -12,17 +12,10 @@ from labelprop.config.segmentation import SegmentationConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.mapping_table1 import score_sequences, table1
 from labelprop.io import FrameStore, write_tum_poses
-from labelprop.segmentation import (
-    SegmentedSequence,
-    poses_for_store,
-    read_segments,
-    segment_sequence,
-    segment_sequences,
-    write_segments,
-)
+from labelprop.segmentation.consistent import poses_for_store, segment_sequence, segment_sequences
 from labelprop.segmentation.matching import CARRIED, NEW
 from labelprop.segmentation.region_graph import adjacency_pairs, fh_merge
-from labelprop.segmentation.segment_files import origin_from_labels
+from labelprop.segmentation.segment_files import SegmentedSequence, origin_from_labels, read_segments, write_segments
 from labelprop.segmentation.streamgbh import (
     StreamGBH,
     choose_level,

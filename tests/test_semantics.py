@@ -10,20 +10,12 @@ import pytest
 from labelprop.config.mapping import MappingClassifierConfig, MappingFeaturesConfig
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
-from labelprop.semantics import (
-    N_FEATURES,
-    feature_names,
-    load_classifier,
-    save_classifier,
-    segment_features,
-    segment_majority,
-    train_classifier,
-    transfer_frame,
-    transfer_sequence,
-)
+from labelprop.semantics.classifier import load_classifier, save_classifier, train_classifier
+from labelprop.semantics.features import N_FEATURES, feature_names, segment_features, segment_majority
 from labelprop.semantics.sequence import SegmentTable, SequenceFeatures, read_features, write_features
 from labelprop.semantics.training_sets import effective_protocol, training_set
 from labelprop.semantics.training_sets import test_frames as scored_frames
+from labelprop.semantics.transfer import transfer_frame, transfer_sequence
 
 INTR = Intrinsics(80, 60, 60.0, 60.0, 39.5, 29.5)
 FEATURES = MappingFeaturesConfig()  # the schema's depth range and normal step

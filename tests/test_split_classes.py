@@ -3,7 +3,7 @@
 import pytest
 
 from labelprop.classes import ClassSet, normalise_name
-from labelprop.config import compose_config
+from labelprop.config.compose import compose_config
 from labelprop.errors import InputError
 from labelprop.paper_numbers import PAPER1_TABLE1
 from labelprop.split import propagation_count, split_keyframes

@@ -10,9 +10,9 @@ from scipy import sparse
 from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStore, SequenceMeta
 from labelprop.io.framestore import FrameStoreWriter
-from labelprop.suggest import suggest_frames
 from labelprop.suggest.footprints import Footprints
 from labelprop.suggest.greedy import greedy_picks
+from labelprop.suggest.select import suggest_frames
 
 
 def prints(rows: list[list[int]], need=None) -> Footprints:

@@ -18,7 +18,7 @@ from labelprop.bootstrap import (
     usable_block,
 )
 from labelprop.config.propagation import CrfConfig, RefinedConfig
-from labelprop.crf import potts_energy
+from labelprop.crf.potts import potts_energy
 from labelprop.evaluation.paired import mean_interval, paired_t
 from labelprop.evaluation.power import detectable_gain_normal
 from labelprop.evaluation.table2 import dense_protocol_note, evaluate_frames, paired_differences, propagation_table

@@ -14,7 +14,7 @@ from PIL import Image
 from conftest import smoke_config
 from labelprop.classes import ClassSet
 from labelprop.io.propagated import PropagatedLabels, write_run
-from labelprop.viewer import build_page
+from labelprop.viewer.page import build_page
 from test_report import chromium, headless
 
 

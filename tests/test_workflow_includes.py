@@ -165,3 +165,25 @@ def test_planning_the_workflow_loads_no_library_that_only_jobs_need(tmp_path, ex
     loaded = set(re.search(r"^LOADED (.*)$", result.stdout, re.M).group(1).strip("[]").replace("'", "").split(", "))
     assert "labelprop" in loaded and "snakemake" in loaded
     assert not loaded & set(JOB_ONLY_LIBRARIES), sorted(loaded & set(JOB_ONLY_LIBRARIES))
+
+
+def test_a_package_imports_nothing_itself_but_the_frame_store_formats():
+    """Importing labelprop.poses.error_table runs labelprop/poses/__init__.py first; were that to
+    re-export the odometry, every job reading a trajectory would load Open3D. Only labelprop.io,
+    the frame store every job reads, gathers its names, and it loads none of the heavy libraries."""
+    import ast
+
+    source = REPO / "src" / "labelprop"
+    importing = []
+    for init in sorted(source.rglob("__init__.py")):
+        package = ".".join(init.relative_to(source.parent).parent.parts)
+        if package == "labelprop.io":
+            continue
+        for node in ast.parse(init.read_text()).body:
+            if isinstance(node, (ast.Import, ast.ImportFrom)) and getattr(node, "module", None) != "__future__":
+                importing.append(package)
+    assert not importing, f"packages that import in __init__.py: {sorted(set(importing))}"
+    probe = "import sys, labelprop.io; print(sorted({m.split('.')[0] for m in sys.modules}))"
+    loaded = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True).stdout
+    heavy = [name for name in (*JOB_ONLY_LIBRARIES, "scipy", "skimage", "pandas", "hydra") if f"'{name}'" in loaded]
+    assert not heavy, f"import labelprop.io loads {heavy}"

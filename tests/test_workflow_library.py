@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from labelprop.config import ConfigError
 from labelprop.config.command_line import check_command_line_config, command_line_overrides
+from labelprop.config.compose import ConfigError
 from labelprop.job_environment import THREAD_VARIABLES, set_job_environment
 from labelprop.memory import MALLOC_TUNABLES
 from labelprop.propagation.table2_runs import OURS, default_runs

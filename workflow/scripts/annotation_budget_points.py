@@ -9,7 +9,7 @@ from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.frame_poses import poses_by_frame
 from labelprop.studies.annotation_budget import budget_points
 from labelprop.studies.annotation_budget_files import write_points
-from labelprop.superpixels import read_superpixels
+from labelprop.superpixels.superpixel_files import read_superpixels
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]) as log:

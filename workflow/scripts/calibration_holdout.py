@@ -4,7 +4,7 @@ for all sequences: a sequence costs a few frames per method, less than starting 
 
 import cv2
 
-from labelprop.calibration import holdout_counts
+from labelprop.calibration.holdout import holdout_counts
 from labelprop.calibration.records import write_holdout
 from labelprop.calibration.runners import method_runner
 from labelprop.classes import ClassSet
@@ -13,7 +13,7 @@ from labelprop.logs import log_to
 from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.frame_poses import poses_by_frame
 from labelprop.split import read_split
-from labelprop.superpixels import read_superpixels
+from labelprop.superpixels.superpixel_files import read_superpixels
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]) as log:

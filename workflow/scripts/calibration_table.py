@@ -3,7 +3,7 @@ held-out propagation keyframes), the calibration maps, and the reliability diagr
 
 import numpy as np
 
-from labelprop.calibration import run_counts
+from labelprop.calibration.counts import run_counts
 from labelprop.calibration.records import read_holdout
 from labelprop.calibration.table import MethodCounts, calibration_table, maps_table
 from labelprop.figures.calibration import reliability_figure

@@ -4,7 +4,7 @@ from labelprop.classes import ClassSet
 from labelprop.config.mapping import MappingClassifierConfig
 from labelprop.config.structured import structured
 from labelprop.logs import log_to
-from labelprop.semantics import save_classifier, train_classifier
+from labelprop.semantics.classifier import save_classifier, train_classifier
 from labelprop.semantics.sequence import read_features
 from labelprop.semantics.training_sets import effective_protocol, training_set
 

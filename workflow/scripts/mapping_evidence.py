@@ -8,8 +8,8 @@ from labelprop.config.structured import structured
 from labelprop.logs import log_to
 from labelprop.mapping.ablation import segment_scores
 from labelprop.mapping.evidence import read_fused, variant_evidence, write_evidence
-from labelprop.segmentation import read_segments
-from labelprop.semantics import load_classifier
+from labelprop.segmentation.segment_files import read_segments
+from labelprop.semantics.classifier import load_classifier
 from labelprop.semantics.sequence import read_features, read_segment_table
 
 with log_to(snakemake.log[0]) as log:

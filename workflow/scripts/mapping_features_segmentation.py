@@ -6,7 +6,8 @@ from labelprop.config.mapping import MappingFeaturesConfig
 from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.segmentation import poses_for_store, read_segments
+from labelprop.segmentation.consistent import poses_for_store
+from labelprop.segmentation.segment_files import read_segments
 from labelprop.semantics.sequence import read_features, segmentation_table, write_segment_table
 
 with log_to(snakemake.log[0]) as log:

@@ -7,7 +7,7 @@ from labelprop.figures.maps import map_figure
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.mapping.map_files import read_map_arrays
-from labelprop.segmentation import poses_for_store
+from labelprop.segmentation.consistent import poses_for_store
 
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)

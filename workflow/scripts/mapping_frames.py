@@ -9,7 +9,7 @@ from labelprop.io.atomic import atomic_write_text
 from labelprop.io.tum_trajectory import write_tum_poses
 from labelprop.logs import log_to
 from labelprop.mapping.frames import gravity_frame, mapped_frames, scaled_step, world_frame, write_frame_subset
-from labelprop.segmentation import poses_for_store
+from labelprop.segmentation.consistent import poses_for_store
 
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)

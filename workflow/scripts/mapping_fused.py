@@ -7,7 +7,7 @@ from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.mapping.ablation import fuse_with_truth
 from labelprop.mapping.evidence import write_fused
-from labelprop.segmentation import poses_for_store
+from labelprop.segmentation.consistent import poses_for_store
 
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)

@@ -6,8 +6,9 @@ from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
 from labelprop.mapping.map_scene import map_sequence
-from labelprop.segmentation import poses_for_store, read_segments
-from labelprop.semantics import load_classifier
+from labelprop.segmentation.consistent import poses_for_store
+from labelprop.segmentation.segment_files import read_segments
+from labelprop.semantics.classifier import load_classifier
 from labelprop.semantics.sequence import read_features
 
 with log_to(snakemake.log[0]) as log:

@@ -8,7 +8,7 @@ from labelprop.config.structured import structured
 from labelprop.evaluation.mapping_table2 import pixel_accuracy
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
-from labelprop.semantics import save_classifier, train_classifier
+from labelprop.semantics.classifier import save_classifier, train_classifier
 from labelprop.semantics.nyu_labelled import held_out_confusion, read_labelled_set
 
 with log_to(snakemake.log[0]) as log:

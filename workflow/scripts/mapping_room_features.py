@@ -5,7 +5,7 @@ from labelprop.config.mapping import MappingFeaturesConfig
 from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.segmentation import poses_for_store
+from labelprop.segmentation.consistent import poses_for_store
 from labelprop.semantics.sequence import room_features, write_features
 
 with log_to(snakemake.log[0]) as log:

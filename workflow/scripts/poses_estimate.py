@@ -6,7 +6,7 @@ from labelprop.config.poses import OdometryConfig
 from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.poses import estimate_store, write_result
+from labelprop.poses.estimate import estimate_store, write_result
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]):

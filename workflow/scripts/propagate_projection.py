@@ -15,7 +15,7 @@ from labelprop.propagation.perturb import misregistered, perturb_poses
 from labelprop.propagation.propagate import propagate_projection
 from labelprop.propagation.variant import parse_variant
 from labelprop.split import read_split
-from labelprop.superpixels import read_superpixels
+from labelprop.superpixels.superpixel_files import read_superpixels
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]) as log:

@@ -5,7 +5,8 @@ from labelprop.config.segmentation import SegmentationConfig
 from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.segmentation import poses_for_store, segment_sequences, write_segments
+from labelprop.segmentation.consistent import poses_for_store, segment_sequences
+from labelprop.segmentation.segment_files import write_segments
 
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)

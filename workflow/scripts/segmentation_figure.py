@@ -5,7 +5,7 @@ from labelprop.config.structured import structured
 from labelprop.figures.segmentation import segmentation_figure
 from labelprop.io import FrameStore
 from labelprop.logs import log_to
-from labelprop.segmentation import read_segments
+from labelprop.segmentation.segment_files import read_segments
 
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)

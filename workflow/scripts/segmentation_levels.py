@@ -8,7 +8,7 @@ from labelprop.evaluation.level_curve import level_scores
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
-from labelprop.segmentation import poses_for_store
+from labelprop.segmentation.consistent import poses_for_store
 
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)

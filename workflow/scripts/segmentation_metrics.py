@@ -8,7 +8,8 @@ from labelprop.evaluation.mapping_table1 import METHODS, score_sequences
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
-from labelprop.segmentation import poses_for_store, read_segments
+from labelprop.segmentation.consistent import poses_for_store
+from labelprop.segmentation.segment_files import read_segments
 
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)

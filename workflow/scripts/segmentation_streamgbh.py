@@ -8,7 +8,7 @@ from labelprop.config.structured import structured
 from labelprop.io import FrameStore
 from labelprop.io.atomic import atomic_write_text
 from labelprop.logs import log_to
-from labelprop.segmentation import read_segments, write_segments
+from labelprop.segmentation.segment_files import read_segments, write_segments
 from labelprop.segmentation.streamgbh import streamgbh_sequences
 
 with log_to(snakemake.log[0]) as log:

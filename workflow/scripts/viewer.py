@@ -6,7 +6,7 @@ from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.logs import log_to
-from labelprop.viewer import build_page
+from labelprop.viewer.page import build_page
 
 with log_to(snakemake.log[0]) as log:
     store = FrameStore(snakemake.input.store)

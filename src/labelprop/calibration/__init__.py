@@ -4,20 +4,8 @@ about them is answered from one histogram per method: pixels per confidence valu
 wrong (labelprop.calibration.counts). The held-out data to fit on come from the propagation
 keyframes alone, each propagated from the others (labelprop.calibration.holdout); a monotone
 map is fitted to them (labelprop.calibration.fit) and the expected calibration error before and
-after it is measured on the evaluation frames (labelprop.calibration.ece)."""
+after it is measured on the evaluation frames (labelprop.calibration.ece).
 
-from labelprop.calibration.counts import LEVELS, frame_counts, run_counts
-from labelprop.calibration.ece import expected_calibration_error, reliability
-from labelprop.calibration.fit import fit_isotonic
-from labelprop.calibration.holdout import holdout_counts, holdout_keyframes
-
-__all__ = [
-    "LEVELS",
-    "expected_calibration_error",
-    "fit_isotonic",
-    "frame_counts",
-    "holdout_counts",
-    "holdout_keyframes",
-    "reliability",
-    "run_counts",
-]
+The package itself imports nothing, so counting confidences does not load scikit-learn:
+import each name from its module.
+"""

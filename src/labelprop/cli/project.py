@@ -22,7 +22,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from labelprop.config import compose_config
+from labelprop.config.compose import compose_config
 from labelprop.datasets.synthetic.settings import check_synthetic_config
 from labelprop.errors import InputError
 from labelprop.labelme.annotation_folder import KEYFRAME_RECORD

@@ -9,7 +9,7 @@ from labelprop.classes import ClassSet
 from labelprop.cli.project import Project
 from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels
-from labelprop.viewer import build_page
+from labelprop.viewer.page import build_page
 
 HELP = """Write results/viewer/NAME/index.html (one file, opens without a server) and open it in the
 browser: a frame slider and play button, the propagated labels, confidence, ground truth or the

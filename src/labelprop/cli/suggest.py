@@ -9,7 +9,7 @@ from labelprop.cli.project import Project
 from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.labelme.annotation_folder import annotated_files, write_stubs
-from labelprop.suggest import suggest_frames
+from labelprop.suggest.select import suggest_frames
 
 HELP = """Choose the N frames whose annotation most raises the share of pixels propagation can label:
 greedy 3D coverage of what the frames annotated so far do not see, under the way propagation

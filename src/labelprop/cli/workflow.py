@@ -9,7 +9,7 @@ import subprocess
 import sys
 
 from labelprop.cli.project import Project
-from labelprop.config import default_config_dir
+from labelprop.config.compose import default_config_dir
 from labelprop.errors import InputError
 
 CHECKOUT = default_config_dir().parent

@@ -11,7 +11,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from labelprop.errors import InputError
 from labelprop.io.atomic import atomic_write_text
@@ -33,11 +32,15 @@ def check_rigid(matrix: np.ndarray, where: str | Path | None = None, tol: float 
 
 def pose_to_tum(pose: np.ndarray) -> np.ndarray:
     """4x4 camera-to-world -> (tx, ty, tz, qx, qy, qz, qw)."""
+    from scipy.spatial.transform import Rotation  # here: every job imports io, few convert poses
+
     quat = Rotation.from_matrix(pose[:3, :3]).as_quat()  # x, y, z, w
     return np.concatenate([pose[:3, 3], quat])
 
 
 def tum_to_pose(values: np.ndarray) -> np.ndarray:
+    from scipy.spatial.transform import Rotation  # here: every job imports io, few convert poses
+
     pose = np.eye(4)
     pose[:3, :3] = Rotation.from_quat(values[3:7]).as_matrix()
     pose[:3, 3] = values[:3]

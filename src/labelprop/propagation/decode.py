@@ -14,9 +14,8 @@ import numpy as np
 from maxflow import fastmin
 
 from labelprop.config.propagation import CrfConfig, RefinedConfig
-from labelprop.crf import alpha_expansion
 from labelprop.crf.contrast import contrast_factors
-from labelprop.crf.potts import cut_pairs
+from labelprop.crf.potts import alpha_expansion, cut_pairs
 
 NO_EVIDENCE = ("crf", "unknown")
 

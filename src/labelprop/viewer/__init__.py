@@ -1,7 +1,6 @@
 """The review page (results/viewer/<sequence>/index.html): a frame slider and player over the
 colour video with the propagated labels, their confidence, ground truth or the low-confidence
-pixels overlaid, keyframes and per-frame accuracy on the timeline. `labelprop review` builds it."""
+pixels overlaid, keyframes and per-frame accuracy on the timeline. `labelprop review` builds it.
 
-from labelprop.viewer.page import build_page
-
-__all__ = ["build_page"]
+The package itself imports nothing: import each name from its module.
+"""
