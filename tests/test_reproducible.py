@@ -262,7 +262,9 @@ def test_make_docs_copies_the_summary_into_the_results_page_block_only(smoke_run
     result = subprocess.run(generate, capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     after = readme.read_text()
-    assert docs_block.read_block(after) == summary.read_text()
+    provenance = docs_block.run_provenance(summary)
+    assert provenance and docs_block.PROVENANCE.fullmatch(provenance)["run"] == "results"
+    assert docs_block.read_block(after) == f"{provenance}\n{summary.read_text()}"
     start, end = docs_block.block_span(before)
     new_start, new_end = docs_block.block_span(after)
     assert after[:new_start] == before[:start] and after[new_end:] == before[end:]  # nothing else touched

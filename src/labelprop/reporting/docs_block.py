@@ -10,6 +10,7 @@ is left byte for byte. `--check` changes nothing and exits 1 when the block is o
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 
@@ -76,10 +77,58 @@ def replace_block(page: str | Path, content: str, block: str = "results", check:
     return new != text
 
 
+PROVENANCE = re.compile(
+    r"^<!-- generated from the run in (?P<run>\S+)/ at commit (?P<commit>[0-9a-f]+)"
+    r"(?P<dirty> with uncommitted changes)? -->$",
+    re.M,
+)
+CODE_LINE = re.compile(r"^- code: commit `(?P<commit>[0-9a-f]+)`(?P<dirty> with uncommitted changes)?", re.M)
+
+
+def run_provenance(page: str | Path) -> str | None:
+    """The line that names the run a generated page came from, and its commit: the run is the
+    nearest folder above the page holding the run's summary.md (results/ for
+    results/tables/propagation_table2_reading.md), whose code line records the commit. None for
+    a page from no run (build/test_suite.md). A block carrying it can be checked against the
+    other blocks of its run, so no block is left from an older one."""
+    page = Path(page).resolve()
+    for folder in list(page.parents)[:3]:
+        summary = folder / "summary.md"
+        if summary.is_file():
+            code = CODE_LINE.search(summary.read_text())
+            if code is None:
+                return None
+            dirty = " with uncommitted changes" if code["dirty"] else ""
+            return f"<!-- generated from the run in {folder.name}/ at commit {code['commit']}{dirty} -->"
+    return None
+
+
+def block_runs(text: str) -> list[dict]:
+    """Every generated block of a page with the run its provenance line names: dicts with block,
+    run and commit (None for a block without the line) and dirty."""
+    found = []
+    for match in re.finditer(r"^<!-- (\S+):begin -->$", text, re.M):
+        name = match.group(1)
+        start, end = block_span(text, block=name)
+        line = PROVENANCE.search(text[start:end])
+        found.append(
+            {
+                "block": name,
+                "run": line["run"] if line else None,
+                "commit": line["commit"] if line else None,
+                "dirty": bool(line and line["dirty"]),
+            }
+        )
+    return found
+
+
 def update_readme(summary: str | Path, readme: str | Path, check: bool = False, block: str = "results") -> bool:
-    """Write the summary (or another generated page) into `readme`'s named block; True when the
-    block changed (or, with check, would change)."""
-    return replace_block(readme, read_summary(summary), block, check)
+    """Write the summary (or another generated page) into `readme`'s named block, after the line
+    naming its run and commit (`run_provenance`); True when the block changed (or, with check,
+    would change)."""
+    provenance = run_provenance(summary)
+    content = read_summary(summary)
+    return replace_block(readme, f"{provenance}\n{content}" if provenance else content, block, check)
 
 
 def emit_section(build, out: Path | None, expected: tuple[type[Exception], ...]) -> int:
