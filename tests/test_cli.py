@@ -12,7 +12,9 @@ from plyfile import PlyData
 
 from labelprop.classes import load_class_set
 from labelprop.cli.__main__ import main, parser
-from labelprop.io import FrameStore
+from labelprop.cli.project import Project
+from labelprop.io import FrameStore, read_label
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.labelme.read import read_labelme
 from test_folder_format import folder_from_sample, folder_from_sevenscenes, shared
 
@@ -95,6 +97,16 @@ def test_own_video_from_ingest_to_export(redkitchen, tmp_path, capsys):
     assert (folder / document["imagePath"]).resolve() == store.color_path(frame_id).resolve()  # where they go
     vertex = PlyData.read(str(export / "kitchen.ply"))["vertex"]
     assert len(vertex) > 100 and 0 < vertex["label"].max() < len(load_class_set("paper1"))
+    # an override on the command line: the filled guess instead of 0 where no keyframe reaches
+    project = Project("kitchen", tmp_path)
+    run = PropagatedLabels(project.propagated(project.config()), store.size)
+    propagated = [f for f in run.frames if f not in store.keyframes]  # keyframes export their annotation
+    masked = {f: read_label(export / "png" / "labels" / f"{f}.png") for f in propagated}
+    assert main([*cli, "export", "kitchen", "--format", "png", "user_labels.unseen=fill"]) == 0
+    for frame_id in propagated:
+        filled = read_label(export / "png" / "labels" / f"{frame_id}.png")
+        assert np.array_equal(filled, run.labels(frame_id))
+        assert np.array_equal(masked[frame_id], np.where(run.evidence(frame_id), filled, 0))
 
 
 def test_reingest_keeps_imported_annotations(redkitchen, tmp_path):

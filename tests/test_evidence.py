@@ -37,8 +37,6 @@ def test_a_pixel_has_evidence_within_reach_of_a_label_or_in_a_well_covered_super
     assert evidence_mask(reached, None, config).sum() == 9 + 7 * 12  # no superpixels: reach only
     nothing = evidence_mask(np.zeros((4, 4), bool), np.zeros((4, 4), np.int32), EvidenceConfig(min_superpixel_share=0))
     assert not nothing.any()  # a share of 0 still needs one label in the superpixel
-    with pytest.raises(ValueError, match="evidence.unseen must be one of"):
-        evidence_mask(reached, segments, EvidenceConfig(unseen="guess"))
 
 
 def test_the_reached_pixels_are_every_keyframe_vote_and_the_error_breakdown_shares_the_reach():
@@ -75,7 +73,7 @@ def test_the_format_keeps_the_filled_labels_and_the_mask(tmp_path):
     assert run.evidence("b") is None and run.unlabelled("b") is None  # a method without a mask
     assert np.array_equal(run.user_labels("b"), labels)
     assert np.unique(np.array(Image.open(tmp_path / "run" / "evidence" / "a.png"))).tolist() == [0, 255]
-    with pytest.raises(ValueError, match="evidence.unseen must be one of"):
+    with pytest.raises(ValueError, match="user_labels.unseen must be one of"):
         masked_labels(labels, mask, "guess")
 
 
@@ -179,3 +177,14 @@ def test_exports_give_the_masked_labels_unless_told_to_fill(half_seen, tmp_path)
     sources = exported_labels(store, run)  # LabelMe and PLY exports read these
     assert not sources[frame_id](frame_id)[~top].any()
     assert np.array_equal(sources[store.keyframes[0]](store.keyframes[0]), store.label(store.keyframes[0]))
+
+
+def test_what_a_user_gets_is_a_setting_no_propagation_method_reads():
+    """user_labels.unseen only changes what the review page and the exports show, so it lives
+    apart from the evidence rule every method reads: switching it reruns no propagation job."""
+    from labelprop.config.compose import compose_config
+    from labelprop.propagation.config_groups import GROUPS_READ
+
+    config = compose_config(["experiment=smoke", "user_labels.unseen=fill"])
+    assert config["user_labels"] == {"unseen": "fill"} and "unseen" not in config["evidence"]
+    assert all("evidence" in groups and "user_labels" not in groups for groups in GROUPS_READ.values())

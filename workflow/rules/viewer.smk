@@ -11,7 +11,7 @@ rule viewer:
                labels={"sequence": "{sequence}"}),
     params:
         classes=lambda w: class_set_for(w.sequence),
-        unseen=stage_params("evidence")["unseen"],  # what the page shows where no keyframe evidence reaches
+        unseen=stage_params("user_labels")["unseen"],  # what the page shows where no keyframe evidence reaches
     log:
         log_file("viewer", "{sequence}"),
     benchmark:

@@ -12,8 +12,8 @@ from labelprop.split import read_split
 NOTES = """The labelled ground-truth pixels of the {protocol} protocol's frames, split by each method's evidence
 mask (labelprop.propagation.evidence_mask: a keyframe label lands within evidence.reach_px, or covers the pixel's
 superpixel to at least evidence.min_superpixel_share). coverage = the share with evidence (what a user gets labelled
-under evidence.unseen: unlabelled); kept accuracy = the accuracy of those; filled accuracy = the accuracy the stored,
-filled labels have on the rest (what evidence.unseen: fill gives); error ratio = (100 - filled) / (100 - kept): how
+under user_labels.unseen: unlabelled); kept accuracy = the accuracy of those; filled accuracy = the accuracy the stored,
+filled labels have on the rest (what user_labels.unseen: fill gives); error ratio = (100 - filled) / (100 - kept): how
 many times as often a filled pixel is wrong as a kept one (inf: no kept pixel is wrong; nan: nothing filled). mean =
 coverage over the sequences, the accuracies over those with pixels both kept and filled, the ratio of those means.
 Methods without an evidence mask (floors, oracle) have no row."""

@@ -20,7 +20,7 @@ from labelprop.mapping.map_files import write_labelled_ply
 from labelprop.mapping.vote import majority_vote
 
 HELP = """Write the labels of every frame (annotations on keyframes, propagated labels elsewhere:
-0 where no keyframe's labels reach the pixel, unless evidence.unseen=fill) to results/export/NAME/:
+0 where no keyframe's labels reach the pixel, unless user_labels.unseen=fill) to results/export/NAME/:
 png/ (labels/<id>.png indexed with the class colours, confidence/<id>.png 0-255, classes.json: id,
 name and colour of every class), labelme/ (one LabelMe JSON per frame carrying its image; copy those
 you correct into results/annotations/NAME/ and `labelprop run`), or NAME.ply (the fused frames, one
@@ -31,6 +31,9 @@ pixels)."""
 def add_parser(sub) -> None:
     p = sub.add_parser("export", help="write the labels as PNG, LabelMe or a PLY point cloud", description=HELP)
     p.add_argument("name", metavar="NAME")
+    p.add_argument(
+        "overrides", nargs="*", metavar="OVERRIDE", help="Hydra overrides (key=value), e.g. user_labels.unseen=fill"
+    )
     p.add_argument("--format", required=True, choices=["png", "labelme", "ply"])
     p.add_argument("--voxel", type=float, default=0.02, help="ply: voxel size in metres (default 0.02)")
     p.add_argument("--frame-step", type=int, default=5, help="ply: fuse every n-th frame (default 5)")
@@ -52,7 +55,7 @@ def export_png(
     store: FrameStore, propagated: PropagatedLabels, classes: ClassSet, out, unseen: str = "unlabelled"
 ) -> int:
     """labels/<id>.png of every labelled frame (an annotated keyframe's annotation, else the
-    propagated labels under `evidence.unseen`: 0 where no keyframe evidence reaches, by default),
+    propagated labels under `user_labels.unseen`: 0 where no keyframe evidence reaches, by default),
     confidence/<id>.png of the propagated ones (0 where unlabelled), classes.json."""
     sources = exported_labels(store, propagated, unseen=unseen)
     with atomic_directory(out) as tmp:
@@ -85,7 +88,7 @@ def export_ply(
     unseen: str = "unlabelled",
 ) -> int:
     """Every pixel of every `step`-th labelled frame (an annotated keyframe's annotation, else the
-    propagated labels under `evidence.unseen`), within the depth range of mapping.features, fused
+    propagated labels under `user_labels.unseen`), within the depth range of mapping.features, fused
     into one point per voxel labelled by majority vote."""
     sources = exported_labels(store, propagated, unseen=unseen)
     frames = [f for f in store.frame_ids[::step] if f in sources and f in poses]
@@ -109,7 +112,7 @@ def run(args) -> None:
     from labelprop.cli.poses import sequence_poses
 
     project = Project(args.name, args.directory)
-    config = project.config()
+    config = project.config(args.overrides)
     store = FrameStore(project.store(config))
     run_dir = project.propagated(config)
     if not (run_dir / "manifest.json").is_file():
@@ -117,7 +120,7 @@ def run(args) -> None:
     propagated = PropagatedLabels(run_dir, store.size)
     classes = ClassSet.from_dict(config["classes"]["propagation"])
     out = project.exports / args.format
-    unseen = config["evidence"]["unseen"]
+    unseen = config["user_labels"]["unseen"]
     if args.format == "png":
         count = export_png(store, propagated, classes, out, unseen)
         print(f"{store.name}: {count} label maps (and confidence) in {out}")

@@ -20,6 +20,9 @@ the timeline. Before the first `labelprop run` it shows the frames and the annot
 def add_parser(sub) -> None:
     p = sub.add_parser("review", help="build and open the review page", description=HELP)
     p.add_argument("name", metavar="NAME")
+    p.add_argument(
+        "overrides", nargs="*", metavar="OVERRIDE", help="Hydra overrides (key=value), e.g. user_labels.unseen=fill"
+    )
     p.add_argument("--no-open", action="store_true", help="build the page only")
     p.add_argument("--max-frames", type=int, default=600, help="frames on the page (long videos are sampled)")
     p.add_argument("--width", type=int, default=480, help="frame width on the page in pixels")
@@ -30,13 +33,13 @@ def build_review(project: Project, config: dict, store: FrameStore, max_frames: 
     run_dir = project.propagated(config)
     propagated = PropagatedLabels(run_dir, store.size) if (run_dir / "manifest.json").is_file() else None
     classes = ClassSet.from_dict(config["classes"]["propagation"])
-    unseen = config["evidence"]["unseen"]
+    unseen = config["user_labels"]["unseen"]
     return build_page(store, propagated, classes, project.viewer, max_frames, width, unseen=unseen)
 
 
 def run(args) -> None:
     project = Project(args.name, args.directory)
-    config = project.config()
+    config = project.config(args.overrides)
     page = build_review(project, config, FrameStore(project.store(config)), args.max_frames, args.width)
     print(f"review page: {page}")
     if not args.no_open:

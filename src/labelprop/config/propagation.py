@@ -87,11 +87,19 @@ class RefinedConfig:
 @dataclass(frozen=True)
 class EvidenceConfig:
     """Which pixels have keyframe evidence (labelprop.propagation.evidence_mask); every method reads it.
-    The stored labels stay filled (Table II scores every pixel); `unseen` is what a user gets."""
+    The stored labels stay filled (Table II scores every pixel); what a user gets elsewhere is
+    `user_labels.unseen`."""
 
     reach_px: int = bounded(8, ge=0)  # a pixel within this many pixels of a projected keyframe label has evidence
     # every pixel of a superpixel whose pixels receive projected labels to at least this share has evidence
     min_superpixel_share: float = bounded(0.5, ge=0.0, le=1.0)
+
+
+@dataclass(frozen=True)
+class UserLabelsConfig:
+    """What a user gets where a pixel has no keyframe evidence: the review page, `labelprop review`
+    and `labelprop export` read it, no propagation job does, so switching it reruns no propagation."""
+
     unseen: str = "unlabelled"  # pixels without evidence: unlabelled (class 0) | fill (the method's guess)
 
 

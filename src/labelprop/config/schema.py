@@ -16,6 +16,7 @@ from labelprop.config.propagation import (
     ProjectionConfig,
     PropagationConfig,
     RefinedConfig,
+    UserLabelsConfig,
 )
 from labelprop.config.realism import RealismConfig
 from labelprop.config.report import ReportConfig
@@ -40,6 +41,7 @@ class Config:
     projection_refined: RefinedConfig = field(default_factory=RefinedConfig)
     optical_flow: OpticalFlowConfig = field(default_factory=OpticalFlowConfig)
     evidence: EvidenceConfig = field(default_factory=EvidenceConfig)
+    user_labels: UserLabelsConfig = field(default_factory=UserLabelsConfig)
     segnet: SegnetConfig = field(default_factory=SegnetConfig)
     segmentation: SegmentationConfig = field(default_factory=SegmentationConfig)
     mapping: MappingConfig = field(default_factory=MappingConfig)

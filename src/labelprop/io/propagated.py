@@ -9,7 +9,7 @@
 
 labels/ holds every pixel's label (Table II scores the filled labels, as the papers do);
 `PropagatedLabels.user_labels` gives them as a user gets them, 0 where there is no evidence under
-`evidence.unseen: unlabelled`.
+`user_labels.unseen: unlabelled`.
 
 The folder is written under a temporary name and renamed when every frame is done.
 """
@@ -29,14 +29,14 @@ from labelprop.io.artifacts import read_json
 from labelprop.io.atomic import atomic_directory
 from labelprop.io.images import read_label, write_label
 
-UNSEEN = ("unlabelled", "fill")  # evidence.unseen: what a user gets where a pixel has no evidence
+UNSEEN = ("unlabelled", "fill")  # user_labels.unseen: what a user gets where a pixel has no evidence
 
 
 def masked_labels(labels: np.ndarray, evidence: np.ndarray | None, unseen: str) -> np.ndarray:
     """The labels as a user gets them: 0 where there is no evidence under `unseen: unlabelled`
     (evidence None: the method records none, every pixel keeps its label)."""
     if unseen not in UNSEEN:
-        raise ValueError(f"evidence.unseen must be one of {UNSEEN}, found {unseen!r}")
+        raise ValueError(f"user_labels.unseen must be one of {UNSEEN}, found {unseen!r}")
     if evidence is None or unseen == "fill":
         return labels
     return np.where(evidence, labels, 0).astype(labels.dtype)
@@ -137,7 +137,7 @@ class PropagatedLabels:
         return self.manifest["frames"].get(frame_id, {}).get("unlabelled")
 
     def user_labels(self, frame_id: str, unseen: str = "unlabelled") -> np.ndarray:
-        """The labels as a user gets them under `evidence.unseen` (`masked_labels`)."""
+        """The labels as a user gets them under `user_labels.unseen` (`masked_labels`)."""
         return masked_labels(self.labels(frame_id), self.evidence(frame_id), unseen)
 
 

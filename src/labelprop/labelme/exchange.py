@@ -44,7 +44,7 @@ def exported_labels(
 ) -> dict[str, Callable[[str], np.ndarray]]:
     """frame id -> the reader of the labels an export gives it: an annotated keyframe's annotation
     (unless `keyframes` is false), else the propagation's labels (`propagated`, when there is one)
-    as a user gets them under `evidence.unseen` (PropagatedLabels.user_labels)."""
+    as a user gets them under `user_labels.unseen` (PropagatedLabels.user_labels)."""
     sources: dict[str, Callable[[str], np.ndarray]] = {}
     if propagated is not None:
         user_labels = partial(_user_labels, propagated, unseen)

@@ -5,7 +5,7 @@ and far from the keyframes that fill is a guess that looks as confident as the r
 one keyframe barely reaches came out one class everywhere. A pixel has evidence when a keyframe's
 label lands within `reach_px` of it, or when its superpixel is covered by landed labels to at
 least `min_superpixel_share`, so that one label in a corner of a wall-sized superpixel does not
-vouch for the whole wall. Elsewhere a user gets 0 (`unseen: unlabelled`) or the fill (`fill`).
+vouch for the whole wall. Elsewhere a user gets 0 (`user_labels.unseen: unlabelled`) or the fill (`fill`).
 """
 
 from __future__ import annotations
@@ -14,7 +14,6 @@ import cv2
 import numpy as np
 
 from labelprop.config.propagation import EvidenceConfig
-from labelprop.io.propagated import UNSEEN
 
 
 def within_reach(reached: np.ndarray, reach_px: int) -> np.ndarray:
@@ -28,8 +27,6 @@ def within_reach(reached: np.ndarray, reach_px: int) -> np.ndarray:
 def evidence_mask(reached: np.ndarray, segments: np.ndarray | None, evidence: EvidenceConfig) -> np.ndarray:
     """(H, W) bool: the pixels with keyframe evidence. reached: (H, W) bool, the pixels a keyframe
     label lands on; segments: the frame's superpixel ids, or None (no superpixel rule)."""
-    if evidence.unseen not in UNSEEN:
-        raise ValueError(f"evidence.unseen must be one of {UNSEEN}, found {evidence.unseen!r}")
     mask = within_reach(reached, int(evidence.reach_px))
     if segments is None or not reached.any():
         return mask

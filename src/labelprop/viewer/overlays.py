@@ -1,6 +1,6 @@
 """What the review page shows of each frame: the labels of the run (a keyframe's own annotation,
 else its propagated labels as a user gets them: 0 where no keyframe evidence reaches, under
-`evidence.unseen: unlabelled`), their confidence, the share left unlabelled, and ground truth where
+`user_labels.unseen: unlabelled`), their confidence, the share left unlabelled, and ground truth where
 there is any."""
 
 from __future__ import annotations

@@ -49,7 +49,7 @@ def build_page(
     unseen: str = "unlabelled",
 ) -> Path:
     """Write <out_dir>/index.html for the store and (if given) a propagation run, its labels under
-    `evidence.unseen`; returns its path. A long video shows every n-th frame (at most about
+    `user_labels.unseen`; returns its path. A long video shows every n-th frame (at most about
     max_frames), annotated frames always. The ground-truth view is offered only where a frame has one."""
     palette = np.array(classes.palette, dtype=np.uint8)
     scale = min(1.0, width / store.size[0])
