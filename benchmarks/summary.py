@@ -16,7 +16,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from benchlib import OUT  # noqa: E402
 
-REPORTS = ("propagation", "optical_flow", "superpixels", "poses", "mapping", "synthetic", "segnet")
+REPORTS = ("propagation", "optical_flow", "superpixels", "poses", "mapping", "synthetic", "segnet", "own_video")
 
 
 def figure(value, unit: str) -> str:

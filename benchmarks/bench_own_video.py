@@ -1,0 +1,120 @@
+"""The own-video loop on real Kinect frames: the first `labelprop run`, then one after two more
+annotations, which must rerun only what reads labels (split and propagation), not ingest,
+superpixels or poses. Target: the second run at most 30 % of the first (goal 15 %).
+
+150 real 7-Scenes frames from ../shared/data (labelprop.shared_data), ingested with
+`sevenscenes`; the annotations are what a person draws in LabelMe, here two polygons a frame
+(the top half one class, the bottom half another), so the figures time the loop, not the labels.
+Wall seconds of each command; peak RSS of the largest job. Writes benchmarks/out/own_video.json.
+
+    .venv/bin/python benchmarks/bench_own_video.py [--frames 150]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import resource
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from benchlib import comparison, write_report
+from labelprop.shared_data import REDKITCHEN, SharedDataMissing, find_shared_data
+
+NAME = "kitchen"
+
+
+def labelprop(root: Path, *args: str) -> tuple[float, str]:
+    """Run one `labelprop` command in the project folder `root`: (wall seconds, its output)."""
+    start = time.perf_counter()
+    result = subprocess.run(
+        [sys.executable, "-m", "labelprop.cli", "-C", str(root), *args], capture_output=True, text=True
+    )
+    seconds = time.perf_counter() - start
+    if result.returncode != 0:
+        raise SystemExit(f"labelprop {' '.join(args)} failed:\n{result.stdout[-3000:]}\n{result.stderr[-3000:]}")
+    return seconds, result.stdout + result.stderr
+
+
+def annotate(path: Path, classes=("wall", "table")) -> None:
+    """Two polygons on the frame, as LabelMe saves them."""
+    document = json.loads(path.read_text())
+    w, h = document["imageWidth"], document["imageHeight"]
+    top = [[0, 0], [w - 1, 0], [w - 1, h / 2], [0, h / 2]]
+    bottom = [[0, h / 2], [w - 1, h / 2], [w - 1, h - 1], [0, h - 1]]
+    document["shapes"] = [
+        {"label": label, "points": points, "shape_type": "polygon"} for label, points in zip(classes, (top, bottom))
+    ]
+    path.write_text(json.dumps(document))
+
+
+def annotate_new(folder: Path, done: set) -> list[str]:
+    """Annotate every LabelMe file `suggest` wrote since the last call; their frame ids."""
+    new = sorted(p for p in folder.glob("*.json") if p.stem not in done)
+    for path in new:
+        annotate(path)
+    done.update(p.stem for p in new)
+    return [p.stem for p in new]
+
+
+def jobs_run(output: str) -> dict[str, int]:
+    """Snakemake's job counts by rule from a run's output (its 'Job stats' table)."""
+    stats = output.split("Job stats:", 1)[-1] if "Job stats:" in output else ""
+    counts = {}
+    for rule, count in re.findall(r"^(\w+)\s+(\d+)$", stats, re.M):
+        if rule != "total":
+            counts[rule] = int(count)
+    return counts
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--frames", type=int, default=150)
+    args = parser.parse_args()
+    try:
+        source = find_shared_data(*REDKITCHEN)
+    except SharedDataMissing as missing:  # `make bench` runs every benchmark; this one needs real frames
+        print(f"skipped: {missing}")
+        return
+    with tempfile.TemporaryDirectory(prefix="bench_own_video_") as tmp:
+        root = Path(tmp)
+        ingest_s, _ = labelprop(root, "ingest", "sevenscenes", str(source), NAME, "--limit", str(args.frames))
+        folder = root / "results" / "annotations" / NAME
+        done: set = set()
+        labelprop(root, "suggest", NAME, "--budget", "3")
+        first_keyframes = annotate_new(folder, done)
+        first_s, first_out = labelprop(root, "run", NAME)
+        labelprop(root, "suggest", NAME, "--budget", "2")
+        second_keyframes = annotate_new(folder, done)
+        second_s, second_out = labelprop(root, "run", NAME)
+    ratio = second_s / first_s
+    report = {
+        "frames": args.frames,
+        "ingest_seconds": round(ingest_s, 1),
+        "first_run": {"keyframes": first_keyframes, "seconds": round(first_s, 1), "jobs": jobs_run(first_out)},
+        "second_run": {"new_keyframes": second_keyframes, "seconds": round(second_s, 1), "jobs": jobs_run(second_out)},
+        "second_over_first": round(ratio, 3),
+        "max_rss_mib": round(  # the largest job's
+            resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, 1
+        ),
+        "comparisons": [
+            comparison(
+                "own video: run after 2 new annotations",
+                "fraction of the first run",
+                ratio,
+                "the first run",
+                1.0,
+                target=0.3,
+                note=f"{args.frames} real 7-Scenes frames; goal 0.15",
+            )
+        ],
+    }
+    write_report("own_video", report)
+
+
+if __name__ == "__main__":
+    main()
