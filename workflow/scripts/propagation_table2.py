@@ -2,7 +2,7 @@
 with intervals and (propagation_table2) the family of claims, tested with Holm's correction."""
 
 from labelprop.classes import ClassSet
-from labelprop.evaluation.error_sources import breakdown_protocol, error_table, sequence_error_rows
+from labelprop.evaluation.error_sources import UNSEEN_PX, breakdown_protocol, error_table, sequence_error_rows
 from labelprop.evaluation.table2 import (
     dense_protocol_note,
     difference_notes,
@@ -40,7 +40,7 @@ reading after the correction (tables/propagation_table2_differences.csv has ever
 
 ERROR_METHODS = ("projection_paper", "projection", "projection_refined")
 ERROR_NOTES = """Each wrong pixel of the {protocol} protocol's frames gets the first cause that applies (labelprop.evaluation.error_sources):
-unseen = no keyframe label projects within 8 px; superpixel boundary = the superpixel oracle is wrong there too;
+unseen = no keyframe label projects within {unseen_px} px; superpixel boundary = the superpixel oracle is wrong there too;
 pose / projection = the keyframes' own votes at the pixel name a wrong class; CRF = the rest (votes right or absent,
 oracle right, the decode chose wrong). error = all wrong pixels; the causes add up to it."""  # noqa: E501 (as printed)
 ERROR_KEYFRAMES_NOTE = """
@@ -97,7 +97,8 @@ with log_to(snakemake.log[0]):
             snakemake.output.errors[0],
             snakemake.output.errors[1],
             title=f"Where Table II's remaining error comes from ({protocol} protocol, % of labelled pixels)",
-            notes=ERROR_NOTES.format(protocol=protocol) + ("" if protocol == "dense" else ERROR_KEYFRAMES_NOTE),
+            notes=ERROR_NOTES.format(protocol=protocol, unseen_px=UNSEEN_PX)
+            + ("" if protocol == "dense" else ERROR_KEYFRAMES_NOTE),
         )
     if "reading" in snakemake.output.keys():
         atomic_write_text(
