@@ -37,25 +37,30 @@ def coverage_rows(stores: dict, splits: dict, runs: dict, methods, score_every: 
     """`coverage_counts` of every frame `protocol` scores (labelprop.evaluation.table2.protocol_frames)
     for each of `methods` with a run in `runs` ((method, sequence) -> PropagatedLabels) that
     records an evidence mask, summed per method and sequence; method by method, then sequence by
-    sequence. Under `dense`, stores without dense ground truth give no rows."""
-    rows = []
-    for method in methods:
-        for sequence, store in stores.items():
-            run = runs.get((method, sequence))
-            if run is None or (protocol == "dense" and not store.meta.has_gt):
-                continue
-            frames, truth_of = protocol_frames(store, splits[sequence], protocol, score_every)
-            sums = dict.fromkeys(COUNTS, 0)
-            for frame_id in frames:
+    sequence. Under `dense`, stores without dense ground truth give no rows. A frame's truth is
+    read once for all methods."""
+    methods = list(methods)
+    rows_of = [[] for _ in methods]  # per method (in the order given), its rows
+    for sequence, store in stores.items():
+        if protocol == "dense" and not store.meta.has_gt:
+            continue
+        frames, truth_of = protocol_frames(store, splits[sequence], protocol, score_every)
+        measured = {i: runs[(method, sequence)] for i, method in enumerate(methods) if (method, sequence) in runs}
+        if not frames or not measured:
+            continue
+        sums = {i: dict.fromkeys(COUNTS, 0) for i in measured}
+        for frame_id in frames:
+            truth = truth_of(frame_id)
+            for i, run in list(measured.items()):
                 evidence = run.evidence(frame_id)
                 if evidence is None:  # a method without a mask (floors, oracle): nothing to measure
-                    break
-                counts = coverage_counts(truth_of(frame_id), run.labels(frame_id), evidence)
-                sums = {key: sums[key] + counts[key] for key in COUNTS}
-            else:
-                if frames:
-                    rows.append({"method": method, "sequence": sequence, **sums})
-    return rows
+                    del measured[i]
+                    continue
+                counts = coverage_counts(truth, run.labels(frame_id), evidence)
+                sums[i] = {key: sums[i][key] + counts[key] for key in COUNTS}
+        for i in measured:
+            rows_of[i].append({"method": methods[i], "sequence": sequence, **sums[i]})
+    return [row for rows in rows_of for row in rows]
 
 
 def _scores(labelled, kept, kept_right, filled_right) -> dict:
