@@ -170,6 +170,9 @@ docs: setup
 	@if [ -f build/test_suite.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block test_time --summary build/test_suite.md --readme README.md; \
 	else echo "no build/test_suite.md yet: make test fills the README's test-time line"; fi
+	@if [ -f benchmarks/out/own_video.md ]; then \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block own_video --summary benchmarks/out/own_video.md --readme docs/own_video.md; \
+	else echo "no benchmarks/out/own_video.md yet: benchmarks/bench_own_video.py fills docs/own_video.md's walk"; fi
 	@if [ -f results_clean/tables/propagation_table2.csv ]; then \
 	  $(BIN)/python -m labelprop.studies.world_comparison --clean results_clean --realistic $(RESULTS) --out $(RESULTS)/world_comparison.md \
 	  && $(BIN)/python -m labelprop.reporting.docs_block --block worlds --summary $(RESULTS)/world_comparison.md --readme docs/results.md; \

@@ -1,11 +1,15 @@
-"""The own-video loop on real Kinect frames: the first `labelprop run`, then one after two more
-annotations, which must rerun only what reads labels (split and propagation), not ingest,
-superpixels or poses. Target: the second run at most 30 % of the first (goal 15 %).
+"""The own-video loop on real Kinect frames, every command of docs/own_video.md timed: the first
+`labelprop run`, then one after two more annotations, which must rerun only what reads labels
+(the split, the keyframe stretches the new keyframes cut, their gathering), not ingest,
+superpixels, poses or the stretches no new keyframe bounds. Target: the second run at most 30 %
+of the first (goal 15 %).
 
 150 real 7-Scenes frames from ../shared/data (labelprop.shared_data), ingested with
 `sevenscenes`; the annotations are what a person draws in LabelMe, here two polygons a frame
 (the top half one class, the bottom half another), so the figures time the loop, not the labels.
-Wall seconds of each command; peak RSS of the largest job. Writes benchmarks/out/own_video.json.
+Wall seconds of each command on 2 cores (`run -j 2`); peak RSS of the largest job. Writes
+benchmarks/out/own_video.json, and own_video.md, the walk's table that docs/own_video.md shows
+(`make docs`).
 
     .venv/bin/python benchmarks/bench_own_video.py [--frames 150]
 """
@@ -22,7 +26,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from benchlib import comparison, write_report
+from benchlib import OUT, comparison, write_report
+from labelprop.reporting.summary import git_state
 from labelprop.shared_data import REDKITCHEN, SharedDataMissing, find_shared_data
 
 NAME = "kitchen"
@@ -71,6 +76,29 @@ def jobs_run(output: str) -> dict[str, int]:
     return counts
 
 
+def walk_table(report: dict) -> str:
+    """The loop's commands with their wall seconds and the jobs each ran, as docs/own_video.md shows it."""
+    rows = [
+        f"| `{step['command']}` | {step['seconds']:.1f} | "
+        + (", ".join(f"{rule} {n}" for rule, n in step["jobs"].items()) or "none")
+        + " |"
+        for step in report["steps"]
+    ]
+    git = git_state(Path(__file__).resolve().parents[1])
+    code = (
+        f"commit {git['commit'][:10]}" + (" with uncommitted changes" if git["dirty"] else "")
+        if git["commit"]
+        else "unknown code"
+    )
+    return (
+        f"{report['frames']} real 7-Scenes frames (`benchmarks/bench_own_video.py` at {code}, 2 cores), annotations "
+        "of two polygons a frame:\n\n| command | wall seconds | workflow jobs run |\n| --- | --- | --- |\n"
+        + "\n".join(rows)
+        + f"\n\nThe second `run` took {report['second_over_first']:.0%} of the first's time "
+        f"(target at most 30 %, goal 15 %); the largest job peaked at {report['max_rss_mib']:.0f} MiB.\n"
+    )
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--frames", type=int, default=150)
@@ -80,24 +108,44 @@ def main() -> None:
     except SharedDataMissing as missing:  # `make bench` runs every benchmark; this one needs real frames
         print(f"skipped: {missing}")
         return
+    steps = []  # (command as the docs write it, wall seconds, jobs run)
+
+    def step(shown: str, *args: str) -> str:
+        seconds, output = labelprop(root, *args)
+        steps.append((shown, seconds, jobs_run(output)))
+        return output
+
     with tempfile.TemporaryDirectory(prefix="bench_own_video_") as tmp:
         root = Path(tmp)
-        ingest_s, _ = labelprop(root, "ingest", "sevenscenes", str(source), NAME, "--limit", str(args.frames))
+        step(
+            f"labelprop ingest sevenscenes ... {NAME} --limit {args.frames}",
+            "ingest",
+            "sevenscenes",
+            str(source),
+            NAME,
+            "--limit",
+            str(args.frames),
+        )
         folder = root / "results" / "annotations" / NAME
         done: set = set()
-        labelprop(root, "suggest", NAME, "--budget", "3")
+        step(f"labelprop suggest {NAME} --budget 3", "suggest", NAME, "--budget", "3")
         first_keyframes = annotate_new(folder, done)
-        first_s, first_out = labelprop(root, "run", NAME)
-        labelprop(root, "suggest", NAME, "--budget", "2")
+        first_out = step(f"labelprop run {NAME}  (3 annotations)", "run", NAME)
+        step(f"labelprop review {NAME} --no-open", "review", NAME, "--no-open")
+        step(f"labelprop suggest {NAME} --budget 2", "suggest", NAME, "--budget", "2")
         second_keyframes = annotate_new(folder, done)
-        second_s, second_out = labelprop(root, "run", NAME)
+        step(f"labelprop run {NAME} -n  (2 more)", "run", NAME, "-n")
+        second_out = step(f"labelprop run {NAME}  (2 more)", "run", NAME)
+        step(f"labelprop export {NAME} --format png", "export", NAME, "--format", "png")
+    first_s, second_s = steps[2][1], steps[6][1]
     ratio = second_s / first_s
     report = {
         "frames": args.frames,
-        "ingest_seconds": round(ingest_s, 1),
+        "ingest_seconds": round(steps[0][1], 1),
         "first_run": {"keyframes": first_keyframes, "seconds": round(first_s, 1), "jobs": jobs_run(first_out)},
         "second_run": {"new_keyframes": second_keyframes, "seconds": round(second_s, 1), "jobs": jobs_run(second_out)},
         "second_over_first": round(ratio, 3),
+        "steps": [{"command": c, "seconds": round(t, 1), "jobs": j} for c, t, j in steps],
         "max_rss_mib": round(  # the largest job's
             resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, 1
         ),
@@ -113,6 +161,8 @@ def main() -> None:
             )
         ],
     }
+    (OUT / "own_video.md").parent.mkdir(parents=True, exist_ok=True)
+    (OUT / "own_video.md").write_text(walk_table(report))
     write_report("own_video", report)
 
 

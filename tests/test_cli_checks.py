@@ -17,6 +17,7 @@ from labelprop.cli.project import Project
 from labelprop.cli.run import import_annotations
 from labelprop.config.compose import default_config_dir
 from labelprop.io import FrameStore
+from labelprop.io.propagated import PropagatedLabels
 from labelprop.labelme.annotation_folder import write_stubs
 from labelprop.labelme.polygons import did_you_mean
 from test_cli import annotate
@@ -97,9 +98,10 @@ def rules_run(output: str) -> set[str]:
 
 @pytest.mark.workflow
 def test_one_more_annotation_plans_and_reruns_only_the_jobs_that_read_labels(redkitchen, tmp_path, capfd):
-    """Annotations are their own input: after a new LabelMe file the dry run lists the split and
-    the propagation, changing nothing, and the run runs exactly those, never the ingest,
-    superpixels or poses, which read the frames only."""
+    """Annotations are their own input: after a new LabelMe file the dry run lists the split, the
+    two keyframe stretches the new keyframe cuts and their gathering, changing nothing, and the
+    run runs exactly those, never the ingest, superpixels or poses, which read the frames only,
+    nor the stretch before the first keyframe, whose keyframe is unchanged."""
     project = ingested(redkitchen, tmp_path, 60)
     cli = ["-C", str(tmp_path)]
     config = project.config(FAST)
@@ -107,7 +109,13 @@ def test_one_more_annotation_plans_and_reruns_only_the_jobs_that_read_labels(red
     first, second = write_stubs(store, project.annotations, ["000010", "000040"])
     annotate(first)
     assert main([*cli, "run", "kitchen", "-j", "2", *FAST]) == 0
-    assert {"split", "propagate_projection", "superpixels", "poses_gt"} <= rules_run(capfd.readouterr().err)
+    ran = capfd.readouterr().err
+    assert {"split", "propagate_stretch", "propagate_projection", "superpixels", "poses_gt"} <= rules_run(ran)
+    stretches = project.stretches(config)
+    assert sorted(p.name for p in stretches.iterdir()) == ["000010--end", "start--000010"]
+    untouched = {p.name: p.stat().st_mtime_ns for p in (stretches / "start--000010").rglob("*")}
+    whole = PropagatedLabels(project.propagated(config))
+    assert len(whole.frames) == 59 and whole.manifest["propagation_keyframes"] == ["000010"]
     annotate(second)
     before = snapshot(store.root), project.keyframe_record(config).read_text()
     assert main([*cli, "run", "kitchen", "-n", *FAST]) == 0
@@ -116,12 +124,28 @@ def test_one_more_annotation_plans_and_reruns_only_the_jobs_that_read_labels(red
     assert str(first) not in out
     lines = out.splitlines()
     start = next(n for n, line in enumerate(lines) if "the workflow would run" in line)
-    listed = {line.split()[0] for line in lines[start + 1 :] if line.startswith("  ")}
-    assert listed == {"split", "propagate_projection"}
+    listed = [line.split() for line in lines[start + 1 :] if line.startswith("  ")]
+    assert sorted(row[0] for row in listed) == [
+        "propagate_projection",
+        "propagate_stretch",
+        "propagate_stretch",
+        "split",
+    ]
+    assert {row[1].rsplit("/", 1)[-1] for row in listed if row[0] == "propagate_stretch"} == {
+        "000010--000040",
+        "000040--end",
+    }
     assert (snapshot(store.root), project.keyframe_record(config).read_text()) == before
     assert main([*cli, "run", "kitchen", "-j", "2", *FAST]) == 0
-    assert rules_run(capfd.readouterr().err) == listed  # Snakemake's own job list
+    ran = capfd.readouterr().err
+    assert rules_run(ran) == {row[0] for row in listed}  # Snakemake's own job list
+    assert len(re.findall(r"^(?:local)?rule propagate_stretch:$", ran, re.MULTILINE)) == 2
     assert FrameStore(store.root).keyframes == ["000010", "000040"]
+    assert sorted(p.name for p in stretches.iterdir()) == ["000010--000040", "000040--end", "start--000010"]
+    assert {p.name: p.stat().st_mtime_ns for p in (stretches / "start--000010").rglob("*")} == untouched
+    gathered = PropagatedLabels(project.propagated(config))
+    assert len(gathered.frames) == 58 and gathered.manifest["propagation_keyframes"] == ["000010", "000040"]
+    assert gathered.manifest["frames"]["000005"] == {**whole.manifest["frames"]["000005"]}  # kept as it was
 
 
 def test_a_deleted_labelme_file_removes_its_keyframe_and_renews_the_record(redkitchen, tmp_path):

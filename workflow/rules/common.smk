@@ -6,6 +6,7 @@
 
 import os
 
+from labelprop.config.command_line import planned_keyframes
 from labelprop.config.segnet import ScheduleConfig
 from labelprop.config.structured import structured
 from labelprop.labelme.annotation_folder import KEYFRAME_RECORD
@@ -33,6 +34,8 @@ SEQUENCES = [s for s in SPECS if s not in ROOM_SPECS]
 SPLIT_RATIO = spell_float(CFG["split"]["ratio"])  # as -kf<ratio> names it
 DATASET_ROOT = CFG["dataset"].get("root")  # where a real dataset's sequences are, or are downloaded to
 POSES_TABLE_METHODS = list(CFG["poses"]["table_methods"])  # tables/poses.*: these against ground truth
+# `labelprop run -n` plans the stretches of the keyframes its import would leave (propagation.smk)
+PLANNED_KEYFRAMES = planned_keyframes(config)
 
 # Table II (labelprop.propagation.table2_runs): method -> variant of the runs that sweeps vary and
 # the figures draw, and of its rows in reading order; robustness, calibration, SegNet's Prop sets

@@ -4,11 +4,16 @@
 # Table II's runs and rows (TABLE2_RUNS, TABLE2_ROWS) come from labelprop.propagation.table2_runs,
 # through common.smk; a new method joins them there.
 
+from functools import lru_cache
+
+from labelprop.io import FrameStore
 from labelprop.propagation.config_groups import method_groups
-from labelprop.propagation.variant import parse_optical_flow_variant, parse_variant
+from labelprop.propagation.stretches import Stretch, planned_stretches, stretch_frames
+from labelprop.propagation.variant import parse_optical_flow_variant, parse_variant, read_float, split_ratio_suffix
 
 wildcard_constraints:
     projection_method="|".join(PROJECTION_METHODS),
+    stretch="[^/]+",
     floor_method="|".join(FLOOR_METHODS),
 
 
@@ -29,6 +34,48 @@ def projection_superpixels(w):
     return [] if method == "none" else superpixels_dir(w.sequence, method)
 
 
+# Where the keyframes are known while the jobs are planned (a `labelprop` project's keyframe
+# record), each stretch between consecutive propagation keyframes is a job of its own
+# (propagation.stretch_jobs): an annotation reruns the stretches it bounds, and propagate_projection
+# gathers them into the same folder one job over the sequence writes.
+@lru_cache(maxsize=None)
+def stretch_plan(sequence, variant):
+    """(stretches, evaluation keyframes) of the sequence's split, or None: one job for the sequence."""
+    if not CFG["propagation"]["stretch_jobs"] or not keyframe_record(sequence):
+        return None
+    ratio = split_ratio_suffix(variant)[1]
+    ratio = read_float(SPLIT_RATIO) if ratio is None else ratio
+    return planned_stretches(store_dir(sequence), ratio, CFG["split"]["seed"], PLANNED_KEYFRAMES)
+
+
+def stretch_dir(sequence, method, variant, stretch):
+    return f"{seq_dir(sequence)}/propagated_stretches/{method}/{variant}/{stretch}"
+
+
+def planned_stretch_dirs(w):
+    plan = stretch_plan(w.sequence, w.variant)
+    if plan is None:
+        return []
+    return [stretch_dir(w.sequence, w.projection_method, w.variant, s.name) for s in plan[0]]
+
+
+def stretch_keyframe_labels(w):
+    """The label maps of the stretch's two keyframes, the only labels its frames read: a new or
+    changed annotation elsewhere leaves the stretch as it is. A dry run's planned keyframes may
+    have none yet (their stretches are new, so pending anyway)."""
+    paths = [f"{store_dir(w.sequence)}/labels/{k}.png" for k in Stretch.parse(w.stretch).bounds]
+    return paths if PLANNED_KEYFRAMES is None else [p for p in paths if os.path.isfile(p)]
+
+
+def stretch_evaluation_frames(w):
+    """The evaluation keyframes inside the stretch (labelled like every scored frame)."""
+    plan = stretch_plan(w.sequence, w.variant)
+    if plan is None:
+        return []
+    inside = set(stretch_frames(FrameStore(store_dir(w.sequence)).frame_ids, Stretch.parse(w.stretch)))
+    return [f for f in plan[1] if f in inside]
+
+
 rule propagate_projection:
     input:
         store=lambda w: store_dir(w.sequence),
@@ -36,12 +83,14 @@ rule propagate_projection:
         split=lambda w: variant_split_file(w.sequence, w.variant),  # -kf<ratio> variants: that split
         poses=lambda w: poses_file(w.sequence, parse_variant(w.variant)["poses"]),
         superpixels=projection_superpixels,
+        stretches=planned_stretch_dirs,  # planned in stretches: they are gathered
     output:
         directory(propagated_dir("{sequence}", "{projection_method}", "{variant}")),
     params:
         groups=projection_groups,
         label_every=labelled_every,
         classes=lambda w: class_set_for(w.sequence),
+        stretch_folder=lambda w: stretch_dir(w.sequence, w.projection_method, w.variant, ""),
     log:
         log_file("propagation", "{sequence}-{projection_method}-{variant}"),
     benchmark:
@@ -51,6 +100,30 @@ rule propagate_projection:
         runtime=60,
     script:
         "../scripts/propagate_projection.py"
+
+
+rule propagate_stretch:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        labels=stretch_keyframe_labels,
+        poses=lambda w: poses_file(w.sequence, parse_variant(w.variant)["poses"]),
+        superpixels=projection_superpixels,
+    output:
+        directory(stretch_dir("{sequence}", "{projection_method}", "{variant}", "{stretch}")),
+    params:
+        groups=projection_groups,
+        label_every=labelled_every,
+        classes=lambda w: class_set_for(w.sequence),
+        evaluate=stretch_evaluation_frames,
+    log:
+        log_file("propagation", "{sequence}-{projection_method}-{variant}-{stretch}"),
+    benchmark:
+        bench_file("propagation", "{sequence}-{projection_method}-{variant}-{stretch}")
+    resources:
+        mem_mb=3000,
+        runtime=60,
+    script:
+        "../scripts/propagate_stretch.py"
 
 
 # Table II's floors: a frame copies one propagation keyframe's annotation (labelprop.propagation.floors).

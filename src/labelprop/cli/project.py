@@ -110,3 +110,7 @@ class Project:
         """Ours' default run (labelprop.propagation.table2_runs.OURS): what run, review, export and
         suggest read, the same folder as the workflow's."""
         return self.sequence_outputs(config) / "propagated" / OURS / projection_run(config, OURS)
+
+    def stretches(self, config: dict) -> Path:
+        """Where ours' keyframe stretches are propagated (propagation.smk's stretch_dir)."""
+        return self.sequence_outputs(config) / "propagated_stretches" / OURS / projection_run(config, OURS)

@@ -28,6 +28,7 @@ from labelprop.labelme.read import (
     unknown_names_message,
     unknown_shapes,
 )
+from labelprop.propagation.stretches import SEPARATOR, Stretch
 
 log = logging.getLogger("labelprop")
 
@@ -139,11 +140,11 @@ def import_annotations(project: Project, config: dict) -> FrameStore:
 
 def dry_run(project: Project, config: dict, overrides) -> None:
     """What `run` would do, with nothing imported, run or written: the files it would import
-    and the jobs that would run, planned against the store as the import would leave it."""
+    and the jobs that would run, planned against the keyframes as the import would leave them."""
     store, changed, removed, classes = pending_annotations(project, config)
     require_keyframes(project, [f for f in store.keyframes if f not in removed], changed)
-    if changed:
-        planned = planned_imports(store, changed, classes, config["dataset"]["polygon_margin_px"])
+    planned = planned_imports(store, changed, classes, config["dataset"]["polygon_margin_px"]) if changed else []
+    if planned:
         print(f"{store.name}: would import {len(planned)} annotated frames (a dry run imports nothing):")
         for frame_id, path, labels in planned:
             print(f"  {frame_id}  {path}  ({len(labels)} shapes: {', '.join(sorted(set(labels)))})")
@@ -151,10 +152,30 @@ def dry_run(project: Project, config: dict, overrides) -> None:
         print(f"{store.name}: no new or changed annotation to import ({len(store.keyframes)} keyframes)")
     if removed:
         print(f"{store.name}: would drop {len(removed)} keyframes whose LabelMe file is gone: {', '.join(removed)}")
-    # every job that reads labels reads the split too, so planning the splits as rerun plans them all
-    forced = ["split"] if changed or removed else []
-    jobs = planned_jobs(project, [project.propagated(config)], overrides, forced)
+    imported = {frame_id for frame_id, _, _ in planned}
+    keyframes = [f for f in store.frame_ids if (f in store.keyframes and f not in removed) or f in imported]
+    jobs = planned_jobs(
+        project,
+        [project.propagated(config)],
+        overrides,
+        forced_by_import(project, config, store, imported, removed),
+        keyframes,
+    )
     print_plan(project, store, jobs, bool(changed or removed))
+
+
+def forced_by_import(project: Project, config: dict, store: FrameStore, imported, removed) -> list[str]:
+    """What the import would change that Snakemake cannot see yet: the split (every keyframe
+    change renews it) and the stretches bounded by a keyframe whose label map it rewrites."""
+    if not imported and not removed:
+        return []
+    rewritten = set(imported) & set(store.keyframes)
+    folder = project.stretches(config)
+    stretches = sorted(p for p in folder.iterdir() if p.is_dir()) if folder.is_dir() else []
+    return [
+        "split",
+        *(str(p) for p in stretches if SEPARATOR in p.name and rewritten & set(Stretch.parse(p.name).bounds)),
+    ]
 
 
 def print_plan(project: Project, store: FrameStore, jobs, imported: bool) -> None:

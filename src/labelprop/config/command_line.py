@@ -1,4 +1,5 @@
-"""The workflow's command line: `--config 'overrides=[...]'` (Hydra overrides) is its only way in.
+"""The workflow's command line: `--config 'overrides=[...]'` (Hydra overrides) is its only way in,
+beside `planned_keyframes`, which `labelprop run -n` passes to plan a dry run (PLANNED_KEY).
 
 Snakemake hands every `--config key=value` to the workflow as a plain dict; this module checks
 that dict and turns it into the composed configuration every rule reads.
@@ -10,13 +11,17 @@ from pathlib import Path
 
 from labelprop.config.compose import ConfigError, compose_config
 
+# The annotated frames a dry run plans for, as the import it has not done would leave them
+# (labelprop.cli.run.dry_run): the workflow plans their keyframe stretches instead of the store's.
+PLANNED_KEY = "planned_keyframes"
+
 
 def check_command_line_config(config: dict) -> None:
     """Hydra overrides are the only way in: `--config experiment=smoke` would otherwise be
     ignored without a word (the run would use the default experiment)."""
     overrides = config.get("overrides", [])
     listed = [overrides] if isinstance(overrides, str) else overrides if isinstance(overrides, list) else None
-    unknown = [key for key in config if key != "overrides"]
+    unknown = [key for key in config if key not in ("overrides", PLANNED_KEY)]
     if unknown:
         suggestion = ",".join(f'"{o}"' for o in [*(listed or []), *(f"{key}={config[key]}" for key in unknown)])
         names = ", ".join(repr(key) for key in unknown)
@@ -29,6 +34,16 @@ def check_command_line_config(config: dict) -> None:
             "--config overrides must be a list of Hydra overrides such as "
             f"'overrides=[\"experiment=smoke\"]', found {overrides!r}"
         )
+
+
+def planned_keyframes(config: dict) -> list[str] | None:
+    """The frame ids of `--config planned_keyframes=[...]`, or None when the command line has none."""
+    listed = config.get(PLANNED_KEY)
+    if listed is None:
+        return None
+    if not isinstance(listed, list) or not all(isinstance(f, (str, int)) for f in listed):
+        raise ConfigError(f"--config {PLANNED_KEY} must be a list of frame ids, found {listed!r}")
+    return [str(f) for f in listed]
 
 
 def command_line_overrides(config: dict) -> list[str]:

@@ -116,3 +116,7 @@ class PropagationConfig:
     # Table II's intervals within a sequence on the dense protocol: a block bootstrap over runs of
     # this many consecutive scored frames, as neighbouring frames are alike (keyframes protocol: 1)
     interval_block: int = bounded(5, ge=1)
+    # one job per stretch between consecutive propagation keyframes where the keyframes are known
+    # while the jobs are planned (a `labelprop` project): an annotation reruns only the stretches it
+    # bounds. Elsewhere (the paper workflow, whose split comes from a job) one job per sequence.
+    stretch_jobs: bool = True

@@ -17,12 +17,15 @@ neither poses nor depth: on those axes it is its single default run, a flat refe
 
 from __future__ import annotations
 
-import numpy as np
-import pandas as pd
+from typing import TYPE_CHECKING
 
-from labelprop.evaluation.table2 import SUMMARY_METRICS, propagation_table
+import numpy as np
+
 from labelprop.propagation.table2_runs import OURS
 from labelprop.propagation.variant import with_depth_shift, with_pose_noise, with_split_ratio
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 # ours first, then its ablation without the refined terms, then the baseline it must beat
 METHODS = (OURS, "projection", "optical_flow")
@@ -96,7 +99,7 @@ def keyframe_spacing_s(timestamps: list[float]) -> float:
 
 def robustness_table(
     records: list[dict], points: list[dict], class_names, spacing_s: dict[float, float] | None = None
-) -> pd.DataFrame:
+) -> "pd.DataFrame":
     """Sequence-mean scores (%) with 95 % t intervals over sequences, one row per point
     and protocol, in axis order (AXES), then protocol (PROTOCOLS), method (METHODS) and value.
 
@@ -104,6 +107,12 @@ def robustness_table(
     labelprop.evaluation.table2.propagation_table reads them; a run listed twice would count its
     sequences twice in the interval); spacing_s: split ratio -> mean seconds between
     propagation keyframes, the x value of the keyframe spacing axis."""
+    # here, not at the top: the workflow plans its jobs from this module's points, and scipy and
+    # pandas (Table II's statistics) would cost every `snakemake` start over a second
+    import pandas as pd
+
+    from labelprop.evaluation.table2 import SUMMARY_METRICS, propagation_table
+
     keys = [(r["sequence"], r["method"], r["variant"], r["protocol"]) for r in records]
     repeated = sorted({k for k in keys if keys.count(k) > 1})
     if repeated:

@@ -7,6 +7,8 @@ from __future__ import annotations
 import base64
 import html
 import json
+import os
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Optional
 
@@ -20,6 +22,8 @@ from labelprop.io.propagated import PropagatedLabels
 from labelprop.suggest.footprints import sampled_frames
 from labelprop.viewer.overlays import frame_layers
 from labelprop.viewer.template import PAGE, TRUTH_BUTTON
+
+PAGE_WORKERS = min(4, os.cpu_count() or 1)
 
 
 def data_uri(image: np.ndarray, kind: str) -> str:
@@ -54,13 +58,8 @@ def build_page(
     palette = np.array(classes.palette, dtype=np.uint8)
     scale = min(1.0, width / store.size[0])
     size = (max(1, round(store.size[0] * scale)), max(1, round(store.size[1] * scale)))
-    frames = []
-    for frame_id in tqdm(
-        sampled_frames(store.frame_ids, max_frames, always=store.keyframes)[0],
-        desc=f"review page {store.name}",
-        unit="frame",
-        disable=not progress,
-    ):
+
+    def entry_of(frame_id: str) -> dict:
         layers = frame_layers(store, propagated, frame_id, unseen)
         entry = {
             "id": frame_id,
@@ -76,7 +75,21 @@ def build_page(
             )
         if layers.truth is not None:
             entry["truth"] = data_uri(palette[shrink(layers.truth, size, True)], "png")
-        frames.append(entry)
+        return entry
+
+    shown = sampled_frames(store.frame_ids, max_frames, always=store.keyframes)[0]
+    # image decoding and encoding release the GIL: frames are read and encoded side by side, and
+    # map keeps their order, so the page is the same whatever the number of workers
+    with ThreadPoolExecutor(max_workers=PAGE_WORKERS) as pool:
+        frames = list(
+            tqdm(
+                pool.map(entry_of, shown),
+                total=len(shown),
+                desc=f"review page {store.name}",
+                unit="frame",
+                disable=not progress,
+            )
+        )
     data = {
         "name": store.name,
         "width": size[0],
