@@ -24,9 +24,12 @@ import subprocess
 import sys
 import tempfile
 import time
+from dataclasses import asdict
 from pathlib import Path
 
 from benchlib import OUT, comparison, write_report
+from labelprop.calibration.sequence_fit import read_sequence_calibration
+from labelprop.cli.project import Project
 from labelprop.reporting.summary import git_state
 from labelprop.shared_data import REDKITCHEN, SharedDataMissing, find_shared_data
 
@@ -90,12 +93,22 @@ def walk_table(report: dict) -> str:
         if git["commit"]
         else "unknown code"
     )
+    calibration = report["calibration"]
+    if calibration["ece_calibrated"] is not None:
+        held = (
+            f"The review page shows ours' confidence calibrated on the video's own {len(calibration['keyframes'])} "
+            f"held-out keyframes ({calibration['pixels']:,} pixels): its error on keyframes the fit did not see "
+            f"(ECE, leave one keyframe out) is {100 * calibration['ece_calibrated']:.1f} %, against "
+            f"{100 * calibration['ece_raw']:.1f} % for the raw confidence.\n"
+        )
+    else:
+        held = "Too few keyframes to calibrate the confidence on this video.\n"
     return (
         f"{report['frames']} real 7-Scenes frames (`benchmarks/bench_own_video.py` at {code}, 2 cores), annotations "
         "of two polygons a frame:\n\n| command | wall seconds | workflow jobs run |\n| --- | --- | --- |\n"
         + "\n".join(rows)
         + f"\n\nThe second `run` took {report['second_over_first']:.0%} of the first's time "
-        f"(target at most 30 %, goal 15 %); the largest job peaked at {report['max_rss_mib']:.0f} MiB.\n"
+        f"(target at most 30 %, goal 15 %); the largest job peaked at {report['max_rss_mib']:.0f} MiB. " + held
     )
 
 
@@ -137,6 +150,8 @@ def main() -> None:
         step(f"labelprop run {NAME} -n  (2 more)", "run", NAME, "-n")
         second_out = step(f"labelprop run {NAME}  (2 more)", "run", NAME)
         step(f"labelprop export {NAME} --format png", "export", NAME, "--format", "png")
+        project = Project(NAME, root)
+        calibration = asdict(read_sequence_calibration(project.calibration(project.config())))
     first_s, second_s = steps[2][1], steps[6][1]
     ratio = second_s / first_s
     report = {
@@ -145,6 +160,7 @@ def main() -> None:
         "first_run": {"keyframes": first_keyframes, "seconds": round(first_s, 1), "jobs": jobs_run(first_out)},
         "second_run": {"new_keyframes": second_keyframes, "seconds": round(second_s, 1), "jobs": jobs_run(second_out)},
         "second_over_first": round(ratio, 3),
+        "calibration": {k: v for k, v in calibration.items() if k != "map"},
         "steps": [{"command": c, "seconds": round(t, 1), "jobs": j} for c, t, j in steps],
         "max_rss_mib": round(  # the largest job's
             resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, 1

@@ -5,12 +5,14 @@ trigger and writes nothing, and an ingest that fails leaving the working folder 
 from __future__ import annotations
 
 import hashlib
+import html
 import json
 import re
 
 import pytest
 import yaml
 
+from labelprop.calibration.sequence_fit import read_sequence_calibration
 from labelprop.classes import ClassSet, load_class_set
 from labelprop.cli.__main__ import main
 from labelprop.cli.project import Project
@@ -111,6 +113,8 @@ def test_one_more_annotation_plans_and_reruns_only_the_jobs_that_read_labels(red
     assert main([*cli, "run", "kitchen", "-j", "2", *FAST]) == 0
     ran = capfd.readouterr().err
     assert {"split", "propagate_stretch", "propagate_projection", "superpixels", "poses_gt"} <= rules_run(ran)
+    page = project.viewer / "index.html"
+    assert "not a probability: 0 held-out keyframe(s)" in page.read_text()  # one keyframe: nothing to fit
     stretches = project.stretches(config)
     assert sorted(p.name for p in stretches.iterdir()) == ["000010--end", "start--000010"]
     untouched = {p.name: p.stat().st_mtime_ns for p in (stretches / "start--000010").rglob("*")}
@@ -129,6 +133,7 @@ def test_one_more_annotation_plans_and_reruns_only_the_jobs_that_read_labels(red
         "propagate_projection",
         "propagate_stretch",
         "propagate_stretch",
+        "sequence_calibration",
         "split",
     ]
     assert {row[1].rsplit("/", 1)[-1] for row in listed if row[0] == "propagate_stretch"} == {
@@ -146,6 +151,12 @@ def test_one_more_annotation_plans_and_reruns_only_the_jobs_that_read_labels(red
     gathered = PropagatedLabels(project.propagated(config))
     assert len(gathered.frames) == 58 and gathered.manifest["propagation_keyframes"] == ["000010", "000040"]
     assert gathered.manifest["frames"]["000005"] == {**whole.manifest["frames"]["000005"]}  # kept as it was
+    calibration = read_sequence_calibration(project.calibration(config))
+    assert calibration.keyframes == ["000010", "000040"] and calibration.fitted  # each from the other
+    ece = (
+        f"leave one keyframe out): {100 * calibration.ece_calibrated:.1f} %, against {100 * calibration.ece_raw:.1f} %"
+    )
+    assert ece in html.unescape(page.read_text())  # the review page prints the held-out error
 
 
 def test_a_deleted_labelme_file_removes_its_keyframe_and_renews_the_record(redkitchen, tmp_path):

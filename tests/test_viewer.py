@@ -73,3 +73,46 @@ def test_page_in_headless_chromium(page, tmp_path):
     assert result.returncode == 0, result.stderr[-2000:]
     pixels = np.asarray(Image.open(shot).convert("RGB"), dtype=float)
     assert pixels.std() > 20 and len(np.unique(pixels.reshape(-1, 3)[::50], axis=0)) > 50
+
+
+def decoded(uri: str) -> np.ndarray:
+    import base64
+    import io
+
+    return np.asarray(Image.open(io.BytesIO(base64.b64decode(uri.split(",", 1)[1]))))
+
+
+def test_a_calibrated_page_shows_the_confidence_through_the_map_and_says_so(page, tmp_path):
+    """The run says 0.9 on the right half and 0.2 on the wrong one; a calibration that maps
+    every level to its accuracy shows 1.0 and 0.0 instead, keyframes' annotations stay certain."""
+    from labelprop.calibration.sequence_fit import fit_sequence
+    from test_calibration import counts_of
+
+    path, store = page
+    level_high, level_low = round(0.9 * 255), round(0.2 * 255)
+    fitted = fit_sequence(
+        {
+            "a": counts_of({level_high: (0, 50), level_low: (50, 0)}),
+            "b": counts_of({level_high: (0, 40), level_low: (40, 0)}),
+        },
+        "projection",
+        "v",
+    )
+    assert fitted.map[level_high] == 1.0 and fitted.map[level_low] == 0.0
+    classes = ClassSet.from_dict(smoke_config()["classes"]["propagation"])
+    run = PropagatedLabels(path.parent.parent / "run", store.size)
+    calibrated = build_page(store, run, classes, tmp_path / "viewer", progress=False, calibration=fitted)
+    frames = {f["id"]: f for f in embedded(calibrated)["frames"]}
+    before = {f["id"]: f for f in embedded(path)["frames"]}
+    propagated = next(f for f in store.frame_ids if f not in store.keyframes)
+    top, bottom = 0, store.size[1] - 1
+    labels = decoded(frames[propagated]["labels"])
+    shown, raw = decoded(frames[propagated]["confidence"]), decoded(before[propagated]["confidence"])
+    assert raw[top, 0] == level_high and shown[top, 0] == 255
+    assert shown[bottom, 0] == 0 and labels.shape[:2] == shown.shape  # wrong, or unlabelled: 0 either way
+    keyframe = store.keyframes[0]
+    assert frames[keyframe]["confidence"] == before[keyframe]["confidence"]
+    text = calibrated.read_text()
+    assert embedded(calibrated)["calibration"]["ece_calibrated"] == fitted.ece_calibrated
+    assert "Calibration error on keyframes the fit did not see" in text and 'id="scale"' in text
+    assert "Raw confidence (the vote share of the chosen class)" in path.read_text()  # the uncalibrated page

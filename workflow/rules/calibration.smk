@@ -70,3 +70,34 @@ rule calibration_table:
 
 
 # (the maps come with the table; a tables/*.csv target would also want a report page and a .md)
+
+
+# A video's own confidence calibration (labelprop.calibration.sequence_fit): ours' labels of each
+# propagation keyframe, propagated from the others, fitted and scored leave one keyframe out. What
+# `labelprop run` builds beside the labels, for the review page; the tables above do not read it.
+def sequence_calibration_file(sequence):
+    return f"{seq_dir(sequence)}/calibration/{OURS}/{TABLE2_RUNS[OURS]}.json"
+
+
+rule sequence_calibration:
+    input:
+        store=lambda w: store_dir(w.sequence),
+        keyframes=lambda w: keyframe_record(w.sequence),
+        split=lambda w: split_file(w.sequence),
+        poses=lambda w: poses_file(w.sequence, parse_variant(TABLE2_RUNS[OURS])["poses"]),
+        superpixels=lambda w: superpixels_dir(w.sequence, parse_variant(TABLE2_RUNS[OURS])["superpixels"]),
+    output:
+        sequence_calibration_file("{sequence}"),
+    params:
+        groups=method_groups(CFG, OURS, parse_variant(TABLE2_RUNS[OURS])),
+        classes=lambda w: class_set_for(w.sequence),
+        variant=TABLE2_RUNS[OURS],
+    log:
+        log_file("calibration", "sequence-{sequence}"),
+    benchmark:
+        bench_file("calibration", "sequence-{sequence}")
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    script:
+        "../scripts/sequence_calibration.py"

@@ -38,11 +38,19 @@ def holdout_keyframes(propagate: list[str]) -> list[str]:
 
 def holdout_counts(store: FrameStore, propagate: list[str], run: Runner) -> tuple[np.ndarray, list[str]]:
     """(256, 2) right/wrong counts of the held-out keyframes' labels, and the keyframes held out."""
+    per_keyframe = holdout_counts_by_keyframe(store, propagate, run)
     total = np.zeros((LEVELS, 2), np.int64)
-    held = holdout_keyframes(propagate)
+    for counts in per_keyframe.values():
+        total += counts
+    return total, list(per_keyframe)
+
+
+def holdout_counts_by_keyframe(store: FrameStore, propagate: list[str], run: Runner) -> dict[str, np.ndarray]:
+    """Held-out keyframe -> (256, 2) counts of its labels, propagated from the other keyframes."""
+    found = {}
     with tempfile.TemporaryDirectory(prefix="holdout-") as tmp:
-        for frame_id in held:
+        for frame_id in holdout_keyframes(propagate):
             out = Path(tmp) / frame_id
             run([k for k in propagate if k != frame_id], [frame_id], out)
-            total += run_counts(store, PropagatedLabels(out, store.size), [frame_id])
-    return total, held
+            found[frame_id] = run_counts(store, PropagatedLabels(out, store.size), [frame_id])
+    return found

@@ -111,6 +111,11 @@ class Project:
         suggest read, the same folder as the workflow's."""
         return self.sequence_outputs(config) / "propagated" / OURS / projection_run(config, OURS)
 
+    def calibration(self, config: dict) -> Path:
+        """Ours' confidence calibrated on the sequence's own keyframes (calibration.smk's
+        sequence_calibration_file): what the review page shows the confidence through."""
+        return self.sequence_outputs(config) / "calibration" / OURS / f"{projection_run(config, OURS)}.json"
+
     def stretches(self, config: dict) -> Path:
         """Where ours' keyframe stretches are propagated (propagation.smk's stretch_dir)."""
         return self.sequence_outputs(config) / "propagated_stretches" / OURS / projection_run(config, OURS)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import webbrowser
 from pathlib import Path
 
+from labelprop.calibration.sequence_fit import read_sequence_calibration
 from labelprop.classes import ClassSet
 from labelprop.cli.project import Project
 from labelprop.io import FrameStore
@@ -34,7 +35,11 @@ def build_review(project: Project, config: dict, store: FrameStore, max_frames: 
     propagated = PropagatedLabels(run_dir, store.size) if (run_dir / "manifest.json").is_file() else None
     classes = ClassSet.from_dict(config["classes"]["propagation"])
     unseen = config["user_labels"]["unseen"]
-    return build_page(store, propagated, classes, project.viewer, max_frames, width, unseen=unseen)
+    path = project.calibration(config)
+    calibration = read_sequence_calibration(path) if path.is_file() else None
+    return build_page(
+        store, propagated, classes, project.viewer, max_frames, width, unseen=unseen, calibration=calibration
+    )
 
 
 def run(args) -> None:

@@ -156,7 +156,7 @@ def dry_run(project: Project, config: dict, overrides) -> None:
     keyframes = [f for f in store.frame_ids if (f in store.keyframes and f not in removed) or f in imported]
     jobs = planned_jobs(
         project,
-        [project.propagated(config)],
+        [project.propagated(config), project.calibration(config)],
         overrides,
         forced_by_import(project, config, store, imported, removed),
         keyframes,
@@ -200,7 +200,7 @@ def run(args) -> None:
         return
     store = import_annotations(project, config)
     target = project.propagated(config)
-    run_workflow(project, [target], args.overrides, args.cores)
+    run_workflow(project, [target, project.calibration(config)], args.overrides, args.cores)
     page = build_review(project, config, store)
     print(
         f"{store.name}: {len(store.keyframes)} keyframes propagated to {len(store.frame_ids)} frames\n"

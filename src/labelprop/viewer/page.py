@@ -10,7 +10,7 @@ import json
 import os
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
-from typing import Optional
+from typing import TYPE_CHECKING, Optional
 
 import cv2
 import numpy as np
@@ -21,7 +21,10 @@ from labelprop.io import FrameStore, atomic_write_text
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.suggest.footprints import sampled_frames
 from labelprop.viewer.overlays import frame_layers
-from labelprop.viewer.template import PAGE, TRUTH_BUTTON
+from labelprop.viewer.template import PAGE, SCALE_CSS, TRUTH_BUTTON, ramp
+
+if TYPE_CHECKING:
+    from labelprop.calibration.sequence_fit import SequenceCalibration
 
 PAGE_WORKERS = min(4, os.cpu_count() or 1)
 
@@ -42,6 +45,40 @@ def shrink(image: np.ndarray, size: tuple[int, int], nearest: bool) -> np.ndarra
     return cv2.resize(image, size, interpolation=cv2.INTER_NEAREST if nearest else cv2.INTER_AREA)
 
 
+def calibration_summary(calibration: Optional["SequenceCalibration"]) -> dict:
+    """What the page says of the confidence it shows: calibrated or raw, on how much, at what error."""
+    if calibration is None:
+        return {"calibrated": False, "keyframes": 0}
+    return {
+        "calibrated": calibration.fitted,
+        "keyframes": len(calibration.keyframes),
+        "pixels": calibration.pixels,
+        "accuracy": calibration.accuracy,
+        "ece_raw": calibration.ece_raw,
+        "ece_calibrated": calibration.ece_calibrated,
+    }
+
+
+def calibration_text(summary: dict) -> str:
+    """The page's sentence on the confidence it shows (calibration_summary's dict)."""
+    if not summary["calibrated"]:
+        held = summary["keyframes"]
+        why = (
+            "no calibration was run"
+            if "pixels" not in summary
+            else f"{held} held-out keyframe(s); a calibration needs at least 2 to be fitted and checked"
+        )
+        return f"Raw confidence (the vote share of the chosen class), not a probability: {why}."
+    return (
+        f"Calibrated on this video's own {summary['keyframes']} annotated keyframes, each propagated from "
+        f"the others ({summary['pixels']:,} pixels, {100 * summary['accuracy']:.1f} % of them right): a shown "
+        f"70 % is right about 70 % of the time. Calibration error on keyframes the fit did not see (ECE, leave "
+        f"one keyframe out): {100 * summary['ece_calibrated']:.1f} %, against {100 * summary['ece_raw']:.1f} % "
+        "for the raw confidence. With the threshold at 50 %, the low-confidence view marks the labels more "
+        "likely wrong than right."
+    )
+
+
 def build_page(
     store: FrameStore,
     propagated: Optional[PropagatedLabels],
@@ -51,10 +88,14 @@ def build_page(
     width: int = 480,
     progress: bool = True,
     unseen: str = "unlabelled",
+    calibration: Optional["SequenceCalibration"] = None,
 ) -> Path:
     """Write <out_dir>/index.html for the store and (if given) a propagation run, its labels under
     `user_labels.unseen`; returns its path. A long video shows every n-th frame (at most about
-    max_frames), annotated frames always. The ground-truth view is offered only where a frame has one."""
+    max_frames), annotated frames always. The ground-truth view is offered only where a frame has one.
+    `calibration` (labelprop.calibration.sequence_fit): the propagated frames' confidence is shown
+    through its map, as the probability of the label being right, and the page states its error."""
+    calibrated = calibration is not None and calibration.fitted
     palette = np.array(classes.palette, dtype=np.uint8)
     scale = min(1.0, width / store.size[0])
     size = (max(1, round(store.size[0] * scale)), max(1, round(store.size[1] * scale)))
@@ -70,9 +111,10 @@ def build_page(
         }
         if layers.labels is not None:
             entry["labels"] = data_uri(palette[shrink(layers.labels, size, True)], "png")
-            entry["confidence"] = data_uri(
-                shrink(np.round(layers.confidence * 255).astype(np.uint8), size, True), "png"
-            )
+            confidence = layers.confidence
+            if calibrated and not layers.keyframe:  # an annotation is certain; 0 (unlabelled) stays 0
+                confidence = np.where(layers.labels > 0, calibration.apply(confidence), 0.0)
+            entry["confidence"] = data_uri(shrink(np.round(confidence * 255).astype(np.uint8), size, True), "png")
         if layers.truth is not None:
             entry["truth"] = data_uri(palette[shrink(layers.truth, size, True)], "png")
         return entry
@@ -97,12 +139,18 @@ def build_page(
         "frames": frames,
         "has_truth": any("truth" in entry for entry in frames),
         "method": propagated.manifest.get("method", "propagation") if propagated is not None else None,
+        "calibration": calibration_summary(calibration),
         "classes": [{"name": n, "color": "#%02x%02x%02x" % tuple(c)} for n, c in zip(classes.names, classes.colors)],
     }
     blob = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
     out = Path(out_dir) / "index.html"
     out.parent.mkdir(parents=True, exist_ok=True)
-    page = PAGE.replace("__TRUTH_BUTTON__", TRUTH_BUTTON if data["has_truth"] else "")
+    page = (
+        PAGE.replace("__TRUTH_BUTTON__", TRUTH_BUTTON if data["has_truth"] else "")
+        .replace("__SCALE__", SCALE_CSS)
+        .replace("__RAMP__", json.dumps(ramp(), separators=(",", ":")))
+        .replace("__CALIBRATION__", html.escape(calibration_text(data["calibration"])))
+    )
     atomic_write_text(
         out, page.replace("__TITLE__", html.escape(f"labelprop review: {store.name}")).replace("__DATA__", blob)
     )

@@ -24,6 +24,8 @@ button.on{background:#5865f2}
 .legend div{display:flex;align-items:center;gap:6px;margin:2px 0}
 .legend span.sw{width:14px;height:14px;border:1px solid #000;display:inline-block}
 small,.muted{color:#9aa}
+#scale{height:12px;border:1px solid #555;background:linear-gradient(to right,__SCALE__)}
+.ticks{display:flex;justify-content:space-between;font-size:12px}
 kbd{background:#333;border:1px solid #555;border-radius:3px;padding:0 4px;font-size:12px}
 </style></head>
 <body data-frame="">
@@ -48,6 +50,9 @@ kbd{background:#333;border:1px solid #555;border-radius:3px;padding:0 4px;font-s
   <kbd>u</kbd> low confidence, <kbd>o</kbd> no overlay, <kbd>[</kbd>/<kbd>]</kbd> opacity, <kbd>Home</kbd>/<kbd>End</kbd>.</small></p>
 </section>
 <aside><h3>Classes</h3><div class="legend" id="legend"></div>
+<h3>Confidence</h3><div id="scale" title="confidence colour scale"></div>
+<div class="ticks muted"><span>0 %</span><span>50 %</span><span>100 %</span></div>
+<p id="calibration" class="muted">__CALIBRATION__</p>
 <h3>Timeline</h3><p class="muted">White ticks: annotated keyframes. Strip: accuracy against ground truth (red 0 % to green 100 %), grey where there is none.</p>
 <p id="summary" class="muted"></p></aside>
 </main>
@@ -68,6 +73,15 @@ const cache = new Map();
 function image(uri) {
   if (!cache.has(uri)) cache.set(uri, new Promise((ok, fail) => { const im = new Image(); im.onload = () => ok(im); im.onerror = fail; im.src = uri; }));
   return cache.get(uri);
+}
+const RAMP = __RAMP__;  // confidence level (0..255) -> [r, g, b] of the colour scale
+function confidenceLayer(conf) {
+  sctx.clearRect(0, 0, D.width, D.height); sctx.drawImage(conf, 0, 0);
+  const px = sctx.getImageData(0, 0, D.width, D.height), p = px.data;
+  for (let i = 0; i < p.length; i += 4) {
+    const c = RAMP[p[i]]; p[i + 3] = p[i] ? 255 : 0; p[i] = c[0]; p[i + 1] = c[1]; p[i + 2] = c[2];
+  }
+  sctx.putImageData(px, 0, 0);
 }
 function unsureLayer(conf, limit) {
   sctx.clearRect(0, 0, D.width, D.height); sctx.drawImage(conf, 0, 0);
@@ -91,6 +105,7 @@ async function render(i) {
   if (over) {
     ctx.globalAlpha = opacity.value / 100;
     if (mode === "unsure") { const share = unsureLayer(over, threshold.value * 2.55); ctx.drawImage(scratch, 0, 0); info += `, ${(100 * share).toFixed(1)} % under the threshold`; }
+    else if (mode === "confidence") { confidenceLayer(over); ctx.drawImage(scratch, 0, 0); }
     else ctx.drawImage(over, 0, 0, D.width, D.height);
     ctx.globalAlpha = 1;
   } else if (mode !== "none") info += `, no ${mode === "truth" ? "ground truth" : mode} layer`;
@@ -160,6 +175,26 @@ show(start).then(() => { if (location.hash.includes("selftest")) selftest(); });
 window.addEventListener("resize", drawTimeline);
 </script></body></html>
 """  # noqa: E501
+
+# The confidence colour scale: red (0) through yellow to green (1); stops of the ramp.
+SCALE_STOPS = ((0.0, (215, 48, 39)), (0.5, (254, 224, 60)), (1.0, (26, 152, 80)))
+
+
+def ramp(levels: int = 256) -> list[list[int]]:
+    """[r, g, b] of each confidence level, linear between SCALE_STOPS (the page colours the
+    confidence layer with it, and its legend is the same gradient)."""
+    out = []
+    for level in range(levels):
+        x = level / (levels - 1)
+        for (x0, c0), (x1, c1) in zip(SCALE_STOPS, SCALE_STOPS[1:]):
+            if x <= x1:
+                t = (x - x0) / (x1 - x0)
+                out.append([round(a + t * (b - a)) for a, b in zip(c0, c1)])
+                break
+    return out
+
+
+SCALE_CSS = ",".join(f"rgb{tuple(color)} {round(100 * x)}%" for x, color in SCALE_STOPS)
 
 TRUTH_BUTTON = '<button data-mode="truth" title="g">ground truth</button>'
 """The ground-truth view's button, on the page only where a frame has ground truth."""
