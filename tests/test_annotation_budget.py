@@ -10,13 +10,13 @@ import pytest
 
 from conftest import smoke_config
 from labelprop.classes import ClassSet
+from labelprop.io.superpixel_files import read_superpixels
 from labelprop.propagation.config_groups import method_settings
 from labelprop.propagation.table2_runs import OURS
 from labelprop.studies.annotation_budget import AnnotatedFrames, budget_points, keyframe_choices, uniform_keyframes
 from labelprop.studies.annotation_budget_files import read_points, write_points
 from labelprop.studies.annotation_budget_table import budget_records, budget_table, reading, uniform_need
 from labelprop.superpixels.segment_sequence import segment_sequence
-from labelprop.superpixels.superpixel_files import read_superpixels
 
 
 def test_uniform_keyframes_sit_in_the_middle_of_equal_shares():

@@ -14,6 +14,7 @@ from labelprop.config.propagation import CrfConfig, OpticalFlowConfig
 from labelprop.errors import InputError
 from labelprop.evaluation.table2 import evaluate_run
 from labelprop.io.propagated import PropagatedLabels
+from labelprop.io.superpixel_files import read_superpixels, write_superpixels
 from labelprop.propagation.config_groups import method_settings
 from labelprop.propagation.decode import decode_labels
 from labelprop.propagation.flow import dense_flow, flow_targets, to_gray
@@ -23,7 +24,6 @@ from labelprop.propagation.optical_flow_run import propagate_optical_flow
 from labelprop.propagation.variant import optical_flow_variant, parse_optical_flow_variant
 from labelprop.split import split_keyframes
 from labelprop.superpixels.segment_sequence import segment_sequence
-from labelprop.superpixels.superpixel_files import read_superpixels, write_superpixels
 
 FLOW = OpticalFlowConfig(flow="dis", dis_preset="medium", hsv_bins=[8, 4, 4], combine="sum")
 CRF = CrfConfig(potts=2.5, no_evidence="crf", max_cycles=2, band_px=3)

@@ -16,6 +16,7 @@ from labelprop.evaluation.table2 import evaluate_run, propagation_table
 from labelprop.geometry import Intrinsics
 from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels
+from labelprop.io.superpixel_files import read_superpixels
 from labelprop.propagation.config_groups import method_settings
 from labelprop.propagation.decode import decode_labels
 from labelprop.propagation.keyframes import propagation_sources
@@ -24,7 +25,6 @@ from labelprop.propagation.propagate import propagate_projection
 from labelprop.propagation.variant import parse_variant, projection_variant
 from labelprop.split import split_keyframes
 from labelprop.superpixels.segment_sequence import segment_sequence
-from labelprop.superpixels.superpixel_files import read_superpixels
 
 INTR = Intrinsics(8, 6, 4.0, 4.0, 3.5, 2.5)
 PROJECTION = ProjectionConfig(occlusion="depth", depth_tolerance_m=0.05, depth_tolerance_rel=0.03)

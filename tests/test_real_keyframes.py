@@ -17,9 +17,9 @@ from labelprop.classes import load_class_set
 from labelprop.evaluation.table2 import METHOD_ROLES
 from labelprop.io import FrameStore
 from labelprop.io.propagated import PropagatedLabels
+from labelprop.io.superpixel_files import read_superpixels
 from labelprop.propagation.oracle import superpixel_oracle
 from labelprop.split import read_split
-from labelprop.superpixels.superpixel_files import read_superpixels
 from sun3d_kitchen import write_sun3d_kitchen
 
 pytestmark = pytest.mark.workflow

@@ -8,6 +8,7 @@ import pytest
 from labelprop.classes import ClassSet
 from labelprop.config.compose import compose_config
 from labelprop.errors import InputError
+from labelprop.io.superpixel_files import read_superpixels
 from labelprop.propagation.config_groups import method_settings
 from labelprop.propagation.keyframes import propagation_sources, scored_frames
 from labelprop.propagation.propagate import propagate_projection
@@ -21,7 +22,6 @@ from labelprop.propagation.stretches import (
 )
 from labelprop.split import split_keyframes
 from labelprop.superpixels.segment_sequence import segment_sequence
-from labelprop.superpixels.superpixel_files import read_superpixels
 
 IDS = [f"{i:03d}" for i in range(10)]
 

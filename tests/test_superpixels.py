@@ -9,10 +9,10 @@ from labelprop.config.structured import structured
 from labelprop.config.superpixels import SuperpixelsConfig
 from labelprop.errors import InputError
 from labelprop.geometry import Intrinsics
+from labelprop.io.superpixel_files import read_superpixels, write_superpixels
 from labelprop.superpixels.compute import METHODS, compute_superpixels
 from labelprop.superpixels.image import relabel
 from labelprop.superpixels.planes import find_plane_regions, manhattan_axes, plane_superpixels
-from labelprop.superpixels.superpixel_files import read_superpixels, write_superpixels
 
 INTR = Intrinsics(120, 90, 100.0, 100.0, 59.5, 44.5)
 CONFIG = structured(

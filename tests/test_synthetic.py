@@ -287,3 +287,33 @@ def test_pillows_leave_the_view_and_come_back(scene, tiny_sequence):
         first = int(np.argmax(visible))
         gone = first + int(np.argmax(~visible[first:]))
         assert visible[first] and not visible[gone] and visible[gone:].any()
+
+
+def test_a_render_annotated_later_is_the_store_rendered_annotated(tmp_path):
+    """The workflow renders without annotations and annotates in a second job: the store is the
+    same file for file, byte for byte, its images linked rather than copied, and an edited
+    annotation setting changes the labels only."""
+    from conftest import smoke_config
+    from labelprop.classes import ClassSet
+    from labelprop.datasets.generate import annotate_synthetic_store, write_synthetic_sequence
+    from labelprop.io import FrameStore
+
+    config = smoke_config()
+    spec = dict(config["experiment"]["propagation_sequences"][0], frames=12, keyframes=3, evaluation_frames=2)
+    classes = ClassSet.from_dict(config["classes"]["propagation"])
+    write_synthetic_sequence(tmp_path / "whole", spec, config["dataset"], classes, progress=False)
+    write_synthetic_sequence(tmp_path / "frames", spec, config["dataset"], classes, progress=False, annotated=False)
+    assert FrameStore(tmp_path / "frames").keyframes == [] and not list((tmp_path / "frames" / "labels").iterdir())
+    keyframes = annotate_synthetic_store(tmp_path / "frames", tmp_path / "store", spec, config["dataset"], classes)
+    assert keyframes == FrameStore(tmp_path / "whole").keyframes and len(keyframes) == 5
+
+    def files(root):
+        return {str(p.relative_to(root)): p for p in sorted(root.rglob("*")) if p.is_file()}
+
+    whole, store = files(tmp_path / "whole"), files(tmp_path / "store")
+    assert list(whole) == list(store) and all(whole[k].read_bytes() == store[k].read_bytes() for k in whole)
+    assert store["color/000001.png"].stat().st_ino == (tmp_path / "frames" / "color" / "000001.png").stat().st_ino
+    exact = {**config["dataset"], "annotation": {**config["dataset"]["annotation"], "style": "exact"}}
+    annotate_synthetic_store(tmp_path / "frames", tmp_path / "exact", spec, exact, classes)
+    changed = {k for k, p in files(tmp_path / "exact").items() if p.read_bytes() != store[k].read_bytes()}
+    assert changed and all(k.startswith("labels/") for k in changed)

@@ -140,6 +140,20 @@ def test_changed_split_seed_reruns_only_what_depends_on_it(smoke_run):
 
 
 @pytest.mark.workflow
+def test_an_edited_annotation_setting_renders_nothing_and_reruns_no_superpixels_or_poses(smoke_run):
+    """Synthetic scenes are rendered without annotations and annotated by ingest: editing
+    dataset.annotation re-annotates the keyframes (ingest) and reruns what reads labels, never the
+    render, the superpixels or the poses, which read the frames only."""
+    override = "dataset.annotation.skip_small=0.9"
+    result = snakemake(smoke_run, "all", "--config", f'overrides=["experiment=smoke","{override}"]', "--dry-run")
+    assert result.returncode == 0, result.stderr[-4000:]
+    jobs = planned_jobs(result.stdout)
+    sequences = len(list(smoke_run.glob("results/data/synthetic-frames/*")))
+    assert sequences and jobs["ingest"] == sequences and jobs["split"] >= sequences and "propagation_table2" in jobs
+    assert not {"render", "superpixels", "poses_gt", "poses_estimate"} & set(jobs)
+
+
+@pytest.mark.workflow
 def test_changed_split_ratio_reruns_only_that_ratios_jobs(smoke_run):
     cached = sorted(smoke_run.glob("results/*/*/split/0.75.json"))
     assert cached, "the smoke run splits at the default ratio 0.75"

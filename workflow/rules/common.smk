@@ -87,6 +87,20 @@ def store_dir(sequence):
     return f"{RESULTS}/data/{DATASET}/{sequence}"
 
 
+# Synthetic scenes are rendered by one rule and annotated by another (data.smk).
+RENDERED = DATASET == "synthetic"
+
+
+def rendered_frames_dir(sequence):
+    return f"{RESULTS}/data/{DATASET}-frames/{sequence}"
+
+
+def frames_dir(sequence):
+    """What the stages that read no label take (superpixels, poses): a rendered scene's frames
+    before annotation, so an edit of dataset.annotation reruns none of them; else the store."""
+    return rendered_frames_dir(sequence) if RENDERED else store_dir(sequence)
+
+
 def seq_dir(sequence):
     return f"{RESULTS}/{DATASET}/{sequence}"
 

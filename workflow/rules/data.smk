@@ -1,15 +1,38 @@
 # data: render (synthetic) or ingest (real) each sequence into the frame store; split keyframes.
+# A rendered scene is rendered without annotations (frames_dir) and annotated by ingest, so an
+# edit of dataset.annotation reruns neither the render nor the stages that read frames only.
+
+
+rule render:
+    output:
+        directory(rendered_frames_dir("{sequence}")),
+    params:
+        dataset={k: v for k, v in stage_params("dataset").items() if k != "annotation"},
+        spec=lambda w: SPECS[w.sequence],
+        classes=lambda w: class_set_for(w.sequence),
+        annotated=False,
+    log:
+        log_file("render", "{sequence}"),
+    benchmark:
+        bench_file("render", "{sequence}")
+    resources:
+        mem_mb=2000,
+        runtime=60,
+    script:
+        "../scripts/render.py"
 
 
 rule ingest:
     input:
-        lambda w: source_input(w.sequence),  # a missing public sequence is fetched first (download.smk)
+        # a rendered scene's frames; a missing public sequence is fetched first (download.smk)
+        lambda w: frames_dir(w.sequence) if RENDERED else source_input(w.sequence),
     output:
         directory(store_dir("{sequence}")),
     params:
         dataset=stage_params("dataset"),
         spec=lambda w: SPECS[w.sequence],
         classes=lambda w: class_set_for(w.sequence),
+        rendered=RENDERED,
     log:
         log_file("ingest", "{sequence}"),
     benchmark:

@@ -7,7 +7,7 @@
 
 rule poses_gt:
     input:
-        store=lambda w: store_dir(w.sequence),
+        store=lambda w: frames_dir(w.sequence),  # frames only: no label is read
     output:
         poses_file("{sequence}", "gt"),
     log:
@@ -23,7 +23,7 @@ rule poses_gt:
 
 rule poses_estimate:
     input:
-        store=lambda w: store_dir(w.sequence),
+        store=lambda w: frames_dir(w.sequence),  # frames only: no label is read
     output:
         poses=poses_file("{sequence}", "{method}"),
         status=poses_file("{sequence}", "{method}", "json"),

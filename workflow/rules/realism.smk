@@ -27,6 +27,7 @@ rule render_clean:
         dataset=lambda w: clean_dataset(),
         spec=lambda w: clean_spec(w.sequence),
         classes=lambda w: class_set_for(w.sequence),
+        annotated=True,
     log:
         log_file("realism", "clean-{sequence}"),
     benchmark:
@@ -35,7 +36,7 @@ rule render_clean:
         mem_mb=2000,
         runtime=30,
     script:
-        "../scripts/realism_render_clean.py"
+        "../scripts/render.py"
 
 
 rule realism_table:

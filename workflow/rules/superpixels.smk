@@ -1,9 +1,9 @@
-# superpixels: one .npz of uint16 id maps per sequence and method (labelprop.superpixels.superpixel_files).
+# superpixels: one .npz of uint16 id maps per sequence and method (labelprop.io.superpixel_files).
 
 
 rule superpixels:
     input:
-        store=lambda w: store_dir(w.sequence),
+        store=lambda w: frames_dir(w.sequence),  # frames only: no label is read
     output:
         directory(superpixels_dir("{sequence}", "{method}")),
     wildcard_constraints:

@@ -4,12 +4,12 @@ import cv2
 
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
+from labelprop.io.superpixel_files import read_superpixels
 from labelprop.logs import log_to
 from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.frame_poses import poses_by_frame
 from labelprop.studies.annotation_budget import budget_points
 from labelprop.studies.annotation_budget_files import write_points
-from labelprop.superpixels.superpixel_files import read_superpixels
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]) as log:

@@ -9,11 +9,11 @@ from labelprop.calibration.records import write_holdout
 from labelprop.calibration.runners import method_runner
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
+from labelprop.io.superpixel_files import read_superpixels
 from labelprop.logs import log_to
 from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.frame_poses import poses_by_frame
 from labelprop.split import read_split
-from labelprop.superpixels.superpixel_files import read_superpixels
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]) as log:

@@ -4,11 +4,11 @@ import cv2
 
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
+from labelprop.io.superpixel_files import read_superpixels
 from labelprop.logs import log_to
 from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.optical_flow_run import propagate_optical_flow
 from labelprop.split import read_split
-from labelprop.superpixels.superpixel_files import read_superpixels
 
 cv2.setNumThreads(1)
 with log_to(snakemake.log[0]):

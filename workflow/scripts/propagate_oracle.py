@@ -2,11 +2,11 @@
 
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
+from labelprop.io.superpixel_files import read_superpixels
 from labelprop.logs import log_to
 from labelprop.propagation.keyframes import scored_frames
 from labelprop.propagation.oracle import propagate_oracle
 from labelprop.split import read_split
-from labelprop.superpixels.superpixel_files import read_superpixels
 
 with log_to(snakemake.log[0]):
     store = FrameStore(snakemake.input.store)

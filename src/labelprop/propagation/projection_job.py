@@ -11,12 +11,12 @@ from dataclasses import dataclass
 
 from labelprop.classes import ClassSet
 from labelprop.io import FrameStore
+from labelprop.io.superpixel_files import read_superpixels
 from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.frame_poses import poses_by_frame
 from labelprop.propagation.perturb import misregistered, perturb_poses
 from labelprop.propagation.propagate import propagate_projection
 from labelprop.propagation.variant import parse_variant
-from labelprop.superpixels.superpixel_files import read_superpixels
 
 log = logging.getLogger("labelprop")
 

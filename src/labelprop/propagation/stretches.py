@@ -13,7 +13,6 @@ single job over the whole sequence writes (labelprop.io.propagated), so no consu
 from __future__ import annotations
 
 import json
-import os
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
@@ -21,6 +20,7 @@ from pathlib import Path
 from labelprop.errors import InputError
 from labelprop.io.artifacts import read_json
 from labelprop.io.atomic import atomic_directory
+from labelprop.io.links import link_or_copy
 
 START, END = "start", "end"
 SEPARATOR = "--"
@@ -120,14 +120,6 @@ def gather_stretches(stretch_dirs, out_dir, frame_ids: list[str], propagate: lis
                 link_or_copy(origin[frame_id] / sub / f"{frame_id}.png", tmp / sub / f"{frame_id}.png")
         (tmp / "manifest.json").write_text(json.dumps({**manifest, "frames": ordered}, indent=1) + "\n")
     return ordered
-
-
-def link_or_copy(source: Path, target: Path) -> None:
-    """A hard link (no bytes copied), or a copy where the file system refuses one."""
-    try:
-        os.link(source, target)
-    except OSError:
-        shutil.copyfile(source, target)
 
 
 def remove_stale_stretches(folder, kept) -> list[str]:

@@ -25,7 +25,7 @@ from labelprop.io.propagated import PropagatedLabels
 from labelprop.io.tables import write_table
 
 # stages whose jobs each handle one sequence (and are named after it)
-PER_SEQUENCE = ("ingest", "poses", "superpixels", "propagation", "realism", "split")
+PER_SEQUENCE = ("render", "ingest", "poses", "superpixels", "propagation", "realism", "split")
 COLUMNS = ["stage", "method", "jobs", "frames", "seconds", "seconds_per_frame", "max_seconds", "peak_rss_mb"]
 
 

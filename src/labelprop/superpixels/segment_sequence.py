@@ -13,8 +13,8 @@ from tqdm import tqdm
 from labelprop.config.structured import structured
 from labelprop.config.superpixels import SuperpixelsConfig
 from labelprop.io import FrameStore
+from labelprop.io.superpixel_files import write_superpixels
 from labelprop.superpixels.compute import compute_superpixels
-from labelprop.superpixels.superpixel_files import write_superpixels
 
 log = logging.getLogger("labelprop")
 
