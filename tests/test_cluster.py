@@ -83,7 +83,7 @@ def test_table1_runs_through_a_cluster_submit_script(tmp_path):
             "10",
             "--max-status-checks-per-second",
             "5",
-            "--seconds-between-status-checks",  # each of the three rounds waits 10 s by default
+            "--seconds-between-status-checks",  # each of the four rounds waits 10 s by default
             "1",
             "results/tables/propagation_table1.csv",
             "--config",
@@ -96,8 +96,8 @@ def test_table1_runs_through_a_cluster_submit_script(tmp_path):
     )
     assert result.returncode == 0, result.stderr[-4000:] + "\n".join(p.read_text()[-2000:] for p in logs.glob("*.out"))
     submitted = list(logs.glob("fake*.out"))
-    assert len(submitted) == 5, (
-        f"ingest x2, split x2, propagation_table1 each in its own job: {[p.name for p in submitted]}"
+    assert len(submitted) == 7, (
+        f"render x2, ingest x2, split x2, propagation_table1 each in its own job: {[p.name for p in submitted]}"
     )
     table = pd.read_csv(tmp_path / "results" / "tables" / "propagation_table1.csv").set_index("sequence")
     assert (table.loc["dorm", "kf_all"], table.loc["dorm", "kf_prop"], table.loc["dorm", "kf_eval"]) == (4, 3, 1)

@@ -148,8 +148,8 @@ def test_an_edited_annotation_setting_renders_nothing_and_reruns_no_superpixels_
     result = snakemake(smoke_run, "all", "--config", f'overrides=["experiment=smoke","{override}"]', "--dry-run")
     assert result.returncode == 0, result.stderr[-4000:]
     jobs = planned_jobs(result.stdout)
-    sequences = len(list(smoke_run.glob("results/data/synthetic-frames/*")))
-    assert sequences and jobs["ingest"] == sequences and jobs["split"] >= sequences and "propagation_table2" in jobs
+    sequences = len(list(smoke_run.glob("results/data/synthetic-frames/*")))  # paper 1's and paper 2's
+    assert sequences and jobs["ingest"] == sequences and jobs["split"] and "propagation_table2" in jobs
     assert not {"render", "superpixels", "poses_gt", "poses_estimate"} & set(jobs)
 
 

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from labelprop.cli import export, ingest, review, run, suggest
-from labelprop.config.compose import ConfigError
+from labelprop.config.locations import ConfigError
 from labelprop.errors import InputError
 
 

@@ -10,7 +10,7 @@ import yaml
 
 from labelprop.classes import ClassSet
 from labelprop.cli.project import NAME, Project
-from labelprop.config.compose import default_config_dir
+from labelprop.config.locations import default_config_dir
 from labelprop.errors import InputError
 from labelprop.io import atomic_write_text
 

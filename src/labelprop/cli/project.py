@@ -22,7 +22,7 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from labelprop.config.compose import compose_config
+from labelprop.config.compose_cache import cached_compose
 from labelprop.datasets.synthetic.settings import check_synthetic_config
 from labelprop.errors import InputError
 from labelprop.labelme.annotation_folder import KEYFRAME_RECORD
@@ -88,7 +88,7 @@ class Project:
 
     def config(self, extra=()) -> dict:
         self.require()
-        config = compose_config(self.overrides(extra))
+        config = cached_compose(self.overrides(extra))
         check_synthetic_config(config)
         return config
 

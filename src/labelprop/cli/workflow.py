@@ -11,7 +11,7 @@ import sys
 
 from labelprop.cli.project import Project
 from labelprop.config.command_line import PLANNED_KEY
-from labelprop.config.compose import default_config_dir
+from labelprop.config.locations import default_config_dir
 from labelprop.errors import InputError
 
 CHECKOUT = default_config_dir().parent

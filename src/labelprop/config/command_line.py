@@ -9,7 +9,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from labelprop.config.compose import ConfigError, compose_config
+from labelprop.config.compose_cache import cached_compose
+from labelprop.config.locations import ConfigError
 
 # The annotated frames a dry run plans for, as the import it has not done would leave them
 # (labelprop.cli.run.dry_run): the workflow plans their keyframe stretches instead of the store's.
@@ -55,4 +56,4 @@ def command_line_overrides(config: dict) -> list[str]:
 def compose_command_line_config(config: dict, config_dir: str | Path) -> dict:
     """The composed, validated configuration (a plain dict) of Snakemake's `--config` dict."""
     check_command_line_config(config)
-    return compose_config(command_line_overrides(config), config_dir=config_dir)
+    return cached_compose(command_line_overrides(config), config_dir=config_dir)

@@ -17,19 +17,10 @@ from omegaconf.errors import ConfigAttributeError, ConfigKeyError, OmegaConfBase
 
 from labelprop.classes import ClassSet
 from labelprop.config.bounds import violations
+from labelprop.config.locations import ConfigError, default_config_dir
 from labelprop.config.schema import Config
 from labelprop.config.structured import writable_schema
 from labelprop.errors import InputError
-
-
-class ConfigError(ValueError):
-    """The composed configuration is invalid; the message names the key."""
-
-
-def default_config_dir() -> Path:
-    """config/ of the project checkout this package was installed from."""
-    return Path(__file__).resolve().parents[3] / "config"
-
 
 SCHEMA_NAME = "labelprop_schema"  # config.yaml's defaults list starts from it
 
