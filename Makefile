@@ -170,6 +170,9 @@ docs: setup
 	@if [ -f build/test_suite.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block test_time --summary build/test_suite.md --readme README.md; \
 	else echo "no build/test_suite.md yet: make test fills the README's test-time line"; fi
+	@if [ -f build/lens_blur.md ]; then \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block lens_blur --summary build/lens_blur.md --readme docs/realistic_scenes.md; \
+	else echo "no build/lens_blur.md yet: python -m labelprop.realism.lens_blur ... --out build/lens_blur.md fills docs/realistic_scenes.md's lens blur table"; fi
 	@if [ -f benchmarks/out/own_video.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block own_video --summary benchmarks/out/own_video.md --readme docs/own_video.md; \
 	else echo "no benchmarks/out/own_video.md yet: benchmarks/bench_own_video.py fills docs/own_video.md's walk"; fi

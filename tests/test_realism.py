@@ -300,3 +300,20 @@ def test_docs_show_the_reference_as_the_config_holds_it():
         assert f"| `{name}` | {comparison.format_value(reference[name])} |" in docs, (
             f"docs/realism.md: {name} differs from {REFERENCE}"
         )
+
+
+def test_lens_blur_is_chosen_on_other_seeds_and_more_blur_is_less_sharp():
+    """The development scenes are the experiment's recipes under other scene seeds, and their
+    measured sharpness falls as the blur grows (labelprop.realism.lens_blur)."""
+    from conftest import smoke_config
+    from labelprop.realism.lens_blur import blur_markdown, blur_table, development_specs
+
+    config = smoke_config()
+    config["experiment"]["propagation_sequences"] = config["experiment"]["propagation_sequences"][:1]
+    config["experiment"]["propagation_sequences"][0]["frames"] = 6
+    reported = {s["seed"] for s in config["experiment"]["propagation_sequences"]}
+    assert not reported & {s["seed"] for s in development_specs(config, 1000)}
+    rows = blur_table(config, [0.0, 2.0], 1000, workers=1)
+    (sharp_blur, sharp, _, _), (soft_blur, soft, _, _) = rows
+    assert (sharp_blur, soft_blur) == (0.0, 2.0) and soft < 0.5 * sharp
+    assert "| 2 | " in blur_markdown(config, rows, 1000)

@@ -36,7 +36,7 @@ render:
   depth_invalid_columns: 8         # Kinect v1: the right-most columns never have depth
   depth_registration_px: [8.0, 2.0]  # unregistered depth: parallax of the 2.5 cm IR-colour baseline at 1.8 m
   depth_time_offset_s: 0.016       # depth captured this long after colour
-  lens_blur_px: 0.55               # soft optics of a consumer colour camera
+  lens_blur_px: 0.8                # soft optics of a consumer colour camera (chosen on development scenes: docs/realistic_scenes.md)
   motion_blur_s: 0.015             # exposure time: blur along the camera's motion
   white_balance_drift: 0.05        # amplitude of each channel's slow gain drift
   jpeg_quality: 85                 # colour JPEG-compressed as recordings are (0 = lossless)

@@ -45,7 +45,7 @@ DESCRIPTIONS = {
     "translation_per_frame_mm": "median camera translation between consecutive frames (mm)",
     "rotation_per_frame_deg": "median camera rotation between consecutive frames (degrees)",
     "color_sharpness": "variance of the Laplacian of grey (mean over frames)",
-    "seconds_between_keyframes": "mean time between annotated keyframes (s)",
+    "seconds_between_keyframes": "mean time between annotated keyframes of the keyframe grid (s)",
 }
 
 DEFAULT_FRAMES = 30  # frames sampled per store for the image statistics: seconds, not minutes
@@ -227,7 +227,9 @@ def _store_source(path: Path) -> FrameSource:
         intrinsics=store.intrinsics,
         frame_ids=list(store.frame_ids),
         timestamps=list(store.meta.timestamps),
-        keyframes=list(store.keyframes),
+        # the keyframe grid: evaluation-only frames are drawn off it, between its keyframes, and
+        # the real reference (paper 1's frames / KF-all) counts the grid alone
+        keyframes=[k for k in store.keyframes if k not in set(store.meta.evaluation_only)],
         poses=poses,
         load=load,
         has_depth_files=has_depth,
