@@ -86,3 +86,12 @@ def test_the_colour_scale_runs_red_through_yellow_to_green():
     assert len(colours) == 256 and colours[0] == list(SCALE_STOPS[0][1]) and colours[-1] == list(SCALE_STOPS[-1][1])
     red, green = np.array(colours)[:, 0], np.array(colours)[:, 1]
     assert red[0] > green[0] and green[-1] > red[-1] and colours[128][0] > 200 and colours[128][1] > 200  # yellow
+
+
+def test_a_video_holds_out_every_keyframe_until_it_has_two_interior_ones():
+    from labelprop.calibration.holdout import holdout_keyframes
+
+    assert holdout_keyframes(["a", "b", "c"], interior_at_least=2) == ["a", "b", "c"]  # one interior: all
+    assert holdout_keyframes(["a", "b", "c", "d"], interior_at_least=2) == ["b", "c"]
+    assert holdout_keyframes(["a", "b", "c"]) == ["b"]  # the tables' rule is unchanged
+    assert holdout_keyframes(["a"], interior_at_least=2) == []

@@ -27,11 +27,13 @@ from labelprop.io.propagated import PropagatedLabels
 Runner = Callable[[list[str], list[str], Path], object]
 
 
-def holdout_keyframes(propagate: list[str]) -> list[str]:
+def holdout_keyframes(propagate: list[str], interior_at_least: int = 1) -> list[str]:
     """The propagation keyframes to hold out one at a time (in the order given, which is the
-    sequence's): the interior ones, else every one when there are at least two."""
+    sequence's): the interior ones when there are `interior_at_least` of them, else every one
+    when there are at least two (a video's own calibration asks for two: one fold alone cannot
+    be scored by a map fitted on the others)."""
     interior = list(propagate[1:-1])
-    if interior:
+    if interior and len(interior) >= interior_at_least:
         return interior
     return list(propagate) if len(propagate) > 1 else []
 
@@ -45,11 +47,13 @@ def holdout_counts(store: FrameStore, propagate: list[str], run: Runner) -> tupl
     return total, list(per_keyframe)
 
 
-def holdout_counts_by_keyframe(store: FrameStore, propagate: list[str], run: Runner) -> dict[str, np.ndarray]:
+def holdout_counts_by_keyframe(
+    store: FrameStore, propagate: list[str], run: Runner, interior_at_least: int = 1
+) -> dict[str, np.ndarray]:
     """Held-out keyframe -> (256, 2) counts of its labels, propagated from the other keyframes."""
     found = {}
     with tempfile.TemporaryDirectory(prefix="holdout-") as tmp:
-        for frame_id in holdout_keyframes(propagate):
+        for frame_id in holdout_keyframes(propagate, interior_at_least):
             out = Path(tmp) / frame_id
             run([k for k in propagate if k != frame_id], [frame_id], out)
             found[frame_id] = run_counts(store, PropagatedLabels(out, store.size), [frame_id])

@@ -2,11 +2,12 @@
 
 The built-in scenes' calibration table fits on their propagation keyframes and measures on the
 evaluation frames. A user's own video has no evaluation frames: every annotation propagates. So
-its keyframes serve both, leave one out: each held-out keyframe is propagated from the others
-(labelprop.calibration.holdout); the map shown is fitted on all of them, and its error is
-measured on each keyframe with the map fitted on the others, so the stated error is that of a
-map that never saw the pixels it is scored on. With fewer than two held-out keyframes nothing
-is fitted: the page shows the raw confidence and says so.
+its keyframes serve both, leave one out: each held-out keyframe (the interior ones where there
+are two, else every one) is propagated from the others (labelprop.calibration.holdout); the map
+shown is fitted on all of them, and its error is measured on each keyframe with the map fitted
+on the others, so the stated error is that of a map that never saw the pixels it is scored on.
+With fewer than two held-out keyframes nothing is fitted: the page shows the raw confidence and
+says so.
 
 File (one per sequence and method):
     {"method", "variant", "keyframes": [held out], "pixels", "accuracy", "ece_raw",
