@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from labelprop.config.command_line import check_command_line_config, command_line_overrides
+from labelprop.config.command_line import check_command_line_config, command_line_overrides, planned_keyframes
 from labelprop.config.compose import ConfigError
 from labelprop.job_environment import THREAD_VARIABLES, set_job_environment
 from labelprop.memory import MALLOC_TUNABLES
@@ -50,8 +50,14 @@ def test_only_hydra_overrides_pass_the_command_line():
         check_command_line_config({"overrides": ["experiment=smoke"], "seed": 3})
     assert str(raised.value) == (
         "unknown --config key 'seed'; pass Hydra overrides as "
-        """--config 'overrides=["experiment=smoke","seed=3"]' (the only --config key this workflow reads)"""
+        """--config 'overrides=["experiment=smoke","seed=3"]' (the --config key this workflow reads, beside """
+        "the planned_keyframes of `labelprop run -n`)"
     )
+    check_command_line_config({"overrides": [], "planned_keyframes": ["000010"]})
+    assert planned_keyframes({"planned_keyframes": ["000010", 40]}) == ["000010", "40"]
+    assert planned_keyframes({"overrides": []}) is None
+    with pytest.raises(ConfigError, match="planned_keyframes must be a list of frame ids"):
+        planned_keyframes({"planned_keyframes": "000010"})
     with pytest.raises(ConfigError, match=r"--config overrides must be a list of Hydra overrides .* found 3"):
         check_command_line_config({"overrides": 3})
 

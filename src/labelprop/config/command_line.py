@@ -28,7 +28,8 @@ def check_command_line_config(config: dict) -> None:
         names = ", ".join(repr(key) for key in unknown)
         raise ConfigError(
             f"unknown --config key{'s' if len(unknown) > 1 else ''} {names}; pass Hydra overrides as "
-            f"--config 'overrides=[{suggestion}]' (the only --config key this workflow reads)"
+            f"--config 'overrides=[{suggestion}]' (the --config key this workflow reads, "
+            f"beside the {PLANNED_KEY} of `labelprop run -n`)"
         )
     if listed is None or not all(isinstance(o, str) for o in listed):
         raise ConfigError(
