@@ -91,3 +91,22 @@ def test_short_run_on_real_7scenes_frames(redkitchen):
     # 30 frames, about 0.2 m of hand-held motion: a few millimetres against KinectFusion
     assert err["ate_rmse_m"] < 0.01, err["ate_rmse_m"]
     assert err["rpe_rot_rmse_deg"] < 0.5
+
+
+def test_table_ii_states_the_error_of_the_poses_it_propagated_from(tmp_path):
+    """The odometry's ATE over the sequences, as Table II's notes print it; nothing for exact
+    poses or where a sequence has no ground truth to measure against."""
+    from labelprop.poses.error_table import trajectory_error_note
+
+    files = []
+    for name, rmse, share in (("a", 0.004, 0.5), ("b", 0.010, 0.8), ("c", 0.020, 2.0)):
+        write_errors({"odometry": {"ate_rmse_m": rmse, "ate_percent_of_path": share}}, tmp_path / f"{name}.json")
+        files.append(tmp_path / f"{name}.json")
+    note = trajectory_error_note("odometry", files)
+    assert note == (
+        "Their error against the ground-truth trajectory (tables/poses.md): ATE RMSE median 1.00 cm "
+        "(0.40 to 2.00 cm over 3 sequences), median 0.80 % of the path length."
+    )
+    assert trajectory_error_note("gt", files) is None and trajectory_error_note("odometry", []) is None
+    write_errors({"odometry": {"guessed_frames": 0}}, tmp_path / "no_gt.json")
+    assert trajectory_error_note("odometry", [*files, tmp_path / "no_gt.json"]) is None

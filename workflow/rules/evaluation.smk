@@ -23,11 +23,17 @@ rule propagation_table1:
         "../scripts/propagation_table1.py"
 
 
+# Table II's notes state the error of the poses it propagated from where the poses table measures it.
+MEASURED_POSES = bool(CFG["poses"]["table"]) and CFG["poses"]["method"] in POSES_TABLE_METHODS
+
+
 rule propagation_table2:
     input:
         stores=[store_dir(s) for s in PROP_SEQUENCES],
         splits=[split_file(s) for s in PROP_SEQUENCES],
         runs=lambda w: table2_inputs(TABLE2_ROWS.items()),
+        # the error of the trajectory propagated from, where the poses table measures it
+        pose_errors=[poses_error_file(s) for s in PROP_SEQUENCES] if MEASURED_POSES else [],
     output:
         table2_files()["table"],
         differences=table2_files()["differences"],

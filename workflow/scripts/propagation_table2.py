@@ -17,6 +17,7 @@ from labelprop.io.atomic import atomic_write_text
 from labelprop.io.propagated import PropagatedLabels
 from labelprop.io.tables import write_table
 from labelprop.logs import log_to
+from labelprop.poses.error_table import trajectory_error_note
 from labelprop.split import read_split
 
 NOTES = """protocol keyframes = the paper's (evaluation frames against their annotations: the held-out keyframes and the
@@ -79,6 +80,9 @@ with log_to(snakemake.log[0]):
     notes = NOTES.format(block=block)
     if poses is not None:
         notes += f"\nPoses used to propagate: {poses} = {POSES.get(poses, poses)}."
+        error = trajectory_error_note(poses, snakemake.input.get("pose_errors", []))
+        if error:
+            notes += f" {error}"
     absent = dense_protocol_note(stores)
     if absent:
         notes += "\n" + absent

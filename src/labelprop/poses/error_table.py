@@ -99,3 +99,24 @@ def poses_table(sequences: list[str], error_files: list[str | Path], csv_path, m
     )
     write_table(frame, csv_path, md_path, title="Camera trajectory error against ground truth", notes=notes)
     return frame
+
+
+def trajectory_error_note(method: str, error_files) -> str | None:
+    """The sentence a table that propagated from `method`'s poses states about them: their error
+    against the ground-truth trajectory over the sequences (each poses_error file's entry of
+    `method`), or None where there is nothing to state (ground-truth poses themselves, or a
+    sequence without ground truth to measure against)."""
+    if method == "gt" or not error_files:
+        return None
+    rmse, share = [], []
+    for path in error_files:
+        entry = read_json(path, "trajectory errors", "poses_error").get(method)
+        if entry is None or entry.get("ate_rmse_m") is None:
+            return None
+        rmse.append(100.0 * float(entry["ate_rmse_m"]))
+        share.append(float(entry["ate_percent_of_path"]))
+    return (
+        f"Their error against the ground-truth trajectory (tables/poses.md): ATE RMSE median {np.median(rmse):.2f} cm "
+        f"({min(rmse):.2f} to {max(rmse):.2f} cm over {len(rmse)} sequences), median {np.median(share):.2f} % of the "
+        "path length."
+    )
