@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from labelprop.errors import InputError
-from labelprop.studies.speed import run_span_seconds, speed_table, split_name, write_speed_table
+from labelprop.studies.speed import Job, busy_seconds, speed_table, split_name, write_speed_table
 
 HEADER = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
 
@@ -59,14 +59,20 @@ def test_seconds_per_frame_divide_by_the_frames_each_job_handled(run):
     assert list(table["seconds"]) == sorted(table["seconds"], reverse=True)  # largest cost first
 
 
-def test_run_span_is_first_start_to_last_end(run):
-    assert run_span_seconds(run) == pytest.approx(1100 - (1000 - 20))
+def test_wall_time_counts_side_by_side_jobs_once_and_not_the_wait_before_a_rerun(run):
+    assert busy_seconds(run) == pytest.approx(20 + 10 + 4 + 60)  # one after the other, gaps left out
+
+    def job(start, end):
+        return Job("s", "j", end - start, 0.0, end)
+
+    assert busy_seconds(None, [job(0, 10), job(5, 12), job(11, 13), job(100, 101)]) == pytest.approx(14)
+    assert busy_seconds(None, [job(0, 10), job(2, 3)]) == pytest.approx(10) and busy_seconds(None, []) == 0
 
 
 def test_written_table_and_a_broken_benchmark_file(run):
     md = write_speed_table(run)
     text = md.read_text()
-    assert "94 s of jobs in all, 2.0 min from the first job's start to the last job's end" in text
+    assert "94 s of jobs in all, 1.6 min of wall time with a job running" in text
     assert [line.split("|")[1].strip() for line in text.splitlines() if line.startswith("| ")][1:] == [
         "segnet",
         "superpixels",
@@ -74,7 +80,7 @@ def test_written_table_and_a_broken_benchmark_file(run):
     ]
     assert pd.read_csv(md.with_suffix(".csv"))["jobs"].sum() == 4
     line = (run / "benchmarks" / "speed_summary.md").read_text()
-    assert "4 jobs, 94 s of job time" in line and "2.0 min from the first job's start" in line
+    assert "4 jobs, 94 s of job time" in line and "1.6 min of wall time with a job running" in line
     assert "the largest costs: segnet train 60 s, superpixels planes 30 s, propagation projection 4 s" in line
     (run / "benchmarks" / "poses").mkdir()
     (run / "benchmarks" / "poses" / "bad.tsv").write_text("not a table")

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -134,21 +135,27 @@ def speed_table(results: Path, jobs: list[Job] | None = None) -> pd.DataFrame:
     return table.sort_values("seconds", ascending=False, kind="stable")[COLUMNS].reset_index(drop=True)
 
 
-def run_span_seconds(results: Path, jobs: list[Job] | None = None) -> float:
-    """Wall time from the first job's start to the last job's end (jobs overlap, so this is less
-    than the sum of their seconds)."""
+def busy_seconds(results: Path, jobs: list[Job] | None = None) -> float:
+    """Wall time during which at least one job ran: the union of the jobs' intervals. Jobs that
+    run side by side count once, and a later partial rerun adds its own jobs' time only, not the
+    wait since the run before (first start to last end would)."""
     jobs = read_jobs(results) if jobs is None else jobs
-    return max(j.finished for j in jobs) - min(j.finished - j.seconds for j in jobs) if jobs else 0.0
+    busy, end = 0.0, -math.inf
+    for start, finish in sorted((j.finished - j.seconds, j.finished) for j in jobs):
+        if finish > end:
+            busy += finish - max(start, end)
+            end = finish
+    return busy
 
 
 def write_speed_table(results: Path) -> Path:
     results = Path(results)
     jobs = read_jobs(results)
     table = speed_table(results, jobs)
-    total, span = float(table["seconds"].sum()), run_span_seconds(results, jobs)
+    total, span = float(table["seconds"].sum()), busy_seconds(results, jobs)
     notes = (
         f"Wall seconds of every job of the last run, from its Snakemake benchmark file, summed per stage and method; "
-        f"{total:.0f} s of jobs in all, {span / 60:.1f} min from the first job's start to the last job's end. "
+        f"{total:.0f} s of jobs in all, {span / 60:.1f} min of wall time with a job running. "
         "seconds_per_frame divides by the frames the jobs handled (a propagation run: the frames it labelled). "
         "peak_rss_mb is the largest peak of one job. Timings vary from run to run; they never enter results/tables/."
     )
@@ -170,7 +177,7 @@ def run_sentence(table: pd.DataFrame, span: float, results_name: str) -> str:
     return (
         f"Time of the run in `{results_name}/`, measured: {int(table['jobs'].sum())} jobs, "
         f"{table['seconds'].sum():.0f} s of job time on {os.cpu_count()} cores, "
-        f"{span / 60:.1f} min from the first job's start to the last job's end; the largest costs: {top} "
+        f"{span / 60:.1f} min of wall time with a job running; the largest costs: {top} "
         f"(docs/speed.md).\n"
     )
 
