@@ -115,6 +115,7 @@ def walk_table(report: dict) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--frames", type=int, default=150)
+    parser.add_argument("--keep", type=Path, help="walk in this (new) folder and keep it, to read the jobs' logs")
     args = parser.parse_args()
     try:
         source = find_shared_data(*REDKITCHEN)
@@ -129,7 +130,7 @@ def main() -> None:
         return output
 
     with tempfile.TemporaryDirectory(prefix="bench_own_video_") as tmp:
-        root = Path(tmp)
+        root = args.keep or Path(tmp)
         step(
             f"labelprop ingest sevenscenes ... {NAME} --limit {args.frames}",
             "ingest",

@@ -2,8 +2,9 @@
 robust to a busy machine): the floors, the superpixel oracle, and every projection method
 (projection unary + its decode, through the stage's own `decode_frame`).
 
-Renders a short synthetic sequence, computes its superpixels, then times each method on every
-frame between the two keyframes (keyframe clouds cached as in the stage).
+Renders a short synthetic sequence of three keyframes, computes its superpixels, then times each
+method on every other frame (keyframe clouds cached as in the stage); projection_every_keyframe
+reads the third keyframe as well where it weighs enough.
 Writes benchmarks/out/propagation.json.
 """
 
@@ -28,6 +29,7 @@ from labelprop.datasets.ingest import ingest_sequence  # noqa: E402
 from labelprop.io import FrameStore  # noqa: E402
 from labelprop.propagation.config_groups import method_settings  # noqa: E402
 from labelprop.propagation.decode import grid_problem  # noqa: E402
+from labelprop.propagation.every_keyframe import chosen_keyframes  # noqa: E402
 from labelprop.propagation.floors import FLOOR_METHODS, floor_sources  # noqa: E402
 from labelprop.propagation.keyframes import propagation_sources  # noqa: E402
 from labelprop.propagation.oracle import superpixel_oracle  # noqa: E402
@@ -36,7 +38,7 @@ from labelprop.propagation.projection import (  # noqa: E402
     project_votes,
     votes_fractions,  # noqa: E402
 )
-from labelprop.propagation.propagate import PROJECTION_METHODS, decode_frame  # noqa: E402
+from labelprop.propagation.propagate import EVERY_KEYFRAME, PROJECTION_METHODS, decode_frame  # noqa: E402
 from labelprop.propagation.votes import average_scores  # noqa: E402
 from labelprop.superpixels.compute import compute_superpixels  # noqa: E402
 
@@ -51,15 +53,25 @@ def run_settings(config, method):
     return method_settings(config, method, {"occlusion": OCCLUSION.get(method, config["projection"]["occlusion"])})
 
 
+def keyframes_read(method, store, frame_id, nearest, poses, settings):
+    """(keyframes, weights) a method reads for a frame, as the stage chooses them."""
+    if method != EVERY_KEYFRAME:
+        return nearest, None
+    position = {f: i for i, f in enumerate(store.frame_ids)}
+    read = chosen_keyframes(frame_id, nearest, store.keyframes, position, poses, settings.every_keyframe)
+    return [k for k, _ in read], [w for _, w in read]
+
+
 def time_projection_method(method, store, sources, superpixels, clouds, poses, settings, n_classes):
     project, decode = [], []
     intrinsics = store.intrinsics
-    for frame_id, keyframes in sources.items():
+    for frame_id, nearest in sources.items():
         depth = store.depth_m(frame_id)
         t0 = time.process_time()
+        keyframes, weights = keyframes_read(method, store, frame_id, nearest, poses, settings)
         votes = [project_votes(clouds[k], poses[frame_id], depth, intrinsics, settings.projection) for k in keyframes]
         t1 = time.process_time()
-        decode_frame(method, votes, superpixels, store, frame_id, settings, n_classes)
+        decode_frame(method, votes, superpixels, store, frame_id, settings, n_classes, weights, len(nearest))
         project.append(t1 - t0)
         decode.append(time.process_time() - t1)
     return float(np.mean(project)), float(np.mean(decode))
@@ -98,7 +110,7 @@ def main():
     pipeline_allocator()
     config = compose_config([])
     with tempfile.TemporaryDirectory() as tmp:
-        spec = dict(config["experiment"]["propagation_sequences"][0], frames=N_FRAMES, keyframes=2, evaluation_frames=0)
+        spec = dict(config["experiment"]["propagation_sequences"][0], frames=N_FRAMES, keyframes=3, evaluation_frames=0)
         ingest_sequence(config["dataset"], spec, config["classes"]["propagation"], Path(tmp) / "s", progress=False)
         store = FrameStore(Path(tmp) / "s")
         intr, poses, n_classes = store.intrinsics, store.poses_gt(), len(config["classes"]["propagation"]["classes"])
@@ -134,12 +146,13 @@ def main():
             results["projection_seconds_per_frame"] - results["projection_decode_seconds_per_frame"], 4
         )
         tracemalloc.start()  # peak memory of one frame of each method, measured apart (tracing slows numpy down)
-        frame_id, keyframes = next(iter(sources.items()))
+        frame_id, nearest = next(iter(sources.items()))
         for method in PROJECTION_METHODS:
             settings = run_settings(config, method)
             depth = store.depth_m(frame_id)
+            keyframes, weights = keyframes_read(method, store, frame_id, nearest, poses, settings)
             votes = [project_votes(clouds[k], poses[frame_id], depth, intr, settings.projection) for k in keyframes]
-            decode_frame(method, votes, superpixels, store, frame_id, settings, n_classes)
+            decode_frame(method, votes, superpixels, store, frame_id, settings, n_classes, weights, len(nearest))
         peak = tracemalloc.get_traced_memory()[1] / 2**20
         tracemalloc.stop()
         cloud_start = time.process_time()

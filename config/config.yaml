@@ -13,6 +13,7 @@ defaults:
   - crf: default
   - projection: default
   - projection_refined: default
+  - every_keyframe: default
   - optical_flow: default
   - evidence: default
   - segnet: cpu

@@ -10,6 +10,7 @@ from labelprop.geometry import (
     backproject,
     invert_rigid,
     project,
+    quaternion_matrix,
     relative_pose,
     transform_points,
     zbuffer,
@@ -85,3 +86,14 @@ def test_zbuffer_matches_a_stable_sort_with_ties():
     expected[flat[order[first]]] = order[first]
     assert np.array_equal(winner.ravel(), expected)
     assert np.array_equal(depth.ravel()[expected >= 0], z[expected[expected >= 0]])
+
+
+def test_quaternion_matrix_is_scipys_to_the_bit():
+    """A trajectory read without importing scipy.spatial gives the same poses, bit for bit."""
+    rng = np.random.default_rng(0)
+    quaternions = rng.normal(size=(2000, 4)) * rng.uniform(0.5, 2.0, (2000, 1))  # not normalised
+    for q in quaternions:
+        assert np.array_equal(quaternion_matrix(*map(float, q)), Rotation.from_quat(q).as_matrix())
+    np.testing.assert_allclose(
+        quaternion_matrix(0, 0, np.sin(np.pi / 4), np.cos(np.pi / 4)), [[0, -1, 0], [1, 0, 0], [0, 0, 1]], atol=1e-15
+    )

@@ -96,6 +96,7 @@ def test_the_error_breakdown_table1_figures_and_review_page_come_out(kitchen_run
         "projection_paper",
         "projection",
         "projection_refined",
+        "projection_every_keyframe",
     }
     table1 = pd.read_csv(results / "tables" / "propagation_table1.csv").set_index("sequence")
     assert tuple(table1.loc["kitchen", ["frames", "kf_all", "kf_prop", "kf_eval"]]) == (FRAMES, 8, 6, 2)

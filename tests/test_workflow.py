@@ -55,11 +55,12 @@ def test_smoke_run_writes_table2_with_floors_the_oracle_intervals_and_error_sour
         "projection_paper",
         "projection",
         "projection_refined",
+        "projection_every_keyframe",
         "superpixel_oracle",
     ]
     assert table[table.method == "superpixel_oracle"]["role"].str.startswith("ORACLE").all()
     means = table[table.sequence == "mean"]
-    assert len(means) == 16  # 8 methods x 2 protocols
+    assert len(means) == 18  # 9 methods x 2 protocols
     for metric in ("global", "average_per_class", "mean_iou"):
         assert (
             (means[f"{metric}_ci_low"] <= means[metric] + 1e-6) & (means[metric] <= means[f"{metric}_ci_high"] + 1e-6)
@@ -78,7 +79,7 @@ def test_smoke_run_writes_table2_with_floors_the_oracle_intervals_and_error_sour
     errors = pd.read_csv(tables / "propagation_table2_errors.csv")
     causes = [c for c in errors.columns if c.endswith("(%)")]
     assert len(causes) == 4 and np.allclose(errors[causes].sum(axis=1), errors["error"], atol=0.02)
-    assert set(errors.method) == {"projection_paper", "projection", "projection_refined"}
+    assert set(errors.method) == {"projection_paper", "projection", "projection_refined", "projection_every_keyframe"}
 
 
 @pytest.mark.workflow
@@ -174,9 +175,13 @@ def test_changed_split_ratio_reruns_only_that_ratios_jobs(smoke_run):
     [
         (
             ["optical_flow.dis_preset=fast", "projection_refined.vote_weight=0.5"],
-            {"optical_flow", "projection_refined"},
+            {"optical_flow", "projection_refined", "projection_every_keyframe"},
         ),
-        (["crf.band_px=2"], {"projection", "projection_paper", "projection_refined", "optical_flow"}),
+        (
+            ["crf.band_px=2"],
+            {"projection", "projection_paper", "projection_refined", "projection_every_keyframe", "optical_flow"},
+        ),
+        (["every_keyframe.max_keyframes=3"], {"projection_every_keyframe"}),
     ],
 )
 def test_an_edited_propagation_group_reruns_only_the_methods_that_read_it(smoke_run, overrides, methods):

@@ -141,9 +141,10 @@ def test_the_snakefile_defines_only_the_composed_config():
 
 
 # Planning is what every `snakemake` call does first, dry run or not; the libraries only a job
-# needs (torch for SegNet, Open3D for rendering and maps, scikit-learn, numba) would add seconds
-# to each call, and each cluster job plans the workflow again before it starts.
-JOB_ONLY_LIBRARIES = ("torch", "open3d", "sklearn", "numba", "matplotlib")
+# needs (torch for SegNet, Open3D for rendering and maps, scikit-learn, numba, SciPy and
+# scikit-image for the per-frame work) would add seconds to each call (each `labelprop run` too),
+# and each cluster job plans the workflow again before it starts.
+JOB_ONLY_LIBRARIES = ("torch", "open3d", "sklearn", "numba", "matplotlib", "scipy", "skimage")
 LOADED_AT_EXIT = (
     "import atexit, sys\n"
     "atexit.register(lambda: print('LOADED', sorted({m.split('.')[0] for m in sys.modules})))\n"

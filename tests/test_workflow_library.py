@@ -35,6 +35,7 @@ def test_table2_rows_in_reading_order_with_each_methods_variant():
         "projection_paper": "poses_gt-sp_planes-potts2.5-occ_none",
         "projection": runs[OURS],
         "projection_refined": runs[OURS],
+        "projection_every_keyframe": runs[OURS],
         "superpixel_oracle": "sp_planes",
     }
     assert list(rows) == list(default_runs({**CFG, "crf": {"potts": 5.0}}).rows)

@@ -6,6 +6,7 @@ Conventions: OpenCV camera frame (x right, y down, z forward), depth is z in met
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -52,6 +53,24 @@ def transform_points(transform: np.ndarray, points: np.ndarray) -> np.ndarray:
     rotation = transform[:3, :3].astype(points.dtype, copy=False)
     translation = transform[:3, 3].astype(points.dtype, copy=False)
     return points @ rotation.T + translation
+
+
+def quaternion_matrix(qx: float, qy: float, qz: float, qw: float) -> np.ndarray:
+    """(3, 3) rotation of a quaternion (x, y, z, w; normalised here), with the products in the
+    order SciPy's Rotation.from_quat(...).as_matrix() takes them, so the matrix is the same to the
+    bit (tests/test_geometry.py): reading a trajectory is in every propagation job, and importing
+    scipy.spatial for it cost each job about half a second."""
+    norm = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
+    x, y, z, w = qx / norm, qy / norm, qz / norm, qw / norm
+    x2, y2, z2, w2 = x * x, y * y, z * z, w * w
+    xy, zw, xz, yw, yz, xw = x * y, z * w, x * z, y * w, y * z, x * w
+    return np.array(
+        [
+            [x2 - y2 - z2 + w2, 2 * (xy - zw), 2 * (xz + yw)],
+            [2 * (xy + zw), -x2 + y2 - z2 + w2, 2 * (yz - xw)],
+            [2 * (xz - yw), 2 * (yz + xw), -x2 - y2 + z2 + w2],
+        ]
+    )
 
 
 def invert_rigid(transform: np.ndarray) -> np.ndarray:

@@ -96,6 +96,9 @@ rule sequence_calibration:
         log_file("calibration", "sequence-{sequence}"),
     benchmark:
         bench_file("calibration", "sequence-{sequence}")
+    # it waits for the split alone: started beside the stretches, not after them, it leaves
+    # the end of a `labelprop run` to the last stretch
+    priority: 5
     resources:
         mem_mb=2000,
         runtime=20,

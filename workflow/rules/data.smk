@@ -56,6 +56,8 @@ rule split:
         log_file("split", "{sequence}-{ratio}"),
     benchmark:
         bench_file("split", "{sequence}-{ratio}")
+    # a fraction of a second that every propagation, calibration and table waits for: first
+    priority: 10
     resources:
         mem_mb=500,
         runtime=5,

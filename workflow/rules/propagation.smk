@@ -8,6 +8,7 @@ from functools import lru_cache
 
 from labelprop.io import FrameStore
 from labelprop.propagation.config_groups import method_groups
+from labelprop.propagation.propagate import EVERY_KEYFRAME
 from labelprop.propagation.stretches import Stretch, planned_stretches, stretch_frames
 from labelprop.propagation.variant import parse_optical_flow_variant, parse_variant, read_float, split_ratio_suffix
 
@@ -39,9 +40,10 @@ def projection_superpixels(w):
 # (propagation.stretch_jobs): an annotation reruns the stretches it bounds, and propagate_projection
 # gathers them into the same folder one job over the sequence writes.
 @lru_cache(maxsize=None)
-def stretch_plan(sequence, variant):
-    """(stretches, evaluation keyframes) of the sequence's split, or None: one job for the sequence."""
-    if not CFG["propagation"]["stretch_jobs"] or not keyframe_record(sequence):
+def stretch_plan(sequence, method, variant):
+    """(stretches, evaluation keyframes) of the sequence's split, or None: one job for the sequence
+    (also for projection_every_keyframe, whose frames read keyframes beyond their stretch)."""
+    if not CFG["propagation"]["stretch_jobs"] or not keyframe_record(sequence) or method == EVERY_KEYFRAME:
         return None
     ratio = split_ratio_suffix(variant)[1]
     ratio = read_float(SPLIT_RATIO) if ratio is None else ratio
@@ -53,7 +55,7 @@ def stretch_dir(sequence, method, variant, stretch):
 
 
 def planned_stretch_dirs(w):
-    plan = stretch_plan(w.sequence, w.variant)
+    plan = stretch_plan(w.sequence, w.projection_method, w.variant)
     if plan is None:
         return []
     return [stretch_dir(w.sequence, w.projection_method, w.variant, s.name) for s in plan[0]]
@@ -69,7 +71,7 @@ def stretch_keyframe_labels(w):
 
 def stretch_evaluation_frames(w):
     """The evaluation keyframes inside the stretch (labelled like every scored frame)."""
-    plan = stretch_plan(w.sequence, w.variant)
+    plan = stretch_plan(w.sequence, w.projection_method, w.variant)
     if plan is None:
         return []
     inside = set(stretch_frames(FrameStore(store_dir(w.sequence)).frame_ids, Stretch.parse(w.stretch)))

@@ -39,9 +39,9 @@ DIFFERENCES_NOTE = """Differences of the mean rows in points, paired t-test over
 the paired bootstrap of its frames): 95 % interval, p before and after Holm's correction, the detectable gain, the
 reading after the correction (tables/propagation_table2_differences.csv has every sequence, paired over frames):"""
 
-ERROR_METHODS = ("projection_paper", "projection", "projection_refined")
+ERROR_METHODS = ("projection_paper", "projection", "projection_refined", "projection_every_keyframe")
 ERROR_NOTES = """Each wrong pixel of the {protocol} protocol's frames gets the first cause that applies (labelprop.evaluation.error_sources):
-unseen = no keyframe label projects within {unseen_px} px; superpixel boundary = the superpixel oracle is wrong there too;
+unseen = no label of the frame's two nearest keyframes projects within {unseen_px} px; superpixel boundary = the superpixel oracle is wrong there too;
 pose / projection = the keyframes' own votes at the pixel name a wrong class; CRF = the rest (votes right or absent,
 oracle right, the decode chose wrong). error = all wrong pixels; the causes add up to it."""  # noqa: E501 (as printed)
 ERROR_KEYFRAMES_NOTE = """

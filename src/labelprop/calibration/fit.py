@@ -1,14 +1,16 @@
 """A monotone map from raw confidence to the probability of being right, fitted to held-out counts.
 
-Isotonic regression (scikit-learn) keeps the order of the confidence values (a more confident
-pixel never ends up less confident) and assumes no shape beyond that; with the counts as sample
-weights it is fitted once per method on a few million pixels in milliseconds.
+Isotonic regression (SciPy's pool-adjacent-violators, `scipy.optimize.isotonic_regression`) keeps
+the order of the confidence values (a more confident pixel never ends up less confident) and
+assumes no shape beyond that; with the counts as weights it is fitted on the 256 confidence levels
+in microseconds. (scikit-learn's IsotonicRegression fits the same: importing it takes a second of
+every calibration job, a third of a `labelprop run` calibration's time.)
 """
 
 from __future__ import annotations
 
 import numpy as np
-from sklearn.isotonic import IsotonicRegression
+from scipy.optimize import isotonic_regression
 
 from labelprop.calibration.ece import RAW
 
@@ -22,6 +24,5 @@ def fit_isotonic(counts: np.ndarray) -> np.ndarray:
     seen = pixels > 0
     if not seen.any():
         return RAW.copy()
-    model = IsotonicRegression(y_min=0.0, y_max=1.0, increasing=True, out_of_bounds="clip")
-    model.fit(RAW[seen], counts[seen, 1] / pixels[seen], sample_weight=pixels[seen])
-    return model.predict(RAW)
+    fitted = isotonic_regression(counts[seen, 1] / pixels[seen], weights=pixels[seen], increasing=True).x
+    return np.interp(RAW, RAW[seen], np.clip(fitted, 0.0, 1.0))

@@ -4,6 +4,7 @@
     crf                 the Potts CRF decode, shared by projection and the optical-flow baseline
     projection          how keyframe points reach frame k (occlusion test)
     projection_refined  what projection_refined adds (pixel votes, contrast, filled depth)
+    every_keyframe      which other keyframes projection_every_keyframe reads, and how much each counts
     optical_flow        the optical-flow baseline's flow and unary
     evidence            which pixels a keyframe's labels reach, and what a user gets elsewhere
 
@@ -82,6 +83,19 @@ class RefinedConfig:
     fill_depth_holes: bool = (
         True  # inpaint the keyframes' depth holes (windows, screens, dark patches) so their labels project too
     )
+
+
+@dataclass(frozen=True)
+class EveryKeyframeConfig:
+    """projection_every_keyframe (beyond both papers): the keyframes a frame reads besides its two
+    nearest, each weighted exp(-frames apart / time_scale_frames - angle / angle_scale_deg)
+    (labelprop.propagation.every_keyframe). Fixed before any run scored them, not swept."""
+
+    # frames between keyframe and frame over which the weight falls by e
+    time_scale_frames: float = bounded(100.0, gt=0.0)
+    angle_scale_deg: float = bounded(30.0, gt=0.0)  # angle between the viewing directions over which it falls by e
+    max_keyframes: int = bounded(6, ge=2)  # keyframes read per frame, the two nearest included (cost grows with it)
+    min_weight: float = bounded(0.05, ge=0.0, le=1.0)  # other keyframes weighing less are not read
 
 
 @dataclass(frozen=True)

@@ -11,6 +11,7 @@ from labelprop.config.mapping import MappingConfig
 from labelprop.config.poses import OdometryConfig, PosesConfig
 from labelprop.config.propagation import (
     CrfConfig,
+    EveryKeyframeConfig,
     EvidenceConfig,
     OpticalFlowConfig,
     ProjectionConfig,
@@ -39,6 +40,7 @@ class Config:
     crf: CrfConfig = field(default_factory=CrfConfig)
     projection: ProjectionConfig = field(default_factory=ProjectionConfig)
     projection_refined: RefinedConfig = field(default_factory=RefinedConfig)
+    every_keyframe: EveryKeyframeConfig = field(default_factory=EveryKeyframeConfig)
     optical_flow: OpticalFlowConfig = field(default_factory=OpticalFlowConfig)
     evidence: EvidenceConfig = field(default_factory=EvidenceConfig)
     user_labels: UserLabelsConfig = field(default_factory=UserLabelsConfig)

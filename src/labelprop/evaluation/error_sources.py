@@ -2,7 +2,9 @@
 
 Every wrong labelled pixel of a scored frame gets the first cause that applies:
 
-    unseen               no keyframe projects a label within `unseen_px` of it: nothing to propagate
+    unseen               neither of the frame's two nearest keyframes projects a label within
+                         `unseen_px` of it: nothing for paper 1's propagation to carry there
+                         (projection_every_keyframe's gain over ours is mostly here)
     superpixel boundary  the superpixel oracle is wrong there too: no superpixel-constant labelling is right
     pose / projection    the keyframes' own votes at that pixel name a wrong class (pose, depth or
                          registration error moved the label)

@@ -138,6 +138,7 @@ METHOD_ROLES = {
     "projection_paper": "paper 1 as written",
     "projection": "ablation: ours without the refinement",
     OURS: "ours",
+    "projection_every_keyframe": "ours reading every keyframe, not only the two nearest",
     "superpixel_oracle": "ORACLE (ceiling; reads the ground truth)",
 }
 SUMMARY_METRICS = ("global", "average_per_class", "mean_iou")
@@ -244,6 +245,7 @@ DIFFERENCES = (
     (OURS, "optical_flow"),
     (OURS, "projection"),
     (OURS, "projection_votes"),
+    ("projection_every_keyframe", OURS),
     (OURS, "superpixel_oracle"),
 )
 FAMILY_METRICS = ("global", "mean_iou")

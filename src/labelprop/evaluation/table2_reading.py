@@ -20,6 +20,7 @@ CLAIMS = (
     (f"{OURS} - optical_flow", "ours beats the optical-flow baseline"),
     (f"{OURS} - projection", "the refinement helps: ours beats ours without it"),
     (f"{OURS} - projection_votes", "ours beats the raw pixel votes"),
+    (f"projection_every_keyframe - {OURS}", "reading every keyframe beats reading the two nearest"),
     (
         f"{OURS} - superpixel_oracle",
         "ours beats the superpixel oracle (the ceiling of superpixel-constant labels)",

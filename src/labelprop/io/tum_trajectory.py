@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from labelprop.errors import InputError
+from labelprop.geometry import quaternion_matrix
 from labelprop.io.atomic import atomic_write_text
 
 
@@ -39,10 +40,8 @@ def pose_to_tum(pose: np.ndarray) -> np.ndarray:
 
 
 def tum_to_pose(values: np.ndarray) -> np.ndarray:
-    from scipy.spatial.transform import Rotation  # here: every job imports io, few convert poses
-
     pose = np.eye(4)
-    pose[:3, :3] = Rotation.from_quat(values[3:7]).as_matrix()
+    pose[:3, :3] = quaternion_matrix(*(float(v) for v in values[3:7]))
     pose[:3, 3] = values[:3]
     return pose
 

@@ -13,7 +13,6 @@ from dataclasses import dataclass
 from typing import Iterable
 
 import numpy as np
-from skimage.draw import polygon as fill_polygon
 
 from labelprop.classes import ClassSet, normalise_name
 from labelprop.errors import InputError
@@ -81,6 +80,8 @@ def rasterise(
 ) -> np.ndarray:
     """(H, W) uint8 label map of the polygons; a vertex further than `margin_px` outside the
     image is an error (wrong image size or a corrupt annotation), nearer ones are clipped."""
+    from skimage.draw import polygon as fill_polygon  # here: planning the workflow imports this module
+
     labels = np.zeros((height, width), dtype=np.uint8)
     for number, poly in enumerate(polygons):
         points = np.asarray(poly.points, dtype=float)

@@ -12,6 +12,7 @@ from typing import Mapping
 
 from labelprop.config.propagation import (
     CrfConfig,
+    EveryKeyframeConfig,
     EvidenceConfig,
     OpticalFlowConfig,
     ProjectionConfig,
@@ -24,6 +25,7 @@ GROUPS_READ = {
     "projection_paper": ("crf", "projection", "evidence"),  # the paper's decode reads crf.potts only
     "projection_votes": ("projection", "evidence"),  # no CRF: each pixel keeps its own votes
     "projection_refined": ("crf", "projection", "projection_refined", "evidence"),
+    "projection_every_keyframe": ("crf", "projection", "projection_refined", "every_keyframe", "evidence"),
     "optical_flow": ("crf", "optical_flow", "evidence"),
 }
 """method -> the config groups its labels depend on."""
@@ -32,6 +34,7 @@ SCHEMAS = {
     "crf": CrfConfig,
     "projection": ProjectionConfig,
     "projection_refined": RefinedConfig,
+    "every_keyframe": EveryKeyframeConfig,
     "optical_flow": OpticalFlowConfig,
     "evidence": EvidenceConfig,
 }
@@ -47,6 +50,7 @@ class PropagationSettings:
     crf: CrfConfig | None = None
     projection: ProjectionConfig | None = None
     projection_refined: RefinedConfig | None = None
+    every_keyframe: EveryKeyframeConfig | None = None
     optical_flow: OpticalFlowConfig | None = None
     evidence: EvidenceConfig | None = None
 

@@ -12,20 +12,28 @@ import numpy as np
 from labelprop.arrays import distinct
 
 
-def pixel_vote_fractions(votes: list[tuple], n_pixels: int, n_classes: int) -> np.ndarray:
+def pixel_vote_fractions(
+    votes: list[tuple], n_pixels: int, n_classes: int, weights: list[float] | None = None
+) -> np.ndarray:
     """(n_pixels, n_classes) float32 V from each keyframe's (flat pixels, labels, several) as
     `project_votes` returns them; where `several` (occlusion='none') a pixel one keyframe reaches
-    with several points counts each class once for it."""
+    with several points counts each class once for it. `weights`: one per keyframe (default 1),
+    so V(p, c) is the weighted share of the keyframes reaching p that give it c."""
+    # a keyframe's (pixel, class) pairs are distinct, so adding by fancy index counts each once,
+    # and only the voted rows are divided: no array of every (pixel, class) pair is counted
     counts = np.zeros(n_pixels * n_classes, dtype=np.float32)
     voters = np.zeros(n_pixels, dtype=np.float32)
-    for pixels, labels, several in votes:
+    for i, (pixels, labels, several) in enumerate(votes):
+        weight = np.float32(1.0 if weights is None else weights[i])
         pairs = np.asarray(pixels, np.int64) * n_classes + np.asarray(labels, np.int64)
         if several:
             pairs = distinct(pairs)
-        counts += np.bincount(pairs, minlength=n_pixels * n_classes).astype(np.float32)
-        voted = distinct(pairs // n_classes) if several else pairs // n_classes
-        voters += np.bincount(voted, minlength=n_pixels).astype(np.float32)
-    return counts.reshape(n_pixels, n_classes) / np.maximum(voters, 1.0)[:, None]
+        counts[pairs] += weight
+        voters[distinct(pairs // n_classes) if several else pairs // n_classes] += weight
+    fractions = counts.reshape(n_pixels, n_classes)
+    voted = np.flatnonzero(voters > 0)
+    fractions[voted] /= voters[voted, None]
+    return fractions
 
 
 def winning_votes(fractions: np.ndarray, nearest: np.ndarray | None = None) -> np.ndarray:

@@ -8,6 +8,10 @@ and differs only in how the votes become labels (PROJECTION_METHODS):
     projection_votes    each pixel's own votes, no superpixels, no CRF (pixels without a vote: 0)
     projection_refined  F + the pixels' votes + a contrast-sensitive Potts term, from keyframe
                         clouds whose depth holes are filled (labelprop.propagation.depth_fill)
+    projection_every_keyframe
+                        projection_refined's decode of the evidence of the two nearest keyframes
+                        and of the other keyframes that weigh most, each weighted by time and
+                        viewing angle (labelprop.propagation.every_keyframe)
 """
 
 from __future__ import annotations
@@ -24,15 +28,24 @@ from labelprop.io.propagated import PropagationWriter
 from labelprop.propagation.config_groups import PropagationSettings
 from labelprop.propagation.decode import decode_labels, decode_paper, decode_refined, labelling_energy
 from labelprop.propagation.depth_fill import fill_depth_holes
+from labelprop.propagation.every_keyframe import CloudCache, chosen_keyframes
 from labelprop.propagation.evidence_mask import evidence_mask, reached_pixels
 from labelprop.propagation.keyframes import propagation_sources
 from labelprop.propagation.pixel_votes import pixel_vote_fractions, winning_votes
 from labelprop.propagation.projection import keyframe_cloud, project_votes, votes_fractions
-from labelprop.propagation.votes import average_scores
+from labelprop.propagation.votes import average_scores, weighted_average_scores
 
 log = logging.getLogger("labelprop")
 
-PROJECTION_METHODS = ("projection", "projection_paper", "projection_votes", "projection_refined")
+PROJECTION_METHODS = (
+    "projection",
+    "projection_paper",
+    "projection_votes",
+    "projection_refined",
+    "projection_every_keyframe",
+)
+EVERY_KEYFRAME = "projection_every_keyframe"  # the method whose frames read keyframes beyond their two nearest
+FILLED_DEPTH = ("projection_refined", EVERY_KEYFRAME)  # the methods reading projection_refined's settings
 
 
 def keyframe_label(store: FrameStore, frame_id: str, n_classes: int) -> np.ndarray:
@@ -84,9 +97,17 @@ def propagate_projection(
             )
     n_classes = len(palette)
     intr = store.intrinsics
-    fill_holes = method == "projection_refined" and settings.projection_refined.fill_depth_holes
+    fill_holes = method in FILLED_DEPTH and settings.projection_refined.fill_depth_holes
     position = {f: i for i, f in enumerate(store.frame_ids)}
-    clouds: dict[str, object] = {}
+
+    def build_cloud(kf: str):
+        depth = store.depth_m(kf)
+        if fill_holes:
+            depth = fill_depth_holes(depth)
+        return keyframe_cloud(kf, depth, keyframe_label(store, kf, n_classes), poses[kf], intr)
+
+    every = method == EVERY_KEYFRAME
+    clouds = CloudCache(3 * settings.every_keyframe.max_keyframes if every else 2, build_cloud)
     info = {
         **(info or {}),
         "sequence": store.name,
@@ -96,25 +117,20 @@ def propagate_projection(
     with PropagationWriter(out_dir, info, palette) as writer:
         for frame_id, keyframes in tqdm(sources.items(), desc=f"propagate {store.name}", disable=not progress):
             start = time.perf_counter()
-            for stale in set(clouds) - set(keyframes):
-                del clouds[stale]
-            for kf in keyframes:
-                if kf not in clouds:
-                    depth = store.depth_m(kf)
-                    if fill_holes:
-                        depth = fill_depth_holes(depth)
-                    clouds[kf] = keyframe_cloud(kf, depth, keyframe_label(store, kf, n_classes), poses[kf], intr)
+            if every:
+                read = chosen_keyframes(frame_id, keyframes, propagate, position, poses, settings.every_keyframe)
+            else:
+                read = [(kf, None) for kf in sorted(keyframes, key=lambda kf: abs(position[kf] - position[frame_id]))]
             depth = store.depth_m(frame_id)
-            nearest_first = sorted(keyframes, key=lambda kf: abs(position[kf] - position[frame_id]))
-            votes = [
-                project_votes(clouds[kf], poses[frame_id], depth, intr, settings.projection) for kf in nearest_first
-            ]
+            votes = [project_votes(clouds.get(kf), poses[frame_id], depth, intr, settings.projection) for kf, _ in read]
+            weights = [w for _, w in read] if every else None
             labels, confidence, evidence, details = decode_frame(
-                method, votes, superpixels, store, frame_id, settings, n_classes
+                method, votes, superpixels, store, frame_id, settings, n_classes, weights, len(keyframes)
             )
-            writer.add(
-                frame_id, labels, confidence, {"keyframes": keyframes, **details}, started=start, evidence=evidence
-            )
+            sources_read = {"keyframes": keyframes}
+            if every:
+                sources_read["weights"] = {kf: round(w, 4) for kf, w in read}
+            writer.add(frame_id, labels, confidence, {**sources_read, **details}, started=start, evidence=evidence)
     log.info("%s: %d frames propagated, %.3f s per frame", store.name, len(writer.frames), writer.mean_seconds())
     return writer.frames
 
@@ -127,10 +143,14 @@ def decode_frame(
     frame_id: str,
     settings: PropagationSettings,
     n_classes: int,
+    weights: list[float] | None = None,
+    n_nearest: int = 0,
 ):
     """(labels, confidence, evidence mask, manifest details) of one frame from its keyframes'
     projected votes, nearest keyframe first (it wins ties of projection_votes). The mask: the
-    pixels the votes reach (labelprop.propagation.evidence_mask), by the superpixels where the method has them."""
+    pixels the votes reach (labelprop.propagation.evidence_mask), by the superpixels where the method has them.
+    weights: one per keyframe, projection_every_keyframe's (labelprop.propagation.every_keyframe),
+    whose first `n_nearest` are the frame's nearest keyframes."""
     height, width = store.size[1], store.size[0]
     reached = reached_pixels(votes, (height, width))
     if method == "projection_votes":
@@ -147,9 +167,15 @@ def decode_frame(
         )
     segments = superpixels[frame_id]
     evidence = evidence_mask(reached, segments, settings.evidence)
-    scores = average_scores([votes_fractions(v, segments, n_classes) for v in votes])
-    if method == "projection_refined":
-        fractions = pixel_vote_fractions(votes, height * width, n_classes)
+    per_keyframe = [votes_fractions(v, segments, n_classes) for v in votes]
+    if method == EVERY_KEYFRAME:  # the nearest keyframes count everywhere, the others where they reach
+        weights = [1.0] * len(votes) if weights is None else weights
+        counted = [np.ones(len(f), bool) if k < n_nearest else f.sum(axis=1) > 0 for k, f in enumerate(per_keyframe)]
+        scores = weighted_average_scores(per_keyframe, weights, counted)
+    else:
+        scores = average_scores(per_keyframe)
+    if method in FILLED_DEPTH:
+        fractions = pixel_vote_fractions(votes, height * width, n_classes, weights)
         labels, confidence = decode_refined(
             scores, fractions, segments, store.color(frame_id), settings.crf, settings.projection_refined
         )

@@ -54,7 +54,8 @@ def oracle_run(cfg: dict) -> str:
 def default_runs(cfg: dict) -> Table2Runs:
     """Table II's runs and rows of a composed config (a plain dict). Rows: the floors, the raw
     votes, the baseline, the paper's method as written, the decode without the refined terms (an
-    ablation), ours (OURS), and the superpixel oracle (a ceiling: it reads the ground truth)."""
+    ablation), ours (OURS), ours reading every keyframe that weighs (beyond both papers), and the
+    superpixel oracle (a ceiling: it reads the ground truth)."""
     runs = {OURS: projection_run(cfg, OURS), "optical_flow": optical_flow_run(cfg)}
     rows = {
         **{method: FLOOR_VARIANT for method in FLOOR_METHODS},
@@ -63,6 +64,7 @@ def default_runs(cfg: dict) -> Table2Runs:
         "projection_paper": projection_run(cfg, "projection_paper"),
         "projection": projection_run(cfg, "projection"),
         "projection_refined": projection_run(cfg, "projection_refined"),
+        "projection_every_keyframe": projection_run(cfg, "projection_every_keyframe"),
         "superpixel_oracle": oracle_run(cfg),
     }
     return Table2Runs(runs, rows)

@@ -34,3 +34,15 @@ def superpixel_fractions(
 def average_scores(scores: list[np.ndarray]) -> np.ndarray:
     """F(c): the mean of the per-keyframe fractions (one keyframe: its own)."""
     return np.mean(np.stack(scores), axis=0)
+
+
+def weighted_average_scores(scores: list[np.ndarray], weights: list[float], counted: list[np.ndarray]) -> np.ndarray:
+    """F(c) as a weighted mean: keyframe k adds weights[k] * its fractions, and counts in the
+    denominator of the superpixels where counted[k] ((n_superpixels,) bool) holds; 0 where none
+    counts (labelprop.propagation.every_keyframe)."""
+    total = np.zeros_like(scores[0], dtype=np.float64)
+    weight_sum = np.zeros(scores[0].shape[0], dtype=np.float64)
+    for score, weight, where in zip(scores, weights, counted):
+        total += float(weight) * score
+        weight_sum += float(weight) * where
+    return total / np.where(weight_sum > 0, weight_sum, 1.0)[:, None]

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import numpy as np
-from skimage.segmentation import felzenszwalb
 
 from labelprop.config.segmentation import FelzenszwalbConfig
 
@@ -17,6 +16,8 @@ def scaled_min_size(min_size: int, shape: tuple[int, int]) -> int:
 
 def segment_frame(color: np.ndarray, scale: float, sigma: float, min_size: int) -> np.ndarray:
     """(H, W, 3) uint8 RGB -> (H, W) int32 segment labels 0..n-1 (min_size at 640x480)."""
+    from skimage.segmentation import felzenszwalb  # here: planning the workflow imports this module, not scikit-image
+
     labels = felzenszwalb(color, scale=scale, sigma=sigma, min_size=scaled_min_size(min_size, color.shape[:2]))
     return labels.astype(np.int32, copy=False)
 

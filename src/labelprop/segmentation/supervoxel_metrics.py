@@ -19,7 +19,6 @@ UE also has a median over the same ground-truth segments (2D: per frame, average
 from __future__ import annotations
 
 import numpy as np
-from scipy import ndimage
 
 from labelprop.segmentation.graph_segments import relabel_compact
 
@@ -114,6 +113,8 @@ def boundary_recall(gt: np.ndarray, seg: np.ndarray, temporal: bool, tolerance: 
         return 1.0
     found = boundaries(seg, temporal)
     if tolerance > 0:
+        from scipy import ndimage  # here: planning the workflow imports this module, not SciPy
+
         found = ndimage.binary_dilation(found, structure=np.ones((1, 2 * tolerance + 1, 2 * tolerance + 1), dtype=bool))
     return float((truth & found).sum() / truth.sum())
 
