@@ -125,9 +125,16 @@ reproduce-mapping-conditions: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=mapping_gt_poses"]'
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=mapping_consecutive"]'
 
+# The every-keyframe weights swept on the development split (experiment=dev, results_dev/;
+# labelprop.studies.every_keyframe_sweep): Table II of the dev scenes, then the every-keyframe
+# row again for each setting; make docs puts the table in docs/propagation.md.
+.PHONY: reproduce-every-keyframe-sweep
+reproduce-every-keyframe-sweep: setup
+	$(BIN)/python -m labelprop.studies.every_keyframe_sweep --cores $(JOBS) --out build/every_keyframe_sweep.md
+
 # Every study: the default run, the clean world, the robustness curves, and the Potts and
 # split-ratio sweeps (each sweep reuses the default run's cache and adds its own points).
-reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation reproduce-mapping-conditions
+reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation reproduce-mapping-conditions reproduce-every-keyframe-sweep
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_potts"]'
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_keyframes"]'
 
@@ -173,6 +180,9 @@ docs: setup
 	@if [ -f build/lens_blur.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block lens_blur --summary build/lens_blur.md --readme docs/realistic_scenes.md; \
 	else echo "no build/lens_blur.md yet: python -m labelprop.realism.lens_blur ... --out build/lens_blur.md fills docs/realistic_scenes.md's lens blur table"; fi
+	@if [ -f build/every_keyframe_sweep.md ]; then \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block every_keyframe_sweep --summary build/every_keyframe_sweep.md --readme docs/propagation.md; \
+	else echo "no build/every_keyframe_sweep.md yet: make reproduce-every-keyframe-sweep fills docs/propagation.md's sweep table"; fi
 	@if [ -f benchmarks/out/own_video.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block own_video --summary benchmarks/out/own_video.md --readme docs/own_video.md; \
 	else echo "no benchmarks/out/own_video.md yet: benchmarks/bench_own_video.py fills docs/own_video.md's walk"; fi

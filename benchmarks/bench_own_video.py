@@ -7,11 +7,13 @@ of the first (goal 15 %).
 150 real 7-Scenes frames from ../shared/data (labelprop.shared_data), ingested with
 `sevenscenes`; the annotations are what a person draws in LabelMe, here two polygons a frame
 (the top half one class, the bottom half another), so the figures time the loop, not the labels.
-Wall seconds of each command on 2 cores (`run -j 2`); peak RSS of the largest job. Writes
+Wall seconds of each command on 2 cores (`run -j 2`); peak RSS of the largest job. The walk is
+repeated (`--repeats`, 3) in new folders, since a busy machine moves the same run by a third, and
+the table is the walk of median ratio. Writes
 benchmarks/out/own_video.json, and own_video.md, the walk's table that docs/own_video.md shows
 (`make docs`).
 
-    .venv/bin/python benchmarks/bench_own_video.py [--frames 150]
+    .venv/bin/python benchmarks/bench_own_video.py [--frames 150] [--repeats 3] [--keep DIR]
 """
 
 from __future__ import annotations
@@ -108,20 +110,14 @@ def walk_table(report: dict) -> str:
         "of two polygons a frame:\n\n| command | wall seconds | workflow jobs run |\n| --- | --- | --- |\n"
         + "\n".join(rows)
         + f"\n\nThe second `run` took {report['second_over_first']:.0%} of the first's time "
-        f"(target at most 30 %, goal 15 %); the largest job peaked at {report['max_rss_mib']:.0f} MiB. " + held
+        f"(target at most 30 %, goal 15 %): the walk of median ratio of {report['walks']} "
+        f"({', '.join(f'{r:.0%}' for r in report['ratios'])}); the largest job peaked at "
+        f"{report['max_rss_mib']:.0f} MiB. " + held
     )
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--frames", type=int, default=150)
-    parser.add_argument("--keep", type=Path, help="walk in this (new) folder and keep it, to read the jobs' logs")
-    args = parser.parse_args()
-    try:
-        source = find_shared_data(*REDKITCHEN)
-    except SharedDataMissing as missing:  # `make bench` runs every benchmark; this one needs real frames
-        print(f"skipped: {missing}")
-        return
+def walk(source: Path, root: Path, frames: int) -> dict:
+    """One walk of the loop in a new project folder `root`: its steps and the figures of its two runs."""
     steps = []  # (command as the docs write it, wall seconds, jobs run)
 
     def step(shown: str, *args: str) -> str:
@@ -129,55 +125,72 @@ def main() -> None:
         steps.append((shown, seconds, jobs_run(output)))
         return output
 
-    with tempfile.TemporaryDirectory(prefix="bench_own_video_") as tmp:
-        root = args.keep or Path(tmp)
-        step(
-            f"labelprop ingest sevenscenes ... {NAME} --limit {args.frames}",
-            "ingest",
-            "sevenscenes",
-            str(source),
-            NAME,
-            "--limit",
-            str(args.frames),
-        )
-        folder = root / "results" / "annotations" / NAME
-        done: set = set()
-        step(f"labelprop suggest {NAME} --budget 3", "suggest", NAME, "--budget", "3")
-        first_keyframes = annotate_new(folder, done)
-        first_out = step(f"labelprop run {NAME}  (3 annotations)", "run", NAME)
-        step(f"labelprop review {NAME} --no-open", "review", NAME, "--no-open")
-        step(f"labelprop suggest {NAME} --budget 2", "suggest", NAME, "--budget", "2")
-        second_keyframes = annotate_new(folder, done)
-        step(f"labelprop run {NAME} -n  (2 more)", "run", NAME, "-n")
-        second_out = step(f"labelprop run {NAME}  (2 more)", "run", NAME)
-        step(f"labelprop export {NAME} --format png", "export", NAME, "--format", "png")
-        project = Project(NAME, root)
-        calibration = asdict(read_sequence_calibration(project.calibration(project.config())))
+    ingest = ("ingest", "sevenscenes", str(source), NAME, "--limit", str(frames))
+    step(f"labelprop ingest sevenscenes ... {NAME} --limit {frames}", *ingest)
+    folder = root / "results" / "annotations" / NAME
+    done: set = set()
+    step(f"labelprop suggest {NAME} --budget 3", "suggest", NAME, "--budget", "3")
+    first_keyframes = annotate_new(folder, done)
+    first_out = step(f"labelprop run {NAME}  (3 annotations)", "run", NAME)
+    step(f"labelprop review {NAME} --no-open", "review", NAME, "--no-open")
+    step(f"labelprop suggest {NAME} --budget 2", "suggest", NAME, "--budget", "2")
+    second_keyframes = annotate_new(folder, done)
+    step(f"labelprop run {NAME} -n  (2 more)", "run", NAME, "-n")
+    second_out = step(f"labelprop run {NAME}  (2 more)", "run", NAME)
+    step(f"labelprop export {NAME} --format png", "export", NAME, "--format", "png")
+    project = Project(NAME, root)
+    calibration = asdict(read_sequence_calibration(project.calibration(project.config())))
     first_s, second_s = steps[2][1], steps[6][1]
-    ratio = second_s / first_s
-    report = {
-        "frames": args.frames,
+    return {
         "ingest_seconds": round(steps[0][1], 1),
         "first_run": {"keyframes": first_keyframes, "seconds": round(first_s, 1), "jobs": jobs_run(first_out)},
         "second_run": {"new_keyframes": second_keyframes, "seconds": round(second_s, 1), "jobs": jobs_run(second_out)},
-        "second_over_first": round(ratio, 3),
+        "second_over_first": round(second_s / first_s, 3),
         "calibration": {k: v for k, v in calibration.items() if k != "map"},
         "steps": [{"command": c, "seconds": round(t, 1), "jobs": j} for c, t, j in steps],
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--frames", type=int, default=150)
+    parser.add_argument(
+        "--repeats", type=int, default=3, help="walks; the table shows the one of median ratio (a busy machine varies)"
+    )
+    parser.add_argument("--keep", type=Path, help="walk in this (new) folder and keep it, to read the jobs' logs")
+    args = parser.parse_args()
+    try:
+        source = find_shared_data(*REDKITCHEN)
+    except SharedDataMissing as missing:  # `make bench` runs every benchmark; this one needs real frames
+        print(f"skipped: {missing}")
+        return
+    walks = []
+    for number in range(args.repeats):
+        with tempfile.TemporaryDirectory(prefix="bench_own_video_") as tmp:
+            root = args.keep / f"walk{number}" if args.keep else Path(tmp)
+            walks.append(walk(source, root, args.frames))
+    ratios = [w["second_over_first"] for w in walks]
+    median = sorted(range(len(walks)), key=lambda i: ratios[i])[len(walks) // 2]
+    report = {
+        "frames": args.frames,
+        **walks[median],
+        "walks": len(walks),
+        "ratios": ratios,
         "max_rss_mib": round(  # the largest job's
             resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024, 1
         ),
-        "comparisons": [
-            comparison(
-                "own video: run after 2 new annotations",
-                "fraction of the first run",
-                ratio,
-                "the first run",
-                1.0,
-                target=0.3,
-                note=f"{args.frames} real 7-Scenes frames; goal 0.15",
-            )
-        ],
     }
+    report["comparisons"] = [
+        comparison(
+            "own video: run after 2 new annotations",
+            "fraction of the first run",
+            report["second_over_first"],
+            "the first run",
+            1.0,
+            target=0.3,
+            note=f"{args.frames} real 7-Scenes frames, median of {len(walks)} walks; goal 0.15",
+        )
+    ]
     (OUT / "own_video.md").parent.mkdir(parents=True, exist_ok=True)
     (OUT / "own_video.md").write_text(walk_table(report))
     write_report("own_video", report)

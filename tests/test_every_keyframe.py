@@ -142,3 +142,25 @@ def test_with_only_the_two_nearest_read_at_equal_weights_it_is_ours(synthetic_st
     assert runs[EVERY_KEYFRAME].frames == runs["projection_refined"].frames
     for frame_id in runs["projection_refined"].frames:
         assert np.array_equal(runs[EVERY_KEYFRAME].labels(frame_id), runs["projection_refined"].labels(frame_id))
+
+
+def test_the_sweep_table_marks_the_best_setting_and_says_whether_the_default_is_it():
+    from labelprop.studies.every_keyframe_sweep import SETTINGS, sweep_markdown
+
+    default = EveryKeyframeConfig()
+    chosen = SETTINGS.index((default.time_scale_frames, default.angle_scale_deg, default.min_weight))
+    others = [i for i in range(len(SETTINGS)) if i != chosen]
+    ious = [80.5] * len(SETTINGS)
+    ious[others[0]] = ious[others[1]] = 81.0  # a tie: the setting listed first wins it
+    ours = {"ours_global": 96.0, "ours_mean_iou": 80.0, "ours_unseen": 3.0}
+    rows = [
+        {**dict(zip(("time_scale_frames", "angle_scale_deg", "min_weight"), s)), **ours}
+        | {"global": 96.0, "mean_iou": iou, "unseen": 2.5}
+        for s, iou in zip(SETTINGS, ious)
+    ]
+    text = sweep_markdown(rows)
+    t, a, w = SETTINGS[others[0]]
+    assert f"| {t:g} | {a:g} | {w:g} | 96.00 | 81.00 **best** | +1.00 | 2.50 |" in text
+    assert text.count("**best**") == 1 and "default is not the best" in text
+    rows[chosen]["mean_iou"] = 82.0
+    assert "The schema's default is the best setting" in sweep_markdown(rows)

@@ -89,11 +89,12 @@ class RefinedConfig:
 class EveryKeyframeConfig:
     """projection_every_keyframe (beyond both papers): the keyframes a frame reads besides its two
     nearest, each weighted exp(-frames apart / time_scale_frames - angle / angle_scale_deg)
-    (labelprop.propagation.every_keyframe). Fixed before any run scored them, not swept."""
+    (labelprop.propagation.every_keyframe). Chosen on the development split (experiment=dev,
+    labelprop.studies.every_keyframe_sweep), never on the default experiment's sequences."""
 
     # frames between keyframe and frame over which the weight falls by e
-    time_scale_frames: float = bounded(100.0, gt=0.0)
-    angle_scale_deg: float = bounded(30.0, gt=0.0)  # angle between the viewing directions over which it falls by e
+    time_scale_frames: float = bounded(300.0, gt=0.0)
+    angle_scale_deg: float = bounded(60.0, gt=0.0)  # angle between the viewing directions over which it falls by e
     max_keyframes: int = bounded(6, ge=2)  # keyframes read per frame, the two nearest included (cost grows with it)
     min_weight: float = bounded(0.05, ge=0.0, le=1.0)  # other keyframes weighing less are not read
 
