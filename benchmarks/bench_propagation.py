@@ -13,6 +13,7 @@ import sys
 import tempfile
 import time
 import tracemalloc
+from functools import lru_cache
 from pathlib import Path
 
 os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -53,12 +54,17 @@ def run_settings(config, method):
     return method_settings(config, method, {"occlusion": OCCLUSION.get(method, config["projection"]["occlusion"])})
 
 
+@lru_cache(maxsize=None)
+def frame_positions(store) -> dict:
+    """Frame id -> position in the sequence, worked out once per store, not per frame."""
+    return {f: i for i, f in enumerate(store.frame_ids)}
+
+
 def keyframes_read(method, store, frame_id, nearest, poses, settings):
     """(keyframes, weights) a method reads for a frame, as the stage chooses them."""
     if method != EVERY_KEYFRAME:
         return nearest, None
-    position = {f: i for i, f in enumerate(store.frame_ids)}
-    read = chosen_keyframes(frame_id, nearest, store.keyframes, position, poses, settings.every_keyframe)
+    read = chosen_keyframes(frame_id, nearest, store.keyframes, frame_positions(store), poses, settings.every_keyframe)
     return [k for k, _ in read], [w for _, w in read]
 
 

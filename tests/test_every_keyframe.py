@@ -164,3 +164,13 @@ def test_the_sweep_table_marks_the_best_setting_and_says_whether_the_default_is_
     assert text.count("**best**") == 1 and "default is not the best" in text
     rows[chosen]["mean_iou"] = 82.0
     assert "The schema's default is the best setting" in sweep_markdown(rows)
+
+
+def test_the_development_split_is_the_default_recipes_under_the_lens_blur_studys_seeds():
+    """experiment=dev lists its sequences out (Hydra cannot add to a seed); they must stay the
+    development scenes labelprop.realism.lens_blur renders, the default's under seed + 1000."""
+    from labelprop.realism.lens_blur import development_specs
+
+    dev = compose_config(["experiment=dev"])
+    assert dev["results"] == "results_dev"
+    assert dev["experiment"]["propagation_sequences"] == development_specs(compose_config([]), 1000)

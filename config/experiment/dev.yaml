@@ -3,7 +3,8 @@
 # lengths, keyframe spacing and poses) under other scene seeds (seed + 1000), in their own results
 # folder. Settings are chosen here and fixed before the default experiment, whose sequences are
 # the test set, is scored: the every-keyframe weights (docs/propagation.md#propagation-from-every-keyframe)
-# were swept on this split.
+# were swept on this split. The same scenes as labelprop.realism.lens_blur's development scenes
+# (seed offset 1000; tests/test_every_keyframe.py keeps the two in step).
 #   snakemake -j2 results_dev/tables/propagation_table2.csv --config 'overrides=["experiment=dev"]'
 defaults:
   - paper

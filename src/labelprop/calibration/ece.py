@@ -51,8 +51,10 @@ def pooled_calibration_error(folds, bins: int = BINS) -> float:
     of counts and values), their pixels pooled per bin: how a map fitted without each fold
     scores on it (leave one out). nan without pixels."""
     sums = [bin_sums(counts, values, bins) for counts, values in folds]
-    pooled = {key: sum(s[key] for s in sums[1:]) + sums[0][key] for key in sums[0]} if sums else None
-    total = pooled["pixels"].sum() if pooled else 0
+    if not sums:
+        return float("nan")
+    pooled = {key: sum(s[key] for s in sums) for key in sums[0]}
+    total = pooled["pixels"].sum()
     if total == 0:
         return float("nan")
     with np.errstate(invalid="ignore", divide="ignore"):

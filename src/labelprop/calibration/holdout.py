@@ -41,10 +41,15 @@ def holdout_keyframes(propagate: list[str], interior_at_least: int = 1) -> list[
 def holdout_counts(store: FrameStore, propagate: list[str], run: Runner) -> tuple[np.ndarray, list[str]]:
     """(256, 2) right/wrong counts of the held-out keyframes' labels, and the keyframes held out."""
     per_keyframe = holdout_counts_by_keyframe(store, propagate, run)
+    return summed_counts(per_keyframe), list(per_keyframe)
+
+
+def summed_counts(per_keyframe: dict[str, np.ndarray]) -> np.ndarray:
+    """(256, 2) counts of all the held-out keyframes together."""
     total = np.zeros((LEVELS, 2), np.int64)
     for counts in per_keyframe.values():
         total += counts
-    return total, list(per_keyframe)
+    return total
 
 
 def holdout_counts_by_keyframe(

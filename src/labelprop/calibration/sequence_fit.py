@@ -56,13 +56,12 @@ def finite_or_none(value: float) -> float | None:
 
 def fit_sequence(per_keyframe: dict[str, np.ndarray], method: str, variant: str) -> SequenceCalibration:
     """The calibration of one sequence from its held-out keyframes' counts (keyframe -> (256, 2))."""
-    # here: the review page reads this module's file, and scikit-learn would slow every command
+    # here: the review page reads this module's file, and importing SciPy would slow every command
     from labelprop.calibration.fit import fit_isotonic
+    from labelprop.calibration.holdout import summed_counts
 
     keyframes = list(per_keyframe)
-    total = np.zeros((LEVELS, 2), np.int64)
-    for counts in per_keyframe.values():
-        total += counts
+    total = summed_counts(per_keyframe)
     pixels = int(total.sum())
     accuracy = total[:, 1].sum() / pixels if pixels else float("nan")
     fitted = len(keyframes) >= 2 and pixels > 0

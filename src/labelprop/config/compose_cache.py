@@ -84,11 +84,11 @@ def cached_compose(overrides: Sequence[str] = (), config_dir: str | Path | None 
 
     config = compose_config(overrides, config_dir)
     if path is not None:
+        from labelprop.io.atomic import atomic_write_text
+
         try:
             folder.mkdir(parents=True, exist_ok=True)
-            tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-            tmp.write_text(json.dumps(config))
-            os.replace(tmp, path)
+            atomic_write_text(path, json.dumps(config))
         except OSError:
             pass  # a cache that cannot be written only costs the composition next time
     return config

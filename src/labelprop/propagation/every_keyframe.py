@@ -60,7 +60,8 @@ def chosen_keyframes(
 
     first = sorted(nearest, key=lambda kf: abs(position[kf] - position[frame_id]))
     chosen = [(kf, weight(kf)) for kf in first]
-    others = [(kf, weight(kf)) for kf in propagate if kf not in set(nearest)]
+    near = set(nearest)
+    others = [(kf, weight(kf)) for kf in propagate if kf not in near]
     others = [pair for pair in others if pair[1] >= config.min_weight]
     others.sort(key=lambda pair: (-pair[1], position[pair[0]]))
     room = max(config.max_keyframes - len(chosen), 0)

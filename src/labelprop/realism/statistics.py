@@ -216,6 +216,7 @@ def _store_source(path: Path) -> FrameSource:
     if store.meta.has_poses:
         table = store.poses_gt()
         poses = [table[f] for f in store.frame_ids]
+    evaluation_only = set(store.meta.evaluation_only)
 
     def load(frame_id: str):
         # the raw uint16 reader: a blank depth frame is a sensor outcome to count, not a read error
@@ -229,7 +230,7 @@ def _store_source(path: Path) -> FrameSource:
         timestamps=list(store.meta.timestamps),
         # the keyframe grid: evaluation-only frames are drawn off it, between its keyframes, and
         # the real reference (paper 1's frames / KF-all) counts the grid alone
-        keyframes=[k for k in store.keyframes if k not in set(store.meta.evaluation_only)],
+        keyframes=[k for k in store.keyframes if k not in evaluation_only],
         poses=poses,
         load=load,
         has_depth_files=has_depth,
