@@ -174,3 +174,29 @@ def test_the_development_split_is_the_default_recipes_under_the_lens_blur_studys
     dev = compose_config(["experiment=dev"])
     assert dev["results"] == "results_dev"
     assert dev["experiment"]["propagation_sequences"] == development_specs(compose_config([]), 1000)
+
+
+def test_the_sweep_table_shows_the_floors_the_oracle_intervals_and_each_settings_claim():
+    from labelprop.studies.every_keyframe_sweep import SETTINGS, sweep_markdown
+
+    bound = {"global": 60.0, "mean_iou": 30.0, "mean_iou_ci": [20.0, 40.0]}
+    bounds = {
+        "copy_nearest_keyframe": {**bound, "role": "floor"},
+        "projection_refined": {**bound, "role": "ours"},
+        "superpixel_oracle": {**bound, "role": "ORACLE (ceiling; reads the ground truth)"},
+    }
+    claim = {"gain": 0.5, "ci": [-0.25, 1.25], "p_holm": 0.5, "verdict": "undecided"}
+    rows = [
+        {**dict(zip(("time_scale_frames", "angle_scale_deg", "min_weight"), s))}
+        | {"global": 96.0, "mean_iou": 80.5, "mean_iou_ci": [79.0, 82.0], "unseen": 2.5, "claim": claim}
+        | {"ours_global": 96.0, "ours_mean_iou": 80.0, "ours_unseen": 3.0, "bounds": bounds}
+        for s in SETTINGS
+    ]
+    text = sweep_markdown(rows)
+    assert "| copy_nearest_keyframe | floor | 60.00 | 30.00 [20.00, 40.00] |" in text
+    assert "| superpixel_oracle | ORACLE (ceiling; reads the ground truth) |" in text
+    t, a, w = SETTINGS[0]
+    assert (
+        f"- {t:g} / {a:g} / {w:g}: mean IoU 80.50 [79.00, 82.00], "
+        "gain +0.50 [-0.25, +1.25], Holm p = 0.5: **undecided**" in text
+    )

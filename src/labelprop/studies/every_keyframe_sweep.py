@@ -67,20 +67,43 @@ def build_table(setting, cores: int) -> None:
         raise SystemExit(f"Table II of experiment={EXPERIMENT} failed:\n{result.stderr[-3000:]}")
 
 
+# the rows that bound the sweep: the floors and the ceiling (an oracle: it reads the ground truth)
+BOUNDS = ("copy_previous_keyframe", "copy_nearest_keyframe", "superpixel_oracle")
+CLAIM = f"{EVERY_KEYFRAME} - {OURS}"  # as Table II's differences table spells it
+
+
 def dense_means(tables: Path) -> dict[str, dict]:
-    """method -> (global, mean IoU, unseen %) of the dense protocol's mean row."""
+    """method -> the dense protocol's mean row (global, mean IoU and its 95 % interval, role;
+    unseen % for the methods the error breakdown reads), and "claim" -> the every-keyframe
+    method's mean IoU gain over ours with its interval and Holm-corrected verdict."""
     table = pd.read_csv(tables / "propagation_table2.csv")
     errors = pd.read_csv(tables / "propagation_table2_errors.csv")
+    differences = pd.read_csv(tables / "propagation_table2_differences.csv")
     means = table[(table["protocol"] == "dense") & (table["sequence"] == "mean")].set_index("method")
     unseen = errors.groupby("method").apply(lambda g: (g["unseen (%)"] * g["labelled"]).sum() / g["labelled"].sum())
-    return {
+    rows = {
         method: {
+            "role": str(means.loc[method, "role"]),
             "global": float(means.loc[method, "global"]),
             "mean_iou": float(means.loc[method, "mean_iou"]),
-            "unseen": float(unseen[method]),
+            "mean_iou_ci": [float(means.loc[method, "mean_iou_ci_low"]), float(means.loc[method, "mean_iou_ci_high"])],
+            **({"unseen": float(unseen[method])} if method in unseen.index else {}),
         }
-        for method in (OURS, EVERY_KEYFRAME)
+        for method in (*BOUNDS, OURS, EVERY_KEYFRAME)
     }
+    claim = differences[
+        (differences["protocol"] == "dense")
+        & (differences["difference"] == CLAIM)
+        & (differences["sequence"] == "mean")
+        & (differences["metric"] == "mean_iou")
+    ].iloc[0]
+    rows["claim"] = {
+        "gain": float(claim["value"]),
+        "ci": [float(claim["ci_low"]), float(claim["ci_high"])],
+        "p_holm": float(claim["p_holm"]),
+        "verdict": str(claim["verdict_holm"]),
+    }
+    return rows
 
 
 def sweep_markdown(rows: list[dict]) -> str:
@@ -103,6 +126,25 @@ def sweep_markdown(rows: list[dict]) -> str:
         )
     chosen = rows[best]
     is_default = all(chosen[k] == default[k] for k in ("time_scale_frames", "angle_scale_deg", "min_weight"))
+    if "bounds" in rows[0]:  # what bounds every setting, from the first setting's table (no setting changes it)
+        lines += ["", "| row | role | global | mean IoU [95 % t interval] |", "|---|---|---|---|"]
+        for method, row in rows[0]["bounds"].items():
+            low, high = row["mean_iou_ci"]
+            interval = f"{row['mean_iou']:.2f} [{low:.2f}, {high:.2f}]"
+            lines.append(f"| {method} | {row['role']} | {row['global']:.2f} | {interval} |")
+        lines += [
+            "",
+            f'Claim "reading every keyframe beats ours" (dense mean IoU, {CLAIM}, Holm-corrected over '
+            "Table II's family of the dev split):",
+        ]
+        for row in rows:
+            claim = row["claim"]
+            lines.append(
+                f"- {row['time_scale_frames']:g} / {row['angle_scale_deg']:g} / {row['min_weight']:g}: "
+                f"mean IoU {row['mean_iou']:.2f} [{row['mean_iou_ci'][0]:.2f}, {row['mean_iou_ci'][1]:.2f}], gain "
+                f"{claim['gain']:+.2f} [{claim['ci'][0]:+.2f}, {claim['ci'][1]:+.2f}], Holm p = {claim['p_holm']:.2g}: "
+                f"**{claim['verdict']}**"
+            )
     lines += [
         "",
         (
@@ -136,6 +178,8 @@ def main(argv: list[str] | None = None) -> None:
                 **dict(zip(("time_scale_frames", "angle_scale_deg", "min_weight"), setting)),
                 **means[EVERY_KEYFRAME],
                 **{f"ours_{k}": v for k, v in means[OURS].items()},
+                "claim": means["claim"],
+                "bounds": {m: means[m] for m in (*BOUNDS[:2], OURS, BOUNDS[2])},
             }
         )
         print(rows[-1], flush=True)
