@@ -146,3 +146,23 @@ def test_a_negative_edge_factor_is_refused():
     factors[5] = -0.5
     with pytest.raises(ValueError, match="edge weights must be >= 0"):
         alpha_expansion(unary, 1.0, edge_weights=factors)
+
+
+def test_contrast_factors_are_the_float_formula_to_the_bit():
+    """Integer squared differences and one exponential per distinct value give exactly
+    exp(-||dLab||^2 / (2 mean)) computed in floats pixel by pixel; a flat frame costs every cut alike."""
+    import cv2
+
+    from labelprop.crf.contrast import contrast_factors
+
+    rng = np.random.default_rng(3)
+    for shape in ((48, 64, 3), (1, 7, 3), (9, 1, 3)):
+        color = rng.integers(0, 256, shape, dtype=np.uint8)
+        lab = cv2.cvtColor(color, cv2.COLOR_RGB2LAB).astype(np.float64)
+        squared = np.concatenate(
+            [((lab[:, 1:] - lab[:, :-1]) ** 2).sum(axis=-1).ravel(), ((lab[1:] - lab[:-1]) ** 2).sum(axis=-1).ravel()]
+        )
+        expected = np.exp(-squared / (2.0 * squared.mean()))
+        assert np.array_equal(contrast_factors(color), expected)
+    flat = np.full((5, 6, 3), 90, np.uint8)
+    assert np.array_equal(contrast_factors(flat), np.ones(5 * 5 + 4 * 6))

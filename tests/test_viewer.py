@@ -85,19 +85,9 @@ def decoded(uri: str) -> np.ndarray:
 def test_a_calibrated_page_shows_the_confidence_through_the_map_and_says_so(page, tmp_path):
     """The run says 0.9 on the right half and 0.2 on the wrong one; a calibration that maps
     every level to its accuracy shows 1.0 and 0.0 instead, keyframes' annotations stay certain."""
-    from labelprop.calibration.sequence_fit import fit_sequence
-    from test_calibration import counts_of
-
     path, store = page
     level_high, level_low = round(0.9 * 255), round(0.2 * 255)
-    fitted = fit_sequence(
-        {
-            "a": counts_of({level_high: (0, 50), level_low: (50, 0)}),
-            "b": counts_of({level_high: (0, 40), level_low: (40, 0)}),
-        },
-        "projection",
-        "v",
-    )
+    fitted = calibration_of_levels()
     assert fitted.map[level_high] == 1.0 and fitted.map[level_low] == 0.0
     classes = ClassSet.from_dict(smoke_config()["classes"]["propagation"])
     run = PropagatedLabels(path.parent.parent / "run", store.size)
@@ -116,3 +106,73 @@ def test_a_calibrated_page_shows_the_confidence_through_the_map_and_says_so(page
     assert embedded(calibrated)["calibration"]["ece_calibrated"] == fitted.ece_calibrated
     assert "Calibration error on keyframes the fit did not see" in text and 'id="scale"' in text
     assert "Raw confidence (the vote share of the chosen class)" in path.read_text()  # the uncalibrated page
+
+
+def calibration_of_levels():
+    """A calibration that maps the run's 0.9 to 1.0 and its 0.2 to 0.0 (the page fixture's run)."""
+    from labelprop.calibration.sequence_fit import fit_sequence
+    from test_calibration import counts_of
+
+    level_high, level_low = round(0.9 * 255), round(0.2 * 255)
+    return fit_sequence(
+        {
+            "a": counts_of({level_high: (0, 50), level_low: (50, 0)}),
+            "b": counts_of({level_high: (0, 40), level_low: (40, 0)}),
+        },
+        "projection",
+        "v",
+    )
+
+
+def test_the_frame_cache_gives_the_same_page_and_reencodes_only_what_changed(page, tmp_path, monkeypatch):
+    """Built through the cache, the page is byte for byte the one built without it, calibrated or
+    not; a rebuild encodes no frame, a new calibration none either (it is applied per pixel to the
+    kept raw confidence), and a changed label file re-encodes that frame alone."""
+    import shutil
+
+    import labelprop.viewer.page as page_module
+
+    path, store = page
+    classes = ClassSet.from_dict(smoke_config()["classes"]["propagation"])
+    run_dir = tmp_path / "run"
+    shutil.copytree(path.parent.parent / "run", run_dir)
+    read = []
+    counting = page_module.frame_layers
+
+    def frame_layers(store, propagated, frame_id, unseen):
+        read.append(frame_id)
+        return counting(store, propagated, frame_id, unseen)
+
+    monkeypatch.setattr(page_module, "frame_layers", frame_layers)
+
+    def built(name, calibration=None, cache=True):
+        run = PropagatedLabels(run_dir, store.size)
+        out = build_page(
+            store,
+            run,
+            classes,
+            tmp_path / name,
+            progress=False,
+            calibration=calibration,
+            cache_dir=tmp_path / "cache" if cache else None,
+        )
+        return out.read_bytes()
+
+    first = built("a")
+    assert sorted(read) == sorted(store.frame_ids) and first == built("plain", cache=False)
+    read.clear()
+    assert built("b") == first and read == []
+    fitted = calibration_of_levels()
+    assert built("c", fitted) == built("plain_c", fitted, cache=False)
+    read.clear()
+    read.clear()
+    assert built("d", fitted) == built("plain_d", fitted, cache=False)
+    assert sorted(read) == sorted(store.frame_ids)  # the uncached build's, the cached one read none
+    read.clear()
+    changed = next(f for f in store.frame_ids if f not in store.keyframes)
+    labels = PropagatedLabels(run_dir, store.size)
+    Image.open(labels.path("labels", changed)).transpose(Image.Transpose.FLIP_TOP_BOTTOM).save(
+        labels.path("labels", changed)
+    )
+    assert built("f", fitted) == built("plain_f", fitted, cache=False)
+    assert read.count(changed) == 2 and len(read) == 1 + len(store.frame_ids)

@@ -15,7 +15,8 @@ from labelprop.viewer.page import build_page
 HELP = """Write results/viewer/NAME/index.html (one file, opens without a server) and open it in the
 browser: a frame slider and play button, the propagated labels, confidence, ground truth or the
 low-confidence pixels over the colour at adjustable opacity, keyframes and per-frame accuracy on
-the timeline. Before the first `labelprop run` it shows the frames and the annotations only."""
+the timeline. Before the first `labelprop run` it shows the frames and the annotations only.
+Frames whose files did not change since the last build are taken from results/viewer/NAME/frame_cache/."""
 
 
 def add_parser(sub) -> None:
@@ -38,7 +39,15 @@ def build_review(project: Project, config: dict, store: FrameStore, max_frames: 
     path = project.calibration(config)
     calibration = read_sequence_calibration(path) if path.is_file() else None
     return build_page(
-        store, propagated, classes, project.viewer, max_frames, width, unseen=unseen, calibration=calibration
+        store,
+        propagated,
+        classes,
+        project.viewer,
+        max_frames,
+        width,
+        unseen=unseen,
+        calibration=calibration,
+        cache_dir=project.viewer / "frame_cache",
     )
 
 

@@ -194,6 +194,10 @@ class FrameStore:
         """labels/<id>.png: a keyframe's annotated label map."""
         return self.root / "labels" / f"{frame_id}.png"
 
+    def gt_path(self, frame_id: str) -> Path:
+        """gt/<id>.png: a frame's dense ground truth (datasets that have it)."""
+        return self.root / "gt" / f"{frame_id}.png"
+
     def color(self, frame_id: str) -> np.ndarray:
         return read_color(self.color_path(frame_id), self.size)
 
@@ -214,7 +218,7 @@ class FrameStore:
         """Dense ground-truth class ids (datasets that have them)."""
         if not self.meta.has_gt:
             raise KeyError(f"{self.name} has no dense ground truth")
-        return read_label(self.root / "gt" / f"{frame_id}.png", self.size)
+        return read_label(self.gt_path(frame_id), self.size)
 
     def instances(self, frame_id: str) -> np.ndarray:
         if not self.meta.has_instances:

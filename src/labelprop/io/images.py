@@ -117,14 +117,22 @@ def read_uint16(path: str | Path, size: tuple[int, int] | None = None) -> np.nda
     return image
 
 
-def write_uint16(path: str | Path, image: np.ndarray) -> None:
-    if image.dtype != np.uint16 or image.ndim != 2:
-        raise ValueError(f"expected (H, W) uint16, got {image.shape} {image.dtype}")
+def write_grey(path: str | Path, image: np.ndarray) -> None:
+    """(H, W) uint8 or uint16 as a greyscale PNG, by OpenCV's encoder (at its default level
+    about 5 times faster than PIL's on a confidence map, for files about 1.5 times larger)."""
+    if image.dtype not in (np.uint8, np.uint16) or image.ndim != 2:
+        raise ValueError(f"expected (H, W) uint8 or uint16, got {image.shape} {image.dtype}")
     ok, encoded = cv2.imencode(".png", image)
     if not ok:
         raise ValueError(f"cannot encode {path}")
     with atomic_path(path) as tmp:
         encoded.tofile(tmp)
+
+
+def write_uint16(path: str | Path, image: np.ndarray) -> None:
+    if image.dtype != np.uint16:
+        raise ValueError(f"expected (H, W) uint16, got {image.shape} {image.dtype}")
+    write_grey(path, image)
 
 
 DEPTH_UNMEASURED_FIX = (

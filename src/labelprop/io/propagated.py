@@ -21,13 +21,12 @@ import time
 from pathlib import Path
 
 import numpy as np
-from PIL import Image
 from tqdm import tqdm
 
 from labelprop.errors import InputError
 from labelprop.io.artifacts import read_json
 from labelprop.io.atomic import atomic_directory
-from labelprop.io.images import read_label, write_label
+from labelprop.io.images import read_label, write_grey, write_label
 
 UNSEEN = ("unlabelled", "fill")  # user_labels.unseen: what a user gets where a pixel has no evidence
 
@@ -44,8 +43,7 @@ def masked_labels(labels: np.ndarray, evidence: np.ndarray | None, unseen: str) 
 
 def write_confidence(path: str | Path, confidence: np.ndarray) -> None:
     """A confidence map in [0, 1] as the format stores it: 8-bit grey, round(255 * confidence)."""
-    conf = np.clip(np.round(confidence * 255.0), 0, 255).astype(np.uint8)
-    Image.fromarray(conf, mode="L").save(path)
+    write_grey(path, np.clip(np.round(confidence * 255.0), 0, 255).astype(np.uint8))
 
 
 class PropagationWriter:
@@ -81,8 +79,7 @@ class PropagationWriter:
         details = {**details, "evidence": round(float(np.mean(confidence > 0)), 4)}
         if evidence is not None:
             (self._tmp / "evidence").mkdir(exist_ok=True)
-            mask = np.where(evidence, 255, 0).astype(np.uint8)
-            Image.fromarray(mask, mode="L").save(self._tmp / "evidence" / f"{frame_id}.png")
+            write_grey(self._tmp / "evidence" / f"{frame_id}.png", np.where(evidence, 255, 0).astype(np.uint8))
             details["unlabelled"] = round(1.0 - float(np.mean(evidence)), 4)
         if started is not None:
             details["seconds"] = round(time.perf_counter() - started, 4)
@@ -112,21 +109,29 @@ class PropagatedLabels:
     def frames(self) -> list[str]:
         return list(self.manifest["frames"])
 
+    def path(self, kind: str, frame_id: str) -> Path:
+        """<dir>/<kind>/<id>.png, kind one of labels, confidence, evidence."""
+        return self.root / kind / f"{frame_id}.png"
+
     def labels(self, frame_id: str) -> np.ndarray:
         if frame_id not in self.manifest["frames"]:
             raise InputError(
                 self.root, f"frame {frame_id} was not propagated (it is a propagation keyframe or missing)"
             )
-        return read_label(self.root / "labels" / f"{frame_id}.png", self.size)
+        return read_label(self.path("labels", frame_id), self.size)
 
     def confidence(self, frame_id: str) -> np.ndarray:
-        return read_label(self.root / "confidence" / f"{frame_id}.png", self.size).astype(np.float32) / 255.0
+        return read_label(self.path("confidence", frame_id), self.size).astype(np.float32) / 255.0
+
+    def has_evidence(self, frame_id: str) -> bool:
+        """Whether the method recorded the frame's evidence mask."""
+        return "unlabelled" in self.manifest["frames"].get(frame_id, {})
 
     def evidence(self, frame_id: str) -> np.ndarray | None:
         """(H, W) bool: the pixels with keyframe evidence; None where the method records none."""
-        if "unlabelled" not in self.manifest["frames"].get(frame_id, {}):
+        if not self.has_evidence(frame_id):
             return None
-        path = self.root / "evidence" / f"{frame_id}.png"
+        path = self.path("evidence", frame_id)
         mask = read_label(path, self.size)
         if not np.isin(mask, (0, 255)).all():
             raise InputError(path, "an evidence mask holds 0 and 255 only: rerun the propagation stage")

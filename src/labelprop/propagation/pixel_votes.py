@@ -20,19 +20,19 @@ def pixel_vote_fractions(
     with several points counts each class once for it. `weights`: one per keyframe (default 1),
     so V(p, c) is the weighted share of the keyframes reaching p that give it c."""
     # a keyframe's (pixel, class) pairs are distinct, so adding by fancy index counts each once,
-    # and only the voted rows are divided: no array of every (pixel, class) pair is counted
+    # and only the voted rows are divided (in place, by a mask rather than a gather of rows)
     counts = np.zeros(n_pixels * n_classes, dtype=np.float32)
     voters = np.zeros(n_pixels, dtype=np.float32)
     for i, (pixels, labels, several) in enumerate(votes):
         weight = np.float32(1.0 if weights is None else weights[i])
-        pairs = np.asarray(pixels, np.int64) * n_classes + np.asarray(labels, np.int64)
+        pixels = np.asarray(pixels, np.int64)
+        pairs = pixels * n_classes + np.asarray(labels, np.int64)
         if several:
             pairs = distinct(pairs)
         counts[pairs] += weight
-        voters[distinct(pairs // n_classes) if several else pairs // n_classes] += weight
+        voters[distinct(pairs // n_classes) if several else pixels] += weight
     fractions = counts.reshape(n_pixels, n_classes)
-    voted = np.flatnonzero(voters > 0)
-    fractions[voted] /= voters[voted, None]
+    np.divide(fractions, voters[:, None], out=fractions, where=voters[:, None] > 0)
     return fractions
 
 

@@ -9,15 +9,17 @@ barely moves between neighbours) and each sampled frame stands for the frames ar
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable, Optional
+from typing import TYPE_CHECKING, Callable, Optional
 
 import numpy as np
-from scipy import sparse
 from tqdm import tqdm
 
 from labelprop.geometry import backproject, transform_points
 from labelprop.io import FrameStore
 from labelprop.mapping.fusion import pack_keys, voxel_keys
+
+if TYPE_CHECKING:  # SciPy loads only when footprints are built: the review page reads sampled_frames from here
+    from scipy import sparse
 
 
 @dataclass
@@ -54,6 +56,8 @@ def footprints(
 ) -> Footprints:
     """The voxel footprint of each of `frames` (each needs a pose and a depth map); need_of(frame)
     gives an (H, W) need in [0, 1] for a frame, or None for 1 everywhere."""
+    from scipy import sparse
+
     rays = backproject(np.ones((store.size[1], store.size[0]), np.float32), store.intrinsics)[
         ::pixel_step, ::pixel_step
     ]

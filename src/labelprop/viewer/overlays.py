@@ -6,6 +6,7 @@ there is any."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Optional
 
 import numpy as np
@@ -32,13 +33,32 @@ class Layers:
         return float(np.mean(self.labels[known] == self.truth[known]))
 
 
+def frame_role(store: FrameStore, propagated: Optional[PropagatedLabels], frame_id: str) -> tuple[bool, bool]:
+    """(labelled by the run, annotated) of a frame."""
+    return propagated is not None and frame_id in propagated.manifest["frames"], frame_id in store.keyframes
+
+
+def layer_files(store: FrameStore, propagated: Optional[PropagatedLabels], frame_id: str) -> list[Path]:
+    """Every file frame_layers reads for the frame (the review page's cache is keyed by them)."""
+    in_run, annotated = frame_role(store, propagated, frame_id)
+    files = [store.color_path(frame_id)]
+    if in_run:
+        files += [propagated.path(kind, frame_id) for kind in ("labels", "confidence")]
+        if propagated.has_evidence(frame_id):
+            files.append(propagated.path("evidence", frame_id))
+    if annotated:
+        files.append(store.label_path(frame_id))
+    if store.meta.has_gt:
+        files.append(store.gt_path(frame_id))
+    return files
+
+
 def frame_layers(
     store: FrameStore, propagated: Optional[PropagatedLabels], frame_id: str, unseen: str = "unlabelled"
 ) -> Layers:
     """A frame a run propagated takes its labels from the run, under `unseen` (an annotated one
     among them is held out: its annotation is the truth); a propagation keyframe shows its annotation."""
-    in_run = propagated is not None and frame_id in propagated.manifest["frames"]
-    annotated = frame_id in store.keyframes
+    in_run, annotated = frame_role(store, propagated, frame_id)
     labels = confidence = truth = unlabelled = None
     if in_run:
         labels, confidence = propagated.user_labels(frame_id, unseen), propagated.confidence(frame_id)
