@@ -1,11 +1,11 @@
 # @package _global_
-# The default (paper) experiment plus a sweep of the split ratio (split.ratio's kind: fraction of
-# each sequence's annotated keyframes that propagate; the rest evaluate): one split and one
-# propagation run per ratio and method (ours and optical flow),
-# tables/sweep_split_ratio.{csv,md,html}, figures/sweeps/split_ratio.png.
-#   snakemake -j2 all --config 'overrides=["experiment=sweep_keyframes"]'
+# A sweep of the split ratio (split.ratio's kind: fraction of each sequence's annotated keyframes
+# that propagate; the rest evaluate) on the development split (experiment=dev, results_dev/): one
+# split and one propagation run per ratio and Table II method, tables/sweep_split_ratio.{csv,md,html}
+# and figures/sweeps/split_ratio.png. Never on the default experiment's scenes, the test set.
+#   snakemake -j2 results_dev/tables/sweep_split_ratio.csv --config 'overrides=["experiment=sweep_keyframes"]'
 defaults:
-  - paper
+  - dev
   - _self_
 
 experiment:

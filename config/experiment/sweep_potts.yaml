@@ -1,10 +1,11 @@
 # @package _global_
-# The default (paper) experiment plus a sweep of the Potts weight b of the propagation CRF:
-# one run per value and method (ours and optical flow), tables/sweep_potts.{csv,md,html} and
-# figures/sweeps/potts.png (global / mean IoU against b). Values already built stay cached.
-#   snakemake -j2 all --config 'overrides=["experiment=sweep_potts"]'
+# A sweep of the Potts weight b of the propagation CRF on the development split (experiment=dev,
+# results_dev/): one run per value and Table II method, tables/sweep_potts.{csv,md,html} and
+# figures/sweeps/potts.png (global / mean IoU against b). Settings are chosen on these scenes,
+# never on the default experiment's, which are the test set. Values already built stay cached.
+#   snakemake -j2 results_dev/tables/sweep_potts.csv --config 'overrides=["experiment=sweep_potts"]'
 defaults:
-  - paper
+  - dev
   - _self_
 
 experiment:
