@@ -132,11 +132,16 @@ reproduce-mapping-conditions: setup
 reproduce-every-keyframe-sweep: setup
 	$(BIN)/python -m labelprop.studies.every_keyframe_sweep --cores $(JOBS) --out build/every_keyframe_sweep.md
 
-# Every study: the default run, the clean world, the robustness curves, and the Potts and
-# split-ratio sweeps (each sweep reuses the default run's cache and adds its own points).
-reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation reproduce-mapping-conditions reproduce-every-keyframe-sweep
-	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_potts"]'
-	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=sweep_keyframes"]'
+# The Potts and split-ratio sweeps on the development split (results_dev/, the dev run's cache
+# plus each sweep's own points); make docs puts their tables in docs/report.md.
+.PHONY: reproduce-sweeps
+reproduce-sweeps: setup
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) --config 'overrides=["experiment=sweep_potts"]' -- results_dev/tables/sweep_potts.csv results_dev/figures/sweeps/potts.png
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) --config 'overrides=["experiment=sweep_keyframes"]' -- results_dev/tables/sweep_split_ratio.csv results_dev/figures/sweeps/split_ratio.png
+
+# Every study: the default run, the clean world, the robustness curves, the annotation budget,
+# paper 2's studies and the sweeps on the development split.
+reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation reproduce-mapping-conditions reproduce-every-keyframe-sweep reproduce-sweeps
 
 # Lint and format check (ruff, settings in pyproject.toml), then the suite; --dist loadgroup: the
 # tests sharing the smoke runs (xdist_group "smoke") stay on one worker. A passing suite leaves
