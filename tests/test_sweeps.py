@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from labelprop.evaluation.table2 import propagation_table
@@ -84,6 +85,35 @@ def test_summary_averages_sequences_per_value():
     assert list(summary["potts"]) == [0.0, 5.0]
     # global accuracy per sequence: (right + extra + 100) / 200, then the mean of the two
     assert summary["global"].tolist() == pytest.approx([100 * (190 + 200) / 400, 100 * (160 + 170) / 400])
+
+
+def test_each_value_is_tested_against_the_default_paired_by_sequence_with_holm():
+    """Known answers: gains of 10, 11, 12 points on three sequences are 11 [8.5, 13.5] with
+    p = 0.0027, doubled by Holm over the two other values, so the claim holds; gains of -1, 1, 0
+    are undecided (p = 1); the default's own row has no gain."""
+    from scipy import stats
+
+    from labelprop.studies.sweeps import gains_over_default
+
+    scores = {"d": [50.0, 60.0, 70.0], "a": [60.0, 71.0, 82.0], "b": [49.0, 61.0, 70.0]}
+    values = {("ours", "d"): 2.5, ("ours", "a"): 0.0, ("ours", "b"): 5.0}
+    table = pd.DataFrame(
+        [
+            {"protocol": "dense", "method": "ours", "variant": v, "sequence": s, "mean_iou": x}
+            for v, row in scores.items()
+            for s, x in zip(("s1", "s2", "s3"), row)
+        ]
+        + [{"protocol": "dense", "method": "ours", "variant": v, "sequence": "mean", "mean_iou": 0.0} for v in scores]
+    )
+    gains = gains_over_default(table, values, 2.5).set_index("variant")
+    assert set(gains.index) == {"a", "b"}
+    half = stats.t.ppf(0.975, 2) * 1.0 / np.sqrt(3)
+    p = 2 * stats.t.sf(11 * np.sqrt(3), 2)
+    assert gains.loc["a", "gain"] == pytest.approx(11.0)
+    assert (gains.loc["a", "gain_ci_low"], gains.loc["a", "gain_ci_high"]) == pytest.approx((11 - half, 11 + half))
+    assert gains.loc["a", "p_value"] == pytest.approx(p) and gains.loc["a", "p_holm"] == pytest.approx(2 * p)
+    assert gains.loc["a", "verdict_holm"] == "holds"
+    assert gains.loc["b", "gain"] == pytest.approx(0.0) and gains.loc["b", "verdict_holm"] == "undecided"
 
 
 # --- the workflow: which jobs a changed sweep value triggers (dry runs only) -----------------

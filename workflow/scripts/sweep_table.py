@@ -24,12 +24,16 @@ with log_to(snakemake.log[0]) as log:
         for protocol, confusion in confusions.items():
             records.append({**run, "protocol": protocol, "confusion": confusion})
         log.info("%s %s %s = %g evaluated", run["sequence"], run["method"], parameter, run["value"])
-    summary = sweep_summary(propagation_table(records, classes.names), values, parameter)
+    default = snakemake.params.default
+    summary = sweep_summary(propagation_table(records, classes.names), values, parameter, default)
     notes = (
         f"Mean over the sequences {', '.join(snakemake.params.sequences)} of each run's scores (%), against "
         f"{snakemake.params.label}. protocol keyframes: evaluation keyframes of the run's own split; dense: every "
         "propagation.frame_every-th frame and the evaluation keyframes against the dense ground truth "
-        "(synthetic data). Variants name every swept value."
+        "(synthetic data). Variants name every swept value. gain: mean IoU over the default's run "
+        f"({parameter} = {default:g}) of the same method and protocol, paired by sequence, with its 95 % t "
+        "interval and the paired t-test's p; p_holm and verdict_holm: Holm's correction over the other values "
+        "of that method and protocol (claim: the value beats the default)."
     )
     write_table(
         summary,

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import pandas as pd
 
+from labelprop.evaluation.multiple_testing import holm
+from labelprop.evaluation.paired import claim_verdict, paired_t
 from labelprop.propagation.variant import rewritten, with_potts, with_split_ratio
 
 PARAMETERS = {
@@ -17,6 +19,15 @@ PARAMETERS = {
     "split_ratio": "split ratio (fraction of keyframes that propagate)",
 }
 SUMMARY_METRICS = ("global", "average_per_class", "mean_iou")
+GAIN_METRIC = "mean_iou"  # the primary metric, as in Table II's family
+# where each parameter's default lives in the composed configuration
+DEFAULT_KEYS = {"potts": ("crf", "potts"), "split_ratio": ("split", "ratio")}
+
+
+def default_value(config: dict, parameter: str) -> float:
+    """The value a run takes of a swept parameter when nothing sweeps it."""
+    group, key = DEFAULT_KEYS[parameter]
+    return float(config[group][key])
 
 
 def sweep_runs(
@@ -63,13 +74,59 @@ def grid_variants(base: str, grid: dict) -> list[str]:
     ]
 
 
-def sweep_summary(table: pd.DataFrame, values: dict[tuple[str, str], float], parameter: str) -> pd.DataFrame:
+def sweep_summary(
+    table: pd.DataFrame,
+    values: dict[tuple[str, str], float],
+    parameter: str,
+    default: float | None = None,
+    metric: str = GAIN_METRIC,
+) -> pd.DataFrame:
     """Sequence-mean rows of a Table II-style table (labelprop.evaluation.table2.propagation_table),
-    one per (protocol, method, value), sorted by value; `values` maps (method, variant) -> value."""
+    one per (protocol, method, value), sorted by value; `values` maps (method, variant) -> value.
+
+    Given the `default` value (the configuration's), each row also gets its gain in `metric` over
+    the default's run of the same method and protocol, paired by sequence: the mean gain, its
+    95 % t interval, the paired t-test's p and Holm's correction over the other values of that
+    method and protocol (their family), with the verdict "beats the default" after it."""
     means = table[table["sequence"] == "mean"].copy()
     means.insert(0, parameter, [values[(m, v)] for m, v in zip(means["method"], means["variant"])])
     keep = ["protocol", "method", parameter, *SUMMARY_METRICS, "variant"]
     summary = means[keep].sort_values(["protocol", "method", parameter], kind="stable").reset_index(drop=True)
-    for metric in SUMMARY_METRICS:
-        summary[metric] = summary[metric].astype(float)
-    return summary
+    for name in SUMMARY_METRICS:
+        summary[name] = summary[name].astype(float)
+    if default is None:
+        return summary
+    gains = gains_over_default(table, values, default, metric)
+    return summary.merge(gains, on=["protocol", "method", "variant"], how="left", validate="one_to_one")
+
+
+def gains_over_default(table: pd.DataFrame, values: dict, default: float, metric: str = GAIN_METRIC) -> pd.DataFrame:
+    """Per (protocol, method, variant) of a swept value other than `default`: the paired gain in
+    `metric` over the default's run across the sequences (gain, gain_ci_low, gain_ci_high,
+    p_value), p_holm and verdict_holm over the values of the same method and protocol."""
+    rows = table[table["sequence"] != "mean"].copy()
+    rows["value"] = [values[(m, v)] for m, v in zip(rows["method"], rows["variant"])]
+    out = []
+    for (protocol, method), group in rows.groupby(["protocol", "method"], sort=True):
+        base = group[group["value"] == default].set_index("sequence")[metric].astype(float)
+        family = []
+        for variant, runs in group[group["value"] != default].groupby("variant", sort=False):
+            runs = runs.set_index("sequence")[metric].astype(float)
+            shared = [s for s in runs.index if s in base.index]
+            test = paired_t(runs[shared].to_numpy(), base[shared].to_numpy()) if len(base) else None
+            family.append(
+                {
+                    "protocol": protocol,
+                    "method": method,
+                    "variant": variant,
+                    "gain": test["mean_gain"] if test else float("nan"),
+                    "gain_ci_low": test["ci_low"] if test else float("nan"),
+                    "gain_ci_high": test["ci_high"] if test else float("nan"),
+                    "p_value": test["p_value"] if test else float("nan"),
+                }
+            )
+        adjusted = holm([row["p_value"] for row in family])
+        for row, p in zip(family, adjusted):
+            out.append({**row, "p_holm": p, "verdict_holm": claim_verdict(row["gain"], p)})
+    gain_columns = ["gain", "gain_ci_low", "gain_ci_high", "p_value", "p_holm", "verdict_holm"]
+    return pd.DataFrame(out, columns=["protocol", "method", "variant", *gain_columns])
