@@ -185,6 +185,10 @@ docs: setup
 	@if [ -f build/lens_blur.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block lens_blur --summary build/lens_blur.md --readme docs/realistic_scenes.md; \
 	else echo "no build/lens_blur.md yet: python -m labelprop.realism.lens_blur ... --out build/lens_blur.md fills docs/realistic_scenes.md's lens blur table"; fi
+	@if [ -f results_dev/tables/sweep_potts.csv ] || [ -f results_dev/tables/sweep_split_ratio.csv ]; then \
+	  $(BIN)/python -m labelprop.studies.sweep_reading --out build/sweeps.md \
+	  && $(BIN)/python -m labelprop.reporting.docs_block --block sweeps --summary build/sweeps.md --readme docs/report.md; \
+	else echo "no results_dev/tables/sweep_*.csv yet: make reproduce-sweeps fills docs/report.md's sweep tables"; fi
 	@if [ -f build/every_keyframe_sweep.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block every_keyframe_sweep --summary build/every_keyframe_sweep.md --readme docs/propagation.md; \
 	else echo "no build/every_keyframe_sweep.md yet: make reproduce-every-keyframe-sweep fills docs/propagation.md's sweep table"; fi

@@ -176,3 +176,45 @@ def test_changing_one_potts_value_reruns_only_its_runs(tmp_path):
     assert counts == {"propagate_projection": 2, "propagate_optical_flow": 2, "sweep_table": 1, "sweep_figure": 1}
     # another parameter's list does not touch the Potts sweep
     assert "Nothing to be done" in dry_run(tmp_path, "[0,2.5]", ratios="[0.25]")
+
+
+def test_the_reading_names_the_best_value_and_whether_it_beats_the_default():
+    from labelprop.studies.sweep_reading import parameter_reading
+
+    summary = pd.DataFrame(
+        [
+            {
+                "method": "ours",
+                "protocol": "dense",
+                "potts": b,
+                "global": g,
+                "mean_iou": m,
+                "gain": d,
+                **ci,
+                "p_holm": p,
+                "verdict_holm": v,
+            }
+            for b, g, m, d, ci, p, v in (
+                (0.0, 90.0, 80.0, -2.0, {"gain_ci_low": -3.0, "gain_ci_high": -1.0}, 0.01, "does not hold"),
+                (
+                    2.5,
+                    91.0,
+                    82.0,
+                    float("nan"),
+                    {"gain_ci_low": float("nan"), "gain_ci_high": float("nan")},
+                    float("nan"),
+                    float("nan"),
+                ),
+                (5.0, 91.5, 83.0, 1.0, {"gain_ci_low": -0.5, "gain_ci_high": 2.5}, 0.4, "undecided"),
+            )
+        ]
+    )
+    lines = parameter_reading(summary, "potts", 2.5)
+    assert "| ours | dense | 2.5 | 91.00 | 82.00 | (the default) |  |  |" in lines
+    assert "| ours | dense | 0 | 90.00 | 80.00 | -2.00 [-3.00, -1.00] | 0.01 | does not hold |" in lines
+    assert lines[-1] == (
+        "- ours, dense protocol: potts = 5 has the highest mean IoU, +1.00 [-0.50, +2.50] over the default; "
+        "no value beats the default after Holm."
+    )
+    summary.loc[2, "verdict_holm"] = "holds"
+    assert parameter_reading(summary, "potts", 2.5)[-1].endswith("potts = 5 beats the default after Holm.")

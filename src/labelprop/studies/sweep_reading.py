@@ -1,0 +1,113 @@
+"""What the development split's sweeps say of the defaults: for each swept parameter, method and
+protocol, every value's mean IoU and its gain over the default's run, and whether any value beats
+the default after Holm's correction (the sweep tables' columns, labelprop.studies.sweeps).
+
+    python -m labelprop.studies.sweep_reading [--results results_dev] [--out build/sweeps.md]
+
+The defaults were fixed before these sweeps scored anything; the reading says whether the
+development split asks to move one, and by how much the best value leads, interval included.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+import pandas as pd
+
+from labelprop.config.compose import compose_config
+from labelprop.io import atomic_write_text
+from labelprop.propagation.table2_runs import OURS
+from labelprop.reporting.summary import git_state
+from labelprop.studies.sweeps import PARAMETERS, default_value
+
+REPO = Path(__file__).resolve().parents[3]
+EXPERIMENTS = {"potts": "sweep_potts", "split_ratio": "sweep_keyframes"}
+
+
+def parameter_reading(summary: pd.DataFrame, parameter: str, default: float) -> list[str]:
+    """Markdown lines of one sweep table: a row per (method, protocol, value), then the verdict
+    on the default for each method and protocol."""
+    label = PARAMETERS[parameter]
+    lines = [
+        f"**{label}** (default {default:g}; `make reproduce-sweeps`, experiment={EXPERIMENTS[parameter]}):",
+        "",
+        f"| method | protocol | {parameter} | global | mean IoU | gain over the default [95 % t] | Holm p | verdict |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    verdicts = []
+    for (method, protocol), rows in summary.groupby(["method", "protocol"], sort=True):
+        rows = rows.sort_values(parameter)
+        for _, row in rows.iterrows():
+            is_default = math.isclose(row[parameter], default)
+            gain = (
+                "(the default)"
+                if is_default
+                else f"{row['gain']:+.2f} [{row['gain_ci_low']:+.2f}, {row['gain_ci_high']:+.2f}]"
+            )
+            p = "" if is_default or not math.isfinite(row["p_holm"]) else f"{row['p_holm']:.2g}"
+            verdict = "" if is_default else str(row["verdict_holm"])
+            lines.append(
+                f"| {method} | {protocol} | {row[parameter]:g} | {row['global']:.2f} | {row['mean_iou']:.2f} | "
+                f"{gain} | {p} | {verdict} |"
+            )
+        verdicts.append(default_verdict(rows, method, protocol, parameter, default))
+    return [*lines, "", *verdicts]
+
+
+def default_verdict(rows: pd.DataFrame, method: str, protocol: str, parameter: str, default: float) -> str:
+    """One sentence: the value of the highest mean IoU, and whether any value beats the default."""
+    best = rows.loc[rows["mean_iou"].idxmax()]
+    beating = rows[rows["verdict_holm"] == "holds"]
+    who = "ours" if method == OURS else method
+    lead = (
+        f"the default {parameter} = {default:g} has the highest mean IoU"
+        if math.isclose(best[parameter], default)
+        else f"{parameter} = {best[parameter]:g} has the highest mean IoU, {best['gain']:+.2f} "
+        f"[{best['gain_ci_low']:+.2f}, {best['gain_ci_high']:+.2f}] over the default"
+    )
+    if len(beating):
+        values = ", ".join(f"{v:g}" for v in beating[parameter])
+        return f"- {who}, {protocol} protocol: {lead}; {parameter} = {values} beats the default after Holm."
+    return f"- {who}, {protocol} protocol: {lead}; no value beats the default after Holm."
+
+
+def reading(results: Path) -> str:
+    """The Markdown of every sweep table under `results`/tables (those that exist)."""
+    git = git_state(REPO)
+    code = f"commit {git['commit'][:10]}" if git["commit"] else "unknown code"
+    parts = [
+        f"Development split ({results.name}/, 8 sequences), mean rows over the sequences; read at {code}. "
+        "Gains are paired by sequence against the default's run of the same method and protocol; "
+        "Holm's correction is over the other values of that method and protocol.",
+        "",
+    ]
+    found = 0
+    for parameter, experiment in EXPERIMENTS.items():
+        path = results / "tables" / f"sweep_{parameter}.csv"
+        if not path.is_file():
+            continue
+        found += 1
+        default = default_value(compose_config([f"experiment={experiment}"]), parameter)
+        parts += [*parameter_reading(pd.read_csv(path), parameter, default), ""]
+    if not found:
+        raise FileNotFoundError(f"{results}/tables has no sweep table yet: run make reproduce-sweeps")
+    return "\n".join(parts)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--results", type=Path, default=REPO / "results_dev")
+    parser.add_argument("--out", type=Path, help="write the Markdown here (default: print it)")
+    args = parser.parse_args()
+    text = reading(args.results)
+    if args.out:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        atomic_write_text(args.out, text)
+    else:
+        print(text, end="")
+
+
+if __name__ == "__main__":
+    main()
