@@ -139,9 +139,15 @@ reproduce-sweeps: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) --config 'overrides=["experiment=sweep_potts"]' -- results_dev/tables/sweep_potts.csv results_dev/figures/sweeps/potts.png
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) --config 'overrides=["experiment=sweep_keyframes"]' -- results_dev/tables/sweep_split_ratio.csv results_dev/figures/sweeps/split_ratio.png
 
+# Paper 2's Table 3 claim on 16 scenes, enough to decide it (experiment=mapping_power, its own
+# folder, about 20 min on 2 cores); make docs sets its verdict on the front page.
+.PHONY: reproduce-mapping-power
+reproduce-mapping-power: setup
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=mapping_power"]'
+
 # Every study: the default run, the clean world, the robustness curves, the annotation budget,
-# paper 2's studies and the sweeps on the development split.
-reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation reproduce-mapping-conditions reproduce-every-keyframe-sweep reproduce-sweeps
+# paper 2's studies, the sweeps on the development split and the mapping power run.
+reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation reproduce-mapping-conditions reproduce-every-keyframe-sweep reproduce-sweeps reproduce-mapping-power
 
 # Lint and format check (ruff, settings in pyproject.toml), then the suite; --dist loadgroup: the
 # tests sharing the smoke runs (xdist_group "smoke") stay on one worker. A passing suite leaves
@@ -174,7 +180,8 @@ export SUITE_TIME_PY
 docs: setup
 	$(BIN)/python -m labelprop.config.describe --page > docs/config.md.tmp && mv docs/config.md.tmp docs/config.md
 	$(BIN)/python -m labelprop.reporting.code_map --write docs/development.md
-	$(BIN)/python -m labelprop.reporting.front_page --results $(RESULTS) --out $(RESULTS)/front_page.md
+	$(BIN)/python -m labelprop.reporting.front_page --results $(RESULTS) --out $(RESULTS)/front_page.md \
+	  $(if $(wildcard results_mapping_power/summary.md),--power results_mapping_power)
 	$(BIN)/python -m labelprop.reporting.docs_block --block headline --summary $(RESULTS)/front_page.md --readme README.md
 	$(BIN)/python -m labelprop.reporting.docs_block --summary $(RESULTS)/summary.md --readme docs/results.md
 	$(BIN)/python -m labelprop.reporting.docs_block --block table2 --summary $(RESULTS)/tables/propagation_table2_reading.md --readme docs/propagation.md
@@ -189,6 +196,9 @@ docs: setup
 	  $(BIN)/python -m labelprop.studies.sweep_reading --out build/sweeps.md \
 	  && $(BIN)/python -m labelprop.reporting.docs_block --block sweeps --summary build/sweeps.md --readme docs/report.md; \
 	else echo "no results_dev/tables/sweep_*.csv yet: make reproduce-sweeps fills docs/report.md's sweep tables"; fi
+	@if [ -f results_mapping_power/tables/mapping_table3.md ]; then \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block mapping_power --summary results_mapping_power/tables/mapping_table3.md --readme docs/mapping.md; \
+	else echo "no results_mapping_power/ yet: make reproduce-mapping-power fills docs/mapping.md's 16-scene Table 3"; fi
 	@if [ -f build/every_keyframe_sweep.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block every_keyframe_sweep --summary build/every_keyframe_sweep.md --readme docs/propagation.md; \
 	else echo "no build/every_keyframe_sweep.md yet: make reproduce-every-keyframe-sweep fills docs/propagation.md's sweep table"; fi

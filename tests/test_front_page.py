@@ -80,3 +80,22 @@ def test_front_page_says_what_is_missing(tmp_path):
         text=True,
     )
     assert result.returncode == 2 and "none of the papers' tables" in result.stderr
+
+
+def test_a_run_sized_to_decide_sets_its_verdict_beside_the_default_runs(tmp_path):
+    """experiment=mapping_power's Table 3 claim comes after the default run's, under its own run
+    and commit; a power run that has not run yet adds nothing."""
+    results = _tables(tmp_path)
+    claim = "Paper 2's claim, ours beats the baseline, over 4 scenes: +1.9 points: **run too small**."
+    (results / "tables" / "mapping_table3.md").write_text(f"# Table 3\n\n{claim}\n")
+    power = tmp_path / "results_mapping_power"
+    (power / "tables").mkdir(parents=True)
+    decided = "Paper 2's claim, ours beats the baseline, over 16 scenes: +2.0 points [+1.1, +2.9]: **holds**."
+    (power / "tables" / "mapping_table3.md").write_text(f"# Table 3\n\n{decided}\n\nnotes\n")
+    (power / "summary.md").write_text("- experiment: `mapping_power`; sequences: p1\n- code: commit `def` (clean)\n")
+    text = front_page.front_page(results, [power, tmp_path / "results_never_run"])
+    default, powered = text.split("**With power to decide**")
+    assert claim in default and decided not in default
+    assert "Run `results_mapping_power/`" in powered and "- code: commit `def` (clean)" in powered
+    assert powered.index("commit `def`") < powered.index(decided) and "results_never_run" not in powered
+    assert "With power to decide" not in front_page.front_page(results, [tmp_path / "results_never_run"])

@@ -1,6 +1,6 @@
 """The README's headline block: each paper's tables in a few rows and which of its claims hold.
 
-    python -m labelprop.reporting.front_page --results results [--out results/front_page.md]
+    python -m labelprop.reporting.front_page --results results [--out results/front_page.md] [--power DIR ...]
 
 A newcomer reads the main numbers and the verdicts without scrolling through every table; the
 full page of every table is `results/summary.md` (docs/results.md). Every number and verdict
@@ -109,6 +109,13 @@ def paper1_lines(tables: Path) -> list[str]:
     return lines
 
 
+def table3_claims(markdown: Path) -> list[str]:
+    """Paper 2's Table 3 claim sentences of a run's mapping_table3.md (none where it is missing)."""
+    if not markdown.is_file():
+        return []
+    return [line for line in markdown.read_text().splitlines() if line.startswith("Paper 2's claim")]
+
+
 def paper2_lines(tables: Path) -> list[str]:
     lines = []
     table1 = tables / "mapping_table1.csv"
@@ -152,10 +159,9 @@ def paper2_lines(tables: Path) -> list[str]:
             ),
             "",
         ]
-        markdown = table3.with_suffix(".md")
-        if markdown.is_file():
-            lines += [line for line in markdown.read_text().splitlines() if line.startswith("Paper 2's claim")]
-            lines += [""]
+        claims = table3_claims(table3.with_suffix(".md"))
+        if claims:
+            lines += [*claims, ""]
     ablation = tables / "mapping_table3_ablation_reading.md"
     if ablation.is_file():
         lines += [
@@ -168,7 +174,21 @@ def paper2_lines(tables: Path) -> list[str]:
     return lines
 
 
-def front_page(results: str | Path) -> str:
+def power_lines(runs: list[Path]) -> list[str]:
+    """The claims again from the runs made large enough to decide them (experiment=mapping_power:
+    paper 2's Table 3 on 16 scenes), each under the line naming its run and commit."""
+    lines = []
+    for run in runs:
+        claims = table3_claims(run / "tables" / "mapping_table3.md")
+        if not claims:
+            continue
+        if not lines:
+            lines += ["**With power to decide**: the same claims on runs sized to see the paper's effect.", ""]
+        lines += [f"Run `{run.name}/`:", "", *provenance(run), "", *claims, ""]
+    return lines
+
+
+def front_page(results: str | Path, power: list[str | Path] = ()) -> str:
     results = Path(results)
     tables = results / "tables"
     if not tables.is_dir():
@@ -183,6 +203,7 @@ def front_page(results: str | Path) -> str:
         *provenance(results),
         "",
         *body,
+        *power_lines([Path(run) for run in power]),
     ]
     return "\n".join(lines).rstrip("\n") + "\n"
 
@@ -191,8 +212,11 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--results", default="results", help="the run's results folder")
     parser.add_argument("--out", type=Path, help="write here (default: standard output)")
+    parser.add_argument(
+        "--power", action="append", default=[], help="a run sized to decide a claim (results_mapping_power)"
+    )
     args = parser.parse_args(argv)
-    return emit_section(lambda: front_page(args.results), args.out, (InputError,))
+    return emit_section(lambda: front_page(args.results, args.power), args.out, (InputError,))
 
 
 if __name__ == "__main__":
