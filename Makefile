@@ -139,6 +139,14 @@ reproduce-sweeps: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) --config 'overrides=["experiment=sweep_potts"]' -- results_dev/tables/sweep_potts.csv results_dev/figures/sweeps/potts.png
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) --config 'overrides=["experiment=sweep_keyframes"]' -- results_dev/tables/sweep_split_ratio.csv results_dev/figures/sweeps/split_ratio.png
 
+# The default run again with numpy's, OpenBLAS's and oneDNN's SIMD kernels held back to SSE4
+# (labelprop.studies.code_path_spread.CODE_PATHS: the code paths another CPU takes), in
+# results_code_paths/; make docs compares it with results/ in docs/reproducibility.md.
+.PHONY: reproduce-code-paths
+reproduce-code-paths: setup
+	NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4 AVX512_ICL AVX512_SPR" OPENBLAS_CORETYPE=Nehalem ONEDNN_MAX_CPU_ISA=SSE41 \
+	  $(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["results=results_code_paths"]'
+
 # Paper 2's Table 3 claim on 16 scenes, enough to decide it (experiment=mapping_power, its own
 # folder, about 20 min on 2 cores); make docs sets its verdict on the front page.
 .PHONY: reproduce-mapping-power
@@ -196,6 +204,10 @@ docs: setup
 	  $(BIN)/python -m labelprop.studies.sweep_reading --out build/sweeps.md \
 	  && $(BIN)/python -m labelprop.reporting.docs_block --block sweeps --summary build/sweeps.md --readme docs/report.md; \
 	else echo "no results_dev/tables/sweep_*.csv yet: make reproduce-sweeps fills docs/report.md's sweep tables"; fi
+	@if [ -f results_code_paths/summary.md ]; then \
+	  $(BIN)/python -m labelprop.studies.code_path_spread --runs $(RESULTS) results_code_paths --out build/code_paths.md \
+	  && $(BIN)/python -m labelprop.reporting.docs_block --block code_paths --summary build/code_paths.md --readme docs/reproducibility.md; \
+	else echo "no results_code_paths/ yet: make reproduce-code-paths fills docs/reproducibility.md's spread"; fi
 	@if [ -f results_mapping_power/tables/mapping_table3.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block mapping_power --summary results_mapping_power/tables/mapping_table3.md --readme docs/mapping.md; \
 	else echo "no results_mapping_power/ yet: make reproduce-mapping-power fills docs/mapping.md's 16-scene Table 3"; fi
