@@ -13,11 +13,12 @@ from __future__ import annotations
 
 import argparse
 import filecmp
+import sys
 from pathlib import Path
 
 import pandas as pd
 
-from labelprop.io import atomic_write_text
+from labelprop.reporting.docs_block import emit_section
 
 REPO = Path(__file__).resolve().parents[3]
 # what `make reproduce-code-paths` sets: the kernels of a CPU with SSE4.2 and no AVX
@@ -114,18 +115,13 @@ def spread_markdown(first: Path, second: Path) -> str:
     return "\n".join(lines) + "\n"
 
 
-def main() -> None:
+def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", nargs=2, type=Path, default=[REPO / "results", REPO / "results_code_paths"])
     parser.add_argument("--out", type=Path, help="write the Markdown here (default: print it)")
     args = parser.parse_args()
-    text = spread_markdown(*args.runs)
-    if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        atomic_write_text(args.out, text)
-    else:
-        print(text, end="")
+    return emit_section(lambda: spread_markdown(*args.runs), args.out, (FileNotFoundError, KeyError))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -12,13 +12,14 @@ from __future__ import annotations
 
 import argparse
 import math
+import sys
 from pathlib import Path
 
 import pandas as pd
 
 from labelprop.config.compose import compose_config
-from labelprop.io import atomic_write_text
 from labelprop.propagation.table2_runs import OURS
+from labelprop.reporting.docs_block import emit_section
 from labelprop.reporting.summary import git_state
 from labelprop.studies.sweeps import PARAMETERS, default_value
 
@@ -96,18 +97,13 @@ def reading(results: Path) -> str:
     return "\n".join(parts)
 
 
-def main() -> None:
+def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--results", type=Path, default=REPO / "results_dev")
     parser.add_argument("--out", type=Path, help="write the Markdown here (default: print it)")
     args = parser.parse_args()
-    text = reading(args.results)
-    if args.out:
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        atomic_write_text(args.out, text)
-    else:
-        print(text, end="")
+    return emit_section(lambda: reading(args.results), args.out, (FileNotFoundError,))
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
