@@ -70,7 +70,8 @@ def default_verdict(rows: pd.DataFrame, method: str, protocol: str, parameter: s
     )
     if len(beating):
         values = ", ".join(f"{v:g}" for v in beating[parameter])
-        return f"- {who}, {protocol} protocol: {lead}; {parameter} = {values} beats the default after Holm."
+        verb = "beats" if len(beating) == 1 else "beat"
+        return f"- {who}, {protocol} protocol: {lead}; {parameter} = {values} {verb} the default after Holm."
     return f"- {who}, {protocol} protocol: {lead}; no value beats the default after Holm."
 
 
