@@ -147,8 +147,8 @@ reproduce-code-paths: setup
 	NPY_DISABLE_CPU_FEATURES="X86_V3 X86_V4 AVX512_ICL AVX512_SPR" OPENBLAS_CORETYPE=Nehalem ONEDNN_MAX_CPU_ISA=SSE41 \
 	  $(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["results=results_code_paths"]'
 
-# Paper 2's Table 3 claim on 16 scenes, enough to decide it (experiment=mapping_power, its own
-# folder, about 20 min on 2 cores); make docs sets its verdict on the front page.
+# Paper 2's Table 3 claim on 24 scenes, enough to decide it (experiment=mapping_power, its own
+# folder, about 30 min on 2 cores); make docs sets its verdict on the front page.
 .PHONY: reproduce-mapping-power
 reproduce-mapping-power: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=mapping_power"]'
@@ -210,7 +210,7 @@ docs: setup
 	else echo "no results_code_paths/ yet: make reproduce-code-paths fills docs/reproducibility.md's spread"; fi
 	@if [ -f results_mapping_power/tables/mapping_table3.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block mapping_power --summary results_mapping_power/tables/mapping_table3.md --readme docs/mapping.md; \
-	else echo "no results_mapping_power/ yet: make reproduce-mapping-power fills docs/mapping.md's 16-scene Table 3"; fi
+	else echo "no results_mapping_power/ yet: make reproduce-mapping-power fills docs/mapping.md's 24-scene Table 3"; fi
 	@if [ -f build/every_keyframe_sweep.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block every_keyframe_sweep --summary build/every_keyframe_sweep.md --readme docs/propagation.md; \
 	else echo "no build/every_keyframe_sweep.md yet: make reproduce-every-keyframe-sweep fills docs/propagation.md's sweep table"; fi

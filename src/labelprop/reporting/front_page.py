@@ -176,7 +176,7 @@ def paper2_lines(tables: Path) -> list[str]:
 
 def power_lines(runs: list[Path]) -> list[str]:
     """The claims again from the runs made large enough to decide them (experiment=mapping_power:
-    paper 2's Table 3 on 16 scenes), each under the line naming its run and commit."""
+    paper 2's Table 3 on 24 scenes), each under the line naming its run and commit."""
     lines = []
     for run in runs:
         claims = table3_claims(run / "tables" / "mapping_table3.md")
