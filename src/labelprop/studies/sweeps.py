@@ -11,7 +11,6 @@ from __future__ import annotations
 import pandas as pd
 
 from labelprop.evaluation.multiple_testing import holm
-from labelprop.evaluation.paired import claim_verdict, paired_t
 from labelprop.propagation.variant import rewritten, with_potts, with_split_ratio
 
 PARAMETERS = {
@@ -104,6 +103,8 @@ def gains_over_default(table: pd.DataFrame, values: dict, default: float, metric
     """Per (protocol, method, variant) of a swept value other than `default`: the paired gain in
     `metric` over the default's run across the sequences (gain, gain_ci_low, gain_ci_high,
     p_value), p_holm and verdict_holm over the values of the same method and protocol."""
+    from labelprop.evaluation.paired import claim_verdict, paired_t  # SciPy: the table job's, not planning's
+
     rows = table[table["sequence"] != "mean"].copy()
     rows["value"] = [values[(m, v)] for m, v in zip(rows["method"], rows["variant"])]
     out = []
