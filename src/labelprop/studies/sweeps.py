@@ -114,16 +114,17 @@ def gains_over_default(table: pd.DataFrame, values: dict, default: float, metric
         for variant, runs in group[group["value"] != default].groupby("variant", sort=False):
             runs = runs.set_index("sequence")[metric].astype(float)
             shared = [s for s in runs.index if s in base.index]
-            test = paired_t(runs[shared].to_numpy(), base[shared].to_numpy()) if len(base) else None
+            # no shared sequence (the default was not swept) gives paired_t's NaNs
+            test = paired_t(runs[shared].to_numpy(), base[shared].to_numpy())
             family.append(
                 {
                     "protocol": protocol,
                     "method": method,
                     "variant": variant,
-                    "gain": test["mean_gain"] if test else float("nan"),
-                    "gain_ci_low": test["ci_low"] if test else float("nan"),
-                    "gain_ci_high": test["ci_high"] if test else float("nan"),
-                    "p_value": test["p_value"] if test else float("nan"),
+                    "gain": test["mean_gain"],
+                    "gain_ci_low": test["ci_low"],
+                    "gain_ci_high": test["ci_high"],
+                    "p_value": test["p_value"],
                 }
             )
         adjusted = holm([row["p_value"] for row in family])
