@@ -218,3 +218,21 @@ def test_the_reading_names_the_best_value_and_whether_it_beats_the_default():
     )
     summary.loc[2, "verdict_holm"] = "holds"
     assert parameter_reading(summary, "potts", 2.5)[-1].endswith("potts = 5 beats the default after Holm.")
+
+
+def test_the_reading_states_the_floors_and_the_marked_oracle_with_intervals(tmp_path):
+    from labelprop.studies.sweep_reading import bounds_lines
+
+    table2 = tmp_path / "propagation_table2.csv"
+    table2.write_text(
+        "protocol,method,role,sequence,mean_iou,mean_iou_ci_low,mean_iou_ci_high\n"
+        "dense,copy_nearest_keyframe,floor,mean,39.93,27.47,52.38\n"
+        "dense,projection_refined,ours,mean,92.7,88.3,97.1\n"
+        "dense,superpixel_oracle,ORACLE (ceiling; reads the ground truth),mean,90.29,87.45,93.14\n"
+        "dense,superpixel_oracle,ORACLE (ceiling; reads the ground truth),a,1,1,1\n"
+    )
+    lines = bounds_lines(table2)
+    assert "| copy_nearest_keyframe (floor) | dense | 39.93 [27.47, 52.38] |" in lines
+    assert "| superpixel_oracle (ORACLE (ceiling; reads the ground truth)) | dense | 90.29 [87.45, 93.14] |" in lines
+    assert not any("projection_refined" in line for line in lines) and len(lines) == 5
+    assert bounds_lines(tmp_path / "missing.csv") == []

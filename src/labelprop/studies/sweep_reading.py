@@ -75,6 +75,23 @@ def default_verdict(rows: pd.DataFrame, method: str, protocol: str, parameter: s
     return f"- {who}, {protocol} protocol: {lead}; no value beats the default after Holm."
 
 
+def bounds_lines(table2: Path) -> list[str]:
+    """What bounds every sweep value: the floors and the superpixel oracle (marked) of the same
+    split's Table II, mean IoU with its 95 % t interval over the sequences (Table II scores its own
+    frames, every score_every-th, so its rows are the bounds, not a sweep point)."""
+    if not table2.is_file():
+        return []
+    means = pd.read_csv(table2)
+    means = means[(means["sequence"] == "mean") & (means["role"].str.startswith(("floor", "ORACLE")))]
+    lines = ["| bound (Table II of this split) | protocol | mean IoU [95 % t] |", "|---|---|---|"]
+    for row in means.itertuples():
+        lines.append(
+            f"| {row.method} ({row.role}) | {row.protocol} | {row.mean_iou:.2f} "
+            f"[{row.mean_iou_ci_low:.2f}, {row.mean_iou_ci_high:.2f}] |"
+        )
+    return [*lines, ""]
+
+
 def reading(results: Path) -> str:
     """The Markdown of every sweep table under `results`/tables (those that exist)."""
     git = git_state(REPO)
@@ -85,6 +102,7 @@ def reading(results: Path) -> str:
         "Holm's correction is over the other values of that method and protocol.",
         "",
     ]
+    parts += bounds_lines(results / "tables" / "propagation_table2.csv")
     found = 0
     for parameter, experiment in EXPERIMENTS.items():
         path = results / "tables" / f"sweep_{parameter}.csv"
