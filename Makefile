@@ -153,9 +153,16 @@ reproduce-code-paths: setup
 reproduce-mapping-power: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=mapping_power"]'
 
+# Paper 1's Table III claim "GT+Prop-large beats GT" on 16 seeds, every model trained to
+# convergence on validation sequences (experiment=table3_power, its own folder, about 35 min on
+# 2 cores); make docs sets its verdict on the front page.
+.PHONY: reproduce-table3-power
+reproduce-table3-power: setup
+	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=table3_power"]'
+
 # Every study: the default run, the clean world, the robustness curves, the annotation budget,
-# paper 2's studies, the sweeps on the development split and the mapping power run.
-reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation reproduce-mapping-conditions reproduce-every-keyframe-sweep reproduce-sweeps reproduce-mapping-power
+# paper 2's studies, the sweeps on the development split and the two power runs.
+reproduce-all: reproduce reproduce-clean reproduce-robustness reproduce-annotation-budget reproduce-mapping-ablation reproduce-mapping-conditions reproduce-every-keyframe-sweep reproduce-sweeps reproduce-mapping-power reproduce-table3-power
 
 # Lint and format check (ruff, settings in pyproject.toml), then the suite; --dist loadgroup: the
 # tests sharing the smoke runs (xdist_group "smoke") stay on one worker. A passing suite leaves
@@ -189,7 +196,8 @@ docs: setup
 	$(BIN)/python -m labelprop.config.describe --page > docs/config.md.tmp && mv docs/config.md.tmp docs/config.md
 	$(BIN)/python -m labelprop.reporting.code_map --write docs/development.md
 	$(BIN)/python -m labelprop.reporting.front_page --results $(RESULTS) --out $(RESULTS)/front_page.md \
-	  $(if $(wildcard results_mapping_power/summary.md),--power results_mapping_power)
+	  $(if $(wildcard results_mapping_power/summary.md),--power results_mapping_power) \
+	  $(if $(wildcard results_table3_power/summary.md),--power results_table3_power)
 	$(BIN)/python -m labelprop.reporting.docs_block --block headline --summary $(RESULTS)/front_page.md --readme README.md
 	$(BIN)/python -m labelprop.reporting.docs_block --summary $(RESULTS)/summary.md --readme docs/results.md
 	$(BIN)/python -m labelprop.reporting.docs_block --block table2 --summary $(RESULTS)/tables/propagation_table2_reading.md --readme docs/propagation.md

@@ -7,7 +7,7 @@
 import os
 
 from labelprop.config.command_line import planned_keyframes
-from labelprop.config.segnet import ScheduleConfig
+from labelprop.config.segnet import ScheduleConfig, StoppingConfig
 from labelprop.config.structured import structured
 from labelprop.labelme.annotation_folder import KEYFRAME_RECORD
 from labelprop.mapping.cells import cell_name
@@ -48,17 +48,20 @@ ROBUSTNESS_POINTS = robustness_points(
 )
 REALISM_SEQUENCES = list(ALL_PROP_SPECS)  # the sensor-realism table: every sequence rendered
 
-# SegNet (paper 1, Table III): sequences 1-4 train, 5-8 test; the schedule's cells (schedule, set,
+# SegNet (paper 1, Table III): sequences 1-4 train, 5-8 test, any of role validation decide when
+# a model trained to convergence (segnet.stopping) stops; the schedule's cells (schedule, set,
 # iterations, seed) and the models they need, (set, iterations, seed), each trained once. A model's
 # seed and iterations are in its path and training reads the network, training and compute
 # groups, so editing the schedule, the sets, the evaluation or the figure retrains no model
 # already trained.
 SEGNET_TRAIN = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "train"]
 SEGNET_TEST = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "test"]
+SEGNET_VALIDATION = [s for s in PROP_SEQUENCES if PROP_SPECS[s]["role"] == "validation"]
 SEGNET_SCHEDULE = structured(ScheduleConfig, CFG["segnet"]["schedule"], "segnet.schedule")
+SEGNET_STOPPING = structured(StoppingConfig, CFG["segnet"]["stopping"], "segnet.stopping")
 TRAINSET_NAMES = list(SEGNET_SCHEDULE.trainsets)
 SEGNET_SEEDS = list(dict.fromkeys(int(s) for s in SEGNET_SCHEDULE.seeds))
-SEGNET_RUNS = planned_runs(SEGNET_SCHEDULE)
+SEGNET_RUNS = planned_runs(SEGNET_SCHEDULE, SEGNET_STOPPING)
 
 # Paper 2: under its NYU protocol one SVM from NYU v2's labelled training images labels every
 # scene. The ablation of Table 3 runs when the experiment asks for it and has scenes.
@@ -480,6 +483,8 @@ def ablation_table_files():
 
 def stage_targets():
     """The tables, figures, maps and pages of every stage the experiment runs."""
+    if EXPERIMENT["table3_only"]:
+        return table3_targets()
     targets = []
     if CFG["poses"]["table"] and POSES_TABLE_METHODS:
         targets += poses_table_files() + [trajectory_figure_file(s) for s in SEQUENCES]
@@ -491,8 +496,7 @@ def stage_targets():
         targets += table1_files()
         table2 = table2_files()
         targets += table2["table"] + table2["errors"] + coverage_files()
-    if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES and SEGNET_SEEDS:
-        targets += table3_files()["table"] + [segnet_figure_file()]
+    targets += table3_targets()
     mapping = mapping_tables()
     if MAP_SEQUENCES:
         targets += mapping["table2"] + mapping["table3"] + mapping["frames"]
@@ -520,6 +524,13 @@ def stage_targets():
     targets += [frames_figure_file(s) for s in SEQUENCES]
     targets += [viewer_page(s) for s in PROP_SEQUENCES]
     return targets
+
+
+def table3_targets():
+    """Table III and its figure, where the experiment has SegNet's sequences and models."""
+    if SEGNET_TRAIN and SEGNET_TEST and TRAINSET_NAMES and SEGNET_SEEDS:
+        return table3_files()["table"] + [segnet_figure_file()]
+    return []
 
 
 def table_stems(targets):

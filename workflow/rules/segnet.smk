@@ -47,6 +47,8 @@ rule segnet_trainsets:
 rule segnet_train:
     input:
         trainsets=segnet_trainsets_file(),
+        # trained to convergence (segnet.stopping), their annotated frames decide where it stops
+        validation=[store_dir(s) for s in SEGNET_VALIDATION] if SEGNET_STOPPING.validate_every else [],
     output:
         model=segnet_run_files()["model"],
         losses=segnet_run_files()["losses"],
@@ -54,6 +56,7 @@ rule segnet_train:
         network=stage_params("segnet")["network"],
         training=stage_params("segnet")["training"],
         compute=stage_params("segnet")["compute"],
+        stopping=stage_params("segnet")["stopping"],
         classes=CFG["classes"]["propagation"],
         # not an output: Snakemake would delete it before a rerun, and resuming needs it
         checkpoints=lambda w: segnet_checkpoint_dir(w.trainset, w.iterations, w.seed),
@@ -98,6 +101,7 @@ rule propagation_table3:
     input:
         trainsets=segnet_trainsets_file(),
         scores=[segnet_run_files(*model)["scores"] for model in SEGNET_MODELS],
+        losses=[segnet_run_files(*model)["losses"] for model in SEGNET_MODELS],  # where a converged model stopped
         test_stores=[store_dir(s) for s in SEGNET_TEST],  # the ceiling row reads their annotations
     output:
         *table3_files()["table"],
@@ -108,7 +112,9 @@ rule propagation_table3:
         segnet=stage_params("segnet"),
         runs=SEGNET_RUNS,
         models=SEGNET_MODELS,
+        converged=bool(SEGNET_STOPPING.validate_every),
         test_sequences=SEGNET_TEST,
+        validation_sequences=SEGNET_VALIDATION,
         classes=CFG["classes"]["propagation"],
     log:
         log_file("segnet", "propagation_table3"),

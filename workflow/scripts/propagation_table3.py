@@ -2,6 +2,7 @@
 numbers beside, the paired test of each claim, and the reading docs/segnet.md shows."""
 
 import numpy as np
+import pandas as pd
 
 from labelprop.config.segnet import SegnetConfig
 from labelprop.config.structured import structured
@@ -11,6 +12,7 @@ from labelprop.evaluation.table3 import (
     resolution_ceiling,
     runs_table,
     segnet_table,
+    stopped_at,
     table_notes,
     trainset_sizes,
 )
@@ -29,7 +31,13 @@ with log_to(snakemake.log[0]):
         tuple(model): read_json(path, "model scores", "segnet_evaluate")
         for model, path in zip(snakemake.params.models, snakemake.input.scores)
     }
-    runs = runs_table(snakemake.params.runs, model_scores)
+    stopped = None
+    if snakemake.params.converged:  # where each model trained to convergence stopped
+        stopped = {
+            tuple(model): stopped_at(pd.read_csv(path), snakemake.params.segnet["stopping"]["criterion"])
+            for model, path in zip(snakemake.params.models, snakemake.input.losses)
+        }
+    runs = runs_table(snakemake.params.runs, model_scores, stopped)
     sizes = trainset_sizes(manifest, (r["trainset"] for r in snakemake.params.runs))
     n_classes = len(snakemake.params.classes["classes"])
     gt_labels = (read_label(s.label) for s in trainset_from_json(manifest, "gt", snakemake.input.trainsets))
@@ -43,7 +51,15 @@ with log_to(snakemake.log[0]):
     table = segnet_table(runs, sizes, majority_floor(train_counts, test_truth), ceiling)
     tests = claim_tests(runs)
     keyframes = next(iter(model_scores.values()))["keyframes"]
-    notes = table_notes(table, runs, segnet, keyframes, list(snakemake.params.test_sequences), floor_note(table))
+    notes = table_notes(
+        table,
+        runs,
+        segnet,
+        keyframes,
+        list(snakemake.params.test_sequences),
+        floor_note(table),
+        list(snakemake.params.validation_sequences),
+    )
     write_table(
         table,
         snakemake.output[0],

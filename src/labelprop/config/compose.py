@@ -189,8 +189,16 @@ def check_config(config: dict) -> None:
     if duplicates:
         raise ConfigError(f"experiment.{experiment['name']}: sequence names must be unique, repeated: {duplicates}")
     for spec in experiment["propagation_sequences"]:
-        if spec["role"] not in ("train", "test"):
-            raise ConfigError(f"experiment sequence {spec['name']}: role must be train or test, found {spec['role']!r}")
+        if spec["role"] not in ("train", "test", "validation"):
+            raise ConfigError(
+                f"experiment sequence {spec['name']}: role must be train, test or validation, found {spec['role']!r}"
+            )
+    validation = [s["name"] for s in experiment["propagation_sequences"] if s["role"] == "validation"]
+    if config["segnet"]["stopping"]["validate_every"] is not None and not validation:
+        raise ConfigError(
+            f"experiment.{experiment['name']}: segnet.stopping.validate_every needs a propagation sequence of "
+            "role validation, whose annotated frames decide when training stops"
+        )
     if config["segnet"]["schedule"]["trainsets"] and not config["segnet"]["schedule"]["seeds"]:
         raise ConfigError("segnet.schedule.seeds is empty: Table III needs at least one seed per training set")
     every, large = config["propagation"]["frame_every"], config["segnet"]["sets"]["prop_large_every"]

@@ -12,7 +12,9 @@ from labelprop.config.propagation import CrfConfig
 @dataclass
 class SequenceSpec:
     name: str = "???"
-    role: str = "???"  # train | test: paper 1's SegNet split (sequences 1-4 train, 5-8 test); no default
+    # train | test | validation: paper 1's SegNet split (sequences 1-4 train, 5-8 test; validation
+    # ones decide when a model trained to convergence stops, segnet.stopping); no default
+    role: str = "???"
     frames: Optional[int] = bounded(None, ge=1)  # synthetic: frames to render (real data: all, or a limit)
     keyframes: Optional[int] = bounded(None, ge=1)  # synthetic: annotated keyframes (KF-all of Table I)
     # synthetic: extra annotated frames between the keyframes that only evaluate (Table II's
@@ -85,3 +87,7 @@ class ExperimentConfig:
     # boundary recall, switch fraction; ours and the controls as points): about a minute per
     # scene, so off in the default run (experiment mapping_ablation turns it on)
     level_curve: bool = False
+    # true: of paper 1's stages `all` builds Table III and its figure only (and what they read),
+    # none of Table I/II, the propagation figures, calibration, realism or the review pages
+    # (experiment=table3_power, sized for SegNet alone)
+    table3_only: bool = False

@@ -8,6 +8,7 @@ Its sub-groups follow the jobs that read them, so each rule passes whole groups:
     compute     train, evaluate    where a job runs (results do not depend on it on CPU)
     evaluation  segnet_evaluate    how the test keyframes are predicted
     schedule    the DAG, Table III which models: training sets, seeds and iterations
+    stopping    segnet_train, DAG  early stopping on the validation sequences (training to convergence)
     resources   SLURM              what a training job asks the cluster for
 
 Frozen: the library receives them as values (labelprop.config.structured builds them).
@@ -66,6 +67,23 @@ class ScheduleConfig:
 
 
 @dataclass(frozen=True)
+class StoppingConfig:
+    """Training to convergence instead of for a fixed count: every `validate_every` iterations the
+    model is scored on the annotated frames of the experiment's validation sequences (role
+    validation, never trained on or scored in a table); training stops after `patience` checks
+    without a new best, or at `max_iterations`, and the model kept is the one of the best check.
+    Table III then has one schedule, "until converged", in place of paper 1's and the equal budget."""
+
+    validate_every: Optional[int] = bounded(None, ge=1)  # null: every set trains its schedule's iterations
+    # what decides: iou (mean IoU on the validation frames, Table III's primary metric) | loss (the
+    # class-weighted training objective, which rises long before IoU stops improving)
+    criterion: str = "iou"
+    patience: int = bounded(6, ge=1)  # checks without a better value before training stops
+    max_iterations: int = bounded(2000, ge=1)  # the cap: no model trains longer
+    min_improvement: float = bounded(0.0, ge=0.0)  # a check counts as better when it improves by more than this
+
+
+@dataclass(frozen=True)
 class TrainsetsConfig:
     """Paper 1's Prop training sets, drawn from the default projection run's labels (rule segnet_trainsets)."""
 
@@ -102,6 +120,7 @@ class SegnetConfig:
     network: NetworkConfig = field(default_factory=NetworkConfig)
     training: TrainingConfig = field(default_factory=TrainingConfig)
     schedule: ScheduleConfig = field(default_factory=ScheduleConfig)
+    stopping: StoppingConfig = field(default_factory=StoppingConfig)
     sets: TrainsetsConfig = field(default_factory=TrainsetsConfig)
     compute: ComputeConfig = field(default_factory=ComputeConfig)
     evaluation: EvaluationConfig = field(default_factory=EvaluationConfig)

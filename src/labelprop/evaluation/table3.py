@@ -6,7 +6,9 @@ trained with each of `segnet.schedule.seeds` (the same seeds for every set: same
 the table gives the mean over seeds and their sample standard deviation (`*_std`). Two column
 groups: paper 1's schedule, where the Prop-large sets train longer, and an equal budget where
 every set trains `equal_iterations` (`equal_*`), so a gain can be told apart from longer
-training. Each claim of paper 1 is tested on the seed-by-seed gains (`labelprop.evaluation.paired`).
+training. Trained to convergence (segnet.stopping), one group instead: each model stops at its
+own best validation check, and `stopped_iterations` gives the median of where the seeds stopped.
+Each claim of paper 1 is tested on the seed-by-seed gains (`labelprop.evaluation.paired`).
 A floor row predicts the training labels' most frequent class everywhere; a ceiling row (an
 oracle: it reads the test annotations) scores the annotations themselves after shrinking them to
 the network's resolution and growing them back, the best any model at that size can do.
@@ -36,30 +38,49 @@ CLAIMS = (
 )
 FLOOR = "floor: most frequent class"
 CEILING = "ceiling (ORACLE): annotations at the network's resolution"
-SCHEDULE_PREFIX = {"paper": "", "equal": "equal_"}
+SCHEDULE_PREFIX = {"paper": "", "equal": "equal_", "converged": ""}
+STOPPING_CRITERIA = {"iou": "mean IoU", "loss": "class-weighted cross-entropy"}
 
 
 def _spread(values) -> float:
     return float(np.std(values, ddof=1)) if len(values) > 1 else float("nan")
 
 
-def runs_table(runs: list[dict], model_scores: dict[tuple[str, int, int], dict]) -> pd.DataFrame:
+def stopped_at(losses: pd.DataFrame, criterion: str) -> int:
+    """Where a model trained to convergence stopped: the iteration of its best validation check
+    by `criterion` (loss: lowest, iou: highest; the first, on a tie), whose weights it keeps.
+    losses: the model's losses.csv (validation_<criterion> at each check)."""
+    values = losses.dropna(subset=[f"validation_{criterion}"])
+    column = values[f"validation_{criterion}"].to_numpy()
+    best = int(np.argmin(column) if criterion == "loss" else np.argmax(column))
+    return int(values["iteration"].iloc[best])
+
+
+def runs_table(
+    runs: list[dict],
+    model_scores: dict[tuple[str, int, int], dict],
+    stopped: dict[tuple[str, int, int], int] | None = None,
+) -> pd.DataFrame:
     """Every Table III cell's model, one row per (schedule, training set, seed), scores in %.
     runs: `labelprop.nets.train_predict.planned_runs`; model_scores: (set, iterations, seed) ->
-    the model's scores.json (global, per_class, iou in [0, 1])."""
+    the model's scores.json (global, per_class, iou in [0, 1]); stopped: where the models trained
+    to convergence stopped (`stopped_at`), a `stopped` column."""
     records = []
     for run in runs:
-        score = model_scores[(run["trainset"], run["iterations"], run["seed"])]
+        model = (run["trainset"], run["iterations"], run["seed"])
+        score = model_scores[model]
         records.append(
             {
                 "schedule": run["schedule"],
                 "train_set": TRAINSETS[run["trainset"]],
                 "iterations": run["iterations"],
+                **({"stopped": stopped[model]} if stopped else {}),
                 "seed": run["seed"],
                 **{m: 100.0 * score[m] for m in METRICS},
             }
         )
-    return pd.DataFrame.from_records(records, columns=["schedule", "train_set", "iterations", "seed", *METRICS])
+    columns = ["schedule", "train_set", "iterations", *(["stopped"] if stopped else []), "seed", *METRICS]
+    return pd.DataFrame.from_records(records, columns=columns)
 
 
 def majority_floor(train_label_counts: np.ndarray, test_confusion_rows: np.ndarray) -> dict:
@@ -124,6 +145,8 @@ def segnet_table(
             if cell.empty:
                 continue
             record[f"{prefix}iterations"] = int(cell["iterations"].iloc[0])
+            if "stopped" in cell:
+                record["stopped_iterations"] = int(np.median(cell["stopped"].to_numpy()))
             record[f"{prefix}seeds"] = len(cell)
             for metric in METRICS:
                 record[f"{prefix}{metric}"] = float(cell[metric].mean())
@@ -142,8 +165,8 @@ def segnet_table(
     if ceiling is not None:
         records.append(_bound_row(CEILING, ceiling, runs))
     columns = ["train_set", "images", "gt_images", "prop_images", "images_per_gt"]
-    for prefix in SCHEDULE_PREFIX.values():
-        columns += [f"{prefix}iterations", f"{prefix}seeds"] + [
+    for prefix in dict.fromkeys(SCHEDULE_PREFIX.values()):
+        columns += [f"{prefix}iterations", *(["stopped_iterations"] if not prefix else []), f"{prefix}seeds"] + [
             f"{prefix}{m}{s}" for m in METRICS for s in ("", "_std")
         ]
     columns += ["paper_images", "paper_images_per_gt", "paper_global", "paper_per_class", "paper_iou"]
@@ -154,6 +177,7 @@ def segnet_table(
         "gt_images",
         "prop_images",
         "iterations",
+        "stopped_iterations",
         "seeds",
         "equal_iterations",
         "equal_seeds",
@@ -218,7 +242,8 @@ def gain_over_gt(table: pd.DataFrame, runs: pd.DataFrame | None = None, name: st
         out[metric] = float(ours.loc[name, metric] - ours.loc["GT", metric])
         out[f"paper_{metric}"] = float(ours.loc[name, f"paper_{metric}"] - ours.loc["GT", f"paper_{metric}"])
         if runs is not None:
-            paper = runs[runs["schedule"] == "paper"] if "schedule" in runs else runs
+            first = runs["schedule"].iloc[0] if "schedule" in runs else None  # paper 1's, or the converged one
+            paper = runs[runs["schedule"] == first] if first else runs
             by_seed = paper.pivot(index="seed", columns="train_set", values=metric)
             paired = (by_seed[name] - by_seed["GT"]).dropna()
             out[f"paired_{metric}"] = [float(v) for v in paired]
@@ -247,11 +272,26 @@ def table_notes(
     keyframes: int,
     test_sequences: list[str],
     floor_note: str,
+    validation_sequences: list[str] = (),
 ) -> str:
     """The notes under Table III: what was scored, how the networks were trained, the floor, and
     GT+Prop-large's gain over GT seed by seed."""
-    network, training, schedule = segnet.network, segnet.training, segnet.schedule
+    network, training, schedule, stopping = segnet.network, segnet.training, segnet.schedule, segnet.stopping
     seeds = sorted({int(s) for s in schedule.seeds})
+    if "converged" in set(runs["schedule"]):
+        iterations = (
+            f"every set trains until its {STOPPING_CRITERIA.get(stopping.criterion, stopping.criterion)} on the "
+            f"validation sequences' annotated frames ({', '.join(validation_sequences)}), checked every "
+            f"{stopping.validate_every} iterations, has not improved for {stopping.patience} checks (at most "
+            f"{stopping.max_iterations} iterations), and keeps the weights of its best check; stopped_iterations: "
+            "the median over seeds of that check's iteration."
+        )
+    else:
+        iterations = (
+            f"iterations: paper 1's schedule (the Prop-large sets train {schedule.iterations_large} instead of "
+            f"{schedule.iterations_small}, as 50k against 40k); equal_*: every set trains "
+            f"{schedule.equal_iterations} iterations."
+        )
     notes = [
         f"Global, average per-class and mean IoU accuracy (%) on all {keyframes} annotated keyframes of the test "
         f"sequences ({', '.join(test_sequences)}); class 0 (unknown) ignored. paper_*: paper 1's Table III "
@@ -259,9 +299,7 @@ def table_notes(
         f"segnet={segnet.name}: widths {list(network.widths)}, convs {list(network.convs)}, "
         f"{network.width}x{network.height}, {training.optimizer} lr {training.lr:g} ({training.lr_schedule} schedule), "
         f"batch {training.batch_size}, median-frequency balancing per training set, trained from scratch; mean over "
-        f"seeds {seeds} (the same for every set), *_std = their sample standard deviation. iterations: paper 1's "
-        f"schedule (the Prop-large sets train {schedule.iterations_large} instead of {schedule.iterations_small}, as "
-        f"50k against 40k); equal_*: every set trains {schedule.equal_iterations} iterations.",
+        f"seeds {seeds} (the same for every set), *_std = their sample standard deviation. {iterations}",
         floor_note,
         "Claims of paper 1, tested seed against seed, one family with Holm's correction (p before and after it, the "
         "smallest gain the seeds could detect at 80 % power, and the reading after the correction): "
@@ -274,8 +312,9 @@ def table_notes(
             f"({', '.join(f'{v:+.1f}' for v in gain[f'paired_{m}'])})"
             for m, label in (("global", "global"), ("per_class", "per-class"), ("iou", "IoU"))
         )
+        schedule_name = "trained to convergence" if "converged" in set(runs["schedule"]) else "paper's schedule"
         notes.append(
-            f"GT+Prop-large - GT (paper's schedule): global {gain['global']:+.1f}, per-class "
+            f"GT+Prop-large - GT ({schedule_name}): global {gain['global']:+.1f}, per-class "
             f"{gain['per_class']:+.1f}, IoU {gain['iou']:+.1f} points (paper: {gain['paper_global']:+.1f}, "
             f"{gain['paper_per_class']:+.1f}, {gain['paper_iou']:+.1f}). Seeds GT+Prop-large wins, same seed "
             f"against same seed: {seed_by_seed}."

@@ -14,7 +14,7 @@ from labelprop.evaluation.multiple_testing import CORRECTION
 from labelprop.evaluation.paired import TEST_NAME
 from labelprop.evaluation.table3 import CEILING, CLAIMS, FLOOR, METRIC_NAMES, METRICS, PRIMARY_METRIC
 
-SCHEDULE_TITLES = {"paper": "paper 1's schedule", "equal": "equal budget"}
+SCHEDULE_TITLES = {"paper": "paper 1's schedule", "equal": "equal budget", "converged": "trained to convergence"}
 
 
 def _cell(row, prefix: str, metric: str) -> str:
@@ -41,6 +41,8 @@ def table_lines(table: pd.DataFrame) -> list[str]:
             sizes = f"{row['images']} ({row['images_per_gt']:.1f}x)"
             paper = f"{row['paper_images']} ({row['paper_images_per_gt']:.1f}x)"
             iterations = f"{row['iterations']}"
+            if "stopped_iterations" in row and pd.notna(row["stopped_iterations"]):
+                iterations = f"{row['stopped_iterations']} (at most {row['iterations']})"
         line = (
             f"| {row['train_set']} | {sizes} | {paper} | {iterations} | "
             f"{_cell(row, '', 'global')} | {_cell(row, '', 'iou')} |"
@@ -71,17 +73,20 @@ def claim_lines(tests: pd.DataFrame) -> list[str]:
 
 def family_line(tests: pd.DataFrame) -> str:
     """The sentence declaring Table III's family of claims."""
-    what = (
-        f"{counted(tests['claim'].nunique(), 'claim')} x {counted(tests['metric'].nunique(), 'metric')} x "
-        f"{counted(tests['schedule'].nunique(), 'schedule')}, a test of the same two models under both schedules "
-        "counted once"
-    )
+    what = f"{counted(tests['claim'].nunique(), 'claim')} x {counted(tests['metric'].nunique(), 'metric')}"
+    if tests["schedule"].nunique() > 1:
+        what += (
+            f" x {counted(tests['schedule'].nunique(), 'schedule')}, a test of the same two models under both "
+            "schedules counted once"
+        )
     return family_sentence(tests, what, METRIC_NAMES[PRIMARY_METRIC])
 
 
 def budget_line(tests: pd.DataFrame) -> str:
     """Whether each gain of GT+Prop-large over GT survives the equal budget: more data, or
     more training (one sentence per metric, on the verdicts after Holm's correction)."""
+    if "converged" in set(tests["schedule"]):
+        return converged_line(tests)
     if "equal" not in set(tests["schedule"]):
         return (
             "No equal-budget group in this run (segnet.schedule.equal_iterations is null): "
@@ -108,6 +113,22 @@ def budget_line(tests: pd.DataFrame) -> str:
         else:
             sentences.append(f"in {name} under neither schedule (paper's: {paper}, equal budget: {equal})")
     return f"After {CORRECTION}'s correction, {claim} " + "; ".join(sentences) + "."
+
+
+def converged_line(tests: pd.DataFrame) -> str:
+    """GT+Prop-large against GT when every model trained to its own best validation loss: no
+    iteration count to tell apart from the data."""
+    claim = CLAIMS[1][2]  # GT+Prop-large beats GT
+    of_claim = tests[tests["claim"] == claim].set_index("metric")
+    if of_claim.empty:
+        return "Every model trained until its validation loss stopped improving; GT+Prop-large or GT was not trained."
+    verdicts = "; ".join(
+        f"{METRIC_NAMES[m]}: {of_claim.loc[m, 'verdict_holm']}" for m in METRICS if m in of_claim.index
+    )
+    return (
+        "Every model trained until its validation loss stopped improving, so no gain comes from a longer "
+        f"schedule. After {CORRECTION}'s correction, {claim}: {verdicts}."
+    )
 
 
 def reading_markdown(table: pd.DataFrame, tests: pd.DataFrame, schedule: ScheduleConfig) -> str:

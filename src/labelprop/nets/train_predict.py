@@ -42,15 +42,24 @@ def train_on(
     model_path,
     checkpoint_dir=None,
     progress=True,
+    validation_samples: list[Sample] | None = None,
 ) -> TrainResult:
-    """Train on one training set for `iterations` and save the model (with its class weights) to `model_path`."""
+    """Train on one training set for `iterations` (the cap, when `run` trains to convergence on
+    `validation_samples`) and save the model (with its class weights) to `model_path`."""
     if not samples:
         raise ValueError(f"training set {trainset} is empty: check the training sequences and their propagated labels")
     size = (run.network.width, run.network.height)
     data = LabelledImages(samples, size, n_classes, cache=run.training.cache_images)
+    validation = None
+    if run.validates:
+        if not validation_samples:
+            raise ValueError(
+                "segnet.stopping.validate_every is set but the validation sequences have no annotated frame"
+            )
+        validation = LabelledImages(validation_samples, size, n_classes, cache=True)
     weights = class_weights(data, run.training.class_balancing)
     log.info("%s: %d images, class weights %s", trainset, len(data), np.round(weights, 3).tolist())
-    result = train_segnet(data, weights, run, iterations, checkpoint_dir, progress)
+    result = train_segnet(data, weights, run, iterations, checkpoint_dir, progress, validation=validation)
     save_model(model_path, result.model, run.network, weights, size)
     return result
 

@@ -1,6 +1,9 @@
 """SegNet training: weighted cross-entropy (class 0 ignored), iteration-based as in paper 1,
 checkpointed so an interrupted run resumes to the same final weights.
 
+With segnet.stopping.validate_every set, the loss on the validation frames is checked every so
+many iterations and the model stops at its best check (labelprop.nets.early_stopping).
+
 Determinism: the batch of iteration i (sample indices and flips) is drawn from a generator
 seeded by (seed, i), so it does not depend on what ran before; the model, optimiser state and
 iteration count are all in the checkpoint. A checkpoint is only resumed when its key (a hash
@@ -22,12 +25,13 @@ import torch
 from torch import nn
 from tqdm import tqdm
 
-from labelprop.config.segnet import ComputeConfig, NetworkConfig, TrainingConfig
+from labelprop.config.segnet import ComputeConfig, NetworkConfig, StoppingConfig, TrainingConfig
 from labelprop.config.structured import structured
 from labelprop.io.atomic import atomic_path
 from labelprop.memory import keep_freed_memory
 from labelprop.nets.data import LabelledImages
 from labelprop.nets.device import deterministic, job_compute, select_device
+from labelprop.nets.early_stopping import EarlyStopping, validation_scores
 from labelprop.nets.segnet import SegNet, build_segnet
 
 log = logging.getLogger("labelprop")
@@ -42,16 +46,23 @@ class TrainRun:
     training: TrainingConfig
     compute: ComputeConfig
     seed: int
+    stopping: StoppingConfig = field(default_factory=StoppingConfig)
+
+    @property
+    def validates(self) -> bool:
+        return self.stopping.validate_every is not None
 
     @classmethod
     def from_groups(cls, segnet: Mapping, seed: int, num_threads: int | None = None) -> "TrainRun":
-        """From the composed `segnet` group's plain dicts (network, training, compute); the job's
-        thread count, where given, replaces compute.num_threads (device.job_compute)."""
+        """From the composed `segnet` group's plain dicts (network, training, compute and, where
+        given, stopping); the job's thread count, where given, replaces compute.num_threads
+        (device.job_compute)."""
         return cls(
             structured(NetworkConfig, segnet["network"], "segnet.network"),
             structured(TrainingConfig, segnet["training"], "segnet.training"),
             job_compute(segnet["compute"], num_threads),
             int(seed),
+            structured(StoppingConfig, segnet.get("stopping", {}), "segnet.stopping"),
         )
 
 
@@ -60,6 +71,8 @@ class TrainResult:
     model: SegNet
     losses: list = field(default_factory=list)  # (iteration, loss) every iteration
     resumed_from: int = 0
+    validation: list = field(default_factory=list)  # (iteration, {loss, iou}) of every check
+    best_iteration: int | None = None  # the check whose weights the model has (training to convergence)
 
 
 def make_optimizer(model: nn.Module, training: TrainingConfig) -> torch.optim.Optimizer:
@@ -116,11 +129,17 @@ def batch_plan(seed: int, iteration: int, n_samples: int, batch_size: int, hflip
     return indices, flips
 
 
-def run_key(run: TrainRun, data: LabelledImages, weights: np.ndarray, iterations: int) -> str:
+def run_key(
+    run: TrainRun, data: LabelledImages, weights: np.ndarray, iterations: int, validation: LabelledImages | None = None
+) -> str:
+    settings = asdict(run)
+    if not run.validates:  # the stopping group is unused: checkpoints of fixed-length runs stay valid
+        del settings["stopping"]
     blob = json.dumps(
         {
-            "settings": asdict(run),
+            "settings": settings,
             "samples": [s.to_dict() for s in data.samples],
+            **({"validation": [s.to_dict() for s in validation.samples]} if validation is not None else {}),
             "weights": [round(float(w), 9) for w in weights],
             "iterations": iterations,
         },
@@ -138,7 +157,7 @@ def save_torch(path: Path, obj) -> None:
         Path(tmp).write_bytes(buffer.getvalue())
 
 
-def save_checkpoint(path: Path, key: str, iteration: int, model, optimizer, losses) -> None:
+def save_checkpoint(path: Path, key: str, iteration: int, model, optimizer, losses, stopper=None) -> None:
     save_torch(
         path,
         {
@@ -147,6 +166,7 @@ def save_checkpoint(path: Path, key: str, iteration: int, model, optimizer, loss
             "model": model.state_dict(),
             "optimizer": optimizer.state_dict(),
             "losses": losses,
+            **({"stopping": stopper.state()} if stopper is not None else {}),
         },
     )
 
@@ -159,20 +179,27 @@ def train_segnet(
     checkpoint_dir: str | Path | None = None,
     progress: bool = True,
     stop_after: int | None = None,
+    validation: LabelledImages | None = None,
 ) -> TrainResult:
-    """Train for `iterations`; `stop_after` ends early (as an interruption would, for tests)."""
+    """Train for `iterations` (the cap, when run.stopping validates on `validation`); `stop_after`
+    ends early (as an interruption would, for tests)."""
+    if run.validates and validation is None:
+        raise ValueError("segnet.stopping.validate_every is set but no validation frames were given")
     device = select_device(run.compute.device)
     keep_freed_memory()
     with deterministic(run.seed, run.compute.num_threads, device):
-        return _train(data, weights, run, iterations, device, checkpoint_dir, progress, stop_after)
+        return _train(data, weights, run, iterations, device, checkpoint_dir, progress, stop_after, validation)
 
 
-def _train(data, weights, run: TrainRun, iterations, device, checkpoint_dir, progress, stop_after) -> TrainResult:
+def _train(
+    data, weights, run: TrainRun, iterations, device, checkpoint_dir, progress, stop_after, validation
+) -> TrainResult:
     training = run.training
     model = build_segnet(data.n_classes, run.network.widths, run.network.convs).to(device)
     optimizer = make_optimizer(model, training)
     class_weights = torch.as_tensor(weights, dtype=torch.float32, device=device)
-    key = run_key(run, data, weights, iterations)
+    stopper = EarlyStopping(run.stopping) if run.validates else None
+    key = run_key(run, data, weights, iterations, validation if run.validates else None)
     start, losses = 0, []
     checkpoint = Path(checkpoint_dir) / CHECKPOINT if checkpoint_dir else None
     if checkpoint is not None and checkpoint.is_file():
@@ -181,11 +208,15 @@ def _train(data, weights, run: TrainRun, iterations, device, checkpoint_dir, pro
             model.load_state_dict(state["model"])
             optimizer.load_state_dict(state["optimizer"])
             start, losses = state["iteration"], list(state["losses"])
+            if stopper is not None:
+                stopper.load(state["stopping"])
             log.info("resuming from %s at iteration %d", checkpoint, start)
         else:
             log.info("ignoring %s: written for other settings or data", checkpoint)
     model.train()
     end = iterations if stop_after is None else min(iterations, stop_after)
+    if stopper is not None and stopper.stopped:
+        start = end  # stopped before the interruption: nothing left to train
     bar = tqdm(range(start, end), initial=start, total=iterations, desc="segnet", disable=not progress, mininterval=2.0)
     for iteration in bar:
         indices, flips = batch_plan(run.seed, iteration, len(data), training.batch_size, training.hflip)
@@ -200,10 +231,28 @@ def _train(data, weights, run: TrainRun, iterations, device, checkpoint_dir, pro
         losses.append((iteration + 1, float(loss.detach())))
         bar.set_postfix(loss=f"{losses[-1][1]:.3f}", refresh=False)
         done = iteration + 1
-        if checkpoint is not None and (done % training.checkpoint_every == 0 or done == end):
-            save_checkpoint(checkpoint, key, done, model, optimizer, losses)
+        stop = False
+        if stopper is not None and stopper.due(done, iterations):
+            checked = validation_scores(model, validation, class_weights, training.batch_size)
+            stop = stopper.check(done, checked, model)
+            bar.set_postfix(loss=f"{losses[-1][1]:.3f}", validation_iou=f"{checked['iou']:.1f}", refresh=False)
+        if checkpoint is not None and (done % training.checkpoint_every == 0 or done == end or stop):
+            save_checkpoint(checkpoint, key, done, model, optimizer, losses, stopper)
+        if stop:
+            patience = run.stopping.patience
+            log.info(
+                "no better validation %s than %.4f for %d checks: stopped at %d",
+                run.stopping.criterion,
+                stopper.best_value,
+                patience,
+                done,
+            )
+            break
     bar.close()
-    return TrainResult(model.eval(), losses, start)
+    if stopper is None:
+        return TrainResult(model.eval(), losses, start)
+    stopper.restore_best(model)
+    return TrainResult(model.eval(), losses, start, list(stopper.history), stopper.best_iteration)
 
 
 def save_model(

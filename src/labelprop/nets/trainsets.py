@@ -60,6 +60,11 @@ def _keyframe(seq: TrainingSequence, frame_id: str) -> Sample:
     return Sample(str(seq.store.color_path(frame_id)), str(path), seq.store.name, frame_id, "gt")
 
 
+def annotated_samples(store: FrameStore) -> list[Sample]:
+    """Every annotated frame of a store as a sample: a validation sequence's frames."""
+    return [_keyframe(TrainingSequence(store, [], Path()), k) for k in store.keyframes]
+
+
 def build_training_sets(sequences: list[TrainingSequence], seed: int, every: int = 5) -> dict[str, list[Sample]]:
     if every < 1:
         raise ValueError(f"prop_large_every must be >= 1, found {every}")
