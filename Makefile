@@ -216,6 +216,9 @@ docs: setup
 	  $(BIN)/python -m labelprop.studies.code_path_spread --runs $(RESULTS) results_code_paths --out build/code_paths.md \
 	  && $(BIN)/python -m labelprop.reporting.docs_block --block code_paths --summary build/code_paths.md --readme docs/reproducibility.md; \
 	else echo "no results_code_paths/ yet: make reproduce-code-paths fills docs/reproducibility.md's spread"; fi
+	@if [ -f results_table3_power/tables/propagation_table3_reading.md ]; then \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block table3_power --summary results_table3_power/tables/propagation_table3_reading.md --readme docs/segnet.md; \
+	else echo "no results_table3_power/ yet: make reproduce-table3-power fills docs/segnet.md's converged Table III"; fi
 	@if [ -f results_mapping_power/tables/mapping_table3.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block mapping_power --summary results_mapping_power/tables/mapping_table3.md --readme docs/mapping.md; \
 	else echo "no results_mapping_power/ yet: make reproduce-mapping-power fills docs/mapping.md's 24-scene Table 3"; fi

@@ -8,9 +8,11 @@ from scipy import stats
 from labelprop.evaluation.family import FAMILY_PREFIX, family_columns, family_sentence
 from labelprop.evaluation.multiple_testing import holm, holm_by_hypothesis
 from labelprop.evaluation.power import (
+    RULED_OUT,
     TOO_SMALL,
     detectable_gain_normal,
     detectable_gain_t,
+    family_interval,
     t_power,
     with_power,
 )
@@ -67,6 +69,21 @@ def test_detectable_gain_degenerate_cases_and_the_too_small_reading():
     assert with_power("undecided", 12.0, 10.0) == "undecided"  # the run could have seen the paper's gain
     assert with_power("holds", 2.2, 10.0) == "holds" and with_power("undecided", np.nan, 10.0) == "undecided"
     assert with_power("undecided", 2.2, np.nan) == "undecided"
+
+
+def test_an_interval_that_leaves_out_the_papers_gain_rules_it_out():
+    """+0.1 [-1.6, +1.7] against the paper's +3.2: undecided, but not the paper's size; checked
+    before the detectable gain, and only for undecided claims."""
+    assert with_power("undecided", 3.2, 2.3, (-1.6, 1.7)) == RULED_OUT
+    assert with_power("undecided", 3.2, 5.0, (-4.0, 1.7)) == RULED_OUT  # too small, yet the gain is below it
+    assert with_power("undecided", 3.2, 2.3, (-1.6, 3.5)) == "undecided"
+    assert with_power("undecided", -2.0, 9.0, (-1.0, 4.0)) == RULED_OUT  # a paper's loss, above the interval
+    assert with_power("holds", 3.2, 2.3, (0.5, 1.7)) == "holds"
+    # the interval at 0.05 / m by hand: t_{0.995, 4} = 4.6041 for m = 5 on 5 gains of sd 2
+    low, high = family_interval(1.0, 2.0, 5, 0.05 / 5)
+    assert high == pytest.approx(1.0 + 4.6041 * 2.0 / np.sqrt(5), abs=1e-3) and low == pytest.approx(2.0 - high)
+    assert family_interval(1.0, 0.5, 40, 0.05, standard_error=0.25) == pytest.approx((1.0 - 0.49, 1.0 + 0.49), abs=1e-3)
+    assert np.isnan(family_interval(1.0, 0.0, 5, 0.05)[0])
 
 
 def test_family_columns_correct_members_only_and_count_shared_models_once():

@@ -99,3 +99,22 @@ def test_a_run_sized_to_decide_sets_its_verdict_beside_the_default_runs(tmp_path
     assert "Run `results_mapping_power/`" in powered and "- code: commit `def` (clean)" in powered
     assert powered.index("commit `def`") < powered.index(decided) and "results_never_run" not in powered
     assert "With power to decide" not in front_page.front_page(results, [tmp_path / "results_never_run"])
+
+
+def test_a_converged_table3_run_sets_paper_1s_verdict_beside_the_default_runs(tmp_path):
+    """experiment=table3_power's reading: its family sentence, claim lines and closing verdict
+    come under its own run and commit, without its table rows."""
+    results = _tables(tmp_path)
+    power = tmp_path / "results_table3_power"
+    (power / "tables").mkdir(parents=True)
+    claim = "- GT+Prop-large beats GT (trained to convergence, 16 seeds): mean IoU +4.0 [+2.0, +6.0]: **holds**."
+    family = "Family of claims: 3 tests (1 claim x 3 metrics), Holm's correction at 5 % over all of them."
+    closing = "Every model trained until its score on the validation sequences stopped improving, so ..."
+    (power / "tables" / "propagation_table3_reading.md").write_text(
+        "**Table III of the run**: ...\n\n| training set | images |\n|---|---|\n| GT | 12 |\n\n"
+        f"Paper 1's claims, gain seed against seed ...\n\n{family}\n\n{claim}\n\n{closing}\n"
+    )
+    (power / "summary.md").write_text("- experiment: `table3_power`; sequences: dorm\n- code: commit `abc` (clean)\n")
+    powered = front_page.front_page(results, [power]).split("**With power to decide**")[1]
+    assert "Run `results_table3_power/`" in powered and "| GT | 12 |" not in powered
+    assert powered.index("commit `abc`") < powered.index(family) < powered.index(claim) < powered.index(closing)

@@ -10,11 +10,12 @@ import re as _re
 from labelprop.nets.planned import unique_models
 
 SEGNET_MODELS = unique_models(SEGNET_RUNS)  # (set, iterations, seed), each trained once
-# Fig. 6's models: GT, GT+Prop-small and GT+Prop-large under the paper's schedule, first seed
+# Fig. 6's models: GT, GT+Prop-small and GT+Prop-large under the first schedule (paper 1's, or
+# the converged one), first seed
 SEGNET_FIGURE_MODELS = [
     (r["trainset"], r["iterations"], r["seed"])
     for r in SEGNET_RUNS
-    if r["schedule"] == "paper" and r["seed"] == SEGNET_SEEDS[0] and r["trainset"] in ("gt", "gt+prop-small", "gt+prop-large")
+    if r["schedule"] == SEGNET_RUNS[0]["schedule"] and r["seed"] == SEGNET_SEEDS[0] and r["trainset"] in ("gt", "gt+prop-small", "gt+prop-large")
 ]
 
 

@@ -31,12 +31,12 @@ with log_to(snakemake.log[0]):
         tuple(model): read_json(path, "model scores", "segnet_evaluate")
         for model, path in zip(snakemake.params.models, snakemake.input.scores)
     }
-    stopped = None
-    if snakemake.params.converged:  # where each model trained to convergence stopped
-        stopped = {
-            tuple(model): stopped_at(pd.read_csv(path), snakemake.params.segnet["stopping"]["criterion"])
-            for model, path in zip(snakemake.params.models, snakemake.input.losses)
-        }
+    stopped, best_checks = None, None
+    if snakemake.params.converged:  # where each model trained to convergence stopped, by either criterion
+        checks = [pd.read_csv(path) for path in snakemake.input.losses]
+        criterion = snakemake.params.segnet["stopping"]["criterion"]
+        stopped = {tuple(m): stopped_at(c, criterion) for m, c in zip(snakemake.params.models, checks)}
+        best_checks = {k: int(np.median([stopped_at(c, k) for c in checks])) for k in ("loss", "iou")}
     runs = runs_table(snakemake.params.runs, model_scores, stopped)
     sizes = trainset_sizes(manifest, (r["trainset"] for r in snakemake.params.runs))
     n_classes = len(snakemake.params.classes["classes"])
@@ -59,6 +59,7 @@ with log_to(snakemake.log[0]):
         list(snakemake.params.test_sequences),
         floor_note(table),
         list(snakemake.params.validation_sequences),
+        best_checks,
     )
     write_table(
         table,

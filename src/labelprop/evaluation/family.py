@@ -5,8 +5,10 @@ after the correction and whether an undecided claim was testable at all.
 Every table of claims (Table II, Table III, paper 2's Table 3 and its ablation) adds the same
 columns, named here, to its tests: `family_tests` (the m of the correction), `p_holm`,
 `verdict_holm`, `detectable_gain` (80 % power at 0.05 / m, Holm's strictest level, so a gain
-this large is detected wherever its p ranks) and `reading` (the corrected verdict, or
-"run too small to test the paper's effect" where the paper's gain is below the detectable one).
+this large is detected wherever its p ranks) and `reading` (the corrected verdict; an undecided
+one reads "the paper's effect ruled out" where the gain's interval at 0.05 / m leaves out the
+paper's gain, or "run too small to test the paper's effect" where the paper's gain is below the
+detectable one).
 """
 
 from __future__ import annotations
@@ -16,7 +18,7 @@ import pandas as pd
 
 from labelprop.evaluation.multiple_testing import CORRECTION, holm_by_hypothesis
 from labelprop.evaluation.paired import ALPHA, claim_verdict, p_text
-from labelprop.evaluation.power import POWER, detectable_gain_normal, detectable_gain_t, with_power
+from labelprop.evaluation.power import POWER, detectable_gain_normal, detectable_gain_t, family_interval, with_power
 
 FAMILY_PREFIX = "Family of claims"
 """How a reading page's family sentence starts (the front page copies the line that does)."""
@@ -42,16 +44,18 @@ def family_columns(
     columns = {c: [None] * len(out) for c in COLUMNS}
     for k, index in enumerate(inside):
         row = out.iloc[index]
-        if np.isfinite(errors.iloc[index]):
-            detectable = detectable_gain_normal(float(errors.iloc[index]), alpha)
+        error = float(errors.iloc[index])
+        if np.isfinite(error):
+            detectable = detectable_gain_normal(error, alpha)
         else:
             detectable = detectable_gain_t(float(row["sd"]), int(row[units]), alpha)
+        interval = family_interval(float(row[gain]), float(row["sd"]), int(row[units]), alpha, error)
         holm_verdict = claim_verdict(float(row[gain]), float(adjusted[k]))
         columns["family_tests"][index] = m
         columns["p_holm"][index] = float(adjusted[k])
         columns["verdict_holm"][index] = holm_verdict
         columns["detectable_gain"][index] = detectable
-        columns["reading"][index] = with_power(holm_verdict, _number(paper.iloc[index]), detectable)
+        columns["reading"][index] = with_power(holm_verdict, _number(paper.iloc[index]), detectable, interval)
     for name in COLUMNS:
         out[name] = pd.array(columns[name], dtype="Int64" if name == "family_tests" else None)
     for name in ("p_holm", "detectable_gain"):

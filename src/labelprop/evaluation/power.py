@@ -7,6 +7,10 @@ degrees of freedom (solved exactly; close to (t_{1-alpha/2, n-1} + t_{POWER, n-1
 A difference measured by the bootstrap of one sequence uses the normal form
 (z_{1-alpha/2} + z_{POWER}) times its bootstrap standard error. The spread is the run's own,
 observed: the answer is an estimate, as good as that spread.
+
+An undecided claim can still be decided against the paper's size: where the interval of the gain
+at the family's strictest level (alpha / m, the level of the detectable gain) leaves out the
+paper's own gain, the run rules the paper's effect out even though it cannot tell the gain from 0.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ from labelprop.evaluation.paired import MIN_UNITS_WITHOUT_SPREAD
 
 POWER = 0.8
 TOO_SMALL = "run too small to test the paper's effect"
+RULED_OUT = "the paper's effect ruled out"
 
 
 def t_power(gain: float, sd: float, n: int, alpha: float) -> float:
@@ -55,9 +60,32 @@ def detectable_gain_normal(standard_error: float, alpha: float, power: float = P
     return float((stats.norm.ppf(1.0 - alpha / 2) + stats.norm.ppf(power)) * standard_error)
 
 
-def with_power(verdict: str, paper_gain: float, detectable: float) -> str:
-    """An undecided verdict where the paper's own gain is below what the run could detect says
-    so: the run did not test the paper's effect. Every other verdict is kept."""
-    if verdict == "undecided" and np.isfinite(paper_gain) and np.isfinite(detectable) and abs(paper_gain) < detectable:
+def family_interval(
+    gain: float, sd: float, n: int, alpha: float, standard_error: float = float("nan")
+) -> tuple[float, float]:
+    """Two-sided interval of the mean gain at level alpha (the family's, alpha / m): t on n - 1
+    degrees of freedom from the gains' spread, or normal from a bootstrap's standard error.
+    (NaN, NaN) without a spread to build it from."""
+    if np.isfinite(standard_error):
+        half = stats.norm.ppf(1.0 - alpha / 2) * standard_error
+    elif n >= 2 and np.isfinite(sd) and sd > 0:
+        half = stats.t.ppf(1.0 - alpha / 2, n - 1) * sd / np.sqrt(n)
+    else:
+        return float("nan"), float("nan")
+    return float(gain - half), float(gain + half)
+
+
+def with_power(
+    verdict: str, paper_gain: float, detectable: float, interval: tuple[float, float] = (np.nan, np.nan)
+) -> str:
+    """An undecided verdict says why where it can: the paper's own gain lies outside the gain's
+    interval at the family's level (`family_interval`), so the paper's effect is ruled out; or
+    it is below what the run could detect, so the run did not test it. Every other verdict is kept."""
+    if verdict != "undecided" or not np.isfinite(paper_gain):
+        return verdict
+    low, high = interval
+    if (paper_gain > 0 and high < paper_gain) or (paper_gain < 0 and low > paper_gain):
+        return RULED_OUT
+    if np.isfinite(detectable) and abs(paper_gain) < detectable:
         return TOO_SMALL
     return verdict

@@ -273,9 +273,11 @@ def table_notes(
     test_sequences: list[str],
     floor_note: str,
     validation_sequences: list[str] = (),
+    best_checks: dict[str, int] | None = None,
 ) -> str:
     """The notes under Table III: what was scored, how the networks were trained, the floor, and
-    GT+Prop-large's gain over GT seed by seed."""
+    GT+Prop-large's gain over GT seed by seed. best_checks (trained to convergence): criterion ->
+    the median over models of the iteration of its best check by that criterion (`stopped_at`)."""
     network, training, schedule, stopping = segnet.network, segnet.training, segnet.schedule, segnet.stopping
     seeds = sorted({int(s) for s in schedule.seeds})
     if "converged" in set(runs["schedule"]):
@@ -286,6 +288,11 @@ def table_notes(
             f"{stopping.max_iterations} iterations), and keeps the weights of its best check; stopped_iterations: "
             "the median over seeds of that check's iteration."
         )
+        if best_checks:
+            iterations += (
+                f" Over every model's checks, the median iteration of the lowest validation loss is "
+                f"{best_checks['loss']} and of the highest validation IoU {best_checks['iou']}."
+            )
     else:
         iterations = (
             f"iterations: paper 1's schedule (the Prop-large sets train {schedule.iterations_large} instead of "

@@ -121,13 +121,16 @@ def converged_line(tests: pd.DataFrame) -> str:
     claim = CLAIMS[1][2]  # GT+Prop-large beats GT
     of_claim = tests[tests["claim"] == claim].set_index("metric")
     if of_claim.empty:
-        return "Every model trained until its validation loss stopped improving; GT+Prop-large or GT was not trained."
+        return (
+            "Every model trained until its score on the validation sequences stopped improving; GT+Prop-large or GT "
+            "was not trained."
+        )
     verdicts = "; ".join(
         f"{METRIC_NAMES[m]}: {of_claim.loc[m, 'verdict_holm']}" for m in METRICS if m in of_claim.index
     )
     return (
-        "Every model trained until its validation loss stopped improving, so no gain comes from a longer "
-        f"schedule. After {CORRECTION}'s correction, {claim}: {verdicts}."
+        "Every model trained until its score on the validation sequences stopped improving, so no gain comes from a "
+        f"longer schedule. After {CORRECTION}'s correction, {claim}: {verdicts}."
     )
 
 

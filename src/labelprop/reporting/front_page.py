@@ -174,12 +174,24 @@ def paper2_lines(tables: Path) -> list[str]:
     return lines
 
 
+def segnet_claims(reading: Path) -> list[str]:
+    """Paper 1's Table III claim lines of a run's propagation_table3_reading.md, with its family
+    sentence and its closing verdict sentence (none where the page is missing)."""
+    if not reading.is_file():
+        return []
+    lines = reading.read_text().splitlines()
+    closing = [line for line in lines if line.startswith(("After ", "Every model trained"))]
+    return _reading(reading, "Paper 1's claims") + ([""] + closing if closing else [])
+
+
 def power_lines(runs: list[Path]) -> list[str]:
     """The claims again from the runs made large enough to decide them (experiment=mapping_power:
-    paper 2's Table 3 on 24 scenes), each under the line naming its run and commit."""
+    paper 2's Table 3 on 24 scenes; experiment=table3_power: paper 1's Table III on 16 seeds trained
+    to convergence), each under the line naming its run and commit."""
     lines = []
     for run in runs:
-        claims = table3_claims(run / "tables" / "mapping_table3.md")
+        claims = segnet_claims(run / "tables" / "propagation_table3_reading.md")
+        claims += table3_claims(run / "tables" / "mapping_table3.md")
         if not claims:
             continue
         if not lines:
@@ -213,7 +225,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--results", default="results", help="the run's results folder")
     parser.add_argument("--out", type=Path, help="write here (default: standard output)")
     parser.add_argument(
-        "--power", action="append", default=[], help="a run sized to decide a claim (results_mapping_power)"
+        "--power",
+        action="append",
+        default=[],
+        help="a run sized to decide a claim (results_mapping_power, results_table3_power)",
     )
     args = parser.parse_args(argv)
     return emit_section(lambda: front_page(args.results, args.power), args.out, (InputError,))
