@@ -116,6 +116,33 @@ def test_each_value_is_tested_against_the_default_paired_by_sequence_with_holm()
     assert gains.loc["b", "gain"] == pytest.approx(0.0) and gains.loc["b", "verdict_holm"] == "undecided"
 
 
+def test_optical_flow_is_tested_against_its_own_potts_weight():
+    """The baseline's default b is its own (optical_flow.potts): its gains are over its b = 0.5 run,
+    ours' over b = 2.5; with optical_flow.potts null it takes the crf group's again."""
+    from labelprop.config.compose import compose_config
+    from labelprop.propagation.table2_runs import default_runs
+    from labelprop.studies.sweeps import default_values, defaults_text, gains_over_default
+
+    config = compose_config(["experiment=dev"])
+    defaults = default_values(config, "potts", ["projection_refined", "optical_flow"])
+    assert defaults == {"projection_refined": 2.5, "optical_flow": 0.5}
+    assert defaults_text(defaults, "potts") == "potts = 2.5; optical_flow: 0.5"
+    assert default_runs(config).runs["optical_flow"].endswith("-potts0.5")
+    shared = compose_config(["experiment=dev", "optical_flow.potts=null"])
+    assert default_runs(shared).runs["optical_flow"].endswith("-potts2.5")
+    values = {("ours", "o1"): 1.0, ("ours", "o2"): 2.5, ("optical_flow", "f1"): 1.0, ("optical_flow", "f2"): 2.5}
+    table = pd.DataFrame(
+        [
+            {"protocol": "dense", "method": m, "variant": v, "sequence": s, "mean_iou": x + (v[1] == "2") * k}
+            for (m, v) in values
+            for k, (s, x) in enumerate(zip(("s1", "s2", "s3"), (50.0, 60.0, 70.0)), start=1)
+        ]
+    )
+    gains = gains_over_default(table, values, {"ours": 2.5, "optical_flow": 1.0}).set_index("variant")
+    assert set(gains.index) == {"o1", "f2"}
+    assert gains.loc["o1", "gain"] == pytest.approx(-2.0) and gains.loc["f2", "gain"] == pytest.approx(2.0)
+
+
 # --- the workflow: which jobs a changed sweep value triggers (dry runs only) -----------------
 
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile")]
@@ -209,7 +236,7 @@ def test_the_reading_names_the_best_value_and_whether_it_beats_the_default():
             )
         ]
     )
-    lines = parameter_reading(summary, "potts", 2.5)
+    lines = parameter_reading(summary, "potts", {"ours": 2.5})
     assert "| ours | dense | 2.5 | 91.00 | 82.00 | (the default) |  |  |" in lines
     assert "| ours | dense | 0 | 90.00 | 80.00 | -2.00 [-3.00, -1.00] | 0.01 | does not hold |" in lines
     assert lines[-1] == (
@@ -217,7 +244,8 @@ def test_the_reading_names_the_best_value_and_whether_it_beats_the_default():
         "no value beats the default after Holm."
     )
     summary.loc[2, "verdict_holm"] = "holds"
-    assert parameter_reading(summary, "potts", 2.5)[-1].endswith("potts = 5 beats the default after Holm.")
+    assert parameter_reading(summary, "potts", {"ours": 2.5})[-1].endswith("potts = 5 beats the default after Holm.")
+    assert lines[0].startswith("**Potts weight b** (default potts = 2.5;")
 
 
 def test_the_reading_states_the_floors_and_the_marked_oracle_with_intervals(tmp_path):

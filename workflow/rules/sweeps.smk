@@ -2,7 +2,7 @@
 # Table II method (labelprop.studies.sweeps), each cached under propagated/<method>/<variant>/ and
 # evaluated on its own keyframe split; tables/sweep_<parameter>.* and figures/sweeps/<parameter>.png.
 
-from labelprop.studies.sweeps import PARAMETERS, default_value, sweep_runs
+from labelprop.studies.sweeps import PARAMETERS, default_values, sweep_runs
 
 wildcard_constraints:
     parameter="|".join(PARAMETERS),
@@ -31,7 +31,7 @@ rule sweep_table:
         classes=CFG["classes"]["propagation"],
         frame_every=stage_params("propagation")["frame_every"],
         label=lambda w: PARAMETERS[w.parameter],
-        default=lambda w: default_value(CFG, w.parameter),
+        default=lambda w: default_values(CFG, w.parameter, [r["method"] for r in sweep_jobs(w.parameter)]),
     log:
         log_file("sweeps", "table-{parameter}"),
     benchmark:

@@ -7,7 +7,7 @@ from labelprop.io.propagated import PropagatedLabels
 from labelprop.io.tables import write_table
 from labelprop.logs import log_to
 from labelprop.split import read_split
-from labelprop.studies.sweeps import sweep_summary
+from labelprop.studies.sweeps import defaults_text, sweep_summary
 
 parameter = snakemake.wildcards.parameter
 with log_to(snakemake.log[0]) as log:
@@ -31,7 +31,7 @@ with log_to(snakemake.log[0]) as log:
         f"{snakemake.params.label}. protocol keyframes: evaluation keyframes of the run's own split; dense: every "
         "propagation.frame_every-th frame and the evaluation keyframes against the dense ground truth "
         "(synthetic data). Variants name every swept value. gain: mean IoU over the default's run "
-        f"({parameter} = {default:g}) of the same method and protocol, paired by sequence, with its 95 % t "
+        f"({defaults_text(default, parameter)}) of the same method and protocol, paired by sequence, with its 95 % t "
         "interval and the paired t-test's p; p_holm and verdict_holm: Holm's correction over the other values "
         "of that method and protocol (claim: the value beats the default)."
     )

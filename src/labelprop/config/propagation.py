@@ -16,7 +16,7 @@ receives them as values (labelprop.config.structured builds them from the compos
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import List
+from typing import List, Optional
 
 from labelprop.config.bounds import bounded
 
@@ -35,9 +35,14 @@ class FarnebackConfig:
 
 @dataclass(frozen=True)
 class OpticalFlowConfig:
-    """Optical-flow baseline (paper 1, IV-A, eq. 4); its labels are decoded by the `crf` group's CRF."""
+    """Optical-flow baseline (paper 1, IV-A, eq. 4); its labels are decoded by the `crf` group's CRF
+    at the baseline's own Potts weight."""
 
     flow: str = "dis"  # dense flow k -> k-1: dis (OpenCV DIS) | farneback (paper 1: LDOF; TV-L1 needs opencv-contrib)
+    # the baseline's own Potts weight b, chosen as ours' was, on the development split: the b of
+    # its highest mean IoU in the Potts sweep (docs/report.md), on both protocols; null: the crf
+    # group's. Planning reads it into the run's variant, which sets crf.potts for the job.
+    potts: Optional[float] = bounded(0.5, ge=0.0)
     dis_preset: str = "medium"  # DIS preset: ultrafast | fast | medium
     farneback: FarnebackConfig = field(default_factory=FarnebackConfig)
     # joint HSV histogram bins (hue, saturation, value) for phi = 1 - chi2

@@ -67,12 +67,19 @@ class PropagationSettings:
         return {name: asdict(getattr(self, name)) for name in SCHEMAS if getattr(self, name) is not None}
 
 
+# Keys that only decide a run's variant when the jobs are planned (the variant then sets the value
+# the job reads): optical flow's own Potts weight becomes its variant's potts, hence crf.potts.
+PLANNING_ONLY = (("optical_flow", "potts"),)
+
+
 def method_groups(config: Mapping, method: str, swept: Mapping | None = None) -> dict:
     """{group: plain dict} of what `method` reads in the composed `config`, with the values a
     variant name carries (`swept`: potts, occlusion, flow) written into their groups."""
     if method not in GROUPS_READ:
         raise ValueError(f"propagation method must be one of {tuple(GROUPS_READ)}, found {method!r}")
     groups = {name: dict(config[name]) for name in GROUPS_READ[method]}
+    for group, key in PLANNING_ONLY:  # in the variant already: a job that reads it twice could disagree
+        groups.get(group, {}).pop(key, None)
     for key, value in (swept or {}).items():
         group = VARIANT_KEYS.get(key)
         if group in groups:

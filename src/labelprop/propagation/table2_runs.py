@@ -41,9 +41,16 @@ def projection_run(cfg: dict, method: str) -> str:
     return projection_variant(cfg["poses"]["method"], superpixels, potts, occlusion)
 
 
+def optical_flow_potts(cfg: dict) -> float:
+    """The baseline's Potts weight: its own (optical_flow.potts, chosen on the development split),
+    or the crf group's where that is null."""
+    own = cfg["optical_flow"].get("potts")
+    return float(cfg["crf"]["potts"] if own is None else own)
+
+
 def optical_flow_run(cfg: dict) -> str:
     """The optical-flow baseline's variant (paper 1, IV-A): its flow, superpixels and Potts weight."""
-    return optical_flow_variant(cfg["optical_flow"]["flow"], cfg["superpixels"]["method"], cfg["crf"]["potts"])
+    return optical_flow_variant(cfg["optical_flow"]["flow"], cfg["superpixels"]["method"], optical_flow_potts(cfg))
 
 
 def oracle_run(cfg: dict) -> str:

@@ -21,18 +21,20 @@ from labelprop.config.compose import compose_config
 from labelprop.propagation.table2_runs import OURS
 from labelprop.reporting.docs_block import emit_section
 from labelprop.reporting.summary import git_state
-from labelprop.studies.sweeps import PARAMETERS, default_value
+from labelprop.studies.sweeps import PARAMETERS, default_values, defaults_text
 
 REPO = Path(__file__).resolve().parents[3]
 EXPERIMENTS = {"potts": "sweep_potts", "split_ratio": "sweep_keyframes"}
 
 
-def parameter_reading(summary: pd.DataFrame, parameter: str, default: float) -> list[str]:
+def parameter_reading(summary: pd.DataFrame, parameter: str, defaults: dict[str, float]) -> list[str]:
     """Markdown lines of one sweep table: a row per (method, protocol, value), then the verdict
-    on the default for each method and protocol."""
+    on the method's default for each method and protocol. defaults: method -> its default value
+    (`labelprop.studies.sweeps.default_values`)."""
     label = PARAMETERS[parameter]
     lines = [
-        f"**{label}** (default {default:g}; `make reproduce-sweeps`, experiment={EXPERIMENTS[parameter]}):",
+        f"**{label}** (default {defaults_text(defaults, parameter)}; `make reproduce-sweeps`, "
+        f"experiment={EXPERIMENTS[parameter]}):",
         "",
         f"| method | protocol | {parameter} | global | mean IoU | gain over the default [95 % t] | Holm p | verdict |",
         "|---|---|---|---|---|---|---|---|",
@@ -40,6 +42,7 @@ def parameter_reading(summary: pd.DataFrame, parameter: str, default: float) -> 
     verdicts = []
     for (method, protocol), rows in summary.groupby(["method", "protocol"], sort=True):
         rows = rows.sort_values(parameter)
+        default = defaults[method]
         for _, row in rows.iterrows():
             is_default = math.isclose(row[parameter], default)
             gain = (
@@ -109,8 +112,9 @@ def reading(results: Path) -> str:
         if not path.is_file():
             continue
         found += 1
-        default = default_value(compose_config([f"experiment={experiment}"]), parameter)
-        parts += [*parameter_reading(pd.read_csv(path), parameter, default), ""]
+        table = pd.read_csv(path)
+        defaults = default_values(compose_config([f"experiment={experiment}"]), parameter, table["method"])
+        parts += [*parameter_reading(table, parameter, defaults), ""]
     if not found:
         raise FileNotFoundError(f"{results}/tables has no sweep table yet: run make reproduce-sweeps")
     return "\n".join(parts)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import pandas as pd
 
 from labelprop.evaluation.multiple_testing import holm
+from labelprop.propagation.table2_runs import optical_flow_potts
 from labelprop.propagation.variant import rewritten, with_potts, with_split_ratio
 
 PARAMETERS = {
@@ -23,10 +24,26 @@ GAIN_METRIC = "mean_iou"  # the primary metric, as in Table II's family
 DEFAULT_KEYS = {"potts": ("crf", "potts"), "split_ratio": ("split", "ratio")}
 
 
-def default_value(config: dict, parameter: str) -> float:
-    """The value a run takes of a swept parameter when nothing sweeps it."""
+def default_value(config: dict, parameter: str, method: str | None = None) -> float:
+    """The value a run of `method` takes of a swept parameter when nothing sweeps it: optical flow
+    has a Potts weight of its own (labelprop.propagation.table2_runs.optical_flow_potts)."""
+    if parameter == "potts" and method == "optical_flow":
+        return optical_flow_potts(config)
     group, key = DEFAULT_KEYS[parameter]
     return float(config[group][key])
+
+
+def default_values(config: dict, parameter: str, methods) -> dict[str, float]:
+    """method -> its default value of the swept parameter (`default_value`)."""
+    return {method: default_value(config, parameter, method) for method in dict.fromkeys(methods)}
+
+
+def defaults_text(defaults: dict[str, float], parameter: str) -> str:
+    """'potts = 2.5; optical_flow: 1': the value most methods take, then each method's own."""
+    values = list(defaults.values())
+    common = max(dict.fromkeys(values), key=values.count)
+    own = [f"{method}: {value:g}" for method, value in defaults.items() if value != common]
+    return "; ".join([f"{parameter} = {common:g}", *own])
 
 
 def sweep_runs(
@@ -77,13 +94,13 @@ def sweep_summary(
     table: pd.DataFrame,
     values: dict[tuple[str, str], float],
     parameter: str,
-    default: float | None = None,
+    default: dict[str, float] | float | None = None,
     metric: str = GAIN_METRIC,
 ) -> pd.DataFrame:
     """Sequence-mean rows of a Table II-style table (labelprop.evaluation.table2.propagation_table),
     one per (protocol, method, value), sorted by value; `values` maps (method, variant) -> value.
 
-    Given the `default` value (the configuration's), each row also gets its gain in `metric` over
+    Given the `default` value (the configuration's; a dict: each method's), each row also gets its gain in `metric` over
     the default's run of the same method and protocol, paired by sequence: the mean gain, its
     95 % t interval, the paired t-test's p and Holm's correction over the other values of that
     method and protocol (their family), with the verdict "beats the default" after it."""
@@ -99,8 +116,11 @@ def sweep_summary(
     return summary.merge(gains, on=["protocol", "method", "variant"], how="left", validate="one_to_one")
 
 
-def gains_over_default(table: pd.DataFrame, values: dict, default: float, metric: str = GAIN_METRIC) -> pd.DataFrame:
-    """Per (protocol, method, variant) of a swept value other than `default`: the paired gain in
+def gains_over_default(
+    table: pd.DataFrame, values: dict, default: dict[str, float] | float, metric: str = GAIN_METRIC
+) -> pd.DataFrame:
+    """Per (protocol, method, variant) of a swept value other than the method's `default` (one
+    value for every method, or method -> value): the paired gain in
     `metric` over the default's run across the sequences (gain, gain_ci_low, gain_ci_high,
     p_value), p_holm and verdict_holm over the values of the same method and protocol."""
     from labelprop.evaluation.paired import claim_verdict, paired_t  # SciPy: the table job's, not planning's
@@ -109,9 +129,10 @@ def gains_over_default(table: pd.DataFrame, values: dict, default: float, metric
     rows["value"] = [values[(m, v)] for m, v in zip(rows["method"], rows["variant"])]
     out = []
     for (protocol, method), group in rows.groupby(["protocol", "method"], sort=True):
-        base = group[group["value"] == default].set_index("sequence")[metric].astype(float)
+        own = default[method] if isinstance(default, dict) else default
+        base = group[group["value"] == own].set_index("sequence")[metric].astype(float)
         family = []
-        for variant, runs in group[group["value"] != default].groupby("variant", sort=False):
+        for variant, runs in group[group["value"] != own].groupby("variant", sort=False):
             runs = runs.set_index("sequence")[metric].astype(float)
             shared = [s for s in runs.index if s in base.index]
             # no shared sequence (the default was not swept) gives paired_t's NaNs
