@@ -171,3 +171,30 @@ def test_stopping_without_a_validation_sequence_is_a_config_error():
     with pytest.raises(ConfigError, match="role validation"):
         compose_config(["experiment=smoke", "segnet.stopping.validate_every=10"])
     assert compose_config(["experiment=table3_power"])["segnet"]["stopping"]["validate_every"] == 50
+
+
+def test_the_table3_power_experiment_plans_table3_and_what_it_reads_only(tmp_path):
+    """experiment=table3_power (table3_only): `all` plans Table III's 32 models, the propagation
+    of the four training sequences that the Prop sets read, and no Table II, optical-flow,
+    calibration, realism or review-page job; every training job reads the two validation stores."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    repo = Path(__file__).resolve().parents[1]
+    result = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-s", str(repo / "Snakefile"), "--directory", str(tmp_path), "-n"]
+        + ["--quiet", "rules", "all", "--config", 'overrides=["experiment=table3_power"]'],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert result.returncode == 0, result.stderr[-3000:]
+    counts = {}
+    for line in result.stdout.splitlines():
+        parts = line.split()
+        if len(parts) == 2 and parts[1].isdigit():
+            counts[parts[0]] = int(parts[1])
+    assert counts["segnet_train"] == 32 and counts["segnet_evaluate"] == 32 and counts["propagation_table3"] == 1
+    assert counts["propagate_projection"] == 4 and counts["render"] == 10
+    assert not {"propagation_table2", "propagate_optical_flow", "calibration_table", "viewer", "realism_table"} & set(counts)
