@@ -197,4 +197,6 @@ def test_the_table3_power_experiment_plans_table3_and_what_it_reads_only(tmp_pat
             counts[parts[0]] = int(parts[1])
     assert counts["segnet_train"] == 32 and counts["segnet_evaluate"] == 32 and counts["propagation_table3"] == 1
     assert counts["propagate_projection"] == 4 and counts["render"] == 10
-    assert not {"propagation_table2", "propagate_optical_flow", "calibration_table", "viewer", "realism_table"} & set(counts)
+    assert not {"propagation_table2", "propagate_optical_flow", "calibration_table", "viewer", "realism_table"} & set(
+        counts
+    )
