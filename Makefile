@@ -154,7 +154,7 @@ reproduce-mapping-power: setup
 	$(BIN)/snakemake --workflow-profile workflow/profiles/default -j$(JOBS) all --config 'overrides=["experiment=mapping_power"]'
 
 # Paper 1's Table III claim "GT+Prop-large beats GT" on 16 seeds, every model trained to
-# convergence on validation sequences (experiment=table3_power, its own folder, about 35 min on
+# convergence on validation sequences (experiment=table3_power, its own folder, about 27 min on
 # 2 cores); make docs sets its verdict on the front page.
 .PHONY: reproduce-table3-power
 reproduce-table3-power: setup
@@ -218,6 +218,7 @@ docs: setup
 	else echo "no results_code_paths/ yet: make reproduce-code-paths fills docs/reproducibility.md's spread"; fi
 	@if [ -f results_table3_power/tables/propagation_table3_reading.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block table3_power --summary results_table3_power/tables/propagation_table3_reading.md --readme docs/segnet.md; \
+	  $(BIN)/python -m labelprop.reporting.docs_block --block table3_power_runtime --summary results_table3_power/benchmarks/speed_summary.md --readme docs/segnet.md; \
 	else echo "no results_table3_power/ yet: make reproduce-table3-power fills docs/segnet.md's converged Table III"; fi
 	@if [ -f results_mapping_power/tables/mapping_table3.md ]; then \
 	  $(BIN)/python -m labelprop.reporting.docs_block --block mapping_power --summary results_mapping_power/tables/mapping_table3.md --readme docs/mapping.md; \

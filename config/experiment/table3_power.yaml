@@ -8,7 +8,7 @@
 # 1005 and 1007, never trained on or scored in a table) has not improved for 6 checks of every
 # 50 iterations, at most 2000, and keeps its best check's weights (segnet.stopping).
 # The same train and test sequences as the default experiment. Its own results folder, Table III
-# only; make reproduce-table3-power (about 35 min on 2 cores), and make docs sets its verdict
+# only; make reproduce-table3-power (about 27 min on 2 cores), and make docs sets its verdict
 # beside the default run's on the front page:
 #   snakemake -j2 all --config 'overrides=["experiment=table3_power"]'
 defaults:
