@@ -1,6 +1,7 @@
 """The code-path spread (labelprop.studies.code_path_spread) on two hand-made runs: identical
 tables are named, every moved headline number is listed with its difference, and a claim whose
-verdict differs between the runs is called fragile."""
+verdict differs between the runs is called fragile; one whose verdict stays but whose stated
+reason moves is listed apart."""
 
 from __future__ import annotations
 
@@ -9,7 +10,7 @@ from pathlib import Path
 from labelprop.studies.code_path_spread import spread_markdown
 
 
-def run(root: Path, name: str, ours: float, verdict: str) -> Path:
+def run(root: Path, name: str, ours: float, verdict: str, reason: str = "undecided") -> Path:
     tables = root / name / "tables"
     tables.mkdir(parents=True)
     (tables / "propagation_table2.csv").write_text(
@@ -18,9 +19,9 @@ def run(root: Path, name: str, ours: float, verdict: str) -> Path:
         "dense,optical_flow,mean,90.0,60.0\n"
     )
     (tables / "propagation_table2_differences.csv").write_text(
-        "protocol,difference,sequence,metric,reading\n"
-        f"dense,projection_refined - optical_flow,mean,mean_iou,{verdict}\n"
-        "dense,projection_refined - projection,mean,mean_iou,undecided\n"
+        "protocol,difference,sequence,metric,verdict_holm,reading\n"
+        f"dense,projection_refined - optical_flow,mean,mean_iou,{verdict},{verdict}\n"
+        f"dense,projection_refined - projection,mean,mean_iou,undecided,{reason}\n"
     )
     (tables / "poses.csv").write_text("sequence,ate\na,0.1\n")
     return root / name
@@ -41,3 +42,11 @@ def test_spread_names_identical_tables_moved_numbers_and_fragile_verdicts(tmp_pa
     assert "| Table II dense projection_refined - optical_flow mean_iou | holds | undecided |" in text
     same = spread_markdown(first, run(tmp_path, "results_same", 96.5, "holds"))
     assert "Byte-identical tables: 3 of 3" in same and "(fragile): 0 of 2." in same
+    assert "another reason for it (an undecided claim: the paper's effect ruled out, or the run too small" in same
+    assert same.rstrip().endswith("to test it): 0 of 2.")
+    reason = spread_markdown(first, run(tmp_path, "results_reason", 96.5, "holds", "the paper's effect ruled out"))
+    assert "(fragile): 0 of 2." in reason and "to test it): 1 of 2." in reason
+    assert (
+        "| Table II dense projection_refined - projection mean_iou | undecided | undecided | the paper's effect"
+        in reason
+    )

@@ -55,18 +55,22 @@ def headline_numbers(tables: Path) -> pd.DataFrame:
 
 
 def verdicts(tables: Path) -> pd.DataFrame:
-    """(claim, verdict after Holm) of every mean-row claim of Tables II and III."""
+    """(claim, verdict after Holm, reading) of every mean-row claim of Tables II and III: the
+    reading is the verdict or, for an undecided one, why (the paper's effect ruled out, or the run
+    too small to test it)."""
     rows = []
     differences = tables / "propagation_table2_differences.csv"
     if differences.is_file():
         frame = pd.read_csv(differences)
         for _, row in frame[frame["sequence"] == "mean"].iterrows():
-            rows.append((f"Table II {row['protocol']} {row['difference']} {row['metric']}", str(row["reading"])))
+            claim = f"Table II {row['protocol']} {row['difference']} {row['metric']}"
+            rows.append((claim, str(row["verdict_holm"]), str(row["reading"])))
     tests = tables / "propagation_table3_tests.csv"
     if tests.is_file():
         for _, row in pd.read_csv(tests).iterrows():
-            rows.append((f"Table III {row['schedule']} {row['claim']} {row['metric']}", str(row["reading"])))
-    return pd.DataFrame(rows, columns=["claim", "verdict"])
+            claim = f"Table III {row['schedule']} {row['claim']} {row['metric']}"
+            rows.append((claim, str(row["verdict_holm"]), str(row["reading"])))
+    return pd.DataFrame(rows, columns=["claim", "verdict", "reading"])
 
 
 def identical_tables(first: Path, second: Path) -> tuple[list[str], list[str]]:
@@ -112,6 +116,15 @@ def spread_markdown(first: Path, second: Path) -> str:
     if len(fragile):
         lines += ["", f"| claim | {first.name} | {second.name} |", "|---|---|---|"]
         lines += [f"| {r.claim} | {r.verdict_a} | {r.verdict_b} |" for r in fragile.itertuples()]
+    reasons = claims[(claims["verdict_a"] == claims["verdict_b"]) & (claims["reading_a"] != claims["reading_b"])]
+    lines += [
+        "",
+        f"Claims with the same verdict whose reading gives another reason for it (an undecided claim: the paper's "
+        f"effect ruled out, or the run too small to test it): {len(reasons)} of {len(claims)}.",
+    ]
+    if len(reasons):
+        lines += ["", f"| claim | verdict | {first.name} | {second.name} |", "|---|---|---|---|"]
+        lines += [f"| {r.claim} | {r.verdict_a} | {r.reading_a} | {r.reading_b} |" for r in reasons.itertuples()]
     return "\n".join(lines) + "\n"
 
 
