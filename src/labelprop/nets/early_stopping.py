@@ -1,4 +1,4 @@
-"""Training to convergence: the loss on held-out validation frames, checked every few
+"""Training to convergence: a score on held-out validation frames, checked every few
 iterations, decides when a model stops and which weights it keeps (segnet.stopping).
 
 Comparing training sets at one iteration count compares them wherever that count leaves each;
@@ -66,6 +66,12 @@ class EarlyStopping:
     checks_since_best: int = 0
     stopped: bool = False
 
+    def __post_init__(self):
+        if self.stopping.criterion not in CRITERIA:
+            raise ValueError(
+                f"segnet.stopping.criterion must be one of {list(CRITERIA)}, found {self.stopping.criterion!r}"
+            )
+
     def due(self, done: int, end: int) -> bool:
         """Whether iteration `done` (1-based) is checked: every validate_every, and the last one."""
         return done % self.stopping.validate_every == 0 or done == end
@@ -81,10 +87,6 @@ class EarlyStopping:
     def check(self, done: int, measured: dict[str, float], model: nn.Module) -> bool:
         """Record the check after `done` iterations; keep the weights when the criterion is the best
         so far. True once `patience` checks in a row brought no improvement larger than min_improvement."""
-        if self.stopping.criterion not in CRITERIA:
-            raise ValueError(
-                f"segnet.stopping.criterion must be one of {list(CRITERIA)}, found {self.stopping.criterion!r}"
-            )
         self.history.append((done, dict(measured)))
         value = measured[self.stopping.criterion]
         if self.improves(value):

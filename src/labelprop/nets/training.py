@@ -1,7 +1,7 @@
 """SegNet training: weighted cross-entropy (class 0 ignored), iteration-based as in paper 1,
 checkpointed so an interrupted run resumes to the same final weights.
 
-With segnet.stopping.validate_every set, the loss on the validation frames is checked every so
+With segnet.stopping.validate_every set, the model is scored on the validation frames every so
 many iterations and the model stops at its best check (labelprop.nets.early_stopping).
 
 Determinism: the batch of iteration i (sample indices and flips) is drawn from a generator

@@ -50,19 +50,19 @@ def _propagated(seq: TrainingSequence, frame_id: str) -> Sample:
     return Sample(str(seq.store.color_path(frame_id)), str(path), seq.store.name, frame_id, "prop")
 
 
-def _keyframe(seq: TrainingSequence, frame_id: str) -> Sample:
-    if frame_id not in seq.store.keyframes:
+def _keyframe(store: FrameStore, frame_id: str) -> Sample:
+    if frame_id not in store.keyframes:
         raise InputError(
-            seq.store.root / "sequence.json",
-            f"split keyframe {frame_id} is not an annotated keyframe of {seq.store.name}; re-run the split",
+            store.root / "sequence.json",
+            f"split keyframe {frame_id} is not an annotated keyframe of {store.name}; re-run the split",
         )
-    path = seq.store.root / "labels" / f"{frame_id}.png"
-    return Sample(str(seq.store.color_path(frame_id)), str(path), seq.store.name, frame_id, "gt")
+    path = store.root / "labels" / f"{frame_id}.png"
+    return Sample(str(store.color_path(frame_id)), str(path), store.name, frame_id, "gt")
 
 
 def annotated_samples(store: FrameStore) -> list[Sample]:
     """Every annotated frame of a store as a sample: a validation sequence's frames."""
-    return [_keyframe(TrainingSequence(store, [], Path()), k) for k in store.keyframes]
+    return [_keyframe(store, k) for k in store.keyframes]
 
 
 def build_training_sets(sequences: list[TrainingSequence], seed: int, every: int = 5) -> dict[str, list[Sample]]:
@@ -71,7 +71,7 @@ def build_training_sets(sequences: list[TrainingSequence], seed: int, every: int
     gt, small, large = [], [], []
     for seq in sequences:
         ids = seq.store.frame_ids
-        gt += [_keyframe(seq, k) for k in seq.propagate]
+        gt += [_keyframe(seq.store, k) for k in seq.propagate]
         rng = np.random.default_rng([seed, zlib.crc32(seq.store.name.encode())])
         # Prop-small draws from the frames the run labelled (every propagation.frame_every-th)
         labelled_ids = {path.stem for path in (Path(seq.propagated_dir) / "labels").glob("*.png")}

@@ -11,8 +11,8 @@ from __future__ import annotations
 import pandas as pd
 
 from labelprop.evaluation.multiple_testing import holm
-from labelprop.propagation.table2_runs import optical_flow_potts
-from labelprop.propagation.variant import rewritten, with_potts, with_split_ratio
+from labelprop.propagation.table2_runs import default_runs
+from labelprop.propagation.variant import PATTERNS, method_of, parse, rewritten, with_potts, with_split_ratio
 
 PARAMETERS = {
     "potts": "Potts weight b",
@@ -25,10 +25,15 @@ DEFAULT_KEYS = {"potts": ("crf", "potts"), "split_ratio": ("split", "ratio")}
 
 
 def default_value(config: dict, parameter: str, method: str | None = None) -> float:
-    """The value a run of `method` takes of a swept parameter when nothing sweeps it: optical flow
-    has a Potts weight of its own (labelprop.propagation.table2_runs.optical_flow_potts)."""
-    if parameter == "potts" and method == "optical_flow":
-        return optical_flow_potts(config)
+    """The value a run of `method` takes of a swept parameter when nothing sweeps it. The Potts
+    weight is the one its default variant spells (Table II's rows: optical flow's own weight,
+    none for the pixel votes); otherwise, and without a method, the configuration's."""
+    if parameter == "potts" and method is not None:
+        variant = default_runs(config).rows.get(method)
+        if variant is not None and method_of(variant) in PATTERNS:
+            fields = parse(method_of(variant), variant)
+            if "potts" in fields:
+                return float(fields["potts"])
     group, key = DEFAULT_KEYS[parameter]
     return float(config[group][key])
 
